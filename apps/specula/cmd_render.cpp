@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: Apache-2.0
+// `specula render SCENE.json -o OUT.exr|OUT.png`: the native renderer.
+#include <cstdio>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/specula/commands.h"
+#include "apps/specula/progress.h"
+#include "materials/error.h"
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+#include "validation/atomic_file.h"
+#include "validation/color.h"
+#include "validation/image_io.h"
+
+namespace specula {
+
+void add_render_command(CLI::App& app, RenderArgs& a) {
+    CLI::App* c = app.add_subcommand("render", "Render a scene natively");
+    c->add_option("scene", a.scene, "Scene file (JSON, docs/scene-format.md)")->required();
+    c->add_option("-o,--output", a.output,
+                  "Output image: .exr = linear float OpenEXR, .png = sRGB preview (via OCIO)")
+        ->required();
+    c->add_option("--spp", a.spp, "Samples per pixel (1 = pixel centres, as POV-Ray)")
+        ->check(CLI::Range(1, 65536));
+    c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    c->add_flag("--no-specialize", a.no_specialize,
+                "Run every render stage even if the scene does not need it");
+    c->add_flag("--plan", a.show_plan, "Print the render plan (what runs, what is skipped)");
+}
+
+int run_render(const RenderArgs& a) {
+    const std::string ext = std::filesystem::path(a.output).extension().string();
+    if (ext != ".exr" && ext != ".png")
+        throw InputError(a.output + ": expected an output name ending in .exr or .png");
+    if (const std::string why = detail::unwritable_reason(a.output); !why.empty())
+        throw InputError(a.output + ": cannot write image: " + why);
+    const Scene scene = load_scene_file(a.scene);
+
+    RenderOptions opts;
+    opts.spp = a.spp;
+    opts.threads = a.threads;
+    opts.specialize = !a.no_specialize;
+    Progress progress("render: tiles");
+    opts.progress = [&](int done, int total) { progress.update(done, total); };
+    RenderStats stats;
+    Image img = render(scene, opts, &stats);
+    progress.finish();
+
+    if (ext == ".exr") {
+        write_exr(a.output, img, ExrPixel::Float, "lin_rec709");
+    } else {
+        const ColorManager cm = ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG);
+        write_png8(a.output, cm.to_display(img));
+    }
+    if (a.show_plan)
+        for (const std::string& line : stats.plan.log) std::printf("%s\n", line.c_str());
+    std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n",
+                a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds,
+                (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
+    return kExitOk;
+}
+
+}  // namespace specula

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: Apache-2.0
+// `specula validate`: the suite, native vs POV-Ray vs references, and the report.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/specula/commands.h"
+#include "apps/specula/progress.h"
+#include "validation/suite.h"
+
+namespace specula {
+
+void add_validate_command(CLI::App& app, ValidateArgs& a) {
+    CLI::App* c = app.add_subcommand(
+        "validate", "Render each suite case natively and with POV-Ray, compare, write a report");
+    a.suite = SPECULA_DEFAULT_SUITE;
+    c->add_option("--suite", a.suite, "Suite folder (one sub-folder per case)")->capture_default_str();
+    c->add_option("--out", a.out, "Report folder")->capture_default_str();
+    c->add_option("--case", a.cases, "Run only this case (repeatable)");
+    c->add_flag("--update-references", a.update_references,
+                "Rewrite each case's reference from this native render");
+    c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
+        ->check(CLI::Range(0, 1024));
+    c->add_option("--povray-timeout", a.timeout, "Seconds before a POV-Ray render is killed")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
+}
+
+int run_validate(const ValidateArgs& a) {
+    ValidateOptions o;
+    o.suite_dir = a.suite;
+    o.out_dir = a.out;
+    o.only = a.cases;
+    o.update_references = a.update_references;
+    o.threads = a.threads;
+    o.povray_timeout_s = a.timeout;
+    o.povray_binary = a.povray;
+    Progress progress("validate: cases");
+    o.progress = [&](int done, int total, const std::string& name) {
+        progress.update(done, total, name);
+    };
+    const ValidateResult res = run_validation(o);
+    progress.finish();
+
+    std::printf("%-28s %-6s %11s %11s %11s %9s %9s\n", "case", "status", "mean_abs",
+                "frac>1/255", "vs_ref", "native_s", "povray_s");
+    int pass = 0;
+    for (const CaseReport& c : res.cases) {
+        pass += c.status == "pass";
+        auto num = [](const Comparison& cmp, bool frac) {
+            char buf[32];
+            if (!cmp.present) return std::string("-");
+            std::snprintf(buf, sizeof buf, "%.3g",
+                          frac ? cmp.metrics.frac_over_1_255 : cmp.metrics.mean_abs);
+            return std::string(buf);
+        };
+        std::printf("%-28s %-6s %11s %11s %11s %9.3f %9.3f\n", c.name.c_str(), c.status.c_str(),
+                    num(c.native_vs_povray, false).c_str(), num(c.native_vs_povray, true).c_str(),
+                    num(c.native_vs_reference, false).c_str(), c.native_s, c.povray_s);
+        for (const std::string& m : c.messages)
+            if (c.status != "pass") std::printf("    %s\n", m.c_str());
+    }
+    std::printf("%d/%zu cases pass; POV-Ray: %s\nreport: %s\n", pass, res.cases.size(),
+                res.meta.povray_version.c_str(), res.report_html.c_str());
+    return res.all_pass() ? kExitOk : kExitFailed;
+}
+
+}  // namespace specula

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: Apache-2.0
+// The subcommands of `specula`, one file each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace specula {
+
+inline constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInternal = 3;
+
+struct RenderArgs {
+    std::string scene, output;
+    int spp = 1, threads = 0;
+    bool no_specialize = false, show_plan = false;
+};
+void add_render_command(CLI::App& app, RenderArgs& a);
+int run_render(const RenderArgs& a);
+
+struct ExportArgs {
+    std::string scene, output;
+};
+void add_export_command(CLI::App& app, ExportArgs& a);
+int run_export(const ExportArgs& a);
+
+struct ValidateArgs {
+    std::string suite, out = "out/validation";
+    std::vector<std::string> cases;
+    bool update_references = false;
+    int threads = 0;
+    double timeout = 300;
+    std::string povray;
+};
+void add_validate_command(CLI::App& app, ValidateArgs& a);
+int run_validate(const ValidateArgs& a);
+
+struct PluginsArgs {
+    bool markdown = false;
+};
+void add_plugins_command(CLI::App& app, PluginsArgs& a);
+int run_plugins(const PluginsArgs& a);
+
+
+}  // namespace specula

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// The `specula` command: render, export, validate, plugins. Exit codes: 0 success, 1 a
+// validation case did not pass, 2 bad usage or input, 3 an internal error.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/specula/commands.h"
+#include "materials/error.h"
+#include "materials/registry.h"
+
+int main(int argc, char** argv) {
+    using namespace specula;
+    CLI::App app{"Specula: the classic surface-rendering model, native and through POV-Ray 3.7"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", SPECULA_VERSION_STRING);
+
+    RenderArgs ra;
+    add_render_command(app, ra);
+    ExportArgs ea;
+    add_export_command(app, ea);
+    ValidateArgs va;
+    add_validate_command(app, va);
+    PluginsArgs pa;
+    add_plugins_command(app, pa);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help and --version are "errors" with exit code 0 in CLI11.
+        const int code = app.exit(e);
+        return code == 0 ? 0 : kExitBadInput;
+    }
+    try {
+        if (const char* p = std::getenv("SPECULA_PLUGIN_PATH"); p && *p)
+            Registry::global().load_plugin_path(p);
+        if (app.got_subcommand("render")) return run_render(ra);
+        if (app.got_subcommand("export")) return run_export(ea);
+        if (app.got_subcommand("validate")) return run_validate(va);
+        if (app.got_subcommand("plugins")) return run_plugins(pa);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "specula: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "specula: internal error: %s\n", e.what());
+        return kExitInternal;
+    }
+    return kExitBadInput;
+}

@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: Apache-2.0
+# One place for compiler flags shared by every Specula target.
+add_library(specula_warnings INTERFACE)
+target_compile_options(specula_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter
+  # GCC 12 reports false -Wrestrict positives inside std::string concatenation.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+add_library(Specula::warnings ALIAS specula_warnings)

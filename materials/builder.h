@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: Apache-2.0
+// The C++ authoring API: a scene and its materials in a few readable lines, checked by the same
+// schemas as JSON scenes.
+//
+//   Scene s = SceneBuilder()
+//                 .image(320, 240)
+//                 .camera({.location = {0, 1, 5}, .look_at = {0, 0, 0}, .angle = 45})
+//                 .point_light({5, 5, 5}, {1, 1, 1})
+//                 .material("red", Material::phong().color({0.8, 0.1, 0.1}).ks(0.5).ns(40))
+//                 .sphere({0, 0, 0}, 1, "red")
+//                 .build();
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "materials/registry.h"
+#include "materials/scene.h"
+
+namespace specula {
+
+/// A material under construction: a colour and a list of terms with raw parameters.
+class Material {
+public:
+    static Material lambert();      // ambient + lambert
+    static Material phong();        // ambient + lambert + phong
+    static Material blinn_phong();  // ambient + lambert + blinn_phong
+    static Material none();         // no terms yet: add them with term()
+
+    Material& color(const glm::dvec3& c);
+    /// Adds a term by plugin name (built-in or external).
+    Material& term(const std::string& type, std::map<std::string, ParamValue> params = {});
+    /// Sets `param` on the one term whose schema declares it; InputError if none or several.
+    Material& set(const std::string& param, ParamValue value);
+    Material& ka(double v) { return set("ka", v); }
+    Material& kd(double v) { return set("kd", v); }
+    Material& ks(double v) { return set("ks", v); }
+    Material& ns(double v) { return set("ns", v); }
+
+    /// Validates every term against the registry; `where` prefixes error messages.
+    MaterialDesc resolve(const std::string& name, const Registry& reg,
+                         const std::string& where) const;
+
+private:
+    glm::dvec3 m_color{1, 1, 1};
+    std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
+};
+
+class SceneBuilder {
+public:
+    explicit SceneBuilder(const Registry& reg = Registry::global()) : m_reg(&reg) {}
+
+    SceneBuilder& image(int width, int height);
+    SceneBuilder& camera(const CameraDesc& cam);
+    SceneBuilder& ambient_light(const glm::dvec3& ia);
+    SceneBuilder& background(const glm::dvec3& c);
+    SceneBuilder& light(const std::string& type, std::map<std::string, ParamValue> params);
+    SceneBuilder& point_light(const glm::dvec3& position, const glm::dvec3& color,
+                              bool shadows = true);
+    SceneBuilder& directional_light(const glm::dvec3& direction, const glm::dvec3& color,
+                                    bool shadows = true);
+    SceneBuilder& material(const std::string& name, const Material& m);
+    SceneBuilder& sphere(const glm::dvec3& center, double radius, const std::string& material);
+    SceneBuilder& plane(const glm::dvec3& normal, double offset, const std::string& material);
+    SceneBuilder& box(const glm::dvec3& min, const glm::dvec3& max, const std::string& material);
+
+    /// Resolves names and validates everything; InputError on the first problem.
+    Scene build() const;
+
+private:
+    const Registry* m_reg;
+    Scene m_scene;
+    std::vector<std::pair<std::string, Material>> m_materials;
+    std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_lights;
+    std::vector<std::pair<Shape, std::string>> m_objects;
+};
+
+/// Validates one term or light use against its plugin's schema. `where` is the location prefix
+/// for messages ("scene.json: /materials/red/phong/"); unknown types list the known ones.
+PluginUse resolve_term(const Registry& reg, const std::string& type,
+                       const std::map<std::string, ParamValue>& params, const std::string& where);
+PluginUse resolve_light(const Registry& reg, const std::string& type,
+                        const std::map<std::string, ParamValue>& params, const std::string& where);
+
+}  // namespace specula

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: Apache-2.0
+// What a plugin requires from the renderer. A RenderPlan is the union over the plugins a scene
+// uses, and the renderer skips every stage no plugin asked for.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace specula {
+
+enum class Need : std::uint32_t {
+    None = 0,
+    AmbientLight = 1u << 0,    // the global ambient intensity Ia
+    DirectLight = 1u << 1,     // a per-light loop (N.L, light colour)
+    Highlights = 1u << 2,      // the light direction and the view vector together (V.R, N.H)
+    ShadowRays = 1u << 3,      // occlusion tests towards lights
+    UV = 1u << 4,              // surface parameterisation (texture mapping, later)
+    TangentFrame = 1u << 5,    // dP/du, dP/dv (bump mapping, later)
+    ReflectionRays = 1u << 6,  // recursive mirror rays (later)
+    RefractionRays = 1u << 7,  // recursive transmitted rays (later)
+    Derivatives = 1u << 8,     // ray differentials for texture filtering (later)
+};
+
+constexpr Need operator|(Need a, Need b) {
+    return Need(std::uint32_t(a) | std::uint32_t(b));
+}
+constexpr Need& operator|=(Need& a, Need b) { return a = a | b; }
+constexpr bool has(Need set, Need n) { return (std::uint32_t(set) & std::uint32_t(n)) != 0; }
+
+/// "direct_light|shadow_rays": stable names for logs and for `specula plugins`.
+std::string describe(Need n);
+
+}  // namespace specula

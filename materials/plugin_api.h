@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: Apache-2.0
+// The entry points an external plugin library exports. The loader calls
+// specula_plugin_abi_version() first and refuses a library built against another ABI, because
+// the C++ interfaces it would receive could differ in layout.
+#pragma once
+
+#include "materials/registry.h"
+
+/// Bumped whenever plugin.h, shading.h, params.h or registry.h change incompatibly.
+#define SPECULA_PLUGIN_ABI_VERSION 1
+
+extern "C" {
+typedef int (*specula_plugin_abi_version_fn)();
+typedef void (*specula_plugin_register_fn)(specula::Registry* registry);
+}
+
+#define SPECULA_EXPORT extern "C" __attribute__((visibility("default")))
+
+/// Use once in a plugin library, then define specula_plugin_register().
+#define SPECULA_PLUGIN_LIBRARY() \
+    SPECULA_EXPORT int specula_plugin_abi_version() { return SPECULA_PLUGIN_ABI_VERSION; }
+
+SPECULA_EXPORT void specula_plugin_register(specula::Registry* registry);

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `ambient` (term): constant ambient light.
+ *
+ *   I = ka * Ia * C
+ *
+ * | parameter | type   | default | range  | doc                                  |
+ * |-----------|--------|---------|--------|--------------------------------------|
+ * | ka        | number | 0.1     | >= 0   | ambient coefficient                  |
+ *
+ * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
+ * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
+ * (POVRAY.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula never emits.
+ */
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class AmbientTerm final : public ShadingTerm {
+public:
+    explicit AmbientTerm(float ka) : m_ka(ka) {}
+    glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
+        return m_ka * Ia * sp.base;
+    }
+
+private:
+    float m_ka;
+};
+
+class AmbientPlugin final : public TermPlugin {
+public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{PluginKind::Term,
+                                  "ambient",
+                                  "Constant ambient light: ka * Ia * C",
+                                  "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
+                                  {number("ka", 0.1, 0.0, kInf, "ambient coefficient")},
+                                  Need::AmbientLight};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<AmbientTerm>(float(p.number("ka")));
+    }
+
+private:
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+SPECULA_REGISTER_TERM(ambient, AmbientPlugin)
+}  // namespace specula

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `lambert` (term): ideal diffuse reflection.
+ *
+ *   I = kd * Il * C * max(N.L, 0)
+ *
+ * | parameter | type   | default | range | doc                 |
+ * |-----------|--------|---------|-------|---------------------|
+ * | kd        | number | 0.6     | >= 0  | diffuse coefficient |
+ *
+ * POV-Ray: `diffuse kd` with the default `brilliance 1`, which computes the same product
+ * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF.
+ */
+#include <glm/geometric.hpp>
+
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class LambertTerm final : public ShadingTerm {
+public:
+    explicit LambertTerm(float kd) : m_kd(kd) {}
+    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
+        const float nl = glm::dot(sp.N, ls.L);
+        return nl > 0.0f ? m_kd * nl * sp.base * ls.Il : glm::vec3(0.0f);
+    }
+
+private:
+    float m_kd;
+};
+
+class LambertPlugin final : public TermPlugin {
+public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            PluginKind::Term,
+            "lambert",
+            "Lambert diffuse: kd * Il * C * max(N.L, 0)",
+            "POV-Ray finish `diffuse kd` (brilliance 1).",
+            {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
+                    "diffuse coefficient")},
+            Need::DirectLight};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<LambertTerm>(float(p.number("kd")));
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER_TERM(lambert, LambertPlugin)
+}  // namespace specula

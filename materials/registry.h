@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// The plugin registry: built-in plugins register at start-up, external ones are shared
+// libraries found on SPECULA_PLUGIN_PATH and loaded through a versioned C entry point.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "materials/plugin.h"
+
+namespace specula {
+
+class Registry {
+public:
+    /// The process-wide registry with every built-in plugin. External plugins are added by
+    /// load_plugin_path() (the command line calls it once at start-up).
+    static Registry& global();
+
+    void add_term(std::shared_ptr<const TermPlugin> p);
+    void add_light(std::shared_ptr<const LightPlugin> p);
+    /// Attaches a target's implementation (e.g. target "povray") of plugin `name`.
+    void add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
+                         std::shared_ptr<const TargetImpl> impl);
+
+    const TermPlugin* find_term(const std::string& name) const;
+    const LightPlugin* find_light(const std::string& name) const;
+    const TargetImpl* find_target_impl(const std::string& target, PluginKind kind,
+                                       const std::string& name) const;
+
+    std::vector<const PluginInfo*> list(PluginKind kind) const;  // sorted by name
+    std::string names(PluginKind kind) const;                    // "ambient, lambert, ..."
+
+    /// Loads one plugin library. InputError naming the file if it cannot be opened, lacks the
+    /// entry points, or was built for another ABI version.
+    void load_library(const std::string& path);
+    /// Loads every "*.so" in each directory of a ':'-separated list (e.g. $SPECULA_PLUGIN_PATH).
+    /// Returns the libraries loaded, in load order.
+    std::vector<std::string> load_plugin_path(const std::string& path_list);
+
+private:
+    std::map<std::string, std::shared_ptr<const TermPlugin>> m_terms;
+    std::map<std::string, std::shared_ptr<const LightPlugin>> m_lights;
+    std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;
+    std::vector<std::string> m_loaded;
+};
+
+/// Registers the built-in plugins (called once by Registry::global()).
+void register_builtin_plugins(Registry& r);
+
+}  // namespace specula

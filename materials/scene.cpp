@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/scene.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "materials/error.h"
+#include "materials/format.h"
+
+namespace specula {
+
+int Scene::find_material(const std::string& name) const {
+    for (std::size_t i = 0; i < materials.size(); ++i)
+        if (materials[i].name == name) return int(i);
+    return -1;
+}
+
+bool is_valid_name(const std::string& name) {
+    if (name.empty() || name.size() > 64) return false;
+    const auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+    if (!alpha(name[0]) && name[0] != '_') return false;
+    for (char c : name)
+        if (!alpha(c) && !(c >= '0' && c <= '9') && c != '_' && c != '-') return false;
+    return true;
+}
+
+namespace {
+
+bool finite(const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+void check_scene(const Scene& s) {
+    const std::string& src = s.source;
+    // 16384 keeps width*height*3 floats far from any overflow and is beyond any sane preview.
+    if (s.width < 1 || s.width > 16384 || s.height < 1 || s.height > 16384)
+        throw InputError(src + ": /image: expected width and height in [1, 16384], got " +
+                         std::to_string(s.width) + "x" + std::to_string(s.height));
+    const CameraDesc& c = s.camera;
+    if (!(c.angle > 0 && c.angle < 180))
+        throw InputError(src + ": /camera/angle: expected a number in (0, 180) degrees, got " +
+                         format_number(c.angle));
+    if (!finite(c.location) || !finite(c.look_at) || !finite(c.sky))
+        throw InputError(src + ": /camera: expected finite vectors");
+    const glm::dvec3 d = c.look_at - c.location;
+    if (glm::length(d) == 0)
+        throw InputError(src + ": /camera/look_at: must differ from location");
+    if (glm::length(c.sky) == 0 || glm::length(glm::cross(glm::normalize(d), c.sky)) < 1e-9)
+        throw InputError(src + ": /camera/sky: must be non-zero and not parallel to the view "
+                               "direction look_at - location");
+    if ((c.right && glm::length(*c.right) == 0) || (c.up && glm::length(*c.up) == 0))
+        throw InputError(src + ": /camera: right and up must be non-zero vectors");
+    for (const MaterialDesc& m : s.materials)
+        if (!is_valid_name(m.name))
+            throw InputError(src + ": /materials: invalid name '" + m.name +
+                             "': expected 1-64 characters of [A-Za-z0-9_-] starting with a "
+                             "letter or '_'");
+    for (std::size_t i = 0; i < s.objects.size(); ++i) {
+        const ObjectDesc& o = s.objects[i];
+        const std::string at = src + ": /objects/" + std::to_string(i);
+        if (o.material < 0 || o.material >= int(s.materials.size()))
+            throw InputError(at + "/material: refers to no material");
+        if (const Sphere* sp = std::get_if<Sphere>(&o.shape)) {
+            if (!finite(sp->center) || !(sp->radius > 0) || !std::isfinite(sp->radius))
+                throw InputError(at + ": expected a finite center and a radius > 0");
+        } else if (const Plane* pl = std::get_if<Plane>(&o.shape)) {
+            if (!finite(pl->normal) || glm::length(pl->normal) == 0 || !std::isfinite(pl->offset))
+                throw InputError(at + ": expected a non-zero normal and a finite offset");
+        } else if (const Box* b = std::get_if<Box>(&o.shape)) {
+            if (!finite(b->min) || !finite(b->max) || !(b->min.x < b->max.x) ||
+                !(b->min.y < b->max.y) || !(b->min.z < b->max.z))
+                throw InputError(at + ": expected finite min < max on every axis");
+        }
+    }
+}
+
+}  // namespace specula

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: Apache-2.0
+// The scene model: plain, immutable-after-load data shared by the native renderer and the
+// POV-Ray translator. Coordinates are right-handed, y up; the camera looks along -z by default
+// (translator/conventions.h converts to POV-Ray's left-handed frame).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "materials/params.h"
+
+namespace specula {
+
+/// A perspective camera with POV-Ray's semantics (POVRAY.md 1.1): the frame is rebuilt from
+/// look_at and sky, and only the lengths (and handedness) of right and up survive.
+struct CameraDesc {
+    glm::dvec3 location{0, 0, 0};
+    glm::dvec3 look_at{0, 0, -1};
+    glm::dvec3 sky{0, 1, 0};
+    double angle = 60.0;              // full horizontal field of view along `right`, degrees
+    std::optional<glm::dvec3> right;  // default: width/height along x
+    std::optional<glm::dvec3> up;     // default: unit y
+};
+
+/// A use of a plugin (a term or a light) with validated parameters.
+struct PluginUse {
+    std::string type;  // registry name
+    ParamSet params;
+};
+
+struct MaterialDesc {
+    std::string name;
+    glm::dvec3 color{1, 1, 1};     // C, scene-linear Rec.709
+    std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
+};
+
+struct Sphere {
+    glm::dvec3 center{0, 0, 0};
+    double radius = 1;
+};
+/// The points P with dot(normal, P) = offset; `normal` is unit length after loading.
+struct Plane {
+    glm::dvec3 normal{0, 1, 0};
+    double offset = 0;
+};
+/// An axis-aligned box.
+struct Box {
+    glm::dvec3 min{-1, -1, -1};
+    glm::dvec3 max{1, 1, 1};
+};
+using Shape = std::variant<Sphere, Plane, Box>;
+
+struct ObjectDesc {
+    Shape shape;
+    int material = 0;  // index into Scene::materials
+};
+
+struct Scene {
+    std::string source = "<scene>";  // file name for messages and report headers
+    int width = 320, height = 240;
+    CameraDesc camera;
+    glm::dvec3 ambient_light{1, 1, 1};  // Ia
+    glm::dvec3 background{0, 0, 0};     // colour of rays that hit nothing
+    std::vector<PluginUse> lights;
+    std::vector<MaterialDesc> materials;
+    std::vector<ObjectDesc> objects;
+
+    int find_material(const std::string& name) const;  // -1 when absent
+};
+
+/// Names of materials must be safe everywhere they travel (SDL identifiers, file names, HTML):
+/// 1-64 characters of [A-Za-z0-9_-], starting with a letter or '_'.
+bool is_valid_name(const std::string& name);
+
+/// Checks what no single parameter can: sizes, references, the camera. Throws InputError
+/// naming `scene.source` and the offending item.
+void check_scene(const Scene& scene);
+
+}  // namespace specula

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: Apache-2.0
+// The native interfaces a reflection-model term and a light implement. Float on the hot path;
+// implementations are immutable after construction, so any thread may call them.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace specula {
+
+/// What a term sees at a shaded point. All vectors are unit length, world space.
+struct SurfacePoint {
+    glm::vec3 P{0.0f};     // hit point
+    glm::vec3 N{0.0f};     // shading normal, turned to face the viewer (POVRAY.md 2.1)
+    glm::vec3 V{0.0f};     // towards the viewer (minus the ray direction)
+    glm::vec3 base{0.0f};  // the surface colour C, scene-linear
+};
+
+/// Light arriving at a point from one light, after attenuation and shadowing.
+struct LightSample {
+    glm::vec3 L{0.0f};        // unit vector towards the light
+    float distance = 0.0f;    // to the light along L (+inf for directional lights)
+    glm::vec3 Il{0.0f};       // light colour reaching the point
+    bool highlights = true;   // false for shadowless ("fill") lights, as in POV-Ray
+};
+
+/// One additive term of the illumination model (ambient, Lambert, Phong...).
+class ShadingTerm {
+public:
+    virtual ~ShadingTerm() = default;
+    /// Light-independent part, e.g. ka * Ia * C.
+    virtual glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const {
+        return glm::vec3(0.0f);
+    }
+    /// Part due to one light. Only called when N.L > kBacklightEpsilon.
+    virtual glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const {
+        return glm::vec3(0.0f);
+    }
+};
+
+/// A light source, bound to its parameters.
+class Light {
+public:
+    virtual ~Light() = default;
+    /// Direction, distance and colour of the light reaching P, before shadowing. Returns false
+    /// when no light can reach P at all (so no shadow ray is needed).
+    virtual bool illuminate(const glm::vec3& P, LightSample& out) const = 0;
+    /// Whether objects between P and the light block it.
+    virtual bool casts_shadows() const = 0;
+};
+
+/// A light whose N.L is below this is skipped entirely: no diffuse and no highlight. POV-Ray
+/// uses the same bound (POVRAY.md 2.2), which is what makes "light behind the surface" exact.
+inline constexpr float kBacklightEpsilon = 1e-10f;
+
+}  // namespace specula

@@ -1,0 +1,22 @@
+//! The scaffold of every exported scene. {{header}} is a comment block; the rest are sections
+//! that the translator fills from the other templates.
+{{header}}
+#version 3.7;
+
+global_settings {
+  assumed_gamma 1.0
+  ambient_light rgb {{ambient_light}}
+}
+
+background { rgb {{background}} }
+
+{{camera}}
+
+// Lights
+{{lights}}
+
+// Materials
+{{materials}}
+
+// Objects
+{{objects}}

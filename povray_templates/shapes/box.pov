@@ -1,0 +1,2 @@
+//! An axis-aligned box between two corners.
+box { {{min}}, {{max}} texture { {{material}} } }

@@ -1,0 +1,2 @@
+//! A plane: the points P with normal.P = offset (normal of unit length).
+plane { {{normal}}, {{offset}} texture { {{material}} } }

@@ -1,0 +1,2 @@
+//! A sphere with its material.
+sphere { {{center}}, {{radius}} texture { {{material}} } }

@@ -1,0 +1,2 @@
+//! Term `blinn_phong`: roughness = 1/ns (translator/conventions.h).
+    specular {{ks}} roughness {{roughness}}

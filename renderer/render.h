@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// The native renderer: Embree rays, TBB over 16x16 tiles, float shading, deterministic output
+// for a given scene and sample count (sample positions depend only on pixel and sample index).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include <glm/vec2.hpp>
+
+#include "materials/image.h"
+#include "materials/registry.h"
+#include "materials/scene.h"
+#include "renderer/plan.h"
+
+namespace specula {
+
+struct RenderOptions {
+    int spp = 1;           // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
+    int threads = 0;       // 0 = all cores
+    bool specialize = true;  // false: run every stage whatever the scene needs
+    /// Called now and then from worker threads with (tiles done, tiles total).
+    std::function<void(int, int)> progress;
+};
+
+struct RenderStats {
+    double seconds = 0;
+    std::uint64_t camera_rays = 0, shadow_rays = 0;
+    RenderPlan plan;
+};
+
+/// Renders `scene` into a scene-linear Rec.709 image. Throws InputError for bad options.
+Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
+             const Registry& reg = Registry::global());
+
+/// Sub-pixel position of sample k of n in [0,1)^2: the centre for n = 1, else a rotated R2
+/// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed.
+glm::vec2 sample_position(int k, int n, std::uint32_t pixel);
+
+}  // namespace specula

@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "sceneio/scene_json.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include "materials/builder.h"
+#include "materials/error.h"
+
+namespace specula {
+namespace {
+
+using json = nlohmann::json;
+
+// Walks one JSON document, carrying the file name and the JSON pointer for messages.
+class Reader {
+public:
+    explicit Reader(std::string source) : m_src(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
+        throw InputError(m_src + ": " + (ptr.empty() ? "/" : ptr) + ": " + what);
+    }
+
+    static std::string shown(const json& j) {
+        std::string s = j.dump();
+        return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+    }
+
+    const json& object(const json& j, const std::string& ptr) const {
+        if (!j.is_object()) fail(ptr, "expected an object, got " + shown(j));
+        return j;
+    }
+
+    // Rejects keys outside `allowed`: a typo must never pass silently.
+    void only_keys(const json& j, const std::string& ptr,
+                   std::initializer_list<const char*> allowed) const {
+        for (const auto& [k, v] : j.items()) {
+            bool ok = false;
+            for (const char* a : allowed) ok = ok || k == a;
+            if (!ok) {
+                std::string list;
+                for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+                fail(ptr + "/" + k, "unknown key (expected one of: " + list + ")");
+            }
+        }
+    }
+
+    double number(const json& j, const std::string& ptr) const {
+        if (!j.is_number()) fail(ptr, "expected a number, got " + shown(j));
+        const double d = j.get<double>();
+        if (!std::isfinite(d)) fail(ptr, "expected a finite number, got " + shown(j));
+        return d;
+    }
+
+    int integer(const json& j, const std::string& ptr, int lo, int hi) const {
+        if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
+            fail(ptr, "expected an integer in [" + std::to_string(lo) + ", " +
+                          std::to_string(hi) + "], got " + shown(j));
+        return j.get<int>();
+    }
+
+    glm::dvec3 vec3(const json& j, const std::string& ptr) const {
+        if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() ||
+            !j[2].is_number())
+            fail(ptr, "expected an array of 3 numbers, got " + shown(j));
+        glm::dvec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+            fail(ptr, "expected finite numbers, got " + shown(j));
+        return v;
+    }
+
+    std::string string(const json& j, const std::string& ptr) const {
+        if (!j.is_string()) fail(ptr, "expected a string, got " + shown(j));
+        return j.get<std::string>();
+    }
+
+    // Converts the JSON values of a plugin's parameters by the types its schema declares; the
+    // range checks then happen in validate_params, shared with the C++ builder.
+    std::map<std::string, ParamValue> params(const json& j, const std::string& ptr,
+                                             const ParamSchema& schema,
+                                             std::initializer_list<const char*> skip) const {
+        std::map<std::string, ParamValue> out;
+        for (const auto& [k, v] : j.items()) {
+            bool skipped = false;
+            for (const char* s : skip) skipped = skipped || k == s;
+            if (skipped) continue;
+            const std::string at = ptr + "/" + k;
+            const ParamSpec* spec = schema.find(k);
+            if (!spec) {
+                std::string known;
+                for (const ParamSpec& s : schema.specs())
+                    known += (known.empty() ? "" : ", ") + s.name;
+                fail(at, "unknown parameter (known: " + (known.empty() ? "none" : known) + ")");
+            }
+            switch (spec->type) {
+                case ParamType::Bool:
+                    if (!v.is_boolean()) fail(at, "expected true or false, got " + shown(v));
+                    out[k] = v.get<bool>();
+                    break;
+                case ParamType::Number:
+                case ParamType::Integer:
+                    if (!v.is_number())
+                        fail(at, "expected " + spec->expectation() + ", got " + shown(v));
+                    out[k] = v.get<double>();
+                    break;
+                case ParamType::Color:
+                case ParamType::Vector:
+                    if (!v.is_array() || v.size() != 3 || !v[0].is_number() ||
+                        !v[1].is_number() || !v[2].is_number())
+                        fail(at, "expected " + spec->expectation() + ", got " + shown(v));
+                    out[k] = glm::dvec3(v[0].get<double>(), v[1].get<double>(),
+                                        v[2].get<double>());
+                    break;
+            }
+        }
+        return out;
+    }
+
+    const std::string& source() const { return m_src; }
+
+private:
+    std::string m_src;
+};
+
+CameraDesc read_camera(const Reader& r, const json& j) {
+    r.object(j, "/camera");
+    r.only_keys(j, "/camera", {"location", "look_at", "sky", "angle", "right", "up"});
+    CameraDesc c;
+    if (j.contains("location")) c.location = r.vec3(j["location"], "/camera/location");
+    if (j.contains("look_at")) c.look_at = r.vec3(j["look_at"], "/camera/look_at");
+    if (j.contains("sky")) c.sky = r.vec3(j["sky"], "/camera/sky");
+    if (j.contains("angle")) c.angle = r.number(j["angle"], "/camera/angle");
+    if (j.contains("right")) c.right = r.vec3(j["right"], "/camera/right");
+    if (j.contains("up")) c.up = r.vec3(j["up"], "/camera/up");
+    return c;
+}
+
+MaterialDesc read_material(const Reader& r, const Registry& reg, const std::string& name,
+                           const json& j, const std::string& ptr) {
+    r.object(j, ptr);
+    MaterialDesc m;
+    m.name = name;
+    for (const auto& [k, v] : j.items()) {
+        const std::string at = ptr + "/" + k;
+        if (k == "color") {
+            m.color = r.vec3(v, at);
+            if (m.color.x < 0 || m.color.y < 0 || m.color.z < 0)
+                r.fail(at, "expected a colour of numbers >= 0, got " + Reader::shown(v));
+            continue;
+        }
+        // Every other key names a term plugin; its value holds that term's parameters.
+        const TermPlugin* p = reg.find_term(k);
+        if (!p)
+            r.fail(at, "unknown key: expected \"color\" or a term plugin (" +
+                           reg.names(PluginKind::Term) + ")");
+        r.object(v, at);
+        m.terms.push_back(resolve_term(reg, k, r.params(v, at, p->info().schema, {}),
+                                       r.source() + ": " + at));
+    }
+    return m;
+}
+
+Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const std::string& type) {
+    if (type == "sphere") {
+        r.only_keys(j, ptr, {"type", "material", "center", "radius"});
+        Sphere s;
+        if (j.contains("center")) s.center = r.vec3(j["center"], ptr + "/center");
+        if (!j.contains("radius")) r.fail(ptr, "missing key \"radius\"");
+        s.radius = r.number(j["radius"], ptr + "/radius");
+        if (!(s.radius > 0)) r.fail(ptr + "/radius", "expected a number > 0, got " + Reader::shown(j["radius"]));
+        return s;
+    }
+    if (type == "plane") {
+        r.only_keys(j, ptr, {"type", "material", "normal", "offset"});
+        Plane p;
+        if (j.contains("normal")) p.normal = r.vec3(j["normal"], ptr + "/normal");
+        if (j.contains("offset")) p.offset = r.number(j["offset"], ptr + "/offset");
+        const double len = glm::length(p.normal);
+        if (!(len > 0)) r.fail(ptr + "/normal", "expected a non-zero vector");
+        p.normal /= len;  // unit normal: `offset` is then a distance in both renderers
+        p.offset /= len;
+        return p;
+    }
+    if (type == "box") {
+        r.only_keys(j, ptr, {"type", "material", "min", "max"});
+        if (!j.contains("min") || !j.contains("max")) r.fail(ptr, "a box needs \"min\" and \"max\"");
+        Box b{r.vec3(j["min"], ptr + "/min"), r.vec3(j["max"], ptr + "/max")};
+        for (int a = 0; a < 3; ++a)
+            if (!(b.min[a] < b.max[a])) r.fail(ptr + "/max", "expected max > min on every axis");
+        return b;
+    }
+    r.fail(ptr + "/type", "unknown object type \"" + type + "\" (known: sphere, plane, box)");
+}
+
+Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
+    r.object(root, "");
+    r.only_keys(root, "", {"description", "image", "camera", "ambient_light", "background",
+                           "lights", "materials", "objects"});
+    Scene s;
+    s.source = r.source();
+    if (root.contains("description")) r.string(root["description"], "/description");
+    if (root.contains("image")) {
+        const json& im = r.object(root["image"], "/image");
+        r.only_keys(im, "/image", {"width", "height"});
+        if (im.contains("width")) s.width = r.integer(im["width"], "/image/width", 1, 16384);
+        if (im.contains("height")) s.height = r.integer(im["height"], "/image/height", 1, 16384);
+    }
+    if (root.contains("camera")) s.camera = read_camera(r, root["camera"]);
+    if (root.contains("ambient_light")) s.ambient_light = r.vec3(root["ambient_light"], "/ambient_light");
+    if (root.contains("background")) s.background = r.vec3(root["background"], "/background");
+
+    if (root.contains("materials")) {
+        const json& mats = r.object(root["materials"], "/materials");
+        for (const auto& [name, m] : mats.items()) {
+            const std::string ptr = "/materials/" + name;
+            if (!is_valid_name(name))
+                r.fail(ptr, "invalid material name: expected 1-64 characters of [A-Za-z0-9_-] "
+                            "starting with a letter or '_'");
+            s.materials.push_back(read_material(r, reg, name, m, ptr));
+        }
+    }
+    if (root.contains("lights")) {
+        const json& lights = root["lights"];
+        if (!lights.is_array()) r.fail("/lights", "expected an array");
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            const std::string ptr = "/lights/" + std::to_string(i);
+            const json& l = r.object(lights[i], ptr);
+            if (!l.contains("type")) r.fail(ptr, "missing key \"type\"");
+            const std::string type = r.string(l["type"], ptr + "/type");
+            const LightPlugin* p = reg.find_light(type);
+            if (!p)
+                r.fail(ptr + "/type", "unknown light plugin \"" + type + "\" (known: " +
+                                          reg.names(PluginKind::Light) + ")");
+            s.lights.push_back(resolve_light(reg, type, r.params(l, ptr, p->info().schema, {"type"}),
+                                             r.source() + ": " + ptr));
+        }
+    }
+    if (root.contains("objects")) {
+        const json& objs = root["objects"];
+        if (!objs.is_array()) r.fail("/objects", "expected an array");
+        for (std::size_t i = 0; i < objs.size(); ++i) {
+            const std::string ptr = "/objects/" + std::to_string(i);
+            const json& o = r.object(objs[i], ptr);
+            if (!o.contains("type")) r.fail(ptr, "missing key \"type\"");
+            if (!o.contains("material")) r.fail(ptr, "missing key \"material\"");
+            ObjectDesc od;
+            od.shape = read_shape(r, o, ptr, r.string(o["type"], ptr + "/type"));
+            const std::string mat = r.string(o["material"], ptr + "/material");
+            od.material = s.find_material(mat);
+            if (od.material < 0)
+                r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
+            s.objects.push_back(od);
+        }
+    }
+    check_scene(s);
+    return s;
+}
+
+// 1-based line and column of a byte offset, for parse errors.
+std::string line_col(const std::string& text, std::size_t byte) {
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < text.size() && i + 1 < byte; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            col = 1;
+        } else {
+            ++col;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(col);
+}
+
+}  // namespace
+
+Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& e) {
+        std::string what = e.what();
+        // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
+        if (auto p = what.find(": "); p != std::string::npos) what = what.substr(p + 2);
+        throw InputError(source + ": " + line_col(text, e.byte) + ": malformed JSON: " + what);
+    }
+    return read_scene(Reader(source), reg, root);
+}
+
+Scene load_scene_file(const std::string& path, const Registry& reg) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open scene file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return load_scene_text(ss.str(), path, reg);
+}
+
+}  // namespace specula

@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: Apache-2.0
+# specula_validation_tests: unit tests of the validation components (POV-Ray tests skip
+# themselves when povray is not installed).
+include(GoogleTest)
+add_executable(specula_validation_tests
+  color_test.cpp
+  image_io_test.cpp
+  metrics_test.cpp
+  povray_runner_test.cpp
+  report_test.cpp
+)
+target_link_libraries(specula_validation_tests PRIVATE
+  Specula::validation
+  OpenImageIO::OpenImageIO
+  Imath::Imath
+  GTest::gtest_main
+  Specula::warnings
+)
+gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: Apache-2.0
+// write_report: JSON keys and nulls, HTML order (failures first), escaping, atomic writes.
+#include "validation/report.h"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+#include "temp_dir.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test_util::TempDir;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::vector<CaseReport> two_cases() {
+    CaseReport good;
+    good.name = "lambert_sphere";
+    good.description = "One Lambert sphere under a point light";
+    good.status = "pass";
+    good.native_vs_povray.present = true;
+    good.native_vs_povray.pass = true;
+    good.native_vs_povray.metrics.psnr = std::numeric_limits<double>::infinity();
+    good.native_vs_povray.heatmap = "lambert_sphere/heat_povray.png";
+    good.native_vs_povray.thresholds.reason = "deterministic, half quantisation only";
+    good.native_s = 0.01;
+    good.povray_s = 0.8;
+    good.povray_trace_s = 0.002;
+    good.image_native = "lambert_sphere/native.exr";
+    good.image_povray = "lambert_sphere/povray.exr";
+    good.pov = "lambert_sphere/scene.pov";
+    good.povray_log = "lambert_sphere/povray.log";
+    good.preview_native = "lambert_sphere/native.png";
+
+    CaseReport bad;
+    bad.name = "phong <highlight> & \"friends\"";
+    bad.status = "fail";
+    bad.messages = {"mean_abs 0.02 > 0.001 against POV-Ray"};
+    bad.native_vs_povray.present = true;
+    bad.native_vs_povray.metrics.mean_abs = 0.02;
+    bad.native_vs_povray.metrics.max_abs = 0.3;
+    bad.native_vs_povray.metrics.rmse = 0.05;
+    bad.native_vs_povray.metrics.psnr = 26.0;
+    bad.native_vs_povray.metrics.frac_over_1_255 = 0.4;
+    bad.native_vs_reference.present = true;
+    bad.native_vs_reference.pass = true;
+    bad.image_reference = "phong/ref dir/reference.exr";
+    bad.reference_colorspace = "lin_rec709";
+    return {good, bad};
+}
+
+ReportMeta meta() {
+    ReportMeta m;
+    m.specula_version = "0.1.0";
+    m.povray_version = "POV-Ray 3.7.0.10.unofficial";
+    m.povray_command = "povray +Iscene.pov";
+    m.ocio_config = "validation/config.ocio";
+    m.suite_dir = "validation/suite";
+    m.created_utc = "2024-01-01T00:00:00Z";
+    return m;
+}
+
+TEST(Report, JsonHasTheDocumentedShape) {
+    TempDir tmp("report-json");
+    const std::string dir = tmp.file("out/report");  // created by write_report
+    write_report(dir, meta(), two_cases());
+    const auto j = nlohmann::json::parse(slurp(fs::path(dir) / "report.json"));
+
+    EXPECT_EQ(j["meta"]["povray_version"], "POV-Ray 3.7.0.10.unofficial");
+    EXPECT_EQ(j["summary"]["total"], 2);
+    EXPECT_EQ(j["summary"]["pass"], 1);
+    EXPECT_EQ(j["summary"]["fail"], 1);
+    EXPECT_EQ(j["summary"]["error"], 0);
+    ASSERT_EQ(j["cases"].size(), 2u);
+
+    const auto& good = j["cases"][0];
+    EXPECT_EQ(good["name"], "lambert_sphere");
+    EXPECT_EQ(good["status"], "pass");
+    const auto& nvp = good["metrics"]["native_vs_povray"];
+    for (const char* k : {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255", "nonfinite",
+                          "thresholds", "pass"})
+        EXPECT_TRUE(nvp.contains(k)) << k;
+    EXPECT_TRUE(nvp["psnr"].is_null());  // identical images
+    EXPECT_EQ(nvp["pass"], true);
+    EXPECT_EQ(nvp["thresholds"]["max_mean_abs"], 1e-3);
+    EXPECT_EQ(nvp["thresholds"]["reason"], "deterministic, half quantisation only");
+    EXPECT_TRUE(good["metrics"]["native_vs_reference"].is_null());
+    EXPECT_EQ(good["images"]["native"], "lambert_sphere/native.exr");
+    EXPECT_EQ(good["images"]["povray"], "lambert_sphere/povray.exr");
+    EXPECT_TRUE(good["images"]["reference"].is_null());
+    EXPECT_EQ(good["images"]["heatmap"], "lambert_sphere/heat_povray.png");
+    EXPECT_EQ(good["pov"], "lambert_sphere/scene.pov");
+    EXPECT_EQ(good["povray_log"], "lambert_sphere/povray.log");
+    EXPECT_DOUBLE_EQ(good["timings"]["povray_trace_s"].get<double>(), 0.002);
+
+    const auto& bad = j["cases"][1];
+    EXPECT_EQ(bad["messages"][0], "mean_abs 0.02 > 0.001 against POV-Ray");
+    EXPECT_DOUBLE_EQ(bad["metrics"]["native_vs_povray"]["mean_abs"].get<double>(), 0.02);
+    EXPECT_EQ(bad["metrics"]["native_vs_povray"]["pass"], false);
+    for (const char* k : {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255"})
+        EXPECT_TRUE(bad["metrics"]["native_vs_reference"][k].is_number()) << k;
+    EXPECT_TRUE(bad["timings"]["povray_trace_s"].is_null());  // -1: unknown
+    EXPECT_EQ(bad["reference_colorspace"], "lin_rec709");
+}
+
+TEST(Report, HtmlPutsFailuresFirstAndEscapes) {
+    TempDir tmp("report-html");
+    write_report(tmp.path().string(), meta(), two_cases());
+    const std::string html = slurp(tmp.path() / "report.html");
+    const auto bad = html.find("<h2>phong &lt;highlight&gt; &amp; &quot;friends&quot;");
+    const auto good = html.find("<h2>lambert_sphere");
+    ASSERT_NE(bad, std::string::npos) << html;
+    ASSERT_NE(good, std::string::npos);
+    EXPECT_LT(bad, good);
+    EXPECT_EQ(html.find("<highlight>"), std::string::npos);
+    EXPECT_NE(html.find("2 cases: 1 passed, 1 failed, 0 errors."), std::string::npos);
+    EXPECT_NE(html.find("src=\"lambert_sphere/native.png\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"phong/ref%20dir/reference.exr\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"lambert_sphere/scene.pov\""), std::string::npos);
+    EXPECT_NE(html.find("mean_abs 0.02 &gt; 0.001 against POV-Ray"), std::string::npos);
+    EXPECT_NE(html.find("class=\"fail\">fail"), std::string::npos);  // a failing metric row
+    EXPECT_EQ(html.find("<script"), std::string::npos);
+    // Only the two reports, no temporary files.
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(tmp.path()))
+        names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"report.html", "report.json"}));
+}
+
+TEST(Report, ErrorsComeFirstTooAndOrderIsStable) {
+    std::vector<CaseReport> cases(4);
+    const char* names[] = {"p1", "e1", "p2", "f1"};
+    const char* status[] = {"pass", "error", "pass", "fail"};
+    for (int i = 0; i < 4; ++i)
+        cases[i].name = names[i], cases[i].status = status[i];
+    const std::string html = report_html(meta(), cases);
+    const auto at = [&](const char* n) { return html.find(std::string("<h2>") + n + " "); };
+    EXPECT_LT(at("e1"), at("f1"));
+    EXPECT_LT(at("f1"), at("p1"));
+    EXPECT_LT(at("p1"), at("p2"));
+}
+
+TEST(Report, UnwritableFolderIsInputError) {
+    TempDir tmp("report-bad");
+    std::ofstream(tmp.file("file")) << "x";
+    EXPECT_THROW(write_report(tmp.file("file/sub"), meta(), two_cases()), InputError);
+}
+
+}  // namespace
+}  // namespace specula

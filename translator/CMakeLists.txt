@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: Apache-2.0
+# Scene -> POV-Ray SDL. The templates in povray_templates/ are embedded at build time.
+file(GLOB_RECURSE SPECULA_POV_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/povray_templates/*.pov)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp)
+specula_embed_files(${embedded} embedded_povray_templates ${PROJECT_SOURCE_DIR}/povray_templates
+  ${SPECULA_POV_TEMPLATES})
+
+add_library(specula_translator SHARED
+  builtin_impls.cpp
+  conventions.cpp
+  pov_impl.cpp
+  povray_writer.cpp
+  sdl.cpp
+  templates.cpp
+  ${embedded}
+)
+add_library(Specula::translator ALIAS specula_translator)
+target_compile_definitions(specula_translator PRIVATE SPECULA_VERSION="${PROJECT_VERSION}")
+target_link_libraries(specula_translator PUBLIC specula_materials PRIVATE specula_warnings)

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "translator/conventions.h"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+namespace specula {
+
+glm::dvec3 to_pov(const glm::dvec3& v) { return {v.x, v.y, -v.z}; }
+
+double phong_size_from_ns(double ns) { return ns; }
+
+double roughness_from_blinn_ns(double ns) { return 1.0 / ns; }
+
+Bounds finite_bounds(const Scene& scene) {
+    glm::dvec3 lo = scene.camera.location, hi = scene.camera.location;
+    auto grow = [&](const glm::dvec3& a, const glm::dvec3& b) {
+        lo = glm::min(lo, a);
+        hi = glm::max(hi, b);
+    };
+    for (const ObjectDesc& o : scene.objects) {
+        if (const Sphere* s = std::get_if<Sphere>(&o.shape))
+            grow(s->center - glm::dvec3(s->radius), s->center + glm::dvec3(s->radius));
+        else if (const Box* b = std::get_if<Box>(&o.shape))
+            grow(b->min, b->max);
+    }
+    return {(lo + hi) * 0.5, glm::length(hi - lo) * 0.5};
+}
+
+glm::dvec3 parallel_light_center(const Bounds& b, const glm::dvec3& direction) {
+    return b.center - glm::normalize(direction) * (2.0 * b.radius + kParallelLightMargin);
+}
+
+}  // namespace specula

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "translator/pov_impl.h"
+
+#include "materials/registry.h"
+#include "translator/sdl.h"
+
+namespace specula {
+
+std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
+                          const PovContext& ctx) const {
+    TemplateArgs args;
+    for (const ParamSpec& spec : info.schema.specs()) {
+        const ParamValue& v = params.value(spec.name);
+        switch (spec.type) {
+            case ParamType::Number:
+            case ParamType::Integer: args[spec.name] = sdl_number(std::get<double>(v)); break;
+            case ParamType::Bool: args[spec.name] = std::get<bool>(v) ? "true" : "false"; break;
+            case ParamType::Color: args[spec.name] = sdl_vector(std::get<glm::dvec3>(v)); break;
+            case ParamType::Vector:
+                args[spec.name] = sdl_vector(to_pov(std::get<glm::dvec3>(v)));
+                break;
+        }
+    }
+    if (m_derive) m_derive(params, ctx, args);
+    return render_template(m_text, args, m_name);
+}
+
+const PovImpl* builtin_pov_impl(PluginKind kind, const std::string& name);  // builtin_impls.cpp
+
+const PovImpl* find_pov_impl(const Registry& reg, PluginKind kind, const std::string& name) {
+    if (const TargetImpl* t = reg.find_target_impl(kPovrayTarget, kind, name))
+        if (const auto* p = dynamic_cast<const PovImpl*>(t)) return p;
+    return builtin_pov_impl(kind, name);
+}
+
+}  // namespace specula

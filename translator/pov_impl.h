@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: Apache-2.0
+// The POV-Ray implementation of a plugin: a template plus an optional function deriving the
+// values POV-Ray needs that are not plain parameters (e.g. roughness = 1/ns). Built-in plugins
+// get theirs from builtin_impls.cpp; external plugins attach one to the Registry under target
+// "povray".
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "materials/plugin.h"
+#include "materials/registry.h"
+#include "materials/scene.h"
+#include "translator/conventions.h"
+#include "translator/templates.h"
+
+namespace specula {
+
+inline constexpr const char* kPovrayTarget = "povray";
+
+struct PovContext {
+    const Scene& scene;
+    Bounds bounds;
+};
+
+class PovImpl final : public TargetImpl {
+public:
+    using Derive = std::function<void(const ParamSet&, const PovContext&, TemplateArgs&)>;
+
+    /// `name` labels errors; `text` is the template. Every parameter becomes an argument of
+    /// the same name (numbers as numbers, colours as <r, g, b>, vectors converted to POV-Ray
+    /// coordinates, flags as true/false) unless `derive` erases or replaces it.
+    PovImpl(std::string name, std::string text, Derive derive = {})
+        : m_name(std::move(name)), m_text(std::move(text)), m_derive(std::move(derive)) {}
+
+    std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx) const;
+
+private:
+    std::string m_name, m_text;
+    Derive m_derive;
+};
+
+/// The POV-Ray implementation for a plugin: the registry's, else the built-in one; nullptr if
+/// the plugin has none (the translator then refuses the scene, never drops the plugin).
+const PovImpl* find_pov_impl(const Registry& reg, PluginKind kind, const std::string& name);
+
+}  // namespace specula

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "translator/povray_writer.h"
+
+#include <set>
+
+#include "materials/error.h"
+#include "translator/conventions.h"
+#include "translator/pov_impl.h"
+#include "translator/sdl.h"
+#include "translator/templates.h"
+
+#ifndef SPECULA_VERSION
+#define SPECULA_VERSION "unknown"
+#endif
+
+namespace specula {
+namespace {
+
+std::string camera_sdl(const Scene& s) {
+    const CameraDesc& c = s.camera;
+    const glm::dvec3 right = c.right.value_or(glm::dvec3(double(s.width) / s.height, 0, 0));
+    const glm::dvec3 up = c.up.value_or(glm::dvec3(0, 1, 0));
+    return render_template(builtin_template("camera.pov"),
+                           {{"location", sdl_vector(to_pov(c.location))},
+                            {"right", sdl_vector(to_pov(right))},
+                            {"up", sdl_vector(to_pov(up))},
+                            {"sky", sdl_vector(to_pov(c.sky))},
+                            {"angle", sdl_number(c.angle)},
+                            {"look_at", sdl_vector(to_pov(c.look_at))}},
+                           "camera.pov");
+}
+
+// A unique identifier per material, stable for a given scene.
+std::vector<std::string> material_ids(const Scene& s) {
+    std::vector<std::string> ids;
+    std::set<std::string> taken;
+    for (std::size_t i = 0; i < s.materials.size(); ++i) {
+        std::string id = sdl_identifier("M_", s.materials[i].name);
+        if (taken.count(id)) id += "_" + std::to_string(i);  // "a-b" and "a_b" both exist
+        taken.insert(id);
+        ids.push_back(id);
+    }
+    return ids;
+}
+
+std::string material_sdl(const MaterialDesc& m, const std::string& id, const Registry& reg,
+                         const PovContext& ctx) {
+    std::string terms;
+    std::set<std::string> seen;
+    for (const PluginUse& t : m.terms) {
+        const TermPlugin* plugin = reg.find_term(t.type);
+        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
+        if (!impl)
+            throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
+                             "' has no POV-Ray equivalent, so this scene cannot be exported");
+        // One finish holds each keyword once, so a repeated term cannot be expressed.
+        if (!seen.insert(t.type).second)
+            throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
+                             "' appears twice; a POV-Ray finish can express it only once");
+        terms += "\n" + impl->emit(plugin->info(), t.params, ctx);
+    }
+    return render_template(builtin_template("material.pov"),
+                           {{"id", id}, {"color", sdl_vector(m.color)}, {"terms", terms}},
+                           "material.pov");
+}
+
+std::string object_sdl(const ObjectDesc& o, const std::string& material_id) {
+    if (const Sphere* s = std::get_if<Sphere>(&o.shape))
+        return render_template(builtin_template("shapes/sphere.pov"),
+                               {{"center", sdl_vector(to_pov(s->center))},
+                                {"radius", sdl_number(s->radius)},
+                                {"material", material_id}},
+                               "shapes/sphere.pov");
+    if (const Plane* p = std::get_if<Plane>(&o.shape))
+        return render_template(builtin_template("shapes/plane.pov"),
+                               {{"normal", sdl_vector(to_pov(p->normal))},
+                                {"offset", sdl_number(p->offset)},
+                                {"material", material_id}},
+                               "shapes/plane.pov");
+    const Box& b = std::get<Box>(o.shape);
+    return render_template(builtin_template("shapes/box.pov"),
+                           {{"min", sdl_vector(to_pov(b.min))},
+                            {"max", sdl_vector(to_pov(b.max))},
+                            {"material", material_id}},
+                           "shapes/box.pov");
+}
+
+std::string joined(const std::vector<std::string>& parts) {
+    std::string s;
+    for (const std::string& p : parts) s += (s.empty() ? "" : "\n") + p;
+    return s;
+}
+
+}  // namespace
+
+std::string export_povray(const Scene& scene, const Registry& reg) {
+    const PovContext ctx{scene, finite_bounds(scene)};
+
+    std::vector<std::string> lights;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const PluginUse& l = scene.lights[i];
+        const LightPlugin* plugin = reg.find_light(l.type);
+        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Light, l.type) : nullptr;
+        if (!impl)
+            throw InputError(scene.source + ": /lights/" + std::to_string(i) + ": light '" +
+                             l.type + "' has no POV-Ray equivalent, so this scene cannot be "
+                             "exported");
+        lights.push_back(impl->emit(plugin->info(), l.params, ctx));
+    }
+    const std::vector<std::string> ids = material_ids(scene);
+    std::vector<std::string> materials, objects;
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+        materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
+    for (const ObjectDesc& o : scene.objects) objects.push_back(object_sdl(o, ids[o.material]));
+
+    const std::string header =
+        "// Exported by Specula " SPECULA_VERSION " from " + sdl_comment_text(scene.source) +
+        "\n// Render: povray +I<this file> +W" + std::to_string(scene.width) + " +H" +
+        std::to_string(scene.height) + " +FE -D\n// Coordinates: Specula's right-handed "
+        "frame with z mirrored (POV-Ray is left-handed).";
+    return render_template(builtin_template("scene.pov"),
+                           {{"header", header},
+                            {"ambient_light", sdl_vector(scene.ambient_light)},
+                            {"background", sdl_vector(scene.background)},
+                            {"camera", camera_sdl(scene)},
+                            {"lights", lights.empty() ? "// (none)" : joined(lights)},
+                            {"materials", materials.empty() ? "// (none)" : joined(materials)},
+                            {"objects", objects.empty() ? "// (none)" : joined(objects)}},
+                           "scene.pov") +
+           "\n";
+}
+
+}  // namespace specula

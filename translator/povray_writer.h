@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: Apache-2.0
+// Scene -> a self-contained, human-readable POV-Ray 3.7 scene.
+#pragma once
+
+#include <string>
+
+#include "materials/registry.h"
+#include "materials/scene.h"
+
+namespace specula {
+
+/// The whole .pov text. Throws InputError when the scene uses something POV-Ray cannot
+/// express (a plugin without a POV-Ray implementation, two terms that map to one finish
+/// keyword), naming the material or light; nothing is ever silently dropped.
+std::string export_povray(const Scene& scene, const Registry& reg = Registry::global());
+
+}  // namespace specula

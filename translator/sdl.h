@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: Apache-2.0
+// SDL lexical helpers: numbers, vectors, strings, identifiers and comments, all deterministic
+// and locale-independent. Nothing reaches a .pov file without passing through one of these.
+#pragma once
+
+#include <string>
+
+#include <glm/vec3.hpp>
+
+namespace specula {
+
+/// Shortest round-trip decimal ("0.1", "-3", "1e-07"), never locale-dependent.
+std::string sdl_number(double v);
+/// "<x, y, z>" of the components as given (no coordinate conversion here).
+std::string sdl_vector(const glm::dvec3& v);
+/// A double-quoted SDL string literal. Backslash and quote are escaped; anything outside
+/// printable ASCII is rejected with InputError (`what` names the value in the message), so a
+/// file name can never close the string and inject SDL.
+std::string sdl_string(const std::string& s, const std::string& what);
+/// An identifier from a validated Specula name: "M_" + name with '-' turned into '_'. The
+/// prefix keeps it clear of SDL keywords and of POV-Ray's include files.
+std::string sdl_identifier(const std::string& prefix, const std::string& name);
+/// Text safe inside a // comment: control characters become '?', so it cannot end the line.
+std::string sdl_comment_text(const std::string& s);
+
+}  // namespace specula

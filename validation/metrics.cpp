@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: Apache-2.0
+// compare_images, heatmap and the JSON form of Metrics.
+#include "validation/metrics.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "materials/error.h"
+#include "validation/image_io.h"
+
+namespace specula {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string size_of(const Image& img) {
+    return std::to_string(img.width) + "x" + std::to_string(img.height);
+}
+
+void check_same_size(const Image& a, const Image& b, const char* what) {
+    if (a.width != b.width || a.height != b.height || a.rgb.size() != b.rgb.size())
+        throw InputError(std::string(what) + ": images differ in size: " + size_of(a) + " and " +
+                         size_of(b));
+}
+
+bool finite_pixel(const Image& img, std::size_t i) {
+    return std::isfinite(img.rgb[i]) && std::isfinite(img.rgb[i + 1]) &&
+           std::isfinite(img.rgb[i + 2]);
+}
+
+}  // namespace
+
+Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm) {
+    check_same_size(a, b, "compare_images");
+    Metrics m;
+    const std::size_t npix = std::size_t(a.width) * a.height;
+    if (npix == 0) return m;
+
+    const Image da = cm.to_display(a), db = cm.to_display(b);
+    double sum_abs = 0, sum_sq = 0, peak = 1;
+    std::size_t over = 0;
+    bool have_max = false;
+    for (std::size_t p = 0; p < npix; ++p) {
+        const std::size_t i = 3 * p;
+        const int x = int(p % a.width), y = int(p / a.width);
+        if (!finite_pixel(a, i) || !finite_pixel(b, i)) {
+            if (m.nonfinite++ == 0) m.max_x = x, m.max_y = y;
+            ++over;
+            continue;
+        }
+        bool pixel_over = false;
+        for (std::size_t c = i; c < i + 3; ++c) {
+            const double d = std::abs(double(a.rgb[c]) - double(b.rgb[c]));
+            sum_abs += d;
+            sum_sq += d * d;
+            peak = std::max({peak, std::abs(double(a.rgb[c])), std::abs(double(b.rgb[c]))});
+            if (!have_max || d > m.max_abs) {
+                m.max_abs = d;
+                have_max = true;
+                if (m.nonfinite == 0) m.max_x = x, m.max_y = y;
+            }
+            if (std::abs(int(quantize_8bit(da.rgb[c])) - int(quantize_8bit(db.rgb[c]))) > 1)
+                pixel_over = true;
+        }
+        if (pixel_over) ++over;
+    }
+    m.frac_over_1_255 = double(over) / double(npix);
+    if (m.nonfinite > 0) {
+        m.mean_abs = m.max_abs = m.rmse = kInf;
+        m.psnr = -kInf;
+        return m;
+    }
+    const double nvalues = 3.0 * double(npix);
+    m.mean_abs = sum_abs / nvalues;
+    m.rmse = std::sqrt(sum_sq / nvalues);
+    m.psnr = m.rmse == 0 ? kInf : 20.0 * std::log10(peak / m.rmse);
+    return m;
+}
+
+Image heatmap(const Image& a, const Image& b, double full_scale) {
+    check_same_size(a, b, "heatmap");
+    if (!(full_scale > 0)) throw InputError("heatmap: full_scale must be > 0");
+    // Display-encoded stops; blue for small errors so that "tiny but non-zero" is visible
+    // against the black of "exactly equal".
+    struct Stop {
+        double t;
+        std::array<float, 3> c;
+    };
+    static constexpr std::array<Stop, 6> kRamp = {{{0.0, {0.0f, 0.0f, 0.25f}},
+                                                   {0.2, {0.0f, 0.2f, 1.0f}},
+                                                   {0.45, {0.0f, 0.8f, 0.2f}},
+                                                   {0.65, {1.0f, 1.0f, 0.0f}},
+                                                   {0.85, {1.0f, 0.0f, 0.0f}},
+                                                   {1.0, {1.0f, 1.0f, 1.0f}}}};
+    Image out(a.width, a.height);
+    for (std::size_t i = 0; i < out.rgb.size(); i += 3) {
+        std::array<float, 3> c{0, 0, 0};
+        if (!finite_pixel(a, i) || !finite_pixel(b, i)) {
+            c = {1.0f, 0.0f, 1.0f};
+        } else {
+            double d = 0;
+            for (std::size_t k = i; k < i + 3; ++k)
+                d = std::max(d, std::abs(double(a.rgb[k]) - double(b.rgb[k])));
+            if (d > 0) {
+                const double t = std::min(d / full_scale, 1.0);
+                std::size_t s = 1;
+                while (s + 1 < kRamp.size() && kRamp[s].t < t)
+                    ++s;
+                const double w = (t - kRamp[s - 1].t) / (kRamp[s].t - kRamp[s - 1].t);
+                for (int k = 0; k < 3; ++k)
+                    c[k] = float((1 - w) * kRamp[s - 1].c[k] + w * kRamp[s].c[k]);
+            }
+        }
+        std::copy(c.begin(), c.end(), out.rgb.begin() + std::ptrdiff_t(i));
+    }
+    return out;
+}
+
+nlohmann::json to_json(const Metrics& m) {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    return {{"mean_abs", num(m.mean_abs)},
+            {"max_abs", num(m.max_abs)},
+            {"rmse", num(m.rmse)},
+            {"psnr", num(m.psnr)},
+            {"frac_over_1_255", num(m.frac_over_1_255)},
+            {"nonfinite", m.nonfinite},
+            {"max_x", m.max_x},
+            {"max_y", m.max_y}};
+}
+
+}  // namespace specula

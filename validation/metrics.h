@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: Apache-2.0
+// Image comparison metrics (absolute error, RMSE/PSNR, an 8-bit display-space tail count,
+// non-finite pixels) and the difference heat map drawn in reports.
+#pragma once
+
+#include <cstddef>
+
+#include <nlohmann/json.hpp>
+
+#include "materials/image.h"
+#include "validation/color.h"
+
+namespace specula {
+
+/// Comparison of two scene-linear images of equal size.
+struct Metrics {
+    /// Over all channel values (pixels x 3) of the linear images, accumulated in double.
+    double mean_abs = 0, max_abs = 0, rmse = 0;
+    /// 20 log10(peak / rmse), peak = max(1, largest finite |value| in either image).
+    /// +inf when rmse == 0; -inf when there are non-finite pixels.
+    double psnr = 0;
+    /// Fraction of pixels whose 8-bit sRGB codes (display transform, quantize_8bit) differ by
+    /// more than 1 in any channel. Non-finite pixels count as over.
+    double frac_over_1_255 = 0;
+    /// Pixels with a NaN/Inf channel in either image. Any makes mean/max/rmse = +inf, so a
+    /// threshold test can never pass with non-finite pixels.
+    std::size_t nonfinite = 0;
+    /// Location of max_abs (of the first non-finite pixel, when there is one).
+    int max_x = 0, max_y = 0;
+};
+
+/// Compares `a` with `b`, both scene-linear and of equal size (else InputError naming both
+/// sizes). `cm` supplies the display transform for frac_over_1_255.
+Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm);
+
+/// Heat map of the per-pixel maximum channel |a - b|, display-encoded (write it with
+/// write_png8): exactly 0 is black, then a ramp dark blue -> blue -> green -> yellow -> red
+/// -> white that reaches white at `full_scale` (> 0) and stays white above. Pixels that are
+/// non-finite in either image are magenta.
+Image heatmap(const Image& a, const Image& b, double full_scale);
+
+/// Keys mean_abs, max_abs, rmse, psnr, frac_over_1_255, nonfinite, max_x, max_y.
+/// Infinities become null: psnr null means identical images when nonfinite == 0.
+nlohmann::json to_json(const Metrics& m);
+
+}  // namespace specula

@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "validation/suite.h"
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "materials/error.h"
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
+#include "validation/color.h"
+#include "validation/image_io.h"
+#include "validation/metrics.h"
+#include "validation/povray_runner.h"
+
+#ifndef SPECULA_VERSION
+#define SPECULA_VERSION "unknown"
+#endif
+
+namespace specula {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// The heat maps saturate at four 8-bit steps, so the threshold region stays readable.
+constexpr double kHeatmapFullScale = 4.0 / 255.0;
+
+[[noreturn]] void bad(const std::string& file, const std::string& ptr, const std::string& what) {
+    throw InputError(file + ": " + ptr + ": " + what);
+}
+
+Thresholds read_thresholds(const json& j, const std::string& file, const std::string& ptr) {
+    Thresholds t;
+    if (!j.is_object()) bad(file, ptr, "expected an object");
+    for (const auto& [k, v] : j.items()) {
+        const std::string at = ptr + "/" + k;
+        if (k == "reason") {
+            if (!v.is_string()) bad(file, at, "expected a string");
+            t.reason = v.get<std::string>();
+        } else if (k == "max_mean_abs" || k == "max_frac_over_1_255") {
+            if (!v.is_number() || v.get<double>() < 0) bad(file, at, "expected a number >= 0");
+            (k == "max_mean_abs" ? t.max_mean_abs : t.max_frac_over_1_255) = v.get<double>();
+        } else {
+            bad(file, at, "unknown key (expected max_mean_abs, max_frac_over_1_255, reason)");
+        }
+    }
+    if (t.reason.empty()) bad(file, ptr + "/reason", "every threshold needs a reason");
+    return t;
+}
+
+CaseSpec read_case(const fs::path& dir) {
+    const std::string file = (dir / "case.json").string();
+    std::ifstream in(file);
+    if (!in) throw InputError(file + ": cannot open");
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw InputError(file + ": malformed JSON: " + e.what());
+    }
+    if (!j.is_object()) bad(file, "/", "expected an object");
+    CaseSpec c;
+    c.name = dir.filename().string();
+    c.dir = dir.string();
+    c.scene_file = (dir / "scene.json").string();
+    for (const auto& [k, v] : j.items()) {
+        const std::string at = "/" + k;
+        if (k == "description") {
+            if (!v.is_string()) bad(file, at, "expected a string");
+            c.description = v.get<std::string>();
+        } else if (k == "scene") {
+            if (!v.is_string()) bad(file, at, "expected a file name");
+            c.scene_file = (dir / v.get<std::string>()).string();
+        } else if (k == "spp") {
+            if (!v.is_number_integer() || v.get<int>() < 1) bad(file, at, "expected an integer >= 1");
+            c.spp = v.get<int>();
+        } else if (k == "reference") {
+            if (!v.is_object() || !v.contains("file") || !v.contains("colorspace") ||
+                !v["file"].is_string() || !v["colorspace"].is_string() || v.size() != 2)
+                bad(file, at, "expected {\"file\": \"<name>.exr\", \"colorspace\": \"<OCIO space>\"}");
+            c.reference_file = (dir / v["file"].get<std::string>()).string();
+            c.reference_colorspace = v["colorspace"].get<std::string>();
+        } else if (k == "thresholds") {
+            if (!v.is_object()) bad(file, at, "expected an object");
+            for (const auto& [tk, tv] : v.items()) {
+                if (tk == "native_vs_povray") c.vs_povray = read_thresholds(tv, file, at + "/" + tk);
+                else if (tk == "native_vs_reference") c.vs_reference = read_thresholds(tv, file, at + "/" + tk);
+                else bad(file, at + "/" + tk, "unknown key (expected native_vs_povray, native_vs_reference)");
+            }
+            if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
+                bad(file, at, "expected both native_vs_povray and native_vs_reference");
+        } else {
+            bad(file, at, "unknown key (expected description, scene, spp, reference, thresholds)");
+        }
+    }
+    if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
+    if (!j.contains("thresholds")) bad(file, "/thresholds", "missing");
+    return c;
+}
+
+std::string now_utc() {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    return buf;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    if (!out) throw InputError(p.string() + ": cannot write file");
+}
+
+// Runs one case; every failure inside it is recorded in the report, not thrown.
+CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
+                    const ColorManager& cm, const PovrayRunner& pov, const Registry& reg) {
+    CaseReport r;
+    r.name = c.name;
+    r.description = c.description;
+    r.reference_colorspace = c.reference_colorspace;
+    const fs::path dir = out / "cases" / c.name;
+    const std::string rel = "cases/" + c.name + "/";
+    fs::create_directories(dir);
+    auto error = [&](const std::string& msg) {
+        r.status = "error";
+        r.messages.push_back(msg);
+        return r;
+    };
+
+    Scene scene;
+    std::string pov_text;
+    try {
+        scene = load_scene_file(c.scene_file, reg);
+        pov_text = export_povray(scene, reg);
+    } catch (const InputError& e) {
+        return error(e.what());
+    }
+    write_text(dir / "scene.pov", pov_text);
+    r.pov = rel + "scene.pov";
+
+    // Native render.
+    RenderOptions ro;
+    ro.spp = c.spp;
+    ro.threads = opts.threads;
+    RenderStats stats;
+    const Image native = render(scene, ro, &stats, reg);
+    r.native_s = stats.seconds;
+    write_exr((dir / "native.exr").string(), native, ExrPixel::Float, "lin_rec709");
+    write_png8((dir / "native.png").string(), cm.to_display(native));
+    r.image_native = rel + "native.exr";
+    r.preview_native = rel + "native.png";
+
+    // Reference: rewritten only on request, converted from its declared space when read.
+    if (!cm.has_space(c.reference_colorspace))
+        return error(c.dir + "/case.json: /reference/colorspace: unknown OCIO colour space '" +
+                     c.reference_colorspace + "' in " + cm.config_path());
+    if (opts.update_references) {
+        Image ref = native;
+        cm.from_scene_linear(ref, c.reference_colorspace);
+        write_exr(c.reference_file, ref, ExrPixel::Float, c.reference_colorspace);
+        r.messages.push_back("reference rewritten from this native render (" +
+                             c.reference_colorspace + ")");
+    }
+    if (fs::exists(c.reference_file)) {
+        Image ref = read_image(c.reference_file);
+        fs::copy_file(c.reference_file, dir / "reference.exr",
+                      fs::copy_options::overwrite_existing);
+        r.image_reference = rel + "reference.exr";
+        cm.to_scene_linear(ref, c.reference_colorspace);
+        write_png8((dir / "reference.png").string(), cm.to_display(ref));
+        r.preview_reference = rel + "reference.png";
+        Comparison& cmp = r.native_vs_reference;
+        cmp.present = true;
+        cmp.thresholds = c.vs_reference;
+        if (ref.width != native.width || ref.height != native.height) {
+            r.messages.push_back("reference is " + std::to_string(ref.width) + "x" +
+                                 std::to_string(ref.height) + ", the render " +
+                                 std::to_string(native.width) + "x" + std::to_string(native.height));
+            cmp.present = false;
+        } else {
+            cmp.metrics = compare_images(native, ref, cm);
+            write_png8((dir / "heatmap_reference.png").string(),
+                       heatmap(native, ref, kHeatmapFullScale));
+            cmp.heatmap = rel + "heatmap_reference.png";
+        }
+    } else {
+        r.messages.push_back("no reference at " + c.reference_file +
+                             "; run `specula validate --update-references` to create it");
+    }
+
+    // POV-Ray.
+    const PovrayResult pr =
+        pov.render(pov_text, scene.width, scene.height, (dir / "povray").string());
+    r.povray_s = pr.wall_s;
+    r.povray_trace_s = pr.trace_s;
+    if (!pr.log_path.empty()) r.povray_log = rel + "povray/" + fs::path(pr.log_path).filename().string();
+    if (!pr.ok) return error(pr.error);
+    r.image_povray = rel + "povray/" + fs::path(pr.image_path).filename().string();
+    write_png8((dir / "povray.png").string(), cm.to_display(pr.image));
+    r.preview_povray = rel + "povray.png";
+    {
+        Comparison& cmp = r.native_vs_povray;
+        cmp.present = true;
+        cmp.thresholds = c.vs_povray;
+        // POV-Ray writes half floats (POVRAY.md 0): compare like with like.
+        const Image native_half = round_to_half(native);
+        cmp.metrics = compare_images(native_half, pr.image, cm);
+        write_png8((dir / "heatmap.png").string(),
+                   heatmap(native_half, pr.image, kHeatmapFullScale));
+        cmp.heatmap = rel + "heatmap.png";
+    }
+
+    auto judge = [&](Comparison& cmp, const std::string& what) {
+        if (!cmp.present) return false;
+        const Metrics& m = cmp.metrics;
+        cmp.pass = m.nonfinite == 0 && m.mean_abs <= cmp.thresholds.max_mean_abs &&
+                   m.frac_over_1_255 <= cmp.thresholds.max_frac_over_1_255;
+        if (!cmp.pass) {
+            std::ostringstream s;
+            s << what << ": mean_abs " << m.mean_abs << " (max " << cmp.thresholds.max_mean_abs
+              << "), frac_over_1_255 " << m.frac_over_1_255 << " (max "
+              << cmp.thresholds.max_frac_over_1_255 << ")";
+            if (m.nonfinite) s << ", " << m.nonfinite << " non-finite pixels";
+            r.messages.push_back(s.str());
+        }
+        return cmp.pass;
+    };
+    const bool ok_pov = judge(r.native_vs_povray, "native vs POV-Ray");
+    const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
+    if (!r.native_vs_reference.present) return error(r.messages.empty() ? "no reference" : r.messages.back());
+    r.status = ok_pov && ok_ref ? "pass" : "fail";
+    return r;
+}
+
+}  // namespace
+
+bool ValidateResult::all_pass() const {
+    return std::all_of(cases.begin(), cases.end(),
+                       [](const CaseReport& c) { return c.status == "pass"; });
+}
+
+std::vector<CaseSpec> load_suite(const std::string& suite_dir) {
+    std::error_code ec;
+    if (!fs::is_directory(suite_dir, ec))
+        throw InputError(suite_dir + ": not a directory (expected a validation suite)");
+    std::vector<CaseSpec> cases;
+    for (const auto& e : fs::directory_iterator(suite_dir))
+        if (e.is_directory() && fs::exists(e.path() / "case.json")) cases.push_back(read_case(e.path()));
+    std::sort(cases.begin(), cases.end(),
+              [](const CaseSpec& a, const CaseSpec& b) { return a.name < b.name; });
+    if (cases.empty()) throw InputError(suite_dir + ": no case folders (each needs a case.json)");
+    return cases;
+}
+
+ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) {
+    std::vector<CaseSpec> cases = load_suite(opts.suite_dir);
+    if (!opts.only.empty()) {
+        for (const std::string& want : opts.only)
+            if (std::none_of(cases.begin(), cases.end(),
+                             [&](const CaseSpec& c) { return c.name == want; })) {
+                std::string names;
+                for (const CaseSpec& c : cases) names += (names.empty() ? "" : ", ") + c.name;
+                throw InputError("--case: no case named '" + want + "' in " + opts.suite_dir +
+                                 " (cases: " + names + ")");
+            }
+        std::erase_if(cases, [&](const CaseSpec& c) {
+            return std::find(opts.only.begin(), opts.only.end(), c.name) == opts.only.end();
+        });
+    }
+    const ColorManager cm = opts.ocio_config.empty()
+                                ? ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG)
+                                : ColorManager(opts.ocio_config);
+    PovrayOptions po;
+    po.binary = opts.povray_binary;
+    po.timeout_s = opts.povray_timeout_s;
+    po.threads = opts.threads;
+    const PovrayRunner pov(po);
+
+    const fs::path out = fs::absolute(opts.out_dir);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+        throw InputError(opts.out_dir + ": cannot create the output directory: " + ec.message());
+
+    ValidateResult res;
+    res.meta.specula_version = SPECULA_VERSION;
+    res.meta.povray_version = pov.version().empty() ? "not found" : pov.version();
+    res.meta.povray_command = pov.binary();
+    res.meta.ocio_config = cm.config_path();
+    res.meta.suite_dir = fs::absolute(opts.suite_dir).string();
+    res.meta.created_utc = now_utc();
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        if (opts.progress) opts.progress(int(i), int(cases.size()), cases[i].name);
+        res.cases.push_back(run_case(cases[i], opts, out, cm, pov, reg));
+    }
+    if (opts.progress) opts.progress(int(cases.size()), int(cases.size()), "");
+    write_report(out.string(), res.meta, res.cases);
+    res.report_html = (out / "report.html").string();
+    res.report_json = (out / "report.json").string();
+    return res;
+}
+
+}  // namespace specula

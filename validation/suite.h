@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// The validation suite: one folder per case (case.json, scene.json, a reference EXR), run
+// natively and through POV-Ray, compared, and written into a report folder.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "materials/registry.h"
+#include "validation/report.h"
+
+namespace specula {
+
+/// One case as stated in its case.json (docs/validation.md).
+struct CaseSpec {
+    std::string name, dir, description;
+    std::string scene_file;            // absolute
+    std::string reference_file;        // absolute
+    std::string reference_colorspace;  // an OCIO colour space of the shipped config
+    int spp = 1;
+    Thresholds vs_povray, vs_reference;
+};
+
+/// Reads <suite>/<name>/case.json for every sub-folder holding one, sorted by name.
+/// InputError naming the file and JSON path on any problem.
+std::vector<CaseSpec> load_suite(const std::string& suite_dir);
+
+struct ValidateOptions {
+    std::string suite_dir, out_dir;
+    std::vector<std::string> only;  // --case NAME (repeatable); empty = all
+    bool update_references = false;
+    int threads = 0;
+    double povray_timeout_s = 300;
+    std::string povray_binary;  // "" = $SPECULA_POVRAY, then PATH
+    std::string ocio_config;    // "" = $OCIO, then the shipped config
+    /// (cases done, total, name of the case starting) for progress display.
+    std::function<void(int, int, const std::string&)> progress;
+};
+
+struct ValidateResult {
+    std::vector<CaseReport> cases;
+    ReportMeta meta;
+    std::string report_html, report_json;  // absolute paths
+    bool all_pass() const;
+};
+
+/// Runs the suite. Problems inside a case (POV-Ray missing or failing, a missing reference)
+/// become an "error" case; bad options or a bad suite throw InputError.
+ValidateResult run_validation(const ValidateOptions& opts,
+                              const Registry& reg = Registry::global());
+
+}  // namespace specula
