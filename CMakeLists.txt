@@ -55,6 +55,15 @@ add_subdirectory(renderer)
 add_subdirectory(translator)
 add_subdirectory(validation)
 add_subdirectory(apps/specula)
+
+# Specula::specula: everything a user program links (include <specula/specula.h>).
+add_library(specula INTERFACE)
+add_library(Specula::specula ALIAS specula)
+target_include_directories(specula INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(specula INTERFACE specula_materials specula_sceneio specula_renderer
+  specula_translator specula_validation)
+
 add_subdirectory(examples)
 
 if(SPECULA_BUILD_TESTS)

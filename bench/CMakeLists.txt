@@ -1,1 +1,3 @@
-# placeholder
+# SPDX-License-Identifier: Apache-2.0
+add_executable(specula_bench render_bench.cpp)
+target_link_libraries(specula_bench PRIVATE benchmark::benchmark specula_renderer specula_warnings)

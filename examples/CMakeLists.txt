@@ -1,1 +1,3 @@
-# placeholder
+# SPDX-License-Identifier: Apache-2.0
+add_subdirectory(author_scene)
+add_subdirectory(plugins/brilliance)

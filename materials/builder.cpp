@@ -11,8 +11,8 @@ PluginUse resolve_term(const Registry& reg, const std::string& type,
                        const std::map<std::string, ParamValue>& params, const std::string& where) {
     const TermPlugin* p = reg.find_term(type);
     if (!p)
-        throw InputError(where + ": unknown term plugin '" + type + "' (known: " +
-                         reg.names(PluginKind::Term) + ")");
+        throw InputError(where + ": unknown term plugin '" + type +
+                         "' (known: " + reg.names(PluginKind::Term) + ")");
     return {type, validate_params(p->info().schema, params, where + "/")};
 }
 
@@ -20,15 +20,23 @@ PluginUse resolve_light(const Registry& reg, const std::string& type,
                         const std::map<std::string, ParamValue>& params, const std::string& where) {
     const LightPlugin* p = reg.find_light(type);
     if (!p)
-        throw InputError(where + "/type: unknown light plugin '" + type + "' (known: " +
-                         reg.names(PluginKind::Light) + ")");
+        throw InputError(where + "/type: unknown light plugin '" + type +
+                         "' (known: " + reg.names(PluginKind::Light) + ")");
     return {type, validate_params(p->info().schema, params, where + "/")};
 }
 
-Material Material::lambert() { return none().term("ambient").term("lambert"); }
-Material Material::phong() { return lambert().term("phong"); }
-Material Material::blinn_phong() { return lambert().term("blinn_phong"); }
-Material Material::none() { return Material(); }
+Material Material::lambert() {
+    return none().term("ambient").term("lambert");
+}
+Material Material::phong() {
+    return lambert().term("phong");
+}
+Material Material::blinn_phong() {
+    return lambert().term("blinn_phong");
+}
+Material Material::none() {
+    return Material();
+}
 
 Material& Material::color(const glm::dvec3& c) {
     m_color = c;
@@ -51,7 +59,8 @@ Material& Material::set(const std::string& param, ParamValue value) {
                              "' is declared by several terms; use term() to set it");
         target = &params;
     }
-    if (!target) throw InputError("material: no term of this material has a parameter '" + param + "'");
+    if (!target)
+        throw InputError("material: no term of this material has a parameter '" + param + "'");
     (*target)[param] = std::move(value);
     return *this;
 }
@@ -92,10 +101,9 @@ SceneBuilder& SceneBuilder::point_light(const glm::dvec3& position, const glm::d
                                         bool shadows) {
     return light("point", {{"position", position}, {"color", color}, {"shadows", shadows}});
 }
-SceneBuilder& SceneBuilder::directional_light(const glm::dvec3& direction,
-                                              const glm::dvec3& color, bool shadows) {
-    return light("directional",
-                 {{"direction", direction}, {"color", color}, {"shadows", shadows}});
+SceneBuilder& SceneBuilder::directional_light(const glm::dvec3& direction, const glm::dvec3& color,
+                                              bool shadows) {
+    return light("directional", {{"direction", direction}, {"color", color}, {"shadows", shadows}});
 }
 SceneBuilder& SceneBuilder::material(const std::string& name, const Material& m) {
     m_materials.emplace_back(name, m);

@@ -23,7 +23,7 @@ namespace specula {
 
 /// A material under construction: a colour and a list of terms with raw parameters.
 class Material {
-public:
+  public:
     static Material lambert();      // ambient + lambert
     static Material phong();        // ambient + lambert + phong
     static Material blinn_phong();  // ambient + lambert + blinn_phong
@@ -43,13 +43,13 @@ public:
     MaterialDesc resolve(const std::string& name, const Registry& reg,
                          const std::string& where) const;
 
-private:
+  private:
     glm::dvec3 m_color{1, 1, 1};
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
 };
 
 class SceneBuilder {
-public:
+  public:
     explicit SceneBuilder(const Registry& reg = Registry::global()) : m_reg(&reg) {}
 
     SceneBuilder& image(int width, int height);
@@ -69,7 +69,7 @@ public:
     /// Resolves names and validates everything; InputError on the first problem.
     Scene build() const;
 
-private:
+  private:
     const Registry* m_reg;
     Scene m_scene;
     std::vector<std::pair<std::string, Material>> m_materials;

@@ -7,8 +7,12 @@
 
 #include "materials/registry.h"
 
-#define SPECULA_REGISTER_TERM(stem, Class) \
-    void specula_register_##stem(::specula::Registry& r) { r.add_term(std::make_shared<Class>()); }
+#define SPECULA_REGISTER_TERM(stem, Class)                 \
+    void specula_register_##stem(::specula::Registry& r) { \
+        r.add_term(std::make_shared<Class>());             \
+    }
 
-#define SPECULA_REGISTER_LIGHT(stem, Class) \
-    void specula_register_##stem(::specula::Registry& r) { r.add_light(std::make_shared<Class>()); }
+#define SPECULA_REGISTER_LIGHT(stem, Class)                \
+    void specula_register_##stem(::specula::Registry& r) { \
+        r.add_light(std::make_shared<Class>());            \
+    }

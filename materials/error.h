@@ -12,13 +12,13 @@ namespace specula {
 /// The message is complete and printable as is, e.g.
 /// "scene.json: /materials/red/phong/ns: expected a number >= 0, got -3".
 class InputError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 /// An external tool (POV-Ray, an image library) failed in a way the user can act on.
 class ToolError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

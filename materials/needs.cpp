@@ -4,12 +4,15 @@
 namespace specula {
 
 std::string describe(Need n) {
-    static const std::pair<Need, const char*> names[] = {
-        {Need::AmbientLight, "ambient_light"},     {Need::DirectLight, "direct_light"},
-        {Need::Highlights, "highlights"},          {Need::ShadowRays, "shadow_rays"},
-        {Need::UV, "uv"},                          {Need::TangentFrame, "tangent_frame"},
-        {Need::ReflectionRays, "reflection_rays"}, {Need::RefractionRays, "refraction_rays"},
-        {Need::Derivatives, "derivatives"}};
+    static const std::pair<Need, const char*> names[] = {{Need::AmbientLight, "ambient_light"},
+                                                         {Need::DirectLight, "direct_light"},
+                                                         {Need::Highlights, "highlights"},
+                                                         {Need::ShadowRays, "shadow_rays"},
+                                                         {Need::UV, "uv"},
+                                                         {Need::TangentFrame, "tangent_frame"},
+                                                         {Need::ReflectionRays, "reflection_rays"},
+                                                         {Need::RefractionRays, "refraction_rays"},
+                                                         {Need::Derivatives, "derivatives"}};
     std::string s;
     for (const auto& [bit, name] : names)
         if (has(n, bit)) s += (s.empty() ? "" : "|") + std::string(name);

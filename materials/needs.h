@@ -24,8 +24,12 @@ enum class Need : std::uint32_t {
 constexpr Need operator|(Need a, Need b) {
     return Need(std::uint32_t(a) | std::uint32_t(b));
 }
-constexpr Need& operator|=(Need& a, Need b) { return a = a | b; }
-constexpr bool has(Need set, Need n) { return (std::uint32_t(set) & std::uint32_t(n)) != 0; }
+constexpr Need& operator|=(Need& a, Need b) {
+    return a = a | b;
+}
+constexpr bool has(Need set, Need n) {
+    return (std::uint32_t(set) & std::uint32_t(n)) != 0;
+}
 
 /// "direct_light|shadow_rays": stable names for logs and for `specula plugins`.
 std::string describe(Need n);

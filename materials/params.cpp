@@ -11,24 +11,32 @@ namespace specula {
 
 const char* to_string(ParamType t) {
     switch (t) {
-        case ParamType::Number: return "number";
-        case ParamType::Integer: return "integer";
-        case ParamType::Bool: return "boolean";
-        case ParamType::Color: return "colour";
-        case ParamType::Vector: return "vector";
+        case ParamType::Number:
+            return "number";
+        case ParamType::Integer:
+            return "integer";
+        case ParamType::Bool:
+            return "boolean";
+        case ParamType::Color:
+            return "colour";
+        case ParamType::Vector:
+            return "vector";
     }
     return "?";
 }
 
 std::string ParamSpec::expectation() const {
     switch (type) {
-        case ParamType::Bool: return "true or false";
-        case ParamType::Color: return "an RGB colour [r, g, b] of finite numbers >= 0";
+        case ParamType::Bool:
+            return "true or false";
+        case ParamType::Color:
+            return "an RGB colour [r, g, b] of finite numbers >= 0";
         case ParamType::Vector:
             return nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
                                   : "a vector [x, y, z] of finite numbers";
         case ParamType::Number:
-        case ParamType::Integer: break;
+        case ParamType::Integer:
+            break;
     }
     const std::string what = type == ParamType::Integer ? "an integer" : "a number";
     const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
@@ -53,8 +61,8 @@ ParamSpec number(std::string name, double def, double min, double max, std::stri
 }
 
 ParamSpec positive(std::string name, double def, std::string doc) {
-    ParamSpec s = number(std::move(name), def, 0.0, std::numeric_limits<double>::infinity(),
-                         std::move(doc));
+    ParamSpec s =
+        number(std::move(name), def, 0.0, std::numeric_limits<double>::infinity(), std::move(doc));
     s.min_exclusive = true;
     return s;
 }
@@ -100,8 +108,12 @@ const ParamValue& ParamSet::value(const std::string& name) const {
     return it->second;
 }
 
-double ParamSet::number(const std::string& name) const { return std::get<double>(value(name)); }
-bool ParamSet::flag(const std::string& name) const { return std::get<bool>(value(name)); }
+double ParamSet::number(const std::string& name) const {
+    return std::get<double>(value(name));
+}
+bool ParamSet::flag(const std::string& name) const {
+    return std::get<bool>(value(name));
+}
 glm::dvec3 ParamSet::vec(const std::string& name) const {
     return std::get<glm::dvec3>(value(name));
 }
@@ -124,7 +136,8 @@ bool in_range(const ParamSpec& s, double d) {
 // Returns true when `v` satisfies `s`; integers and vectors are checked beyond their type.
 bool acceptable(const ParamSpec& s, const ParamValue& v) {
     switch (s.type) {
-        case ParamType::Bool: return std::holds_alternative<bool>(v);
+        case ParamType::Bool:
+            return std::holds_alternative<bool>(v);
         case ParamType::Number:
         case ParamType::Integer: {
             const double* d = std::get_if<double>(&v);
@@ -151,7 +164,8 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
     for (const auto& [name, v] : given) {
         if (!schema.find(name)) {
             std::string known;
-            for (const ParamSpec& s : schema.specs()) known += (known.empty() ? "" : ", ") + s.name;
+            for (const ParamSpec& s : schema.specs())
+                known += (known.empty() ? "" : ", ") + s.name;
             throw InputError(where_prefix + name + ": unknown parameter (known: " +
                              (known.empty() ? "none" : known) + ")");
         }

@@ -28,10 +28,10 @@ struct ParamSpec {
     ParamValue default_value = 0.0;
     double min = -std::numeric_limits<double>::infinity();  // numbers: inclusive bounds
     double max = std::numeric_limits<double>::infinity();
-    bool min_exclusive = false;  // e.g. "ns > 0"
-    bool nonzero_vector = false; // vectors: must have a length (directions)
+    bool min_exclusive = false;   // e.g. "ns > 0"
+    bool nonzero_vector = false;  // vectors: must have a length (directions)
     std::string doc;
-    std::string units;           // free text: "degrees", "scene units", "" for none
+    std::string units;  // free text: "degrees", "scene units", "" for none
 
     /// The expectation in words, as error messages print it: "a number >= 0".
     std::string expectation() const;
@@ -45,20 +45,20 @@ ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero
 ParamSpec flag(std::string name, bool def, std::string doc);
 
 class ParamSchema {
-public:
+  public:
     ParamSchema() = default;
     ParamSchema(std::initializer_list<ParamSpec> specs) : m_specs(specs) {}
     const std::vector<ParamSpec>& specs() const { return m_specs; }
     const ParamSpec* find(const std::string& name) const;
 
-private:
+  private:
     std::vector<ParamSpec> m_specs;
 };
 
 /// Validated values for every parameter of a schema (defaults filled in). Reads are typed and
 /// cannot fail at render time because the set was checked against the schema on creation.
 class ParamSet {
-public:
+  public:
     double number(const std::string& name) const;
     bool flag(const std::string& name) const;
     glm::dvec3 vec(const std::string& name) const;
@@ -66,7 +66,7 @@ public:
     const std::map<std::string, ParamValue>& values() const { return m_values; }
     void set_unchecked(const std::string& name, ParamValue v) { m_values[name] = std::move(v); }
 
-private:
+  private:
     std::map<std::string, ParamValue> m_values;
 };
 

@@ -29,7 +29,7 @@ struct PluginInfo {
 
 /// A reflection-model term.
 class TermPlugin {
-public:
+  public:
     virtual ~TermPlugin() = default;
     virtual const PluginInfo& info() const = 0;
     virtual std::unique_ptr<ShadingTerm> create(const ParamSet& params) const = 0;
@@ -37,7 +37,7 @@ public:
 
 /// A light type.
 class LightPlugin {
-public:
+  public:
     virtual ~LightPlugin() = default;
     virtual const PluginInfo& info() const = 0;
     virtual std::unique_ptr<Light> create(const ParamSet& params) const = 0;
@@ -46,7 +46,7 @@ public:
 /// Base of every per-target implementation (e.g. the translator's POV-Ray emitter). The
 /// materials library only stores and returns these; each target knows its own subclass.
 class TargetImpl {
-public:
+  public:
     virtual ~TargetImpl() = default;
 };
 

@@ -17,7 +17,9 @@ typedef void (*specula_plugin_register_fn)(specula::Registry* registry);
 #define SPECULA_EXPORT extern "C" __attribute__((visibility("default")))
 
 /// Use once in a plugin library, then define specula_plugin_register().
-#define SPECULA_PLUGIN_LIBRARY() \
-    SPECULA_EXPORT int specula_plugin_abi_version() { return SPECULA_PLUGIN_ABI_VERSION; }
+#define SPECULA_PLUGIN_LIBRARY()                      \
+    SPECULA_EXPORT int specula_plugin_abi_version() { \
+        return SPECULA_PLUGIN_ABI_VERSION;            \
+    }
 
 SPECULA_EXPORT void specula_plugin_register(specula::Registry* registry);

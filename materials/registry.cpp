@@ -12,7 +12,9 @@
 
 namespace specula {
 
-const char* to_string(PluginKind k) { return k == PluginKind::Term ? "term" : "light"; }
+const char* to_string(PluginKind k) {
+    return k == PluginKind::Term ? "term" : "light";
+}
 
 Registry& Registry::global() {
     static Registry* r = [] {
@@ -37,13 +39,12 @@ void Registry::add_light(std::shared_ptr<const LightPlugin> p) {
     m_lights.emplace(name, std::move(p));
 }
 
-static std::string target_key(const std::string& target, PluginKind kind,
-                              const std::string& name) {
+static std::string target_key(const std::string& target, PluginKind kind, const std::string& name) {
     return target + "/" + to_string(kind) + "/" + name;
 }
 
-void Registry::add_target_impl(const std::string& target, PluginKind kind,
-                               const std::string& name, std::shared_ptr<const TargetImpl> impl) {
+void Registry::add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
+                               std::shared_ptr<const TargetImpl> impl) {
     m_targets[target_key(target, kind, name)] = std::move(impl);
 }
 
@@ -66,15 +67,18 @@ const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKi
 std::vector<const PluginInfo*> Registry::list(PluginKind kind) const {
     std::vector<const PluginInfo*> out;
     if (kind == PluginKind::Term)
-        for (const auto& [n, p] : m_terms) out.push_back(&p->info());
+        for (const auto& [n, p] : m_terms)
+            out.push_back(&p->info());
     else
-        for (const auto& [n, p] : m_lights) out.push_back(&p->info());
+        for (const auto& [n, p] : m_lights)
+            out.push_back(&p->info());
     return out;  // std::map keeps them sorted by name
 }
 
 std::string Registry::names(PluginKind kind) const {
     std::string s;
-    for (const PluginInfo* i : list(kind)) s += (s.empty() ? "" : ", ") + i->name;
+    for (const PluginInfo* i : list(kind))
+        s += (s.empty() ? "" : ", ") + i->name;
     return s;
 }
 
@@ -85,8 +89,8 @@ void Registry::load_library(const std::string& path) {
     if (!handle) throw InputError(path + ": cannot load plugin library: " + dlerror());
     auto version = reinterpret_cast<specula_plugin_abi_version_fn>(
         dlsym(handle, "specula_plugin_abi_version"));
-    auto reg = reinterpret_cast<specula_plugin_register_fn>(
-        dlsym(handle, "specula_plugin_register"));
+    auto reg =
+        reinterpret_cast<specula_plugin_register_fn>(dlsym(handle, "specula_plugin_register"));
     if (!version || !reg) {
         dlclose(handle);
         throw InputError(path +

@@ -14,7 +14,7 @@
 namespace specula {
 
 class Registry {
-public:
+  public:
     /// The process-wide registry with every built-in plugin. External plugins are added by
     /// load_plugin_path() (the command line calls it once at start-up).
     static Registry& global();
@@ -40,7 +40,7 @@ public:
     /// Returns the libraries loaded, in load order.
     std::vector<std::string> load_plugin_path(const std::string& path_list);
 
-private:
+  private:
     std::map<std::string, std::shared_ptr<const TermPlugin>> m_terms;
     std::map<std::string, std::shared_ptr<const LightPlugin>> m_lights;
     std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;

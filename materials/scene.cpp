@@ -46,11 +46,11 @@ void check_scene(const Scene& s) {
     if (!finite(c.location) || !finite(c.look_at) || !finite(c.sky))
         throw InputError(src + ": /camera: expected finite vectors");
     const glm::dvec3 d = c.look_at - c.location;
-    if (glm::length(d) == 0)
-        throw InputError(src + ": /camera/look_at: must differ from location");
+    if (glm::length(d) == 0) throw InputError(src + ": /camera/look_at: must differ from location");
     if (glm::length(c.sky) == 0 || glm::length(glm::cross(glm::normalize(d), c.sky)) < 1e-9)
-        throw InputError(src + ": /camera/sky: must be non-zero and not parallel to the view "
-                               "direction look_at - location");
+        throw InputError(src +
+                         ": /camera/sky: must be non-zero and not parallel to the view "
+                         "direction look_at - location");
     if ((c.right && glm::length(*c.right) == 0) || (c.up && glm::length(*c.up) == 0))
         throw InputError(src + ": /camera: right and up must be non-zero vectors");
     for (const MaterialDesc& m : s.materials)

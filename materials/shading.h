@@ -17,15 +17,15 @@ struct SurfacePoint {
 
 /// Light arriving at a point from one light, after attenuation and shadowing.
 struct LightSample {
-    glm::vec3 L{0.0f};        // unit vector towards the light
-    float distance = 0.0f;    // to the light along L (+inf for directional lights)
-    glm::vec3 Il{0.0f};       // light colour reaching the point
-    bool highlights = true;   // false for shadowless ("fill") lights, as in POV-Ray
+    glm::vec3 L{0.0f};       // unit vector towards the light
+    float distance = 0.0f;   // to the light along L (+inf for directional lights)
+    glm::vec3 Il{0.0f};      // light colour reaching the point
+    bool highlights = true;  // false for shadowless ("fill") lights, as in POV-Ray
 };
 
 /// One additive term of the illumination model (ambient, Lambert, Phong...).
 class ShadingTerm {
-public:
+  public:
     virtual ~ShadingTerm() = default;
     /// Light-independent part, e.g. ka * Ia * C.
     virtual glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const {
@@ -39,7 +39,7 @@ public:
 
 /// A light source, bound to its parameters.
 class Light {
-public:
+  public:
     virtual ~Light() = default;
     /// Direction, distance and colour of the light reaching P, before shadowing. Returns false
     /// when no light can reach P at all (so no shadow ray is needed).

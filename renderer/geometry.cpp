@@ -12,7 +12,7 @@ namespace specula {
 namespace {
 
 // Outward normals of a box's faces in the order the triangles are built below.
-const glm::vec3 kBoxFaceNormals[6] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+const glm::vec3 kBoxFaceNormals[6] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
                                       {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
 // Corner indices (bit 0: x max, bit 1: y max, bit 2: z max), two triangles per face.
 const unsigned kBoxTris[12][3] = {{0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}, {0, 1, 5}, {0, 5, 4},
@@ -64,12 +64,14 @@ Geometry::Geometry(const Scene& scene) {
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), box_verts.size()));
         for (std::size_t k = 0; k < box_verts.size(); ++k)
-            for (int a = 0; a < 3; ++a) v[3 * k + a] = box_verts[k][a];
+            for (int a = 0; a < 3; ++a)
+                v[3 * k + a] = box_verts[k][a];
         auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12 * nbox));
         for (std::size_t b = 0; b < nbox; ++b)
             for (int t = 0; t < 12; ++t)
-                for (int c = 0; c < 3; ++c) idx[3 * (12 * b + t) + c] = unsigned(8 * b) + kBoxTris[t][c];
+                for (int c = 0; c < 3; ++c)
+                    idx[3 * (12 * b + t) + c] = unsigned(8 * b) + kBoxTris[t][c];
         rtcCommitGeometry(g);
         m_box_geom = rtcAttachGeometry(m_scene, g);
         rtcReleaseGeometry(g);

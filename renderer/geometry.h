@@ -26,7 +26,7 @@ inline constexpr float kMinHitDistance = 1e-4f;
 inline constexpr float kShadowTolerance = 1e-3f;
 
 class Geometry {
-public:
+  public:
     explicit Geometry(const Scene& scene);
     ~Geometry();
     Geometry(const Geometry&) = delete;
@@ -37,7 +37,7 @@ public:
     /// Any hit in (tmin, tmax).
     bool occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
 
-private:
+  private:
     struct PlaneF {
         glm::vec3 n;
         float offset;

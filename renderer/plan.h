@@ -14,10 +14,10 @@
 namespace specula {
 
 struct RenderPlan {
-    Need needs = Need::None;   // union over the scene's terms and lights
-    bool ambient = true;       // evaluate ambient terms
-    bool direct = true;        // loop over lights
-    bool shadows = true;       // trace shadow rays (some light casts shadows)
+    Need needs = Need::None;  // union over the scene's terms and lights
+    bool ambient = true;      // evaluate ambient terms
+    bool direct = true;       // loop over lights
+    bool shadows = true;      // trace shadow rays (some light casts shadows)
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

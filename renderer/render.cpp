@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/render.h"
 
-#include <xmmintrin.h>
 #include <pmmintrin.h>
+#include <xmmintrin.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
 #include <tbb/blocked_range2d.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "materials/camera.h"
 #include "materials/error.h"
@@ -53,7 +53,8 @@ Compiled compile(const Scene& scene, const Registry& reg) {
         if (!p) throw InputError(scene.source + ": unknown light plugin '" + l.type + "'");
         c.lights.push_back(p->create(l.params));
     }
-    for (const ObjectDesc& o : scene.objects) c.object_material.push_back(o.material);
+    for (const ObjectDesc& o : scene.objects)
+        c.object_material.push_back(o.material);
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
     return c;
@@ -72,8 +73,8 @@ struct Counters {
     std::uint64_t camera = 0, shadow = 0;
 };
 
-glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan,
-                const glm::vec3& o, const glm::vec3& d, Counters& n) {
+glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan, const glm::vec3& o,
+                const glm::vec3& d, Counters& n) {
     ++n.camera;
     Hit hit;
     if (!geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit))
@@ -88,7 +89,8 @@ glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan,
 
     glm::vec3 result(0.0f);
     if (plan.ambient)
-        for (const auto& t : m.terms) result += t->ambient(sp, c.ambient_light);
+        for (const auto& t : m.terms)
+            result += t->ambient(sp, c.ambient_light);
     if (!plan.direct) return result;
     for (const auto& light : c.lights) {
         LightSample ls;
@@ -101,7 +103,8 @@ glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan,
             if (geo.occluded(sp.P, ls.L, kShadowTolerance, ls.distance - kShadowTolerance))
                 continue;
         }
-        for (const auto& t : m.terms) result += t->direct(sp, ls);
+        for (const auto& t : m.terms)
+            result += t->direct(sp, ls);
     }
     return result;
 }
@@ -121,7 +124,8 @@ glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
 Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
              const Registry& reg) {
     if (opts.spp < 1 || opts.spp > 65536)
-        throw InputError("--spp: expected an integer in [1, 65536], got " + std::to_string(opts.spp));
+        throw InputError("--spp: expected an integer in [1, 65536], got " +
+                         std::to_string(opts.spp));
     if (opts.threads < 0 || opts.threads > 1024)
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
@@ -133,7 +137,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const glm::vec3 origin(cam.origin);
 
     Image img(scene.width, scene.height);
-    const int tiles_x = (scene.width + kTile - 1) / kTile, tiles_y = (scene.height + kTile - 1) / kTile;
+    const int tiles_x = (scene.width + kTile - 1) / kTile,
+              tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<int> tiles_done{0};
     std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
 
@@ -172,7 +177,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         tbb::parallel_for(range, body);
     }
     if (stats) {
-        stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        stats->seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         stats->camera_rays = camera_rays;
         stats->shadow_rays = shadow_rays;
         stats->plan = plan;

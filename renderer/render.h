@@ -16,8 +16,8 @@
 namespace specula {
 
 struct RenderOptions {
-    int spp = 1;           // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
-    int threads = 0;       // 0 = all cores
+    int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
+    int threads = 0;  // 0 = all cores
     bool specialize = true;  // false: run every stage whatever the scene needs
     /// Called now and then from worker threads with (tiles done, tiles total).
     std::function<void(int, int)> progress;

@@ -18,7 +18,7 @@ using json = nlohmann::json;
 
 // Walks one JSON document, carrying the file name and the JSON pointer for messages.
 class Reader {
-public:
+  public:
     explicit Reader(std::string source) : m_src(std::move(source)) {}
 
     [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
@@ -40,10 +40,12 @@ public:
                    std::initializer_list<const char*> allowed) const {
         for (const auto& [k, v] : j.items()) {
             bool ok = false;
-            for (const char* a : allowed) ok = ok || k == a;
+            for (const char* a : allowed)
+                ok = ok || k == a;
             if (!ok) {
                 std::string list;
-                for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+                for (const char* a : allowed)
+                    list += (list.empty() ? "" : ", ") + std::string(a);
                 fail(ptr + "/" + k, "unknown key (expected one of: " + list + ")");
             }
         }
@@ -58,8 +60,8 @@ public:
 
     int integer(const json& j, const std::string& ptr, int lo, int hi) const {
         if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
-            fail(ptr, "expected an integer in [" + std::to_string(lo) + ", " +
-                          std::to_string(hi) + "], got " + shown(j));
+            fail(ptr, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                          "], got " + shown(j));
         return j.get<int>();
     }
 
@@ -86,7 +88,8 @@ public:
         std::map<std::string, ParamValue> out;
         for (const auto& [k, v] : j.items()) {
             bool skipped = false;
-            for (const char* s : skip) skipped = skipped || k == s;
+            for (const char* s : skip)
+                skipped = skipped || k == s;
             if (skipped) continue;
             const std::string at = ptr + "/" + k;
             const ParamSpec* spec = schema.find(k);
@@ -109,11 +112,10 @@ public:
                     break;
                 case ParamType::Color:
                 case ParamType::Vector:
-                    if (!v.is_array() || v.size() != 3 || !v[0].is_number() ||
-                        !v[1].is_number() || !v[2].is_number())
+                    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+                        !v[2].is_number())
                         fail(at, "expected " + spec->expectation() + ", got " + shown(v));
-                    out[k] = glm::dvec3(v[0].get<double>(), v[1].get<double>(),
-                                        v[2].get<double>());
+                    out[k] = glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
                     break;
             }
         }
@@ -122,7 +124,7 @@ public:
 
     const std::string& source() const { return m_src; }
 
-private:
+  private:
     std::string m_src;
 };
 
@@ -158,8 +160,8 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             r.fail(at, "unknown key: expected \"color\" or a term plugin (" +
                            reg.names(PluginKind::Term) + ")");
         r.object(v, at);
-        m.terms.push_back(resolve_term(reg, k, r.params(v, at, p->info().schema, {}),
-                                       r.source() + ": " + at));
+        m.terms.push_back(
+            resolve_term(reg, k, r.params(v, at, p->info().schema, {}), r.source() + ": " + at));
     }
     return m;
 }
@@ -171,7 +173,8 @@ Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const s
         if (j.contains("center")) s.center = r.vec3(j["center"], ptr + "/center");
         if (!j.contains("radius")) r.fail(ptr, "missing key \"radius\"");
         s.radius = r.number(j["radius"], ptr + "/radius");
-        if (!(s.radius > 0)) r.fail(ptr + "/radius", "expected a number > 0, got " + Reader::shown(j["radius"]));
+        if (!(s.radius > 0))
+            r.fail(ptr + "/radius", "expected a number > 0, got " + Reader::shown(j["radius"]));
         return s;
     }
     if (type == "plane") {
@@ -187,7 +190,8 @@ Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const s
     }
     if (type == "box") {
         r.only_keys(j, ptr, {"type", "material", "min", "max"});
-        if (!j.contains("min") || !j.contains("max")) r.fail(ptr, "a box needs \"min\" and \"max\"");
+        if (!j.contains("min") || !j.contains("max"))
+            r.fail(ptr, "a box needs \"min\" and \"max\"");
         Box b{r.vec3(j["min"], ptr + "/min"), r.vec3(j["max"], ptr + "/max")};
         for (int a = 0; a < 3; ++a)
             if (!(b.min[a] < b.max[a])) r.fail(ptr + "/max", "expected max > min on every axis");
@@ -198,8 +202,9 @@ Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const s
 
 Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
-    r.only_keys(root, "", {"description", "image", "camera", "ambient_light", "background",
-                           "lights", "materials", "objects"});
+    r.only_keys(root, "",
+                {"description", "image", "camera", "ambient_light", "background", "lights",
+                 "materials", "objects"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
@@ -210,7 +215,8 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
         if (im.contains("height")) s.height = r.integer(im["height"], "/image/height", 1, 16384);
     }
     if (root.contains("camera")) s.camera = read_camera(r, root["camera"]);
-    if (root.contains("ambient_light")) s.ambient_light = r.vec3(root["ambient_light"], "/ambient_light");
+    if (root.contains("ambient_light"))
+        s.ambient_light = r.vec3(root["ambient_light"], "/ambient_light");
     if (root.contains("background")) s.background = r.vec3(root["background"], "/background");
 
     if (root.contains("materials")) {
@@ -218,8 +224,9 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
         for (const auto& [name, m] : mats.items()) {
             const std::string ptr = "/materials/" + name;
             if (!is_valid_name(name))
-                r.fail(ptr, "invalid material name: expected 1-64 characters of [A-Za-z0-9_-] "
-                            "starting with a letter or '_'");
+                r.fail(ptr,
+                       "invalid material name: expected 1-64 characters of [A-Za-z0-9_-] "
+                       "starting with a letter or '_'");
             s.materials.push_back(read_material(r, reg, name, m, ptr));
         }
     }
@@ -233,10 +240,10 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
             const std::string type = r.string(l["type"], ptr + "/type");
             const LightPlugin* p = reg.find_light(type);
             if (!p)
-                r.fail(ptr + "/type", "unknown light plugin \"" + type + "\" (known: " +
-                                          reg.names(PluginKind::Light) + ")");
-            s.lights.push_back(resolve_light(reg, type, r.params(l, ptr, p->info().schema, {"type"}),
-                                             r.source() + ": " + ptr));
+                r.fail(ptr + "/type", "unknown light plugin \"" + type +
+                                          "\" (known: " + reg.names(PluginKind::Light) + ")");
+            s.lights.push_back(resolve_light(
+                reg, type, r.params(l, ptr, p->info().schema, {"type"}), r.source() + ": " + ptr));
         }
     }
     if (root.contains("objects")) {
@@ -251,8 +258,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
             od.shape = read_shape(r, o, ptr, r.string(o["type"], ptr + "/type"));
             const std::string mat = r.string(o["material"], ptr + "/material");
             od.material = s.find_material(mat);
-            if (od.material < 0)
-                r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
+            if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
             s.objects.push_back(od);
         }
     }
@@ -285,6 +291,11 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
         // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
         if (auto p = what.find(": "); p != std::string::npos) what = what.substr(p + 2);
         throw InputError(source + ": " + line_col(text, e.byte) + ": malformed JSON: " + what);
+    } catch (const json::exception& e) {
+        // e.g. out_of_range.406 "number overflow parsing '1e999'": no position is reported.
+        std::string what = e.what();
+        if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+        throw InputError(source + ": malformed JSON: " + what);
     }
     return read_scene(Reader(source), reg, root);
 }

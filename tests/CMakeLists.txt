@@ -1,5 +1,22 @@
 # SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/CMakeLists.txt)
-  add_subdirectory(validation)
+add_subdirectory(validation)
+include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
+add_subdirectory(cli)
+add_subdirectory(integration)
+
+# One house style (.clang-format), checked like any other test.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE SPECULA_FORMATTED CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/materials/*.h ${PROJECT_SOURCE_DIR}/materials/*.cpp
+    ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
+    ${PROJECT_SOURCE_DIR}/sceneio/*.h ${PROJECT_SOURCE_DIR}/sceneio/*.cpp
+    ${PROJECT_SOURCE_DIR}/translator/*.h ${PROJECT_SOURCE_DIR}/translator/*.cpp
+    ${PROJECT_SOURCE_DIR}/validation/*.h ${PROJECT_SOURCE_DIR}/validation/*.cpp
+    ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
+    ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
+    ${PROJECT_SOURCE_DIR}/include/*.h
+    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SPECULA_FORMATTED})
 endif()

@@ -7,11 +7,17 @@
 
 namespace specula {
 
-glm::dvec3 to_pov(const glm::dvec3& v) { return {v.x, v.y, -v.z}; }
+glm::dvec3 to_pov(const glm::dvec3& v) {
+    return {v.x, v.y, -v.z};
+}
 
-double phong_size_from_ns(double ns) { return ns; }
+double phong_size_from_ns(double ns) {
+    return ns;
+}
 
-double roughness_from_blinn_ns(double ns) { return 1.0 / ns; }
+double roughness_from_blinn_ns(double ns) {
+    return 1.0 / ns;
+}
 
 Bounds finite_bounds(const Scene& scene) {
     glm::dvec3 lo = scene.camera.location, hi = scene.camera.location;

@@ -13,9 +13,15 @@ std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
         const ParamValue& v = params.value(spec.name);
         switch (spec.type) {
             case ParamType::Number:
-            case ParamType::Integer: args[spec.name] = sdl_number(std::get<double>(v)); break;
-            case ParamType::Bool: args[spec.name] = std::get<bool>(v) ? "true" : "false"; break;
-            case ParamType::Color: args[spec.name] = sdl_vector(std::get<glm::dvec3>(v)); break;
+            case ParamType::Integer:
+                args[spec.name] = sdl_number(std::get<double>(v));
+                break;
+            case ParamType::Bool:
+                args[spec.name] = std::get<bool>(v) ? "true" : "false";
+                break;
+            case ParamType::Color:
+                args[spec.name] = sdl_vector(std::get<glm::dvec3>(v));
+                break;
             case ParamType::Vector:
                 args[spec.name] = sdl_vector(to_pov(std::get<glm::dvec3>(v)));
                 break;

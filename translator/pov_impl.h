@@ -24,7 +24,7 @@ struct PovContext {
 };
 
 class PovImpl final : public TargetImpl {
-public:
+  public:
     using Derive = std::function<void(const ParamSet&, const PovContext&, TemplateArgs&)>;
 
     /// `name` labels errors; `text` is the template. Every parameter becomes an argument of
@@ -35,7 +35,7 @@ public:
 
     std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx) const;
 
-private:
+  private:
     std::string m_name, m_text;
     Derive m_derive;
 };

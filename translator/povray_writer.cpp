@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/povray_writer.h"
 
+#include <map>
 #include <set>
 
 #include "materials/error.h"
@@ -47,6 +48,7 @@ std::string material_sdl(const MaterialDesc& m, const std::string& id, const Reg
                          const PovContext& ctx) {
     std::string terms;
     std::set<std::string> seen;
+    std::map<std::string, std::string> keyword_owner;  // finish keyword -> term that set it
     for (const PluginUse& t : m.terms) {
         const TermPlugin* plugin = reg.find_term(t.type);
         const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
@@ -57,7 +59,19 @@ std::string material_sdl(const MaterialDesc& m, const std::string& id, const Reg
         if (!seen.insert(t.type).second)
             throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
                              "' appears twice; a POV-Ray finish can express it only once");
-        terms += "\n" + impl->emit(plugin->info(), t.params, ctx);
+        const std::string text = impl->emit(plugin->info(), t.params, ctx);
+        // POV-Ray keeps the last value of a repeated finish keyword, so two terms writing the
+        // same keyword (lambert's and an external term's `diffuse`) would silently lose one.
+        for (const std::string& kw : sdl_keywords(text)) {
+            auto [it, fresh] = keyword_owner.emplace(kw, t.type);
+            if (!fresh)
+                throw InputError(ctx.scene.source + ": material '" + m.name + "': terms '" +
+                                 it->second + "' and '" + t.type +
+                                 "' both set the POV-Ray "
+                                 "finish keyword '" +
+                                 kw + "'; POV-Ray cannot express both");
+        }
+        terms += "\n" + text;
     }
     return render_template(builtin_template("material.pov"),
                            {{"id", id}, {"color", sdl_vector(m.color)}, {"terms", terms}},
@@ -87,7 +101,8 @@ std::string object_sdl(const ObjectDesc& o, const std::string& material_id) {
 
 std::string joined(const std::vector<std::string>& parts) {
     std::string s;
-    for (const std::string& p : parts) s += (s.empty() ? "" : "\n") + p;
+    for (const std::string& p : parts)
+        s += (s.empty() ? "" : "\n") + p;
     return s;
 }
 
@@ -103,7 +118,8 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
         const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Light, l.type) : nullptr;
         if (!impl)
             throw InputError(scene.source + ": /lights/" + std::to_string(i) + ": light '" +
-                             l.type + "' has no POV-Ray equivalent, so this scene cannot be "
+                             l.type +
+                             "' has no POV-Ray equivalent, so this scene cannot be "
                              "exported");
         lights.push_back(impl->emit(plugin->info(), l.params, ctx));
     }
@@ -111,13 +127,15 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
     std::vector<std::string> materials, objects;
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
-    for (const ObjectDesc& o : scene.objects) objects.push_back(object_sdl(o, ids[o.material]));
+    for (const ObjectDesc& o : scene.objects)
+        objects.push_back(object_sdl(o, ids[o.material]));
 
-    const std::string header =
-        "// Exported by Specula " SPECULA_VERSION " from " + sdl_comment_text(scene.source) +
-        "\n// Render: povray +I<this file> +W" + std::to_string(scene.width) + " +H" +
-        std::to_string(scene.height) + " +FE -D\n// Coordinates: Specula's right-handed "
-        "frame with z mirrored (POV-Ray is left-handed).";
+    const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +
+                               sdl_comment_text(scene.source) +
+                               "\n// Render: povray +I<this file> +W" +
+                               std::to_string(scene.width) + " +H" + std::to_string(scene.height) +
+                               " +FE -D\n// Coordinates: Specula's right-handed "
+                               "frame with z mirrored (POV-Ray is left-handed).";
     return render_template(builtin_template("scene.pov"),
                            {{"header", header},
                             {"ambient_light", sdl_vector(scene.ambient_light)},

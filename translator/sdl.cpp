@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/sdl.h"
 
+#include <algorithm>
+
 #include "materials/error.h"
 #include "materials/format.h"
 
 namespace specula {
 
-std::string sdl_number(double v) { return format_number(v); }
+std::string sdl_number(double v) {
+    return format_number(v);
+}
 
 std::string sdl_vector(const glm::dvec3& v) {
     return "<" + sdl_number(v.x) + ", " + sdl_number(v.y) + ", " + sdl_number(v.z) + ">";
@@ -16,8 +20,9 @@ std::string sdl_string(const std::string& s, const std::string& what) {
     std::string out = "\"";
     for (unsigned char c : s) {
         if (c < 0x20 || c > 0x7e)
-            throw InputError(what + ": cannot be written to POV-Ray: only printable ASCII is "
-                                    "allowed in SDL strings");
+            throw InputError(what +
+                             ": cannot be written to POV-Ray: only printable ASCII is "
+                             "allowed in SDL strings");
         if (c == '"' || c == '\\') out += '\\';
         out += char(c);
     }
@@ -35,7 +40,36 @@ std::string sdl_identifier(const std::string& prefix, const std::string& name) {
 
 std::string sdl_comment_text(const std::string& s) {
     std::string out;
-    for (unsigned char c : s) out += (c < 0x20 || c == 0x7f) ? '?' : char(c);
+    for (unsigned char c : s)
+        out += (c < 0x20 || c == 0x7f) ? '?' : char(c);
+    return out;
+}
+
+std::vector<std::string> sdl_keywords(const std::string& text) {
+    std::vector<std::string> out;
+    auto ident_start = [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+    };
+    auto ident_char = [&](char c) { return ident_start(c) || (c >= '0' && c <= '9'); };
+    for (std::size_t i = 0; i < text.size();) {
+        if (text.compare(i, 2, "//") == 0) {  // a comment runs to the end of the line
+            i = text.find('\n', i);
+            if (i == std::string::npos) break;
+            continue;
+        }
+        const bool after_digit =
+            i > 0 && ((text[i - 1] >= '0' && text[i - 1] <= '9') || text[i - 1] == '.');
+        if (ident_start(text[i]) && !after_digit) {  // "1e-07" is a number, not "e"
+            std::size_t j = i;
+            while (j < text.size() && ident_char(text[j]))
+                ++j;
+            std::string w = text.substr(i, j - i);
+            if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+            i = j;
+        } else {
+            ++i;
+        }
+    }
     return out;
 }
 

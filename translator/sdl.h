@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -22,5 +23,9 @@ std::string sdl_string(const std::string& s, const std::string& what);
 std::string sdl_identifier(const std::string& prefix, const std::string& name);
 /// Text safe inside a // comment: control characters become '?', so it cannot end the line.
 std::string sdl_comment_text(const std::string& s);
+
+/// The SDL keywords (identifiers) in a fragment, in order, without repeats: "phong 0.5
+/// phong_size 40" gives {"phong", "phong_size"}. Numbers, punctuation and comments are skipped.
+std::vector<std::string> sdl_keywords(const std::string& fragment);
 
 }  // namespace specula

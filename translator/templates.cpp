@@ -23,7 +23,8 @@ std::string render_template(const std::string& text, const TemplateArgs& args,
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);)
         if (line.rfind("//!", 0) != 0) body += line + "\n";
-    while (!body.empty() && body.back() == '\n') body.pop_back();
+    while (!body.empty() && body.back() == '\n')
+        body.pop_back();
 
     std::string out;
     std::set<std::string> used;

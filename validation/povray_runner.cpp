@@ -140,6 +140,56 @@ std::string status_text(const detail::ProcessResult& pr, double timeout_s) {
     return "exit code " + std::to_string(pr.exit_code);
 }
 
+// " Last lines of <log>: ..." for error paragraphs.
+std::string log_excerpt(const std::string& log, const std::string& log_path) {
+    const std::string tail = log_tail(log);
+    return tail.empty() ? " The log is empty." : " Last lines of " + log_path + ":" + tail;
+}
+
+// Why a finished run failed, as a paragraph; "" when it exited with code 0.
+std::string diagnose(const detail::ProcessResult& pr, const std::string& status,
+                     const std::string& where, const std::string& excerpt) {
+    if (!pr.started) return "POV-Ray could not be started: " + pr.start_error + "." + where;
+    if (!pr.timed_out && pr.signal == 0 && pr.exit_code == 0) return "";
+    return "POV-Ray failed: " + status + "." + where + excerpt;
+}
+
+// Reads render.exr into res.image; returns why it is unusable, "" when it is fine.
+std::string load_output(PovrayResult& res, int width, int height, const std::string& where,
+                        const std::string& excerpt) {
+    std::error_code ec;
+    if (!fs::exists(res.image_path, ec))
+        return "POV-Ray exited with code 0 but wrote no " + std::string(kImage) + "." + where +
+               excerpt;
+    try {
+        Image img = read_image(res.image_path);
+        if (img.width != width || img.height != height)
+            return "POV-Ray wrote a " + std::to_string(img.width) + "x" +
+                   std::to_string(img.height) + " image, expected " + std::to_string(width) + "x" +
+                   std::to_string(height) + "." + where;
+        res.image = std::move(img);
+        return "";
+    } catch (const std::exception& e) {
+        return std::string("Cannot read POV-Ray's output: ") + e.what() + "." + where;
+    }
+}
+
+// The povray.cmd text: enough to rerun the render by hand.
+std::string run_record(const PovrayResult& res, const std::string& dir, const std::string& status) {
+    std::ostringstream cmd;
+    cmd << "# POV-Ray run recorded by Specula\n"
+        << "cwd: " << dir << "\n"
+        << "command: " << res.command_line << "\n"
+        << "environment:";
+    for (const auto& e : child_env(dir))
+        cmd << " " << detail::shell_quote(e);
+    cmd << "\n"
+        << "version: " << (res.version.empty() ? "unknown" : res.version) << "\n"
+        << "status: " << status << "\n"
+        << "wall_s: " << res.wall_s << "\n";
+    return cmd.str();
+}
+
 }  // namespace
 
 PovrayRunner::PovrayRunner(PovrayOptions opts)
@@ -193,6 +243,7 @@ PovrayResult PovrayRunner::render(const std::string& pov_text, int width, int he
                                   const std::string& workdir) const {
     if (width < 1 || height < 1)
         throw std::invalid_argument("PovrayRunner::render: width and height must be >= 1");
+    if (workdir.empty()) throw std::invalid_argument("PovrayRunner::render: empty workdir");
     PovrayResult res;
     std::error_code ec;
     const fs::path dir = fs::absolute(workdir, ec).lexically_normal();
@@ -222,10 +273,9 @@ PovrayResult PovrayRunner::render(const std::string& pov_text, int width, int he
         return res;
     }
 
-    std::string status;
+    std::string status = "not found";
     if (binary_.empty()) {
         res.error = not_found_;
-        status = "not found";
     } else {
         detail::ProcessSpec spec;
         spec.binary = binary_;
@@ -240,44 +290,13 @@ PovrayResult PovrayRunner::render(const std::string& pov_text, int width, int he
         status = status_text(pr, opts_.timeout_s);
         const std::string log = read_file(res.log_path);
         res.trace_s = parse_trace_seconds(log);
-        const std::string tail = log_tail(log).empty()
-                                     ? " The log is empty."
-                                     : " Last lines of " + res.log_path + ":" + log_tail(log);
-        if (!pr.started) {
-            res.error = "POV-Ray could not be started: " + pr.start_error + "." + where;
-        } else if (pr.timed_out || pr.signal != 0 || pr.exit_code != 0) {
-            res.error = "POV-Ray failed: " + status + "." + where + tail;
-        } else if (!fs::exists(res.image_path, ec)) {
-            res.error = "POV-Ray exited with code 0 but wrote no " + std::string(kImage) + "." +
-                        where + tail;
-        } else {
-            try {
-                res.image = read_image(res.image_path);
-                if (res.image.width != width || res.image.height != height)
-                    res.error = "POV-Ray wrote a " + std::to_string(res.image.width) + "x" +
-                                std::to_string(res.image.height) + " image, expected " +
-                                std::to_string(width) + "x" + std::to_string(height) + "." + where;
-            } catch (const std::exception& e) {
-                res.error = std::string("Cannot read POV-Ray's output: ") + e.what() + "." + where;
-            }
-            res.ok = res.error.empty();
-            if (!res.ok) res.image = Image();
-        }
+        const std::string excerpt = log_excerpt(log, res.log_path);
+        res.error = diagnose(pr, status, where, excerpt);
+        if (res.error.empty()) res.error = load_output(res, width, height, where, excerpt);
+        res.ok = res.error.empty();
     }
-
-    std::ostringstream cmd;
-    cmd << "# POV-Ray run recorded by Specula\n"
-        << "cwd: " << dir.string() << "\n"
-        << "command: " << res.command_line << "\n"
-        << "environment:";
-    for (const auto& e : child_env(dir.string()))
-        cmd << " " << detail::shell_quote(e);
-    cmd << "\n"
-        << "version: " << (res.version.empty() ? "unknown" : res.version) << "\n"
-        << "status: " << status << "\n"
-        << "wall_s: " << res.wall_s << "\n";
     try {
-        write_text(dir / kCmd, cmd.str());
+        write_text(dir / kCmd, run_record(res, dir.string(), status));
     } catch (const std::exception&) {
         // The record is a convenience; the result already says everything.
     }

@@ -59,7 +59,7 @@ class PovrayRunner {
     /// (Debian's 3.7.0.10 does not; POVRAY.md 13.3). Stale outputs are removed first.
     /// Never throws for POV-Ray or file-system problems (missing binary, exit status, signal,
     /// timeout, missing or unreadable output): returns ok=false with `error`.
-    /// Throws std::invalid_argument if width or height < 1.
+    /// Throws std::invalid_argument if width or height < 1 or workdir is empty.
     PovrayResult render(const std::string& pov_text, int width, int height,
                         const std::string& workdir) const;
 

@@ -185,7 +185,8 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
       << "<title>Specula validation report</title>\n<style>" << kCss << "</style></head>\n<body>\n"
       << "<h1>Specula validation report</h1>\n<p class=\"summary\">" << cases.size()
-      << " cases: " << pass << " passed, " << fail << " failed, " << error << " errors.</p>\n"
+      << (cases.size() == 1 ? " case: " : " cases: ") << pass << " passed, " << fail << " failed, "
+      << error << " errors.</p>\n"
       << "<table class=\"meta\">";
     const std::pair<const char*, const std::string*> rows[] = {
         {"Specula", &meta.specula_version},

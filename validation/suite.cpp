@@ -79,20 +79,26 @@ CaseSpec read_case(const fs::path& dir) {
             if (!v.is_string()) bad(file, at, "expected a file name");
             c.scene_file = (dir / v.get<std::string>()).string();
         } else if (k == "spp") {
-            if (!v.is_number_integer() || v.get<int>() < 1) bad(file, at, "expected an integer >= 1");
+            if (!v.is_number_integer() || v.get<int>() < 1)
+                bad(file, at, "expected an integer >= 1");
             c.spp = v.get<int>();
         } else if (k == "reference") {
             if (!v.is_object() || !v.contains("file") || !v.contains("colorspace") ||
                 !v["file"].is_string() || !v["colorspace"].is_string() || v.size() != 2)
-                bad(file, at, "expected {\"file\": \"<name>.exr\", \"colorspace\": \"<OCIO space>\"}");
+                bad(file, at,
+                    "expected {\"file\": \"<name>.exr\", \"colorspace\": \"<OCIO space>\"}");
             c.reference_file = (dir / v["file"].get<std::string>()).string();
             c.reference_colorspace = v["colorspace"].get<std::string>();
         } else if (k == "thresholds") {
             if (!v.is_object()) bad(file, at, "expected an object");
             for (const auto& [tk, tv] : v.items()) {
-                if (tk == "native_vs_povray") c.vs_povray = read_thresholds(tv, file, at + "/" + tk);
-                else if (tk == "native_vs_reference") c.vs_reference = read_thresholds(tv, file, at + "/" + tk);
-                else bad(file, at + "/" + tk, "unknown key (expected native_vs_povray, native_vs_reference)");
+                if (tk == "native_vs_povray")
+                    c.vs_povray = read_thresholds(tv, file, at + "/" + tk);
+                else if (tk == "native_vs_reference")
+                    c.vs_reference = read_thresholds(tv, file, at + "/" + tk);
+                else
+                    bad(file, at + "/" + tk,
+                        "unknown key (expected native_vs_povray, native_vs_reference)");
             }
             if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
                 bad(file, at, "expected both native_vs_povray and native_vs_reference");
@@ -182,7 +188,8 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         if (ref.width != native.width || ref.height != native.height) {
             r.messages.push_back("reference is " + std::to_string(ref.width) + "x" +
                                  std::to_string(ref.height) + ", the render " +
-                                 std::to_string(native.width) + "x" + std::to_string(native.height));
+                                 std::to_string(native.width) + "x" +
+                                 std::to_string(native.height));
             cmp.present = false;
         } else {
             cmp.metrics = compare_images(native, ref, cm);
@@ -200,7 +207,8 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         pov.render(pov_text, scene.width, scene.height, (dir / "povray").string());
     r.povray_s = pr.wall_s;
     r.povray_trace_s = pr.trace_s;
-    if (!pr.log_path.empty()) r.povray_log = rel + "povray/" + fs::path(pr.log_path).filename().string();
+    if (!pr.log_path.empty())
+        r.povray_log = rel + "povray/" + fs::path(pr.log_path).filename().string();
     if (!pr.ok) return error(pr.error);
     r.image_povray = rel + "povray/" + fs::path(pr.image_path).filename().string();
     write_png8((dir / "povray.png").string(), cm.to_display(pr.image));
@@ -234,7 +242,8 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     };
     const bool ok_pov = judge(r.native_vs_povray, "native vs POV-Ray");
     const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
-    if (!r.native_vs_reference.present) return error(r.messages.empty() ? "no reference" : r.messages.back());
+    if (!r.native_vs_reference.present)
+        return error(r.messages.empty() ? "no reference" : r.messages.back());
     r.status = ok_pov && ok_ref ? "pass" : "fail";
     return r;
 }
@@ -252,7 +261,8 @@ std::vector<CaseSpec> load_suite(const std::string& suite_dir) {
         throw InputError(suite_dir + ": not a directory (expected a validation suite)");
     std::vector<CaseSpec> cases;
     for (const auto& e : fs::directory_iterator(suite_dir))
-        if (e.is_directory() && fs::exists(e.path() / "case.json")) cases.push_back(read_case(e.path()));
+        if (e.is_directory() && fs::exists(e.path() / "case.json"))
+            cases.push_back(read_case(e.path()));
     std::sort(cases.begin(), cases.end(),
               [](const CaseSpec& a, const CaseSpec& b) { return a.name < b.name; });
     if (cases.empty()) throw InputError(suite_dir + ": no case folders (each needs a case.json)");
@@ -266,7 +276,8 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
             if (std::none_of(cases.begin(), cases.end(),
                              [&](const CaseSpec& c) { return c.name == want; })) {
                 std::string names;
-                for (const CaseSpec& c : cases) names += (names.empty() ? "" : ", ") + c.name;
+                for (const CaseSpec& c : cases)
+                    names += (names.empty() ? "" : ", ") + c.name;
                 throw InputError("--case: no case named '" + want + "' in " + opts.suite_dir +
                                  " (cases: " + names + ")");
             }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula plugins [--markdown]`: every registered plugin with its parameter schema; the
 // Markdown form is docs/plugins.md.
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 
 #include <CLI/CLI.hpp>
 
@@ -26,7 +26,8 @@ int run_plugins(const PluginsArgs& a) {
                 std::printf("\n## `%s` (%s)\n\n%s.\n\n%s\n\nNeeds: `%s`\n\n", p->name.c_str(),
                             to_string(kind), p->summary.c_str(), p->doc.c_str(),
                             describe(p->needs).c_str());
-                std::printf("| parameter | type | default | valid | doc |\n|---|---|---|---|---|\n");
+                std::printf(
+                    "| parameter | type | default | valid | doc |\n|---|---|---|---|---|\n");
                 for (const ParamSpec& s : p->schema.specs())
                     std::printf("| `%s` | %s | `%s` | %s | %s |\n", s.name.c_str(),
                                 to_string(s.type), describe(s.default_value).c_str(),

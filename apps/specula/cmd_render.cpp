@@ -7,6 +7,7 @@
 
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
+#include "apps/specula/resources.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -24,7 +25,8 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->required();
     c->add_option("--spp", a.spp, "Samples per pixel (1 = pixel centres, as POV-Ray)")
         ->check(CLI::Range(1, 65536));
-    c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")
+        ->check(CLI::Range(0, 1024));
     c->add_flag("--no-specialize", a.no_specialize,
                 "Run every render stage even if the scene does not need it");
     c->add_flag("--plan", a.show_plan, "Print the render plan (what runs, what is skipped)");
@@ -51,13 +53,14 @@ int run_render(const RenderArgs& a) {
     if (ext == ".exr") {
         write_exr(a.output, img, ExrPixel::Float, "lin_rec709");
     } else {
-        const ColorManager cm = ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG);
+        const ColorManager cm = ColorManager::from_environment(default_ocio_config());
         write_png8(a.output, cm.to_display(img));
     }
     if (a.show_plan)
-        for (const std::string& line : stats.plan.log) std::printf("%s\n", line.c_str());
-    std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n",
-                a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds,
+        for (const std::string& line : stats.plan.log)
+            std::printf("%s\n", line.c_str());
+    std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n", a.output.c_str(),
+                scene.width, scene.height, a.spp, stats.seconds,
                 (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
     return kExitOk;
 }

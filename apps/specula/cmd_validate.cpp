@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula validate`: the suite, native vs POV-Ray vs references, and the report.
 #include <cstdio>
+#include <cstdlib>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
+#include "apps/specula/resources.h"
 #include "validation/suite.h"
 
 namespace specula {
@@ -13,8 +15,9 @@ namespace specula {
 void add_validate_command(CLI::App& app, ValidateArgs& a) {
     CLI::App* c = app.add_subcommand(
         "validate", "Render each suite case natively and with POV-Ray, compare, write a report");
-    a.suite = SPECULA_DEFAULT_SUITE;
-    c->add_option("--suite", a.suite, "Suite folder (one sub-folder per case)")->capture_default_str();
+    a.suite = resource_path("suite", SPECULA_DEFAULT_SUITE);
+    c->add_option("--suite", a.suite, "Suite folder (one sub-folder per case)")
+        ->capture_default_str();
     c->add_option("--out", a.out, "Report folder")->capture_default_str();
     c->add_option("--case", a.cases, "Run only this case (repeatable)");
     c->add_flag("--update-references", a.update_references,
@@ -22,7 +25,8 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
     c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
         ->check(CLI::Range(0, 1024));
     c->add_option("--povray-timeout", a.timeout, "Seconds before a POV-Ray render is killed")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
 }
 
@@ -35,6 +39,7 @@ int run_validate(const ValidateArgs& a) {
     o.threads = a.threads;
     o.povray_timeout_s = a.timeout;
     o.povray_binary = a.povray;
+    o.ocio_config = std::getenv("OCIO") && *std::getenv("OCIO") ? "" : default_ocio_config();
     Progress progress("validate: cases");
     o.progress = [&](int done, int total, const std::string& name) {
         progress.update(done, total, name);
@@ -42,8 +47,8 @@ int run_validate(const ValidateArgs& a) {
     const ValidateResult res = run_validation(o);
     progress.finish();
 
-    std::printf("%-28s %-6s %11s %11s %11s %9s %9s\n", "case", "status", "mean_abs",
-                "frac>1/255", "vs_ref", "native_s", "povray_s");
+    std::printf("%-28s %-6s %11s %11s %11s %9s %9s\n", "case", "status", "mean_abs", "frac>1/255",
+                "vs_ref", "native_s", "povray_s");
     int pass = 0;
     for (const CaseReport& c : res.cases) {
         pass += c.status == "pass";

@@ -44,5 +44,4 @@ struct PluginsArgs {
 void add_plugins_command(CLI::App& app, PluginsArgs& a);
 int run_plugins(const PluginsArgs& a);
 
-
 }  // namespace specula

@@ -13,9 +13,10 @@
 namespace specula {
 
 class Progress {
-public:
+  public:
     explicit Progress(std::string label)
-        : m_label(std::move(label)), m_on(isatty(fileno(stderr)) != 0),
+        : m_label(std::move(label)),
+          m_on(isatty(fileno(stderr)) != 0),
           m_t0(std::chrono::steady_clock::now()) {}
     ~Progress() { finish(); }
 
@@ -43,7 +44,7 @@ public:
         m_drawn = false;
     }
 
-private:
+  private:
     std::string m_label;
     bool m_on;
     bool m_drawn = false;

@@ -18,18 +18,18 @@ namespace specula {
 namespace {
 
 class AmbientTerm final : public ShadingTerm {
-public:
+  public:
     explicit AmbientTerm(float ka) : m_ka(ka) {}
     glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
         return m_ka * Ia * sp.base;
     }
 
-private:
+  private:
     float m_ka;
 };
 
 class AmbientPlugin final : public TermPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
         static const PluginInfo i{PluginKind::Term,
                                   "ambient",
@@ -43,7 +43,7 @@ public:
         return std::make_unique<AmbientTerm>(float(p.number("ka")));
     }
 
-private:
+  private:
     static constexpr double kInf = std::numeric_limits<double>::infinity();
 };
 

@@ -23,7 +23,7 @@ namespace specula {
 namespace {
 
 class BlinnPhongTerm final : public ShadingTerm {
-public:
+  public:
     BlinnPhongTerm(float ks, float ns) : m_ks(ks), m_ns(ns) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         if (!ls.highlights) return glm::vec3(0.0f);
@@ -35,12 +35,12 @@ public:
         return c > 0.0f ? m_ks * std::pow(c, m_ns) * ls.Il : glm::vec3(0.0f);
     }
 
-private:
+  private:
     float m_ks, m_ns;
 };
 
 class BlinnPhongPlugin final : public TermPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
         static const double inf = std::numeric_limits<double>::infinity();
         static const PluginInfo i{

@@ -22,7 +22,7 @@ namespace specula {
 namespace {
 
 class DirectionalLight final : public Light {
-public:
+  public:
     DirectionalLight(glm::vec3 dir, glm::vec3 color, bool shadows)
         : m_L(-glm::normalize(dir)), m_color(color), m_shadows(shadows) {}
     bool illuminate(const glm::vec3&, LightSample& out) const override {
@@ -34,13 +34,13 @@ public:
     }
     bool casts_shadows() const override { return m_shadows; }
 
-private:
+  private:
     glm::vec3 m_L, m_color;
     bool m_shadows;
 };
 
 class DirectionalLightPlugin final : public LightPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
         static const PluginInfo i{
             PluginKind::Light,

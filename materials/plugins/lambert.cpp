@@ -19,28 +19,27 @@ namespace specula {
 namespace {
 
 class LambertTerm final : public ShadingTerm {
-public:
+  public:
     explicit LambertTerm(float kd) : m_kd(kd) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
         return nl > 0.0f ? m_kd * nl * sp.base * ls.Il : glm::vec3(0.0f);
     }
 
-private:
+  private:
     float m_kd;
 };
 
 class LambertPlugin final : public TermPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
-        static const PluginInfo i{
-            PluginKind::Term,
-            "lambert",
-            "Lambert diffuse: kd * Il * C * max(N.L, 0)",
-            "POV-Ray finish `diffuse kd` (brilliance 1).",
-            {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
-                    "diffuse coefficient")},
-            Need::DirectLight};
+        static const PluginInfo i{PluginKind::Term,
+                                  "lambert",
+                                  "Lambert diffuse: kd * Il * C * max(N.L, 0)",
+                                  "POV-Ray finish `diffuse kd` (brilliance 1).",
+                                  {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
+                                          "diffuse coefficient")},
+                                  Need::DirectLight};
         return i;
     }
     std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {

@@ -26,7 +26,7 @@ namespace specula {
 namespace {
 
 class PhongTerm final : public ShadingTerm {
-public:
+  public:
     PhongTerm(float ks, float ns) : m_ks(ks), m_ns(ns) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         if (!ls.highlights) return glm::vec3(0.0f);
@@ -36,12 +36,12 @@ public:
         return c > 0.0f ? m_ks * std::pow(c, m_ns) * ls.Il : glm::vec3(0.0f);
     }
 
-private:
+  private:
     float m_ks, m_ns;
 };
 
 class PhongPlugin final : public TermPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
         static const double inf = std::numeric_limits<double>::infinity();
         static const PluginInfo i{PluginKind::Term,

@@ -20,7 +20,7 @@ namespace specula {
 namespace {
 
 class PointLight final : public Light {
-public:
+  public:
     PointLight(glm::vec3 pos, glm::vec3 color, bool shadows)
         : m_pos(pos), m_color(color), m_shadows(shadows) {}
     bool illuminate(const glm::vec3& P, LightSample& out) const override {
@@ -35,13 +35,13 @@ public:
     }
     bool casts_shadows() const override { return m_shadows; }
 
-private:
+  private:
     glm::vec3 m_pos, m_color;
     bool m_shadows;
 };
 
 class PointLightPlugin final : public LightPlugin {
-public:
+  public:
     const PluginInfo& info() const override {
         static const PluginInfo i{
             PluginKind::Light,
@@ -55,8 +55,8 @@ public:
         return i;
     }
     std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<PointLight>(glm::vec3(p.vec("position")),
-                                            glm::vec3(p.vec("color")), p.flag("shadows"));
+        return std::make_unique<PointLight>(glm::vec3(p.vec("position")), glm::vec3(p.vec("color")),
+                                            p.flag("shadows"));
     }
 };
 

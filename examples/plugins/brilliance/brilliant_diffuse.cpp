@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * External plugin `brilliant_diffuse` (term), built as a shared library to show how plugins
+ * come from outside: put the .so on SPECULA_PLUGIN_PATH and scenes can use the term.
+ *
+ *   I = kd * Il * C * max(N.L, 0)^brilliance
+ *
+ * | parameter  | type   | default | range | doc                                      |
+ * |------------|--------|---------|-------|------------------------------------------|
+ * | kd         | number | 0.6     | >= 0  | diffuse coefficient                      |
+ * | brilliance | number | 1       | > 0   | exponent on N.L; 1 is Lambert            |
+ *
+ * POV-Ray: `diffuse kd brilliance b`, the same formula (POVRAY.md 2.2). The template is the
+ * file brilliant_diffuse.pov beside this one, embedded into the library at build time.
+ */
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <glm/geometric.hpp>
+
+#include "materials/plugin_api.h"
+#include "translator/pov_impl.h"
+
+namespace {
+
+using namespace specula;
+
+class BrilliantDiffuse final : public ShadingTerm {
+  public:
+    BrilliantDiffuse(float kd, float b) : m_kd(kd), m_b(b) {}
+    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
+        const float nl = glm::dot(sp.N, ls.L);
+        return nl > 0.0f ? m_kd * std::pow(nl, m_b) * sp.base * ls.Il : glm::vec3(0.0f);
+    }
+
+  private:
+    float m_kd, m_b;
+};
+
+class BrilliantDiffusePlugin final : public TermPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            PluginKind::Term,
+            "brilliant_diffuse",
+            "Diffuse with a brilliance exponent: kd * Il * C * max(N.L, 0)^brilliance",
+            "External example plugin; POV-Ray `diffuse kd brilliance b`.",
+            {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(), "diffuse coefficient"),
+             positive("brilliance", 1.0, "exponent on N.L; 1 is Lambert")},
+            Need::DirectLight};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<BrilliantDiffuse>(float(p.number("kd")),
+                                                  float(p.number("brilliance")));
+    }
+};
+
+}  // namespace
+
+namespace specula {
+const std::map<std::string, std::string>& brilliance_templates();  // generated
+}
+
+SPECULA_PLUGIN_LIBRARY()
+
+void specula_plugin_register(specula::Registry* registry) {
+    using namespace specula;
+    registry->add_term(std::make_shared<BrilliantDiffusePlugin>());
+    registry->add_target_impl(
+        kPovrayTarget, PluginKind::Term, "brilliant_diffuse",
+        std::make_shared<PovImpl>("brilliant_diffuse.pov",
+                                  brilliance_templates().at("brilliant_diffuse.pov")));
+}

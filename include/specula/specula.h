@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: Apache-2.0
+// The one header a user program includes: scene authoring, native rendering, POV-Ray export
+// and image files.
+#pragma once
+
+#include "materials/builder.h"
+#include "materials/image.h"
+#include "materials/scene.h"
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
+#include "validation/image_io.h"

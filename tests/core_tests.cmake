@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: Apache-2.0
+# specula_core_tests: unit tests of the scene model, the built-in plugins, the JSON loader,
+# the POV-Ray translator and the native renderer. Included from tests/CMakeLists.txt, so
+# CMAKE_CURRENT_SOURCE_DIR is tests/ and SPECULA_TEST_DIR locates the golden files.
+include(GoogleTest)
+add_executable(specula_core_tests
+  ${CMAKE_CURRENT_LIST_DIR}/materials/params_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/terms_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/camera_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/builder_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/sdl_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
+)
+target_link_libraries(specula_core_tests PRIVATE
+  GTest::gtest_main
+  specula_materials
+  specula_sceneio
+  specula_translator
+  specula_renderer
+  specula_warnings
+  nlohmann_json::nlohmann_json
+)
+target_compile_definitions(specula_core_tests PRIVATE SPECULA_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+gtest_discover_tests(specula_core_tests DISCOVERY_TIMEOUT 30)

@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: Apache-2.0
+add_executable(specula_integration_tests integration_test.cpp)
+target_link_libraries(specula_integration_tests PRIVATE GTest::gtest_main specula_validate specula_warnings)
+target_compile_definitions(specula_integration_tests PRIVATE
+  SPECULA_SUITE_DIR="${PROJECT_SOURCE_DIR}/validation/suite"
+  SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+  SPECULA_NOT_A_PLUGIN="$<TARGET_FILE:specula_materials>")
+add_dependencies(specula_integration_tests specula_brilliance)
+gtest_discover_tests(specula_integration_tests)
+
+# The bundled suite, end to end: both renderers, comparisons, report. Exit 0 = all pass.
+add_test(NAME validate_suite
+  COMMAND specula_cli validate --out ${CMAKE_BINARY_DIR}/validation-ctest)
+set_tests_properties(validate_suite PROPERTIES TIMEOUT 600)
+
+add_test(NAME example_author_scene
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:author_scene> -DOUT=${CMAKE_BINARY_DIR}/example-ctest
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
+
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+  -DWORK=${CMAKE_BINARY_DIR}/install-ctest -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900)

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: Apache-2.0
+// SceneBuilder and Material: the fluent API builds the scene it reads like, and rejects what
+// the JSON loader rejects.
+#include "materials/builder.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+
+namespace specula {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The message of the InputError that `f` throws; a test failure if it throws nothing.
+template <class F>
+std::string input_error(F f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "expected an InputError";
+    return "";
+}
+
+// A helper rather than designated initialisers: those warn (-Wmissing-field-initializers)
+// for the optional members left out.
+CameraDesc camera(const glm::dvec3& location, const glm::dvec3& look_at, double angle = 60) {
+    CameraDesc c;
+    c.location = location;
+    c.look_at = look_at;
+    c.angle = angle;
+    return c;
+}
+
+SceneBuilder basic() {
+    SceneBuilder b;
+    b.image(64, 48)
+        .camera(camera({0, 1, 5}, {0, 0, 0}, 45))
+        .material("red", Material::lambert().color({0.8, 0.1, 0.1}));
+    return b;
+}
+
+TEST(SceneBuilder, BuildsTheSceneItDescribes) {
+    const Scene s = SceneBuilder()
+                        .image(320, 240)
+                        .camera(camera({0, 1, 5}, {0, 0, 0}, 45))
+                        .ambient_light({0.5, 0.5, 0.5})
+                        .background({0.1, 0.2, 0.3})
+                        .point_light({5, 5, 5}, {1, 1, 1})
+                        .directional_light({0, -1, 0}, {0.5, 0.5, 0.5}, false)
+                        .material("red", Material::phong().color({0.8, 0.1, 0.1}).ks(0.25).ns(7))
+                        .material("grey", Material::blinn_phong().kd(0.3))
+                        .sphere({0, 0, 0}, 1, "red")
+                        .plane({0, 1, 0}, -1, "grey")
+                        .box({-1, -1, -1}, {1, 2, 3}, "red")
+                        .build();
+    EXPECT_EQ(s.source, "SceneBuilder");
+    EXPECT_EQ(s.width, 320);
+    EXPECT_EQ(s.height, 240);
+    EXPECT_EQ(s.camera.location, glm::dvec3(0, 1, 5));
+    EXPECT_EQ(s.camera.angle, 45);
+    EXPECT_EQ(s.ambient_light, glm::dvec3(0.5));
+    EXPECT_EQ(s.background, glm::dvec3(0.1, 0.2, 0.3));
+
+    ASSERT_EQ(s.lights.size(), 2u);
+    EXPECT_EQ(s.lights[0].type, "point");
+    EXPECT_EQ(s.lights[0].params.vec("position"), glm::dvec3(5, 5, 5));
+    EXPECT_TRUE(s.lights[0].params.flag("shadows"));
+    EXPECT_EQ(s.lights[1].type, "directional");
+    EXPECT_FALSE(s.lights[1].params.flag("shadows"));
+
+    ASSERT_EQ(s.materials.size(), 2u);
+    const MaterialDesc& red = s.materials[s.find_material("red")];
+    EXPECT_EQ(red.color, glm::dvec3(0.8, 0.1, 0.1));
+    ASSERT_EQ(red.terms.size(), 3u);  // phong() = ambient + lambert + phong, in that order
+    EXPECT_EQ(red.terms[0].type, "ambient");
+    EXPECT_EQ(red.terms[1].type, "lambert");
+    EXPECT_EQ(red.terms[2].type, "phong");
+    EXPECT_EQ(red.terms[2].params.number("ks"), 0.25);
+    EXPECT_EQ(red.terms[2].params.number("ns"), 7);
+    EXPECT_EQ(red.terms[0].params.number("ka"), 0.1);  // defaults are filled in
+    const MaterialDesc& grey = s.materials[s.find_material("grey")];
+    EXPECT_EQ(grey.terms[1].params.number("kd"), 0.3);
+    EXPECT_EQ(grey.terms[2].type, "blinn_phong");
+
+    ASSERT_EQ(s.objects.size(), 3u);
+    EXPECT_EQ(s.objects[0].material, s.find_material("red"));
+    EXPECT_EQ(s.objects[1].material, s.find_material("grey"));
+    EXPECT_EQ(std::get<Sphere>(s.objects[0].shape).radius, 1);
+    EXPECT_EQ(std::get<Box>(s.objects[2].shape).max, glm::dvec3(1, 2, 3));
+}
+
+TEST(SceneBuilder, OutOfRangeParameterNamesMaterialTermAndParameter) {
+    const std::string msg = input_error([] {
+        basic().material("shiny", Material::phong().ks(0.5).ns(-3)).build();
+    });
+    EXPECT_EQ(msg, "SceneBuilder: material 'shiny'/phong/ns: expected a number >= 0, got -3");
+}
+
+TEST(SceneBuilder, UnknownMaterialReference) {
+    const std::string msg = input_error([] { basic().sphere({0, 0, 0}, 1, "blue").build(); });
+    EXPECT_NE(msg.find("unknown material 'blue'"), std::string::npos) << msg;
+}
+
+TEST(SceneBuilder, MaterialDefinedTwice) {
+    const std::string msg = input_error([] { basic().material("red", Material::lambert()).build(); });
+    EXPECT_NE(msg.find("'red' defined twice"), std::string::npos) << msg;
+}
+
+TEST(SceneBuilder, InvalidMaterialName) {
+    const std::string msg =
+        input_error([] { basic().material("x\" } #include \"evil", Material::lambert()).build(); });
+    EXPECT_NE(msg.find("invalid name"), std::string::npos) << msg;
+}
+
+TEST(SceneBuilder, UnknownTermAndLight) {
+    EXPECT_NE(input_error([] {
+                  basic().material("m", Material::none().term("phnog")).build();
+              }).find("unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"),
+              std::string::npos);
+    EXPECT_NE(input_error([] { basic().light("spot", {}).build(); })
+                  .find("SceneBuilder: light 0/type: unknown light plugin 'spot'"),
+              std::string::npos);
+}
+
+TEST(SceneBuilder, LightParametersAreValidated) {
+    EXPECT_EQ(input_error([] { basic().point_light({0, 5, 0}, {1, -1, 1}).build(); }),
+              "SceneBuilder: light 0/color: expected an RGB colour [r, g, b] of finite numbers "
+              ">= 0, got [1, -1, 1]");
+    EXPECT_EQ(input_error([] { basic().directional_light({0, 0, 0}, {1, 1, 1}).build(); }),
+              "SceneBuilder: light 0/direction: expected a non-zero vector [x, y, z] of finite "
+              "numbers, got [0, 0, 0]");
+}
+
+TEST(SceneBuilder, PlaneNormalIsNormalised) {
+    const Scene s = basic().plane({0, 2, 0}, 4, "red").plane({3, 0, 4}, 10, "red").build();
+    const Plane& a = std::get<Plane>(s.objects[0].shape);
+    EXPECT_EQ(a.normal, glm::dvec3(0, 1, 0));
+    EXPECT_EQ(a.offset, 2);  // 2y = 4 is the plane y = 2: the offset scales with the normal
+    const Plane& b = std::get<Plane>(s.objects[1].shape);
+    EXPECT_NEAR(b.normal.x, 0.6, 1e-15);
+    EXPECT_NEAR(b.normal.z, 0.8, 1e-15);
+    EXPECT_NEAR(b.offset, 2, 1e-15);
+}
+
+TEST(SceneBuilder, GeometryAndImageAreChecked) {
+    EXPECT_NE(input_error([] { basic().sphere({0, 0, 0}, 0, "red").build(); }).find("radius > 0"),
+              std::string::npos);
+    EXPECT_NE(input_error([] { basic().plane({0, 0, 0}, 1, "red").build(); }).find("non-zero normal"),
+              std::string::npos);
+    EXPECT_NE(input_error([] { basic().box({0, 0, 0}, {1, 0, 1}, "red").build(); }).find("min < max"),
+              std::string::npos);
+    EXPECT_NE(input_error([] { basic().image(0, 10).build(); }).find("/image"), std::string::npos);
+    EXPECT_NE(input_error([] {
+                  basic().camera(camera({1, 1, 1}, {1, 1, 1})).build();
+              }).find("/camera/look_at"),
+              std::string::npos);
+}
+
+TEST(Material, SetNeedsExactlyOneTermDeclaringTheParameter) {
+    // No term of a Lambert material has a Phong exponent.
+    EXPECT_NE(input_error([] { Material::lambert().ns(10); }).find("'ns'"), std::string::npos);
+    // Two highlight terms both declare ks: set() cannot know which one is meant.
+    EXPECT_NE(input_error([] { Material::phong().term("blinn_phong").ks(0.3); }).find("several"),
+              std::string::npos);
+    // term() with explicit parameters is the way round that.
+    const Scene s = basic()
+                        .material("two", Material::none()
+                                             .term("phong", {{"ks", 0.3}})
+                                             .term("blinn_phong", {{"ks", 0.7}}))
+                        .build();
+    const MaterialDesc& m = s.materials[s.find_material("two")];
+    EXPECT_EQ(m.terms[0].params.number("ks"), 0.3);
+    EXPECT_EQ(m.terms[1].params.number("ks"), 0.7);
+}
+
+// The JSON loader rejects a negative or non-finite material colour (scene_json_test); the
+// builder promises the same checks, and NaN would otherwise reach the .pov text as "NaN".
+TEST(SceneBuilder, MaterialColourIsValidatedLikeJson) {
+    EXPECT_NE(input_error([] {
+                  basic().material("neg", Material::lambert().color({-0.5, 0, 0})).build();
+              }).find("neg"),
+              std::string::npos);
+    EXPECT_NE(input_error([] {
+                  basic().material("nan", Material::lambert().color({kNaN, 0, 0})).build();
+              }).find("nan"),
+              std::string::npos);
+}
+
+// ambient_light and background end up in the SDL as numbers; they must be finite.
+TEST(SceneBuilder, AmbientLightAndBackgroundMustBeFinite) {
+    EXPECT_NE(input_error([] { basic().ambient_light({kNaN, 1, 1}).build(); }).find("ambient_light"),
+              std::string::npos);
+    EXPECT_NE(input_error([] {
+                  basic().background({0, std::numeric_limits<double>::infinity(), 0}).build();
+              }).find("background"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace specula
