@@ -10,26 +10,14 @@
 namespace specula {
 namespace {
 
-// Lambert-only spheres under shadowless lights: the specialised plan needs no shadow rays.
-Scene lambert_scene(bool shadows) {
+// Spheres on a floor under two shadow-casting lights, with one material.
+Scene spheres(const Material& m, bool shadows) {
     SceneBuilder b;
     b.image(320, 240)
         .camera({.location = {0, 2, 9}, .look_at = {0, 0.5, 0}, .angle = 50})
         .point_light({4, 6, 5}, {1, 1, 1}, shadows)
         .point_light({-5, 4, 3}, {0.4, 0.4, 0.5}, shadows)
-        .material("m", Material::lambert().color({0.8, 0.6, 0.4}))
-        .plane({0, 1, 0}, 0, "m");
-    for (int i = 0; i < 5; ++i)
-        b.sphere({-4.0 + 2.0 * i, 0.8, 0}, 0.8, "m");
-    return b.build();
-}
-
-Scene phong_scene() {
-    SceneBuilder b;
-    b.image(320, 240)
-        .camera({.location = {0, 2, 9}, .look_at = {0, 0.5, 0}, .angle = 50})
-        .point_light({4, 6, 5}, {1, 1, 1})
-        .material("m", Material::phong().color({0.8, 0.6, 0.4}).ks(0.5).ns(40))
+        .material("m", m)
         .plane({0, 1, 0}, 0, "m");
     for (int i = 0; i < 5; ++i)
         b.sphere({-4.0 + 2.0 * i, 0.8, 0}, 0.8, "m");
@@ -48,19 +36,35 @@ void run(benchmark::State& state, const Scene& scene, bool specialize) {
                            benchmark::Counter::kIsRate);
 }
 
-void BM_LambertSpecialized(benchmark::State& s) {
-    run(s, lambert_scene(false), true);
+const Material kAmbient = Material::none().term("ambient").color({0.8, 0.6, 0.4});
+const Material kLambert = Material::lambert().color({0.8, 0.6, 0.4});
+const Material kPhong = Material::phong().color({0.8, 0.6, 0.4}).ks(0.5).ns(40);
+
+// Ambient-only materials need neither the light loop nor shadow rays: the specialised plan
+// skips both, the all-stages plan (the off switch) pays for them. Same image either way.
+void BM_AmbientSpecialized(benchmark::State& s) {
+    run(s, spheres(kAmbient, true), true);
 }
-void BM_LambertAllStages(benchmark::State& s) {
-    run(s, lambert_scene(false), false);
+void BM_AmbientAllStages(benchmark::State& s) {
+    run(s, spheres(kAmbient, true), false);
+}
+void BM_LambertShadowed(benchmark::State& s) {
+    run(s, spheres(kLambert, true), true);
+}
+void BM_LambertShadowless(benchmark::State& s) {
+    run(s, spheres(kLambert, false), true);
 }
 void BM_PhongShadowed(benchmark::State& s) {
-    run(s, phong_scene(), true);
+    run(s, spheres(kPhong, true), true);
 }
 
-BENCHMARK(BM_LambertSpecialized)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LambertAllStages)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_PhongShadowed)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+#define SPECULA_BENCH(fn) \
+    BENCHMARK(fn)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()
+SPECULA_BENCH(BM_AmbientSpecialized);
+SPECULA_BENCH(BM_AmbientAllStages);
+SPECULA_BENCH(BM_LambertShadowed);
+SPECULA_BENCH(BM_LambertShadowless);
+SPECULA_BENCH(BM_PhongShadowed);
 
 }  // namespace
 }  // namespace specula

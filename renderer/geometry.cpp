@@ -23,11 +23,21 @@ void check_device(RTCDevice dev, const char* what) {
         throw std::runtime_error(std::string("Embree error while ") + what);
 }
 
+// One Embree device for the process: creating one costs milliseconds (it sets up its own
+// thread pool), which would dominate small renders. Never released; the OS reclaims it.
+RTCDevice shared_device() {
+    static RTCDevice device = [] {
+        RTCDevice d = rtcNewDevice(nullptr);
+        if (!d) throw std::runtime_error("Embree: cannot create a device");
+        return d;
+    }();
+    return device;
+}
+
 }  // namespace
 
 Geometry::Geometry(const Scene& scene) {
-    m_device = rtcNewDevice(nullptr);
-    if (!m_device) throw std::runtime_error("Embree: cannot create a device");
+    m_device = shared_device();
     m_scene = rtcNewScene(m_device);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
 
@@ -82,7 +92,6 @@ Geometry::Geometry(const Scene& scene) {
 
 Geometry::~Geometry() {
     if (m_scene) rtcReleaseScene(m_scene);
-    if (m_device) rtcReleaseDevice(m_device);
 }
 
 bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax,

@@ -31,6 +31,8 @@ namespace {
 
 // The heat maps saturate at four 8-bit steps, so the threshold region stays readable.
 constexpr double kHeatmapFullScale = 4.0 / 255.0;
+// The colour space of POV-Ray's +FE output and of Specula's native render.
+constexpr const char* kPovrayOutputSpace = "lin_rec709";
 
 [[noreturn]] void bad(const std::string& file, const std::string& ptr, const std::string& what) {
     throw InputError(file + ": " + ptr + ": " + what);
@@ -158,7 +160,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     RenderStats stats;
     const Image native = render(scene, ro, &stats, reg);
     r.native_s = stats.seconds;
-    write_exr((dir / "native.exr").string(), native, ExrPixel::Float, "lin_rec709");
+    write_exr((dir / "native.exr").string(), native, ExrPixel::Float, kPovrayOutputSpace);
     write_png8((dir / "native.png").string(), cm.to_display(native));
     r.image_native = rel + "native.exr";
     r.preview_native = rel + "native.png";
@@ -211,7 +213,11 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         r.povray_log = rel + "povray/" + fs::path(pr.log_path).filename().string();
     if (!pr.ok) return error(pr.error);
     r.image_povray = rel + "povray/" + fs::path(pr.image_path).filename().string();
-    write_png8((dir / "povray.png").string(), cm.to_display(pr.image));
+    // With assumed_gamma 1.0 POV-Ray's EXR holds its raw, scene-linear values (POVRAY.md 13.1);
+    // the conversion is an identity today, and the place to change if the working space does.
+    Image pov_image = pr.image;
+    cm.to_scene_linear(pov_image, kPovrayOutputSpace);
+    write_png8((dir / "povray.png").string(), cm.to_display(pov_image));
     r.preview_povray = rel + "povray.png";
     {
         Comparison& cmp = r.native_vs_povray;
@@ -219,9 +225,9 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         cmp.thresholds = c.vs_povray;
         // POV-Ray writes half floats (POVRAY.md 0): compare like with like.
         const Image native_half = round_to_half(native);
-        cmp.metrics = compare_images(native_half, pr.image, cm);
+        cmp.metrics = compare_images(native_half, pov_image, cm);
         write_png8((dir / "heatmap.png").string(),
-                   heatmap(native_half, pr.image, kHeatmapFullScale));
+                   heatmap(native_half, pov_image, kHeatmapFullScale));
         cmp.heatmap = rel + "heatmap.png";
     }
 

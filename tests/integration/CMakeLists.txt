@@ -21,3 +21,7 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_BINARY_DIR}/install-ctest -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900)
+
+add_test(NAME plugins_doc_current
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:specula_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_current.cmake)

@@ -97,9 +97,8 @@ TEST(SceneBuilder, BuildsTheSceneItDescribes) {
 }
 
 TEST(SceneBuilder, OutOfRangeParameterNamesMaterialTermAndParameter) {
-    const std::string msg = input_error([] {
-        basic().material("shiny", Material::phong().ks(0.5).ns(-3)).build();
-    });
+    const std::string msg =
+        input_error([] { basic().material("shiny", Material::phong().ks(0.5).ns(-3)).build(); });
     EXPECT_EQ(msg, "SceneBuilder: material 'shiny'/phong/ns: expected a number >= 0, got -3");
 }
 
@@ -109,7 +108,8 @@ TEST(SceneBuilder, UnknownMaterialReference) {
 }
 
 TEST(SceneBuilder, MaterialDefinedTwice) {
-    const std::string msg = input_error([] { basic().material("red", Material::lambert()).build(); });
+    const std::string msg =
+        input_error([] { basic().material("red", Material::lambert()).build(); });
     EXPECT_NE(msg.find("'red' defined twice"), std::string::npos) << msg;
 }
 
@@ -124,16 +124,21 @@ TEST(SceneBuilder, UnknownTermAndLight) {
                   basic().material("m", Material::none().term("phnog")).build();
               }).find("unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"),
               std::string::npos);
-    EXPECT_NE(input_error([] { basic().light("spot", {}).build(); })
-                  .find("SceneBuilder: light 0/type: unknown light plugin 'spot'"),
+    EXPECT_NE(input_error([] {
+                  basic().light("spot", {}).build();
+              }).find("SceneBuilder: light 0/type: unknown light plugin 'spot'"),
               std::string::npos);
 }
 
 TEST(SceneBuilder, LightParametersAreValidated) {
-    EXPECT_EQ(input_error([] { basic().point_light({0, 5, 0}, {1, -1, 1}).build(); }),
+    EXPECT_EQ(input_error([] {
+                  basic().point_light({0, 5, 0}, {1, -1, 1}).build();
+              }),
               "SceneBuilder: light 0/color: expected an RGB colour [r, g, b] of finite numbers "
               ">= 0, got [1, -1, 1]");
-    EXPECT_EQ(input_error([] { basic().directional_light({0, 0, 0}, {1, 1, 1}).build(); }),
+    EXPECT_EQ(input_error([] {
+                  basic().directional_light({0, 0, 0}, {1, 1, 1}).build();
+              }),
               "SceneBuilder: light 0/direction: expected a non-zero vector [x, y, z] of finite "
               "numbers, got [0, 0, 0]");
 }
@@ -150,11 +155,17 @@ TEST(SceneBuilder, PlaneNormalIsNormalised) {
 }
 
 TEST(SceneBuilder, GeometryAndImageAreChecked) {
-    EXPECT_NE(input_error([] { basic().sphere({0, 0, 0}, 0, "red").build(); }).find("radius > 0"),
+    EXPECT_NE(input_error([] {
+                  basic().sphere({0, 0, 0}, 0, "red").build();
+              }).find("radius > 0"),
               std::string::npos);
-    EXPECT_NE(input_error([] { basic().plane({0, 0, 0}, 1, "red").build(); }).find("non-zero normal"),
+    EXPECT_NE(input_error([] {
+                  basic().plane({0, 0, 0}, 1, "red").build();
+              }).find("non-zero normal"),
               std::string::npos);
-    EXPECT_NE(input_error([] { basic().box({0, 0, 0}, {1, 0, 1}, "red").build(); }).find("min < max"),
+    EXPECT_NE(input_error([] {
+                  basic().box({0, 0, 0}, {1, 0, 1}, "red").build();
+              }).find("min < max"),
               std::string::npos);
     EXPECT_NE(input_error([] { basic().image(0, 10).build(); }).find("/image"), std::string::npos);
     EXPECT_NE(input_error([] {
@@ -170,11 +181,12 @@ TEST(Material, SetNeedsExactlyOneTermDeclaringTheParameter) {
     EXPECT_NE(input_error([] { Material::phong().term("blinn_phong").ks(0.3); }).find("several"),
               std::string::npos);
     // term() with explicit parameters is the way round that.
-    const Scene s = basic()
-                        .material("two", Material::none()
-                                             .term("phong", {{"ks", 0.3}})
-                                             .term("blinn_phong", {{"ks", 0.7}}))
-                        .build();
+    const Scene s =
+        basic()
+            .material(
+                "two",
+                Material::none().term("phong", {{"ks", 0.3}}).term("blinn_phong", {{"ks", 0.7}}))
+            .build();
     const MaterialDesc& m = s.materials[s.find_material("two")];
     EXPECT_EQ(m.terms[0].params.number("ks"), 0.3);
     EXPECT_EQ(m.terms[1].params.number("ks"), 0.7);
@@ -195,7 +207,9 @@ TEST(SceneBuilder, MaterialColourIsValidatedLikeJson) {
 
 // ambient_light and background end up in the SDL as numbers; they must be finite.
 TEST(SceneBuilder, AmbientLightAndBackgroundMustBeFinite) {
-    EXPECT_NE(input_error([] { basic().ambient_light({kNaN, 1, 1}).build(); }).find("ambient_light"),
+    EXPECT_NE(input_error([] {
+                  basic().ambient_light({kNaN, 1, 1}).build();
+              }).find("ambient_light"),
               std::string::npos);
     EXPECT_NE(input_error([] {
                   basic().background({0, std::numeric_limits<double>::infinity(), 0}).build();

@@ -117,23 +117,26 @@ TEST(ValidateParams, NaNAndInfinitiesAreRejectedEvenWithoutBounds) {
 
 TEST(ValidateParams, NonFiniteComponentsOfColoursAndVectors) {
     EXPECT_EQ(error_of({{"tint", glm::dvec3(1, kNaN, 0)}}),
-              kPrefix + "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got "
-                        "[1, NaN, 0]");
+              kPrefix +
+                  "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got "
+                  "[1, NaN, 0]");
     EXPECT_EQ(error_of({{"offset", glm::dvec3(0, 0, kInf)}}),
               kPrefix + "offset: expected a vector [x, y, z] of finite numbers, got [0, 0, inf]");
 }
 
 TEST(ValidateParams, NegativeColourComponent) {
     EXPECT_EQ(error_of({{"tint", glm::dvec3(0.5, -0.1, 0)}}),
-              kPrefix + "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got "
-                        "[0.5, -0.1, 0]");
+              kPrefix +
+                  "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got "
+                  "[0.5, -0.1, 0]");
 }
 
 TEST(ValidateParams, NonZeroVector) {
     EXPECT_EQ(error_of({{"offset", glm::dvec3(0, 0, 0)}}), "");
     EXPECT_EQ(error_of({{"axis", glm::dvec3(0, 0, 0)}}),
-              kPrefix + "axis: expected a non-zero vector [x, y, z] of finite numbers, got "
-                        "[0, 0, 0]");
+              kPrefix +
+                  "axis: expected a non-zero vector [x, y, z] of finite numbers, got "
+                  "[0, 0, 0]");
     // Negative components are fine for vectors (unlike colours).
     EXPECT_EQ(error_of({{"axis", glm::dvec3(0, -1, 0)}}), "");
 }
@@ -149,9 +152,11 @@ TEST(ValidateParams, WrongTypeIsRejected) {
 
 TEST(ValidateParams, UnknownParameterListsTheKnownOnes) {
     EXPECT_EQ(error_of({{"nss", 3.0}}),
-              kPrefix + "nss: unknown parameter (known: ns, rough, mix, tint, axis, offset, on, "
-                        "count)");
-    EXPECT_EQ(error_of(ParamSchema{}, {{"x", 1.0}}, "t: "), "t: x: unknown parameter (known: none)");
+              kPrefix +
+                  "nss: unknown parameter (known: ns, rough, mix, tint, axis, offset, on, "
+                  "count)");
+    EXPECT_EQ(error_of(ParamSchema{}, {{"x", 1.0}}, "t: "),
+              "t: x: unknown parameter (known: none)");
 }
 
 TEST(ValidateParams, UnknownNameIsReportedBeforeBadValues) {

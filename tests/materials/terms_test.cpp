@@ -49,7 +49,8 @@ LightSample light(glm::vec3 L, glm::vec3 Il = {1.0f, 0.5f, 2.0f}, bool highlight
     return ls;
 }
 
-// Relative comparison per channel. `ulps` counts float roundings on the way (see each use).
+// Relative comparison per channel, in units of FLT_EPSILON: the float roundings between the
+// inputs and the result, counted at each use.
 void expect_rgb(const glm::vec3& got, const glm::dvec3& want, double ulps) {
     for (int i = 0; i < 3; ++i)
         EXPECT_NEAR(got[i], want[i], ulps * FLT_EPSILON * std::abs(want[i]))
@@ -71,9 +72,10 @@ const glm::vec3 kL(0.6f, 0, 0.8f);
 //   ns=1: 0.9990234375   ns=10: exp(-0.00977040) = 0.990277179
 //   ns=100: exp(-0.0977040) = 0.906917343   ns=1000: exp(-0.977040) = 0.376423798
 constexpr float kC = 1.0f - 1.0f / 1024.0f;
-const std::pair<double, double> kPowers[] = {
-    {1, 0.9990234375}, {10, 0.9902771787762996}, {100, 0.9069173434910411},
-    {1000, 0.37642379805672405}};
+const std::pair<double, double> kPowers[] = {{1, 0.9990234375},
+                                             {10, 0.9902771787762996},
+                                             {100, 0.9069173434910411},
+                                             {1000, 0.37642379805672405}};
 
 TEST(AmbientTerm, IsKaTimesIaTimesColour) {
     const auto t = make_term("ambient", {{"ka", 0.1}});
@@ -93,7 +95,7 @@ TEST(LambertTerm, IsKdTimesIlTimesColourTimesNdotL) {
     const auto t = make_term("lambert", {{"kd", 0.7}});
     // N.L = 0.8; 0.7 * 0.8 * (0.9*1, 0.6*0.5, 0.3*2) = 0.56 * (0.9, 0.3, 0.6)
     //     = (0.504, 0.168, 0.336)
-    expect_rgb(t->direct(surface(kUp, kUp), light(kL)), {0.504, 0.168, 0.336}, 6);
+    expect_rgb(t->direct(surface(kUp, kUp), light(kL)), {0.504, 0.168, 0.336}, 4);
     expect_zero(t->ambient(surface(kUp, kUp), glm::vec3(1.0f)));
 }
 
@@ -108,7 +110,7 @@ TEST(LambertTerm, ClampsWhenTheLightIsBehindTheSurface) {
 TEST(LambertTerm, ShadowlessLightsStillGiveDiffuse) {
     const auto t = make_term("lambert", {{"kd", 0.7}});
     expect_rgb(t->direct(surface(kUp, kUp), light(kL, {1.0f, 0.5f, 2.0f}, false)),
-               {0.504, 0.168, 0.336}, 6);
+               {0.504, 0.168, 0.336}, 4);
 }
 
 TEST(PhongTerm, IsKsTimesIlTimesVdotRToTheNs) {
@@ -116,15 +118,16 @@ TEST(PhongTerm, IsKsTimesIlTimesVdotRToTheNs) {
     // R = 2 (N.L) N - L = 1.6 (0,0,1) - (0.6,0,0.8) = (-0.6, 0, 0.8); V = N gives V.R = 0.8.
     // 0.5 * 0.8^10 = 0.5 * 0.1073741824 = 0.0536870912; times Il = (1, 0.5, 2).
     // Not tinted by the colour C: the highlight is the light's colour.
-    expect_rgb(t->direct(surface(kUp, kUp), light(kL)),
-               {0.0536870912, 0.0268435456, 0.1073741824}, 24);
+    // V.R is exactly the float 0.8f, whose 10th power is 1.25 ulps from 0.8^10.
+    expect_rgb(t->direct(surface(kUp, kUp), light(kL)), {0.0536870912, 0.0268435456, 0.1073741824},
+               4);
     expect_zero(t->ambient(surface(kUp, kUp), glm::vec3(1.0f)));
 }
 
 TEST(PhongTerm, MirrorDirectionGivesKsTimesIl) {
     const auto t = make_term("phong", {{"ks", 0.5}, {"ns", 10.0}});
     // V = R = (-0.6, 0, 0.8): V.R = 0.36 + 0.64 = 1, so the result is 0.5 * Il.
-    expect_rgb(t->direct(surface(kUp, {-0.6f, 0, 0.8f}), light(kL)), {0.5, 0.25, 1.0}, 24);
+    expect_rgb(t->direct(surface(kUp, {-0.6f, 0, 0.8f}), light(kL)), {0.5, 0.25, 1.0}, 2);
 }
 
 TEST(PhongTerm, ClampsWhenVdotRIsNegative) {
@@ -162,8 +165,9 @@ TEST(BlinnPhongTerm, IsKsTimesIlTimesNdotHToTheNs) {
     // L + V = (0.6,0,0.8) + (-0.6,0,0.8) = (0,0,1.6), |L+V| = 1.6, H = (0,0,1).
     // N = (0.6,0,0.8): N.H = 0.8; 0.5 * 0.8^10 = 0.0536870912; times Il = (1, 0.5, 2).
     // An unnormalised H would give N.(L+V) = 1.28 and a clamp to 1 instead.
+    // N.H = (0.8 * 1.6) / 1.6 rounds twice; the exponent multiplies that by 10: 12 ulps.
     expect_rgb(t->direct(surface(kL, {-0.6f, 0, 0.8f}), light(kL)),
-               {0.0536870912, 0.0268435456, 0.1073741824}, 24);
+               {0.0536870912, 0.0268435456, 0.1073741824}, 12);
     expect_zero(t->ambient(surface(kUp, kUp), glm::vec3(1.0f)));
 }
 
@@ -171,8 +175,9 @@ TEST(BlinnPhongTerm, OffAxisHalfway) {
     const auto t = make_term("blinn_phong", {{"ks", 0.5}, {"ns", 10.0}});
     // N = V = (0,0,1), L = (0.6,0,0.8): L + V = (0.6, 0, 1.8), |L+V| = sqrt(3.6),
     // N.H = 1.8 / sqrt(3.6) = sqrt(0.9), (N.H)^10 = 0.9^5 = 0.59049; times 0.5 = 0.295245.
-    // N.H carries about two float roundings, which the exponent multiplies by 10.
-    expect_rgb(t->direct(surface(kUp, kUp), light(kL)), {0.295245, 0.1476225, 0.59049}, 24);
+    // N.H carries about one ulp from the square root and division; the exponent multiplies
+    // it by 10.
+    expect_rgb(t->direct(surface(kUp, kUp), light(kL)), {0.295245, 0.1476225, 0.59049}, 12);
 }
 
 TEST(BlinnPhongTerm, ClampsWhenNdotHIsNegative) {
@@ -222,8 +227,8 @@ TEST(TermSchemas, MatchTheDocTables) {
 }
 
 TEST(PointLight, DirectionDistanceAndColour) {
-    const auto l = make_light("point", {{"position", glm::dvec3(1, 2, 3)},
-                                        {"color", glm::dvec3(0.5, 1, 2)}});
+    const auto l =
+        make_light("point", {{"position", glm::dvec3(1, 2, 3)}, {"color", glm::dvec3(0.5, 1, 2)}});
     LightSample ls;
     // From P = (4, 6, 3) the light is at (-3, -4, 0): distance 5, L = (-0.6, -0.8, 0).
     ASSERT_TRUE(l->illuminate({4, 6, 3}, ls));
@@ -256,8 +261,8 @@ TEST(PointLight, ShadowlessGivesNoHighlightsAndNoShadows) {
 }
 
 TEST(DirectionalLight, PointsAgainstItsDirectionEverywhere) {
-    const auto l = make_light("directional", {{"direction", glm::dvec3(0, -2, 0)},
-                                              {"color", glm::dvec3(0.25, 0.5, 4)}});
+    const auto l = make_light(
+        "directional", {{"direction", glm::dvec3(0, -2, 0)}, {"color", glm::dvec3(0.25, 0.5, 4)}});
     for (const glm::vec3 P : {glm::vec3(0), glm::vec3(100, -7, 3)}) {
         LightSample ls;
         ASSERT_TRUE(l->illuminate(P, ls));
@@ -271,8 +276,8 @@ TEST(DirectionalLight, PointsAgainstItsDirectionEverywhere) {
 }
 
 TEST(DirectionalLight, DiagonalAndShadowless) {
-    const auto l = make_light("directional",
-                              {{"direction", glm::dvec3(-1, -1, -1)}, {"shadows", false}});
+    const auto l =
+        make_light("directional", {{"direction", glm::dvec3(-1, -1, -1)}, {"shadows", false}});
     LightSample ls;
     ASSERT_TRUE(l->illuminate({3, 2, 1}, ls));
     // -(-1,-1,-1)/sqrt(3) = (0.57735, 0.57735, 0.57735)

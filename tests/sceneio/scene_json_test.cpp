@@ -152,8 +152,9 @@ TEST(LoadSceneText, UnknownKeyInCamera) {
 
 TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
-    EXPECT_TRUE(starts_with(msg, "t.json: /materials/red/phnog: unknown key: expected \"color\" "
-                                 "or a term plugin ("))
+    EXPECT_TRUE(starts_with(msg,
+                            "t.json: /materials/red/phnog: unknown key: expected \"color\" "
+                            "or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
@@ -273,7 +274,7 @@ TEST(LoadSceneText, CameraSkyParallelToTheView) {
 // RFC 6901: inside a JSON pointer, '~' is written "~0" and '/' is written "~1", or the
 // pointer names a different (nested) location than the key the user wrote.
 TEST(LoadSceneText, PointersEscapeSlashAndTilde) {
-    EXPECT_TRUE(starts_with(error_of(with("/a~1b", 1)), "t.json: /a~1b: unknown key")) 
+    EXPECT_TRUE(starts_with(error_of(with("/a~1b", 1)), "t.json: /a~1b: unknown key"))
         << error_of(with("/a~1b", 1));
     EXPECT_TRUE(starts_with(error_of(with("/camera/x~0", 1)), "t.json: /camera/x~0: unknown key"))
         << error_of(with("/camera/x~0", 1));
