@@ -7,13 +7,27 @@
 
 namespace specula {
 
+namespace {
+
+// Ranges first (validate_params), then the plugin's own cross-parameter check.
+PluginUse checked(const PluginInfo& info, const std::string& type,
+                  const std::map<std::string, ParamValue>& params, const std::string& where) {
+    PluginUse use{type, validate_params(info.schema, params, where + "/")};
+    if (info.check)
+        if (const std::string why = info.check(use.params); !why.empty())
+            throw InputError(where + "/" + why);
+    return use;
+}
+
+}  // namespace
+
 PluginUse resolve_term(const Registry& reg, const std::string& type,
                        const std::map<std::string, ParamValue>& params, const std::string& where) {
     const TermPlugin* p = reg.find_term(type);
     if (!p)
         throw InputError(where + ": unknown term plugin '" + type +
                          "' (known: " + reg.names(PluginKind::Term) + ")");
-    return {type, validate_params(p->info().schema, params, where + "/")};
+    return checked(p->info(), type, params, where);
 }
 
 PluginUse resolve_light(const Registry& reg, const std::string& type,

@@ -95,6 +95,18 @@ ParamSpec flag(std::string name, bool def, std::string doc) {
     return s;
 }
 
+ParamSpec integer(std::string name, double def, double min, double max, std::string doc) {
+    ParamSpec s = number(std::move(name), def, min, max, std::move(doc));
+    s.type = ParamType::Integer;
+    return s;
+}
+
+ParamSchema ParamSchema::with(const std::vector<ParamSpec>& more) const {
+    std::vector<ParamSpec> all = m_specs;
+    all.insert(all.end(), more.begin(), more.end());
+    return ParamSchema(std::move(all));
+}
+
 const ParamSpec* ParamSchema::find(const std::string& name) const {
     for (const ParamSpec& s : m_specs)
         if (s.name == name) return &s;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -43,11 +44,15 @@ ParamSpec positive(std::string name, double def, std::string doc);  // > 0
 ParamSpec color(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero = false);
 ParamSpec flag(std::string name, bool def, std::string doc);
+ParamSpec integer(std::string name, double def, double min, double max, std::string doc);
 
 class ParamSchema {
   public:
     ParamSchema() = default;
     ParamSchema(std::initializer_list<ParamSpec> specs) : m_specs(specs) {}
+    explicit ParamSchema(std::vector<ParamSpec> specs) : m_specs(std::move(specs)) {}
+    /// This schema followed by `more` (shared parameter groups such as attenuation).
+    ParamSchema with(const std::vector<ParamSpec>& more) const;
     const std::vector<ParamSpec>& specs() const { return m_specs; }
     const ParamSpec* find(const std::string& name) const;
 

@@ -25,6 +25,9 @@ struct PluginInfo {
     std::string doc;      // longer notes: formula, POV-Ray mapping, approximations
     ParamSchema schema;
     Need needs = Need::None;
+    /// Constraints between parameters that no single range can state. Returns "" when the
+    /// values are fine, else "<parameter>: <what was expected>"; the loader adds the location.
+    std::string (*check)(const ParamSet&) = nullptr;
 };
 
 /// A reflection-model term.

@@ -31,6 +31,10 @@ bool finite(const glm::dvec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+bool colour_ok(const glm::dvec3& c) {
+    return finite(c) && c.x >= 0 && c.y >= 0 && c.z >= 0;
+}
+
 }  // namespace
 
 void check_scene(const Scene& s) {
@@ -53,11 +57,19 @@ void check_scene(const Scene& s) {
                          "direction look_at - location");
     if ((c.right && glm::length(*c.right) == 0) || (c.up && glm::length(*c.up) == 0))
         throw InputError(src + ": /camera: right and up must be non-zero vectors");
-    for (const MaterialDesc& m : s.materials)
+    if (!colour_ok(s.ambient_light))
+        throw InputError(src + ": /ambient_light: expected a colour of finite numbers >= 0");
+    if (!colour_ok(s.background))
+        throw InputError(src + ": /background: expected a colour of finite numbers >= 0");
+    for (const MaterialDesc& m : s.materials) {
         if (!is_valid_name(m.name))
             throw InputError(src + ": /materials: invalid name '" + m.name +
                              "': expected 1-64 characters of [A-Za-z0-9_-] starting with a "
                              "letter or '_'");
+        if (!colour_ok(m.color))
+            throw InputError(src + ": /materials/" + m.name +
+                             "/color: expected a colour of finite numbers >= 0");
+    }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const ObjectDesc& o = s.objects[i];
         const std::string at = src + ": /objects/" + std::to_string(i);

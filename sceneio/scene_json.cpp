@@ -14,7 +14,22 @@
 namespace specula {
 namespace {
 
-using json = nlohmann::json;
+// Keeps the file's key order, so materials and their terms stay in the order written.
+using json = nlohmann::ordered_json;
+
+// A key as one JSON-pointer token (RFC 6901): '~' -> "~0", '/' -> "~1".
+std::string pointer_token(const std::string& key) {
+    std::string t;
+    for (char c : key) {
+        if (c == '~')
+            t += "~0";
+        else if (c == '/')
+            t += "~1";
+        else
+            t += c;
+    }
+    return t;
+}
 
 // Walks one JSON document, carrying the file name and the JSON pointer for messages.
 class Reader {
@@ -46,7 +61,7 @@ class Reader {
                 std::string list;
                 for (const char* a : allowed)
                     list += (list.empty() ? "" : ", ") + std::string(a);
-                fail(ptr + "/" + k, "unknown key (expected one of: " + list + ")");
+                fail(ptr + "/" + pointer_token(k), "unknown key (expected one of: " + list + ")");
             }
         }
     }
@@ -91,7 +106,7 @@ class Reader {
             for (const char* s : skip)
                 skipped = skipped || k == s;
             if (skipped) continue;
-            const std::string at = ptr + "/" + k;
+            const std::string at = ptr + "/" + pointer_token(k);
             const ParamSpec* spec = schema.find(k);
             if (!spec) {
                 std::string known;
@@ -147,7 +162,7 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
     MaterialDesc m;
     m.name = name;
     for (const auto& [k, v] : j.items()) {
-        const std::string at = ptr + "/" + k;
+        const std::string at = ptr + "/" + pointer_token(k);
         if (k == "color") {
             m.color = r.vec3(v, at);
             if (m.color.x < 0 || m.color.y < 0 || m.color.z < 0)
@@ -222,7 +237,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     if (root.contains("materials")) {
         const json& mats = r.object(root["materials"], "/materials");
         for (const auto& [name, m] : mats.items()) {
-            const std::string ptr = "/materials/" + name;
+            const std::string ptr = "/materials/" + pointer_token(name);
             if (!is_valid_name(name))
                 r.fail(ptr,
                        "invalid material name: expected 1-64 characters of [A-Za-z0-9_-] "

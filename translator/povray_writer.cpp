@@ -36,8 +36,11 @@ std::vector<std::string> material_ids(const Scene& s) {
     std::vector<std::string> ids;
     std::set<std::string> taken;
     for (std::size_t i = 0; i < s.materials.size(); ++i) {
-        std::string id = sdl_identifier("M_", s.materials[i].name);
-        if (taken.count(id)) id += "_" + std::to_string(i);  // "a-b" and "a_b" both exist
+        const std::string base = sdl_identifier("M_", s.materials[i].name);
+        std::string id = base;
+        // "a-b" and "a_b" map to one identifier; a suffix may itself collide with a name.
+        for (int k = 2; taken.count(id); ++k)
+            id = base + "_" + std::to_string(k);
         taken.insert(id);
         ids.push_back(id);
     }

@@ -28,6 +28,19 @@ std::string input_error(F f) {
     return "";
 }
 
+// Whether `f` throws an InputError whose message contains `part`.
+template <class F>
+::testing::AssertionResult fails_mentioning(F f, const std::string& part) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        const std::string msg = e.what();
+        if (msg.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "the message lacks \"" << part << "\": " << msg;
+    }
+    return ::testing::AssertionFailure() << "no InputError";
+}
+
 // A helper rather than designated initialisers: those warn (-Wmissing-field-initializers)
 // for the optional members left out.
 CameraDesc camera(const glm::dvec3& location, const glm::dvec3& look_at, double angle = 60) {
@@ -103,31 +116,30 @@ TEST(SceneBuilder, OutOfRangeParameterNamesMaterialTermAndParameter) {
 }
 
 TEST(SceneBuilder, UnknownMaterialReference) {
-    const std::string msg = input_error([] { basic().sphere({0, 0, 0}, 1, "blue").build(); });
-    EXPECT_NE(msg.find("unknown material 'blue'"), std::string::npos) << msg;
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().sphere({0, 0, 0}, 1, "blue").build();
+        },
+        "unknown material 'blue'"));
 }
 
 TEST(SceneBuilder, MaterialDefinedTwice) {
-    const std::string msg =
-        input_error([] { basic().material("red", Material::lambert()).build(); });
-    EXPECT_NE(msg.find("'red' defined twice"), std::string::npos) << msg;
+    EXPECT_TRUE(fails_mentioning([] { basic().material("red", Material::lambert()).build(); },
+                                 "'red' defined twice"));
 }
 
 TEST(SceneBuilder, InvalidMaterialName) {
-    const std::string msg =
-        input_error([] { basic().material("x\" } #include \"evil", Material::lambert()).build(); });
-    EXPECT_NE(msg.find("invalid name"), std::string::npos) << msg;
+    EXPECT_TRUE(fails_mentioning(
+        [] { basic().material("x\" } #include \"evil", Material::lambert()).build(); },
+        "invalid name"));
 }
 
 TEST(SceneBuilder, UnknownTermAndLight) {
-    EXPECT_NE(input_error([] {
-                  basic().material("m", Material::none().term("phnog")).build();
-              }).find("unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"),
-              std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().light("spot", {}).build();
-              }).find("SceneBuilder: light 0/type: unknown light plugin 'spot'"),
-              std::string::npos);
+    EXPECT_TRUE(fails_mentioning(
+        [] { basic().material("m", Material::none().term("phnog")).build(); },
+        "unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"));
+    EXPECT_TRUE(fails_mentioning([] { basic().light("spot", {}).build(); },
+                                 "SceneBuilder: light 0/type: unknown light plugin 'spot'"));
 }
 
 TEST(SceneBuilder, LightParametersAreValidated) {
@@ -155,31 +167,34 @@ TEST(SceneBuilder, PlaneNormalIsNormalised) {
 }
 
 TEST(SceneBuilder, GeometryAndImageAreChecked) {
-    EXPECT_NE(input_error([] {
-                  basic().sphere({0, 0, 0}, 0, "red").build();
-              }).find("radius > 0"),
-              std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().plane({0, 0, 0}, 1, "red").build();
-              }).find("non-zero normal"),
-              std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().box({0, 0, 0}, {1, 0, 1}, "red").build();
-              }).find("min < max"),
-              std::string::npos);
-    EXPECT_NE(input_error([] { basic().image(0, 10).build(); }).find("/image"), std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().camera(camera({1, 1, 1}, {1, 1, 1})).build();
-              }).find("/camera/look_at"),
-              std::string::npos);
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().sphere({0, 0, 0}, 0, "red").build();
+        },
+        "radius > 0"));
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().plane({0, 0, 0}, 1, "red").build();
+        },
+        "non-zero normal"));
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().box({0, 0, 0}, {1, 0, 1}, "red").build();
+        },
+        "min < max"));
+    EXPECT_TRUE(fails_mentioning([] { basic().image(0, 10).build(); }, "/image"));
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().camera(camera({1, 1, 1}, {1, 1, 1})).build();
+        },
+        "/camera/look_at"));
 }
 
 TEST(Material, SetNeedsExactlyOneTermDeclaringTheParameter) {
     // No term of a Lambert material has a Phong exponent.
-    EXPECT_NE(input_error([] { Material::lambert().ns(10); }).find("'ns'"), std::string::npos);
+    EXPECT_TRUE(fails_mentioning([] { Material::lambert().ns(10); }, "'ns'"));
     // Two highlight terms both declare ks: set() cannot know which one is meant.
-    EXPECT_NE(input_error([] { Material::phong().term("blinn_phong").ks(0.3); }).find("several"),
-              std::string::npos);
+    EXPECT_TRUE(fails_mentioning([] { Material::phong().term("blinn_phong").ks(0.3); }, "several"));
     // term() with explicit parameters is the way round that.
     const Scene s =
         basic()
@@ -193,28 +208,33 @@ TEST(Material, SetNeedsExactlyOneTermDeclaringTheParameter) {
 }
 
 // The JSON loader rejects a negative or non-finite material colour (scene_json_test); the
-// builder promises the same checks, and NaN would otherwise reach the .pov text as "NaN".
+// builder promises the same checks, and NaN would otherwise reach the .pov text as "NaN". The
+// message must name the material and the field.
 TEST(SceneBuilder, MaterialColourIsValidatedLikeJson) {
-    EXPECT_NE(input_error([] {
-                  basic().material("neg", Material::lambert().color({-0.5, 0, 0})).build();
-              }).find("neg"),
-              std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().material("nan", Material::lambert().color({kNaN, 0, 0})).build();
-              }).find("nan"),
-              std::string::npos);
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().material("neg", Material::lambert().color({-0.5, 0, 0})).build();
+        },
+        "/materials/neg/color"));
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().material("nan", Material::lambert().color({kNaN, 0, 0})).build();
+        },
+        "/materials/nan/color"));
 }
 
 // ambient_light and background end up in the SDL as numbers; they must be finite.
 TEST(SceneBuilder, AmbientLightAndBackgroundMustBeFinite) {
-    EXPECT_NE(input_error([] {
-                  basic().ambient_light({kNaN, 1, 1}).build();
-              }).find("ambient_light"),
-              std::string::npos);
-    EXPECT_NE(input_error([] {
-                  basic().background({0, std::numeric_limits<double>::infinity(), 0}).build();
-              }).find("background"),
-              std::string::npos);
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().ambient_light({kNaN, 1, 1}).build();
+        },
+        "ambient_light"));
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().background({0, std::numeric_limits<double>::infinity(), 0}).build();
+        },
+        "background"));
 }
 
 }  // namespace

@@ -274,10 +274,10 @@ TEST(LoadSceneText, CameraSkyParallelToTheView) {
 // RFC 6901: inside a JSON pointer, '~' is written "~0" and '/' is written "~1", or the
 // pointer names a different (nested) location than the key the user wrote.
 TEST(LoadSceneText, PointersEscapeSlashAndTilde) {
-    EXPECT_TRUE(starts_with(error_of(with("/a~1b", 1)), "t.json: /a~1b: unknown key"))
-        << error_of(with("/a~1b", 1));
-    EXPECT_TRUE(starts_with(error_of(with("/camera/x~0", 1)), "t.json: /camera/x~0: unknown key"))
-        << error_of(with("/camera/x~0", 1));
+    const std::string slash = error_of(with("/a~1b", 1));  // the key "a/b"
+    EXPECT_TRUE(starts_with(slash, "t.json: /a~1b: unknown key")) << slash;
+    const std::string tilde = error_of(with("/camera/x~0", 1));  // the key "x~"
+    EXPECT_TRUE(starts_with(tilde, "t.json: /camera/x~0: unknown key")) << tilde;
 }
 
 TEST(LoadSceneFile, MissingFileNamesThePath) {

@@ -226,7 +226,7 @@ TEST(ExportPovray, MaterialIdentifiersAreUnique) {
     for (const std::string& l : lines(sdl)) {
         if (l.rfind("#declare ", 0) != 0) continue;
         const std::string id = l.substr(9, l.find(' ', 9) - 9);
-        EXPECT_TRUE(declared.insert(id).second) << "declared twice: " << id << "\n" << sdl;
+        EXPECT_TRUE(declared.insert(id).second) << "declared twice: " << id;
     }
     EXPECT_EQ(declared.size(), 3u);
 }

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+// Intensity attenuation with distance, shared by every light that has a position. Two forms,
+// which multiply when both are set:
+//   POV-Ray's fade:  2 / (1 + (d / fade_distance)^fade_power)   (off while either is 0)
+//   the classic:     1 / (a0 + a1 d + a2 d^2)                    (off at 1, 0, 0)
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "materials/params.h"
+
+namespace specula {
+
+struct Attenuation {
+    double fade_distance = 0, fade_power = 0;
+    double a0 = 1, a1 = 0, a2 = 0;
+
+    bool has_fade() const { return fade_distance > 0 && fade_power > 0; }
+    bool has_polynomial() const { return a0 != 1 || a1 != 0 || a2 != 0; }
+
+    /// The factor at distance d from the light (POVRAY.md 3 for the fade form).
+    float factor(float d) const {
+        float f = 1.0f;
+        if (has_fade()) f = 2.0f / (1.0f + std::pow(d / float(fade_distance), float(fade_power)));
+        if (has_polynomial()) f /= float(a0 + (a1 + a2 * d) * d);
+        return f;
+    }
+};
+
+/// The parameters every positional light declares: fade_distance, fade_power, atten_a0,
+/// atten_a1, atten_a2 (all >= 0; a0 + a1 + a2 > 0 is checked by read_attenuation).
+std::vector<ParamSpec> attenuation_params();
+
+/// Reads them back (the set has passed check_attenuation).
+Attenuation read_attenuation(const ParamSet& p);
+
+/// "" or the complaint: the polynomial must not be identically zero (a division by zero).
+std::string check_attenuation(const ParamSet& p);
+
+}  // namespace specula
