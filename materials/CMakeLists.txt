@@ -10,6 +10,9 @@ set(SPECULA_BUILTIN_PLUGINS
   blinn_phong
   point_light
   directional_light
+  spot_light
+  warn_spot_light
+  area_light
 )
 
 set(decls "")
@@ -31,6 +34,8 @@ ${calls}}
 file(COPY_FILE "${gen}.tmp" "${gen}" ONLY_IF_DIFFERENT)
 
 add_library(specula_materials SHARED
+  area_weights.cpp
+  attenuation.cpp
   builder.cpp
   camera.cpp
   format.cpp

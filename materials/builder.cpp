@@ -36,7 +36,7 @@ PluginUse resolve_light(const Registry& reg, const std::string& type,
     if (!p)
         throw InputError(where + "/type: unknown light plugin '" + type +
                          "' (known: " + reg.names(PluginKind::Light) + ")");
-    return {type, validate_params(p->info().schema, params, where + "/")};
+    return checked(p->info(), type, params, where);
 }
 
 Material Material::lambert() {

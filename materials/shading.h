@@ -23,6 +23,14 @@ struct LightSample {
     bool highlights = true;  // false for shadowless ("fill") lights, as in POV-Ray
 };
 
+/// One ray of a light's shadow test: only the shadow factor is sampled over an area light;
+/// its direction, distance and attenuation come from the centre (POVRAY.md 3.1).
+struct ShadowRay {
+    glm::vec3 dir{0.0f};    // unit, from the shaded point towards a point of the light
+    float distance = 0.0f;  // to that point (+inf for directional lights)
+    float weight = 1.0f;    // share of this ray in the shadow factor
+};
+
 /// One additive term of the illumination model (ambient, Lambert, Phong...).
 class ShadingTerm {
   public:
@@ -46,6 +54,13 @@ class Light {
     virtual bool illuminate(const glm::vec3& P, LightSample& out) const = 0;
     /// Whether objects between P and the light block it.
     virtual bool casts_shadows() const = 0;
+    /// Shadow rays per shaded point: 1 for point-like lights, N1 x N2 for area lights.
+    virtual int shadow_ray_count() const { return 1; }
+    /// Shadow ray k towards the light from P; the weights of all k sum to 1. The default is
+    /// the single ray along the illumination direction.
+    virtual ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const {
+        return {ls.L, ls.distance, 1.0f};
+    }
 };
 
 /// A light whose N.L is below this is skipped entirely: no diffuse and no highlight. POV-Ray

@@ -97,11 +97,18 @@ glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan, 
         if (!light->illuminate(sp.P, ls)) continue;
         if (!(glm::dot(sp.N, ls.L) > kBacklightEpsilon)) continue;  // light behind the surface
         if (plan.shadows && light->casts_shadows()) {
-            ++n.shadow;
             // Shadow rays start at the hit point itself, as POV-Ray's; the tolerance at both
             // ends keeps the surface and the light's own position from counting as blockers.
-            if (geo.occluded(sp.P, ls.L, kShadowTolerance, ls.distance - kShadowTolerance))
-                continue;
+            float visible = 0.0f;
+            const int count = light->shadow_ray_count();
+            for (int k = 0; k < count; ++k) {
+                const ShadowRay r = light->shadow_ray(sp.P, ls, k);
+                ++n.shadow;
+                if (!geo.occluded(sp.P, r.dir, kShadowTolerance, r.distance - kShadowTolerance))
+                    visible += r.weight;
+            }
+            if (!(visible > 0.0f)) continue;
+            ls.Il *= visible;
         }
         for (const auto& t : m.terms)
             result += t->direct(sp, ls);

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/terms_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/lights_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/camera_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/builder_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
@@ -14,6 +15,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
 )
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main

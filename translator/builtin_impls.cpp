@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "materials/error.h"
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
 
@@ -14,6 +15,25 @@ namespace {
 void shadowless(const ParamSet& p, TemplateArgs& a) {
     a.erase("shadows");
     a["shadowless"] = p.flag("shadows") ? "" : "\n  shadowless";
+}
+
+// Shadows, and attenuation as POV-Ray's fade plus a colour scale (conventions.h: pov_fade).
+void positional_light(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    shadowless(p, a);
+    const Attenuation att = read_attenuation(p);
+    const std::optional<PovFade> f = pov_fade(att);
+    if (!f)
+        throw InputError(ctx.where + ": attenuation 1/(" + sdl_number(att.a0) + " + " +
+                         sdl_number(att.a1) + " d + " + sdl_number(att.a2) + " d^2)" +
+                         (att.has_fade() ? " combined with a fade" : "") +
+                         " has no POV-Ray equivalent: POV-Ray's fade expresses one power of d "
+                         "with a0 > 0 (docs/povray-mapping.md)");
+    for (const char* k : {"fade_distance", "fade_power", "atten_a0", "atten_a1", "atten_a2"})
+        a.erase(k);
+    a["color"] = sdl_vector(p.vec("color") * f->color_scale);
+    a["fade"] = f->power > 0 ? "\n  fade_distance " + sdl_number(f->distance) + " fade_power " +
+                                   sdl_number(f->power)
+                             : "";
 }
 
 std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
@@ -32,8 +52,16 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a.erase("ns");
             a["roughness"] = sdl_number(roughness_from_blinn_ns(p.number("ns")));
         });
-    add("light/point", "lights/point.pov",
-        [](const ParamSet& p, const PovContext&, TemplateArgs& a) { shadowless(p, a); });
+    add("light/point", "lights/point.pov", positional_light);
+    add("light/spot", "lights/spot.pov", positional_light);
+    add("light/warn_spot", "lights/warn_spot.pov", positional_light);
+    add("light/area", "lights/area.pov",
+        [](const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+            positional_light(p, ctx, a);
+            // POV-Ray's jitter is unseeded (POVRAY.md 3.1): the seed has no SDL form.
+            a.erase("seed");
+            a["jitter"] = p.flag("jitter") ? "\n  jitter" : "";
+        });
     add("light/directional", "lights/directional.pov",
         [](const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
             shadowless(p, a);

@@ -2,6 +2,7 @@
 #include "translator/conventions.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -17,6 +18,26 @@ double phong_size_from_ns(double ns) {
 
 double roughness_from_blinn_ns(double ns) {
     return 1.0 / ns;
+}
+
+std::optional<PovFade> pov_fade(const Attenuation& a) {
+    PovFade f;
+    if (a.has_fade()) {
+        f.distance = a.fade_distance;
+        f.power = a.fade_power;
+    }
+    if (!a.has_polynomial()) return f;
+    if (a.a1 == 0 && a.a2 == 0) {  // a constant: 1/a0 (a0 > 0, or it was refused on load)
+        f.color_scale = 1.0 / a.a0;
+        return f;
+    }
+    if (a.has_fade() || a.a0 <= 0 || (a.a1 != 0 && a.a2 != 0)) return std::nullopt;
+    const double p = a.a1 != 0 ? 1.0 : 2.0;
+    const double ap = a.a1 != 0 ? a.a1 : a.a2;
+    f.distance = std::pow(a.a0 / ap, 1.0 / p);
+    f.power = p;
+    f.color_scale = 1.0 / (2.0 * a.a0);
+    return f;
 }
 
 Bounds finite_bounds(const Scene& scene) {

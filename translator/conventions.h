@@ -4,6 +4,9 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
+
+#include "materials/attenuation.h"
 #include "materials/scene.h"
 
 namespace specula {
@@ -21,6 +24,19 @@ double phong_size_from_ns(double ns);
 /// Blinn exponent -> `roughness`: POV-Ray stores 1/roughness as the exponent of N.H
 /// (POVRAY.md 2.2), so roughness = 1/ns.
 double roughness_from_blinn_ns(double ns);
+
+/// POV-Ray's light fade, plus a factor on the light colour, equal to an Attenuation.
+struct PovFade {
+    double distance = 0, power = 0;  // both 0: no fade keywords
+    double color_scale = 1;
+};
+
+/// Expresses `a` with POV-Ray's 2/(1 + (d/fd)^fp): the fade form as is; the classic
+/// 1/(a0 + ap d^p) with one power p in {1, 2} and a0 > 0 as fd = (a0/ap)^(1/p) and the colour
+/// scaled by 1/(2 a0), since (1/(2 a0)) * 2/(1 + (d/fd)^p) = 1/(a0 + ap d^p); a constant
+/// 1/a0 as a colour scale. Anything else (both a1 and a2, or a0 = 0 with a power term) has
+/// no POV-Ray form: nullopt, and the translator refuses the scene.
+std::optional<PovFade> pov_fade(const Attenuation& a);
 
 /// A sphere that holds every finite object and the camera (planes are infinite and left out).
 struct Bounds {

@@ -21,6 +21,7 @@ inline constexpr const char* kPovrayTarget = "povray";
 struct PovContext {
     const Scene& scene;
     Bounds bounds;
+    std::string where;  // "scene.json: /lights/2", for messages of emitters that refuse
 };
 
 class PovImpl final : public TargetImpl {

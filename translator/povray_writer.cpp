@@ -112,7 +112,7 @@ std::string joined(const std::vector<std::string>& parts) {
 }  // namespace
 
 std::string export_povray(const Scene& scene, const Registry& reg) {
-    const PovContext ctx{scene, finite_bounds(scene)};
+    const PovContext ctx{scene, finite_bounds(scene), scene.source};
 
     std::vector<std::string> lights;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -124,7 +124,9 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
                              l.type +
                              "' has no POV-Ray equivalent, so this scene cannot be "
                              "exported");
-        lights.push_back(impl->emit(plugin->info(), l.params, ctx));
+        PovContext light_ctx = ctx;
+        light_ctx.where = scene.source + ": /lights/" + std::to_string(i);
+        lights.push_back(impl->emit(plugin->info(), l.params, light_ctx));
     }
     const std::vector<std::string> ids = material_ids(scene);
     std::vector<std::string> materials, objects;

@@ -1,5 +1,5 @@
-//! Light `point`. {{shadowless}} is empty or " shadowless".
+//! Light `point`. {{fade}} is empty or the fade keywords; {{shadowless}} empty or " shadowless".
 light_source {
   {{position}}
-  color rgb {{color}}{{shadowless}}
+  color rgb {{color}}{{fade}}{{shadowless}}
 }

@@ -138,8 +138,8 @@ TEST(SceneBuilder, UnknownTermAndLight) {
     EXPECT_TRUE(fails_mentioning(
         [] { basic().material("m", Material::none().term("phnog")).build(); },
         "unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"));
-    EXPECT_TRUE(fails_mentioning([] { basic().light("spot", {}).build(); },
-                                 "SceneBuilder: light 0/type: unknown light plugin 'spot'"));
+    EXPECT_TRUE(fails_mentioning([] { basic().light("laser", {}).build(); },
+                                 "SceneBuilder: light 0/type: unknown light plugin 'laser'"));
 }
 
 TEST(SceneBuilder, LightParametersAreValidated) {

@@ -160,8 +160,8 @@ TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
 }
 
 TEST(LoadSceneText, UnknownLightType) {
-    const std::string msg = error_of(with("/lights/1/type", "spot"));
-    EXPECT_TRUE(starts_with(msg, "t.json: /lights/1/type: unknown light plugin \"spot\" (known: "))
+    const std::string msg = error_of(with("/lights/1/type", "laser"));
+    EXPECT_TRUE(starts_with(msg, "t.json: /lights/1/type: unknown light plugin \"laser\" (known: "))
         << msg;
     EXPECT_NE(msg.find("directional"), std::string::npos) << msg;
 }
@@ -178,7 +178,8 @@ TEST(LoadSceneText, UnknownParameterOfATerm) {
     EXPECT_EQ(error_of(with("/materials/red/phong/nss", 3)),
               "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns)");
     EXPECT_EQ(error_of(with("/lights/0/intensity", 3)),
-              "t.json: /lights/0/intensity: unknown parameter (known: position, color, shadows)");
+              "t.json: /lights/0/intensity: unknown parameter (known: position, color, shadows, "
+              "fade_distance, fade_power, atten_a0, atten_a1, atten_a2)");
 }
 
 TEST(LoadSceneText, ParameterOfTheWrongType) {

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `spot` (light): POV-Ray's spotlight, exactly.
+ *
+ * | parameter     | type   | default   | range    | doc                                  |
+ * |---------------|--------|-----------|----------|--------------------------------------|
+ * | position      | vector | [0, 0, 0] |          | light position                       |
+ * | point_at      | vector | [0, 0, -1]|          | the spot axis points here            |
+ * | radius        | number | 30        | [0, 90]  | half-angle of the full-intensity cone, degrees
+ * | | falloff       | number | 45        | [0, 90]  | half-angle where the light reaches 0,
+ * degrees; >= radius | | tightness     | number | 0         | >= 0     | cos^tightness inside the
+ * cone        | | color, shadows, fade_distance, fade_power, atten_a0..a2 | | | | as `point` |
+ *
+ * With cos_t the cosine between the axis and the direction from the light to the point:
+ * k = cos_t^tightness, times smoothstep(cos falloff, cos radius, cos_t) outside the radius
+ * cone, 0 for cos_t <= 0 (POVRAY.md 3). POV-Ray: `spotlight radius falloff tightness
+ * point_at`. Half-angles are limited to 90 degrees: a cone wider than 180 degrees is refused.
+ */
+#include <glm/geometric.hpp>
+
+#include "materials/attenuation.h"
+#include "materials/builtin.h"
+#include "materials/spot_falloff.h"
+
+namespace specula {
+namespace {
+
+class SpotLight final : public Light {
+  public:
+    SpotLight(const ParamSet& p)
+        : m_pos(p.vec("position")),
+          m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
+          m_color(p.vec("color")),
+          m_cos_radius(cos_degrees(p.number("radius"))),
+          m_cos_falloff(cos_degrees(p.number("falloff"))),
+          m_tightness(float(p.number("tightness"))),
+          m_shadows(p.flag("shadows")),
+          m_att(read_attenuation(p)) {}
+
+    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+        const glm::vec3 d = m_pos - P;
+        const float dist = glm::length(d);
+        if (!(dist > 0.0f)) return false;
+        out.L = d / dist;
+        const float k =
+            pov_spot_factor(-glm::dot(out.L, m_axis), m_cos_radius, m_cos_falloff, m_tightness);
+        // Outside the cone: no light, and so no shadow ray (POV-Ray skips it the same way).
+        if (!(k > 0.0f)) return false;
+        out.distance = dist;
+        out.Il = m_color * (k * m_att.factor(dist));
+        out.highlights = m_shadows;
+        return true;
+    }
+    bool casts_shadows() const override { return m_shadows; }
+
+  private:
+    glm::vec3 m_pos, m_axis, m_color;
+    float m_cos_radius, m_cos_falloff, m_tightness;
+    bool m_shadows;
+    Attenuation m_att;
+};
+
+std::string check_spot(const ParamSet& p) {
+    if (p.number("falloff") < p.number("radius"))
+        return "falloff: expected falloff >= radius (the light fades out beyond the full cone)";
+    if (p.vec("point_at") == p.vec("position"))
+        return "point_at: expected a point different from position (it sets the axis)";
+    return check_attenuation(p);
+}
+
+class SpotLightPlugin final : public LightPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const double inf = std::numeric_limits<double>::infinity();
+        static const PluginInfo i{
+            PluginKind::Light,
+            "spot",
+            "POV-Ray spotlight: radius, falloff, tightness",
+            "POV-Ray `spotlight` with the same parameters (POVRAY.md 3).",
+            ParamSchema{
+                vector("position", {0, 0, 0}, "light position, scene units"),
+                vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
+                number("radius", 30, 0, 90, "half-angle of the full-intensity cone, degrees"),
+                number("falloff", 45, 0, 90, "half-angle where the light reaches 0, degrees"),
+                number("tightness", 0, 0, inf, "exponent on the cosine to the axis"),
+                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
+                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
+                .with(attenuation_params()),
+            Need::DirectLight,
+            check_spot};
+        return i;
+    }
+    std::unique_ptr<Light> create(const ParamSet& p) const override {
+        return std::make_unique<SpotLight>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER_LIGHT(spot_light, SpotLightPlugin)
+}  // namespace specula

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `warn_spot` (light): Warn's anisotropic spotlight.
+ *
+ *   I = Il * cos^p(gamma)  for gamma <= cutoff,  0 beyond
+ *
+ * | parameter | type   | default    | range    | doc                                        |
+ * |-----------|--------|------------|----------|--------------------------------------------|
+ * | position  | vector | [0, 0, 0]  |          | light position                             |
+ * | point_at  | vector | [0, 0, -1] |          | the spot axis points here                  |
+ * | exponent  | number | 10         | >= 0     | p, concentration of the beam               |
+ * | cutoff    | number | 45         | (0, 90]  | half-angle of the cone, degrees            |
+ * | color, shadows, fade_distance, fade_power, atten_a0..a2 | | | | as `point`        |
+ *
+ * gamma is the angle between the spot axis and the direction from the light to the point.
+ * POV-Ray: a `spotlight` with tightness p and radius = falloff = cutoff, whose smoothstep
+ * then degenerates into Warn's hard cut-off (materials/spot_falloff.h; a unit test checks the
+ * two formulas agree).
+ */
+#include <glm/geometric.hpp>
+
+#include "materials/attenuation.h"
+#include "materials/builtin.h"
+#include "materials/spot_falloff.h"
+
+namespace specula {
+namespace {
+
+class WarnSpotLight final : public Light {
+  public:
+    WarnSpotLight(const ParamSet& p)
+        : m_pos(p.vec("position")),
+          m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
+          m_color(p.vec("color")),
+          m_cos_cutoff(cos_degrees(p.number("cutoff"))),
+          m_exponent(float(p.number("exponent"))),
+          m_shadows(p.flag("shadows")),
+          m_att(read_attenuation(p)) {}
+
+    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+        const glm::vec3 d = m_pos - P;
+        const float dist = glm::length(d);
+        if (!(dist > 0.0f)) return false;
+        out.L = d / dist;
+        const float k = warn_spot_factor(-glm::dot(out.L, m_axis), m_cos_cutoff, m_exponent);
+        if (!(k > 0.0f)) return false;
+        out.distance = dist;
+        out.Il = m_color * (k * m_att.factor(dist));
+        out.highlights = m_shadows;
+        return true;
+    }
+    bool casts_shadows() const override { return m_shadows; }
+
+  private:
+    glm::vec3 m_pos, m_axis, m_color;
+    float m_cos_cutoff, m_exponent;
+    bool m_shadows;
+    Attenuation m_att;
+};
+
+std::string check_warn(const ParamSet& p) {
+    if (p.vec("point_at") == p.vec("position"))
+        return "point_at: expected a point different from position (it sets the axis)";
+    return check_attenuation(p);
+}
+
+class WarnSpotLightPlugin final : public LightPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const double inf = std::numeric_limits<double>::infinity();
+        static const PluginInfo i{
+            PluginKind::Light,
+            "warn_spot",
+            "Warn spotlight: Il * cos^p(gamma) inside a cut-off cone",
+            "POV-Ray `spotlight` with tightness p and radius = falloff = cutoff.",
+            ParamSchema{
+                vector("position", {0, 0, 0}, "light position, scene units"),
+                vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
+                number("exponent", 10, 0, inf, "p, the concentration of the beam"),
+                [] {
+                    ParamSpec s = number("cutoff", 45, 0, 90, "half-angle of the cone, degrees");
+                    s.min_exclusive = true;
+                    return s;
+                }(),
+                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
+                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
+                .with(attenuation_params()),
+            Need::DirectLight,
+            check_warn};
+        return i;
+    }
+    std::unique_ptr<Light> create(const ParamSet& p) const override {
+        return std::make_unique<WarnSpotLight>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER_LIGHT(warn_spot_light, WarnSpotLightPlugin)
+}  // namespace specula
