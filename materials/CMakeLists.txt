@@ -13,6 +13,10 @@ set(SPECULA_BUILTIN_PLUGINS
   spot_light
   warn_spot_light
   area_light
+  mirror
+  transparent
+  fog
+  ground_fog
 )
 
 set(decls "")

@@ -39,6 +39,16 @@ PluginUse resolve_light(const Registry& reg, const std::string& type,
     return checked(p->info(), type, params, where);
 }
 
+PluginUse resolve_effect(const Registry& reg, const std::string& type,
+                         const std::map<std::string, ParamValue>& params,
+                         const std::string& where) {
+    const EffectPlugin* p = reg.find_effect(type);
+    if (!p)
+        throw InputError(where + "/type: unknown effect plugin '" + type +
+                         "' (known: " + reg.names(PluginKind::Effect) + ")");
+    return checked(p->info(), type, params, where);
+}
+
 Material Material::lambert() {
     return none().term("ambient").term("lambert");
 }
@@ -54,6 +64,11 @@ Material Material::none() {
 
 Material& Material::color(const glm::dvec3& c) {
     m_color = c;
+    return *this;
+}
+
+Material& Material::ior(double n) {
+    m_ior = n;
     return *this;
 }
 
@@ -84,6 +99,7 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
     MaterialDesc m;
     m.name = name;
     m.color = m_color;
+    m.ior = m_ior;
     for (const auto& [type, params] : m_terms)
         m.terms.push_back(resolve_term(reg, type, params, where + "/" + type));
     return m;
@@ -109,6 +125,16 @@ SceneBuilder& SceneBuilder::background(const glm::dvec3& c) {
 SceneBuilder& SceneBuilder::light(const std::string& type,
                                   std::map<std::string, ParamValue> params) {
     m_lights.emplace_back(type, std::move(params));
+    return *this;
+}
+SceneBuilder& SceneBuilder::atmosphere(const std::string& type,
+                                       std::map<std::string, ParamValue> params) {
+    m_effects.emplace_back(type, std::move(params));
+    return *this;
+}
+SceneBuilder& SceneBuilder::trace_limits(int max_trace_level, double adc_bailout) {
+    m_scene.max_trace_level = max_trace_level;
+    m_scene.adc_bailout = adc_bailout;
     return *this;
 }
 SceneBuilder& SceneBuilder::point_light(const glm::dvec3& position, const glm::dvec3& color,
@@ -148,6 +174,9 @@ Scene SceneBuilder::build() const {
     for (std::size_t i = 0; i < m_lights.size(); ++i)
         s.lights.push_back(resolve_light(*m_reg, m_lights[i].first, m_lights[i].second,
                                          "SceneBuilder: light " + std::to_string(i)));
+    for (std::size_t i = 0; i < m_effects.size(); ++i)
+        s.atmosphere.push_back(resolve_effect(*m_reg, m_effects[i].first, m_effects[i].second,
+                                              "SceneBuilder: atmosphere " + std::to_string(i)));
     for (const auto& [shape, mat] : m_objects) {
         ObjectDesc o{shape, s.find_material(mat)};
         if (o.material < 0)

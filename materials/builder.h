@@ -30,6 +30,8 @@ class Material {
     static Material none();         // no terms yet: add them with term()
 
     Material& color(const glm::dvec3& c);
+    /// Index of refraction of the solid, for refraction and Fresnel (default 1).
+    Material& ior(double n);
     /// Adds a term by plugin name (built-in or external).
     Material& term(const std::string& type, std::map<std::string, ParamValue> params = {});
     /// Sets `param` on the one term whose schema declares it; InputError if none or several.
@@ -45,6 +47,7 @@ class Material {
 
   private:
     glm::dvec3 m_color{1, 1, 1};
+    double m_ior = 1;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
 };
 
@@ -57,6 +60,10 @@ class SceneBuilder {
     SceneBuilder& ambient_light(const glm::dvec3& ia);
     SceneBuilder& background(const glm::dvec3& c);
     SceneBuilder& light(const std::string& type, std::map<std::string, ParamValue> params);
+    /// An atmospheric effect plugin, e.g. "fog".
+    SceneBuilder& atmosphere(const std::string& type, std::map<std::string, ParamValue> params);
+    /// POV-Ray's max_trace_level and adc_bailout (defaults 5 and 1/255).
+    SceneBuilder& trace_limits(int max_trace_level, double adc_bailout);
     SceneBuilder& point_light(const glm::dvec3& position, const glm::dvec3& color,
                               bool shadows = true);
     SceneBuilder& directional_light(const glm::dvec3& direction, const glm::dvec3& color,
@@ -73,7 +80,7 @@ class SceneBuilder {
     const Registry* m_reg;
     Scene m_scene;
     std::vector<std::pair<std::string, Material>> m_materials;
-    std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_lights;
+    std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_lights, m_effects;
     std::vector<std::pair<Shape, std::string>> m_objects;
 };
 
@@ -83,5 +90,7 @@ PluginUse resolve_term(const Registry& reg, const std::string& type,
                        const std::map<std::string, ParamValue>& params, const std::string& where);
 PluginUse resolve_light(const Registry& reg, const std::string& type,
                         const std::map<std::string, ParamValue>& params, const std::string& where);
+PluginUse resolve_effect(const Registry& reg, const std::string& type,
+                         const std::map<std::string, ParamValue>& params, const std::string& where);
 
 }  // namespace specula

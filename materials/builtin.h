@@ -16,3 +16,8 @@
     void specula_register_##stem(::specula::Registry& r) { \
         r.add_light(std::make_shared<Class>());            \
     }
+
+#define SPECULA_REGISTER_EFFECT(stem, Class)               \
+    void specula_register_##stem(::specula::Registry& r) { \
+        r.add_effect(std::make_shared<Class>());           \
+    }

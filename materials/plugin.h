@@ -13,7 +13,7 @@
 
 namespace specula {
 
-enum class PluginKind { Term, Light };
+enum class PluginKind { Term, Light, Effect };
 
 const char* to_string(PluginKind k);
 
@@ -44,6 +44,14 @@ class LightPlugin {
     virtual ~LightPlugin() = default;
     virtual const PluginInfo& info() const = 0;
     virtual std::unique_ptr<Light> create(const ParamSet& params) const = 0;
+};
+
+/// An atmospheric effect (fog).
+class EffectPlugin {
+  public:
+    virtual ~EffectPlugin() = default;
+    virtual const PluginInfo& info() const = 0;
+    virtual std::unique_ptr<Atmosphere> create(const ParamSet& params) const = 0;
 };
 
 /// Base of every per-target implementation (e.g. the translator's POV-Ray emitter). The

@@ -13,7 +13,15 @@
 namespace specula {
 
 const char* to_string(PluginKind k) {
-    return k == PluginKind::Term ? "term" : "light";
+    switch (k) {
+        case PluginKind::Term:
+            return "term";
+        case PluginKind::Light:
+            return "light";
+        case PluginKind::Effect:
+            return "effect";
+    }
+    return "?";
 }
 
 Registry& Registry::global() {
@@ -25,17 +33,26 @@ Registry& Registry::global() {
     return *r;
 }
 
+// One name space for every kind, so a name in a scene file can never be ambiguous.
+static void check_fresh(const std::string& name, bool taken) {
+    if (taken) throw InputError("plugin '" + name + "' is registered twice");
+}
+
 void Registry::add_term(std::shared_ptr<const TermPlugin> p) {
     const std::string name = p->info().name;
-    if (m_terms.count(name) || m_lights.count(name))
-        throw InputError("plugin '" + name + "' is registered twice");
+    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
     m_terms.emplace(name, std::move(p));
+}
+
+void Registry::add_effect(std::shared_ptr<const EffectPlugin> p) {
+    const std::string name = p->info().name;
+    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
+    m_effects.emplace(name, std::move(p));
 }
 
 void Registry::add_light(std::shared_ptr<const LightPlugin> p) {
     const std::string name = p->info().name;
-    if (m_terms.count(name) || m_lights.count(name))
-        throw InputError("plugin '" + name + "' is registered twice");
+    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
     m_lights.emplace(name, std::move(p));
 }
 
@@ -58,6 +75,11 @@ const LightPlugin* Registry::find_light(const std::string& name) const {
     return it == m_lights.end() ? nullptr : it->second.get();
 }
 
+const EffectPlugin* Registry::find_effect(const std::string& name) const {
+    auto it = m_effects.find(name);
+    return it == m_effects.end() ? nullptr : it->second.get();
+}
+
 const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKind kind,
                                              const std::string& name) const {
     auto it = m_targets.find(target_key(target, kind, name));
@@ -66,12 +88,16 @@ const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKi
 
 std::vector<const PluginInfo*> Registry::list(PluginKind kind) const {
     std::vector<const PluginInfo*> out;
+    auto add = [&](const auto& plugins) {
+        for (const auto& [n, p] : plugins)
+            out.push_back(&p->info());
+    };
     if (kind == PluginKind::Term)
-        for (const auto& [n, p] : m_terms)
-            out.push_back(&p->info());
+        add(m_terms);
+    else if (kind == PluginKind::Light)
+        add(m_lights);
     else
-        for (const auto& [n, p] : m_lights)
-            out.push_back(&p->info());
+        add(m_effects);
     return out;  // std::map keeps them sorted by name
 }
 

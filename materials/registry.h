@@ -21,12 +21,14 @@ class Registry {
 
     void add_term(std::shared_ptr<const TermPlugin> p);
     void add_light(std::shared_ptr<const LightPlugin> p);
+    void add_effect(std::shared_ptr<const EffectPlugin> p);
     /// Attaches a target's implementation (e.g. target "povray") of plugin `name`.
     void add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
                          std::shared_ptr<const TargetImpl> impl);
 
     const TermPlugin* find_term(const std::string& name) const;
     const LightPlugin* find_light(const std::string& name) const;
+    const EffectPlugin* find_effect(const std::string& name) const;
     const TargetImpl* find_target_impl(const std::string& target, PluginKind kind,
                                        const std::string& name) const;
 
@@ -43,6 +45,7 @@ class Registry {
   private:
     std::map<std::string, std::shared_ptr<const TermPlugin>> m_terms;
     std::map<std::string, std::shared_ptr<const LightPlugin>> m_lights;
+    std::map<std::string, std::shared_ptr<const EffectPlugin>> m_effects;
     std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;
     std::vector<std::string> m_loaded;
 };

@@ -57,6 +57,12 @@ void check_scene(const Scene& s) {
                          "direction look_at - location");
     if ((c.right && glm::length(*c.right) == 0) || (c.up && glm::length(*c.up) == 0))
         throw InputError(src + ": /camera: right and up must be non-zero vectors");
+    if (s.max_trace_level < 1 || s.max_trace_level > 256)
+        throw InputError(src + ": /max_trace_level: expected an integer in [1, 256], got " +
+                         std::to_string(s.max_trace_level));
+    if (!(s.adc_bailout >= 0 && s.adc_bailout < 1))
+        throw InputError(src + ": /adc_bailout: expected a number in [0, 1), got " +
+                         format_number(s.adc_bailout));
     if (!colour_ok(s.ambient_light))
         throw InputError(src + ": /ambient_light: expected a colour of finite numbers >= 0");
     if (!colour_ok(s.background))
@@ -69,6 +75,9 @@ void check_scene(const Scene& s) {
         if (!colour_ok(m.color))
             throw InputError(src + ": /materials/" + m.name +
                              "/color: expected a colour of finite numbers >= 0");
+        if (!(m.ior > 0) || !std::isfinite(m.ior))
+            throw InputError(src + ": /materials/" + m.name + "/ior: expected a number > 0, got " +
+                             format_number(m.ior));
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const ObjectDesc& o = s.objects[i];

@@ -35,6 +35,7 @@ struct PluginUse {
 struct MaterialDesc {
     std::string name;
     glm::dvec3 color{1, 1, 1};     // C, scene-linear Rec.709
+    double ior = 1;                // index of refraction of the solid (1 = none)
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
 };
 
@@ -68,6 +69,11 @@ struct Scene {
     std::vector<PluginUse> lights;
     std::vector<MaterialDesc> materials;
     std::vector<ObjectDesc> objects;
+    std::vector<PluginUse> atmosphere;  // effect plugins (fog), applied in order
+    /// POV-Ray's max_trace_level: the camera ray is level 1, so 5 allows 4 bounces.
+    int max_trace_level = 5;
+    /// POV-Ray's adc_bailout: reflected and transmitted rays of lesser weight are not traced.
+    double adc_bailout = 1.0 / 255.0;
 
     int find_material(const std::string& name) const;  // -1 when absent
 };

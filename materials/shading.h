@@ -13,6 +13,14 @@ struct SurfacePoint {
     glm::vec3 N{0.0f};     // shading normal, turned to face the viewer (POVRAY.md 2.1)
     glm::vec3 V{0.0f};     // towards the viewer (minus the ray direction)
     glm::vec3 base{0.0f};  // the surface colour C, scene-linear
+    /// n_beyond / n_here across this surface (1.5 entering glass from air, 1/1.5 leaving it),
+    /// for Fresnel; 1 when the material has no ior.
+    float eta = 1.0f;
+    /// Share of the local light the surface shows: 1 - filter - transmit (POV-Ray 3.7's
+    /// alpha, POVRAY.md 2.2). Ambient and diffuse terms scale by it; highlights do not.
+    float opacity = 1.0f;
+    /// What the surface lets through from behind: C * filter + transmit per channel.
+    glm::vec3 transmission{0.0f};
 };
 
 /// Light arriving at a point from one light, after attenuation and shadowing.
@@ -43,7 +51,26 @@ class ShadingTerm {
     virtual glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const {
         return glm::vec3(0.0f);
     }
+    /// Runs before the other hooks: a term that makes the surface transparent sets
+    /// sp.opacity and sp.transmission here.
+    virtual void prepare(SurfacePoint& sp) const {}
+    /// Mirror reflectivity per channel; the reflected ray is traced when it is non-zero.
+    virtual glm::vec3 reflectivity(const SurfacePoint& sp) const { return glm::vec3(0.0f); }
 };
+
+/// A participating atmosphere (fog): changes the colour a ray brings back over its length.
+class Atmosphere {
+  public:
+    virtual ~Atmosphere() = default;
+    /// The colour arriving at `origin` from a ray of unit direction `dir` whose first hit is at
+    /// `distance` (kMissDistance for rays that escape), carrying `color` from there.
+    virtual glm::vec3 apply(const glm::vec3& origin, const glm::vec3& dir, float distance,
+                            const glm::vec3& color) const = 0;
+};
+
+/// The depth at which an escaping ray meets the background, as POV-Ray's BOUND_HUGE
+/// (POVRAY.md 7): fog covers the background too.
+inline constexpr float kMissDistance = 2e10f;
 
 /// A light source, bound to its parameters.
 class Light {

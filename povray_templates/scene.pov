@@ -6,11 +6,16 @@
 global_settings {
   assumed_gamma 1.0
   ambient_light rgb {{ambient_light}}
+  max_trace_level {{max_trace_level}}
+  adc_bailout {{adc_bailout}}
 }
 
 background { rgb {{background}} }
 
 {{camera}}
+
+// Atmosphere
+{{atmosphere}}
 
 // Lights
 {{lights}}

@@ -29,9 +29,19 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.direct = has(term_needs, Need::DirectLight) && !scene.lights.empty();
     plan.shadows = plan.direct && any_shadow_light;
     if (plan.shadows) plan.needs |= Need::ShadowRays;
+    plan.reflection = has(term_needs, Need::ReflectionRays);
+    plan.refraction = has(term_needs, Need::RefractionRays);
+    // Without a transparent material any blocker is opaque, and Embree's any-hit test is enough.
+    plan.transparent_shadows = plan.shadows && plan.refraction;
+    plan.atmosphere = !scene.atmosphere.empty();
     plan.log.push_back(std::string("ambient terms: ") + (plan.ambient ? "evaluated" : "skipped"));
     plan.log.push_back(std::string("light loop: ") + (plan.direct ? "evaluated" : "skipped"));
-    plan.log.push_back(std::string("shadow rays: ") + (plan.shadows ? "traced" : "skipped"));
+    plan.log.push_back(std::string("shadow rays: ") + (plan.shadows ? "traced" : "skipped") +
+                       (plan.transparent_shadows ? ", through transparent blockers" : ""));
+    plan.log.push_back(std::string("reflected rays: ") + (plan.reflection ? "traced" : "skipped"));
+    plan.log.push_back(std::string("transmitted rays: ") +
+                       (plan.refraction ? "traced" : "skipped"));
+    plan.log.push_back(std::string("atmosphere: ") + (plan.atmosphere ? "applied" : "skipped"));
     return plan;
 }
 

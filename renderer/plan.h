@@ -14,10 +14,14 @@
 namespace specula {
 
 struct RenderPlan {
-    Need needs = Need::None;  // union over the scene's terms and lights
-    bool ambient = true;      // evaluate ambient terms
-    bool direct = true;       // loop over lights
-    bool shadows = true;      // trace shadow rays (some light casts shadows)
+    Need needs = Need::None;          // union over the scene's terms and lights
+    bool ambient = true;              // evaluate ambient terms
+    bool direct = true;               // loop over lights
+    bool shadows = true;              // trace shadow rays (some light casts shadows)
+    bool reflection = true;           // trace mirror rays (some term reflects)
+    bool refraction = true;           // trace transmitted rays (some term is transparent)
+    bool transparent_shadows = true;  // shadow rays pass through transparent blockers
+    bool atmosphere = true;           // apply fog
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

@@ -26,6 +26,8 @@ constexpr int kTile = 16;
 
 struct CompiledMaterial {
     glm::vec3 color;
+    float ior = 1.0f;
+    bool reflects = false, transmits = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
 };
 
@@ -33,17 +35,24 @@ struct CompiledMaterial {
 struct Compiled {
     std::vector<CompiledMaterial> materials;
     std::vector<std::unique_ptr<Light>> lights;
+    std::vector<std::unique_ptr<Atmosphere>> atmosphere;
     std::vector<int> object_material;
     glm::vec3 ambient_light, background;
+    int max_trace_level = 5;
+    float adc_bailout = 1.0f / 255.0f;
 };
 
 Compiled compile(const Scene& scene, const Registry& reg) {
     Compiled c;
     for (const MaterialDesc& m : scene.materials) {
-        CompiledMaterial cm{glm::vec3(m.color), {}};
+        CompiledMaterial cm;
+        cm.color = glm::vec3(m.color);
+        cm.ior = float(m.ior);
         for (const PluginUse& t : m.terms) {
             const TermPlugin* p = reg.find_term(t.type);
             if (!p) throw InputError(scene.source + ": unknown term plugin '" + t.type + "'");
+            cm.reflects = cm.reflects || has(p->info().needs, Need::ReflectionRays);
+            cm.transmits = cm.transmits || has(p->info().needs, Need::RefractionRays);
             cm.terms.push_back(p->create(t.params));
         }
         c.materials.push_back(std::move(cm));
@@ -53,10 +62,17 @@ Compiled compile(const Scene& scene, const Registry& reg) {
         if (!p) throw InputError(scene.source + ": unknown light plugin '" + l.type + "'");
         c.lights.push_back(p->create(l.params));
     }
+    for (const PluginUse& e : scene.atmosphere) {
+        const EffectPlugin* p = reg.find_effect(e.type);
+        if (!p) throw InputError(scene.source + ": unknown effect plugin '" + e.type + "'");
+        c.atmosphere.push_back(p->create(e.params));
+    }
     for (const ObjectDesc& o : scene.objects)
         c.object_material.push_back(o.material);
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
+    c.max_trace_level = scene.max_trace_level;
+    c.adc_bailout = float(scene.adc_bailout);
     return c;
 }
 
@@ -70,51 +86,206 @@ std::uint32_t hash32(std::uint32_t x) {  // a well-mixed integer hash (Wellons' 
 }
 
 struct Counters {
-    std::uint64_t camera = 0, shadow = 0;
+    std::uint64_t camera = 0, secondary = 0, shadow = 0;
 };
 
-glm::vec3 shade(const Compiled& c, const Geometry& geo, const RenderPlan& plan, const glm::vec3& o,
-                const glm::vec3& d, Counters& n) {
-    ++n.camera;
-    Hit hit;
-    if (!geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit))
-        return c.background;
-    const CompiledMaterial& m = c.materials[c.object_material[hit.object]];
-    SurfacePoint sp;
-    sp.P = o + hit.t * d;
-    sp.V = -d;
-    // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
-    sp.N = glm::dot(hit.Ng, d) > 0.0f ? -hit.Ng : hit.Ng;
-    sp.base = m.color;
-
-    glm::vec3 result(0.0f);
-    if (plan.ambient)
-        for (const auto& t : m.terms)
-            result += t->ambient(sp, c.ambient_light);
-    if (!plan.direct) return result;
-    for (const auto& light : c.lights) {
-        LightSample ls;
-        if (!light->illuminate(sp.P, ls)) continue;
-        if (!(glm::dot(sp.N, ls.L) > kBacklightEpsilon)) continue;  // light behind the surface
-        if (plan.shadows && light->casts_shadows()) {
-            // Shadow rays start at the hit point itself, as POV-Ray's; the tolerance at both
-            // ends keeps the surface and the light's own position from counting as blockers.
-            float visible = 0.0f;
-            const int count = light->shadow_ray_count();
-            for (int k = 0; k < count; ++k) {
-                const ShadowRay r = light->shadow_ray(sp.P, ls, k);
-                ++n.shadow;
-                if (!geo.occluded(sp.P, r.dir, kShadowTolerance, r.distance - kShadowTolerance))
-                    visible += r.weight;
-            }
-            if (!(visible > 0.0f)) continue;
-            ls.Il *= visible;
-        }
-        for (const auto& t : m.terms)
-            result += t->direct(sp, ls);
-    }
-    return result;
+float max3(const glm::vec3& c) {
+    return std::max(c.r, std::max(c.g, c.b));
 }
+// POV-Ray's greyscale, used for its transparency cut-off (POVRAY.md 2.3).
+float grey(const glm::vec3& c) {
+    return 0.297f * c.r + 0.589f * c.g + 0.114f * c.b;
+}
+
+// The solids a ray is inside, innermost last, for relative indices of refraction.
+struct Interior {
+    static constexpr int kMax = 16;
+    int objects[kMax];
+    float iors[kMax];
+    int count = 0;
+
+    float here() const { return count ? iors[count - 1] : 1.0f; }
+    bool contains(int obj) const {
+        for (int i = 0; i < count; ++i)
+            if (objects[i] == obj) return true;
+        return false;
+    }
+    // The index beyond the surface of `obj`: its own when entering, else the next one out.
+    float beyond(int obj, float ior, bool entering) const {
+        if (entering) return ior;
+        for (int i = count - 1; i >= 0; --i)
+            if (objects[i] != obj) return iors[i];
+        return 1.0f;
+    }
+    Interior crossed(int obj, float ior, bool entering) const {
+        Interior n = *this;
+        if (entering) {
+            if (n.count < kMax) {
+                n.objects[n.count] = obj;
+                n.iors[n.count++] = ior;
+            }
+        } else {
+            int w = 0;
+            for (int i = 0; i < n.count; ++i)
+                if (n.objects[i] != obj) {
+                    n.objects[w] = n.objects[i];
+                    n.iors[w++] = n.iors[i];
+                }
+            n.count = w;
+        }
+        return n;
+    }
+};
+
+/// Threshold on |eta - 1| under which a surface does not bend the ray (POV-Ray's EPSILON).
+constexpr float kSameIor = 1e-10f;
+
+class Tracer {
+  public:
+    Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, Counters& n)
+        : m_c(c), m_geo(g), m_plan(p), m_n(n) {}
+
+    glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                    const Interior& inside) {
+        Hit hit;
+        const bool found =
+            m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
+        if (!found) return fog(o, d, kMissDistance, m_c.background, inside);
+        const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
+        const bool entering = glm::dot(hit.Ng, d) < 0.0f;
+        SurfacePoint sp;
+        sp.P = o + hit.t * d;
+        sp.V = -d;
+        // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
+        sp.N = entering ? hit.Ng : -hit.Ng;
+        sp.base = m.color;
+        const float n_here = inside.here();
+        const float n_beyond = inside.beyond(hit.object, m.ior, entering);
+        sp.eta = n_beyond / n_here;
+        for (const auto& t : m.terms)
+            t->prepare(sp);
+
+        glm::vec3 result = local(m, sp);
+        if (m_plan.reflection && m.reflects) {
+            glm::vec3 r(0.0f);
+            for (const auto& t : m.terms)
+                r += t->reflectivity(sp);
+            if (max3(r) > 0.0f)
+                result +=
+                    r * secondary(sp.P, reflect(d, sp.N), level + 1, weight * max3(r), inside);
+        }
+        if (m_plan.refraction && m.transmits &&
+            std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout)
+            result += transmitted(sp, d, hit.object, m.ior, entering, n_here / n_beyond, level,
+                                  weight, inside);
+        return fog(o, d, hit.t, result, inside);
+    }
+
+  private:
+    static glm::vec3 reflect(const glm::vec3& d, const glm::vec3& N) {
+        return glm::normalize(d - 2.0f * glm::dot(d, N) * N);
+    }
+
+    // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
+    // POV-Ray's (POVRAY.md 5).
+    glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                        const Interior& inside) {
+        if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
+        ++m_n.secondary;
+        return trace(o, d, level, weight, inside);
+    }
+
+    // Light through the surface (POVRAY.md 6): straight on when the index does not change,
+    // else Heckbert's refraction, or mirror reflection under total internal reflection, whose
+    // colour is not filtered.
+    glm::vec3 transmitted(const SurfacePoint& sp, const glm::vec3& d, int obj, float ior,
+                          bool entering, float eta, int level, float weight,
+                          const Interior& inside) {
+        const glm::vec3& filter = sp.transmission;
+        const float w = weight * max3(glm::abs(filter));
+        const Interior next = inside.crossed(obj, ior, entering);
+        if (std::abs(eta - 1.0f) < kSameIor) {
+            // A "continued" ray: it does not use up a trace level.
+            if (w < m_c.adc_bailout) return glm::vec3(0.0f);
+            ++m_n.secondary;
+            return filter * trace(sp.P, d, level, w, next);
+        }
+        const float n = glm::dot(-d, sp.N);
+        const float t = 1.0f + eta * eta * (n * n - 1.0f);
+        if (t < 0.0f) return secondary(sp.P, reflect(d, sp.N), level + 1, w, inside);
+        const glm::vec3 T = glm::normalize(eta * d + (eta * n - std::sqrt(t)) * sp.N);
+        return filter * secondary(sp.P, T, level + 1, w, next);
+    }
+
+    glm::vec3 local(const CompiledMaterial& m, SurfacePoint& sp) {
+        glm::vec3 result(0.0f);
+        if (m_plan.ambient)
+            for (const auto& t : m.terms)
+                result += t->ambient(sp, m_c.ambient_light);
+        if (!m_plan.direct) return result;
+        for (const auto& light : m_c.lights) {
+            LightSample ls;
+            if (!light->illuminate(sp.P, ls)) continue;
+            if (!(glm::dot(sp.N, ls.L) > kBacklightEpsilon)) continue;  // light behind the surface
+            if (m_plan.shadows && light->casts_shadows()) {
+                glm::vec3 visible(0.0f);
+                const int count = light->shadow_ray_count();
+                for (int k = 0; k < count; ++k) {
+                    const ShadowRay r = light->shadow_ray(sp.P, ls, k);
+                    visible += r.weight * transmittance(sp.P, r.dir, r.distance);
+                }
+                if (!(max3(visible) > 0.0f)) continue;
+                ls.Il *= visible;
+            }
+            for (const auto& t : m.terms)
+                result += t->direct(sp, ls);
+        }
+        return result;
+    }
+
+    // How much light gets from the light to P along `dir`. Shadow rays start at the hit point
+    // itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
+    // position from counting as blockers. Transparent blockers filter the light at every
+    // surface crossing and the search goes on from there, unrefracted (POVRAY.md 4).
+    glm::vec3 transmittance(glm::vec3 P, const glm::vec3& dir, float distance) {
+        ++m_n.shadow;
+        if (!m_plan.transparent_shadows)
+            return m_geo.occluded(P, dir, kShadowTolerance, distance - kShadowTolerance)
+                       ? glm::vec3(0.0f)
+                       : glm::vec3(1.0f);
+        glm::vec3 through(1.0f);
+        for (int crossings = 0; crossings < 64; ++crossings) {
+            Hit hit;
+            if (!m_geo.intersect(P, dir, kShadowTolerance, distance - kShadowTolerance, hit))
+                return through;
+            const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
+            if (!m.transmits) return glm::vec3(0.0f);
+            SurfacePoint sp;
+            sp.base = m.color;
+            for (const auto& t : m.terms)
+                t->prepare(sp);
+            if (max3(sp.transmission) < m_c.adc_bailout) return glm::vec3(0.0f);
+            through *= sp.transmission;
+            P += hit.t * dir;
+            distance -= hit.t;
+        }
+        return glm::vec3(0.0f);  // a pathological stack of surfaces: treat as opaque
+    }
+
+    // Fog acts on rays travelling in the atmosphere, not inside solids (POVRAY.md 7).
+    glm::vec3 fog(const glm::vec3& o, const glm::vec3& d, float depth, glm::vec3 c,
+                  const Interior& inside) const {
+        if (!m_plan.atmosphere || inside.count) return c;
+        for (const auto& a : m_c.atmosphere)
+            c = a->apply(o, d, depth, c);
+        return c;
+    }
+
+    const Compiled& m_c;
+    const Geometry& m_geo;
+    const RenderPlan& m_plan;
+    Counters& m_n;
+};
 
 }  // namespace
 
@@ -147,13 +318,15 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<int> tiles_done{0};
-    std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
+    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0};
 
     auto body = [&](const tbb::blocked_range2d<int>& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
         _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
         Counters n;
+        Tracer tracer(compiled, geo, plan, n);
+        const Interior outside{};
         for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
             for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
                 for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
@@ -166,7 +339,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
                             const glm::vec3 d(glm::normalize(dd));
-                            sum += shade(compiled, geo, plan, origin, d, n);
+                            ++n.camera;
+                            sum += tracer.trace(origin, d, 1, 1.0f, outside);
                         }
                         img.set(x, y, sum / float(opts.spp));
                     }
@@ -174,6 +348,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                 if (opts.progress) opts.progress(done, tiles_x * tiles_y);
             }
         camera_rays += n.camera;
+        secondary_rays += n.secondary;
         shadow_rays += n.shadow;
     };
     const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
@@ -188,6 +363,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         stats->camera_rays = camera_rays;
         stats->shadow_rays = shadow_rays;
+        stats->secondary_rays = secondary_rays;
         stats->plan = plan;
     }
     return img;

@@ -25,7 +25,7 @@ struct RenderOptions {
 
 struct RenderStats {
     double seconds = 0;
-    std::uint64_t camera_rays = 0, shadow_rays = 0;
+    std::uint64_t camera_rays = 0, shadow_rays = 0, secondary_rays = 0;
     RenderPlan plan;
 };
 

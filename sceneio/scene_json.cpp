@@ -169,10 +169,15 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
                 r.fail(at, "expected a colour of numbers >= 0, got " + Reader::shown(v));
             continue;
         }
+        if (k == "ior") {
+            m.ior = r.number(v, at);
+            if (!(m.ior > 0)) r.fail(at, "expected a number > 0, got " + Reader::shown(v));
+            continue;
+        }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find_term(k);
         if (!p)
-            r.fail(at, "unknown key: expected \"color\" or a term plugin (" +
+            r.fail(at, "unknown key: expected \"color\", \"ior\" or a term plugin (" +
                            reg.names(PluginKind::Term) + ")");
         r.object(v, at);
         m.terms.push_back(
@@ -219,7 +224,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
     r.only_keys(root, "",
                 {"description", "image", "camera", "ambient_light", "background", "lights",
-                 "materials", "objects"});
+                 "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
@@ -259,6 +264,30 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
                                           "\" (known: " + reg.names(PluginKind::Light) + ")");
             s.lights.push_back(resolve_light(
                 reg, type, r.params(l, ptr, p->info().schema, {"type"}), r.source() + ": " + ptr));
+        }
+    }
+    if (root.contains("max_trace_level"))
+        s.max_trace_level = r.integer(root["max_trace_level"], "/max_trace_level", 1, 256);
+    if (root.contains("adc_bailout")) {
+        s.adc_bailout = r.number(root["adc_bailout"], "/adc_bailout");
+        if (!(s.adc_bailout >= 0 && s.adc_bailout < 1))
+            r.fail("/adc_bailout",
+                   "expected a number in [0, 1), got " + Reader::shown(root["adc_bailout"]));
+    }
+    if (root.contains("atmosphere")) {
+        const json& fx = root["atmosphere"];
+        if (!fx.is_array()) r.fail("/atmosphere", "expected an array");
+        for (std::size_t i = 0; i < fx.size(); ++i) {
+            const std::string ptr = "/atmosphere/" + std::to_string(i);
+            const json& e = r.object(fx[i], ptr);
+            if (!e.contains("type")) r.fail(ptr, "missing key \"type\"");
+            const std::string type = r.string(e["type"], ptr + "/type");
+            const EffectPlugin* p = reg.find_effect(type);
+            if (!p)
+                r.fail(ptr + "/type", "unknown effect plugin \"" + type +
+                                          "\" (known: " + reg.names(PluginKind::Effect) + ")");
+            s.atmosphere.push_back(resolve_effect(
+                reg, type, r.params(e, ptr, p->info().schema, {"type"}), r.source() + ": " + ptr));
         }
     }
     if (root.contains("objects")) {

@@ -52,6 +52,19 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a.erase("ns");
             a["roughness"] = sdl_number(roughness_from_blinn_ns(p.number("ns")));
         });
+    add("term/mirror", "terms/mirror.pov",
+        [](const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+            if (p.flag("schlick"))
+                throw InputError(ctx.where +
+                                 "/schlick: Schlick's Fresnel approximation has no "
+                                 "POV-Ray equivalent (POV-Ray's fresnel is the exact formula); "
+                                 "use \"schlick\": false to export");
+            a.erase("schlick");
+            a["fresnel"] = p.flag("fresnel") ? " fresnel on" : "";
+        });
+    add("term/transparent", "terms/transparent.pov");
+    add("effect/fog", "effects/fog.pov");
+    add("effect/ground_fog", "effects/ground_fog.pov");
     add("light/point", "lights/point.pov", positional_light);
     add("light/spot", "lights/spot.pov", positional_light);
     add("light/warn_spot", "lights/warn_spot.pov", positional_light);

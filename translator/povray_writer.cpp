@@ -47,11 +47,34 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
+// Splits a term's emitted text into its finish part and its "//@ pigment" part.
+void split_sections(const std::string& text, std::string& finish, std::string& pigment) {
+    std::string* into = &finish;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        const std::string line = text.substr(pos, end - pos);
+        if (line.rfind("//@ ", 0) == 0) {
+            const std::string section = line.substr(4);
+            if (section == "pigment")
+                into = &pigment;
+            else if (section == "finish")
+                into = &finish;
+            else
+                throw std::logic_error("unknown template section '" + section + "'");
+        } else if (!line.empty()) {
+            *into += (into == &finish ? "\n" : "") + line;
+        }
+        pos = end + 1;
+    }
+}
+
 std::string material_sdl(const MaterialDesc& m, const std::string& id, const Registry& reg,
                          const PovContext& ctx) {
-    std::string terms;
+    std::string terms, pigment;
     std::set<std::string> seen;
-    std::map<std::string, std::string> keyword_owner;  // finish keyword -> term that set it
+    std::map<std::string, std::string> keyword_owner;  // SDL keyword -> term that set it
     for (const PluginUse& t : m.terms) {
         const TermPlugin* plugin = reg.find_term(t.type);
         const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
@@ -62,43 +85,55 @@ std::string material_sdl(const MaterialDesc& m, const std::string& id, const Reg
         if (!seen.insert(t.type).second)
             throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
                              "' appears twice; a POV-Ray finish can express it only once");
-        const std::string text = impl->emit(plugin->info(), t.params, ctx);
-        // POV-Ray keeps the last value of a repeated finish keyword, so two terms writing the
-        // same keyword (lambert's and an external term's `diffuse`) would silently lose one.
+        PovContext term_ctx = ctx;
+        term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
+        const std::string text = impl->emit(plugin->info(), t.params, term_ctx);
+        // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
+        // one (lambert's and an external term's `diffuse`) would silently lose one.
         for (const std::string& kw : sdl_keywords(text)) {
             auto [it, fresh] = keyword_owner.emplace(kw, t.type);
             if (!fresh)
                 throw InputError(ctx.scene.source + ": material '" + m.name + "': terms '" +
                                  it->second + "' and '" + t.type +
-                                 "' both set the POV-Ray "
-                                 "finish keyword '" +
-                                 kw + "'; POV-Ray cannot express both");
+                                 "' both set the POV-Ray keyword '" + kw +
+                                 "'; POV-Ray cannot express both");
         }
-        terms += "\n" + text;
+        split_sections(text, terms, pigment);
     }
+    const std::string interior =
+        m.ior != 1 ? "\n#declare " + id + "_interior = interior { ior " + sdl_number(m.ior) + " }"
+                   : "";
     return render_template(builtin_template("material.pov"),
-                           {{"id", id}, {"color", sdl_vector(m.color)}, {"terms", terms}},
+                           {{"id", id},
+                            {"color", sdl_vector(m.color)},
+                            {"pigment", pigment},
+                            {"terms", terms},
+                            {"interior", interior}},
                            "material.pov");
 }
 
-std::string object_sdl(const ObjectDesc& o, const std::string& material_id) {
+std::string object_sdl(const ObjectDesc& o, const std::string& material_id, bool has_interior) {
+    // POV-Ray keeps the ior in the object's interior, beside its texture.
+    const std::string modifiers =
+        "texture { " + material_id + " }" +
+        (has_interior ? " interior { " + material_id + "_interior }" : "");
     if (const Sphere* s = std::get_if<Sphere>(&o.shape))
         return render_template(builtin_template("shapes/sphere.pov"),
                                {{"center", sdl_vector(to_pov(s->center))},
                                 {"radius", sdl_number(s->radius)},
-                                {"material", material_id}},
+                                {"modifiers", modifiers}},
                                "shapes/sphere.pov");
     if (const Plane* p = std::get_if<Plane>(&o.shape))
         return render_template(builtin_template("shapes/plane.pov"),
                                {{"normal", sdl_vector(to_pov(p->normal))},
                                 {"offset", sdl_number(p->offset)},
-                                {"material", material_id}},
+                                {"modifiers", modifiers}},
                                "shapes/plane.pov");
     const Box& b = std::get<Box>(o.shape);
     return render_template(builtin_template("shapes/box.pov"),
                            {{"min", sdl_vector(to_pov(b.min))},
                             {"max", sdl_vector(to_pov(b.max))},
-                            {"material", material_id}},
+                            {"modifiers", modifiers}},
                            "shapes/box.pov");
 }
 
@@ -133,7 +168,20 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
     for (const ObjectDesc& o : scene.objects)
-        objects.push_back(object_sdl(o, ids[o.material]));
+        objects.push_back(object_sdl(o, ids[o.material], scene.materials[o.material].ior != 1));
+    std::vector<std::string> atmosphere;
+    for (std::size_t i = 0; i < scene.atmosphere.size(); ++i) {
+        const PluginUse& e = scene.atmosphere[i];
+        const EffectPlugin* plugin = reg.find_effect(e.type);
+        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Effect, e.type) : nullptr;
+        if (!impl)
+            throw InputError(scene.source + ": /atmosphere/" + std::to_string(i) + ": effect '" +
+                             e.type + "' has no POV-Ray equivalent, so this scene cannot be "
+                             "exported");
+        PovContext fx_ctx = ctx;
+        fx_ctx.where = scene.source + ": /atmosphere/" + std::to_string(i);
+        atmosphere.push_back(impl->emit(plugin->info(), e.params, fx_ctx));
+    }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +
                                sdl_comment_text(scene.source) +
@@ -144,6 +192,9 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
     return render_template(builtin_template("scene.pov"),
                            {{"header", header},
                             {"ambient_light", sdl_vector(scene.ambient_light)},
+                            {"max_trace_level", std::to_string(scene.max_trace_level)},
+                            {"adc_bailout", sdl_number(scene.adc_bailout)},
+                            {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
                             {"background", sdl_vector(scene.background)},
                             {"camera", camera_sdl(scene)},
                             {"lights", lights.empty() ? "// (none)" : joined(lights)},

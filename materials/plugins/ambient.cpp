@@ -11,6 +11,8 @@
  * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
  * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
  * (POVRAY.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula never emits.
+ * On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as in
+ * POV-Ray 3.7.
  */
 #include "materials/builtin.h"
 
@@ -21,7 +23,7 @@ class AmbientTerm final : public ShadingTerm {
   public:
     explicit AmbientTerm(float ka) : m_ka(ka) {}
     glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
-        return m_ka * Ia * sp.base;
+        return m_ka * sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
     }
 
   private:

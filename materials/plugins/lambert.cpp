@@ -9,7 +9,8 @@
  * | kd        | number | 0.6     | >= 0  | diffuse coefficient |
  *
  * POV-Ray: `diffuse kd` with the default `brilliance 1`, which computes the same product
- * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF.
+ * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF. On a
+ * transparent surface the term is scaled by its opacity 1 - filter - transmit, as in POV-Ray.
  */
 #include <glm/geometric.hpp>
 
@@ -23,7 +24,7 @@ class LambertTerm final : public ShadingTerm {
     explicit LambertTerm(float kd) : m_kd(kd) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? m_kd * nl * sp.base * ls.Il : glm::vec3(0.0f);
+        return nl > 0.0f ? (m_kd * sp.opacity * nl) * sp.base * ls.Il : glm::vec3(0.0f);
     }
 
   private:

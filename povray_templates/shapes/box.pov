@@ -1,2 +1,2 @@
-//! An axis-aligned box between two corners.
-box { {{min}}, {{max}} texture { {{material}} } }
+//! An axis-aligned box between two corners; {{modifiers}} as for the sphere.
+box { {{min}}, {{max}} {{modifiers}} }

@@ -1,2 +1,3 @@
-//! A plane: the points P with normal.P = offset (normal of unit length).
-plane { {{normal}}, {{offset}} texture { {{material}} } }
+//! A plane: the points P with normal.P = offset (normal of unit length); {{modifiers}} as
+//! for the sphere.
+plane { {{normal}}, {{offset}} {{modifiers}} }

@@ -1,2 +1,2 @@
-//! A sphere with its material.
-sphere { {{center}}, {{radius}} texture { {{material}} } }
+//! A sphere; {{modifiers}} holds its texture (and interior).
+sphere { {{center}}, {{radius}} {{modifiers}} }

@@ -137,7 +137,8 @@ TEST(SceneBuilder, InvalidMaterialName) {
 TEST(SceneBuilder, UnknownTermAndLight) {
     EXPECT_TRUE(fails_mentioning(
         [] { basic().material("m", Material::none().term("phnog")).build(); },
-        "unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, phong)"));
+        "unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, mirror, phong, "
+        "transparent)"));
     EXPECT_TRUE(fails_mentioning([] { basic().light("laser", {}).build(); },
                                  "SceneBuilder: light 0/type: unknown light plugin 'laser'"));
 }

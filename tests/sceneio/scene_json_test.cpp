@@ -141,7 +141,8 @@ TEST(LoadSceneText, MalformedJsonGivesLineAndColumn) {
 TEST(LoadSceneText, UnknownTopLevelKey) {
     EXPECT_EQ(error_of(with("/camra", json::object())),
               "t.json: /camra: unknown key (expected one of: description, image, camera, "
-              "ambient_light, background, lights, materials, objects)");
+              "ambient_light, background, lights, materials, objects, atmosphere, "
+              "max_trace_level, adc_bailout)");
 }
 
 TEST(LoadSceneText, UnknownKeyInCamera) {
@@ -153,8 +154,8 @@ TEST(LoadSceneText, UnknownKeyInCamera) {
 TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
     EXPECT_TRUE(starts_with(msg,
-                            "t.json: /materials/red/phnog: unknown key: expected \"color\" "
-                            "or a term plugin ("))
+                            "t.json: /materials/red/phnog: unknown key: expected \"color\", "
+                            "\"ior\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }

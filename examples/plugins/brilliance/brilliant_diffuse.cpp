@@ -31,7 +31,8 @@ class BrilliantDiffuse final : public ShadingTerm {
     BrilliantDiffuse(float kd, float b) : m_kd(kd), m_b(b) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? m_kd * std::pow(nl, m_b) * sp.base * ls.Il : glm::vec3(0.0f);
+        return nl > 0.0f ? (m_kd * sp.opacity * std::pow(nl, m_b)) * sp.base * ls.Il
+                         : glm::vec3(0.0f);
     }
 
   private:

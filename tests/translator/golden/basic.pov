@@ -6,6 +6,8 @@
 global_settings {
   assumed_gamma 1.0
   ambient_light rgb <1, 1, 1>
+  max_trace_level 5
+  adc_bailout 0.00392156862745098
 }
 
 background { rgb <0.1, 0.2, 0.3> }
@@ -19,6 +21,9 @@ camera {
   angle 45
   look_at <0, 0, 0>
 }
+
+// Atmosphere
+// (none)
 
 // Lights
 light_source {

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `fog` (effect): constant fog, POV-Ray's fog_type 1.
+ *
+ * | parameter | type   | default         | range  | doc                                     |
+ * |-----------|--------|-----------------|--------|-----------------------------------------|
+ * | distance  | number | 10              | > 0    | D: transmittance exp(-d/D) over depth d |
+ * | color     | colour | [0.5, 0.5, 0.5] | >= 0   | fog colour                              |
+ * | filter    | number | 0               | [0, 1] | share of the light seen through the fog that it
+ * tints | | transmit  | number | 0               | [0, 1] | floor of the transmittance |
+ *
+ * With a = max(exp(-d/D), transmit), a ray bringing colour c back over depth d returns
+ * (1 - a) * fog + a * ((1 - filter) + filter * fog) * c, per channel (POVRAY.md 7). Rays that
+ * miss count as depth 2e10, so the fog covers the background. Depth cueing is this fog with
+ * the background colour. Applied to camera, reflected and refracted rays travelling outside
+ * objects; shadow rays are not fogged (POV-Ray's default). POV-Ray: `fog { fog_type 1
+ * distance D color rgbft <fog, filter, transmit> }`.
+ */
+#include <cmath>
+
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class ConstantFog final : public Atmosphere {
+  public:
+    explicit ConstantFog(const ParamSet& p)
+        : m_distance(p.number("distance")),
+          m_color(p.vec("color")),
+          m_filter(float(p.number("filter"))),
+          m_transmit(float(p.number("transmit"))) {}
+    glm::vec3 apply(const glm::vec3&, const glm::vec3&, float d,
+                    const glm::vec3& c) const override {
+        const float a = std::max(float(std::exp(-double(d) / m_distance)), m_transmit);
+        return (1.0f - a) * m_color + a * ((1.0f - m_filter) + m_filter * m_color) * c;
+    }
+
+  private:
+    double m_distance;
+    glm::vec3 m_color;
+    float m_filter, m_transmit;
+};
+
+class FogPlugin final : public EffectPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            PluginKind::Effect,
+            "fog",
+            "Constant fog: transmittance exp(-d/D) with a transmit floor",
+            "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
+            {positive("distance", 10, "fog distance D, scene units"),
+             color("color", {0.5, 0.5, 0.5}, "fog colour"),
+             number("filter", 0, 0, 1, "share of the transmitted light tinted by the fog"),
+             number("transmit", 0, 0, 1, "lowest transmittance")},
+            Need::None};
+        return i;
+    }
+    std::unique_ptr<Atmosphere> create(const ParamSet& p) const override {
+        return std::make_unique<ConstantFog>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER_EFFECT(fog, FogPlugin)
+}  // namespace specula

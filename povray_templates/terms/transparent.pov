@@ -1,0 +1,3 @@
+//! Term `transparent`: filter and transmit belong to the pigment in POV-Ray.
+//@ pigment
+ filter {{filter}} transmit {{transmit}}
