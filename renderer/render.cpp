@@ -18,6 +18,7 @@
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "renderer/geometry.h"
+#include "renderer/optics.h"
 
 namespace specula {
 namespace {
@@ -172,7 +173,7 @@ class Tracer {
                 r += t->reflectivity(sp);
             if (max3(r) > 0.0f)
                 result +=
-                    r * secondary(sp.P, reflect(d, sp.N), level + 1, weight * max3(r), inside);
+                    r * secondary(sp.P, reflect_dir(d, sp.N), level + 1, weight * max3(r), inside);
         }
         if (m_plan.refraction && m.transmits &&
             std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout)
@@ -182,10 +183,6 @@ class Tracer {
     }
 
   private:
-    static glm::vec3 reflect(const glm::vec3& d, const glm::vec3& N) {
-        return glm::normalize(d - 2.0f * glm::dot(d, N) * N);
-    }
-
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
     // POV-Ray's (POVRAY.md 5).
     glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
@@ -210,10 +207,9 @@ class Tracer {
             ++m_n.secondary;
             return filter * trace(sp.P, d, level, w, next);
         }
-        const float n = glm::dot(-d, sp.N);
-        const float t = 1.0f + eta * eta * (n * n - 1.0f);
-        if (t < 0.0f) return secondary(sp.P, reflect(d, sp.N), level + 1, w, inside);
-        const glm::vec3 T = glm::normalize(eta * d + (eta * n - std::sqrt(t)) * sp.N);
+        glm::vec3 T;
+        if (!refract_dir(d, sp.N, eta, T))  // total internal reflection: unfiltered
+            return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside);
         return filter * secondary(sp.P, T, level + 1, w, next);
     }
 

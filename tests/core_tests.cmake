@@ -7,6 +7,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/terms_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/lights_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/optics_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/camera_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/builder_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp

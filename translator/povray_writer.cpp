@@ -176,7 +176,8 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
         const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Effect, e.type) : nullptr;
         if (!impl)
             throw InputError(scene.source + ": /atmosphere/" + std::to_string(i) + ": effect '" +
-                             e.type + "' has no POV-Ray equivalent, so this scene cannot be "
+                             e.type +
+                             "' has no POV-Ray equivalent, so this scene cannot be "
                              "exported");
         PovContext fx_ctx = ctx;
         fx_ctx.where = scene.source + ": /atmosphere/" + std::to_string(i);

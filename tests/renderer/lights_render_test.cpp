@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Lights inside the renderer: an area light's shadow factor uses POV-Ray's sample weights,
 // spotlights leave the outside of their cone unlit, attenuation scales the diffuse term.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "materials/builder.h"
@@ -104,6 +106,46 @@ TEST(Attenuation, FadeScalesTheDiffuseTerm) {
     const float plain = render(scene(0, 0)).at(1, 1).r;
     // d = 4: 2 / (1 + (4/2)^2) = 0.4.
     EXPECT_NEAR(render(scene(2, 2)).at(1, 1).r / plain, 0.4f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace specula
+
+namespace specula {
+namespace {
+
+// POVRAY.md 5, render mtl: two facing mirrors with ambient 0.1 and reflection 1. The camera
+// ray is level 1, so max_trace_level 5 sums five hits (0.5) and 7 sums seven (0.7); with
+// reflection 0.5 the ray of weight 1/256 < adc_bailout is cut: sum_{k=0..7} 0.1 * 0.5^k.
+double facing_mirrors(int max_level, double kr) {
+    CameraDesc cam;
+    cam.location = {0, 0, 0};
+    cam.look_at = {0, 0, -1};
+    cam.angle = 1;
+    const Scene s = SceneBuilder()
+                        .image(3, 3)
+                        .camera(cam)
+                        .trace_limits(max_level, 1.0 / 255.0)
+                        .material("m", Material::none()
+                                           .term("ambient", {{"ka", 0.1}})
+                                           .term("mirror", {{"kr", glm::dvec3(kr)}}))
+                        .plane({0, 0, 1}, -1, "m")
+                        .plane({0, 0, -1}, -1, "m")
+                        .build();
+    return render(s).at(1, 1).r;
+}
+
+TEST(Mirror, RecursionStopsAtMaxTraceLevel) {
+    EXPECT_NEAR(facing_mirrors(5, 1.0), 0.5, 1e-6);
+    EXPECT_NEAR(facing_mirrors(7, 1.0), 0.7, 1e-6);
+    EXPECT_NEAR(facing_mirrors(1, 1.0), 0.1, 1e-6);
+}
+
+TEST(Mirror, WeightsBelowAdcBailoutAreNotTraced) {
+    double expected = 0;
+    for (int k = 0; k <= 7; ++k)
+        expected += 0.1 * std::pow(0.5, k);  // 0.19922
+    EXPECT_NEAR(facing_mirrors(20, 0.5), expected, 1e-6);
 }
 
 }  // namespace

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: Apache-2.0
+// Fresnel, Snell, total internal reflection, fog transmittance and the surface plugins'
+// parameter checks, against closed forms.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "materials/builder.h"
+#include "materials/error.h"
+#include "materials/fresnel.h"
+#include "materials/registry.h"
+#include "renderer/optics.h"
+#include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
+
+namespace specula {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(Fresnel, NormalIncidenceIsR0) {
+    EXPECT_NEAR(fresnel_dielectric(1.0, 1.5), 0.04, 1e-15);  // ((1.5 - 1)/(1.5 + 1))^2
+    EXPECT_NEAR(fresnel_schlick(1.0, 1.5), 0.04, 1e-15);
+    EXPECT_NEAR(fresnel_dielectric(1.0, 1.0 / 1.5), 0.04, 1e-15);  // the same from inside
+    EXPECT_NEAR(fresnel_dielectric(1.0, 2.4), std::pow(1.4 / 3.4, 2), 1e-15);
+}
+
+TEST(Fresnel, GrazingTendsToOne) {
+    EXPECT_GT(fresnel_dielectric(1e-4, 1.5), 0.999);
+    EXPECT_EQ(fresnel_dielectric(0.0, 1.5), 1.0);
+    EXPECT_GT(fresnel_schlick(1e-4, 1.5), 0.999);
+}
+
+TEST(Fresnel, MatchesTheSPolarisedAndPPolarisedMean) {
+    // The textbook form: Rs, Rp from Snell's cos_t, averaged.
+    const double n = 1.5;
+    for (int deg = 0; deg < 90; deg += 5) {
+        const double ci = std::cos(deg * kPi / 180), si = std::sin(deg * kPi / 180);
+        const double ct = std::sqrt(1 - si * si / (n * n));
+        const double rs = std::pow((ci - n * ct) / (ci + n * ct), 2);
+        const double rp = std::pow((ct - n * ci) / (ct + n * ci), 2);
+        EXPECT_NEAR(fresnel_dielectric(ci, n), 0.5 * (rs + rp), 1e-12) << deg;
+    }
+}
+
+TEST(Fresnel, TotalInternalReflectionBeyondTheCriticalAngle) {
+    const double eta = 1.0 / 1.5, critical = std::asin(eta);  // 41.81 degrees
+    EXPECT_LT(fresnel_dielectric(std::cos(critical - 0.01), eta), 1.0);
+    EXPECT_EQ(fresnel_dielectric(std::cos(critical + 0.01), eta), 1.0);
+    EXPECT_EQ(fresnel_schlick(std::cos(critical + 0.01), eta), 1.0);
+}
+
+TEST(Fresnel, SchlickStaysCloseToTheExactForm) {
+    // The largest gap over [0, 90) degrees for glass; the benchmark reports it too. An
+    // independent evaluation of the s/p-polarised mean gives 0.035693 at 84.97 degrees.
+    double worst = 0, at = 0;
+    for (int i = 0; i < 9000; ++i) {
+        const double c = std::cos(i / 100.0 * kPi / 180);
+        const double e = std::abs(fresnel_schlick(c, 1.5) - fresnel_dielectric(c, 1.5));
+        if (e > worst) {
+            worst = e;
+            at = i / 100.0;
+        }
+    }
+    EXPECT_NEAR(worst, 0.035693, 1e-5);
+    EXPECT_NEAR(at, 84.97, 0.01);
+}
+
+TEST(Snell, TransmittedAngleObeysSnellsLaw) {
+    const float n1 = 1.0f, n2 = 1.5f;
+    const glm::vec3 N(0, 1, 0);
+    for (float deg : {0.0f, 10.0f, 30.0f, 60.0f, 89.0f}) {
+        const float a = deg * float(kPi) / 180;
+        const glm::vec3 d(std::sin(a), -std::cos(a), 0);
+        glm::vec3 T;
+        ASSERT_TRUE(refract_dir(d, N, n1 / n2, T));
+        EXPECT_NEAR(glm::length(T), 1.0f, 1e-6f);
+        EXPECT_NEAR(n2 * T.x, n1 * d.x, 1e-6f) << deg;  // n1 sin(i) = n2 sin(t), same side
+        EXPECT_LT(T.y, 0.0f);                           // goes on through the surface
+    }
+}
+
+TEST(Snell, CriticalAngleForTotalInternalReflection) {
+    const float eta = 1.5f;  // inside glass, towards air
+    const float critical = std::asin(1.0f / eta);
+    const glm::vec3 N(0, 1, 0);
+    glm::vec3 T;
+    auto dir = [](float a) { return glm::vec3(std::sin(a), -std::cos(a), 0); };
+    EXPECT_TRUE(refract_dir(dir(critical - 1e-3f), N, eta, T));
+    EXPECT_NEAR(T.x, 1.0f, 0.05f);  // just below: leaves almost along the surface
+    EXPECT_FALSE(refract_dir(dir(critical + 1e-3f), N, eta, T));
+}
+
+TEST(Reflect, MirrorsAboutTheNormal) {
+    const glm::vec3 r = reflect_dir(glm::normalize(glm::vec3(1, -1, 0)), glm::vec3(0, 1, 0));
+    EXPECT_NEAR(r.x, std::sqrt(0.5f), 1e-6f);
+    EXPECT_NEAR(r.y, std::sqrt(0.5f), 1e-6f);
+}
+
+std::unique_ptr<Atmosphere> effect(const std::string& type,
+                                   const std::map<std::string, ParamValue>& params) {
+    const EffectPlugin* p = Registry::global().find_effect(type);
+    return p->create(validate_params(p->info().schema, params, "test: "));
+}
+
+TEST(Fog, TransmittanceIsExpMinusDOverD) {
+    // White fog, black scene: what comes back is 1 - a, a = exp(-d/D).
+    const auto fog = effect("fog", {{"distance", 4.0}, {"color", glm::dvec3(1, 1, 1)}});
+    for (float d : {0.0f, 1.0f, 4.0f, 12.0f}) {
+        const glm::vec3 c = fog->apply({0, 0, 0}, {0, 0, -1}, d, glm::vec3(0.0f));
+        EXPECT_NEAR(c.r, 1.0f - std::exp(-d / 4.0f), 1e-6f) << d;
+    }
+    // A missed ray (depth 2e10) shows only the fog.
+    EXPECT_NEAR(fog->apply({0, 0, 0}, {0, 0, -1}, kMissDistance, glm::vec3(0.3f)).r, 1.0f, 1e-6f);
+}
+
+TEST(Fog, TransmitIsAFloorAndFilterTints) {
+    const auto fog = effect("fog", {{"distance", 1.0},
+                                    {"color", glm::dvec3(0.5, 0.2, 0.1)},
+                                    {"filter", 0.4},
+                                    {"transmit", 0.25}});
+    const glm::vec3 in(1.0f);
+    const glm::vec3 c = fog->apply({0, 0, 0}, {0, 0, -1}, 1e6f, in);
+    // a = max(0, 0.25): (1 - a) fog + a ((1 - f) + f fog) in.
+    EXPECT_NEAR(c.r, 0.75f * 0.5f + 0.25f * (0.6f + 0.4f * 0.5f), 1e-6f);
+    EXPECT_NEAR(c.g, 0.75f * 0.2f + 0.25f * (0.6f + 0.4f * 0.2f), 1e-6f);
+}
+
+TEST(Fog, GroundFogIsConstantFogBelowItsOffsetAndThinsAbove) {
+    const auto ground = effect(
+        "ground_fog",
+        {{"distance", 2.0}, {"color", glm::dvec3(1, 1, 1)}, {"offset", 1.0}, {"altitude", 0.5}});
+    const auto constant = effect("fog", {{"distance", 2.0}, {"color", glm::dvec3(1, 1, 1)}});
+    const glm::vec3 low = ground->apply({0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
+    EXPECT_NEAR(low.r, constant->apply({0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f)).r, 1e-6f);
+    // At height 3, y = 4 everywhere: density 1/17.
+    const glm::vec3 high = ground->apply({0, 3, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
+    EXPECT_NEAR(high.r, 1.0f - std::exp(-3.0f / 17.0f / 2.0f), 1e-6f);
+}
+
+std::string material_scene(const std::string& material, const std::string& extra = "") {
+    return R"({"lights": [{"type": "point", "position": [0, 5, 0]}], "materials": {"m": )" +
+           material + R"(}, "objects": [{"type": "sphere", "radius": 1, "center": [0, 0, -5],
+           "material": "m"}])" +
+           extra + "}";
+}
+
+void expect_error(const std::string& text, const std::string& message) {
+    try {
+        load_scene_text(text, "o.json");
+        ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+}
+
+TEST(SurfaceParameters, BadValuesNameTheParameter) {
+    expect_error(material_scene(R"({"ior": 0})"),
+                 "o.json: /materials/m/ior: expected a number > 0");
+    expect_error(material_scene(R"({"ior": -1.5})"), "o.json: /materials/m/ior");
+    expect_error(material_scene(R"({"transparent": {"filter": 0.6, "transmit": 0.6}})"),
+                 "o.json: /materials/m/transparent/transmit: expected filter + transmit <= 1");
+    expect_error(material_scene(R"({"mirror": {"schlick": true}})"),
+                 "o.json: /materials/m/mirror/schlick: only meaningful with");
+    expect_error(material_scene(R"({"mirror": {"kr": [1, -1, 1]}})"),
+                 "o.json: /materials/m/mirror/kr: expected an RGB colour");
+    expect_error(material_scene("{}", R"(, "atmosphere": [{"type": "fog", "distance": 0}])"),
+                 "o.json: /atmosphere/0/distance: expected a number > 0, got 0");
+    expect_error(material_scene("{}", R"(, "atmosphere": [{"type": "smoke"}])"),
+                 "o.json: /atmosphere/0/type: unknown effect plugin \"smoke\"");
+    expect_error(material_scene("{}", R"(, "max_trace_level": 0)"), "o.json: /max_trace_level");
+    expect_error(material_scene("{}", R"(, "adc_bailout": 1.5)"), "o.json: /adc_bailout");
+    EXPECT_THROW(SceneBuilder()
+                     .material("m", Material::lambert().ior(std::nan("")))
+                     .sphere({0, 0, -5}, 1, "m")
+                     .build(),
+                 InputError);
+}
+
+TEST(SurfaceExport, GlassAndFogBecomePovRayKeywords) {
+    const std::string pov = export_povray(load_scene_text(
+        material_scene(R"({"ior": 1.5, "transparent": {"filter": 0.1, "transmit": 0.8},
+                           "mirror": {"kr": [1, 1, 1], "fresnel": true}})",
+                       R"(, "atmosphere": [{"type": "fog", "distance": 6}])"),
+        "o.json"));
+    EXPECT_NE(pov.find("pigment { rgb <1, 1, 1> filter 0.1 transmit 0.8 }"), std::string::npos)
+        << pov;
+    EXPECT_NE(pov.find("reflection { rgb <1, 1, 1> fresnel on }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("#declare M_m_interior = interior { ior 1.5 }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("texture { M_m } interior { M_m_interior }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("fog_type 1\n  distance 6"), std::string::npos) << pov;
+}
+
+TEST(SurfaceExport, SchlickIsRefusedNotApproximated) {
+    const Scene s = load_scene_text(
+        material_scene(R"({"mirror": {"fresnel": true, "schlick": true}})"), "o.json");
+    try {
+        export_povray(s);
+        ADD_FAILURE() << "exported";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("o.json: /materials/m/mirror/schlick"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace specula
