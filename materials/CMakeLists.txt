@@ -45,6 +45,7 @@ add_library(specula_materials SHARED
   format.cpp
   needs.cpp
   params.cpp
+  positional_light.cpp
   registry.cpp
   scene.cpp
   ${plugin_sources}

@@ -21,32 +21,31 @@ PluginUse checked(const PluginInfo& info, const std::string& type,
 
 }  // namespace
 
+PluginUse resolve_use(const Registry& reg, PluginKind kind, const std::string& type,
+                      const std::map<std::string, ParamValue>& params, const std::string& where) {
+    const PluginInfo* info = reg.find_info(kind, type);
+    if (!info)
+        // Lights and effects name their plugin in a "type" key; a term is its own key.
+        throw InputError(where + (kind == PluginKind::Term ? "" : "/type") + ": unknown " +
+                         to_string(kind) + " plugin '" + type + "' (known: " + reg.names(kind) +
+                         ")");
+    return checked(*info, type, params, where);
+}
+
 PluginUse resolve_term(const Registry& reg, const std::string& type,
                        const std::map<std::string, ParamValue>& params, const std::string& where) {
-    const TermPlugin* p = reg.find_term(type);
-    if (!p)
-        throw InputError(where + ": unknown term plugin '" + type +
-                         "' (known: " + reg.names(PluginKind::Term) + ")");
-    return checked(p->info(), type, params, where);
+    return resolve_use(reg, PluginKind::Term, type, params, where);
 }
 
 PluginUse resolve_light(const Registry& reg, const std::string& type,
                         const std::map<std::string, ParamValue>& params, const std::string& where) {
-    const LightPlugin* p = reg.find_light(type);
-    if (!p)
-        throw InputError(where + "/type: unknown light plugin '" + type +
-                         "' (known: " + reg.names(PluginKind::Light) + ")");
-    return checked(p->info(), type, params, where);
+    return resolve_use(reg, PluginKind::Light, type, params, where);
 }
 
 PluginUse resolve_effect(const Registry& reg, const std::string& type,
                          const std::map<std::string, ParamValue>& params,
                          const std::string& where) {
-    const EffectPlugin* p = reg.find_effect(type);
-    if (!p)
-        throw InputError(where + "/type: unknown effect plugin '" + type +
-                         "' (known: " + reg.names(PluginKind::Effect) + ")");
-    return checked(p->info(), type, params, where);
+    return resolve_use(reg, PluginKind::Effect, type, params, where);
 }
 
 Material Material::lambert() {

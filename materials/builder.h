@@ -86,6 +86,8 @@ class SceneBuilder {
 
 /// Validates one term or light use against its plugin's schema. `where` is the location prefix
 /// for messages ("scene.json: /materials/red/phong/"); unknown types list the known ones.
+PluginUse resolve_use(const Registry& reg, PluginKind kind, const std::string& type,
+                      const std::map<std::string, ParamValue>& params, const std::string& where);
 PluginUse resolve_term(const Registry& reg, const std::string& type,
                        const std::map<std::string, ParamValue>& params, const std::string& where);
 PluginUse resolve_light(const Registry& reg, const std::string& type,

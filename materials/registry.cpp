@@ -80,6 +80,21 @@ const EffectPlugin* Registry::find_effect(const std::string& name) const {
     return it == m_effects.end() ? nullptr : it->second.get();
 }
 
+const PluginInfo* Registry::find_info(PluginKind kind, const std::string& name) const {
+    switch (kind) {
+        case PluginKind::Term:
+            if (const TermPlugin* p = find_term(name)) return &p->info();
+            break;
+        case PluginKind::Light:
+            if (const LightPlugin* p = find_light(name)) return &p->info();
+            break;
+        case PluginKind::Effect:
+            if (const EffectPlugin* p = find_effect(name)) return &p->info();
+            break;
+    }
+    return nullptr;
+}
+
 const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKind kind,
                                              const std::string& name) const {
     auto it = m_targets.find(target_key(target, kind, name));

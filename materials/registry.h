@@ -29,6 +29,8 @@ class Registry {
     const TermPlugin* find_term(const std::string& name) const;
     const LightPlugin* find_light(const std::string& name) const;
     const EffectPlugin* find_effect(const std::string& name) const;
+    /// The declaration of plugin `name` of `kind`, or nullptr.
+    const PluginInfo* find_info(PluginKind kind, const std::string& name) const;
     const TargetImpl* find_target_impl(const std::string& target, PluginKind kind,
                                        const std::string& name) const;
 

@@ -17,6 +17,7 @@
 
 #include "materials/camera.h"
 #include "materials/error.h"
+#include "materials/hash.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
 
@@ -75,15 +76,6 @@ Compiled compile(const Scene& scene, const Registry& reg) {
     c.max_trace_level = scene.max_trace_level;
     c.adc_bailout = float(scene.adc_bailout);
     return c;
-}
-
-std::uint32_t hash32(std::uint32_t x) {  // a well-mixed integer hash (Wellons' lowbias32)
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
 }
 
 struct Counters {

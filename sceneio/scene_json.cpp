@@ -220,6 +220,28 @@ Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const s
     r.fail(ptr + "/type", "unknown object type \"" + type + "\" (known: sphere, plane, box)");
 }
 
+// An array of {"type": plugin, parameters...} objects: lights, atmosphere.
+std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const json& root,
+                                 const std::string& key, PluginKind kind) {
+    std::vector<PluginUse> uses;
+    if (!root.contains(key)) return uses;
+    const json& arr = root[key];
+    if (!arr.is_array()) r.fail("/" + key, "expected an array");
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+        const std::string ptr = "/" + key + "/" + std::to_string(i);
+        const json& u = r.object(arr[i], ptr);
+        if (!u.contains("type")) r.fail(ptr, "missing key \"type\"");
+        const std::string type = r.string(u["type"], ptr + "/type");
+        const PluginInfo* info = reg.find_info(kind, type);
+        if (!info)
+            r.fail(ptr + "/type", std::string("unknown ") + to_string(kind) + " plugin \"" + type +
+                                      "\" (known: " + reg.names(kind) + ")");
+        uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}),
+                                   r.source() + ": " + ptr));
+    }
+    return uses;
+}
+
 Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
     r.only_keys(root, "",
@@ -250,22 +272,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
             s.materials.push_back(read_material(r, reg, name, m, ptr));
         }
     }
-    if (root.contains("lights")) {
-        const json& lights = root["lights"];
-        if (!lights.is_array()) r.fail("/lights", "expected an array");
-        for (std::size_t i = 0; i < lights.size(); ++i) {
-            const std::string ptr = "/lights/" + std::to_string(i);
-            const json& l = r.object(lights[i], ptr);
-            if (!l.contains("type")) r.fail(ptr, "missing key \"type\"");
-            const std::string type = r.string(l["type"], ptr + "/type");
-            const LightPlugin* p = reg.find_light(type);
-            if (!p)
-                r.fail(ptr + "/type", "unknown light plugin \"" + type +
-                                          "\" (known: " + reg.names(PluginKind::Light) + ")");
-            s.lights.push_back(resolve_light(
-                reg, type, r.params(l, ptr, p->info().schema, {"type"}), r.source() + ": " + ptr));
-        }
-    }
+    s.lights = read_uses(r, reg, root, "lights", PluginKind::Light);
     if (root.contains("max_trace_level"))
         s.max_trace_level = r.integer(root["max_trace_level"], "/max_trace_level", 1, 256);
     if (root.contains("adc_bailout")) {
@@ -274,22 +281,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
             r.fail("/adc_bailout",
                    "expected a number in [0, 1), got " + Reader::shown(root["adc_bailout"]));
     }
-    if (root.contains("atmosphere")) {
-        const json& fx = root["atmosphere"];
-        if (!fx.is_array()) r.fail("/atmosphere", "expected an array");
-        for (std::size_t i = 0; i < fx.size(); ++i) {
-            const std::string ptr = "/atmosphere/" + std::to_string(i);
-            const json& e = r.object(fx[i], ptr);
-            if (!e.contains("type")) r.fail(ptr, "missing key \"type\"");
-            const std::string type = r.string(e["type"], ptr + "/type");
-            const EffectPlugin* p = reg.find_effect(type);
-            if (!p)
-                r.fail(ptr + "/type", "unknown effect plugin \"" + type +
-                                          "\" (known: " + reg.names(PluginKind::Effect) + ")");
-            s.atmosphere.push_back(resolve_effect(
-                reg, type, r.params(e, ptr, p->info().schema, {"type"}), r.source() + ": " + ptr));
-        }
-    }
+    s.atmosphere = read_uses(r, reg, root, "atmosphere", PluginKind::Effect);
     if (root.contains("objects")) {
         const json& objs = root["objects"];
         if (!objs.is_array()) r.fail("/objects", "expected an array");

@@ -144,45 +144,40 @@ std::string joined(const std::vector<std::string>& parts) {
     return s;
 }
 
+// The SDL of each light or effect use, in order; a plugin without a POV-Ray implementation
+// is refused with its JSON location.
+std::vector<std::string> emit_uses(const Registry& reg, const std::vector<PluginUse>& uses,
+                                   PluginKind kind, const std::string& key, const PovContext& ctx) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < uses.size(); ++i) {
+        const PluginUse& u = uses[i];
+        PovContext use_ctx = ctx;
+        use_ctx.where = ctx.scene.source + ": /" + key + "/" + std::to_string(i);
+        const PluginInfo* info = reg.find_info(kind, u.type);
+        const PovImpl* impl = info ? find_pov_impl(reg, kind, u.type) : nullptr;
+        if (!impl)
+            throw InputError(use_ctx.where + ": " + to_string(kind) + " '" + u.type +
+                             "' has no POV-Ray equivalent, so this scene cannot be exported");
+        out.push_back(impl->emit(*info, u.params, use_ctx));
+    }
+    return out;
+}
+
 }  // namespace
 
 std::string export_povray(const Scene& scene, const Registry& reg) {
     const PovContext ctx{scene, finite_bounds(scene), scene.source};
 
-    std::vector<std::string> lights;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const PluginUse& l = scene.lights[i];
-        const LightPlugin* plugin = reg.find_light(l.type);
-        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Light, l.type) : nullptr;
-        if (!impl)
-            throw InputError(scene.source + ": /lights/" + std::to_string(i) + ": light '" +
-                             l.type +
-                             "' has no POV-Ray equivalent, so this scene cannot be "
-                             "exported");
-        PovContext light_ctx = ctx;
-        light_ctx.where = scene.source + ": /lights/" + std::to_string(i);
-        lights.push_back(impl->emit(plugin->info(), l.params, light_ctx));
-    }
+    const std::vector<std::string> lights =
+        emit_uses(reg, scene.lights, PluginKind::Light, "lights", ctx);
+    const std::vector<std::string> atmosphere =
+        emit_uses(reg, scene.atmosphere, PluginKind::Effect, "atmosphere", ctx);
     const std::vector<std::string> ids = material_ids(scene);
     std::vector<std::string> materials, objects;
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
     for (const ObjectDesc& o : scene.objects)
         objects.push_back(object_sdl(o, ids[o.material], scene.materials[o.material].ior != 1));
-    std::vector<std::string> atmosphere;
-    for (std::size_t i = 0; i < scene.atmosphere.size(); ++i) {
-        const PluginUse& e = scene.atmosphere[i];
-        const EffectPlugin* plugin = reg.find_effect(e.type);
-        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Effect, e.type) : nullptr;
-        if (!impl)
-            throw InputError(scene.source + ": /atmosphere/" + std::to_string(i) + ": effect '" +
-                             e.type +
-                             "' has no POV-Ray equivalent, so this scene cannot be "
-                             "exported");
-        PovContext fx_ctx = ctx;
-        fx_ctx.where = scene.source + ": /atmosphere/" + std::to_string(i);
-        atmosphere.push_back(impl->emit(plugin->info(), e.params, fx_ctx));
-    }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +
                                sdl_comment_text(scene.source) +

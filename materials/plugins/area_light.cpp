@@ -28,48 +28,33 @@
 #include <glm/geometric.hpp>
 
 #include "materials/area_weights.h"
-#include "materials/attenuation.h"
 #include "materials/builtin.h"
+#include "materials/hash.h"
+#include "materials/positional_light.h"
 
 namespace specula {
 namespace {
 
-std::uint32_t mix(std::uint32_t x) {  // Wellons' lowbias32 integer hash
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
-}
-
 class AreaLight final : public Light {
   public:
     explicit AreaLight(const ParamSet& p)
-        : m_pos(p.vec("position")),
+        : m_light(p),
           m_a1(p.vec("axis1")),
           m_a2(p.vec("axis2")),
-          m_color(p.vec("color")),
           m_n1(int(p.number("samples1"))),
           m_n2(int(p.number("samples2"))),
           m_jitter(p.flag("jitter")),
           m_seed(std::uint32_t(p.number("seed"))),
-          m_shadows(p.flag("shadows")),
-          m_att(read_attenuation(p)),
           m_w1(area_light_weights(m_n1)),
           m_w2(area_light_weights(m_n2)) {}
 
     bool illuminate(const glm::vec3& P, LightSample& out) const override {
-        const glm::vec3 d = m_pos - P;
-        const float dist = glm::length(d);
-        if (!(dist > 0.0f)) return false;
-        out.L = d / dist;
-        out.distance = dist;
-        out.Il = m_color * m_att.factor(dist);
-        out.highlights = m_shadows;
+        // Direction, distance and attenuation from the centre, as POV-Ray's.
+        if (!m_light.toward(P, out)) return false;
+        m_light.shine(out);
         return true;
     }
-    bool casts_shadows() const override { return m_shadows; }
+    bool casts_shadows() const override { return m_light.shadows; }
     int shadow_ray_count() const override { return m_n1 * m_n2; }
 
     ShadowRay shadow_ray(const glm::vec3& P, const LightSample&, int k) const override {
@@ -79,25 +64,24 @@ class AreaLight final : public Light {
             // Keyed on the point and the sample, so the pattern is fixed for a given seed.
             std::uint32_t h = m_seed * 0x9e3779b9U + std::uint32_t(k);
             for (float c : {P.x, P.y, P.z})
-                h = mix(h ^ std::bit_cast<std::uint32_t>(c));
+                h = hash32(h ^ std::bit_cast<std::uint32_t>(c));
             u += float(h & 0xFFFF) / 65536.0f - 0.5f;
-            v += float(mix(h) & 0xFFFF) / 65536.0f - 0.5f;
+            v += float(hash32(h) & 0xFFFF) / 65536.0f - 0.5f;
         }
         const float su = m_n1 > 1 ? u / float(m_n1 - 1) - 0.5f : 0.0f;
         const float sv = m_n2 > 1 ? v / float(m_n2 - 1) - 0.5f : 0.0f;
-        const glm::vec3 s = m_pos + su * m_a1 + sv * m_a2;
+        const glm::vec3 s = m_light.position + su * m_a1 + sv * m_a2;
         const glm::vec3 d = s - P;
         const float dist = glm::length(d);
         return {d / dist, dist, float(m_w1[iu] * m_w2[iv])};
     }
 
   private:
-    glm::vec3 m_pos, m_a1, m_a2, m_color;
+    PositionalLight m_light;
+    glm::vec3 m_a1, m_a2;
     int m_n1, m_n2;
     bool m_jitter;
     std::uint32_t m_seed;
-    bool m_shadows;
-    Attenuation m_att;
     std::vector<double> m_w1, m_w2;
 };
 
@@ -116,10 +100,8 @@ class AreaLightPlugin final : public LightPlugin {
                 integer("samples1", 4, 1, 64, "samples along axis1"),
                 integer("samples2", 4, 1, 64, "samples along axis2"),
                 flag("jitter", false, "jitter each sample within its cell (fixed by seed)"),
-                integer("seed", 0, 0, 4294967295.0, "jitter seed"),
-                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
-                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
-                .with(attenuation_params()),
+                integer("seed", 0, 0, 4294967295.0, "jitter seed")}
+                .with(positional_light_params()),
             Need::DirectLight,
             check_attenuation};
         return i;

@@ -19,32 +19,24 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/attenuation.h"
 #include "materials/builtin.h"
+#include "materials/positional_light.h"
 
 namespace specula {
 namespace {
 
 class PointLight final : public Light {
   public:
-    PointLight(glm::vec3 pos, glm::vec3 color, bool shadows, Attenuation att)
-        : m_pos(pos), m_color(color), m_shadows(shadows), m_att(att) {}
+    explicit PointLight(const ParamSet& p) : m_light(p) {}
     bool illuminate(const glm::vec3& P, LightSample& out) const override {
-        const glm::vec3 d = m_pos - P;
-        const float dist = glm::length(d);
-        if (!(dist > 0.0f)) return false;  // the point is the light itself: no direction
-        out.L = d / dist;
-        out.distance = dist;
-        out.Il = m_color * m_att.factor(dist);
-        out.highlights = m_shadows;
+        if (!m_light.toward(P, out)) return false;
+        m_light.shine(out);
         return true;
     }
-    bool casts_shadows() const override { return m_shadows; }
+    bool casts_shadows() const override { return m_light.shadows; }
 
   private:
-    glm::vec3 m_pos, m_color;
-    bool m_shadows;
-    Attenuation m_att;
+    PositionalLight m_light;
 };
 
 class PointLightPlugin final : public LightPlugin {
@@ -55,18 +47,14 @@ class PointLightPlugin final : public LightPlugin {
             "point",
             "Point light, optionally attenuated with distance",
             "POV-Ray `light_source { position color rgb Il }` with fade_distance/fade_power.",
-            ParamSchema{
-                vector("position", {0, 0, 0}, "light position, scene units"),
-                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
-                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
-                .with(attenuation_params()),
+            ParamSchema{vector("position", {0, 0, 0}, "light position, scene units")}.with(
+                positional_light_params()),
             Need::DirectLight,
             check_attenuation};
         return i;
     }
     std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<PointLight>(glm::vec3(p.vec("position")), glm::vec3(p.vec("color")),
-                                            p.flag("shadows"), read_attenuation(p));
+        return std::make_unique<PointLight>(p);
     }
 };
 

@@ -18,8 +18,8 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/attenuation.h"
 #include "materials/builtin.h"
+#include "materials/positional_light.h"
 #include "materials/spot_falloff.h"
 
 namespace specula {
@@ -27,37 +27,28 @@ namespace {
 
 class SpotLight final : public Light {
   public:
-    SpotLight(const ParamSet& p)
-        : m_pos(p.vec("position")),
+    explicit SpotLight(const ParamSet& p)
+        : m_light(p),
           m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
-          m_color(p.vec("color")),
           m_cos_radius(cos_degrees(p.number("radius"))),
           m_cos_falloff(cos_degrees(p.number("falloff"))),
-          m_tightness(float(p.number("tightness"))),
-          m_shadows(p.flag("shadows")),
-          m_att(read_attenuation(p)) {}
+          m_tightness(float(p.number("tightness"))) {}
 
     bool illuminate(const glm::vec3& P, LightSample& out) const override {
-        const glm::vec3 d = m_pos - P;
-        const float dist = glm::length(d);
-        if (!(dist > 0.0f)) return false;
-        out.L = d / dist;
+        if (!m_light.toward(P, out)) return false;
         const float k =
             pov_spot_factor(-glm::dot(out.L, m_axis), m_cos_radius, m_cos_falloff, m_tightness);
         // Outside the cone: no light, and so no shadow ray (POV-Ray skips it the same way).
         if (!(k > 0.0f)) return false;
-        out.distance = dist;
-        out.Il = m_color * (k * m_att.factor(dist));
-        out.highlights = m_shadows;
+        m_light.shine(out, k);
         return true;
     }
-    bool casts_shadows() const override { return m_shadows; }
+    bool casts_shadows() const override { return m_light.shadows; }
 
   private:
-    glm::vec3 m_pos, m_axis, m_color;
+    PositionalLight m_light;
+    glm::vec3 m_axis;
     float m_cos_radius, m_cos_falloff, m_tightness;
-    bool m_shadows;
-    Attenuation m_att;
 };
 
 std::string check_spot(const ParamSet& p) {
@@ -82,10 +73,8 @@ class SpotLightPlugin final : public LightPlugin {
                 vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
                 number("radius", 30, 0, 90, "half-angle of the full-intensity cone, degrees"),
                 number("falloff", 45, 0, 90, "half-angle where the light reaches 0, degrees"),
-                number("tightness", 0, 0, inf, "exponent on the cosine to the axis"),
-                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
-                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
-                .with(attenuation_params()),
+                number("tightness", 0, 0, inf, "exponent on the cosine to the axis")}
+                .with(positional_light_params()),
             Need::DirectLight,
             check_spot};
         return i;

@@ -19,8 +19,8 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/attenuation.h"
 #include "materials/builtin.h"
+#include "materials/positional_light.h"
 #include "materials/spot_falloff.h"
 
 namespace specula {
@@ -28,34 +28,25 @@ namespace {
 
 class WarnSpotLight final : public Light {
   public:
-    WarnSpotLight(const ParamSet& p)
-        : m_pos(p.vec("position")),
+    explicit WarnSpotLight(const ParamSet& p)
+        : m_light(p),
           m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
-          m_color(p.vec("color")),
           m_cos_cutoff(cos_degrees(p.number("cutoff"))),
-          m_exponent(float(p.number("exponent"))),
-          m_shadows(p.flag("shadows")),
-          m_att(read_attenuation(p)) {}
+          m_exponent(float(p.number("exponent"))) {}
 
     bool illuminate(const glm::vec3& P, LightSample& out) const override {
-        const glm::vec3 d = m_pos - P;
-        const float dist = glm::length(d);
-        if (!(dist > 0.0f)) return false;
-        out.L = d / dist;
+        if (!m_light.toward(P, out)) return false;
         const float k = warn_spot_factor(-glm::dot(out.L, m_axis), m_cos_cutoff, m_exponent);
         if (!(k > 0.0f)) return false;
-        out.distance = dist;
-        out.Il = m_color * (k * m_att.factor(dist));
-        out.highlights = m_shadows;
+        m_light.shine(out, k);
         return true;
     }
-    bool casts_shadows() const override { return m_shadows; }
+    bool casts_shadows() const override { return m_light.shadows; }
 
   private:
-    glm::vec3 m_pos, m_axis, m_color;
+    PositionalLight m_light;
+    glm::vec3 m_axis;
     float m_cos_cutoff, m_exponent;
-    bool m_shadows;
-    Attenuation m_att;
 };
 
 std::string check_warn(const ParamSet& p) {
@@ -73,18 +64,16 @@ class WarnSpotLightPlugin final : public LightPlugin {
             "warn_spot",
             "Warn spotlight: Il * cos^p(gamma) inside a cut-off cone",
             "POV-Ray `spotlight` with tightness p and radius = falloff = cutoff.",
-            ParamSchema{
-                vector("position", {0, 0, 0}, "light position, scene units"),
-                vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
-                number("exponent", 10, 0, inf, "p, the concentration of the beam"),
-                [] {
-                    ParamSpec s = number("cutoff", 45, 0, 90, "half-angle of the cone, degrees");
-                    s.min_exclusive = true;
-                    return s;
-                }(),
-                color("color", {1, 1, 1}, "light colour Il, scene-linear"),
-                flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")}
-                .with(attenuation_params()),
+            ParamSchema{vector("position", {0, 0, 0}, "light position, scene units"),
+                        vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
+                        number("exponent", 10, 0, inf, "p, the concentration of the beam"),
+                        [] {
+                            ParamSpec s =
+                                number("cutoff", 45, 0, 90, "half-angle of the cone, degrees");
+                            s.min_exclusive = true;
+                            return s;
+                        }()}
+                .with(positional_light_params()),
             Need::DirectLight,
             check_warn};
         return i;

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/positional_light.h"
+
+namespace specula {
+
+std::vector<ParamSpec> positional_light_params() {
+    std::vector<ParamSpec> p = {
+        color("color", {1, 1, 1}, "light colour Il, scene-linear"),
+        flag("shadows", true, "cast shadows (false also removes highlights, as POV-Ray)")};
+    for (ParamSpec& s : attenuation_params())
+        p.push_back(std::move(s));
+    return p;
+}
+
+}  // namespace specula
