@@ -157,6 +157,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     RenderOptions ro;
     ro.spp = c.spp;
     ro.threads = opts.threads;
+    ro.specialize = opts.specialize;
     RenderStats stats;
     const Image native = render(scene, ro, &stats, reg);
     r.native_s = stats.seconds;

@@ -30,6 +30,7 @@ struct ValidateOptions {
     std::string suite_dir, out_dir;
     std::vector<std::string> only;  // --case NAME (repeatable); empty = all
     bool update_references = false;
+    bool specialize = true;  // false: the native renders run every stage (the off switch)
     int threads = 0;
     double povray_timeout_s = 300;
     std::string povray_binary;  // "" = $SPECULA_POVRAY, then PATH

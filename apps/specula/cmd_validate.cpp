@@ -22,6 +22,8 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
     c->add_option("--case", a.cases, "Run only this case (repeatable)");
     c->add_flag("--update-references", a.update_references,
                 "Rewrite each case's reference from this native render");
+    c->add_flag("--no-specialize", a.no_specialize,
+                "Native renders run every stage, whatever each scene needs (the off switch)");
     c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
         ->check(CLI::Range(0, 1024));
     c->add_option("--povray-timeout", a.timeout, "Seconds before a POV-Ray render is killed")
@@ -36,6 +38,7 @@ int run_validate(const ValidateArgs& a) {
     o.out_dir = a.out;
     o.only = a.cases;
     o.update_references = a.update_references;
+    o.specialize = !a.no_specialize;
     o.threads = a.threads;
     o.povray_timeout_s = a.timeout;
     o.povray_binary = a.povray;

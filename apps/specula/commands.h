@@ -30,7 +30,7 @@ int run_export(const ExportArgs& a);
 struct ValidateArgs {
     std::string suite, out = "out/validation";
     std::vector<std::string> cases;
-    bool update_references = false;
+    bool update_references = false, no_specialize = false;
     int threads = 0;
     double timeout = 300;
     std::string povray;

@@ -12,6 +12,10 @@ gtest_discover_tests(specula_integration_tests)
 add_test(NAME validate_suite
   COMMAND specula_cli validate --out ${CMAKE_BINARY_DIR}/validation-ctest)
 set_tests_properties(validate_suite PROPERTIES TIMEOUT 600)
+# The same suite with every skip switched off must meet the same references (STYLE.md habit 6).
+add_test(NAME validate_suite_unspecialized
+  COMMAND specula_cli validate --no-specialize --out ${CMAKE_BINARY_DIR}/validation-ctest-unspecialized)
+set_tests_properties(validate_suite_unspecialized PROPERTIES TIMEOUT 600)
 
 add_test(NAME example_author_scene
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:author_scene> -DOUT=${CMAKE_BINARY_DIR}/example-ctest
