@@ -86,6 +86,12 @@ ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero
     return s;
 }
 
+ParamSpec point(std::string name, glm::dvec3 def, std::string doc) {
+    ParamSpec s = vector(std::move(name), def, std::move(doc));
+    s.is_point = true;
+    return s;
+}
+
 ParamSpec flag(std::string name, bool def, std::string doc) {
     ParamSpec s;
     s.name = std::move(name);

@@ -31,6 +31,7 @@ struct ParamSpec {
     double max = std::numeric_limits<double>::infinity();
     bool min_exclusive = false;   // e.g. "ns > 0"
     bool nonzero_vector = false;  // vectors: must have a length (directions)
+    bool is_point = false;        // vectors: a position, which moves when the scene moves
     std::string doc;
     std::string units;  // free text: "degrees", "scene units", "" for none
 
@@ -43,6 +44,7 @@ ParamSpec number(std::string name, double def, double min, double max, std::stri
 ParamSpec positive(std::string name, double def, std::string doc);  // > 0
 ParamSpec color(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero = false);
+ParamSpec point(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec flag(std::string name, bool def, std::string doc);
 ParamSpec integer(std::string name, double def, double min, double max, std::string doc);
 

@@ -62,9 +62,10 @@ class ShadingTerm {
 class Atmosphere {
   public:
     virtual ~Atmosphere() = default;
-    /// The colour arriving at `origin` from a ray of unit direction `dir` whose first hit is at
-    /// `distance` (kMissDistance for rays that escape), carrying `color` from there.
-    virtual glm::vec3 apply(const glm::vec3& origin, const glm::vec3& dir, float distance,
+    /// The colour arriving at `origin` (world space, double: fog may depend on absolute
+    /// height) from a ray of unit direction `dir` whose first hit is at `distance`
+    /// (kMissDistance for rays that escape), carrying `color` from there.
+    virtual glm::vec3 apply(const glm::dvec3& origin, const glm::vec3& dir, float distance,
                             const glm::vec3& color) const = 0;
 };
 

@@ -20,6 +20,7 @@
 #include "materials/hash.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
+#include "renderer/rebase.h"
 
 namespace specula {
 namespace {
@@ -135,8 +136,9 @@ constexpr float kSameIor = 1e-10f;
 
 class Tracer {
   public:
-    Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, Counters& n)
-        : m_c(c), m_geo(g), m_plan(p), m_n(n) {}
+    Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, const glm::dvec3& shift,
+           Counters& n)
+        : m_c(c), m_geo(g), m_plan(p), m_shift(shift), m_n(n) {}
 
     glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
                     const Interior& inside) {
@@ -265,13 +267,14 @@ class Tracer {
                   const Interior& inside) const {
         if (!m_plan.atmosphere || inside.count) return c;
         for (const auto& a : m_c.atmosphere)
-            c = a->apply(o, d, depth, c);
+            c = a->apply(glm::dvec3(o) + m_shift, d, depth, c);
         return c;
     }
 
     const Compiled& m_c;
     const Geometry& m_geo;
     const RenderPlan& m_plan;
+    glm::dvec3 m_shift;  // world position of the local origin
     Counters& m_n;
 };
 
@@ -297,9 +300,12 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                          std::to_string(opts.threads));
     const auto t0 = std::chrono::steady_clock::now();
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);
-    const Compiled compiled = compile(scene, reg);
-    const Geometry geo(scene);
-    const CameraFrame cam = camera_frame(scene.camera, scene.width, scene.height);
+    // Everything native happens camera-relative (renderer/rebase.h); fog gets world positions.
+    const glm::dvec3 shift = scene.camera.location;
+    const Scene local = translated(scene, shift, reg);
+    const Compiled compiled = compile(local, reg);
+    const Geometry geo(local);
+    const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
     const glm::vec3 origin(cam.origin);
 
     Image img(scene.width, scene.height);
@@ -313,7 +319,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
         _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
         Counters n;
-        Tracer tracer(compiled, geo, plan, n);
+        Tracer tracer(compiled, geo, plan, shift, n);
         const Interior outside{};
         for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
             for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {

@@ -94,7 +94,7 @@ class AreaLightPlugin final : public LightPlugin {
             "Rectangular area light with N1 x N2 shadow samples (soft shadows)",
             "POV-Ray `area_light axis1, axis2, N1, N2` with its recursive sample weights.",
             ParamSchema{
-                vector("position", {0, 0, 0}, "centre of the light, scene units"),
+                point("position", {0, 0, 0}, "centre of the light, scene units"),
                 vector("axis1", {1, 0, 0}, "first side of the rectangle, full length", true),
                 vector("axis2", {0, 0, 1}, "second side of the rectangle, full length", true),
                 integer("samples1", 4, 1, 64, "samples along axis1"),

@@ -30,7 +30,7 @@ class ConstantFog final : public Atmosphere {
           m_color(p.vec("color")),
           m_filter(float(p.number("filter"))),
           m_transmit(float(p.number("transmit"))) {}
-    glm::vec3 apply(const glm::vec3&, const glm::vec3&, float d,
+    glm::vec3 apply(const glm::dvec3&, const glm::vec3&, float d,
                     const glm::vec3& c) const override {
         const float a = std::max(float(std::exp(-double(d) / m_distance)), m_transmit);
         return (1.0f - a) * m_color + a * ((1.0f - m_filter) + m_filter * m_color) * c;

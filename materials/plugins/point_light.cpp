@@ -47,7 +47,7 @@ class PointLightPlugin final : public LightPlugin {
             "point",
             "Point light, optionally attenuated with distance",
             "POV-Ray `light_source { position color rgb Il }` with fade_distance/fade_power.",
-            ParamSchema{vector("position", {0, 0, 0}, "light position, scene units")}.with(
+            ParamSchema{point("position", {0, 0, 0}, "light position, scene units")}.with(
                 positional_light_params()),
             Need::DirectLight,
             check_attenuation};

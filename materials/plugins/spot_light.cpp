@@ -69,8 +69,8 @@ class SpotLightPlugin final : public LightPlugin {
             "POV-Ray spotlight: radius, falloff, tightness",
             "POV-Ray `spotlight` with the same parameters (POVRAY.md 3).",
             ParamSchema{
-                vector("position", {0, 0, 0}, "light position, scene units"),
-                vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
+                point("position", {0, 0, 0}, "light position, scene units"),
+                point("point_at", {0, 0, -1}, "the point the spot axis aims at"),
                 number("radius", 30, 0, 90, "half-angle of the full-intensity cone, degrees"),
                 number("falloff", 45, 0, 90, "half-angle where the light reaches 0, degrees"),
                 number("tightness", 0, 0, inf, "exponent on the cosine to the axis")}

@@ -64,8 +64,8 @@ class WarnSpotLightPlugin final : public LightPlugin {
             "warn_spot",
             "Warn spotlight: Il * cos^p(gamma) inside a cut-off cone",
             "POV-Ray `spotlight` with tightness p and radius = falloff = cutoff.",
-            ParamSchema{vector("position", {0, 0, 0}, "light position, scene units"),
-                        vector("point_at", {0, 0, -1}, "the point the spot axis aims at"),
+            ParamSchema{point("position", {0, 0, 0}, "light position, scene units"),
+                        point("point_at", {0, 0, -1}, "the point the spot axis aims at"),
                         number("exponent", 10, 0, inf, "p, the concentration of the beam"),
                         [] {
                             ParamSpec s =

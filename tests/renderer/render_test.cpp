@@ -308,3 +308,35 @@ TEST(RenderOptionsCheck, BadValuesAreInputErrors) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// Moving the whole scene (camera, shapes, lights) must not change the picture: the renderer
+// works camera-relative, so float precision does not depend on the distance to the origin.
+TEST(Render, TranslationInvariantFarFromTheOrigin) {
+    auto scene = [](const glm::dvec3& o) {
+        CameraDesc cam;
+        cam.location = glm::dvec3(0, 3, 7) + o;
+        cam.look_at = glm::dvec3(0, 0.5, 0) + o;
+        cam.angle = 50;
+        return SceneBuilder()
+            .image(48, 36)
+            .camera(cam)
+            .point_light(glm::dvec3(2, 6, 3) + o, {1, 1, 1})
+            .material("m", Material::phong().color({0.8, 0.3, 0.2}).ns(30))
+            .sphere(glm::dvec3(-0.9, 0.8, 0.5) + o, 0.8, "m")
+            .box(glm::dvec3(0.5, 0, -1) + o, glm::dvec3(1.5, 1.5, 0) + o, "m")
+            .plane({0, 1, 0}, o.y, "m")
+            .build();
+    };
+    const Image near = render(scene({0, 0, 0}));
+    const Image far = render(scene({1e4, 0, -1e4}));
+    double worst = 0;
+    for (std::size_t i = 0; i < near.rgb.size(); ++i)
+        worst = std::max(worst, double(std::abs(near.rgb[i] - far.rgb[i])));
+    EXPECT_LT(worst, 1e-5);
+}
+
+}  // namespace
+}  // namespace specula

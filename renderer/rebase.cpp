@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "renderer/rebase.h"
+
+#include <glm/geometric.hpp>
+
+namespace specula {
+namespace {
+
+void shift_points(PluginUse& use, const PluginInfo* info, const glm::dvec3& offset) {
+    if (!info) return;
+    for (const ParamSpec& spec : info->schema.specs())
+        if (spec.is_point) use.params.set_unchecked(spec.name, use.params.vec(spec.name) - offset);
+}
+
+}  // namespace
+
+Scene translated(const Scene& scene, const glm::dvec3& offset, const Registry& reg) {
+    Scene s = scene;
+    s.camera.location -= offset;
+    s.camera.look_at -= offset;
+    for (ObjectDesc& o : s.objects) {
+        if (Sphere* sp = std::get_if<Sphere>(&o.shape)) {
+            sp->center -= offset;
+        } else if (Plane* pl = std::get_if<Plane>(&o.shape)) {
+            pl->offset -= glm::dot(pl->normal, offset);  // n.(P + offset) = d
+        } else if (Box* b = std::get_if<Box>(&o.shape)) {
+            b->min -= offset;
+            b->max -= offset;
+        }
+    }
+    for (PluginUse& l : s.lights)
+        shift_points(l, reg.find_info(PluginKind::Light, l.type), offset);
+    for (PluginUse& e : s.atmosphere)
+        shift_points(e, reg.find_info(PluginKind::Effect, e.type), offset);
+    for (MaterialDesc& m : s.materials)
+        for (PluginUse& t : m.terms)
+            shift_points(t, reg.find_info(PluginKind::Term, t.type), offset);
+    return s;
+}
+
+}  // namespace specula
