@@ -12,11 +12,14 @@
 
 namespace specula {
 
+/// A fade distance at or below this is "no fade", as POV-Ray's EPSILON test (POVRAY.md 3).
+inline constexpr double kFadeEpsilon = 1e-10;
+
 struct Attenuation {
     double fade_distance = 0, fade_power = 0;
     double a0 = 1, a1 = 0, a2 = 0;
 
-    bool has_fade() const { return fade_distance > 0 && fade_power > 0; }
+    bool has_fade() const { return fade_distance > kFadeEpsilon && fade_power > 0; }
     bool has_polynomial() const { return a0 != 1 || a1 != 0 || a2 != 0; }
 
     /// The factor at distance d from the light (POVRAY.md 3 for the fade form).
@@ -32,7 +35,7 @@ struct Attenuation {
 /// atten_a1, atten_a2 (all >= 0; a0 + a1 + a2 > 0 is checked by read_attenuation).
 std::vector<ParamSpec> attenuation_params();
 
-/// Reads them back (the set has passed check_attenuation).
+/// Reads them back (the set has passed check_attenuation, which the loader runs).
 Attenuation read_attenuation(const ParamSet& p);
 
 /// "" or the complaint: the polynomial must not be identically zero (a division by zero).

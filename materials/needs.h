@@ -16,8 +16,8 @@ enum class Need : std::uint32_t {
     ShadowRays = 1u << 3,      // occlusion tests towards lights
     UV = 1u << 4,              // surface parameterisation (texture mapping, later)
     TangentFrame = 1u << 5,    // dP/du, dP/dv (bump mapping, later)
-    ReflectionRays = 1u << 6,  // recursive mirror rays (later)
-    RefractionRays = 1u << 7,  // recursive transmitted rays (later)
+    ReflectionRays = 1u << 6,  // recursive mirror rays
+    RefractionRays = 1u << 7,  // transmitted rays, transparent shadows
     Derivatives = 1u << 8,     // ray differentials for texture filtering (later)
 };
 

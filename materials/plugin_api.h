@@ -7,7 +7,7 @@
 #include "materials/registry.h"
 
 /// Bumped whenever plugin.h, shading.h, params.h or registry.h change incompatibly.
-#define SPECULA_PLUGIN_ABI_VERSION 2
+#define SPECULA_PLUGIN_ABI_VERSION 3
 
 extern "C" {
 typedef int (*specula_plugin_abi_version_fn)();

@@ -27,8 +27,11 @@ bool is_valid_name(const std::string& name) {
 
 namespace {
 
+// Finite and within the range the float renderer can resolve (see kMaxCoordinate).
 bool finite(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(v[i]) || std::abs(v[i]) > kMaxCoordinate) return false;
+    return true;
 }
 
 bool colour_ok(const glm::dvec3& c) {
@@ -75,8 +78,10 @@ void check_scene(const Scene& s) {
         if (!colour_ok(m.color))
             throw InputError(src + ": /materials/" + m.name +
                              "/color: expected a colour of finite numbers >= 0");
-        if (!(m.ior > 0) || !std::isfinite(m.ior))
-            throw InputError(src + ": /materials/" + m.name + "/ior: expected a number > 0, got " +
+        if (!(m.ior >= kMinIor && m.ior <= kMaxIor))
+            throw InputError(src + ": /materials/" + m.name + "/ior: expected a number in [" +
+                             format_number(kMinIor) + ", " + format_number(kMaxIor) +
+                             "] (an index of refraction > 0 that float shading can use), got " +
                              format_number(m.ior));
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
@@ -85,15 +90,17 @@ void check_scene(const Scene& s) {
         if (o.material < 0 || o.material >= int(s.materials.size()))
             throw InputError(at + "/material: refers to no material");
         if (const Sphere* sp = std::get_if<Sphere>(&o.shape)) {
-            if (!finite(sp->center) || !(sp->radius > 0) || !std::isfinite(sp->radius))
-                throw InputError(at + ": expected a finite center and a radius > 0");
+            if (!finite(sp->center) || !(sp->radius > 0) || !(sp->radius <= kMaxCoordinate))
+                throw InputError(at +
+                                 ": expected a center within +-1e15 and a radius in (0, 1e15]");
         } else if (const Plane* pl = std::get_if<Plane>(&o.shape)) {
-            if (!finite(pl->normal) || glm::length(pl->normal) == 0 || !std::isfinite(pl->offset))
-                throw InputError(at + ": expected a non-zero normal and a finite offset");
+            if (!finite(pl->normal) || glm::length(pl->normal) == 0 ||
+                !(std::abs(pl->offset) <= kMaxCoordinate))
+                throw InputError(at + ": expected a non-zero normal and an offset within +-1e15");
         } else if (const Box* b = std::get_if<Box>(&o.shape)) {
             if (!finite(b->min) || !finite(b->max) || !(b->min.x < b->max.x) ||
                 !(b->min.y < b->max.y) || !(b->min.z < b->max.z))
-                throw InputError(at + ": expected finite min < max on every axis");
+                throw InputError(at + ": expected min < max on every axis, within +-1e15");
         }
     }
 }

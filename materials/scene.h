@@ -78,6 +78,12 @@ struct Scene {
     int find_material(const std::string& name) const;  // -1 when absent
 };
 
+/// Coordinates beyond this cannot be resolved by the float renderer at all (float's spacing
+/// there exceeds 1e8); check_scene refuses them rather than render garbage.
+inline constexpr double kMaxCoordinate = 1e15;
+/// The accepted indices of refraction: positive, and within float's comfortable range.
+inline constexpr double kMinIor = 1e-3, kMaxIor = 1e3;
+
 /// Names of materials must be safe everywhere they travel (SDL identifiers, file names, HTML):
 /// 1-64 characters of [A-Za-z0-9_-], starting with a letter or '_'.
 bool is_valid_name(const std::string& name);

@@ -62,12 +62,22 @@ class ShadingTerm {
 class Atmosphere {
   public:
     virtual ~Atmosphere() = default;
-    /// The colour arriving at `origin` (world space, double: fog may depend on absolute
-    /// height) from a ray of unit direction `dir` whose first hit is at `distance`
-    /// (kMissDistance for rays that escape), carrying `color` from there.
-    virtual glm::vec3 apply(const glm::dvec3& origin, const glm::vec3& dir, float distance,
-                            const glm::vec3& color) const = 0;
+    /// What the medium does to a ray from `origin` (world space, double: fog may depend on
+    /// absolute height) along unit `dir` whose first hit is at `distance` (kMissDistance for
+    /// rays that escape): the colour c brought back becomes added + attenuation * c. Several
+    /// media combine as POV-Ray's fogs do: attenuations multiply, added light sums.
+    struct Effect {
+        glm::vec3 attenuation{1.0f};
+        glm::vec3 added{0.0f};
+    };
+    virtual Effect effect(const glm::dvec3& origin, const glm::vec3& dir, float distance) const = 0;
 };
+
+/// POV-Ray's fog mixing for a transmittance a (already floored by the fog's transmit):
+/// (1 - a) * fog + a * ((1 - filter) + filter * fog) * c (POVRAY.md 7).
+inline Atmosphere::Effect fog_mix(float a, const glm::vec3& fog, float filter) {
+    return {a * ((1.0f - filter) + filter * fog), (1.0f - a) * fog};
+}
 
 /// The depth at which an escaping ray meets the background, as POV-Ray's BOUND_HUGE
 /// (POVRAY.md 7): fog covers the background too.

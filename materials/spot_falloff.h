@@ -21,7 +21,7 @@ inline float smoothstep_cos(float lo, float hi, float x) {
 /// radius and falloff angles.
 inline float pov_spot_factor(float cos_theta, float cos_radius, float cos_falloff,
                              float tightness) {
-    if (cos_theta <= 0.0f) return 0.0f;
+    if (!(cos_theta > 0.0f)) return 0.0f;  // also NaN
     float k = tightness > 0.0f ? std::pow(cos_theta, tightness) : 1.0f;
     if (cos_theta < cos_radius) k *= smoothstep_cos(cos_falloff, cos_radius, cos_theta);
     return k;
@@ -29,7 +29,7 @@ inline float pov_spot_factor(float cos_theta, float cos_radius, float cos_fallof
 
 /// Warn's spotlight: cos^p(gamma) inside the cut-off cone, 0 outside.
 inline float warn_spot_factor(float cos_gamma, float cos_cutoff, float p) {
-    if (cos_gamma <= 0.0f || cos_gamma < cos_cutoff) return 0.0f;
+    if (!(cos_gamma > 0.0f) || cos_gamma < cos_cutoff) return 0.0f;  // also NaN
     return p > 0.0f ? std::pow(cos_gamma, p) : 1.0f;
 }
 

@@ -18,11 +18,6 @@ const glm::vec3 kBoxFaceNormals[6] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
 const unsigned kBoxTris[12][3] = {{0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}, {0, 1, 5}, {0, 5, 4},
                                   {2, 6, 7}, {2, 7, 3}, {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}};
 
-void check_device(RTCDevice dev, const char* what) {
-    if (rtcGetDeviceError(dev) != RTC_ERROR_NONE)
-        throw std::runtime_error(std::string("Embree error while ") + what);
-}
-
 // One Embree device for the process: creating one costs milliseconds (it sets up its own
 // thread pool), which would dominate small renders. Never released; the OS reclaims it.
 RTCDevice shared_device() {
@@ -87,7 +82,11 @@ Geometry::Geometry(const Scene& scene) {
         rtcReleaseGeometry(g);
     }
     rtcCommitScene(m_scene);
-    check_device(m_device, "building the scene");
+    if (rtcGetDeviceError(m_device) != RTC_ERROR_NONE) {
+        rtcReleaseScene(m_scene);  // the destructor does not run when the constructor throws
+        m_scene = nullptr;
+        throw std::runtime_error("Embree error while building the scene");
+    }
 }
 
 Geometry::~Geometry() {

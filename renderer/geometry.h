@@ -19,7 +19,8 @@ struct Hit {
     glm::vec3 Ng{0.0f};  // unit geometric normal (outward)
 };
 
-/// The smallest hit distance of a camera ray. POV-Ray's MIN_ISECT_DEPTH (POVRAY.md 0).
+/// The smallest hit distance of any camera, reflected or transmitted ray: POV-Ray's
+/// MIN_ISECT_DEPTH (POVRAY.md 0).
 inline constexpr float kMinHitDistance = 1e-4f;
 /// Shadow blockers closer than this to either end of a shadow ray are ignored, as POV-Ray's
 /// SHADOW_TOLERANCE (POVRAY.md 4): it keeps a surface from shadowing itself.

@@ -12,7 +12,8 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
         // Every built-in light has a "shadows" flag; an external light without one is assumed
         // to cast shadows, which is the safe choice.
         auto it = l.params.values().find("shadows");
-        const bool casts = it == l.params.values().end() || std::get<bool>(it->second);
+        const bool casts = it == l.params.values().end() ||
+                           !std::holds_alternative<bool>(it->second) || std::get<bool>(it->second);
         any_shadow_light = any_shadow_light || casts;
     }
     Need term_needs = Need::None;

@@ -14,6 +14,7 @@
 #include <tbb/task_arena.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "materials/camera.h"
 #include "materials/error.h"
@@ -134,6 +135,32 @@ struct Interior {
 /// Threshold on |eta - 1| under which a surface does not bend the ray (POV-Ray's EPSILON).
 constexpr float kSameIor = 1e-10f;
 
+// Whether point p lies inside a shape; a plane's inside is the side its normal points away
+// from, as POV-Ray's half-space.
+bool contains(const Shape& shape, const glm::dvec3& p) {
+    if (const Sphere* s = std::get_if<Sphere>(&shape))
+        return glm::length(p - s->center) < s->radius;
+    if (const Plane* pl = std::get_if<Plane>(&shape)) return glm::dot(pl->normal, p) < pl->offset;
+    const Box& b = std::get<Box>(shape);
+    return glm::all(glm::greaterThan(p, b.min)) && glm::all(glm::lessThan(p, b.max));
+}
+
+// Flushes denormals for the duration of a tile and restores the thread's mode afterwards: the
+// calling thread takes part in the parallel loop, and its own later arithmetic must not change.
+class FlushDenormals {
+  public:
+    FlushDenormals() : m_saved(_mm_getcsr()) {
+        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    }
+    ~FlushDenormals() { _mm_setcsr(m_saved); }
+    FlushDenormals(const FlushDenormals&) = delete;
+    FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+  private:
+    unsigned m_saved;
+};
+
 class Tracer {
   public:
     Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, const glm::dvec3& shift,
@@ -147,12 +174,14 @@ class Tracer {
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
         if (!found) return fog(o, d, kMissDistance, m_c.background, inside);
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
-        const bool entering = glm::dot(hit.Ng, d) < 0.0f;
+        // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
+        // points away from the camera has the camera inside it (POVRAY.md 6).
+        const bool entering = !inside.contains(hit.object);
         SurfacePoint sp;
         sp.P = o + hit.t * d;
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
-        sp.N = entering ? hit.Ng : -hit.Ng;
+        sp.N = glm::dot(hit.Ng, d) < 0.0f ? hit.Ng : -hit.Ng;
         sp.base = m.color;
         const float n_here = inside.here();
         const float n_beyond = inside.beyond(hit.object, m.ior, entering);
@@ -266,9 +295,13 @@ class Tracer {
     glm::vec3 fog(const glm::vec3& o, const glm::vec3& d, float depth, glm::vec3 c,
                   const Interior& inside) const {
         if (!m_plan.atmosphere || inside.count) return c;
-        for (const auto& a : m_c.atmosphere)
-            c = a->apply(glm::dvec3(o) + m_shift, d, depth, c);
-        return c;
+        glm::vec3 attenuation(1.0f), added(0.0f);
+        for (const auto& a : m_c.atmosphere) {
+            const Atmosphere::Effect e = a->effect(glm::dvec3(o) + m_shift, d, depth);
+            attenuation *= e.attenuation;
+            added += e.added;
+        }
+        return added + attenuation * c;
     }
 
     const Compiled& m_c;
@@ -308,6 +341,13 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
     const glm::vec3 origin(cam.origin);
 
+    // The solids around the camera, as POV-Ray's initial interior list (local origin = camera).
+    Interior camera_interior{};
+    for (std::size_t i = 0; i < local.objects.size(); ++i)
+        if (contains(local.objects[i].shape, glm::dvec3(0.0)))
+            camera_interior = camera_interior.crossed(
+                int(i), compiled.materials[compiled.object_material[i]].ior, true);
+
     Image img(scene.width, scene.height);
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
@@ -316,11 +356,10 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
 
     auto body = [&](const tbb::blocked_range2d<int>& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
-        _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-        _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+        const FlushDenormals ftz;
         Counters n;
         Tracer tracer(compiled, geo, plan, shift, n);
-        const Interior outside{};
+        const Interior& at_camera = camera_interior;
         for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
             for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
                 for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
@@ -334,7 +373,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
                             const glm::vec3 d(glm::normalize(dd));
                             ++n.camera;
-                            sum += tracer.trace(origin, d, 1, 1.0f, outside);
+                            sum += tracer.trace(origin, d, 1, 1.0f, at_camera);
                         }
                         img.set(x, y, sum / float(opts.spp));
                     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "sceneio/scene_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -170,8 +171,7 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             continue;
         }
         if (k == "ior") {
-            m.ior = r.number(v, at);
-            if (!(m.ior > 0)) r.fail(at, "expected a number > 0, got " + Reader::shown(v));
+            m.ior = r.number(v, at);  // its range is checked with the scene (check_scene)
             continue;
         }
         // Every other key names a term plugin; its value holds that term's parameters.
@@ -302,6 +302,58 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     return s;
 }
 
+// Finds the first key repeated within one object, with its JSON pointer: nlohmann would keep
+// the last value silently, and a repeated key is as much a typo as an unknown one.
+struct DuplicateKeyCheck {
+    struct Frame {
+        bool array = false;
+        std::size_t index = 0;
+        std::vector<std::string> keys;
+        std::string key;
+    };
+    std::vector<Frame> frames;
+    std::string duplicate;  // pointer of the first repeat, "" if none
+
+    std::string pointer() const {
+        std::string p;
+        for (const Frame& f : frames)
+            p += "/" + (f.array ? std::to_string(f.index) : pointer_token(f.key));
+        return p;
+    }
+    void element_done() {
+        if (!frames.empty() && frames.back().array) ++frames.back().index;
+    }
+    bool on_event(json::parse_event_t ev, const json& v) {
+        using E = json::parse_event_t;
+        switch (ev) {
+            case E::object_start:
+                frames.push_back({});
+                break;
+            case E::array_start:
+                frames.push_back({true});
+                break;
+            case E::key: {
+                Frame& f = frames.back();
+                const std::string k = v.get<std::string>();
+                f.key = k;
+                if (duplicate.empty() && std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end())
+                    duplicate = pointer();
+                f.keys.push_back(k);
+                break;
+            }
+            case E::object_end:
+            case E::array_end:
+                frames.pop_back();
+                element_done();
+                break;
+            case E::value:
+                element_done();
+                break;
+        }
+        return true;
+    }
+};
+
 // 1-based line and column of a byte offset, for parse errors.
 std::string line_col(const std::string& text, std::size_t byte) {
     std::size_t line = 1, col = 1;
@@ -320,8 +372,13 @@ std::string line_col(const std::string& text, std::size_t byte) {
 
 Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
     json root;
+    DuplicateKeyCheck dup;
     try {
-        root = json::parse(text);
+        root = json::parse(
+            text, [&dup](int, json::parse_event_t ev, json& v) { return dup.on_event(ev, v); });
+        if (!dup.duplicate.empty())
+            throw InputError(source + ": " + dup.duplicate +
+                             ": duplicate key (JSON keeps only one of them, silently)");
     } catch (const json::parse_error& e) {
         std::string what = e.what();
         // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".

@@ -35,6 +35,8 @@ std::optional<PovFade> pov_fade(const Attenuation& a) {
     const double p = a.a1 != 0 ? 1.0 : 2.0;
     const double ap = a.a1 != 0 ? a.a1 : a.a2;
     f.distance = std::pow(a.a0 / ap, 1.0 / p);
+    // POV-Ray ignores a fade distance this small, so such a fade would not be the same light.
+    if (!(f.distance > kFadeEpsilon) || !std::isfinite(f.distance)) return std::nullopt;
     f.power = p;
     f.color_scale = 1.0 / (2.0 * a.a0);
     return f;

@@ -35,7 +35,8 @@ struct PovFade {
 /// 1/(a0 + ap d^p) with one power p in {1, 2} and a0 > 0 as fd = (a0/ap)^(1/p) and the colour
 /// scaled by 1/(2 a0), since (1/(2 a0)) * 2/(1 + (d/fd)^p) = 1/(a0 + ap d^p); a constant
 /// 1/a0 as a colour scale. Anything else (both a1 and a2, or a0 = 0 with a power term) has
-/// no POV-Ray form: nullopt, and the translator refuses the scene.
+/// no POV-Ray form, nor has a derived fade distance POV-Ray would ignore (<= kFadeEpsilon):
+/// nullopt, and the translator refuses the scene.
 std::optional<PovFade> pov_fade(const Attenuation& a);
 
 /// A sphere that holds every finite object and the camera (planes are infinite and left out).

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/pov_impl.h"
 
+#include "materials/error.h"
 #include "materials/registry.h"
 #include "translator/sdl.h"
 
@@ -9,6 +10,19 @@ namespace specula {
 std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
                           const PovContext& ctx) const {
     TemplateArgs args;
+    try {
+        fill_args(info, params, args);
+        if (m_derive) m_derive(params, ctx, args);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        // Messages that already name their place (the derivations' own) pass through as they are.
+        if (what.rfind(ctx.where, 0) == 0) throw;
+        throw InputError(ctx.where + ": " + what);
+    }
+    return render_template(m_text, args, m_name);
+}
+
+void PovImpl::fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const {
     for (const ParamSpec& spec : info.schema.specs()) {
         const ParamValue& v = params.value(spec.name);
         switch (spec.type) {
@@ -27,8 +41,6 @@ std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
                 break;
         }
     }
-    if (m_derive) m_derive(params, ctx, args);
-    return render_template(m_text, args, m_name);
 }
 
 const PovImpl* builtin_pov_impl(PluginKind kind, const std::string& name);  // builtin_impls.cpp

@@ -37,6 +37,8 @@ class PovImpl final : public TargetImpl {
     std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx) const;
 
   private:
+    void fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const;
+
     std::string m_name, m_text;
     Derive m_derive;
 };

@@ -31,6 +31,11 @@ std::string camera_sdl(const Scene& s) {
                            "camera.pov");
 }
 
+// The interior's identifier: "I_" where the texture has "M_", so the two sets never meet.
+std::string interior_id(const std::string& material_id) {
+    return "I_" + material_id.substr(2);
+}
+
 // A unique identifier per material, stable for a given scene.
 std::vector<std::string> material_ids(const Scene& s) {
     std::vector<std::string> ids;
@@ -100,9 +105,9 @@ std::string material_sdl(const MaterialDesc& m, const std::string& id, const Reg
         }
         split_sections(text, terms, pigment);
     }
-    const std::string interior =
-        m.ior != 1 ? "\n#declare " + id + "_interior = interior { ior " + sdl_number(m.ior) + " }"
-                   : "";
+    const std::string interior = m.ior != 1 ? "\n#declare " + interior_id(id) +
+                                                  " = interior { ior " + sdl_number(m.ior) + " }"
+                                            : "";
     return render_template(builtin_template("material.pov"),
                            {{"id", id},
                             {"color", sdl_vector(m.color)},
@@ -116,7 +121,7 @@ std::string object_sdl(const ObjectDesc& o, const std::string& material_id, bool
     // POV-Ray keeps the ior in the object's interior, beside its texture.
     const std::string modifiers =
         "texture { " + material_id + " }" +
-        (has_interior ? " interior { " + material_id + "_interior }" : "");
+        (has_interior ? " interior { " + interior_id(material_id) + " }" : "");
     if (const Sphere* s = std::get_if<Sphere>(&o.shape))
         return render_template(builtin_template("shapes/sphere.pov"),
                                {{"center", sdl_vector(to_pov(s->center))},

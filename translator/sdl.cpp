@@ -2,6 +2,7 @@
 #include "translator/sdl.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "materials/error.h"
 #include "materials/format.h"
@@ -9,6 +10,10 @@
 namespace specula {
 
 std::string sdl_number(double v) {
+    // POV-Ray has no literal for these ("inf" would parse as an undeclared identifier).
+    if (!std::isfinite(v))
+        throw InputError("a value computed for POV-Ray is " + format_number(v) +
+                         ", which SDL cannot express");
     return format_number(v);
 }
 
@@ -46,25 +51,36 @@ std::string sdl_comment_text(const std::string& s) {
 }
 
 std::vector<std::string> sdl_keywords(const std::string& text) {
+    // Words that only ever stand for values, never for a setting of their own.
+    static const char* const kValueWords[] = {"rgb",   "rgbf",   "rgbt", "rgbft", "srgb",
+                                              "color", "colour", "on",   "off",   "true",
+                                              "false", "yes",    "no"};
     std::vector<std::string> out;
     auto ident_start = [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
     };
     auto ident_char = [&](char c) { return ident_start(c) || (c >= '0' && c <= '9'); };
+    int depth = 0;  // keywords inside a block ("reflection { ... fresnel on }") are its own
     for (std::size_t i = 0; i < text.size();) {
+        const char c = text[i];
         if (text.compare(i, 2, "//") == 0) {  // a comment runs to the end of the line
             i = text.find('\n', i);
             if (i == std::string::npos) break;
             continue;
         }
+        if (c == '{' || c == '<') ++depth;
+        if ((c == '}' || c == '>') && depth > 0) --depth;
         const bool after_digit =
             i > 0 && ((text[i - 1] >= '0' && text[i - 1] <= '9') || text[i - 1] == '.');
-        if (ident_start(text[i]) && !after_digit) {  // "1e-07" is a number, not "e"
+        if (ident_start(c) && !after_digit) {  // "1e-07" is a number, not "e"
             std::size_t j = i;
             while (j < text.size() && ident_char(text[j]))
                 ++j;
-            std::string w = text.substr(i, j - i);
-            if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+            const std::string w = text.substr(i, j - i);
+            const bool value_word = std::find(std::begin(kValueWords), std::end(kValueWords), w) !=
+                                    std::end(kValueWords);
+            if (depth == 0 && !value_word && std::find(out.begin(), out.end(), w) == out.end())
+                out.push_back(w);
             i = j;
         } else {
             ++i;

@@ -10,7 +10,8 @@
 
 namespace specula {
 
-/// Shortest round-trip decimal ("0.1", "-3", "1e-07"), never locale-dependent.
+/// Shortest round-trip decimal ("0.1", "-3", "1e-07"), never locale-dependent. A NaN or an
+/// infinity has no SDL form: InputError (the emitter adds where it came from).
 std::string sdl_number(double v);
 /// "<x, y, z>" of the components as given (no coordinate conversion here).
 std::string sdl_vector(const glm::dvec3& v);
@@ -24,8 +25,9 @@ std::string sdl_identifier(const std::string& prefix, const std::string& name);
 /// Text safe inside a // comment: control characters become '?', so it cannot end the line.
 std::string sdl_comment_text(const std::string& s);
 
-/// The SDL keywords (identifiers) in a fragment, in order, without repeats: "phong 0.5
-/// phong_size 40" gives {"phong", "phong_size"}. Numbers, punctuation and comments are skipped.
+/// The settings a fragment makes, in order, without repeats: the identifiers outside any
+/// {} or <> block, except value words such as rgb or on. "phong 0.5 phong_size 40" gives
+/// {"phong", "phong_size"}; "reflection { rgb <1, 1, 1> fresnel on }" gives {"reflection"}.
 std::vector<std::string> sdl_keywords(const std::string& fragment);
 
 }  // namespace specula

@@ -14,6 +14,7 @@
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
+#include "validation/atomic_file.h"
 #include "validation/color.h"
 #include "validation/image_io.h"
 #include "validation/metrics.h"
@@ -81,8 +82,8 @@ CaseSpec read_case(const fs::path& dir) {
             if (!v.is_string()) bad(file, at, "expected a file name");
             c.scene_file = (dir / v.get<std::string>()).string();
         } else if (k == "spp") {
-            if (!v.is_number_integer() || v.get<int>() < 1)
-                bad(file, at, "expected an integer >= 1");
+            if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 65536)
+                bad(file, at, "expected an integer in [1, 65536]");
             c.spp = v.get<int>();
         } else if (k == "reference") {
             if (!v.is_object() || !v.contains("file") || !v.contains("colorspace") ||
@@ -120,12 +121,6 @@ std::string now_utc() {
     return buf;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    if (!out) throw InputError(p.string() + ": cannot write file");
-}
-
 // Runs one case; every failure inside it is recorded in the report, not thrown.
 CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
                     const ColorManager& cm, const PovrayRunner& pov, const Registry& reg) {
@@ -150,7 +145,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     } catch (const InputError& e) {
         return error(e.what());
     }
-    write_text(dir / "scene.pov", pov_text);
+    detail::write_text_atomic((dir / "scene.pov").string(), pov_text);
     r.pov = rel + "scene.pov";
 
     // Native render.
@@ -316,7 +311,18 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
     res.meta.created_utc = now_utc();
     for (std::size_t i = 0; i < cases.size(); ++i) {
         if (opts.progress) opts.progress(int(i), int(cases.size()), cases[i].name);
-        res.cases.push_back(run_case(cases[i], opts, out, cm, pov, reg));
+        // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's error;
+        // the other cases still run and the report is still written.
+        try {
+            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, reg));
+        } catch (const std::exception& e) {
+            CaseReport r;
+            r.name = cases[i].name;
+            r.description = cases[i].description;
+            r.status = "error";
+            r.messages.push_back(e.what());
+            res.cases.push_back(r);
+        }
     }
     if (opts.progress) opts.progress(int(cases.size()), int(cases.size()), "");
     write_report(out.string(), res.meta, res.cases);

@@ -23,7 +23,8 @@ namespace {
 
 class DirectionalLight final : public Light {
   public:
-    DirectionalLight(glm::vec3 dir, glm::vec3 color, bool shadows)
+    // Normalised in double: a tiny valid direction would underflow in float.
+    DirectionalLight(const glm::dvec3& dir, glm::vec3 color, bool shadows)
         : m_L(-glm::normalize(dir)), m_color(color), m_shadows(shadows) {}
     bool illuminate(const glm::vec3&, LightSample& out) const override {
         out.L = m_L;
@@ -54,8 +55,8 @@ class DirectionalLightPlugin final : public LightPlugin {
         return i;
     }
     std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<DirectionalLight>(glm::vec3(p.vec("direction")),
-                                                  glm::vec3(p.vec("color")), p.flag("shadows"));
+        return std::make_unique<DirectionalLight>(p.vec("direction"), glm::vec3(p.vec("color")),
+                                                  p.flag("shadows"));
     }
 };
 

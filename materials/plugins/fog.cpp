@@ -6,8 +6,8 @@
  * |-----------|--------|-----------------|--------|-----------------------------------------|
  * | distance  | number | 10              | > 0    | D: transmittance exp(-d/D) over depth d |
  * | color     | colour | [0.5, 0.5, 0.5] | >= 0   | fog colour                              |
- * | filter    | number | 0               | [0, 1] | share of the light seen through the fog that it
- * tints | | transmit  | number | 0               | [0, 1] | floor of the transmittance |
+ * | filter    | number | 0               | [0, 1] | share of what is seen through it tinted |
+ * | transmit  | number | 0               | [0, 1] | floor of the transmittance              |
  *
  * With a = max(exp(-d/D), transmit), a ray bringing colour c back over depth d returns
  * (1 - a) * fog + a * ((1 - filter) + filter * fog) * c, per channel (POVRAY.md 7). Rays that
@@ -30,10 +30,9 @@ class ConstantFog final : public Atmosphere {
           m_color(p.vec("color")),
           m_filter(float(p.number("filter"))),
           m_transmit(float(p.number("transmit"))) {}
-    glm::vec3 apply(const glm::dvec3&, const glm::vec3&, float d,
-                    const glm::vec3& c) const override {
+    Effect effect(const glm::dvec3&, const glm::vec3&, float d) const override {
         const float a = std::max(float(std::exp(-double(d) / m_distance)), m_transmit);
-        return (1.0f - a) * m_color + a * ((1.0f - m_filter) + m_filter * m_color) * c;
+        return fog_mix(a, m_color, m_filter);
     }
 
   private:

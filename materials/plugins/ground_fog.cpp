@@ -45,15 +45,13 @@ class GroundFog final : public Atmosphere {
           m_offset(p.number("offset")),
           m_altitude(p.number("altitude")),
           m_up(glm::normalize(p.vec("up"))) {}
-    glm::vec3 apply(const glm::dvec3& o, const glm::vec3& dir, float d,
-                    const glm::vec3& c) const override {
+    Effect effect(const glm::dvec3& o, const glm::vec3& dir, float d) const override {
         // Heights in double: a missed ray ends 2e10 away.
-        const glm::dvec3 p1 = o, p2 = o + double(d) * glm::dvec3(dir);
-        const double s = (glm::dot(p1, m_up) - m_offset) / m_altitude;
+        const glm::dvec3 p2 = o + double(d) * glm::dvec3(dir);
+        const double s = (glm::dot(o, m_up) - m_offset) / m_altitude;
         const double e = (glm::dot(p2, m_up) - m_offset) / m_altitude;
         const double t = std::exp(-double(d) * mean_density(s, e) / m_distance);
-        const float a = std::max(float(t), m_transmit);
-        return (1.0f - a) * m_color + a * ((1.0f - m_filter) + m_filter * m_color) * c;
+        return fog_mix(std::max(float(t), m_transmit), m_color, m_filter);
     }
 
   private:

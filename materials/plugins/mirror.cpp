@@ -4,12 +4,11 @@
  *
  *   I_reflected = kr * W(theta) * I(R),   R = I - 2 (I.N) N
  *
- * | parameter | type   | default         | range | doc                                  |
- * |-----------|--------|-----------------|-------|--------------------------------------|
- * | kr        | colour | [0.5, 0.5, 0.5] | >= 0  | reflection coefficient               |
- * | fresnel   | bool   | false           |       | scale by the dielectric Fresnel W(theta) for the
- * material's ior | | schlick   | bool   | false           |       | with fresnel: Schlick's
- * approximation instead of the exact form |
+ * | parameter | type   | default         | range | doc                                    |
+ * |-----------|--------|-----------------|-------|----------------------------------------|
+ * | kr        | colour | [0.5, 0.5, 0.5] | >= 0  | reflection coefficient                 |
+ * | fresnel   | bool   | false           |       | scale by W(theta) for the material ior |
+ * | schlick   | bool   | false           |       | Schlick's form instead of the exact one |
  *
  * Without Fresnel W = 1. With it, W is the unpolarised reflectance for the material's `ior`
  * (materials/fresnel.h), 1 under total internal reflection. Recursion stops at the scene's

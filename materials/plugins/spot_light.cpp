@@ -2,14 +2,14 @@
 /**
  * Plugin `spot` (light): POV-Ray's spotlight, exactly.
  *
- * | parameter     | type   | default   | range    | doc                                  |
- * |---------------|--------|-----------|----------|--------------------------------------|
- * | position      | vector | [0, 0, 0] |          | light position                       |
- * | point_at      | vector | [0, 0, -1]|          | the spot axis points here            |
- * | radius        | number | 30        | [0, 90]  | half-angle of the full-intensity cone, degrees
- * | | falloff       | number | 45        | [0, 90]  | half-angle where the light reaches 0,
- * degrees; >= radius | | tightness     | number | 0         | >= 0     | cos^tightness inside the
- * cone        | | color, shadows, fade_distance, fade_power, atten_a0..a2 | | | | as `point` |
+ * | parameter   | type   | default    | range   | doc                                 |
+ * |-------------|--------|------------|---------|-------------------------------------|
+ * | position    | point  | [0, 0, 0]  |         | light position                      |
+ * | point_at    | point  | [0, 0, -1] |         | the spot axis points here           |
+ * | radius      | number | 30         | [0, 90] | half-angle of full intensity, deg   |
+ * | falloff     | number | 45         | [0, 90] | half-angle of zero light, >= radius |
+ * | tightness   | number | 0          | >= 0    | cos^tightness inside the cone       |
+ * | color, shadows, fade_distance, fade_power, atten_a0..a2: as `point`          |
  *
  * With cos_t the cosine between the axis and the direction from the light to the point:
  * k = cos_t^tightness, times smoothstep(cos falloff, cos radius, cos_t) outside the radius
@@ -29,7 +29,7 @@ class SpotLight final : public Light {
   public:
     explicit SpotLight(const ParamSet& p)
         : m_light(p),
-          m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
+          m_axis(glm::normalize(p.vec("point_at") - p.vec("position"))),  // in double
           m_cos_radius(cos_degrees(p.number("radius"))),
           m_cos_falloff(cos_degrees(p.number("falloff"))),
           m_tightness(float(p.number("tightness"))) {}

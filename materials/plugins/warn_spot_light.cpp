@@ -30,7 +30,7 @@ class WarnSpotLight final : public Light {
   public:
     explicit WarnSpotLight(const ParamSet& p)
         : m_light(p),
-          m_axis(glm::normalize(glm::vec3(p.vec("point_at") - p.vec("position")))),
+          m_axis(glm::normalize(p.vec("point_at") - p.vec("position"))),  // in double
           m_cos_cutoff(cos_degrees(p.number("cutoff"))),
           m_exponent(float(p.number("exponent"))) {}
 

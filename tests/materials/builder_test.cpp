@@ -172,7 +172,7 @@ TEST(SceneBuilder, GeometryAndImageAreChecked) {
         [] {
             basic().sphere({0, 0, 0}, 0, "red").build();
         },
-        "radius > 0"));
+        "radius in (0, 1e15]"));
     EXPECT_TRUE(fails_mentioning(
         [] {
             basic().plane({0, 0, 0}, 1, "red").build();

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Fresnel, Snell, total internal reflection, fog transmittance and the surface plugins'
 // parameter checks, against closed forms.
+#include <xmmintrin.h>
+
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -11,8 +14,11 @@
 #include "materials/fresnel.h"
 #include "materials/registry.h"
 #include "renderer/optics.h"
+#include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "translator/conventions.h"
 #include "translator/povray_writer.h"
+#include "translator/sdl.h"
 
 namespace specula {
 namespace {
@@ -98,6 +104,13 @@ TEST(Reflect, MirrorsAboutTheNormal) {
     EXPECT_NEAR(r.y, std::sqrt(0.5f), 1e-6f);
 }
 
+// The colour a fog returns for a ray bringing back `c`.
+glm::vec3 apply(const Atmosphere& a, const glm::dvec3& o, const glm::vec3& d, float depth,
+                const glm::vec3& c) {
+    const Atmosphere::Effect e = a.effect(o, d, depth);
+    return e.added + e.attenuation * c;
+}
+
 std::unique_ptr<Atmosphere> effect(const std::string& type,
                                    const std::map<std::string, ParamValue>& params) {
     const EffectPlugin* p = Registry::global().find_effect(type);
@@ -108,11 +121,11 @@ TEST(Fog, TransmittanceIsExpMinusDOverD) {
     // White fog, black scene: what comes back is 1 - a, a = exp(-d/D).
     const auto fog = effect("fog", {{"distance", 4.0}, {"color", glm::dvec3(1, 1, 1)}});
     for (float d : {0.0f, 1.0f, 4.0f, 12.0f}) {
-        const glm::vec3 c = fog->apply({0, 0, 0}, {0, 0, -1}, d, glm::vec3(0.0f));
+        const glm::vec3 c = apply(*fog, {0, 0, 0}, {0, 0, -1}, d, glm::vec3(0.0f));
         EXPECT_NEAR(c.r, 1.0f - std::exp(-d / 4.0f), 1e-6f) << d;
     }
     // A missed ray (depth 2e10) shows only the fog.
-    EXPECT_NEAR(fog->apply({0, 0, 0}, {0, 0, -1}, kMissDistance, glm::vec3(0.3f)).r, 1.0f, 1e-6f);
+    EXPECT_NEAR(apply(*fog, {0, 0, 0}, {0, 0, -1}, kMissDistance, glm::vec3(0.3f)).r, 1.0f, 1e-6f);
 }
 
 TEST(Fog, TransmitIsAFloorAndFilterTints) {
@@ -121,7 +134,7 @@ TEST(Fog, TransmitIsAFloorAndFilterTints) {
                                     {"filter", 0.4},
                                     {"transmit", 0.25}});
     const glm::vec3 in(1.0f);
-    const glm::vec3 c = fog->apply({0, 0, 0}, {0, 0, -1}, 1e6f, in);
+    const glm::vec3 c = apply(*fog, {0, 0, 0}, {0, 0, -1}, 1e6f, in);
     // a = max(0, 0.25): (1 - a) fog + a ((1 - f) + f fog) in.
     EXPECT_NEAR(c.r, 0.75f * 0.5f + 0.25f * (0.6f + 0.4f * 0.5f), 1e-6f);
     EXPECT_NEAR(c.g, 0.75f * 0.2f + 0.25f * (0.6f + 0.4f * 0.2f), 1e-6f);
@@ -132,10 +145,10 @@ TEST(Fog, GroundFogIsConstantFogBelowItsOffsetAndThinsAbove) {
         "ground_fog",
         {{"distance", 2.0}, {"color", glm::dvec3(1, 1, 1)}, {"offset", 1.0}, {"altitude", 0.5}});
     const auto constant = effect("fog", {{"distance", 2.0}, {"color", glm::dvec3(1, 1, 1)}});
-    const glm::vec3 low = ground->apply({0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
-    EXPECT_NEAR(low.r, constant->apply({0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f)).r, 1e-6f);
+    const glm::vec3 low = apply(*ground, {0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
+    EXPECT_NEAR(low.r, apply(*constant, {0, 0, 0}, {1, 0, 0}, 3, glm::vec3(0.0f)).r, 1e-6f);
     // At height 3, y = 4 everywhere: density 1/17.
-    const glm::vec3 high = ground->apply({0, 3, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
+    const glm::vec3 high = apply(*ground, {0, 3, 0}, {1, 0, 0}, 3, glm::vec3(0.0f));
     EXPECT_NEAR(high.r, 1.0f - std::exp(-3.0f / 17.0f / 2.0f), 1e-6f);
 }
 
@@ -157,7 +170,7 @@ void expect_error(const std::string& text, const std::string& message) {
 
 TEST(SurfaceParameters, BadValuesNameTheParameter) {
     expect_error(material_scene(R"({"ior": 0})"),
-                 "o.json: /materials/m/ior: expected a number > 0");
+                 "o.json: /materials/m/ior: expected a number in [0.001, 1000]");
     expect_error(material_scene(R"({"ior": -1.5})"), "o.json: /materials/m/ior");
     expect_error(material_scene(R"({"transparent": {"filter": 0.6, "transmit": 0.6}})"),
                  "o.json: /materials/m/transparent/transmit: expected filter + transmit <= 1");
@@ -187,8 +200,8 @@ TEST(SurfaceExport, GlassAndFogBecomePovRayKeywords) {
     EXPECT_NE(pov.find("pigment { rgb <1, 1, 1> filter 0.1 transmit 0.8 }"), std::string::npos)
         << pov;
     EXPECT_NE(pov.find("reflection { rgb <1, 1, 1> fresnel on }"), std::string::npos) << pov;
-    EXPECT_NE(pov.find("#declare M_m_interior = interior { ior 1.5 }"), std::string::npos) << pov;
-    EXPECT_NE(pov.find("texture { M_m } interior { M_m_interior }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("#declare I_m = interior { ior 1.5 }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("texture { M_m } interior { I_m }"), std::string::npos) << pov;
     EXPECT_NE(pov.find("fog_type 1\n  distance 6"), std::string::npos) << pov;
 }
 
@@ -203,6 +216,83 @@ TEST(SurfaceExport, SchlickIsRefusedNotApproximated) {
                   std::string::npos)
             << e.what();
     }
+}
+
+}  // namespace
+}  // namespace specula
+
+namespace specula {
+namespace {
+
+TEST(Robustness, DuplicateJsonKeysAreRefusedWithTheirPointer) {
+    expect_error(material_scene(R"({"lambert": {"kd": 0.1, "kd": 0.9}})"),
+                 "o.json: /materials/m/lambert/kd: duplicate key");
+    expect_error(R"({"objects": [{"type": "sphere", "radius": 1, "radius": 2, "material": "m"}],
+                     "materials": {"m": {}}})",
+                 "o.json: /objects/0/radius: duplicate key");
+}
+
+TEST(Robustness, NonFiniteSdlValuesAreRefusedWithTheirPlace) {
+    EXPECT_THROW(sdl_number(std::numeric_limits<double>::infinity()), InputError);
+    EXPECT_THROW(sdl_number(std::nan("")), InputError);
+    // roughness = 1/ns overflows for a denormal ns.
+    const Scene s = load_scene_text(material_scene(R"({"blinn_phong": {"ns": 1e-320}})"), "o.json");
+    try {
+        export_povray(s);
+        ADD_FAILURE() << "exported";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("o.json: /materials/m/blinn_phong"), std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Robustness, InteriorIdentifiersCannotCollideWithMaterials) {
+    const std::string pov = export_povray(load_scene_text(
+        R"({"materials": {"glass": {"ior": 1.5}, "glass_interior": {}},
+            "objects": [{"type": "sphere", "radius": 1, "center": [0, 0, -5], "material": "glass"},
+                        {"type": "sphere", "radius": 1, "center": [2, 0, -5],
+                         "material": "glass_interior"}]})",
+        "o.json"));
+    EXPECT_NE(pov.find("#declare I_glass = interior { ior 1.5 }"), std::string::npos) << pov;
+    EXPECT_NE(pov.find("#declare M_glass_interior = texture"), std::string::npos) << pov;
+    EXPECT_EQ(pov.find("#declare M_glass_interior = interior"), std::string::npos) << pov;
+}
+
+TEST(Robustness, TinyValidDirectionsDoNotUnderflow) {
+    // point_at differs from position by 1e-40, which float cannot hold; the axis is
+    // normalised in double, so the spot still points along +x and lights nothing at -x.
+    const Scene s = load_scene_text(
+        R"({"image": {"width": 4, "height": 4},
+            "camera": {"location": [0, 0, 0], "look_at": [-1, 0, 0], "angle": 10},
+            "lights": [{"type": "warn_spot", "position": [0, 0, 0], "point_at": [1e-40, 0, 0],
+                        "cutoff": 30, "exponent": 0}],
+            "materials": {"m": {"lambert": {"kd": 1}}},
+            "objects": [{"type": "sphere", "radius": 1, "center": [-5, 0, 0], "material": "m"}]})",
+        "o.json");
+    for (float v : render(s).rgb)
+        EXPECT_EQ(v, 0.0f);
+}
+
+TEST(Robustness, RenderLeavesTheCallersFloatModeAlone) {
+    // Only the modes matter (flush-to-zero 0x8000, denormals-are-zero 0x40, rounding 0x6000);
+    // the low bits are sticky exception flags that any arithmetic may set.
+    constexpr unsigned kModes = 0x8000 | 0x0040 | 0x6000;
+    const unsigned before = _mm_getcsr() & kModes;
+    render(load_scene_text(material_scene(R"({"lambert": {}})"), "o.json"));
+    EXPECT_EQ(_mm_getcsr() & kModes, before);
+    volatile float tiny = 1e-39f;  // a denormal survives arithmetic afterwards
+    EXPECT_GT(tiny * 1.0f, 0.0f);
+}
+
+TEST(Robustness, FadeDistancesPovRayWouldIgnoreAreRefused) {
+    Attenuation a;
+    a.a0 = 1e-24;
+    a.a2 = 1;  // fd = sqrt(1e-24) = 1e-12 <= POV-Ray's 1e-10
+    EXPECT_FALSE(pov_fade(a).has_value());
+    Attenuation tiny_fade;
+    tiny_fade.fade_distance = 1e-11;
+    tiny_fade.fade_power = 2;
+    EXPECT_FALSE(tiny_fade.has_fade());  // "no fade", as POV-Ray reads it
 }
 
 }  // namespace
