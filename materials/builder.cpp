@@ -77,19 +77,9 @@ Material& Material::term(const std::string& type, std::map<std::string, ParamVal
 }
 
 Material& Material::set(const std::string& param, ParamValue value) {
-    const Registry& reg = Registry::global();
-    std::map<std::string, ParamValue>* target = nullptr;
-    for (auto& [type, params] : m_terms) {
-        const TermPlugin* p = reg.find_term(type);
-        if (!p || !p->info().schema.find(param)) continue;
-        if (target)
-            throw InputError("material: parameter '" + param +
-                             "' is declared by several terms; use term() to set it");
-        target = &params;
-    }
-    if (!target)
-        throw InputError("material: no term of this material has a parameter '" + param + "'");
-    (*target)[param] = std::move(value);
+    // Resolved in resolve(), against the registry the scene is built with (which may hold
+    // external terms), so a misplaced name is reported with the material's name.
+    m_sets.emplace_back(param, std::move(value));
     return *this;
 }
 
@@ -99,7 +89,22 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
     m.name = name;
     m.color = m_color;
     m.ior = m_ior;
-    for (const auto& [type, params] : m_terms)
+    auto terms = m_terms;
+    for (const auto& [param, value] : m_sets) {
+        std::map<std::string, ParamValue>* target = nullptr;
+        for (auto& [type, params] : terms) {
+            const TermPlugin* p = reg.find_term(type);
+            if (!p || !p->info().schema.find(param)) continue;
+            if (target)
+                throw InputError(where + ": parameter '" + param +
+                                 "' is declared by several terms; use term() to set it");
+            target = &params;
+        }
+        if (!target)
+            throw InputError(where + ": no term of this material has a parameter '" + param + "'");
+        (*target)[param] = value;
+    }
+    for (const auto& [type, params] : terms)
         m.terms.push_back(resolve_term(reg, type, params, where + "/" + type));
     return m;
 }

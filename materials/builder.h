@@ -34,7 +34,8 @@ class Material {
     Material& ior(double n);
     /// Adds a term by plugin name (built-in or external).
     Material& term(const std::string& type, std::map<std::string, ParamValue> params = {});
-    /// Sets `param` on the one term whose schema declares it; InputError if none or several.
+    /// Sets `param` on the one term whose schema declares it; checked when the scene is built
+    /// (InputError if no term or several declare it).
     Material& set(const std::string& param, ParamValue value);
     Material& ka(double v) { return set("ka", v); }
     Material& kd(double v) { return set("kd", v); }
@@ -49,6 +50,7 @@ class Material {
     glm::dvec3 m_color{1, 1, 1};
     double m_ior = 1;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
+    std::vector<std::pair<std::string, ParamValue>> m_sets;  // applied in order by resolve()
 };
 
 class SceneBuilder {

@@ -192,10 +192,14 @@ TEST(SceneBuilder, GeometryAndImageAreChecked) {
 }
 
 TEST(Material, SetNeedsExactlyOneTermDeclaringTheParameter) {
+    // Checked when the scene is built, against the builder's registry.
     // No term of a Lambert material has a Phong exponent.
-    EXPECT_TRUE(fails_mentioning([] { Material::lambert().ns(10); }, "'ns'"));
+    EXPECT_TRUE(fails_mentioning([] { basic().material("l", Material::lambert().ns(10)).build(); },
+                                 "'ns'"));
     // Two highlight terms both declare ks: set() cannot know which one is meant.
-    EXPECT_TRUE(fails_mentioning([] { Material::phong().term("blinn_phong").ks(0.3); }, "several"));
+    EXPECT_TRUE(fails_mentioning(
+        [] { basic().material("p", Material::phong().term("blinn_phong").ks(0.3)).build(); },
+        "several"));
     // term() with explicit parameters is the way round that.
     const Scene s =
         basic()
@@ -236,6 +240,34 @@ TEST(SceneBuilder, AmbientLightAndBackgroundMustBeFinite) {
             basic().background({0, std::numeric_limits<double>::infinity(), 0}).build();
         },
         "background"));
+}
+
+}  // namespace
+}  // namespace specula
+
+namespace specula {
+namespace {
+
+// Material::set finds its term when the scene is built, with the builder's registry.
+TEST(SceneBuilder, SetNamesTheMaterialWhenNoTermHasTheParameter) {
+    try {
+        SceneBuilder()
+            .material("m", Material::lambert().ks(0.5))
+            .sphere({0, 0, -5}, 1, "m")
+            .build();
+        ADD_FAILURE() << "built";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(
+                      "material 'm': no term of this material has a parameter 'ks'"),
+                  std::string::npos)
+            << e.what();
+    }
+    const Scene s = SceneBuilder()
+                        .material("m", Material::phong().ks(0.25).ns(7))
+                        .sphere({0, 0, -5}, 1, "m")
+                        .build();
+    EXPECT_EQ(s.materials[0].terms[2].params.number("ks"), 0.25);
+    EXPECT_EQ(s.materials[0].terms[2].params.number("ns"), 7);
 }
 
 }  // namespace
