@@ -120,9 +120,12 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
             // From the hit point, not Embree's Ng: unit length by construction of the sphere.
             hit.Ng = (o + hit.t * d - m_sphere_centers[p]) / m_sphere_radii[p];
             hit.Ng = glm::normalize(hit.Ng);
-        } else {
+        } else if (rh.hit.geomID == m_box_geom) {
             hit.object = m_box_objects[rh.hit.primID / 12];
             hit.Ng = kBoxFaceNormals[(rh.hit.primID % 12) / 2];
+        } else {
+            // Each Embree geometry kind must be decoded above; reaching here is a build bug.
+            throw std::logic_error("Geometry: hit on an unknown Embree geometry");
         }
     }
     // Planes: n.(o + t d) = offset.

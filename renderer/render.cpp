@@ -283,7 +283,9 @@ class Tracer {
             sp.base = m.color;
             for (const auto& t : m.terms)
                 t->prepare(sp);
-            if (max3(sp.transmission) < m_c.adc_bailout) return glm::vec3(0.0f);
+            // POV-Ray: a blocker whose filter + transmit (= 1 - opacity) is below the bailout
+            // casts a full shadow.
+            if (1.0f - sp.opacity < m_c.adc_bailout) return glm::vec3(0.0f);
             through *= sp.transmission;
             P += hit.t * dir;
             distance -= hit.t;
