@@ -78,7 +78,7 @@ img{width:256px;image-rendering:pixelated;border:1px solid #ccc;background:#000}
 .missing{width:256px;height:64px;line-height:64px;border:1px dashed #bbb;color:#999}
 table{border-collapse:collapse;margin:.4em 0 .8em}td,th{border:1px solid #ddd;
 padding:.15em .6em;text-align:right}th{background:#f0f0f0}td:first-child{text-align:left}
-td.pass{color:#2a2}td.fail{color:#d22;font-weight:bold}ul.msgs li{color:#a00}
+td.pass{color:#2a2}td.fail{color:#d22;font-weight:bold}td.error{color:#e80;font-weight:bold}ul.msgs li{color:#a00}
 table.meta td{text-align:left}.small{font-size:.85em;color:#555})";
 
 void figure(std::ostringstream& h, const std::string& path, const std::string& label) {
@@ -197,6 +197,22 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
         {"Created (UTC)", &meta.created_utc}};
     for (const auto& [label, value] : rows)
         h << "<tr><td>" << label << "</td><td>" << esc(*value) << "</td></tr>";
+    h << "</table>\n";
+    // One line per case, in the same order as the sections, each linking to its section.
+    h << "<table class=\"index\"><tr><th>case</th><th>status</th><th>mean |a-b| vs POV-Ray</th>"
+         "<th>share of pixels off by &gt; 1/255</th><th>mean |a-b| vs reference</th><th>native "
+         "s</th>"
+         "<th>POV-Ray s</th></tr>";
+    auto metric = [](const Comparison& cmp, double Metrics::*m) {
+        return cmp.present ? num(cmp.metrics.*m) : std::string("-");
+    };
+    for (const CaseReport* c : order)
+        h << "<tr><td><a href=\"#case-" << esc(c->name) << "\">" << esc(c->name)
+          << "</a></td><td class=\"" << esc(c->status) << "\">" << esc(c->status) << "</td><td>"
+          << metric(c->native_vs_povray, &Metrics::mean_abs) << "</td><td>"
+          << metric(c->native_vs_povray, &Metrics::frac_over_1_255) << "</td><td>"
+          << metric(c->native_vs_reference, &Metrics::mean_abs) << "</td><td>" << num(c->native_s)
+          << "</td><td>" << num(c->povray_s) << "</td></tr>";
     h << "</table>\n";
     for (const CaseReport* c : order)
         case_section(h, *c);
