@@ -12,4 +12,10 @@ std::vector<ParamSpec> positional_light_params() {
     return p;
 }
 
+std::string check_aimed_light(const ParamSet& p) {
+    if (p.vec("point_at") == p.vec("position"))
+        return "point_at: expected a point different from position (it sets the axis)";
+    return check_attenuation(p);
+}
+
 }  // namespace specula

@@ -3,6 +3,7 @@
 // from the same parameters and applied the same way.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,6 +16,10 @@ namespace specula {
 
 /// color, shadows and the attenuation parameters, to follow a light's own.
 std::vector<ParamSpec> positional_light_params();
+
+/// The check of a light aimed by `point_at` (spotlights): an axis must exist, and the
+/// attenuation must be valid. "" when fine, as PluginInfo::check.
+std::string check_aimed_light(const ParamSet& p);
 
 struct PositionalLight {
     glm::vec3 position, color;

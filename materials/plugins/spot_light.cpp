@@ -54,9 +54,7 @@ class SpotLight final : public Light {
 std::string check_spot(const ParamSet& p) {
     if (p.number("falloff") < p.number("radius"))
         return "falloff: expected falloff >= radius (the light fades out beyond the full cone)";
-    if (p.vec("point_at") == p.vec("position"))
-        return "point_at: expected a point different from position (it sets the axis)";
-    return check_attenuation(p);
+    return check_aimed_light(p);
 }
 
 class SpotLightPlugin final : public LightPlugin {

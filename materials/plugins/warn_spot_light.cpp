@@ -49,12 +49,6 @@ class WarnSpotLight final : public Light {
     float m_cos_cutoff, m_exponent;
 };
 
-std::string check_warn(const ParamSet& p) {
-    if (p.vec("point_at") == p.vec("position"))
-        return "point_at: expected a point different from position (it sets the axis)";
-    return check_attenuation(p);
-}
-
 class WarnSpotLightPlugin final : public LightPlugin {
   public:
     const PluginInfo& info() const override {
@@ -75,7 +69,7 @@ class WarnSpotLightPlugin final : public LightPlugin {
                         }()}
                 .with(positional_light_params()),
             Need::DirectLight,
-            check_warn};
+            check_aimed_light};
         return i;
     }
     std::unique_ptr<Light> create(const ParamSet& p) const override {
