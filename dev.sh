@@ -17,6 +17,7 @@ PACKAGES=(
   libembree-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libtinyobjloader-dev
+  locales
 )
 
 install_missing() {
@@ -33,6 +34,15 @@ install_missing() {
     { $sudo apt-get update && $sudo apt-get install -y --no-install-recommends "${missing[@]}"; }
 }
 
+# A locale with a decimal comma, so the test that SDL numbers ignore the locale really runs.
+ensure_test_locale() {
+  locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$' && return 0
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo localedef -i de_DE -f UTF-8 de_DE.UTF-8 2>/dev/null ||
+    echo "dev.sh: could not generate de_DE.UTF-8; the locale test will be skipped" >&2
+}
+
 build() {
   install_missing
   # Configure once; later runs let the existing build tree regenerate itself if needed.
@@ -44,7 +54,7 @@ cmd="${1:-}"
 [ $# -gt 0 ] && shift
 case "$cmd" in
   validate) build; exec build/bin/specula validate "$@" ;;
-  test) build; exec ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" ;;
+  test) build; ensure_test_locale; exec ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" ;;
   build) build ;;
   *) echo "usage: ./dev.sh validate|test|build [args]" >&2; exit 2 ;;
 esac
