@@ -2,6 +2,7 @@
 # specula_validation: POV-Ray runner, image I/O, OCIO colour management, metrics and reports.
 add_library(specula_validation SHARED
   atomic_file.cpp
+  ciede2000.cpp
   color.cpp
   image_io.cpp
   metrics.cpp

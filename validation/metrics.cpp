@@ -7,8 +7,10 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "materials/error.h"
+#include "validation/ciede2000.h"
 #include "validation/image_io.h"
 
 namespace specula {
@@ -32,6 +34,23 @@ bool finite_pixel(const Image& img, std::size_t i) {
            std::isfinite(img.rgb[i + 2]);
 }
 
+// XYZ of what the sRGB display shows: the display transform is sRGB-encoded Rec.709 without
+// tone mapping, so the displayed linear colour is the input clamped to [0, 1] per channel;
+// OCIO then takes it to CIE XYZ (D65). Empty when the config has no XYZ interchange role.
+constexpr const char* kXyzSpace = "cie_xyz_d65_interchange";
+
+Image displayed_xyz(const Image& img, const ColorManager& cm) {
+    Image out = img;
+    for (float& v : out.rgb)
+        v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 0.0f;
+    cm.convert(out, "scene_linear", kXyzSpace);
+    return out;
+}
+
+glm::dvec3 at(const Image& img, std::size_t i) {
+    return {img.rgb[i], img.rgb[i + 1], img.rgb[i + 2]};
+}
+
 }  // namespace
 
 Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm) {
@@ -41,9 +60,20 @@ Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm) {
     if (npix == 0) return m;
 
     const Image da = cm.to_display(a), db = cm.to_display(b);
-    double sum_abs = 0, sum_sq = 0, peak = 1;
+    const bool with_de = cm.has_space(kXyzSpace);
+    Image xa, xb, xwhite(1, 1);
+    glm::dvec3 white(1.0);
+    if (with_de) {
+        xa = displayed_xyz(a, cm);
+        xb = displayed_xyz(b, cm);
+        xwhite.set(0, 0, glm::vec3(1.0f));
+        white = at(displayed_xyz(xwhite, cm), 0);
+    }
+    double sum_abs = 0, sum_sq = 0, peak = 1, sum_de = 0;
     std::size_t over = 0;
     bool have_max = false;
+    std::vector<double> de;  // per finite pixel, for the percentile
+    de.reserve(npix);
     for (std::size_t p = 0; p < npix; ++p) {
         const std::size_t i = 3 * p;
         const int x = int(p % a.width), y = int(p / a.width);
@@ -67,8 +97,26 @@ Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm) {
                 pixel_over = true;
         }
         if (pixel_over) ++over;
+        if (!with_de) continue;
+        de.push_back(ciede2000(xyz_to_lab(at(xa, i), white), xyz_to_lab(at(xb, i), white)));
+        sum_de += de.back();
+        m.de2000_max = std::max(m.de2000_max, de.back());
     }
     m.frac_over_1_255 = double(over) / double(npix);
+    if (!with_de) {
+        // The config cannot say what XYZ is: no perceptual figure rather than a guessed one.
+        m.de2000_mean = m.de2000_p95 = m.de2000_max = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (!de.empty()) {
+        m.de2000_mean = sum_de / double(de.size());
+        // Nearest rank: the smallest value with at least 95 % of the pixels at or below it,
+        // rank ceil(0.95 n) counted from 1; integer arithmetic avoids 0.95 * n rounding up
+        // past an exact integer.
+        const std::size_t rank = (95 * de.size() + 99) / 100;
+        const auto nth = de.begin() + std::ptrdiff_t(rank - 1);
+        std::nth_element(de.begin(), nth, de.end());
+        m.de2000_p95 = *nth;
+    }
     if (m.nonfinite > 0) {
         m.mean_abs = m.max_abs = m.rmse = kInf;
         m.psnr = -kInf;
@@ -129,7 +177,10 @@ nlohmann::json to_json(const Metrics& m) {
             {"frac_over_1_255", num(m.frac_over_1_255)},
             {"nonfinite", m.nonfinite},
             {"max_x", m.max_x},
-            {"max_y", m.max_y}};
+            {"max_y", m.max_y},
+            {"de2000_mean", num(m.de2000_mean)},
+            {"de2000_p95", num(m.de2000_p95)},
+            {"de2000_max", num(m.de2000_max)}};
 }
 
 }  // namespace specula

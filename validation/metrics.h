@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Image comparison metrics (absolute error, RMSE/PSNR, an 8-bit display-space tail count,
-// non-finite pixels) and the difference heat map drawn in reports.
+// CIEDE2000 of the displayed colours, non-finite pixels) and the difference heat map drawn in
+// reports.
 #pragma once
 
 #include <cstddef>
@@ -27,6 +28,13 @@ struct Metrics {
     std::size_t nonfinite = 0;
     /// Location of max_abs (of the first non-finite pixel, when there is one).
     int max_x = 0, max_y = 0;
+    /// Per-pixel CIEDE2000 (kL = kC = kH = 1) of the colours the sRGB display shows: each
+    /// channel clamped to [0, 1], then Rec.709 -> XYZ -> L*a*b* (D65). Mean, 95th percentile
+    /// (nearest rank) and maximum over the finite pixels only: non-finite ones are already in
+    /// `nonfinite`, and skipping them keeps these informative about the rest of the image.
+    /// Informational (no threshold): catches colour and gamma mistakes that absolute errors
+    /// weigh poorly.
+    double de2000_mean = 0, de2000_p95 = 0, de2000_max = 0;
 };
 
 /// Compares `a` with `b`, both scene-linear and of equal size (else InputError naming both
@@ -39,7 +47,8 @@ Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm);
 /// non-finite in either image are magenta.
 Image heatmap(const Image& a, const Image& b, double full_scale);
 
-/// Keys mean_abs, max_abs, rmse, psnr, frac_over_1_255, nonfinite, max_x, max_y.
+/// Keys mean_abs, max_abs, rmse, psnr, frac_over_1_255, nonfinite, max_x, max_y, de2000_mean,
+/// de2000_p95, de2000_max.
 /// Infinities become null: psnr null means identical images when nonfinite == 0.
 nlohmann::json to_json(const Metrics& m);
 

@@ -125,6 +125,10 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
                "at (" + std::to_string(m.max_x) + ", " + std::to_string(m.max_y) + ")");
     metric_row(h, "RMSE", m.rmse, -1);
     metric_row(h, "PSNR (dB)", m.psnr, -1);
+    // Three values in one row: they are one distribution, and none has a threshold yet.
+    h << "<tr><td>CIEDE2000 mean / p95 / max</td><td>" << num(m.de2000_mean) << " / "
+      << num(m.de2000_p95) << " / " << num(m.de2000_max) << "</td><td>"
+      << (m.nonfinite > 0 ? "finite pixels only" : "") << "</td><td></td></tr>";
     h << "</table>";
     if (!c.thresholds.reason.empty())
         h << "<p class=\"small\">Thresholds: " << esc(c.thresholds.reason) << "</p>";

@@ -3,6 +3,7 @@
 # themselves when povray is not installed).
 include(GoogleTest)
 add_executable(specula_validation_tests
+  ciede2000_test.cpp
   color_test.cpp
   image_io_test.cpp
   metrics_test.cpp

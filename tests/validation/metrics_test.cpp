@@ -3,12 +3,15 @@
 // pixels, the heat map, and that default thresholds reject a perturbed render.
 #include "validation/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "materials/error.h"
+#include "validation/ciede2000.h"
 #include "validation/image_io.h"
 #include "validation/report.h"
 
@@ -52,9 +55,73 @@ TEST(Metrics, IdenticalImagesAreZeroWithInfinitePsnr) {
     EXPECT_TRUE(std::isinf(m.psnr) && m.psnr > 0);
     EXPECT_EQ(m.frac_over_1_255, 0);
     EXPECT_EQ(m.nonfinite, 0u);
+    EXPECT_EQ(m.de2000_mean, 0);
+    EXPECT_EQ(m.de2000_p95, 0);
+    EXPECT_EQ(m.de2000_max, 0);
     const nlohmann::json j = to_json(m);
     EXPECT_TRUE(j["psnr"].is_null());
     EXPECT_EQ(j["rmse"].get<double>(), 0.0);
+    EXPECT_EQ(j["de2000_mean"].get<double>(), 0.0);
+}
+
+TEST(Metrics, Ciede2000SmallPerturbationIsSmallAndPositive) {
+    const Image a = gradient(16, 12);
+    Image b = a;
+    for (std::size_t i = 1; i < b.rgb.size(); i += 3)
+        b.rgb[i] *= 1.01f;  // 1 % more green everywhere
+    const Metrics m = compare_images(a, b, cm());
+    EXPECT_GT(m.de2000_mean, 0);
+    EXPECT_LT(m.de2000_mean, 1.0);  // below a just-noticeable difference
+    EXPECT_LE(m.de2000_mean, m.de2000_max);
+    EXPECT_LE(m.de2000_p95, m.de2000_max);
+    EXPECT_GT(m.de2000_p95, 0);
+}
+
+TEST(Metrics, Ciede2000IsOfTheDisplayedClampedColours) {
+    // Both sides above 1 display as the same white; negative values as black.
+    Image a(2, 1), b(2, 1);
+    a.set(0, 0, {2.0f, 1.5f, 1.0f});
+    b.set(0, 0, {5.0f, 3.0f, 1.2f});
+    a.set(1, 0, {-0.5f, 0.0f, -1.0f});
+    b.set(1, 0, {0.0f, -2.0f, 0.0f});
+    const Metrics m = compare_images(a, b, cm());
+    EXPECT_GT(m.mean_abs, 0);
+    EXPECT_EQ(m.de2000_max, 0);
+}
+
+// Lab as compare_images takes it: OCIO to CIE XYZ, then the CIE formula.
+glm::dvec3 lab_of(glm::dvec3 rgb) {
+    auto xyz = [](glm::dvec3 c) {
+        Image img(1, 1);
+        img.set(0, 0, glm::vec3(c));
+        cm().convert(img, "scene_linear", "cie_xyz_d65_interchange");
+        return glm::dvec3(img.at(0, 0));
+    };
+    return xyz_to_lab(xyz(rgb), xyz({1, 1, 1}));
+}
+
+TEST(Metrics, Ciede2000PercentileIsNearestRankOverFinitePixels) {
+    // 21 pixels, one non-finite: the 20 finite ones have distinct differences, and the nearest
+    // rank 95th percentile of 20 values is the 19th smallest.
+    Image a(21, 1), b(21, 1);
+    std::vector<double> want;
+    for (int x = 0; x < 20; ++x) {
+        const float v = 0.3f, d = 0.002f * float(x + 1);
+        a.set(x, 0, {v, v, v});
+        b.set(x, 0, {v + d, v, v - d});
+        want.push_back(ciede2000(lab_of({v, v, v}), lab_of({v + d, v, v - d})));
+    }
+    b.rgb[b.index(20, 0)] = std::numeric_limits<float>::quiet_NaN();
+    const Metrics m = compare_images(a, b, cm());
+    EXPECT_EQ(m.nonfinite, 1u);
+    std::sort(want.begin(), want.end());
+    double sum = 0;
+    for (double w : want)
+        sum += w;
+    EXPECT_NEAR(m.de2000_mean, sum / 20, 1e-12);
+    EXPECT_EQ(m.de2000_p95, want[18]);
+    EXPECT_EQ(m.de2000_max, want[19]);
+    EXPECT_TRUE(std::isfinite(m.de2000_mean));
 }
 
 TEST(Metrics, KnownErrorsAndPsnr) {
@@ -163,10 +230,10 @@ TEST(Metrics, SizeMismatchNamesBothSizes) {
 
 TEST(Metrics, JsonHasAllKeys) {
     const nlohmann::json j = to_json(compare_images(gradient(3, 3), uniform(3, 3, 0.5f), cm()));
-    for (const char* k :
-         {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255", "nonfinite", "max_x", "max_y"})
+    for (const char* k : {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255", "nonfinite",
+                          "max_x", "max_y", "de2000_mean", "de2000_p95", "de2000_max"})
         EXPECT_TRUE(j.contains(k)) << k;
-    EXPECT_EQ(j.size(), 8u);
+    EXPECT_EQ(j.size(), 11u);
     EXPECT_TRUE(j["psnr"].is_number());
 }
 

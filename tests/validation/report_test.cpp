@@ -54,6 +54,9 @@ std::vector<CaseReport> two_cases() {
     bad.native_vs_povray.metrics.rmse = 0.05;
     bad.native_vs_povray.metrics.psnr = 26.0;
     bad.native_vs_povray.metrics.frac_over_1_255 = 0.4;
+    bad.native_vs_povray.metrics.de2000_mean = 1.25;
+    bad.native_vs_povray.metrics.de2000_p95 = 3.5;
+    bad.native_vs_povray.metrics.de2000_max = 7.75;
     bad.native_vs_reference.present = true;
     bad.native_vs_reference.pass = true;
     bad.image_reference = "phong/ref dir/reference.exr";
@@ -90,7 +93,7 @@ TEST(Report, JsonHasTheDocumentedShape) {
     EXPECT_EQ(good["status"], "pass");
     const auto& nvp = good["metrics"]["native_vs_povray"];
     for (const char* k : {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255", "nonfinite",
-                          "thresholds", "pass"})
+                          "de2000_mean", "de2000_p95", "de2000_max", "thresholds", "pass"})
         EXPECT_TRUE(nvp.contains(k)) << k;
     EXPECT_TRUE(nvp["psnr"].is_null());  // identical images
     EXPECT_EQ(nvp["pass"], true);
@@ -108,6 +111,7 @@ TEST(Report, JsonHasTheDocumentedShape) {
     const auto& bad = j["cases"][1];
     EXPECT_EQ(bad["messages"][0], "mean_abs 0.02 > 0.001 against POV-Ray");
     EXPECT_DOUBLE_EQ(bad["metrics"]["native_vs_povray"]["mean_abs"].get<double>(), 0.02);
+    EXPECT_DOUBLE_EQ(bad["metrics"]["native_vs_povray"]["de2000_p95"].get<double>(), 3.5);
     EXPECT_EQ(bad["metrics"]["native_vs_povray"]["pass"], false);
     for (const char* k : {"mean_abs", "max_abs", "rmse", "psnr", "frac_over_1_255"})
         EXPECT_TRUE(bad["metrics"]["native_vs_reference"][k].is_number()) << k;
@@ -131,6 +135,8 @@ TEST(Report, HtmlPutsFailuresFirstAndEscapes) {
     EXPECT_NE(html.find("href=\"lambert_sphere/scene.pov\""), std::string::npos);
     EXPECT_NE(html.find("mean_abs 0.02 &gt; 0.001 against POV-Ray"), std::string::npos);
     EXPECT_NE(html.find("class=\"fail\">fail"), std::string::npos);  // a failing metric row
+    EXPECT_NE(html.find("<td>CIEDE2000 mean / p95 / max</td><td>1.25 / 3.5 / 7.75</td>"),
+              std::string::npos);
     EXPECT_EQ(html.find("<script"), std::string::npos);
     // Only the two reports, no temporary files.
     std::vector<std::string> names;
