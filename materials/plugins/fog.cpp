@@ -19,41 +19,31 @@
 #include <cmath>
 
 #include "materials/builtin.h"
+#include "materials/fog_common.h"
 
 namespace specula {
 namespace {
 
 class ConstantFog final : public Atmosphere {
   public:
-    explicit ConstantFog(const ParamSet& p)
-        : m_distance(p.number("distance")),
-          m_color(p.vec("color")),
-          m_filter(float(p.number("filter"))),
-          m_transmit(float(p.number("transmit"))) {}
+    explicit ConstantFog(const ParamSet& p) : m_fog(p) {}
     Effect effect(const glm::dvec3&, const glm::vec3&, float d) const override {
-        const float a = std::max(float(std::exp(-double(d) / m_distance)), m_transmit);
-        return fog_mix(a, m_color, m_filter);
+        return m_fog.mix(std::exp(-double(d) / m_fog.distance));
     }
 
   private:
-    double m_distance;
-    glm::vec3 m_color;
-    float m_filter, m_transmit;
+    FogColour m_fog;
 };
 
 class FogPlugin final : public EffectPlugin {
   public:
     const PluginInfo& info() const override {
-        static const PluginInfo i{
-            PluginKind::Effect,
-            "fog",
-            "Constant fog: transmittance exp(-d/D) with a transmit floor",
-            "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
-            {positive("distance", 10, "fog distance D, scene units"),
-             color("color", {0.5, 0.5, 0.5}, "fog colour"),
-             number("filter", 0, 0, 1, "share of the transmitted light tinted by the fog"),
-             number("transmit", 0, 0, 1, "lowest transmittance")},
-            Need::None};
+        static const PluginInfo i{PluginKind::Effect,
+                                  "fog",
+                                  "Constant fog: transmittance exp(-d/D) with a transmit floor",
+                                  "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
+                                  ParamSchema(fog_params()),
+                                  Need::None};
         return i;
     }
     std::unique_ptr<Atmosphere> create(const ParamSet& p) const override {

@@ -22,6 +22,7 @@
 #include <glm/geometric.hpp>
 
 #include "materials/builtin.h"
+#include "materials/fog_common.h"
 
 namespace specula {
 namespace {
@@ -38,10 +39,7 @@ double mean_density(double s, double e) {
 class GroundFog final : public Atmosphere {
   public:
     explicit GroundFog(const ParamSet& p)
-        : m_distance(p.number("distance")),
-          m_color(p.vec("color")),
-          m_filter(float(p.number("filter"))),
-          m_transmit(float(p.number("transmit"))),
+        : m_fog(p),
           m_offset(p.number("offset")),
           m_altitude(p.number("altitude")),
           m_up(glm::normalize(p.vec("up"))) {}
@@ -50,14 +48,11 @@ class GroundFog final : public Atmosphere {
         const glm::dvec3 p2 = o + double(d) * glm::dvec3(dir);
         const double s = (glm::dot(o, m_up) - m_offset) / m_altitude;
         const double e = (glm::dot(p2, m_up) - m_offset) / m_altitude;
-        const double t = std::exp(-double(d) * mean_density(s, e) / m_distance);
-        return fog_mix(std::max(float(t), m_transmit), m_color, m_filter);
+        return m_fog.mix(std::exp(-double(d) * mean_density(s, e) / m_fog.distance));
     }
 
   private:
-    double m_distance;
-    glm::vec3 m_color;
-    float m_filter, m_transmit;
+    FogColour m_fog;
     double m_offset, m_altitude;
     glm::dvec3 m_up;
 };
@@ -70,14 +65,12 @@ class GroundFogPlugin final : public EffectPlugin {
             "ground_fog",
             "Ground fog: density 1/(1 + y^2) above an offset, averaged along the ray",
             "POV-Ray `fog { fog_type 2 fog_offset fog_alt up }`.",
-            {positive("distance", 10, "fog distance D, scene units"),
-             color("color", {0.5, 0.5, 0.5}, "fog colour"),
-             number("filter", 0, 0, 1, "share of the transmitted light tinted by the fog"),
-             number("transmit", 0, 0, 1, "lowest transmittance"),
-             number("offset", 0, -std::numeric_limits<double>::infinity(),
-                    std::numeric_limits<double>::infinity(), "height of the fog's top layer"),
-             positive("altitude", 1, "height scale of the thinning"),
-             vector("up", {0, 1, 0}, "up direction", true)},
+            ParamSchema(fog_params())
+                .with({number("offset", 0, -std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::infinity(),
+                              "height of the fog's top layer"),
+                       positive("altitude", 1, "height scale of the thinning"),
+                       vector("up", {0, 1, 0}, "up direction", true)}),
             Need::None};
         return i;
     }
