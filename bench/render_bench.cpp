@@ -14,7 +14,7 @@ namespace {
 Scene spheres(const Material& m, bool shadows) {
     SceneBuilder b;
     b.image(320, 240)
-        .camera({.location = {0, 2, 9}, .look_at = {0, 0.5, 0}, .angle = 50})
+        .camera(looking_at({0, 2, 9}, {0, 0.5, 0}, 50))
         .point_light({4, 6, 5}, {1, 1, 1}, shadows)
         .point_light({-5, 4, 3}, {0.4, 0.4, 0.5}, shadows)
         .material("m", m)

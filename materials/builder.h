@@ -4,7 +4,7 @@
 //
 //   Scene s = SceneBuilder()
 //                 .image(320, 240)
-//                 .camera({.location = {0, 1, 5}, .look_at = {0, 0, 0}, .angle = 45})
+//                 .camera(looking_at({0, 1, 5}, {0, 0, 0}, 45))
 //                 .point_light({5, 5, 5}, {1, 1, 1})
 //                 .material("red", Material::phong().color({0.8, 0.1, 0.1}).ks(0.5).ns(40))
 //                 .sphere({0, 0, 0}, 1, "red")

@@ -26,6 +26,17 @@ struct CameraDesc {
     std::optional<glm::dvec3> up;     // default: unit y
 };
 
+/// A camera at `location` looking at `look_at` with a horizontal field of view `angle`, the
+/// other members at their defaults (designated initialisers would warn for the optional ones).
+inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_at,
+                             double angle = 60.0) {
+    CameraDesc c;
+    c.location = location;
+    c.look_at = look_at;
+    c.angle = angle;
+    return c;
+}
+
 /// A use of a plugin (a term or a light) with validated parameters.
 struct PluginUse {
     std::string type;  // registry name

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
         const Scene scene =
             SceneBuilder()
                 .image(200, 150)
-                .camera({.location = {0, 1.5, 6}, .look_at = {0, 0.8, 0}, .angle = 45})
+                .camera(looking_at({0, 1.5, 6}, {0, 0.8, 0}, 45))
                 .point_light({3, 5, 4}, {1, 1, 1})
                 .material("red", Material::phong().color({0.8, 0.15, 0.1}).ks(0.6).ns(60))
                 .material("floor", Material::lambert().color({0.7, 0.7, 0.7}).kd(0.8))

@@ -41,20 +41,10 @@ template <class F>
     return ::testing::AssertionFailure() << "no InputError";
 }
 
-// A helper rather than designated initialisers: those warn (-Wmissing-field-initializers)
-// for the optional members left out.
-CameraDesc camera(const glm::dvec3& location, const glm::dvec3& look_at, double angle = 60) {
-    CameraDesc c;
-    c.location = location;
-    c.look_at = look_at;
-    c.angle = angle;
-    return c;
-}
-
 SceneBuilder basic() {
     SceneBuilder b;
     b.image(64, 48)
-        .camera(camera({0, 1, 5}, {0, 0, 0}, 45))
+        .camera(looking_at({0, 1, 5}, {0, 0, 0}, 45))
         .material("red", Material::lambert().color({0.8, 0.1, 0.1}));
     return b;
 }
@@ -62,7 +52,7 @@ SceneBuilder basic() {
 TEST(SceneBuilder, BuildsTheSceneItDescribes) {
     const Scene s = SceneBuilder()
                         .image(320, 240)
-                        .camera(camera({0, 1, 5}, {0, 0, 0}, 45))
+                        .camera(looking_at({0, 1, 5}, {0, 0, 0}, 45))
                         .ambient_light({0.5, 0.5, 0.5})
                         .background({0.1, 0.2, 0.3})
                         .point_light({5, 5, 5}, {1, 1, 1})
@@ -186,7 +176,7 @@ TEST(SceneBuilder, GeometryAndImageAreChecked) {
     EXPECT_TRUE(fails_mentioning([] { basic().image(0, 10).build(); }, "/image"));
     EXPECT_TRUE(fails_mentioning(
         [] {
-            basic().camera(camera({1, 1, 1}, {1, 1, 1})).build();
+            basic().camera(looking_at({1, 1, 1}, {1, 1, 1})).build();
         },
         "/camera/look_at"));
 }

@@ -19,20 +19,12 @@
 namespace specula {
 namespace {
 
-CameraDesc camera(const glm::dvec3& location, const glm::dvec3& look_at, double angle = 60) {
-    CameraDesc c;
-    c.location = location;
-    c.look_at = look_at;
-    c.angle = angle;
-    return c;
-}
-
 // A sphere resting above a floor under a point light straight above it.
 SceneBuilder shadow_builder(bool shadows = true) {
     SceneBuilder b;
     // High enough that a pixel's footprint on the floor is small next to the umbra.
     b.image(64, 48)
-        .camera(camera({0, 6, 10}, {0, 0, 0}))
+        .camera(looking_at({0, 6, 10}, {0, 0, 0}))
         .ambient_light({1, 1, 1})
         .point_light({0, 10, 0}, {1, 1, 1}, shadows)
         .material("floor", Material::none()
@@ -48,7 +40,7 @@ SceneBuilder shadow_builder(bool shadows = true) {
 Scene busy_scene() {
     return SceneBuilder()
         .image(40, 30)
-        .camera(camera({1, 2, 6}, {0, 0.5, 0}, 50))
+        .camera(looking_at({1, 2, 6}, {0, 0.5, 0}, 50))
         .background({0.05, 0.1, 0.2})
         .point_light({4, 6, 4}, {1, 0.9, 0.8})
         .directional_light({-1, -2, -0.5}, {0.3, 0.3, 0.4})
@@ -147,7 +139,7 @@ TEST(Render, LightBehindTheSurfaceGivesNoHighlight) {
     // that rule the Phong term would see V.R = 0.7 here and add 0.5 * 0.7 (ns = 1).
     const Scene s = SceneBuilder()
                         .image(32, 24)
-                        .camera(camera({0, 3, 6}, {0, 0, 0}))
+                        .camera(looking_at({0, 3, 6}, {0, 0, 0}))
                         .point_light({0, -1, -3}, {1, 1, 1}, false)
                         .material("m", Material::none()
                                            .color({0.5, 0.5, 0.5})
@@ -170,7 +162,7 @@ TEST(Render, BoxFaceNormals) {
     auto box_seen_from = [](const glm::dvec3& eye) {
         return SceneBuilder()
             .image(64, 48)
-            .camera(camera(eye, {0, 0, 0}))
+            .camera(looking_at(eye, {0, 0, 0}))
             .directional_light({-1, 0, 0}, {1, 1, 1})
             .material("m", Material::none()
                                .color({0.8, 0.6, 0.4})
@@ -229,7 +221,7 @@ TEST(RenderPlan, AmbientOnlyMaterialsSkipTheLightLoopUnlessSpecialisationIsOff) 
     // The light casts shadows, but no term uses direct light: nothing to trace.
     const Scene s = SceneBuilder()
                         .image(32, 24)
-                        .camera(camera({0, 1, 10}, {0, 0, 0}))
+                        .camera(looking_at({0, 1, 10}, {0, 0, 0}))
                         .point_light({0, 10, 0}, {1, 1, 1}, true)
                         .material("flat", Material::none().term("ambient", {{"ka", 0.5}}))
                         .sphere({0, 2, 0}, 1, "flat")
@@ -264,7 +256,7 @@ TEST(RenderPlan, SpecialisationNeverChangesThePicture) {
 TEST(RenderPlan, NoLightsSkipsTheLightLoop) {
     const Scene s = SceneBuilder()
                         .image(32, 24)
-                        .camera(camera({0, 1, 10}, {0, 0, 0}))
+                        .camera(looking_at({0, 1, 10}, {0, 0, 0}))
                         .material("m", Material::phong().color({0.5, 0.5, 0.5}))
                         .plane({0, 1, 0}, 0, "m")
                         .build();
