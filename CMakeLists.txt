@@ -51,6 +51,7 @@ include(cmake/SpeculaEmbed.cmake)
 
 add_subdirectory(materials)
 add_subdirectory(sceneio)
+add_subdirectory(imaging)
 add_subdirectory(renderer)
 add_subdirectory(translator)
 add_subdirectory(validation)
@@ -61,8 +62,8 @@ add_library(specula INTERFACE)
 add_library(Specula::specula ALIAS specula)
 target_include_directories(specula INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(specula INTERFACE specula_materials specula_sceneio specula_renderer
-  specula_translator specula_validation)
+target_link_libraries(specula INTERFACE specula_materials specula_sceneio specula_imaging
+  specula_renderer specula_translator specula_validation)
 
 add_subdirectory(examples)
 

@@ -4,8 +4,8 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SPECULA_LIBS specula_materials specula_sceneio specula_renderer specula_translator
-  specula_validation)
+set(SPECULA_LIBS specula_materials specula_sceneio specula_imaging specula_renderer
+  specula_translator specula_validation)
 set_target_properties(${SPECULA_LIBS} specula PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(specula PROPERTIES EXPORT_NAME specula)
@@ -19,13 +19,13 @@ install(TARGETS ${SPECULA_LIBS} specula specula_warnings EXPORT SpeculaTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(specula_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS specula_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir materials renderer sceneio translator validation)
+foreach(dir materials renderer sceneio imaging translator validation)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/specula/${dir}
     FILES_MATCHING PATTERN "*.h" PATTERN "suite" EXCLUDE)
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/include/specula/specula.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/specula)
-install(FILES ${PROJECT_SOURCE_DIR}/validation/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/specula)
+install(FILES ${PROJECT_SOURCE_DIR}/imaging/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/specula)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/validation/suite DESTINATION ${CMAKE_INSTALL_DATADIR}/specula)
 
 install(EXPORT SpeculaTargets NAMESPACE Specula:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Specula)

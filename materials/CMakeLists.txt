@@ -1,30 +1,36 @@
 # SPDX-License-Identifier: Apache-2.0
 # The library proper: scene model, parameters, the plugin registry and the built-in plugins.
 
-# Built-in plugins: one file each; adding one is one line here (its stem must match the
-# SPECULA_REGISTER_* macro at the end of the file).
+# Built-in plugins: one file each under plugins/<kind>/; adding one is one line here (the
+# file's stem must match the SPECULA_REGISTER macro at the end of the file).
 set(SPECULA_BUILTIN_PLUGINS
-  ambient
-  lambert
-  phong
-  blinn_phong
-  point_light
-  directional_light
-  spot_light
-  warn_spot_light
-  area_light
-  mirror
-  transparent
-  fog
-  ground_fog
+  terms/ambient
+  terms/lambert
+  terms/phong
+  terms/blinn_phong
+  terms/mirror
+  terms/transparent
+  lights/point_light
+  lights/directional_light
+  lights/spot_light
+  lights/warn_spot_light
+  lights/area_light
+  effects/fog
+  effects/ground_fog
+  shapes/sphere
+  shapes/plane
+  shapes/box
+  patterns/checker
+  patterns/gradient
 )
 
 set(decls "")
 set(calls "")
 set(plugin_sources "")
 foreach(p IN LISTS SPECULA_BUILTIN_PLUGINS)
-  string(APPEND decls "void specula_register_${p}(Registry& r);\n")
-  string(APPEND calls "    specula_register_${p}(r);\n")
+  get_filename_component(stem "${p}" NAME)
+  string(APPEND decls "void specula_register_${stem}(Registry& r);\n")
+  string(APPEND calls "    specula_register_${stem}(r);\n")
   list(APPEND plugin_sources plugins/${p}.cpp)
 endforeach()
 set(gen "${CMAKE_CURRENT_BINARY_DIR}/builtin_plugins.cpp")
@@ -40,14 +46,19 @@ file(COPY_FILE "${gen}.tmp" "${gen}" ONLY_IF_DIFFERENT)
 add_library(specula_materials SHARED
   area_weights.cpp
   attenuation.cpp
+  binding.cpp
   builder.cpp
   camera.cpp
   format.cpp
   needs.cpp
   params.cpp
+  pattern.cpp
+  plugin_helpers.cpp
   positional_light.cpp
   registry.cpp
   scene.cpp
+  transform.cpp
+  wave.cpp
   ${plugin_sources}
   ${gen}
 )

@@ -32,20 +32,12 @@ PluginUse resolve_use(const Registry& reg, PluginKind kind, const std::string& t
     return checked(*info, type, params, where);
 }
 
-PluginUse resolve_term(const Registry& reg, const std::string& type,
-                       const std::map<std::string, ParamValue>& params, const std::string& where) {
-    return resolve_use(reg, PluginKind::Term, type, params, where);
-}
-
-PluginUse resolve_light(const Registry& reg, const std::string& type,
-                        const std::map<std::string, ParamValue>& params, const std::string& where) {
-    return resolve_use(reg, PluginKind::Light, type, params, where);
-}
-
-PluginUse resolve_effect(const Registry& reg, const std::string& type,
-                         const std::map<std::string, ParamValue>& params,
-                         const std::string& where) {
-    return resolve_use(reg, PluginKind::Effect, type, params, where);
+Transform resolve_placement(const std::vector<TransformStep>& steps, const std::string& where) {
+    try {
+        return Transform(steps);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(where + ": " + e.what());
+    }
 }
 
 Material Material::lambert() {
@@ -62,7 +54,12 @@ Material Material::none() {
 }
 
 Material& Material::color(const glm::dvec3& c) {
-    m_color = c;
+    m_color = ParamValue(c);
+    return *this;
+}
+
+Material& Material::color(const PatternRef& p) {
+    m_color = p.request();
     return *this;
 }
 
@@ -83,29 +80,47 @@ Material& Material::set(const std::string& param, ParamValue value) {
     return *this;
 }
 
+Material& Material::set(const std::string& param, const PatternRef& p) {
+    m_sets.emplace_back(param, p.request());
+    return *this;
+}
+
 MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
                                const std::string& where) const {
     MaterialDesc m;
     m.name = name;
-    m.color = m_color;
     m.ior = m_ior;
+    const ParamSpec& color_spec = *material_schema().find("color");
+    if (const BindingRequest* b = std::get_if<BindingRequest>(&m_color))
+        m.color = resolve_binding(reg, color_spec, *b, where + "/color");
+    else
+        m.color = validate_params(material_schema(), {{"color", std::get<ParamValue>(m_color)}},
+                                  where + "/")
+                      .value("color");
     auto terms = m_terms;
     for (const auto& [param, value] : m_sets) {
         std::map<std::string, ParamValue>* target = nullptr;
+        const ParamSpec* spec = nullptr;
+        std::string owner;
         for (auto& [type, params] : terms) {
-            const TermPlugin* p = reg.find_term(type);
+            const TermPlugin* p = reg.find<TermPlugin>(type);
             if (!p || !p->info().schema.find(param)) continue;
             if (target)
                 throw InputError(where + ": parameter '" + param +
                                  "' is declared by several terms; use term() to set it");
             target = &params;
+            spec = p->info().schema.find(param);
+            owner = type;
         }
         if (!target)
             throw InputError(where + ": no term of this material has a parameter '" + param + "'");
-        (*target)[param] = value;
+        if (const BindingRequest* b = std::get_if<BindingRequest>(&value))
+            (*target)[param] = resolve_binding(reg, *spec, *b, where + "/" + owner + "/" + param);
+        else
+            (*target)[param] = std::get<ParamValue>(value);
     }
     for (const auto& [type, params] : terms)
-        m.terms.push_back(resolve_term(reg, type, params, where + "/" + type));
+        m.terms.push_back(resolve_use(reg, PluginKind::Term, type, params, where + "/" + type));
     return m;
 }
 
@@ -153,17 +168,26 @@ SceneBuilder& SceneBuilder::material(const std::string& name, const Material& m)
     m_materials.emplace_back(name, m);
     return *this;
 }
-SceneBuilder& SceneBuilder::sphere(const glm::dvec3& c, double r, const std::string& mat) {
-    m_objects.emplace_back(Sphere{c, r}, mat);
+SceneBuilder& SceneBuilder::object(const std::string& shape,
+                                   std::map<std::string, ParamValue> params,
+                                   const std::string& material) {
+    m_objects.push_back({shape, std::move(params), material, {}});
     return *this;
 }
+SceneBuilder& SceneBuilder::sphere(const glm::dvec3& c, double r, const std::string& mat) {
+    return object("sphere", {{"center", c}, {"radius", r}}, mat);
+}
 SceneBuilder& SceneBuilder::plane(const glm::dvec3& n, double offset, const std::string& mat) {
-    m_objects.emplace_back(Plane{n, offset}, mat);
-    return *this;
+    return object("plane", {{"normal", n}, {"offset", offset}}, mat);
 }
 SceneBuilder& SceneBuilder::box(const glm::dvec3& lo, const glm::dvec3& hi,
                                 const std::string& mat) {
-    m_objects.emplace_back(Box{lo, hi}, mat);
+    return object("box", {{"min", lo}, {"max", hi}}, mat);
+}
+SceneBuilder& SceneBuilder::place(const Placement& p) {
+    if (m_objects.empty()) throw InputError("SceneBuilder: place() before any object");
+    auto& steps = m_objects.back().placement;
+    steps.insert(steps.end(), p.steps().begin(), p.steps().end());
     return *this;
 }
 
@@ -176,22 +200,23 @@ Scene SceneBuilder::build() const {
         s.materials.push_back(m.resolve(name, *m_reg, "SceneBuilder: material '" + name + "'"));
     }
     for (std::size_t i = 0; i < m_lights.size(); ++i)
-        s.lights.push_back(resolve_light(*m_reg, m_lights[i].first, m_lights[i].second,
-                                         "SceneBuilder: light " + std::to_string(i)));
+        s.lights.push_back(resolve_use(*m_reg, PluginKind::Light, m_lights[i].first,
+                                       m_lights[i].second,
+                                       "SceneBuilder: light " + std::to_string(i)));
     for (std::size_t i = 0; i < m_effects.size(); ++i)
-        s.atmosphere.push_back(resolve_effect(*m_reg, m_effects[i].first, m_effects[i].second,
-                                              "SceneBuilder: atmosphere " + std::to_string(i)));
-    for (const auto& [shape, mat] : m_objects) {
-        ObjectDesc o{shape, s.find_material(mat)};
+        s.atmosphere.push_back(resolve_use(*m_reg, PluginKind::Effect, m_effects[i].first,
+                                           m_effects[i].second,
+                                           "SceneBuilder: atmosphere " + std::to_string(i)));
+    for (std::size_t i = 0; i < m_objects.size(); ++i) {
+        const PendingObject& p = m_objects[i];
+        const std::string where = "SceneBuilder: object " + std::to_string(i);
+        ObjectDesc o;
+        o.shape = resolve_use(*m_reg, PluginKind::Shape, p.shape, p.params, where);
+        o.transform = resolve_placement(p.placement, where + "/transform");
+        o.material = s.find_material(p.material);
         if (o.material < 0)
-            throw InputError("SceneBuilder: object refers to unknown material '" + mat + "'");
-        if (Plane* p = std::get_if<Plane>(&o.shape); p && glm::length(p->normal) > 0) {
-            // Unit normal, so that `offset` is a distance in both renderers.
-            const double len = glm::length(p->normal);
-            p->normal /= len;
-            p->offset /= len;
-        }
-        s.objects.push_back(o);
+            throw InputError(where + ": refers to unknown material '" + p.material + "'");
+        s.objects.push_back(std::move(o));
     }
     check_scene(s);
     return s;

@@ -14,8 +14,10 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
+#include "materials/binding.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
 
@@ -30,6 +32,8 @@ class Material {
     static Material none();         // no terms yet: add them with term()
 
     Material& color(const glm::dvec3& c);
+    /// C following a pattern: Material::phong().color(bind("checker").list({a, b})).
+    Material& color(const PatternRef& p);
     /// Index of refraction of the solid, for refraction and Fresnel (default 1).
     Material& ior(double n);
     /// Adds a term by plugin name (built-in or external).
@@ -37,6 +41,8 @@ class Material {
     /// Sets `param` on the one term whose schema declares it; checked when the scene is built
     /// (InputError if no term or several declare it).
     Material& set(const std::string& param, ParamValue value);
+    /// Binds number or colour `param` of the term that declares it to a pattern.
+    Material& set(const std::string& param, const PatternRef& p);
     Material& ka(double v) { return set("ka", v); }
     Material& kd(double v) { return set("kd", v); }
     Material& ks(double v) { return set("ks", v); }
@@ -47,10 +53,11 @@ class Material {
                          const std::string& where) const;
 
   private:
-    glm::dvec3 m_color{1, 1, 1};
+    using Value = std::variant<ParamValue, BindingRequest>;
+    Value m_color = ParamValue(glm::dvec3(1, 1, 1));
     double m_ior = 1;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
-    std::vector<std::pair<std::string, ParamValue>> m_sets;  // applied in order by resolve()
+    std::vector<std::pair<std::string, Value>> m_sets;  // applied in order by resolve()
 };
 
 class SceneBuilder {
@@ -71,9 +78,14 @@ class SceneBuilder {
     SceneBuilder& directional_light(const glm::dvec3& direction, const glm::dvec3& color,
                                     bool shadows = true);
     SceneBuilder& material(const std::string& name, const Material& m);
+    /// An object of any shape plugin, with its parameters.
+    SceneBuilder& object(const std::string& shape, std::map<std::string, ParamValue> params,
+                         const std::string& material);
     SceneBuilder& sphere(const glm::dvec3& center, double radius, const std::string& material);
     SceneBuilder& plane(const glm::dvec3& normal, double offset, const std::string& material);
     SceneBuilder& box(const glm::dvec3& min, const glm::dvec3& max, const std::string& material);
+    /// Places the object added last (its steps act in the order written, as POV-Ray's).
+    SceneBuilder& place(const Placement& p);
 
     /// Resolves names and validates everything; InputError on the first problem.
     Scene build() const;
@@ -83,18 +95,22 @@ class SceneBuilder {
     Scene m_scene;
     std::vector<std::pair<std::string, Material>> m_materials;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_lights, m_effects;
-    std::vector<std::pair<Shape, std::string>> m_objects;
+    struct PendingObject {
+        std::string shape;
+        std::map<std::string, ParamValue> params;
+        std::string material;
+        std::vector<TransformStep> placement;
+    };
+    std::vector<PendingObject> m_objects;
 };
 
 /// Validates one term or light use against its plugin's schema. `where` is the location prefix
 /// for messages ("scene.json: /materials/red/phong/"); unknown types list the known ones.
 PluginUse resolve_use(const Registry& reg, PluginKind kind, const std::string& type,
                       const std::map<std::string, ParamValue>& params, const std::string& where);
-PluginUse resolve_term(const Registry& reg, const std::string& type,
-                       const std::map<std::string, ParamValue>& params, const std::string& where);
-PluginUse resolve_light(const Registry& reg, const std::string& type,
-                        const std::map<std::string, ParamValue>& params, const std::string& where);
-PluginUse resolve_effect(const Registry& reg, const std::string& type,
-                         const std::map<std::string, ParamValue>& params, const std::string& where);
+
+/// The placement of an object: InputError naming `where` if the steps compose to a singular
+/// (flattening) transformation.
+Transform resolve_placement(const std::vector<TransformStep>& steps, const std::string& where);
 
 }  // namespace specula

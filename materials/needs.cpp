@@ -12,7 +12,8 @@ std::string describe(Need n) {
                                                          {Need::TangentFrame, "tangent_frame"},
                                                          {Need::ReflectionRays, "reflection_rays"},
                                                          {Need::RefractionRays, "refraction_rays"},
-                                                         {Need::Derivatives, "derivatives"}};
+                                                         {Need::ObjectPoint, "object_point"},
+                                                         {Need::Patterns, "patterns"}};
     std::string s;
     for (const auto& [bit, name] : names)
         if (has(n, bit)) s += (s.empty() ? "" : "|") + std::string(name);

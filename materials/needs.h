@@ -14,11 +14,12 @@ enum class Need : std::uint32_t {
     DirectLight = 1u << 1,     // a per-light loop (N.L, light colour)
     Highlights = 1u << 2,      // the light direction and the view vector together (V.R, N.H)
     ShadowRays = 1u << 3,      // occlusion tests towards lights
-    UV = 1u << 4,              // surface parameterisation (texture mapping, later)
-    TangentFrame = 1u << 5,    // dP/du, dP/dv (bump mapping, later)
+    UV = 1u << 4,              // surface parameters (u, v): uv-mapped patterns
+    TangentFrame = 1u << 5,    // dP/du, dP/dv (uv-mapped patterns now, bump mapping later)
     ReflectionRays = 1u << 6,  // recursive mirror rays
     RefractionRays = 1u << 7,  // transmitted rays, transparent shadows
-    Derivatives = 1u << 8,     // ray differentials for texture filtering (later)
+    ObjectPoint = 1u << 8,     // the hit point in object space (solid patterns)
+    Patterns = 1u << 9,        // inputs bound to patterns, evaluated per hit
 };
 
 constexpr Need operator|(Need a, Need b) {

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "materials/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "materials/error.h"
 #include "materials/format.h"
+#include "materials/pattern.h"
 
 namespace specula {
 
@@ -21,6 +23,10 @@ const char* to_string(ParamType t) {
             return "colour";
         case ParamType::Vector:
             return "vector";
+        case ParamType::String:
+            return "string";
+        case ParamType::Enum:
+            return "enum";
     }
     return "?";
 }
@@ -34,6 +40,14 @@ std::string ParamSpec::expectation() const {
         case ParamType::Vector:
             return nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
                                   : "a vector [x, y, z] of finite numbers";
+        case ParamType::String:
+            return is_path ? "a file name (a string)" : "a string";
+        case ParamType::Enum: {
+            std::string list;
+            for (const std::string& c : choices)
+                list += (list.empty() ? "\"" : ", \"") + c + "\"";
+            return "one of " + list;
+        }
         case ParamType::Number:
         case ParamType::Integer:
             break;
@@ -107,6 +121,29 @@ ParamSpec integer(std::string name, double def, double min, double max, std::str
     return s;
 }
 
+ParamSpec text(std::string name, std::string def, std::string doc) {
+    ParamSpec s;
+    s.name = std::move(name);
+    s.type = ParamType::String;
+    s.default_value = std::move(def);
+    s.doc = std::move(doc);
+    return s;
+}
+
+ParamSpec path(std::string name, std::string doc) {
+    ParamSpec s = text(std::move(name), "", std::move(doc));
+    s.is_path = true;
+    return s;
+}
+
+ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices,
+                 std::string doc) {
+    ParamSpec s = text(std::move(name), std::move(def), std::move(doc));
+    s.type = ParamType::Enum;
+    s.choices = std::move(choices);
+    return s;
+}
+
 ParamSchema ParamSchema::with(const std::vector<ParamSpec>& more) const {
     std::vector<ParamSpec> all = m_specs;
     all.insert(all.end(), more.begin(), more.end());
@@ -126,19 +163,79 @@ const ParamValue& ParamSet::value(const std::string& name) const {
     return it->second;
 }
 
+namespace {
+
+template <class T>
+const T& constant(const ParamSet& p, const std::string& name) {
+    const ParamValue& v = p.value(name);
+    if (std::holds_alternative<BindingPtr>(v))
+        throw std::logic_error("ParamSet: parameter '" + name +
+                               "' is bound to a pattern; a plugin must read it with input()");
+    return std::get<T>(v);
+}
+
+}  // namespace
+
 double ParamSet::number(const std::string& name) const {
-    return std::get<double>(value(name));
+    return constant<double>(*this, name);
 }
 bool ParamSet::flag(const std::string& name) const {
-    return std::get<bool>(value(name));
+    return constant<bool>(*this, name);
 }
 glm::dvec3 ParamSet::vec(const std::string& name) const {
-    return std::get<glm::dvec3>(value(name));
+    return constant<glm::dvec3>(*this, name);
+}
+const std::string& ParamSet::str(const std::string& name) const {
+    return constant<std::string>(*this, name);
+}
+
+void ParamSet::set_unchecked(const std::string& name, ParamValue v) {
+    m_values[name] = std::move(v);
+    auto it = m_slots.find(name);
+    if (it == m_slots.end()) return;
+    const ParamValue& now = m_values[name];
+    if (const double* d = std::get_if<double>(&now)) m_record[it->second] = float(*d);
+    if (const glm::dvec3* c = std::get_if<glm::dvec3>(&now))
+        for (int i = 0; i < 3; ++i)
+            m_record[it->second + i] = float((*c)[i]);
+}
+
+const PatternBinding* ParamSet::binding(const std::string& name) const {
+    const BindingPtr* b = std::get_if<BindingPtr>(&value(name));
+    return b ? b->get() : nullptr;
+}
+
+bool ParamSet::any_binding() const {
+    for (const auto& [name, v] : m_values)
+        if (std::holds_alternative<BindingPtr>(v)) return true;
+    return false;
+}
+
+std::uint16_t ParamSet::slot(const std::string& name) const {
+    auto it = m_slots.find(name);
+    if (it == m_slots.end())
+        throw std::logic_error("ParamSet: parameter '" + name +
+                               "' is not a number or colour input");
+    return std::uint16_t(m_base + it->second);
+}
+
+NumberInput ParamSet::input(const std::string& name) const {
+    if (!std::holds_alternative<double>(value(name)) && !binding(name))
+        throw std::logic_error("ParamSet: '" + name + "' is not a number");
+    return {slot(name)};
+}
+
+ColorInput ParamSet::color_input(const std::string& name) const {
+    if (!std::holds_alternative<glm::dvec3>(value(name)) && !binding(name))
+        throw std::logic_error("ParamSet: '" + name + "' is not a colour");
+    return {slot(name)};
 }
 
 std::string describe(const ParamValue& v) {
     if (const double* d = std::get_if<double>(&v)) return format_number(*d);
     if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (const std::string* s = std::get_if<std::string>(&v)) return "\"" + *s + "\"";
+    if (std::holds_alternative<BindingPtr>(v)) return "a pattern";
     const glm::dvec3& c = std::get<glm::dvec3>(v);
     return "[" + format_number(c.x) + ", " + format_number(c.y) + ", " + format_number(c.z) + "]";
 }
@@ -152,8 +249,18 @@ bool in_range(const ParamSpec& s, double d) {
 }
 
 // Returns true when `v` satisfies `s`; integers and vectors are checked beyond their type.
+// A binding is acceptable for an input whose type it yields (checked by pattern.h's rules
+// when it was built); its map values were range-checked against this spec there too.
 bool acceptable(const ParamSpec& s, const ParamValue& v) {
+    if (const BindingPtr* b = std::get_if<BindingPtr>(&v))
+        return *b && is_input(s.type) && binding_yields(**b) == s.type;
     switch (s.type) {
+        case ParamType::String:
+            return std::holds_alternative<std::string>(v);
+        case ParamType::Enum: {
+            const std::string* t = std::get_if<std::string>(&v);
+            return t && std::find(s.choices.begin(), s.choices.end(), *t) != s.choices.end();
+        }
         case ParamType::Bool:
             return std::holds_alternative<bool>(v);
         case ParamType::Number:
@@ -196,6 +303,15 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
             throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", got " +
                              describe(v));
         out.set_unchecked(s.name, v);
+        if (!is_input(s.type)) continue;
+        out.m_slots[s.name] = std::uint16_t(out.m_record.size());
+        const bool bound = std::holds_alternative<BindingPtr>(v);
+        if (s.type == ParamType::Number) {
+            out.m_record.push_back(bound ? 0.0f : float(std::get<double>(v)));
+        } else {
+            const glm::dvec3 c = bound ? glm::dvec3(0.0) : std::get<glm::dvec3>(v);
+            out.m_record.insert(out.m_record.end(), {float(c.x), float(c.y), float(c.z)});
+        }
     }
     return out;
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The plugin contract: a declaration (name, doc, typed schema, needs) plus a native factory.
-// Other targets (POV-Ray) attach their implementation through the Registry, so adding a target
-// never edits a declaration.
+// The plugin contract: a declaration (name, doc, typed schema, needs) plus a native factory,
+// one template for every kind. Other targets (POV-Ray) attach their implementation through
+// the Registry, so adding a target never edits a declaration.
 #pragma once
 
 #include <memory>
@@ -9,49 +9,75 @@
 
 #include "materials/needs.h"
 #include "materials/params.h"
+#include "materials/pattern.h"
 #include "materials/shading.h"
+#include "materials/shape.h"
 
 namespace specula {
 
-enum class PluginKind { Term, Light, Effect };
+enum class PluginKind { Term, Light, Effect, Shape, Pattern };
+inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Term, PluginKind::Light,
+                                                 PluginKind::Effect, PluginKind::Shape,
+                                                 PluginKind::Pattern};
 
 const char* to_string(PluginKind k);
 
-/// The declaration every plugin carries.
+/// The declaration every plugin carries. Built with designated initialisers, so each string
+/// says what it is:
+///   PluginInfo{.kind = PluginKind::Term, .name = "lambert", .summary = "...", ...}
 struct PluginInfo {
     PluginKind kind = PluginKind::Term;
     std::string name;     // registry key and JSON spelling, e.g. "blinn_phong"
     std::string summary;  // one line
     std::string doc;      // longer notes: formula, POV-Ray mapping, approximations
     ParamSchema schema;
+    /// Everything an instance may need, for the documentation.
     Need needs = Need::None;
     /// Constraints between parameters that no single range can state. Returns "" when the
     /// values are fine, else "<parameter>: <what was expected>"; the loader adds the location.
     std::string (*check)(const ParamSet&) = nullptr;
+    /// What one use with these parameters needs (a mirror with kr = 0 traces nothing, a
+    /// shadowless light casts no shadow rays). nullptr: always `needs`.
+    Need (*needs_of)(const ParamSet&) = nullptr;
+
+    Need instance_needs(const ParamSet& p) const { return needs_of ? needs_of(p) : needs; }
 };
 
-/// A reflection-model term.
-class TermPlugin {
+/// What every plugin is: its declaration.
+class Plugin {
   public:
-    virtual ~TermPlugin() = default;
+    virtual ~Plugin() = default;
     virtual const PluginInfo& info() const = 0;
-    virtual std::unique_ptr<ShadingTerm> create(const ParamSet& params) const = 0;
 };
 
-/// A light type.
-class LightPlugin {
+/// A plugin of kind K whose native implementation is a `Native`, created from validated
+/// parameters (and, for some kinds, a placement).
+template <PluginKind K, class Native, class... Args>
+class PluginFor : public Plugin {
   public:
-    virtual ~LightPlugin() = default;
-    virtual const PluginInfo& info() const = 0;
-    virtual std::unique_ptr<Light> create(const ParamSet& params) const = 0;
+    static constexpr PluginKind kKind = K;
+    using Product = Native;
+    virtual std::unique_ptr<Native> create(const ParamSet& params, Args... args) const = 0;
 };
 
+/// A reflection-model term; its number and colour inputs are read through params.input().
+using TermPlugin = PluginFor<PluginKind::Term, ShadingTerm>;
+using LightPlugin = PluginFor<PluginKind::Light, Light>;
 /// An atmospheric effect (fog).
-class EffectPlugin {
+using EffectPlugin = PluginFor<PluginKind::Effect, Atmosphere>;
+/// A shape, placed by its object's transformation composed into render space.
+using ShapePlugin = PluginFor<PluginKind::Shape, Shape, const Transform&, const RenderFrame&>;
+/// How a pattern's values become a map's input: its style (list or blend) and, for lists,
+/// the number of entries it expects (2 for checker).
+struct PatternTraits {
+    MapStyle style = MapStyle::Blend;
+    int list_entries = 0;
+};
+
+/// A pattern for bindings, with the traits its maps follow.
+class PatternPlugin : public PluginFor<PluginKind::Pattern, Pattern> {
   public:
-    virtual ~EffectPlugin() = default;
-    virtual const PluginInfo& info() const = 0;
-    virtual std::unique_ptr<Atmosphere> create(const ParamSet& params) const = 0;
+    virtual PatternTraits traits() const { return {}; }
 };
 
 /// Base of every per-target implementation (e.g. the translator's POV-Ray emitter). The

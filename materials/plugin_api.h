@@ -6,8 +6,10 @@
 
 #include "materials/registry.h"
 
-/// Bumped whenever plugin.h, shading.h, params.h or registry.h change incompatibly.
-#define SPECULA_PLUGIN_ABI_VERSION 3
+/// Bumped whenever plugin.h, shading.h, params.h, shape.h, pattern.h or registry.h change
+/// incompatibly (4: one plugin template for every kind, inputs read from a record, shapes
+/// and patterns as plugins, string and enumeration parameters).
+#define SPECULA_PLUGIN_ABI_VERSION 4
 
 extern "C" {
 typedef int (*specula_plugin_abi_version_fn)();

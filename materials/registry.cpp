@@ -20,6 +20,10 @@ const char* to_string(PluginKind k) {
             return "light";
         case PluginKind::Effect:
             return "effect";
+        case PluginKind::Shape:
+            return "shape";
+        case PluginKind::Pattern:
+            return "pattern";
     }
     return "?";
 }
@@ -33,27 +37,10 @@ Registry& Registry::global() {
     return *r;
 }
 
-// One name space for every kind, so a name in a scene file can never be ambiguous.
-static void check_fresh(const std::string& name, bool taken) {
-    if (taken) throw InputError("plugin '" + name + "' is registered twice");
-}
-
-void Registry::add_term(std::shared_ptr<const TermPlugin> p) {
+void Registry::add(std::shared_ptr<const Plugin> p) {
     const std::string name = p->info().name;
-    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
-    m_terms.emplace(name, std::move(p));
-}
-
-void Registry::add_effect(std::shared_ptr<const EffectPlugin> p) {
-    const std::string name = p->info().name;
-    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
-    m_effects.emplace(name, std::move(p));
-}
-
-void Registry::add_light(std::shared_ptr<const LightPlugin> p) {
-    const std::string name = p->info().name;
-    check_fresh(name, m_terms.count(name) || m_lights.count(name) || m_effects.count(name));
-    m_lights.emplace(name, std::move(p));
+    if (m_plugins.count(name)) throw InputError("plugin '" + name + "' is registered twice");
+    m_plugins.emplace(name, std::move(p));
 }
 
 static std::string target_key(const std::string& target, PluginKind kind, const std::string& name) {
@@ -65,34 +52,14 @@ void Registry::add_target_impl(const std::string& target, PluginKind kind, const
     m_targets[target_key(target, kind, name)] = std::move(impl);
 }
 
-const TermPlugin* Registry::find_term(const std::string& name) const {
-    auto it = m_terms.find(name);
-    return it == m_terms.end() ? nullptr : it->second.get();
-}
-
-const LightPlugin* Registry::find_light(const std::string& name) const {
-    auto it = m_lights.find(name);
-    return it == m_lights.end() ? nullptr : it->second.get();
-}
-
-const EffectPlugin* Registry::find_effect(const std::string& name) const {
-    auto it = m_effects.find(name);
-    return it == m_effects.end() ? nullptr : it->second.get();
+const Plugin* Registry::find_any(PluginKind kind, const std::string& name) const {
+    auto it = m_plugins.find(name);
+    return it != m_plugins.end() && it->second->info().kind == kind ? it->second.get() : nullptr;
 }
 
 const PluginInfo* Registry::find_info(PluginKind kind, const std::string& name) const {
-    switch (kind) {
-        case PluginKind::Term:
-            if (const TermPlugin* p = find_term(name)) return &p->info();
-            break;
-        case PluginKind::Light:
-            if (const LightPlugin* p = find_light(name)) return &p->info();
-            break;
-        case PluginKind::Effect:
-            if (const EffectPlugin* p = find_effect(name)) return &p->info();
-            break;
-    }
-    return nullptr;
+    const Plugin* p = find_any(kind, name);
+    return p ? &p->info() : nullptr;
 }
 
 const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKind kind,
@@ -103,16 +70,8 @@ const TargetImpl* Registry::find_target_impl(const std::string& target, PluginKi
 
 std::vector<const PluginInfo*> Registry::list(PluginKind kind) const {
     std::vector<const PluginInfo*> out;
-    auto add = [&](const auto& plugins) {
-        for (const auto& [n, p] : plugins)
-            out.push_back(&p->info());
-    };
-    if (kind == PluginKind::Term)
-        add(m_terms);
-    else if (kind == PluginKind::Light)
-        add(m_lights);
-    else
-        add(m_effects);
+    for (const auto& [n, p] : m_plugins)
+        if (p->info().kind == kind) out.push_back(&p->info());
     return out;  // std::map keeps them sorted by name
 }
 

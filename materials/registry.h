@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The plugin registry: built-in plugins register at start-up, external ones are shared
-// libraries found on SPECULA_PLUGIN_PATH and loaded through a versioned C entry point.
+// libraries found on SPECULA_PLUGIN_PATH and loaded through a versioned C entry point. One
+// name space for every kind, so a name in a scene file can never be ambiguous.
 #pragma once
 
 #include <map>
@@ -19,16 +20,18 @@ class Registry {
     /// load_plugin_path() (the command line calls it once at start-up).
     static Registry& global();
 
-    void add_term(std::shared_ptr<const TermPlugin> p);
-    void add_light(std::shared_ptr<const LightPlugin> p);
-    void add_effect(std::shared_ptr<const EffectPlugin> p);
+    /// Registers a plugin of any kind; InputError if its name is taken.
+    void add(std::shared_ptr<const Plugin> p);
     /// Attaches a target's implementation (e.g. target "povray") of plugin `name`.
     void add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
                          std::shared_ptr<const TargetImpl> impl);
 
-    const TermPlugin* find_term(const std::string& name) const;
-    const LightPlugin* find_light(const std::string& name) const;
-    const EffectPlugin* find_effect(const std::string& name) const;
+    /// The plugin `name` of P's kind, or nullptr: find<TermPlugin>("phong").
+    template <class P>
+    const P* find(const std::string& name) const {
+        const Plugin* p = find_any(P::kKind, name);
+        return p ? dynamic_cast<const P*>(p) : nullptr;
+    }
     /// The declaration of plugin `name` of `kind`, or nullptr.
     const PluginInfo* find_info(PluginKind kind, const std::string& name) const;
     const TargetImpl* find_target_impl(const std::string& target, PluginKind kind,
@@ -45,9 +48,9 @@ class Registry {
     std::vector<std::string> load_plugin_path(const std::string& path_list);
 
   private:
-    std::map<std::string, std::shared_ptr<const TermPlugin>> m_terms;
-    std::map<std::string, std::shared_ptr<const LightPlugin>> m_lights;
-    std::map<std::string, std::shared_ptr<const EffectPlugin>> m_effects;
+    const Plugin* find_any(PluginKind kind, const std::string& name) const;
+
+    std::map<std::string, std::shared_ptr<const Plugin>> m_plugins;  // sorted by name
     std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;
     std::vector<std::string> m_loaded;
 };

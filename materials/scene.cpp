@@ -10,6 +10,11 @@
 
 namespace specula {
 
+const ParamSchema& material_schema() {
+    static const ParamSchema s{color("color", {1, 1, 1}, "surface colour C, scene-linear")};
+    return s;
+}
+
 int Scene::find_material(const std::string& name) const {
     for (std::size_t i = 0; i < materials.size(); ++i)
         if (materials[i].name == name) return int(i);
@@ -75,7 +80,7 @@ void check_scene(const Scene& s) {
             throw InputError(src + ": /materials: invalid name '" + m.name +
                              "': expected 1-64 characters of [A-Za-z0-9_-] starting with a "
                              "letter or '_'");
-        if (!colour_ok(m.color))
+        if (const glm::dvec3* c = std::get_if<glm::dvec3>(&m.color); c && !colour_ok(*c))
             throw InputError(src + ": /materials/" + m.name +
                              "/color: expected a colour of finite numbers >= 0");
         if (!(m.ior >= kMinIor && m.ior <= kMaxIor))
@@ -89,19 +94,18 @@ void check_scene(const Scene& s) {
         const std::string at = src + ": /objects/" + std::to_string(i);
         if (o.material < 0 || o.material >= int(s.materials.size()))
             throw InputError(at + "/material: refers to no material");
-        if (const Sphere* sp = std::get_if<Sphere>(&o.shape)) {
-            if (!finite(sp->center) || !(sp->radius > 0) || !(sp->radius <= kMaxCoordinate))
-                throw InputError(at +
-                                 ": expected a center within +-1e15 and a radius in (0, 1e15]");
-        } else if (const Plane* pl = std::get_if<Plane>(&o.shape)) {
-            if (!finite(pl->normal) || glm::length(pl->normal) == 0 ||
-                !(std::abs(pl->offset) <= kMaxCoordinate))
-                throw InputError(at + ": expected a non-zero normal and an offset within +-1e15");
-        } else if (const Box* b = std::get_if<Box>(&o.shape)) {
-            if (!finite(b->min) || !finite(b->max) || !(b->min.x < b->max.x) ||
-                !(b->min.y < b->max.y) || !(b->min.z < b->max.z))
-                throw InputError(at + ": expected min < max on every axis, within +-1e15");
-        }
+        const glm::dmat4& m = o.transform.matrix();
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r)
+                if (!std::isfinite(m[c][r]) || std::abs(m[c][r]) > kMaxCoordinate)
+                    throw InputError(at +
+                                     "/transform: expected a placement whose matrix entries "
+                                     "are finite and within +-1e15");
+        for (const auto& [name, v] : o.shape.params.values())
+            if (const glm::dvec3* p = std::get_if<glm::dvec3>(&v); p && !finite(*p))
+                throw InputError(at + "/" + name + ": expected coordinates within +-1e15");
+            else if (const double* d = std::get_if<double>(&v); d && std::abs(*d) > kMaxCoordinate)
+                throw InputError(at + "/" + name + ": expected a number within +-1e15");
     }
 }
 

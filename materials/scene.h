@@ -6,12 +6,12 @@
 
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
 #include "materials/params.h"
+#include "materials/transform.h"
 
 namespace specula {
 
@@ -37,37 +37,22 @@ inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_
     return c;
 }
 
-/// A use of a plugin (a term or a light) with validated parameters.
-struct PluginUse {
-    std::string type;  // registry name
-    ParamSet params;
-};
-
 struct MaterialDesc {
     std::string name;
-    glm::dvec3 color{1, 1, 1};     // C, scene-linear Rec.709
+    /// C, scene-linear Rec.709: a colour, or a pattern binding yielding one.
+    ParamValue color = glm::dvec3(1, 1, 1);
     double ior = 1;                // index of refraction of the solid (1 = none)
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
 };
 
-struct Sphere {
-    glm::dvec3 center{0, 0, 0};
-    double radius = 1;
-};
-/// The points P with dot(normal, P) = offset; `normal` is unit length after loading.
-struct Plane {
-    glm::dvec3 normal{0, 1, 0};
-    double offset = 0;
-};
-/// An axis-aligned box.
-struct Box {
-    glm::dvec3 min{-1, -1, -1};
-    glm::dvec3 max{1, 1, 1};
-};
-using Shape = std::variant<Sphere, Plane, Box>;
+/// The schema of a material's own inputs (its colour), so that the colour is validated and
+/// laid out in the material's record like any term parameter.
+const ParamSchema& material_schema();
 
+/// An object: a shape plugin use, placed by a transformation (object space -> world).
 struct ObjectDesc {
-    Shape shape;
+    PluginUse shape;
+    Transform transform;
     int material = 0;  // index into Scene::materials
 };
 

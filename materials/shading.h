@@ -5,14 +5,18 @@
 
 #include <glm/vec3.hpp>
 
+#include "materials/interaction.h"
+#include "materials/params.h"
+
 namespace specula {
 
-/// What a term sees at a shaded point. All vectors are unit length, world space.
-struct SurfacePoint {
-    glm::vec3 P{0.0f};     // hit point
-    glm::vec3 N{0.0f};     // shading normal, turned to face the viewer (POVRAY.md 2.1)
-    glm::vec3 V{0.0f};     // towards the viewer (minus the ray direction)
-    glm::vec3 base{0.0f};  // the surface colour C, scene-linear
+/// What a term sees at a shaded point: the surface interaction (render space, unit vectors)
+/// and the material's inputs there.
+struct SurfacePoint : SurfaceInteraction {
+    /// The material's flat record at this point: every number and colour input of its terms,
+    /// constants and pattern values alike (ParamSet::input gives the slots).
+    const float* inputs = nullptr;
+    glm::vec3 base{0.0f};  // the surface colour C, scene-linear (its input, read once)
     /// n_beyond / n_here across this surface (1.5 entering glass from air, 1/1.5 leaving it),
     /// for Fresnel; 1 when the material has no ior.
     float eta = 1.0f;
@@ -21,6 +25,11 @@ struct SurfacePoint {
     float opacity = 1.0f;
     /// What the surface lets through from behind: C * filter + transmit per channel.
     glm::vec3 transmission{0.0f};
+
+    float in(NumberInput i) const { return inputs[i.slot]; }
+    glm::vec3 in(ColorInput i) const {
+        return {inputs[i.slot], inputs[i.slot + 1], inputs[i.slot + 2]};
+    }
 };
 
 /// Light arriving at a point from one light, after attenuation and shadowing.

@@ -11,13 +11,6 @@
 namespace specula {
 namespace {
 
-// Outward normals of a box's faces in the order the triangles are built below.
-const glm::vec3 kBoxFaceNormals[6] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
-                                      {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
-// Corner indices (bit 0: x max, bit 1: y max, bit 2: z max), two triangles per face.
-const unsigned kBoxTris[12][3] = {{0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}, {0, 1, 5}, {0, 5, 4},
-                                  {2, 6, 7}, {2, 7, 3}, {0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}};
-
 // One Embree device for the process: creating one costs milliseconds (it sets up its own
 // thread pool), which would dominate small renders. Never released; the OS reclaims it.
 RTCDevice shared_device() {
@@ -29,57 +22,119 @@ RTCDevice shared_device() {
     return device;
 }
 
+// User primitives: Embree asks the shape for bounds and intersections (an ellipsoid).
+void user_bounds(const RTCBoundsFunctionArguments* a) {
+    const auto* shape = static_cast<const Shape*>(a->geometryUserPtr);
+    const Aabb b = shape->bounds_of(a->primID);
+    // Widened by a float step so that rounding to float never cuts the shape.
+    const auto lo = [](double v) { return std::nextafter(float(v), -INFINITY); };
+    const auto hi = [](double v) { return std::nextafter(float(v), INFINITY); };
+    *a->bounds_o = {lo(b.lo.x), lo(b.lo.y), lo(b.lo.z), 0, hi(b.hi.x), hi(b.hi.y), hi(b.hi.z), 0};
+}
+
+void user_intersect(const RTCIntersectFunctionNArguments* a) {
+    const auto* shape = static_cast<const Shape*>(a->geometryUserPtr);
+    RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);
+    RTCHitN* hit = RTCRayHitN_HitN(a->rayhit, a->N);
+    for (unsigned i = 0; i < a->N; ++i) {
+        if (!a->valid[i]) continue;
+        const glm::vec3 o(RTCRayN_org_x(ray, a->N, i), RTCRayN_org_y(ray, a->N, i),
+                          RTCRayN_org_z(ray, a->N, i));
+        const glm::vec3 d(RTCRayN_dir_x(ray, a->N, i), RTCRayN_dir_y(ray, a->N, i),
+                          RTCRayN_dir_z(ray, a->N, i));
+        float t;
+        glm::vec3 Ng;
+        if (!shape->intersect(a->primID, o, d, RTCRayN_tnear(ray, a->N, i),
+                              RTCRayN_tfar(ray, a->N, i), t, Ng))
+            continue;
+        RTCRayN_tfar(ray, a->N, i) = t;
+        RTCHitN_Ng_x(hit, a->N, i) = Ng.x;
+        RTCHitN_Ng_y(hit, a->N, i) = Ng.y;
+        RTCHitN_Ng_z(hit, a->N, i) = Ng.z;
+        RTCHitN_u(hit, a->N, i) = 0;
+        RTCHitN_v(hit, a->N, i) = 0;
+        RTCHitN_primID(hit, a->N, i) = a->primID;
+        RTCHitN_geomID(hit, a->N, i) = a->geomID;
+        RTCHitN_instID(hit, a->N, i, 0) = a->context->instID[0];
+    }
+}
+
+void user_occluded(const RTCOccludedFunctionNArguments* a) {
+    const auto* shape = static_cast<const Shape*>(a->geometryUserPtr);
+    for (unsigned i = 0; i < a->N; ++i) {
+        if (!a->valid[i]) continue;
+        const glm::vec3 o(RTCRayN_org_x(a->ray, a->N, i), RTCRayN_org_y(a->ray, a->N, i),
+                          RTCRayN_org_z(a->ray, a->N, i));
+        const glm::vec3 d(RTCRayN_dir_x(a->ray, a->N, i), RTCRayN_dir_y(a->ray, a->N, i),
+                          RTCRayN_dir_z(a->ray, a->N, i));
+        float t;
+        glm::vec3 Ng;
+        if (shape->intersect(a->primID, o, d, RTCRayN_tnear(a->ray, a->N, i),
+                             RTCRayN_tfar(a->ray, a->N, i), t, Ng))
+            RTCRayN_tfar(a->ray, a->N, i) = -INFINITY;  // Embree's "occluded"
+    }
+}
+
 }  // namespace
 
-Geometry::Geometry(const Scene& scene) {
+// Turns one shape's self-description into an Embree geometry (or an analytic plane) and
+// records which object each new geometry ID belongs to.
+class EmbreeSink final : public GeometrySink {
+  public:
+    EmbreeSink(Geometry& g, int object) : m_g(g), m_object(object) {}
+
+    void spheres(const std::vector<glm::vec4>& cr) override {
+        RTCGeometry geom = rtcNewGeometry(m_g.m_device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* buf = static_cast<glm::vec4*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(glm::vec4), cr.size()));
+        std::copy(cr.begin(), cr.end(), buf);
+        attach(geom);
+    }
+    void triangles(const std::vector<glm::vec3>& v, const std::vector<glm::uvec3>& idx) override {
+        RTCGeometry geom = rtcNewGeometry(m_g.m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), v.size()));
+        for (std::size_t k = 0; k < v.size(); ++k)
+            for (int a = 0; a < 3; ++a)
+                vb[3 * k + a] = v[k][a];
+        auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size()));
+        for (std::size_t k = 0; k < idx.size(); ++k)
+            for (int a = 0; a < 3; ++a)
+                ib[3 * k + a] = idx[k][a];
+        attach(geom);
+    }
+    void user(unsigned count) override {
+        RTCGeometry geom = rtcNewGeometry(m_g.m_device, RTC_GEOMETRY_TYPE_USER);
+        rtcSetGeometryUserPrimitiveCount(geom, count);
+        rtcSetGeometryUserData(geom, const_cast<Shape*>(m_g.m_shapes[std::size_t(m_object)]));
+        rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
+        rtcSetGeometryIntersectFunction(geom, user_intersect);
+        rtcSetGeometryOccludedFunction(geom, user_occluded);
+        attach(geom);
+    }
+    void plane(const glm::vec3& n, float d) override { m_g.m_planes.push_back({n, d, m_object}); }
+
+  private:
+    void attach(RTCGeometry geom) {
+        rtcCommitGeometry(geom);
+        const unsigned id = rtcAttachGeometry(m_g.m_scene, geom);
+        rtcReleaseGeometry(geom);
+        if (m_g.m_geom_object.size() <= id) m_g.m_geom_object.resize(id + 1, -1);
+        m_g.m_geom_object[id] = m_object;
+    }
+
+    Geometry& m_g;
+    int m_object;
+};
+
+Geometry::Geometry(const std::vector<const Shape*>& shapes) : m_shapes(shapes) {
     m_device = shared_device();
     m_scene = rtcNewScene(m_device);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
-
-    std::vector<glm::vec4> spheres;
-    std::vector<glm::vec3> box_verts;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-        const Shape& s = scene.objects[i].shape;
-        if (const Sphere* sp = std::get_if<Sphere>(&s)) {
-            spheres.emplace_back(glm::vec3(sp->center), float(sp->radius));
-            m_sphere_objects.push_back(int(i));
-            m_sphere_centers.emplace_back(sp->center);
-            m_sphere_radii.push_back(float(sp->radius));
-        } else if (const Plane* pl = std::get_if<Plane>(&s)) {
-            m_planes.push_back({glm::vec3(pl->normal), float(pl->offset), int(i)});
-        } else if (const Box* b = std::get_if<Box>(&s)) {
-            for (int c = 0; c < 8; ++c)
-                box_verts.emplace_back(c & 1 ? b->max.x : b->min.x, c & 2 ? b->max.y : b->min.y,
-                                       c & 4 ? b->max.z : b->min.z);
-            m_box_objects.push_back(int(i));
-        }
-    }
-    if (!spheres.empty()) {
-        RTCGeometry g = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* buf = static_cast<glm::vec4*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(glm::vec4), spheres.size()));
-        std::copy(spheres.begin(), spheres.end(), buf);
-        rtcCommitGeometry(g);
-        m_sphere_geom = rtcAttachGeometry(m_scene, g);
-        rtcReleaseGeometry(g);
-    }
-    if (!box_verts.empty()) {
-        const std::size_t nbox = m_box_objects.size();
-        RTCGeometry g = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), box_verts.size()));
-        for (std::size_t k = 0; k < box_verts.size(); ++k)
-            for (int a = 0; a < 3; ++a)
-                v[3 * k + a] = box_verts[k][a];
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 12 * nbox));
-        for (std::size_t b = 0; b < nbox; ++b)
-            for (int t = 0; t < 12; ++t)
-                for (int c = 0; c < 3; ++c)
-                    idx[3 * (12 * b + t) + c] = unsigned(8 * b) + kBoxTris[t][c];
-        rtcCommitGeometry(g);
-        m_box_geom = rtcAttachGeometry(m_scene, g);
-        rtcReleaseGeometry(g);
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+        EmbreeSink sink(*this, int(i));
+        shapes[i]->attach(sink);
     }
     rtcCommitScene(m_scene);
     if (rtcGetDeviceError(m_device) != RTC_ERROR_NONE) {
@@ -112,21 +167,15 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
 
     bool found = false;
     if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+        // Every geometry was attached through EmbreeSink, which filled the table.
+        if (rh.hit.geomID >= m_geom_object.size() || m_geom_object[rh.hit.geomID] < 0)
+            throw std::logic_error("Geometry: hit on an Embree geometry no shape attached");
         found = true;
         hit.t = rh.ray.tfar;
-        if (rh.hit.geomID == m_sphere_geom) {
-            const unsigned p = rh.hit.primID;
-            hit.object = m_sphere_objects[p];
-            // From the hit point, not Embree's Ng: unit length by construction of the sphere.
-            hit.Ng = (o + hit.t * d - m_sphere_centers[p]) / m_sphere_radii[p];
-            hit.Ng = glm::normalize(hit.Ng);
-        } else if (rh.hit.geomID == m_box_geom) {
-            hit.object = m_box_objects[rh.hit.primID / 12];
-            hit.Ng = kBoxFaceNormals[(rh.hit.primID % 12) / 2];
-        } else {
-            // Each Embree geometry kind must be decoded above; reaching here is a build bug.
-            throw std::logic_error("Geometry: hit on an unknown Embree geometry");
-        }
+        hit.object = m_geom_object[rh.hit.geomID];
+        hit.prim = rh.hit.primID;
+        hit.bary = {rh.hit.u, rh.hit.v};
+        hit.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     }
     // Planes: n.(o + t d) = offset.
     for (const PlaneF& p : m_planes) {
@@ -138,6 +187,7 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
             found = true;
             hit.t = t;
             hit.object = p.object;
+            hit.prim = 0;
             hit.Ng = p.n;
         }
     }

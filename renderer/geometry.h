@@ -1,22 +1,27 @@
 // SPDX-License-Identifier: Apache-2.0
-// Ray casting for the scene's shapes: Embree for spheres and boxes, an analytic test for planes
-// (Embree cannot bound an infinite primitive). Queries are thread-safe after construction.
+// Ray casting for the scene's shapes. Each object's shape describes itself through the
+// GeometrySink (materials/shape.h); Embree holds the bounded ones, a short list the infinite
+// planes. A decoder table indexed by Embree geometry ID leads from a hit back to its object,
+// so no code here knows any particular shape. Queries are thread-safe after construction.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <embree3/rtcore.h>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <glm/vec4.hpp>
 
-#include "materials/scene.h"
+#include "materials/shape.h"
 
 namespace specula {
 
 struct Hit {
     float t = 0;
-    int object = -1;     // index into Scene::objects
-    glm::vec3 Ng{0.0f};  // unit geometric normal (outward)
+    int object = -1;  // index into Scene::objects
+    unsigned prim = 0;
+    glm::vec2 bary{0.0f};
+    glm::vec3 Ng{0.0f};  // as the structure reports it, not normalised
 };
 
 /// The smallest hit distance of any camera, reflected or transmitted ray: POV-Ray's
@@ -28,7 +33,8 @@ inline constexpr float kShadowTolerance = 1e-3f;
 
 class Geometry {
   public:
-    explicit Geometry(const Scene& scene);
+    /// `shapes[i]` is object i's placed shape; they must outlive the Geometry.
+    explicit Geometry(const std::vector<const Shape*>& shapes);
     ~Geometry();
     Geometry(const Geometry&) = delete;
     Geometry& operator=(const Geometry&) = delete;
@@ -37,22 +43,20 @@ class Geometry {
     bool intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit) const;
     /// Any hit in (tmin, tmax).
     bool occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
+    /// The shape of object `i`.
+    const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
 
   private:
+    friend class EmbreeSink;
     struct PlaneF {
         glm::vec3 n;
         float offset;
         int object;
     };
-    struct PrimRef {
-        int object;
-    };
     RTCDevice m_device = nullptr;
     RTCScene m_scene = nullptr;
-    unsigned m_sphere_geom = RTC_INVALID_GEOMETRY_ID, m_box_geom = RTC_INVALID_GEOMETRY_ID;
-    std::vector<int> m_sphere_objects, m_box_objects;  // primID -> object (boxes: primID / 12)
-    std::vector<glm::vec3> m_sphere_centers;
-    std::vector<float> m_sphere_radii;
+    std::vector<const Shape*> m_shapes;
+    std::vector<int> m_geom_object;  // Embree geometry ID -> object: the decoder table
     std::vector<PlaneF> m_planes;
 };
 

@@ -1,48 +1,71 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/plan.h"
 
+#include "materials/pattern.h"
+
 namespace specula {
+
+Need binding_needs(const PatternBinding& b, const Registry& reg) {
+    Need n = Need::Patterns | (b.mapping == Mapping::UV ? Need::UV : Need::ObjectPoint);
+    if (const PluginInfo* info = reg.find_info(PluginKind::Pattern, b.pattern.type))
+        n |= info->instance_needs(b.pattern.params);
+    return n;
+}
+
+Need material_needs(const MaterialDesc& m, const Registry& reg) {
+    Need n = Need::None;
+    if (const BindingPtr* b = std::get_if<BindingPtr>(&m.color)) n |= binding_needs(**b, reg);
+    for (const PluginUse& t : m.terms) {
+        if (const PluginInfo* info = reg.find_info(PluginKind::Term, t.type))
+            n |= info->instance_needs(t.params);
+        for (const auto& [name, v] : t.params.values())
+            if (const BindingPtr* b = std::get_if<BindingPtr>(&v)) n |= binding_needs(**b, reg);
+    }
+    return n;
+}
 
 RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     RenderPlan plan;
     plan.specialized = specialize;
-    bool any_shadow_light = false;
-    for (const PluginUse& l : scene.lights) {
-        if (const LightPlugin* p = reg.find_light(l.type)) plan.needs |= p->info().needs;
-        // Every built-in light has a "shadows" flag; an external light without one is assumed
-        // to cast shadows, which is the safe choice.
-        auto it = l.params.values().find("shadows");
-        const bool casts = it == l.params.values().end() ||
-                           !std::holds_alternative<bool>(it->second) || std::get<bool>(it->second);
-        any_shadow_light = any_shadow_light || casts;
-    }
+    Need light_needs = Need::None;
+    for (const PluginUse& l : scene.lights)
+        if (const PluginInfo* info = reg.find_info(PluginKind::Light, l.type))
+            light_needs |= info->instance_needs(l.params);
     Need term_needs = Need::None;
     for (const MaterialDesc& m : scene.materials)
-        for (const PluginUse& t : m.terms)
-            if (const TermPlugin* p = reg.find_term(t.type)) term_needs |= p->info().needs;
-    plan.needs |= term_needs;
+        term_needs |= material_needs(m, reg);
+    plan.needs = light_needs | term_needs;
 
     if (!specialize) {
         plan.log.push_back("plan: all stages (specialisation off)");
         return plan;
     }
     plan.ambient = has(term_needs, Need::AmbientLight);
-    plan.direct = has(term_needs, Need::DirectLight) && !scene.lights.empty();
-    plan.shadows = plan.direct && any_shadow_light;
-    if (plan.shadows) plan.needs |= Need::ShadowRays;
+    plan.direct = has(term_needs, Need::DirectLight) && has(light_needs, Need::DirectLight);
+    plan.shadows = plan.direct && has(light_needs, Need::ShadowRays);
     plan.reflection = has(term_needs, Need::ReflectionRays);
     plan.refraction = has(term_needs, Need::RefractionRays);
     // Without a transparent material any blocker is opaque, and Embree's any-hit test is enough.
     plan.transparent_shadows = plan.shadows && plan.refraction;
     plan.atmosphere = !scene.atmosphere.empty();
-    plan.log.push_back(std::string("ambient terms: ") + (plan.ambient ? "evaluated" : "skipped"));
-    plan.log.push_back(std::string("light loop: ") + (plan.direct ? "evaluated" : "skipped"));
+    plan.patterns = has(term_needs, Need::Patterns);
+    plan.object_point = has(term_needs, Need::ObjectPoint);
+    plan.tangents = has(term_needs, Need::TangentFrame);
+    plan.uv = has(term_needs, Need::UV) || plan.tangents;
+    const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
+        plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
+    };
+    line("ambient terms", plan.ambient, "evaluated", "skipped");
+    line("light loop", plan.direct, "evaluated", "skipped");
     plan.log.push_back(std::string("shadow rays: ") + (plan.shadows ? "traced" : "skipped") +
                        (plan.transparent_shadows ? ", through transparent blockers" : ""));
-    plan.log.push_back(std::string("reflected rays: ") + (plan.reflection ? "traced" : "skipped"));
-    plan.log.push_back(std::string("transmitted rays: ") +
-                       (plan.refraction ? "traced" : "skipped"));
-    plan.log.push_back(std::string("atmosphere: ") + (plan.atmosphere ? "applied" : "skipped"));
+    line("reflected rays", plan.reflection, "traced", "skipped");
+    line("transmitted rays", plan.refraction, "traced", "skipped");
+    line("atmosphere", plan.atmosphere, "applied", "skipped");
+    line("patterns", plan.patterns, "evaluated per hit", "none (constant inputs)");
+    line("object-space point", plan.object_point, "computed", "skipped");
+    line("surface uv", plan.uv, "computed", "skipped");
+    line("tangents dP/du, dP/dv", plan.tangents, "computed", "skipped");
     return plan;
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// RenderPlan: the stages this scene needs, derived from what its plugins declare. The renderer
-// consults only the plan, so a Lambert-only scene never pays for highlights or shadow rays it
-// does not use. `specialize = false` gives the all-stages plan (the off switch).
+// RenderPlan: the stages this scene needs, derived from what each plugin use declares for its
+// own parameters (PluginInfo::instance_needs). The renderer consults only the plan, so a
+// Lambert-only scene never pays for highlights, shadow rays or surface parameters it does not
+// use. `specialize = false` gives the all-stages plan (the off switch).
 #pragma once
 
 #include <string>
@@ -14,7 +15,7 @@
 namespace specula {
 
 struct RenderPlan {
-    Need needs = Need::None;          // union over the scene's terms and lights
+    Need needs = Need::None;          // union over the scene's plugin uses and bindings
     bool ambient = true;              // evaluate ambient terms
     bool direct = true;               // loop over lights
     bool shadows = true;              // trace shadow rays (some light casts shadows)
@@ -22,9 +23,19 @@ struct RenderPlan {
     bool refraction = true;           // trace transmitted rays (some term is transparent)
     bool transparent_shadows = true;  // shadow rays pass through transparent blockers
     bool atmosphere = true;           // apply fog
+    bool patterns = true;             // evaluate inputs bound to patterns at each hit
+    bool object_point = true;         // the object-space hit point (solid patterns)
+    bool uv = true;                   // surface parameters (uv-mapped patterns)
+    bool tangents = true;             // dP/du, dP/dv
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };
+
+/// What one material needs: its terms' instance needs and those of its bindings.
+Need material_needs(const MaterialDesc& m, const Registry& reg);
+
+/// What a pattern binding needs: the per-hit evaluation and the point it reads.
+Need binding_needs(const PatternBinding& b, const Registry& reg);
 
 RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize = true);
 

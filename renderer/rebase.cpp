@@ -18,16 +18,13 @@ Scene translated(const Scene& scene, const glm::dvec3& offset, const Registry& r
     Scene s = scene;
     s.camera.location -= offset;
     s.camera.look_at -= offset;
-    for (ObjectDesc& o : s.objects) {
-        if (Sphere* sp = std::get_if<Sphere>(&o.shape)) {
-            sp->center -= offset;
-        } else if (Plane* pl = std::get_if<Plane>(&o.shape)) {
-            pl->offset -= glm::dot(pl->normal, offset);  // n.(P + offset) = d
-        } else if (Box* b = std::get_if<Box>(&o.shape)) {
-            b->min -= offset;
-            b->max -= offset;
-        }
-    }
+    // Shapes keep their object-space parameters; the move joins their placement, composed
+    // in double so that a shape far away lands exactly where it should near the camera.
+    TransformStep back;
+    back.kind = TransformStep::Kind::Translate;
+    back.v = -offset;
+    for (ObjectDesc& o : s.objects)
+        o.transform = o.transform.then(Transform({back}));
     for (PluginUse& l : s.lights)
         shift_points(l, reg.find_info(PluginKind::Light, l.type), offset);
     for (PluginUse& e : s.atmosphere)
@@ -35,6 +32,7 @@ Scene translated(const Scene& scene, const glm::dvec3& offset, const Registry& r
     for (MaterialDesc& m : s.materials)
         for (PluginUse& t : m.terms)
             shift_points(t, reg.find_info(PluginKind::Term, t.type), offset);
+    // Patterns are placed relative to their object, so they move with it and need nothing.
     return s;
 }
 

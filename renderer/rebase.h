@@ -12,8 +12,9 @@
 
 namespace specula {
 
-/// `scene` translated by -offset: shapes, the camera, and every plugin parameter declared as
-/// a point (ParamSpec::is_point). Directions and everything else stay as they are.
+/// `scene` translated by -offset: each object's placement (its shape's own parameters stay in
+/// object space), the camera, and every light, effect or term parameter declared as a point
+/// (ParamSpec::is_point). Directions and everything else stay as they are.
 Scene translated(const Scene& scene, const glm::dvec3& offset, const Registry& reg);
 
 }  // namespace specula

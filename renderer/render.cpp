@@ -19,6 +19,7 @@
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/hash.h"
+#include "materials/pattern.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
@@ -27,9 +28,25 @@ namespace specula {
 namespace {
 
 constexpr int kTile = 16;
+/// The most floats one material's record may hold (its colour and every term input), so the
+/// per-hit copy lives on the stack at every recursion level.
+constexpr std::size_t kMaxRecord = 64;
 
+// A number or colour input following a pattern, ready to evaluate.
+struct CompiledBinding {
+    std::uint16_t slot = 0;
+    bool colour = true;
+    std::unique_ptr<Pattern> pattern;
+    glm::dmat4 from_object{1.0};  // the inverse of the pattern's placement
+    Mapping mapping = Mapping::Solid;
+    MapStyle style = MapStyle::Blend;
+    std::vector<MapEntry> map;
+};
+
+// A material as a flat record of coefficients (materials/params.h) plus its terms.
 struct CompiledMaterial {
-    glm::vec3 color;
+    std::vector<float> record;  // [C.r, C.g, C.b, term inputs...]; 0 where bound
+    std::vector<CompiledBinding> bindings;
     float ior = 1.0f;
     bool reflects = false, transmits = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
@@ -40,44 +57,101 @@ struct Compiled {
     std::vector<CompiledMaterial> materials;
     std::vector<std::unique_ptr<Light>> lights;
     std::vector<std::unique_ptr<Atmosphere>> atmosphere;
+    std::vector<std::unique_ptr<Shape>> shapes;
     std::vector<int> object_material;
     glm::vec3 ambient_light, background;
     int max_trace_level = 5;
     float adc_bailout = 1.0f / 255.0f;
 };
 
-Compiled compile(const Scene& scene, const Registry& reg) {
+template <class P>
+const P& plugin_of(const Registry& reg, const std::string& type, const Scene& scene) {
+    const P* p = reg.find<P>(type);
+    if (!p)
+        throw InputError(scene.source + ": unknown " + to_string(P::kKind) + " plugin '" + type +
+                         "'");
+    return *p;
+}
+
+CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const Registry& reg,
+                                const Scene& scene) {
+    CompiledBinding c;
+    c.slot = std::uint16_t(slot);
+    c.colour = b.yields == ParamType::Color;
+    c.pattern = plugin_of<PatternPlugin>(reg, b.pattern.type, scene).create(b.pattern.params);
+    c.from_object = b.placement.inverse();
+    c.mapping = b.mapping;
+    c.style = b.style;
+    c.map = b.map;
+    return c;
+}
+
+CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, const Scene& scene) {
+    CompiledMaterial cm;
+    cm.ior = float(m.ior);
+    const Need needs = material_needs(m, reg);
+    cm.reflects = has(needs, Need::ReflectionRays);
+    cm.transmits = has(needs, Need::RefractionRays);
+    if (const BindingPtr* b = std::get_if<BindingPtr>(&m.color)) {
+        cm.bindings.push_back(compile_binding(**b, 0, reg, scene));
+        cm.record = {0, 0, 0};
+    } else {
+        const glm::dvec3 c = std::get<glm::dvec3>(m.color);
+        cm.record = {float(c.x), float(c.y), float(c.z)};
+    }
+    for (const PluginUse& t : m.terms) {
+        ParamSet params = t.params;
+        params.set_base(int(cm.record.size()));
+        for (const auto& [name, slot] : params.slots())
+            if (const PatternBinding* b = params.binding(name))
+                cm.bindings.push_back(compile_binding(*b, cm.record.size() + slot, reg, scene));
+        cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
+        cm.terms.push_back(plugin_of<TermPlugin>(reg, t.type, scene).create(params));
+    }
+    if (cm.record.size() > kMaxRecord)
+        throw InputError(scene.source + ": material '" + m.name + "' has " +
+                         std::to_string(cm.record.size()) + " number and colour inputs; at most " +
+                         std::to_string(kMaxRecord) + " fit the renderer's per-hit record");
+    return cm;
+}
+
+Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& frame) {
     Compiled c;
-    for (const MaterialDesc& m : scene.materials) {
-        CompiledMaterial cm;
-        cm.color = glm::vec3(m.color);
-        cm.ior = float(m.ior);
-        for (const PluginUse& t : m.terms) {
-            const TermPlugin* p = reg.find_term(t.type);
-            if (!p) throw InputError(scene.source + ": unknown term plugin '" + t.type + "'");
-            cm.reflects = cm.reflects || has(p->info().needs, Need::ReflectionRays);
-            cm.transmits = cm.transmits || has(p->info().needs, Need::RefractionRays);
-            cm.terms.push_back(p->create(t.params));
-        }
-        c.materials.push_back(std::move(cm));
-    }
-    for (const PluginUse& l : scene.lights) {
-        const LightPlugin* p = reg.find_light(l.type);
-        if (!p) throw InputError(scene.source + ": unknown light plugin '" + l.type + "'");
-        c.lights.push_back(p->create(l.params));
-    }
-    for (const PluginUse& e : scene.atmosphere) {
-        const EffectPlugin* p = reg.find_effect(e.type);
-        if (!p) throw InputError(scene.source + ": unknown effect plugin '" + e.type + "'");
-        c.atmosphere.push_back(p->create(e.params));
-    }
-    for (const ObjectDesc& o : scene.objects)
+    for (const MaterialDesc& m : scene.materials)
+        c.materials.push_back(compile_material(m, reg, scene));
+    for (const PluginUse& l : scene.lights)
+        c.lights.push_back(plugin_of<LightPlugin>(reg, l.type, scene).create(l.params));
+    for (const PluginUse& e : scene.atmosphere)
+        c.atmosphere.push_back(plugin_of<EffectPlugin>(reg, e.type, scene).create(e.params));
+    for (const ObjectDesc& o : scene.objects) {
+        c.shapes.push_back(plugin_of<ShapePlugin>(reg, o.shape.type, scene)
+                               .create(o.shape.params, o.transform, frame));
         c.object_material.push_back(o.material);
+    }
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
     c.max_trace_level = scene.max_trace_level;
     c.adc_bailout = float(scene.adc_bailout);
     return c;
+}
+
+// The material's inputs at this point: its constant record, or a copy in `buf` with every
+// bound input replaced by its pattern's value there.
+const float* inputs_at(const CompiledMaterial& m, const SurfaceInteraction& si, float* buf) {
+    if (m.bindings.empty()) return m.record.data();
+    std::copy(m.record.begin(), m.record.end(), buf);
+    for (const CompiledBinding& b : m.bindings) {
+        const glm::dvec4 p = b.mapping == Mapping::UV ? glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0)
+                                                      : glm::dvec4(si.P_object, 1.0);
+        const glm::dvec3 q(b.from_object * p);
+        const glm::dvec3 out = lookup(b.map, b.style, b.pattern->value(q, si));
+        buf[b.slot] = float(out.x);
+        if (b.colour) {
+            buf[b.slot + 1] = float(out.y);
+            buf[b.slot + 2] = float(out.z);
+        }
+    }
+    return buf;
 }
 
 struct Counters {
@@ -135,16 +209,6 @@ struct Interior {
 /// Threshold on |eta - 1| under which a surface does not bend the ray (POV-Ray's EPSILON).
 constexpr float kSameIor = 1e-10f;
 
-// Whether point p lies inside a shape; a plane's inside is the side its normal points away
-// from, as POV-Ray's half-space.
-bool contains(const Shape& shape, const glm::dvec3& p) {
-    if (const Sphere* s = std::get_if<Sphere>(&shape))
-        return glm::length(p - s->center) < s->radius;
-    if (const Plane* pl = std::get_if<Plane>(&shape)) return glm::dot(pl->normal, p) < pl->offset;
-    const Box& b = std::get<Box>(shape);
-    return glm::all(glm::greaterThan(p, b.min)) && glm::all(glm::lessThan(p, b.max));
-}
-
 // Flushes denormals for the duration of a tile and restores the thread's mode afterwards: the
 // calling thread takes part in the parallel loop, and its own later arithmetic must not change.
 class FlushDenormals {
@@ -163,9 +227,14 @@ class FlushDenormals {
 
 class Tracer {
   public:
-    Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, const glm::dvec3& shift,
+    Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, const RenderFrame& frame,
            Counters& n)
-        : m_c(c), m_geo(g), m_plan(p), m_shift(shift), m_n(n) {}
+        : m_c(c),
+          m_geo(g),
+          m_plan(p),
+          m_fill{p.object_point, p.uv, p.tangents},
+          m_frame(frame),
+          m_n(n) {}
 
     glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
                     const Interior& inside) {
@@ -178,11 +247,11 @@ class Tracer {
         // points away from the camera has the camera inside it (POVRAY.md 6).
         const bool entering = !inside.contains(hit.object);
         SurfacePoint sp;
-        sp.P = o + hit.t * d;
+        float record[kMaxRecord];
+        interact(o, d, hit, m, sp, record);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
-        sp.N = glm::dot(hit.Ng, d) < 0.0f ? hit.Ng : -hit.Ng;
-        sp.base = m.color;
+        sp.N = glm::dot(sp.Ng, d) < 0.0f ? sp.Ng : -sp.Ng;
         const float n_here = inside.here();
         const float n_beyond = inside.beyond(hit.object, m.ior, entering);
         sp.eta = n_beyond / n_here;
@@ -206,6 +275,20 @@ class Tracer {
     }
 
   private:
+    // The surface interaction of `hit` as far as the plan needs, and the material's inputs
+    // there (sp.inputs points at its record, or at `record` when a pattern is bound).
+    void interact(const glm::vec3& o, const glm::vec3& d, const Hit& hit, const CompiledMaterial& m,
+                  SurfacePoint& sp, float* record) const {
+        const Shape& shape = m_geo.shape(hit.object);
+        sp.P = o + hit.t * d;
+        sp.object = hit.object;
+        sp.prim = hit.prim;
+        sp.bary = hit.bary;
+        shape.decode({o, d, hit.t, hit.prim, hit.bary, hit.Ng}, sp, m_fill);
+        sp.inputs = m_plan.patterns ? inputs_at(m, sp, record) : m.record.data();
+        sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
+    }
+
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
     // POV-Ray's (POVRAY.md 5).
     glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
@@ -279,13 +362,14 @@ class Tracer {
                 return through;
             const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
             if (!m.transmits) return glm::vec3(0.0f);
+            // The blocker's own inputs at the crossing: its colour and filter may follow
+            // patterns. However small filter + transmit are, they pass their share: POV-Ray's
+            // bailout test there reads channels that never fall below it (POVRAY.md 4 erred).
             SurfacePoint sp;
-            sp.base = m.color;
+            float record[kMaxRecord];
+            interact(P, dir, hit, m, sp, record);
             for (const auto& t : m.terms)
                 t->prepare(sp);
-            // POV-Ray: a blocker whose filter + transmit (= 1 - opacity) is below the bailout
-            // casts a full shadow.
-            if (1.0f - sp.opacity < m_c.adc_bailout) return glm::vec3(0.0f);
             through *= sp.transmission;
             P += hit.t * dir;
             distance -= hit.t;
@@ -299,7 +383,7 @@ class Tracer {
         if (!m_plan.atmosphere || inside.count) return c;
         glm::vec3 attenuation(1.0f), added(0.0f);
         for (const auto& a : m_c.atmosphere) {
-            const Atmosphere::Effect e = a->effect(glm::dvec3(o) + m_shift, d, depth);
+            const Atmosphere::Effect e = a->effect(m_frame.world(o), d, depth);
             attenuation *= e.attenuation;
             added += e.added;
         }
@@ -309,7 +393,8 @@ class Tracer {
     const Compiled& m_c;
     const Geometry& m_geo;
     const RenderPlan& m_plan;
-    glm::dvec3 m_shift;  // world position of the local origin
+    Fill m_fill;          // what each hit's decode fills, from the plan
+    RenderFrame m_frame;  // where render space sits in the world
     Counters& m_n;
 };
 
@@ -338,15 +423,19 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     // Everything native happens camera-relative (renderer/rebase.h); fog gets world positions.
     const glm::dvec3 shift = scene.camera.location;
     const Scene local = translated(scene, shift, reg);
-    const Compiled compiled = compile(local, reg);
-    const Geometry geo(local);
+    const RenderFrame frame{shift};
+    const Compiled compiled = compile(local, reg, frame);
+    std::vector<const Shape*> shapes;
+    for (const auto& s : compiled.shapes)
+        shapes.push_back(s.get());
+    const Geometry geo(shapes);
     const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
     const glm::vec3 origin(cam.origin);
 
     // The solids around the camera, as POV-Ray's initial interior list (local origin = camera).
     Interior camera_interior{};
     for (std::size_t i = 0; i < local.objects.size(); ++i)
-        if (contains(local.objects[i].shape, glm::dvec3(0.0)))
+        if (compiled.shapes[i]->inside(glm::dvec3(0.0)))
             camera_interior = camera_interior.crossed(
                 int(i), compiled.materials[compiled.object_material[i]].ior, true);
 
@@ -360,7 +449,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         const FlushDenormals ftz;
         Counters n;
-        Tracer tracer(compiled, geo, plan, shift, n);
+        Tracer tracer(compiled, geo, plan, frame, n);
         const Interior& at_camera = camera_interior;
         for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
             for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -35,7 +36,7 @@ std::string pointer_token(const std::string& key) {
 // Walks one JSON document, carrying the file name and the JSON pointer for messages.
 class Reader {
   public:
-    explicit Reader(std::string source) : m_src(std::move(source)) {}
+    Reader(std::string source, const Registry& reg) : m_src(std::move(source)), m_reg(&reg) {}
 
     [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
         throw InputError(m_src + ": " + (ptr.empty() ? "/" : ptr) + ": " + what);
@@ -97,7 +98,8 @@ class Reader {
     }
 
     // Converts the JSON values of a plugin's parameters by the types its schema declares; the
-    // range checks then happen in validate_params, shared with the C++ builder.
+    // range checks then happen in validate_params, shared with the C++ builder. A number or
+    // colour given as an object is a pattern binding.
     std::map<std::string, ParamValue> params(const json& j, const std::string& ptr,
                                              const ParamSchema& schema,
                                              std::initializer_list<const char*> skip) const {
@@ -115,33 +117,138 @@ class Reader {
                     known += (known.empty() ? "" : ", ") + s.name;
                 fail(at, "unknown parameter (known: " + (known.empty() ? "none" : known) + ")");
             }
-            switch (spec->type) {
-                case ParamType::Bool:
-                    if (!v.is_boolean()) fail(at, "expected true or false, got " + shown(v));
-                    out[k] = v.get<bool>();
-                    break;
-                case ParamType::Number:
-                case ParamType::Integer:
-                    if (!v.is_number())
-                        fail(at, "expected " + spec->expectation() + ", got " + shown(v));
-                    out[k] = v.get<double>();
-                    break;
-                case ParamType::Color:
-                case ParamType::Vector:
-                    if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
-                        !v[2].is_number())
-                        fail(at, "expected " + spec->expectation() + ", got " + shown(v));
-                    out[k] = glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
-                    break;
-            }
+            out[k] = value(v, at, *spec);
         }
         return out;
+    }
+
+    ParamValue value(const json& v, const std::string& at, const ParamSpec& spec) const {
+        if (v.is_object() && is_input(spec.type)) return binding(v, at, spec);
+        switch (spec.type) {
+            case ParamType::Bool:
+                if (!v.is_boolean()) fail(at, "expected true or false, got " + shown(v));
+                return v.get<bool>();
+            case ParamType::Number:
+            case ParamType::Integer:
+                if (!v.is_number())
+                    fail(at, "expected " + spec.expectation() +
+                                 (is_input(spec.type) ? " or a pattern object" : "") + ", got " +
+                                 shown(v));
+                return v.get<double>();
+            case ParamType::Color:
+            case ParamType::Vector:
+                if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+                    !v[2].is_number())
+                    fail(at, "expected " + spec.expectation() +
+                                 (is_input(spec.type) ? " or a pattern object" : "") + ", got " +
+                                 shown(v));
+                return glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+            case ParamType::String:
+            case ParamType::Enum: {
+                if (!v.is_string())
+                    fail(at, "expected " + spec.expectation() + ", got " + shown(v));
+                std::string text = v.get<std::string>();
+                if (spec.is_path) text = resolve_path(text);
+                return text;
+            }
+        }
+        fail(at, "unsupported parameter type");
+    }
+
+    // A file name relative to the scene file's folder; absolute names stay as they are.
+    std::string resolve_path(const std::string& name) const {
+        namespace fs = std::filesystem;
+        if (name.empty() || fs::path(name).is_absolute()) return name;
+        return (fs::path(m_src).parent_path() / name).lexically_normal().string();
+    }
+
+    std::vector<TransformStep> transform(const json& j, const std::string& ptr) const {
+        if (!j.is_array())
+            fail(ptr,
+                 "expected an array of steps like {\"translate\": [x, y, z]}, got " + shown(j));
+        std::vector<TransformStep> steps;
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string at = ptr + "/" + std::to_string(i);
+            const json& s = object(j[i], at);
+            if (s.size() != 1) fail(at, "expected one key: translate, rotate, scale or matrix");
+            const std::string k = s.begin().key();
+            const json& v = s.begin().value();
+            const std::string vat = at + "/" + pointer_token(k);
+            TransformStep step;
+            if (k == "translate") {
+                step.kind = TransformStep::Kind::Translate;
+                step.v = vec3(v, vat);
+            } else if (k == "rotate") {
+                step.kind = TransformStep::Kind::Rotate;
+                step.v = vec3(v, vat);
+            } else if (k == "scale") {
+                step.kind = TransformStep::Kind::Scale;
+                step.v = v.is_number() ? glm::dvec3(number(v, vat)) : vec3(v, vat);
+                if (step.v.x == 0 || step.v.y == 0 || step.v.z == 0)
+                    fail(vat, "expected non-zero scale factors, got " + shown(v));
+            } else if (k == "matrix") {
+                if (!v.is_array() || v.size() != 12)
+                    fail(vat, "expected 12 numbers (POV-Ray's matrix layout), got " + shown(v));
+                step.kind = TransformStep::Kind::Matrix;
+                for (int e = 0; e < 12; ++e)
+                    step.m[e] = number(v[e], vat + "/" + std::to_string(e));
+            } else {
+                fail(at + "/" + pointer_token(k),
+                     "unknown step (expected translate, rotate, scale or matrix)");
+            }
+            steps.push_back(step);
+        }
+        return steps;
+    }
+
+    // {"pattern": name, "map": [...], "transform": [...], "mapping": "solid"|"uv", params...}
+    BindingPtr binding(const json& j, const std::string& ptr, const ParamSpec& target) const {
+        if (!j.contains("pattern"))
+            fail(ptr, "a pattern object needs \"pattern\" (known: " +
+                          m_reg->names(PluginKind::Pattern) + ")");
+        BindingRequest req;
+        req.pattern = string(j["pattern"], ptr + "/pattern");
+        const PatternPlugin* plugin = m_reg->find<PatternPlugin>(req.pattern);
+        if (!plugin)
+            fail(ptr + "/pattern", "unknown pattern \"" + req.pattern +
+                                       "\" (known: " + m_reg->names(PluginKind::Pattern) + ")");
+        req.params =
+            params(j, ptr, plugin->info().schema, {"pattern", "map", "transform", "mapping"});
+        if (j.contains("transform")) req.placement = transform(j["transform"], ptr + "/transform");
+        if (j.contains("mapping")) {
+            const std::string m = string(j["mapping"], ptr + "/mapping");
+            if (m != "solid" && m != "uv")
+                fail(ptr + "/mapping", "expected \"solid\" or \"uv\", got " + shown(j["mapping"]));
+            req.mapping = m == "uv" ? Mapping::UV : Mapping::Solid;
+        }
+        if (!j.contains("map")) fail(ptr, "missing key \"map\"");
+        const json& map = j["map"];
+        if (!map.is_array() || map.empty()) fail(ptr + "/map", "expected a non-empty array");
+        const bool list = plugin->traits().style == MapStyle::List;
+        const bool colour = target.type == ParamType::Color;
+        for (std::size_t i = 0; i < map.size(); ++i) {
+            const std::string at = ptr + "/map/" + std::to_string(i);
+            const json* out = &map[i];
+            MapEntry e;
+            if (!list) {
+                if (!map[i].is_array() || map[i].size() != 2)
+                    fail(at, std::string("expected [value, ") + (colour ? "colour" : "number") +
+                                 "], got " + shown(map[i]));
+                e.value = number(map[i][0], at + "/0");
+                out = &map[i][1];
+            }
+            const std::string oat = list ? at : at + "/1";
+            e.out = colour ? vec3(*out, oat) : glm::dvec3(number(*out, oat), 0, 0);
+            req.map.push_back(e);
+        }
+        return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
     }
 
     const std::string& source() const { return m_src; }
 
   private:
     std::string m_src;
+    const Registry* m_reg;
 };
 
 CameraDesc read_camera(const Reader& r, const json& j) {
@@ -165,9 +272,10 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
     for (const auto& [k, v] : j.items()) {
         const std::string at = ptr + "/" + pointer_token(k);
         if (k == "color") {
-            m.color = r.vec3(v, at);
-            if (m.color.x < 0 || m.color.y < 0 || m.color.z < 0)
-                r.fail(at, "expected a colour of numbers >= 0, got " + Reader::shown(v));
+            const ParamSpec& spec = *material_schema().find("color");
+            m.color = validate_params(material_schema(), {{"color", r.value(v, at, spec)}},
+                                      r.source() + ": " + ptr + "/")
+                          .value("color");
             continue;
         }
         if (k == "ior") {
@@ -175,49 +283,48 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             continue;
         }
         // Every other key names a term plugin; its value holds that term's parameters.
-        const TermPlugin* p = reg.find_term(k);
+        const TermPlugin* p = reg.find<TermPlugin>(k);
         if (!p)
             r.fail(at, "unknown key: expected \"color\", \"ior\" or a term plugin (" +
                            reg.names(PluginKind::Term) + ")");
         r.object(v, at);
-        m.terms.push_back(
-            resolve_term(reg, k, r.params(v, at, p->info().schema, {}), r.source() + ": " + at));
+        m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
+                                      r.params(v, at, p->info().schema, {}),
+                                      r.source() + ": " + at));
     }
     return m;
 }
 
-Shape read_shape(const Reader& r, const json& j, const std::string& ptr, const std::string& type) {
-    if (type == "sphere") {
-        r.only_keys(j, ptr, {"type", "material", "center", "radius"});
-        Sphere s;
-        if (j.contains("center")) s.center = r.vec3(j["center"], ptr + "/center");
-        if (!j.contains("radius")) r.fail(ptr, "missing key \"radius\"");
-        s.radius = r.number(j["radius"], ptr + "/radius");
-        if (!(s.radius > 0))
-            r.fail(ptr + "/radius", "expected a number > 0, got " + Reader::shown(j["radius"]));
-        return s;
-    }
-    if (type == "plane") {
-        r.only_keys(j, ptr, {"type", "material", "normal", "offset"});
-        Plane p;
-        if (j.contains("normal")) p.normal = r.vec3(j["normal"], ptr + "/normal");
-        if (j.contains("offset")) p.offset = r.number(j["offset"], ptr + "/offset");
-        const double len = glm::length(p.normal);
-        if (!(len > 0)) r.fail(ptr + "/normal", "expected a non-zero vector");
-        p.normal /= len;  // unit normal: `offset` is then a distance in both renderers
-        p.offset /= len;
-        return p;
-    }
-    if (type == "box") {
-        r.only_keys(j, ptr, {"type", "material", "min", "max"});
-        if (!j.contains("min") || !j.contains("max"))
-            r.fail(ptr, "a box needs \"min\" and \"max\"");
-        Box b{r.vec3(j["min"], ptr + "/min"), r.vec3(j["max"], ptr + "/max")};
-        for (int a = 0; a < 3; ++a)
-            if (!(b.min[a] < b.max[a])) r.fail(ptr + "/max", "expected max > min on every axis");
-        return b;
-    }
-    r.fail(ptr + "/type", "unknown object type \"" + type + "\" (known: sphere, plane, box)");
+// {"type": shape plugin, "material": name, "transform": [...], shape parameters...}
+ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, const json& o,
+                       const std::string& ptr) {
+    if (!o.contains("type")) r.fail(ptr, "missing key \"type\"");
+    if (!o.contains("material")) r.fail(ptr, "missing key \"material\"");
+    const std::string type = r.string(o["type"], ptr + "/type");
+    const PluginInfo* info = reg.find_info(PluginKind::Shape, type);
+    if (!info)
+        r.fail(ptr + "/type", "unknown object type \"" + type +
+                                  "\" (known: " + reg.names(PluginKind::Shape) + ")");
+    for (const auto& [k, v] : o.items())
+        if (k != "type" && k != "material" && k != "transform" && !info->schema.find(k)) {
+            std::string known;
+            for (const ParamSpec& p : info->schema.specs())
+                known += (known.empty() ? "" : ", ") + p.name;
+            r.fail(ptr + "/" + pointer_token(k),
+                   "unknown key (expected type, material, transform or a parameter of " + type +
+                       ": " + known + ")");
+        }
+    ObjectDesc od;
+    od.shape = resolve_use(reg, PluginKind::Shape, type,
+                           r.params(o, ptr, info->schema, {"type", "material", "transform"}),
+                           r.source() + ": " + ptr);
+    if (o.contains("transform"))
+        od.transform = resolve_placement(r.transform(o["transform"], ptr + "/transform"),
+                                         r.source() + ": " + ptr + "/transform");
+    const std::string mat = r.string(o["material"], ptr + "/material");
+    od.material = s.find_material(mat);
+    if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
+    return od;
 }
 
 // An array of {"type": plugin, parameters...} objects: lights, atmosphere.
@@ -287,15 +394,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
         if (!objs.is_array()) r.fail("/objects", "expected an array");
         for (std::size_t i = 0; i < objs.size(); ++i) {
             const std::string ptr = "/objects/" + std::to_string(i);
-            const json& o = r.object(objs[i], ptr);
-            if (!o.contains("type")) r.fail(ptr, "missing key \"type\"");
-            if (!o.contains("material")) r.fail(ptr, "missing key \"material\"");
-            ObjectDesc od;
-            od.shape = read_shape(r, o, ptr, r.string(o["type"], ptr + "/type"));
-            const std::string mat = r.string(o["material"], ptr + "/material");
-            od.material = s.find_material(mat);
-            if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
-            s.objects.push_back(od);
+            s.objects.push_back(read_object(r, reg, s, r.object(objs[i], ptr), ptr));
         }
     }
     check_scene(s);
@@ -390,7 +489,7 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
         if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
         throw InputError(source + ": malformed JSON: " + what);
     }
-    return read_scene(Reader(source), reg, root);
+    return read_scene(Reader(source, reg), reg, root);
 }
 
 Scene load_scene_file(const std::string& path, const Registry& reg) {

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
+add_subdirectory(imaging)
 add_subdirectory(validation)
 include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
 add_subdirectory(cli)
@@ -13,6 +14,7 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
     ${PROJECT_SOURCE_DIR}/sceneio/*.h ${PROJECT_SOURCE_DIR}/sceneio/*.cpp
     ${PROJECT_SOURCE_DIR}/translator/*.h ${PROJECT_SOURCE_DIR}/translator/*.cpp
+    ${PROJECT_SOURCE_DIR}/imaging/*.h ${PROJECT_SOURCE_DIR}/imaging/*.cpp
     ${PROJECT_SOURCE_DIR}/validation/*.h ${PROJECT_SOURCE_DIR}/validation/*.cpp
     ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
     ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp

@@ -10,6 +10,9 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/optics_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/camera_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/builder_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/transform_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/pattern_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/shape_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/sdl_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp

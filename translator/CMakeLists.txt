@@ -12,6 +12,7 @@ add_library(specula_translator SHARED
   povray_writer.cpp
   sdl.cpp
   templates.cpp
+  texture_sdl.cpp
   ${embedded}
 )
 add_library(Specula::translator ALIAS specula_translator)

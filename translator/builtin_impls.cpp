@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "materials/error.h"
+#include "materials/wave.h"
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
 
@@ -83,6 +84,21 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a.erase("direction");
             a["center"] = sdl_vector(to_pov(center));
             a["point_at"] = sdl_vector(to_pov(center + glm::normalize(dir)));
+        });
+    add("shape/sphere", "shapes/sphere.pov");
+    add("shape/box", "shapes/box.pov");
+    add("shape/plane", "shapes/plane.pov",
+        [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
+            // Specula's plane is normal . P = offset for the normal as written; POV-Ray
+            // normalises the normal and keeps the distance, so both are divided by its length.
+            const double len = glm::length(p.vec("normal"));
+            a["normal"] = sdl_vector(to_pov(p.vec("normal") / len));
+            a["offset"] = sdl_number(p.number("offset") / len);
+        });
+    add("pattern/checker", "patterns/checker.pov");
+    add("pattern/gradient", "patterns/gradient.pov",
+        [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
+            a["wave"] = pov_wave_keyword(Wave(p).shape);
         });
     return t;
 }

@@ -6,10 +6,54 @@
 
 #include <glm/geometric.hpp>
 
+#include "translator/sdl.h"
+
 namespace specula {
 
 glm::dvec3 to_pov(const glm::dvec3& v) {
     return {v.x, v.y, -v.z};
+}
+
+glm::dvec3 pov_rotation(const glm::dvec3& d) {
+    return {-d.x, -d.y, d.z};
+}
+
+std::array<double, 12> pov_matrix(const std::array<double, 12>& m) {
+    std::array<double, 12> out = m;
+    // Entry (row r, column c) of the 4x3 layout is m[3r + c]; z is row 2 / column 2, and the
+    // translation row 3 is a point whose z mirrors.
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 3; ++c) {
+            const bool row_z = r == 2, col_z = c == 2;
+            if (r < 3 ? (row_z != col_z) : col_z) out[3 * r + c] = -m[3 * r + c];
+        }
+    return out;
+}
+
+std::string pov_transform(const std::vector<TransformStep>& steps) {
+    std::string s;
+    for (const TransformStep& t : steps) {
+        switch (t.kind) {
+            case TransformStep::Kind::Translate:
+                s += " translate " + sdl_vector(to_pov(t.v));
+                break;
+            case TransformStep::Kind::Rotate:
+                s += " rotate " + sdl_vector(pov_rotation(t.v));
+                break;
+            case TransformStep::Kind::Scale:
+                s += " scale " + sdl_vector(t.v);
+                break;
+            case TransformStep::Kind::Matrix: {
+                const std::array<double, 12> m = pov_matrix(t.m);
+                s += " matrix <";
+                for (int i = 0; i < 12; ++i)
+                    s += (i ? ", " : "") + sdl_number(m[i]);
+                s += ">";
+                break;
+            }
+        }
+    }
+    return s;
 }
 
 double phong_size_from_ns(double ns) {
@@ -42,17 +86,18 @@ std::optional<PovFade> pov_fade(const Attenuation& a) {
     return f;
 }
 
-Bounds finite_bounds(const Scene& scene) {
+Bounds finite_bounds(const Scene& scene, const Registry& reg) {
     glm::dvec3 lo = scene.camera.location, hi = scene.camera.location;
     auto grow = [&](const glm::dvec3& a, const glm::dvec3& b) {
         lo = glm::min(lo, a);
         hi = glm::max(hi, b);
     };
+    // Each shape reports its own placed bounds; infinite ones (planes) are left out.
     for (const ObjectDesc& o : scene.objects) {
-        if (const Sphere* s = std::get_if<Sphere>(&o.shape))
-            grow(s->center - glm::dvec3(s->radius), s->center + glm::dvec3(s->radius));
-        else if (const Box* b = std::get_if<Box>(&o.shape))
-            grow(b->min, b->max);
+        const ShapePlugin* p = reg.find<ShapePlugin>(o.shape.type);
+        if (!p) continue;
+        const Aabb b = p->create(o.shape.params, o.transform, RenderFrame{})->bounds();
+        if (!b.infinite) grow(b.lo, b.hi);
     }
     return {(lo + hi) * 0.5, glm::length(hi - lo) * 0.5};
 }

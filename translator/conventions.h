@@ -4,10 +4,15 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "materials/attenuation.h"
+#include "materials/registry.h"
 #include "materials/scene.h"
+#include "materials/transform.h"
 
 namespace specula {
 
@@ -16,6 +21,21 @@ namespace specula {
 /// the picture unmirrored because the camera's right vector mirrors with the scene
 /// (POVRAY.md 1.1; proved by the asymmetric-scene test).
 glm::dvec3 to_pov(const glm::dvec3& v);
+
+/// Specula's `rotate [a, b, c]` (x, then y, then z, right-hand rule in a right-handed frame)
+/// as POV-Ray's `rotate <a', b', c'>`, which also turns x, then y, then z, with the same
+/// textbook matrices in its left-handed frame (POV-Ray's Compute_Rotation_Transform). Mirroring
+/// z conjugates each turn: about x and y the sense flips, about z it stays, so <-a, -b, c>.
+glm::dvec3 pov_rotation(const glm::dvec3& degrees);
+
+/// A Specula matrix step (POV-Ray's 12-number layout, rows acting on row vectors) as the
+/// POV-Ray matrix of the same map in POV-Ray's frame: S M S with S = diag(1, 1, -1), i.e. the
+/// entries that mix z with x or y change sign, and so does the z translation.
+std::array<double, 12> pov_matrix(const std::array<double, 12>& m);
+
+/// The SDL of a placement, step by step in the order written (POV-Ray applies them in that
+/// order): " scale <...> rotate <...> translate <...>"; "" for none.
+std::string pov_transform(const std::vector<TransformStep>& steps);
 
 /// Phong exponent -> `phong_size`: the same number. POV-Ray evaluates (R_view . L)^phong_size,
 /// which equals (V . R_light)^ns (POVRAY.md 2.2).
@@ -44,7 +64,7 @@ struct Bounds {
     glm::dvec3 center{0, 0, 0};
     double radius = 0;
 };
-Bounds finite_bounds(const Scene& scene);
+Bounds finite_bounds(const Scene& scene, const Registry& reg = Registry::global());
 
 /// Where a POV-Ray `parallel` light must sit: POV-Ray only looks for shadow blockers between
 /// the lit point and the plane through `center` perpendicular to the light (POVRAY.md 3), so

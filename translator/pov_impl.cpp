@@ -7,9 +7,9 @@
 
 namespace specula {
 
-std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
-                          const PovContext& ctx) const {
-    TemplateArgs args;
+std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
+                          const TemplateArgs& extra) const {
+    TemplateArgs args = extra;
     try {
         fill_args(info, params, args);
         if (m_derive) m_derive(params, ctx, args);
@@ -25,7 +25,16 @@ std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params,
 void PovImpl::fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const {
     for (const ParamSpec& spec : info.schema.specs()) {
         const ParamValue& v = params.value(spec.name);
+        if (std::holds_alternative<BindingPtr>(v))
+            throw std::logic_error(m_name + ": parameter '" + spec.name +
+                                   "' is bound to a pattern; the writer must expand it first");
         switch (spec.type) {
+            case ParamType::String:
+                args[spec.name] = sdl_string(std::get<std::string>(v), spec.name);
+                break;
+            case ParamType::Enum:
+                args[spec.name] = std::get<std::string>(v);
+                break;
             case ParamType::Number:
             case ParamType::Integer:
                 args[spec.name] = sdl_number(std::get<double>(v));

@@ -30,11 +30,16 @@ class PovImpl final : public TargetImpl {
 
     /// `name` labels errors; `text` is the template. Every parameter becomes an argument of
     /// the same name (numbers as numbers, colours as <r, g, b>, vectors converted to POV-Ray
-    /// coordinates, flags as true/false) unless `derive` erases or replaces it.
+    /// coordinates, flags as true/false, strings quoted, enumerations as their bare choice)
+    /// unless `derive` erases or replaces it. Inputs bound to patterns never reach a template:
+    /// the writer expands them into pattern blocks first.
     PovImpl(std::string name, std::string text, Derive derive = {})
         : m_name(std::move(name)), m_text(std::move(text)), m_derive(std::move(derive)) {}
 
-    std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx) const;
+    /// The template filled from the parameters, `derive`, and the writer's own `extra`
+    /// arguments (a shape's {{modifiers}}).
+    std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
+                     const TemplateArgs& extra = {}) const;
 
   private:
     void fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/povray_writer.h"
 
-#include <map>
 #include <set>
 
 #include "materials/error.h"
@@ -9,6 +8,7 @@
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
 #include "translator/templates.h"
+#include "translator/texture_sdl.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"
@@ -52,94 +52,34 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
-// Splits a term's emitted text into its finish part and its "//@ pigment" part.
-void split_sections(const std::string& text, std::string& finish, std::string& pigment) {
-    std::string* into = &finish;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string::npos) end = text.size();
-        const std::string line = text.substr(pos, end - pos);
-        if (line.rfind("//@ ", 0) == 0) {
-            const std::string section = line.substr(4);
-            if (section == "pigment")
-                into = &pigment;
-            else if (section == "finish")
-                into = &finish;
-            else
-                throw std::logic_error("unknown template section '" + section + "'");
-        } else if (!line.empty()) {
-            *into += (into == &finish ? "\n" : "") + line;
-        }
-        pos = end + 1;
-    }
-}
-
 std::string material_sdl(const MaterialDesc& m, const std::string& id, const Registry& reg,
                          const PovContext& ctx) {
-    std::string terms, pigment;
-    std::set<std::string> seen;
-    std::map<std::string, std::string> keyword_owner;  // SDL keyword -> term that set it
-    for (const PluginUse& t : m.terms) {
-        const TermPlugin* plugin = reg.find_term(t.type);
-        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
-        if (!impl)
-            throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
-                             "' has no POV-Ray equivalent, so this scene cannot be exported");
-        // One finish holds each keyword once, so a repeated term cannot be expressed.
-        if (!seen.insert(t.type).second)
-            throw InputError(ctx.scene.source + ": material '" + m.name + "': term '" + t.type +
-                             "' appears twice; a POV-Ray finish can express it only once");
-        PovContext term_ctx = ctx;
-        term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
-        const std::string text = impl->emit(plugin->info(), t.params, term_ctx);
-        // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
-        // one (lambert's and an external term's `diffuse`) would silently lose one.
-        for (const std::string& kw : sdl_keywords(text)) {
-            auto [it, fresh] = keyword_owner.emplace(kw, t.type);
-            if (!fresh)
-                throw InputError(ctx.scene.source + ": material '" + m.name + "': terms '" +
-                                 it->second + "' and '" + t.type +
-                                 "' both set the POV-Ray keyword '" + kw +
-                                 "'; POV-Ray cannot express both");
-        }
-        split_sections(text, terms, pigment);
-    }
     const std::string interior = m.ior != 1 ? "\n#declare " + interior_id(id) +
                                                   " = interior { ior " + sdl_number(m.ior) + " }"
                                             : "";
-    return render_template(builtin_template("material.pov"),
-                           {{"id", id},
-                            {"color", sdl_vector(m.color)},
-                            {"pigment", pigment},
-                            {"terms", terms},
-                            {"interior", interior}},
-                           "material.pov");
+    return render_template(
+        builtin_template("material.pov"),
+        {{"id", id}, {"texture", texture_sdl(m, reg, ctx)}, {"interior", interior}},
+        "material.pov");
 }
 
-std::string object_sdl(const ObjectDesc& o, const std::string& material_id, bool has_interior) {
-    // POV-Ray keeps the ior in the object's interior, beside its texture.
+// The shape's own template, then its texture and interior, then its placement: POV-Ray
+// carries a texture written before the transformations along with the object (so patterns
+// stay on it), exactly as Specula evaluates them in object space.
+std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::string& material_id,
+                       bool has_interior, const Registry& reg, const PovContext& ctx) {
     const std::string modifiers =
         "texture { " + material_id + " }" +
-        (has_interior ? " interior { " + interior_id(material_id) + " }" : "");
-    if (const Sphere* s = std::get_if<Sphere>(&o.shape))
-        return render_template(builtin_template("shapes/sphere.pov"),
-                               {{"center", sdl_vector(to_pov(s->center))},
-                                {"radius", sdl_number(s->radius)},
-                                {"modifiers", modifiers}},
-                               "shapes/sphere.pov");
-    if (const Plane* p = std::get_if<Plane>(&o.shape))
-        return render_template(builtin_template("shapes/plane.pov"),
-                               {{"normal", sdl_vector(to_pov(p->normal))},
-                                {"offset", sdl_number(p->offset)},
-                                {"modifiers", modifiers}},
-                               "shapes/plane.pov");
-    const Box& b = std::get<Box>(o.shape);
-    return render_template(builtin_template("shapes/box.pov"),
-                           {{"min", sdl_vector(to_pov(b.min))},
-                            {"max", sdl_vector(to_pov(b.max))},
-                            {"modifiers", modifiers}},
-                           "shapes/box.pov");
+        (has_interior ? " interior { " + interior_id(material_id) + " }" : "") +
+        pov_transform(o.transform.steps());
+    PovContext shape_ctx = ctx;
+    shape_ctx.where = ctx.scene.source + ": /objects/" + std::to_string(index);
+    const PluginInfo* info = reg.find_info(PluginKind::Shape, o.shape.type);
+    const PovImpl* impl = info ? find_pov_impl(reg, PluginKind::Shape, o.shape.type) : nullptr;
+    if (!impl)
+        throw InputError(shape_ctx.where + ": shape '" + o.shape.type +
+                         "' has no POV-Ray equivalent, so this scene cannot be exported");
+    return impl->emit(*info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -171,7 +111,7 @@ std::vector<std::string> emit_uses(const Registry& reg, const std::vector<Plugin
 }  // namespace
 
 std::string export_povray(const Scene& scene, const Registry& reg) {
-    const PovContext ctx{scene, finite_bounds(scene), scene.source};
+    const PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
 
     const std::vector<std::string> lights =
         emit_uses(reg, scene.lights, PluginKind::Light, "lights", ctx);
@@ -181,8 +121,11 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
     std::vector<std::string> materials, objects;
     for (std::size_t i = 0; i < scene.materials.size(); ++i)
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
-    for (const ObjectDesc& o : scene.objects)
-        objects.push_back(object_sdl(o, ids[o.material], scene.materials[o.material].ior != 1));
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectDesc& o = scene.objects[i];
+        objects.push_back(
+            object_sdl(o, i, ids[o.material], scene.materials[o.material].ior != 1, reg, ctx));
+    }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +
                                sdl_comment_text(scene.source) +

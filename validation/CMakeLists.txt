@@ -1,10 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
-# specula_validation: POV-Ray runner, image I/O, OCIO colour management, metrics and reports.
+# specula_validation: POV-Ray runner, metrics and reports. Image I/O and OCIO colour
+# management come from specula_imaging.
 add_library(specula_validation SHARED
-  atomic_file.cpp
   ciede2000.cpp
-  color.cpp
-  image_io.cpp
   metrics.cpp
   povray_runner.cpp
   process.cpp
@@ -17,17 +15,11 @@ target_include_directories(specula_validation PUBLIC $<BUILD_INTERFACE:${PROJECT
 target_link_libraries(specula_validation
   PUBLIC
     specula_materials
+    specula_imaging
     nlohmann_json::nlohmann_json
   PRIVATE
-    OpenImageIO::OpenImageIO
-    OpenColorIO::OpenColorIO
-    OpenEXR::OpenEXR
-    Imath::Imath
     Specula::warnings
 )
-# The shipped config, for callers that have no $OCIO (ColorManager::from_environment).
-target_compile_definitions(specula_validation
-  PUBLIC $<BUILD_INTERFACE:SPECULA_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config.ocio">)
 
 # The suite runner: ties scene loading, both renderers, comparison and the report together.
 add_library(specula_validate STATIC suite.cpp)

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "imaging/image_io.h"
 #include "materials/error.h"
 #include "validation/ciede2000.h"
-#include "validation/image_io.h"
 
 namespace specula {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "imaging/color.h"
 #include "materials/image.h"
-#include "validation/color.h"
 
 namespace specula {
 

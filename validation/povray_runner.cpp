@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "validation/image_io.h"
+#include "imaging/image_io.h"
 #include "validation/process.h"
 
 namespace fs = std::filesystem;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "imaging/atomic_file.h"
 #include "materials/error.h"
-#include "validation/atomic_file.h"
 
 namespace specula {
 

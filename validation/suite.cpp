@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "imaging/atomic_file.h"
+#include "imaging/color.h"
+#include "imaging/image_io.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
-#include "validation/atomic_file.h"
-#include "validation/color.h"
-#include "validation/image_io.h"
 #include "validation/metrics.h"
 #include "validation/povray_runner.h"
 

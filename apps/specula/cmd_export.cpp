@@ -5,10 +5,10 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "imaging/atomic_file.h"
 #include "materials/error.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
-#include "validation/atomic_file.h"
 
 namespace specula {
 

@@ -8,12 +8,12 @@
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/resources.h"
+#include "imaging/atomic_file.h"
+#include "imaging/color.h"
+#include "imaging/image_io.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
-#include "validation/atomic_file.h"
-#include "validation/color.h"
-#include "validation/image_io.h"
 
 namespace specula {
 

@@ -3,10 +3,10 @@
 // and image files.
 #pragma once
 
+#include "imaging/image_io.h"
 #include "materials/builder.h"
 #include "materials/image.h"
 #include "materials/scene.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
-#include "validation/image_io.h"

@@ -3,11 +3,11 @@
 // plugin library loads into a registry and renders.
 #include <gtest/gtest.h>
 
+#include "imaging/color.h"
 #include "materials/error.h"
 #include "materials/registry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
-#include "validation/color.h"
 #include "validation/metrics.h"
 #include "validation/suite.h"
 
@@ -62,7 +62,7 @@ TEST(ExternalPlugin, LoadsIntoARegistryAndRenders) {
     register_builtin_plugins(reg);
     const std::string lib = std::string(SPECULA_PLUGIN_DIR) + "/libspecula_brilliance.so";
     reg.load_library(lib);
-    ASSERT_NE(reg.find_term("brilliant_diffuse"), nullptr);
+    ASSERT_NE(reg.find<TermPlugin>("brilliant_diffuse"), nullptr);
     EXPECT_NO_THROW(reg.load_library(lib)) << "loading twice is a no-op";
 
     const char* text = R"({"image": {"width": 33, "height": 25},

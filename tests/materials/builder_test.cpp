@@ -80,7 +80,7 @@ TEST(SceneBuilder, BuildsTheSceneItDescribes) {
 
     ASSERT_EQ(s.materials.size(), 2u);
     const MaterialDesc& red = s.materials[s.find_material("red")];
-    EXPECT_EQ(red.color, glm::dvec3(0.8, 0.1, 0.1));
+    EXPECT_EQ(std::get<glm::dvec3>(red.color), glm::dvec3(0.8, 0.1, 0.1));
     ASSERT_EQ(red.terms.size(), 3u);  // phong() = ambient + lambert + phong, in that order
     EXPECT_EQ(red.terms[0].type, "ambient");
     EXPECT_EQ(red.terms[1].type, "lambert");
@@ -95,8 +95,9 @@ TEST(SceneBuilder, BuildsTheSceneItDescribes) {
     ASSERT_EQ(s.objects.size(), 3u);
     EXPECT_EQ(s.objects[0].material, s.find_material("red"));
     EXPECT_EQ(s.objects[1].material, s.find_material("grey"));
-    EXPECT_EQ(std::get<Sphere>(s.objects[0].shape).radius, 1);
-    EXPECT_EQ(std::get<Box>(s.objects[2].shape).max, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(s.objects[0].shape.type, "sphere");
+    EXPECT_EQ(s.objects[0].shape.params.number("radius"), 1);
+    EXPECT_EQ(s.objects[2].shape.params.vec("max"), glm::dvec3(1, 2, 3));
 }
 
 TEST(SceneBuilder, OutOfRangeParameterNamesMaterialTermAndParameter) {
@@ -146,15 +147,18 @@ TEST(SceneBuilder, LightParametersAreValidated) {
               "numbers, got [0, 0, 0]");
 }
 
-TEST(SceneBuilder, PlaneNormalIsNormalised) {
+// A plane is normal . P = offset for the normal as written: 2y = 4 is the plane y = 2, and
+// 3x + 4z = 10 lies 2 from the origin. The shape divides both by the normal's length.
+TEST(SceneBuilder, PlaneIsNormalDotPEqualsOffsetForTheNormalAsWritten) {
     const Scene s = basic().plane({0, 2, 0}, 4, "red").plane({3, 0, 4}, 10, "red").build();
-    const Plane& a = std::get<Plane>(s.objects[0].shape);
-    EXPECT_EQ(a.normal, glm::dvec3(0, 1, 0));
-    EXPECT_EQ(a.offset, 2);  // 2y = 4 is the plane y = 2: the offset scales with the normal
-    const Plane& b = std::get<Plane>(s.objects[1].shape);
-    EXPECT_NEAR(b.normal.x, 0.6, 1e-15);
-    EXPECT_NEAR(b.normal.z, 0.8, 1e-15);
-    EXPECT_NEAR(b.offset, 2, 1e-15);
+    const ShapePlugin* plane = Registry::global().find<ShapePlugin>("plane");
+    ASSERT_NE(plane, nullptr);
+    const auto a = plane->create(s.objects[0].shape.params, Transform(), RenderFrame{});
+    EXPECT_TRUE(a->inside({0, 1.999, 0}));
+    EXPECT_FALSE(a->inside({0, 2.001, 0}));
+    const auto b = plane->create(s.objects[1].shape.params, Transform(), RenderFrame{});
+    EXPECT_TRUE(b->inside(glm::dvec3(0.6, 0, 0.8) * 1.999));
+    EXPECT_FALSE(b->inside(glm::dvec3(0.6, 0, 0.8) * 2.001));
 }
 
 TEST(SceneBuilder, GeometryAndImageAreChecked) {
@@ -162,17 +166,17 @@ TEST(SceneBuilder, GeometryAndImageAreChecked) {
         [] {
             basic().sphere({0, 0, 0}, 0, "red").build();
         },
-        "radius in (0, 1e15]"));
+        "radius: expected a number > 0"));
     EXPECT_TRUE(fails_mentioning(
         [] {
             basic().plane({0, 0, 0}, 1, "red").build();
         },
-        "non-zero normal"));
+        "normal: expected a non-zero vector"));
     EXPECT_TRUE(fails_mentioning(
         [] {
             basic().box({0, 0, 0}, {1, 0, 1}, "red").build();
         },
-        "min < max"));
+        "max: expected max > min on every axis"));
     EXPECT_TRUE(fails_mentioning([] { basic().image(0, 10).build(); }, "/image"));
     EXPECT_TRUE(fails_mentioning(
         [] {
@@ -210,12 +214,12 @@ TEST(SceneBuilder, MaterialColourIsValidatedLikeJson) {
         [] {
             basic().material("neg", Material::lambert().color({-0.5, 0, 0})).build();
         },
-        "/materials/neg/color"));
+        "material 'neg'/color"));
     EXPECT_TRUE(fails_mentioning(
         [] {
             basic().material("nan", Material::lambert().color({kNaN, 0, 0})).build();
         },
-        "/materials/nan/color"));
+        "material 'nan'/color"));
 }
 
 // ambient_light and background end up in the SDL as numbers; they must be finite.

@@ -113,7 +113,7 @@ glm::vec3 apply(const Atmosphere& a, const glm::dvec3& o, const glm::vec3& d, fl
 
 std::unique_ptr<Atmosphere> effect(const std::string& type,
                                    const std::map<std::string, ParamValue>& params) {
-    const EffectPlugin* p = Registry::global().find_effect(type);
+    const EffectPlugin* p = Registry::global().find<EffectPlugin>(type);
     return p->create(validate_params(p->info().schema, params, "test: "));
 }
 

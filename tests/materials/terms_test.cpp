@@ -17,16 +17,41 @@
 namespace specula {
 namespace {
 
-std::unique_ptr<ShadingTerm> make_term(const std::string& name,
-                                       const std::map<std::string, ParamValue>& given) {
-    const TermPlugin* plugin = Registry::global().find_term(name);
+// A term with its own record of inputs (materials/params.h): each call points the surface
+// point at that record, as the renderer points it at the material's.
+class BoundTerm {
+  public:
+    BoundTerm(ParamSet p, std::unique_ptr<ShadingTerm> t) : m_p(std::move(p)), m_t(std::move(t)) {}
+    const BoundTerm* operator->() const { return this; }
+    glm::vec3 ambient(SurfacePoint sp, const glm::vec3& Ia) const {
+        return m_t->ambient(bind(sp), Ia);
+    }
+    glm::vec3 direct(SurfacePoint sp, const LightSample& ls) const {
+        return m_t->direct(bind(sp), ls);
+    }
+    glm::vec3 reflectivity(SurfacePoint sp) const { return m_t->reflectivity(bind(sp)); }
+    void prepare(SurfacePoint& sp) const { m_t->prepare(bind(sp)); }
+
+  private:
+    SurfacePoint& bind(SurfacePoint& sp) const {
+        sp.inputs = m_p.record().data();
+        return sp;
+    }
+    ParamSet m_p;
+    std::unique_ptr<ShadingTerm> m_t;
+};
+
+BoundTerm make_term(const std::string& name, const std::map<std::string, ParamValue>& given) {
+    const TermPlugin* plugin = Registry::global().find<TermPlugin>(name);
     if (!plugin) throw std::logic_error("no built-in term " + name);
-    return plugin->create(validate_params(plugin->info().schema, given, "test: "));
+    ParamSet p = validate_params(plugin->info().schema, given, "test: ");
+    auto t = plugin->create(p);
+    return BoundTerm(std::move(p), std::move(t));
 }
 
 std::unique_ptr<Light> make_light(const std::string& name,
                                   const std::map<std::string, ParamValue>& given) {
-    const LightPlugin* plugin = Registry::global().find_light(name);
+    const LightPlugin* plugin = Registry::global().find<LightPlugin>(name);
     if (!plugin) throw std::logic_error("no built-in light " + name);
     return plugin->create(validate_params(plugin->info().schema, given, "test: "));
 }
@@ -211,7 +236,8 @@ TEST(BlinnPhongTerm, Exponents) {
 TEST(TermSchemas, MatchTheDocTables) {
     const Registry& reg = Registry::global();
     auto def = [&](const char* term, const char* param) {
-        return std::get<double>(reg.find_term(term)->info().schema.find(param)->default_value);
+        return std::get<double>(
+            reg.find<TermPlugin>(term)->info().schema.find(param)->default_value);
     };
     EXPECT_EQ(def("ambient", "ka"), 0.1);
     EXPECT_EQ(def("lambert", "kd"), 0.6);
@@ -220,8 +246,8 @@ TEST(TermSchemas, MatchTheDocTables) {
     EXPECT_EQ(def("blinn_phong", "ks"), 0.5);
     EXPECT_EQ(def("blinn_phong", "ns"), 40);
     // Phong allows ns = 0; Blinn needs ns > 0 because POV-Ray's roughness is 1/ns.
-    const ParamSchema& phong = reg.find_term("phong")->info().schema;
-    const ParamSchema& blinn = reg.find_term("blinn_phong")->info().schema;
+    const ParamSchema& phong = reg.find<TermPlugin>("phong")->info().schema;
+    const ParamSchema& blinn = reg.find<TermPlugin>("blinn_phong")->info().schema;
     EXPECT_NO_THROW(validate_params(phong, {{"ns", 0.0}}, "t: "));
     EXPECT_THROW(validate_params(blinn, {{"ns", 0.0}}, "t: "), std::runtime_error);
 }
@@ -295,7 +321,7 @@ TEST(DirectionalLight, DefaultShinesStraightDown) {
 }
 
 TEST(DirectionalLight, ZeroDirectionIsRejected) {
-    const LightPlugin* p = Registry::global().find_light("directional");
+    const LightPlugin* p = Registry::global().find<LightPlugin>("directional");
     EXPECT_THROW(validate_params(p->info().schema, {{"direction", glm::dvec3(0)}}, "t: "),
                  std::runtime_error);
 }

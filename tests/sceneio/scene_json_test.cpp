@@ -94,7 +94,7 @@ TEST(LoadSceneText, FullValidScene) {
     ASSERT_GE(red, 0);
     ASSERT_GE(floor, 0);
     const MaterialDesc& r = s.materials[red];
-    EXPECT_EQ(r.color, glm::dvec3(0.8, 0.1, 0.1));
+    EXPECT_EQ(std::get<glm::dvec3>(r.color), glm::dvec3(0.8, 0.1, 0.1));
     ASSERT_EQ(r.terms.size(), 3u);
     for (const PluginUse& t : r.terms) {
         if (t.type == "ambient") {
@@ -106,17 +106,18 @@ TEST(LoadSceneText, FullValidScene) {
             EXPECT_EQ(t.params.number("ns"), 40);
         }
     }
-    EXPECT_EQ(s.materials[floor].color, glm::dvec3(1, 1, 1));  // default colour
+    EXPECT_EQ(std::get<glm::dvec3>(s.materials[floor].color), glm::dvec3(1, 1, 1));  // default
 
     ASSERT_EQ(s.objects.size(), 3u);
     EXPECT_EQ(s.objects[0].material, red);
     EXPECT_EQ(s.objects[1].material, floor);
-    EXPECT_EQ(std::get<Sphere>(s.objects[0].shape).radius, 1);
-    // The plane is normalised on load: 2y = -2 is y = -1.
-    const Plane& p = std::get<Plane>(s.objects[1].shape);
-    EXPECT_EQ(p.normal, glm::dvec3(0, 1, 0));
-    EXPECT_EQ(p.offset, -1);
-    EXPECT_EQ(std::get<Box>(s.objects[2].shape).max, glm::dvec3(1, 2, 3));
+    EXPECT_EQ(s.objects[0].shape.type, "sphere");
+    EXPECT_EQ(s.objects[0].shape.params.number("radius"), 1);
+    // The plane keeps its parameters as written (2y = -2, the plane y = -1).
+    EXPECT_EQ(s.objects[1].shape.type, "plane");
+    EXPECT_EQ(s.objects[1].shape.params.vec("normal"), glm::dvec3(0, 2, 0));
+    EXPECT_EQ(s.objects[1].shape.params.number("offset"), -2);
+    EXPECT_EQ(s.objects[2].shape.params.vec("max"), glm::dvec3(1, 2, 3));
 }
 
 TEST(LoadSceneText, EmptyObjectIsTheDefaultScene) {
@@ -185,7 +186,8 @@ TEST(LoadSceneText, UnknownParameterOfATerm) {
 
 TEST(LoadSceneText, ParameterOfTheWrongType) {
     EXPECT_EQ(error_of(with("/materials/red/phong/ks", "high")),
-              "t.json: /materials/red/phong/ks: expected a number >= 0, got \"high\"");
+              "t.json: /materials/red/phong/ks: expected a number >= 0 or a pattern object, got "
+              "\"high\"");
     EXPECT_EQ(error_of(with("/lights/0/shadows", 1)),
               "t.json: /lights/0/shadows: expected true or false, got 1");
 }
@@ -211,28 +213,32 @@ TEST(LoadSceneText, VectorOfTheWrongLength) {
     EXPECT_EQ(error_of(with("/camera/location", {0, 1})),
               "t.json: /camera/location: expected an array of 3 numbers, got [0,1]");
     EXPECT_EQ(error_of(with("/objects/0/center", {0, 0, 0, 1})),
-              "t.json: /objects/0/center: expected an array of 3 numbers, got [0,0,0,1]");
+              "t.json: /objects/0/center: expected a vector [x, y, z] of finite numbers, got "
+              "[0,0,0,1]");
     EXPECT_EQ(error_of(with("/lights/0/position", {5, 5})),
               "t.json: /lights/0/position: expected a vector [x, y, z] of finite numbers, got "
               "[5,5]");
 }
 
-TEST(LoadSceneText, MissingRadius) {
-    EXPECT_EQ(error_of(without("/objects/0/radius")), "t.json: /objects/0: missing key \"radius\"");
+// Shape parameters have schema defaults like every plugin's: a sphere's radius is 1.
+TEST(LoadSceneText, MissingRadiusIsTheDefault) {
+    const Scene s = load_scene_text(without("/objects/0/radius"), "t.json");
+    EXPECT_EQ(s.objects[0].shape.params.number("radius"), 1);
 }
 
 TEST(LoadSceneText, BadShapes) {
     EXPECT_EQ(error_of(with("/objects/0/radius", 0)),
               "t.json: /objects/0/radius: expected a number > 0, got 0");
     EXPECT_EQ(error_of(with("/objects/1/normal", {0, 0, 0})),
-              "t.json: /objects/1/normal: expected a non-zero vector");
+              "t.json: /objects/1/normal: expected a non-zero vector [x, y, z] of finite numbers, "
+              "got [0, 0, 0]");
     EXPECT_EQ(error_of(with("/objects/2/max", {1, -1, 3})),
               "t.json: /objects/2/max: expected max > min on every axis");
     EXPECT_EQ(error_of(with("/objects/0/type", "cone")),
-              "t.json: /objects/0/type: unknown object type \"cone\" (known: sphere, plane, box)");
+              "t.json: /objects/0/type: unknown object type \"cone\" (known: box, plane, sphere)");
     EXPECT_EQ(error_of(with("/objects/0/height", 2)),
-              "t.json: /objects/0/height: unknown key (expected one of: type, material, center, "
-              "radius)");
+              "t.json: /objects/0/height: unknown key (expected type, material, transform or a "
+              "parameter of sphere: center, radius)");
 }
 
 TEST(LoadSceneText, UnknownMaterialReference) {
@@ -242,7 +248,8 @@ TEST(LoadSceneText, UnknownMaterialReference) {
 
 TEST(LoadSceneText, BadMaterialColourAndName) {
     EXPECT_EQ(error_of(with("/materials/red/color", {-1, 0, 0})),
-              "t.json: /materials/red/color: expected a colour of numbers >= 0, got [-1,0,0]");
+              "t.json: /materials/red/color: expected an RGB colour [r, g, b] of finite numbers >= "
+              "0, got [-1, 0, 0]");
     const std::string msg = error_of(with("/materials/9lives", json::object()));
     EXPECT_TRUE(starts_with(msg, "t.json: /materials/9lives: invalid material name")) << msg;
 }

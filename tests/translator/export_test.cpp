@@ -184,7 +184,8 @@ TEST(ExportPovray, RefusesATermUsedTwice) {
 class GlowTerm final : public TermPlugin {
   public:
     const PluginInfo& info() const override {
-        static const PluginInfo i{PluginKind::Term, "glow", "test-only term", "", {}, Need::None};
+        static const PluginInfo i{
+            .kind = PluginKind::Term, .name = "glow", .summary = "test-only term"};
         return i;
     }
     std::unique_ptr<ShadingTerm> create(const ParamSet&) const override {
@@ -195,7 +196,7 @@ class GlowTerm final : public TermPlugin {
 TEST(ExportPovray, RefusesATermWithoutAPovrayImplementation) {
     Registry reg;
     register_builtin_plugins(reg);
-    reg.add_term(std::make_shared<GlowTerm>());
+    reg.add(std::make_shared<GlowTerm>());
     const Scene s = SceneBuilder(reg)
                         .material("lamp", Material::none().term("ambient").term("glow"))
                         .sphere({0, 0, -3}, 1, "lamp")

@@ -4,8 +4,6 @@
 include(GoogleTest)
 add_executable(specula_validation_tests
   ciede2000_test.cpp
-  color_test.cpp
-  image_io_test.cpp
   metrics_test.cpp
   povray_runner_test.cpp
   report_test.cpp

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/color.h"
 #include "materials/image.h"
-#include "validation/color.h"
 
 namespace specula {
 namespace {

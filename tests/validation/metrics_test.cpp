@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/image_io.h"
 #include "materials/error.h"
 #include "validation/ciede2000.h"
-#include "validation/image_io.h"
 #include "validation/report.h"
 
 namespace specula {

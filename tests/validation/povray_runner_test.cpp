@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/image_io.h"
 #include "temp_dir.h"
-#include "validation/image_io.h"
 
 namespace specula {
 namespace {

@@ -69,7 +69,7 @@ ReportMeta meta() {
     m.specula_version = "0.1.0";
     m.povray_version = "POV-Ray 3.7.0.10.unofficial";
     m.povray_command = "povray +Iscene.pov";
-    m.ocio_config = "validation/config.ocio";
+    m.ocio_config = "imaging/config.ocio";
     m.suite_dir = "validation/suite";
     m.created_utc = "2024-01-01T00:00:00Z";
     return m;

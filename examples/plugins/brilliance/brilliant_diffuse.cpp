@@ -20,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include "materials/plugin_api.h"
+#include "materials/plugin_helpers.h"
 #include "translator/pov_impl.h"
 
 namespace {
@@ -28,33 +29,35 @@ using namespace specula;
 
 class BrilliantDiffuse final : public ShadingTerm {
   public:
-    BrilliantDiffuse(float kd, float b) : m_kd(kd), m_b(b) {}
+    // Inputs, not constants: either may follow a pattern, read at each shaded point.
+    explicit BrilliantDiffuse(const ParamSet& p)
+        : m_kd(p.input("kd")), m_b(p.input("brilliance")) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? (m_kd * sp.opacity * std::pow(nl, m_b)) * sp.base * ls.Il
+        return nl > 0.0f ? (sp.in(m_kd)*sp.opacity * std::pow(nl, sp.in(m_b))) * sp.base * ls.Il
                          : glm::vec3(0.0f);
     }
 
   private:
-    float m_kd, m_b;
+    NumberInput m_kd, m_b;
 };
 
 class BrilliantDiffusePlugin final : public TermPlugin {
   public:
     const PluginInfo& info() const override {
         static const PluginInfo i{
-            PluginKind::Term,
-            "brilliant_diffuse",
-            "Diffuse with a brilliance exponent: kd * Il * C * max(N.L, 0)^brilliance",
-            "External example plugin; POV-Ray `diffuse kd brilliance b`.",
-            {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(), "diffuse coefficient"),
-             positive("brilliance", 1.0, "exponent on N.L; 1 is Lambert")},
-            Need::DirectLight};
+            .kind = PluginKind::Term,
+            .name = "brilliant_diffuse",
+            .summary = "Diffuse with a brilliance exponent: kd * Il * C * max(N.L, 0)^brilliance",
+            .doc = "External example plugin; POV-Ray `diffuse kd brilliance b`.",
+            .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
+                              "diffuse coefficient"),
+                       nonlinear(positive("brilliance", 1.0, "exponent on N.L; 1 is Lambert"))},
+            .needs = Need::DirectLight};
         return i;
     }
     std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<BrilliantDiffuse>(float(p.number("kd")),
-                                                  float(p.number("brilliance")));
+        return std::make_unique<BrilliantDiffuse>(p);
     }
 };
 
@@ -68,7 +71,7 @@ SPECULA_PLUGIN_LIBRARY()
 
 void specula_plugin_register(specula::Registry* registry) {
     using namespace specula;
-    registry->add_term(std::make_shared<BrilliantDiffusePlugin>());
+    registry->add(std::make_shared<BrilliantDiffusePlugin>());
     registry->add_target_impl(
         kPovrayTarget, PluginKind::Term, "brilliant_diffuse",
         std::make_shared<PovImpl>("brilliant_diffuse.pov",

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+// Image files: linear OpenEXR out, any OIIO format in, 8-bit PNG previews, and the half-float
+// rounding that makes native renders comparable with POV-Ray's +FE output.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "materials/image.h"
+
+namespace specula {
+
+/// Pixel type stored in an EXR file.
+enum class ExrPixel { Half, Float };
+
+/// Writes linear RGB OpenEXR (ZIP compression). The file is written to a temporary name in the
+/// same directory and renamed, so a failure never leaves a half-written file. A non-empty
+/// `colorspace` is stored as the string attribute "specula:colorspace" (informational only).
+/// The directory must exist. Unwritable path -> InputError("<path>: cannot write image: <why>").
+void write_exr(const std::string& path, const Image& img, ExrPixel pixel = ExrPixel::Float,
+               const std::string& colorspace = "");
+
+/// Reads any OIIO-readable file (first subimage, data window) as float RGB with values as
+/// stored: no colour conversion (8-bit files give code/255). Grey is expanded to RGB; alpha
+/// and extra channels are dropped.
+/// Missing or unreadable -> InputError("<path>: cannot read image: <why>").
+Image read_image(const std::string& path);
+
+/// The 8-bit encoding of write_png8 and of the 8-bit metric: clamp to [0,1], round(v*255);
+/// NaN gives 0.
+std::uint8_t quantize_8bit(float v);
+
+/// Writes an 8-bit RGB PNG from already display-encoded values using quantize_8bit; same
+/// atomic-write rule and errors as write_exr.
+void write_png8(const std::string& path, const Image& display_encoded);
+
+/// Rounds each value to IEEE half with round-to-nearest-even (Imath half(float)) and back to
+/// float. POV-Ray's +FE EXR is half, so native images are compared after this.
+Image round_to_half(const Image& img);
+
+}  // namespace specula

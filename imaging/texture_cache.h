@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: Apache-2.0
+// TextureCache: every image texture of one render, read once through OIIO and converted once
+// through OCIO to the working space, shared by all materials and threads, its memory reported.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "imaging/color.h"
+
+namespace specula {
+
+/// One image file as the renderer samples it: the first subimage's data window as float
+/// texels, row-major, row 0 at the top (as in the file and in Image), channels interleaved.
+///
+/// Level 0 only: no filter uses anything else yet, and building a pyramid unasked would cost a
+/// third more memory for every point-sampled texture. Mip pyramids and summed-area tables (a
+/// later issue) will be built from these texels and live beside them in this struct, so that
+/// the cache's read-and-convert-once rule covers them too and memory_bytes() keeps counting
+/// everything a texture holds.
+struct Texture {
+    std::string path;        // canonical absolute path of the file read
+    std::string colorspace;  // the colour space converted from; "raw" = not converted
+    int width = 0;
+    int height = 0;
+    int channels = 0;           // 3 (RGB) or 4 (RGBA); grey files are expanded to RGB
+    std::vector<float> texels;  // width * height * channels values
+
+    /// Alpha, when present, is straight (unassociated): RGB is the colour of the opaque
+    /// surface, as POV-Ray's image_map reads PNG alpha, and the colour conversion is applied
+    /// to it before any later filter premultiplies.
+    bool has_alpha() const { return channels == 4; }
+
+    /// The first value of texel (x, y); the next channels - 1 values follow it.
+    const float* texel(int x, int y) const {
+        return texels.data() + (std::size_t(y) * width + x) * channels;
+    }
+
+    /// Bytes of texel storage (what memory_bytes() sums; bookkeeping strings are not counted).
+    std::size_t bytes() const { return texels.size() * sizeof(float); }
+};
+
+/// The largest image the cache accepts, checked on the file header before any pixel is read,
+/// so that a corrupt or hostile header (100000 x 100000 asks for 160 GB as RGBA float) fails
+/// with a message instead of an allocation failure or an exhausted machine.
+struct TextureLimits {
+    int max_side = 65536;  // texels per side
+    // width * height: 16384^2, 4 GiB as RGBA float; room for any texture a scene needs.
+    std::uint64_t max_texels = std::uint64_t{1} << 28;
+};
+
+/// Thread-safe: every method may be called from several threads at once. One cache serves one
+/// render, so each (file, colour space) is read and converted once however many materials and
+/// tiles use it; concurrent first requests for the same key wait for a single read.
+class TextureCache {
+  public:
+    /// A cached texture, for reports ("what did this render load, and what did it cost").
+    struct Entry {
+        std::string path;
+        std::string colorspace;
+        int width = 0;
+        int height = 0;
+        std::size_t bytes = 0;
+    };
+
+    /// `colors` converts every texture to its role scene_linear (the working space).
+    explicit TextureCache(ColorManager colors, TextureLimits limits = {});
+
+    TextureCache(const TextureCache&) = delete;
+    TextureCache& operator=(const TextureCache&) = delete;
+
+    /// The texture of the file at `path` whose colour is encoded in `colorspace` (an OCIO
+    /// space, alias or role of the config), converted to scene_linear. "raw" or "data" means
+    /// the values are data (bump heights, masks) and are never converted. The key is the
+    /// canonical absolute path and the canonical colour space, so "sRGB" and "srgb_tx" share one
+    /// texture. Every call with the same key returns the same pointer; the file is read on the
+    /// first call only. Bad input throws InputError("<path>: ... expected ..."): a missing or
+    /// unreadable file, an unknown colour space, a zero-size image, a header over the limits,
+    /// NaN or infinite texels. A failed read is not cached: the next call tries again.
+    std::shared_ptr<const Texture> get(const std::string& path, const std::string& colorspace);
+
+    /// Bytes of texel storage held by all cached textures.
+    std::size_t memory_bytes() const;
+
+    /// Every cached texture, ordered by path then colour space.
+    std::vector<Entry> entries() const;
+
+    const TextureLimits& limits() const { return limits_; }
+
+  private:
+    using Key = std::pair<std::string, std::string>;  // (canonical path, canonical space)
+    using Ptr = std::shared_ptr<const Texture>;
+
+    ColorManager colors_;
+    TextureLimits limits_;
+    mutable std::mutex mutex_;
+    std::map<Key, Ptr> loaded_;
+    // Reads in progress, so that a second thread waits for the first instead of reading too;
+    // the lock is not held while reading, so different files load in parallel.
+    std::map<Key, std::shared_future<Ptr>> loading_;
+};
+
+}  // namespace specula

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/binding.h"
+
+#include "materials/error.h"
+#include "materials/format.h"
+
+namespace specula {
+
+BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
+                           const std::string& where) {
+    if (!is_input(target.type))
+        throw InputError(where + ": expected " + target.expectation() +
+                         "; only numbers and colours can follow a pattern");
+    const PatternPlugin* plugin = reg.find<PatternPlugin>(req.pattern);
+    if (!plugin)
+        throw InputError(where + "/pattern: unknown pattern '" + req.pattern +
+                         "' (known: " + reg.names(PluginKind::Pattern) + ")");
+    auto b = std::make_shared<PatternBinding>();
+    b->pattern = {req.pattern, validate_params(plugin->info().schema, req.params, where + "/")};
+    if (plugin->info().check)
+        if (const std::string why = plugin->info().check(b->pattern.params); !why.empty())
+            throw InputError(where + "/" + why);
+    try {
+        b->placement = Transform(req.placement);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(where + "/transform: " + e.what());
+    }
+    b->mapping = req.mapping;
+    b->yields = target.type;
+    const PatternTraits traits = plugin->traits();
+    b->style = traits.style;
+    const bool colour = target.type == ParamType::Color;
+    const std::string what = colour ? "colours" : "numbers";
+    if (traits.style == MapStyle::List) {
+        if (int(req.map.size()) != traits.list_entries)
+            throw InputError(where + "/map: pattern '" + req.pattern + "' takes a list of " +
+                             std::to_string(traits.list_entries) + " " + what + ", got " +
+                             std::to_string(req.map.size()) + " entries");
+    } else if (req.map.empty()) {
+        throw InputError(where + "/map: expected at least one [value, " +
+                         (colour ? std::string("colour") : std::string("number")) + "] entry");
+    }
+    for (std::size_t i = 0; i < req.map.size(); ++i) {
+        MapEntry e = req.map[i];
+        const std::string at = where + "/map/" + std::to_string(i);
+        if (traits.style == MapStyle::List) {
+            e.value = double(i);
+        } else {
+            if (!std::isfinite(e.value) || e.value < 0 || e.value > 1)
+                throw InputError(at + "/0: expected a map value in [0, 1], got " +
+                                 format_number(e.value));
+            if (i > 0 && e.value < b->map.back().value)
+                throw InputError(at + "/0: expected map values in non-decreasing order, got " +
+                                 format_number(e.value) + " after " +
+                                 format_number(b->map.back().value));
+        }
+        // The entry's output must be a valid value of the input it feeds.
+        const ParamValue out = colour ? ParamValue(e.out) : ParamValue(e.out.x);
+        ParamSpec spec = target;
+        spec.name = traits.style == MapStyle::List ? std::to_string(i) : "1";
+        validate_params(ParamSchema{spec}, {{spec.name, out}},
+                        (traits.style == MapStyle::List ? where + "/map/" : at + "/"));
+        b->map.push_back(e);
+    }
+    return b;
+}
+
+PatternRef& PatternRef::param(const std::string& name, ParamValue v) {
+    m_req.params[name] = std::move(v);
+    return *this;
+}
+PatternRef& PatternRef::translate(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Translate, v});
+    return *this;
+}
+PatternRef& PatternRef::rotate(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Rotate, v});
+    return *this;
+}
+PatternRef& PatternRef::scale(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Scale, v});
+    return *this;
+}
+PatternRef& PatternRef::uv_mapping() {
+    m_req.mapping = Mapping::UV;
+    return *this;
+}
+PatternRef& PatternRef::list(const std::vector<glm::dvec3>& outputs) {
+    m_req.map.clear();
+    for (const glm::dvec3& o : outputs)
+        m_req.map.push_back({0, o});
+    return *this;
+}
+PatternRef& PatternRef::list(const std::vector<double>& outputs) {
+    m_req.map.clear();
+    for (double o : outputs)
+        m_req.map.push_back({0, {o, 0, 0}});
+    return *this;
+}
+PatternRef& PatternRef::map(const std::vector<std::pair<double, glm::dvec3>>& entries) {
+    m_req.map.clear();
+    for (const auto& [v, o] : entries)
+        m_req.map.push_back({v, o});
+    return *this;
+}
+PatternRef& PatternRef::map(const std::vector<std::pair<double, double>>& entries) {
+    m_req.map.clear();
+    for (const auto& [v, o] : entries)
+        m_req.map.push_back({v, {o, 0, 0}});
+    return *this;
+}
+
+}  // namespace specula

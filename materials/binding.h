@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: Apache-2.0
+// Building a PatternBinding from what a scene file or the C++ builder says, with the same
+// checks and messages for both: the pattern and its parameters, the map against the input it
+// feeds, the placement.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "materials/pattern.h"
+#include "materials/registry.h"
+#include "materials/transform.h"
+
+namespace specula {
+
+/// A binding as written, before validation.
+struct BindingRequest {
+    std::string pattern;                       // pattern plugin name
+    std::map<std::string, ParamValue> params;  // the pattern's own parameters
+    std::vector<TransformStep> placement;      // the pattern's placement in object space
+    Mapping mapping = Mapping::Solid;
+    /// List patterns: one output per entry, in order (value ignored). Blend patterns: value
+    /// and output per entry, values non-decreasing. Numbers are in out.x.
+    std::vector<MapEntry> map;
+};
+
+/// Validates `req` for the input `target` (a number or colour parameter): InputError naming
+/// `where` ("scene.json: /materials/m/lambert/kd") and what was expected.
+BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
+                           const std::string& where);
+
+/// A fluent form of BindingRequest for C++ scenes:
+///   bind("checker").scale(0.5).list({{1, 1, 1}, {0, 0, 0}})
+class PatternRef {
+  public:
+    explicit PatternRef(std::string pattern) { m_req.pattern = std::move(pattern); }
+    PatternRef& param(const std::string& name, ParamValue v);
+    PatternRef& translate(const glm::dvec3& v);
+    PatternRef& rotate(const glm::dvec3& degrees);
+    PatternRef& scale(const glm::dvec3& v);
+    PatternRef& uv_mapping();
+    /// List entries (checker): colours, or numbers as {x, 0, 0}.
+    PatternRef& list(const std::vector<glm::dvec3>& outputs);
+    PatternRef& list(const std::vector<double>& outputs);
+    /// Blend entries (value, output).
+    PatternRef& map(const std::vector<std::pair<double, glm::dvec3>>& entries);
+    PatternRef& map(const std::vector<std::pair<double, double>>& entries);
+    const BindingRequest& request() const { return m_req; }
+
+  private:
+    BindingRequest m_req;
+};
+
+inline PatternRef bind(const std::string& pattern) {
+    return PatternRef(pattern);
+}
+
+}  // namespace specula

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `fog` (effect): constant fog, POV-Ray's fog_type 1.
+ *
+ * | parameter | type   | default         | range  | doc                                     |
+ * |-----------|--------|-----------------|--------|-----------------------------------------|
+ * | distance  | number | 10              | > 0    | D: transmittance exp(-d/D) over depth d |
+ * | color     | colour | [0.5, 0.5, 0.5] | >= 0   | fog colour                              |
+ * | filter    | number | 0               | [0, 1] | share of what is seen through it tinted |
+ * | transmit  | number | 0               | [0, 1] | floor of the transmittance              |
+ *
+ * With a = max(exp(-d/D), transmit), a ray bringing colour c back over depth d returns
+ * (1 - a) * fog + a * ((1 - filter) + filter * fog) * c, per channel (POVRAY.md 7). Rays that
+ * miss count as depth 2e10, so the fog covers the background. Depth cueing is this fog with
+ * the background colour. Applied to camera, reflected and refracted rays travelling outside
+ * objects; shadow rays are not fogged (POV-Ray's default). POV-Ray: `fog { fog_type 1
+ * distance D color rgbft <fog, filter, transmit> }`.
+ */
+#include <cmath>
+
+#include "materials/builtin.h"
+#include "materials/fog_common.h"
+
+namespace specula {
+namespace {
+
+class ConstantFog final : public Atmosphere {
+  public:
+    explicit ConstantFog(const ParamSet& p) : m_fog(p) {}
+    Effect effect(const glm::dvec3&, const glm::vec3&, float d) const override {
+        return m_fog.mix(std::exp(-double(d) / m_fog.distance));
+    }
+
+  private:
+    FogColour m_fog;
+};
+
+class FogPlugin final : public EffectPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Effect,
+            .name = "fog",
+            .summary = "Constant fog: transmittance exp(-d/D) with a transmit floor",
+            .doc = "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
+            .schema = ParamSchema(fog_params()),
+            .needs = Need::None};
+        return i;
+    }
+    std::unique_ptr<Atmosphere> create(const ParamSet& p) const override {
+        return std::make_unique<ConstantFog>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(fog, FogPlugin)
+}  // namespace specula

@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `area` (light): a rectangular distributed light with N1 x N2 samples and soft
+ * shadows.
+ *
+ * | parameter | type    | default   | range     | doc                                    |
+ * |-----------|---------|-----------|-----------|----------------------------------------|
+ * | position  | vector  | [0, 0, 0] |           | centre of the rectangle                |
+ * | axis1     | vector  | [1, 0, 0] | non-zero  | first side, full length                |
+ * | axis2     | vector  | [0, 0, 1] | non-zero  | second side, full length               |
+ * | samples1  | integer | 4         | [1, 64]   | samples along axis1                    |
+ * | samples2  | integer | 4         | [1, 64]   | samples along axis2                    |
+ * | jitter    | bool    | false     |           | move each sample randomly within its cell |
+ * | seed      | integer | 0         | >= 0      | jitter seed: the same seed, the same image |
+ * | color, shadows, fade_distance, fade_power, atten_a0..a2 | | | | as `point`     |
+ *
+ * Sample (u, v) sits at position + axis1 (u/(N1-1) - 1/2) + axis2 (v/(N2-1) - 1/2), ends
+ * included (an axis with one sample uses the centre). As in POV-Ray, only the shadow factor
+ * is sampled: direction, distance and attenuation come from the centre, and the samples are
+ * weighted by POV-Ray's recursive halving (materials/area_weights.h), so without jitter both
+ * renderers average exactly the same shadow rays. POV-Ray: `area_light axis1, axis2, N1, N2`
+ * (full subdivision, its default). POV-Ray's jitter comes from an unseeded per-thread
+ * sequence, so a jittered light agrees with it only statistically.
+ */
+#include <bit>
+#include <cstdint>
+
+#include <glm/geometric.hpp>
+
+#include "materials/area_weights.h"
+#include "materials/builtin.h"
+#include "materials/hash.h"
+#include "materials/positional_light.h"
+
+namespace specula {
+namespace {
+
+class AreaLight final : public Light {
+  public:
+    explicit AreaLight(const ParamSet& p)
+        : m_light(p),
+          m_a1(p.vec("axis1")),
+          m_a2(p.vec("axis2")),
+          m_n1(int(p.number("samples1"))),
+          m_n2(int(p.number("samples2"))),
+          m_jitter(p.flag("jitter")),
+          m_seed(std::uint32_t(p.number("seed"))),
+          m_w1(area_light_weights(m_n1)),
+          m_w2(area_light_weights(m_n2)) {}
+
+    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+        // Direction, distance and attenuation from the centre, as POV-Ray's.
+        if (!m_light.toward(P, out)) return false;
+        m_light.shine(out);
+        return true;
+    }
+    bool casts_shadows() const override { return m_light.shadows; }
+    int shadow_ray_count() const override { return m_n1 * m_n2; }
+
+    ShadowRay shadow_ray(const glm::vec3& P, const LightSample&, int k) const override {
+        const int iu = k % m_n1, iv = k / m_n1;
+        float u = float(iu), v = float(iv);
+        if (m_jitter) {
+            // Keyed on the point and the sample, so the pattern is fixed for a given seed.
+            std::uint32_t h = m_seed * 0x9e3779b9U + std::uint32_t(k);
+            for (float c : {P.x, P.y, P.z})
+                h = hash32(h ^ std::bit_cast<std::uint32_t>(c));
+            u += float(h & 0xFFFF) / 65536.0f - 0.5f;
+            v += float(hash32(h) & 0xFFFF) / 65536.0f - 0.5f;
+        }
+        const float su = m_n1 > 1 ? u / float(m_n1 - 1) - 0.5f : 0.0f;
+        const float sv = m_n2 > 1 ? v / float(m_n2 - 1) - 0.5f : 0.0f;
+        const glm::vec3 s = m_light.position + su * m_a1 + sv * m_a2;
+        const glm::vec3 d = s - P;
+        const float dist = glm::length(d);
+        return {d / dist, dist, float(m_w1[iu] * m_w2[iv])};
+    }
+
+  private:
+    PositionalLight m_light;
+    glm::vec3 m_a1, m_a2;
+    int m_n1, m_n2;
+    bool m_jitter;
+    std::uint32_t m_seed;
+    std::vector<double> m_w1, m_w2;
+};
+
+class AreaLightPlugin final : public LightPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Light,
+            .name = "area",
+            .summary = "Rectangular area light with N1 x N2 shadow samples (soft shadows)",
+            .doc = "POV-Ray `area_light axis1, axis2, N1, N2` with its recursive sample weights.",
+            .schema =
+                ParamSchema{
+                    point("position", {0, 0, 0}, "centre of the light, scene units"),
+                    vector("axis1", {1, 0, 0}, "first side of the rectangle, full length", true),
+                    vector("axis2", {0, 0, 1}, "second side of the rectangle, full length", true),
+                    integer("samples1", 4, 1, 64, "samples along axis1"),
+                    integer("samples2", 4, 1, 64, "samples along axis2"),
+                    flag("jitter", false, "jitter each sample within its cell (fixed by seed)"),
+                    integer("seed", 0, 0, 4294967295.0, "jitter seed")}
+                    .with(positional_light_params()),
+            .needs = Need::DirectLight | Need::ShadowRays,
+            .check = check_attenuation,
+            .needs_of = light_needs};
+        return i;
+    }
+    std::unique_ptr<Light> create(const ParamSet& p) const override {
+        return std::make_unique<AreaLight>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(area_light, AreaLightPlugin)
+}  // namespace specula

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `directional` (light): light from infinitely far away, the same direction everywhere.
+ *
+ * | parameter | type   | default    | range    | doc                                     |
+ * |-----------|--------|------------|----------|-----------------------------------------|
+ * | direction | vector | [0, -1, 0] | non-zero | direction the light travels             |
+ * | color     | colour | [1, 1, 1]  | >= 0     | Il, scene-linear                        |
+ * | shadows   | bool   | true       |          | false: no shadow test, no highlights    |
+ *
+ * POV-Ray: a `parallel` light. POV measures its shadow rays only back to the plane through
+ * the light's `center` (POVRAY.md 3), so the translator puts `center` beyond every finite
+ * object of the scene (translator/conventions.h: parallel_light_center).
+ */
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class DirectionalLight final : public Light {
+  public:
+    // Normalised in double: a tiny valid direction would underflow in float.
+    DirectionalLight(const glm::dvec3& dir, glm::vec3 color, bool shadows)
+        : m_L(-glm::normalize(dir)), m_color(color), m_shadows(shadows) {}
+    bool illuminate(const glm::vec3&, LightSample& out) const override {
+        out.L = m_L;
+        out.distance = std::numeric_limits<float>::infinity();
+        out.Il = m_color;
+        out.highlights = m_shadows;
+        return true;
+    }
+    bool casts_shadows() const override { return m_shadows; }
+
+  private:
+    glm::vec3 m_L, m_color;
+    bool m_shadows;
+};
+
+class DirectionalLightPlugin final : public LightPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Light,
+            .name = "directional",
+            .summary = "Directional (infinitely distant) light",
+            .doc = "POV-Ray `parallel` light with its center placed beyond the scene.",
+            .schema = {vector("direction", {0, -1, 0}, "direction the light travels", true),
+                       color("color", {1, 1, 1}, "light colour Il, scene-linear"),
+                       flag("shadows", true,
+                            "cast shadows (false also removes highlights, as POV-Ray)")},
+            .needs = Need::DirectLight | Need::ShadowRays,
+            .needs_of = light_needs};
+        return i;
+    }
+    std::unique_ptr<Light> create(const ParamSet& p) const override {
+        return std::make_unique<DirectionalLight>(p.vec("direction"), glm::vec3(p.vec("color")),
+                                                  p.flag("shadows"));
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(directional_light, DirectionalLightPlugin)
+}  // namespace specula

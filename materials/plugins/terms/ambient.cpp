@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `ambient` (term): constant ambient light.
+ *
+ *   I = ka * Ia * C
+ *
+ * | parameter | type   | default | range  | doc                                  |
+ * |-----------|--------|---------|--------|--------------------------------------|
+ * | ka        | number | 0.1     | >= 0   | ambient coefficient                  |
+ *
+ * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
+ * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
+ * (POVRAY.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula never emits.
+ * On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as in
+ * POV-Ray 3.7.
+ */
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class AmbientTerm final : public ShadingTerm {
+  public:
+    explicit AmbientTerm(const ParamSet& p) : m_ka(p.input("ka")) {}
+    glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
+        return sp.in(m_ka)*sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
+    }
+
+  private:
+    NumberInput m_ka;
+};
+
+class AmbientPlugin final : public TermPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Term,
+            .name = "ambient",
+            .summary = "Constant ambient light: ka * Ia * C",
+            .doc = "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
+            .schema = {number("ka", 0.1, 0.0, kInf, "ambient coefficient")},
+            .needs = Need::AmbientLight,
+            .needs_of = [](const ParamSet& p) {
+                return is_zero(p, "ka") ? Need::None : Need::AmbientLight;
+            }};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<AmbientTerm>(p);
+    }
+
+  private:
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+SPECULA_REGISTER(ambient, AmbientPlugin)
+}  // namespace specula

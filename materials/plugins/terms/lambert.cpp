@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `lambert` (term): ideal diffuse reflection.
+ *
+ *   I = kd * Il * C * max(N.L, 0)
+ *
+ * | parameter | type   | default | range | doc                 |
+ * |-----------|--------|---------|-------|---------------------|
+ * | kd        | number | 0.6     | >= 0  | diffuse coefficient |
+ *
+ * POV-Ray: `diffuse kd` with the default `brilliance 1`, which computes the same product
+ * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF. On a
+ * transparent surface the term is scaled by its opacity 1 - filter - transmit, as in POV-Ray.
+ */
+#include <glm/geometric.hpp>
+
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class LambertTerm final : public ShadingTerm {
+  public:
+    explicit LambertTerm(const ParamSet& p) : m_kd(p.input("kd")) {}
+    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
+        const float nl = glm::dot(sp.N, ls.L);
+        return nl > 0.0f ? (sp.in(m_kd)*sp.opacity * nl) * sp.base * ls.Il : glm::vec3(0.0f);
+    }
+
+  private:
+    NumberInput m_kd;
+};
+
+class LambertPlugin final : public TermPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Term,
+            .name = "lambert",
+            .summary = "Lambert diffuse: kd * Il * C * max(N.L, 0)",
+            .doc = "POV-Ray finish `diffuse kd` (brilliance 1).",
+            .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
+                              "diffuse coefficient")},
+            .needs = Need::DirectLight,
+            .needs_of = [](const ParamSet& p) {
+                return is_zero(p, "kd") ? Need::None : Need::DirectLight;
+            }};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<LambertTerm>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(lambert, LambertPlugin)
+}  // namespace specula

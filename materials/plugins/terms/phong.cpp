@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `phong` (term): Phong's specular highlight.
+ *
+ *   I = ks * Il * max(V.R, 0)^ns,   R = 2 (N.L) N - L
+ *
+ * | parameter | type   | default | range | doc                          |
+ * |-----------|--------|---------|-------|------------------------------|
+ * | ks        | number | 0.5     | >= 0  | specular coefficient         |
+ * | ns        | number | 40      | >= 0  | Phong exponent (shininess)   |
+ *
+ * The highlight is white light (not tinted by C) and vanishes when the light is behind the
+ * surface (N.L <= 1e-10) or the light is shadowless.
+ *
+ * POV-Ray: `phong ks phong_size ns`. POV reflects the view ray I = -V about N instead of L,
+ * but (I - 2(I.N)N).L = 2(N.L)(N.V) - V.L = V.R, so the two agree exactly. POV also zeroes
+ * the term when ns >= 60 and V.R <= 0.0008; there V.R^ns < 1e-186, so we do not copy that.
+ */
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class PhongTerm final : public ShadingTerm {
+  public:
+    explicit PhongTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
+    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
+        if (!ls.highlights) return glm::vec3(0.0f);
+        const glm::vec3 R = 2.0f * glm::dot(sp.N, ls.L) * sp.N - ls.L;
+        // Clamped to 1: rounding can push a unit dot just above it, and c^ns then explodes.
+        const float c = std::min(glm::dot(sp.V, R), 1.0f);
+        return c > 0.0f ? sp.in(m_ks)*std::pow(c, sp.in(m_ns)) * ls.Il : glm::vec3(0.0f);
+    }
+
+  private:
+    NumberInput m_ks, m_ns;
+};
+
+class PhongPlugin final : public TermPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const double inf = std::numeric_limits<double>::infinity();
+        static const PluginInfo i{
+            .kind = PluginKind::Term,
+            .name = "phong",
+            .summary = "Phong highlight: ks * Il * max(V.R, 0)^ns",
+            .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
+            .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
+                       nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)"))},
+            .needs = Need::DirectLight | Need::Highlights,
+            .needs_of = [](const ParamSet& p) {
+                return is_zero(p, "ks") ? Need::None : Need::DirectLight | Need::Highlights;
+            }};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<PhongTerm>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(phong, PhongPlugin)
+}  // namespace specula

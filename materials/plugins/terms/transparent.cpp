@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `transparent` (term): light through the surface, refracted by Snell's law.
+ *
+ * | parameter | type   | default | range  | doc                                          |
+ * |-----------|--------|---------|--------|----------------------------------------------|
+ * | filter    | number | 0       | [0, 1] | share of light let through tinted by C       |
+ * | transmit  | number | 0.9     | [0, 1] | share let through untinted; filter + transmit <= 1 |
+ *
+ * POV-Ray 3.7's semantics (POVRAY.md 2.2, 6): the surface's own ambient and diffuse light is
+ * scaled by its opacity 1 - filter - transmit; the light from behind is multiplied by
+ * C * filter + transmit. The ray refracts by Snell's law with the material's `ior` (Heckbert's
+ * form, the ray's nested interiors tracked); under total internal reflection it reflects,
+ * unfiltered. Shadow rays are not refracted: each surface they cross multiplies the light by
+ * C * filter + transmit, so a solid filters twice.
+ *
+ * POV-Ray: `pigment { rgb C filter f transmit t }` and `interior { ior n }`.
+ */
+#include "materials/builtin.h"
+
+namespace specula {
+namespace {
+
+class TransparentTerm final : public ShadingTerm {
+  public:
+    explicit TransparentTerm(const ParamSet& p)
+        : m_filter(p.input("filter")), m_transmit(p.input("transmit")) {}
+    void prepare(SurfacePoint& sp) const override {
+        const float f = sp.in(m_filter), t = sp.in(m_transmit);
+        sp.opacity = 1.0f - f - t;
+        sp.transmission = sp.base * f + glm::vec3(t);
+    }
+
+  private:
+    NumberInput m_filter, m_transmit;
+};
+
+// With a pattern on either, the check applies to the largest value its map can give.
+std::string check_transparent(const ParamSet& p) {
+    if (upper_bound(p, "filter") + upper_bound(p, "transmit") > 1.0)
+        return "transmit: expected filter + transmit <= 1";
+    return "";
+}
+
+class TransparentPlugin final : public TermPlugin {
+  public:
+    const PluginInfo& info() const override {
+        static const PluginInfo i{
+            .kind = PluginKind::Term,
+            .name = "transparent",
+            .summary = "Transparency with filter and transmit, refraction by Snell's law",
+            .doc = "POV-Ray pigment `filter f transmit t` and `interior { ior }`.",
+            .schema = {number("filter", 0, 0, 1, "share of light let through tinted by the colour"),
+                       number("transmit", 0.9, 0, 1, "share of light let through untinted")},
+            .needs = Need::RefractionRays,
+            .check = check_transparent,
+            .needs_of = [](const ParamSet& p) {
+                return is_zero(p, "filter") && is_zero(p, "transmit") ? Need::None
+                                                                      : Need::RefractionRays;
+            }};
+        return i;
+    }
+    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
+        return std::make_unique<TransparentTerm>(p);
+    }
+};
+
+}  // namespace
+SPECULA_REGISTER(transparent, TransparentPlugin)
+}  // namespace specula

@@ -1,0 +1,2 @@
+//! Pattern `checker`: its two entries follow (colours, pigments or textures).
+checker

@@ -1,0 +1,2 @@
+//! Pattern `gradient`: {{wave}} is the POV-Ray wave keyword (materials/wave.h).
+gradient {{direction}} frequency {{frequency}} phase {{phase}} {{wave}}

@@ -1,0 +1,8 @@
+//! The body of a plain texture: {{pigment}} is the whole pigment block, {{terms}} the finish
+//! lines of the material's terms. ambient and diffuse start at 0 because POV-Ray's defaults
+//! (0.1 and 0.6) are not part of Specula's model.
+{{pigment}}
+finish {
+  ambient 0
+  diffuse 0{{terms}}
+}

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: Apache-2.0
+// EXR/PNG round trips, channel handling, atomic writes, errors and half rounding.
+#include "imaging/image_io.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+#include "temp_dir.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test_util::TempDir;
+
+Image ramp(int w, int h) {
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            img.set(x, y, {0.1f * x - 0.2f, 0.37f * y + 0.001f, 3.0f + x * y * 0.0137f});
+    return img;
+}
+
+std::vector<std::string> entries(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir))
+        names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+template <class F>
+std::string input_error(F f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "no InputError";
+}
+
+TEST(ImageIo, FloatExrRoundTripIsExact) {
+    TempDir tmp("exr-float");
+    const Image img = ramp(5, 3);
+    write_exr(tmp.file("a.exr"), img);
+    const Image back = read_image(tmp.file("a.exr"));
+    EXPECT_EQ(back.width, 5);
+    EXPECT_EQ(back.height, 3);
+    EXPECT_EQ(back.rgb, img.rgb);
+    EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"a.exr"});  // no temp left
+}
+
+TEST(ImageIo, HalfExrStoresRoundedValues) {
+    TempDir tmp("exr-half");
+    const Image img = ramp(4, 4);
+    write_exr(tmp.file("h.exr"), img, ExrPixel::Half, "lin_rec709");
+    const Image back = read_image(tmp.file("h.exr"));
+    EXPECT_EQ(back.rgb, round_to_half(img).rgb);
+    EXPECT_NE(back.rgb, img.rgb);
+
+    auto in = OIIO::ImageInput::open(tmp.file("h.exr"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
+    EXPECT_EQ(in->spec().get_string_attribute("specula:colorspace"), "lin_rec709");
+    EXPECT_EQ(in->spec().get_string_attribute("compression"), "zip");
+}
+
+TEST(ImageIo, UnwritablePathIsInputErrorAndLeavesNothing) {
+    TempDir tmp("exr-bad");
+    const std::string missing_dir = tmp.file("no/such/dir/x.exr");
+    std::string msg = input_error([&] { write_exr(missing_dir, ramp(2, 2)); });
+    EXPECT_NE(msg.find(missing_dir + ": cannot write image"), std::string::npos) << msg;
+
+    fs::create_directory(tmp.path() / "adir");
+    msg = input_error([&] { write_exr(tmp.file("adir"), ramp(2, 2)); });
+    EXPECT_NE(msg.find("cannot write image"), std::string::npos) << msg;
+    msg = input_error([&] { write_png8(tmp.file("adir"), ramp(2, 2)); });
+    EXPECT_NE(msg.find("cannot write image"), std::string::npos) << msg;
+    EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"adir"});
+    EXPECT_TRUE(fs::is_empty(tmp.path() / "adir"));
+
+    msg = input_error([&] { write_exr(tmp.file("empty.exr"), Image()); });
+    EXPECT_NE(msg.find("non-empty"), std::string::npos) << msg;
+}
+
+TEST(ImageIo, ReadErrorsNameTheFile) {
+    TempDir tmp("read-bad");
+    const std::string missing = tmp.file("missing.exr");
+    std::string msg = input_error([&] { read_image(missing); });
+    EXPECT_NE(msg.find(missing + ": cannot read image"), std::string::npos) << msg;
+
+    const std::string junk = tmp.file("junk.exr");
+    std::ofstream(junk) << "this is not an image";
+    msg = input_error([&] { read_image(junk); });
+    EXPECT_NE(msg.find(junk + ": cannot read image"), std::string::npos) << msg;
+}
+
+TEST(ImageIo, GreyIsExpandedAndAlphaDropped) {
+    TempDir tmp("channels");
+    const std::string grey = tmp.file("grey.exr"), rgba = tmp.file("rgba.exr");
+    {
+        const float g[] = {0.25f, 0.5f};
+        auto out = OIIO::ImageOutput::create(grey);
+        ASSERT_TRUE(out->open(grey, OIIO::ImageSpec(2, 1, 1, OIIO::TypeDesc::FLOAT)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, g));
+        ASSERT_TRUE(out->close());
+    }
+    {
+        const float p[] = {0.1f, 0.2f, 0.3f, 0.9f};
+        auto out = OIIO::ImageOutput::create(rgba);
+        ASSERT_TRUE(out->open(rgba, OIIO::ImageSpec(1, 1, 4, OIIO::TypeDesc::FLOAT)));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, p));
+        ASSERT_TRUE(out->close());
+    }
+    EXPECT_EQ(read_image(grey).rgb, (std::vector<float>{0.25f, 0.25f, 0.25f, 0.5f, 0.5f, 0.5f}));
+    EXPECT_EQ(read_image(rgba).rgb, (std::vector<float>{0.1f, 0.2f, 0.3f}));
+}
+
+TEST(ImageIo, Quantize8BitClampsAndRounds) {
+    EXPECT_EQ(quantize_8bit(0.0f), 0);
+    EXPECT_EQ(quantize_8bit(-0.3f), 0);
+    EXPECT_EQ(quantize_8bit(std::numeric_limits<float>::quiet_NaN()), 0);
+    EXPECT_EQ(quantize_8bit(1.0f), 255);
+    EXPECT_EQ(quantize_8bit(7.0f), 255);
+    EXPECT_EQ(quantize_8bit(0.5f), 128);  // 127.5 rounds up
+    EXPECT_EQ(quantize_8bit(0.2f), 51);
+    for (int c = 0; c < 256; ++c)
+        EXPECT_EQ(quantize_8bit(c / 255.0f), c);
+}
+
+TEST(ImageIo, Png8StoresQuantizedCodes) {
+    TempDir tmp("png");
+    Image img(4, 1);
+    img.set(0, 0, {0.0f, 0.5f, 1.0f});
+    img.set(1, 0, {-1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN()});
+    img.set(2, 0, {10 / 255.0f, 200 / 255.0f, 254.4f / 255.0f});
+    img.set(3, 0, {0.2f, 0.2f, 0.2f});
+    write_png8(tmp.file("p.png"), img);
+    const Image back = read_image(tmp.file("p.png"));  // code / 255, no colour conversion
+    std::vector<int> codes;
+    for (float v : back.rgb)
+        codes.push_back(int(std::lround(v * 255)));
+    EXPECT_EQ(codes, (std::vector<int>{0, 128, 255, 0, 255, 0, 10, 200, 254, 51, 51, 51}));
+    auto in = OIIO::ImageInput::open(tmp.file("p.png"));
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT8);
+    EXPECT_EQ(in->spec().nchannels, 3);
+}
+
+TEST(ImageIo, RoundToHalfIsNearestEven) {
+    Image img(5, 1);
+    const float halfway_down = 1.0f + std::ldexp(1.0f, -11);    // between 1 and 1+2^-10
+    const float halfway_up = 1.0f + 3 * std::ldexp(1.0f, -11);  // between 1+2^-10, 1+2^-9
+    img.rgb = {halfway_down, halfway_up, 0.18f, 0.25f, 3.0f, -0.5f, 70000.0f, 1e-9f,
+               0.0f,         0.1f,       0.2f,  0.3f,  0.4f, 0.6f,  0.7f};
+    const Image h = round_to_half(img);
+    EXPECT_EQ(h.rgb[0], 1.0f);
+    EXPECT_EQ(h.rgb[1], 1.0f + std::ldexp(1.0f, -9));
+    EXPECT_FLOAT_EQ(h.rgb[2], 0.180053711f);  // POVRAY.md: 0.18 is stored as 0.18005
+    EXPECT_EQ(h.rgb[3], 0.25f);
+    EXPECT_EQ(h.rgb[4], 3.0f);
+    EXPECT_EQ(h.rgb[5], -0.5f);
+    EXPECT_TRUE(std::isinf(h.rgb[6]));  // beyond the half range
+    EXPECT_EQ(h.rgb[7], 0.0f);          // below the smallest subnormal half
+    for (std::size_t i = 9; i < h.rgb.size(); ++i)
+        EXPECT_NEAR(h.rgb[i], img.rgb[i], 5e-4f);
+}
+
+}  // namespace
+}  // namespace specula

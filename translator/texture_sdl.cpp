@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "translator/texture_sdl.h"
+
+#include <map>
+#include <set>
+
+#include "materials/error.h"
+#include "materials/pattern.h"
+#include "translator/conventions.h"
+#include "translator/sdl.h"
+
+namespace specula {
+namespace {
+
+// A term's template text goes to the finish, except lines after "//@ pigment", which belong
+// to every colour of the pigment (transparent's filter and transmit).
+void split_sections(const std::string& text, std::string& finish, std::string& pigment) {
+    std::string* into = &finish;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        const std::string line = text.substr(pos, end - pos);
+        if (line.rfind("//@ ", 0) == 0) {
+            const std::string section = line.substr(4);
+            if (section == "pigment")
+                into = &pigment;
+            else if (section == "finish")
+                into = &finish;
+            else
+                throw std::logic_error("unknown template section '" + section + "'");
+        } else if (!line.empty()) {
+            // Finish lines are re-indented for wherever the texture ends up nested.
+            const std::size_t first = line.find_first_not_of(' ');
+            if (into == &finish)
+                finish += "\n  " + line.substr(first == std::string::npos ? 0 : first);
+            else
+                pigment += line;
+        }
+        pos = end + 1;
+    }
+}
+
+std::string where_of(const PovContext& ctx, const MaterialDesc& m) {
+    return ctx.scene.source + ": material '" + m.name + "'";
+}
+
+// Every term's finish and pigment text, with the checks that one finish can hold them.
+void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
+               std::string& finish, std::string& pigment) {
+    std::set<std::string> seen;
+    std::map<std::string, std::string> keyword_owner;  // SDL keyword -> term that set it
+    for (const PluginUse& t : m.terms) {
+        const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
+        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
+        if (!impl)
+            throw InputError(where_of(ctx, m) + ": term '" + t.type +
+                             "' has no POV-Ray equivalent, so this scene cannot be exported");
+        // One finish holds each keyword once, so a repeated term cannot be expressed.
+        if (!seen.insert(t.type).second)
+            throw InputError(where_of(ctx, m) + ": term '" + t.type +
+                             "' appears twice; a POV-Ray finish can express it only once");
+        PovContext term_ctx = ctx;
+        term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
+        const std::string text = impl->emit(plugin->info(), t.params, term_ctx);
+        // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
+        // one (lambert's and an external term's `diffuse`) would silently lose one.
+        for (const std::string& kw : sdl_keywords(text)) {
+            auto [it, fresh] = keyword_owner.emplace(kw, t.type);
+            if (!fresh)
+                throw InputError(where_of(ctx, m) + ": terms '" + it->second + "' and '" + t.type +
+                                 "' both set the POV-Ray keyword '" + kw +
+                                 "'; POV-Ray cannot express both");
+        }
+        split_sections(text, finish, pigment);
+    }
+}
+
+// POV-Ray evaluates an entry of a patterned texture at the point its enclosing pattern saw
+// (already through that pattern's placement), so an entry's own pattern first undoes the
+// enclosing placement to stand, like Specula's, directly in object space.
+std::string undo(const PatternBinding* outer) {
+    if (!outer || outer->placement.steps().empty()) return "";
+    return " transform {" + pov_transform(outer->placement.steps()) + " inverse }";
+}
+
+std::string colour(const glm::dvec3& c, const std::string& suffix) {
+    return "rgb " + sdl_vector(c) + suffix;
+}
+
+std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
+                        const PovContext& ctx, const PatternBinding* outer) {
+    const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
+    if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
+    const PatternBinding& b = **bp;
+    std::string body = pattern_sdl(b, reg, ctx);
+    if (b.style == MapStyle::List) {
+        for (std::size_t i = 0; i < b.map.size(); ++i)
+            body += (i ? ", " : " ") + colour(b.map[i].out, suffix);
+    } else {
+        body += " color_map {";
+        for (const MapEntry& e : b.map)
+            body += " [" + sdl_number(e.value) + " " + colour(e.out, suffix) + "]";
+        body += " }";
+    }
+    // A uv-mapped pigment reads (u, v, 0) whatever encloses it, so it undoes nothing.
+    if (b.mapping == Mapping::UV)
+        return "pigment { uv_mapping " + body + pov_transform(b.placement.steps()) + " }";
+    return "pigment { " + body + pov_transform(b.placement.steps()) + undo(outer) + " }";
+}
+
+std::string indent(const std::string& text, const std::string& by) {
+    std::string out = by;
+    for (char c : text) {
+        out += c;
+        if (c == '\n') out += by;
+    }
+    return out;
+}
+
+// The inside of a texture block (a TEXTURE_BODY in POV-Ray's grammar: what a texture_map
+// entry holds without the `texture` keyword), unindented.
+std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
+                         const PatternBinding* outer) {
+    // The first term input bound to a pattern becomes the outermost texture pattern.
+    for (std::size_t ti = 0; ti < m.terms.size(); ++ti) {
+        const PluginUse& t = m.terms[ti];
+        for (const auto& [name, v] : t.params.values()) {
+            const PatternBinding* b = t.params.binding(name);
+            if (!b) continue;
+            const std::string at = where_of(ctx, m) + ": " + t.type + "/" + name;
+            const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
+            const ParamSpec* spec = plugin ? plugin->info().schema.find(name) : nullptr;
+            if (b->mapping == Mapping::UV)
+                throw InputError(at +
+                                 ": a uv-mapped pattern on a term input has no POV-Ray form "
+                                 "here yet (the material's colour can be uv-mapped)");
+            if (b->style == MapStyle::Blend && spec && !spec->blends_linearly)
+                throw InputError(at + ": POV-Ray blends lit textures, which equals a blend of '" +
+                                 name +
+                                 "' only for inputs the lit colour is linear in; use a list "
+                                 "pattern (checker) for this one");
+            std::string body = pattern_sdl(*b, reg, ctx);
+            if (b->style == MapStyle::Blend) body += "\ntexture_map {";
+            for (const MapEntry& e : b->map) {
+                MaterialDesc one = m;
+                const ParamValue value =
+                    b->yields == ParamType::Color ? ParamValue(e.out) : ParamValue(e.out.x);
+                one.terms[ti].params.set_unchecked(name, value);
+                const std::string inner = texture_body(one, reg, ctx, b);
+                if (b->style == MapStyle::List)
+                    body += "\ntexture {\n" + indent(inner, "  ") + "\n}";
+                else
+                    body += "\n  [" + sdl_number(e.value) + "\n" + indent(inner, "    ") + "\n  ]";
+            }
+            if (b->style == MapStyle::Blend) body += "\n}";
+            const std::string place = pov_transform(b->placement.steps()) + undo(outer);
+            return body + (place.empty() ? "" : "\n" + place.substr(1));
+        }
+    }
+    std::string finish, pigment;
+    term_text(m, reg, ctx, finish, pigment);
+    return render_template(
+        builtin_template("texture.pov"),
+        {{"pigment", pigment_sdl(m, pigment, reg, ctx, outer)}, {"terms", finish}}, "texture.pov");
+}
+
+}  // namespace
+
+std::string pattern_sdl(const PatternBinding& b, const Registry& reg, const PovContext& ctx) {
+    const PluginInfo* info = reg.find_info(PluginKind::Pattern, b.pattern.type);
+    const PovImpl* impl = info ? find_pov_impl(reg, PluginKind::Pattern, b.pattern.type) : nullptr;
+    if (!impl)
+        throw InputError(ctx.where + ": pattern '" + b.pattern.type +
+                         "' has no POV-Ray equivalent, so this scene cannot be exported");
+    return impl->emit(*info, b.pattern.params, ctx);
+}
+
+std::string texture_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx) {
+    return "texture {\n" + indent(texture_body(m, reg, ctx, nullptr), "  ") + "\n}";
+}
+
+}  // namespace specula
