@@ -13,8 +13,8 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
                          "; only numbers and colours can follow a pattern");
     const PatternPlugin* plugin = reg.find<PatternPlugin>(req.pattern);
     if (!plugin)
-        throw InputError(where + "/pattern: unknown pattern '" + req.pattern +
-                         "' (known: " + reg.names(PluginKind::Pattern) + ")");
+        throw InputError(where + "/pattern: unknown pattern \"" + req.pattern +
+                         "\" (known: " + reg.names(PluginKind::Pattern) + ")");
     auto b = std::make_shared<PatternBinding>();
     b->pattern = {req.pattern, validate_params(plugin->info().schema, req.params, where + "/")};
     if (plugin->info().check)
@@ -27,13 +27,13 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
     }
     b->mapping = req.mapping;
     b->yields = target.type;
-    const PatternTraits traits = plugin->traits();
+    const PatternTraits traits = plugin->info().pattern;
     b->style = traits.style;
     const bool colour = target.type == ParamType::Color;
     const std::string what = colour ? "colours" : "numbers";
     if (traits.style == MapStyle::List) {
         if (int(req.map.size()) != traits.list_entries)
-            throw InputError(where + "/map: pattern '" + req.pattern + "' takes a list of " +
+            throw InputError(where + "/map: pattern \"" + req.pattern + "\" takes a list of " +
                              std::to_string(traits.list_entries) + " " + what + ", got " +
                              std::to_string(req.map.size()) + " entries");
     } else if (req.map.empty()) {
@@ -85,25 +85,25 @@ PatternRef& PatternRef::uv_mapping() {
     m_req.mapping = Mapping::UV;
     return *this;
 }
-PatternRef& PatternRef::list(const std::vector<glm::dvec3>& outputs) {
+PatternRef& PatternRef::colors(const std::vector<glm::dvec3>& outputs) {
     m_req.map.clear();
     for (const glm::dvec3& o : outputs)
         m_req.map.push_back({0, o});
     return *this;
 }
-PatternRef& PatternRef::list(const std::vector<double>& outputs) {
+PatternRef& PatternRef::values(const std::vector<double>& outputs) {
     m_req.map.clear();
     for (double o : outputs)
         m_req.map.push_back({0, {o, 0, 0}});
     return *this;
 }
-PatternRef& PatternRef::map(const std::vector<std::pair<double, glm::dvec3>>& entries) {
+PatternRef& PatternRef::color_map(const std::vector<std::pair<double, glm::dvec3>>& entries) {
     m_req.map.clear();
     for (const auto& [v, o] : entries)
         m_req.map.push_back({v, o});
     return *this;
 }
-PatternRef& PatternRef::map(const std::vector<std::pair<double, double>>& entries) {
+PatternRef& PatternRef::value_map(const std::vector<std::pair<double, double>>& entries) {
     m_req.map.clear();
     for (const auto& [v, o] : entries)
         m_req.map.push_back({v, {o, 0, 0}});

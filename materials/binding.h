@@ -31,7 +31,7 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
                            const std::string& where);
 
 /// A fluent form of BindingRequest for C++ scenes:
-///   bind("checker").scale(0.5).list({{1, 1, 1}, {0, 0, 0}})
+///   bind("checker").scale({0.5, 0.5, 0.5}).colors({{1, 1, 1}, {0, 0, 0}})
 class PatternRef {
   public:
     explicit PatternRef(std::string pattern) { m_req.pattern = std::move(pattern); }
@@ -40,12 +40,12 @@ class PatternRef {
     PatternRef& rotate(const glm::dvec3& degrees);
     PatternRef& scale(const glm::dvec3& v);
     PatternRef& uv_mapping();
-    /// List entries (checker): colours, or numbers as {x, 0, 0}.
-    PatternRef& list(const std::vector<glm::dvec3>& outputs);
-    PatternRef& list(const std::vector<double>& outputs);
-    /// Blend entries (value, output).
-    PatternRef& map(const std::vector<std::pair<double, glm::dvec3>>& entries);
-    PatternRef& map(const std::vector<std::pair<double, double>>& entries);
+    /// List entries (checker), for a colour input or a number input.
+    PatternRef& colors(const std::vector<glm::dvec3>& outputs);
+    PatternRef& values(const std::vector<double>& outputs);
+    /// Blend entries (value, output), for a colour input or a number input.
+    PatternRef& color_map(const std::vector<std::pair<double, glm::dvec3>>& entries);
+    PatternRef& value_map(const std::vector<std::pair<double, double>>& entries);
     const BindingRequest& request() const { return m_req; }
 
   private:

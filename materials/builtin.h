@@ -8,8 +8,10 @@
 #include "materials/plugin_helpers.h"
 #include "materials/registry.h"
 
-/// Registers plugin class `Class` (of any kind) under the CMake stem `stem`.
-#define SPECULA_REGISTER(stem, Class)                      \
-    void specula_register_##stem(::specula::Registry& r) { \
-        r.add(std::make_shared<Class>());                  \
+/// Registers the plugin of kind `Base` (TermPlugin, LightPlugin, ShapePlugin...) declared by
+/// `info` (a function returning its PluginInfo) and implemented natively by `Impl`, under the
+/// CMake stem `stem`.
+#define SPECULA_PLUGIN(stem, Base, Impl, info)                                         \
+    void specula_register_##stem(::specula::Registry& r) {                             \
+        r.add(std::make_shared<::specula::NativePlugin<::specula::Base, Impl>>(info)); \
     }

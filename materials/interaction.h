@@ -31,6 +31,9 @@ struct SurfaceInteraction {
     /// Surface parameters and their derivatives in render space (plan.uv, plan.tangents).
     glm::vec2 uv{0.0f};
     glm::vec3 dpdu{0.0f}, dpdv{0.0f};
+    /// The pixel's footprint: how the hit point moves per pixel step in x and y, from the
+    /// ray differentials carried through every reflection and refraction (plan.derivatives).
+    glm::vec3 dpdx{0.0f}, dpdy{0.0f};
     int object = -1;       // index into Scene::objects
     unsigned prim = 0;     // primitive within the object (a box's triangle, a mesh's face)
     glm::vec2 bary{0.0f};  // Embree's barycentrics of `prim`, for meshes

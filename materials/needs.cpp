@@ -13,7 +13,8 @@ std::string describe(Need n) {
                                                          {Need::ReflectionRays, "reflection_rays"},
                                                          {Need::RefractionRays, "refraction_rays"},
                                                          {Need::ObjectPoint, "object_point"},
-                                                         {Need::Patterns, "patterns"}};
+                                                         {Need::Patterns, "patterns"},
+                                                         {Need::Derivatives, "derivatives"}};
     std::string s;
     for (const auto& [bit, name] : names)
         if (has(n, bit)) s += (s.empty() ? "" : "|") + std::string(name);

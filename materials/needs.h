@@ -20,6 +20,7 @@ enum class Need : std::uint32_t {
     RefractionRays = 1u << 7,  // transmitted rays, transparent shadows
     ObjectPoint = 1u << 8,     // the hit point in object space (solid patterns)
     Patterns = 1u << 9,        // inputs bound to patterns, evaluated per hit
+    Derivatives = 1u << 10,    // ray differentials: each hit's footprint dP/dx, dP/dy
 };
 
 constexpr Need operator|(Need a, Need b) {

@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "materials/needs.h"
 #include "materials/params.h"
@@ -16,6 +17,13 @@
 namespace specula {
 
 enum class PluginKind { Term, Light, Effect, Shape, Pattern };
+
+/// How a pattern's values become a map's input: its style (list or blend) and, for lists,
+/// the number of entries it expects (2 for checker).
+struct PatternTraits {
+    MapStyle style = MapStyle::Blend;
+    int list_entries = 0;
+};
 inline constexpr PluginKind kAllPluginKinds[] = {PluginKind::Term, PluginKind::Light,
                                                  PluginKind::Effect, PluginKind::Shape,
                                                  PluginKind::Pattern};
@@ -40,6 +48,9 @@ struct PluginInfo {
     /// shadowless light casts no shadow rays). nullptr: always `needs`.
     Need (*needs_of)(const ParamSet&) = nullptr;
 
+    /// Patterns only: how their values meet a map (a list of entries or a blend).
+    PatternTraits pattern{};
+
     Need instance_needs(const ParamSet& p) const { return needs_of ? needs_of(p) : needs; }
 };
 
@@ -57,6 +68,7 @@ class PluginFor : public Plugin {
   public:
     static constexpr PluginKind kKind = K;
     using Product = Native;
+    using Arguments = std::tuple<Args...>;
     virtual std::unique_ptr<Native> create(const ParamSet& params, Args... args) const = 0;
 };
 
@@ -67,17 +79,26 @@ using LightPlugin = PluginFor<PluginKind::Light, Light>;
 using EffectPlugin = PluginFor<PluginKind::Effect, Atmosphere>;
 /// A shape, placed by its object's transformation composed into render space.
 using ShapePlugin = PluginFor<PluginKind::Shape, Shape, const Transform&, const RenderFrame&>;
-/// How a pattern's values become a map's input: its style (list or blend) and, for lists,
-/// the number of entries it expects (2 for checker).
-struct PatternTraits {
-    MapStyle style = MapStyle::Blend;
-    int list_entries = 0;
-};
+/// A pattern for bindings; PluginInfo::pattern says how its values meet a map.
+using PatternPlugin = PluginFor<PluginKind::Pattern, Pattern>;
 
-/// A pattern for bindings, with the traits its maps follow.
-class PatternPlugin : public PluginFor<PluginKind::Pattern, Pattern> {
+/// The plugin of kind `Base` whose native implementation is `Impl`, constructed from the
+/// parameters (and the kind's extra arguments): what every built-in plugin is, so that a
+/// plugin file holds its declaration and its native code and nothing else.
+template <class Base, class Impl, class = typename Base::Arguments>
+class NativePlugin;
+
+template <class Base, class Impl, class... Args>
+class NativePlugin<Base, Impl, std::tuple<Args...>> final : public Base {
   public:
-    virtual PatternTraits traits() const { return {}; }
+    explicit NativePlugin(const PluginInfo& (*info)()) : m_info(info) {}
+    const PluginInfo& info() const override { return m_info(); }
+    std::unique_ptr<typename Base::Product> create(const ParamSet& p, Args... args) const override {
+        return std::make_unique<Impl>(p, args...);
+    }
+
+  private:
+    const PluginInfo& (*m_info)();
 };
 
 /// Base of every per-target implementation (e.g. the translator's POV-Ray emitter). The

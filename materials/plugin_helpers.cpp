@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "materials/pattern.h"
+#include "materials/plugin.h"
 
 namespace specula {
 
@@ -32,6 +33,13 @@ double upper_bound(const ParamSet& p, const std::string& name) {
 ParamSpec nonlinear(ParamSpec s) {
     s.blends_linearly = false;
     return s;
+}
+
+PluginInfo light_info(PluginInfo i) {
+    i.kind = PluginKind::Light;
+    i.needs = Need::DirectLight | Need::ShadowRays;
+    i.needs_of = light_needs;
+    return i;
 }
 
 Need light_needs(const ParamSet& p) {

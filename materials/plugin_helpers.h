@@ -24,4 +24,9 @@ ParamSpec nonlinear(ParamSpec s);
 /// A light's needs: the light loop, and shadow rays unless its "shadows" flag is off.
 Need light_needs(const ParamSet& p);
 
+struct PluginInfo;
+/// `i` completed as a light's declaration: its kind and its needs (light_needs), so a light
+/// states only its name, docs, schema and check.
+PluginInfo light_info(PluginInfo i);
+
 }  // namespace specula

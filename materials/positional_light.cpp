@@ -12,6 +12,11 @@ std::vector<ParamSpec> positional_light_params() {
     return p;
 }
 
+std::vector<ParamSpec> aimed_light_params() {
+    return {point("position", {0, 0, 0}, "light position, scene units"),
+            point("point_at", {0, 0, -1}, "the point the spot axis aims at")};
+}
+
 std::string check_aimed_light(const ParamSet& p) {
     if (p.vec("point_at") == p.vec("position"))
         return "point_at: expected a point different from position (it sets the axis)";

@@ -17,6 +17,9 @@ namespace specula {
 /// color, shadows and the attenuation parameters, to follow a light's own.
 std::vector<ParamSpec> positional_light_params();
 
+/// position and point_at, the start of every light aimed at a point (spotlights).
+std::vector<ParamSpec> aimed_light_params();
+
 /// The check of a light aimed by `point_at` (spotlights): an axis must exist, and the
 /// attenuation must be valid. "" when fine, as PluginInfo::check.
 std::string check_aimed_light(const ParamSet& p);
@@ -46,6 +49,33 @@ struct PositionalLight {
     void shine(LightSample& out, float k = 1.0f) const {
         out.Il = color * (k * attenuation.factor(out.distance));
     }
+};
+
+/// A positional light aimed at `point_at` whose intensity follows the cosine between its axis
+/// and the direction from the light to the point (the spotlights). `Falloff`, built from the
+/// parameters, maps that cosine to a factor; where it is 0 the point gets no light and so
+/// needs no shadow ray (POV-Ray skips it the same way).
+template <class Falloff>
+class AimedLight final : public Light {
+  public:
+    explicit AimedLight(const ParamSet& p)
+        : m_light(p),
+          m_axis(glm::normalize(p.vec("point_at") - p.vec("position"))),  // in double
+          m_falloff(p) {}
+
+    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+        if (!m_light.toward(P, out)) return false;
+        const float k = m_falloff(-glm::dot(out.L, m_axis));
+        if (!(k > 0.0f)) return false;
+        m_light.shine(out, k);
+        return true;
+    }
+    bool casts_shadows() const override { return m_light.shadows; }
+
+  private:
+    PositionalLight m_light;
+    glm::vec3 m_axis;
+    Falloff m_falloff;
 };
 
 }  // namespace specula

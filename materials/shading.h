@@ -26,8 +26,8 @@ struct SurfacePoint : SurfaceInteraction {
     /// What the surface lets through from behind: C * filter + transmit per channel.
     glm::vec3 transmission{0.0f};
 
-    float in(NumberInput i) const { return inputs[i.slot]; }
-    glm::vec3 in(ColorInput i) const {
+    float input(NumberInput i) const { return inputs[i.slot]; }
+    glm::vec3 input(ColorInput i) const {
         return {inputs[i.slot], inputs[i.slot + 1], inputs[i.slot + 2]};
     }
 };

@@ -67,6 +67,11 @@ class Shape {
     /// double from the ray, on the surface to double precision: patterns have faces (a
     /// checker's cell walls, POV-Ray's 1e-10 nudges) that the float hit point would straddle.
     virtual void decode(const RayHit& h, SurfaceInteraction& si, const Fill& fill) const = 0;
+    /// How the unit outward normal si.Ng changes when the hit point moves by dP along the
+    /// surface, for ray differentials through curved mirrors and lenses. 0 for flat faces.
+    virtual glm::vec3 normal_derivative(const SurfaceInteraction& si, const glm::vec3& dP) const {
+        return glm::vec3(0.0f);
+    }
     /// Whether the render-space point p lies inside the solid (POV-Ray's Inside).
     virtual bool inside(const glm::dvec3& p) const = 0;
     /// Render-space bounds of the whole shape.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "materials/transform.h"
 
+#include "materials/format.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -60,7 +62,7 @@ Transform::Transform(std::vector<TransformStep> steps) : m_steps(std::move(steps
     const double det = glm::determinant(glm::dmat3(m_m));
     if (!(std::abs(det) > 1e-300) || !std::isfinite(det))
         throw std::invalid_argument("the transformation is singular (its determinant is " +
-                                    std::to_string(det) + ")");
+                                    format_number(det) + "): it flattens the object");
     m_inv = glm::inverse(m_m);
 }
 

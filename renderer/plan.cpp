@@ -52,6 +52,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.object_point = has(term_needs, Need::ObjectPoint);
     plan.tangents = has(term_needs, Need::TangentFrame);
     plan.uv = has(term_needs, Need::UV) || plan.tangents;
+    plan.derivatives = has(term_needs, Need::Derivatives);
     const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
         plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
     };
@@ -66,6 +67,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     line("object-space point", plan.object_point, "computed", "skipped");
     line("surface uv", plan.uv, "computed", "skipped");
     line("tangents dP/du, dP/dv", plan.tangents, "computed", "skipped");
+    line("ray differentials dP/dx, dP/dy", plan.derivatives, "carried", "skipped");
     return plan;
 }
 

@@ -27,6 +27,7 @@ struct RenderPlan {
     bool object_point = true;         // the object-space hit point (solid patterns)
     bool uv = true;                   // surface parameters (uv-mapped patterns)
     bool tangents = true;             // dP/du, dP/dv
+    bool derivatives = true;          // ray differentials and each hit's footprint
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

@@ -20,6 +20,7 @@
 #include "materials/error.h"
 #include "materials/hash.h"
 #include "materials/pattern.h"
+#include "renderer/differentials.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
@@ -236,8 +237,9 @@ class Tracer {
           m_frame(frame),
           m_n(n) {}
 
+    /// `rd`: the ray's differentials when the plan carries them, else nullptr.
     glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                    const Interior& inside) {
+                    const Interior& inside, const RayDifferential* rd = nullptr) {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
@@ -251,7 +253,12 @@ class Tracer {
         interact(o, d, hit, m, sp, record);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
-        sp.N = glm::dot(sp.Ng, d) < 0.0f ? sp.Ng : -sp.Ng;
+        const bool front = glm::dot(sp.Ng, d) < 0.0f;
+        sp.N = front ? sp.Ng : -sp.Ng;
+        if (rd) {
+            sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
+            sp.dpdy = transfer(rd->dOdy, rd->dDdy, d, hit.t, sp.Ng);
+        }
         const float n_here = inside.here();
         const float n_beyond = inside.beyond(hit.object, m.ior, entering);
         sp.eta = n_beyond / n_here;
@@ -263,14 +270,16 @@ class Tracer {
             glm::vec3 r(0.0f);
             for (const auto& t : m.terms)
                 r += t->reflectivity(sp);
-            if (max3(r) > 0.0f)
-                result +=
-                    r * secondary(sp.P, reflect_dir(d, sp.N), level + 1, weight * max3(r), inside);
+            if (max3(r) > 0.0f) {
+                const RayDifferential next = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
+                result += r * secondary(sp.P, reflect_dir(d, sp.N), level + 1, weight * max3(r),
+                                        inside, rd ? &next : nullptr);
+            }
         }
         if (m_plan.refraction && m.transmits &&
             std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout)
             result += transmitted(sp, d, hit.object, m.ior, entering, n_here / n_beyond, level,
-                                  weight, inside);
+                                  weight, inside, rd, front);
         return fog(o, d, hit.t, result, inside);
     }
 
@@ -292,18 +301,41 @@ class Tracer {
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
     // POV-Ray's (POVRAY.md 5).
     glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                        const Interior& inside) {
+                        const Interior& inside, const RayDifferential* rd) {
         if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
         ++m_n.secondary;
-        return trace(o, d, level, weight, inside);
+        return trace(o, d, level, weight, inside, rd);
+    }
+
+    // The viewer-facing normal's change across the footprint: the shape's outward one, turned.
+    glm::vec3 facing_dn(const SurfacePoint& sp, const glm::vec3& dP, bool front) const {
+        const glm::vec3 dn = m_geo.shape(sp.object).normal_derivative(sp, dP);
+        return front ? dn : -dn;
+    }
+
+    // The differentials of the mirror ray (and of a totally reflected one).
+    RayDifferential reflected(const SurfacePoint& sp, const glm::vec3& d, bool front,
+                              const RayDifferential& in) const {
+        RayDifferential r{sp.dpdx, sp.dpdy, {}, {}};
+        reflect_differential(d, sp.N, in.dDdx, facing_dn(sp, sp.dpdx, front), r.dDdx);
+        reflect_differential(d, sp.N, in.dDdy, facing_dn(sp, sp.dpdy, front), r.dDdy);
+        return r;
+    }
+
+    RayDifferential refracted(const SurfacePoint& sp, const glm::vec3& d, float eta, bool front,
+                              const RayDifferential& in) const {
+        RayDifferential r{sp.dpdx, sp.dpdy, {}, {}};
+        refract_differential(d, sp.N, eta, in.dDdx, facing_dn(sp, sp.dpdx, front), r.dDdx);
+        refract_differential(d, sp.N, eta, in.dDdy, facing_dn(sp, sp.dpdy, front), r.dDdy);
+        return r;
     }
 
     // Light through the surface (POVRAY.md 6): straight on when the index does not change,
     // else Heckbert's refraction, or mirror reflection under total internal reflection, whose
     // colour is not filtered.
     glm::vec3 transmitted(const SurfacePoint& sp, const glm::vec3& d, int obj, float ior,
-                          bool entering, float eta, int level, float weight,
-                          const Interior& inside) {
+                          bool entering, float eta, int level, float weight, const Interior& inside,
+                          const RayDifferential* rd, bool front) {
         const glm::vec3& filter = sp.transmission;
         const float w = weight * max3(glm::abs(filter));
         const Interior next = inside.crossed(obj, ior, entering);
@@ -311,12 +343,17 @@ class Tracer {
             // A "continued" ray: it does not use up a trace level.
             if (w < m_c.adc_bailout) return glm::vec3(0.0f);
             ++m_n.secondary;
-            return filter * trace(sp.P, d, level, w, next);
+            const RayDifferential on =
+                rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
+            return filter * trace(sp.P, d, level, w, next, rd ? &on : nullptr);
         }
         glm::vec3 T;
-        if (!refract_dir(d, sp.N, eta, T))  // total internal reflection: unfiltered
-            return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside);
-        return filter * secondary(sp.P, T, level + 1, w, next);
+        if (!refract_dir(d, sp.N, eta, T)) {  // total internal reflection: unfiltered
+            const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
+            return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside, rd ? &r : nullptr);
+        }
+        const RayDifferential r = rd ? refracted(sp, d, eta, front, *rd) : RayDifferential{};
+        return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
     }
 
     glm::vec3 local(const CompiledMaterial& m, SurfacePoint& sp) {
@@ -464,7 +501,14 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
                             const glm::vec3 d(glm::normalize(dd));
                             ++n.camera;
-                            sum += tracer.trace(origin, d, 1, 1.0f, at_camera);
+                            if (plan.derivatives) {
+                                const RayDifferential rd = camera_differential(
+                                    glm::vec3(dd), glm::vec3(cam.right), glm::vec3(cam.up),
+                                    scene.width, scene.height);
+                                sum += tracer.trace(origin, d, 1, 1.0f, at_camera, &rd);
+                            } else {
+                                sum += tracer.trace(origin, d, 1, 1.0f, at_camera);
+                            }
                         }
                         img.set(x, y, sum / float(opts.spp));
                     }

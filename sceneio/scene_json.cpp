@@ -126,7 +126,10 @@ class Reader {
         if (v.is_object() && is_input(spec.type)) return binding(v, at, spec);
         switch (spec.type) {
             case ParamType::Bool:
-                if (!v.is_boolean()) fail(at, "expected true or false, got " + shown(v));
+                if (!v.is_boolean())
+                    fail(at, std::string("expected true or false, got ") + shown(v) +
+                                 (v.is_object() ? " (only numbers and colours can follow a pattern)"
+                                                : ""));
                 return v.get<bool>();
             case ParamType::Number:
             case ParamType::Integer:
@@ -224,7 +227,7 @@ class Reader {
         if (!j.contains("map")) fail(ptr, "missing key \"map\"");
         const json& map = j["map"];
         if (!map.is_array() || map.empty()) fail(ptr + "/map", "expected a non-empty array");
-        const bool list = plugin->traits().style == MapStyle::List;
+        const bool list = plugin->info().pattern.style == MapStyle::List;
         const bool colour = target.type == ParamType::Color;
         for (std::size_t i = 0; i < map.size(); ++i) {
             const std::string at = ptr + "/map/" + std::to_string(i);

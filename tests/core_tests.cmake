@@ -13,13 +13,19 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/transform_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/pattern_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/shape_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/binding_builder_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/doc_block_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/sdl_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/pattern_export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
 )
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main

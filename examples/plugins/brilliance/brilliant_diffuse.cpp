@@ -34,8 +34,9 @@ class BrilliantDiffuse final : public ShadingTerm {
         : m_kd(p.input("kd")), m_b(p.input("brilliance")) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? (sp.in(m_kd)*sp.opacity * std::pow(nl, sp.in(m_b))) * sp.base * ls.Il
-                         : glm::vec3(0.0f);
+        return nl > 0.0f
+                   ? (sp.input(m_kd) * sp.opacity * std::pow(nl, sp.input(m_b))) * sp.base * ls.Il
+                   : glm::vec3(0.0f);
     }
 
   private:

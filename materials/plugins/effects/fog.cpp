@@ -35,23 +35,17 @@ class ConstantFog final : public Atmosphere {
     FogColour m_fog;
 };
 
-class FogPlugin final : public EffectPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Effect,
-            .name = "fog",
-            .summary = "Constant fog: transmittance exp(-d/D) with a transmit floor",
-            .doc = "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
-            .schema = ParamSchema(fog_params()),
-            .needs = Need::None};
-        return i;
-    }
-    std::unique_ptr<Atmosphere> create(const ParamSet& p) const override {
-        return std::make_unique<ConstantFog>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Effect,
+        .name = "fog",
+        .summary = "Constant fog: transmittance exp(-d/D) with a transmit floor",
+        .doc = "POV-Ray `fog { fog_type 1 distance D color rgbft <...> }`.",
+        .schema = ParamSchema(fog_params()),
+        .needs = Need::None};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(fog, FogPlugin)
+SPECULA_PLUGIN(fog, EffectPlugin, ConstantFog, info)
 }  // namespace specula

@@ -57,28 +57,22 @@ class GroundFog final : public Atmosphere {
     glm::dvec3 m_up;
 };
 
-class GroundFogPlugin final : public EffectPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Effect,
-            .name = "ground_fog",
-            .summary = "Ground fog: density 1/(1 + y^2) above an offset, averaged along the ray",
-            .doc = "POV-Ray `fog { fog_type 2 fog_offset fog_alt up }`.",
-            .schema = ParamSchema(fog_params())
-                          .with({number("offset", 0, -std::numeric_limits<double>::infinity(),
-                                        std::numeric_limits<double>::infinity(),
-                                        "height of the fog's top layer"),
-                                 positive("altitude", 1, "height scale of the thinning"),
-                                 vector("up", {0, 1, 0}, "up direction", true)}),
-            .needs = Need::None};
-        return i;
-    }
-    std::unique_ptr<Atmosphere> create(const ParamSet& p) const override {
-        return std::make_unique<GroundFog>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Effect,
+        .name = "ground_fog",
+        .summary = "Ground fog: density 1/(1 + y^2) above an offset, averaged along the ray",
+        .doc = "POV-Ray `fog { fog_type 2 fog_offset fog_alt up }`.",
+        .schema = ParamSchema(fog_params())
+                      .with({number("offset", 0, -std::numeric_limits<double>::infinity(),
+                                    std::numeric_limits<double>::infinity(),
+                                    "height of the fog's top layer"),
+                             positive("altitude", 1, "height scale of the thinning"),
+                             vector("up", {0, 1, 0}, "up direction", true)}),
+        .needs = Need::None};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(ground_fog, GroundFogPlugin)
+SPECULA_PLUGIN(ground_fog, EffectPlugin, GroundFog, info)
 }  // namespace specula

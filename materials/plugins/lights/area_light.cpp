@@ -85,34 +85,25 @@ class AreaLight final : public Light {
     std::vector<double> m_w1, m_w2;
 };
 
-class AreaLightPlugin final : public LightPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Light,
-            .name = "area",
-            .summary = "Rectangular area light with N1 x N2 shadow samples (soft shadows)",
-            .doc = "POV-Ray `area_light axis1, axis2, N1, N2` with its recursive sample weights.",
-            .schema =
-                ParamSchema{
-                    point("position", {0, 0, 0}, "centre of the light, scene units"),
-                    vector("axis1", {1, 0, 0}, "first side of the rectangle, full length", true),
-                    vector("axis2", {0, 0, 1}, "second side of the rectangle, full length", true),
-                    integer("samples1", 4, 1, 64, "samples along axis1"),
-                    integer("samples2", 4, 1, 64, "samples along axis2"),
-                    flag("jitter", false, "jitter each sample within its cell (fixed by seed)"),
-                    integer("seed", 0, 0, 4294967295.0, "jitter seed")}
-                    .with(positional_light_params()),
-            .needs = Need::DirectLight | Need::ShadowRays,
-            .check = check_attenuation,
-            .needs_of = light_needs};
-        return i;
-    }
-    std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<AreaLight>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i = light_info(
+        {.name = "area",
+         .summary = "Rectangular area light with N1 x N2 shadow samples (soft shadows)",
+         .doc = "POV-Ray `area_light axis1, axis2, N1, N2` with its recursive sample weights.",
+         .schema =
+             ParamSchema{
+                 point("position", {0, 0, 0}, "centre of the light, scene units"),
+                 vector("axis1", {1, 0, 0}, "first side of the rectangle, full length", true),
+                 vector("axis2", {0, 0, 1}, "second side of the rectangle, full length", true),
+                 integer("samples1", 4, 1, 64, "samples along axis1"),
+                 integer("samples2", 4, 1, 64, "samples along axis2"),
+                 flag("jitter", false, "jitter each sample within its cell (fixed by seed)"),
+                 integer("seed", 0, 0, 4294967295.0, "jitter seed")}
+                 .with(positional_light_params()),
+         .check = check_attenuation});
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(area_light, AreaLightPlugin)
+SPECULA_PLUGIN(area_light, LightPlugin, AreaLight, info)
 }  // namespace specula

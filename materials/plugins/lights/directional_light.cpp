@@ -24,8 +24,10 @@ namespace {
 class DirectionalLight final : public Light {
   public:
     // Normalised in double: a tiny valid direction would underflow in float.
-    DirectionalLight(const glm::dvec3& dir, glm::vec3 color, bool shadows)
-        : m_L(-glm::normalize(dir)), m_color(color), m_shadows(shadows) {}
+    explicit DirectionalLight(const ParamSet& p)
+        : m_L(-glm::normalize(p.vec("direction"))),
+          m_color(p.vec("color")),
+          m_shadows(p.flag("shadows")) {}
     bool illuminate(const glm::vec3&, LightSample& out) const override {
         out.L = m_L;
         out.distance = std::numeric_limits<float>::infinity();
@@ -40,28 +42,18 @@ class DirectionalLight final : public Light {
     bool m_shadows;
 };
 
-class DirectionalLightPlugin final : public LightPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Light,
-            .name = "directional",
-            .summary = "Directional (infinitely distant) light",
-            .doc = "POV-Ray `parallel` light with its center placed beyond the scene.",
-            .schema = {vector("direction", {0, -1, 0}, "direction the light travels", true),
-                       color("color", {1, 1, 1}, "light colour Il, scene-linear"),
-                       flag("shadows", true,
-                            "cast shadows (false also removes highlights, as POV-Ray)")},
-            .needs = Need::DirectLight | Need::ShadowRays,
-            .needs_of = light_needs};
-        return i;
-    }
-    std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<DirectionalLight>(p.vec("direction"), glm::vec3(p.vec("color")),
-                                                  p.flag("shadows"));
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i =
+        light_info({.name = "directional",
+                    .summary = "Directional (infinitely distant) light",
+                    .doc = "POV-Ray `parallel` light with its center placed beyond the scene.",
+                    .schema = {vector("direction", {0, -1, 0}, "direction the light travels", true),
+                               color("color", {1, 1, 1}, "light colour Il, scene-linear"),
+                               flag("shadows", true,
+                                    "cast shadows (false also removes highlights, as POV-Ray)")}});
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(directional_light, DirectionalLightPlugin)
+SPECULA_PLUGIN(directional_light, LightPlugin, DirectionalLight, info)
 }  // namespace specula

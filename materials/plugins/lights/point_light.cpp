@@ -39,27 +39,17 @@ class PointLight final : public Light {
     PositionalLight m_light;
 };
 
-class PointLightPlugin final : public LightPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Light,
-            .name = "point",
-            .summary = "Point light, optionally attenuated with distance",
-            .doc =
-                "POV-Ray `light_source { position color rgb Il }` with fade_distance/fade_power.",
-            .schema = ParamSchema{point("position", {0, 0, 0}, "light position, scene units")}.with(
-                positional_light_params()),
-            .needs = Need::DirectLight | Need::ShadowRays,
-            .check = check_attenuation,
-            .needs_of = light_needs};
-        return i;
-    }
-    std::unique_ptr<Light> create(const ParamSet& p) const override {
-        return std::make_unique<PointLight>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i = light_info(
+        {.name = "point",
+         .summary = "Point light, optionally attenuated with distance",
+         .doc = "POV-Ray `light_source { position color rgb Il }` with fade_distance/fade_power.",
+         .schema = ParamSchema{point("position", {0, 0, 0}, "light position, scene units")}.with(
+             positional_light_params()),
+         .check = check_attenuation});
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(point_light, PointLightPlugin)
+SPECULA_PLUGIN(point_light, LightPlugin, PointLight, info)
 }  // namespace specula

@@ -24,6 +24,7 @@ constexpr double kFaceNudge = 1e-10;
 
 class CheckerPattern final : public Pattern {
   public:
+    explicit CheckerPattern(const ParamSet&) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         const double n = std::floor(q.x + kFaceNudge) + std::floor(q.y + kFaceNudge) +
                          std::floor(-q.z + kFaceNudge);
@@ -31,22 +32,16 @@ class CheckerPattern final : public Pattern {
     }
 };
 
-class CheckerPlugin final : public PatternPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Pattern,
-            .name = "checker",
-            .summary = "Checkerboard of unit cubes, two entries",
-            .doc = "POV-Ray `checker A, B`; scale it with the binding's transform."};
-        return i;
-    }
-    PatternTraits traits() const override { return {MapStyle::List, 2}; }
-    std::unique_ptr<Pattern> create(const ParamSet&) const override {
-        return std::make_unique<CheckerPattern>();
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "checker",
+        .summary = "Checkerboard of unit cubes, two entries",
+        .doc = "POV-Ray `checker A, B`; scale it with the binding's transform.",
+        .pattern = {MapStyle::List, 2}};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(checker, CheckerPlugin)
+SPECULA_PLUGIN(checker, PatternPlugin, CheckerPattern, info)
 }  // namespace specula

@@ -41,24 +41,18 @@ class GradientPattern final : public Pattern {
     Wave m_wave;
 };
 
-class GradientPlugin final : public PatternPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Pattern,
-            .name = "gradient",
-            .summary = "Distance along a direction, repeating (ramp, triangle, sine...)",
-            .doc = "POV-Ray `gradient <d>` with frequency, phase and a wave.",
-            .schema =
-                ParamSchema{vector("direction", {1, 0, 0}, "the axis the value grows along", true)}
-                    .with(wave_params())};
-        return i;
-    }
-    std::unique_ptr<Pattern> create(const ParamSet& p) const override {
-        return std::make_unique<GradientPattern>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "gradient",
+        .summary = "Distance along a direction, repeating (ramp, triangle, sine...)",
+        .doc = "POV-Ray `gradient <d>` with frequency, phase and a wave.",
+        .schema =
+            ParamSchema{vector("direction", {1, 0, 0}, "the axis the value grows along", true)}
+                .with(wave_params())};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(gradient, GradientPlugin)
+SPECULA_PLUGIN(gradient, PatternPlugin, GradientPattern, info)
 }  // namespace specula

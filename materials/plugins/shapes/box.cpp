@@ -131,25 +131,17 @@ std::string check_box(const ParamSet& p) {
     return "";
 }
 
-class BoxPlugin final : public ShapePlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Shape,
-            .name = "box",
-            .summary = "Box between two corners (axis-aligned in object space)",
-            .doc = "POV-Ray `box { min, max }`.",
-            .schema = {point("min", {-1, -1, -1}, "lowest corner, object space"),
-                       point("max", {1, 1, 1}, "highest corner, object space")},
-            .check = check_box};
-        return i;
-    }
-    std::unique_ptr<Shape> create(const ParamSet& p, const Transform& t,
-                                  const RenderFrame& f) const override {
-        return std::make_unique<BoxShape>(p, t, f);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{.kind = PluginKind::Shape,
+                              .name = "box",
+                              .summary = "Box between two corners (axis-aligned in object space)",
+                              .doc = "POV-Ray `box { min, max }`.",
+                              .schema = {point("min", {-1, -1, -1}, "lowest corner, object space"),
+                                         point("max", {1, 1, 1}, "highest corner, object space")},
+                              .check = check_box};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(box, BoxPlugin)
+SPECULA_PLUGIN(box, ShapePlugin, BoxShape, info)
 }  // namespace specula

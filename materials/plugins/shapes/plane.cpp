@@ -5,14 +5,16 @@
  * | parameter | type   | default   | range    | doc                                  |
  * |-----------|--------|-----------|----------|--------------------------------------|
  * | normal    | vector | [0, 1, 0] | non-zero | outward normal, object space         |
- * | offset    | number | 0         |          | distance from the origin along normal |
+ * | offset    | number | 0         |          | normal . P = offset, normal as written |
  *
- * The normal is made unit length on loading, so `offset` is a distance in both renderers. The
- * inside is the half-space the normal points away from, as POV-Ray's. Any affine placement
- * keeps a plane a plane: it is intersected analytically in render space (no bounding box can
- * hold it). (u, v) are the world x and y of the hit, whatever the placement: POV-Ray has no
- * map of its own for planes and falls back to that (ObjectBase::UVCoord), so a uv pattern on
- * a tilted plane is sheared, in both renderers. POV-Ray: `plane { normal, offset }`.
+ * The normal is the one written: loading divides it and `offset` by its length (so does the
+ * translator, as POV-Ray normalises the normal but keeps the distance), so `offset` is the
+ * distance from the origin only for a unit normal. The inside is the half-space the normal
+ * points away from, as POV-Ray's. Any affine placement keeps a plane a plane: it is
+ * intersected analytically in render space (no bounding box can hold it). (u, v) are the
+ * world x and y of the hit, whatever the placement: POV-Ray has no map of its own for planes
+ * and falls back to that (ObjectBase::UVCoord), so a uv pattern on a tilted plane is sheared,
+ * in both renderers. POV-Ray: `plane { normal, offset }`.
  */
 #include <cmath>
 
@@ -78,25 +80,18 @@ class PlaneShape final : public Shape {
     double m_object_offset = 0, m_offset = 0;
 };
 
-class PlanePlugin final : public ShapePlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Shape,
-            .name = "plane",
-            .summary = "Infinite plane normal . P = offset",
-            .doc = "POV-Ray `plane { normal, offset }`; inside is opposite the normal.",
-            .schema = {vector("normal", {0, 1, 0}, "outward normal, object space", true),
-                       number("offset", 0, -kMaxCoordinate, kMaxCoordinate,
-                              "distance from the origin along the normal")}};
-        return i;
-    }
-    std::unique_ptr<Shape> create(const ParamSet& p, const Transform& t,
-                                  const RenderFrame& f) const override {
-        return std::make_unique<PlaneShape>(p, t, f);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Shape,
+        .name = "plane",
+        .summary = "Infinite plane normal . P = offset",
+        .doc = "POV-Ray `plane { normal, offset }`; inside is opposite the normal.",
+        .schema = {vector("normal", {0, 1, 0}, "outward normal, object space", true),
+                   number("offset", 0, -kMaxCoordinate, kMaxCoordinate,
+                          "distance from the origin along the normal")}};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(plane, PlanePlugin)
+SPECULA_PLUGIN(plane, ShapePlugin, PlaneShape, info)
 }  // namespace specula

@@ -95,6 +95,20 @@ class SphereShape final : public Shape {
         si.dpdv = glm::vec3(to_render().vector(dv));
     }
 
+    // N = n / |n| with n = A (M^-1 P - c), A the inverse transpose of M's linear part (for a
+    // sphere kept native, n is P - C, A the identity up to the scale): dn = A M^-1 dP and dN is
+    // its part across N, over |n|.
+    glm::vec3 normal_derivative(const SurfaceInteraction& si, const glm::vec3& dP) const override {
+        if (m_native) return dP / float(m_render_radius);
+        const glm::dmat3 inv(to_render().inverse());
+        const glm::dmat3 A = glm::transpose(inv);
+        const glm::dvec3 n = A * (to_render().inverse_point(glm::dvec3(si.P)) - m_center);
+        const glm::dvec3 dn = A * (inv * glm::dvec3(dP));
+        const double len = glm::length(n);
+        const glm::dvec3 N = n / len;
+        return glm::vec3((dn - N * glm::dot(N, dn)) / len);
+    }
+
     // The hit relative to the centre, in object space: the root of the ray's quadratic in
     // double nearest the structure's t, as POV-Ray intersects (POVRAY.md research 1.5).
     glm::dvec3 precise_local(const RayHit& h) const {
@@ -130,24 +144,17 @@ class SphereShape final : public Shape {
     double m_render_radius = 1;
 };
 
-class SpherePlugin final : public ShapePlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Shape,
-            .name = "sphere",
-            .summary = "Sphere (an ellipsoid under non-uniform scale)",
-            .doc = "POV-Ray `sphere { center, radius }`; uv is POV-Ray's spherical map.",
-            .schema = {point("center", {0, 0, 0}, "centre, object space"),
-                       positive("radius", 1, "radius, object units")}};
-        return i;
-    }
-    std::unique_ptr<Shape> create(const ParamSet& p, const Transform& t,
-                                  const RenderFrame& f) const override {
-        return std::make_unique<SphereShape>(p, t, f);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Shape,
+        .name = "sphere",
+        .summary = "Sphere (an ellipsoid under non-uniform scale)",
+        .doc = "POV-Ray `sphere { center, radius }`; uv is POV-Ray's spherical map.",
+        .schema = {point("center", {0, 0, 0}, "centre, object space"),
+                   positive("radius", 1, "radius, object units")}};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(sphere, SpherePlugin)
+SPECULA_PLUGIN(sphere, ShapePlugin, SphereShape, info)
 }  // namespace specula

@@ -23,36 +23,28 @@ class AmbientTerm final : public ShadingTerm {
   public:
     explicit AmbientTerm(const ParamSet& p) : m_ka(p.input("ka")) {}
     glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
-        return sp.in(m_ka)*sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
+        return sp.input(m_ka) * sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
     }
 
   private:
     NumberInput m_ka;
 };
 
-class AmbientPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "ambient",
-            .summary = "Constant ambient light: ka * Ia * C",
-            .doc = "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
-            .schema = {number("ka", 0.1, 0.0, kInf, "ambient coefficient")},
-            .needs = Need::AmbientLight,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "ka") ? Need::None : Need::AmbientLight;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<AmbientTerm>(p);
-    }
-
-  private:
+const PluginInfo& info() {
     static constexpr double kInf = std::numeric_limits<double>::infinity();
-};
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "ambient",
+        .summary = "Constant ambient light: ka * Ia * C",
+        .doc = "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
+        .schema = {number("ka", 0.1, 0.0, kInf, "ambient coefficient")},
+        .needs = Need::AmbientLight,
+        .needs_of = [](const ParamSet& p) {
+            return is_zero(p, "ka") ? Need::None : Need::AmbientLight;
+        }};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(ambient, AmbientPlugin)
+SPECULA_PLUGIN(ambient, TermPlugin, AmbientTerm, info)
 }  // namespace specula

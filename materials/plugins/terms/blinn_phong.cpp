@@ -18,49 +18,36 @@
 #include <glm/geometric.hpp>
 
 #include "materials/builtin.h"
+#include "materials/highlight.h"
 
 namespace specula {
 namespace {
 
-class BlinnPhongTerm final : public ShadingTerm {
-  public:
-    explicit BlinnPhongTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
-    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
-        if (!ls.highlights) return glm::vec3(0.0f);
+// N.H with H = (L + V) / |L + V|, the halfway vector.
+struct BlinnCosine {
+    float operator()(const SurfacePoint& sp, const LightSample& ls) const {
         const glm::vec3 h = ls.L + sp.V;
         const float len = glm::length(h);
         // L = -V cannot pass the N.L > 0 gate together with N.V > 0, but guard the division.
-        if (!(len > 0.0f)) return glm::vec3(0.0f);
-        const float c = std::min(glm::dot(sp.N, h) / len, 1.0f);
-        return c > 0.0f ? sp.in(m_ks)*std::pow(c, sp.in(m_ns)) * ls.Il : glm::vec3(0.0f);
-    }
-
-  private:
-    NumberInput m_ks, m_ns;
-};
-
-class BlinnPhongPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const double inf = std::numeric_limits<double>::infinity();
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "blinn_phong",
-            .summary = "Blinn-Phong highlight: ks * Il * max(N.H, 0)^ns",
-            .doc = "POV-Ray finish `specular ks roughness 1/ns` (identical formula).",
-            .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
-                       nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns"))},
-            .needs = Need::DirectLight | Need::Highlights,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "ks") ? Need::None : Need::DirectLight | Need::Highlights;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<BlinnPhongTerm>(p);
+        return len > 0.0f ? glm::dot(sp.N, h) / len : 0.0f;
     }
 };
+using BlinnPhongTerm = HighlightTerm<BlinnCosine>;
+
+const PluginInfo& info() {
+    static const double inf = std::numeric_limits<double>::infinity();
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "blinn_phong",
+        .summary = "Blinn-Phong highlight: ks * Il * max(N.H, 0)^ns",
+        .doc = "POV-Ray finish `specular ks roughness 1/ns` (identical formula).",
+        .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
+                   nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns"))},
+        .needs = Need::DirectLight | Need::Highlights,
+        .needs_of = highlight_needs};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(blinn_phong, BlinnPhongPlugin)
+SPECULA_PLUGIN(blinn_phong, TermPlugin, BlinnPhongTerm, info)
 }  // namespace specula

@@ -24,34 +24,28 @@ class LambertTerm final : public ShadingTerm {
     explicit LambertTerm(const ParamSet& p) : m_kd(p.input("kd")) {}
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
         const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? (sp.in(m_kd)*sp.opacity * nl) * sp.base * ls.Il : glm::vec3(0.0f);
+        return nl > 0.0f ? (sp.input(m_kd) * sp.opacity * nl) * sp.base * ls.Il : glm::vec3(0.0f);
     }
 
   private:
     NumberInput m_kd;
 };
 
-class LambertPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "lambert",
-            .summary = "Lambert diffuse: kd * Il * C * max(N.L, 0)",
-            .doc = "POV-Ray finish `diffuse kd` (brilliance 1).",
-            .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
-                              "diffuse coefficient")},
-            .needs = Need::DirectLight,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "kd") ? Need::None : Need::DirectLight;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<LambertTerm>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "lambert",
+        .summary = "Lambert diffuse: kd * Il * C * max(N.L, 0)",
+        .doc = "POV-Ray finish `diffuse kd` (brilliance 1).",
+        .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
+                          "diffuse coefficient")},
+        .needs = Need::DirectLight,
+        .needs_of = [](const ParamSet& p) {
+            return is_zero(p, "kd") ? Need::None : Need::DirectLight;
+        }};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(lambert, LambertPlugin)
+SPECULA_PLUGIN(lambert, TermPlugin, LambertTerm, info)
 }  // namespace specula

@@ -31,10 +31,10 @@ class MirrorTerm final : public ShadingTerm {
     explicit MirrorTerm(const ParamSet& p)
         : m_kr(p.color_input("kr")), m_fresnel(p.flag("fresnel")), m_schlick(p.flag("schlick")) {}
     glm::vec3 reflectivity(const SurfacePoint& sp) const override {
-        if (!m_fresnel) return sp.in(m_kr);
+        if (!m_fresnel) return sp.input(m_kr);
         const double c = glm::dot(sp.N, sp.V);
         const double w = m_schlick ? fresnel_schlick(c, sp.eta) : fresnel_dielectric(c, sp.eta);
-        return sp.in(m_kr) * float(w);
+        return sp.input(m_kr) * float(w);
     }
 
   private:
@@ -48,31 +48,24 @@ std::string check_mirror(const ParamSet& p) {
     return "";
 }
 
-class MirrorPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "mirror",
-            .summary = "Mirror reflection kr * W(theta), W the Fresnel coefficient or 1",
-            .doc = "POV-Ray `reflection { kr [fresnel on] }` with `interior { ior }`.",
-            .schema = {color("kr", {0.5, 0.5, 0.5}, "reflection coefficient"),
-                       flag("fresnel", false,
-                            "scale by the dielectric Fresnel coefficient for the ior"),
-                       flag("schlick", false,
-                            "use Schlick's approximation (no POV-Ray equivalent)")},
-            .needs = Need::ReflectionRays,
-            .check = check_mirror,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "kr") ? Need::None : Need::ReflectionRays;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<MirrorTerm>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "mirror",
+        .summary = "Mirror reflection kr * W(theta), W the Fresnel coefficient or 1",
+        .doc = "POV-Ray `reflection { kr [fresnel on] }` with `interior { ior }`.",
+        .schema = {color("kr", {0.5, 0.5, 0.5}, "reflection coefficient"),
+                   flag("fresnel", false,
+                        "scale by the dielectric Fresnel coefficient for the ior"),
+                   flag("schlick", false, "use Schlick's approximation (no POV-Ray equivalent)")},
+        .needs = Need::ReflectionRays,
+        .check = check_mirror,
+        .needs_of = [](const ParamSet& p) {
+            return is_zero(p, "kr") ? Need::None : Need::ReflectionRays;
+        }};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(mirror, MirrorPlugin)
+SPECULA_PLUGIN(mirror, TermPlugin, MirrorTerm, info)
 }  // namespace specula

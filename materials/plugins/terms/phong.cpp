@@ -21,47 +21,34 @@
 #include <glm/geometric.hpp>
 
 #include "materials/builtin.h"
+#include "materials/highlight.h"
 
 namespace specula {
 namespace {
 
-class PhongTerm final : public ShadingTerm {
-  public:
-    explicit PhongTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
-    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
-        if (!ls.highlights) return glm::vec3(0.0f);
+// V.R with R = 2 (N.L) N - L, the light reflected about the normal.
+struct PhongCosine {
+    float operator()(const SurfacePoint& sp, const LightSample& ls) const {
         const glm::vec3 R = 2.0f * glm::dot(sp.N, ls.L) * sp.N - ls.L;
-        // Clamped to 1: rounding can push a unit dot just above it, and c^ns then explodes.
-        const float c = std::min(glm::dot(sp.V, R), 1.0f);
-        return c > 0.0f ? sp.in(m_ks)*std::pow(c, sp.in(m_ns)) * ls.Il : glm::vec3(0.0f);
-    }
-
-  private:
-    NumberInput m_ks, m_ns;
-};
-
-class PhongPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const double inf = std::numeric_limits<double>::infinity();
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "phong",
-            .summary = "Phong highlight: ks * Il * max(V.R, 0)^ns",
-            .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
-            .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
-                       nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)"))},
-            .needs = Need::DirectLight | Need::Highlights,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "ks") ? Need::None : Need::DirectLight | Need::Highlights;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<PhongTerm>(p);
+        return glm::dot(sp.V, R);
     }
 };
+using PhongTerm = HighlightTerm<PhongCosine>;
+
+const PluginInfo& info() {
+    static const double inf = std::numeric_limits<double>::infinity();
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "phong",
+        .summary = "Phong highlight: ks * Il * max(V.R, 0)^ns",
+        .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
+        .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
+                   nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)"))},
+        .needs = Need::DirectLight | Need::Highlights,
+        .needs_of = highlight_needs};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(phong, PhongPlugin)
+SPECULA_PLUGIN(phong, TermPlugin, PhongTerm, info)
 }  // namespace specula

@@ -26,7 +26,7 @@ class TransparentTerm final : public ShadingTerm {
     explicit TransparentTerm(const ParamSet& p)
         : m_filter(p.input("filter")), m_transmit(p.input("transmit")) {}
     void prepare(SurfacePoint& sp) const override {
-        const float f = sp.in(m_filter), t = sp.in(m_transmit);
+        const float f = sp.input(m_filter), t = sp.input(m_transmit);
         sp.opacity = 1.0f - f - t;
         sp.transmission = sp.base * f + glm::vec3(t);
     }
@@ -42,29 +42,23 @@ std::string check_transparent(const ParamSet& p) {
     return "";
 }
 
-class TransparentPlugin final : public TermPlugin {
-  public:
-    const PluginInfo& info() const override {
-        static const PluginInfo i{
-            .kind = PluginKind::Term,
-            .name = "transparent",
-            .summary = "Transparency with filter and transmit, refraction by Snell's law",
-            .doc = "POV-Ray pigment `filter f transmit t` and `interior { ior }`.",
-            .schema = {number("filter", 0, 0, 1, "share of light let through tinted by the colour"),
-                       number("transmit", 0.9, 0, 1, "share of light let through untinted")},
-            .needs = Need::RefractionRays,
-            .check = check_transparent,
-            .needs_of = [](const ParamSet& p) {
-                return is_zero(p, "filter") && is_zero(p, "transmit") ? Need::None
-                                                                      : Need::RefractionRays;
-            }};
-        return i;
-    }
-    std::unique_ptr<ShadingTerm> create(const ParamSet& p) const override {
-        return std::make_unique<TransparentTerm>(p);
-    }
-};
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Term,
+        .name = "transparent",
+        .summary = "Transparency with filter and transmit, refraction by Snell's law",
+        .doc = "POV-Ray pigment `filter f transmit t` and `interior { ior }`.",
+        .schema = {number("filter", 0, 0, 1, "share of light let through tinted by the colour"),
+                   number("transmit", 0.9, 0, 1, "share of light let through untinted")},
+        .needs = Need::RefractionRays,
+        .check = check_transparent,
+        .needs_of = [](const ParamSet& p) {
+            return is_zero(p, "filter") && is_zero(p, "transmit") ? Need::None
+                                                                  : Need::RefractionRays;
+        }};
+    return i;
+}
 
 }  // namespace
-SPECULA_REGISTER(transparent, TransparentPlugin)
+SPECULA_PLUGIN(transparent, TermPlugin, TransparentTerm, info)
 }  // namespace specula

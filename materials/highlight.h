@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: Apache-2.0
+// What the two highlight terms (Phong's V.R and Blinn's N.H) share: the inputs ks and ns,
+// the rule that shadowless lights give none, the clamp of the cosine, and their needs. Each
+// term supplies only its cosine.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "materials/plugin_helpers.h"
+#include "materials/shading.h"
+
+namespace specula {
+
+/// ks * Il * c^ns for the cosine that `Cosine` computes, 0 where it is not positive or the
+/// light is shadowless (POV-Ray gives such lights no highlights, POVRAY.md 3).
+template <class Cosine>
+class HighlightTerm final : public ShadingTerm {
+  public:
+    explicit HighlightTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
+    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
+        if (!ls.highlights) return glm::vec3(0.0f);
+        // Clamped to 1: rounding can push a unit dot just above it, and c^ns then explodes.
+        const float c = std::min(Cosine()(sp, ls), 1.0f);
+        return c > 0.0f ? sp.input(m_ks) * std::pow(c, sp.input(m_ns)) * ls.Il : glm::vec3(0.0f);
+    }
+
+  private:
+    NumberInput m_ks, m_ns;
+};
+
+/// A highlight with ks = 0 needs nothing.
+inline Need highlight_needs(const ParamSet& p) {
+    return is_zero(p, "ks") ? Need::None : Need::DirectLight | Need::Highlights;
+}
+
+}  // namespace specula
