@@ -39,6 +39,17 @@ void run(benchmark::State& state, const Scene& scene, bool specialize) {
 const Material kAmbient = Material::none().term("ambient").color({0.8, 0.6, 0.4});
 const Material kLambert = Material::lambert().color({0.8, 0.6, 0.4});
 const Material kPhong = Material::phong().color({0.8, 0.6, 0.4}).ks(0.5).ns(40);
+// The Phong material with its colour on a checker and kd on a gradient: what a per-hit
+// pattern evaluation (object-space point, two patterns, two map lookups) costs.
+const Material kPhongPatterned =
+    Material::phong()
+        .color(bind("checker").scale({0.5, 0.5, 0.5}).colors({{0.8, 0.6, 0.4}, {0.2, 0.3, 0.6}}))
+        .set("kd", bind("gradient")
+                       .param("direction", glm::dvec3(1, 0, 0))
+                       .param("frequency", 0.25)
+                       .value_map({{0.0, 0.4}, {1.0, 0.8}}))
+        .ks(0.5)
+        .ns(40);
 
 // Ambient-only materials need neither the light loop nor shadow rays: the specialised plan
 // skips both, the all-stages plan (the off switch) pays for them. Same image either way.
@@ -57,6 +68,9 @@ void BM_LambertShadowless(benchmark::State& s) {
 void BM_PhongShadowed(benchmark::State& s) {
     run(s, spheres(kPhong, true), true);
 }
+void BM_PhongPatterned(benchmark::State& s) {
+    run(s, spheres(kPhongPatterned, true), true);
+}
 
 #define SPECULA_BENCH(fn) \
     BENCHMARK(fn)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()
@@ -65,6 +79,7 @@ SPECULA_BENCH(BM_AmbientAllStages);
 SPECULA_BENCH(BM_LambertShadowed);
 SPECULA_BENCH(BM_LambertShadowless);
 SPECULA_BENCH(BM_PhongShadowed);
+SPECULA_BENCH(BM_PhongPatterned);
 
 }  // namespace
 }  // namespace specula

@@ -9,9 +9,17 @@ namespace specula {
 
 namespace {
 
-// Ranges first (validate_params), then the plugin's own cross-parameter check.
+// Ranges first (validate_params), then the plugin's own cross-parameter check. Only a
+// material's inputs (its colour, its terms' numbers and colours) are evaluated per hit, so only
+// terms take patterns.
 PluginUse checked(const PluginInfo& info, const std::string& type,
                   const std::map<std::string, ParamValue>& params, const std::string& where) {
+    if (info.kind != PluginKind::Term)
+        for (const auto& [name, v] : params)
+            if (std::holds_alternative<BindingPtr>(v))
+                throw InputError(where + "/" + name + ": a " + to_string(info.kind) +
+                                 "'s parameters cannot follow a pattern (only a material's "
+                                 "colour and its terms' numbers and colours can)");
     PluginUse use{type, validate_params(info.schema, params, where + "/")};
     if (info.check)
         if (const std::string why = info.check(use.params); !why.empty())

@@ -32,7 +32,7 @@ class Material {
     static Material none();         // no terms yet: add them with term()
 
     Material& color(const glm::dvec3& c);
-    /// C following a pattern: Material::phong().color(bind("checker").list({a, b})).
+    /// C following a pattern: Material::phong().color(bind("checker").colors({a, b})).
     Material& color(const PatternRef& p);
     /// Index of refraction of the solid, for refraction and Fresnel (default 1).
     Material& ior(double n);

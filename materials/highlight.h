@@ -31,7 +31,7 @@ class HighlightTerm final : public ShadingTerm {
 
 /// A highlight with ks = 0 needs nothing.
 inline Need highlight_needs(const ParamSet& p) {
-    return is_zero(p, "ks") ? Need::None : Need::DirectLight | Need::Highlights;
+    return is_zero(p, "ks") ? Need::None : Need::DirectLight;
 }
 
 }  // namespace specula

@@ -6,7 +6,6 @@ namespace specula {
 std::string describe(Need n) {
     static const std::pair<Need, const char*> names[] = {{Need::AmbientLight, "ambient_light"},
                                                          {Need::DirectLight, "direct_light"},
-                                                         {Need::Highlights, "highlights"},
                                                          {Need::ShadowRays, "shadow_rays"},
                                                          {Need::UV, "uv"},
                                                          {Need::TangentFrame, "tangent_frame"},

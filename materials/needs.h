@@ -12,10 +12,9 @@ enum class Need : std::uint32_t {
     None = 0,
     AmbientLight = 1u << 0,    // the global ambient intensity Ia
     DirectLight = 1u << 1,     // a per-light loop (N.L, light colour)
-    Highlights = 1u << 2,      // the light direction and the view vector together (V.R, N.H)
     ShadowRays = 1u << 3,      // occlusion tests towards lights
     UV = 1u << 4,              // surface parameters (u, v): uv-mapped patterns
-    TangentFrame = 1u << 5,    // dP/du, dP/dv (uv-mapped patterns now, bump mapping later)
+    TangentFrame = 1u << 5,    // dP/du, dP/dv (bump mapping, next)
     ReflectionRays = 1u << 6,  // recursive mirror rays
     RefractionRays = 1u << 7,  // transmitted rays, transparent shadows
     ObjectPoint = 1u << 8,     // the hit point in object space (solid patterns)

@@ -22,6 +22,12 @@ class Pattern {
     /// The pattern's value at pattern-space point q (the point after every placement, see
     /// PatternBinding), before the map. `si` gives what else the plan filled in.
     virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
+    /// A batch of points (a packet of hits); the default loops over value().
+    virtual void values(const glm::dvec3* q, const SurfaceInteraction* si, int n,
+                        double* out) const {
+        for (int i = 0; i < n; ++i)
+            out[i] = value(q[i], si[i]);
+    }
 };
 
 /// How a map turns a pattern value into its output.

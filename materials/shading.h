@@ -65,6 +65,20 @@ class ShadingTerm {
     virtual void prepare(SurfacePoint& sp) const {}
     /// Mirror reflectivity per channel; the reflected ray is traced when it is non-zero.
     virtual glm::vec3 reflectivity(const SurfacePoint& sp) const { return glm::vec3(0.0f); }
+
+    /// Batches, for a renderer that shades packets of hits: out[i] += the hook for point i.
+    /// The defaults loop over the one-point hooks, so every term works batched; a term may
+    /// override them with a vectorised form. Same results either way (tests/materials).
+    virtual void ambient_batch(const SurfacePoint* sp, int n, const glm::vec3& Ia,
+                               glm::vec3* out) const {
+        for (int i = 0; i < n; ++i)
+            out[i] += ambient(sp[i], Ia);
+    }
+    virtual void direct_batch(const SurfacePoint* sp, const LightSample* ls, int n,
+                              glm::vec3* out) const {
+        for (int i = 0; i < n; ++i)
+            out[i] += direct(sp[i], ls[i]);
+    }
 };
 
 /// A participating atmosphere (fog): changes the colour a ray brings back over its length.

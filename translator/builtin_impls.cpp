@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // POV-Ray implementations of the built-in plugins: each one's template from povray_templates/
 // and, where POV-Ray wants a derived value, the named conversion from conventions.h.
+#include <map>
 #include <memory>
+#include <mutex>
 
 #include <glm/geometric.hpp>
 
@@ -42,8 +44,6 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
     auto add = [&](const std::string& key, const std::string& path, PovImpl::Derive d = {}) {
         t[key] = std::make_unique<PovImpl>(path, builtin_template(path), std::move(d));
     };
-    add("term/ambient", "terms/ambient.pov");
-    add("term/lambert", "terms/lambert.pov");
     add("term/phong", "terms/phong.pov", [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
         a.erase("ns");
         a["phong_size"] = sdl_number(phong_size_from_ns(p.number("ns")));
@@ -63,9 +63,6 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a.erase("schlick");
             a["fresnel"] = p.flag("fresnel") ? " fresnel on" : "";
         });
-    add("term/transparent", "terms/transparent.pov");
-    add("effect/fog", "effects/fog.pov");
-    add("effect/ground_fog", "effects/ground_fog.pov");
     add("light/point", "lights/point.pov", positional_light);
     add("light/spot", "lights/spot.pov", positional_light);
     add("light/warn_spot", "lights/warn_spot.pov", positional_light);
@@ -85,8 +82,6 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a["center"] = sdl_vector(to_pov(center));
             a["point_at"] = sdl_vector(to_pov(center + glm::normalize(dir)));
         });
-    add("shape/sphere", "shapes/sphere.pov");
-    add("shape/box", "shapes/box.pov");
     add("shape/plane", "shapes/plane.pov",
         [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
             // Specula's plane is normal . P = offset for the normal as written; POV-Ray
@@ -95,7 +90,13 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a["normal"] = sdl_vector(to_pov(p.vec("normal") / len));
             a["offset"] = sdl_number(p.number("offset") / len);
         });
-    add("pattern/checker", "patterns/checker.pov");
+    add("shape/box", "shapes/box.pov", [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
+        // Mirroring z swaps which corner is lower in z; POV-Ray would sort them, we write
+        // them sorted so the SDL reads as a min and a max.
+        const glm::dvec3 lo = p.vec("min"), hi = p.vec("max");
+        a["min"] = sdl_vector({lo.x, lo.y, -hi.z});
+        a["max"] = sdl_vector({hi.x, hi.y, -lo.z});
+    });
     add("pattern/gradient", "patterns/gradient.pov",
         [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
             a["wave"] = pov_wave_keyword(Wave(p).shape);
@@ -105,10 +106,20 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
 
 }  // namespace
 
+// A plugin whose template needs nothing but its parameters has no entry above: its template
+// povray_templates/<kind>s/<name>.pov is enough, so adding such a plugin edits no file here.
 const PovImpl* builtin_pov_impl(PluginKind kind, const std::string& name) {
     static const auto table = make_table();
-    auto it = table.find(std::string(to_string(kind)) + "/" + name);
-    return it == table.end() ? nullptr : it->second.get();
+    static std::mutex mutex;
+    static std::map<std::string, std::unique_ptr<PovImpl>> plain;
+    const std::string key = std::string(to_string(kind)) + "/" + name;
+    if (auto it = table.find(key); it != table.end()) return it->second.get();
+    const std::string path = std::string(to_string(kind)) + "s/" + name + ".pov";
+    if (!has_builtin_template(path)) return nullptr;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto& impl = plain[key];
+    if (!impl) impl = std::make_unique<PovImpl>(path, builtin_template(path));
+    return impl.get();
 }
 
 }  // namespace specula

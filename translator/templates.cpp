@@ -16,6 +16,10 @@ const std::string& builtin_template(const std::string& path) {
     return it->second;
 }
 
+bool has_builtin_template(const std::string& path) {
+    return embedded_povray_templates().count(path) != 0;
+}
+
 std::string render_template(const std::string& text, const TemplateArgs& args,
                             const std::string& template_name) {
     // Drop documentation lines first.

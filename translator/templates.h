@@ -15,6 +15,9 @@ using TemplateArgs = std::map<std::string, std::string>;
 /// mistake, not user input).
 const std::string& builtin_template(const std::string& path);
 
+/// Whether povray_templates/<path> was embedded.
+bool has_builtin_template(const std::string& path);
+
 /// Substitutes every {{name}}. A placeholder without a value, or a value never used, is a
 /// std::logic_error naming `template_name`: templates and emitters must agree exactly.
 std::string render_template(const std::string& text, const TemplateArgs& args,

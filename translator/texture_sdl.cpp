@@ -128,7 +128,8 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
         for (const auto& [name, v] : t.params.values()) {
             const PatternBinding* b = t.params.binding(name);
             if (!b) continue;
-            const std::string at = where_of(ctx, m) + ": " + t.type + "/" + name;
+            const std::string at =
+                ctx.scene.source + ": /materials/" + m.name + "/" + t.type + "/" + name;
             const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
             const ParamSpec* spec = plugin ? plugin->info().schema.find(name) : nullptr;
             if (b->mapping == Mapping::UV)

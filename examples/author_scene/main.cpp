@@ -21,8 +21,12 @@ int main(int argc, char** argv) {
                 .camera(looking_at({0, 1.5, 6}, {0, 0.8, 0}, 45))
                 .point_light({3, 5, 4}, {1, 1, 1})
                 .material("red", Material::phong().color({0.8, 0.15, 0.1}).ks(0.6).ns(60))
-                .material("floor", Material::lambert().color({0.7, 0.7, 0.7}).kd(0.8))
+                .material("floor",
+                          Material::lambert()
+                              .color(bind("checker").colors({{0.8, 0.8, 0.8}, {0.2, 0.2, 0.3}}))
+                              .kd(0.8))
                 .sphere({0, 1, 0}, 1, "red")
+                .place(Placement().scale({1.2, 0.8, 1}).rotate({0, 30, 0}))  // an ellipsoid
                 .plane({0, 1, 0}, 0, "floor")
                 .build();
 

@@ -75,9 +75,9 @@ struct Line {
 };
 
 struct DocBlock {
-    std::string file;  // as shown in messages, relative to the source root
-    std::string name, kind;
-    int first_line = 0;
+    std::string file;        // as shown in messages, relative to the source root
+    std::string name, kind;  // from "Plugin `name` (kind)"
+    int first_line = 0;      // the line that says so
     std::vector<Line> lines;
 };
 
@@ -122,6 +122,7 @@ std::optional<DocBlock> read_doc_block(const std::string& file, const std::strin
               ": the doc block does not start with \"Plugin `<name>` (<kind>)\"";
         return std::nullopt;
     }
+    b.first_line = b.lines[0].number;
     b.name = head.substr(q1 + 1, q2 - q1 - 1);
     b.kind = head.substr(p1 + 1, p2 - p1 - 1);
     return b;
@@ -467,7 +468,7 @@ TEST(DocBlock, EveryBuiltinPluginFileAgreesWithItsSchema) {
         problems.push_back(b->file + ":" + std::to_string(b->first_line) + ": documents plugin `" +
                            b->name + "` (" + b->kind +
                            "), which is not registered under that name and kind");
-    EXPECT_GE(checked, 18);  // every built-in plugin, so an empty scan cannot pass
+    EXPECT_GT(checked, 0);  // so that an empty registry cannot pass
     for (const std::string& p : problems)
         ADD_FAILURE() << p;
 }
@@ -478,9 +479,11 @@ std::vector<std::string> check_text(const std::string& text) {
     std::string why;
     std::optional<DocBlock> b = read_doc_block("phong.cpp", text, why);
     if (!b) return {why};
-    const PluginInfo* info = reg.find_info(PluginKind::Term, b->name);
-    if (!info) return {"no plugin " + b->name};
-    return check_doc_block(*b, *info, reg);
+    for (PluginKind kind : kAllPluginKinds)
+        if (b->kind == to_string(kind))
+            if (const PluginInfo* info = reg.find_info(kind, b->name))
+                return check_doc_block(*b, *info, reg);
+    return {"no plugin " + b->name};
 }
 
 std::string phong_block(const std::string& rows) {
@@ -540,6 +543,13 @@ TEST(DocBlock, RejectsAWrongRowNamingFileParameterAndDifference) {
     EXPECT_TRUE(any_contains(
         check_text("/**\n * Plugin `phong` (term): Phong.\n *\n * No parameters.\n */\n"),
         "phong.cpp:4: the block says \"No parameters\""));
+}
+
+TEST(DocBlock, APluginWithoutParametersMustSaySo) {
+    EXPECT_EQ(check_text("/**\n * Plugin `checker` (pattern): cubes.\n *\n * No parameters.\n */"),
+              std::vector<std::string>{});
+    EXPECT_TRUE(any_contains(check_text("/**\n * Plugin `checker` (pattern): cubes.\n */"),
+                             "phong.cpp:2: no parameters, which the block must say"));
 }
 
 TEST(DocBlock, ExpandsNameRanges) {

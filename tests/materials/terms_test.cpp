@@ -31,6 +31,8 @@ class BoundTerm {
     }
     glm::vec3 reflectivity(SurfacePoint sp) const { return m_t->reflectivity(bind(sp)); }
     void prepare(SurfacePoint& sp) const { m_t->prepare(bind(sp)); }
+    const ShadingTerm& term() const { return *m_t; }
+    SurfacePoint bound(SurfacePoint sp) const { return bind(sp); }
 
   private:
     SurfacePoint& bind(SurfacePoint& sp) const {
@@ -324,6 +326,23 @@ TEST(DirectionalLight, ZeroDirectionIsRejected) {
     const LightPlugin* p = Registry::global().find<LightPlugin>("directional");
     EXPECT_THROW(validate_params(p->info().schema, {{"direction", glm::dvec3(0)}}, "t: "),
                  std::runtime_error);
+}
+
+// The batch hooks (for the packet renderer) give what the one-point hooks give, point by point.
+TEST(TermBatches, EqualThePointwiseHooks) {
+    for (const char* name : {"ambient", "lambert", "phong", "blinn_phong"}) {
+        const auto t = make_term(name, {});
+        SurfacePoint sp[3] = {t.bound(surface(kUp, kUp)), t.bound(surface(kUp, kL)),
+                              t.bound(surface(kL, kUp))};
+        const LightSample ls[3] = {light(kL), light(kUp), light(kL, {1, 1, 1}, false)};
+        glm::vec3 direct[3] = {}, ambient[3] = {};
+        t.term().direct_batch(sp, ls, 3, direct);
+        t.term().ambient_batch(sp, 3, {1.0f, 0.5f, 2.0f}, ambient);
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_EQ(direct[i], t.term().direct(sp[i], ls[i])) << name << " " << i;
+            EXPECT_EQ(ambient[i], t.term().ambient(sp[i], {1.0f, 0.5f, 2.0f})) << name;
+        }
+    }
 }
 
 }  // namespace

@@ -273,3 +273,24 @@ TEST(BindingJson, MalformedTransformSteps) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// Only a material's inputs are evaluated per hit: a pattern on a light's, a shape's or a
+// fog's parameter is bad input (exit 2), never an internal error at render time.
+TEST(BindingJson, OnlyMaterialInputsFollowPatterns) {
+    const json p = json::parse(R"({"pattern": "checker", "map": [[1, 1, 1], [0, 0, 0]]})");
+    json light = {{"type", "point"}, {"color", p}};
+    EXPECT_EQ(error_of(with("/lights", json::array({light}))),
+              "t.json: /lights/0/color: a light's parameters cannot follow a pattern (only a "
+              "material's colour and its terms' numbers and colours can)");
+    const json n = json::parse(R"({"pattern": "checker", "map": [1, 2]})");
+    json sphere = {{"type", "sphere"}, {"material", "m"}, {"radius", n}};
+    EXPECT_EQ(error_of(with("/objects/0", sphere)),
+              "t.json: /objects/0/radius: a shape's parameters cannot follow a pattern (only a "
+              "material's colour and its terms' numbers and colours can)");
+}
+
+}  // namespace
+}  // namespace specula

@@ -85,7 +85,8 @@ TEST(ExportPovray, CameraIsMirroredInZ) {
     EXPECT_TRUE(contains(sdl, "angle 45"));
     // Objects are mirrored the same way.
     EXPECT_TRUE(contains(sdl, "sphere { <0, 0, 1>, 1 texture { M_red } }")) << sdl;
-    EXPECT_TRUE(contains(sdl, "box { <-2, -1, 3>, <-1, 0, 2> texture { M_red } }")) << sdl;
+    // A box keeps a min and a max corner: the mirror swaps which z is lower.
+    EXPECT_TRUE(contains(sdl, "box { <-2, -1, 2>, <-1, 0, 3> texture { M_red } }")) << sdl;
     EXPECT_TRUE(contains(sdl, "plane { <0, 1, 0>, -1 texture { M_floor_tile } }")) << sdl;
 }
 

@@ -169,7 +169,7 @@ TEST(PatternExport, ContinuousPatternOnAnExponentIsRefused) {
                   exported(Material::phong().set(
                       "ns", bind("gradient").value_map({{0.0, 10.0}, {1.0, 100.0}})));
               }),
-              "SceneBuilder: material 'm': phong/ns: POV-Ray blends lit textures, which equals a "
+              "SceneBuilder: /materials/m/phong/ns: POV-Ray blends lit textures, which equals a "
               "blend of 'ns' only for inputs the lit colour is linear in; use a list pattern "
               "(checker) for this one");
 }
@@ -193,7 +193,7 @@ TEST(PatternExport, UvMappedTermInputIsRefused) {
                   exported(Material::lambert().set(
                       "kd", bind("checker").uv_mapping().values({0.25, 0.75})));
               }),
-              "SceneBuilder: material 'm': lambert/kd: a uv-mapped pattern on a term input has no "
+              "SceneBuilder: /materials/m/lambert/kd: a uv-mapped pattern on a term input has no "
               "POV-Ray form here yet (the material's colour can be uv-mapped)");
     // The colour itself can be uv-mapped.
     const std::string sdl = exported(Material::lambert().color(

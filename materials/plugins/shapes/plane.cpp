@@ -88,7 +88,7 @@ const PluginInfo& info() {
         .doc = "POV-Ray `plane { normal, offset }`; inside is opposite the normal.",
         .schema = {vector("normal", {0, 1, 0}, "outward normal, object space", true),
                    number("offset", 0, -kMaxCoordinate, kMaxCoordinate,
-                          "distance from the origin along the normal")}};
+                          "normal . P = offset, for the normal as written")}};
     return i;
 }
 

@@ -43,7 +43,7 @@ const PluginInfo& info() {
         .doc = "POV-Ray finish `specular ks roughness 1/ns` (identical formula).",
         .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
                    nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns"))},
-        .needs = Need::DirectLight | Need::Highlights,
+        .needs = Need::DirectLight,
         .needs_of = highlight_needs};
     return i;
 }

@@ -44,7 +44,7 @@ const PluginInfo& info() {
         .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
         .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
                    nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)"))},
-        .needs = Need::DirectLight | Need::Highlights,
+        .needs = Need::DirectLight,
         .needs_of = highlight_needs};
     return i;
 }

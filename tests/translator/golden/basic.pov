@@ -63,4 +63,4 @@ light_source {
 // Objects
 sphere { <0, 0, 1>, 1 texture { M_red } }
 plane { <0, 1, 0>, -1 texture { M_floor_tile } }
-box { <-2, -1, 3>, <-1, 0, 2> texture { M_red } }
+box { <-2, -1, 2>, <-1, 0, 3> texture { M_red } }
