@@ -1,28 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
 # The library proper: scene model, parameters, the plugin registry and the built-in plugins.
 
-# Built-in plugins: one file each under plugins/<kind>/; adding one is one line here (the
-# file's stem must match the SPECULA_REGISTER macro at the end of the file).
-set(SPECULA_BUILTIN_PLUGINS
-  terms/ambient
-  terms/lambert
-  terms/phong
-  terms/blinn_phong
-  terms/mirror
-  terms/transparent
-  lights/point_light
-  lights/directional_light
-  lights/spot_light
-  lights/warn_spot_light
-  lights/area_light
-  effects/fog
-  effects/ground_fog
-  shapes/sphere
-  shapes/plane
-  shapes/box
-  patterns/checker
-  patterns/gradient
-)
+# Built-in plugins: every file under plugins/<kind>/ is one plugin, registered by the
+# SPECULA_PLUGIN line at its end, whose stem must be the file's name. Adding a plugin is adding
+# its file: nothing here changes. Sorted, so registration order never depends on the disk.
+file(GLOB SPECULA_BUILTIN_PLUGIN_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*/*.cpp)
+list(SORT SPECULA_BUILTIN_PLUGIN_FILES)
+set(SPECULA_BUILTIN_PLUGINS "")
+foreach(f IN LISTS SPECULA_BUILTIN_PLUGIN_FILES)
+  string(REGEX REPLACE "^plugins/(.*)\\.cpp$" "\\1" p "${f}")
+  list(APPEND SPECULA_BUILTIN_PLUGINS ${p})
+endforeach()
 
 set(decls "")
 set(calls "")

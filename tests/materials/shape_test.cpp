@@ -22,7 +22,7 @@ std::unique_ptr<Shape> make(const std::string& name, const std::map<std::string,
 
 // Decodes a hit of the ray from `o` along `d` (unit) at distance t, with everything filled.
 SurfaceInteraction hit(const Shape& s, glm::vec3 o, glm::vec3 d, float t, unsigned prim = 0) {
-    SurfaceInteraction si;
+    SurfaceInteraction si{};
     si.P = o + t * d;
     si.prim = prim;
     s.decode({o, d, t, prim, {0, 0}, {0, 0, 0}}, si, Fill{true, true, true});

@@ -59,7 +59,7 @@ std::unique_ptr<Light> make_light(const std::string& name,
 }
 
 SurfacePoint surface(glm::vec3 N, glm::vec3 V, glm::vec3 base = {0.9f, 0.6f, 0.3f}) {
-    SurfacePoint sp;
+    SurfacePoint sp{};
     sp.P = glm::vec3(0.0f);
     sp.N = N;
     sp.V = V;

@@ -128,7 +128,7 @@ TEST(RayDifferentials, EllipsoidNormalDerivativeMatchesNearbyNormals) {
         return place.point({std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)});
     };
     const auto normal = [&](const glm::dvec3& P) {
-        SurfaceInteraction si;
+        SurfaceInteraction si{};
         si.P = glm::vec3(P);
         const glm::vec3 o = si.P + glm::vec3(place.normal(place.inverse_point(P)));
         s->decode({o, glm::normalize(si.P - o), 1.0f, 0, {}, {}}, si, Fill{});
@@ -136,7 +136,7 @@ TEST(RayDifferentials, EllipsoidNormalDerivativeMatchesNearbyNormals) {
     };
     const double a = 0.4, b = 0.3, h = 1e-4;
     const glm::dvec3 P = surface(a, b), dP = (surface(a + h, b) - surface(a - h, b)) / (2 * h);
-    SurfaceInteraction si;
+    SurfaceInteraction si{};
     si.P = glm::vec3(P);
     const glm::vec3 dN = s->normal_derivative(si, glm::vec3(dP));
     expect_close(dN, (normal(surface(a + h, b)) - normal(surface(a - h, b))) / (2 * h), 2e-2);

@@ -32,6 +32,7 @@ class PlaneShape final : public Shape {
         m_object_normal = glm::normalize(p.vec("normal"));
         m_object_offset = p.number("offset") / glm::length(p.vec("normal"));
         m_normal = t.normal(m_object_normal);
+        m_normal_f = glm::vec3(m_normal);
         m_offset = glm::dot(m_normal, t.point(m_object_normal * m_object_offset));
     }
 
@@ -40,7 +41,7 @@ class PlaneShape final : public Shape {
     }
 
     void decode(const RayHit& h, SurfaceInteraction& si, const Fill& fill) const override {
-        si.Ng = glm::vec3(m_normal);
+        si.Ng = m_normal_f;
         if (!fill.object_point && !fill.uv) return;
         // The ray met in object space in double, then put on the plane exactly.
         const glm::dvec3 o = to_render().inverse_point(glm::dvec3(h.o));
@@ -77,6 +78,7 @@ class PlaneShape final : public Shape {
     }
 
     glm::dvec3 m_object_normal, m_normal;  // unit, in object and render space
+    glm::vec3 m_normal_f;                  // the hot path's
     double m_object_offset = 0, m_offset = 0;
 };
 

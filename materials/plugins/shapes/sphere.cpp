@@ -35,6 +35,7 @@ class SphereShape final : public Shape {
         double s = 1;
         m_native = t.is_similarity(&s);
         m_render_center = t.point(m_center);
+        m_render_center_f = glm::vec3(m_render_center);
         m_render_radius = m_radius * s;
     }
 
@@ -67,7 +68,7 @@ class SphereShape final : public Shape {
     void decode(const RayHit& h, SurfaceInteraction& si, const Fill& fill) const override {
         // From the hit point rather than the structure's normal: exact and unit length.
         if (m_native)
-            si.Ng = glm::normalize(glm::vec3(glm::dvec3(si.P) - m_render_center));
+            si.Ng = glm::normalize(si.P - m_render_center_f);
         else
             si.Ng = glm::vec3(
                 to_render().normal(to_render().inverse_point(glm::dvec3(si.P)) - m_center));
@@ -141,6 +142,7 @@ class SphereShape final : public Shape {
     double m_radius;
     bool m_native = true;
     glm::dvec3 m_render_center;
+    glm::vec3 m_render_center_f;  // the hot path's, in float like the hit point
     double m_render_radius = 1;
 };
 
