@@ -38,4 +38,6 @@ target_link_libraries(specula_core_tests PRIVATE
   nlohmann_json::nlohmann_json
 )
 target_compile_definitions(specula_core_tests PRIVATE SPECULA_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# tests/ itself, for the shared helpers in tests/support/.
+target_include_directories(specula_core_tests PRIVATE ${CMAKE_CURRENT_LIST_DIR})
 gtest_discover_tests(specula_core_tests DISCOVERY_TIMEOUT 30)

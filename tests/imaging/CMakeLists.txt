@@ -9,7 +9,8 @@ add_executable(specula_imaging_tests
   texture_cache_test.cpp
 )
 # temp_dir.h is shared with the validation tests.
-target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation)
+target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation
+  ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(specula_imaging_tests PRIVATE
   Specula::imaging
   OpenImageIO::OpenImageIO

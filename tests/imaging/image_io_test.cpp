@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "materials/error.h"
+#include "support/input_error.h"
 #include "temp_dir.h"
 
 namespace specula {
@@ -35,15 +36,7 @@ std::vector<std::string> entries(const fs::path& dir) {
     return names;
 }
 
-template <class F>
-std::string input_error(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no InputError";
-}
+using specula::testing::input_error;
 
 TEST(ImageIo, FloatExrRoundTripIsExact) {
     TempDir tmp("exr-float");

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "materials/error.h"
+#include "support/input_error.h"
 #include "temp_dir.h"
 
 namespace specula {
@@ -56,15 +57,7 @@ double srgb_to_linear(double c) {
     return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
-template <class F>
-std::string input_error(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "no InputError";
-}
+using specula::testing::input_error;
 
 bool contains(const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;

@@ -10,20 +10,12 @@
 #include "materials/error.h"
 #include "materials/pattern.h"
 #include "materials/plugin_helpers.h"
+#include "support/input_error.h"
 
 namespace specula {
 namespace {
 
-template <class F>
-std::string input_error(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return "";
-}
+using specula::testing::input_error;
 
 // A scene holding material "m" on a sphere, for the material under test.
 Scene with_material(const Material& m) {

@@ -10,23 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "materials/error.h"
+#include "support/input_error.h"
 
 namespace specula {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The message of the InputError that `f` throws; a test failure if it throws nothing.
-template <class F>
-std::string input_error(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return "";
-}
+using specula::testing::input_error;
 
 // Whether `f` throws an InputError whose message contains `part`.
 template <class F>

@@ -10,21 +10,13 @@
 
 #include "materials/builder.h"
 #include "materials/error.h"
+#include "support/input_error.h"
 #include "translator/povray_writer.h"
 
 namespace specula {
 namespace {
 
-template <class F>
-std::string input_error(F f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected an InputError";
-    return "";
-}
+using specula::testing::input_error;
 
 bool contains(const std::string& s, const std::string& part) {
     return s.find(part) != std::string::npos;
