@@ -62,8 +62,8 @@ class Shape {
     virtual ~Shape() = default;
 
     virtual void attach(GeometrySink& sink) const = 0;
-    /// Fills si.Ng (unit, outward) always, and what `fill` asks; the caller has set si.P,
-    /// si.object and si.prim. The object-space point (and the uv made from it) is computed in
+    /// Fills si.Ng (unit, outward) always, and what `fill` asks (and si.bary if it needs
+    /// them); the caller has set si.P, si.object and si.prim. The object-space point (and the uv made from it) is computed in
     /// double from the ray, on the surface to double precision: patterns have faces (a
     /// checker's cell walls, POV-Ray's 1e-10 nudges) that the float hit point would straddle.
     virtual void decode(const RayHit& h, SurfaceInteraction& si, const Fill& fill) const = 0;

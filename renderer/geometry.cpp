@@ -166,6 +166,8 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
     rtcIntersect1(m_scene, &ctx, &rh);
 
     bool found = false;
+    hit.o = o;
+    hit.d = d;
     if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
         // Every geometry was attached through EmbreeSink, which filled the table.
         if (rh.hit.geomID >= m_geom_object.size() || m_geom_object[rh.hit.geomID] < 0)

@@ -16,12 +16,10 @@
 
 namespace specula {
 
-struct Hit {
-    float t = 0;
+/// A hit: what the shape's decode reads (the ray, t, primitive, barycentrics, the structure's
+/// normal), filled in place so that nothing is copied per hit, and the object it belongs to.
+struct Hit : RayHit {
     int object = -1;  // index into Scene::objects
-    unsigned prim = 0;
-    glm::vec2 bary{0.0f};
-    glm::vec3 Ng{0.0f};  // as the structure reports it, not normalised
 };
 
 /// The smallest hit distance of any camera, reflected or transmitted ray: POV-Ray's
@@ -39,7 +37,7 @@ class Geometry {
     Geometry(const Geometry&) = delete;
     Geometry& operator=(const Geometry&) = delete;
 
-    /// Nearest hit in (tmin, tmax); false when none.
+    /// Nearest hit in (tmin, tmax); false when none. Sets hit.o and hit.d to the ray.
     bool intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit) const;
     /// Any hit in (tmin, tmax).
     bool occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;

@@ -292,8 +292,7 @@ class Tracer {
         sp.P = o + hit.t * d;
         sp.object = hit.object;
         sp.prim = hit.prim;
-        sp.bary = hit.bary;
-        shape.decode({o, d, hit.t, hit.prim, hit.bary, hit.Ng}, sp, m_fill);
+        shape.decode(hit, sp, m_fill);
         sp.inputs = m_plan.patterns ? inputs_at(m, sp, record) : m.record.data();
         sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
     }
