@@ -114,11 +114,16 @@ const PovImpl* builtin_pov_impl(PluginKind kind, const std::string& name) {
     static std::map<std::string, std::unique_ptr<PovImpl>> plain;
     const std::string key = std::string(to_string(kind)) + "/" + name;
     if (auto it = table.find(key); it != table.end()) return it->second.get();
-    const std::string path = std::string(to_string(kind)) + "s/" + name + ".pov";
-    if (!has_builtin_template(path)) return nullptr;
+    const std::string stem = std::string(to_string(kind)) + "s/" + name;
+    if (!has_builtin_template(stem + ".pov")) return nullptr;
     const std::lock_guard<std::mutex> lock(mutex);
     auto& impl = plain[key];
-    if (!impl) impl = std::make_unique<PovImpl>(path, builtin_template(path));
+    if (!impl) {
+        impl = std::make_unique<PovImpl>(stem + ".pov", builtin_template(stem + ".pov"));
+        // A term's additions to its pigment live in a second file, <name>.pigment.pov.
+        if (has_builtin_template(stem + ".pigment.pov"))
+            impl->with_pigment(builtin_template(stem + ".pigment.pov"));
+    }
     return impl.get();
 }
 

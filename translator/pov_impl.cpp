@@ -7,8 +7,8 @@
 
 namespace specula {
 
-std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
-                          const TemplateArgs& extra) const {
+TemplateArgs PovImpl::args_for(const PluginInfo& info, const ParamSet& params,
+                               const PovContext& ctx, const TemplateArgs& extra) const {
     TemplateArgs args = extra;
     try {
         fill_args(info, params, args);
@@ -19,7 +19,25 @@ std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params, const 
         if (what.rfind(ctx.where, 0) == 0) throw;
         throw InputError(ctx.where + ": " + what);
     }
-    return render_template(m_text, args, m_name);
+    return args;
+}
+
+std::string PovImpl::emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
+                          const TemplateArgs& extra) const {
+    return render_template(m_text, args_for(info, params, ctx, extra), m_name);
+}
+
+PovImpl::TermParts PovImpl::emit_term(const PluginInfo& info, const ParamSet& params,
+                                      const PovContext& ctx) const {
+    if (m_pigment.empty()) return {emit(info, params, ctx), ""};
+    const TemplateArgs args = args_for(info, params, ctx, {});
+    std::set<std::string> used;
+    TermParts parts{render_template(m_text, args, m_name, &used),
+                    render_template(m_pigment, args, m_name + " (pigment part)", &used)};
+    for (const auto& [k, v] : args)
+        if (!used.count(k))
+            throw std::logic_error(m_name + ": value '" + k + "' is used by neither template");
+    return parts;
 }
 
 void PovImpl::fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const {

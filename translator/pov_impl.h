@@ -36,15 +36,33 @@ class PovImpl final : public TargetImpl {
     PovImpl(std::string name, std::string text, Derive derive = {})
         : m_name(std::move(name)), m_text(std::move(text)), m_derive(std::move(derive)) {}
 
+    /// A term that also writes into the pigment (after every colour of it: transparent's
+    /// `filter f transmit t`) has a second template for that part.
+    PovImpl& with_pigment(std::string text) {
+        m_pigment = std::move(text);
+        return *this;
+    }
+
     /// The template filled from the parameters, `derive`, and the writer's own `extra`
     /// arguments (a shape's {{modifiers}}).
     std::string emit(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
                      const TemplateArgs& extra = {}) const;
 
+    /// A term's two parts: its finish lines and what it adds after each pigment colour ("" for
+    /// most); every value must be used by one of the two templates.
+    struct TermParts {
+        std::string finish, pigment;
+    };
+    TermParts emit_term(const PluginInfo& info, const ParamSet& params,
+                        const PovContext& ctx) const;
+
   private:
     void fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const;
 
-    std::string m_name, m_text;
+    TemplateArgs args_for(const PluginInfo& info, const ParamSet& params, const PovContext& ctx,
+                          const TemplateArgs& extra) const;
+
+    std::string m_name, m_text, m_pigment;
     Derive m_derive;
 };
 

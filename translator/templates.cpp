@@ -21,7 +21,7 @@ bool has_builtin_template(const std::string& path) {
 }
 
 std::string render_template(const std::string& text, const TemplateArgs& args,
-                            const std::string& template_name) {
+                            const std::string& template_name, std::set<std::string>* used_out) {
     // Drop documentation lines first.
     std::string body;
     std::istringstream in(text);
@@ -48,6 +48,10 @@ std::string render_template(const std::string& text, const TemplateArgs& args,
         pos = close + 2;
     }
     out += body.substr(pos);
+    if (used_out) {
+        used_out->insert(used.begin(), used.end());
+        return out;
+    }
     for (const auto& [k, v] : args)
         if (!used.count(k))
             throw std::logic_error(template_name + ": value '" + k + "' is never used");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 
 namespace specula {
@@ -19,8 +20,11 @@ const std::string& builtin_template(const std::string& path);
 bool has_builtin_template(const std::string& path);
 
 /// Substitutes every {{name}}. A placeholder without a value, or a value never used, is a
-/// std::logic_error naming `template_name`: templates and emitters must agree exactly.
+/// std::logic_error naming `template_name`: templates and emitters must agree exactly. With
+/// `used_out`, the names used are added there instead and the caller checks the union of
+/// several templates that share one set of values.
 std::string render_template(const std::string& text, const TemplateArgs& args,
-                            const std::string& template_name);
+                            const std::string& template_name,
+                            std::set<std::string>* used_out = nullptr);
 
 }  // namespace specula

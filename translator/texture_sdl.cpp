@@ -12,31 +12,15 @@
 namespace specula {
 namespace {
 
-// A term's template text goes to the finish, except lines after "//@ pigment", which belong
-// to every colour of the pigment (transparent's filter and transmit).
-void split_sections(const std::string& text, std::string& finish, std::string& pigment) {
-    std::string* into = &finish;
+// A term's finish lines, re-indented for wherever the texture ends up nested.
+void add_finish_lines(const std::string& text, std::string& finish) {
     std::size_t pos = 0;
-    while (pos <= text.size()) {
+    while (pos < text.size()) {
         std::size_t end = text.find('\n', pos);
         if (end == std::string::npos) end = text.size();
         const std::string line = text.substr(pos, end - pos);
-        if (line.rfind("//@ ", 0) == 0) {
-            const std::string section = line.substr(4);
-            if (section == "pigment")
-                into = &pigment;
-            else if (section == "finish")
-                into = &finish;
-            else
-                throw std::logic_error("unknown template section '" + section + "'");
-        } else if (!line.empty()) {
-            // Finish lines are re-indented for wherever the texture ends up nested.
-            const std::size_t first = line.find_first_not_of(' ');
-            if (into == &finish)
-                finish += "\n  " + line.substr(first == std::string::npos ? 0 : first);
-            else
-                pigment += line;
-        }
+        const std::size_t first = line.find_first_not_of(' ');
+        if (first != std::string::npos) finish += "\n  " + line.substr(first);
         pos = end + 1;
     }
 }
@@ -62,17 +46,18 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
                              "' appears twice; a POV-Ray finish can express it only once");
         PovContext term_ctx = ctx;
         term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
-        const std::string text = impl->emit(plugin->info(), t.params, term_ctx);
+        const PovImpl::TermParts parts = impl->emit_term(plugin->info(), t.params, term_ctx);
         // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
         // one (lambert's and an external term's `diffuse`) would silently lose one.
-        for (const std::string& kw : sdl_keywords(text)) {
+        for (const std::string& kw : sdl_keywords(parts.finish + "\n" + parts.pigment)) {
             auto [it, fresh] = keyword_owner.emplace(kw, t.type);
             if (!fresh)
                 throw InputError(where_of(ctx, m) + ": terms '" + it->second + "' and '" + t.type +
                                  "' both set the POV-Ray keyword '" + kw +
                                  "'; POV-Ray cannot express both");
         }
-        split_sections(text, finish, pigment);
+        add_finish_lines(parts.finish, finish);
+        pigment += parts.pigment;
     }
 }
 

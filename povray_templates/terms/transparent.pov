@@ -1,3 +1,2 @@
-//! Term `transparent`: filter and transmit belong to the pigment in POV-Ray.
-//@ pigment
- filter {{filter}} transmit {{transmit}}
+//! Term `transparent`: nothing in the finish; filter and transmit belong to the pigment in
+//! POV-Ray (transparent.pigment.pov).
