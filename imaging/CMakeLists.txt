@@ -1,10 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
 # specula_imaging: image files (OIIO), colour management (OCIO and the shipped config.ocio) and
-# the texture cache. Below both the renderer and validation, depending on neither.
+# the texture cache with its filters (mip pyramid, summed-area table). Below both the renderer
+# and validation, depending on neither.
 add_library(specula_imaging SHARED
   atomic_file.cpp
   color.cpp
   image_io.cpp
+  mip_pyramid.cpp
+  summed_area.cpp
   texture_cache.cpp
 )
 add_library(Specula::imaging ALIAS specula_imaging)

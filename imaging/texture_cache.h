@@ -14,17 +14,20 @@
 #include <vector>
 
 #include "imaging/color.h"
+#include "imaging/lazy_filter.h"
+#include "imaging/mip_pyramid.h"
+#include "imaging/summed_area.h"
 
 namespace specula {
 
 /// One image file as the renderer samples it: the first subimage's data window as float
 /// texels, row-major, row 0 at the top (as in the file and in Image), channels interleaved.
 ///
-/// Level 0 only: no filter uses anything else yet, and building a pyramid unasked would cost a
-/// third more memory for every point-sampled texture. Mip pyramids and summed-area tables (a
-/// later issue) will be built from these texels and live beside them in this struct, so that
-/// the cache's read-and-convert-once rule covers them too and memory_bytes() keeps counting
-/// everything a texture holds.
+/// The texels are level 0. The mip pyramid and the summed-area table are built from them on
+/// first use only (building them unasked would cost a third more, or twice, the memory of every
+/// point-sampled texture), once per texture however many threads ask, and live beside the
+/// texels so that the cache's read-and-convert-once rule covers them too and memory_bytes()
+/// counts everything a texture holds.
 struct Texture {
     std::string path;        // canonical absolute path of the file read
     std::string colorspace;  // the colour space converted from; "raw" = not converted
@@ -43,8 +46,27 @@ struct Texture {
         return texels.data() + (std::size_t(y) * width + x) * channels;
     }
 
-    /// Bytes of texel storage (what memory_bytes() sums; bookkeeping strings are not counted).
-    std::size_t bytes() const { return texels.size() * sizeof(float); }
+    /// The mip pyramid of the texels, built on the first call (the texels must not change
+    /// after it; in the cache they are const). Thread-safe.
+    const MipPyramid& mips() const {
+        return mips_.get([this] { return MipPyramid(texels.data(), width, height, channels); });
+    }
+
+    /// The summed-area table of the texels, built on the first call. Thread-safe.
+    const SummedAreaTable& summed_area() const {
+        return summed_area_.get(
+            [this] { return SummedAreaTable(texels.data(), width, height, channels); });
+    }
+
+    /// Bytes of texel storage and of the filters built so far (what memory_bytes() sums;
+    /// bookkeeping strings are not counted).
+    std::size_t bytes() const {
+        return texels.size() * sizeof(float) + mips_.bytes() + summed_area_.bytes();
+    }
+
+  private:
+    LazyFilter<MipPyramid> mips_;
+    LazyFilter<SummedAreaTable> summed_area_;
 };
 
 /// The largest image the cache accepts, checked on the file header before any pixel is read,

@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
-# specula_imaging_tests: image files, colour management and the texture cache. Links only
-# specula_imaging (and OIIO to write test images), which keeps the layer free of validation
-# and the renderer.
+# specula_imaging_tests: image files, colour management, the texture cache and its filters.
+# Links only specula_imaging (and OIIO to write test images), which keeps the layer free of
+# validation and the renderer.
 include(GoogleTest)
 add_executable(specula_imaging_tests
   color_test.cpp
   image_io_test.cpp
+  mip_pyramid_test.cpp
+  summed_area_test.cpp
   texture_cache_test.cpp
+  texture_filters_test.cpp
 )
 # temp_dir.h is shared with the validation tests.
 target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation
