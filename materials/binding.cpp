@@ -3,6 +3,7 @@
 
 #include "materials/error.h"
 #include "materials/format.h"
+#include "materials/scene.h"
 
 namespace specula {
 
@@ -54,6 +55,14 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
                                  format_number(e.value) + " after " +
                                  format_number(b->map.back().value));
         }
+        // Beyond this no float shading can carry the value (materials/scene.h, as for the
+        // constant colours check_scene accepts).
+        for (int c = 0; c < (colour ? 3 : 1); ++c)
+            if (!(std::abs(e.out[c]) <= kMaxCoordinate))
+                throw InputError(at +
+                                 ": expected map outputs within +-1e15 (what float shading can "
+                                 "carry), got " +
+                                 format_number(e.out[c]));
         // The entry's output must be a valid value of the input it feeds.
         const ParamValue out = colour ? ParamValue(e.out) : ParamValue(e.out.x);
         ParamSpec spec = target;

@@ -294,3 +294,17 @@ TEST(BindingJson, OnlyMaterialInputsFollowPatterns) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// A map output float shading cannot carry is refused like a constant colour beyond 1e15.
+TEST(BindingJson, MapOutputsStayWithinFloatsReach) {
+    const json p = json::parse(R"({"pattern": "checker", "map": [[0, 0, 0], [1e300, 0, 0]]})");
+    EXPECT_EQ(error_of(with("/materials/m/color", p)),
+              "t.json: /materials/m/color/map/1: expected map outputs within +-1e15 (what float "
+              "shading can carry), got 1e+300");
+}
+
+}  // namespace
+}  // namespace specula
