@@ -7,15 +7,21 @@
 
 namespace specula {
 
+const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
+                                  const std::string& where) {
+    const PatternPlugin* plugin = reg.find<PatternPlugin>(name);
+    if (!plugin)
+        throw InputError(where + "/pattern: unknown pattern \"" + name +
+                         "\" (known: " + reg.names(PluginKind::Pattern) + ")");
+    return *plugin;
+}
+
 BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
                            const std::string& where) {
     if (!is_input(target.type))
         throw InputError(where + ": expected " + target.expectation() +
                          "; only numbers and colours can follow a pattern");
-    const PatternPlugin* plugin = reg.find<PatternPlugin>(req.pattern);
-    if (!plugin)
-        throw InputError(where + "/pattern: unknown pattern \"" + req.pattern +
-                         "\" (known: " + reg.names(PluginKind::Pattern) + ")");
+    const PatternPlugin* plugin = &find_pattern(reg, req.pattern, where);
     auto b = std::make_shared<PatternBinding>();
     b->pattern = {req.pattern, validate_params(plugin->info().schema, req.params, where + "/")};
     if (plugin->info().check)

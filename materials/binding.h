@@ -25,6 +25,11 @@ struct BindingRequest {
     std::vector<MapEntry> map;
 };
 
+/// The pattern plugin `name`, or InputError "<where>/pattern: unknown pattern ..." listing the
+/// known ones (the JSON reader needs it before the map, to read the map by its style).
+const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
+                                  const std::string& where);
+
 /// Validates `req` for the input `target` (a number or colour parameter): InputError naming
 /// `where` ("scene.json: /materials/m/lambert/kd") and what was expected.
 BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,

@@ -150,6 +150,13 @@ ParamSchema ParamSchema::with(const std::vector<ParamSpec>& more) const {
     return ParamSchema(std::move(all));
 }
 
+std::string ParamSchema::names() const {
+    std::string s;
+    for (const ParamSpec& spec : m_specs)
+        s += (s.empty() ? "" : ", ") + spec.name;
+    return s.empty() ? "none" : s;
+}
+
 const ParamSpec* ParamSchema::find(const std::string& name) const {
     for (const ParamSpec& s : m_specs)
         if (s.name == name) return &s;
@@ -249,11 +256,11 @@ bool in_range(const ParamSpec& s, double d) {
 }
 
 // Returns true when `v` satisfies `s`; integers and vectors are checked beyond their type.
-// A binding is acceptable for an input whose type it yields (checked by pattern.h's rules
-// when it was built); its map values were range-checked against this spec there too.
+// A binding is acceptable for an input whose type it yields (resolve_binding built it for that
+// input, and range-checked its map values against this spec there).
 bool acceptable(const ParamSpec& s, const ParamValue& v) {
     if (const BindingPtr* b = std::get_if<BindingPtr>(&v))
-        return *b && is_input(s.type) && binding_yields(**b) == s.type;
+        return *b && is_input(s.type) && (*b)->yields == s.type;
     switch (s.type) {
         case ParamType::String:
             return std::holds_alternative<std::string>(v);
@@ -288,11 +295,8 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
                          const std::string& where_prefix) {
     for (const auto& [name, v] : given) {
         if (!schema.find(name)) {
-            std::string known;
-            for (const ParamSpec& s : schema.specs())
-                known += (known.empty() ? "" : ", ") + s.name;
-            throw InputError(where_prefix + name + ": unknown parameter (known: " +
-                             (known.empty() ? "none" : known) + ")");
+            throw InputError(where_prefix + name + ": unknown parameter (known: " + schema.names() +
+                             ")");
         }
     }
     ParamSet out;
@@ -302,16 +306,12 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
         if (!acceptable(s, v))
             throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", got " +
                              describe(v));
-        out.set_unchecked(s.name, v);
-        if (!is_input(s.type)) continue;
-        out.m_slots[s.name] = std::uint16_t(out.m_record.size());
-        const bool bound = std::holds_alternative<BindingPtr>(v);
-        if (s.type == ParamType::Number) {
-            out.m_record.push_back(bound ? 0.0f : float(std::get<double>(v)));
-        } else {
-            const glm::dvec3 c = bound ? glm::dvec3(0.0) : std::get<glm::dvec3>(v);
-            out.m_record.insert(out.m_record.end(), {float(c.x), float(c.y), float(c.z)});
+        if (is_input(s.type)) {
+            // Its slot first (0 while bound), so set_unchecked writes the constant into it.
+            out.m_slots[s.name] = std::uint16_t(out.m_record.size());
+            out.m_record.resize(out.m_record.size() + (s.type == ParamType::Color ? 3 : 1), 0.0f);
         }
+        out.set_unchecked(s.name, v);
     }
     return out;
 }

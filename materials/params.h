@@ -91,6 +91,8 @@ class ParamSchema {
     ParamSchema with(const std::vector<ParamSpec>& more) const;
     const std::vector<ParamSpec>& specs() const { return m_specs; }
     const ParamSpec* find(const std::string& name) const;
+    /// "ka, kd" (or "none"): the parameter names, for messages about an unknown one.
+    std::string names() const;
 
   private:
     std::vector<ParamSpec> m_specs;
@@ -126,7 +128,6 @@ class ParamSet {
     const std::vector<float>& record() const { return m_record; }
     const std::map<std::string, std::uint16_t>& slots() const { return m_slots; }
     void set_base(int base) { m_base = base; }
-    int base() const { return m_base; }
 
   private:
     friend ParamSet validate_params(const ParamSchema&, const std::map<std::string, ParamValue>&,

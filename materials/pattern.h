@@ -65,10 +65,6 @@ struct PatternBinding {
     std::vector<MapEntry> map;  // sorted by value, at least one entry
 };
 
-inline ParamType binding_yields(const PatternBinding& b) {
-    return b.yields;
-}
-
 /// POV-Ray's Search_Blend_Map (POVRAY.md 11.7): the first entry at or below the first value,
 /// the last at or above the last; else linear between the neighbours, an exact match taken
 /// as is. List maps pick the entry of index floor(v), clamped.

@@ -66,15 +66,6 @@ Transform::Transform(std::vector<TransformStep> steps) : m_steps(std::move(steps
     m_inv = glm::inverse(m_m);
 }
 
-Transform Transform::from_matrix(const glm::dmat4& m) {
-    TransformStep s;
-    s.kind = TransformStep::Kind::Matrix;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 3; ++r)
-            s.m[3 * c + r] = m[c][r];
-    return Transform({s});
-}
-
 glm::dvec3 Transform::normal(const glm::dvec3& n) const {
     const glm::dvec3 t = glm::transpose(glm::dmat3(m_inv)) * n;
     return t / std::sqrt(glm::dot(t, t));

@@ -34,7 +34,6 @@ class Transform {
     Transform() = default;
     /// Composes `steps` in order; std::invalid_argument if the result is singular.
     explicit Transform(std::vector<TransformStep> steps);
-    static Transform from_matrix(const glm::dmat4& m);
 
     const std::vector<TransformStep>& steps() const { return m_steps; }
     bool identity() const { return m_identity; }

@@ -46,24 +46,24 @@ inline glm::vec3 transfer(const glm::vec3& dO, const glm::vec3& dD, const glm::v
 
 /// The differential of the mirror direction R = D - 2 (D.N) N, whose normal changes by dN
 /// across the step: dR = dD - 2 ((D.N) dN + (dD.N + D.dN) N). The origin is the hit point.
-inline void reflect_differential(const glm::vec3& D, const glm::vec3& N, const glm::vec3& dD,
-                                 const glm::vec3& dN, glm::vec3& dR) {
+inline glm::vec3 reflect_differential(const glm::vec3& D, const glm::vec3& N, const glm::vec3& dD,
+                                      const glm::vec3& dN) {
     const float dn = glm::dot(D, N);
-    dR = dD - 2.0f * (dn * dN + (glm::dot(dD, N) + glm::dot(D, dN)) * N);
+    return dD - 2.0f * (dn * dN + (glm::dot(dD, N) + glm::dot(D, dN)) * N);
 }
 
 /// The differential of Heckbert's refracted direction T = eta D + mu N, mu = eta n - sqrt(k),
 /// n = -D.N, k = 1 + eta^2 (n^2 - 1), N facing the incoming ray (renderer/optics.h):
 /// dT = eta dD + dmu N + mu dN with dmu = (eta - eta^2 n / sqrt(k)) dn, dn = -(dD.N + D.dN).
 /// Only called where refraction happens (k > 0).
-inline void refract_differential(const glm::vec3& D, const glm::vec3& N, float eta,
-                                 const glm::vec3& dD, const glm::vec3& dN, glm::vec3& dT) {
+inline glm::vec3 refract_differential(const glm::vec3& D, const glm::vec3& N, float eta,
+                                      const glm::vec3& dD, const glm::vec3& dN) {
     const float n = -glm::dot(D, N);
     const float k = std::max(1.0f + eta * eta * (n * n - 1.0f), 1e-12f);
     const float mu = eta * n - std::sqrt(k);
     const float dn = -(glm::dot(dD, N) + glm::dot(D, dN));
     const float dmu = (eta - eta * eta * n / std::sqrt(k)) * dn;
-    dT = eta * dD + dmu * N + mu * dN;
+    return eta * dD + dmu * N + mu * dN;
 }
 
 }  // namespace specula

@@ -93,20 +93,19 @@ CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, co
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);
     cm.transmits = has(needs, Need::RefractionRays);
-    if (const BindingPtr* b = std::get_if<BindingPtr>(&m.color)) {
-        cm.bindings.push_back(compile_binding(**b, 0, reg, scene));
-        cm.record = {0, 0, 0};
-    } else {
-        const glm::dvec3 c = std::get<glm::dvec3>(m.color);
-        cm.record = {float(c.x), float(c.y), float(c.z)};
-    }
-    for (const PluginUse& t : m.terms) {
-        ParamSet params = t.params;
-        params.set_base(int(cm.record.size()));
+    // The colour's record (its three floats at slot 0), then each term's after it; every
+    // bound input becomes a binding at its slot.
+    const auto append = [&](const ParamSet& params) {
         for (const auto& [name, slot] : params.slots())
             if (const PatternBinding* b = params.binding(name))
                 cm.bindings.push_back(compile_binding(*b, cm.record.size() + slot, reg, scene));
         cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
+    };
+    append(validate_params(material_schema(), {{"color", m.color}}, scene.source + ": "));
+    for (const PluginUse& t : m.terms) {
+        ParamSet params = t.params;
+        params.set_base(int(cm.record.size()));
+        append(params);
         cm.terms.push_back(plugin_of<TermPlugin>(reg, t.type, scene).create(params));
     }
     if (cm.record.size() > kMaxRecord)
@@ -250,7 +249,7 @@ class Tracer {
         const bool entering = !inside.contains(hit.object);
         SurfacePoint sp;
         float record[kMaxRecord];
-        interact(o, d, hit, m, sp, record);
+        interact(hit, m, sp, record);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
@@ -286,14 +285,13 @@ class Tracer {
   private:
     // The surface interaction of `hit` as far as the plan needs, and the material's inputs
     // there (sp.inputs points at its record, or at `record` when a pattern is bound).
-    void interact(const glm::vec3& o, const glm::vec3& d, const Hit& hit, const CompiledMaterial& m,
-                  SurfacePoint& sp, float* record) const {
-        const Shape& shape = m_geo.shape(hit.object);
-        sp.P = o + hit.t * d;
+    void interact(const Hit& hit, const CompiledMaterial& m, SurfacePoint& sp,
+                  float* record) const {
+        sp.P = hit.o + hit.t * hit.d;
         sp.object = hit.object;
         sp.prim = hit.prim;
-        shape.decode(hit, sp, m_fill);
-        sp.inputs = m_plan.patterns ? inputs_at(m, sp, record) : m.record.data();
+        m_geo.shape(hit.object).decode(hit, sp, m_fill);
+        sp.inputs = inputs_at(m, sp, record);
         sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
     }
 
@@ -312,21 +310,21 @@ class Tracer {
         return front ? dn : -dn;
     }
 
-    // The differentials of the mirror ray (and of a totally reflected one).
-    RayDifferential reflected(const SurfacePoint& sp, const glm::vec3& d, bool front,
-                              const RayDifferential& in) const {
-        RayDifferential r{sp.dpdx, sp.dpdy, {}, {}};
-        reflect_differential(d, sp.N, in.dDdx, facing_dn(sp, sp.dpdx, front), r.dDdx);
-        reflect_differential(d, sp.N, in.dDdy, facing_dn(sp, sp.dpdy, front), r.dDdy);
-        return r;
+    // The differentials of a ray leaving the hit: its origin moves with the footprint, and
+    // `bend` (dD, dN) -> the new direction's change, for each pixel axis.
+    template <class Bend>
+    RayDifferential leaving(const SurfacePoint& sp, bool front, const RayDifferential& in,
+                            Bend bend) const {
+        return {sp.dpdx, sp.dpdy, bend(in.dDdx, facing_dn(sp, sp.dpdx, front)),
+                bend(in.dDdy, facing_dn(sp, sp.dpdy, front))};
     }
 
-    RayDifferential refracted(const SurfacePoint& sp, const glm::vec3& d, float eta, bool front,
+    // Of the mirror ray (and of a totally reflected one).
+    RayDifferential reflected(const SurfacePoint& sp, const glm::vec3& d, bool front,
                               const RayDifferential& in) const {
-        RayDifferential r{sp.dpdx, sp.dpdy, {}, {}};
-        refract_differential(d, sp.N, eta, in.dDdx, facing_dn(sp, sp.dpdx, front), r.dDdx);
-        refract_differential(d, sp.N, eta, in.dDdy, facing_dn(sp, sp.dpdy, front), r.dDdy);
-        return r;
+        return leaving(sp, front, in, [&](const glm::vec3& dD, const glm::vec3& dN) {
+            return reflect_differential(d, sp.N, dD, dN);
+        });
     }
 
     // Light through the surface (POVRAY.md 6): straight on when the index does not change,
@@ -342,6 +340,7 @@ class Tracer {
             // A "continued" ray: it does not use up a trace level.
             if (w < m_c.adc_bailout) return glm::vec3(0.0f);
             ++m_n.secondary;
+            // Straight on: only the origin moves (no normal derivative needed).
             const RayDifferential on =
                 rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
             return filter * trace(sp.P, d, level, w, next, rd ? &on : nullptr);
@@ -351,7 +350,12 @@ class Tracer {
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
             return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside, rd ? &r : nullptr);
         }
-        const RayDifferential r = rd ? refracted(sp, d, eta, front, *rd) : RayDifferential{};
+        const RayDifferential r =
+            rd ? leaving(sp, front, *rd,
+                         [&](const glm::vec3& dD, const glm::vec3& dN) {
+                             return refract_differential(d, sp.N, eta, dD, dN);
+                         })
+               : RayDifferential{};
         return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
     }
 
@@ -403,7 +407,7 @@ class Tracer {
             // bailout test there reads channels that never fall below it (POVRAY.md 4 erred).
             SurfacePoint sp;
             float record[kMaxRecord];
-            interact(P, dir, hit, m, sp, record);
+            interact(hit, m, sp, record);
             for (const auto& t : m.terms)
                 t->prepare(sp);
             through *= sp.transmission;
@@ -500,14 +504,13 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
                             const glm::vec3 d(glm::normalize(dd));
                             ++n.camera;
-                            if (plan.derivatives) {
-                                const RayDifferential rd = camera_differential(
-                                    glm::vec3(dd), glm::vec3(cam.right), glm::vec3(cam.up),
-                                    scene.width, scene.height);
-                                sum += tracer.trace(origin, d, 1, 1.0f, at_camera, &rd);
-                            } else {
-                                sum += tracer.trace(origin, d, 1, 1.0f, at_camera);
-                            }
+                            const RayDifferential rd =
+                                plan.derivatives ? camera_differential(
+                                                       glm::vec3(dd), glm::vec3(cam.right),
+                                                       glm::vec3(cam.up), scene.width, scene.height)
+                                                 : RayDifferential{};
+                            sum += tracer.trace(origin, d, 1, 1.0f, at_camera,
+                                                plan.derivatives ? &rd : nullptr);
                         }
                         img.set(x, y, sum / float(opts.spp));
                     }

@@ -111,12 +111,7 @@ class Reader {
             if (skipped) continue;
             const std::string at = ptr + "/" + pointer_token(k);
             const ParamSpec* spec = schema.find(k);
-            if (!spec) {
-                std::string known;
-                for (const ParamSpec& s : schema.specs())
-                    known += (known.empty() ? "" : ", ") + s.name;
-                fail(at, "unknown parameter (known: " + (known.empty() ? "none" : known) + ")");
-            }
+            if (!spec) fail(at, "unknown parameter (known: " + schema.names() + ")");
             out[k] = value(v, at, *spec);
         }
         return out;
@@ -211,10 +206,7 @@ class Reader {
                           m_reg->names(PluginKind::Pattern) + ")");
         BindingRequest req;
         req.pattern = string(j["pattern"], ptr + "/pattern");
-        const PatternPlugin* plugin = m_reg->find<PatternPlugin>(req.pattern);
-        if (!plugin)
-            fail(ptr + "/pattern", "unknown pattern \"" + req.pattern +
-                                       "\" (known: " + m_reg->names(PluginKind::Pattern) + ")");
+        const PatternPlugin* plugin = &find_pattern(*m_reg, req.pattern, m_src + ": " + ptr);
         req.params =
             params(j, ptr, plugin->info().schema, {"pattern", "map", "transform", "mapping"});
         if (j.contains("transform")) req.placement = transform(j["transform"], ptr + "/transform");
@@ -309,14 +301,10 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
         r.fail(ptr + "/type", "unknown object type \"" + type +
                                   "\" (known: " + reg.names(PluginKind::Shape) + ")");
     for (const auto& [k, v] : o.items())
-        if (k != "type" && k != "material" && k != "transform" && !info->schema.find(k)) {
-            std::string known;
-            for (const ParamSpec& p : info->schema.specs())
-                known += (known.empty() ? "" : ", ") + p.name;
+        if (k != "type" && k != "material" && k != "transform" && !info->schema.find(k))
             r.fail(ptr + "/" + pointer_token(k),
                    "unknown key (expected type, material, transform or a parameter of " + type +
-                       ": " + known + ")");
-        }
+                       ": " + info->schema.names() + ")");
     ObjectDesc od;
     od.shape = resolve_use(reg, PluginKind::Shape, type,
                            r.params(o, ptr, info->schema, {"type", "material", "transform"}),

@@ -72,6 +72,16 @@ void PovImpl::fill_args(const PluginInfo& info, const ParamSet& params, Template
 
 const PovImpl* builtin_pov_impl(PluginKind kind, const std::string& name);  // builtin_impls.cpp
 
+PovPlugin require_pov_plugin(const Registry& reg, PluginKind kind, const std::string& name,
+                             const std::string& where) {
+    const PluginInfo* info = reg.find_info(kind, name);
+    const PovImpl* impl = info ? find_pov_impl(reg, kind, name) : nullptr;
+    if (!impl)
+        throw InputError(where + ": " + to_string(kind) + " '" + name +
+                         "' has no POV-Ray equivalent, so this scene cannot be exported");
+    return {*info, *impl};
+}
+
 const PovImpl* find_pov_impl(const Registry& reg, PluginKind kind, const std::string& name) {
     if (const TargetImpl* t = reg.find_target_impl(kPovrayTarget, kind, name))
         if (const auto* p = dynamic_cast<const PovImpl*>(t)) return p;

@@ -70,4 +70,14 @@ class PovImpl final : public TargetImpl {
 /// the plugin has none (the translator then refuses the scene, never drops the plugin).
 const PovImpl* find_pov_impl(const Registry& reg, PluginKind kind, const std::string& name);
 
+/// A plugin's declaration with its POV-Ray implementation.
+struct PovPlugin {
+    const PluginInfo& info;
+    const PovImpl& impl;
+};
+/// Both, or the refusal every writer gives: InputError "<where>: <kind> '<name>' has no
+/// POV-Ray equivalent, so this scene cannot be exported".
+PovPlugin require_pov_plugin(const Registry& reg, PluginKind kind, const std::string& name,
+                             const std::string& where);
+
 }  // namespace specula

@@ -74,12 +74,8 @@ std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::string
         pov_transform(o.transform.steps());
     PovContext shape_ctx = ctx;
     shape_ctx.where = ctx.scene.source + ": /objects/" + std::to_string(index);
-    const PluginInfo* info = reg.find_info(PluginKind::Shape, o.shape.type);
-    const PovImpl* impl = info ? find_pov_impl(reg, PluginKind::Shape, o.shape.type) : nullptr;
-    if (!impl)
-        throw InputError(shape_ctx.where + ": shape '" + o.shape.type +
-                         "' has no POV-Ray equivalent, so this scene cannot be exported");
-    return impl->emit(*info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
+    const PovPlugin p = require_pov_plugin(reg, PluginKind::Shape, o.shape.type, shape_ctx.where);
+    return p.impl.emit(p.info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -98,12 +94,8 @@ std::vector<std::string> emit_uses(const Registry& reg, const std::vector<Plugin
         const PluginUse& u = uses[i];
         PovContext use_ctx = ctx;
         use_ctx.where = ctx.scene.source + ": /" + key + "/" + std::to_string(i);
-        const PluginInfo* info = reg.find_info(kind, u.type);
-        const PovImpl* impl = info ? find_pov_impl(reg, kind, u.type) : nullptr;
-        if (!impl)
-            throw InputError(use_ctx.where + ": " + to_string(kind) + " '" + u.type +
-                             "' has no POV-Ray equivalent, so this scene cannot be exported");
-        out.push_back(impl->emit(*info, u.params, use_ctx));
+        const PovPlugin p = require_pov_plugin(reg, kind, u.type, use_ctx.where);
+        out.push_back(p.impl.emit(p.info, u.params, use_ctx));
     }
     return out;
 }

@@ -35,18 +35,14 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
     std::set<std::string> seen;
     std::map<std::string, std::string> keyword_owner;  // SDL keyword -> term that set it
     for (const PluginUse& t : m.terms) {
-        const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
-        const PovImpl* impl = plugin ? find_pov_impl(reg, PluginKind::Term, t.type) : nullptr;
-        if (!impl)
-            throw InputError(where_of(ctx, m) + ": term '" + t.type +
-                             "' has no POV-Ray equivalent, so this scene cannot be exported");
+        const PovPlugin p = require_pov_plugin(reg, PluginKind::Term, t.type, where_of(ctx, m));
         // One finish holds each keyword once, so a repeated term cannot be expressed.
         if (!seen.insert(t.type).second)
             throw InputError(where_of(ctx, m) + ": term '" + t.type +
                              "' appears twice; a POV-Ray finish can express it only once");
         PovContext term_ctx = ctx;
         term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
-        const PovImpl::TermParts parts = impl->emit_term(plugin->info(), t.params, term_ctx);
+        const PovImpl::TermParts parts = p.impl.emit_term(p.info, t.params, term_ctx);
         // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
         // one (lambert's and an external term's `diffuse`) would silently lose one.
         for (const std::string& kw : sdl_keywords(parts.finish + "\n" + parts.pigment)) {
@@ -154,12 +150,8 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
 }  // namespace
 
 std::string pattern_sdl(const PatternBinding& b, const Registry& reg, const PovContext& ctx) {
-    const PluginInfo* info = reg.find_info(PluginKind::Pattern, b.pattern.type);
-    const PovImpl* impl = info ? find_pov_impl(reg, PluginKind::Pattern, b.pattern.type) : nullptr;
-    if (!impl)
-        throw InputError(ctx.where + ": pattern '" + b.pattern.type +
-                         "' has no POV-Ray equivalent, so this scene cannot be exported");
-    return impl->emit(*info, b.pattern.params, ctx);
+    const PovPlugin p = require_pov_plugin(reg, PluginKind::Pattern, b.pattern.type, ctx.where);
+    return p.impl.emit(p.info, b.pattern.params, ctx);
 }
 
 std::string texture_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx) {

@@ -97,11 +97,9 @@ void check_bent(bool refract) {
     const float t = float(glm::length(here.P - f.origin));
     const glm::vec3 dPdx = transfer(rd.dOdx, rd.dDdx, glm::vec3(D), t, N);
     // The sphere's normal (P - C) / r changes by dP / r: what SphereShape::normal_derivative gives.
-    glm::vec3 dR;
-    if (refract)
-        refract_differential(glm::vec3(D), N, float(eta), rd.dDdx, dPdx / float(kRadius), dR);
-    else
-        reflect_differential(glm::vec3(D), N, rd.dDdx, dPdx / float(kRadius), dR);
+    const glm::vec3 dR =
+        refract ? refract_differential(glm::vec3(D), N, float(eta), rd.dDdx, dPdx / float(kRadius))
+                : reflect_differential(glm::vec3(D), N, rd.dDdx, dPdx / float(kRadius));
     const Bent plus = at_sphere(px + h, py, refract, eta),
                minus = at_sphere(px - h, py, refract, eta);
     expect_close(dPdx, (plus.P - minus.P) / (2 * h), 1e-3);

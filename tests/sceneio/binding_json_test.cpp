@@ -10,6 +10,7 @@
 #include "materials/error.h"
 #include "materials/pattern.h"
 #include "sceneio/scene_json.h"
+#include "support/load_error.h"
 
 namespace specula {
 namespace {
@@ -31,15 +32,7 @@ const char* const kScene = R"({
   "objects": [{"type": "plane", "material": "m"}]
 })";
 
-std::string error_of(const std::string& text) {
-    try {
-        load_scene_text(text, "t.json");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "loaded without error:\n" << text;
-    return "";
-}
+const auto& error_of = specula::testing::load_error;
 
 // kScene with the value at JSON pointer `ptr` replaced (or added).
 std::string with(const std::string& ptr, const json& value) {

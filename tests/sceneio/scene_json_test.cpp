@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "materials/error.h"
+#include "support/load_error.h"
 
 namespace specula {
 namespace {
@@ -40,16 +41,7 @@ const char* const kScene = R"({
   ]
 })";
 
-// The InputError message for `text`; a test failure if it loads.
-std::string error_of(const std::string& text) {
-    try {
-        load_scene_text(text, "t.json");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "loaded without error:\n" << text;
-    return "";
-}
+const auto& error_of = specula::testing::load_error;
 
 // kScene with the value at JSON pointer `ptr` replaced (or added).
 std::string with(const std::string& ptr, const json& value) {
