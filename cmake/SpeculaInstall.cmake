@@ -4,7 +4,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(SPECULA_LIBS specula_materials specula_sceneio specula_imaging specula_renderer
+set(SPECULA_LIBS specula_texels specula_materials specula_sceneio specula_imaging specula_renderer
   specula_translator specula_validation)
 set_target_properties(${SPECULA_LIBS} specula PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

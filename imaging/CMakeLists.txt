@@ -2,12 +2,23 @@
 # specula_imaging: image files (OIIO), colour management (OCIO and the shipped config.ocio) and
 # the texture cache with its filters (mip pyramid, summed-area table). Below both the renderer
 # and validation, depending on neither.
+# specula_texels: textures in memory and their filters (mip pyramid, summed-area table, the
+# lookups), with no image library, so that the materials library's image pattern can sample
+# them without pulling OIIO and OCIO into every program that links it.
+add_library(specula_texels SHARED
+  mip_pyramid.cpp
+  summed_area.cpp
+  texture_sample.cpp
+)
+add_library(Specula::texels ALIAS specula_texels)
+target_include_directories(specula_texels PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/specula>)
+target_link_libraries(specula_texels PRIVATE Specula::warnings)
+
 add_library(specula_imaging SHARED
   atomic_file.cpp
   color.cpp
   image_io.cpp
-  mip_pyramid.cpp
-  summed_area.cpp
   texture_cache.cpp
 )
 add_library(Specula::imaging ALIAS specula_imaging)
@@ -17,6 +28,7 @@ target_include_directories(specula_imaging PUBLIC $<BUILD_INTERFACE:${PROJECT_SO
 target_link_libraries(specula_imaging
   PUBLIC
     specula_materials
+    specula_texels
   PRIVATE
     OpenImageIO::OpenImageIO
     OpenColorIO::OpenColorIO

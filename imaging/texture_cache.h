@@ -14,60 +14,9 @@
 #include <vector>
 
 #include "imaging/color.h"
-#include "imaging/lazy_filter.h"
-#include "imaging/mip_pyramid.h"
-#include "imaging/summed_area.h"
+#include "imaging/texture.h"
 
 namespace specula {
-
-/// One image file as the renderer samples it: the first subimage's data window as float
-/// texels, row-major, row 0 at the top (as in the file and in Image), channels interleaved.
-///
-/// The texels are level 0. The mip pyramid and the summed-area table are built from them on
-/// first use only (building them unasked would cost a third more, or twice, the memory of every
-/// point-sampled texture), once per texture however many threads ask, and live beside the
-/// texels so that the cache's read-and-convert-once rule covers them too and memory_bytes()
-/// counts everything a texture holds.
-struct Texture {
-    std::string path;        // canonical absolute path of the file read
-    std::string colorspace;  // the colour space converted from; "raw" = not converted
-    int width = 0;
-    int height = 0;
-    int channels = 0;           // 3 (RGB) or 4 (RGBA); grey files are expanded to RGB
-    std::vector<float> texels;  // width * height * channels values
-
-    /// Alpha, when present, is straight (unassociated): RGB is the colour of the opaque
-    /// surface, as POV-Ray's image_map reads PNG alpha, and the colour conversion is applied
-    /// to it before any later filter premultiplies.
-    bool has_alpha() const { return channels == 4; }
-
-    /// The first value of texel (x, y); the next channels - 1 values follow it.
-    const float* texel(int x, int y) const {
-        return texels.data() + (std::size_t(y) * width + x) * channels;
-    }
-
-    /// The mip pyramid of the texels, built on the first call (the texels must not change
-    /// after it; in the cache they are const). Thread-safe.
-    const MipPyramid& mips() const {
-        return mips_.get([this] { return MipPyramid(texels.data(), width, height, channels); });
-    }
-
-    /// The summed-area table of the texels, built on the first call. Thread-safe.
-    const SummedAreaTable& summed_area() const {
-        return summed_area_.get(
-            [this] { return SummedAreaTable(texels.data(), width, height, channels); });
-    }
-
-    /// Bytes of texel storage and of the filters built so far (what memory_bytes() sums;
-    /// bookkeeping strings are not counted).
-    std::size_t bytes() const {
-        return texels.size() * sizeof(float) + mips_.bytes() + summed_area_.bytes();
-    }
-
-  private:
-    LazyFilter<MipPyramid> mips_;
-    LazyFilter<SummedAreaTable> summed_area_;
-};
 
 /// The largest image the cache accepts, checked on the file header before any pixel is read,
 /// so that a corrupt or hostile header (100000 x 100000 asks for 160 GB as RGBA float) fails
@@ -81,7 +30,7 @@ struct TextureLimits {
 /// Thread-safe: every method may be called from several threads at once. One cache serves one
 /// render, so each (file, colour space) is read and converted once however many materials and
 /// tiles use it; concurrent first requests for the same key wait for a single read.
-class TextureCache {
+class TextureCache final : public TextureSource {
   public:
     /// A cached texture, for reports ("what did this render load, and what did it cost").
     struct Entry {
@@ -106,7 +55,8 @@ class TextureCache {
     /// first call only. Bad input throws InputError("<path>: ... expected ..."): a missing or
     /// unreadable file, an unknown colour space, a zero-size image, a header over the limits,
     /// NaN or infinite texels. A failed read is not cached: the next call tries again.
-    std::shared_ptr<const Texture> get(const std::string& path, const std::string& colorspace);
+    std::shared_ptr<const Texture> get(const std::string& path,
+                                       const std::string& colorspace) override;
 
     /// Bytes of texel storage held by all cached textures.
     std::size_t memory_bytes() const;

@@ -38,6 +38,16 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
     b->style = traits.style;
     const bool colour = target.type == ParamType::Color;
     const std::string what = colour ? "colours" : "numbers";
+    if (traits.style == MapStyle::Direct) {
+        // The pattern is the colour: there is nothing to map, and no number to take from it.
+        if (!colour)
+            throw InputError(where + ": pattern \"" + req.pattern +
+                             "\" gives a colour of its own; it can drive colour inputs only");
+        if (!req.map.empty())
+            throw InputError(where + "/map: pattern \"" + req.pattern +
+                             "\" gives a colour of its own and takes no map");
+        return b;
+    }
     if (traits.style == MapStyle::List) {
         if (int(req.map.size()) != traits.list_entries)
             throw InputError(where + "/map: pattern \"" + req.pattern + "\" takes a list of " +

@@ -15,10 +15,43 @@
 
 namespace specula {
 
+class TextureSource;
+
+/// What a pattern may need from the render it is created for, beyond its parameters.
+struct PatternContext {
+    TextureSource* textures = nullptr;  // image files, read and converted once per render
+    /// Where the pattern's binding was written, for messages: "scene.json: /materials/m/color".
+    std::string where;
+};
+
+/// The point a pattern reads, in pattern space, and how it moves over the pixel: the pixel's
+/// footprint carried into pattern space (zero when the plan computes no derivatives). Filtered
+/// patterns (image textures) integrate over it; the others read `q` alone.
+struct PatternPoint {
+    glm::dvec3 q{0.0};
+    glm::dvec3 dqdx{0.0}, dqdy{0.0};
+};
+
+/// A pattern's output where it gives a colour of its own (MapStyle::Direct): the colour and
+/// the share of light it lets through untinted (POV-Ray's transmit; an image_map `once`
+/// outside the image is fully transparent white).
+struct PatternColor {
+    glm::dvec3 rgb{0.0};
+    double transmit = 0.0;
+};
+
 /// The native side of a pattern plugin.
 class Pattern {
   public:
     virtual ~Pattern() = default;
+    /// Acquires what the pattern needs from the render (an image pattern loads its texture),
+    /// once, before any evaluation; throws InputError naming ctx.where for bad input.
+    virtual void prepare(const PatternContext& ctx) {}
+    /// Direct patterns: the colour at a point. The default is the grey of value().
+    virtual PatternColor color(const PatternPoint& p, const SurfaceInteraction& si) const {
+        const double v = value(p.q, si);
+        return {glm::dvec3(v), 0.0};
+    }
     /// The pattern's value at pattern-space point q (the point after every placement, see
     /// PatternBinding), before the map. `si` gives what else the plan filled in.
     virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
@@ -37,6 +70,8 @@ enum class MapStyle {
     List,
     /// A colour_map: piecewise linear between entries (POVRAY.md 11.7).
     Blend,
+    /// No map: the pattern gives the colour itself (an image texture, POV-Ray's image_map).
+    Direct,
 };
 
 /// Where the pattern reads its point.
@@ -62,7 +97,7 @@ struct PatternBinding {
     Mapping mapping = Mapping::Solid;
     ParamType yields = ParamType::Color;  // Number or Color
     MapStyle style = MapStyle::Blend;
-    std::vector<MapEntry> map;  // sorted by value, at least one entry
+    std::vector<MapEntry> map;  // sorted by value, at least one entry; empty for Direct
 };
 
 /// POV-Ray's Search_Blend_Map (POVRAY.md 11.7): the first entry at or below the first value,

@@ -9,6 +9,8 @@ Need binding_needs(const PatternBinding& b, const Registry& reg) {
     Need n = Need::Patterns | (b.mapping == Mapping::UV ? Need::UV : Need::ObjectPoint);
     if (const PluginInfo* info = reg.find_info(PluginKind::Pattern, b.pattern.type))
         n |= info->instance_needs(b.pattern.params);
+    // A filtered uv-mapped pattern turns the footprint into (u, v) steps through dP/du, dP/dv.
+    if (b.mapping == Mapping::UV && has(n, Need::Derivatives)) n |= Need::TangentFrame;
     return n;
 }
 

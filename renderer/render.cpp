@@ -16,6 +16,8 @@
 #include <glm/vec2.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "imaging/color.h"
+#include "imaging/texture_cache.h"
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/hash.h"
@@ -40,6 +42,7 @@ struct CompiledBinding {
     std::unique_ptr<Pattern> pattern;
     glm::dmat4 from_object{1.0};  // the inverse of the pattern's placement
     Mapping mapping = Mapping::Solid;
+    bool direct = false;  // the pattern gives the colour itself (MapStyle::Direct)
     MapStyle style = MapStyle::Blend;
     std::vector<MapEntry> map;
 };
@@ -60,6 +63,9 @@ struct Compiled {
     std::vector<std::unique_ptr<Atmosphere>> atmosphere;
     std::vector<std::unique_ptr<Shape>> shapes;
     std::vector<int> object_material;
+    /// Per object: render-space directions into its own space (the inverse transformation's
+    /// linear part), so that a footprint reaches solid patterns.
+    std::vector<glm::dmat3> object_from_render;
     glm::vec3 ambient_light, background;
     int max_trace_level = 5;
     float adc_bailout = 1.0f / 255.0f;
@@ -75,11 +81,13 @@ const P& plugin_of(const Registry& reg, const std::string& type, const Scene& sc
 }
 
 CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const Registry& reg,
-                                const Scene& scene) {
+                                const Scene& scene, PatternContext ctx) {
     CompiledBinding c;
     c.slot = std::uint16_t(slot);
     c.colour = b.yields == ParamType::Color;
     c.pattern = plugin_of<PatternPlugin>(reg, b.pattern.type, scene).create(b.pattern.params);
+    c.pattern->prepare(ctx);
+    c.direct = b.style == MapStyle::Direct;
     c.from_object = b.placement.inverse();
     c.mapping = b.mapping;
     c.style = b.style;
@@ -87,7 +95,8 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
     return c;
 }
 
-CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, const Scene& scene) {
+CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, const Scene& scene,
+                                  TextureSource* textures) {
     CompiledMaterial cm;
     cm.ior = float(m.ior);
     const Need needs = material_needs(m, reg);
@@ -95,17 +104,21 @@ CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, co
     cm.transmits = has(needs, Need::RefractionRays);
     // The colour's record (its three floats at slot 0), then each term's after it; every
     // bound input becomes a binding at its slot.
-    const auto append = [&](const ParamSet& params) {
+    // `at`: the JSON path of the inputs' owner, for the messages of patterns that read files.
+    const auto append = [&](const ParamSet& params, const std::string& at) {
         for (const auto& [name, slot] : params.slots())
             if (const PatternBinding* b = params.binding(name))
-                cm.bindings.push_back(compile_binding(*b, cm.record.size() + slot, reg, scene));
+                cm.bindings.push_back(
+                    compile_binding(*b, cm.record.size() + slot, reg, scene,
+                                    {textures, scene.source + ": " + at + "/" + name}));
         cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
     };
-    append(validate_params(material_schema(), {{"color", m.color}}, scene.source + ": "));
+    const std::string at = "/materials/" + m.name;
+    append(validate_params(material_schema(), {{"color", m.color}}, scene.source + ": "), at);
     for (const PluginUse& t : m.terms) {
         ParamSet params = t.params;
         params.set_base(int(cm.record.size()));
-        append(params);
+        append(params, at + "/" + t.type);
         cm.terms.push_back(plugin_of<TermPlugin>(reg, t.type, scene).create(params));
     }
     if (cm.record.size() > kMaxRecord)
@@ -115,10 +128,11 @@ CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, co
     return cm;
 }
 
-Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& frame) {
+Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& frame,
+                 TextureSource* textures) {
     Compiled c;
     for (const MaterialDesc& m : scene.materials)
-        c.materials.push_back(compile_material(m, reg, scene));
+        c.materials.push_back(compile_material(m, reg, scene, textures));
     for (const PluginUse& l : scene.lights)
         c.lights.push_back(plugin_of<LightPlugin>(reg, l.type, scene).create(l.params));
     for (const PluginUse& e : scene.atmosphere)
@@ -127,6 +141,7 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
         c.shapes.push_back(plugin_of<ShapePlugin>(reg, o.shape.type, scene)
                                .create(o.shape.params, o.transform, frame));
         c.object_material.push_back(o.material);
+        c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
     }
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
@@ -135,16 +150,50 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
     return c;
 }
 
+// The footprint's (u, v) steps from its render-space step dP: the least-squares solution of
+// dP = du dP/du + dv dP/dv (as pbrt's), zero where the tangents are degenerate.
+glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
+    const glm::dvec3 pu(si.dpdu), pv(si.dpdv), d(dP);
+    const double a = glm::dot(pu, pu), b = glm::dot(pu, pv), c = glm::dot(pv, pv);
+    const double det = a * c - b * b;
+    if (!(std::abs(det) > 0.0)) return glm::dvec3(0.0);
+    const double ru = glm::dot(pu, d), rv = glm::dot(pv, d);
+    return {(c * ru - b * rv) / det, (a * rv - b * ru) / det, 0.0};
+}
+
 // The material's inputs at this point: its constant record, or a copy in `buf` with every
-// bound input replaced by its pattern's value there.
-const float* inputs_at(const CompiledMaterial& m, const SurfaceInteraction& si, float* buf) {
+// bound input replaced by its pattern's value there. `transmit` receives what Direct patterns
+// let through (an image `once` outside its image), 0 elsewhere.
+const float* inputs_at(const Compiled& c, const CompiledMaterial& m, const SurfaceInteraction& si,
+                       float* buf, float& transmit) {
+    transmit = 0.0f;
     if (m.bindings.empty()) return m.record.data();
     std::copy(m.record.begin(), m.record.end(), buf);
     for (const CompiledBinding& b : m.bindings) {
-        const glm::dvec4 p = b.mapping == Mapping::UV ? glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0)
-                                                      : glm::dvec4(si.P_object, 1.0);
-        const glm::dvec3 q(b.from_object * p);
-        const glm::dvec3 out = lookup(b.map, b.style, b.pattern->value(q, si));
+        PatternPoint pp;
+        const glm::dmat3 placement(b.from_object);
+        if (b.mapping == Mapping::UV) {
+            pp.q = glm::dvec3(b.from_object * glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0));
+            if (b.direct) {
+                pp.dqdx = placement * uv_step(si, si.dpdx);
+                pp.dqdy = placement * uv_step(si, si.dpdy);
+            }
+        } else {
+            pp.q = glm::dvec3(b.from_object * glm::dvec4(si.P_object, 1.0));
+            if (b.direct) {
+                const glm::dmat3 to_pattern = placement * c.object_from_render[si.object];
+                pp.dqdx = to_pattern * glm::dvec3(si.dpdx);
+                pp.dqdy = to_pattern * glm::dvec3(si.dpdy);
+            }
+        }
+        glm::dvec3 out;
+        if (b.direct) {
+            const PatternColor pc = b.pattern->color(pp, si);
+            out = pc.rgb;
+            transmit = std::max(transmit, float(pc.transmit));
+        } else {
+            out = lookup(b.map, b.style, b.pattern->value(pp.q, si));
+        }
         buf[b.slot] = float(out.x);
         if (b.colour) {
             buf[b.slot + 1] = float(out.y);
@@ -153,6 +202,30 @@ const float* inputs_at(const CompiledMaterial& m, const SurfaceInteraction& si, 
     }
     return buf;
 }
+
+// What a Direct pattern lets through replaces that share of the surface: POV-Ray's pigment
+// transmit, here only ever 1 (outside a `once` image), where nothing of the surface is left.
+void apply_pattern_transmit(SurfacePoint& sp, float t) {
+    if (t <= 0.0f) return;
+    sp.opacity *= 1.0f - t;
+    sp.transmission = sp.transmission * (1.0f - t) + glm::vec3(t);
+}
+
+// The render's own texture cache, made when a pattern first asks for a texture.
+class OnDemandTextures final : public TextureSource {
+  public:
+    std::shared_ptr<const Texture> get(const std::string& path,
+                                       const std::string& colorspace) override {
+        if (!m_cache)
+            m_cache = std::make_unique<TextureCache>(
+                ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
+        return m_cache->get(path, colorspace);
+    }
+    const TextureCache* cache() const { return m_cache.get(); }
+
+  private:
+    std::unique_ptr<TextureCache> m_cache;  // patterns are prepared on one thread
+};
 
 struct Counters {
     std::uint64_t camera = 0, secondary = 0, shadow = 0;
@@ -249,20 +322,23 @@ class Tracer {
         const bool entering = !inside.contains(hit.object);
         SurfacePoint sp;
         float record[kMaxRecord];
-        interact(hit, m, sp, record);
+        decode(hit, sp);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
         sp.N = front ? sp.Ng : -sp.Ng;
+        // The footprint first: filtered patterns read it.
         if (rd) {
             sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
             sp.dpdy = transfer(rd->dOdy, rd->dDdy, d, hit.t, sp.Ng);
         }
+        const float pattern_transmit = inputs(m, sp, record);
         const float n_here = inside.here();
         const float n_beyond = inside.beyond(hit.object, m.ior, entering);
         sp.eta = n_beyond / n_here;
         for (const auto& t : m.terms)
             t->prepare(sp);
+        apply_pattern_transmit(sp, pattern_transmit);
 
         glm::vec3 result = local(m, sp);
         if (m_plan.reflection && m.reflects) {
@@ -283,16 +359,21 @@ class Tracer {
     }
 
   private:
-    // The surface interaction of `hit` as far as the plan needs, and the material's inputs
-    // there (sp.inputs points at its record, or at `record` when a pattern is bound).
-    void interact(const Hit& hit, const CompiledMaterial& m, SurfacePoint& sp,
-                  float* record) const {
+    // The surface interaction of `hit` as far as the plan needs.
+    void decode(const Hit& hit, SurfacePoint& sp) const {
         sp.P = hit.o + hit.t * hit.d;
         sp.object = hit.object;
         sp.prim = hit.prim;
         m_geo.shape(hit.object).decode(hit, sp, m_fill);
-        sp.inputs = inputs_at(m, sp, record);
+    }
+
+    // The material's inputs there (sp.inputs points at its record, or at `record` when a
+    // pattern is bound); returns what Direct patterns let through.
+    float inputs(const CompiledMaterial& m, SurfacePoint& sp, float* record) const {
+        float transmit;
+        sp.inputs = inputs_at(m_c, m, sp, record, transmit);
         sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
+        return transmit;
     }
 
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
@@ -407,9 +488,11 @@ class Tracer {
             // bailout test there reads channels that never fall below it (POVRAY.md 4 erred).
             SurfacePoint sp;
             float record[kMaxRecord];
-            interact(hit, m, sp, record);
+            decode(hit, sp);
+            const float pattern_transmit = inputs(m, sp, record);
             for (const auto& t : m.terms)
                 t->prepare(sp);
+            apply_pattern_transmit(sp, pattern_transmit);
             through *= sp.transmission;
             P += hit.t * dir;
             distance -= hit.t;
@@ -464,7 +547,13 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const glm::dvec3 shift = scene.camera.location;
     const Scene local = translated(scene, shift, reg);
     const RenderFrame frame{shift};
-    const Compiled compiled = compile(local, reg, frame);
+    // Image textures are read once per render, shared by every material that uses them; the
+    // caller may bring its own source (a cache kept over several renders), else a cache with
+    // the shipped OCIO config (or $OCIO) is made on the first texture asked for, so a scene
+    // without textures never loads a colour config.
+    OnDemandTextures own_textures;
+    TextureSource* textures = opts.textures ? opts.textures : &own_textures;
+    const Compiled compiled = compile(local, reg, frame, textures);
     std::vector<const Shape*> shapes;
     for (const auto& s : compiled.shapes)
         shapes.push_back(s.get());
@@ -535,6 +624,12 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         stats->shadow_rays = shadow_rays;
         stats->secondary_rays = secondary_rays;
         stats->plan = plan;
+        const TextureCache* cache =
+            opts.textures ? dynamic_cast<const TextureCache*>(opts.textures) : own_textures.cache();
+        if (cache) {
+            stats->texture_bytes = cache->memory_bytes();
+            stats->textures = cache->entries().size();
+        }
     }
     return img;
 }

@@ -15,10 +15,14 @@
 
 namespace specula {
 
+class TextureSource;
+
 struct RenderOptions {
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
     bool specialize = true;  // false: run every stage whatever the scene needs
+    /// Where image textures come from; nullptr: a TextureCache made for this render.
+    TextureSource* textures = nullptr;
     /// Called now and then from worker threads with (tiles done, tiles total).
     std::function<void(int, int)> progress;
 };
@@ -27,6 +31,8 @@ struct RenderStats {
     double seconds = 0;
     std::uint64_t camera_rays = 0, shadow_rays = 0, secondary_rays = 0;
     RenderPlan plan;
+    std::size_t textures = 0;       // image files the render's texture cache read
+    std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)
 };
 
 /// Renders `scene` into a scene-linear Rec.709 image. Throws InputError for bad options.

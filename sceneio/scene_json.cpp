@@ -216,6 +216,12 @@ class Reader {
                 fail(ptr + "/mapping", "expected \"solid\" or \"uv\", got " + shown(j["mapping"]));
             req.mapping = m == "uv" ? Mapping::UV : Mapping::Solid;
         }
+        if (plugin->info().pattern.style == MapStyle::Direct) {
+            if (j.contains("map"))
+                fail(ptr + "/map",
+                     "pattern \"" + req.pattern + "\" gives a colour of its own and takes no map");
+            return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
+        }
         if (!j.contains("map")) fail(ptr, "missing key \"map\"");
         const json& map = j["map"];
         if (!map.is_array() || map.empty()) fail(ptr + "/map", "expected a non-empty array");

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // POV-Ray implementations of the built-in plugins: each one's template from povray_templates/
 // and, where POV-Ray wants a derived value, the named conversion from conventions.h.
+#include <cctype>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -8,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "materials/error.h"
+#include "materials/image_colorspace.h"
 #include "materials/wave.h"
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
@@ -37,6 +40,55 @@ void positional_light(const ParamSet& p, const PovContext& ctx, TemplateArgs& a)
     a["fade"] = f->power > 0 ? "\n  fade_distance " + sdl_number(f->distance) + " fade_power " +
                                    sdl_number(f->power)
                              : "";
+}
+
+// The file type keyword POV-Ray reads the image with, from its extension.
+std::string image_format(const std::string& file, const PovContext& ctx) {
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".png") return "png";
+    if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
+    if (ext == ".exr") return "exr";
+    if (ext == ".tif" || ext == ".tiff") return "tiff";
+    if (ext == ".hdr")
+        throw InputError(ctx.where + "/file: " + file +
+                         ": POV-Ray decodes Radiance HDR half a step above OpenImageIO "
+                         "(POVRAY.md 9.3), so the export cannot match it; convert it to EXR");
+    throw InputError(ctx.where + "/file: " + file +
+                     ": expected a PNG, JPEG, OpenEXR or TIFF file for POV-Ray's image_map");
+}
+
+// image_map's decoding and options. POV-Ray decodes exactly two of the spaces a texture can
+// declare: the sRGB curve (`gamma srgb`) and linear (`gamma 1.0`), both on Rec.709 primaries.
+void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    const std::string file = p.str("file");
+    a["file"] = sdl_string(std::filesystem::absolute(file).lexically_normal().string(), "file");
+    a["format"] = image_format(file, ctx);
+    const std::string space = image_colorspace(file, p.str("colorspace"));
+    if (space == "srgb_tx" || space == "sRGB" || space == "srgb_texture")
+        a["gamma"] = "srgb";
+    else if (space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||
+             space == "scene_linear_rec709")
+        a["gamma"] = "1.0";
+    else
+        throw InputError(ctx.where + "/colorspace: '" + space +
+                         "' has no POV-Ray decoding; POV-Ray reads images as sRGB or linear "
+                         "Rec.709 only");
+    const std::string map = p.str("map_type");
+    std::string options = " map_type " + std::string(map == "spherical"     ? "1"
+                                                     : map == "cylindrical" ? "2"
+                                                                            : "0");
+    const std::string filter = p.str("filter");
+    if (filter == "bilinear") options += " interpolate 2";
+    if (filter == "bicubic") options += " interpolate 3";
+    // POV-Ray has no footprint filter: it anti-aliases by supersampling the pixel instead.
+    if (filter == "mipmap" || filter == "anisotropic" || filter == "sat")
+        options += " interpolate 2  // Specula's " + filter + " filter: no POV-Ray form";
+    if (p.flag("once")) options += " once";
+    a["options"] = options;
+    for (const char* k : {"colorspace", "map_type", "filter", "once"})
+        a.erase(k);
 }
 
 std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
@@ -101,6 +153,7 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
         [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
             a["wave"] = pov_wave_keyword(Wave(p).shape);
         });
+    add("pattern/image", "patterns/image.pov", image_map);
     return t;
 }
 

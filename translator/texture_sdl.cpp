@@ -69,13 +69,37 @@ std::string colour(const glm::dvec3& c, const std::string& suffix) {
     return "rgb " + sdl_vector(c) + suffix;
 }
 
+// A term's pigment suffix (" filter f transmit t") as image_map writes it: for all texels.
+std::string all_suffix(const std::string& suffix) {
+    std::string out;
+    std::size_t pos = 0;
+    const std::string text = suffix;
+    while (pos < text.size()) {
+        const std::size_t start = text.find_first_not_of(' ', pos);
+        if (start == std::string::npos) break;
+        std::size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        out += (out.empty() ? "" : " ") + word;
+        if (word == "filter" || word == "transmit") out += " all";
+        pos = end;
+    }
+    return out;
+}
+
 std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
                         const PovContext& ctx, const PatternBinding* outer) {
     const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
     if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
     const PatternBinding& b = **bp;
     std::string body = pattern_sdl(b, reg, ctx);
-    if (b.style == MapStyle::List) {
+    if (b.style == MapStyle::Direct) {
+        // The pattern is the pigment (an image_map); a term's filter and transmit apply to all
+        // of its texels, written inside its block.
+        const std::size_t close = body.rfind('}');
+        if (!suffix.empty() && close != std::string::npos)
+            body.insert(close, all_suffix(suffix) + " ");
+    } else if (b.style == MapStyle::List) {
         for (std::size_t i = 0; i < b.map.size(); ++i)
             body += (i ? ", " : " ") + colour(b.map[i].out, suffix);
     } else {
@@ -113,6 +137,10 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                 ctx.scene.source + ": /materials/" + m.name + "/" + t.type + "/" + name;
             const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
             const ParamSpec* spec = plugin ? plugin->info().schema.find(name) : nullptr;
+            if (b->style == MapStyle::Direct)
+                throw InputError(at + ": pattern '" + b->pattern.type +
+                                 "' gives a colour of its own; POV-Ray can express it as the "
+                                 "material's colour only");
             if (b->mapping == Mapping::UV)
                 throw InputError(at +
                                  ": a uv-mapped pattern on a term input has no POV-Ray form "

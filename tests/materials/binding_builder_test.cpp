@@ -10,6 +10,7 @@
 #include "materials/error.h"
 #include "materials/pattern.h"
 #include "materials/plugin_helpers.h"
+#include "materials/registry.h"
 #include "support/input_error.h"
 
 namespace specula {
@@ -96,10 +97,11 @@ TEST(BindingBuilder, UvMappingAndPlacementStepsInOrder) {
 TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
     EXPECT_EQ(
         input_error([] {
-            with_material(Material::lambert().color(bind("wood").colors({{1, 1, 1}, {0, 0, 0}})));
+            with_material(
+                Material::lambert().color(bind("no_such_pattern").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"wood\" (known: "
-        "checker, gradient)");
+        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"no_such_pattern\" (known: " +
+            Registry::global().names(PluginKind::Pattern) + ")");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
               }),

@@ -9,6 +9,7 @@
 
 #include "materials/error.h"
 #include "materials/pattern.h"
+#include "materials/registry.h"
 #include "sceneio/scene_json.h"
 #include "support/load_error.h"
 
@@ -119,15 +120,19 @@ TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {
 }
 
 TEST(BindingJson, UnknownPatternListsTheKnownOnes) {
-    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "wood")),
-              "t.json: /materials/m/color/pattern: unknown pattern \"wood\" "
-              "(known: checker, gradient)");
+    // The list is the registry's, whatever patterns it holds.
+    const std::string known = Registry::global().names(PluginKind::Pattern);
+    ASSERT_NE(known.find("checker, gradient"), std::string::npos) << known;
+    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "no_such_pattern")),
+              "t.json: /materials/m/color/pattern: unknown pattern \"no_such_pattern\" "
+              "(known: " +
+                  known + ")");
 }
 
 TEST(BindingJson, PatternObjectWithoutPattern) {
     EXPECT_EQ(error_of(with("/materials/m/color", json::parse(R"({"map": [0, 1]})"))),
-              "t.json: /materials/m/color: a pattern object needs \"pattern\" "
-              "(known: checker, gradient)");
+              "t.json: /materials/m/color: a pattern object needs \"pattern\" (known: " +
+                  Registry::global().names(PluginKind::Pattern) + ")");
 }
 
 TEST(BindingJson, CheckerTakesExactlyTwoEntries) {

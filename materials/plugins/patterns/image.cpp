@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `image` (pattern): a raster texture, read through OpenImageIO and converted once by
+ * OpenColorIO from its declared colour space into the working space, mapped onto the surface
+ * and filtered over the pixel's footprint.
+ *
+ * | parameter  | type   | default | range | doc                                                |
+ * |------------|--------|---------|-------|----------------------------------------------------|
+ * | file       | string | ""      |       | the image file, relative to the scene file         |
+ * | colorspace | string | auto    |       | its colour space; auto: sRGB for PNG/JPEG/TIFF, linear Rec.709 for EXR/HDR |
+ * | map_type   | enum   | planar  |       | planar, spherical, cylindrical                     |
+ * | once       | bool   | false   |       | one copy, transparent around it, instead of tiles  |
+ * | filter     | enum   | nearest |       | nearest, bilinear, bicubic, mipmap, anisotropic, sat |
+ *
+ * Inverse mapping, pixel -> surface point -> pattern point q -> image (x, y), as POV-Ray's
+ * image_map computes it (POVRAY.md 9.1), in POV-Ray's axes (z' = -z, translator/conventions.h)
+ * so that both renderers pick the same texel:
+ * - planar: (x, y) of q spans the image over [0, 1]^2, repeating with period 1;
+ * - spherical: the direction of q from the origin, longitude from +x towards -z' (0 to 1 round
+ *   the y axis), latitude 0 at the south pole to 1 at the north;
+ * - cylindrical: longitude as spherical, height y over [0, 1];
+ * - with the binding's `"mapping": "uv"`, q = (u, v, 0) and planar applies: the shape's own
+ *   parameterisation.
+ * The image's rows grow downwards while v grows upwards (row 0 is the top of the file), and
+ * POV-Ray adds 1e-10 to both coordinates before it wraps them.
+ *
+ * Filters: nearest, bilinear and bicubic are POV-Ray's `interpolate` 0, 2 and 3, matched
+ * exactly (POVRAY.md 9.2). mipmap (trilinear), anisotropic and sat (the summed-area table over
+ * the footprint's bounding box) integrate the texture over the pixel's footprint, carried from
+ * the camera by ray differentials through the mapping, and have no POV-Ray form: the export
+ * writes `interpolate 2` and POV-Ray anti-aliases by supersampling instead.
+ *
+ * `once`: outside [0, 1] the pattern is white and fully transmitting (POV-Ray returns
+ * rgbt <1, 1, 1, 1>), so the surface shows what lies behind it; filters clamp at the edges.
+ * RGBA images are refused for now: alpha is not carried (a message says so).
+ */
+#include <cmath>
+#include <memory>
+
+#include <glm/geometric.hpp>
+
+#include "imaging/texture.h"
+#include "imaging/texture_sample.h"
+#include "materials/builtin.h"
+#include "materials/error.h"
+#include "materials/image_colorspace.h"
+
+namespace specula {
+namespace {
+
+// POV-Ray's EPSILON, added to both image coordinates before they wrap (POVRAY.md 9.1).
+constexpr double kImageNudge = 1e-10;
+constexpr double kTwoPi = 6.283185307179586476925286766559;
+constexpr double kPi = 3.1415926535897932384626433832795;
+
+enum class MapType { planar, spherical, cylindrical };
+
+MapType map_type_of(const std::string& s) {
+    if (s == "spherical") return MapType::spherical;
+    if (s == "cylindrical") return MapType::cylindrical;
+    return MapType::planar;
+}
+
+TextureFilter filter_of(const std::string& s) {
+    if (s == "bilinear") return TextureFilter::bilinear;
+    if (s == "bicubic") return TextureFilter::bicubic;
+    if (s == "mipmap") return TextureFilter::mipmap;
+    if (s == "anisotropic") return TextureFilter::anisotropic;
+    if (s == "sat") return TextureFilter::sat;
+    return TextureFilter::nearest;
+}
+
+bool integrates_footprint(TextureFilter f) {
+    return f == TextureFilter::mipmap || f == TextureFilter::anisotropic || f == TextureFilter::sat;
+}
+
+// POV-Ray's wrap: fmod into [0, n), a negative remainder shifted up, a result of n made 0.
+double pov_wrap(double v, double n) {
+    double r = std::fmod(v, n);
+    if (r < 0) r += n;
+    if (r >= n) r = 0;
+    return r;
+}
+
+// The angle of (x, z') round the y axis from +x, as a fraction of the circle, POV-Ray's way:
+// acos of the normalised x, mirrored where z' < 0, exact 0 or pi on the x axis.
+double longitude(double x, double zp, double len) {
+    double theta;
+    if (zp == 0.0)
+        theta = x > 0 ? 0.0 : kPi;
+    else {
+        theta = std::acos(x / len);
+        if (zp < 0.0) theta = kTwoPi - theta;
+    }
+    return theta / kTwoPi;
+}
+
+class ImagePattern final : public Pattern {
+  public:
+    explicit ImagePattern(const ParamSet& p)
+        : m_file(p.str("file")),
+          m_colorspace(p.str("colorspace")),
+          m_map(map_type_of(p.str("map_type"))),
+          m_once(p.flag("once")),
+          m_filter(filter_of(p.str("filter"))) {}
+
+    void prepare(const PatternContext& ctx) override {
+        if (!ctx.textures)
+            throw InputError(ctx.where + "/file: no texture source to read '" + m_file + "' from");
+        const std::string space = image_colorspace(m_file, m_colorspace);
+        try {
+            m_tex = ctx.textures->get(m_file, space);
+        } catch (const InputError& e) {
+            throw InputError(ctx.where + "/file: " + e.what());
+        }
+        if (m_tex->has_alpha())
+            throw InputError(ctx.where + "/file: " + m_tex->path +
+                             ": has an alpha channel; expected an RGB or grey image (alpha, "
+                             "POV-Ray's transmit, is not carried yet)");
+    }
+
+    double value(const glm::dvec3& q, const SurfaceInteraction& si) const override {
+        const PatternColor c = color({q, {}, {}}, si);
+        return (c.rgb.x + c.rgb.y + c.rgb.z) / 3.0;
+    }
+
+    PatternColor color(const PatternPoint& p, const SurfaceInteraction&) const override {
+        const double w = m_tex->width, h = m_tex->height;
+        double u, v;
+        if (!image_coordinates(p.q, m_once, u, v)) return {glm::dvec3(1.0), 1.0};
+        // map_pos: the nudge, `once`'s bounds, the wrap, and the row flip.
+        double x = u + kImageNudge, y = v + kImageNudge;
+        if (m_once && (x >= w || y >= h || x < 0.0 || y < 0.0)) return {glm::dvec3(1.0), 1.0};
+        TexelFootprint f;
+        f.x = pov_wrap(x, w);
+        f.y = pov_wrap(-y, h);
+        if (integrates_footprint(m_filter)) {
+            texel_step(p.q, p.dqdx, f.dxdx, f.dydx);
+            texel_step(p.q, p.dqdy, f.dxdy, f.dydy);
+        }
+        double rgb[3];
+        sample_texture(*m_tex, m_filter, f, m_once ? Wrap::clamp : Wrap::repeat, rgb);
+        return {glm::dvec3(rgb[0], rgb[1], rgb[2]), 0.0};
+    }
+
+  private:
+    // The mapping: q to image coordinates (u along a row, v up the image) in texels, before
+    // the nudge and the wrap; false where POV-Ray's mapper fails (the point has no direction,
+    // or `once` puts it off the image).
+    bool image_coordinates(const glm::dvec3& q, bool once, double& u, double& v) const {
+        const double w = m_tex->width, h = m_tex->height;
+        const double x = q.x, y = q.y, zp = -q.z;
+        switch (m_map) {
+            case MapType::planar:
+                if (once && (x < 0.0 || x > 1.0 || y < 0.0 || y > 1.0)) return false;
+                u = std::fmod(x * w, w);
+                v = std::fmod(y * h, h);
+                return true;
+            case MapType::spherical: {
+                const double len = std::sqrt(x * x + y * y + zp * zp);
+                if (len == 0.0) return false;
+                const double nx = x / len, ny = y / len, nz = zp / len;
+                const double phi = 0.5 + std::asin(ny) / kPi;
+                const double ring = std::sqrt(nx * nx + nz * nz);
+                u = (ring == 0.0 ? 0.0 : longitude(nx, nz, ring)) * w;  // the poles: any u
+                v = phi * h;
+                return true;
+            }
+            case MapType::cylindrical: {
+                if (once && (y < 0.0 || y > 1.0)) return false;
+                v = std::fmod(y * h, h);
+                const double len = std::sqrt(x * x + y * y + zp * zp);
+                if (len == 0.0) return false;
+                const double nx = x / len, nz = zp / len;
+                const double ring = std::sqrt(nx * nx + nz * nz);
+                if (ring == 0.0) return false;
+                u = longitude(nx, nz, ring) * w;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // How far one pixel step `dq` moves the image point, in texels (x along a row, y down
+    // the rows), by a central difference of the mapping. Exact for planar mappings; across a
+    // seam the difference is taken the short way round. Without derivatives dq = 0: a point.
+    void texel_step(const glm::dvec3& q, const glm::dvec3& dq, double& dx, double& dy) const {
+        dx = dy = 0.0;
+        if (dq == glm::dvec3(0.0)) return;
+        double u0, v0, u1, v1;
+        if (!image_coordinates(q - 0.5 * dq, false, u0, v0) ||
+            !image_coordinates(q + 0.5 * dq, false, u1, v1)) {
+            // Through the mapping's centre: the footprint covers the whole image.
+            dx = dy = INFINITY;
+            return;
+        }
+        const double w = m_tex->width, h = m_tex->height;
+        dx = std::remainder(u1 - u0, w);
+        dy = -std::remainder(v1 - v0, h);
+    }
+
+    std::string m_file, m_colorspace;
+    MapType m_map;
+    bool m_once;
+    TextureFilter m_filter;
+    std::shared_ptr<const Texture> m_tex;
+};
+
+Need image_needs(const ParamSet& p) {
+    Need n = Need::None;
+    if (integrates_footprint(filter_of(p.str("filter")))) n |= Need::Derivatives;
+    // Outside a `once` image the surface transmits, so the ray goes on through it.
+    if (p.flag("once")) n |= Need::RefractionRays;
+    return n;
+}
+
+std::string check_image(const ParamSet& p) {
+    if (p.str("file").empty()) return "file: expected the name of an image file";
+    if (p.str("colorspace").empty())
+        return "colorspace: expected a colour space of the OCIO config, or auto";
+    return "";
+}
+
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "image",
+        .summary = "Raster texture: planar/spherical/cylindrical/uv mapping, filtered",
+        .doc = "POV-Ray `image_map { ... map_type interpolate once }`; colour converted by OCIO.",
+        .schema = {path("file", "the image file, relative to the scene file"),
+                   text("colorspace", "auto",
+                        "its colour space; auto: sRGB for PNG/JPEG/TIFF, linear Rec.709 for "
+                        "EXR/HDR"),
+                   choice("map_type", "planar", {"planar", "spherical", "cylindrical"},
+                          "planar, spherical, cylindrical"),
+                   flag("once", false, "one copy, transparent around it, instead of tiles"),
+                   choice("filter", "nearest",
+                          {"nearest", "bilinear", "bicubic", "mipmap", "anisotropic", "sat"},
+                          "nearest, bilinear, bicubic, mipmap, anisotropic, sat")},
+        .needs = Need::Derivatives | Need::RefractionRays,
+        .check = check_image,
+        .needs_of = image_needs,
+        .pattern = {MapStyle::Direct, 0}};
+    return i;
+}
+
+}  // namespace
+SPECULA_PLUGIN(image, PatternPlugin, ImagePattern, info)
+}  // namespace specula
