@@ -3,6 +3,8 @@
 // of one texture read, and the once-per-key bookkeeping around it.
 #include "imaging/texture_cache.h"
 
+#include "imaging/image_io.h"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -220,6 +222,18 @@ std::vector<TextureCache::Entry> TextureCache::entries() const {
     for (const auto& [key, tex] : loaded_)  // std::map: already by path, then colour space
         out.push_back({tex->path, tex->colorspace, tex->width, tex->height, tex->bytes()});
     return out;
+}
+
+void write_working_copy(TextureCache& cache, const std::string& path, const std::string& colorspace,
+                        const std::string& target) {
+    const std::shared_ptr<const Texture> tex = cache.get(path, colorspace);
+    Image img(tex->width, tex->height);
+    for (int y = 0; y < tex->height; ++y)
+        for (int x = 0; x < tex->width; ++x) {
+            const float* t = tex->texel(x, y);
+            img.set(x, y, {t[0], t[1], t[2]});
+        }
+    write_exr(target, img, ExrPixel::Float, "scene_linear");
 }
 
 }  // namespace specula

@@ -79,4 +79,11 @@ class TextureCache final : public TextureSource {
     std::map<Key, std::shared_future<Ptr>> loading_;
 };
 
+/// Writes the texture of (`path`, `colorspace`) as `cache` holds it (converted to the working
+/// space) to `target`, a linear float OpenEXR: the copy an exported POV-Ray scene reads where
+/// POV-Ray cannot decode the original (translator: PovTextureBake). Atomic, as write_exr; the
+/// cache's errors for bad input. RGBA textures keep RGB only (the image pattern refuses alpha).
+void write_working_copy(TextureCache& cache, const std::string& path, const std::string& colorspace,
+                        const std::string& target);
+
 }  // namespace specula

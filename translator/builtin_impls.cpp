@@ -51,30 +51,39 @@ std::string image_format(const std::string& file, const PovContext& ctx) {
     if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
     if (ext == ".exr") return "exr";
     if (ext == ".tif" || ext == ".tiff") return "tiff";
-    if (ext == ".hdr")
-        throw InputError(ctx.where + "/file: " + file +
-                         ": POV-Ray decodes Radiance HDR half a step above OpenImageIO "
-                         "(POVRAY.md 9.3), so the export cannot match it; convert it to EXR");
     throw InputError(ctx.where + "/file: " + file +
                      ": expected a PNG, JPEG, OpenEXR or TIFF file for POV-Ray's image_map");
 }
 
 // image_map's decoding and options. POV-Ray decodes exactly two of the spaces a texture can
 // declare: the sRGB curve (`gamma srgb`) and linear (`gamma 1.0`), both on Rec.709 primaries.
+// Everything else (ACEScg, Radiance HDR, whose mantissa POV-Ray decodes half a step above
+// OpenImageIO, POVRAY.md 9.3) is read from a linear copy converted by OCIO, baked beside the .pov.
 void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
-    const std::string file = p.str("file");
+    std::string file = p.str("file");
+    const std::string space = image_colorspace(file, p.str("colorspace"));
+    std::string ext = std::filesystem::path(file).extension().string();
+    for (char& c : ext)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    const bool srgb = space == "srgb_tx" || space == "sRGB" || space == "srgb_texture";
+    const bool linear = space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||
+                        space == "scene_linear_rec709";
+    if (ext == ".hdr" || !(srgb || linear)) {
+        if (!ctx.bakes)
+            throw InputError(ctx.where + "/file: " + file + " (" + space +
+                             ") needs a linear copy POV-Ray can read; `specula export` and "
+                             "`specula validate` write it beside the .pov");
+        const std::filesystem::path target = std::filesystem::path(ctx.bake_dir) /
+                                             ("texture" + std::to_string(ctx.bakes->size()) + "_" +
+                                              std::filesystem::path(file).stem().string() + ".exr");
+        ctx.bakes->push_back({file, space, target.string()});
+        file = target.string();
+        a["gamma"] = "1.0";
+    } else {
+        a["gamma"] = srgb ? "srgb" : "1.0";
+    }
     a["file"] = sdl_string(std::filesystem::absolute(file).lexically_normal().string(), "file");
     a["format"] = image_format(file, ctx);
-    const std::string space = image_colorspace(file, p.str("colorspace"));
-    if (space == "srgb_tx" || space == "sRGB" || space == "srgb_texture")
-        a["gamma"] = "srgb";
-    else if (space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||
-             space == "scene_linear_rec709")
-        a["gamma"] = "1.0";
-    else
-        throw InputError(ctx.where + "/colorspace: '" + space +
-                         "' has no POV-Ray decoding; POV-Ray reads images as sRGB or linear "
-                         "Rec.709 only");
     const std::string map = p.str("map_type");
     std::string options = " map_type " + std::string(map == "spherical"     ? "1"
                                                      : map == "cylindrical" ? "2"

@@ -18,10 +18,22 @@ namespace specula {
 
 inline constexpr const char* kPovrayTarget = "povray";
 
+/// An image the scene declares in a colour space POV-Ray cannot decode (or a Radiance HDR
+/// file, which POV-Ray decodes differently, POVRAY.md 9.3): the exported scene reads `target`,
+/// a linear copy in the working space that the caller writes (imaging/texture_cache.h:
+/// write_working_copy) before POV-Ray runs.
+struct PovTextureBake {
+    std::string source, colorspace, target;
+};
+
 struct PovContext {
     const Scene& scene;
     Bounds bounds;
     std::string where;  // "scene.json: /lights/2", for messages of emitters that refuse
+    /// Where baked textures go (the .pov's folder), and the list they are added to; without
+    /// them an emitter that needs a bake refuses, naming the texture.
+    std::string bake_dir;
+    std::vector<PovTextureBake>* bakes = nullptr;
 };
 
 class PovImpl final : public TargetImpl {

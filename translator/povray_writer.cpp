@@ -103,7 +103,16 @@ std::vector<std::string> emit_uses(const Registry& reg, const std::vector<Plugin
 }  // namespace
 
 std::string export_povray(const Scene& scene, const Registry& reg) {
-    const PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
+    return export_povray_to(scene, "", reg).text;
+}
+
+PovExport export_povray_to(const Scene& scene, const std::string& dir, const Registry& reg) {
+    PovExport result;
+    PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
+    if (!dir.empty()) {
+        ctx.bake_dir = dir;
+        ctx.bakes = &result.bakes;
+    }
 
     const std::vector<std::string> lights =
         emit_uses(reg, scene.lights, PluginKind::Light, "lights", ctx);
@@ -125,19 +134,21 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
                                std::to_string(scene.width) + " +H" + std::to_string(scene.height) +
                                " +FE -D\n// Coordinates: Specula's right-handed "
                                "frame with z mirrored (POV-Ray is left-handed).";
-    return render_template(builtin_template("scene.pov"),
-                           {{"header", header},
-                            {"ambient_light", sdl_vector(scene.ambient_light)},
-                            {"max_trace_level", std::to_string(scene.max_trace_level)},
-                            {"adc_bailout", sdl_number(scene.adc_bailout)},
-                            {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
-                            {"background", sdl_vector(scene.background)},
-                            {"camera", camera_sdl(scene)},
-                            {"lights", lights.empty() ? "// (none)" : joined(lights)},
-                            {"materials", materials.empty() ? "// (none)" : joined(materials)},
-                            {"objects", objects.empty() ? "// (none)" : joined(objects)}},
-                           "scene.pov") +
-           "\n";
+    result.text =
+        render_template(builtin_template("scene.pov"),
+                        {{"header", header},
+                         {"ambient_light", sdl_vector(scene.ambient_light)},
+                         {"max_trace_level", std::to_string(scene.max_trace_level)},
+                         {"adc_bailout", sdl_number(scene.adc_bailout)},
+                         {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
+                         {"background", sdl_vector(scene.background)},
+                         {"camera", camera_sdl(scene)},
+                         {"lights", lights.empty() ? "// (none)" : joined(lights)},
+                         {"materials", materials.empty() ? "// (none)" : joined(materials)},
+                         {"objects", objects.empty() ? "// (none)" : joined(objects)}},
+                        "scene.pov") +
+        "\n";
+    return result;
 }
 
 }  // namespace specula

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "materials/registry.h"
 #include "materials/scene.h"
+#include "translator/pov_impl.h"
 
 namespace specula {
 
@@ -13,5 +15,14 @@ namespace specula {
 /// express (a plugin without a POV-Ray implementation, two terms that map to one finish
 /// keyword), naming the material or light; nothing is ever silently dropped.
 std::string export_povray(const Scene& scene, const Registry& reg = Registry::global());
+
+/// The .pov text for a file written into `dir`, and the textures to bake there first (see
+/// PovTextureBake); export_povray refuses scenes that need any.
+struct PovExport {
+    std::string text;
+    std::vector<PovTextureBake> bakes;
+};
+PovExport export_povray_to(const Scene& scene, const std::string& dir,
+                           const Registry& reg = Registry::global());
 
 }  // namespace specula

@@ -13,6 +13,7 @@
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
 #include "imaging/image_io.h"
+#include "imaging/texture_cache.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -139,9 +140,14 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
 
     Scene scene;
     std::string pov_text;
+    TextureCache textures(cm);  // one read per texture for both the bakes and the native render
     try {
         scene = load_scene_file(c.scene_file, reg);
-        pov_text = export_povray(scene, reg);
+        // Textures POV-Ray cannot decode as they are get a linear copy beside scene.pov.
+        PovExport pov = export_povray_to(scene, dir.string(), reg);
+        for (const PovTextureBake& b : pov.bakes)
+            write_working_copy(textures, b.source, b.colorspace, b.target);
+        pov_text = std::move(pov.text);
     } catch (const InputError& e) {
         return error(e.what());
     }
@@ -153,6 +159,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     ro.spp = c.spp;
     ro.threads = opts.threads;
     ro.specialize = opts.specialize;
+    ro.textures = &textures;
     RenderStats stats;
     const Image native = render(scene, ro, &stats, reg);
     r.native_s = stats.seconds;

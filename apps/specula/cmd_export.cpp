@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula export SCENE.json -o OUT.pov`: a self-contained POV-Ray 3.7 scene.
 #include <cstdio>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
 #include "imaging/atomic_file.h"
+#include "imaging/color.h"
+#include "imaging/texture_cache.h"
 #include "materials/error.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
@@ -19,9 +22,21 @@ void add_export_command(CLI::App& app, ExportArgs& a) {
 }
 
 int run_export(const ExportArgs& a) {
+    namespace fs = std::filesystem;
     const Scene scene = load_scene_file(a.scene);
-    const std::string text = export_povray(scene);  // before touching the output
-    detail::write_text_atomic(a.output, text);
+    const fs::path dir = fs::absolute(a.output).parent_path();
+    const PovExport pov = export_povray_to(scene, dir.string());  // before touching the output
+    // Textures POV-Ray cannot decode as they are: their linear copies first, so the .pov never
+    // names a file that is missing.
+    if (!pov.bakes.empty()) {
+        TextureCache cache(ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
+        for (const PovTextureBake& b : pov.bakes) {
+            write_working_copy(cache, b.source, b.colorspace, b.target);
+            std::printf("%s: linear copy of %s (%s) for POV-Ray\n", b.target.c_str(),
+                        b.source.c_str(), b.colorspace.c_str());
+        }
+    }
+    detail::write_text_atomic(a.output, pov.text);
     std::printf("%s: POV-Ray 3.7 scene (%dx%d); render with: povray +I%s +W%d +H%d +FE -D\n",
                 a.output.c_str(), scene.width, scene.height, a.output.c_str(), scene.width,
                 scene.height);
