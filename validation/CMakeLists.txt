@@ -8,6 +8,7 @@ add_library(specula_validation SHARED
   process.cpp
   report.cpp
   report_html.cpp
+  study.cpp
 )
 add_library(Specula::validation ALIAS specula_validation)
 target_include_directories(specula_validation PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
@@ -22,7 +23,7 @@ target_link_libraries(specula_validation
 )
 
 # The suite runner: ties scene loading, both renderers, comparison and the report together.
-add_library(specula_validate STATIC suite.cpp)
+add_library(specula_validate STATIC suite.cpp study_run.cpp)
 add_library(Specula::validate ALIAS specula_validate)
 target_compile_definitions(specula_validate PRIVATE SPECULA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(specula_validate PUBLIC specula_validation specula_renderer specula_sceneio

@@ -58,6 +58,7 @@ nlohmann::json case_json(const CaseReport& c) {
         {"pov", str_or_null(c.pov)},
         {"povray_log", str_or_null(c.povray_log)},
         {"reference_colorspace", str_or_null(c.reference_colorspace)},
+        {"study", to_json(c.study)},
     };
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "validation/metrics.h"
+#include "validation/study.h"
 
 namespace specula {
 
@@ -37,6 +38,7 @@ struct CaseReport {
     std::string image_native, image_povray, image_reference, pov;   // EXR / .pov
     std::string preview_native, preview_povray, preview_reference;  // sRGB PNGs for the HTML
     std::string povray_log, reference_colorspace;
+    StudyResult study;  // present for cases with a study
 };
 
 struct ReportMeta {

@@ -158,6 +158,7 @@ void case_section(std::ostringstream& h, const CaseReport& c) {
     h << "</div>\n";
     comparison(h, c.native_vs_povray, "native vs POV-Ray");
     comparison(h, c.native_vs_reference, "native vs reference");
+    h << study_html(c.study);
     h << "<p class=\"small\">Timings: native " << num(c.native_s) << " s, POV-Ray "
       << num(c.povray_s) << " s";
     if (c.povray_trace_s >= 0) h << " (trace " << num(c.povray_trace_s) << " s)";

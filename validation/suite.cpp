@@ -106,8 +106,11 @@ CaseSpec read_case(const fs::path& dir) {
             }
             if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
                 bad(file, at, "expected both native_vs_povray and native_vs_reference");
+        } else if (k == "study") {
+            c.study = read_study(v, file, at);
         } else {
-            bad(file, at, "unknown key (expected description, scene, spp, reference, thresholds)");
+            bad(file, at,
+                "unknown key (expected description, scene, spp, reference, thresholds, study)");
         }
     }
     if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
@@ -124,7 +127,8 @@ std::string now_utc() {
 
 // Runs one case; every failure inside it is recorded in the report, not thrown.
 CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
-                    const ColorManager& cm, const PovrayRunner& pov, const Registry& reg) {
+                    const ColorManager& cm, const PovrayRunner& pov,
+                    const PovrayOptions& pov_options, const Registry& reg) {
     CaseReport r;
     r.name = c.name;
     r.description = c.description;
@@ -253,7 +257,27 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
     if (!r.native_vs_reference.present)
         return error(r.messages.empty() ? "no reference" : r.messages.back());
-    r.status = ok_pov && ok_ref ? "pass" : "fail";
+    bool ok_study = true;
+    if (c.study.present) {
+        try {
+            r.study = run_study(c.study, c.dir + "/case.json", c.scene_file, dir.string(), rel, cm,
+                                pov_options, ro, reg);
+        } catch (const InputError& e) {
+            return error(e.what());
+        }
+        for (const StudyRow& row : r.study.rows) {
+            if (!row.message.empty())
+                r.messages.push_back("study row " + row.name + ": " + row.message);
+            if (!row.pass && row.message.empty()) {
+                std::ostringstream s;
+                s << "study row " << row.name << ": mean_abs vs truth " << row.vs_truth.mean_abs
+                  << " (max " << row.bound << ")";
+                r.messages.push_back(s.str());
+            }
+        }
+        ok_study = r.study.pass();
+    }
+    r.status = ok_pov && ok_ref && ok_study ? "pass" : "fail";
     return r;
 }
 
@@ -321,7 +345,7 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
         // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's error;
         // the other cases still run and the report is still written.
         try {
-            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, reg));
+            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, po, reg));
         } catch (const std::exception& e) {
             CaseReport r;
             r.name = cases[i].name;

@@ -9,6 +9,7 @@
 
 #include "materials/registry.h"
 #include "validation/report.h"
+#include "validation/study.h"
 
 namespace specula {
 
@@ -20,6 +21,7 @@ struct CaseSpec {
     std::string reference_colorspace;  // an OCIO colour space of the shipped config
     int spp = 1;
     Thresholds vs_povray, vs_reference;
+    StudySpec study;  // a parameter swept against a supersampled truth (validation/study.h)
 };
 
 /// Reads <suite>/<name>/case.json for every sub-folder holding one, sorted by name.

@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "validation/study.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "materials/error.h"
+
+namespace specula {
+
+using nlohmann::json;
+
+namespace {
+
+[[noreturn]] void bad(const std::string& file, const std::string& ptr, const std::string& what) {
+    throw InputError(file + ": " + ptr + ": " + what);
+}
+
+std::string esc(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '&')
+            out += "&amp;";
+        else if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '"')
+            out += "&quot;";
+        else if (c == '\'')
+            out += "&#39;";
+        else
+            out += c;
+    }
+    return out;
+}
+
+std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
+}  // namespace
+
+StudySpec read_study(const json& j, const std::string& file, const std::string& ptr) {
+    StudySpec s;
+    s.present = true;
+    if (!j.is_object()) bad(file, ptr, "expected an object");
+    for (const auto& [k, v] : j.items()) {
+        const std::string at = ptr + "/" + k;
+        if (k == "parameter") {
+            if (!v.is_string() || v.get<std::string>().empty() || v.get<std::string>()[0] != '/')
+                bad(file, at,
+                    "expected a JSON pointer into the scene, like \"/materials/m/color/filter\"");
+            s.parameter = v.get<std::string>();
+        } else if (k == "values") {
+            if (!v.is_array() || v.empty()) bad(file, at, "expected a non-empty array of strings");
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                if (!v[i].is_string()) bad(file, at + "/" + std::to_string(i), "expected a string");
+                s.values.push_back(v[i].get<std::string>());
+            }
+        } else if (k == "ground_truth") {
+            if (!v.is_object() || !v.contains("value") || !v.contains("spp") ||
+                !v["value"].is_string() || !v["spp"].is_number_integer() || v.size() != 2 ||
+                v["spp"].get<long long>() < 1 || v["spp"].get<long long>() > 65536)
+                bad(file, at, "expected {\"value\": \"<parameter value>\", \"spp\": 1..65536}");
+            s.truth_value = v["value"].get<std::string>();
+            s.truth_spp = v["spp"].get<int>();
+        } else if (k == "povray_args") {
+            if (!v.is_array()) bad(file, at, "expected an array of POV-Ray options");
+            for (std::size_t i = 0; i < v.size(); ++i) {
+                const std::string o = v[i].is_string() ? v[i].get<std::string>() : "";
+                // Options only (+X / -X), never a file or an ini: the study must not be a way to
+                // make POV-Ray read or write elsewhere.
+                if (o.size() < 2 || (o[0] != '+' && o[0] != '-') ||
+                    o.find_first_of("=/\\ \"'") != std::string::npos)
+                    bad(file, at + "/" + std::to_string(i),
+                        "expected a POV-Ray switch like \"+A0.0\" or \"-J\"");
+                s.povray_args.push_back(o);
+            }
+        } else if (k == "max_mean_abs_vs_truth") {
+            if (!v.is_object()) bad(file, at, "expected {\"<row>\": bound, ...}");
+            for (const auto& [row, b] : v.items()) {
+                if (!b.is_number() || b.get<double>() < 0)
+                    bad(file, at + "/" + row, "expected a number >= 0");
+                s.max_mean_abs[row] = b.get<double>();
+            }
+        } else if (k == "reason") {
+            if (!v.is_string()) bad(file, at, "expected a string");
+            s.reason = v.get<std::string>();
+        } else {
+            bad(file, at,
+                "unknown key (expected parameter, values, ground_truth, povray_args, "
+                "max_mean_abs_vs_truth, reason)");
+        }
+    }
+    for (const char* need : {"parameter", "values", "ground_truth"})
+        if (!j.contains(need)) bad(file, ptr + "/" + need, "missing");
+    for (const auto& [row, b] : s.max_mean_abs)
+        if (row != "povray" && std::find(s.values.begin(), s.values.end(), row) == s.values.end())
+            bad(file, ptr + "/max_mean_abs_vs_truth/" + row, "not a row (a value, or \"povray\")");
+    if (!s.max_mean_abs.empty() && s.reason.empty())
+        bad(file, ptr + "/reason", "bounds need a reason");
+    return s;
+}
+
+bool StudyResult::pass() const {
+    for (const StudyRow& r : rows)
+        if (!r.pass) return false;
+    return true;
+}
+
+json to_json(const StudyResult& s) {
+    if (!s.present) return nullptr;
+    json rows = json::array();
+    for (const StudyRow& r : s.rows)
+        rows.push_back({{"name", r.name},
+                        {"seconds", r.seconds},
+                        {"vs_truth", to_json(r.vs_truth)},
+                        {"bound", r.bound >= 0 ? json(r.bound) : json(nullptr)},
+                        {"pass", r.pass},
+                        {"message", r.message.empty() ? json(nullptr) : json(r.message)},
+                        {"preview", r.preview},
+                        {"heatmap", r.heatmap}});
+    return {{"parameter", s.parameter},
+            {"ground_truth",
+             {{"value", s.truth_value},
+              {"spp", s.truth_spp},
+              {"seconds", s.truth_s},
+              {"preview", s.truth_preview}}},
+            {"povray_args", s.povray_args},
+            {"reason", s.reason},
+            {"pass", s.pass()},
+            {"rows", rows}};
+}
+
+std::string study_html(const StudyResult& s) {
+    if (!s.present) return "";
+    std::ostringstream h;
+    h << "<div class=\"study\"><h4>Study: " << esc(s.parameter) << "</h4>\n<p>Each row at the "
+      << "case's samples per pixel against the ground truth (" << esc(s.truth_value) << " at "
+      << s.truth_spp << " spp, " << num(s.truth_s) << " s); POV-Ray with " << esc(s.povray_args)
+      << ". " << esc(s.reason) << "</p>\n<table><tr><th>row</th><th>mean abs vs truth</th>"
+      << "<th>RMSE</th><th>frac &gt; 1/255</th><th>time (s)</th><th>bound</th><th>pass</th></tr>\n";
+    for (const StudyRow& r : s.rows)
+        h << "<tr><td>" << esc(r.name) << "</td><td>" << num(r.vs_truth.mean_abs) << "</td><td>"
+          << num(r.vs_truth.rmse) << "</td><td>" << num(r.vs_truth.frac_over_1_255) << "</td><td>"
+          << num(r.seconds) << "</td><td>" << (r.bound >= 0 ? num(r.bound) : std::string("-"))
+          << "</td><td>" << (r.pass ? "yes" : "<b>no</b>") << "</td></tr>\n";
+    h << "</table>\n<div class=\"study-images\" style=\"display:flex;flex-wrap:wrap;gap:8px\">";
+    h << "<figure><img src=\"" << esc(s.truth_preview) << "\" alt=\"ground truth\"><figcaption>"
+      << "truth</figcaption></figure>";
+    for (const StudyRow& r : s.rows)
+        if (!r.preview.empty())
+            h << "<figure><img src=\"" << esc(r.preview) << "\" alt=\"" << esc(r.name)
+              << "\"><img src=\"" << esc(r.heatmap) << "\" alt=\"" << esc(r.name)
+              << " difference\"><figcaption>" << esc(r.name) << "</figcaption></figure>";
+    h << "</div></div>\n";
+    return h.str();
+}
+
+}  // namespace specula
