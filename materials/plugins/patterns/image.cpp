@@ -16,8 +16,8 @@
  * image_map computes it (POVRAY.md 9.1), in POV-Ray's axes (z' = -z, translator/conventions.h)
  * so that both renderers pick the same texel:
  * - planar: (x, y) of q spans the image over [0, 1]^2, repeating with period 1;
- * - spherical: the direction of q from the origin, longitude from +x towards -z' (0 to 1 round
- *   the y axis), latitude 0 at the south pole to 1 at the north;
+ * - spherical: the direction of q from the origin, longitude from +x towards POV-Ray's +z (0 to
+ *   1 round the y axis), latitude 0 at the south pole to 1 at the north;
  * - cylindrical: longitude as spherical, height y over [0, 1];
  * - with the binding's `"mapping": "uv"`, q = (u, v, 0) and planar applies: the shape's own
  *   parameterisation.
@@ -44,21 +44,17 @@
 #include "materials/builtin.h"
 #include "materials/error.h"
 #include "materials/image_colorspace.h"
+#include "materials/image_mapping.h"
 
 namespace specula {
 namespace {
 
 // POV-Ray's EPSILON, added to both image coordinates before they wrap (POVRAY.md 9.1).
 constexpr double kImageNudge = 1e-10;
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-constexpr double kPi = 3.1415926535897932384626433832795;
-
-enum class MapType { planar, spherical, cylindrical };
-
-MapType map_type_of(const std::string& s) {
-    if (s == "spherical") return MapType::spherical;
-    if (s == "cylindrical") return MapType::cylindrical;
-    return MapType::planar;
+ImageMapType map_type_of(const std::string& s) {
+    if (s == "spherical") return ImageMapType::spherical;
+    if (s == "cylindrical") return ImageMapType::cylindrical;
+    return ImageMapType::planar;
 }
 
 TextureFilter filter_of(const std::string& s) {
@@ -80,19 +76,6 @@ double pov_wrap(double v, double n) {
     if (r < 0) r += n;
     if (r >= n) r = 0;
     return r;
-}
-
-// The angle of (x, z') round the y axis from +x, as a fraction of the circle, POV-Ray's way:
-// acos of the normalised x, mirrored where z' < 0, exact 0 or pi on the x axis.
-double longitude(double x, double zp, double len) {
-    double theta;
-    if (zp == 0.0)
-        theta = x > 0 ? 0.0 : kPi;
-    else {
-        theta = std::acos(x / len);
-        if (zp < 0.0) theta = kTwoPi - theta;
-    }
-    return theta / kTwoPi;
 }
 
 class ImagePattern final : public Pattern {
@@ -144,41 +127,23 @@ class ImagePattern final : public Pattern {
     }
 
   private:
-    // The mapping: q to image coordinates (u along a row, v up the image) in texels, before
-    // the nudge and the wrap; false where POV-Ray's mapper fails (the point has no direction,
-    // or `once` puts it off the image).
+    // The mapping in texels (u along a row, v up the image), before the nudge and the wrap:
+    // planar coordinates reduced by fmod into (-w, w) as POV-Ray's planar mapper does.
     bool image_coordinates(const glm::dvec3& q, bool once, double& u, double& v) const {
         const double w = m_tex->width, h = m_tex->height;
-        const double x = q.x, y = q.y, zp = -q.z;
-        switch (m_map) {
-            case MapType::planar:
-                if (once && (x < 0.0 || x > 1.0 || y < 0.0 || y > 1.0)) return false;
-                u = std::fmod(x * w, w);
-                v = std::fmod(y * h, h);
-                return true;
-            case MapType::spherical: {
-                const double len = std::sqrt(x * x + y * y + zp * zp);
-                if (len == 0.0) return false;
-                const double nx = x / len, ny = y / len, nz = zp / len;
-                const double phi = 0.5 + std::asin(ny) / kPi;
-                const double ring = std::sqrt(nx * nx + nz * nz);
-                u = (ring == 0.0 ? 0.0 : longitude(nx, nz, ring)) * w;  // the poles: any u
-                v = phi * h;
-                return true;
-            }
-            case MapType::cylindrical: {
-                if (once && (y < 0.0 || y > 1.0)) return false;
-                v = std::fmod(y * h, h);
-                const double len = std::sqrt(x * x + y * y + zp * zp);
-                if (len == 0.0) return false;
-                const double nx = x / len, nz = zp / len;
-                const double ring = std::sqrt(nx * nx + nz * nz);
-                if (ring == 0.0) return false;
-                u = longitude(nx, nz, ring) * w;
-                return true;
-            }
+        const ImageCoordinates c = specula::image_coordinates(m_map, q, once);
+        if (!c.ok) return false;
+        if (m_map == ImageMapType::spherical) {
+            u = c.s * w;
+            v = c.t * h;
+        } else if (m_map == ImageMapType::cylindrical) {
+            u = c.s * w;
+            v = std::fmod(c.t * h, h);
+        } else {
+            u = std::fmod(c.s * w, w);
+            v = std::fmod(c.t * h, h);
         }
-        return false;
+        return true;
     }
 
     // How far one pixel step `dq` moves the image point, in texels (x along a row, y down
@@ -200,7 +165,7 @@ class ImagePattern final : public Pattern {
     }
 
     std::string m_file, m_colorspace;
-    MapType m_map;
+    ImageMapType m_map;
     bool m_once;
     TextureFilter m_filter;
     std::shared_ptr<const Texture> m_tex;
