@@ -40,6 +40,7 @@ add_library(specula_materials SHARED
   camera.cpp
   format.cpp
   needs.cpp
+  noise.cpp
   params.cpp
   pattern.cpp
   plugin_helpers.cpp

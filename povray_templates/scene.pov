@@ -1,5 +1,6 @@
 //! The scaffold of every exported scene. {{header}} is a comment block; the rest are sections
-//! that the translator fills from the other templates.
+//! that the translator fills from the other templates. {{declarations}} is what the plugins
+//! need declared once per scene (translator/declarations.h): empty, or ending in a blank line.
 {{header}}
 #version 3.7;
 
@@ -14,7 +15,7 @@ background { rgb {{background}} }
 
 {{camera}}
 
-// Atmosphere
+{{declarations}}// Atmosphere
 {{atmosphere}}
 
 // Lights

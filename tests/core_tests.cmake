@@ -15,6 +15,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/shape_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/binding_builder_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/doc_block_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/noise_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp
@@ -22,6 +23,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/pattern_export_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/procedural_export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
@@ -34,6 +36,7 @@ target_link_libraries(specula_core_tests PRIVATE
   specula_sceneio
   specula_translator
   specula_renderer
+  specula_validation
   specula_warnings
   nlohmann_json::nlohmann_json
 )

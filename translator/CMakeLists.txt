@@ -8,8 +8,10 @@ specula_embed_files(${embedded} embedded_povray_templates ${PROJECT_SOURCE_DIR}/
 add_library(specula_translator SHARED
   builtin_impls.cpp
   conventions.cpp
+  declarations.cpp
   pov_impl.cpp
   povray_writer.cpp
+  procedural_sdl.cpp
   sdl.cpp
   templates.cpp
   texture_sdl.cpp

@@ -10,6 +10,7 @@
 #include "materials/error.h"
 #include "materials/wave.h"
 #include "translator/pov_impl.h"
+#include "translator/procedural_sdl.h"
 #include "translator/sdl.h"
 
 namespace specula {
@@ -101,6 +102,10 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
         [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
             a["wave"] = pov_wave_keyword(Wave(p).shape);
         });
+    add("pattern/noise", "patterns/noise.pov", pov_noise_args);
+    add("pattern/marble", "patterns/marble.pov", pov_marble_args);
+    add("pattern/wood", "patterns/wood.pov", pov_wood_args);
+    add("pattern/granite", "patterns/granite.pov", pov_granite_args);
     return t;
 }
 

@@ -1,11 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/pov_impl.h"
 
+#include <stdexcept>
+
 #include "materials/error.h"
 #include "materials/registry.h"
 #include "translator/sdl.h"
 
 namespace specula {
+
+void require_declaration(const PovContext& ctx, const std::string& key, const std::string& text) {
+    if (!ctx.declarations)
+        throw std::logic_error(ctx.where + ": '" + key +
+                               "' must be declared once per scene, but this emission has no "
+                               "scene to declare it in (export the whole scene)");
+    ctx.declarations->require(key, text);
+}
 
 TemplateArgs PovImpl::args_for(const PluginInfo& info, const ParamSet& params,
                                const PovContext& ctx, const TemplateArgs& extra) const {

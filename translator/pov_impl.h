@@ -12,6 +12,7 @@
 #include "materials/registry.h"
 #include "materials/scene.h"
 #include "translator/conventions.h"
+#include "translator/declarations.h"
 #include "translator/templates.h"
 
 namespace specula {
@@ -22,7 +23,14 @@ struct PovContext {
     const Scene& scene;
     Bounds bounds;
     std::string where;  // "scene.json: /lights/2", for messages of emitters that refuse
+    /// Where emitters put SDL the scene needs once (the writer's sink); nullptr outside a
+    /// whole-scene export, where an emitter that needs one refuses (require_declaration).
+    PovDeclarations* declarations = nullptr;
 };
+
+/// Requires scene-level `text` under `key` through ctx.declarations; std::logic_error naming
+/// ctx.where when the context has no sink.
+void require_declaration(const PovContext& ctx, const std::string& key, const std::string& text);
 
 class PovImpl final : public TargetImpl {
   public:

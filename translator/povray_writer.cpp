@@ -103,7 +103,8 @@ std::vector<std::string> emit_uses(const Registry& reg, const std::vector<Plugin
 }  // namespace
 
 std::string export_povray(const Scene& scene, const Registry& reg) {
-    const PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
+    PovDeclarations declarations;
+    const PovContext ctx{scene, finite_bounds(scene, reg), scene.source, &declarations};
 
     const std::vector<std::string> lights =
         emit_uses(reg, scene.lights, PluginKind::Light, "lights", ctx);
@@ -130,6 +131,10 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
                             {"ambient_light", sdl_vector(scene.ambient_light)},
                             {"max_trace_level", std::to_string(scene.max_trace_level)},
                             {"adc_bailout", sdl_number(scene.adc_bailout)},
+                            {"declarations", declarations.empty()
+                                                 ? ""
+                                                 : "// Declarations shared by the materials\n" +
+                                                       declarations.text() + "\n"},
                             {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
                             {"background", sdl_vector(scene.background)},
                             {"camera", camera_sdl(scene)},

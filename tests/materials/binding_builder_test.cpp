@@ -96,10 +96,10 @@ TEST(BindingBuilder, UvMappingAndPlacementStepsInOrder) {
 TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
     EXPECT_EQ(
         input_error([] {
-            with_material(Material::lambert().color(bind("wood").colors({{1, 1, 1}, {0, 0, 0}})));
+            with_material(Material::lambert().color(bind("onion").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"wood\" (known: "
-        "checker, gradient)");
+        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"onion\" (known: "
+        "checker, gradient, granite, marble, noise, wood)");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
               }),

@@ -119,15 +119,15 @@ TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {
 }
 
 TEST(BindingJson, UnknownPatternListsTheKnownOnes) {
-    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "wood")),
-              "t.json: /materials/m/color/pattern: unknown pattern \"wood\" "
-              "(known: checker, gradient)");
+    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "onion")),
+              "t.json: /materials/m/color/pattern: unknown pattern \"onion\" "
+              "(known: checker, gradient, granite, marble, noise, wood)");
 }
 
 TEST(BindingJson, PatternObjectWithoutPattern) {
     EXPECT_EQ(error_of(with("/materials/m/color", json::parse(R"({"map": [0, 1]})"))),
               "t.json: /materials/m/color: a pattern object needs \"pattern\" "
-              "(known: checker, gradient)");
+              "(known: checker, gradient, granite, marble, noise, wood)");
 }
 
 TEST(BindingJson, CheckerTakesExactlyTwoEntries) {

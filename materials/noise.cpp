@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: Apache-2.0
+// The operations here are written in the order translator/procedural_sdl.cpp emits them, so
+// that POV-Ray's function VM, which computes in double, takes the same steps.
+#include "materials/noise.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace specula {
+
+double noise_mod289(double x) {
+    return x - kNoisePeriod * std::floor((x + 0.5) * (1.0 / kNoisePeriod));
+}
+
+double noise_perm(double t) {
+    // t < 578 (a permutation plus a reduced coordinate), so the product stays below 2^24.
+    return noise_mod289((34 * t + 1) * t);
+}
+
+double noise_hash(double i, double j, double k) {
+    return noise_perm(noise_perm(noise_perm(noise_mod289(i)) + noise_mod289(j)) + noise_mod289(k));
+}
+
+double noise_grad(double h, double x, double y, double z) {
+    const double k = h - 12 * std::floor((h + 0.5) * (1.0 / 12));  // 0..11
+    const double e = std::floor(k * 0.5);
+    const double s1 = 1 - 2 * (k - 2 * e);                    // bit 0 of k
+    const double s2 = 1 - 2 * (e - 2 * std::floor(e * 0.5));  // bit 1 of k
+    const double u = k < 8 ? x : y;
+    const double v = k < 4 ? y : z;
+    return s1 * u + s2 * v;
+}
+
+double noise_fade(double t) {
+    return t * t * t * (t * (t * 6 - 15) + 10);
+}
+
+namespace {
+
+double lerp(double a, double b, double t) {
+    return a + t * (b - a);
+}
+
+}  // namespace
+
+double gradient_noise(const glm::dvec3& p) {
+    const double i = std::floor(p.x), j = std::floor(p.y), k = std::floor(p.z);
+    const double x = p.x - i, y = p.y - j, z = p.z - k;
+    const double u = noise_fade(x), v = noise_fade(y), w = noise_fade(z);
+    const double x00 = lerp(noise_grad(noise_hash(i, j, k), x, y, z),
+                            noise_grad(noise_hash(i + 1, j, k), x - 1, y, z), u);
+    const double x10 = lerp(noise_grad(noise_hash(i, j + 1, k), x, y - 1, z),
+                            noise_grad(noise_hash(i + 1, j + 1, k), x - 1, y - 1, z), u);
+    const double x01 = lerp(noise_grad(noise_hash(i, j, k + 1), x, y, z - 1),
+                            noise_grad(noise_hash(i + 1, j, k + 1), x - 1, y, z - 1), u);
+    const double x11 = lerp(noise_grad(noise_hash(i, j + 1, k + 1), x, y - 1, z - 1),
+                            noise_grad(noise_hash(i + 1, j + 1, k + 1), x - 1, y - 1, z - 1), u);
+    return kNoiseScale * lerp(lerp(x00, x10, v), lerp(x01, x11, v), w);
+}
+
+std::vector<ParamSpec> Turbulence::params() {
+    return {number("turbulence", 0, 0, 1e3, "amount of turbulence (0: none)"),
+            integer("octaves", 6, 1, 10, "octaves of noise summed by the turbulence"),
+            number("omega", 0.5, 0, 1, "amplitude factor from one octave to the next"),
+            number("lambda", 2, 1, 16, "frequency factor from one octave to the next")};
+}
+
+Turbulence Turbulence::from(const ParamSet& p) {
+    return {int(p.number("octaves")), p.number("omega"), p.number("lambda")};
+}
+
+double Turbulence::scalar(const glm::dvec3& p) const {
+    double sum = 0, o = 1, l = 1;
+    for (int i = 0; i < octaves; ++i) {
+        sum += o * std::abs(gradient_noise(p * l));
+        o *= omega;
+        l *= lambda;
+    }
+    return sum;
+}
+
+glm::dvec3 Turbulence::vector(const glm::dvec3& p) const {
+    const glm::dvec3 oy(kOffsetY[0], kOffsetY[1], kOffsetY[2]);
+    const glm::dvec3 oz(kOffsetZ[0], kOffsetZ[1], kOffsetZ[2]);
+    glm::dvec3 sum(0.0);
+    double o = 1, l = 1;
+    for (int i = 0; i < octaves; ++i) {
+        const glm::dvec3 q = p * l;
+        sum += o * glm::dvec3(gradient_noise(q), gradient_noise(q + oy), gradient_noise(q + oz));
+        o *= omega;
+        l *= lambda;
+    }
+    return sum;
+}
+
+double Turbulence::bound() const {
+    double sum = 0, o = 1;
+    for (int i = 0; i < octaves; ++i) {
+        sum += o;
+        o *= omega;
+    }
+    return sum;
+}
+
+// Factors 4, 8, ... and weights 1, 0.5, ... are exact, so the products and the sum happen
+// alike in both renderers.
+double granite(const glm::dvec3& p) {
+    double sum = 0, weight = 1, freq = 4;
+    for (int i = 0; i < kGraniteOctaves; ++i) {
+        sum += std::min(std::abs(gradient_noise(p * freq)), 0.5) * weight;
+        weight *= 0.5;
+        freq *= 2;
+    }
+    return sum;
+}
+
+}  // namespace specula

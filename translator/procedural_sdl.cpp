@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: Apache-2.0
+// Each function below mirrors one in materials/noise.cpp or materials/wave.h, operation for
+// operation; POV-Ray's functions have no local variables, so a value used twice is passed on
+// as a parameter of the next function.
+#include "translator/procedural_sdl.h"
+
+#include "translator/sdl.h"
+
+namespace specula {
+namespace {
+
+constexpr const char* kFunctions =
+    R"(// Specula's gradient noise and waves (materials/noise.h, materials/wave.h): its own
+// arithmetic, not POV-Ray's noise, evaluated by POV-Ray's function VM in double.
+#declare specula_mod289 = function(n) { n - 289*floor((n + 0.5)/289) }
+#declare specula_perm = function(n) { specula_mod289((34*n + 1)*n) }
+#declare specula_hash = function(i, j, k) {
+  specula_perm(specula_perm(specula_perm(specula_mod289(i)) + specula_mod289(j)) + specula_mod289(k))
+}
+#declare specula_grad_e = function(k, e, x, y, z) {
+  (1 - 2*(k - 2*e))*select(k - 7.5, x, y) + (1 - 2*(e - 2*floor(e*0.5)))*select(k - 3.5, y, z)
+}
+#declare specula_grad_k = function(k, x, y, z) { specula_grad_e(k, floor(k*0.5), x, y, z) }
+#declare specula_grad = function(h, x, y, z) {
+  specula_grad_k(h - 12*floor((h + 0.5)/12), x, y, z)
+}
+#declare specula_fade = function(a) { a*a*a*(a*(a*6 - 15) + 10) }
+#declare specula_lerp = function(a, b, s) { a + s*(b - a) }
+#declare specula_noise_c = function(i, j, k, x, y, z, fx, fy, fz) {
+  specula_lerp(
+    specula_lerp(
+      specula_lerp(specula_grad(specula_hash(i, j, k), x, y, z),
+                   specula_grad(specula_hash(i + 1, j, k), x - 1, y, z), fx),
+      specula_lerp(specula_grad(specula_hash(i, j + 1, k), x, y - 1, z),
+                   specula_grad(specula_hash(i + 1, j + 1, k), x - 1, y - 1, z), fx), fy),
+    specula_lerp(
+      specula_lerp(specula_grad(specula_hash(i, j, k + 1), x, y, z - 1),
+                   specula_grad(specula_hash(i + 1, j, k + 1), x - 1, y, z - 1), fx),
+      specula_lerp(specula_grad(specula_hash(i, j + 1, k + 1), x, y - 1, z - 1),
+                   specula_grad(specula_hash(i + 1, j + 1, k + 1), x - 1, y - 1, z - 1), fx), fy),
+    fz)
+}
+#declare specula_noise_f = function(i, j, k, x, y, z) {
+  specula_noise_c(i, j, k, x, y, z, specula_fade(x), specula_fade(y), specula_fade(z))
+}
+#declare specula_noise = function(x, y, z) {
+  NOISE_SCALE*specula_noise_f(floor(x), floor(y), floor(z), x - floor(x), y - floor(y), z - floor(z))
+}
+#declare specula_wrap = function(a) { select(a, a - floor(a), a) }
+#declare specula_freq = function(a, f, p) { specula_wrap(mod(a*f + p, FREQUENCY_MODULUS)) }
+#declare specula_cycloidal = function(a) {
+  select(a, -sin(2*pi*(-a - floor(-a))), sin(2*pi*(a - floor(a))))
+}
+#declare specula_triangle_o = function(o) { select(o - 0.5, 2*o, 2*(1 - o)) }
+#declare specula_triangle = function(a) { specula_triangle_o(a - floor(a)) }
+#declare specula_cubic = function(a) { a*a*(3 - 2*a) }
+#declare specula_length2 = function(a, b) { sqrt(a*a + b*b) }
+)";
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at))
+        s.replace(at, from.size(), to);
+    return s;
+}
+
+// "x*l" with l the octave's frequency factor, or the offset noise's "x*l + o".
+std::string scaled(const char* axis, double l, double offset = 0) {
+    std::string s = std::string(axis) + "*" + sdl_number(l);
+    return offset == 0 ? s : s + " + " + sdl_number(offset);
+}
+
+}  // namespace
+
+const std::string& pov_procedural_functions() {
+    static const std::string text =
+        replaced(replaced(kFunctions, "NOISE_SCALE", sdl_number(kNoiseScale)), "FREQUENCY_MODULUS",
+                 sdl_number(kFrequencyModulus));
+    return text;
+}
+
+void require_procedural_functions(const PovContext& ctx) {
+    require_declaration(ctx, "specula_noise", pov_procedural_functions());
+}
+
+std::string pov_noise(const std::string& x, const std::string& y, const std::string& z) {
+    return "specula_noise(" + x + ", " + y + ", " + z + ")";
+}
+
+std::string pov_turbulence(const Turbulence& t) {
+    std::string sum;
+    double o = 1, l = 1;
+    for (int i = 0; i < t.octaves; ++i) {
+        sum += (i ? " + " : "") + sdl_number(o) + "*abs(" +
+               pov_noise(scaled("x", l), scaled("y", l), scaled("z", l)) + ")";
+        o *= t.omega;
+        l *= t.lambda;
+    }
+    return sum;
+}
+
+std::array<std::string, 3> pov_vector_turbulence(const Turbulence& t) {
+    std::array<std::string, 3> sum;
+    const double* offsets[3] = {nullptr, kOffsetY, kOffsetZ};
+    double o = 1, l = 1;
+    for (int i = 0; i < t.octaves; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            const double* off = offsets[c];
+            const std::string n =
+                pov_noise(scaled("x", l, off ? off[0] : 0), scaled("y", l, off ? off[1] : 0),
+                          scaled("z", l, off ? off[2] : 0));
+            sum[c] += (i ? " + " : "") + sdl_number(o) + "*" + n;
+        }
+        o *= t.omega;
+        l *= t.lambda;
+    }
+    return sum;
+}
+
+std::string pov_wave(const std::string& v, const Wave& w) {
+    const std::string f = w.frequency == 0 ? v
+                                           : "specula_freq(" + v + ", " + sdl_number(w.frequency) +
+                                                 ", " + sdl_number(w.phase) + ")";
+    switch (w.shape) {
+        case Wave::Shape::Ramp:
+            return f;
+        case Wave::Shape::Triangle:
+            return "specula_triangle(" + f + ")";
+        case Wave::Shape::Sine:
+            return "0.5*(1 + specula_cycloidal(" + f + "))";
+        case Wave::Shape::Scallop:
+            return "abs(specula_cycloidal(0.5*(" + f + ")))";
+        case Wave::Shape::Cubic:
+            return "specula_cubic(" + f + ")";
+    }
+    return f;
+}
+
+std::string pov_function_pattern(const std::string& value) {
+    return "function { max(0, min(1, " + value + ")) }";
+}
+
+namespace {
+
+// What the procedural templates take: the whole pattern block; the parameters are spent here.
+void set_pattern(TemplateArgs& a, const std::string& pattern) {
+    for (const ParamSpec& s : Turbulence::params())
+        a.erase(s.name);
+    for (const ParamSpec& s : wave_params())
+        a.erase(s.name);
+    a["pattern"] = pattern;
+}
+
+// A built-in pattern with its frequency, phase and wave keywords (marble, wood).
+std::string builtin(const std::string& name, const Wave& w) {
+    return name + " frequency " + sdl_number(w.frequency) + " phase " + sdl_number(w.phase) + " " +
+           pov_wave_keyword(w.shape);
+}
+
+}  // namespace
+
+void pov_noise_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    require_procedural_functions(ctx);
+    const double t = p.number("turbulence");
+    std::string n = pov_noise("x", "y", "z");
+    if (t != 0) {
+        const std::array<std::string, 3> d = pov_vector_turbulence(Turbulence::from(p));
+        const std::string ts = sdl_number(t);
+        n = pov_noise("x + " + ts + "*(" + d[0] + ")", "y + " + ts + "*(" + d[1] + ")",
+                      "z + " + ts + "*(" + d[2] + ")");
+    }
+    set_pattern(a, pov_function_pattern(pov_wave("0.5*" + n + " + 0.5", Wave(p))));
+}
+
+void pov_marble_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    const double t = p.number("turbulence");
+    if (t == 0) return set_pattern(a, builtin("marble", Wave(p)));
+    require_procedural_functions(ctx);
+    const std::string v = "x + " + sdl_number(t) + "*(" + pov_turbulence(Turbulence::from(p)) + ")";
+    set_pattern(a, pov_function_pattern(pov_wave(v, Wave(p))));
+}
+
+void pov_wood_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    const double t = p.number("turbulence");
+    if (t == 0) return set_pattern(a, builtin("wood", Wave(p)));
+    require_procedural_functions(ctx);
+    const std::array<std::string, 3> d = pov_vector_turbulence(Turbulence::from(p));
+    const std::string ts = sdl_number(t);
+    const std::string ra = "specula_cycloidal((x + (" + d[0] + "))*" + ts + ") + x";
+    const std::string rb = "specula_cycloidal((y + (" + d[1] + "))*" + ts + ") + y";
+    set_pattern(a,
+                pov_function_pattern(pov_wave("specula_length2(" + ra + ", " + rb + ")", Wave(p))));
+}
+
+void pov_granite_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    require_procedural_functions(ctx);
+    std::string sum;
+    double weight = 1, freq = 4;
+    for (int i = 0; i < kGraniteOctaves; ++i) {
+        const std::string f = sdl_number(freq);
+        sum += (i ? " + " : "") + std::string("min(abs(") +
+               pov_noise("x*" + f, "y*" + f, "z*" + f) + "), 0.5)*" + sdl_number(weight);
+        weight *= 0.5;
+        freq *= 2;
+    }
+    set_pattern(a, pov_function_pattern(pov_wave(sum, Wave(p))));
+}
+
+}  // namespace specula

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: Apache-2.0
+// Specula's noise, turbulence and waves (materials/noise.h, materials/wave.h) as POV-Ray
+// function text: the helper functions are declared once per scene, and each procedural
+// pattern becomes `function { ... }` evaluating the same expression in the same order, so that
+// POV-Ray's function VM (double precision) reproduces the native values.
+//
+// POV-Ray's conventions that shape this (its source, backend/pattern/pattern.cpp and
+// backend/vm/fncode.cpp, 3.7-stable; verified by tests/materials/noise_test.cpp):
+//   - a function pattern's value v > 1 becomes fmod(v, 1) before the frequency step, which
+//     then wraps negative values: the emitted value is therefore clamped to [0, 1], which no
+//     colour map can tell from the unclamped one (map values lie in [0, 1], and a map holds its
+//     end entries beyond its ends);
+//   - a division by a constant compiles into a product with its reciprocal, as written in
+//     materials/noise.cpp;
+//   - `mod` is C's fmod, `select(a, b, c)` is b for a < 0 and c otherwise.
+// In a function pattern x, y, z are the pattern-space point in POV-Ray's axes, where the
+// native patterns evaluate too (materials/noise.h: pov_axes).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "materials/noise.h"
+#include "materials/wave.h"
+#include "translator/pov_impl.h"
+
+namespace specula {
+
+/// The `#declare` functions of the noise and the waves (specula_noise, specula_cycloidal...).
+const std::string& pov_procedural_functions();
+
+/// Requires pov_procedural_functions() in the scene being exported.
+void require_procedural_functions(const PovContext& ctx);
+
+/// specula_noise(x, y, z) of three SDL expressions.
+std::string pov_noise(const std::string& x, const std::string& y, const std::string& z);
+
+/// Turbulence::scalar at (x, y, z), unrolled over the octaves.
+std::string pov_turbulence(const Turbulence& t);
+
+/// Turbulence::vector at (x, y, z), one expression per component.
+std::array<std::string, 3> pov_vector_turbulence(const Turbulence& t);
+
+/// Wave's frequency step and shape applied to the expression `v`.
+std::string pov_wave(const std::string& v, const Wave& w);
+
+/// `function { ... }` of a pattern value, clamped to [0, 1] (see above).
+std::string pov_function_pattern(const std::string& value);
+
+/// The POV-Ray derivations of the procedural patterns (PovImpl::Derive): each sets the
+/// template's {{pattern}} and spends the parameters.
+void pov_noise_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
+void pov_marble_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
+void pov_wood_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
+void pov_granite_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
+}  // namespace specula
