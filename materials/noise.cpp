@@ -5,56 +5,86 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace specula {
 
-double noise_mod289(double x) {
+namespace {
+
+// The hot path's copies, visible to the optimiser (the exported functions below could be
+// interposed in a shared library, so calls to them are not inlined).
+inline double mod289(double x) {
     return x - kNoisePeriod * std::floor((x + 0.5) * (1.0 / kNoisePeriod));
 }
 
-double noise_perm(double t) {
-    // t < 578 (a permutation plus a reduced coordinate), so the product stays below 2^24.
-    return noise_mod289((34 * t + 1) * t);
+// floor(v) for 0 <= v < 2^63 by truncation, which compiles to one instruction where
+// std::floor may be a library call; the same value as the SDL's floor.
+inline double floor_nonneg(double v) {
+    return double(std::int64_t(v));
 }
 
-double noise_hash(double i, double j, double k) {
-    return noise_perm(noise_perm(noise_perm(noise_mod289(i)) + noise_mod289(j)) + noise_mod289(k));
+inline double perm(double t) {
+    // 0 <= t < 578 (a permutation plus a reduced coordinate): the product stays below 2^24.
+    const double n = (34 * t + 1) * t;
+    return n - kNoisePeriod * floor_nonneg((n + 0.5) * (1.0 / kNoisePeriod));
 }
 
-double noise_grad(double h, double x, double y, double z) {
-    const double k = h - 12 * std::floor((h + 0.5) * (1.0 / 12));  // 0..11
-    const double e = std::floor(k * 0.5);
-    const double s1 = 1 - 2 * (k - 2 * e);                    // bit 0 of k
-    const double s2 = 1 - 2 * (e - 2 * std::floor(e * 0.5));  // bit 1 of k
+inline double grad(double h, double x, double y, double z) {
+    const double k = h - 12 * floor_nonneg((h + 0.5) * (1.0 / 12));  // 0..11
+    const double e = floor_nonneg(k * 0.5);
+    const double s1 = 1 - 2 * (k - 2 * e);                      // bit 0 of k
+    const double s2 = 1 - 2 * (e - 2 * floor_nonneg(e * 0.5));  // bit 1 of k
     const double u = k < 8 ? x : y;
     const double v = k < 4 ? y : z;
     return s1 * u + s2 * v;
 }
 
-double noise_fade(double t) {
+inline double fade(double t) {
     return t * t * t * (t * (t * 6 - 15) + 10);
 }
 
-namespace {
-
-double lerp(double a, double b, double t) {
+inline double lerp(double a, double b, double t) {
     return a + t * (b - a);
 }
 
 }  // namespace
 
+double noise_mod289(double x) {
+    return mod289(x);
+}
+
+double noise_perm(double t) {
+    return perm(t);
+}
+
+double noise_hash(double i, double j, double k) {
+    return perm(perm(perm(mod289(i)) + mod289(j)) + mod289(k));
+}
+
+double noise_grad(double h, double x, double y, double z) {
+    return grad(h, x, y, z);
+}
+
+double noise_fade(double t) {
+    return fade(t);
+}
+
 double gradient_noise(const glm::dvec3& p) {
     const double i = std::floor(p.x), j = std::floor(p.y), k = std::floor(p.z);
     const double x = p.x - i, y = p.y - j, z = p.z - k;
-    const double u = noise_fade(x), v = noise_fade(y), w = noise_fade(z);
-    const double x00 = lerp(noise_grad(noise_hash(i, j, k), x, y, z),
-                            noise_grad(noise_hash(i + 1, j, k), x - 1, y, z), u);
-    const double x10 = lerp(noise_grad(noise_hash(i, j + 1, k), x, y - 1, z),
-                            noise_grad(noise_hash(i + 1, j + 1, k), x - 1, y - 1, z), u);
-    const double x01 = lerp(noise_grad(noise_hash(i, j, k + 1), x, y, z - 1),
-                            noise_grad(noise_hash(i + 1, j, k + 1), x - 1, y, z - 1), u);
-    const double x11 = lerp(noise_grad(noise_hash(i, j + 1, k + 1), x, y - 1, z - 1),
-                            noise_grad(noise_hash(i + 1, j + 1, k + 1), x - 1, y - 1, z - 1), u);
+    const double u = fade(x), v = fade(y), w = fade(z);
+    // noise_hash of the 8 corners, sharing the partial hashes: the same integers as eight
+    // separate calls (the SDL makes those), since every step is exact.
+    const double j0 = mod289(j), j1 = mod289(j + 1), k0 = mod289(k), k1 = mod289(k + 1);
+    const double a0 = perm(mod289(i)), a1 = perm(mod289(i + 1));
+    const double b00 = perm(a0 + j0), b10 = perm(a1 + j0), b01 = perm(a0 + j1), b11 = perm(a1 + j1);
+    const double x00 = lerp(grad(perm(b00 + k0), x, y, z), grad(perm(b10 + k0), x - 1, y, z), u);
+    const double x10 =
+        lerp(grad(perm(b01 + k0), x, y - 1, z), grad(perm(b11 + k0), x - 1, y - 1, z), u);
+    const double x01 =
+        lerp(grad(perm(b00 + k1), x, y, z - 1), grad(perm(b10 + k1), x - 1, y, z - 1), u);
+    const double x11 =
+        lerp(grad(perm(b01 + k1), x, y - 1, z - 1), grad(perm(b11 + k1), x - 1, y - 1, z - 1), u);
     return kNoiseScale * lerp(lerp(x00, x10, v), lerp(x01, x11, v), w);
 }
 

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: Apache-2.0
+// The cost of Specula's procedural texturing: one evaluation of the gradient noise and of its
+// turbulence (ns each), and a whole render with procedural materials against the same scene
+// with plain colours.
+//   build/bin/specula_bench --benchmark_filter='Noise|Turbulence|Procedural|PlainColours'
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "materials/builder.h"
+#include "materials/noise.h"
+#include "renderer/render.h"
+
+namespace specula {
+namespace {
+
+// Points spread over many lattice cells, so the hash and the fade see varied input.
+const std::vector<glm::dvec3>& points() {
+    static const std::vector<glm::dvec3> pts = [] {
+        std::mt19937_64 rng(1);
+        std::uniform_real_distribution<double> u(-50, 50);
+        std::vector<glm::dvec3> p(4096);
+        for (glm::dvec3& q : p)
+            q = {u(rng), u(rng), u(rng)};
+        return p;
+    }();
+    return pts;
+}
+
+// Per evaluation: the reported time is per noise call.
+void BM_GradientNoise(benchmark::State& state) {
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(gradient_noise(pts[i]));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_GradientNoise);
+
+// Scalar turbulence with `range(0)` octaves: about that many noise calls.
+void BM_Turbulence(benchmark::State& state) {
+    const Turbulence t{int(state.range(0)), 0.5, 2};
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(t.scalar(pts[i]));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_Turbulence)->Arg(1)->Arg(6);
+
+void BM_Granite(benchmark::State& state) {
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(granite(pts[i]));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_Granite);
+
+// The showcase's materials (validation/suite/proc_showcase) against plain colours on the same
+// objects: what procedural texturing adds to a render.
+Scene showcase(bool procedural) {
+    const std::vector<std::pair<double, glm::dvec3>> marble = {
+        {0, {0.92, 0.9, 0.86}}, {0.6, {0.75, 0.72, 0.7}}, {1, {0.12, 0.1, 0.12}}};
+    auto mat = [&](PatternRef p, const glm::dvec3& plain) {
+        return procedural ? Material::phong().color(p).ks(0.3).ns(40)
+                          : Material::phong().color(plain).ks(0.3).ns(40);
+    };
+    return SceneBuilder()
+        .image(320, 240)
+        .camera(looking_at({0.5, 2.8, 7.5}, {0, 0.8, 0}, 45))
+        .point_light({4, 8, 5}, {1, 1, 1})
+        .material("floor", mat(bind("wood")
+                                   .param("turbulence", 0.08)
+                                   .scale({0.25, 0.25, 4})
+                                   .color_map({{0, {0.8, 0.55, 0.3}}, {1, {0.35, 0.18, 0.08}}}),
+                               {0.6, 0.4, 0.2}))
+        .material(
+            "marble",
+            mat(bind("marble").param("turbulence", 1.4).scale({0.5, 0.5, 0.5}).color_map(marble),
+                {0.8, 0.8, 0.8}))
+        .material("leaves", mat(bind("noise")
+                                    .param("turbulence", 0.5)
+                                    .param("octaves", 3.0)
+                                    .scale({0.25, 0.25, 0.25})
+                                    .color_map({{0, {0.02, 0.12, 0.02}}, {1, {0.9, 0.85, 0.3}}}),
+                                {0.2, 0.5, 0.1}))
+        .material("granite", mat(bind("granite").color_map(marble), {0.5, 0.5, 0.5}))
+        .plane({0, 1, 0}, 0, "floor")
+        .sphere({-1.5, 0.9, 0.3}, 0.9, "marble")
+        .sphere({0.4, 0.8, -0.6}, 0.8, "leaves")
+        .sphere({2.0, 0.6, 0.6}, 0.6, "granite")
+        .build();
+}
+
+void run(benchmark::State& state, const Scene& scene) {
+    RenderOptions o;
+    o.threads = 1;
+    RenderStats stats;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(render(scene, o, &stats));
+    state.counters["ns/ray"] =
+        benchmark::Counter(double(stats.camera_rays) * state.iterations(),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ProceduralMaterials(benchmark::State& s) {
+    run(s, showcase(true));
+}
+void BM_PlainColours(benchmark::State& s) {
+    run(s, showcase(false));
+}
+BENCHMARK(BM_ProceduralMaterials)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlainColours)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace specula
