@@ -20,7 +20,8 @@
 //
 // Every step is exact in double (integers below 2^24, products by 0.5, selections) up to the
 // blend, which both renderers compute with the same operations in the same order: the emitted
-// SDL agrees with this code to the last bit or two (tests/materials/noise_test.cpp).
+// SDL agrees with this code to 1e-12 when POV-Ray evaluates it
+// (tests/translator/procedural_export_test.cpp).
 //
 // Range: |N| <= 1. Before scaling, |sum| <= B(f) = sum_c w_c (sum of the two largest |d_c,i|),
 // whatever gradients the hash picks; B peaks at 1.0364 (near f = (0.36, 0.48, 0.5)), and the

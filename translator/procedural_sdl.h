@@ -5,7 +5,7 @@
 // POV-Ray's function VM (double precision) reproduces the native values.
 //
 // POV-Ray's conventions that shape this (its source, backend/pattern/pattern.cpp and
-// backend/vm/fncode.cpp, 3.7-stable; verified by tests/materials/noise_test.cpp):
+// backend/vm/fncode.cpp, 3.7-stable; verified by tests/translator/procedural_export_test.cpp):
 //   - a function pattern's value v > 1 becomes fmod(v, 1) before the frequency step, which
 //     then wraps negative values: the emitted value is therefore clamped to [0, 1], which no
 //     colour map can tell from the unclamped one (map values lie in [0, 1], and a map holds its
