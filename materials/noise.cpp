@@ -69,7 +69,7 @@ double noise_fade(double t) {
     return fade(t);
 }
 
-double gradient_noise(const glm::dvec3& p) {
+double gradient_noise_sdl_order(const glm::dvec3& p) {
     const double i = std::floor(p.x), j = std::floor(p.y), k = std::floor(p.z);
     const double x = p.x - i, y = p.y - j, z = p.z - k;
     const double u = fade(x), v = fade(y), w = fade(z);
@@ -85,6 +85,57 @@ double gradient_noise(const glm::dvec3& p) {
         lerp(grad(perm(b00 + k1), x, y, z - 1), grad(perm(b10 + k1), x - 1, y, z - 1), u);
     const double x11 =
         lerp(grad(perm(b01 + k1), x, y - 1, z - 1), grad(perm(b11 + k1), x - 1, y - 1, z - 1), u);
+    return kNoiseScale * lerp(lerp(x00, x10, v), lerp(x01, x11, v), w);
+}
+
+namespace {
+
+// The lattice in integers. Every step of the double arithmetic above is exact, so these are
+// the same integers, at a fraction of the cost (no floor, no conversions).
+inline int imod289(std::int64_t x) {
+    const int m = int(x % 289);
+    return m < 0 ? m + 289 : m;
+}
+
+inline int iperm(int t) {
+    return (34 * t + 1) * t % 289;  // t < 578: below 2^24
+}
+
+// grad() without branches, which the hash makes unpredictable: the axes by index and the
+// signs as +-1 factors, the same products and sum as grad().
+inline double igrad(int h, double x, double y, double z) {
+    const int k = h % 12;
+    const double d[3] = {x, y, z};
+    const double u = d[k >= 8], v = d[1 + (k >= 4)];
+    return double(1 - 2 * (k & 1)) * u + double(1 - (k & 2)) * v;
+}
+
+// Beyond this the double lattice arithmetic is no longer exact (noise.h), so only the SDL's
+// order of operations says what the value is.
+constexpr double kIntegerLatticeLimit = 1099511627776.0;  // 2^40
+
+}  // namespace
+
+double gradient_noise(const glm::dvec3& p) {
+    if (!(std::abs(p.x) < kIntegerLatticeLimit && std::abs(p.y) < kIntegerLatticeLimit &&
+          std::abs(p.z) < kIntegerLatticeLimit))
+        return gradient_noise_sdl_order(p);
+    const double fi = std::floor(p.x), fj = std::floor(p.y), fk = std::floor(p.z);
+    const double x = p.x - fi, y = p.y - fj, z = p.z - fk;
+    const double u = fade(x), v = fade(y), w = fade(z);
+    const auto i = std::int64_t(fi), j = std::int64_t(fj), k = std::int64_t(fk);
+    const int j0 = imod289(j), j1 = imod289(j + 1), k0 = imod289(k), k1 = imod289(k + 1);
+    const int a0 = iperm(imod289(i)), a1 = iperm(imod289(i + 1));
+    const int b00 = iperm(a0 + j0), b10 = iperm(a1 + j0), b01 = iperm(a0 + j1),
+              b11 = iperm(a1 + j1);
+    const double x00 =
+        lerp(igrad(iperm(b00 + k0), x, y, z), igrad(iperm(b10 + k0), x - 1, y, z), u);
+    const double x10 =
+        lerp(igrad(iperm(b01 + k0), x, y - 1, z), igrad(iperm(b11 + k0), x - 1, y - 1, z), u);
+    const double x01 =
+        lerp(igrad(iperm(b00 + k1), x, y, z - 1), igrad(iperm(b10 + k1), x - 1, y, z - 1), u);
+    const double x11 = lerp(igrad(iperm(b01 + k1), x, y - 1, z - 1),
+                            igrad(iperm(b11 + k1), x - 1, y - 1, z - 1), u);
     return kNoiseScale * lerp(lerp(x00, x10, v), lerp(x01, x11, v), w);
 }
 

@@ -56,8 +56,13 @@ double noise_grad(double h, double x, double y, double z);
 /// The quintic fade, 0 at 0 and 1 at 1 with zero first and second derivatives there.
 double noise_fade(double t);
 
-/// Gradient noise at p, in [-1, 1].
+/// Gradient noise at p, in [-1, 1]. The lattice is hashed in integers, which gives exactly
+/// the integers of the double arithmetic below while all coordinates are under 2^40 in
+/// magnitude; beyond, it is that arithmetic.
 double gradient_noise(const glm::dvec3& p);
+/// The same noise computed step for step as the exported SDL computes it (doubles, floors,
+/// selections); gradient_noise equals it to the bit (tests/materials/noise_test.cpp).
+double gradient_noise_sdl_order(const glm::dvec3& p);
 
 /// Turbulence: a sum of octaves of noise, the i-th (from 0) scaled by omega^i in value and by
 /// lambda^i in frequency.

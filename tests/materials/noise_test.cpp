@@ -65,6 +65,18 @@ TEST(Noise, GradientsAreTheTwelveCubeEdges) {
     EXPECT_EQ(found.size(), 12u);
 }
 
+// The integer lattice is an optimisation, not a second definition: bit for bit the SDL's.
+TEST(Noise, IntegerLatticeEqualsTheSdlArithmeticToTheBit) {
+    for (double extent : {3.0, 300.0, 1e6, 1e11}) {
+        for (const glm::dvec3& p : random_points(20000, extent, 9)) {
+            ASSERT_EQ(gradient_noise(p), gradient_noise_sdl_order(p)) << p.x << " " << p.y;
+        }
+    }
+    // Around the switch-over at 2^40, and beyond it.
+    for (double x : {1099511627775.25, -1099511627775.75, 1099511627776.5, 3e12})
+        EXPECT_EQ(gradient_noise({x, 0.3, -0.7}), gradient_noise_sdl_order({x, 0.3, -0.7}));
+}
+
 TEST(Noise, ZeroOnTheLatticeAndPeriodic) {
     for (int i = -3; i <= 3; ++i)
         EXPECT_EQ(gradient_noise({i, 2 * i - 1, 7 - i}), 0.0);
