@@ -23,6 +23,7 @@
 #include "translator/pov_impl.h"
 #include "translator/povray_writer.h"
 #include "translator/procedural_sdl.h"
+#include "translator/sdl.h"
 #include "validation/povray_runner.h"
 
 namespace specula {
@@ -190,6 +191,43 @@ TEST(ProceduralExport, PovRayEvaluatesTheEmittedFunctionsToTheNativeValues) {
     std::ostringstream w;
     w << worst;
     RecordProperty("worst_abs_difference", w.str());
+    std::filesystem::remove_all(dir);
+}
+
+// Why the export clamps: a function pattern in a pigment wraps values above 1 with fmod(v, 1)
+// and values below 0 by the frequency step (POV-Ray's function_pattern and Evaluate_TPat),
+// where Specula's map lookup holds the end entries. A 5 x 2 render reads the colour_map
+// [0 rgb 0] [1 rgb 1] at five values (one per pixel column), raw in the top row and through
+// pov_function_pattern in the bottom one.
+TEST(ProceduralExport, PovRayWrapsFunctionPatternValuesSoTheExportClamps) {
+    const PovrayRunner runner;
+    if (runner.binary().empty()) GTEST_SKIP() << "povray not installed";
+    const double values[5] = {1.25, -0.25, 1.0, 2.0, 1.000005};
+    // Pixel centres lie at x = -2..2 and y = +-0.5.
+    std::string v = sdl_number(values[4]);
+    for (int i = 3; i >= 0; --i)
+        v = "select(x - (" + sdl_number(i - 1.5) + "), " + sdl_number(values[i]) + ", " + v + ")";
+    // The export's body without its "function { " and " }", to sit beside the raw one.
+    const std::string clamped = pov_function_pattern(v);
+    ASSERT_EQ(clamped.rfind("function { ", 0), 0u);
+    const std::string fn =
+        "function { select(y, " + clamped.substr(11, clamped.size() - 13) + ", " + v + ") }";
+    const std::string scene =
+        "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+        "camera { orthographic location <0, 0, -1> look_at <0, 0, 0> right <5, 0, 0> "
+        "up <0, 2, 0> }\n"
+        "plane { z, 0 pigment { " +
+        fn + " color_map { [0 rgb 0] [1 rgb 1] } } finish { ambient 1 diffuse 0 } }\n";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("specula-wrap-" + std::to_string(::getpid()));
+    const PovrayResult r = runner.render(scene, 5, 2, dir.string());
+    ASSERT_TRUE(r.ok) << r.error;
+    const double raw[5] = {0.25, 0.75, 1.0, 0.0, 5e-6};  // what POV-Ray makes of them
+    const double held[5] = {1.0, 0.0, 1.0, 1.0, 1.0};    // Specula's lookup, and the export's
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_NEAR(r.image.at(i, 0).r, raw[i], 1e-3) << values[i];  // half-float output
+        EXPECT_NEAR(r.image.at(i, 1).r, held[i], 1e-3) << values[i];
+    }
     std::filesystem::remove_all(dir);
 }
 
