@@ -13,6 +13,7 @@
 #include "materials/image_colorspace.h"
 #include "materials/wave.h"
 #include "translator/pov_impl.h"
+#include "translator/procedural_sdl.h"
 #include "translator/sdl.h"
 
 namespace specula {
@@ -163,6 +164,10 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
             a["wave"] = pov_wave_keyword(Wave(p).shape);
         });
     add("pattern/image", "patterns/image.pov", image_map);
+    add("pattern/noise", "patterns/noise.pov", pov_noise_args);
+    add("pattern/marble", "patterns/marble.pov", pov_marble_args);
+    add("pattern/wood", "patterns/wood.pov", pov_wood_args);
+    add("pattern/granite", "patterns/granite.pov", pov_granite_args);
     return t;
 }
 

@@ -108,7 +108,9 @@ std::string export_povray(const Scene& scene, const Registry& reg) {
 
 PovExport export_povray_to(const Scene& scene, const std::string& dir, const Registry& reg) {
     PovExport result;
+    PovDeclarations declarations;
     PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
+    ctx.declarations = &declarations;
     if (!dir.empty()) {
         ctx.bake_dir = dir;
         ctx.bakes = &result.bakes;
@@ -135,18 +137,22 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
                                " +FE -D\n// Coordinates: Specula's right-handed "
                                "frame with z mirrored (POV-Ray is left-handed).";
     result.text =
-        render_template(builtin_template("scene.pov"),
-                        {{"header", header},
-                         {"ambient_light", sdl_vector(scene.ambient_light)},
-                         {"max_trace_level", std::to_string(scene.max_trace_level)},
-                         {"adc_bailout", sdl_number(scene.adc_bailout)},
-                         {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
-                         {"background", sdl_vector(scene.background)},
-                         {"camera", camera_sdl(scene)},
-                         {"lights", lights.empty() ? "// (none)" : joined(lights)},
-                         {"materials", materials.empty() ? "// (none)" : joined(materials)},
-                         {"objects", objects.empty() ? "// (none)" : joined(objects)}},
-                        "scene.pov") +
+        render_template(
+            builtin_template("scene.pov"),
+            {{"header", header},
+             {"ambient_light", sdl_vector(scene.ambient_light)},
+             {"max_trace_level", std::to_string(scene.max_trace_level)},
+             {"adc_bailout", sdl_number(scene.adc_bailout)},
+             {"declarations", declarations.empty() ? ""
+                                                   : "// Declarations shared by the materials\n" +
+                                                         declarations.text() + "\n"},
+             {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
+             {"background", sdl_vector(scene.background)},
+             {"camera", camera_sdl(scene)},
+             {"lights", lights.empty() ? "// (none)" : joined(lights)},
+             {"materials", materials.empty() ? "// (none)" : joined(materials)},
+             {"objects", objects.empty() ? "// (none)" : joined(objects)}},
+            "scene.pov") +
         "\n";
     return result;
 }

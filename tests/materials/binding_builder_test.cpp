@@ -97,11 +97,10 @@ TEST(BindingBuilder, UvMappingAndPlacementStepsInOrder) {
 TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
     EXPECT_EQ(
         input_error([] {
-            with_material(
-                Material::lambert().color(bind("no_such_pattern").colors({{1, 1, 1}, {0, 0, 0}})));
+            with_material(Material::lambert().color(bind("onion").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"no_such_pattern\" (known: " +
-            Registry::global().names(PluginKind::Pattern) + ")");
+        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"onion\" (known: "
+        "checker, gradient, granite, image, marble, noise, wood)");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
               }),

@@ -120,19 +120,15 @@ TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {
 }
 
 TEST(BindingJson, UnknownPatternListsTheKnownOnes) {
-    // The list is the registry's, whatever patterns it holds.
-    const std::string known = Registry::global().names(PluginKind::Pattern);
-    ASSERT_NE(known.find("checker, gradient"), std::string::npos) << known;
-    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "no_such_pattern")),
-              "t.json: /materials/m/color/pattern: unknown pattern \"no_such_pattern\" "
-              "(known: " +
-                  known + ")");
+    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "onion")),
+              "t.json: /materials/m/color/pattern: unknown pattern \"onion\" "
+              "(known: checker, gradient, granite, image, marble, noise, wood)");
 }
 
 TEST(BindingJson, PatternObjectWithoutPattern) {
     EXPECT_EQ(error_of(with("/materials/m/color", json::parse(R"({"map": [0, 1]})"))),
-              "t.json: /materials/m/color: a pattern object needs \"pattern\" (known: " +
-                  Registry::global().names(PluginKind::Pattern) + ")");
+              "t.json: /materials/m/color: a pattern object needs \"pattern\" "
+              "(known: checker, gradient, granite, image, marble, noise, wood)");
 }
 
 TEST(BindingJson, CheckerTakesExactlyTwoEntries) {
