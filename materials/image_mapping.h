@@ -94,13 +94,15 @@ inline glm::dvec3 image_surface_point(ImageMapType type, double s, double t) {
     using namespace image_mapping_detail;
     const double a = kTwoPi * s;
     switch (type) {
-        case ImageMapType::planar: return {s, t, 0.0};
+        case ImageMapType::planar:
+            return {s, t, 0.0};
         case ImageMapType::spherical: {
             const double lat = kPi * (t - 0.5);
             // z' = cos(lat) sin(a) in POV-Ray's axes, so Specula's z is its negation.
             return {std::cos(lat) * std::cos(a), std::sin(lat), -std::cos(lat) * std::sin(a)};
         }
-        case ImageMapType::cylindrical: return {std::cos(a), t, -std::sin(a)};
+        case ImageMapType::cylindrical:
+            return {std::cos(a), t, -std::sin(a)};
     }
     return {};
 }
