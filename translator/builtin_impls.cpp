@@ -97,7 +97,16 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
         options += " interpolate 2  // Specula's " + filter + " filter: no POV-Ray form";
     if (p.flag("once")) options += " once";
     a["options"] = options;
-    for (const char* k : {"colorspace", "map_type", "filter", "once"})
+    // The texture-surface transformation: POV-Ray's matrix rows are the images of x, y, z and
+    // the translation, so (s, t) -> (a_u s + b_u t + c_u, a_v s + b_v t + c_v) reads directly;
+    // z is left alone, which makes the z mirror between the frames irrelevant.
+    const glm::dvec3 u = p.vec("u_from_st"), v = p.vec("v_from_st");
+    a["surface"] = u == glm::dvec3(1, 0, 0) && v == glm::dvec3(0, 1, 0)
+                       ? ""
+                       : " matrix <" + sdl_number(u.x) + ", " + sdl_number(v.x) + ", 0, " +
+                             sdl_number(u.y) + ", " + sdl_number(v.y) + ", 0, 0, 0, 1, " +
+                             sdl_number(u.z) + ", " + sdl_number(v.z) + ", 0>";
+    for (const char* k : {"colorspace", "map_type", "filter", "once", "u_from_st", "v_from_st"})
         a.erase(k);
 }
 

@@ -11,6 +11,15 @@
  * | map_type   | enum   | planar  |       | planar, spherical, cylindrical                     |
  * | once       | bool   | false   |       | one copy, transparent around it, instead of tiles  |
  * | filter     | enum   | nearest |       | nearest, bilinear, bicubic, mipmap, anisotropic, sat |
+ * | u_from_st  | vector | [1, 0, 0] |     | a_u, b_u, c_u: u = a_u s + b_u t + c_u             |
+ * | v_from_st  | vector | [0, 1, 0] |     | a_v, b_v, c_v: v = a_v s + b_v t + c_v             |
+ *
+ * The texture-surface transformation of the model: texture space (s, t), the image's unit
+ * square, is placed on the surface's (u, v) by the affine map u_from_st, v_from_st; a lookup
+ * scans the other way, pixel -> surface point -> (u, v) -> (s, t) -> texel, with the inverse.
+ * (u, v) is the pattern point's (x, y): the shape's own uv with `"mapping": "uv"`, else the
+ * planar coordinates (the binding's transform places it further). POV-Ray: `matrix` with the
+ * same six numbers, written before the binding's transform.
  *
  * Inverse mapping, pixel -> surface point -> pattern point q -> image (x, y), as POV-Ray's
  * image_map computes it (POVRAY.md 9.1), in POV-Ray's axes (z' = -z, translator/conventions.h)
@@ -36,8 +45,11 @@
  */
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 #include "imaging/texture.h"
 #include "imaging/texture_sample.h"
@@ -81,7 +93,8 @@ double pov_wrap(double v, double n) {
 class ImagePattern final : public Pattern {
   public:
     explicit ImagePattern(const ParamSet& p)
-        : m_file(p.str("file")),
+        : m_st_from_uv(st_from_uv(p)),
+          m_file(p.str("file")),
           m_colorspace(p.str("colorspace")),
           m_map(map_type_of(p.str("map_type"))),
           m_once(p.flag("once")),
@@ -107,7 +120,8 @@ class ImagePattern final : public Pattern {
         return (c.rgb.x + c.rgb.y + c.rgb.z) / 3.0;
     }
 
-    PatternColor color(const PatternPoint& p, const SurfaceInteraction&) const override {
+    PatternColor color(const PatternPoint& pp, const SurfaceInteraction&) const override {
+        const PatternPoint p = to_texture_space(pp);
         const double w = m_tex->width, h = m_tex->height;
         double u, v;
         if (!image_coordinates(p.q, m_once, u, v)) return {glm::dvec3(1.0), 1.0};
@@ -127,6 +141,33 @@ class ImagePattern final : public Pattern {
     }
 
   private:
+    // The inverse texture-surface transformation, applied to x and y of the point and of its
+    // footprint (z passes unchanged, as POV-Ray's matrix leaves it).
+    PatternPoint to_texture_space(const PatternPoint& p) const {
+        if (!m_st_from_uv) return p;
+        const glm::dmat3& m = *m_st_from_uv;
+        const auto point = [&](const glm::dvec3& q) {
+            const glm::dvec3 st = m * glm::dvec3(q.x, q.y, 1.0);
+            return glm::dvec3(st.x, st.y, q.z);
+        };
+        const auto step = [&](const glm::dvec3& d) {
+            const glm::dvec3 st = m * glm::dvec3(d.x, d.y, 0.0);
+            return glm::dvec3(st.x, st.y, d.z);
+        };
+        return {point(p.q), step(p.dqdx), step(p.dqdy)};
+    }
+
+    // (s, t, 1) from (u, v, 1): the inverse of the affine map the parameters give; none for
+    // the identity, so the common case costs nothing.
+    static std::optional<glm::dmat3> st_from_uv(const ParamSet& p) {
+        const glm::dvec3 a = p.vec("u_from_st"), b = p.vec("v_from_st");
+        if (a == glm::dvec3(1, 0, 0) && b == glm::dvec3(0, 1, 0)) return std::nullopt;
+        // Columns: s, t and the constant's images (glm is column-major).
+        const glm::dmat3 uv_from_st(glm::dvec3(a.x, b.x, 0), glm::dvec3(a.y, b.y, 0),
+                                    glm::dvec3(a.z, b.z, 1));
+        return glm::inverse(uv_from_st);
+    }
+
     // The mapping in texels (u along a row, v up the image), before the nudge and the wrap:
     // planar coordinates reduced by fmod into (-w, w) as POV-Ray's planar mapper does.
     bool image_coordinates(const glm::dvec3& q, bool once, double& u, double& v) const {
@@ -164,6 +205,7 @@ class ImagePattern final : public Pattern {
         dy = -std::remainder(v1 - v0, h);
     }
 
+    std::optional<glm::dmat3> m_st_from_uv;
     std::string m_file, m_colorspace;
     ImageMapType m_map;
     bool m_once;
@@ -181,6 +223,10 @@ Need image_needs(const ParamSet& p) {
 
 std::string check_image(const ParamSet& p) {
     if (p.str("file").empty()) return "file: expected the name of an image file";
+    const glm::dvec3 a = p.vec("u_from_st"), b = p.vec("v_from_st");
+    if (!(std::abs(a.x * b.y - a.y * b.x) > 1e-12))
+        return "v_from_st: expected a texture-surface transformation that can be inverted "
+               "(a_u b_v - b_u a_v = 0 flattens the image to a line)";
     if (p.str("colorspace").empty())
         return "colorspace: expected a colour space of the OCIO config, or auto";
     return "";
@@ -201,7 +247,9 @@ const PluginInfo& info() {
                    flag("once", false, "one copy, transparent around it, instead of tiles"),
                    choice("filter", "nearest",
                           {"nearest", "bilinear", "bicubic", "mipmap", "anisotropic", "sat"},
-                          "nearest, bilinear, bicubic, mipmap, anisotropic, sat")},
+                          "nearest, bilinear, bicubic, mipmap, anisotropic, sat"),
+                   vector("u_from_st", {1, 0, 0}, "a_u, b_u, c_u: u = a_u s + b_u t + c_u"),
+                   vector("v_from_st", {0, 1, 0}, "a_v, b_v, c_v: v = a_v s + b_v t + c_v")},
         .needs = Need::Derivatives | Need::RefractionRays,
         .check = check_image,
         .needs_of = image_needs,
