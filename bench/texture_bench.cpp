@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: Apache-2.0
+// Texture filters, time against error: the aliasing case's receding checkerboard
+// (validation/suite/tex_aliasing) rendered at 1 spp with each filter, its mean absolute error
+// against a 16x16-supersampled ground truth reported beside its time, so the trade the filters
+// make (aliasing, blur, cost) is a measured curve, not a claim.
+//   build/bin/specula_bench --benchmark_filter=TextureFilter
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+
+namespace specula {
+namespace {
+
+const std::string kScene = SPECULA_SOURCE_DIR "/validation/suite/tex_aliasing/scene.json";
+const char* kFilters[] = {"nearest", "bilinear", "bicubic", "mipmap", "anisotropic", "sat"};
+constexpr int kTruthSpp = 256;
+
+Scene with_filter(const std::string& filter) {
+    std::ifstream in(kScene);
+    std::stringstream text;
+    text << in.rdbuf();
+    nlohmann::json j = nlohmann::json::parse(text.str());
+    j["materials"]["floor"]["color"]["filter"] = filter;
+    return load_scene_text(j.dump(), kScene);
+}
+
+// The ground truth, rendered once per run: point sampling supersampled, i.e. the texture's
+// box integral over each pixel.
+const Image& truth() {
+    static const Image t = [] {
+        RenderOptions o;
+        o.spp = kTruthSpp;
+        return render(with_filter("nearest"), o);
+    }();
+    return t;
+}
+
+double mean_abs(const Image& a, const Image& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); ++i)
+        sum += std::abs(double(a.rgb[i]) - double(b.rgb[i]));
+    return sum / double(a.rgb.size());
+}
+
+void BM_TextureFilter(benchmark::State& state) {
+    const std::string filter = kFilters[state.range(0)];
+    state.SetLabel(filter);
+    const Scene scene = with_filter(filter);
+    const Image& reference = truth();
+    RenderOptions o;
+    o.threads = 2;
+    Image img;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(img = render(scene, o));
+    state.counters["mean_abs_vs_truth"] = mean_abs(img, reference);
+}
+BENCHMARK(BM_TextureFilter)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The ground truth's own cost: what supersampling pays for the same scene.
+void BM_TextureSupersampled(benchmark::State& state) {
+    const Scene scene = with_filter("nearest");
+    RenderOptions o;
+    o.threads = 2;
+    o.spp = int(state.range(0));
+    Image img;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(img = render(scene, o));
+    state.counters["mean_abs_vs_truth"] = mean_abs(img, truth());
+}
+BENCHMARK(BM_TextureSupersampled)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace specula
