@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The validation report: report.json for machines and a self-contained report.html for
-// people, failures and errors first.
+// people (a flip/zoom viewer per case, heat maps on a stated scale, filters), failures and
+// errors first, then the cases closest to their thresholds.
 #pragma once
 
 #include <string>
@@ -24,7 +25,28 @@ struct Comparison {
     Metrics metrics;
     Thresholds thresholds;
     bool pass = false;
-    std::string heatmap;  // PNG, relative to the report folder
+    // Relative to the report folder: the false-colour heat map (white at heatmap_scale), the
+    // mask of pixels over 1/255 and the signed linear difference a - b as float EXR.
+    std::string heatmap, mask, diff_exr;
+    double heatmap_scale = 0;  // linear max-channel |a - b| drawn white; 0: unknown
+};
+
+/// One thresholded metric of this run against the same metric of a baseline run.
+struct MetricChange {
+    std::string pair;    // "native_vs_povray" | "native_vs_reference"
+    std::string metric;  // "mean_abs" | "frac_over_1_255"
+    double old_value = 0, new_value = 0, limit = 0;
+    bool worse = false;  // new - old > tolerance * limit
+};
+
+/// A case of this run as seen from a baseline run (ReportMeta::baseline).
+struct BaselineCase {
+    std::string change;  // "regressed" | "improved" | "unchanged" | "new"; "" = no baseline
+    std::string old_status;
+    double old_margin = 0;  // NaN when the old case had no comparison
+    std::vector<MetricChange> metrics;
+    // The baseline's own pictures, copied into this report folder (relative; "" if absent).
+    std::string preview_native, heatmap;
 };
 
 struct CaseReport {
@@ -37,29 +59,65 @@ struct CaseReport {
     std::string image_native, image_povray, image_reference, pov;   // EXR / .pov
     std::string preview_native, preview_povray, preview_reference;  // sRGB PNGs for the HTML
     std::string povray_log, reference_colorspace;
+    std::string pixels;  // pixels.js: linear values for the viewer's pointer read-out
+    BaselineCase baseline;
+};
+
+/// The earlier run this one was compared with (`--baseline`, `specula report compare`).
+struct BaselineInfo {
+    bool present = false;
+    std::string dir, created_utc, specula_version;
+    /// A metric regresses when it grows by more than tolerance x its threshold.
+    double tolerance = 0.1;
+    int regressed = 0, improved = 0;
+    std::vector<std::string> missing;  // cases of the baseline absent from this run
 };
 
 struct ReportMeta {
     std::string specula_version, povray_version, povray_command, ocio_config, suite_dir,
         created_utc;
+    BaselineInfo baseline;
 };
+
+/// How much of its thresholds a comparison uses: the larger of mean_abs / max_mean_abs and
+/// frac_over_1_255 / max_frac_over_1_255 (0 / 0 counts 0, x / 0 with x > 0 and any
+/// non-finite pixel +inf). Above 1 the comparison fails; NaN when not present.
+double threshold_use(const Comparison& c);
+
+/// The case's margin as the report shows it: the largest threshold_use of its comparisons,
+/// NaN when it has none (an error before anything was compared).
+double case_margin(const CaseReport& c);
+
+/// The family of a case: its name up to the first '_' ("tex_checker" -> "tex"), else the name.
+std::string case_family(const std::string& name);
+
+/// The report order: errors, then failures, then passes; within each, the largest margin
+/// first (cases without one last); ties keep their input order.
+std::vector<const CaseReport*> report_order(const std::vector<CaseReport>& cases);
 
 /// The report.json document (see write_report). Empty strings and unknown timings are null.
 nlohmann::json report_json(const ReportMeta& meta, const std::vector<CaseReport>& cases);
 
-/// The report.html text: inline CSS, no scripts, every string HTML-escaped.
+/// The report.html text: inline CSS and script, no network, every string HTML-escaped.
 std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& cases);
 
-/// Writes <dir>/report.json and <dir>/report.html, each atomically (temp + rename); creates
-/// `dir` if needed. Throws InputError("<path>: cannot write file: <why>") if unwritable.
-/// report.json: {"meta": {...}, "summary": {"total","pass","fail","error"}, "cases": [{
-///   "name", "description", "status", "messages",
+/// Writes <dir>/report.json, <dir>/report.html and the shared <dir>/colorbar.png, each
+/// atomically (temp + rename); creates `dir` if needed. Throws
+/// InputError("<path>: cannot write file: <why>") if unwritable.
+/// report.json: {"meta": {..., "baseline": null | {"dir", "created_utc", "specula_version",
+///   "tolerance", "regressed", "improved", "missing"}},
+///   "summary": {"total","pass","fail","error"}, "cases": [{
+///   "name", "family", "description", "status", "messages", "margin" (null: none),
 ///   "metrics": {"native_vs_povray": {<to_json(Metrics)>, "thresholds": {...}, "pass",
-///               "heatmap"} | null, "native_vs_reference": ... | null},
+///               "heatmap", "mask", "diff_exr", "heatmap_scale", "threshold_use"} | null,
+///               "native_vs_reference": ... | null},
 ///   "timings": {"native_s", "povray_s", "povray_trace_s"},
 ///   "images": {"native", "povray", "reference", "heatmap", "heatmap_reference"},
-///   "previews": {"native", "povray", "reference"},
-///   "pov", "povray_log", "reference_colorspace"}]}
+///   "previews": {"native", "povray", "reference"}, "pixels",
+///   "pov", "povray_log", "reference_colorspace",
+///   "baseline": null | {"change", "old_status", "old_margin", "metrics": [{"pair", "metric",
+///               "old", "new", "limit", "worse"}], "preview_native", "heatmap"}}]}
+/// Cases keep their input (suite) order, so two runs' files diff line by line.
 void write_report(const std::string& dir, const ReportMeta& meta,
                   const std::vector<CaseReport>& cases);
 

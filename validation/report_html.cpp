@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-// report.html: one static page, inline CSS and no scripts, so it opens from any folder or
-// archive; failures and errors come first because they are what a reader looks for.
+// report.html: one static page with its CSS and script inline (report.css, report.js, embedded
+// at build time), so it opens from any folder or archive, over file:// and with no network.
+// Failures and errors come first, then the cases closest to their thresholds: that is what a
+// reader looks for.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "validation/report.h"
+#include "validation/report_assets.h"
 
 namespace specula {
 
@@ -65,30 +70,28 @@ std::string num(double v) {
     return std::string(buf, r.ptr);
 }
 
-const char* kCss = R"(body{font-family:sans-serif;margin:1.5em;color:#222;background:#fafafa}
-h1{margin-bottom:.2em}.summary{font-size:1.15em;margin:.5em 0 1.5em}
-section{background:#fff;border:1px solid #ddd;border-left:6px solid #888;border-radius:4px;
-padding:.6em 1em;margin:1em 0}section.pass{border-left-color:#2a2}
-section.fail{border-left-color:#d22}section.error{border-left-color:#e80}
-.badge{display:inline-block;padding:0 .5em;border-radius:3px;color:#fff;font-size:.8em;
-vertical-align:middle}.badge.pass{background:#2a2}.badge.fail{background:#d22}
-.badge.error{background:#e80}.row{display:flex;flex-wrap:wrap;gap:1em;margin:.6em 0}
-figure{margin:0;text-align:center}figcaption{font-size:.85em;color:#555}
-img{width:256px;image-rendering:pixelated;border:1px solid #ccc;background:#000}
-.missing{width:256px;height:64px;line-height:64px;border:1px dashed #bbb;color:#999}
-table{border-collapse:collapse;margin:.4em 0 .8em}td,th{border:1px solid #ddd;
-padding:.15em .6em;text-align:right}th{background:#f0f0f0}td:first-child{text-align:left}
-td.pass{color:#2a2}td.fail{color:#d22;font-weight:bold}td.error{color:#e80;font-weight:bold}ul.msgs li{color:#a00}
-table.meta td{text-align:left}.small{font-size:.85em;color:#555})";
+// A margin (threshold use) as a percentage of the threshold; "-" when there is none.
+std::string percent(double use) {
+    if (std::isnan(use)) return "-";
+    if (std::isinf(use)) return "&infin;";
+    return num(100 * use) + "&nbsp;%";
+}
 
-void figure(std::ostringstream& h, const std::string& path, const std::string& label) {
-    h << "<figure>";
-    if (path.empty())
-        h << "<div class=\"missing\">not available</div>";
-    else
-        h << "<a href=\"" << url(path) << "\"><img src=\"" << url(path) << "\" alt=\"" << esc(label)
-          << "\"></a>";
-    h << "<figcaption>" << esc(label) << "</figcaption></figure>";
+// Section ids: the name with anything but [A-Za-z0-9_-] as '-', made unique, so an index
+// link never depends on how a browser decodes a fragment.
+std::vector<std::string> section_ids(const std::vector<const CaseReport*>& order) {
+    std::vector<std::string> ids;
+    std::set<std::string> seen;
+    for (const CaseReport* c : order) {
+        std::string id = "case-";
+        for (unsigned char ch : c->name)
+            id += std::isalnum(ch) || ch == '_' || ch == '-' ? char(ch) : '-';
+        const std::string base = id;
+        for (int n = 2; !seen.insert(id).second; ++n)
+            id = base + "-" + std::to_string(n);
+        ids.push_back(id);
+    }
+    return ids;
 }
 
 void link(std::ostringstream& h, const std::string& path, const std::string& label) {
@@ -114,7 +117,8 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
         h << "not compared</h3>";
         return;
     }
-    h << (c.pass ? "pass" : "fail") << "</h3>";
+    h << (c.pass ? "pass" : "fail") << " <span class=\"small\">(margin "
+      << percent(threshold_use(c)) << " of threshold)</span></h3>";
     const Metrics& m = c.metrics;
     h << "<table><tr><th>metric</th><th>value</th><th>threshold</th><th>result</th></tr>";
     metric_row(h, "mean |a-b|", m.mean_abs, c.thresholds.max_mean_abs);
@@ -134,10 +138,136 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
         h << "<p class=\"small\">Thresholds: " << esc(c.thresholds.reason) << "</p>";
 }
 
-void case_section(std::ostringstream& h, const CaseReport& c) {
+// One image of the viewer, with what its legend says.
+struct View {
+    std::string label, src, kind;  // kind: "image" | "heat" | "mask"
+    double scale = 0;              // heat maps: linear |a - b| drawn white
+};
+
+std::vector<View> views_of(const CaseReport& c) {
+    std::vector<View> v;
+    auto add = [&](const std::string& label, const std::string& src, const char* kind,
+                   double scale = 0) {
+        if (!src.empty()) v.push_back({label, src, kind, scale});
+    };
+    add("native", c.preview_native, "image");
+    add("POV-Ray", c.preview_povray, "image");
+    add("reference", c.preview_reference, "image");
+    const Comparison &p = c.native_vs_povray, &r = c.native_vs_reference;
+    if (p.present) {
+        add("|native - POV-Ray|", p.heatmap, "heat", p.heatmap_scale);
+        add("> 1/255 vs POV-Ray", p.mask, "mask");
+    }
+    if (r.present) {
+        add("|native - reference|", r.heatmap, "heat", r.heatmap_scale);
+        add("> 1/255 vs reference", r.mask, "mask");
+    }
+    add("baseline native", c.baseline.preview_native, "image");
+    add("baseline |native - POV-Ray|", c.baseline.heatmap, "heat");
+    return v;
+}
+
+// The view a case opens on: for a failure the heat map of its worst failing pair, so the
+// difference is what the reader sees first; otherwise the native render.
+std::size_t first_view(const CaseReport& c, const std::vector<View>& views) {
+    if (c.status != "fail") return 0;
+    const bool pov_worse = c.native_vs_povray.present && (!c.native_vs_reference.present ||
+                                                          threshold_use(c.native_vs_povray) >=
+                                                              threshold_use(c.native_vs_reference));
+    const std::string want = pov_worse ? "|native - POV-Ray|" : "|native - reference|";
+    for (std::size_t i = 0; i < views.size(); ++i)
+        if (views[i].label == want) return i;
+    return 0;
+}
+
+void legend(std::ostringstream& h, const View& v, std::size_t i, bool shown) {
+    h << "<div class=\"legend\" data-view=\"" << i << "\"" << (shown ? "" : " hidden") << ">";
+    if (v.kind == "heat") {
+        h << "<span>0</span><img class=\"bar\" src=\"colorbar.png\" alt=\"colour bar\"><span>"
+          << (v.scale > 0 ? num(v.scale) : "full scale")
+          << "</span> <span class=\"small\">per-pixel max-channel |a-b|, linear; black: equal, "
+             "white: at or above "
+          << (v.scale > 0 ? num(v.scale) + " (this map's scale)" : "the scale of that run")
+          << "; magenta: non-finite</span>";
+    } else if (v.kind == "mask") {
+        h << "<span class=\"small\">white: 8-bit sRGB codes differ by more than 1 in some channel "
+             "(counted in &ldquo;pixels over 1/255&rdquo;); black: within 1; magenta: "
+             "non-finite</span>";
+    } else {
+        h << "<span class=\"small\">" << esc(v.label) << ", shown through the OCIO sRGB display "
+          << "transform</span>";
+    }
+    h << "</div>";
+}
+
+void viewer(std::ostringstream& h, const CaseReport& c) {
+    const std::vector<View> views = views_of(c);
+    if (views.empty()) return;
+    const std::size_t shown = first_view(c, views);
+    h << "<div class=\"viewer\" tabindex=\"0\" data-key=\"" << esc(c.name) << "\"";
+    if (!c.pixels.empty()) h << " data-pixels=\"" << url(c.pixels) << "\"";
+    h << ">\n<div class=\"controls\"><span class=\"views\">";
+    for (std::size_t i = 0; i < views.size(); ++i)
+        h << "<button type=\"button\" data-view=\"" << i << "\""
+          << (i == shown ? " class=\"on\"" : "") << ">"
+          << (i < 9 ? std::to_string(i + 1) + " " : "") << esc(views[i].label) << "</button>";
+    h << "</span> <span class=\"zoom\">zoom";
+    for (int z : {1, 2, 4, 8})
+        h << " <button type=\"button\" data-zoom=\"" << z << "\"" << (z == 2 ? " class=\"on\"" : "")
+          << ">" << z << "&times;</button>";
+    h << "</span> <span class=\"small\">keys: 1-9 view, f flip back, + / - zoom</span></div>\n"
+      << "<div class=\"panes\"><div><div class=\"stage\">";
+    for (std::size_t i = 0; i < views.size(); ++i)
+        h << "<img src=\"" << url(views[i].src) << "\" alt=\"" << esc(views[i].label)
+          << "\" data-kind=\"" << views[i].kind << "\"" << (i == shown ? " class=\"shown\"" : "")
+          << ">";
+    h << "</div>\n";
+    for (std::size_t i = 0; i < views.size(); ++i)
+        legend(h, views[i], i, i == shown);
+    h << "</div>\n<div><table class=\"probe\"><tr><th "
+         "class=\"at\">pixel</th><th>R</th><th>G</th><th>B</th>"
+         "</tr>";
+    for (const char* row :
+         {"native", "povray", "reference", "native - povray", "native - reference"})
+        h << "<tr data-row=\"" << row << "\"><td>" << row
+          << "</td><td></td><td></td><td></td></tr>";
+    h << "</table><p class=\"small probe-note\">"
+      << (c.pixels.empty() ? "No pixel values for this case."
+                           : "Point at the image for its linear values (scene-linear Rec.709, "
+                             "as compared).")
+      << "</p></div></div>\n</div>\n";
+}
+
+void baseline_block(std::ostringstream& h, const CaseReport& c) {
+    const BaselineCase& b = c.baseline;
+    if (b.change.empty()) return;
+    h << "<h3>Against the baseline: <span class=\"badge " << esc(b.change) << "\">" << esc(b.change)
+      << "</span></h3>";
+    if (b.change == "new") {
+        h << "<p class=\"small\">Not in the baseline run.</p>";
+        return;
+    }
+    h << "<p class=\"small\">status then: " << esc(b.old_status) << ", now: " << esc(c.status)
+      << "; margin then " << percent(b.old_margin) << ", now " << percent(case_margin(c))
+      << ".</p><table><tr><th>metric</th><th>baseline</th><th>this run</th><th>threshold</th>"
+         "<th></th></tr>";
+    for (const MetricChange& m : b.metrics)
+        h << "<tr><td>" << esc(m.metric) << " " << esc(m.pair) << "</td><td>" << num(m.old_value)
+          << "</td><td>" << num(m.new_value) << "</td><td>" << num(m.limit) << "</td><td"
+          << (m.worse ? " class=\"fail\">worse" : ">") << "</td></tr>";
+    h << "</table>";
+}
+
+void case_section(std::ostringstream& h, const CaseReport& c, const std::string& id) {
     const std::string st = esc(c.status);
-    h << "<section class=\"" << st << "\" id=\"case-" << url(c.name) << "\">\n<h2>" << esc(c.name)
-      << " <span class=\"badge " << st << "\">" << st << "</span></h2>\n";
+    h << "<section class=\"case " << st << "\" id=\"" << id << "\" data-case data-status=\"" << st
+      << "\" data-family=\"" << esc(case_family(c.name)) << "\" data-change=\""
+      << esc(c.baseline.change) << "\">\n<h2>" << esc(c.name) << " <span class=\"badge " << st
+      << "\">" << st << "</span>";
+    if (c.baseline.change == "regressed" || c.baseline.change == "improved")
+        h << " <span class=\"badge " << c.baseline.change << "\">" << c.baseline.change
+          << "</span>";
+    h << " <span class=\"small\">margin " << percent(case_margin(c)) << "</span></h2>\n";
     if (!c.description.empty()) h << "<p>" << esc(c.description) << "</p>\n";
     if (!c.messages.empty()) {
         h << "<ul class=\"msgs\">";
@@ -145,17 +275,8 @@ void case_section(std::ostringstream& h, const CaseReport& c) {
             h << "<li>" << esc(msg) << "</li>";
         h << "</ul>\n";
     }
-    h << "<div class=\"row\">";
-    figure(h, c.preview_native, "native");
-    figure(h, c.preview_povray, "POV-Ray");
-    figure(
-        h, c.preview_reference,
-        "reference" + (c.reference_colorspace.empty() ? "" : " (" + c.reference_colorspace + ")"));
-    h << "</div>\n<div class=\"row\">";
-    if (c.native_vs_povray.present) figure(h, c.native_vs_povray.heatmap, "|native - POV-Ray|");
-    if (c.native_vs_reference.present)
-        figure(h, c.native_vs_reference.heatmap, "|native - reference|");
-    h << "</div>\n";
+    viewer(h, c);
+    baseline_block(h, c);
     comparison(h, c.native_vs_povray, "native vs POV-Ray");
     comparison(h, c.native_vs_reference, "native vs reference");
     h << "<p class=\"small\">Timings: native " << num(c.native_s) << " s, POV-Ray "
@@ -165,9 +286,47 @@ void case_section(std::ostringstream& h, const CaseReport& c) {
     link(h, c.image_native, "native.exr");
     link(h, c.image_povray, "povray.exr");
     link(h, c.image_reference, "reference.exr");
+    link(h, c.native_vs_povray.diff_exr, "native - POV-Ray (linear EXR)");
+    link(h, c.native_vs_reference.diff_exr, "native - reference (linear EXR)");
     link(h, c.pov, "scene.pov");
     link(h, c.povray_log, "POV-Ray log");
     h << "</p>\n</section>\n";
+}
+
+void filters(std::ostringstream& h, const std::vector<CaseReport>& cases, bool baseline) {
+    std::map<std::string, int> status, family;
+    for (const CaseReport& c : cases)
+        ++status[c.status], ++family[case_family(c.name)];
+    h << "<form class=\"filters\" id=\"filters\">Show:";
+    for (const char* s : {"error", "fail", "pass"})
+        h << " <label><input type=\"checkbox\" data-status=\"" << s << "\" checked> " << s << " ("
+          << status[s] << ")</label>";
+    h << " &nbsp; family <select id=\"family\"><option value=\"\">all (" << cases.size()
+      << ")</option>";
+    for (const auto& [f, n] : family)
+        h << "<option value=\"" << esc(f) << "\">" << esc(f) << "_ (" << n << ")</option>";
+    h << "</select>";
+    if (baseline)
+        h << " &nbsp; <label><input type=\"checkbox\" id=\"changed\"> only cases that changed "
+             "against the baseline</label>";
+    h << " &nbsp; <span id=\"shown-count\" class=\"small\"></span></form>\n";
+}
+
+void baseline_summary(std::ostringstream& h, const BaselineInfo& b) {
+    if (!b.present) return;
+    h << "<p class=\"baseline\">Compared with the baseline run in <code>" << esc(b.dir)
+      << "</code> (created " << esc(b.created_utc) << ", Specula " << esc(b.specula_version)
+      << "): <b>" << b.regressed << " regressed</b>, " << b.improved
+      << " improved. A case regresses when its status gets worse or a thresholded metric grows "
+         "by more than "
+      << num(100 * b.tolerance) << "&nbsp;% of its threshold.";
+    if (!b.missing.empty()) {
+        h << " Not in this run:";
+        for (std::size_t i = 0; i < b.missing.size(); ++i)
+            h << (i ? ", " : " ") << esc(b.missing[i]);
+        h << ".";
+    }
+    h << "</p>\n";
 }
 
 }  // namespace
@@ -179,15 +338,13 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
         fail += c.status == "fail";
         error += c.status == "error";
     }
-    std::vector<const CaseReport*> order;
-    for (const auto& c : cases)
-        order.push_back(&c);
-    std::stable_partition(order.begin(), order.end(),
-                          [](const CaseReport* c) { return c->status != "pass"; });
+    const std::vector<const CaseReport*> order = report_order(cases);
+    const std::vector<std::string> ids = section_ids(order);
 
     std::ostringstream h;
     h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
-      << "<title>Specula validation report</title>\n<style>" << kCss << "</style></head>\n<body>\n"
+      << "<title>Specula validation report</title>\n<style>" << kReportCss
+      << "</style></head>\n<body>\n"
       << "<h1>Specula validation report</h1>\n<p class=\"summary\">" << cases.size()
       << (cases.size() == 1 ? " case: " : " cases: ") << pass << " passed, " << fail << " failed, "
       << error << " errors.</p>\n"
@@ -202,25 +359,37 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
     for (const auto& [label, value] : rows)
         h << "<tr><td>" << label << "</td><td>" << esc(*value) << "</td></tr>";
     h << "</table>\n";
+    baseline_summary(h, meta.baseline);
+    filters(h, cases, meta.baseline.present);
     // One line per case, in the same order as the sections, each linking to its section.
-    h << "<table class=\"index\"><tr><th>case</th><th>status</th><th>mean |a-b| vs POV-Ray</th>"
-         "<th>share of pixels off by &gt; 1/255</th><th>mean |a-b| vs reference</th><th>native "
-         "s</th>"
-         "<th>POV-Ray s</th></tr>";
+    h << "<table class=\"index\"><tr><th>case</th><th>status</th><th title=\"the worst "
+         "thresholded metric as a share of its threshold; over 100 % fails\">margin</th>"
+      << (meta.baseline.present ? "<th>vs baseline</th>" : "")
+      << "<th>mean |a-b| vs POV-Ray</th><th>share of pixels off by &gt; 1/255</th>"
+         "<th>mean |a-b| vs reference</th><th>native s</th><th>POV-Ray s</th></tr>";
     auto metric = [](const Comparison& cmp, double Metrics::*m) {
         return cmp.present ? num(cmp.metrics.*m) : std::string("-");
     };
-    for (const CaseReport* c : order)
-        h << "<tr><td><a href=\"#case-" << esc(c->name) << "\">" << esc(c->name)
-          << "</a></td><td class=\"" << esc(c->status) << "\">" << esc(c->status) << "</td><td>"
-          << metric(c->native_vs_povray, &Metrics::mean_abs) << "</td><td>"
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const CaseReport* c = order[i];
+        const std::string st = esc(c->status);
+        h << "<tr data-case data-status=\"" << st << "\" data-family=\""
+          << esc(case_family(c->name)) << "\" data-change=\"" << esc(c->baseline.change)
+          << "\"><td><a href=\"#" << ids[i] << "\">" << esc(c->name) << "</a></td><td class=\""
+          << st << "\">" << st << "</td><td class=\"margin\">" << percent(case_margin(*c))
+          << "</td>";
+        if (meta.baseline.present)
+            h << "<td class=\"" << esc(c->baseline.change) << "\">" << esc(c->baseline.change)
+              << "</td>";
+        h << "<td>" << metric(c->native_vs_povray, &Metrics::mean_abs) << "</td><td>"
           << metric(c->native_vs_povray, &Metrics::frac_over_1_255) << "</td><td>"
           << metric(c->native_vs_reference, &Metrics::mean_abs) << "</td><td>" << num(c->native_s)
           << "</td><td>" << num(c->povray_s) << "</td></tr>";
+    }
     h << "</table>\n";
-    for (const CaseReport* c : order)
-        case_section(h, *c);
-    h << "</body></html>\n";
+    for (std::size_t i = 0; i < order.size(); ++i)
+        case_section(h, *order[i], ids[i]);
+    h << "<script>" << kReportJs << "</script>\n</body></html>\n";
     return h.str();
 }
 

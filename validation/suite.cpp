@@ -17,8 +17,10 @@
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
+#include "validation/diff_images.h"
 #include "validation/metrics.h"
 #include "validation/povray_runner.h"
+#include "validation/viewer_data.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"
@@ -30,8 +32,6 @@ using json = nlohmann::json;
 
 namespace {
 
-// The heat maps saturate at four 8-bit steps, so the threshold region stays readable.
-constexpr double kHeatmapFullScale = 4.0 / 255.0;
 // The colour space of POV-Ray's +FE output and of Specula's native render.
 constexpr const char* kPovrayOutputSpace = "lin_rec709";
 
@@ -121,6 +121,13 @@ std::string now_utc() {
     return buf;
 }
 
+void set_diff_images(Comparison& cmp, const DiffImages& d) {
+    cmp.heatmap = d.heatmap;
+    cmp.mask = d.mask;
+    cmp.diff_exr = d.diff_exr;
+    cmp.heatmap_scale = d.scale;
+}
+
 // Runs one case; every failure inside it is recorded in the report, not thrown.
 CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
                     const ColorManager& cm, const PovrayRunner& pov, const Registry& reg) {
@@ -161,6 +168,18 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     r.image_native = rel + "native.exr";
     r.preview_native = rel + "native.png";
 
+    // The viewer's pointer read-out: the linear images as compared (the reference converted).
+    Image reference;
+    auto write_pixels = [&](const Image* povray = nullptr) {
+        std::vector<std::pair<std::string, const Image*>> imgs{{"native", &native}};
+        if (povray && povray->width == native.width && povray->height == native.height)
+            imgs.emplace_back("povray", povray);
+        if (reference.width == native.width && reference.height == native.height)
+            imgs.emplace_back("reference", &reference);
+        detail::write_text_atomic((dir / "pixels.js").string(), pixel_script(c.name, imgs));
+        r.pixels = rel + "pixels.js";
+    };
+
     // Reference: rewritten only on request, converted from its declared space when read.
     if (!cm.has_space(c.reference_colorspace))
         return error(c.dir + "/case.json: /reference/colorspace: unknown OCIO colour space '" +
@@ -191,9 +210,9 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
             cmp.present = false;
         } else {
             cmp.metrics = compare_images(native, ref, cm);
-            write_png8((dir / "heatmap_reference.png").string(),
-                       heatmap(native, ref, kHeatmapFullScale));
-            cmp.heatmap = rel + "heatmap_reference.png";
+            set_diff_images(cmp,
+                            write_diff_images(native, ref, cm, dir.string(), rel, "reference"));
+            reference = std::move(ref);
         }
     } else {
         r.messages.push_back("no reference at " + c.reference_file +
@@ -207,7 +226,10 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     r.povray_trace_s = pr.trace_s;
     if (!pr.log_path.empty())
         r.povray_log = rel + "povray/" + fs::path(pr.log_path).filename().string();
-    if (!pr.ok) return error(pr.error);
+    if (!pr.ok) {
+        write_pixels();
+        return error(pr.error);
+    }
     r.image_povray = rel + "povray/" + fs::path(pr.image_path).filename().string();
     // With assumed_gamma 1.0 POV-Ray's EXR holds its raw, scene-linear values (POVRAY.md 13.1);
     // the conversion is an identity today, and the place to change if the working space does.
@@ -222,10 +244,10 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         // POV-Ray writes half floats (POVRAY.md 0): compare like with like.
         const Image native_half = round_to_half(native);
         cmp.metrics = compare_images(native_half, pov_image, cm);
-        write_png8((dir / "heatmap.png").string(),
-                   heatmap(native_half, pov_image, kHeatmapFullScale));
-        cmp.heatmap = rel + "heatmap.png";
+        set_diff_images(cmp,
+                        write_diff_images(native_half, pov_image, cm, dir.string(), rel, "povray"));
     }
+    write_pixels(&pov_image);
 
     auto judge = [&](Comparison& cmp, const std::string& what) {
         if (!cmp.present) return false;

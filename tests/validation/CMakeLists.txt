@@ -7,6 +7,7 @@ add_executable(specula_validation_tests
   metrics_test.cpp
   povray_runner_test.cpp
   report_test.cpp
+  report_viewer_test.cpp
 )
 target_link_libraries(specula_validation_tests PRIVATE
   Specula::validation

@@ -137,13 +137,17 @@ TEST(Report, HtmlPutsFailuresFirstAndEscapes) {
     EXPECT_NE(html.find("class=\"fail\">fail"), std::string::npos);  // a failing metric row
     EXPECT_NE(html.find("<td>CIEDE2000 mean / p95 / max</td><td>1.25 / 3.5 / 7.75</td>"),
               std::string::npos);
-    EXPECT_EQ(html.find("<script"), std::string::npos);
-    // Only the two reports, no temporary files.
+    // Self-contained: the script is inline, nothing is fetched from elsewhere.
+    EXPECT_NE(html.find("<script>"), std::string::npos);
+    EXPECT_EQ(html.find("<script src"), std::string::npos);
+    EXPECT_EQ(html.find("http://"), std::string::npos);
+    EXPECT_EQ(html.find("https://"), std::string::npos);
+    // Only the two reports and the shared colour bar, no temporary files.
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(tmp.path()))
         names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"report.html", "report.json"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"colorbar.png", "report.html", "report.json"}));
 }
 
 TEST(Report, ErrorsComeFirstTooAndOrderIsStable) {
