@@ -12,10 +12,12 @@ configure_file(report_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cp
 add_library(specula_validation SHARED
   ciede2000.cpp
   diff_images.cpp
+  junit.cpp
   metrics.cpp
   povray_runner.cpp
   process.cpp
   report.cpp
+  report_compare.cpp
   report_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
   viewer_data.cpp

@@ -29,6 +29,11 @@ nlohmann::json finite_or_null(double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
+// Heat-map scales: 0 means unknown.
+nlohmann::json positive_or_null(double v) {
+    return v > 0 && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
 nlohmann::json comparison_json(const Comparison& c) {
     if (!c.present) return nullptr;
     nlohmann::json j = to_json(c.metrics);
@@ -39,7 +44,7 @@ nlohmann::json comparison_json(const Comparison& c) {
     j["heatmap"] = str_or_null(c.heatmap);
     j["mask"] = str_or_null(c.mask);
     j["diff_exr"] = str_or_null(c.diff_exr);
-    j["heatmap_scale"] = c.heatmap_scale > 0 ? nlohmann::json(c.heatmap_scale) : nlohmann::json();
+    j["heatmap_scale"] = positive_or_null(c.heatmap_scale);
     j["threshold_use"] = finite_or_null(threshold_use(c));
     return j;
 }
@@ -59,7 +64,10 @@ nlohmann::json baseline_case_json(const BaselineCase& b) {
             {"old_margin", finite_or_null(b.old_margin)},
             {"metrics", metrics},
             {"preview_native", str_or_null(b.preview_native)},
-            {"heatmap", str_or_null(b.heatmap)}};
+            {"heatmap", str_or_null(b.heatmap)},
+            {"heatmap_scale", positive_or_null(b.heatmap_scale)},
+            {"heatmap_reference", str_or_null(b.heatmap_reference)},
+            {"heatmap_reference_scale", positive_or_null(b.heatmap_reference_scale)}};
 }
 
 nlohmann::json baseline_meta_json(const BaselineInfo& b) {

@@ -46,7 +46,8 @@ struct BaselineCase {
     double old_margin = 0;  // NaN when the old case had no comparison
     std::vector<MetricChange> metrics;
     // The baseline's own pictures, copied into this report folder (relative; "" if absent).
-    std::string preview_native, heatmap;
+    std::string preview_native, heatmap, heatmap_reference;
+    double heatmap_scale = 0, heatmap_reference_scale = 0;  // of those heat maps; 0: unknown
 };
 
 struct CaseReport {
@@ -116,7 +117,8 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
 ///   "previews": {"native", "povray", "reference"}, "pixels",
 ///   "pov", "povray_log", "reference_colorspace",
 ///   "baseline": null | {"change", "old_status", "old_margin", "metrics": [{"pair", "metric",
-///               "old", "new", "limit", "worse"}], "preview_native", "heatmap"}}]}
+///               "old", "new", "limit", "worse"}], "preview_native", "heatmap", "heatmap_scale",
+///               "heatmap_reference", "heatmap_reference_scale"}}]}
 /// Cases keep their input (suite) order, so two runs' files diff line by line.
 void write_report(const std::string& dir, const ReportMeta& meta,
                   const std::vector<CaseReport>& cases);

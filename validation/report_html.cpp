@@ -163,7 +163,9 @@ std::vector<View> views_of(const CaseReport& c) {
         add("> 1/255 vs reference", r.mask, "mask");
     }
     add("baseline native", c.baseline.preview_native, "image");
-    add("baseline |native - POV-Ray|", c.baseline.heatmap, "heat");
+    add("baseline |native - POV-Ray|", c.baseline.heatmap, "heat", c.baseline.heatmap_scale);
+    add("baseline |native - reference|", c.baseline.heatmap_reference, "heat",
+        c.baseline.heatmap_reference_scale);
     return v;
 }
 
@@ -247,6 +249,23 @@ void baseline_block(std::ostringstream& h, const CaseReport& c) {
         h << "<p class=\"small\">Not in the baseline run.</p>";
         return;
     }
+    // Old and new side by side; the viewer above flips between them in place.
+    h << "<div class=\"row\">";
+    const std::pair<std::string, std::string> pics[] = {
+        {"baseline native", b.preview_native},
+        {"this run native", c.preview_native},
+        {"baseline |native - POV-Ray| (max " + num(b.heatmap_scale) + ")", b.heatmap},
+        {"this run |native - POV-Ray| (max " + num(c.native_vs_povray.heatmap_scale) + ")",
+         c.native_vs_povray.heatmap},
+        {"baseline |native - reference| (max " + num(b.heatmap_reference_scale) + ")",
+         b.heatmap_reference},
+        {"this run |native - reference| (max " + num(c.native_vs_reference.heatmap_scale) + ")",
+         c.native_vs_reference.heatmap}};
+    for (const auto& [label, src] : pics)
+        if (!src.empty())
+            h << "<figure><img src=\"" << url(src) << "\" alt=\"" << esc(label) << "\"><figcaption>"
+              << esc(label) << "</figcaption></figure>";
+    h << "</div>";
     h << "<p class=\"small\">status then: " << esc(b.old_status) << ", now: " << esc(c.status)
       << "; margin then " << percent(b.old_margin) << ", now " << percent(case_margin(c))
       << ".</p><table><tr><th>metric</th><th>baseline</th><th>this run</th><th>threshold</th>"

@@ -347,6 +347,7 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
         }
     }
     if (opts.progress) opts.progress(int(cases.size()), int(cases.size()), "");
+    if (opts.before_report) opts.before_report(res.meta, res.cases);
     write_report(out.string(), res.meta, res.cases);
     res.report_html = (out / "report.html").string();
     res.report_json = (out / "report.json").string();

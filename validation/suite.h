@@ -35,6 +35,9 @@ struct ValidateOptions {
     double povray_timeout_s = 300;
     std::string povray_binary;  // "" = $SPECULA_POVRAY, then PATH
     std::string ocio_config;    // "" = $OCIO, then the shipped config
+    /// Called with the finished run just before the report is written (the baseline
+    /// comparison marks the cases here, so the report is written once).
+    std::function<void(ReportMeta&, std::vector<CaseReport>&)> before_report;
     /// (cases done, total, name of the case starting) for progress display.
     std::function<void(int, int, const std::string&)> progress;
 };

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The `specula` command line (build/bin/specula).
-add_executable(specula_cli main.cpp cmd_render.cpp cmd_export.cpp cmd_validate.cpp cmd_plugins.cpp)
+add_executable(specula_cli main.cpp cmd_render.cpp cmd_export.cpp cmd_validate.cpp cmd_report.cpp
+  cmd_plugins.cpp)
 target_compile_definitions(specula_cli PRIVATE
   SPECULA_VERSION_STRING="specula ${PROJECT_VERSION}"
   SPECULA_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/validation/suite")

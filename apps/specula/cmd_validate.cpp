@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// `specula validate`: the suite, native vs POV-Ray vs references, and the report.
+// `specula validate`: the suite, native vs POV-Ray vs references, and the report; with
+// --baseline, each case marked against an earlier run; with --junit, JUnit XML for CI.
 #include <cstdio>
 #include <cstdlib>
 
@@ -7,7 +8,10 @@
 
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
+#include "apps/specula/report_output.h"
 #include "apps/specula/resources.h"
+#include "validation/junit.h"
+#include "validation/report_compare.h"
 #include "validation/suite.h"
 
 namespace specula {
@@ -30,6 +34,14 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
+    c->add_option("--baseline", a.baseline,
+                  "Folder of an earlier run (its report.json): mark what regressed since");
+    c->add_option("--tolerance", a.tolerance,
+                  "With --baseline: a metric regresses when it grows by more than this share of "
+                  "its threshold")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    c->add_option("--junit", a.junit, "Also write JUnit XML here (one test per case)");
 }
 
 int run_validate(const ValidateArgs& a) {
@@ -43,6 +55,16 @@ int run_validate(const ValidateArgs& a) {
     o.povray_timeout_s = a.timeout;
     o.povray_binary = a.povray;
     o.ocio_config = std::getenv("OCIO") && *std::getenv("OCIO") ? "" : default_ocio_config();
+    // Bad --baseline or --junit input fails now, before minutes of rendering.
+    check_writable(a.junit);
+    LoadedReport baseline;
+    if (!a.baseline.empty()) {
+        baseline = read_report(a.baseline);
+        check_distinct_folders(a.baseline, a.out);
+        o.before_report = [&](ReportMeta& meta, std::vector<CaseReport>& cases) {
+            compare_with_baseline(meta, cases, baseline, a.baseline, a.out, a.tolerance);
+        };
+    }
     Progress progress("validate: cases");
     o.progress = [&](int done, int total, const std::string& name) {
         progress.update(done, total, name);
@@ -68,9 +90,12 @@ int run_validate(const ValidateArgs& a) {
         for (const std::string& m : c.messages)
             if (c.status != "pass") std::printf("    %s\n", m.c_str());
     }
+    print_baseline(res.meta.baseline, res.cases);
+    if (!a.junit.empty())
+        write_junit(a.junit, res.meta, res.cases, report_href(a.junit, res.report_html));
     std::printf("%d/%zu cases pass; POV-Ray: %s\nreport: %s\n", pass, res.cases.size(),
                 res.meta.povray_version.c_str(), res.report_html.c_str());
-    return res.all_pass() ? kExitOk : kExitFailed;
+    return res.all_pass() && res.meta.baseline.regressed == 0 ? kExitOk : kExitFailed;
 }
 
 }  // namespace specula

@@ -34,9 +34,18 @@ struct ValidateArgs {
     int threads = 0;
     double timeout = 300;
     std::string povray;
+    std::string baseline, junit;  // "": none
+    double tolerance = 0.1;
 };
 void add_validate_command(CLI::App& app, ValidateArgs& a);
 int run_validate(const ValidateArgs& a);
+
+struct ReportArgs {
+    std::string old_dir, new_dir, junit;
+    double tolerance = 0.1;
+};
+void add_report_command(CLI::App& app, ReportArgs& a);
+int run_report(const ReportArgs& a);
 
 struct PluginsArgs {
     bool markdown = false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The `specula` command: render, export, validate, plugins. Exit codes: 0 success, 1 a
+// The `specula` command: render, export, validate, report, plugins. Exit codes: 0 success, 1 a
 // validation case did not pass, 2 bad usage or input, 3 an internal error.
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     add_export_command(app, ea);
     ValidateArgs va;
     add_validate_command(app, va);
+    ReportArgs rpa;
+    add_report_command(app, rpa);
     PluginsArgs pa;
     add_plugins_command(app, pa);
 
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("render")) return run_render(ra);
         if (app.got_subcommand("export")) return run_export(ea);
         if (app.got_subcommand("validate")) return run_validate(va);
+        if (app.got_subcommand("report")) return run_report(rpa);
         if (app.got_subcommand("plugins")) return run_plugins(pa);
     } catch (const InputError& e) {
         std::fprintf(stderr, "specula: %s\n", e.what());

@@ -17,3 +17,21 @@ target_link_libraries(specula_validation_tests PRIVATE
   Specula::warnings
 )
 gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)
+
+# The report in a real browser (headless Chromium) after real `specula validate` runs on a
+# two-case test suite. One ctest test: its cases share the runs.
+add_executable(specula_report_browser_tests report_browser_test.cpp)
+target_link_libraries(specula_report_browser_tests PRIVATE
+  Specula::validation
+  nlohmann_json::nlohmann_json
+  GTest::gtest_main
+  Specula::warnings
+)
+target_compile_definitions(specula_report_browser_tests PRIVATE
+  SPECULA_CLI="$<TARGET_FILE:specula_cli>"
+  SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"
+  SPECULA_REPORT_SELFTEST_JS="${CMAKE_CURRENT_SOURCE_DIR}/report_selftest.js"
+  SPECULA_REPORT_TEST_OUT="${CMAKE_BINARY_DIR}/report-browser-test")
+add_dependencies(specula_report_browser_tests specula_cli)
+add_test(NAME report_in_browser COMMAND specula_report_browser_tests)
+set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "validation/report_compare.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "materials/error.h"
+
+namespace specula {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A reader of one JSON document that names the file and pointer of every shape error.
+struct Reader {
+    std::string file;
+
+    [[noreturn]] void bad(const std::string& ptr, const std::string& what) const {
+        throw InputError(file + ": " + ptr + ": " + what);
+    }
+    const json& at(const json& j, const std::string& ptr, const char* key) const {
+        if (!j.is_object()) bad(ptr, "expected an object");
+        if (!j.contains(key)) bad(ptr + "/" + key, "missing");
+        return j.at(key);
+    }
+    std::string str(const json& j, const std::string& ptr, const char* key) const {
+        const json& v = at(j, ptr, key);
+        if (v.is_null()) return "";
+        if (!v.is_string()) bad(ptr + "/" + key, "expected a string or null");
+        return v.get<std::string>();
+    }
+    // Numbers; null reads as `if_null` (the writer's spelling of infinities and unknowns).
+    double number(const json& j, const std::string& ptr, const char* key, double if_null) const {
+        const json& v = at(j, ptr, key);
+        if (v.is_null()) return if_null;
+        if (!v.is_number()) bad(ptr + "/" + key, "expected a number or null");
+        return v.get<double>();
+    }
+};
+
+Comparison read_comparison(const Reader& r, const json& j, const std::string& ptr) {
+    Comparison c;
+    if (j.is_null()) return c;
+    c.present = true;
+    Metrics& m = c.metrics;
+    const json& nf = r.at(j, ptr, "nonfinite");
+    if (!nf.is_number_unsigned()) r.bad(ptr + "/nonfinite", "expected a count");
+    m.nonfinite = nf.get<std::size_t>();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    m.mean_abs = r.number(j, ptr, "mean_abs", kInf);
+    m.max_abs = r.number(j, ptr, "max_abs", kInf);
+    m.rmse = r.number(j, ptr, "rmse", kInf);
+    m.psnr = r.number(j, ptr, "psnr", m.nonfinite ? -kInf : kInf);
+    m.frac_over_1_255 = r.number(j, ptr, "frac_over_1_255", nan);
+    m.max_x = int(r.number(j, ptr, "max_x", 0));
+    m.max_y = int(r.number(j, ptr, "max_y", 0));
+    m.de2000_mean = r.number(j, ptr, "de2000_mean", nan);
+    m.de2000_p95 = r.number(j, ptr, "de2000_p95", nan);
+    m.de2000_max = r.number(j, ptr, "de2000_max", nan);
+    const json& t = r.at(j, ptr, "thresholds");
+    c.thresholds.max_mean_abs = r.number(t, ptr + "/thresholds", "max_mean_abs", 0);
+    c.thresholds.max_frac_over_1_255 = r.number(t, ptr + "/thresholds", "max_frac_over_1_255", 0);
+    c.thresholds.reason = r.str(t, ptr + "/thresholds", "reason");
+    const json& pass = r.at(j, ptr, "pass");
+    if (!pass.is_boolean()) r.bad(ptr + "/pass", "expected true or false");
+    c.pass = pass.get<bool>();
+    c.heatmap = r.str(j, ptr, "heatmap");
+    // Reports from before the viewer have no mask, difference EXR or scale: optional.
+    if (j.contains("mask")) c.mask = r.str(j, ptr, "mask");
+    if (j.contains("diff_exr")) c.diff_exr = r.str(j, ptr, "diff_exr");
+    if (j.contains("heatmap_scale")) c.heatmap_scale = r.number(j, ptr, "heatmap_scale", 0);
+    return c;
+}
+
+CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
+    CaseReport c;
+    c.name = r.str(j, ptr, "name");
+    if (c.name.empty()) r.bad(ptr + "/name", "expected a case name");
+    c.description = r.str(j, ptr, "description");
+    c.status = r.str(j, ptr, "status");
+    if (c.status != "pass" && c.status != "fail" && c.status != "error")
+        r.bad(ptr + "/status", "expected \"pass\", \"fail\" or \"error\"");
+    const json& msgs = r.at(j, ptr, "messages");
+    if (!msgs.is_array()) r.bad(ptr + "/messages", "expected an array of strings");
+    for (std::size_t i = 0; i < msgs.size(); ++i) {
+        if (!msgs[i].is_string())
+            r.bad(ptr + "/messages/" + std::to_string(i), "expected a string");
+        c.messages.push_back(msgs[i].get<std::string>());
+    }
+    const json& metrics = r.at(j, ptr, "metrics");
+    c.native_vs_povray = read_comparison(r, r.at(metrics, ptr + "/metrics", "native_vs_povray"),
+                                         ptr + "/metrics/native_vs_povray");
+    c.native_vs_reference =
+        read_comparison(r, r.at(metrics, ptr + "/metrics", "native_vs_reference"),
+                        ptr + "/metrics/native_vs_reference");
+    const json& t = r.at(j, ptr, "timings");
+    c.native_s = r.number(t, ptr + "/timings", "native_s", -1);
+    c.povray_s = r.number(t, ptr + "/timings", "povray_s", -1);
+    c.povray_trace_s = r.number(t, ptr + "/timings", "povray_trace_s", -1);
+    const json& img = r.at(j, ptr, "images");
+    c.image_native = r.str(img, ptr + "/images", "native");
+    c.image_povray = r.str(img, ptr + "/images", "povray");
+    c.image_reference = r.str(img, ptr + "/images", "reference");
+    const json& pre = r.at(j, ptr, "previews");
+    c.preview_native = r.str(pre, ptr + "/previews", "native");
+    c.preview_povray = r.str(pre, ptr + "/previews", "povray");
+    c.preview_reference = r.str(pre, ptr + "/previews", "reference");
+    c.pov = r.str(j, ptr, "pov");
+    c.povray_log = r.str(j, ptr, "povray_log");
+    c.reference_colorspace = r.str(j, ptr, "reference_colorspace");
+    if (j.contains("pixels")) c.pixels = r.str(j, ptr, "pixels");
+    return c;  // an earlier comparison ("baseline") is not carried over: it is recomputed
+}
+
+int status_rank(const std::string& s) {
+    return s == "pass" ? 0 : s == "fail" ? 1 : 2;
+}
+
+// Copies <old_dir>/<rel> to <out_dir>/baseline/cases/<name>/<file>; "" when there is nothing.
+std::string copy_old(const fs::path& old_dir, const std::string& rel, const fs::path& out_dir,
+                     const std::string& name, const std::string& file) {
+    if (rel.empty() || !fs::is_regular_file(old_dir / rel)) return "";
+    const std::string to = "baseline/cases/" + name + "/" + file;
+    std::error_code ec;
+    fs::create_directories((out_dir / to).parent_path(), ec);
+    if (!ec) fs::copy_file(old_dir / rel, out_dir / to, fs::copy_options::overwrite_existing, ec);
+    if (ec)
+        throw InputError((out_dir / to).string() +
+                         ": cannot copy the baseline image: " + ec.message());
+    return to;
+}
+
+}  // namespace
+
+LoadedReport read_report(const std::string& dir) {
+    const Reader r{(fs::path(dir) / "report.json").string()};
+    std::ifstream in(r.file);
+    if (!in)
+        throw InputError(r.file + ": cannot open (expected the report.json of a `specula " +
+                         "validate` run)");
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw InputError(r.file + ": malformed JSON: " + e.what());
+    }
+    LoadedReport out;
+    const json& meta = r.at(j, "", "meta");
+    out.meta.specula_version = r.str(meta, "/meta", "specula_version");
+    out.meta.povray_version = r.str(meta, "/meta", "povray_version");
+    out.meta.povray_command = r.str(meta, "/meta", "povray_command");
+    out.meta.ocio_config = r.str(meta, "/meta", "ocio_config");
+    out.meta.suite_dir = r.str(meta, "/meta", "suite_dir");
+    out.meta.created_utc = r.str(meta, "/meta", "created_utc");
+    const json& cases = r.at(j, "", "cases");
+    if (!cases.is_array()) r.bad("/cases", "expected an array");
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        out.cases.push_back(read_case(r, cases[i], "/cases/" + std::to_string(i)));
+    return out;
+}
+
+void check_distinct_folders(const std::string& baseline_dir, const std::string& out_dir) {
+    std::error_code ec;
+    if (fs::equivalent(baseline_dir, out_dir, ec))
+        throw InputError(baseline_dir + ": the baseline is the output folder " + out_dir +
+                         "; this run would overwrite what it is compared with (copy the " +
+                         "earlier run elsewhere first)");
+}
+
+void compare_with_baseline(ReportMeta& meta, std::vector<CaseReport>& cases,
+                           const LoadedReport& old, const std::string& old_dir,
+                           const std::string& out_dir, double tolerance) {
+    if (!(tolerance >= 0) || !std::isfinite(tolerance))
+        throw InputError("--tolerance: expected a number >= 0, got " + std::to_string(tolerance));
+    std::map<std::string, const CaseReport*> before;
+    for (const CaseReport& c : old.cases)
+        before[c.name] = &c;
+    BaselineInfo& info = meta.baseline;
+    info = BaselineInfo{};
+    info.present = true;
+    info.dir = old_dir;
+    info.created_utc = old.meta.created_utc;
+    info.specula_version = old.meta.specula_version;
+    info.tolerance = tolerance;
+    for (CaseReport& c : cases) {
+        BaselineCase& b = c.baseline;
+        b = BaselineCase{};
+        const auto it = before.find(c.name);
+        if (it == before.end()) {
+            b.change = "new";
+            continue;
+        }
+        const CaseReport& o = *it->second;
+        before.erase(it);
+        b.old_status = o.status;
+        b.old_margin = case_margin(o);
+        bool worse = status_rank(c.status) > status_rank(o.status);
+        bool better = status_rank(c.status) < status_rank(o.status);
+        const std::pair<const char*, const Comparison CaseReport::*> pairs[] = {
+            {"native_vs_povray", &CaseReport::native_vs_povray},
+            {"native_vs_reference", &CaseReport::native_vs_reference}};
+        for (const auto& [pair, member] : pairs) {
+            const Comparison &n = c.*member, &p = o.*member;
+            if (!n.present || !p.present) continue;
+            const std::pair<const char*, double> metrics[][2] = {
+                {{"mean_abs", n.metrics.mean_abs}, {"", p.metrics.mean_abs}},
+                {{"frac_over_1_255", n.metrics.frac_over_1_255}, {"", p.metrics.frac_over_1_255}}};
+            const double limits[] = {n.thresholds.max_mean_abs, n.thresholds.max_frac_over_1_255};
+            for (int k = 0; k < 2; ++k) {
+                MetricChange m;
+                m.pair = pair;
+                m.metric = metrics[k][0].first;
+                m.new_value = metrics[k][0].second;
+                m.old_value = metrics[k][1].second;
+                m.limit = limits[k];
+                const double slack = tolerance * m.limit;
+                // A metric that became non-finite is worse; one that stayed so is not news.
+                m.worse = m.new_value - m.old_value > slack ||
+                          (std::isinf(m.new_value) && std::isfinite(m.old_value));
+                worse = worse || m.worse;
+                better = better || m.old_value - m.new_value > slack ||
+                         (std::isinf(m.old_value) && std::isfinite(m.new_value));
+                b.metrics.push_back(m);
+            }
+        }
+        b.change = worse ? "regressed" : better ? "improved" : "unchanged";
+        info.regressed += worse;
+        info.improved += !worse && better;
+        b.preview_native = copy_old(old_dir, o.preview_native, out_dir, c.name, "native.png");
+        b.heatmap =
+            copy_old(old_dir, o.native_vs_povray.heatmap, out_dir, c.name, "heatmap_povray.png");
+        b.heatmap_scale = o.native_vs_povray.heatmap_scale;
+        b.heatmap_reference = copy_old(old_dir, o.native_vs_reference.heatmap, out_dir, c.name,
+                                       "heatmap_reference.png");
+        b.heatmap_reference_scale = o.native_vs_reference.heatmap_scale;
+    }
+    for (const CaseReport& o : old.cases)
+        if (before.count(o.name)) info.missing.push_back(o.name);
+}
+
+}  // namespace specula
