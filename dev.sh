@@ -11,7 +11,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(
   cmake g++ make pkg-config clang-format
-  povray
+  povray chromium
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools
   libopenexr-dev libimath-dev libglm-dev
   libembree-dev libtbb-dev

@@ -156,7 +156,8 @@ TEST_F(Cli, BadUsage) {
 }
 
 TEST_F(Cli, HelpForEverySubcommand) {
-    for (const char* sub : {"render", "export", "validate", "plugins"}) {
+    for (const char* sub :
+         {"render", "export", "validate", "report", "report compare", "plugins"}) {
         const CliRun r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
@@ -171,6 +172,29 @@ TEST_F(Cli, ValidateRejectsBadSuiteAndUnknownCase) {
     r = run("validate --case no_such_case --out " + (dir / "out").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("no case named 'no_such_case'"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, ReportOptionsAreCheckedBeforeAnythingRuns) {
+    write("file", "x");
+    CliRun r = run("validate --case ambient_only --junit " + (dir / "file" / "j.xml").string() +
+                   " --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find((dir / "file" / "j.xml").string() + ": cannot write file"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    r = run("validate --case ambient_only --baseline " + (dir / "nothing").string() + " --out " +
+            (dir / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("nothing/report.json: cannot open"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    r = run("validate --tolerance -1 --baseline " + dir.string());
+    EXPECT_EQ(r.code, 2);
+    r = run("report");  // a group: needs `compare`
+    EXPECT_EQ(r.code, 2);
+    r = run("report compare " + (dir / "a").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("NEW"), std::string::npos) << r.err;
 }
 
 TEST_F(Cli, PovrayMissingIsAnErrorCaseNotACrash) {

@@ -6,6 +6,7 @@ add_executable(specula_validation_tests
   ciede2000_test.cpp
   metrics_test.cpp
   povray_runner_test.cpp
+  report_compare_test.cpp
   report_test.cpp
   report_viewer_test.cpp
 )

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: Apache-2.0
+// report.json read back, the baseline comparison's rules and the JUnit XML.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+#include "temp_dir.h"
+#include "validation/junit.h"
+#include "validation/report_compare.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test_util::TempDir;
+
+CaseReport make_case(const std::string& name, const std::string& status, double mean) {
+    CaseReport c;
+    c.name = name;
+    c.status = status;
+    c.native_vs_povray.present = true;
+    c.native_vs_povray.pass = status == "pass";
+    c.native_vs_povray.metrics.mean_abs = mean;
+    c.native_vs_povray.thresholds = {1e-3, 1e-3, "why"};
+    c.native_vs_povray.heatmap = "cases/" + name + "/heatmap_povray.png";
+    c.native_vs_povray.heatmap_scale = 0.02;
+    c.preview_native = "cases/" + name + "/native.png";
+    return c;
+}
+
+TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
+    TempDir tmp("roundtrip");
+    ReportMeta meta;
+    meta.specula_version = "0.1.0";
+    meta.created_utc = "2024-01-01T00:00:00Z";
+    std::vector<CaseReport> cases = {make_case("a_one", "pass", 1e-4),
+                                     make_case("b_two", "fail", 0.5)};
+    cases[0].native_vs_povray.metrics.psnr = std::numeric_limits<double>::infinity();
+    cases[1].native_vs_povray.metrics.nonfinite = 2;
+    cases[1].native_vs_povray.metrics.mean_abs = std::numeric_limits<double>::infinity();
+    cases[1].native_vs_povray.metrics.psnr = -std::numeric_limits<double>::infinity();
+    cases[1].messages = {"too far"};
+    cases[1].povray_trace_s = -1;
+    write_report(tmp.path().string(), meta, cases);
+    const LoadedReport r = read_report(tmp.path().string());
+    EXPECT_EQ(r.meta.created_utc, meta.created_utc);
+    ASSERT_EQ(r.cases.size(), 2u);
+    EXPECT_EQ(r.cases[0].name, "a_one");
+    EXPECT_DOUBLE_EQ(r.cases[0].native_vs_povray.metrics.mean_abs, 1e-4);
+    EXPECT_EQ(r.cases[0].native_vs_povray.heatmap, "cases/a_one/heatmap_povray.png");
+    EXPECT_DOUBLE_EQ(r.cases[0].native_vs_povray.heatmap_scale, 0.02);
+    EXPECT_FALSE(r.cases[0].native_vs_reference.present);
+    // Nulls come back as what they stood for.
+    EXPECT_TRUE(std::isinf(r.cases[1].native_vs_povray.metrics.mean_abs));
+    EXPECT_LT(r.cases[1].native_vs_povray.metrics.psnr, 0);
+    EXPECT_TRUE(std::isinf(r.cases[0].native_vs_povray.metrics.psnr));  // identical: +inf
+    EXPECT_EQ(r.cases[1].messages, std::vector<std::string>{"too far"});
+    EXPECT_EQ(r.cases[1].povray_trace_s, -1);
+    // And the rewritten report is the same document.
+    TempDir again("roundtrip-again");
+    write_report(again.path().string(), r.meta, r.cases);
+    auto slurp = [](const fs::path& p) {
+        std::ifstream in(p);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(slurp(again.path() / "report.json"), slurp(tmp.path() / "report.json"));
+}
+
+TEST(ReadReport, NamesTheFileAndPointer) {
+    TempDir tmp("bad-report");
+    try {
+        read_report(tmp.path().string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), (tmp.path() / "report.json").string() +
+                                             ": cannot open (expected the report.json of a "
+                                             "`specula validate` run)");
+    }
+    std::ofstream(tmp.path() / "report.json") << R"({"meta": {"specula_version": "1",
+      "povray_version": "", "povray_command": "", "ocio_config": "", "suite_dir": "",
+      "created_utc": ""}, "cases": [{"name": "x", "status": "maybe"}]})";
+    try {
+        read_report(tmp.path().string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("report.json: /cases/0/description: missing"),
+                  std::string::npos)
+            << e.what();
+    }
+    std::ofstream(tmp.path() / "report.json") << "{not json";
+    EXPECT_THROW(read_report(tmp.path().string()), InputError);
+}
+
+TEST(Baseline, MarksRegressionsImprovementsNewAndMissing) {
+    TempDir tmp("baseline");
+    const fs::path old_dir = tmp.path() / "old", new_dir = tmp.path() / "new";
+    LoadedReport old;
+    old.cases = {make_case("same", "pass", 1e-4),     make_case("worse", "pass", 1e-4),
+                 make_case("slightly", "pass", 1e-4), make_case("broke", "pass", 1e-4),
+                 make_case("better", "fail", 5e-3),   make_case("gone", "pass", 0)};
+    fs::create_directories(old_dir / "cases/worse");
+    std::ofstream(old_dir / "cases/worse/native.png") << "png";
+    std::vector<CaseReport> now = {make_case("same", "pass", 1e-4),
+                                   make_case("worse", "pass", 3e-4),       // +0.2 of threshold
+                                   make_case("slightly", "pass", 1.5e-4),  // +0.05: within
+                                   make_case("broke", "error", 1e-4),
+                                   make_case("better", "pass", 5e-4),
+                                   make_case("fresh", "pass", 0)};
+    ReportMeta meta;
+    compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), 0.1);
+    EXPECT_EQ(now[0].baseline.change, "unchanged");
+    EXPECT_EQ(now[1].baseline.change, "regressed");
+    EXPECT_EQ(now[2].baseline.change, "unchanged");
+    EXPECT_EQ(now[3].baseline.change, "regressed");  // status only
+    EXPECT_EQ(now[4].baseline.change, "improved");
+    EXPECT_EQ(now[5].baseline.change, "new");
+    EXPECT_EQ(meta.baseline.regressed, 2);
+    EXPECT_EQ(meta.baseline.improved, 1);
+    EXPECT_EQ(meta.baseline.missing, std::vector<std::string>{"gone"});
+    ASSERT_EQ(now[1].baseline.metrics.size(), 2u);
+    EXPECT_TRUE(now[1].baseline.metrics[0].worse);
+    EXPECT_DOUBLE_EQ(now[1].baseline.metrics[0].old_value, 1e-4);
+    // The old picture is copied in, so the new report links nothing outside its folder.
+    EXPECT_EQ(now[1].baseline.preview_native, "baseline/cases/worse/native.png");
+    EXPECT_TRUE(fs::is_regular_file(new_dir / "baseline/cases/worse/native.png"));
+    EXPECT_EQ(now[0].baseline.preview_native, "");  // not on disk: not shown
+
+    // A tighter tolerance catches the small growth too.
+    compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), 0.01);
+    EXPECT_EQ(now[2].baseline.change, "regressed");
+    EXPECT_THROW(compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), -1),
+                 InputError);
+    EXPECT_THROW(check_distinct_folders(old_dir.string(), (old_dir / ".").string()), InputError);
+    EXPECT_NO_THROW(check_distinct_folders(old_dir.string(), new_dir.string()));
+}
+
+TEST(Junit, OneTestcasePerCaseEscaped) {
+    ReportMeta meta;
+    meta.created_utc = "2024-01-01T00:00:00Z";
+    std::vector<CaseReport> cases = {make_case("tex_a<b>", "fail", 1), make_case("e", "error", 0),
+                                     make_case("mesh_ok", "pass", 0),
+                                     make_case("mesh_reg", "pass", 0)};
+    cases[0].messages = {"mean \"too\" high & wide"};
+    cases[0].native_s = 0.25;
+    cases[0].povray_s = 1.0;
+    cases[1].messages = {"POV-Ray\x01 failed"};
+    cases[3].baseline.change = "regressed";
+    cases[3].baseline.metrics = {{"native_vs_povray", "mean_abs", 0, 1e-3, 1e-3, true}};
+    const std::string x = junit_xml(meta, cases, "../out/report.html");
+    EXPECT_NE(x.find("tests=\"4\" failures=\"2\" errors=\"1\""), std::string::npos) << x;
+    EXPECT_NE(x.find("<testcase classname=\"specula.validate.tex\" name=\"tex_a&lt;b&gt;\" "
+                     "time=\"1.250\">"),
+              std::string::npos)
+        << x;
+    EXPECT_NE(x.find("message=\"mean &quot;too&quot; high &amp; wide\""), std::string::npos);
+    EXPECT_NE(x.find("<error type=\"error\" message=\"POV-Ray  failed\">"), std::string::npos);
+    EXPECT_NE(x.find("<failure type=\"regression\""), std::string::npos);
+    EXPECT_NE(x.find("<system-out>../out/report.html (case mesh_ok)</system-out>"),
+              std::string::npos);
+    EXPECT_EQ(x.find("\x01"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace specula
