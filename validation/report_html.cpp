@@ -142,24 +142,25 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
 struct View {
     std::string label, src, kind;  // kind: "image" | "heat" | "mask"
     double scale = 0;              // heat maps: linear |a - b| drawn white
+    bool identical = false;        // heat maps: the two images are equal (all black)
 };
 
 std::vector<View> views_of(const CaseReport& c) {
     std::vector<View> v;
     auto add = [&](const std::string& label, const std::string& src, const char* kind,
-                   double scale = 0) {
-        if (!src.empty()) v.push_back({label, src, kind, scale});
+                   double scale = 0, bool identical = false) {
+        if (!src.empty()) v.push_back({label, src, kind, scale, identical});
     };
     add("native", c.preview_native, "image");
     add("POV-Ray", c.preview_povray, "image");
     add("reference", c.preview_reference, "image");
     const Comparison &p = c.native_vs_povray, &r = c.native_vs_reference;
     if (p.present) {
-        add("|native - POV-Ray|", p.heatmap, "heat", p.heatmap_scale);
+        add("|native - POV-Ray|", p.heatmap, "heat", p.heatmap_scale, p.metrics.max_abs == 0);
         add("> 1/255 vs POV-Ray", p.mask, "mask");
     }
     if (r.present) {
-        add("|native - reference|", r.heatmap, "heat", r.heatmap_scale);
+        add("|native - reference|", r.heatmap, "heat", r.heatmap_scale, r.metrics.max_abs == 0);
         add("> 1/255 vs reference", r.mask, "mask");
     }
     add("baseline native", c.baseline.preview_native, "image");
@@ -190,7 +191,8 @@ void legend(std::ostringstream& h, const View& v, std::size_t i, bool shown) {
           << "</span> <span class=\"small\">per-pixel max-channel |a-b|, linear; black: equal, "
              "white: at or above "
           << (v.scale > 0 ? num(v.scale) + " (this map's scale)" : "the scale of that run")
-          << "; magenta: non-finite</span>";
+          << "; magenta: non-finite" << (v.identical ? ". The two images are identical." : "")
+          << "</span>";
     } else if (v.kind == "mask") {
         h << "<span class=\"small\">white: 8-bit sRGB codes differ by more than 1 in some channel "
              "(counted in &ldquo;pixels over 1/255&rdquo;); black: within 1; magenta: "
@@ -254,12 +256,12 @@ void baseline_block(std::ostringstream& h, const CaseReport& c) {
     const std::pair<std::string, std::string> pics[] = {
         {"baseline native", b.preview_native},
         {"this run native", c.preview_native},
-        {"baseline |native - POV-Ray| (max " + num(b.heatmap_scale) + ")", b.heatmap},
-        {"this run |native - POV-Ray| (max " + num(c.native_vs_povray.heatmap_scale) + ")",
+        {"baseline |native - POV-Ray| (scale " + num(b.heatmap_scale) + ")", b.heatmap},
+        {"this run |native - POV-Ray| (scale " + num(c.native_vs_povray.heatmap_scale) + ")",
          c.native_vs_povray.heatmap},
-        {"baseline |native - reference| (max " + num(b.heatmap_reference_scale) + ")",
+        {"baseline |native - reference| (scale " + num(b.heatmap_reference_scale) + ")",
          b.heatmap_reference},
-        {"this run |native - reference| (max " + num(c.native_vs_reference.heatmap_scale) + ")",
+        {"this run |native - reference| (scale " + num(c.native_vs_reference.heatmap_scale) + ")",
          c.native_vs_reference.heatmap}};
     for (const auto& [label, src] : pics)
         if (!src.empty())

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The report as a reader meets it: `specula validate` on a test suite with one case that
-// fails on purpose (tests/validation/report_suite), against a baseline in which it passed,
-// then the page opened in headless Chromium. Checks through the DOM that every image loaded,
+// fails on purpose (tests/validation/report_suite), against a real earlier run in which it
+// passed, then the page opened in headless Chromium. Checks through the DOM that every image loaded,
 // every index link reaches its section, the flip control changes the image shown, filters
 // hide what they should and the pointer read-out shows the pixel's linear values; also the
 // JUnit file, `specula report compare` and bad baselines. One process for all (the runs are
@@ -59,21 +59,15 @@ CmdRun specula_cli(const std::string& args, const std::string& tag) {
     return sh(quote(SPECULA_CLI) + " " + args, tag);
 }
 
-// An earlier run in which broken_light still passed: the first run with that case's reference
-// metrics set back to tiny values (what the run before the "change" would have recorded).
-void make_baseline(const fs::path& from, const fs::path& to) {
+// The suite as it was before the "change": broken_light's light at [1, 1, 1], the state its
+// reference was rendered in, so that a real run of it passes and serves as the baseline.
+void make_earlier_suite(const fs::path& to) {
     fs::remove_all(to);
-    fs::copy(from, to, fs::copy_options::recursive);
-    json j = json::parse(slurp(to / "report.json"));
-    for (json& c : j["cases"])
-        if (c["name"] == "broken_light") {
-            c["status"] = "pass";
-            c["messages"] = json::array();
-            c["metrics"]["native_vs_reference"]["mean_abs"] = 1e-6;
-            c["metrics"]["native_vs_reference"]["frac_over_1_255"] = 0.0;
-            c["metrics"]["native_vs_reference"]["pass"] = true;
-        }
-    std::ofstream(to / "report.json") << j.dump(1);
+    fs::copy(SPECULA_REPORT_SUITE, to, fs::copy_options::recursive);
+    const fs::path scene = to / "broken_light" / "scene.json";
+    json j = json::parse(slurp(scene));
+    j["lights"][0]["color"] = {1, 1, 1};
+    std::ofstream(scene) << j.dump(1);
 }
 
 class ReportRun : public ::testing::Test {
@@ -82,9 +76,12 @@ class ReportRun : public ::testing::Test {
         fs::remove_all(kOut);
         fs::create_directories(kOut);
         const std::string suite = quote(SPECULA_REPORT_SUITE);
+        make_earlier_suite(kOut / "earlier-suite");
+        earlier_ = specula_cli("validate --suite " + quote(kOut / "earlier-suite") + " --out " +
+                                   quote(kOut / "earlier"),
+                               "earlier");
         first_ =
             specula_cli("validate --suite " + suite + " --out " + quote(kOut / "first"), "first");
-        make_baseline(kOut / "first", kOut / "earlier");
         run_ = specula_cli("validate --suite " + suite + " --out " + quote(kOut / "run") +
                                " --baseline " + quote(kOut / "earlier") + " --junit " +
                                quote(kOut / "run" / "junit.xml"),
@@ -102,12 +99,13 @@ class ReportRun : public ::testing::Test {
             if (c["name"] == name) return c;
         throw std::runtime_error("no case " + name);
     }
-    static inline CmdRun first_, run_;
+    static inline CmdRun earlier_, first_, run_;
     static inline json report_;
 };
 
 TEST_F(ReportRun, FailingCaseIsMarkedAsARegressionWithItsMargin) {
-    EXPECT_EQ(first_.code, 1) << first_.err;  // a case fails
+    EXPECT_EQ(earlier_.code, 0) << earlier_.out << earlier_.err;  // the baseline passes
+    EXPECT_EQ(first_.code, 1) << first_.err;                      // a case fails
     EXPECT_EQ(run_.code, 1) << run_.err;
     const json& bad = case_named("broken_light");
     EXPECT_EQ(bad["status"], "fail");

@@ -163,6 +163,34 @@ TEST(Report, ErrorsComeFirstTooAndOrderIsStable) {
     EXPECT_LT(at("p1"), at("p2"));
 }
 
+TEST(Report, HtmlStatesScalesMarginsAndFamilies) {
+    std::vector<CaseReport> cases = two_cases();
+    Comparison& c = cases[1].native_vs_povray;
+    c.thresholds.max_mean_abs = 0.01;
+    c.thresholds.max_frac_over_1_255 = 0.1;
+    c.heatmap = "phong/heatmap_povray.png";
+    c.mask = "phong/mask_povray.png";
+    c.diff_exr = "phong/diff_povray.exr";
+    c.heatmap_scale = 0.5;
+    cases[1].preview_native = "phong/native.png";
+    const std::string html = report_html(meta(), cases);
+    // frac 0.4 of 0.1 is the worst share: 400 %.
+    EXPECT_NE(html.find("<td class=\"margin\">400&nbsp;%</td>"), std::string::npos) << html;
+    // The failing case opens on its heat map, whose legend states the scale.
+    EXPECT_NE(html.find("<img src=\"phong/heatmap_povray.png\" alt=\"|native - POV-Ray|\" "
+                        "data-kind=\"heat\" class=\"shown\">"),
+              std::string::npos);
+    EXPECT_NE(html.find("<span>0.5</span>"), std::string::npos);
+    EXPECT_NE(html.find("src=\"phong/mask_povray.png\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"phong/diff_povray.exr\""), std::string::npos);
+    // Families for the filter: "lambert" and the whole odd name (no underscore).
+    EXPECT_NE(html.find("data-family=\"lambert\""), std::string::npos);
+    EXPECT_NE(html.find("<option value=\"lambert\">lambert_ (1)</option>"), std::string::npos);
+    // Index links point at ids that exist.
+    EXPECT_NE(html.find("href=\"#case-lambert_sphere\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"case-lambert_sphere\""), std::string::npos);
+}
+
 TEST(Report, UnwritableFolderIsInputError) {
     TempDir tmp("report-bad");
     std::ofstream(tmp.file("file")) << "x";
