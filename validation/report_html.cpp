@@ -251,6 +251,12 @@ void baseline_block(std::ostringstream& h, const CaseReport& c) {
         h << "<p class=\"small\">Not in the baseline run.</p>";
         return;
     }
+    if (b.change == "unchanged") {
+        // One line: the pictures stay in the viewer, the page stays short.
+        h << "<p class=\"small\">status then: " << esc(b.old_status) << "; margin then "
+          << percent(b.old_margin) << ", now " << percent(case_margin(c)) << ".</p>";
+        return;
+    }
     // Old and new side by side; the viewer above flips between them in place.
     h << "<div class=\"row\">";
     const std::pair<std::string, std::string> pics[] = {
