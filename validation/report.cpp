@@ -111,6 +111,7 @@ nlohmann::json case_json(const CaseReport& c) {
         {"reference_colorspace", str_or_null(c.reference_colorspace)},
         {"pixels", str_or_null(c.pixels)},
         {"baseline", baseline_case_json(c.baseline)},
+        {"study", to_json(c.study)},
     };
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "validation/metrics.h"
+#include "validation/study.h"
 
 namespace specula {
 
@@ -61,6 +62,7 @@ struct CaseReport {
     std::string preview_native, preview_povray, preview_reference;  // sRGB PNGs for the HTML
     std::string povray_log, reference_colorspace;
     std::string pixels;  // pixels.js: linear values for the viewer's pointer read-out
+    StudyResult study;   // present for cases with a study
     BaselineCase baseline;
 };
 

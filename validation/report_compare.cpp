@@ -47,11 +47,8 @@ struct Reader {
     }
 };
 
-Comparison read_comparison(const Reader& r, const json& j, const std::string& ptr) {
-    Comparison c;
-    if (j.is_null()) return c;
-    c.present = true;
-    Metrics& m = c.metrics;
+Metrics read_metrics(const Reader& r, const json& j, const std::string& ptr) {
+    Metrics m;
     const json& nf = r.at(j, ptr, "nonfinite");
     if (!nf.is_number_unsigned()) r.bad(ptr + "/nonfinite", "expected a count");
     m.nonfinite = nf.get<std::size_t>();
@@ -66,13 +63,57 @@ Comparison read_comparison(const Reader& r, const json& j, const std::string& pt
     m.de2000_mean = r.number(j, ptr, "de2000_mean", nan);
     m.de2000_p95 = r.number(j, ptr, "de2000_p95", nan);
     m.de2000_max = r.number(j, ptr, "de2000_max", nan);
+    return m;
+}
+
+bool boolean(const Reader& r, const json& j, const std::string& ptr, const char* key) {
+    const json& v = r.at(j, ptr, key);
+    if (!v.is_boolean()) r.bad(ptr + "/" + key, "expected true or false");
+    return v.get<bool>();
+}
+
+// The "study" of a case (validation/study.h, to_json(StudyResult)); null: none.
+StudyResult read_study_result(const Reader& r, const json& j, const std::string& ptr) {
+    StudyResult s;
+    if (j.is_null()) return s;
+    s.present = true;
+    s.parameter = r.str(j, ptr, "parameter");
+    s.povray_args = r.str(j, ptr, "povray_args");
+    s.reason = r.str(j, ptr, "reason");
+    const json& t = r.at(j, ptr, "ground_truth");
+    const std::string tp = ptr + "/ground_truth";
+    s.truth_value = r.str(t, tp, "value");
+    s.truth_spp = int(r.number(t, tp, "spp", 0));
+    s.truth_s = r.number(t, tp, "seconds", 0);
+    s.truth_preview = r.str(t, tp, "preview");
+    const json& rows = r.at(j, ptr, "rows");
+    if (!rows.is_array()) r.bad(ptr + "/rows", "expected an array");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const std::string rp = ptr + "/rows/" + std::to_string(i);
+        StudyRow row;
+        row.name = r.str(rows[i], rp, "name");
+        row.seconds = r.number(rows[i], rp, "seconds", 0);
+        row.vs_truth = read_metrics(r, r.at(rows[i], rp, "vs_truth"), rp + "/vs_truth");
+        row.bound = r.number(rows[i], rp, "bound", -1);
+        row.pass = boolean(r, rows[i], rp, "pass");
+        row.message = r.str(rows[i], rp, "message");
+        row.preview = r.str(rows[i], rp, "preview");
+        row.heatmap = r.str(rows[i], rp, "heatmap");
+        s.rows.push_back(row);
+    }
+    return s;
+}
+
+Comparison read_comparison(const Reader& r, const json& j, const std::string& ptr) {
+    Comparison c;
+    if (j.is_null()) return c;
+    c.present = true;
+    c.metrics = read_metrics(r, j, ptr);
     const json& t = r.at(j, ptr, "thresholds");
     c.thresholds.max_mean_abs = r.number(t, ptr + "/thresholds", "max_mean_abs", 0);
     c.thresholds.max_frac_over_1_255 = r.number(t, ptr + "/thresholds", "max_frac_over_1_255", 0);
     c.thresholds.reason = r.str(t, ptr + "/thresholds", "reason");
-    const json& pass = r.at(j, ptr, "pass");
-    if (!pass.is_boolean()) r.bad(ptr + "/pass", "expected true or false");
-    c.pass = pass.get<bool>();
+    c.pass = boolean(r, j, ptr, "pass");
     c.heatmap = r.str(j, ptr, "heatmap");
     // Reports from before the viewer have no mask, difference EXR or scale: optional.
     if (j.contains("mask")) c.mask = r.str(j, ptr, "mask");
@@ -118,6 +159,7 @@ CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
     c.povray_log = r.str(j, ptr, "povray_log");
     c.reference_colorspace = r.str(j, ptr, "reference_colorspace");
     if (j.contains("pixels")) c.pixels = r.str(j, ptr, "pixels");
+    if (j.contains("study")) c.study = read_study_result(r, j["study"], ptr + "/study");
     return c;  // an earlier comparison ("baseline") is not carried over: it is recomputed
 }
 

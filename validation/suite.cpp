@@ -13,6 +13,7 @@
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
 #include "imaging/image_io.h"
+#include "imaging/texture_cache.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -105,8 +106,11 @@ CaseSpec read_case(const fs::path& dir) {
             }
             if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
                 bad(file, at, "expected both native_vs_povray and native_vs_reference");
+        } else if (k == "study") {
+            c.study = read_study(v, file, at);
         } else {
-            bad(file, at, "unknown key (expected description, scene, spp, reference, thresholds)");
+            bad(file, at,
+                "unknown key (expected description, scene, spp, reference, thresholds, study)");
         }
     }
     if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
@@ -130,7 +134,8 @@ void set_diff_images(Comparison& cmp, const DiffImages& d) {
 
 // Runs one case; every failure inside it is recorded in the report, not thrown.
 CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
-                    const ColorManager& cm, const PovrayRunner& pov, const Registry& reg) {
+                    const ColorManager& cm, const PovrayRunner& pov,
+                    const PovrayOptions& pov_options, const Registry& reg) {
     CaseReport r;
     r.name = c.name;
     r.description = c.description;
@@ -146,9 +151,14 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
 
     Scene scene;
     std::string pov_text;
+    TextureCache textures(cm);  // one read per texture for both the bakes and the native render
     try {
         scene = load_scene_file(c.scene_file, reg);
-        pov_text = export_povray(scene, reg);
+        // Textures POV-Ray cannot decode as they are get a linear copy beside scene.pov.
+        PovExport pov = export_povray_to(scene, dir.string(), reg);
+        for (const PovTextureBake& b : pov.bakes)
+            write_working_copy(textures, b.source, b.colorspace, b.target);
+        pov_text = std::move(pov.text);
     } catch (const InputError& e) {
         return error(e.what());
     }
@@ -160,6 +170,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     ro.spp = c.spp;
     ro.threads = opts.threads;
     ro.specialize = opts.specialize;
+    ro.textures = &textures;
     RenderStats stats;
     const Image native = render(scene, ro, &stats, reg);
     r.native_s = stats.seconds;
@@ -268,7 +279,27 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
     if (!r.native_vs_reference.present)
         return error(r.messages.empty() ? "no reference" : r.messages.back());
-    r.status = ok_pov && ok_ref ? "pass" : "fail";
+    bool ok_study = true;
+    if (c.study.present) {
+        try {
+            r.study = run_study(c.study, c.dir + "/case.json", c.scene_file, dir.string(), rel, cm,
+                                pov_options, ro, reg);
+        } catch (const InputError& e) {
+            return error(e.what());
+        }
+        for (const StudyRow& row : r.study.rows) {
+            if (!row.message.empty())
+                r.messages.push_back("study row " + row.name + ": " + row.message);
+            if (!row.pass && row.message.empty()) {
+                std::ostringstream s;
+                s << "study row " << row.name << ": mean_abs vs truth " << row.vs_truth.mean_abs
+                  << " (max " << row.bound << ")";
+                r.messages.push_back(s.str());
+            }
+        }
+        ok_study = r.study.pass();
+    }
+    r.status = ok_pov && ok_ref && ok_study ? "pass" : "fail";
     return r;
 }
 
@@ -336,7 +367,7 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
         // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's error;
         // the other cases still run and the report is still written.
         try {
-            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, reg));
+            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, po, reg));
         } catch (const std::exception& e) {
             CaseReport r;
             r.name = cases[i].name;

@@ -45,6 +45,19 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
     cases[1].native_vs_povray.metrics.psnr = -std::numeric_limits<double>::infinity();
     cases[1].messages = {"too far"};
     cases[1].povray_trace_s = -1;
+    // A study (validation/study.h) survives the round trip too.
+    StudyResult& st = cases[0].study;
+    st.present = true;
+    st.parameter = "/materials/floor/color/filter";
+    st.truth_value = "nearest";
+    st.truth_spp = 256;
+    st.truth_preview = "cases/a_one/truth.png";
+    StudyRow row;
+    row.name = "mipmap";
+    row.vs_truth.mean_abs = 0.01;
+    row.bound = 0.04;
+    row.preview = "cases/a_one/mipmap.png";
+    st.rows = {row};
     write_report(tmp.path().string(), meta, cases);
     const LoadedReport r = read_report(tmp.path().string());
     EXPECT_EQ(r.meta.created_utc, meta.created_utc);
@@ -60,6 +73,10 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
     EXPECT_TRUE(std::isinf(r.cases[0].native_vs_povray.metrics.psnr));  // identical: +inf
     EXPECT_EQ(r.cases[1].messages, std::vector<std::string>{"too far"});
     EXPECT_EQ(r.cases[1].povray_trace_s, -1);
+    ASSERT_TRUE(r.cases[0].study.present);
+    ASSERT_EQ(r.cases[0].study.rows.size(), 1u);
+    EXPECT_DOUBLE_EQ(r.cases[0].study.rows[0].vs_truth.mean_abs, 0.01);
+    EXPECT_FALSE(r.cases[1].study.present);
     // And the rewritten report is the same document.
     TempDir again("roundtrip-again");
     write_report(again.path().string(), r.meta, r.cases);
