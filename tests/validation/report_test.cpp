@@ -137,13 +137,17 @@ TEST(Report, HtmlPutsFailuresFirstAndEscapes) {
     EXPECT_NE(html.find("class=\"fail\">fail"), std::string::npos);  // a failing metric row
     EXPECT_NE(html.find("<td>CIEDE2000 mean / p95 / max</td><td>1.25 / 3.5 / 7.75</td>"),
               std::string::npos);
-    EXPECT_EQ(html.find("<script"), std::string::npos);
-    // Only the two reports, no temporary files.
+    // Self-contained: the script is inline, nothing is fetched from elsewhere.
+    EXPECT_NE(html.find("<script>"), std::string::npos);
+    EXPECT_EQ(html.find("<script src"), std::string::npos);
+    EXPECT_EQ(html.find("http://"), std::string::npos);
+    EXPECT_EQ(html.find("https://"), std::string::npos);
+    // Only the two reports and the shared colour bar, no temporary files.
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(tmp.path()))
         names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"report.html", "report.json"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"colorbar.png", "report.html", "report.json"}));
 }
 
 TEST(Report, ErrorsComeFirstTooAndOrderIsStable) {
@@ -157,6 +161,34 @@ TEST(Report, ErrorsComeFirstTooAndOrderIsStable) {
     EXPECT_LT(at("e1"), at("f1"));
     EXPECT_LT(at("f1"), at("p1"));
     EXPECT_LT(at("p1"), at("p2"));
+}
+
+TEST(Report, HtmlStatesScalesMarginsAndFamilies) {
+    std::vector<CaseReport> cases = two_cases();
+    Comparison& c = cases[1].native_vs_povray;
+    c.thresholds.max_mean_abs = 0.01;
+    c.thresholds.max_frac_over_1_255 = 0.1;
+    c.heatmap = "phong/heatmap_povray.png";
+    c.mask = "phong/mask_povray.png";
+    c.diff_exr = "phong/diff_povray.exr";
+    c.heatmap_scale = 0.5;
+    cases[1].preview_native = "phong/native.png";
+    const std::string html = report_html(meta(), cases);
+    // frac 0.4 of 0.1 is the worst share: 400 %.
+    EXPECT_NE(html.find("<td class=\"margin\">400&nbsp;%</td>"), std::string::npos) << html;
+    // The failing case opens on its heat map, whose legend states the scale.
+    EXPECT_NE(html.find("<img src=\"phong/heatmap_povray.png\" alt=\"|native - POV-Ray|\" "
+                        "data-kind=\"heat\" class=\"shown\">"),
+              std::string::npos);
+    EXPECT_NE(html.find("<span>0.5</span>"), std::string::npos);
+    EXPECT_NE(html.find("src=\"phong/mask_povray.png\""), std::string::npos);
+    EXPECT_NE(html.find("href=\"phong/diff_povray.exr\""), std::string::npos);
+    // Families for the filter: "lambert" and the whole odd name (no underscore).
+    EXPECT_NE(html.find("data-family=\"lambert\""), std::string::npos);
+    EXPECT_NE(html.find("<option value=\"lambert\">lambert_ (1)</option>"), std::string::npos);
+    // Index links point at ids that exist.
+    EXPECT_NE(html.find("href=\"#case-lambert_sphere\""), std::string::npos);
+    EXPECT_NE(html.find("id=\"case-lambert_sphere\""), std::string::npos);
 }
 
 TEST(Report, UnwritableFolderIsInputError) {
