@@ -3,7 +3,7 @@
 // (validation/suite/tex_aliasing) rendered at 1 spp with each filter, its mean absolute error
 // against a 16x16-supersampled ground truth reported beside its time, so the trade the filters
 // make (aliasing, blur, cost) is a measured curve, not a claim.
-//   build/bin/specula_bench --benchmark_filter=TextureFilter
+//   build/bin/specula_texture_bench
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "imaging/color.h"
+#include "imaging/texture_cache.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 
@@ -33,12 +35,20 @@ Scene with_filter(const std::string& filter) {
     return load_scene_text(j.dump(), kScene);
 }
 
+// One cache for every render of the run: the texture is read and its filters built once, so
+// the benchmark times rendering, not file reading.
+TextureCache& textures() {
+    static TextureCache cache(ColorManager(SPECULA_OCIO_CONFIG));
+    return cache;
+}
+
 // The ground truth, rendered once per run: point sampling supersampled, i.e. the texture's
 // box integral over each pixel.
 const Image& truth() {
     static const Image t = [] {
         RenderOptions o;
         o.spp = kTruthSpp;
+        o.textures = &textures();
         return render(with_filter("nearest"), o);
     }();
     return t;
@@ -58,6 +68,7 @@ void BM_TextureFilter(benchmark::State& state) {
     const Image& reference = truth();
     RenderOptions o;
     o.threads = 2;
+    o.textures = &textures();
     Image img;
     for (auto _ : state)
         benchmark::DoNotOptimize(img = render(scene, o));
@@ -71,6 +82,7 @@ void BM_TextureSupersampled(benchmark::State& state) {
     RenderOptions o;
     o.threads = 2;
     o.spp = int(state.range(0));
+    o.textures = &textures();
     Image img;
     for (auto _ : state)
         benchmark::DoNotOptimize(img = render(scene, o));
@@ -80,3 +92,5 @@ BENCHMARK(BM_TextureSupersampled)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond
 
 }  // namespace
 }  // namespace specula
+
+BENCHMARK_MAIN();

@@ -74,6 +74,9 @@ class TextureSource {
     /// "data": not converted). Throws InputError("<path>: ... expected ...") for bad input.
     virtual std::shared_ptr<const Texture> get(const std::string& path,
                                                const std::string& colorspace) = 0;
+    /// For reports: how many textures the source holds and their bytes (texels and filters).
+    virtual std::size_t count() const { return 0; }
+    virtual std::size_t memory_bytes() const { return 0; }
 };
 
 }  // namespace specula

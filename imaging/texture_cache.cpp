@@ -207,6 +207,11 @@ std::shared_ptr<const Texture> TextureCache::get(const std::string& path,
     }
 }
 
+std::size_t TextureCache::count() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return loaded_.size();
+}
+
 std::size_t TextureCache::memory_bytes() const {
     std::lock_guard<std::mutex> lock(mutex_);
     std::size_t total = 0;

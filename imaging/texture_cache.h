@@ -59,7 +59,9 @@ class TextureCache final : public TextureSource {
                                        const std::string& colorspace) override;
 
     /// Bytes of texel storage held by all cached textures.
-    std::size_t memory_bytes() const;
+    std::size_t memory_bytes() const override;
+    /// Textures cached.
+    std::size_t count() const override;
 
     /// Every cached texture, ordered by path then colour space.
     std::vector<Entry> entries() const;

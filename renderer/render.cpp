@@ -16,8 +16,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "imaging/color.h"
-#include "imaging/texture_cache.h"
+#include "imaging/texture.h"
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/hash.h"
@@ -164,8 +163,10 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
 // The material's inputs at this point: its constant record, or a copy in `buf` with every
 // bound input replaced by its pattern's value there. `transmit` receives what Direct patterns
 // let through (an image `once` outside its image), 0 elsewhere.
-const float* inputs_at(const Compiled& c, const CompiledMaterial& m, const SurfaceInteraction& si,
-                       float* buf, float& transmit) {
+// Out of line: only materials with patterns come here, and the hot path stays small.
+[[gnu::noinline]] const float* inputs_at(const Compiled& c, const CompiledMaterial& m,
+                                         const SurfaceInteraction& si, float* buf,
+                                         float& transmit) {
     transmit = 0.0f;
     if (m.bindings.empty()) return m.record.data();
     std::copy(m.record.begin(), m.record.end(), buf);
@@ -210,22 +211,6 @@ void apply_pattern_transmit(SurfacePoint& sp, float t) {
     sp.opacity *= 1.0f - t;
     sp.transmission = sp.transmission * (1.0f - t) + glm::vec3(t);
 }
-
-// The render's own texture cache, made when a pattern first asks for a texture.
-class OnDemandTextures final : public TextureSource {
-  public:
-    std::shared_ptr<const Texture> get(const std::string& path,
-                                       const std::string& colorspace) override {
-        if (!m_cache)
-            m_cache = std::make_unique<TextureCache>(
-                ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
-        return m_cache->get(path, colorspace);
-    }
-    const TextureCache* cache() const { return m_cache.get(); }
-
-  private:
-    std::unique_ptr<TextureCache> m_cache;  // patterns are prepared on one thread
-};
 
 struct Counters {
     std::uint64_t camera = 0, secondary = 0, shadow = 0;
@@ -370,8 +355,9 @@ class Tracer {
     // The material's inputs there (sp.inputs points at its record, or at `record` when a
     // pattern is bound); returns what Direct patterns let through.
     float inputs(const CompiledMaterial& m, SurfacePoint& sp, float* record) const {
-        float transmit;
-        sp.inputs = inputs_at(m_c, m, sp, record, transmit);
+        float transmit = 0.0f;
+        // Constant inputs, the common case, read the record in place, with no call at all.
+        sp.inputs = m.bindings.empty() ? m.record.data() : inputs_at(m_c, m, sp, record, transmit);
         sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
         return transmit;
     }
@@ -547,13 +533,9 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const glm::dvec3 shift = scene.camera.location;
     const Scene local = translated(scene, shift, reg);
     const RenderFrame frame{shift};
-    // Image textures are read once per render, shared by every material that uses them; the
-    // caller may bring its own source (a cache kept over several renders), else a cache with
-    // the shipped OCIO config (or $OCIO) is made on the first texture asked for, so a scene
-    // without textures never loads a colour config.
-    OnDemandTextures own_textures;
-    TextureSource* textures = opts.textures ? opts.textures : &own_textures;
-    const Compiled compiled = compile(local, reg, frame, textures);
+    // Image textures come from the caller's source (the CLI and validation pass a TextureCache,
+    // one read per file); the renderer itself links no image library.
+    const Compiled compiled = compile(local, reg, frame, opts.textures);
     std::vector<const Shape*> shapes;
     for (const auto& s : compiled.shapes)
         shapes.push_back(s.get());
@@ -624,11 +606,9 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         stats->shadow_rays = shadow_rays;
         stats->secondary_rays = secondary_rays;
         stats->plan = plan;
-        const TextureCache* cache =
-            opts.textures ? dynamic_cast<const TextureCache*>(opts.textures) : own_textures.cache();
-        if (cache) {
-            stats->texture_bytes = cache->memory_bytes();
-            stats->textures = cache->entries().size();
+        if (opts.textures) {
+            stats->textures = opts.textures->count();
+            stats->texture_bytes = opts.textures->memory_bytes();
         }
     }
     return img;

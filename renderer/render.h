@@ -21,7 +21,8 @@ struct RenderOptions {
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
     bool specialize = true;  // false: run every stage whatever the scene needs
-    /// Where image textures come from; nullptr: a TextureCache made for this render.
+    /// Where image textures come from (a TextureCache, imaging/texture_cache.h, reads each file
+    /// once); required by scenes with image patterns, which otherwise stop with a message.
     TextureSource* textures = nullptr;
     /// Called now and then from worker threads with (tiles done, tiles total).
     std::function<void(int, int)> progress;

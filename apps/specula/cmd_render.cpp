@@ -11,6 +11,7 @@
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
 #include "imaging/image_io.h"
+#include "imaging/texture_cache.h"
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -40,7 +41,11 @@ int run_render(const RenderArgs& a) {
         throw InputError(a.output + ": cannot write image: " + why);
     const Scene scene = load_scene_file(a.scene);
 
+    // One colour config for the textures (each file read and converted once) and the preview.
+    const ColorManager cm = ColorManager::from_environment(default_ocio_config());
+    TextureCache textures(cm);
     RenderOptions opts;
+    opts.textures = &textures;
     opts.spp = a.spp;
     opts.threads = a.threads;
     opts.specialize = !a.no_specialize;
@@ -53,7 +58,6 @@ int run_render(const RenderArgs& a) {
     if (ext == ".exr") {
         write_exr(a.output, img, ExrPixel::Float, "lin_rec709");
     } else {
-        const ColorManager cm = ColorManager::from_environment(default_ocio_config());
         write_png8(a.output, cm.to_display(img));
     }
     if (a.show_plan)

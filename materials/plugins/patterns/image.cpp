@@ -102,7 +102,9 @@ class ImagePattern final : public Pattern {
 
     void prepare(const PatternContext& ctx) override {
         if (!ctx.textures)
-            throw InputError(ctx.where + "/file: no texture source to read '" + m_file + "' from");
+            throw InputError(ctx.where + "/file: cannot read '" + m_file +
+                             "': the renderer was given no texture source "
+                             "(RenderOptions::textures, e.g. a TextureCache)");
         const std::string space = image_colorspace(m_file, m_colorspace);
         try {
             m_tex = ctx.textures->get(m_file, space);
