@@ -7,9 +7,11 @@ add_executable(specula_imaging_tests
   color_test.cpp
   image_io_test.cpp
   mip_pyramid_test.cpp
+  oiio_texture_crosscheck_test.cpp
   summed_area_test.cpp
   texture_cache_test.cpp
   texture_filters_test.cpp
+  texture_sample_test.cpp
 )
 # temp_dir.h is shared with the validation tests.
 target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation
