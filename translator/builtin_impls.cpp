@@ -77,7 +77,7 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
         const std::filesystem::path target = std::filesystem::path(ctx.bake_dir) /
                                              ("texture" + std::to_string(ctx.bakes->size()) + "_" +
                                               std::filesystem::path(file).stem().string() + ".exr");
-        ctx.bakes->push_back({file, space, target.string()});
+        ctx.bakes->push_back({file, space, target.string(), ctx.where});
         file = target.string();
         a["gamma"] = "1.0";
     } else {

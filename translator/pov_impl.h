@@ -25,6 +25,7 @@ inline constexpr const char* kPovrayTarget = "povray";
 /// write_working_copy) before POV-Ray runs.
 struct PovTextureBake {
     std::string source, colorspace, target;
+    std::string where;  // the image pattern's binding, "scene.json: /materials/m/color"
 };
 
 struct PovContext {

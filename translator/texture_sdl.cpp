@@ -92,7 +92,10 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
     const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
     if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
     const PatternBinding& b = **bp;
-    std::string body = pattern_sdl(b, reg, ctx);
+    // The binding's own JSON path, for the messages of patterns that read files.
+    PovContext colour_ctx = ctx;
+    colour_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/color";
+    std::string body = pattern_sdl(b, reg, colour_ctx);
     if (b.style == MapStyle::Direct) {
         // The pattern is the pigment (an image_map); a term's filter and transmit apply to all
         // of its texels, written inside its block.

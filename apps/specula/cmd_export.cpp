@@ -31,7 +31,12 @@ int run_export(const ExportArgs& a) {
     if (!pov.bakes.empty()) {
         TextureCache cache(ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
         for (const PovTextureBake& b : pov.bakes) {
-            write_working_copy(cache, b.source, b.colorspace, b.target);
+            try {
+                write_working_copy(cache, b.source, b.colorspace, b.target);
+            } catch (const InputError& e) {
+                // The cache names the image; the message also names the scene and the binding.
+                throw InputError(b.where + "/file: " + e.what());
+            }
             std::printf("%s: linear copy of %s (%s) for POV-Ray\n", b.target.c_str(),
                         b.source.c_str(), b.colorspace.c_str());
         }

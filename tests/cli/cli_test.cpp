@@ -3,12 +3,18 @@
 // exit code 2, and nothing half-written is left behind.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 namespace fs = std::filesystem;
@@ -210,6 +216,132 @@ TEST_F(Cli, BadPluginPath) {
             "SPECULA_PLUGIN_PATH=" + (dir / "plugins").string());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("libfake.so: cannot load plugin library"), std::string::npos) << r.err;
+}
+
+// ---- Bad image textures, end to end ----
+
+void write_image(const fs::path& file, int w, int h, OIIO::TypeDesc type, const void* px) {
+    auto out = OIIO::ImageOutput::create(file.string());
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(file.string(), OIIO::ImageSpec(w, h, 3, type))) << out->geterror();
+    ASSERT_TRUE(out->write_image(type, px)) << out->geterror();
+    ASSERT_TRUE(out->close()) << out->geterror();
+}
+
+// One texture the cache must refuse: the file it names (made by `make` in the test's folder,
+// or not at all), its declared colour space, and the reason the message must give.
+struct BadTexture {
+    std::string file, colorspace, reason;
+    std::function<void(const fs::path&)> make;
+};
+
+std::vector<BadTexture> bad_textures() {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
+    return {
+        {"missing.png", "auto", "cannot read texture: file does not exist", nullptr},
+        {"junk.png", "auto", "expected an image file",
+         [](const fs::path& f) { std::ofstream(f) << "this is not an image"; }},
+        {"fine.png", "rec2020_oops", "unknown colour space 'rec2020_oops'",
+         [](const fs::path& f) {
+             const unsigned char px[2 * 2 * 3] = {10, 20, 30, 40, 50, 60, 70, 80, 90, 1, 2, 3};
+             write_image(f, 2, 2, OIIO::TypeDesc::UINT8, px);
+         }},
+        {"zero.ppm", "auto", "image is 0x5; expected at least 1x1 texels",
+         [](const fs::path& f) { std::ofstream(f, std::ios::binary) << "P6\n0 5\n255\n"; }},
+        // A header claiming 10^10 texels and holding none: refused before any allocation.
+        {"huge.ppm", "auto", "image header claims 100000x100000",
+         [](const fs::path& f) {
+             std::ofstream(f, std::ios::binary) << "P6\n100000 100000\n255\n";
+         }},
+        {"nan.exr", "auto", "channel G is NaN; expected finite values",
+         [nan](const fs::path& f) {
+             const float px[2 * 1 * 3] = {0.5f, 0.5f, 0.5f, 0.5f, nan, 0.5f};
+             write_image(f, 2, 1, OIIO::TypeDesc::FLOAT, px);
+         }},
+        {"inf.exr", "auto", "channel R is infinite",
+         [inf](const fs::path& f) {
+             const float px[2 * 1 * 3] = {inf, 0.5f, 0.5f, 0.5f, 0.5f, 0.5f};
+             write_image(f, 2, 1, OIIO::TypeDesc::FLOAT, px);
+         }},
+    };
+}
+
+std::string image_material(const std::string& file, const std::string& colorspace) {
+    return R"("color": {"pattern": "image", "file": ")" + file + R"(", "colorspace": ")" +
+           colorspace + R"(", "filter": "mipmap"}, "lambert": {"kd": 0.6})";
+}
+
+class CliTexture : public Cli {
+  protected:
+    // `scene()` with the constant colour replaced by the image pattern.
+    static std::string image_scene(const std::string& file, const std::string& colorspace) {
+        std::string s = scene(image_material(file, colorspace));
+        const std::string constant = R"("color": [0.8, 0.1, 0.1], )";
+        s.erase(s.find(constant), constant.size());
+        return s;
+    }
+};
+
+int lines(const std::string& s) {
+    return int(std::count(s.begin(), s.end(), '\n'));
+}
+
+// The folder holds only what the test put there (the scene, the image, the captured streams):
+// no output, no partial or temporary file.
+void expect_only(const fs::path& dir, const std::vector<std::string>& names) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string n = e.path().filename().string();
+        EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << "left behind: " << n;
+    }
+}
+
+TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
+    for (const BadTexture& b : bad_textures()) {
+        SCOPED_TRACE(b.file);
+        if (b.make) b.make(dir / b.file);
+        const std::string s = write("s.json", image_scene(b.file, b.colorspace));
+        const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
+        std::cout << "render, " << b.file << ": " << r.err;
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(b.file + ": "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(b.reason), std::string::npos) << r.err;
+        expect_only(dir, {"s.json", b.file, "stdout", "stderr"});
+        fs::remove(dir / b.file);
+    }
+}
+
+// The export reads an image only where it bakes a linear copy for POV-Ray (a colour space
+// POV-Ray cannot decode, here ACEScg): there the same refusal, and neither .pov nor copy.
+TEST_F(CliTexture, BadImageTextureExportIsOneMessageAndNoOutput) {
+    for (BadTexture b : bad_textures()) {
+        SCOPED_TRACE(b.file);
+        if (b.colorspace == "auto") b.colorspace = "acescg";
+        if (b.make) b.make(dir / b.file);
+        const std::string s = write("s.json", image_scene(b.file, b.colorspace));
+        const CliRun r = run("export " + s + " -o " + (dir / "o.pov").string());
+        std::cout << "export, " << b.file << ": " << r.err;
+        EXPECT_EQ(r.code, 2) << r.err;
+        EXPECT_EQ(lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(b.file + ": "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find(b.reason), std::string::npos) << r.err;
+        expect_only(dir, {"s.json", b.file, "stdout", "stderr"});
+        fs::remove(dir / b.file);
+    }
+}
+
+// The same scene with a good ACEScg texture exports, baking its copy beside the .pov.
+TEST_F(CliTexture, GoodAcescgTextureExportsWithItsBakedCopy) {
+    const float px[2 * 1 * 3] = {0.2f, 0.4f, 0.6f, 0.8f, 0.1f, 0.3f};
+    write_image(dir / "good.exr", 2, 1, OIIO::TypeDesc::FLOAT, px);
+    const std::string s = write("s.json", image_scene("good.exr", "acescg"));
+    const CliRun r = run("export " + s + " -o " + (dir / "o.pov").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "o.pov"));
+    EXPECT_TRUE(fs::exists(dir / "texture0_good.exr"));
 }
 
 }  // namespace
