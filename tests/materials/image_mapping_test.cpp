@@ -17,6 +17,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/texture.h"
+#include "materials/error.h"
 #include "materials/pattern.h"
 #include "materials/registry.h"
 #include "sceneio/scene_json.h"
@@ -341,6 +342,78 @@ TEST(ImageMapping, PlacementMapsTheImageOntoTheIntendedSquare) {
     EXPECT_EQ(texel({-0.4, 0.6, 0}), glm::ivec2(1, 0));  // each column half a unit wide
     EXPECT_EQ(texel({1.1, 0.9, 0}), glm::ivec2(0, 0));   // the next tile starts at x = 1
     EXPECT_EQ(texel({-1.1, 0.9, 0}), glm::ivec2(3, 0));  // and the previous ends at -1
+}
+
+// The seed's texture-surface transformation u = a_u s + b_u t + c_u, v = a_v s + b_v t + c_v,
+// scanned inversely: the point (u, v) reads the texel at (s, t). Here the image covers u in
+// [0.25, 0.75] (a_u = 0.5, c_u = 0.25) and v in [0, 2] (a_v = 0, b_v = 2), sheared by b_u.
+TEST(ImageMapping, TextureSurfaceTransformIsScannedInversely) {
+    IndexTextures tex(4, 2);
+    const auto p = image_pattern(tex, {{"u_from_st", glm::dvec3(0.5, 0.1, 0.25)},
+                                       {"v_from_st", glm::dvec3(0, 2, 0)},
+                                       {"once", true}});
+    const auto texel_at_st = [&](double s, double t) {
+        // (u, v) of texture point (s, t), then the lookup must come back to (s, t)'s texel.
+        const glm::dvec3 q(0.5 * s + 0.1 * t + 0.25, 2 * t, 0.0);
+        const PatternColor c = p->color({q, {}, {}}, SurfaceInteraction{});
+        EXPECT_EQ(c.transmit, 0.0) << s << ", " << t;
+        return glm::ivec2(int(c.rgb.x), int(c.rgb.y));
+    };
+    EXPECT_EQ(texel_at_st(0.1, 0.9), glm::ivec2(0, 0));   // top-left texel
+    EXPECT_EQ(texel_at_st(0.9, 0.9), glm::ivec2(3, 0));   // top-right
+    EXPECT_EQ(texel_at_st(0.6, 0.2), glm::ivec2(2, 1));   // bottom row, third column
+    EXPECT_EQ(texel_at_st(0.3, 0.45), glm::ivec2(1, 1));  // just below the middle
+    // Outside the single copy: u = 0.2 is s = -0.1 at t = 0 (transparent white).
+    const PatternColor off = p->color({{0.2, 0.0, 0.0}, {}, {}}, SurfaceInteraction{});
+    EXPECT_EQ(off.transmit, 1.0);
+    EXPECT_EQ(off.rgb, glm::dvec3(1.0));
+}
+
+TEST(ImageMapping, SingularTextureSurfaceTransformIsRefused) {
+    const PatternPlugin* p = Registry::global().find<PatternPlugin>("image");
+    ASSERT_TRUE(p);
+    const ParamSet params = validate_params(p->info().schema,
+                                            {{"file", std::string("x.png")},
+                                             {"u_from_st", glm::dvec3(1, 2, 0)},
+                                             {"v_from_st", glm::dvec3(2, 4, 0)}},
+                                            "test: ");
+    EXPECT_NE(p->info().check(params).find("can be inverted"), std::string::npos);
+}
+
+// The footprint reaches the texture in texels: a pixel step of a whole image width along x
+// makes the summed-area filter average the whole row it stands in, exactly.
+TEST(ImageMapping, FootprintIsCarriedThroughThePlanarMapInTexels) {
+    IndexTextures tex(4, 2);
+    const auto p = image_pattern(tex, {{"filter", std::string("sat")}});
+    const glm::dvec3 q(0.375, 0.25, 0.0);  // the centre of texel (1, 1)
+    // POV-Ray's +1e-10 nudge moves the point by that much of a texel (x 4, 2 texels a unit).
+    constexpr double kNudged = 1e-9;
+    const PatternColor point = p->color({q, {}, {}}, SurfaceInteraction{});
+    EXPECT_NEAR(point.rgb.x, 1.0, kNudged);  // no footprint: that texel (bilinear at its centre)
+    EXPECT_NEAR(point.rgb.y, 1.0, kNudged);
+    const PatternColor wide = p->color({q, {1.0, 0, 0}, {0, 0, 0}}, SurfaceInteraction{});
+    EXPECT_NEAR(wide.rgb.x, 1.5, kNudged);  // columns 0..3 averaged
+    EXPECT_NEAR(wide.rgb.y, 1.0, kNudged);  // still row 1 only
+    // y grows up the image while rows grow down: a step in y spans the rows.
+    const PatternColor tall = p->color({q, {0, 0, 0}, {0, 1.0, 0}}, SurfaceInteraction{});
+    EXPECT_NEAR(tall.rgb.x, 1.0, kNudged);
+    EXPECT_NEAR(tall.rgb.y, 0.5, kNudged);  // rows 0 and 1 averaged
+}
+
+TEST(ImageMapping, NoTextureSourceIsAClearError) {
+    const PatternPlugin* p = Registry::global().find<PatternPlugin>("image");
+    ASSERT_TRUE(p);
+    auto pat =
+        p->create(validate_params(p->info().schema, {{"file", std::string("a.png")}}, "test: "));
+    try {
+        pat->prepare({nullptr, "s.json: /materials/m/color"});
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(
+            std::string(e.what()).rfind("s.json: /materials/m/color/file: cannot read 'a.png'", 0),
+            0u)
+            << e.what();
+    }
 }
 
 }  // namespace

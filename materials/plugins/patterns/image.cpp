@@ -190,21 +190,29 @@ class ImagePattern final : public Pattern {
     }
 
     // How far one pixel step `dq` moves the image point, in texels (x along a row, y down
-    // the rows), by a central difference of the mapping. Exact for planar mappings; across a
-    // seam the difference is taken the short way round. Without derivatives dq = 0: a point.
+    // the rows). The planar coordinates and the cylinder's height are linear in the point, so
+    // their steps are exact however many tiles they span (a difference of wrapped coordinates
+    // would lose whole periods, and the horizon's footprints span many). The angles come from
+    // a central difference, taken the short way round across the seam. No derivatives: dq = 0,
+    // a point.
     void texel_step(const glm::dvec3& q, const glm::dvec3& dq, double& dx, double& dy) const {
         dx = dy = 0.0;
         if (dq == glm::dvec3(0.0)) return;
-        double u0, v0, u1, v1;
-        if (!image_coordinates(q - 0.5 * dq, false, u0, v0) ||
-            !image_coordinates(q + 0.5 * dq, false, u1, v1)) {
-            // Through the mapping's centre: the footprint covers the whole image.
+        const double w = m_tex->width, h = m_tex->height;
+        if (m_map == ImageMapType::planar) {
+            dx = dq.x * w;
+            dy = -dq.y * h;
+            return;
+        }
+        const ImageCoordinates a = specula::image_coordinates(m_map, q - 0.5 * dq, false);
+        const ImageCoordinates b = specula::image_coordinates(m_map, q + 0.5 * dq, false);
+        if (!a.ok || !b.ok) {
+            // Through the mapping's centre or axis: the footprint covers the whole image.
             dx = dy = INFINITY;
             return;
         }
-        const double w = m_tex->width, h = m_tex->height;
-        dx = std::remainder(u1 - u0, w);
-        dy = -std::remainder(v1 - v0, h);
+        dx = std::remainder(b.s - a.s, 1.0) * w;
+        dy = -(m_map == ImageMapType::cylindrical ? dq.y : b.t - a.t) * h;
     }
 
     std::optional<glm::dmat3> m_st_from_uv;
