@@ -104,6 +104,9 @@ nlohmann::json report_json(const ReportMeta& meta, const std::vector<CaseReport>
 /// The report.html text: inline CSS and script, no network, every string HTML-escaped.
 std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& cases);
 
+/// Text made safe for HTML content and attribute values (& < > " ').
+std::string html_escape(const std::string& s);
+
 /// Writes <dir>/report.json, <dir>/report.html and the shared <dir>/colorbar.png, each
 /// atomically (temp + rename); creates `dir` if needed. Throws
 /// InputError("<path>: cannot write file: <why>") if unwritable.

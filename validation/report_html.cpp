@@ -16,9 +16,7 @@
 
 namespace specula {
 
-namespace {
-
-std::string esc(const std::string& s) {
+std::string html_escape(const std::string& s) {
     std::string out;
     out.reserve(s.size());
     for (char c : s) {
@@ -43,6 +41,12 @@ std::string esc(const std::string& s) {
         }
     }
     return out;
+}
+
+namespace {
+
+std::string esc(const std::string& s) {
+    return html_escape(s);
 }
 
 // A relative file path as a URL path (percent-encoded), then HTML-escaped for an attribute.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "validation/study.h"
 
+#include "validation/report.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -20,22 +22,7 @@ namespace {
 }
 
 std::string esc(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        if (c == '&')
-            out += "&amp;";
-        else if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '"')
-            out += "&quot;";
-        else if (c == '\'')
-            out += "&#39;";
-        else
-            out += c;
-    }
-    return out;
+    return html_escape(s);
 }
 
 std::string num(double v) {
