@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "materials/binding.h"
 
+#include <cmath>
+
 #include "materials/error.h"
 #include "materials/format.h"
 #include "materials/scene.h"
@@ -88,6 +90,47 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
         b->map.push_back(e);
     }
     return b;
+}
+
+BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::string& where) {
+    const PatternPlugin* plugin = &find_pattern(reg, req.height.pattern, where);
+    if (!req.height.map.empty())
+        throw InputError(where +
+                         "/map: a bump pattern takes no map; its value (an image's "
+                         "greyscale) is the height");
+    if (!(std::abs(req.size) <= 1e6))
+        throw InputError(where + "/bump_size: expected a number within +-1e6, got " +
+                         format_number(req.size));
+    if (!(req.step > 0 && req.step <= 1e6))
+        throw InputError(where + "/step: expected a number in (0, 1e6], got " +
+                         format_number(req.step));
+    auto bump = std::make_shared<BumpDesc>();
+    std::map<std::string, ParamValue> params = req.height.params;
+    // A height map is data: read it as stored unless the scene says otherwise.
+    if (plugin->info().schema.find("colorspace") && !params.count("colorspace"))
+        params["colorspace"] = std::string("raw");
+    PatternBinding& b = bump->height;
+    b.pattern = {req.height.pattern, validate_params(plugin->info().schema, params, where + "/")};
+    if (plugin->info().check)
+        if (const std::string why = plugin->info().check(b.pattern.params); !why.empty())
+            throw InputError(where + "/" + why);
+    try {
+        b.placement = Transform(req.height.placement);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(where + "/transform: " + e.what());
+    }
+    b.mapping = req.height.mapping;
+    b.yields = ParamType::Number;
+    b.style = plugin->info().pattern.style;
+    if (req.method == BumpMethod::PovRay && b.mapping == Mapping::UV)
+        throw InputError(where +
+                         "/mapping: the povray method reads its pattern in solid mapping "
+                         "only (POV-Ray's uv-mapped normals are not matched yet); use "
+                         "\"solid\" or the seed method");
+    bump->size = req.size;
+    bump->method = req.method;
+    bump->step = req.step;
+    return bump;
 }
 
 PatternRef& PatternRef::param(const std::string& name, ParamValue v) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "materials/bump.h"
 #include "materials/pattern.h"
 #include "materials/registry.h"
 #include "materials/transform.h"
@@ -34,6 +35,19 @@ const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
 /// `where` ("scene.json: /materials/m/lambert/kd") and what was expected.
 BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
                            const std::string& where);
+
+/// A bump map as written: its height pattern (no map), amplitude, method and step.
+struct BumpRequest {
+    BindingRequest height;
+    double size = 0.5;
+    BumpMethod method = BumpMethod::Seed;
+    double step = 0.02;
+};
+
+/// Validates `req` as a material's "normal": InputError naming `where`
+/// ("scene.json: /materials/m/normal"). An image's colour space defaults to raw (a height map
+/// is data, as POV-Ray reads bump_map files without gamma).
+BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::string& where);
 
 /// A fluent form of BindingRequest for C++ scenes:
 ///   bind("checker").scale({0.5, 0.5, 0.5}).colors({{1, 1, 1}, {0, 0, 0}})

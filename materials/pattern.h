@@ -55,6 +55,12 @@ class Pattern {
     /// The pattern's value at pattern-space point q (the point after every placement, see
     /// PatternBinding), before the map. `si` gives what else the plan filled in.
     virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
+    /// Raster patterns (images): POV-Ray's bump_map samples at q (POVRAY.md 10.2), the
+    /// greyscales of the texel at q's image coordinates (g[0]), of the one left of it a row
+    /// down (g[1]) and right of it a row down (g[2]). False off a `once` image, and for every
+    /// pattern that is no raster (see is_raster).
+    virtual bool bump_map_heights(const glm::dvec3& q, double g[3]) const { return false; }
+    virtual bool is_raster() const { return false; }
     /// A batch of points (a packet of hits); the default loops over value().
     virtual void values(const glm::dvec3* q, const SurfaceInteraction* si, int n,
                         double* out) const {

@@ -37,12 +37,17 @@ inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_
     return c;
 }
 
+struct BumpDesc;  // materials/bump.h
+
 struct MaterialDesc {
     std::string name;
     /// C, scene-linear Rec.709: a colour, or a pattern binding yielding one.
     ParamValue color = glm::dvec3(1, 1, 1);
     double ior = 1;                // index of refraction of the solid (1 = none)
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
+    /// A bump map perturbing the shading normal before every term, reflection and refraction
+    /// (materials/bump.h); none when null.
+    std::shared_ptr<const BumpDesc> normal;
 };
 
 /// The schema of a material's own inputs (its colour), so that the colour is validated and

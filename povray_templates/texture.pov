@@ -1,7 +1,8 @@
-//! The body of a plain texture: {{pigment}} is the whole pigment block, {{terms}} the finish
+//! The body of a plain texture: {{pigment}} is the whole pigment block, {{normal}} the normal
+//! block of a bump map (with its leading newline) or nothing, {{terms}} the finish
 //! lines of the material's terms. ambient and diffuse start at 0 because POV-Ray's defaults
 //! (0.1 and 0.6) are not part of Specula's model.
-{{pigment}}
+{{pigment}}{{normal}}
 finish {
   ambient 0
   diffuse 0{{terms}}

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/plan.h"
 
+#include "materials/bump.h"
 #include "materials/pattern.h"
 
 namespace specula {
@@ -22,6 +23,12 @@ Need material_needs(const MaterialDesc& m, const Registry& reg) {
             n |= info->instance_needs(t.params);
         for (const auto& [name, v] : t.params.values())
             if (const BindingPtr* b = std::get_if<BindingPtr>(&v)) n |= binding_needs(**b, reg);
+    }
+    // A bump map reads its pattern at every hit; the seed's method differentiates along
+    // dP/du, dP/dv (and uv-mapped heights read (u, v) besides).
+    if (m.normal) {
+        n |= binding_needs(m.normal->height, reg);
+        if (m.normal->method == BumpMethod::Seed) n |= Need::TangentFrame | Need::UV;
     }
     return n;
 }

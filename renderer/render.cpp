@@ -18,6 +18,7 @@
 
 #include "imaging/color.h"
 #include "imaging/texture_cache.h"
+#include "materials/bump.h"
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/hash.h"
@@ -47,6 +48,16 @@ struct CompiledBinding {
     std::vector<MapEntry> map;
 };
 
+// A material's bump map, ready to evaluate.
+struct CompiledBump {
+    std::unique_ptr<Pattern> pattern;
+    glm::dmat4 from_object{1.0};  // the inverse of the height pattern's placement
+    Mapping mapping = Mapping::Solid;
+    bool raster = false;  // an image: POV-Ray's bump_map samples, greyscale heights
+    BumpMethod method = BumpMethod::Seed;
+    double size = 0.5, step = 0.02;
+};
+
 // A material as a flat record of coefficients (materials/params.h) plus its terms.
 struct CompiledMaterial {
     std::vector<float> record;  // [C.r, C.g, C.b, term inputs...]; 0 where bound
@@ -54,6 +65,7 @@ struct CompiledMaterial {
     float ior = 1.0f;
     bool reflects = false, transmits = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
+    std::unique_ptr<CompiledBump> bump;
 };
 
 // The scene bound to native plugin instances, built once per render.
@@ -120,6 +132,20 @@ CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, co
         params.set_base(int(cm.record.size()));
         append(params, at + "/" + t.type);
         cm.terms.push_back(plugin_of<TermPlugin>(reg, t.type, scene).create(params));
+    }
+    if (m.normal) {
+        const BumpDesc& bd = *m.normal;
+        auto b = std::make_unique<CompiledBump>();
+        b->pattern = plugin_of<PatternPlugin>(reg, bd.height.pattern.type, scene)
+                         .create(bd.height.pattern.params);
+        b->pattern->prepare({textures, scene.source + ": " + at + "/normal"});
+        b->from_object = bd.height.placement.inverse();
+        b->mapping = bd.height.mapping;
+        b->raster = b->pattern->is_raster();
+        b->method = bd.method;
+        b->size = bd.size;
+        b->step = bd.step;
+        cm.bump = std::move(b);
     }
     if (cm.record.size() > kMaxRecord)
         throw InputError(scene.source + ": material '" + m.name + "' has " +
@@ -201,6 +227,70 @@ const float* inputs_at(const Compiled& c, const CompiledMaterial& m, const Surfa
         }
     }
     return buf;
+}
+
+// The height pattern's value at pattern-space point q: an image's greyscale, else the value.
+double bump_height(const CompiledBump& b, const glm::dvec3& q, const SurfaceInteraction& si) {
+    if (b.raster) return bump_greyscale(b.pattern->color({q, {}, {}}, si).rgb);
+    return b.pattern->value(q, si);
+}
+
+// The perturbed shading normal at si (si.N: the unit normal turned to the viewer), unit. A
+// flat height (no change between the samples) leaves si.N as it is, to the last bit.
+glm::vec3 bumped_normal(const Compiled& c, const CompiledBump& b, const SurfaceInteraction& si) {
+    const glm::dvec3 n(si.N);
+    if (b.method == BumpMethod::PovRay) {
+        // POVRAY.md 10.1: the normal into pattern space by the inverse transpose of the
+        // pattern-to-render map M (that is, by M^T), normalised; perturbed in POV-Ray's axes
+        // (z mirrored, translator/conventions.h); back by M^-T and normalised again.
+        const glm::dmat3 pattern_from_render =
+            glm::dmat3(b.from_object) * c.object_from_render[si.object];
+        const glm::dvec3 q = glm::dvec3(b.from_object * glm::dvec4(si.P_object, 1.0));
+        glm::dvec3 np = glm::normalize(glm::inverse(glm::transpose(pattern_from_render)) * n);
+        np.z = -np.z;
+        glm::dvec3 out;
+        if (b.raster) {
+            double g[3];
+            // Off a `once` image the normal is not changed.
+            if (!b.pattern->bump_map_heights(q, g)) return si.N;
+            if (same_height(g[0], g[1]) && same_height(g[1], g[2])) return si.N;
+            out = povray_bump_map_normal(np, g[0], g[1], g[2], b.size);
+        } else {
+            double v[4];
+            const glm::dvec3* dir = slope_directions();
+            for (int k = 0; k < 4; ++k) {
+                const glm::dvec3 dk(dir[k].x, dir[k].y, -dir[k].z);
+                v[k] = b.pattern->value(q + b.step * dk, si);
+            }
+            if (same_height(v[0], v[1]) && same_height(v[1], v[2]) && same_height(v[2], v[3]))
+                return si.N;
+            out = povray_slope_normal(np, v, b.size, b.step);
+        }
+        out = glm::normalize(out);
+        out.z = -out.z;
+        return glm::vec3(glm::normalize(glm::transpose(pattern_from_render) * out));
+    }
+    // The seed's: b = A h(u, v), differentiated centrally along u and v.
+    const glm::dvec3 pu(si.dpdu), pv(si.dpdv);
+    const glm::dmat3 to_object = c.object_from_render[si.object];
+    const auto height = [&](double du, double dv) {
+        glm::dvec3 q;
+        if (b.mapping == Mapping::UV)
+            q = glm::dvec3(b.from_object * glm::dvec4(si.uv.x + du, si.uv.y + dv, 0.0, 1.0));
+        else
+            q = glm::dvec3(b.from_object *
+                           glm::dvec4(si.P_object + to_object * (du * pu + dv * pv), 1.0));
+        return b.size * bump_height(b, q, si);
+    };
+    const double u0 = height(-b.step, 0.0), u1 = height(b.step, 0.0);
+    const double v0 = height(0.0, -b.step), v1 = height(0.0, b.step);
+    if (same_height(u0, u1) && same_height(v0, v1)) return si.N;
+    const double bu = (u1 - u0) / (2.0 * b.step), bv = (v1 - v0) / (2.0 * b.step);
+    const glm::dvec3 out = seed_bump_normal(pu, pv, n, bu, bv);
+    const double len = glm::length(out);
+    // Degenerate tangents (a sphere's pole): no frame to perturb in.
+    if (!(len > 0.0) || !std::isfinite(len)) return si.N;
+    return glm::vec3(out / len);
 }
 
 // What a Direct pattern lets through replaces that share of the surface: POV-Ray's pigment
@@ -327,6 +417,11 @@ class Tracer {
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
         sp.N = front ? sp.Ng : -sp.Ng;
+        // The bump map perturbs that normal, which every term, the mirror and the refracted ray
+        // then use (POVRAY.md 2.1, 5); shadow rays start from the same point regardless. A
+        // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
+        const glm::vec3 raw_normal = sp.N;
+        if (m.bump && m_plan.patterns) sp.N = bumped_normal(m_c, *m.bump, sp);
         // The footprint first: filtered patterns read it.
         if (rd) {
             sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
@@ -347,8 +442,12 @@ class Tracer {
                 r += t->reflectivity(sp);
             if (max3(r) > 0.0f) {
                 const RayDifferential next = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-                result += r * secondary(sp.P, reflect_dir(d, sp.N), level + 1, weight * max3(r),
-                                        inside, rd ? &next : nullptr);
+                const glm::vec3 dir =
+                    m.bump ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(sp.N),
+                                                         glm::dvec3(raw_normal)))
+                           : reflect_dir(d, sp.N);
+                result += r * secondary(sp.P, dir, level + 1, weight * max3(r), inside,
+                                        rd ? &next : nullptr);
             }
         }
         if (m_plan.refraction && m.transmits &&

@@ -245,6 +245,37 @@ class Reader {
         return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
     }
 
+    // {"pattern": name, "bump_size": A, "method": "seed"|"povray", "step": h, "transform": [...],
+    //  "mapping": "solid"|"uv", the pattern's parameters...}
+    BumpPtr bump(const json& j, const std::string& ptr) const {
+        object(j, ptr);
+        if (!j.contains("pattern"))
+            fail(ptr,
+                 "a bump needs \"pattern\" (known: " + m_reg->names(PluginKind::Pattern) + ")");
+        BumpRequest req;
+        BindingRequest& h = req.height;
+        h.pattern = string(j["pattern"], ptr + "/pattern");
+        const PatternPlugin* plugin = &find_pattern(*m_reg, h.pattern, m_src + ": " + ptr);
+        h.params = params(j, ptr, plugin->info().schema,
+                          {"pattern", "transform", "mapping", "bump_size", "method", "step"});
+        if (j.contains("transform")) h.placement = transform(j["transform"], ptr + "/transform");
+        if (j.contains("mapping")) {
+            const std::string m = string(j["mapping"], ptr + "/mapping");
+            if (m != "solid" && m != "uv")
+                fail(ptr + "/mapping", "expected \"solid\" or \"uv\", got " + shown(j["mapping"]));
+            h.mapping = m == "uv" ? Mapping::UV : Mapping::Solid;
+        }
+        if (j.contains("bump_size")) req.size = number(j["bump_size"], ptr + "/bump_size");
+        if (j.contains("step")) req.step = number(j["step"], ptr + "/step");
+        if (j.contains("method")) {
+            const std::string m = string(j["method"], ptr + "/method");
+            if (m != "seed" && m != "povray")
+                fail(ptr + "/method", "expected \"seed\" or \"povray\", got " + shown(j["method"]));
+            req.method = m == "seed" ? BumpMethod::Seed : BumpMethod::PovRay;
+        }
+        return resolve_bump(*m_reg, req, m_src + ": " + ptr);
+    }
+
     const std::string& source() const { return m_src; }
 
   private:
@@ -283,10 +314,14 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             m.ior = r.number(v, at);  // its range is checked with the scene (check_scene)
             continue;
         }
+        if (k == "normal") {
+            m.normal = r.bump(v, at);
+            continue;
+        }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
         if (!p)
-            r.fail(at, "unknown key: expected \"color\", \"ior\" or a term plugin (" +
+            r.fail(at, "unknown key: expected \"color\", \"ior\", \"normal\" or a term plugin (" +
                            reg.names(PluginKind::Term) + ")");
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,

@@ -16,6 +16,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/binding_builder_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/doc_block_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/noise_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/bump_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp

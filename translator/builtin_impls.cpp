@@ -67,8 +67,9 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     for (char& c : ext)
         c = char(std::tolower(static_cast<unsigned char>(c)));
     const bool srgb = space == "srgb_tx" || space == "sRGB" || space == "srgb_texture";
+    // Raw data (a height map) is read as stored, which `gamma 1.0` gives: value / 255.
     const bool linear = space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||
-                        space == "scene_linear_rec709";
+                        space == "scene_linear_rec709" || space == "raw" || space == "data";
     if (ext == ".hdr" || !(srgb || linear)) {
         if (!ctx.bakes)
             throw InputError(ctx.where + "/file: " + file + " (" + space +

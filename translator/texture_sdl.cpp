@@ -4,7 +4,9 @@
 #include <map>
 #include <set>
 
+#include "materials/bump.h"
 #include "materials/error.h"
+#include "materials/format.h"
 #include "materials/pattern.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"
@@ -114,6 +116,38 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
     return "pigment { " + body + pov_transform(b.placement.steps()) + undo(outer) + " }";
 }
 
+// The material's bump map as a normal block (POVRAY.md 10): an image as `bump_map` with its
+// mapping and filter, any other pattern as a slope-method normal pattern with its `accuracy`.
+// POV-Ray knows only its own methods, so a bump with the seed's method is written as POV-Ray's
+// with a comment saying so (the two differ; docs/povray-mapping.md).
+std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
+                       const PatternBinding* outer) {
+    if (!m.normal) return "";
+    const BumpDesc& bump = *m.normal;
+    const PatternBinding& h = bump.height;
+    PovContext nctx = ctx;
+    nctx.where = ctx.scene.source + ": /materials/" + m.name + "/normal";
+    std::string body = pattern_sdl(h, reg, nctx);
+    const std::string amount = " bump_size " + sdl_number(bump.size);
+    const std::string image = "image_map {";
+    if (body.compare(0, image.size(), image) == 0) {
+        // The image emitter's block with the bump keyword; its texture-surface matrix, if any,
+        // follows the block and has no braces, so the last one closes it.
+        body.replace(0, image.size(), "bump_map {");
+        body.insert(body.rfind('}'), amount.substr(1) + " ");
+    } else {
+        if (h.style == MapStyle::Direct)
+            throw InputError(nctx.where + ": pattern '" + h.pattern.type +
+                             "' has no POV-Ray normal form");
+        body += amount + " accuracy " + sdl_number(bump.step);
+    }
+    const std::string note =
+        bump.method == BumpMethod::Seed
+            ? "  // Specula's seed method has no POV-Ray form: POV-Ray's own method instead"
+            : "";
+    return "\nnormal { " + body + pov_transform(h.placement.steps()) + undo(outer) + " }" + note;
+}
+
 std::string indent(const std::string& text, const std::string& by) {
     std::string out = by;
     for (char c : text) {
@@ -170,9 +204,11 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
     }
     std::string finish, pigment;
     term_text(m, reg, ctx, finish, pigment);
-    return render_template(
-        builtin_template("texture.pov"),
-        {{"pigment", pigment_sdl(m, pigment, reg, ctx, outer)}, {"terms", finish}}, "texture.pov");
+    return render_template(builtin_template("texture.pov"),
+                           {{"pigment", pigment_sdl(m, pigment, reg, ctx, outer)},
+                            {"normal", normal_sdl(m, reg, ctx, outer)},
+                            {"terms", finish}},
+                           "texture.pov");
 }
 
 }  // namespace

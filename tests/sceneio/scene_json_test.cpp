@@ -148,7 +148,7 @@ TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
     EXPECT_TRUE(starts_with(msg,
                             "t.json: /materials/red/phnog: unknown key: expected \"color\", "
-                            "\"ior\" or a term plugin ("))
+                            "\"ior\", \"normal\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }

@@ -140,6 +140,41 @@ class ImagePattern final : public Pattern {
         return {glm::dvec3(rgb[0], rgb[1], rgb[2]), 0.0};
     }
 
+    bool is_raster() const override { return true; }
+
+    // POV-Ray's bump_map: the texel coordinates as for the colour, then one texel left and a
+    // row down, then two texels right, each wrapped back into the image by one width or
+    // height (POVRAY.md 10.2).
+    bool bump_map_heights(const glm::dvec3& q, double g[3]) const override {
+        const PatternPoint p = to_texture_space({q, {}, {}});
+        const double w = m_tex->width, h = m_tex->height;
+        double u, v;
+        if (!image_coordinates(p.q, m_once, u, v)) return false;
+        double x = u + kImageNudge, y = v + kImageNudge;
+        if (m_once && (x >= w || y >= h || x < 0.0 || y < 0.0)) return false;
+        x = pov_wrap(x, w);
+        y = pov_wrap(-y, h);
+        const auto once_back = [](double c, double n) {
+            return c < 0.0 ? c + n : c >= n ? c - n : c;
+        };
+        const Wrap wrap = m_once ? Wrap::clamp : Wrap::repeat;
+        const auto grey = [&](double tx, double ty) {
+            TexelFootprint f;
+            f.x = tx;
+            f.y = ty;
+            double rgb[3];
+            sample_texture(*m_tex, m_filter, f, wrap, rgb);
+            return 0.297 * rgb[0] + 0.589 * rgb[1] + 0.114 * rgb[2];
+        };
+        g[0] = grey(x, y);
+        x = once_back(x - 1.0, w);
+        y = once_back(y + 1.0, h);
+        g[1] = grey(x, y);
+        x = once_back(x + 2.0, w);
+        g[2] = grey(x, y);
+        return true;
+    }
+
   private:
     // The inverse texture-surface transformation, applied to x and y of the point and of its
     // footprint (z passes unchanged, as POV-Ray's matrix leaves it).

@@ -1,0 +1,236 @@
+// SPDX-License-Identifier: Apache-2.0
+// Bump mapping: the seed's formula against the closed form of b = a sin(k u) on a plane, the
+// convergence of its finite differences, POV-Ray's bump_map frame and slope method on cases
+// worked by hand, the mirror ray about a perturbed normal, and, through the renderer, that a
+// flat height map leaves every pixel unchanged to the last bit while a sloped one does not.
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "imaging/image_io.h"
+#include "materials/bump.h"
+#include "materials/error.h"
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+
+namespace specula {
+namespace {
+
+constexpr double kA = 0.3, kK = 5.0;
+double b_of(double u) {
+    return kA * std::sin(kK * u);
+}
+
+// The plane P(u, v) = (u, v, 0), n = +z: the displaced surface z = b(u) has the normal
+// (-b'(u), 0, 1), exactly, for a height that is linear in the displacement.
+TEST(Bump, SeedFormulaMatchesTheClosedFormOnAPlane) {
+    const glm::dvec3 pu(1, 0, 0), pv(0, 1, 0), n(0, 0, 1);
+    for (double u : {0.0, 0.1, 0.37, 1.2, 2.5}) {
+        const double bu = kA * kK * std::cos(kK * u);
+        const glm::dvec3 got = seed_bump_normal(pu, pv, n, bu, 0.0);
+        EXPECT_EQ(got, glm::dvec3(-bu, 0, 1)) << "u = " << u;
+    }
+    // Scaled tangents (P = (2u, 3v, 0)): the formula keeps the seed's unnormalised N = P_u x P_v,
+    // so the direction is still that of the surface z = b(u) seen in x: (-b_u / 2, 0, 1).
+    const glm::dvec3 got = glm::normalize(seed_bump_normal({2, 0, 0}, {0, 3, 0}, n, 0.8, 0.0));
+    const glm::dvec3 want = glm::normalize(glm::dvec3(-0.4, 0, 1));
+    EXPECT_NEAR(glm::length(got - want), 0.0, 1e-15);
+    // A back face (n against P_u x P_v) turns the whole normal to n's side.
+    const glm::dvec3 back = seed_bump_normal(pu, pv, -n, 0.5, 0.0);
+    EXPECT_LT(back.z, 0.0);
+    EXPECT_NEAR(glm::length(glm::normalize(back) - glm::normalize(glm::dvec3(-0.5, 0, -1))), 0,
+                1e-15);
+}
+
+TEST(Bump, FiniteDifferencesConvergeQuadratically) {
+    const double u = 0.37;
+    const double exact = kA * kK * std::cos(kK * u);
+    double previous = 0;
+    for (double h : {0.1, 0.05, 0.025, 0.0125}) {
+        const double d = central_difference([&](double e) { return b_of(u + e); }, h);
+        const double err = std::abs(d - exact);
+        EXPECT_GT(err, 0.0);
+        if (previous > 0) {
+            // Central differences: the error falls as h^2, by 4 per halving.
+            EXPECT_NEAR(previous / err, 4.0, 0.05) << "h = " << h;
+        }
+        previous = err;
+        // And so does the normal's.
+        const glm::dvec3 nd =
+            glm::normalize(seed_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, d, 0));
+        const glm::dvec3 ne =
+            glm::normalize(seed_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, exact, 0));
+        EXPECT_LT(glm::length(nd - ne), 2 * err);
+    }
+}
+
+// POVRAY.md 10.2 for a plane facing -z (POV-Ray's axes): X' = +x, Z' = +y, so a height rising
+// to the right (g3 > g2) tilts the normal towards -x, and one rising down the image (g2 = g3 >
+// g1, the lower row higher) tilts it towards +y, away from the image's down direction -Z'.
+TEST(Bump, PovRayBumpMapFrameOnAPlane) {
+    const glm::dvec3 n(0, 0, -1);
+    const glm::dvec3 flat = glm::normalize(povray_bump_map_normal(n, 0.4, 0.4, 0.4, 0.5));
+    EXPECT_NEAR(glm::length(flat - n), 0, 1e-15);
+    const glm::dvec3 right = glm::normalize(povray_bump_map_normal(n, 0.5, 0.2, 0.8, 1.0));
+    // b = norm(-A (g3 - g2), 2, A (2 g1 - g2 - g3)) = norm(-0.6, 2, 0).
+    const glm::dvec3 b = glm::normalize(glm::dvec3(-0.6, 2, 0));
+    EXPECT_NEAR(glm::length(right - glm::dvec3(b.x, 0, -b.y)), 0, 1e-15);
+    const glm::dvec3 down = glm::normalize(povray_bump_map_normal(n, 0.2, 0.6, 0.6, 1.0));
+    const glm::dvec3 c = glm::normalize(glm::dvec3(0, 2, -0.8));
+    EXPECT_NEAR(glm::length(down - glm::dvec3(0, -c.z, -c.y)), 0, 1e-15);
+    EXPECT_GT(down.y, 0);
+    // Along +y the cross product vanishes and the frame is +x, +y.
+    const glm::dvec3 up = glm::normalize(povray_bump_map_normal({0, 1, 0}, 0.5, 0.2, 0.8, 1.0));
+    EXPECT_NEAR(up.x, b.x, 1e-15);
+    EXPECT_NEAR(up.y, b.y, 1e-15);
+}
+
+TEST(Bump, SlopeMethodOfALinearPatternIsItsGradient) {
+    // The tetrahedron's directions sum to zero and their outer products to 4/3 I, so a linear
+    // pattern g . q perturbs the normal by A (-5)(0.02/d) d (4/3) g for any accuracy d.
+    const glm::dvec3* dir = slope_directions();
+    glm::dvec3 sum(0.0);
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(glm::length(dir[k]), 1.0, 1e-15);
+        sum += dir[k];
+    }
+    EXPECT_NEAR(glm::length(sum), 0, 1e-15);
+    const glm::dvec3 g(0.3, -0.2, 0.7), q(0.1, 0.2, 0.3), n(0, 1, 0);
+    for (double d : {0.02, 0.005}) {
+        double v[4];
+        for (int k = 0; k < 4; ++k)
+            v[k] = glm::dot(g, q + d * dir[k]);
+        const glm::dvec3 got = povray_slope_normal(n, v, 0.5, d) - n;
+        const glm::dvec3 want = 0.5 * -5.0 * 0.02 * (4.0 / 3.0) * g;
+        EXPECT_NEAR(glm::length(got - want), 0, 1e-14) << d;
+    }
+}
+
+TEST(Bump, MirrorAboutAPerturbedNormalStaysAboveTheSurface) {
+    const glm::dvec3 raw(0, 0, 1);
+    // Unperturbed: the plain mirror.
+    const glm::dvec3 d = glm::normalize(glm::dvec3(1, 0, -1));
+    EXPECT_NEAR(glm::length(bumped_reflection(d, raw, raw) - glm::normalize(glm::dvec3(1, 0, 1))),
+                0, 1e-15);
+    // A normal tilted away from a grazing ray: the mirror ray about N would dive below the
+    // surface but not below N: it is reflected back up about the raw normal.
+    const glm::dvec3 g = glm::normalize(glm::dvec3(1, 0, -0.3));
+    const glm::dvec3 N = glm::normalize(glm::dvec3(0.2, 0, 1));
+    const glm::dvec3 plain = g - 2.0 * glm::dot(g, N) * N;
+    ASSERT_LT(glm::dot(plain, raw), 0.0);  // the case is the one meant
+    ASSERT_GE(glm::dot(plain, N), 0.0);
+    const glm::dvec3 r = bumped_reflection(g, N, raw);
+    EXPECT_GE(glm::dot(r, raw), 0.0);
+    const glm::dvec3 twice = glm::normalize(plain - 2.0 * glm::dot(plain, raw) * raw);
+    EXPECT_NEAR(glm::length(r - twice), 0, 1e-15);
+    // Further tilted, the ray meets N from behind (below N too): the mirror about the raw normal.
+    const glm::dvec3 h = glm::normalize(glm::dvec3(1, 0, -0.1));
+    const glm::dvec3 M = glm::normalize(glm::dvec3(0.5, 0, 1));
+    const glm::dvec3 hp = h - 2.0 * glm::dot(h, M) * M;
+    ASSERT_LT(glm::dot(hp, raw), 0.0);
+    ASSERT_LT(glm::dot(hp, M), 0.0);
+    EXPECT_NEAR(glm::length(bumped_reflection(h, M, raw) - glm::normalize(glm::dvec3(1, 0, 0.1))),
+                0, 1e-15);
+}
+
+// A scene with one bump-mapped plane and sphere; `method` and the map file vary.
+std::string bump_scene(const std::string& method, const std::string& extra = "") {
+    return R"({
+  "camera": {"location": [0, 0.5, 4], "look_at": [0, 0, 0], "angle": 50},
+  "lights": [{"type": "point", "position": [2, 4, 6]}],
+  "materials": {
+    "m": {"color": [0.8, 0.7, 0.6], "ambient": {"ka": 0.1}, "lambert": {"kd": 0.8},
+          "phong": {"ks": 0.4, "ns": 30},
+          "normal": {"pattern": "image", "file": "h.png", "filter": "bilinear",
+                     "bump_size": 2, "method": ")" +
+           method + R"(")" + extra + R"(}}
+  },
+  "objects": [
+    {"type": "plane", "normal": [0, 0, 1], "offset": -1, "material": "m"},
+    {"type": "sphere", "center": [0, 0, 0], "radius": 0.8, "material": "m"}
+  ],
+  "image": {"width": 40, "height": 30}
+})";
+}
+
+std::string plain_scene() {
+    std::string s = bump_scene("seed");
+    const std::size_t a = s.find(",\n          \"normal\"");
+    const std::size_t b = s.find("}}", a);
+    return s.substr(0, a) + "}" + s.substr(b + 2);
+}
+
+class BumpRender : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        m_dir = std::filesystem::temp_directory_path() /
+                ("specula_bump_test_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(m_dir);
+    }
+    void TearDown() override { std::filesystem::remove_all(m_dir); }
+    void write_map(bool flat) {
+        Image img(8, 8);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x)
+                img.set(x, y, glm::vec3(flat ? 0.6f : float((x * 37 + y * 11) % 8) / 7.0f));
+        write_png8((m_dir / "h.png").string(), img);
+    }
+    Image render_text(const std::string& text) {
+        const Scene s = load_scene_text(text, (m_dir / "scene.json").string());
+        RenderOptions o;
+        o.threads = 1;
+        return render(s, o);
+    }
+    std::filesystem::path m_dir;
+};
+
+TEST_F(BumpRender, AFlatMapLeavesTheNormalUnchangedToTheLastBit) {
+    write_map(true);
+    const Image plain = render_text(plain_scene());
+    for (const char* method : {"seed", "povray"}) {
+        const Image bumped = render_text(bump_scene(method));
+        ASSERT_EQ(plain.rgb.size(), bumped.rgb.size());
+        for (std::size_t i = 0; i < plain.rgb.size(); ++i)
+            ASSERT_EQ(plain.rgb[i], bumped.rgb[i]) << method << " at " << i;
+    }
+    // And a sloped map does change the picture, with either method.
+    write_map(false);
+    for (const char* method : {"seed", "povray"}) {
+        const Image bumped = render_text(bump_scene(method));
+        double diff = 0;
+        for (std::size_t i = 0; i < plain.rgb.size(); ++i)
+            diff = std::max(diff, double(std::abs(plain.rgb[i] - bumped.rgb[i])));
+        EXPECT_GT(diff, 0.05) << method;
+    }
+}
+
+TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
+    write_map(true);
+    try {
+        load_scene_text(bump_scene("sideways"), (m_dir / "scene.json").string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/m/normal/method"), std::string::npos)
+            << e.what();
+    }
+    try {
+        load_scene_text(bump_scene("povray", R"(, "mapping": "uv")"),
+                        (m_dir / "scene.json").string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/m/normal/mapping"), std::string::npos)
+            << e.what();
+    }
+    try {
+        load_scene_text(bump_scene("seed", R"(, "step": 0)"), (m_dir / "scene.json").string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/m/normal/step"), std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace specula
