@@ -14,6 +14,7 @@
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
 
 namespace specula {
 namespace {
@@ -204,6 +205,33 @@ TEST_F(BumpRender, AFlatMapLeavesTheNormalUnchangedToTheLastBit) {
             diff = std::max(diff, double(std::abs(plain.rgb[i] - bumped.rgb[i])));
         EXPECT_GT(diff, 0.05) << method;
     }
+}
+
+TEST_F(BumpRender, ExportsPovRaysNormalBlocks) {
+    write_map(false);
+    const std::string sdl =
+        export_povray(load_scene_text(bump_scene("povray"), (m_dir / "scene.json").string()));
+    const std::string file =
+        (std::filesystem::absolute(m_dir) / "h.png").lexically_normal().string();
+    EXPECT_NE(sdl.find("normal { bump_map { png \"" + file +
+                       "\" gamma 1.0 map_type 0 interpolate 2 bump_size 2 } }"),
+              std::string::npos)
+        << sdl;
+    EXPECT_EQ(sdl.find("seed method"), std::string::npos);
+    // The seed's method has no POV-Ray form: POV-Ray's is written, and says so.
+    const std::string seed =
+        export_povray(load_scene_text(bump_scene("seed"), (m_dir / "scene.json").string()));
+    EXPECT_NE(seed.find("bump_size 2 } }  // Specula's seed method has no POV-Ray form"),
+              std::string::npos)
+        << seed;
+    // A procedural height: the slope method with its accuracy.
+    std::string text = bump_scene("povray", R"(, "step": 0.01)");
+    const std::size_t a = text.find("\"pattern\": \"image\"");
+    const std::size_t b = text.find("\"bump_size\"");
+    text = text.substr(0, a) + "\"pattern\": \"noise\", " + text.substr(b);
+    const std::string proc = export_povray(load_scene_text(text, (m_dir / "scene.json").string()));
+    EXPECT_NE(proc.find("normal { function {"), std::string::npos) << proc;
+    EXPECT_NE(proc.find("bump_size 2 accuracy 0.01 }"), std::string::npos) << proc;
 }
 
 TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
