@@ -234,6 +234,40 @@ TEST_F(BumpRender, ExportsPovRaysNormalBlocks) {
     EXPECT_NE(proc.find("bump_size 2 accuracy 0.01 }"), std::string::npos) << proc;
 }
 
+// Through the renderer: the seed's method on the plane z = 0 with b = A (1 + sin(2 pi x)) / 2 (a
+// gradient with the sine wave), one pixel looking straight down at (x0, 0, 0), white Lambert
+// under a directional light L: the pixel is N'.L with N' = norm(-b_x, 0, 1), b_x = A pi
+// cos(2 pi x0), up to the central difference's error, which falls as the step squared.
+TEST_F(BumpRender, SeedMethodOnASinePlaneMatchesTheClosedForm) {
+    const double A = 0.2;
+    const glm::dvec3 L = glm::normalize(glm::dvec3(0.6, 0, 0.8));
+    for (double step : {0.02, 0.002}) {
+        double worst = 0;
+        for (double x0 : {0.15, 0.3, 0.45, 0.6, 0.8}) {
+            const std::string text = R"({
+  "camera": {"location": [)" + std::to_string(x0) +
+                                     R"(, 0, 2], "look_at": [)" + std::to_string(x0) +
+                                     R"(, 0, 0], "angle": 10},
+  "lights": [{"type": "directional", "direction": [-0.6, 0, -0.8]}],
+  "materials": {"m": {"color": [1, 1, 1], "lambert": {"kd": 1},
+    "normal": {"pattern": "gradient", "wave": "sine", "bump_size": 0.2, "step": )" +
+                                     std::to_string(step) + R"(}}},
+  "objects": [{"type": "plane", "normal": [0, 0, 1], "offset": 0, "material": "m"}],
+  "image": {"width": 1, "height": 1}
+})";
+            const Image img = render_text(text);
+            const double bx = A * M_PI * std::cos(2 * M_PI * x0);
+            const double want = glm::dot(glm::normalize(glm::dvec3(-bx, 0, 1)), L);
+            worst = std::max(worst, std::abs(double(img.rgb[0]) - want));
+        }
+        // The difference quotient's error: the third derivative times h^2 / 6, at most
+        // A pi (2 pi)^2 h^2 / 6, with float shading on top.
+        const double bound = A * M_PI * 4 * M_PI * M_PI * step * step / 6 + 1e-6;
+        EXPECT_LT(worst, bound) << "step " << step;
+        if (step == 0.02) EXPECT_GT(worst, 1e-5);  // the difference shows at the coarse step
+    }
+}
+
 TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
     write_map(true);
     try {
