@@ -186,15 +186,14 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
     return {(c * ru - b * rv) / det, (a * rv - b * ru) / det, 0.0};
 }
 
-// The material's inputs at this point: its constant record, or a copy in `buf` with every
-// bound input replaced by its pattern's value there. `transmit` receives what Direct patterns
-// let through (an image `once` outside its image), 0 elsewhere.
-// Out of line: only materials with patterns come here, and the hot path stays small.
+// The inputs of a material with patterns at this point: a copy of its record in `buf` with
+// every bound input replaced by its pattern's value there. `transmit` receives what Direct
+// patterns let through (an image `once` outside its image), 0 elsewhere. Out of line: materials
+// without patterns read their record in place (Tracer::inputs), and the hot path stays small.
 [[gnu::noinline]] const float* inputs_at(const Compiled& c, const CompiledMaterial& m,
                                          const SurfaceInteraction& si, float* buf,
                                          float& transmit) {
     transmit = 0.0f;
-    if (m.bindings.empty()) return m.record.data();
     std::copy(m.record.begin(), m.record.end(), buf);
     for (const CompiledBinding& b : m.bindings) {
         PatternPoint pp;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // POV-Ray implementations of the built-in plugins: each one's template from povray_templates/
 // and, where POV-Ray wants a derived value, the named conversion from conventions.h.
-#include <cctype>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -45,9 +44,7 @@ void positional_light(const ParamSet& p, const PovContext& ctx, TemplateArgs& a)
 
 // The file type keyword POV-Ray reads the image with, from its extension.
 std::string image_format(const std::string& file, const PovContext& ctx) {
-    std::string ext = std::filesystem::path(file).extension().string();
-    for (char& c : ext)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(file);
     if (ext == ".png") return "png";
     if (ext == ".jpg" || ext == ".jpeg") return "jpeg";
     if (ext == ".exr") return "exr";
@@ -63,9 +60,7 @@ std::string image_format(const std::string& file, const PovContext& ctx) {
 void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     std::string file = p.str("file");
     const std::string space = image_colorspace(file, p.str("colorspace"));
-    std::string ext = std::filesystem::path(file).extension().string();
-    for (char& c : ext)
-        c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(file);
     const bool srgb = space == "srgb_tx" || space == "sRGB" || space == "srgb_texture";
     // Raw data (a height map) is read as stored, which `gamma 1.0` gives: value / 255.
     const bool linear = space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||

@@ -20,6 +20,7 @@
 #include "translator/povray_writer.h"
 #include "validation/diff_images.h"
 #include "validation/metrics.h"
+#include "validation/pov_bakes.h"
 #include "validation/povray_runner.h"
 #include "validation/viewer_data.h"
 
@@ -156,14 +157,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         scene = load_scene_file(c.scene_file, reg);
         // Textures POV-Ray cannot decode as they are get a linear copy beside scene.pov.
         PovExport pov = export_povray_to(scene, dir.string(), reg);
-        for (const PovTextureBake& b : pov.bakes) {
-            try {
-                write_working_copy(textures, b.source, b.colorspace, b.target);
-            } catch (const InputError& e) {
-                // As `specula export`: the cache names the image, this the scene and binding.
-                throw InputError(b.where + "/file: " + e.what());
-            }
-        }
+        write_pov_bakes(textures, pov.bakes);
         pov_text = std::move(pov.text);
     } catch (const InputError& e) {
         return error(e.what());

@@ -12,6 +12,7 @@
 #include "materials/error.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
+#include "validation/pov_bakes.h"
 
 namespace specula {
 
@@ -30,16 +31,10 @@ int run_export(const ExportArgs& a) {
     // names a file that is missing.
     if (!pov.bakes.empty()) {
         TextureCache cache(ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
-        for (const PovTextureBake& b : pov.bakes) {
-            try {
-                write_working_copy(cache, b.source, b.colorspace, b.target);
-            } catch (const InputError& e) {
-                // The cache names the image; the message also names the scene and the binding.
-                throw InputError(b.where + "/file: " + e.what());
-            }
+        write_pov_bakes(cache, pov.bakes);
+        for (const PovTextureBake& b : pov.bakes)
             std::printf("%s: linear copy of %s (%s) for POV-Ray\n", b.target.c_str(),
                         b.source.c_str(), b.colorspace.c_str());
-        }
     }
     detail::write_text_atomic(a.output, pov.text);
     std::printf("%s: POV-Ray 3.7 scene (%dx%d); render with: povray +I%s +W%d +H%d +FE -D\n",
