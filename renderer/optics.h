@@ -14,6 +14,20 @@ inline glm::vec3 reflect_dir(const glm::vec3& d, const glm::vec3& N) {
     return glm::normalize(d - 2.0f * glm::dot(d, N) * N);
 }
 
+/// N turned to face the incoming direction d (N itself when d.N <= 0). The viewer-facing
+/// normal always does; a perturbed one may not, and POV-Ray's ComputeRefraction turns it so.
+inline glm::vec3 facing(const glm::vec3& d, const glm::vec3& N) {
+    return glm::dot(d, N) <= 0.0f ? N : -N;
+}
+
+/// Whether d meets the surface of unit normal N (facing d) beyond the critical angle for
+/// eta = n_here / n_beyond: Heckbert's 1 + eta^2 (n^2 - 1) < 0 with n = -d.N, the test
+/// refract_dir makes.
+inline bool totally_reflects(const glm::vec3& d, const glm::vec3& N, float eta) {
+    const float n = -glm::dot(d, N);
+    return 1.0f + eta * eta * (n * n - 1.0f) < 0.0f;
+}
+
 /// Heckbert's refraction of the unit direction d through a surface whose unit normal N faces
 /// the incoming ray, with eta = n_here / n_beyond. Returns false under total internal
 /// reflection (sin theta_t > 1); else sets T, the unit transmitted direction, for which

@@ -420,24 +420,28 @@ class Tracer {
         apply_pattern_transmit(sp, pattern_transmit);
 
         glm::vec3 result = local(m, sp);
-        if (m_plan.reflection && m.reflects) {
+        const bool transmits = m_plan.refraction && m.transmits &&
+                               std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout;
+        const float eta = n_here / n_beyond;
+        // Total internal reflection is known before the surface's own reflection, because it
+        // replaces it: POV-Ray traces the totally reflected ray and then skips the reflection of
+        // every layer whose normal is the top layer's, so a Fresnel mirror (1 under total
+        // reflection) is not added a second time (trace.cpp: ComputeLightedTexture).
+        const bool total = transmits && std::abs(eta - 1.0f) >= kSameIor &&
+                           totally_reflects(d, facing(d, sp.N), eta);
+        if (m_plan.reflection && m.reflects && !total) {
             glm::vec3 r(0.0f);
             for (const auto& t : m.terms)
                 r += t->reflectivity(sp);
             if (max3(r) > 0.0f) {
                 const RayDifferential next = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-                const glm::vec3 dir =
-                    m.bump ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(sp.N),
-                                                         glm::dvec3(raw_normal)))
-                           : reflect_dir(d, sp.N);
-                result += r * secondary(sp.P, dir, level + 1, weight * max3(r), inside,
-                                        rd ? &next : nullptr);
+                result += r * secondary(sp.P, mirror_dir(d, sp, m.bump != nullptr, raw_normal),
+                                        level + 1, weight * max3(r), inside, rd ? &next : nullptr);
             }
         }
-        if (m_plan.refraction && m.transmits &&
-            std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout)
-            result += transmitted(sp, d, hit.object, m.ior, entering, n_here / n_beyond, level,
-                                  weight, inside, rd, front);
+        if (transmits)
+            result += transmitted(sp, d, hit.object, m.ior, entering, eta, total, level, weight,
+                                  inside, rd, front, m.bump ? &raw_normal : nullptr);
         return fog(o, d, hit.t, result, inside);
     }
 
@@ -492,12 +496,25 @@ class Tracer {
         });
     }
 
+    // The mirror direction at sp: about the perturbed normal, folded back over the surface
+    // about `raw` where it would dive below it, as POV-Ray's ComputeReflection, when the
+    // surface is bumped; plain reflection about sp.N otherwise.
+    static glm::vec3 mirror_dir(const glm::vec3& d, const SurfacePoint& sp, bool bumped,
+                                const glm::vec3& raw) {
+        return bumped
+                   ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(sp.N), glm::dvec3(raw)))
+                   : reflect_dir(d, sp.N);
+    }
+
     // Light through the surface (POVRAY.md 6): straight on when the index does not change,
-    // else Heckbert's refraction, or mirror reflection under total internal reflection, whose
-    // colour is not filtered.
+    // else Heckbert's refraction about the normal turned to the incoming ray (a perturbed one
+    // may face away; POV-Ray's ComputeRefraction turns it), or, under total internal
+    // reflection (`total`), the mirror ray, whose colour is not filtered. `raw`: the
+    // unperturbed normal facing the viewer of a bumped surface, else nullptr.
     glm::vec3 transmitted(const SurfacePoint& sp, const glm::vec3& d, int obj, float ior,
-                          bool entering, float eta, int level, float weight, const Interior& inside,
-                          const RayDifferential* rd, bool front) {
+                          bool entering, float eta, bool total, int level, float weight,
+                          const Interior& inside, const RayDifferential* rd, bool front,
+                          const glm::vec3* raw) {
         const glm::vec3& filter = sp.transmission;
         const float w = weight * max3(glm::abs(filter));
         const Interior next = inside.crossed(obj, ior, entering);
@@ -510,15 +527,20 @@ class Tracer {
                 rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
             return filter * trace(sp.P, d, level, w, next, rd ? &on : nullptr);
         }
-        glm::vec3 T;
-        if (!refract_dir(d, sp.N, eta, T)) {  // total internal reflection: unfiltered
+        if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside, rd ? &r : nullptr);
+            return secondary(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
+                             w, inside, rd ? &r : nullptr);
         }
+        // Against the turned normal the shape's normal derivative turns too.
+        const glm::vec3 Nl = facing(d, sp.N);
+        const float turn = Nl == sp.N ? 1.0f : -1.0f;
+        glm::vec3 T;
+        refract_dir(d, Nl, eta, T);
         const RayDifferential r =
             rd ? leaving(sp, front, *rd,
                          [&](const glm::vec3& dD, const glm::vec3& dN) {
-                             return refract_differential(d, sp.N, eta, dD, dN);
+                             return refract_differential(d, Nl, eta, dD, turn * dN);
                          })
                : RayDifferential{};
         return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);

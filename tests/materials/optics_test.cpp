@@ -104,6 +104,46 @@ TEST(Reflect, MirrorsAboutTheNormal) {
     EXPECT_NEAR(r.y, std::sqrt(0.5f), 1e-6f);
 }
 
+TEST(Snell, TurnedNormalAndTotalReflectionTest) {
+    const glm::vec3 N(0, 1, 0), d = glm::normalize(glm::vec3(1, -0.2f, 0));
+    EXPECT_EQ(facing(d, N), N);
+    EXPECT_EQ(facing(-d, N), -N);  // a perturbed normal facing away is turned
+    // cos 78.7 degrees, beyond glass's critical 41.8 from inside but not from outside.
+    EXPECT_TRUE(totally_reflects(d, N, 1.5f));
+    EXPECT_FALSE(totally_reflects(d, N, 1.0f / 1.5f));
+    glm::vec3 T;
+    EXPECT_EQ(totally_reflects(d, N, 1.5f), !refract_dir(d, N, 1.5f, T));
+}
+
+// A camera inside a glass block looks up at its top face beyond the critical angle: the
+// totally reflected ray leaves through the far side into the background. POV-Ray traces
+// that ray in place of the surface's own reflection, so a Fresnel mirror on the glass (whose
+// W is 1 there) adds nothing: the pixel is the background once, not twice (trace.cpp:
+// ComputeLightedTexture skips the top layer's reflection after total internal reflection).
+// max_trace_level 3 stops the far side's inner reflection, which would add more background.
+// POV-Ray 3.7.0.10 renders this scene (exported) to the background exactly.
+TEST(Snell, TotalInternalReflectionReplacesTheMirror) {
+    const auto pixel = [](const std::string& mirror) {
+        const Scene s = load_scene_text(
+            R"({"image": {"width": 3, "height": 3}, "max_trace_level": 3,
+                "background": [0.25, 0.5, 0.75],
+                "camera": {"location": [0, 0, 0], "look_at": [0, 0.2, -1], "angle": 5},
+                "materials": {"glass": {"ior": 1.5, "ambient": {"ka": 0},
+                                        "transparent": {"transmit": 1})" +
+                mirror + R"(}},
+                "objects": [{"type": "box", "min": [-10, -10, -10], "max": [10, 1, 10],
+                             "material": "glass"}]})",
+            "o.json");
+        return render(s).at(1, 1);
+    };
+    const glm::vec3 with = pixel(R"(, "mirror": {"kr": [1, 1, 1], "fresnel": true})");
+    const glm::vec3 without = pixel("");
+    EXPECT_EQ(with, without);
+    EXPECT_NEAR(with.r, 0.25f, 1e-6f);
+    EXPECT_NEAR(with.g, 0.5f, 1e-6f);
+    EXPECT_NEAR(with.b, 0.75f, 1e-6f);
+}
+
 // The colour a fog returns for a ray bringing back `c`.
 glm::vec3 apply(const Atmosphere& a, const glm::dvec3& o, const glm::vec3& d, float depth,
                 const glm::vec3& c) {
