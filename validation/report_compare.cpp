@@ -95,6 +95,8 @@ StudyResult read_study_result(const Reader& r, const json& j, const std::string&
         row.seconds = r.number(rows[i], rp, "seconds", 0);
         row.vs_truth = read_metrics(r, r.at(rows[i], rp, "vs_truth"), rp + "/vs_truth");
         row.bound = r.number(rows[i], rp, "bound", -1);
+        // Reports written before studies had lower bounds have no key.
+        if (rows[i].contains("bound_min")) row.bound_min = r.number(rows[i], rp, "bound_min", -1);
         row.pass = boolean(r, rows[i], rp, "pass");
         row.message = r.str(rows[i], rp, "message");
         row.preview = r.str(rows[i], rp, "preview");

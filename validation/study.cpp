@@ -31,6 +31,14 @@ std::string num(double v) {
     return buf;
 }
 
+// A row's bounds as the table shows them: "<= hi", ">= lo", "lo .. hi" or "-".
+std::string bounds_text(const StudyRow& r) {
+    if (r.bound_min >= 0 && r.bound >= 0) return num(r.bound_min) + " .. " + num(r.bound);
+    if (r.bound_min >= 0) return "&gt;= " + num(r.bound_min);
+    if (r.bound >= 0) return "&lt;= " + num(r.bound);
+    return "-";
+}
+
 }  // namespace
 
 StudySpec read_study(const json& j, const std::string& file, const std::string& ptr) {
@@ -69,12 +77,13 @@ StudySpec read_study(const json& j, const std::string& file, const std::string& 
                         "expected a POV-Ray switch like \"+A0.0\" or \"-J\"");
                 s.povray_args.push_back(o);
             }
-        } else if (k == "max_mean_abs_vs_truth") {
+        } else if (k == "max_mean_abs_vs_truth" || k == "min_mean_abs_vs_truth") {
             if (!v.is_object()) bad(file, at, "expected {\"<row>\": bound, ...}");
+            auto& bounds = k == "max_mean_abs_vs_truth" ? s.max_mean_abs : s.min_mean_abs;
             for (const auto& [row, b] : v.items()) {
                 if (!b.is_number() || b.get<double>() < 0)
                     bad(file, at + "/" + row, "expected a number >= 0");
-                s.max_mean_abs[row] = b.get<double>();
+                bounds[row] = b.get<double>();
             }
         } else if (k == "reason") {
             if (!v.is_string()) bad(file, at, "expected a string");
@@ -82,15 +91,22 @@ StudySpec read_study(const json& j, const std::string& file, const std::string& 
         } else {
             bad(file, at,
                 "unknown key (expected parameter, values, ground_truth, povray_args, "
-                "max_mean_abs_vs_truth, reason)");
+                "max_mean_abs_vs_truth, min_mean_abs_vs_truth, reason)");
         }
     }
     for (const char* need : {"parameter", "values", "ground_truth"})
         if (!j.contains(need)) bad(file, ptr + "/" + need, "missing");
-    for (const auto& [row, b] : s.max_mean_abs)
-        if (row != "povray" && std::find(s.values.begin(), s.values.end(), row) == s.values.end())
-            bad(file, ptr + "/max_mean_abs_vs_truth/" + row, "not a row (a value, or \"povray\")");
-    if (!s.max_mean_abs.empty() && s.reason.empty())
+    for (const char* key : {"max_mean_abs_vs_truth", "min_mean_abs_vs_truth"})
+        for (const auto& [row, b] :
+             std::string(key) == "max_mean_abs_vs_truth" ? s.max_mean_abs : s.min_mean_abs)
+            if (row != "povray" &&
+                std::find(s.values.begin(), s.values.end(), row) == s.values.end())
+                bad(file, ptr + "/" + key + "/" + row, "not a row (a value, or \"povray\")");
+    for (const auto& [row, lo] : s.min_mean_abs)
+        if (auto hi = s.max_mean_abs.find(row); hi != s.max_mean_abs.end() && hi->second < lo)
+            bad(file, ptr + "/min_mean_abs_vs_truth/" + row,
+                "expected a bound <= max_mean_abs_vs_truth/" + row);
+    if ((!s.max_mean_abs.empty() || !s.min_mean_abs.empty()) && s.reason.empty())
         bad(file, ptr + "/reason", "bounds need a reason");
     return s;
 }
@@ -109,6 +125,7 @@ json to_json(const StudyResult& s) {
                         {"seconds", r.seconds},
                         {"vs_truth", to_json(r.vs_truth)},
                         {"bound", r.bound >= 0 ? json(r.bound) : json(nullptr)},
+                        {"bound_min", r.bound_min >= 0 ? json(r.bound_min) : json(nullptr)},
                         {"pass", r.pass},
                         {"message", r.message.empty() ? json(nullptr) : json(r.message)},
                         {"preview", r.preview},
@@ -130,14 +147,16 @@ std::string study_html(const StudyResult& s) {
     std::ostringstream h;
     h << "<div class=\"study\"><h4>Study: " << esc(s.parameter) << "</h4>\n<p>Each row at the "
       << "case's samples per pixel against the ground truth (" << esc(s.truth_value) << " at "
-      << s.truth_spp << " spp, " << num(s.truth_s) << " s); POV-Ray with " << esc(s.povray_args)
+      << s.truth_spp << " spp, " << num(s.truth_s) << " s); POV-Ray "
+      << (s.povray_args.empty() ? std::string("as the case renders it (no anti-aliasing)")
+                                : "with " + esc(s.povray_args))
       << ". " << esc(s.reason) << "</p>\n<table><tr><th>row</th><th>mean abs vs truth</th>"
       << "<th>RMSE</th><th>frac &gt; 1/255</th><th>time (s)</th><th>bound</th><th>pass</th></tr>\n";
     for (const StudyRow& r : s.rows)
         h << "<tr><td>" << esc(r.name) << "</td><td>" << num(r.vs_truth.mean_abs) << "</td><td>"
           << num(r.vs_truth.rmse) << "</td><td>" << num(r.vs_truth.frac_over_1_255) << "</td><td>"
-          << num(r.seconds) << "</td><td>" << (r.bound >= 0 ? num(r.bound) : std::string("-"))
-          << "</td><td>" << (r.pass ? "yes" : "<b>no</b>") << "</td></tr>\n";
+          << num(r.seconds) << "</td><td>" << bounds_text(r) << "</td><td>"
+          << (r.pass ? "yes" : "<b>no</b>") << "</td></tr>\n";
     h << "</table>\n<div class=\"study-images\" style=\"display:flex;flex-wrap:wrap;gap:8px\">";
     h << "<figure><img src=\"" << esc(s.truth_preview) << "\" alt=\"ground truth\"><figcaption>"
       << "truth</figcaption></figure>";

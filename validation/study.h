@@ -2,7 +2,8 @@
 // A case's study: one scene parameter swept over its values (a texture's filter), each native
 // render at the case's spp against a supersampled native ground truth, beside POV-Ray with its
 // own anti-aliasing against the same truth; error and time for every row, images side by side.
-// This is how the aliasing case shows what each filter buys and what it costs.
+// This is how the aliasing case shows what each filter buys and what it costs, and how the bump
+// methods case shows how far the seed's method is from POV-Ray's (a row kept between bounds).
 #pragma once
 
 #include <map>
@@ -21,6 +22,7 @@ namespace specula {
 ///    "ground_truth": {"value": "nearest", "spp": 256},   the truth: that value, supersampled
 ///    "povray_args": ["+A0.0", "+AM2", "+R3", "-J"],      POV-Ray's row, its AA settings
 ///    "max_mean_abs_vs_truth": {"mipmap": 0.04, ...},     rows that must beat a bound
+///    "min_mean_abs_vs_truth": {"seed": 0.04, ...},       rows that must stay this far off
 ///    "reason": "why these bounds"}
 struct StudySpec {
     bool present = false;
@@ -30,6 +32,7 @@ struct StudySpec {
     int truth_spp = 256;
     std::vector<std::string> povray_args;
     std::map<std::string, double> max_mean_abs;  // by row name ("povray" for POV-Ray's)
+    std::map<std::string, double> min_mean_abs;  // likewise: a distance that must not vanish
     std::string reason;
 };
 
@@ -41,7 +44,8 @@ struct StudyRow {
     double seconds = 0;            // render time (POV-Ray: its trace time when known, else wall)
     Metrics vs_truth;              // against the ground truth
     double bound = -1;             // max_mean_abs_vs_truth for this row; < 0: none
-    bool pass = true;              // within the bound (always, without one)
+    double bound_min = -1;         // min_mean_abs_vs_truth for this row; < 0: none
+    bool pass = true;              // within the bounds (always, without one)
     std::string message;           // why the row has no result (POV-Ray failed), else ""
     std::string preview, heatmap;  // PNGs relative to the report folder
 };

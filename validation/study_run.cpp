@@ -77,9 +77,16 @@ StudyResult run_study(const StudySpec& spec, const std::string& case_file,
         row.preview = rel + stem + ".png";
         row.heatmap = rel + stem + "_diff.png";
         row.vs_truth = compare_images(img, truth, cm);
+        const bool finite = row.vs_truth.nonfinite == 0;
         if (auto b = spec.max_mean_abs.find(row.name); b != spec.max_mean_abs.end()) {
             row.bound = b->second;
-            row.pass = row.vs_truth.nonfinite == 0 && row.vs_truth.mean_abs <= row.bound;
+            row.pass = finite && row.vs_truth.mean_abs <= row.bound;
+        }
+        // A lower bound: the row must stay this far from the truth (two methods that must
+        // not silently become one).
+        if (auto b = spec.min_mean_abs.find(row.name); b != spec.min_mean_abs.end()) {
+            row.bound_min = b->second;
+            row.pass = row.pass && finite && row.vs_truth.mean_abs >= row.bound_min;
         }
     };
 

@@ -293,7 +293,11 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
             if (!row.pass && row.message.empty()) {
                 std::ostringstream s;
                 s << "study row " << row.name << ": mean_abs vs truth " << row.vs_truth.mean_abs
-                  << " (max " << row.bound << ")";
+                  << " (";
+                if (row.bound_min >= 0)
+                    s << "min " << row.bound_min << (row.bound >= 0 ? ", " : "");
+                if (row.bound >= 0) s << "max " << row.bound;
+                s << ")";
                 r.messages.push_back(s.str());
             }
         }

@@ -6,11 +6,13 @@
 #include <limits>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "materials/error.h"
 #include "temp_dir.h"
 #include "validation/junit.h"
 #include "validation/report_compare.h"
+#include "validation/study.h"
 
 namespace specula {
 namespace {
@@ -56,6 +58,7 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
     row.name = "mipmap";
     row.vs_truth.mean_abs = 0.01;
     row.bound = 0.04;
+    row.bound_min = 0.005;
     row.preview = "cases/a_one/mipmap.png";
     st.rows = {row};
     write_report(tmp.path().string(), meta, cases);
@@ -76,6 +79,8 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
     ASSERT_TRUE(r.cases[0].study.present);
     ASSERT_EQ(r.cases[0].study.rows.size(), 1u);
     EXPECT_DOUBLE_EQ(r.cases[0].study.rows[0].vs_truth.mean_abs, 0.01);
+    EXPECT_DOUBLE_EQ(r.cases[0].study.rows[0].bound, 0.04);
+    EXPECT_DOUBLE_EQ(r.cases[0].study.rows[0].bound_min, 0.005);
     EXPECT_FALSE(r.cases[1].study.present);
     // And the rewritten report is the same document.
     TempDir again("roundtrip-again");
@@ -85,6 +90,36 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
         return std::string(std::istreambuf_iterator<char>(in), {});
     };
     EXPECT_EQ(slurp(again.path() / "report.json"), slurp(tmp.path() / "report.json"));
+}
+
+// A study's bounds: both ends read, each row bound named, and a lower bound above the upper
+// one refused (a row that could never pass).
+TEST(ReadStudy, BoundsAreRowsWithAReasonAndOrdered) {
+    const auto spec = [](const std::string& bounds) {
+        return nlohmann::json::parse(
+            R"({"parameter": "/objects/0/material", "values": ["seed"],
+                "ground_truth": {"value": "povray", "spp": 1}, "reason": "why")" +
+            bounds + "}");
+    };
+    const StudySpec s = read_study(spec(R"(, "min_mean_abs_vs_truth": {"seed": 0.04},
+                  "max_mean_abs_vs_truth": {"seed": 0.08, "povray": 0.001})"),
+                                   "c.json", "/study");
+    EXPECT_DOUBLE_EQ(s.min_mean_abs.at("seed"), 0.04);
+    EXPECT_DOUBLE_EQ(s.max_mean_abs.at("seed"), 0.08);
+    const auto refused = [&](const std::string& bounds, const std::string& message) {
+        try {
+            read_study(spec(bounds), "c.json", "/study");
+            ADD_FAILURE() << "accepted: " << bounds;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+        }
+    };
+    refused(R"(, "min_mean_abs_vs_truth": {"seed": 0.09}, "max_mean_abs_vs_truth": {"seed": 0.08})",
+            "c.json: /study/min_mean_abs_vs_truth/seed: expected a bound <= max_mean_abs_vs_truth");
+    refused(R"(, "min_mean_abs_vs_truth": {"bicubic": 0.01})",
+            "c.json: /study/min_mean_abs_vs_truth/bicubic: not a row");
+    refused(R"(, "min_mean_abs_vs_truth": {"seed": -1})",
+            "c.json: /study/min_mean_abs_vs_truth/seed: expected a number >= 0");
 }
 
 TEST(ReadReport, NamesTheFileAndPointer) {
