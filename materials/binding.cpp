@@ -122,11 +122,6 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     b.mapping = req.height.mapping;
     b.yields = ParamType::Number;
     b.style = plugin->info().pattern.style;
-    if (req.method == BumpMethod::PovRay && b.mapping == Mapping::UV)
-        throw InputError(where +
-                         "/mapping: the povray method reads its pattern in solid mapping "
-                         "only (POV-Ray's uv-mapped normals are not matched yet); use "
-                         "\"solid\" or the seed method");
     bump->size = req.size;
     bump->method = req.method;
     bump->step = req.step;

@@ -243,9 +243,17 @@ glm::vec3 bumped_normal(const Compiled& c, const CompiledBump& b, const SurfaceI
         // POVRAY.md 10.1: the normal into pattern space by the inverse transpose of the
         // pattern-to-render map M (that is, by M^T), normalised; perturbed in POV-Ray's axes
         // (z mirrored, translator/conventions.h); back by M^-T and normalised again.
+        // uv-mapped, POV-Ray reads the pattern at (u, v, 0) through the normal's own transforms
+        // only and perturbs the world normal carried through those same transforms: the
+        // object's transformation is never applied (normal.cpp: Perturb_Normal's uv_mapping
+        // branch skips the outer warps, where the object's transform lands), and nothing of
+        // the uv directions enters the frame, which stays X' = N x y.
+        const bool uv = b.mapping == Mapping::UV;
         const glm::dmat3 pattern_from_render =
-            glm::dmat3(b.from_object) * c.object_from_render[si.object];
-        const glm::dvec3 q = glm::dvec3(b.from_object * glm::dvec4(si.P_object, 1.0));
+            uv ? glm::dmat3(b.from_object)
+               : glm::dmat3(b.from_object) * c.object_from_render[si.object];
+        const glm::dvec3 q = glm::dvec3(b.from_object * (uv ? glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0)
+                                                            : glm::dvec4(si.P_object, 1.0)));
         glm::dvec3 np = glm::normalize(glm::inverse(glm::transpose(pattern_from_render)) * n);
         np.z = -np.z;
         glm::dvec3 out;

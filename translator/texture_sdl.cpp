@@ -148,6 +148,9 @@ std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovCont
         bump.method == BumpMethod::Seed
             ? "  // Specula's seed method has no POV-Ray form: POV-Ray's own method instead"
             : "";
+    // uv-mapped, POV-Ray reads (u, v, 0) whatever encloses the normal, as for a pigment.
+    if (h.mapping == Mapping::UV)
+        return "\nnormal { uv_mapping " + body + pov_transform(h.placement.steps()) + " }" + note;
     return "\nnormal { " + body + pov_transform(h.placement.steps()) + undo(outer) + " }" + note;
 }
 

@@ -2,7 +2,8 @@
 // Bump mapping: the seed's formula against the closed form of b = a sin(k u) on a plane, the
 // convergence of its finite differences, POV-Ray's bump_map frame and slope method on cases
 // worked by hand, the mirror ray about a perturbed normal, and, through the renderer, that a
-// flat height map leaves every pixel unchanged to the last bit while a sloped one does not.
+// flat height map leaves every pixel unchanged to the last bit while a sloped one does not, and
+// the seed's method against closed forms on a plane (solid) and a sphere (uv-mapped).
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -229,6 +230,14 @@ TEST_F(BumpRender, ExportsPovRaysNormalBlocks) {
     EXPECT_NE(seed.find("bump_size 2 } }  // Specula's seed method has no POV-Ray form"),
               std::string::npos)
         << seed;
+    // uv-mapped: POV-Ray's uv_mapping reads (u, v, 0) whatever encloses the normal.
+    const std::string uv = export_povray(load_scene_text(
+        bump_scene("povray", R"(, "mapping": "uv", "transform": [{"scale": [0.5, 1, 1]}])"),
+        (m_dir / "scene.json").string()));
+    EXPECT_NE(uv.find("normal { uv_mapping bump_map { png \"" + file +
+                      "\" gamma 1.0 map_type 0 interpolate 2 bump_size 2 } scale <0.5, 1, 1> }"),
+              std::string::npos)
+        << uv;
     // A procedural height: the slope method with its accuracy.
     std::string text = bump_scene("povray", R"(, "step": 0.01)");
     const std::size_t a = text.find("\"pattern\": \"image\"");
@@ -273,6 +282,45 @@ TEST_F(BumpRender, SeedMethodOnASinePlaneMatchesTheClosedForm) {
     }
 }
 
+// Through the renderer: the seed's method with uv mapping on the unit sphere, whose (u, v) is
+// POV-Ray's spherical map (v = 1/2 + latitude / pi). The height b = A v rises northwards by A
+// per pi of arc, so the perturbed normal is that of the surface tilted by that slope:
+// N' = norm(n - (A / pi) e_north), e_north the unit dP/dv, at every longitude. b is linear, so
+// the central differences are exact; one pixel looks straight at the point with normal n,
+// white Lambert under a directional light L gives N'.L.
+TEST_F(BumpRender, SeedMethodWithUvMappingOnASphereMatchesTheClosedForm) {
+    const double A = 0.5;
+    for (double lat : {-40.0, 0.0, 25.0, 50.0})
+        for (double lon : {20.0, 75.0, 160.0}) {
+            const double p = lat * M_PI / 180, t = lon * M_PI / 180;
+            const glm::dvec3 n(std::cos(p) * std::cos(t), std::sin(p), std::cos(p) * std::sin(t));
+            const glm::dvec3 north(-std::sin(p) * std::cos(t), std::cos(p),
+                                   -std::sin(p) * std::sin(t));
+            // A light from the north-east of each point, so that the tilt changes N'.L.
+            const glm::dvec3 L = glm::normalize(n + 0.6 * north + 0.3 * glm::cross(n, north));
+            const auto v3 = [](const glm::dvec3& v) {
+                return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " +
+                       std::to_string(v.z) + "]";
+            };
+            const std::string text = R"({
+  "camera": {"location": )" + v3(3.0 * n) +
+                                     R"(, "look_at": [0, 0, 0], "angle": 1},
+  "lights": [{"type": "directional", "direction": )" +
+                                     v3(-L) + R"(}],
+  "materials": {"m": {"color": [1, 1, 1], "lambert": {"kd": 1},
+    "normal": {"pattern": "gradient", "direction": [0, 1, 0], "mapping": "uv",
+               "bump_size": 0.5}}},
+  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}],
+  "image": {"width": 1, "height": 1}
+})";
+            const double want = glm::dot(glm::normalize(n - (A / M_PI) * north), L);
+            const double flat = glm::dot(n, L);
+            const double got = render_text(text).rgb[0];
+            EXPECT_NEAR(got, want, 2e-5) << "latitude " << lat << ", longitude " << lon;
+            EXPECT_GT(std::abs(want - flat), 0.02);  // the tilt shows
+        }
+}
+
 TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
     write_map(true);
     try {
@@ -280,14 +328,6 @@ TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("/materials/m/normal/method"), std::string::npos)
-            << e.what();
-    }
-    try {
-        load_scene_text(bump_scene("povray", R"(, "mapping": "uv")"),
-                        (m_dir / "scene.json").string());
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("/materials/m/normal/mapping"), std::string::npos)
             << e.what();
     }
     try {
