@@ -17,6 +17,7 @@ target_link_libraries(specula_texels PRIVATE Specula::warnings)
 
 add_library(specula_imaging SHARED
   atomic_file.cpp
+  interrupt.cpp
   color.cpp
   image_io.cpp
   texture_cache.cpp

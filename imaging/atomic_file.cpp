@@ -9,7 +9,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <system_error>
+
+#include "imaging/interrupt.h"
 
 #include "materials/error.h"
 
@@ -17,32 +21,77 @@ namespace fs = std::filesystem;
 
 namespace specula::detail {
 
+namespace {
+
+// Temporary files in flight -> their slot in the interrupt registry.
+std::mutex g_mutex;
+std::map<std::string, int> g_slots;
+
+void forget(const std::string& tmp) {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    auto it = g_slots.find(tmp);
+    if (it == g_slots.end()) return;
+    forget_temp(it->second);
+    g_slots.erase(it);
+}
+
+}  // namespace
+
+std::string output_target(const std::string& path) {
+    // 40 links, as Linux's own limit (ELOOP), so a loop ends in an error, not a hang.
+    fs::path p(path);
+    for (int hops = 0; hops < 40; ++hops) {
+        std::error_code ec;
+        if (!fs::is_symlink(fs::symlink_status(p, ec))) return p.string();
+        const fs::path to = fs::read_symlink(p, ec);
+        if (ec) return p.string();
+        p = to.is_absolute() ? to : (p.parent_path() / to).lexically_normal();
+    }
+    throw InputError(path + ": cannot write file: too many levels of symbolic links");
+}
+
 std::string temp_sibling(const std::string& path) {
     // pid + counter: unique across concurrent writers in this and other processes.
     static std::atomic<unsigned> counter{0};
-    const fs::path p(path);
+    const fs::path p(output_target(path));
     const std::string name = "." + p.stem().string() + ".tmp" + std::to_string(::getpid()) + "_" +
                              std::to_string(counter++) + p.extension().string();
-    return (p.parent_path() / name).string();
+    const std::string tmp = (p.parent_path() / name).string();
+    std::lock_guard<std::mutex> lock(g_mutex);
+    g_slots[tmp] = remember_temp(tmp);
+    return tmp;
+}
+
+void discard_temp(const std::string& tmp) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    forget(tmp);
 }
 
 void commit_temp(const std::string& tmp, const std::string& path, const std::string& what) {
     std::error_code ec;
-    fs::rename(tmp, path, ec);
+    fs::rename(tmp, output_target(path), ec);
     if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
+        discard_temp(tmp);
         throw InputError(path + ": " + what + ": " + ec.message());
     }
+    forget(tmp);
 }
 
 std::string unwritable_reason(const std::string& path) {
-    fs::path dir = fs::path(path).parent_path();
+    const std::string target = output_target(path);
+    fs::path dir = fs::path(target).parent_path();
     if (dir.empty()) dir = ".";
     std::error_code ec;
     if (!fs::exists(dir, ec)) return "directory '" + dir.string() + "' does not exist";
     if (!fs::is_directory(dir, ec)) return "'" + dir.string() + "' is not a directory";
-    if (fs::is_directory(path, ec)) return "it is a directory";
+    const fs::file_status st = fs::status(target, ec);
+    if (fs::is_directory(st)) return "it is a directory";
+    // The finished file is renamed over the output, which would replace a device node (as
+    // root, /dev/null itself) or a FIFO by a regular file: refused rather than destroyed.
+    if (fs::exists(st) && !fs::is_regular_file(st))
+        return "it is not a regular file (a device, FIFO or socket), which writing by rename "
+               "would replace";
     return "";
 }
 
@@ -53,12 +102,15 @@ void write_text_atomic(const std::string& path, const std::string& text) {
     const std::string tmp = temp_sibling(path);
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(path + ": " + what + ": " + std::strerror(errno));
+        if (!out) {
+            const int err = errno;
+            discard_temp(tmp);
+            throw InputError(path + ": " + what + ": " + std::strerror(err));
+        }
         out.write(text.data(), std::streamsize(text.size()));
         out.close();
         if (!out) {
-            std::error_code ignored;
-            fs::remove(tmp, ignored);
+            discard_temp(tmp);
             throw InputError(path + ": " + what + ": write failed");
         }
     }

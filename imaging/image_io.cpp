@@ -40,8 +40,7 @@ void write_atomic(const std::string& path, const char* format, const OIIO::Image
     if (!ok) {
         const std::string why = out->geterror();
         out.reset();
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
+        detail::discard_temp(tmp);
         throw InputError(path + ": " + what + ": " + (why.empty() ? "unknown error" : why));
     }
     detail::commit_temp(tmp, path, what);

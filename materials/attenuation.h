@@ -5,6 +5,7 @@
 //   the classic:     1 / (a0 + a1 d + a2 d^2)                    (off at 1, 0, 0)
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace specula {
 
 /// A fade distance at or below this is "no fade", as POV-Ray's EPSILON test (POVRAY.md 3).
 inline constexpr double kFadeEpsilon = 1e-10;
+/// The classic factor's largest value, 1e6 (README "Robustness": the bound on radiance).
+inline constexpr float kMaxClassicFactor = 1e6f;
 
 struct Attenuation {
     double fade_distance = 0, fade_power = 0;
@@ -26,7 +29,10 @@ struct Attenuation {
     float factor(float d) const {
         float f = 1.0f;
         if (has_fade()) f = 2.0f / (1.0f + std::pow(d / float(fade_distance), float(fade_power)));
-        if (has_polynomial()) f /= float(a0 + (a1 + a2 * d) * d);
+        // Floored so that a light on the surface (d = 0 with a0 = 0) or a tiny a0 gives at
+        // most kMaxClassicFactor, not an infinity.
+        if (has_polynomial())
+            f /= std::max(float(a0 + (a1 + a2 * d) * d), 1.0f / kMaxClassicFactor);
         return f;
     }
 };

@@ -13,7 +13,7 @@ const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
                                   const std::string& where) {
     const PatternPlugin* plugin = reg.find<PatternPlugin>(name);
     if (!plugin)
-        throw InputError(where + "/pattern: unknown pattern \"" + name +
+        throw InputError(where + "/pattern: unknown pattern \"" + printable(name) +
                          "\" (known: " + reg.names(PluginKind::Pattern) + ")");
     return *plugin;
 }

@@ -15,4 +15,27 @@ std::string format_number(double v) {
     return std::string(buf, res.ptr);
 }
 
+std::string printable(const std::string& text, std::size_t max_bytes) {
+    std::size_t keep = text.size();
+    if (keep > max_bytes) {
+        keep = max_bytes;
+        while (keep > 0 && (static_cast<unsigned char>(text[keep]) & 0xC0) == 0x80)
+            --keep;  // never split a UTF-8 sequence
+    }
+    std::string out;
+    for (std::size_t i = 0; i < keep; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x20 || c == 0x7F) {
+            static const char* hex = "0123456789abcdef";
+            out += "\\u00";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += char(c);
+        }
+    }
+    if (keep < text.size()) out += "...(" + std::to_string(text.size()) + " bytes)";
+    return out;
+}
+
 }  // namespace specula

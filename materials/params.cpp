@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <glm/geometric.hpp>
+
 #include "materials/error.h"
 #include "materials/format.h"
 #include "materials/pattern.h"
@@ -36,7 +38,9 @@ std::string ParamSpec::expectation() const {
         case ParamType::Bool:
             return "true or false";
         case ParamType::Color:
-            return "an RGB colour [r, g, b] of finite numbers >= 0";
+            return std::isfinite(max)
+                       ? "an RGB colour [r, g, b] of numbers in [0, " + format_number(max) + "]"
+                       : "an RGB colour [r, g, b] of finite numbers >= 0";
         case ParamType::Vector:
             return nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
                                   : "a vector [x, y, z] of finite numbers";
@@ -87,6 +91,12 @@ ParamSpec color(std::string name, glm::dvec3 def, std::string doc) {
     s.type = ParamType::Color;
     s.default_value = def;
     s.doc = std::move(doc);
+    return s;
+}
+
+ParamSpec unit_color(std::string name, glm::dvec3 def, std::string doc) {
+    ParamSpec s = color(std::move(name), def, std::move(doc));
+    s.max = 1;
     return s;
 }
 
@@ -241,7 +251,7 @@ ColorInput ParamSet::color_input(const std::string& name) const {
 std::string describe(const ParamValue& v) {
     if (const double* d = std::get_if<double>(&v)) return format_number(*d);
     if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
-    if (const std::string* s = std::get_if<std::string>(&v)) return "\"" + *s + "\"";
+    if (const std::string* s = std::get_if<std::string>(&v)) return "\"" + printable(*s) + "\"";
     if (std::holds_alternative<BindingPtr>(v)) return "a pattern";
     const glm::dvec3& c = std::get<glm::dvec3>(v);
     return "[" + format_number(c.x) + ", " + format_number(c.y) + ", " + format_number(c.z) + "]";
@@ -253,6 +263,34 @@ bool in_range(const ParamSpec& s, double d) {
     if (!std::isfinite(d)) return false;
     if (s.min_exclusive ? !(d > s.min) : !(d >= s.min)) return false;
     return d <= s.max;
+}
+
+// Why a value that meets its declared range still cannot be rendered in float (the limits of
+// params.h); "" when it can.
+std::string beyond_float(const ParamSpec& s, const ParamValue& v) {
+    if (const double* d = std::get_if<double>(&v)) {
+        if (std::abs(*d) > kMaxMagnitude)
+            return "within +-1e15, the range float rendering resolves";
+        if (s.type != ParamType::Integer && *d != 0 && std::abs(*d) < kMinMagnitude)
+            return "0 or of magnitude >= 1e-15 (smaller vanishes in float, and dividing by it "
+                   "overflows)";
+    }
+    if (const glm::dvec3* c = std::get_if<glm::dvec3>(&v)) {
+        if (s.type == ParamType::Color) {
+            for (int i = 0; i < 3; ++i)
+                if ((*c)[i] > kMaxColorComponent)
+                    return "with components <= 1e6 (products of colours, lights, coefficients "
+                           "and attenuation must stay within float)";
+            return "";
+        }
+        for (int i = 0; i < 3; ++i)
+            if (std::abs((*c)[i]) > kMaxMagnitude)
+                return "within +-1e15, the range float rendering resolves";
+        // The length in double: a vector whose length underflows there has none.
+        if (s.nonzero_vector && !(std::sqrt(glm::dot(*c, *c)) >= kMinMagnitude))
+            return "of length >= 1e-15 (a shorter direction cannot be normalised in float)";
+    }
+    return "";
 }
 
 // Returns true when `v` satisfies `s`; integers and vectors are checked beyond their type.
@@ -280,9 +318,11 @@ bool acceptable(const ParamSpec& s, const ParamValue& v) {
         case ParamType::Vector: {
             const glm::dvec3* c = std::get_if<glm::dvec3>(&v);
             if (!c) return false;
-            for (int i = 0; i < 3; ++i)
-                if (!std::isfinite((*c)[i]) || (s.type == ParamType::Color && (*c)[i] < 0))
-                    return false;
+            const bool colour = s.type == ParamType::Color;
+            for (int i = 0; i < 3; ++i) {
+                const double x = (*c)[i];
+                if (!std::isfinite(x) || (colour && (x < 0 || x > s.max))) return false;
+            }
             return !s.nonzero_vector || (c->x != 0 || c->y != 0 || c->z != 0);
         }
     }
@@ -306,6 +346,9 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
         if (!acceptable(s, v))
             throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", got " +
                              describe(v));
+        if (const std::string why = beyond_float(s, v); !why.empty())
+            throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", " + why +
+                             ", got " + describe(v));
         if (is_input(s.type)) {
             // Its slot first (0 while bound), so set_unchecked writes the constant into it.
             out.m_slots[s.name] = std::uint16_t(out.m_record.size());

@@ -18,6 +18,23 @@ namespace specula {
 
 enum class ParamType { Number, Integer, Bool, Color, Vector, String, Enum };
 
+/// What every accepted value keeps within, so that the float renderer never forms an
+/// infinity or a NaN from it (README "Robustness" gives the whole bound):
+/// - numbers and vector components: |x| <= 1e15, the coordinate range (kMaxCoordinate), where
+///   float still resolves 1e8 steps;
+/// - non-integer numbers and the length of non-zero vectors: 0 or >= 1e-15, so that a
+///   quotient of an accepted coordinate by an accepted number stays <= 1e30 (float's limit is
+///   3.4e38) and the value does not vanish in float (below 1.2e-38: 5e-324 became 0, and a
+///   division by it an infinity);
+/// - colour components: in [0, 1e6], so that a colour times a light times a coefficient times
+///   the attenuation (each bounded) stays far below float's limit.
+inline constexpr double kMaxMagnitude = 1e15;
+inline constexpr double kMinMagnitude = 1e-15;
+inline constexpr double kMaxColorComponent = 1e6;
+/// The shading coefficients (ka, kd, ks) go up to this: far beyond any physical value (a
+/// coefficient above 1 adds light), and small enough for the bound above.
+inline constexpr double kMaxCoefficient = 1e3;
+
 const char* to_string(ParamType t);
 
 struct PatternBinding;  // materials/pattern.h: a number or colour that varies over a surface
@@ -58,6 +75,9 @@ struct ParamSpec {
 ParamSpec number(std::string name, double def, double min, double max, std::string doc);
 ParamSpec positive(std::string name, double def, std::string doc);  // > 0
 ParamSpec color(std::string name, glm::dvec3 def, std::string doc);
+/// A colour of components in [0, 1]: a share of the light, such as a mirror's kr (a mirror
+/// returning more than it receives would grow as kr^level along a chain of reflections).
+ParamSpec unit_color(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero = false);
 ParamSpec point(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec flag(std::string name, bool def, std::string doc);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "materials/scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
@@ -40,7 +42,9 @@ bool finite(const glm::dvec3& v) {
 }
 
 bool colour_ok(const glm::dvec3& c) {
-    return finite(c) && c.x >= 0 && c.y >= 0 && c.z >= 0;
+    for (int i = 0; i < 3; ++i)
+        if (!(c[i] >= 0 && c[i] <= kMaxColorComponent)) return false;
+    return true;
 }
 
 }  // namespace
@@ -58,13 +62,34 @@ void check_scene(const Scene& s) {
     if (!finite(c.location) || !finite(c.look_at) || !finite(c.sky))
         throw InputError(src + ": /camera: expected finite vectors");
     const glm::dvec3 d = c.look_at - c.location;
-    if (glm::length(d) == 0) throw InputError(src + ": /camera/look_at: must differ from location");
+    // POV-Ray refuses a view direction whose squared length is below its EPSILON 1e-10
+    // ("Camera location and look_at point must be different"), so the exported scene would
+    // not parse; a hair of margin keeps the two computations of the square on the same side.
+    if (!(glm::dot(d, d) >= kMinViewDistance * kMinViewDistance * (1 + 1e-9)))
+        throw InputError(src +
+                         ": /camera/look_at: expected a point at least 1e-5 from location "
+                         "(POV-Ray refuses nearer ones), got " +
+                         format_number(glm::length(d)) + " away");
     if (glm::length(c.sky) == 0 || glm::length(glm::cross(glm::normalize(d), c.sky)) < 1e-9)
         throw InputError(src +
                          ": /camera/sky: must be non-zero and not parallel to the view "
                          "direction look_at - location");
-    if ((c.right && glm::length(*c.right) == 0) || (c.up && glm::length(*c.up) == 0))
-        throw InputError(src + ": /camera: right and up must be non-zero vectors");
+    for (const auto& [name, v] : {std::pair{"right", c.right}, std::pair{"up", c.up}})
+        if (v && (!finite(*v) || !(glm::length(*v) >= kMinMagnitude)))
+            throw InputError(src + ": /camera/" + name +
+                             ": expected a vector of numbers within +-1e15, of length >= 1e-15");
+    // Adjacent pixels' rays must stay apart in float: their spacing along the unit view
+    // direction is 2 tan(angle / 2) / pixels, which must span at least two float steps at 1
+    // (2^-22). Narrower, the image plane collapses (an angle of 1e-307 made the view direction
+    // overflow, and Embree abort on the rays).
+    const int pixels = std::max(s.width, s.height);
+    const double min_angle = 2 * std::atan(kMinPixelSpacing * pixels / 2) * 180 / M_PI;
+    if (!(c.angle >= min_angle))
+        throw InputError(src + ": /camera/angle: expected at least " + format_number(min_angle) +
+                         " degrees for " + std::to_string(pixels) +
+                         " pixels across (narrower, float rays of adjacent pixels coincide), "
+                         "got " +
+                         format_number(c.angle));
     if (s.max_trace_level < 1 || s.max_trace_level > 256)
         throw InputError(src + ": /max_trace_level: expected an integer in [1, 256], got " +
                          std::to_string(s.max_trace_level));
@@ -72,9 +97,9 @@ void check_scene(const Scene& s) {
         throw InputError(src + ": /adc_bailout: expected a number in [0, 1), got " +
                          format_number(s.adc_bailout));
     if (!colour_ok(s.ambient_light))
-        throw InputError(src + ": /ambient_light: expected a colour of finite numbers >= 0");
+        throw InputError(src + ": /ambient_light: expected a colour of numbers in [0, 1e6]");
     if (!colour_ok(s.background))
-        throw InputError(src + ": /background: expected a colour of finite numbers >= 0");
+        throw InputError(src + ": /background: expected a colour of numbers in [0, 1e6]");
     for (const MaterialDesc& m : s.materials) {
         if (!is_valid_name(m.name))
             throw InputError(src + ": /materials: invalid name '" + m.name +
@@ -82,7 +107,7 @@ void check_scene(const Scene& s) {
                              "letter or '_'");
         if (const glm::dvec3* c = std::get_if<glm::dvec3>(&m.color); c && !colour_ok(*c))
             throw InputError(src + ": /materials/" + m.name +
-                             "/color: expected a colour of finite numbers >= 0");
+                             "/color: expected a colour of numbers in [0, 1e6]");
         if (!(m.ior >= kMinIor && m.ior <= kMaxIor))
             throw InputError(src + ": /materials/" + m.name + "/ior: expected a number in [" +
                              format_number(kMinIor) + ", " + format_number(kMaxIor) +

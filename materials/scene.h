@@ -84,6 +84,11 @@ struct Scene {
 inline constexpr double kMaxCoordinate = 1e15;
 /// The accepted indices of refraction: positive, and within float's comfortable range.
 inline constexpr double kMinIor = 1e-3, kMaxIor = 1e3;
+/// The nearest look_at to location: POV-Ray's own limit (squared distance >= EPSILON 1e-10).
+inline constexpr double kMinViewDistance = 1e-5;
+/// The least spacing of adjacent pixels' rays along the unit view direction: two float steps
+/// at 1 (2^-22), so that they stay distinct rays.
+inline constexpr double kMinPixelSpacing = 2.384185791015625e-07;
 
 /// Names of materials must be safe everywhere they travel (SDL identifiers, file names, HTML):
 /// 1-64 characters of [A-Za-z0-9_-], starting with a letter or '_'.

@@ -5,8 +5,12 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
+
+#include "materials/error.h"
+#include "materials/format.h"
 
 namespace specula {
 namespace {
@@ -79,6 +83,9 @@ void user_occluded(const RTCOccludedFunctionNArguments* a) {
 
 // Turns one shape's self-description into an Embree geometry (or an analytic plane) and
 // records which object each new geometry ID belongs to.
+// How far from the camera a triangle's corners may lie (see EmbreeSink::triangles).
+constexpr float kMaxTriangleCoordinate = 1e12f;
+
 class EmbreeSink final : public GeometrySink {
   public:
     EmbreeSink(Geometry& g, int object) : m_g(g), m_object(object) {}
@@ -91,6 +98,18 @@ class EmbreeSink final : public GeometrySink {
         attach(geom);
     }
     void triangles(const std::vector<glm::vec3>& v, const std::vector<glm::uvec3>& idx) override {
+        // Embree's triangle test (Moeller-Trumbore, in float) multiplies three coordinates;
+        // past about 3e12 from the camera that overflows float, hits are lost, and a mirror
+        // box of +-1e13 made Embree abort. Refused, with the reason, before Embree sees it.
+        for (const glm::vec3& p : v)
+            for (int a = 0; a < 3; ++a)
+                if (!(std::abs(p[a]) <= kMaxTriangleCoordinate))
+                    throw InputError(m_g.m_source + ": /objects/" + std::to_string(m_object) +
+                                     ": a triangle corner lies " + format_number(std::abs(p[a])) +
+                                     " from the camera along an axis; Embree intersects "
+                                     "triangles in float with products of three coordinates, "
+                                     "which overflow beyond 1e12 (expected within +-1e12 of "
+                                     "the camera)");
         RTCGeometry geom = rtcNewGeometry(m_g.m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
             geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), v.size()));
@@ -128,13 +147,20 @@ class EmbreeSink final : public GeometrySink {
     int m_object;
 };
 
-Geometry::Geometry(const std::vector<const Shape*>& shapes) : m_shapes(shapes) {
+Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
+    : m_shapes(shapes), m_source(std::move(source)) {
     m_device = shared_device();
     m_scene = rtcNewScene(m_device);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-        EmbreeSink sink(*this, int(i));
-        shapes[i]->attach(sink);
+    try {
+        for (std::size_t i = 0; i < shapes.size(); ++i) {
+            EmbreeSink sink(*this, int(i));
+            shapes[i]->attach(sink);
+        }
+    } catch (...) {
+        rtcReleaseScene(m_scene);  // the destructor does not run when the constructor throws
+        m_scene = nullptr;
+        throw;
     }
     rtcCommitScene(m_scene);
     if (rtcGetDeviceError(m_device) != RTC_ERROR_NONE) {

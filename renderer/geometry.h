@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
@@ -32,7 +33,9 @@ inline constexpr float kShadowTolerance = 1e-3f;
 class Geometry {
   public:
     /// `shapes[i]` is object i's placed shape; they must outlive the Geometry.
-    explicit Geometry(const std::vector<const Shape*>& shapes);
+    /// `source` names the scene file in the InputError of a shape the float kernels cannot
+    /// intersect (triangles beyond 1e12 from the camera).
+    explicit Geometry(const std::vector<const Shape*>& shapes, std::string source = "");
     ~Geometry();
     Geometry(const Geometry&) = delete;
     Geometry& operator=(const Geometry&) = delete;
@@ -54,6 +57,7 @@ class Geometry {
     RTCDevice m_device = nullptr;
     RTCScene m_scene = nullptr;
     std::vector<const Shape*> m_shapes;
+    std::string m_source;
     std::vector<int> m_geom_object;  // Embree geometry ID -> object: the decoder table
     std::vector<PlaneF> m_planes;
 };

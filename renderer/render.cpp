@@ -301,8 +301,18 @@ void apply_pattern_transmit(SurfacePoint& sp, float t) {
     sp.transmission = sp.transmission * (1.0f - t) + glm::vec3(t);
 }
 
+// The work one camera sample may spawn, and how strongly one path may amplify light. A
+// surface that both reflects and transmits everything doubles its rays at every level, so
+// max_trace_level 256 with adc_bailout 0 asks for 2^255 of them (level 40 took 6 s at 16x12,
+// level 60 over a minute); a transparent colour above 1 makes a path's weight grow at every
+// crossing. Rays past either limit are not traced (black, as beyond max_trace_level), and
+// are counted in RenderStats::cut_rays, which `render` reports. No suite case comes near them.
+constexpr std::uint32_t kSecondaryBudget = 1024;
+constexpr float kMaxPathWeight = 1e6f;
+
 struct Counters {
-    std::uint64_t camera = 0, secondary = 0, shadow = 0;
+    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0;
+    std::uint32_t budget = kSecondaryBudget;  // secondary rays left for this camera sample
 };
 
 float max3(const glm::vec3& c) {
@@ -465,8 +475,23 @@ class Tracer {
     glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
                         const Interior& inside, const RayDifferential* rd) {
         if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
+        if (!(weight <= kMaxPathWeight)) {
+            ++m_n.cut;
+            return glm::vec3(0.0f);
+        }
+        if (!spend()) return glm::vec3(0.0f);
         ++m_n.secondary;
         return trace(o, d, level, weight, inside, rd);
+    }
+
+    // One secondary ray out of the sample's budget; false (and counted) once it is used up.
+    bool spend() {
+        if (m_n.budget == 0) {
+            ++m_n.cut;
+            return false;
+        }
+        --m_n.budget;
+        return true;
     }
 
     // The viewer-facing normal's change across the footprint: the shape's outward one, turned.
@@ -504,6 +529,11 @@ class Tracer {
         if (std::abs(eta - 1.0f) < kSameIor) {
             // A "continued" ray: it does not use up a trace level.
             if (w < m_c.adc_bailout) return glm::vec3(0.0f);
+            if (!(w <= kMaxPathWeight)) {
+                ++m_n.cut;
+                return glm::vec3(0.0f);
+            }
+            if (!spend()) return glm::vec3(0.0f);
             ++m_n.secondary;
             // Straight on: only the origin moves (no normal derivative needed).
             const RayDifferential on =
@@ -637,7 +667,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     std::vector<const Shape*> shapes;
     for (const auto& s : compiled.shapes)
         shapes.push_back(s.get());
-    const Geometry geo(shapes);
+    const Geometry geo(shapes, scene.source);
     const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
     const glm::vec3 origin(cam.origin);
 
@@ -652,7 +682,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<int> tiles_done{0};
-    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0};
+    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0};
 
     auto body = [&](const tbb::blocked_range2d<int>& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
@@ -673,6 +703,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
                             const glm::vec3 d(glm::normalize(dd));
                             ++n.camera;
+                            n.budget = kSecondaryBudget;
                             const RayDifferential rd =
                                 plan.derivatives ? camera_differential(
                                                        glm::vec3(dd), glm::vec3(cam.right),
@@ -689,6 +720,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         camera_rays += n.camera;
         secondary_rays += n.secondary;
         shadow_rays += n.shadow;
+        cut_rays += n.cut;
     };
     const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
     if (opts.threads > 0) {
@@ -703,6 +735,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         stats->camera_rays = camera_rays;
         stats->shadow_rays = shadow_rays;
         stats->secondary_rays = secondary_rays;
+        stats->cut_rays = cut_rays;
         stats->plan = plan;
         if (opts.textures) {
             stats->textures = opts.textures->count();

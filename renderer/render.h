@@ -31,6 +31,9 @@ struct RenderOptions {
 struct RenderStats {
     double seconds = 0;
     std::uint64_t camera_rays = 0, shadow_rays = 0, secondary_rays = 0;
+    /// Secondary rays not traced because a camera sample had used up its budget (1024 rays)
+    /// or a path's weight passed 1e6 (render.cpp); 0 for every suite scene.
+    std::uint64_t cut_rays = 0;
     RenderPlan plan;
     std::size_t textures = 0;       // image files the render's texture cache read
     std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)

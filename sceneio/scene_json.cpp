@@ -12,6 +12,7 @@
 
 #include "materials/builder.h"
 #include "materials/error.h"
+#include "materials/format.h"
 
 namespace specula {
 namespace {
@@ -19,7 +20,17 @@ namespace {
 // Keeps the file's key order, so materials and their terms stay in the order written.
 using json = nlohmann::ordered_json;
 
-// A key as one JSON-pointer token (RFC 6901): '~' -> "~0", '/' -> "~1".
+// A scene is at most about 8 levels deep (objects / i / material term / input / pattern
+// object / map / entry / colour); 64 leaves room for any structure a later format adds, and
+// refusing deeper files while parsing keeps every recursive step after it (nlohmann's dump()
+// for messages, destruction) far from the stack's limit: a 100000-deep array crashed them.
+constexpr int kMaxDepth = 64;
+
+// Pointers in messages are cut to this many bytes (a 64-deep pointer of long keys).
+constexpr std::size_t kMaxPointerShown = 256;
+
+// A key as one JSON-pointer token (RFC 6901): '~' -> "~0", '/' -> "~1", made printable for
+// messages (control characters escaped, long keys cut).
 std::string pointer_token(const std::string& key) {
     std::string t;
     for (char c : key) {
@@ -30,7 +41,7 @@ std::string pointer_token(const std::string& key) {
         else
             t += c;
     }
-    return t;
+    return printable(t);
 }
 
 // Walks one JSON document, carrying the file name and the JSON pointer for messages.
@@ -39,7 +50,8 @@ class Reader {
     Reader(std::string source, const Registry& reg) : m_src(std::move(source)), m_reg(&reg) {}
 
     [[noreturn]] void fail(const std::string& ptr, const std::string& what) const {
-        throw InputError(m_src + ": " + (ptr.empty() ? "/" : ptr) + ": " + what);
+        throw InputError(m_src + ": " + (ptr.empty() ? "/" : printable(ptr, kMaxPointerShown)) +
+                         ": " + what);
     }
 
     static std::string shown(const json& j) {
@@ -218,8 +230,8 @@ class Reader {
         }
         if (plugin->info().pattern.style == MapStyle::Direct) {
             if (j.contains("map"))
-                fail(ptr + "/map",
-                     "pattern \"" + req.pattern + "\" gives a colour of its own and takes no map");
+                fail(ptr + "/map", "pattern \"" + printable(req.pattern) +
+                                       "\" gives a colour of its own and takes no map");
             return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
         }
         if (!j.contains("map")) fail(ptr, "missing key \"map\"");
@@ -339,7 +351,7 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
     const std::string type = r.string(o["type"], ptr + "/type");
     const PluginInfo* info = reg.find_info(PluginKind::Shape, type);
     if (!info)
-        r.fail(ptr + "/type", "unknown object type \"" + type +
+        r.fail(ptr + "/type", "unknown object type \"" + printable(type) +
                                   "\" (known: " + reg.names(PluginKind::Shape) + ")");
     for (const auto& [k, v] : o.items())
         if (k != "type" && k != "material" && k != "transform" && !info->schema.find(k))
@@ -355,7 +367,7 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
                                          r.source() + ": " + ptr + "/transform");
     const std::string mat = r.string(o["material"], ptr + "/material");
     od.material = s.find_material(mat);
-    if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + mat + "\"");
+    if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + printable(mat) + "\"");
     return od;
 }
 
@@ -373,8 +385,8 @@ std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const jso
         const std::string type = r.string(u["type"], ptr + "/type");
         const PluginInfo* info = reg.find_info(kind, type);
         if (!info)
-            r.fail(ptr + "/type", std::string("unknown ") + to_string(kind) + " plugin \"" + type +
-                                      "\" (known: " + reg.names(kind) + ")");
+            r.fail(ptr + "/type", std::string("unknown ") + to_string(kind) + " plugin \"" +
+                                      printable(type) + "\" (known: " + reg.names(kind) + ")");
         uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}),
                                    r.source() + ": " + ptr));
     }
@@ -444,6 +456,7 @@ struct DuplicateKeyCheck {
     };
     std::vector<Frame> frames;
     std::string duplicate;  // pointer of the first repeat, "" if none
+    std::string source;
 
     std::string pointer() const {
         std::string p;
@@ -454,14 +467,23 @@ struct DuplicateKeyCheck {
     void element_done() {
         if (!frames.empty() && frames.back().array) ++frames.back().index;
     }
+    // Refuses nesting beyond kMaxDepth as soon as it starts, before anything recurses into it.
+    void check_depth() const {
+        if (frames.size() > std::size_t(kMaxDepth))
+            throw InputError(source + ": " + printable(pointer(), kMaxPointerShown) +
+                             ": nested deeper than " + std::to_string(kMaxDepth) +
+                             " levels of arrays and objects (a scene needs about 8)");
+    }
     bool on_event(json::parse_event_t ev, const json& v) {
         using E = json::parse_event_t;
         switch (ev) {
             case E::object_start:
                 frames.push_back({});
+                check_depth();
                 break;
             case E::array_start:
                 frames.push_back({true});
+                check_depth();
                 break;
             case E::key: {
                 Frame& f = frames.back();
@@ -499,11 +521,36 @@ std::string line_col(const std::string& text, std::size_t byte) {
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+// Where a parse error is, for the errors nlohmann reports without a position (a number that
+// overflows a double, "1e999"): a second, DOM-less pass that only records the error's byte.
+struct ErrorPosition : nlohmann::json_sax<json> {
+    std::size_t byte = 0;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override { return true; }
+    bool key(string_t&) override { return true; }
+    bool end_object() override { return true; }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    // `pos` is just past the token: report where the token starts.
+    bool parse_error(std::size_t pos, const std::string& token,
+                     const nlohmann::detail::exception&) override {
+        byte = pos >= token.size() ? pos - token.size() + 1 : pos;
+        return false;
+    }
+};
+
 }  // namespace
 
 Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
     json root;
     DuplicateKeyCheck dup;
+    dup.source = source;
     try {
         root = json::parse(
             text, [&dup](int, json::parse_event_t ev, json& v) { return dup.on_event(ev, v); });
@@ -519,7 +566,10 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
         // e.g. out_of_range.406 "number overflow parsing '1e999'": no position is reported.
         std::string what = e.what();
         if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-        throw InputError(source + ": malformed JSON: " + what);
+        ErrorPosition at;
+        json::sax_parse(text, &at);
+        throw InputError(source + ": " + (at.byte ? line_col(text, at.byte) + ": " : "") +
+                         "malformed JSON: " + printable(what, 200));
     }
     return read_scene(Reader(source, reg), reg, root);
 }

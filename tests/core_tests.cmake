@@ -21,6 +21,8 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sceneio/hostile_json_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sceneio/numeric_range_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/sdl_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
@@ -32,6 +34,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/procedural_render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/extreme_render_test.cpp
 )
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main

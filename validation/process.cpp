@@ -4,6 +4,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,8 @@
 #include <cstring>
 #include <sstream>
 #include <thread>
+
+#include "imaging/interrupt.h"
 
 namespace specula::detail {
 
@@ -89,9 +92,15 @@ ProcessResult run_process(const ProcessSpec& spec) {
     }
 
     const auto t0 = Clock::now();
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid == 0) {
         setpgid(0, 0);
+        // Dies with us even when we are killed by SIGKILL, where no handler can stop it (the
+        // signal comes when the forking thread ends, and that thread waits for the child).
+        // A parent that died before the prctl is caught by the getppid check.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(127);
         sigset_t none;
         sigemptyset(&none);
         sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -114,6 +123,8 @@ ProcessResult run_process(const ProcessSpec& spec) {
         return res;
     }
     setpgid(pid, pid);  // also in the parent, so the group exists before we might signal it
+    // SIGTERM or SIGINT of this process kills the group (interrupt.h), grandchildren included.
+    const int group_slot = remember_group(pid);
 
     int child_errno = 0;
     ssize_t n;
@@ -124,6 +135,7 @@ ProcessResult run_process(const ProcessSpec& spec) {
         int status;
         while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
         }
+        forget_group(group_slot);
         res.start_error = "cannot execute " + spec.binary +
                           (cwd ? " in " + spec.cwd : std::string()) + ": " +
                           std::strerror(child_errno);
@@ -144,6 +156,7 @@ ProcessResult run_process(const ProcessSpec& spec) {
     int status = 0;
     while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
     }
+    forget_group(group_slot);
     if (WIFEXITED(status)) res.exit_code = WEXITSTATUS(status);
     if (WIFSIGNALED(status)) res.signal = WTERMSIG(status);
     return res;

@@ -66,6 +66,13 @@ int run_render(const RenderArgs& a) {
     std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n", a.output.c_str(),
                 scene.width, scene.height, a.spp, stats.seconds,
                 (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
+    if (stats.cut_rays)
+        std::fprintf(stderr,
+                     "specula: warning: %llu reflected or transmitted rays were not traced: a "
+                     "camera sample spawned more than 1024, or a path amplified light more than "
+                     "1e6-fold (lower max_trace_level, raise adc_bailout, or keep transparent "
+                     "colours <= 1)\n",
+                     (unsigned long long)stats.cut_rays);
     if (stats.textures)
         std::printf("textures: %zu file%s, %.2f MiB of texels and filters\n", stats.textures,
                     stats.textures == 1 ? "" : "s", double(stats.texture_bytes) / (1 << 20));

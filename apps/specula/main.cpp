@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "imaging/interrupt.h"
 #include "materials/error.h"
 #include "materials/registry.h"
 
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitBadInput;
     }
+    // Interrupted, the command leaves no temporary file and no POV-Ray child behind.
+    detail::install_interrupt_cleanup();
     try {
         if (const char* p = std::getenv("SPECULA_PLUGIN_PATH"); p && *p)
             Registry::global().load_plugin_path(p);

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // The `specula` command as a user meets it: bad input gives one clear message on stderr and
 // exit code 2, and nothing half-written is left behind.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -123,8 +127,7 @@ TEST_F(Cli, OverflowingNumberIsRejected) {
     const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
     EXPECT_EQ(r.code, 2);
     // The JSON parser itself refuses it, before any path is known, and says which number.
-    EXPECT_NE(r.err.find("s.json: malformed JSON: number overflow parsing '1e999'"),
-              std::string::npos)
+    EXPECT_NE(r.err.find("malformed JSON: number overflow parsing '1e999'"), std::string::npos)
         << r.err;
 }
 
@@ -369,3 +372,76 @@ TEST_F(CliTexture, GoodAcescgTextureExportsWithItsBakedCopy) {
 }
 
 }  // namespace
+
+// -o onto a device, FIFO or symlink (issue 12): a rename would replace it with a regular file
+// (as root, -o /dev/null destroyed /dev/null). Devices and FIFOs are refused, links written
+// through.
+TEST_F(Cli, OutputOntoFifoIsRefusedAndSymlinkWrittenThrough) {
+    const std::string s = write("s.json", scene());
+    ASSERT_EQ(mkfifo((dir / "o.exr").c_str(), 0600), 0);
+    CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("o.exr: cannot write image: it is not a regular file"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::is_fifo(dir / "o.exr"));
+    ASSERT_EQ(mkfifo((dir / "o.pov").c_str(), 0600), 0);
+    r = run("export " + s + " -o " + (dir / "o.pov").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(fs::is_fifo(dir / "o.pov"));
+
+    fs::create_directories(dir / "real");
+    fs::create_symlink(dir / "real" / "x.exr", dir / "link.exr");
+    r = run("render " + s + " -o " + (dir / "link.exr").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(dir / "link.exr"));
+    EXPECT_TRUE(fs::is_regular_file(dir / "real" / "x.exr"));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator{}), 1);
+}
+
+// Killing `validate` must not orphan its POV-Ray: SIGTERM kills the child's process group
+// (interrupt.h), SIGKILL reaches it through PR_SET_PDEATHSIG.
+TEST_F(Cli, KilledValidateTakesItsPovrayAlong) {
+    const fs::path pids = dir / "pids";
+    const fs::path fake = dir / "fake-povray";
+    std::ofstream(fake) << "#!/bin/sh\n"
+                           "[ \"$1\" = --version ] && { echo 'POV-Ray 3.7.0 (fake)'; exit 0; }\n"
+                           "echo $$ >> "
+                        << pids.string() << "\nexec sleep 300\n";
+    fs::permissions(fake, fs::perms::owner_all);
+    // A POV-Ray process still running (a zombie, reparented where nobody reaps, is gone).
+    const auto alive = [](pid_t p) {
+        std::ifstream stat("/proc/" + std::to_string(p) + "/stat");
+        std::string pid, comm, state;
+        return stat >> pid >> comm >> state && state != "Z";
+    };
+    for (int sig : {SIGTERM, SIGINT, SIGKILL}) {
+        fs::remove(pids);
+        const pid_t cli = fork();
+        if (cli == 0) {
+            const std::string out = (dir / ("out" + std::to_string(sig))).string();
+            const int null = open("/dev/null", O_WRONLY);
+            dup2(null, 1);
+            dup2(null, 2);
+            execl(SPECULA_CLI, SPECULA_CLI, "validate", "--case", "ambient_only", "--povray",
+                  fake.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        pid_t child = 0;
+        for (int i = 0; i < 400 && !child; ++i) {
+            usleep(25000);
+            std::ifstream(pids) >> child;
+        }
+        ASSERT_GT(child, 0) << "the fake POV-Ray never started";
+        kill(cli, sig);
+        int status = 0;
+        waitpid(cli, &status, 0);
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig << ": " << status;
+        bool gone = false;
+        for (int i = 0; i < 200 && !gone; ++i) {
+            gone = !alive(child);
+            if (!gone) usleep(10000);
+        }
+        EXPECT_TRUE(gone) << "POV-Ray " << child << " outlived validate killed by " << sig;
+        if (!gone) kill(child, SIGKILL);
+    }
+}

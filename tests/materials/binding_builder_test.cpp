@@ -101,10 +101,11 @@ TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
         }),
         "SceneBuilder: material 'm'/color/pattern: unknown pattern \"onion\" (known: "
         "checker, gradient, granite, image, marble, noise, wood)");
-    EXPECT_EQ(input_error([] {
-                  with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
-              }),
-              "SceneBuilder: material 'm'/lambert/kd/map/1: expected a number >= 0, got -1");
+    EXPECT_EQ(
+        input_error([] {
+            with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
+        }),
+        "SceneBuilder: material 'm'/lambert/kd/map/1: expected a number in [0, 1000], got -1");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set(
                       "kd", bind("gradient").value_map({{0.5, 0.2}, {0.25, 0.8}})));

@@ -235,11 +235,11 @@ TEST(Robustness, DuplicateJsonKeysAreRefusedWithTheirPointer) {
 TEST(Robustness, NonFiniteSdlValuesAreRefusedWithTheirPlace) {
     EXPECT_THROW(sdl_number(std::numeric_limits<double>::infinity()), InputError);
     EXPECT_THROW(sdl_number(std::nan("")), InputError);
-    // roughness = 1/ns overflows for a denormal ns.
-    const Scene s = load_scene_text(material_scene(R"({"blinn_phong": {"ns": 1e-320}})"), "o.json");
+    // roughness = 1/ns overflowed for a denormal ns; the loader now refuses such an ns
+    // (below 1e-15, params.h) before the writer sees it.
     try {
-        export_povray(s);
-        ADD_FAILURE() << "exported";
+        load_scene_text(material_scene(R"({"blinn_phong": {"ns": 1e-320}})"), "o.json");
+        ADD_FAILURE() << "loaded";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("o.json: /materials/m/blinn_phong"), std::string::npos)
             << e.what();

@@ -83,7 +83,12 @@ TEST(ValidateParams, InclusiveMinimum) {
 }
 
 TEST(ValidateParams, ExclusiveMinimum) {
-    EXPECT_EQ(error_of({{"rough", 1e-300}}), "");
+    EXPECT_EQ(error_of({{"rough", 1e-15}}), "");
+    // Below 1e-15 a non-zero number vanishes in float (params.h), so it is refused too.
+    EXPECT_EQ(error_of({{"rough", 1e-300}}),
+              kPrefix +
+                  "rough: expected a number > 0, 0 or of magnitude >= 1e-15 (smaller vanishes in "
+                  "float, and dividing by it overflows), got 1e-300");
     EXPECT_EQ(error_of({{"rough", 0.0}}), kPrefix + "rough: expected a number > 0, got 0");
     EXPECT_EQ(error_of({{"rough", -0.5}}), kPrefix + "rough: expected a number > 0, got -0.5");
 }
@@ -112,7 +117,10 @@ TEST(ValidateParams, NaNAndInfinitiesAreRejectedEvenWithoutBounds) {
     const ParamSchema unbounded{number("x", 0, -kInf, kInf, "any finite number")};
     EXPECT_EQ(error_of(unbounded, {{"x", kInf}}, "t: "), "t: x: expected a finite number, got inf");
     EXPECT_EQ(error_of(unbounded, {{"x", kNaN}}, "t: "), "t: x: expected a finite number, got NaN");
-    EXPECT_EQ(error_of(unbounded, {{"x", -1e308}}, "t: "), "");
+    EXPECT_EQ(error_of(unbounded, {{"x", -1e15}}, "t: "), "");
+    EXPECT_EQ(error_of(unbounded, {{"x", -1e308}}, "t: "),
+              "t: x: expected a finite number, within +-1e15, the range float rendering "
+              "resolves, got -1e+308");
 }
 
 TEST(ValidateParams, NonFiniteComponentsOfColoursAndVectors) {

@@ -163,12 +163,12 @@ TEST(BindingJson, BlendMapValuesMustNotDecrease) {
 TEST(BindingJson, MapOutputMustSuitTheInputItFeeds) {
     // kd >= 0: the second checker entry is out of range.
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd/map", json::parse("[0.5, -1]"))),
-              "t.json: /materials/m/lambert/kd/map/1: expected a number >= 0, got -1");
+              "t.json: /materials/m/lambert/kd/map/1: expected a number in [0, 1000], got -1");
     // In a blend map the output is the entry's second element.
     json g = gradient_kd();
     g["map"] = json::parse("[[0, 0.1], [1, -1]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
-              "t.json: /materials/m/lambert/kd/map/1/1: expected a number >= 0, got -1");
+              "t.json: /materials/m/lambert/kd/map/1/1: expected a number in [0, 1000], got -1");
     // A colour entry with a negative channel.
     EXPECT_EQ(error_of(with("/materials/m/color/map", json::parse("[[1, 1, 1], [0, -0.5, 0]]"))),
               "t.json: /materials/m/color/map/1: expected an RGB colour [r, g, b] of finite "

@@ -177,9 +177,10 @@ TEST(LoadSceneText, UnknownParameterOfATerm) {
 }
 
 TEST(LoadSceneText, ParameterOfTheWrongType) {
-    EXPECT_EQ(error_of(with("/materials/red/phong/ks", "high")),
-              "t.json: /materials/red/phong/ks: expected a number >= 0 or a pattern object, got "
-              "\"high\"");
+    EXPECT_EQ(
+        error_of(with("/materials/red/phong/ks", "high")),
+        "t.json: /materials/red/phong/ks: expected a number in [0, 1000] or a pattern object, got "
+        "\"high\"");
     EXPECT_EQ(error_of(with("/lights/0/shadows", 1)),
               "t.json: /lights/0/shadows: expected true or false, got 1");
 }
@@ -264,7 +265,8 @@ TEST(LoadSceneText, CameraAngle180) {
 
 TEST(LoadSceneText, CameraLookAtEqualsLocation) {
     EXPECT_EQ(error_of(with("/camera/look_at", {0, 1, 5})),
-              "t.json: /camera/look_at: must differ from location");
+              "t.json: /camera/look_at: expected a point at least 1e-5 from location (POV-Ray "
+              "refuses nearer ones), got 0 away");
 }
 
 TEST(LoadSceneText, CameraSkyParallelToTheView) {

@@ -6,7 +6,7 @@
  *
  * | parameter | type   | default | range  | doc                                  |
  * |-----------|--------|---------|--------|--------------------------------------|
- * | ka        | number | 0.1     | >= 0   | ambient coefficient                  |
+ * | ka        | number | 0.1     | [0, 1e3] | ambient coefficient                  |
  *
  * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
  * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
@@ -31,13 +31,12 @@ class AmbientTerm final : public ShadingTerm {
 };
 
 const PluginInfo& info() {
-    static constexpr double kInf = std::numeric_limits<double>::infinity();
     static const PluginInfo i{
         .kind = PluginKind::Term,
         .name = "ambient",
         .summary = "Constant ambient light: ka * Ia * C",
         .doc = "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
-        .schema = {number("ka", 0.1, 0.0, kInf, "ambient coefficient")},
+        .schema = {number("ka", 0.1, 0.0, kMaxCoefficient, "ambient coefficient")},
         .needs = Need::AmbientLight,
         .needs_of = [](const ParamSet& p) {
             return is_zero(p, "ka") ? Need::None : Need::AmbientLight;

@@ -6,7 +6,7 @@
  *
  * | parameter | type   | default | range | doc                     |
  * |-----------|--------|---------|-------|-------------------------|
- * | ks        | number | 0.5     | >= 0  | specular coefficient    |
+ * | ks        | number | 0.5     | [0, 1e3] | specular coefficient |
  * | ns        | number | 40      | > 0   | Blinn exponent          |
  *
  * POV-Ray: `specular ks roughness 1/ns`. POV stores 1/roughness as the exponent and computes
@@ -41,7 +41,7 @@ const PluginInfo& info() {
         .name = "blinn_phong",
         .summary = "Blinn-Phong highlight: ks * Il * max(N.H, 0)^ns",
         .doc = "POV-Ray finish `specular ks roughness 1/ns` (identical formula).",
-        .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
+        .schema = {number("ks", 0.5, 0.0, kMaxCoefficient, "specular coefficient"),
                    nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns"))},
         .needs = Need::DirectLight,
         .needs_of = highlight_needs};

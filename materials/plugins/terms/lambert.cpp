@@ -6,7 +6,7 @@
  *
  * | parameter | type   | default | range | doc                 |
  * |-----------|--------|---------|-------|---------------------|
- * | kd        | number | 0.6     | >= 0  | diffuse coefficient |
+ * | kd        | number | 0.6     | [0, 1e3] | diffuse coefficient |
  *
  * POV-Ray: `diffuse kd` with the default `brilliance 1`, which computes the same product
  * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF. On a
@@ -37,8 +37,7 @@ const PluginInfo& info() {
         .name = "lambert",
         .summary = "Lambert diffuse: kd * Il * C * max(N.L, 0)",
         .doc = "POV-Ray finish `diffuse kd` (brilliance 1).",
-        .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
-                          "diffuse coefficient")},
+        .schema = {number("kd", 0.6, 0.0, kMaxCoefficient, "diffuse coefficient")},
         .needs = Need::DirectLight,
         .needs_of = [](const ParamSet& p) {
             return is_zero(p, "kd") ? Need::None : Need::DirectLight;

@@ -6,7 +6,7 @@
  *
  * | parameter | type   | default         | range | doc                                    |
  * |-----------|--------|-----------------|-------|----------------------------------------|
- * | kr        | colour | [0.5, 0.5, 0.5] | >= 0  | reflection coefficient                 |
+ * | kr        | colour | [0.5, 0.5, 0.5] | [0, 1] | reflection coefficient (at most all the light) |
  * | fresnel   | bool   | false           |       | scale by W(theta) for the material ior |
  * | schlick   | bool   | false           |       | Schlick's form instead of the exact one |
  *
@@ -54,7 +54,7 @@ const PluginInfo& info() {
         .name = "mirror",
         .summary = "Mirror reflection kr * W(theta), W the Fresnel coefficient or 1",
         .doc = "POV-Ray `reflection { kr [fresnel on] }` with `interior { ior }`.",
-        .schema = {color("kr", {0.5, 0.5, 0.5}, "reflection coefficient"),
+        .schema = {unit_color("kr", {0.5, 0.5, 0.5}, "reflection coefficient"),
                    flag("fresnel", false,
                         "scale by the dielectric Fresnel coefficient for the ior"),
                    flag("schlick", false, "use Schlick's approximation (no POV-Ray equivalent)")},

@@ -6,7 +6,7 @@
  *
  * | parameter | type   | default | range | doc                          |
  * |-----------|--------|---------|-------|------------------------------|
- * | ks        | number | 0.5     | >= 0  | specular coefficient         |
+ * | ks        | number | 0.5     | [0, 1e3] | specular coefficient      |
  * | ns        | number | 40      | >= 0  | Phong exponent (shininess)   |
  *
  * The highlight is white light (not tinted by C) and vanishes when the light is behind the
@@ -42,7 +42,7 @@ const PluginInfo& info() {
         .name = "phong",
         .summary = "Phong highlight: ks * Il * max(V.R, 0)^ns",
         .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
-        .schema = {number("ks", 0.5, 0.0, inf, "specular coefficient"),
+        .schema = {number("ks", 0.5, 0.0, kMaxCoefficient, "specular coefficient"),
                    nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)"))},
         .needs = Need::DirectLight,
         .needs_of = highlight_needs};

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: Apache-2.0
+// Clean-up on interruption (see interrupt.h).
+#include "imaging/interrupt.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+
+namespace specula::detail {
+
+namespace {
+
+// A handful of writes and children are in flight at once (one image, one POV-Ray per
+// worker); 64 slots each is far beyond that.
+constexpr int kSlots = 64;
+// A temporary file's path, copied in full: the handler cannot follow a std::string.
+constexpr std::size_t kPathMax = 4096;
+
+struct TempSlot {
+    std::atomic<bool> used{false};
+    std::atomic<bool> ready{false};  // path written and terminated
+    char path[kPathMax];
+};
+TempSlot g_temps[kSlots];
+std::atomic<pid_t> g_groups[kSlots];
+
+void on_interrupt(int sig) {
+    for (TempSlot& t : g_temps)
+        if (t.ready.load()) unlink(t.path);
+    for (auto& g : g_groups)
+        if (const pid_t p = g.load(); p > 0) kill(-p, SIGKILL);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+}  // namespace
+
+void install_interrupt_cleanup() {
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    for (int s : {SIGTERM, SIGINT, SIGHUP})
+        sigaddset(&sa.sa_mask, s);  // one handler at a time
+    for (int s : {SIGTERM, SIGINT, SIGHUP})
+        sigaction(s, &sa, nullptr);
+    signal(SIGXFSZ, SIG_IGN);
+}
+
+int remember_temp(const std::string& path) {
+    if (path.size() >= kPathMax) return -1;
+    for (int i = 0; i < kSlots; ++i) {
+        bool expected = false;
+        if (g_temps[i].used.compare_exchange_strong(expected, true)) {
+            std::memcpy(g_temps[i].path, path.c_str(), path.size() + 1);
+            g_temps[i].ready.store(true);
+            return i;
+        }
+    }
+    return -1;
+}
+
+void forget_temp(int slot) {
+    if (slot < 0 || slot >= kSlots) return;
+    g_temps[slot].ready.store(false);
+    g_temps[slot].used.store(false);
+}
+
+int remember_group(pid_t pgid) {
+    for (int i = 0; i < kSlots; ++i) {
+        pid_t expected = 0;
+        if (g_groups[i].compare_exchange_strong(expected, pgid)) return i;
+    }
+    return -1;
+}
+
+void forget_group(int slot) {
+    if (slot >= 0 && slot < kSlots) g_groups[slot].store(0);
+}
+
+}  // namespace specula::detail
