@@ -5,6 +5,7 @@
 
 #include <clocale>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,8 @@
 
 #include "materials/error.h"
 #include "materials/scene.h"
+#include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
 #include "translator/templates.h"
 
 namespace specula {
@@ -190,6 +193,65 @@ TEST(BuiltinTemplate, EmbeddedFilesAndMissingOnes) {
     EXPECT_NE(builtin_template("scene.pov").find("#version 3.7;"), std::string::npos);
     EXPECT_NE(builtin_template("terms/phong.pov").find("phong_size"), std::string::npos);
     EXPECT_THROW(builtin_template("terms/nope.pov"), std::logic_error);
+}
+
+}  // namespace
+}  // namespace specula
+
+namespace specula {
+namespace {
+
+// End to end (issue 12): a texture file whose name is written to break out of its SDL string
+// (quotes, braces, #include, #system, #fopen, comment terminators) is exported with every one
+// of those inside a string literal, and a name with a newline is refused.
+TEST(SdlString, HostileFileNamesNeverBecomeSdl) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "specula_sdl_hostile";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    // '/' cannot be in a file name, so the comment terminators come from the folders:
+    // ".../q\" } ... *" + "/" + "* #fopen ..." gives "*/*".
+    const std::string evil = "q\" } #include \"evil.inc\" #system { rm } *" + std::string("/") +
+                             "* #fopen F \"passwd\" read" + "/{.png";
+    fs::create_directories((dir / evil).parent_path());
+    fs::copy_file(fs::path(SPECULA_TEST_DIR) / "../validation/suite/tex_planar/grid16x8.png",
+                  dir / evil);
+    const auto scene_with = [&](const std::string& file) {
+        std::string quoted;  // as a JSON string
+        for (char c : file)
+            quoted += c == '"'    ? std::string("\\\"")
+                      : c == '\n' ? std::string("\\n")
+                                  : std::string(1, c);
+        const std::string text =
+            R"({"camera": {"location": [0, 0, 5], "look_at": [0, 0, 0]},
+                "materials": {"m": {"color": {"pattern": "image", "file": ")" +
+            quoted + R"("}, "ambient": {"ka": 1}}},
+                "objects": [{"type": "sphere", "radius": 1, "material": "m"}]})";
+        return load_scene_text(text, (dir / "s.json").string());
+    };
+    const std::string pov = export_povray(scene_with(evil));
+    // Remove every string literal and comment; what is left is SDL the writer wrote itself.
+    std::string code;
+    for (std::size_t i = 0; i < pov.size(); ++i) {
+        if (pov[i] == '"') {
+            i += literal_end(pov.substr(i));
+        } else if (pov.compare(i, 2, "//") == 0) {
+            i = pov.find('\n', i);
+            if (i == std::string::npos) break;
+            code += '\n';
+        } else {
+            code += pov[i];
+        }
+    }
+    EXPECT_NE(pov.find("evil.inc"), std::string::npos) << "the name is not in the export at all";
+    EXPECT_NE(pov.find("*/*"), std::string::npos);
+    for (const char* bad : {"evil", "#system", "#fopen", "passwd", "*/", "/*", "rm }"})
+        EXPECT_EQ(code.find(bad), std::string::npos) << bad << " escaped its string:\n" << pov;
+    // A newline cannot be written inside an SDL string at all: the export refuses it.
+    const std::string newline = "line\n#system {rm}.png";
+    fs::copy_file(dir / evil, dir / newline);
+    EXPECT_THROW(export_povray(scene_with(newline)), InputError);
+    fs::remove_all(dir);
 }
 
 }  // namespace
