@@ -4,6 +4,7 @@
 // (translator/conventions.h converts to POV-Ray's left-handed frame).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,7 +38,8 @@ inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_
     return c;
 }
 
-struct BumpDesc;  // materials/bump.h
+struct BumpDesc;         // materials/bump.h
+struct EnvironmentDesc;  // materials/environment.h
 
 struct MaterialDesc {
     std::string name;
@@ -67,6 +69,9 @@ struct Scene {
     CameraDesc camera;
     glm::dvec3 ambient_light{1, 1, 1};  // Ia
     glm::dvec3 background{0, 0, 0};     // colour of rays that hit nothing
+    /// The environment map that rays leaving the scene read (materials/environment.h); none
+    /// when null, and then nothing of it is ever evaluated.
+    std::shared_ptr<const EnvironmentDesc> environment;
     std::vector<PluginUse> lights;
     std::vector<MaterialDesc> materials;
     std::vector<ObjectDesc> objects;

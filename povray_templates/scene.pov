@@ -1,6 +1,7 @@
 //! The scaffold of every exported scene. {{header}} is a comment block; the rest are sections
 //! that the translator fills from the other templates. {{declarations}} is what the plugins
 //! need declared once per scene (translator/declarations.h): empty, or ending in a blank line.
+//! {{environment}} is the environment map's sky_sphere (translator/environment_sdl.h), or empty.
 {{header}}
 #version 3.7;
 
@@ -12,7 +13,7 @@ global_settings {
 }
 
 background { rgb {{background}} }
-
+{{environment}}
 {{camera}}
 
 {{declarations}}// Atmosphere

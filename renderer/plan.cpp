@@ -2,6 +2,7 @@
 #include "renderer/plan.h"
 
 #include "materials/bump.h"
+#include "materials/environment.h"
 #include "materials/pattern.h"
 
 namespace specula {
@@ -43,6 +44,12 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     Need term_needs = Need::None;
     for (const MaterialDesc& m : scene.materials)
         term_needs |= material_needs(m, reg);
+    // A footprint-filtered environment map needs the differentials of the rays that escape.
+    if (scene.environment)
+        for (const PluginUse& u : scene.environment->images)
+            if (const PluginInfo* info = reg.find_info(PluginKind::Pattern, u.type))
+                if (has(info->instance_needs(u.params), Need::Derivatives))
+                    term_needs |= Need::Derivatives;
     plan.needs = light_needs | term_needs;
 
     if (!specialize) {
@@ -77,6 +84,10 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     line("surface uv", plan.uv, "computed", "skipped");
     line("tangents dP/du, dP/dv", plan.tangents, "computed", "skipped");
     line("ray differentials dP/dx, dP/dy", plan.derivatives, "carried", "skipped");
+    if (scene.environment)
+        plan.log.push_back(std::string("environment map: ") + to_string(scene.environment->layout) +
+                           ", " + to_string(scene.environment->mode) +
+                           (scene.environment->background ? ", also the background" : ""));
     return plan;
 }
 

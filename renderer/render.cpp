@@ -23,6 +23,7 @@
 #include "materials/hash.h"
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
+#include "renderer/environment.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
@@ -78,6 +79,7 @@ struct Compiled {
     /// linear part), so that a footprint reaches solid patterns.
     std::vector<glm::dmat3> object_from_render;
     glm::vec3 ambient_light, background;
+    std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none
     int max_trace_level = 5;
     float adc_bailout = 1.0f / 255.0f;
 };
@@ -170,6 +172,9 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
     }
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
+    if (scene.environment)
+        c.environment = std::make_unique<EnvironmentLookup>(*scene.environment, reg, textures,
+                                                            scene.background);
     c.max_trace_level = scene.max_trace_level;
     c.adc_bailout = float(scene.adc_bailout);
     return c;
@@ -389,7 +394,7 @@ class Tracer {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
-        if (!found) return fog(o, d, kMissDistance, m_c.background, inside);
+        if (!found) return fog(o, d, kMissDistance, escaped(d, level, rd), inside);
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
@@ -430,8 +435,11 @@ class Tracer {
                     m.bump ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(sp.N),
                                                          glm::dvec3(raw_normal)))
                            : reflect_dir(d, sp.N);
-                result += r * secondary(sp.P, dir, level + 1, weight * max3(r), inside,
-                                        rd ? &next : nullptr);
+                result += r * (m_c.environment && m_c.environment->classic()
+                                   ? classic_reflection(sp.P, dir, level + 1, weight * max3(r),
+                                                        inside, rd ? &next : nullptr)
+                                   : secondary(sp.P, dir, level + 1, weight * max3(r), inside,
+                                               rd ? &next : nullptr));
             }
         }
         if (m_plan.refraction && m.transmits &&
@@ -467,6 +475,26 @@ class Tracer {
         if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
         ++m_n.secondary;
         return trace(o, d, level, weight, inside, rd);
+    }
+
+    // What a ray that leaves the scene sees: the environment map, filtered over the footprint
+    // of its direction, or the background colour. Camera rays (level 1, and those continued
+    // straight through surfaces that do not bend them) see the map only when it is the
+    // background too.
+    glm::vec3 escaped(const glm::vec3& d, int level, const RayDifferential* rd) const {
+        const EnvironmentLookup* env = m_c.environment.get();
+        if (!env || (level == 1 && !env->seen_by_camera())) return m_c.background;
+        return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
+                  : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
+    }
+
+    // Classic environment mapping: the mirror ray reads the map at once, no object in its way
+    // (POV-Ray: `no_reflection` on every object); the trace limits apply as to a traced ray.
+    glm::vec3 classic_reflection(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                                 const Interior& inside, const RayDifferential* rd) {
+        if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
+        ++m_n.secondary;
+        return fog(o, d, kMissDistance, escaped(d, level, rd), inside);
     }
 
     // The viewer-facing normal's change across the footprint: the shape's outward one, turned.

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "materials/builder.h"
+#include "materials/environment.h"
 #include "materials/error.h"
 
 namespace specula {
@@ -381,11 +382,91 @@ std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const jso
     return uses;
 }
 
+// {"type": "sphere" | "cylinder" | "cube", "file" (or a cube's "faces"), "colorspace",
+// "filter", "mode", "background", "transform"}: the image pattern's own parameters validate
+// the file, colour space and filter, so one set of messages serves both.
+EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json& j) {
+    const std::string ptr = "/environment";
+    r.object(j, ptr);
+    r.only_keys(
+        j, ptr,
+        {"type", "file", "faces", "colorspace", "filter", "mode", "background", "transform"});
+    auto env = std::make_shared<EnvironmentDesc>();
+    env->where = r.source() + ": " + ptr;
+    if (!j.contains("type")) r.fail(ptr, "missing key \"type\" (sphere, cylinder or cube)");
+    const std::string type = r.string(j["type"], ptr + "/type");
+    if (type == "sphere")
+        env->layout = EnvironmentLayout::sphere;
+    else if (type == "cylinder")
+        env->layout = EnvironmentLayout::cylinder;
+    else if (type == "cube")
+        env->layout = EnvironmentLayout::cube;
+    else
+        r.fail(ptr + "/type",
+               "expected \"sphere\", \"cylinder\" or \"cube\", got " + Reader::shown(j["type"]));
+    if (j.contains("mode")) {
+        const std::string mode = r.string(j["mode"], ptr + "/mode");
+        if (mode == "classic")
+            env->mode = EnvironmentMode::classic;
+        else if (mode != "traced")
+            r.fail(ptr + "/mode",
+                   "expected \"traced\" or \"classic\", got " + Reader::shown(j["mode"]));
+    }
+    if (j.contains("background")) {
+        if (!j["background"].is_boolean())
+            r.fail(ptr + "/background",
+                   "expected true or false, got " + Reader::shown(j["background"]));
+        env->background = j["background"].get<bool>();
+    }
+    if (j.contains("transform"))
+        env->transform = resolve_placement(r.transform(j["transform"], ptr + "/transform"),
+                                           r.source() + ": " + ptr + "/transform");
+    const PluginInfo* image = reg.find_info(PluginKind::Pattern, "image");
+    if (!image) r.fail(ptr, "the image pattern plugin is not registered");
+    // The image's parameters as its schema reads them (the file resolved against the scene).
+    const auto use = [&](const json& file, const std::string& at, const char* map, bool once) {
+        json p = json::object();
+        p["file"] = file;
+        if (j.contains("colorspace")) p["colorspace"] = j["colorspace"];
+        if (j.contains("filter")) p["filter"] = j["filter"];
+        std::map<std::string, ParamValue> given = r.params(p, ptr, image->schema, {});
+        given["map_type"] = std::string(map);
+        given["once"] = once;
+        return resolve_use(reg, PluginKind::Pattern, "image", given, r.source() + ": " + at);
+    };
+    if (j.contains("faces")) {
+        if (env->layout != EnvironmentLayout::cube)
+            r.fail(ptr + "/faces", "only a cube has faces (expected \"file\" for a " + type + ")");
+        if (j.contains("file"))
+            r.fail(ptr + "/file", "expected either \"file\" (a cross) or \"faces\", not both");
+        const json& faces = r.object(j["faces"], ptr + "/faces");
+        r.only_keys(faces, ptr + "/faces", {"+x", "-x", "+y", "-y", "+z", "-z"});
+        for (const char* key : kCubeFaceKeys) {
+            const std::string at = ptr + "/faces/" + key;
+            if (!faces.contains(key))
+                r.fail(at, "missing face (expected six: +x, -x, +y, -y, +z, -z)");
+            env->images.push_back(use(faces[key], at, "planar", true));
+        }
+    } else {
+        if (!j.contains("file"))
+            r.fail(ptr, std::string("missing key \"file\"") +
+                            (env->layout == EnvironmentLayout::cube
+                                 ? " (a 4x3 cross image) or \"faces\" (six images)"
+                                 : ""));
+        const char* map = env->layout == EnvironmentLayout::sphere     ? "spherical"
+                          : env->layout == EnvironmentLayout::cylinder ? "cylindrical"
+                                                                       : "planar";
+        env->images.push_back(use(j["file"], ptr + "/file", map, false));
+    }
+    return env;
+}
+
 Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
-    r.only_keys(root, "",
-                {"description", "image", "camera", "ambient_light", "background", "lights",
-                 "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout"});
+    r.only_keys(
+        root, "",
+        {"description", "image", "camera", "ambient_light", "background", "lights", "materials",
+         "objects", "atmosphere", "max_trace_level", "adc_bailout", "environment"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
@@ -399,6 +480,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     if (root.contains("ambient_light"))
         s.ambient_light = r.vec3(root["ambient_light"], "/ambient_light");
     if (root.contains("background")) s.background = r.vec3(root["background"], "/background");
+    if (root.contains("environment")) s.environment = read_environment(r, reg, root["environment"]);
 
     if (root.contains("materials")) {
         const json& mats = r.object(root["materials"], "/materials");

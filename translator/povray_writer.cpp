@@ -5,6 +5,7 @@
 
 #include "materials/error.h"
 #include "translator/conventions.h"
+#include "translator/environment_sdl.h"
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
 #include "translator/templates.h"
@@ -71,7 +72,7 @@ std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::string
     const std::string modifiers =
         "texture { " + material_id + " }" +
         (has_interior ? " interior { " + interior_id(material_id) + " }" : "") +
-        pov_transform(o.transform.steps());
+        pov_transform(o.transform.steps()) + environment_object_modifiers(ctx.scene);
     PovContext shape_ctx = ctx;
     shape_ctx.where = ctx.scene.source + ": /objects/" + std::to_string(index);
     const PovPlugin p = require_pov_plugin(reg, PluginKind::Shape, o.shape.type, shape_ctx.where);
@@ -148,6 +149,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
                                                          declarations.text() + "\n"},
              {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
              {"background", sdl_vector(scene.background)},
+             {"environment", environment_sdl(reg, ctx)},
              {"camera", camera_sdl(scene)},
              {"lights", lights.empty() ? "// (none)" : joined(lights)},
              {"materials", materials.empty() ? "// (none)" : joined(materials)},

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "renderer/environment.h"
+
+#include <glm/mat3x3.hpp>
+
+#include "materials/error.h"
+#include "materials/interaction.h"
+
+namespace specula {
+namespace {
+
+// The cross coordinates of a POV-Ray-axes direction on face f, as a point of the planar image.
+glm::dvec3 cross_point(CubeFace f, const glm::dvec3& pov) {
+    double s, t;
+    cube_cross(f, pov.x, pov.y, pov.z, s, t);
+    return {s, t, 0.0};
+}
+
+glm::dvec3 to_pov(const glm::dvec3& v) {
+    return {v.x, v.y, -v.z};
+}
+
+}  // namespace
+
+EnvironmentLookup::EnvironmentLookup(const EnvironmentDesc& env, const Registry& reg,
+                                     TextureSource* textures, const glm::dvec3& background)
+    : m_layout(env.layout),
+      m_faces(env.cube_faces()),
+      m_classic(env.mode == EnvironmentMode::classic),
+      m_camera(env.background),
+      m_identity(env.transform.identity()),
+      m_inverse(env.transform.inverse()),
+      m_background(background) {
+    const PatternPlugin* image = reg.find<PatternPlugin>("image");
+    if (!image) throw InputError(env.where + ": the image pattern plugin is not registered");
+    for (std::size_t i = 0; i < env.images.size(); ++i) {
+        m_images.push_back(image->create(env.images[i].params));
+        const std::string at =
+            env.where + (m_faces ? std::string("/faces/") + kCubeFaceKeys[i] : std::string());
+        m_images.back()->prepare({textures, at});
+    }
+}
+
+PatternPoint EnvironmentLookup::image_point(const glm::dvec3& d, const glm::dvec3& dDdx,
+                                            const glm::dvec3& dDdy, int& image) const {
+    // The direction as a point of map space (POV-Ray's MInvTransPoint on the sky_sphere).
+    const glm::dvec3 p = m_identity ? d : glm::dvec3(m_inverse * glm::dvec4(d, 1.0));
+    const glm::dmat3 lin(m_inverse);
+    const glm::dvec3 px = m_identity ? dDdx : lin * dDdx, py = m_identity ? dDdy : lin * dDdy;
+    image = 0;
+    switch (m_layout) {
+        case EnvironmentLayout::sphere:
+            return {p, px, py};
+        case EnvironmentLayout::cylinder:
+            // The height y in [-1, 1] over the image's [0, 1] (exported: scale 2, translate -1).
+            return {glm::dvec3(p.x, (p.y + 1.0) * 0.5, p.z), glm::dvec3(px.x, px.y * 0.5, px.z),
+                    glm::dvec3(py.x, py.y * 0.5, py.z)};
+        case EnvironmentLayout::cube: {
+            const glm::dvec3 q = to_pov(p);
+            const CubeFace f = cube_face(q.x, q.y, q.z);
+            PatternPoint pp{cross_point(f, q), {}, {}};
+            // The footprint by a central difference on the centre's face, whose projective
+            // formula continues smoothly past its edges.
+            const auto step = [&](const glm::dvec3& dp) {
+                if (dp == glm::dvec3(0.0)) return glm::dvec3(0.0);
+                const glm::dvec3 h = 0.5 * to_pov(dp);
+                return cross_point(f, q + h) - cross_point(f, q - h);
+            };
+            pp.dqdx = step(px);
+            pp.dqdy = step(py);
+            if (m_faces) {
+                image = int(f);
+                double fs, ft;
+                cube_face_local(f, pp.q.x, pp.q.y, fs, ft);
+                pp.q = {fs, ft, 0.0};
+                pp.dqdx *= glm::dvec3(4.0, 3.0, 0.0);
+                pp.dqdy *= glm::dvec3(4.0, 3.0, 0.0);
+            }
+            return pp;
+        }
+    }
+    return {};
+}
+
+glm::vec3 EnvironmentLookup::radiance(const glm::vec3& d, const glm::vec3& dDdx,
+                                      const glm::vec3& dDdy) const {
+    static const SurfaceInteraction none{};
+    int image = 0;
+    const PatternPoint pp = image_point(glm::dvec3(d), glm::dvec3(dDdx), glm::dvec3(dDdy), image);
+    const PatternColor c = m_images[std::size_t(image)]->color(pp, none);
+    // What the map lets through shows the background (POV-Ray's sky_sphere compositing).
+    return glm::vec3(c.rgb * (1.0 - c.transmit) + m_background * c.transmit);
+}
+
+}  // namespace specula
