@@ -17,6 +17,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/doc_block_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/noise_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/image_mapping_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/environment_mapping_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/bump_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
