@@ -2,7 +2,9 @@
 // Texture filters, time against error: the aliasing case's receding checkerboard
 // (validation/suite/tex_aliasing) rendered at 1 spp with each filter, its mean absolute error
 // against a 16x16-supersampled ground truth reported beside its time, so the trade the filters
-// make (aliasing, blur, cost) is a measured curve, not a claim.
+// make (aliasing, blur, cost) is a measured curve, not a claim. The same for the environment
+// map's lookup (validation/suite/env_filtered): a lat-long checkerboard seen in a curved mirror,
+// each filter over the reflected ray's footprint against supersampling.
 //   build/bin/specula_texture_bench
 #include <benchmark/benchmark.h>
 
@@ -89,6 +91,60 @@ void BM_TextureSupersampled(benchmark::State& state) {
     state.counters["mean_abs_vs_truth"] = mean_abs(img, truth());
 }
 BENCHMARK(BM_TextureSupersampled)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+const std::string kEnvScene = SPECULA_SOURCE_DIR "/validation/suite/env_filtered/scene.json";
+const char* kEnvFilters[] = {"nearest", "bilinear", "mipmap", "anisotropic", "sat"};
+
+Scene env_with_filter(const std::string& filter) {
+    std::ifstream in(kEnvScene);
+    std::stringstream text;
+    text << in.rdbuf();
+    nlohmann::json j = nlohmann::json::parse(text.str());
+    j["environment"]["filter"] = filter;
+    return load_scene_text(j.dump(), kEnvScene);
+}
+
+const Image& env_truth() {
+    static const Image t = [] {
+        RenderOptions o;
+        o.spp = kTruthSpp;
+        o.textures = &textures();
+        return render(env_with_filter("nearest"), o);
+    }();
+    return t;
+}
+
+void BM_EnvironmentFilter(benchmark::State& state) {
+    const std::string filter = kEnvFilters[state.range(0)];
+    state.SetLabel(filter);
+    const Scene scene = env_with_filter(filter);
+    const Image& reference = env_truth();
+    RenderOptions o;
+    o.threads = 2;
+    o.textures = &textures();
+    Image img;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(img = render(scene, o));
+    state.counters["mean_abs_vs_truth"] = mean_abs(img, reference);
+}
+BENCHMARK(BM_EnvironmentFilter)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_EnvironmentSupersampled(benchmark::State& state) {
+    const Scene scene = env_with_filter("nearest");
+    RenderOptions o;
+    o.threads = 2;
+    o.spp = int(state.range(0));
+    o.textures = &textures();
+    Image img;
+    for (auto _ : state)
+        benchmark::DoNotOptimize(img = render(scene, o));
+    state.counters["mean_abs_vs_truth"] = mean_abs(img, env_truth());
+}
+BENCHMARK(BM_EnvironmentSupersampled)
+    ->Arg(4)
+    ->Arg(16)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace specula
