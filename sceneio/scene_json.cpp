@@ -425,6 +425,8 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
     if (!image) r.fail(ptr, "the image pattern plugin is not registered");
     // The image's parameters as its schema reads them (the file resolved against the scene).
     const auto use = [&](const json& file, const std::string& at, const char* map, bool once) {
+        if (!file.is_string())
+            r.fail(at, "expected the name of an image file, got " + Reader::shown(file));
         json p = json::object();
         p["file"] = file;
         if (j.contains("colorspace")) p["colorspace"] = j["colorspace"];
@@ -432,7 +434,7 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
         std::map<std::string, ParamValue> given = r.params(p, ptr, image->schema, {});
         given["map_type"] = std::string(map);
         given["once"] = once;
-        return resolve_use(reg, PluginKind::Pattern, "image", given, r.source() + ": " + at);
+        return resolve_use(reg, PluginKind::Pattern, "image", given, r.source() + ": " + ptr);
     };
     if (j.contains("faces")) {
         if (env->layout != EnvironmentLayout::cube)

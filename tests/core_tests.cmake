@@ -33,6 +33,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/procedural_render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/environment_test.cpp
 )
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main
