@@ -394,7 +394,7 @@ class Tracer {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
-        if (!found) return fog(o, d, kMissDistance, escaped(d, level, rd), inside);
+        if (!found) return fog(o, d, kMissDistance, escaped(d, rd, m_reflected > 0), inside);
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
@@ -435,11 +435,8 @@ class Tracer {
                     m.bump ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(sp.N),
                                                          glm::dvec3(raw_normal)))
                            : reflect_dir(d, sp.N);
-                result += r * (m_c.environment && m_c.environment->classic()
-                                   ? classic_reflection(sp.P, dir, level + 1, weight * max3(r),
-                                                        inside, rd ? &next : nullptr)
-                                   : secondary(sp.P, dir, level + 1, weight * max3(r), inside,
-                                               rd ? &next : nullptr));
+                result += r * mirrored(sp.P, dir, level + 1, weight * max3(r), inside,
+                                       rd ? &next : nullptr);
             }
         }
         if (m_plan.refraction && m.transmits &&
@@ -478,23 +475,33 @@ class Tracer {
     }
 
     // What a ray that leaves the scene sees: the environment map, filtered over the footprint
-    // of its direction, or the background colour. Camera rays (level 1, and those continued
-    // straight through surfaces that do not bend them) see the map only when it is the
-    // background too.
-    glm::vec3 escaped(const glm::vec3& d, int level, const RayDifferential* rd) const {
+    // of its direction, or the background colour. Rays never reflected (camera rays, and those
+    // only refracted or continued) see the map only when it is the background too; once
+    // reflected, a ray and all it spawns see the map (POV-Ray's reflection-ray flag, which its
+    // refracted descendants keep).
+    glm::vec3 escaped(const glm::vec3& d, const RayDifferential* rd, bool reflected) const {
         const EnvironmentLookup* env = m_c.environment.get();
-        if (!env || (level == 1 && !env->seen_by_camera())) return m_c.background;
+        if (!env || (!reflected && !env->seen_by_camera())) return m_c.background;
         return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
                   : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
     }
 
-    // Classic environment mapping: the mirror ray reads the map at once, no object in its way
-    // (POV-Ray: `no_reflection` on every object); the trace limits apply as to a traced ray.
-    glm::vec3 classic_reflection(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                                 const Interior& inside, const RayDifferential* rd) {
-        if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
-        ++m_n.secondary;
-        return fog(o, d, kMissDistance, escaped(d, level, rd), inside);
+    // A mirror ray (reflection, or total internal reflection). Traced; with an environment map
+    // in classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection`
+    // on every object, which its reflection rays, TIR's included, skip), within the same trace
+    // limits as a traced ray.
+    glm::vec3 mirrored(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                       const Interior& inside, const RayDifferential* rd) {
+        if (!m_c.environment) return secondary(o, d, level, weight, inside, rd);
+        if (m_c.environment->classic()) {
+            if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
+            ++m_n.secondary;
+            return fog(o, d, kMissDistance, escaped(d, rd, true), inside);
+        }
+        ++m_reflected;
+        const glm::vec3 c = secondary(o, d, level, weight, inside, rd);
+        --m_reflected;
+        return c;
     }
 
     // The viewer-facing normal's change across the footprint: the shape's outward one, turned.
@@ -541,7 +548,7 @@ class Tracer {
         glm::vec3 T;
         if (!refract_dir(d, sp.N, eta, T)) {  // total internal reflection: unfiltered
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            return secondary(sp.P, reflect_dir(d, sp.N), level + 1, w, inside, rd ? &r : nullptr);
+            return mirrored(sp.P, reflect_dir(d, sp.N), level + 1, w, inside, rd ? &r : nullptr);
         }
         const RayDifferential r =
             rd ? leaving(sp, front, *rd,
@@ -629,6 +636,7 @@ class Tracer {
     const Geometry& m_geo;
     const RenderPlan& m_plan;
     Fill m_fill;          // what each hit's decode fills, from the plan
+    int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
     RenderFrame m_frame;  // where render space sits in the world
     Counters& m_n;
 };

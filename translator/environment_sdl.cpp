@@ -59,19 +59,22 @@ std::string environment_sdl(const Registry& reg, const PovContext& ctx) {
                     pov_transform(env.transform.steps()) + "\n}\n";
     if (env.background) return s;
     // Unreflected rays see the background colour: a sphere round everything, hidden from
-    // mirror rays and shadows, lit by its emission alone. Refracted rays would see it too
-    // while natively they see the map, so transparent scenes are refused.
+    // mirror rays (and from the refracted rays they spawn, which POV-Ray still counts as
+    // reflection rays) and from shadows, lit by its emission alone. Seen through glass, POV-Ray
+    // shows that sphere 4 % darker than its background colour (measured with every ray seeing
+    // it, radius and `hollow` not mattering; not understood yet), so transparent scenes are
+    // refused rather than exported approximately.
     for (const MaterialDesc& m : scene.materials)
         for (const PluginUse& t : m.terms)
             if (const PluginInfo* info = reg.find_info(PluginKind::Term, t.type);
                 info && has(info->instance_needs(t.params), Need::RefractionRays))
                 throw InputError(env.where +
-                                 "/background: false with a transparent material has no "
-                                 "POV-Ray form (refracted rays would see the background "
-                                 "sphere, natively they see the map)");
+                                 "/background: false with a transparent material has no exact "
+                                 "POV-Ray form yet (POV-Ray's background sphere seen through "
+                                 "glass is 4% darker than the background; docs/environment.md)");
     const double r =
         10.0 * (ctx.bounds.radius + glm::length(scene.camera.location - ctx.bounds.center)) + 1e3;
-    s += "// The background colour, for camera rays only (the map is not the background)\n"
+    s += "// The background colour for rays never reflected (the map is not the background)\n"
          "sphere { " +
          sdl_vector(to_pov(ctx.bounds.center)) + ", " + sdl_number(r) +
          " hollow no_reflection no_shadow\n  texture { pigment { rgb " +
