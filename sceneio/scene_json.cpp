@@ -465,10 +465,9 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
 
 Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
-    r.only_keys(
-        root, "",
-        {"description", "image", "camera", "ambient_light", "background", "lights", "materials",
-         "objects", "atmosphere", "max_trace_level", "adc_bailout", "environment"});
+    r.only_keys(root, "",
+                {"description", "image", "camera", "ambient_light", "background", "environment",
+                 "lights", "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");

@@ -134,7 +134,7 @@ TEST(LoadSceneText, MalformedJsonGivesLineAndColumn) {
 TEST(LoadSceneText, UnknownTopLevelKey) {
     EXPECT_EQ(error_of(with("/camra", json::object())),
               "t.json: /camra: unknown key (expected one of: description, image, camera, "
-              "ambient_light, background, lights, materials, objects, atmosphere, "
+              "ambient_light, background, environment, lights, materials, objects, atmosphere, "
               "max_trace_level, adc_bailout)");
 }
 
