@@ -48,6 +48,35 @@ std::string map_pigment(const EnvironmentDesc& env, const Registry& reg, const P
     return s + "\n  }";
 }
 
+// Unreflected rays see the background colour: a box round everything in that colour, lit by
+// its emission alone, hidden from mirror rays (and from the refracted rays they spawn, which
+// POV-Ray still counts as reflection rays) and from shadows. A mesh, not a solid: a solid
+// round the camera would enter every ray's interior list, and POV-Ray's Fresnel then takes a
+// ray leaving glass for one leaving into the glass itself (ComputeRelativeIOR reads the last
+// interior entered, the glass, as the one beyond), so internal Fresnel reflections would vanish.
+// A mesh without inside_vector has no inside.
+std::string background_box(const Scene& scene, const Bounds& bounds) {
+    const double r =
+        10.0 * (bounds.radius + glm::length(scene.camera.location - bounds.center)) + 1e3;
+    const glm::dvec3 c = to_pov(bounds.center);
+    const auto corner = [&](int i) {
+        return sdl_vector(c + r * glm::dvec3(i & 4 ? 1 : -1, i & 2 ? 1 : -1, i & 1 ? 1 : -1));
+    };
+    // The six faces as corner indices (bit 2: x, bit 1: y, bit 0: z), two triangles each.
+    static const int kQuads[6][4] = {{0, 1, 3, 2}, {4, 6, 7, 5}, {0, 4, 5, 1},
+                                     {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 5, 7, 3}};
+    std::string s =
+        "// The background colour for rays never reflected (the map is not the "
+        "background)\nmesh {\n";
+    const auto triangle = [&](int a, int b, int c) {
+        return "  triangle { " + corner(a) + ", " + corner(b) + ", " + corner(c) + " }\n";
+    };
+    for (const auto& q : kQuads)
+        s += triangle(q[0], q[1], q[2]) + triangle(q[0], q[2], q[3]);
+    return s + "  texture { pigment { rgb " + sdl_vector(scene.background) +
+           " } finish { ambient 0 diffuse 0 emission 1 } }\n  no_reflection no_shadow\n}\n";
+}
+
 }  // namespace
 
 std::string environment_sdl(const Registry& reg, const PovContext& ctx) {
@@ -58,28 +87,7 @@ std::string environment_sdl(const Registry& reg, const PovContext& ctx) {
                     to_string(env.mode) + ")\nsky_sphere {\n  " + map_pigment(env, reg, ctx) +
                     pov_transform(env.transform.steps()) + "\n}\n";
     if (env.background) return s;
-    // Unreflected rays see the background colour: a sphere round everything, hidden from
-    // mirror rays (and from the refracted rays they spawn, which POV-Ray still counts as
-    // reflection rays) and from shadows, lit by its emission alone. Seen through glass, POV-Ray
-    // shows that sphere 4 % darker than its background colour (measured with every ray seeing
-    // it, radius and `hollow` not mattering; not understood yet), so transparent scenes are
-    // refused rather than exported approximately.
-    for (const MaterialDesc& m : scene.materials)
-        for (const PluginUse& t : m.terms)
-            if (const PluginInfo* info = reg.find_info(PluginKind::Term, t.type);
-                info && has(info->instance_needs(t.params), Need::RefractionRays))
-                throw InputError(env.where +
-                                 "/background: false with a transparent material has no exact "
-                                 "POV-Ray form yet (POV-Ray's background sphere seen through "
-                                 "glass is 4% darker than the background; docs/environment.md)");
-    const double r =
-        10.0 * (ctx.bounds.radius + glm::length(scene.camera.location - ctx.bounds.center)) + 1e3;
-    s += "// The background colour for rays never reflected (the map is not the background)\n"
-         "sphere { " +
-         sdl_vector(to_pov(ctx.bounds.center)) + ", " + sdl_number(r) +
-         " hollow no_reflection no_shadow\n  texture { pigment { rgb " +
-         sdl_vector(scene.background) + " } finish { ambient 0 diffuse 0 emission 1 } }\n}\n";
-    return s;
+    return s + background_box(scene, ctx.bounds);
 }
 
 std::string environment_object_modifiers(const Scene& scene) {

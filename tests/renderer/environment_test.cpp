@@ -247,11 +247,18 @@ TEST(Environment, ExportsASkySphere) {
     const std::string classic = pov(R"({"type": "sphere", "file": "a.png", "mode": "classic"})");
     EXPECT_NE(classic.find("texture { M_m } no_reflection"), std::string::npos) << classic;
     const std::string off = pov(R"({"type": "sphere", "file": "a.png", "background": false})");
-    EXPECT_NE(off.find("hollow no_reflection no_shadow"), std::string::npos) << off;
-    EXPECT_NE(input_error([&] {
-                  pov(R"({"type": "sphere", "file": "a.png", "background": false})",
-                      ", \"transparent\": {\"transmit\": 0.5}");
-              }).find("/environment/background: false with a transparent material"),
+    // The background box: twelve triangles, hidden from mirror rays and shadows, emissive; a
+    // transparent material is exported as well.
+    EXPECT_NE(off.find("mesh {\n  triangle {"), std::string::npos) << off;
+    EXPECT_NE(off.find("emission 1 } }\n  no_reflection no_shadow\n}"), std::string::npos) << off;
+    std::size_t triangles = 0;
+    for (std::size_t at = off.find("triangle {"); at != std::string::npos;
+         at = off.find("triangle {", at + 1))
+        ++triangles;
+    EXPECT_EQ(triangles, 12u);
+    EXPECT_NE(pov(R"({"type": "sphere", "file": "a.png", "background": false})",
+                  ", \"transparent\": {\"transmit\": 0.5}")
+                  .find("mesh {"),
               std::string::npos);
 }
 
