@@ -4,7 +4,6 @@
 #include <glm/geometric.hpp>
 
 #include "materials/environment.h"
-#include "materials/error.h"
 #include "translator/sdl.h"
 
 namespace specula {
@@ -68,8 +67,8 @@ std::string background_box(const Scene& scene, const Bounds& bounds) {
     std::string s =
         "// The background colour for rays never reflected (the map is not the "
         "background)\nmesh {\n";
-    const auto triangle = [&](int a, int b, int c) {
-        return "  triangle { " + corner(a) + ", " + corner(b) + ", " + corner(c) + " }\n";
+    const auto triangle = [&](int i, int j, int k) {
+        return "  triangle { " + corner(i) + ", " + corner(j) + ", " + corner(k) + " }\n";
     };
     for (const auto& q : kQuads)
         s += triangle(q[0], q[1], q[2]) + triangle(q[0], q[2], q[3]);
