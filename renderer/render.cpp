@@ -23,6 +23,7 @@
 #include "materials/hash.h"
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
+#include "renderer/environment.h"
 #include "renderer/geometry.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
@@ -78,6 +79,7 @@ struct Compiled {
     /// linear part), so that a footprint reaches solid patterns.
     std::vector<glm::dmat3> object_from_render;
     glm::vec3 ambient_light, background;
+    std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none
     int max_trace_level = 5;
     float adc_bailout = 1.0f / 255.0f;
 };
@@ -170,6 +172,9 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
     }
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
+    if (scene.environment)
+        c.environment = std::make_unique<EnvironmentLookup>(*scene.environment, reg, textures,
+                                                            scene.background);
     c.max_trace_level = scene.max_trace_level;
     c.adc_bailout = float(scene.adc_bailout);
     return c;
@@ -407,7 +412,7 @@ class Tracer {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
-        if (!found) return fog(o, d, kMissDistance, m_c.background, inside);
+        if (!found) return fog(o, d, kMissDistance, escaped(d, rd, m_reflected > 0), inside);
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
@@ -453,8 +458,8 @@ class Tracer {
                 r += t->reflectivity(sp);
             if (max3(r) > 0.0f) {
                 const RayDifferential next = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-                result += r * secondary(sp.P, mirror_dir(d, sp, m.bump != nullptr, raw_normal),
-                                        level + 1, weight * max3(r), inside, rd ? &next : nullptr);
+                result += r * mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, raw_normal),
+                                       level + 1, weight * max3(r), inside, rd ? &next : nullptr);
             }
         }
         if (transmits)
@@ -504,6 +509,37 @@ class Tracer {
         }
         --m_n.budget;
         return true;
+    }
+
+    // What a ray that leaves the scene sees: the environment map, filtered over the footprint
+    // of its direction, or the background colour. Rays never reflected (camera rays, and those
+    // only refracted or continued) see the map only when it is the background too; once
+    // reflected, a ray and all it spawns see the map (POV-Ray's reflection-ray flag, which its
+    // refracted descendants keep).
+    glm::vec3 escaped(const glm::vec3& d, const RayDifferential* rd, bool reflected) const {
+        const EnvironmentLookup* env = m_c.environment.get();
+        if (!env || (!reflected && !env->seen_by_camera())) return m_c.background;
+        return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
+                  : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
+    }
+
+    // A mirror ray (reflection, or total internal reflection). Traced; with an environment map
+    // in classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection`
+    // on every object, which its reflection rays, TIR's included, skip), within the same trace
+    // limits as a traced ray.
+    glm::vec3 mirrored(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                       const Interior& inside, const RayDifferential* rd) {
+        if (!m_c.environment) return secondary(o, d, level, weight, inside, rd);
+        if (m_c.environment->classic()) {
+            if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
+            if (!spend()) return glm::vec3(0.0f);
+            ++m_n.secondary;
+            return fog(o, d, kMissDistance, escaped(d, rd, true), inside);
+        }
+        ++m_reflected;
+        const glm::vec3 c = secondary(o, d, level, weight, inside, rd);
+        --m_reflected;
+        return c;
     }
 
     // The viewer-facing normal's change across the footprint: the shape's outward one, turned.
@@ -567,8 +603,8 @@ class Tracer {
         }
         if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            return secondary(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
-                             w, inside, rd ? &r : nullptr);
+            return mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
+                            w, inside, rd ? &r : nullptr);
         }
         // Against the turned normal the shape's normal derivative turns too.
         const glm::vec3 Nl = facing(d, sp.N);
@@ -661,6 +697,7 @@ class Tracer {
     const Geometry& m_geo;
     const RenderPlan& m_plan;
     Fill m_fill;          // what each hit's decode fills, from the plan
+    int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
     RenderFrame m_frame;  // where render space sits in the world
     Counters& m_n;
 };
