@@ -19,7 +19,9 @@ add_library(specula_validation SHARED
   report.cpp
   report_compare.cpp
   report_html.cpp
+  report_merge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  shard.cpp
   study.cpp
   viewer_data.cpp
 )

@@ -81,6 +81,17 @@ nlohmann::json baseline_meta_json(const BaselineInfo& b) {
             {"missing", b.missing}};
 }
 
+nlohmann::json run_json(const RunInfo& r) {
+    if (!r.present) return nullptr;
+    return {{"suite_digest", r.suite_digest},
+            {"selection", r.selection},
+            {"specialize", r.specialize},
+            {"update_references", r.update_references},
+            {"shard", r.shard.whole()
+                          ? nlohmann::json()
+                          : nlohmann::json{{"index", r.shard.index}, {"count", r.shard.count}}}};
+}
+
 nlohmann::json case_json(const CaseReport& c) {
     return {
         {"name", c.name},
@@ -178,6 +189,7 @@ nlohmann::json report_json(const ReportMeta& meta, const std::vector<CaseReport>
           {"ocio_config", meta.ocio_config},
           {"suite_dir", meta.suite_dir},
           {"created_utc", meta.created_utc},
+          {"run", run_json(meta.run)},
           {"baseline", baseline_meta_json(meta.baseline)}}},
         {"summary", {{"total", cases.size()}, {"pass", pass}, {"fail", fail}, {"error", error}}},
         {"cases", list}};

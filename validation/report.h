@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "validation/metrics.h"
+#include "validation/shard.h"
 #include "validation/study.h"
 
 namespace specula {
@@ -76,9 +77,21 @@ struct BaselineInfo {
     std::vector<std::string> missing;  // cases of the baseline absent from this run
 };
 
+/// What a run was asked to do. The shards of one run agree on all of it but `shard`, and
+/// `specula report merge` refuses any that do not (validation/report_merge.h).
+struct RunInfo {
+    bool present = false;  // false only for reports written before runs were recorded
+    /// Digest of every file of the selected cases' folders (validation/suite.h).
+    std::string suite_digest;
+    std::vector<std::string> selection;  // the run's cases in suite order, before sharding
+    bool specialize = true, update_references = false;
+    Shard shard;  // {1, 1}: the whole selection
+};
+
 struct ReportMeta {
     std::string specula_version, povray_version, povray_command, ocio_config, suite_dir,
         created_utc;
+    RunInfo run;
     BaselineInfo baseline;
 };
 
@@ -110,7 +123,9 @@ std::string html_escape(const std::string& s);
 /// Writes <dir>/report.json, <dir>/report.html and the shared <dir>/colorbar.png, each
 /// atomically (temp + rename); creates `dir` if needed. Throws
 /// InputError("<path>: cannot write file: <why>") if unwritable.
-/// report.json: {"meta": {..., "baseline": null | {"dir", "created_utc", "specula_version",
+/// report.json: {"meta": {..., "run": null | {"suite_digest", "selection", "specialize",
+///   "update_references", "shard": null | {"index", "count"}},
+///   "baseline": null | {"dir", "created_utc", "specula_version",
 ///   "tolerance", "regressed", "improved", "missing"}},
 ///   "summary": {"total","pass","fail","error"}, "cases": [{
 ///   "name", "family", "description", "status", "messages", "margin" (null: none),

@@ -165,6 +165,32 @@ CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
     return c;  // an earlier comparison ("baseline") is not carried over: it is recomputed
 }
 
+RunInfo read_run(const Reader& r, const json& j, const std::string& ptr) {
+    RunInfo run;
+    run.present = true;
+    run.suite_digest = r.str(j, ptr, "suite_digest");
+    const json& sel = r.at(j, ptr, "selection");
+    if (!sel.is_array()) r.bad(ptr + "/selection", "expected an array of case names");
+    for (std::size_t i = 0; i < sel.size(); ++i) {
+        if (!sel[i].is_string() || sel[i].get<std::string>().empty())
+            r.bad(ptr + "/selection/" + std::to_string(i), "expected a case name");
+        run.selection.push_back(sel[i].get<std::string>());
+    }
+    run.specialize = boolean(r, j, ptr, "specialize");
+    run.update_references = boolean(r, j, ptr, "update_references");
+    const json& sh = r.at(j, ptr, "shard");
+    if (!sh.is_null()) {
+        const std::string sp = ptr + "/shard";
+        const json &k = r.at(sh, sp, "index"), &n = r.at(sh, sp, "count");
+        if (!k.is_number_integer() || !n.is_number_integer() || k.get<long long>() < 1 ||
+            n.get<long long>() < 2 || k.get<long long>() > n.get<long long>() ||
+            n.get<long long>() > 1000000)
+            r.bad(sp, "expected {\"index\": K, \"count\": N} with 1 <= K <= N, N >= 2");
+        run.shard = Shard{k.get<int>(), n.get<int>()};
+    }
+    return run;
+}
+
 int status_rank(const std::string& s) {
     return s == "pass" ? 0 : s == "fail" ? 1 : 2;
 }
@@ -205,6 +231,9 @@ LoadedReport read_report(const std::string& dir) {
     out.meta.ocio_config = r.str(meta, "/meta", "ocio_config");
     out.meta.suite_dir = r.str(meta, "/meta", "suite_dir");
     out.meta.created_utc = r.str(meta, "/meta", "created_utc");
+    // Reports written before runs were recorded have no "run": present stays false.
+    if (meta.is_object() && meta.contains("run") && !meta["run"].is_null())
+        out.meta.run = read_run(r, meta["run"], "/meta/run");
     const json& cases = r.at(j, "", "cases");
     if (!cases.is_array()) r.bad("/cases", "expected an array");
     for (std::size_t i = 0; i < cases.size(); ++i)

@@ -390,6 +390,15 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
         {"Created (UTC)", &meta.created_utc}};
     for (const auto& [label, value] : rows)
         h << "<tr><td>" << label << "</td><td>" << esc(*value) << "</td></tr>";
+    if (meta.run.present) {
+        const RunInfo& run = meta.run;
+        h << "<tr><td>Run</td><td>"
+          << (run.shard.whole() ? "all " : "shard " + run.shard.str() + ": ") << cases.size()
+          << " of " << run.selection.size() << " selected cases"
+          << (run.specialize ? "" : ", --no-specialize")
+          << (run.update_references ? ", --update-references" : "") << "; suite digest "
+          << esc(run.suite_digest) << "</td></tr>";
+    }
     h << "</table>\n";
     baseline_summary(h, meta.baseline);
     filters(h, cases, meta.baseline.present);

@@ -2,11 +2,16 @@
 #include "validation/suite.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -328,6 +333,59 @@ std::vector<CaseSpec> load_suite(const std::string& suite_dir) {
     return cases;
 }
 
+namespace {
+
+struct Fnv1a {
+    std::uint64_t h = 14695981039346656037ull;
+    void add(const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i)
+            h = (h ^ p[i]) * 1099511628211ull;
+    }
+    void add(const std::string& s) { add(s.data(), s.size() + 1); }  // with its terminator
+    void add_file(const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        if (!in) throw InputError(p.string() + ": cannot read (hashing the suite)");
+        char buf[1 << 16];
+        std::uint64_t size = 0;
+        while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+            add(buf, std::size_t(in.gcount()));
+            size += std::uint64_t(in.gcount());
+        }
+        add(&size, sizeof size);
+    }
+};
+
+}  // namespace
+
+std::string suite_digest(const std::vector<CaseSpec>& cases) {
+    Fnv1a f;
+    for (const CaseSpec& c : cases) {
+        f.add(c.name);
+        const fs::path dir(c.dir);
+        std::vector<fs::path> files;
+        for (const auto& e : fs::recursive_directory_iterator(dir))
+            if (e.is_regular_file()) files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const fs::path& p : files) {
+            f.add(fs::relative(p, dir).generic_string());
+            f.add_file(p);
+        }
+        // A scene or reference outside the folder counts too; one not there yet (a reference
+        // to be created by --update-references) counts by its name alone.
+        for (const std::string& extra : {c.scene_file, c.reference_file}) {
+            const fs::path rel = fs::path(extra).lexically_relative(dir);
+            if (rel.empty() || *rel.begin() == "..") {
+                f.add(extra);
+                if (fs::is_regular_file(extra)) f.add_file(extra);
+            }
+        }
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(f.h));
+    return std::string("fnv1a64:") + hex;
+}
+
 ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) {
     std::vector<CaseSpec> cases = load_suite(opts.suite_dir);
     if (!opts.only.empty()) {
@@ -344,6 +402,24 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
             return std::find(opts.only.begin(), opts.only.end(), c.name) == opts.only.end();
         });
     }
+    if (opts.jobs < 0) throw InputError("--jobs: expected a number >= 0 (0: one per core)");
+    ValidateResult res;
+    RunInfo& run = res.meta.run;
+    run.present = true;
+    run.specialize = opts.specialize;
+    run.update_references = opts.update_references;
+    run.shard = opts.shard;
+    for (const CaseSpec& c : cases)
+        run.selection.push_back(c.name);
+    // Before any reference is rewritten: the digest is of the suite as it was given.
+    run.suite_digest = suite_digest(cases);
+    {
+        std::vector<CaseSpec> mine;
+        for (std::size_t i : shard_positions(cases.size(), opts.shard))
+            mine.push_back(std::move(cases[i]));
+        cases = std::move(mine);
+    }
+
     const ColorManager cm = opts.ocio_config.empty()
                                 ? ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG)
                                 : ColorManager(opts.ocio_config);
@@ -359,29 +435,54 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
     if (ec || !fs::is_directory(out))
         throw InputError(opts.out_dir + ": cannot create the output directory: " + ec.message());
 
-    ValidateResult res;
     res.meta.specula_version = SPECULA_VERSION;
     res.meta.povray_version = pov.version().empty() ? "not found" : pov.version();
     res.meta.povray_command = pov.binary();
     res.meta.ocio_config = cm.config_path();
     res.meta.suite_dir = fs::absolute(opts.suite_dir).string();
     res.meta.created_utc = now_utc();
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-        if (opts.progress) opts.progress(int(i), int(cases.size()), cases[i].name);
-        // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's error;
-        // the other cases still run and the report is still written.
-        try {
-            res.cases.push_back(run_case(cases[i], opts, out, cm, pov, po, reg));
-        } catch (const std::exception& e) {
-            CaseReport r;
-            r.name = cases[i].name;
-            r.description = cases[i].description;
-            r.status = "error";
-            r.messages.push_back(e.what());
-            res.cases.push_back(r);
+
+    // Each case is independent (its own folder, scene, texture cache and POV-Ray process), so
+    // workers take the next case in suite order and put its report in that case's slot: the
+    // report comes out in suite order whatever finishes first.
+    const std::size_t n = cases.size();
+    res.cases.resize(n);
+    std::atomic<std::size_t> next{0};
+    std::atomic<int> done{0};
+    std::mutex progress_mutex;
+    auto worker = [&] {
+        for (std::size_t i; (i = next++) < n;) {
+            if (opts.progress) {
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                opts.progress(done.load(), int(n), cases[i].name);
+            }
+            // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's
+            // error; the other cases still run and the report is still written.
+            try {
+                res.cases[i] = run_case(cases[i], opts, out, cm, pov, po, reg);
+            } catch (const std::exception& e) {
+                CaseReport r;
+                r.name = cases[i].name;
+                r.description = cases[i].description;
+                r.status = "error";
+                r.messages.push_back(e.what());
+                res.cases[i] = r;
+            }
+            ++done;
         }
+    };
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t jobs = std::min<std::size_t>(opts.jobs == 0 ? hw : opts.jobs, n);
+    if (jobs <= 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (std::size_t j = 0; j < jobs; ++j)
+            pool.emplace_back(worker);
+        for (std::thread& t : pool)
+            t.join();
     }
-    if (opts.progress) opts.progress(int(cases.size()), int(cases.size()), "");
+    if (opts.progress) opts.progress(int(n), int(n), "");
     if (opts.before_report) opts.before_report(res.meta, res.cases);
     write_report(out.string(), res.meta, res.cases);
     res.report_html = (out / "report.html").string();

@@ -28,9 +28,19 @@ struct CaseSpec {
 /// InputError naming the file and JSON path on any problem.
 std::vector<CaseSpec> load_suite(const std::string& suite_dir);
 
+/// A digest of the cases as run: FNV-1a 64 over, for each case in order, its name and every
+/// regular file of its folder (relative path, size, bytes; sorted by path), plus its scene and
+/// reference when they lie outside it. Shards agree on it only if they ran the same suite.
+/// "fnv1a64:" and 16 hex digits.
+std::string suite_digest(const std::vector<CaseSpec>& cases);
+
 struct ValidateOptions {
     std::string suite_dir, out_dir;
     std::vector<std::string> only;  // --case NAME (repeatable); empty = all
+    Shard shard;                    // --shard K/N: this share of the selection (shard.h)
+    /// Cases run at once, each on its own thread with its own POV-Ray process; the report is
+    /// the same as a serial run's (suite order) apart from timings. 0: one per core.
+    int jobs = 1;
     bool update_references = false;
     bool specialize = true;  // false: the native renders run every stage (the off switch)
     int threads = 0;

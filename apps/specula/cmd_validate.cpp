@@ -12,6 +12,7 @@
 #include "apps/specula/resources.h"
 #include "validation/junit.h"
 #include "validation/report_compare.h"
+#include "validation/shard.h"
 #include "validation/suite.h"
 
 namespace specula {
@@ -30,6 +31,14 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
                 "Native renders run every stage, whatever each scene needs (the off switch)");
     c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
         ->check(CLI::Range(0, 1024));
+    c->add_option("--jobs,-j", a.jobs,
+                  "Cases run at once, each with its own POV-Ray process (0 = one per core); "
+                  "the report is the same as a serial run's apart from timings")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    c->add_option("--shard", a.shard,
+                  "Run only shard K of N (1 <= K <= N): the selected cases in suite order, "
+                  "dealt round-robin; join the shards' folders with `specula report merge`");
     c->add_option("--povray-timeout", a.timeout, "Seconds before a POV-Ray render is killed")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -49,6 +58,8 @@ int run_validate(const ValidateArgs& a) {
     o.suite_dir = a.suite;
     o.out_dir = a.out;
     o.only = a.cases;
+    if (!a.shard.empty()) o.shard = parse_shard(a.shard);
+    o.jobs = a.jobs;
     o.update_references = a.update_references;
     o.specialize = !a.no_specialize;
     o.threads = a.threads;
@@ -72,27 +83,14 @@ int run_validate(const ValidateArgs& a) {
     const ValidateResult res = run_validation(o);
     progress.finish();
 
-    std::printf("%-28s %-6s %11s %11s %11s %9s %9s\n", "case", "status", "mean_abs", "frac>1/255",
-                "vs_ref", "native_s", "povray_s");
-    int pass = 0;
-    for (const CaseReport& c : res.cases) {
-        pass += c.status == "pass";
-        auto num = [](const Comparison& cmp, bool frac) {
-            char buf[32];
-            if (!cmp.present) return std::string("-");
-            std::snprintf(buf, sizeof buf, "%.3g",
-                          frac ? cmp.metrics.frac_over_1_255 : cmp.metrics.mean_abs);
-            return std::string(buf);
-        };
-        std::printf("%-28s %-6s %11s %11s %11s %9.3f %9.3f\n", c.name.c_str(), c.status.c_str(),
-                    num(c.native_vs_povray, false).c_str(), num(c.native_vs_povray, true).c_str(),
-                    num(c.native_vs_reference, false).c_str(), c.native_s, c.povray_s);
-        for (const std::string& m : c.messages)
-            if (c.status != "pass") std::printf("    %s\n", m.c_str());
-    }
+    print_case_table(res.cases);
+    const int pass = count_passes(res.cases);
     print_baseline(res.meta.baseline, res.cases);
     if (!a.junit.empty())
         write_junit(a.junit, res.meta, res.cases, report_href(a.junit, res.report_html));
+    if (!o.shard.whole())
+        std::printf("shard %s: %zu of the %zu selected cases\n", o.shard.str().c_str(),
+                    res.cases.size(), res.meta.run.selection.size());
     std::printf("%d/%zu cases pass; POV-Ray: %s\nreport: %s\n", pass, res.cases.size(),
                 res.meta.povray_version.c_str(), res.report_html.c_str());
     return res.all_pass() && res.meta.baseline.regressed == 0 ? kExitOk : kExitFailed;

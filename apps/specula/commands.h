@@ -31,7 +31,8 @@ struct ValidateArgs {
     std::string suite, out = "out/validation";
     std::vector<std::string> cases;
     bool update_references = false, no_specialize = false;
-    int threads = 0;
+    int threads = 0, jobs = 1;
+    std::string shard;  // "K/N"; "": the whole selection
     double timeout = 300;
     std::string povray;
     std::string baseline, junit;  // "": none
@@ -41,8 +42,11 @@ void add_validate_command(CLI::App& app, ValidateArgs& a);
 int run_validate(const ValidateArgs& a);
 
 struct ReportArgs {
+    std::string action;  // "compare" | "merge": the subcommand given
     std::string old_dir, new_dir, junit;
     double tolerance = 0.1;
+    std::vector<std::string> shards;  // merge: the shard report folders
+    std::string out;                  // merge: the joined report's folder
 };
 void add_report_command(CLI::App& app, ReportArgs& a);
 int run_report(const ReportArgs& a);

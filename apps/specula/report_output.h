@@ -32,6 +32,34 @@ inline std::string report_href(const std::string& junit, const std::string& repo
     return fs::relative(fs::absolute(report_html), from).generic_string();
 }
 
+// The table `validate` and `report merge` print: one line per case, then the messages of
+// those that did not pass.
+inline void print_case_table(const std::vector<CaseReport>& cases) {
+    std::printf("%-28s %-6s %11s %11s %11s %9s %9s\n", "case", "status", "mean_abs", "frac>1/255",
+                "vs_ref", "native_s", "povray_s");
+    auto num = [](const Comparison& cmp, bool frac) {
+        char buf[32];
+        if (!cmp.present) return std::string("-");
+        std::snprintf(buf, sizeof buf, "%.3g",
+                      frac ? cmp.metrics.frac_over_1_255 : cmp.metrics.mean_abs);
+        return std::string(buf);
+    };
+    for (const CaseReport& c : cases) {
+        std::printf("%-28s %-6s %11s %11s %11s %9.3f %9.3f\n", c.name.c_str(), c.status.c_str(),
+                    num(c.native_vs_povray, false).c_str(), num(c.native_vs_povray, true).c_str(),
+                    num(c.native_vs_reference, false).c_str(), c.native_s, c.povray_s);
+        for (const std::string& m : c.messages)
+            if (c.status != "pass") std::printf("    %s\n", m.c_str());
+    }
+}
+
+inline int count_passes(const std::vector<CaseReport>& cases) {
+    int pass = 0;
+    for (const CaseReport& c : cases)
+        pass += c.status == "pass";
+    return pass;
+}
+
 // One line per case that changed against the baseline, then the count.
 inline void print_baseline(const BaselineInfo& b, const std::vector<CaseReport>& cases) {
     if (!b.present) return;

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "validation/report_merge.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <system_error>
+
+#include "materials/error.h"
+
+namespace specula {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ShardReport {
+    std::string dir;
+    LoadedReport report;
+};
+
+std::string join(const std::vector<std::string>& names) {
+    std::string s;
+    for (const std::string& n : names)
+        s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+// Every file a case's report links, relative to its report folder.
+std::vector<std::string> linked_files(const CaseReport& c) {
+    std::vector<std::string> f = {
+        c.image_native,   c.image_povray,      c.image_reference, c.pov,    c.preview_native,
+        c.preview_povray, c.preview_reference, c.povray_log,      c.pixels, c.study.truth_preview};
+    for (const Comparison* cmp : {&c.native_vs_povray, &c.native_vs_reference})
+        f.insert(f.end(), {cmp->heatmap, cmp->mask, cmp->diff_exr});
+    for (const StudyRow& row : c.study.rows)
+        f.insert(f.end(), {row.preview, row.heatmap});
+    std::erase(f, std::string());
+    return f;
+}
+
+// A shard's field that must be the same in every shard of one run.
+void same(const ShardReport& a, const ShardReport& b, const std::string& what,
+          const std::string& va, const std::string& vb) {
+    if (va != vb)
+        throw InputError(b.dir + ": " + what + " " + vb + ", but " + a.dir + ": " + what + " " +
+                         va + "; these are not shards of one run");
+}
+
+void check_run(const ShardReport& first, const ShardReport& s) {
+    const RunInfo &a = first.report.meta.run, &b = s.report.meta.run;
+    same(first, s, "shard count", std::to_string(a.shard.count), std::to_string(b.shard.count));
+    same(first, s, "suite digest", a.suite_digest,
+         b.suite_digest + (a.suite_digest == b.suite_digest ? "" : " (a different suite)"));
+    if (a.selection != b.selection)
+        throw InputError(s.dir + ": selected cases " + join(b.selection) + ", but " + first.dir +
+                         ": " + join(a.selection) + " (a different --case selection)");
+    auto flag = [](bool on, const char* name) {
+        return std::string(on ? "with " : "without ") + name;
+    };
+    same(first, s, "ran", flag(a.specialize, "specialization"),
+         flag(b.specialize, "specialization"));
+    same(first, s, "ran", flag(a.update_references, "--update-references"),
+         flag(b.update_references, "--update-references"));
+    same(first, s, "Specula", first.report.meta.specula_version, s.report.meta.specula_version);
+    same(first, s, "POV-Ray", first.report.meta.povray_version, s.report.meta.povray_version);
+}
+
+// The shard's cases are those its index selects, in order, and every linked file is there.
+void check_cases(const ShardReport& s) {
+    const RunInfo& run = s.report.meta.run;
+    std::vector<std::string> want;
+    for (std::size_t i : shard_positions(run.selection.size(), run.shard))
+        want.push_back(run.selection[i]);
+    std::vector<std::string> have;
+    for (const CaseReport& c : s.report.cases)
+        have.push_back(c.name);
+    if (have != want)
+        throw InputError(s.dir + ": shard " + run.shard.str() + " holds cases " + join(have) +
+                         ", but its run's selection puts " +
+                         (want.empty() ? std::string("none") : join(want)) + " in it");
+    for (const CaseReport& c : s.report.cases) {
+        const std::string prefix = "cases/" + c.name + "/";
+        for (const std::string& rel : linked_files(c)) {
+            const fs::path p = fs::path(rel).lexically_normal();
+            if (p.is_absolute() || rel.compare(0, prefix.size(), prefix) != 0 ||
+                p.generic_string().compare(0, prefix.size(), prefix) != 0)
+                throw InputError(s.dir + "/report.json: case " + c.name + " links " + rel +
+                                 ", outside its folder " + prefix);
+            if (!fs::is_regular_file(fs::path(s.dir) / p))
+                throw InputError(s.dir + ": " + rel + " (linked by case " + c.name +
+                                 ") is missing; copy the whole report folder of the shard");
+        }
+    }
+}
+
+}  // namespace
+
+LoadedReport merge_shards(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+    if (shard_dirs.empty()) throw InputError("report merge: expected at least one shard folder");
+    std::vector<ShardReport> shards;
+    for (const std::string& d : shard_dirs) {
+        std::error_code ec;
+        if (fs::equivalent(d, out_dir, ec))
+            throw InputError(out_dir + ": the output folder is also shard folder " + d +
+                             "; give another --out");
+        ShardReport s{d, read_report(d)};
+        if (!s.report.meta.run.present)
+            throw InputError(d +
+                             "/report.json: /meta/run: missing (a report written before "
+                             "runs were recorded; run its shard again)");
+        shards.push_back(std::move(s));
+    }
+    std::stable_sort(shards.begin(), shards.end(), [](const ShardReport& a, const ShardReport& b) {
+        return a.report.meta.run.shard.index < b.report.meta.run.shard.index;
+    });
+    for (const ShardReport& s : shards)
+        check_run(shards.front(), s);
+    const int count = shards.front().report.meta.run.shard.count;
+    std::map<int, const ShardReport*> by_index;
+    for (const ShardReport& s : shards) {
+        const int k = s.report.meta.run.shard.index;
+        if (by_index.count(k))
+            throw InputError(by_index[k]->dir + " and " + s.dir + " are both shard " +
+                             s.report.meta.run.shard.str() + " (overlapping shards)");
+        by_index[k] = &s;
+    }
+    const RunInfo& run = shards.front().report.meta.run;
+    for (int k = 1; k <= count; ++k) {
+        if (by_index.count(k)) continue;
+        std::vector<std::string> names;
+        for (std::size_t i : shard_positions(run.selection.size(), Shard{k, count}))
+            names.push_back(run.selection[i]);
+        throw InputError("report merge: shard " + Shard{k, count}.str() + " is missing (" +
+                         (names.empty() ? std::string("no cases") : "cases " + join(names)) +
+                         "); give the folder of every shard 1.." + std::to_string(count));
+    }
+    for (const ShardReport& s : shards)
+        check_cases(s);
+
+    LoadedReport out;
+    out.meta = shards.front().report.meta;
+    out.meta.run.shard = Shard{};
+    out.meta.baseline = BaselineInfo{};
+    for (const ShardReport& s : shards)
+        out.meta.created_utc = std::min(out.meta.created_utc, s.report.meta.created_utc);
+    // Suite order: the i-th selected case is in shard i mod N + 1, at its place there.
+    std::vector<std::size_t> taken(std::size_t(count) + 1, 0);
+    for (std::size_t i = 0; i < run.selection.size(); ++i) {
+        const int k = shard_of(i, count);
+        const ShardReport& s = *by_index[k];
+        CaseReport c = s.report.cases[taken[std::size_t(k)]++];
+        const fs::path from = fs::path(s.dir) / "cases" / c.name;
+        const fs::path to = fs::path(out_dir) / "cases" / c.name;
+        std::error_code ec;
+        fs::remove_all(to, ec);
+        if (!ec && fs::exists(from)) {
+            fs::create_directories(to.parent_path(), ec);
+            if (!ec) fs::copy(from, to, fs::copy_options::recursive, ec);
+        }
+        if (ec) throw InputError(to.string() + ": cannot copy the case folder: " + ec.message());
+        out.cases.push_back(std::move(c));
+    }
+    return out;
+}
+
+}  // namespace specula
