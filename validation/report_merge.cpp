@@ -51,11 +51,12 @@ void same(const ShardReport& a, const ShardReport& b, const std::string& what,
 void check_run(const ShardReport& first, const ShardReport& s) {
     const RunInfo &a = first.report.meta.run, &b = s.report.meta.run;
     same(first, s, "shard count", std::to_string(a.shard.count), std::to_string(b.shard.count));
-    same(first, s, "suite digest", a.suite_digest,
-         b.suite_digest + (a.suite_digest == b.suite_digest ? "" : " (a different suite)"));
+    // The digest covers the selected cases only: a different selection is named first.
     if (a.selection != b.selection)
         throw InputError(s.dir + ": selected cases " + join(b.selection) + ", but " + first.dir +
                          ": " + join(a.selection) + " (a different --case selection)");
+    same(first, s, "suite digest", a.suite_digest,
+         b.suite_digest + (a.suite_digest == b.suite_digest ? "" : " (a different suite)"));
     auto flag = [](bool on, const char* name) {
         return std::string(on ? "with " : "without ") + name;
     };

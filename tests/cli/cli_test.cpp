@@ -163,7 +163,7 @@ TEST_F(Cli, BadUsage) {
 
 TEST_F(Cli, HelpForEverySubcommand) {
     for (const char* sub :
-         {"render", "export", "validate", "report", "report compare", "plugins"}) {
+         {"render", "export", "validate", "report", "report compare", "report merge", "plugins"}) {
         const CliRun r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;

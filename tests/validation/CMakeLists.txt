@@ -7,6 +7,7 @@ add_executable(specula_validation_tests
   metrics_test.cpp
   povray_runner_test.cpp
   report_compare_test.cpp
+  report_merge_test.cpp
   report_test.cpp
   report_viewer_test.cpp
 )
@@ -36,3 +37,19 @@ target_compile_definitions(specula_report_browser_tests PRIVATE
 add_dependencies(specula_report_browser_tests specula_cli)
 add_test(NAME report_in_browser COMMAND specula_report_browser_tests)
 set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)
+
+# Scale-out end to end: `validate --jobs 2` against two `--shard` runs joined by
+# `report merge`, on the two-case report suite (a few seconds).
+add_executable(specula_shard_merge_tests shard_merge_test.cpp)
+target_link_libraries(specula_shard_merge_tests PRIVATE
+  nlohmann_json::nlohmann_json
+  GTest::gtest_main
+  Specula::warnings
+)
+target_compile_definitions(specula_shard_merge_tests PRIVATE
+  SPECULA_CLI="$<TARGET_FILE:specula_cli>"
+  SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"
+  SPECULA_SHARD_TEST_OUT="${CMAKE_BINARY_DIR}/shard-merge-test")
+add_dependencies(specula_shard_merge_tests specula_cli)
+gtest_discover_tests(specula_shard_merge_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
+  RUN_SERIAL TRUE)

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: Apache-2.0
+// Shard arithmetic (--shard K/N) and `specula report merge`'s checks on synthesized shard
+// reports; the end-to-end equality with a single run is tests/validation/shard_merge_test.cpp.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+#include "temp_dir.h"
+#include "validation/report_merge.h"
+#include "validation/shard.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using test_util::TempDir;
+
+TEST(Shard, ParsesKOverN) {
+    EXPECT_EQ(parse_shard("1/1").index, 1);
+    const Shard s = parse_shard("3/4");
+    EXPECT_EQ(s.index, 3);
+    EXPECT_EQ(s.count, 4);
+    EXPECT_EQ(s.str(), "3/4");
+    EXPECT_FALSE(s.whole());
+    EXPECT_TRUE(parse_shard("1/1").whole());
+}
+
+TEST(Shard, RejectsWhatIsNotKOverN) {
+    for (const char* bad : {"", "2", "0/2", "3/2", "-1/2", "1/0", "1/-2", "a/2", "1/b", "1/2/3",
+                            " 1/2", "1/2 ", "1.5/2", "1/99999999999999999999"}) {
+        try {
+            parse_shard(bad);
+            ADD_FAILURE() << "accepted '" << bad << "'";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("--shard: expected K/N"), std::string::npos)
+                << e.what();
+            EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
+                << e.what();
+        }
+    }
+}
+
+TEST(Shard, DealsRoundRobinInSuiteOrder) {
+    EXPECT_EQ(shard_positions(7, {1, 3}), (std::vector<std::size_t>{0, 3, 6}));
+    EXPECT_EQ(shard_positions(7, {2, 3}), (std::vector<std::size_t>{1, 4}));
+    EXPECT_EQ(shard_positions(7, {3, 3}), (std::vector<std::size_t>{2, 5}));
+    EXPECT_EQ(shard_positions(2, {4, 4}), std::vector<std::size_t>{});  // more shards than cases
+    EXPECT_EQ(shard_positions(5, {1, 1}), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+}
+
+TEST(Shard, EveryCaseInExactlyOneShardAndSharesDifferByAtMostOne) {
+    for (std::size_t n : {0u, 1u, 2u, 5u, 59u, 60u, 61u})
+        for (int count : {1, 2, 3, 7, 64}) {
+            std::multiset<std::size_t> seen;
+            std::size_t lo = n, hi = 0;
+            for (int k = 1; k <= count; ++k) {
+                const std::vector<std::size_t> p = shard_positions(n, {k, count});
+                EXPECT_TRUE(std::is_sorted(p.begin(), p.end()));
+                for (std::size_t i : p)
+                    EXPECT_EQ(shard_of(i, count), k);
+                seen.insert(p.begin(), p.end());
+                lo = std::min(lo, p.size());
+                hi = std::max(hi, p.size());
+            }
+            EXPECT_EQ(seen.size(), n) << n << " cases, " << count << " shards";
+            for (std::size_t i = 0; i < n; ++i)
+                EXPECT_EQ(seen.count(i), 1u) << i;
+            EXPECT_LE(hi - lo, 1u) << n << " cases, " << count << " shards";
+        }
+}
+
+// A shard report folder as `validate --shard` writes it: its cases, each with a preview file.
+class Merge : public ::testing::Test {
+  protected:
+    std::vector<std::string> selection = {"a_one", "b_two", "c_three"};
+
+    ReportMeta meta(int index, int count) const {
+        ReportMeta m;
+        m.specula_version = "0.1.0";
+        m.povray_version = "POV-Ray 3.7.0.10";
+        m.povray_command = "/usr/bin/povray";
+        m.suite_dir = "/suite";
+        m.created_utc = "2026-01-0" + std::to_string(4 - index) + "T00:00:00Z";
+        m.run.present = true;
+        m.run.suite_digest = "fnv1a64:0123456789abcdef";
+        m.run.selection = selection;
+        m.run.shard = Shard{index, count};
+        return m;
+    }
+
+    static CaseReport make_case(const std::string& name) {
+        CaseReport c;
+        c.name = name;
+        c.status = "pass";
+        c.native_vs_reference.present = true;
+        c.native_vs_reference.pass = true;
+        c.native_vs_reference.thresholds = {1e-5, 0, "round-off"};
+        c.preview_native = "cases/" + name + "/native.png";
+        c.native_s = 0.5;
+        return c;
+    }
+
+    std::string shard(const std::string& name, const ReportMeta& m,
+                      const std::vector<std::string>& names) {
+        const fs::path d = tmp.path() / name;
+        std::vector<CaseReport> cases;
+        for (const std::string& n : names) {
+            cases.push_back(make_case(n));
+            fs::create_directories(d / "cases" / n);
+            std::ofstream(d / "cases" / n / "native.png") << n;
+        }
+        write_report(d.string(), m, cases);
+        return d.string();
+    }
+
+    // The standard split: 1/2 holds a_one and c_three, 2/2 holds b_two.
+    std::vector<std::string> two_shards() {
+        return {shard("s2", meta(2, 2), {"b_two"}), shard("s1", meta(1, 2), {"a_one", "c_three"})};
+    }
+
+    std::string error_of(const std::vector<std::string>& dirs) {
+        try {
+            merge_shards(dirs, out());
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "(no error)";
+    }
+
+    std::string out() const { return (tmp.path() / "merged").string(); }
+
+    TempDir tmp{"merge"};
+};
+
+TEST_F(Merge, JoinsShardsInSuiteOrderWithTheirFiles) {
+    const LoadedReport r = merge_shards(two_shards(), out());
+    ASSERT_EQ(r.cases.size(), 3u);
+    EXPECT_EQ(r.cases[0].name, "a_one");
+    EXPECT_EQ(r.cases[1].name, "b_two");
+    EXPECT_EQ(r.cases[2].name, "c_three");
+    EXPECT_TRUE(r.meta.run.shard.whole());
+    EXPECT_EQ(r.meta.run.selection, selection);
+    EXPECT_EQ(r.meta.created_utc, "2026-01-02T00:00:00Z");  // the earliest shard's
+    for (const std::string& n : selection) {
+        std::ifstream in(fs::path(out()) / "cases" / n / "native.png");
+        std::string text;
+        in >> text;
+        EXPECT_EQ(text, n);
+    }
+}
+
+TEST_F(Merge, AWholeRunMergesAlone) {
+    const std::string d = shard("whole", meta(1, 1), selection);
+    const LoadedReport r = merge_shards({d}, out());
+    EXPECT_EQ(r.cases.size(), 3u);
+}
+
+TEST_F(Merge, AnEmptyShardIsFine) {
+    selection = {"a_one"};
+    const LoadedReport r =
+        merge_shards({shard("s1", meta(1, 2), {"a_one"}), shard("s2", meta(2, 2), {})}, out());
+    EXPECT_EQ(r.cases.size(), 1u);
+}
+
+TEST_F(Merge, RefusesAMissingShardNamingItsCases) {
+    const std::string e = error_of({shard("s1", meta(1, 2), {"a_one", "c_three"})});
+    EXPECT_NE(e.find("shard 2/2 is missing (cases b_two)"), std::string::npos) << e;
+}
+
+TEST_F(Merge, RefusesOverlappingShards) {
+    std::vector<std::string> d = two_shards();
+    d.push_back(shard("s1_again", meta(1, 2), {"a_one", "c_three"}));
+    const std::string e = error_of(d);
+    EXPECT_NE(e.find("are both shard 1/2 (overlapping shards)"), std::string::npos) << e;
+}
+
+TEST_F(Merge, RefusesShardsOfDifferentSplits) {
+    const std::string e = error_of(
+        {shard("s1", meta(1, 2), {"a_one", "c_three"}), shard("t2", meta(2, 3), {"b_two"})});
+    EXPECT_NE(e.find("shard count 3, but"), std::string::npos) << e;
+    EXPECT_NE(e.find("not shards of one run"), std::string::npos) << e;
+}
+
+TEST_F(Merge, RefusesADifferentSuiteSelectionOrOptions) {
+    ReportMeta m = meta(2, 2);
+    m.run.suite_digest = "fnv1a64:ffffffffffffffff";
+    std::string e =
+        error_of({shard("s1", meta(1, 2), {"a_one", "c_three"}), shard("s2", m, {"b_two"})});
+    EXPECT_NE(e.find("s2: suite digest fnv1a64:ffffffffffffffff (a different suite)"),
+              std::string::npos)
+        << e;
+
+    m = meta(2, 2);
+    m.run.specialize = false;
+    e = error_of({shard("s1", meta(1, 2), {"a_one", "c_three"}), shard("s2b", m, {"b_two"})});
+    EXPECT_NE(e.find("s2b: ran without specialization, but"), std::string::npos) << e;
+
+    m = meta(2, 2);
+    m.povray_version = "POV-Ray 3.8.0";
+    e = error_of({shard("s1", meta(1, 2), {"a_one", "c_three"}), shard("s2c", m, {"b_two"})});
+    EXPECT_NE(e.find("s2c: POV-Ray POV-Ray 3.8.0, but"), std::string::npos) << e;
+
+    m = meta(2, 2);
+    m.run.selection = {"a_one", "b_two"};
+    e = error_of({shard("s1", meta(1, 2), {"a_one", "c_three"}), shard("s2d", m, {"b_two"})});
+    EXPECT_NE(e.find("a different --case selection"), std::string::npos) << e;
+}
+
+TEST_F(Merge, RefusesAShardWithOtherCasesOrMissingFiles) {
+    std::string e = error_of(
+        {shard("s1", meta(1, 2), {"a_one"}), shard("s2", meta(2, 2), {"b_two", "c_three"})});
+    EXPECT_NE(e.find("shard 1/2 holds cases a_one, but its run's selection puts a_one, c_three"),
+              std::string::npos)
+        << e;
+    std::vector<std::string> d = two_shards();
+    fs::remove(fs::path(d[0]) / "cases" / "b_two" / "native.png");
+    e = error_of(d);
+    EXPECT_NE(e.find("cases/b_two/native.png (linked by case b_two) is missing"), std::string::npos)
+        << e;
+    EXPECT_FALSE(fs::exists(out())) << "nothing is copied before every check passed";
+}
+
+TEST_F(Merge, RefusesOldReportsAndItsOwnInputAsOutput) {
+    std::vector<std::string> d = two_shards();
+    try {
+        merge_shards(d, d[1]);
+        ADD_FAILURE() << "merged into a shard folder";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("the output folder is also shard folder"),
+                  std::string::npos)
+            << e.what();
+    }
+    ReportMeta old = meta(1, 1);
+    old.run = RunInfo{};
+    const std::string e = error_of({shard("old", old, selection)});
+    EXPECT_NE(e.find("old/report.json: /meta/run: missing"), std::string::npos) << e;
+    EXPECT_NE(error_of({(tmp.path() / "nothing").string()}).find("report.json: cannot open"),
+              std::string::npos);
+}
+
+TEST(ReadReport, RoundTripsTheRun) {
+    TempDir tmp("run");
+    ReportMeta m;
+    m.run.present = true;
+    m.run.suite_digest = "fnv1a64:00000000000000ff";
+    m.run.selection = {"x", "y"};
+    m.run.specialize = false;
+    m.run.shard = Shard{2, 5};
+    write_report(tmp.path().string(), m, {});
+    const LoadedReport r = read_report(tmp.path().string());
+    EXPECT_TRUE(r.meta.run.present);
+    EXPECT_EQ(r.meta.run.suite_digest, m.run.suite_digest);
+    EXPECT_EQ(r.meta.run.selection, m.run.selection);
+    EXPECT_FALSE(r.meta.run.specialize);
+    EXPECT_FALSE(r.meta.run.update_references);
+    EXPECT_EQ(r.meta.run.shard.str(), "2/5");
+}
+
+}  // namespace
+}  // namespace specula
