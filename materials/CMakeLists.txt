@@ -39,6 +39,9 @@ add_library(specula_materials SHARED
   builder.cpp
   camera.cpp
   format.cpp
+  mesh.cpp
+  mesh_obj.cpp
+  mesh_shading.cpp
   needs.cpp
   noise.cpp
   params.cpp
@@ -57,4 +60,4 @@ set_target_properties(specula_materials PROPERTIES OUTPUT_NAME specula_materials
 target_include_directories(specula_materials PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/specula>)
-target_link_libraries(specula_materials PUBLIC glm::glm specula_texels PRIVATE ${CMAKE_DL_LIBS} specula_warnings)
+target_link_libraries(specula_materials PUBLIC glm::glm specula_texels PRIVATE ${CMAKE_DL_LIBS} tinyobjloader::tinyobjloader_double specula_warnings)

@@ -13,7 +13,9 @@ std::string describe(Need n) {
                                                          {Need::RefractionRays, "refraction_rays"},
                                                          {Need::ObjectPoint, "object_point"},
                                                          {Need::Patterns, "patterns"},
-                                                         {Need::Derivatives, "derivatives"}};
+                                                         {Need::Derivatives, "derivatives"},
+                                                         {Need::ShadingNormals, "shading_normals"},
+                                                         {Need::VertexShading, "vertex_shading"}};
     std::string s;
     for (const auto& [bit, name] : names)
         if (has(n, bit)) s += (s.empty() ? "" : "|") + std::string(name);

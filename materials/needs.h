@@ -10,16 +10,18 @@ namespace specula {
 
 enum class Need : std::uint32_t {
     None = 0,
-    AmbientLight = 1u << 0,    // the global ambient intensity Ia
-    DirectLight = 1u << 1,     // a per-light loop (N.L, light colour)
-    ShadowRays = 1u << 3,      // occlusion tests towards lights
-    UV = 1u << 4,              // surface parameters (u, v): uv-mapped patterns
-    TangentFrame = 1u << 5,    // dP/du, dP/dv (bump mapping, next)
-    ReflectionRays = 1u << 6,  // recursive mirror rays
-    RefractionRays = 1u << 7,  // transmitted rays, transparent shadows
-    ObjectPoint = 1u << 8,     // the hit point in object space (solid patterns)
-    Patterns = 1u << 9,        // inputs bound to patterns, evaluated per hit
-    Derivatives = 1u << 10,    // ray differentials: each hit's footprint dP/dx, dP/dy
+    AmbientLight = 1u << 0,     // the global ambient intensity Ia
+    DirectLight = 1u << 1,      // a per-light loop (N.L, light colour)
+    ShadowRays = 1u << 3,       // occlusion tests towards lights
+    UV = 1u << 4,               // surface parameters (u, v): uv-mapped patterns
+    TangentFrame = 1u << 5,     // dP/du, dP/dv (bump mapping, next)
+    ReflectionRays = 1u << 6,   // recursive mirror rays
+    RefractionRays = 1u << 7,   // transmitted rays, transparent shadows
+    ObjectPoint = 1u << 8,      // the hit point in object space (solid patterns)
+    Patterns = 1u << 9,         // inputs bound to patterns, evaluated per hit
+    Derivatives = 1u << 10,     // ray differentials: each hit's footprint dP/dx, dP/dy
+    ShadingNormals = 1u << 11,  // interpolated normals (Phong-shaded meshes), turned per hit
+    VertexShading = 1u << 12,   // the model at mesh vertices, interpolated (Gouraud meshes)
 };
 
 constexpr Need operator|(Need a, Need b) {

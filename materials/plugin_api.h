@@ -8,8 +8,9 @@
 
 /// Bumped whenever plugin.h, shading.h, params.h, shape.h, pattern.h or registry.h change
 /// incompatibly (4: one plugin template for every kind, inputs read from a record, shapes
-/// and patterns as plugins, string and enumeration parameters).
-#define SPECULA_PLUGIN_ABI_VERSION 4
+/// and patterns as plugins, string and enumeration parameters; 5: a surface's interpolated
+/// normal Ns, and shapes that are meshes).
+#define SPECULA_PLUGIN_ABI_VERSION 5
 
 extern "C" {
 typedef int (*specula_plugin_abi_version_fn)();

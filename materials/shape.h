@@ -16,6 +16,9 @@
 
 namespace specula {
 
+struct MeshData;         // materials/mesh.h
+enum class MeshShading;  // materials/mesh.h
+
 /// An axis-aligned box in render space; `infinite` for unbounded shapes (planes).
 struct Aabb {
     glm::dvec3 lo{0.0}, hi{0.0};
@@ -84,6 +87,11 @@ class Shape {
         return false;
     }
     virtual Aabb bounds_of(unsigned prim) const { return bounds(); }
+
+    /// Triangle meshes: their triangles (object space) and how they are shaded, for the
+    /// Gouraud vertex shading and the scanline rasterizer; nullptr for every other shape.
+    virtual const MeshData* mesh() const { return nullptr; }
+    virtual MeshShading mesh_shading() const;
 
     const Transform& to_render() const { return m_to_render; }
     const RenderFrame& frame() const { return m_frame; }

@@ -43,7 +43,11 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     Need term_needs = Need::None;
     for (const MaterialDesc& m : scene.materials)
         term_needs |= material_needs(m, reg);
-    plan.needs = light_needs | term_needs;
+    Need shape_needs = Need::None;
+    for (const ObjectDesc& o : scene.objects)
+        if (const PluginInfo* info = reg.find_info(PluginKind::Shape, o.shape.type))
+            shape_needs |= info->instance_needs(o.shape.params);
+    plan.needs = light_needs | term_needs | shape_needs;
 
     if (!specialize) {
         plan.log.push_back("plan: all stages (specialisation off)");
@@ -62,6 +66,8 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.tangents = has(term_needs, Need::TangentFrame);
     plan.uv = has(term_needs, Need::UV) || plan.tangents;
     plan.derivatives = has(term_needs, Need::Derivatives);
+    plan.shading_normals = has(shape_needs, Need::ShadingNormals);
+    plan.vertex_shading = has(shape_needs, Need::VertexShading);
     const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
         plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
     };
@@ -77,6 +83,8 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     line("surface uv", plan.uv, "computed", "skipped");
     line("tangents dP/du, dP/dv", plan.tangents, "computed", "skipped");
     line("ray differentials dP/dx, dP/dy", plan.derivatives, "carried", "skipped");
+    line("interpolated mesh normals", plan.shading_normals, "turned per hit", "none");
+    line("Gouraud vertex intensities", plan.vertex_shading, "interpolated", "none");
     return plan;
 }
 

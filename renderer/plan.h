@@ -28,6 +28,8 @@ struct RenderPlan {
     bool uv = true;                   // surface parameters (uv-mapped patterns)
     bool tangents = true;             // dP/du, dP/dv
     bool derivatives = true;          // ray differentials and each hit's footprint
+    bool shading_normals = true;      // turn Phong meshes' interpolated normals per hit
+    bool vertex_shading = true;       // Gouraud meshes: interpolated vertex intensities
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

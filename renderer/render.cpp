@@ -24,6 +24,7 @@
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
 #include "renderer/geometry.h"
+#include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
 
@@ -77,6 +78,8 @@ struct Compiled {
     /// Per object: render-space directions into its own space (the inverse transformation's
     /// linear part), so that a footprint reaches solid patterns.
     std::vector<glm::dmat3> object_from_render;
+    /// Per object, a Gouraud mesh's vertex intensities; empty when no object has them.
+    std::vector<VertexColors> vertex_colors;
     glm::vec3 ambient_light, background;
     int max_trace_level = 5;
     float adc_bailout = 1.0f / 255.0f;
@@ -168,6 +171,7 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
         c.object_material.push_back(o.material);
         c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
     }
+    c.vertex_colors = gouraud_tables(scene, c.shapes, reg);
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
     c.max_trace_level = scene.max_trace_level;
@@ -401,6 +405,7 @@ class Tracer {
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
         sp.N = front ? sp.Ng : -sp.Ng;
+        if (m_plan.shading_normals) turn_shading_normal(sp, d);
         // The bump map perturbs that normal, which every term, the mirror and the refracted ray
         // then use (POVRAY.md 2.1, 5); shadow rays start from the same point regardless. A
         // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
@@ -419,7 +424,10 @@ class Tracer {
             t->prepare(sp);
         apply_pattern_transmit(sp, pattern_transmit);
 
-        glm::vec3 result = local(m, sp);
+        glm::vec3 result = m_plan.vertex_shading && !m_c.vertex_colors.empty() &&
+                                   !m_c.vertex_colors[hit.object].empty()
+                               ? gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary)
+                               : local(m, sp);
         if (m_plan.reflection && m.reflects) {
             glm::vec3 r(0.0f);
             for (const auto& t : m.terms)

@@ -9,6 +9,7 @@ add_library(specula_translator SHARED
   builtin_impls.cpp
   conventions.cpp
   declarations.cpp
+  mesh_sdl.cpp
   pov_impl.cpp
   povray_writer.cpp
   procedural_sdl.cpp

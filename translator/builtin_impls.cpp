@@ -11,6 +11,7 @@
 #include "materials/error.h"
 #include "materials/image_colorspace.h"
 #include "materials/wave.h"
+#include "translator/mesh_sdl.h"
 #include "translator/pov_impl.h"
 #include "translator/procedural_sdl.h"
 #include "translator/sdl.h"
@@ -164,6 +165,7 @@ std::map<std::string, std::unique_ptr<PovImpl>> make_table() {
         a["min"] = sdl_vector({lo.x, lo.y, -hi.z});
         a["max"] = sdl_vector({hi.x, hi.y, -lo.z});
     });
+    add("shape/mesh", "shapes/mesh.pov", pov_mesh_args);
     add("pattern/gradient", "patterns/gradient.pov",
         [](const ParamSet& p, const PovContext&, TemplateArgs& a) {
             a["wave"] = pov_wave_keyword(Wave(p).shape);

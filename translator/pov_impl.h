@@ -39,6 +39,10 @@ struct PovContext {
     /// them an emitter that needs a bake refuses, naming the texture.
     std::string bake_dir;
     std::vector<PovTextureBake>* bakes = nullptr;
+    /// The registry the scene is exported with, and the index of the object being written
+    /// (-1 outside an object): a Gouraud mesh evaluates its material at its vertices.
+    const Registry* registry = &Registry::global();
+    int object = -1;
 };
 
 /// Requires scene-level `text` under `key` through ctx.declarations; std::logic_error naming

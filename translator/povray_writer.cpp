@@ -74,6 +74,7 @@ std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::string
         pov_transform(o.transform.steps());
     PovContext shape_ctx = ctx;
     shape_ctx.where = ctx.scene.source + ": /objects/" + std::to_string(index);
+    shape_ctx.object = int(index);
     const PovPlugin p = require_pov_plugin(reg, PluginKind::Shape, o.shape.type, shape_ctx.where);
     return p.impl.emit(p.info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
 }
@@ -111,6 +112,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
     PovDeclarations declarations;
     PovContext ctx{scene, finite_bounds(scene, reg), scene.source};
     ctx.declarations = &declarations;
+    ctx.registry = &reg;
     if (!dir.empty()) {
         ctx.bake_dir = dir;
         ctx.bakes = &result.bakes;
