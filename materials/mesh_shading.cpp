@@ -49,12 +49,20 @@ VertexColors gouraud_vertex_colors(const Scene& scene, std::size_t object, const
         record.insert(record.end(), params.record().begin(), params.record().end());
         terms.push_back(plugin->create(params));
     }
+    // Evaluated camera-relative in float, as the renderer shades (renderer/rebase.h): the
+    // lights' positions and the vertices move by the camera's position in double first, so
+    // the export (in world space) and the renderer (already camera-relative) agree exactly.
+    const glm::dvec3 shift = scene.camera.location;
     std::vector<std::unique_ptr<Light>> lights;
     for (const PluginUse& l : scene.lights)
-        if (const LightPlugin* plugin = reg.find<LightPlugin>(l.type))
-            lights.push_back(plugin->create(l.params));
+        if (const LightPlugin* plugin = reg.find<LightPlugin>(l.type)) {
+            ParamSet params = l.params;
+            for (const ParamSpec& spec : plugin->info().schema.specs())
+                if (spec.is_point) params.set_unchecked(spec.name, params.vec(spec.name) - shift);
+            lights.push_back(plugin->create(params));
+        }
 
-    const glm::vec3 eye(scene.camera.location), Ia(scene.ambient_light);
+    const glm::vec3 eye(0.0f), Ia(scene.ambient_light);
     VertexColors out;
     out.index.resize(mesh->faces.size());
     std::unordered_map<std::uint64_t, unsigned> seen;
@@ -66,7 +74,7 @@ VertexColors gouraud_vertex_colors(const Scene& scene, std::size_t object, const
             out.index[f][c] = it->second;
             if (!fresh) continue;
             SurfacePoint sp;
-            sp.P = glm::vec3(shape.to_render().point(mesh->positions[pi]));
+            sp.P = glm::vec3(shape.to_render().point(mesh->positions[pi]) - shift);
             sp.Ng = glm::vec3(shape.to_render().normal(mesh->normals[ni]));
             sp.V = glm::normalize(eye - sp.P);
             sp.N = glm::dot(sp.Ng, sp.V) < 0.0f ? -sp.Ng : sp.Ng;

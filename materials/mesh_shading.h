@@ -24,8 +24,9 @@ struct VertexColors {
 };
 
 /// The local model of object `object`'s material (its ambient and direct terms, every light
-/// of the scene with its attenuation, no shadows) at each vertex of its mesh `shape`, in the
-/// frame `scene` and `shape` share; the viewer is the camera. The vertex normal is turned
+/// of the scene with its attenuation, no shadows) at each vertex of its mesh `shape` (placed in
+/// the frame of `scene`, world or camera-relative: the result is the same, evaluated relative
+/// to the camera); the viewer is the camera. The vertex normal is turned
 /// towards the viewer, as every surface normal is. Throws InputError (naming the object's JSON
 /// location) for what the method cannot express: inputs that follow patterns, bump maps,
 /// mirror or transparent terms.
