@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// Gouraud shading's first half: the illumination model evaluated at a mesh's vertices. The
-// native renderer interpolates these intensities over each triangle and the POV-Ray export
-// writes them as per-vertex textures that add no light of their own, so both read the same
-// function (in their own frames: render space natively, world space for the export).
+// The local illumination model of one object's material at any point and normal, evaluated
+// apart from the ray tracer: Gouraud shading's vertex intensities (the native renderer
+// interpolates them over each triangle, the POV-Ray export writes them as per-vertex textures
+// that add no light of their own) and the scanline rasterizer's shading (renderer/scanline.h).
 #pragma once
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -15,6 +17,34 @@
 
 namespace specula {
 
+/// The material's ambient and direct terms with every light of the scene and its attenuation,
+/// no shadows, the viewer at the camera. Evaluated camera-relative in float, as the renderer
+/// shades: the lights and points move by the camera's position in double first, so a scene
+/// given in world space (the export) and the same scene already camera-relative (the
+/// renderer) give the same intensities wherever they are.
+class LocalModel {
+  public:
+    /// Throws InputError "<scene>: /objects/<i>/<param>: <method> ... material '<m>' ..." for
+    /// what a model without rays cannot express: inputs that follow patterns, bump maps,
+    /// mirror or transparent terms. `method` names the user ("gouraud shading").
+    LocalModel(const Scene& scene, std::size_t object, const Registry& reg,
+               const std::string& param, const std::string& method);
+    ~LocalModel();
+    LocalModel(LocalModel&&) noexcept;
+
+    /// The intensity at world-frame point P (the frame of the scene given) with outward unit
+    /// normal N, turned towards the viewer first, as every surface normal is.
+    glm::vec3 at(const glm::dvec3& P, const glm::vec3& N) const;
+
+  private:
+    std::vector<float> m_record;
+    std::vector<std::unique_ptr<ShadingTerm>> m_terms;
+    std::vector<std::unique_ptr<Light>> m_lights;
+    glm::dvec3 m_shift{0.0};
+    glm::vec3 m_ambient_light{1.0f};
+    int m_object = -1;
+};
+
 /// One intensity per distinct (vertex, vertex normal) pair of a mesh, and per face the three
 /// indices into them, in the face's corner order.
 struct VertexColors {
@@ -23,13 +53,8 @@ struct VertexColors {
     bool empty() const { return index.empty(); }
 };
 
-/// The local model of object `object`'s material (its ambient and direct terms, every light
-/// of the scene with its attenuation, no shadows) at each vertex of its mesh `shape` (placed in
-/// the frame of `scene`, world or camera-relative: the result is the same, evaluated relative
-/// to the camera); the viewer is the camera. The vertex normal is turned
-/// towards the viewer, as every surface normal is. Throws InputError (naming the object's JSON
-/// location) for what the method cannot express: inputs that follow patterns, bump maps,
-/// mirror or transparent terms.
+/// The LocalModel of object `object` at each vertex of its mesh `shape` (placed in the frame
+/// of `scene`), with the vertex normal carried by the placement.
 VertexColors gouraud_vertex_colors(const Scene& scene, std::size_t object, const Shape& shape,
                                    const Registry& reg);
 

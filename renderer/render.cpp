@@ -27,6 +27,7 @@
 #include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
+#include "renderer/scanline.h"
 
 namespace specula {
 namespace {
@@ -633,6 +634,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (opts.threads < 0 || opts.threads > 1024)
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
+    if (opts.renderer == RendererKind::Scanline) return render_scanline(scene, opts, stats, reg);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);
     // Everything native happens camera-relative (renderer/rebase.h); fog gets world positions.

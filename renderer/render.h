@@ -17,7 +17,14 @@ namespace specula {
 
 class TextureSource;
 
+/// The ray tracer, or the seed's scanline rasterizer (meshes only, renderer/scanline.h).
+enum class RendererKind { RayTrace, Scanline };
+
 struct RenderOptions {
+    RendererKind renderer = RendererKind::RayTrace;
+    /// Scanline only: interpolate attributes over w (perspective-correct) instead of the
+    /// seed's screen-space interpolation, to measure the difference between the two.
+    bool perspective_correct = false;
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
     bool specialize = true;  // false: run every stage whatever the scene needs
@@ -34,6 +41,8 @@ struct RenderStats {
     RenderPlan plan;
     std::size_t textures = 0;       // image files the render's texture cache read
     std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)
+    /// The scanline rasterizer: triangles drawn, and skipped for a vertex behind the camera.
+    std::uint64_t triangles = 0, triangles_skipped = 0;
 };
 
 /// Renders `scene` into a scene-linear Rec.709 image. Throws InputError for bad options.

@@ -18,6 +18,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/materials/noise_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/image_mapping_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/materials/bump_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/materials/mesh_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp
@@ -32,6 +33,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/procedural_render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/scan_interp_test.cpp
 )
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main

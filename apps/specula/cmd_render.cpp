@@ -31,6 +31,12 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     c->add_flag("--no-specialize", a.no_specialize,
                 "Run every render stage even if the scene does not need it");
     c->add_flag("--plan", a.show_plan, "Print the render plan (what runs, what is skipped)");
+    c->add_option("--renderer", a.renderer,
+                  "raytrace, or scanline: the seed's rasterizer with a z-buffer (meshes only, "
+                  "local model, docs/meshes.md)")
+        ->check(CLI::IsMember({"raytrace", "scanline"}));
+    c->add_flag("--perspective-correct", a.perspective_correct,
+                "Scanline: interpolate over w (perspective-correct) instead of in screen space");
 }
 
 int run_render(const RenderArgs& a) {
@@ -49,6 +55,8 @@ int run_render(const RenderArgs& a) {
     opts.spp = a.spp;
     opts.threads = a.threads;
     opts.specialize = !a.no_specialize;
+    opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
+    opts.perspective_correct = a.perspective_correct;
     Progress progress("render: tiles");
     opts.progress = [&](int done, int total) { progress.update(done, total); };
     RenderStats stats;
@@ -66,6 +74,10 @@ int run_render(const RenderArgs& a) {
     std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n", a.output.c_str(),
                 scene.width, scene.height, a.spp, stats.seconds,
                 (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
+    if (stats.triangles || stats.triangles_skipped)
+        std::printf("scanline: %llu triangles drawn, %llu skipped (a vertex behind the camera)\n",
+                    (unsigned long long)stats.triangles,
+                    (unsigned long long)stats.triangles_skipped);
     if (stats.textures)
         std::printf("textures: %zu file%s, %.2f MiB of texels and filters\n", stats.textures,
                     stats.textures == 1 ? "" : "s", double(stats.texture_bytes) / (1 << 20));

@@ -17,6 +17,8 @@ struct RenderArgs {
     std::string scene, output;
     int spp = 1, threads = 0;
     bool no_specialize = false, show_plan = false;
+    std::string renderer = "raytrace";  // or "scanline" (meshes only)
+    bool perspective_correct = false;   // scanline: attributes over w, not screen-space
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);
