@@ -21,10 +21,6 @@ class TextureSource;
 enum class RendererKind { RayTrace, Scanline };
 
 struct RenderOptions {
-    RendererKind renderer = RendererKind::RayTrace;
-    /// Scanline only: interpolate attributes over w (perspective-correct) instead of the
-    /// seed's screen-space interpolation, to measure the difference between the two.
-    bool perspective_correct = false;
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
     bool specialize = true;  // false: run every stage whatever the scene needs
@@ -33,6 +29,11 @@ struct RenderOptions {
     TextureSource* textures = nullptr;
     /// Called now and then from worker threads with (tiles done, tiles total).
     std::function<void(int, int)> progress;
+    /// Last, so that positional initialisers of the members above keep their meaning.
+    RendererKind renderer = RendererKind::RayTrace;
+    /// Scanline only: interpolate attributes over w (perspective-correct) instead of the
+    /// seed's screen-space interpolation, to measure the difference between the two.
+    bool perspective_correct = false;
 };
 
 struct RenderStats {

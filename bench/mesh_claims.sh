@@ -1,0 +1,41 @@
+#!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
+# The seed's claims about the polygon shading methods, measured: a UV sphere at three
+# tessellations under a light with a sharp highlight (Phong ns 200), shaded flat, Gouraud and
+# Phong, ray traced and by the scanline rasterizer, against the analytic sphere with the same
+# material (ray traced, no shadows fall on it). Prints the mean |difference| over the image
+# (oiiotool --diff; the background, two thirds of it, counts as zero error), the brightest
+# pixel's green channel (the highlight's peak: 1.011 on the analytic sphere) and the render
+# time (mesh and Embree build included). Usage: bench/mesh_claims.sh [build/bin/specula] [out-dir]
+set -eu
+specula=${1:-build/bin/specula}
+out=${2:-out/mesh_claims}
+mkdir -p "$out"
+scene() {  # $1 = object JSON
+  cat <<JSON
+{"camera": {"location": [0, 0, 4], "look_at": [0, 0, 0], "angle": 40},
+ "lights": [{"type": "point", "position": [3, 4, 5]}],
+ "materials": {"m": {"color": [0.8, 0.3, 0.2], "ambient": {"ka": 0.1}, "lambert": {"kd": 0.7},
+                     "phong": {"ks": 0.8, "ns": 200}}},
+ "objects": [$1],
+ "image": {"width": 320, "height": 240}}
+JSON
+}
+scene '{"type": "sphere", "radius": 1, "material": "m"}' > "$out/analytic.json"
+"$specula" render "$out/analytic.json" -o "$out/analytic.exr" > /dev/null
+peak() { oiiotool "$1" --printstats 2>&1 | sed -n 's/.*Stats Max: [0-9.]* \([0-9.]*\) .*/\1/p'; }
+printf '%-12s %-8s %-9s %-12s %-8s %s\n' tessellation method renderer mean_abs_err peak_g time_s
+printf '%-12s %-8s %-9s %-12s %-8s %s\n' analytic phong raytrace 0 "$(peak "$out/analytic.exr")" -
+for t in "16 8" "64 32" "256 128"; do
+  set -- $t
+  for method in flat gouraud phong; do
+    scene "{\"type\": \"mesh\", \"source\": \"uv_sphere\", \"segments\": $1, \"rings\": $2, \"shading\": \"$method\", \"material\": \"m\"}" > "$out/s$1_$method.json"
+    for r in raytrace scanline; do
+      img="$out/s$1_${method}_$r.exr"
+      time=$("$specula" render "$out/s$1_$method.json" -o "$img" --renderer $r | head -1 | sed 's/.* spp, \([0-9.]*\) s.*/\1/')
+      err=$(oiiotool "$img" "$out/analytic.exr" --diff 2>&1 | sed -n 's/.*Mean error = \([0-9.e+-]*\).*/\1/p')
+      printf '%-12s %-8s %-9s %-12s %-8s %s\n' "$1x$2" $method $r "$err" "$(peak "$img")" "$time"
+    done
+  done
+done
+
