@@ -3,11 +3,13 @@
 // through the scanline rasterizer (Mtriangles/s, one thread) and the ray tracer (Mrays/s,
 // camera and shadow rays, scene build included), and the mesh build itself (tessellation and
 // the seed's vertex normals).
+// The ray-traced render includes the BVH build, which BM_MeshGeometry measures alone.
 //   build/bin/specula_bench --benchmark_filter=Mesh
 #include <benchmark/benchmark.h>
 
 #include "materials/builder.h"
 #include "materials/mesh.h"
+#include "renderer/geometry.h"
 #include "renderer/render.h"
 
 namespace specula {
@@ -53,6 +55,20 @@ void BM_MeshRayTraced(benchmark::State& state) {
                            benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MeshRayTraced)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The part of a ray-traced render that is not tracing: the shape placed into render space and
+// Embree's BVH over its triangles. Mrays/s of the tracing itself = rays / (render - this).
+void BM_MeshGeometry(benchmark::State& state) {
+    const Scene scene = million("phong");
+    const ShapePlugin* p = Registry::global().find<ShapePlugin>("mesh");
+    for (auto _ : state) {
+        const auto shape =
+            p->create(scene.objects[0].shape.params, scene.objects[0].transform, RenderFrame{});
+        const Geometry geo({shape.get()});
+        benchmark::DoNotOptimize(&geo);
+    }
+}
+BENCHMARK(BM_MeshGeometry)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_MeshBuild(benchmark::State& state) {
     for (auto _ : state) {

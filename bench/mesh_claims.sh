@@ -39,3 +39,37 @@ for t in "16 8" "64 32" "256 128"; do
   done
 done
 
+
+# Mach bands: along row 100 of a diffuse-only 16x8 sphere, inside the silhouette (x in
+# [72, 250)), the change of the luminance's slope from one pixel to the next. Gouraud's slope
+# is constant across each face and jumps at every edge the row crosses: the slope
+# discontinuities the eye exaggerates into bands. Printed: the jumps above 5e-4 per pixel and
+# the largest.
+echo
+printf '%-10s %-10s %s\n' "16x8 row" kinks max_slope_jump
+for m in analytic flat gouraud phong; do
+  if [ $m = analytic ]; then
+    obj='{"type": "sphere", "radius": 1, "material": "m"}'
+  else
+    obj="{\"type\": \"mesh\", \"source\": \"uv_sphere\", \"segments\": 16, \"rings\": 8, \"shading\": \"$m\", \"material\": \"m\"}"
+  fi
+  cat > "$out/mach_$m.json" <<JSON
+{"camera": {"location": [0, 0, 4], "look_at": [0, 0, 0], "angle": 40},
+ "lights": [{"type": "point", "position": [3, 4, 5]}],
+ "materials": {"m": {"color": [0.8, 0.8, 0.8], "ambient": {"ka": 0.1}, "lambert": {"kd": 0.8}}},
+ "objects": [$obj], "image": {"width": 320, "height": 240}}
+JSON
+  "$specula" render "$out/mach_$m.json" -o "$out/mach_$m.exr" > /dev/null
+  oiiotool "$out/mach_$m.exr" --crop 320x1+0+100 -o "$out/mach_row_$m.exr"
+  oiiotool --dumpdata "$out/mach_row_$m.exr" | awk -v name=$m '
+    /Pixel/ { L[n++] = 0.2126 * $(NF-2) + 0.7152 * $(NF-1) + 0.0722 * $NF }
+    END {
+      c = 0; m = 0
+      for (i = 72; i < 250; i++) {
+        j = (L[i] - L[i-1]) - (L[i-1] - L[i-2]); if (j < 0) j = -j
+        if (j > 0.0005) c++
+        if (j > m) m = j
+      }
+      printf "%-10s %-10d %.5f\n", name, c, m
+    }'
+done
