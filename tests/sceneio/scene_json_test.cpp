@@ -226,8 +226,9 @@ TEST(LoadSceneText, BadShapes) {
               "got [0, 0, 0]");
     EXPECT_EQ(error_of(with("/objects/2/max", {1, -1, 3})),
               "t.json: /objects/2/max: expected max > min on every axis");
-    EXPECT_EQ(error_of(with("/objects/0/type", "cone")),
-              "t.json: /objects/0/type: unknown object type \"cone\" (known: box, mesh, plane, sphere)");
+    EXPECT_EQ(
+        error_of(with("/objects/0/type", "cone")),
+        "t.json: /objects/0/type: unknown object type \"cone\" (known: box, mesh, plane, sphere)");
     EXPECT_EQ(error_of(with("/objects/0/height", 2)),
               "t.json: /objects/0/height: unknown key (expected type, material, transform or a "
               "parameter of sphere: center, radius)");
