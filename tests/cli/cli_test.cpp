@@ -84,6 +84,32 @@ TEST_F(Cli, RendersExrAndPng) {
     EXPECT_TRUE(fs::exists(dir / "o.png"));
 }
 
+TEST_F(Cli, MeshByScanlineAndANonFiniteObjIsExitTwo) {
+    const std::string mesh = R"({"image": {"width": 16, "height": 12},
+  "camera": {"location": [0, 0, 4], "look_at": [0, 0, 0], "angle": 40},
+  "lights": [{"type": "point", "position": [2, 3, 4]}],
+  "materials": {"red": {"color": [0.8, 0.1, 0.1], "lambert": {"kd": 0.6}}},
+  "objects": [{"type": "mesh", "source": "uv_sphere", "shading": "gouraud", "material": "red"}]})";
+    const std::string s = write("m.json", mesh);
+    CliRun r = run("render " + s + " -o " + (dir / "o.exr").string() + " --renderer scanline");
+    EXPECT_EQ(r.code, 0) << r.err;
+    // 2 x 32 segments x 15 rings of quads (the default 32 x 16, fans at the poles).
+    EXPECT_NE(r.out.find("scanline: 960 triangles drawn, 0 skipped"), std::string::npos) << r.out;
+    write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n");
+    const std::string b = write("b.json", scene());
+    std::string text = slurp(b);
+    const std::string sphere = R"({"type": "sphere", "center": [0, 0, 0], "radius": 1,)";
+    text.replace(text.find(sphere), sphere.size(), R"({"type": "mesh", "file": "bad.obj",)");
+    write("b.json", text);
+    r = run("render " + b + " -o " + (dir / "b.exr").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("b.json: /objects/0/file: " + (dir / "bad.obj").string() +
+                         ":3: `v` has a coordinate that is not a finite number"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir / "b.exr"));
+}
+
 TEST_F(Cli, MalformedJson) {
     const std::string s = write("s.json", "{\n  \"image\": {\"width\": 16,,}\n}");
     const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
