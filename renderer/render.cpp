@@ -25,8 +25,10 @@
 #include "renderer/differentials.h"
 #include "renderer/environment.h"
 #include "renderer/geometry.h"
+#include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
+#include "renderer/scanline.h"
 
 namespace specula {
 namespace {
@@ -78,6 +80,8 @@ struct Compiled {
     /// Per object: render-space directions into its own space (the inverse transformation's
     /// linear part), so that a footprint reaches solid patterns.
     std::vector<glm::dmat3> object_from_render;
+    /// Per object, a Gouraud mesh's vertex intensities; empty when no object has them.
+    std::vector<VertexColors> vertex_colors;
     glm::vec3 ambient_light, background;
     std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none
     int max_trace_level = 5;
@@ -170,6 +174,7 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
         c.object_material.push_back(o.material);
         c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
     }
+    c.vertex_colors = gouraud_tables(scene, c.shapes, reg);
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);
     if (scene.environment)
@@ -424,6 +429,7 @@ class Tracer {
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
         sp.N = front ? sp.Ng : -sp.Ng;
+        if (m_plan.shading_normals) turn_shading_normal(sp, d);
         // The bump map perturbs that normal, which every term, the mirror and the refracted ray
         // then use (POVRAY.md 2.1, 5); shadow rays start from the same point regardless. A
         // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
@@ -442,7 +448,10 @@ class Tracer {
             t->prepare(sp);
         apply_pattern_transmit(sp, pattern_transmit);
 
-        glm::vec3 result = local(m, sp);
+        glm::vec3 result = m_plan.vertex_shading && !m_c.vertex_colors.empty() &&
+                                   !m_c.vertex_colors[hit.object].empty()
+                               ? gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary)
+                               : local(m, sp);
         const bool transmits = m_plan.refraction && m.transmits &&
                                std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout;
         const float eta = n_here / n_beyond;
@@ -722,6 +731,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (opts.threads < 0 || opts.threads > 1024)
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
+    if (opts.renderer == RendererKind::Scanline) return render_scanline(scene, opts, stats, reg);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);
     // Everything native happens camera-relative (renderer/rebase.h); fog gets world positions.
