@@ -199,6 +199,44 @@ SceneBuilder& SceneBuilder::place(const Placement& p) {
     return *this;
 }
 
+SceneBuilder& SceneBuilder::environment(const EnvironmentSpec& env) {
+    m_environment = env;
+    return *this;
+}
+
+EnvironmentPtr resolve_environment(const Registry& reg, const EnvironmentSpec& spec,
+                                   const std::string& where) {
+    auto env = std::make_shared<EnvironmentDesc>();
+    env->layout = spec.layout;
+    env->mode = spec.mode;
+    env->background = spec.background;
+    env->where = where;
+    env->transform = resolve_placement(spec.placement.steps(), where + "/transform");
+    const bool faces = spec.layout == EnvironmentLayout::cube && spec.files.size() == 6;
+    if (!faces && spec.files.size() != 1)
+        throw InputError(where + "/files: expected one image" +
+                         (spec.layout == EnvironmentLayout::cube
+                              ? std::string(" (a 4x3 cross) or six (the faces)")
+                              : std::string()) +
+                         ", got " + std::to_string(spec.files.size()));
+    // A cube's faces are planar and `once`, a cross planar, as the JSON loader makes them.
+    const char* map = spec.layout == EnvironmentLayout::sphere     ? "spherical"
+                      : spec.layout == EnvironmentLayout::cylinder ? "cylindrical"
+                                                                   : "planar";
+    for (std::size_t i = 0; i < spec.files.size(); ++i) {
+        const std::string at =
+            where + (faces ? std::string("/faces/") + kCubeFaceKeys[i] : std::string("/file"));
+        env->images.push_back(resolve_use(reg, PluginKind::Pattern, "image",
+                                          {{"file", spec.files[i]},
+                                           {"colorspace", spec.colorspace},
+                                           {"filter", spec.filter},
+                                           {"map_type", std::string(map)},
+                                           {"once", faces}},
+                                          at));
+    }
+    return env;
+}
+
 Scene SceneBuilder::build() const {
     Scene s = m_scene;
     s.source = "SceneBuilder";
@@ -226,6 +264,8 @@ Scene SceneBuilder::build() const {
             throw InputError(where + ": refers to unknown material '" + p.material + "'");
         s.objects.push_back(std::move(o));
     }
+    if (m_environment)
+        s.environment = resolve_environment(*m_reg, *m_environment, "SceneBuilder: environment");
     check_scene(s);
     return s;
 }

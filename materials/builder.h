@@ -12,12 +12,14 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "materials/binding.h"
+#include "materials/environment.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
 
@@ -60,6 +62,20 @@ class Material {
     std::vector<std::pair<std::string, Value>> m_sets;  // applied in order by resolve()
 };
 
+/// An environment map, as the JSON scene's "environment" key (docs/scene-format.md): the image
+/// pattern's file, colour space and filter, read by direction (materials/environment.h).
+struct EnvironmentSpec {
+    EnvironmentLayout layout = EnvironmentLayout::sphere;
+    /// One image (a sphere's lat-long, a cylinder's, a cube's 4x3 cross) or, for a cube, six
+    /// face images in kCubeFaceKeys order: +x, +y, -z, -x, -y, +z.
+    std::vector<std::string> files;
+    std::string colorspace = "auto";
+    std::string filter = "nearest";
+    EnvironmentMode mode = EnvironmentMode::traced;
+    bool background = true;  // camera rays see the map too (POV-Ray's sky_sphere)
+    Placement placement;     // rotations make sense: directions are carried, not points
+};
+
 class SceneBuilder {
   public:
     explicit SceneBuilder(const Registry& reg = Registry::global()) : m_reg(&reg) {}
@@ -68,6 +84,8 @@ class SceneBuilder {
     SceneBuilder& camera(const CameraDesc& cam);
     SceneBuilder& ambient_light(const glm::dvec3& ia);
     SceneBuilder& background(const glm::dvec3& c);
+    /// The environment map that rays leaving the scene read; validated by build().
+    SceneBuilder& environment(const EnvironmentSpec& env);
     SceneBuilder& light(const std::string& type, std::map<std::string, ParamValue> params);
     /// An atmospheric effect plugin, e.g. "fog".
     SceneBuilder& atmosphere(const std::string& type, std::map<std::string, ParamValue> params);
@@ -102,7 +120,13 @@ class SceneBuilder {
         std::vector<TransformStep> placement;
     };
     std::vector<PendingObject> m_objects;
+    std::optional<EnvironmentSpec> m_environment;
 };
+
+/// The environment map `spec` describes, its images resolved through the `image` pattern's
+/// schema (one set of messages for JSON and C++); InputError naming `where` on bad input.
+EnvironmentPtr resolve_environment(const Registry& reg, const EnvironmentSpec& spec,
+                                   const std::string& where);
 
 /// Validates one term or light use against its plugin's schema. `where` is the location prefix
 /// for messages ("scene.json: /materials/red/phong/"); unknown types list the known ones.

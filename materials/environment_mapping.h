@@ -107,7 +107,7 @@ inline void cube_face_local(CubeFace f, double s, double t, double& fs, double& 
 inline glm::dvec3 cube_face_direction(CubeFace f, double fs, double ft) {
     // a, b in [-1, 1] across the face: the ratios warp_cubic divides by the major axis.
     const double a = 2.0 * fs - 1.0, b = 2.0 * ft - 1.0;
-    glm::dvec3 p;  // POV-Ray axes
+    glm::dvec3 p(0.0);  // POV-Ray axes; every face sets it
     switch (f) {
         case CubeFace::px:  // s = 3/4 - (z'/x + 1)/8: fs = (1 - z'/x)/2
             p = {1.0, b, -a};

@@ -278,7 +278,9 @@ TEST_F(BumpRender, SeedMethodOnASinePlaneMatchesTheClosedForm) {
         // A pi (2 pi)^2 h^2 / 6, with float shading on top.
         const double bound = A * M_PI * 4 * M_PI * M_PI * step * step / 6 + 1e-6;
         EXPECT_LT(worst, bound) << "step " << step;
-        if (step == 0.02) EXPECT_GT(worst, 1e-5);  // the difference shows at the coarse step
+        if (step == 0.02) {
+            EXPECT_GT(worst, 1e-5);  // the difference shows at the coarse step
+        }
     }
 }
 

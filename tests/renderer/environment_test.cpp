@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/texture.h"
+#include "materials/builder.h"
 #include "materials/registry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -98,6 +99,55 @@ TEST(Environment, JsonKeysAndMessages) {
               std::string::npos);
     EXPECT_NE(error(R"({"type": "sphere", "file": "a.png", "size": 2})")
                   .find("/environment/size: unknown key"),
+              std::string::npos);
+}
+
+// The C++ builder makes the map the JSON key makes: the same image uses, so the same texels
+// in every direction, and the same refusals.
+TEST(Environment, BuilderMatchesTheJsonKey) {
+    const Scene json = load(R"({"type": "cube", "mode": "classic", "background": false,
+        "filter": "bilinear", "transform": [{"rotate": [0, 30, 0]}],
+        "faces": {"+x": "/m/f0.exr", "+y": "/m/f1.exr", "-z": "/m/f2.exr",
+                  "-x": "/m/f3.exr", "-y": "/m/f4.exr", "+z": "/m/f5.exr"}})");
+    EnvironmentSpec spec;
+    spec.layout = EnvironmentLayout::cube;
+    spec.files = {"/m/f0.exr", "/m/f1.exr", "/m/f2.exr", "/m/f3.exr", "/m/f4.exr", "/m/f5.exr"};
+    spec.filter = "bilinear";
+    spec.mode = EnvironmentMode::classic;
+    spec.background = false;
+    spec.placement.rotate({0, 30, 0});
+    const Scene built = SceneBuilder().environment(spec).build();
+    ASSERT_TRUE(built.environment);
+    EXPECT_EQ(built.environment->mode, EnvironmentMode::classic);
+    EXPECT_FALSE(built.environment->background);
+    ASSERT_TRUE(built.environment->cube_faces());
+    for (std::size_t i = 0; i < 6; ++i)
+        EXPECT_EQ(built.environment->images[i].params.values(),
+                  json.environment->images[i].params.values())
+            << "face " << kCubeFaceKeys[i];
+    IndexTextures textures(8, 8);
+    const EnvironmentLookup a(*json.environment, Registry::global(), &textures, glm::dvec3(-1.0));
+    const EnvironmentLookup b(*built.environment, Registry::global(), &textures, glm::dvec3(-1.0));
+    for (const glm::vec3 d : {glm::vec3(1, 0.2f, 0.1f), glm::vec3(-0.3f, 1, 0.4f),
+                              glm::vec3(0.2f, -0.1f, -1), glm::vec3(-1, -0.7f, 0.5f)}) {
+        const glm::vec3 n = glm::normalize(d);
+        EXPECT_EQ(a.radiance(n, glm::vec3(0.0f), glm::vec3(0.0f)),
+                  b.radiance(n, glm::vec3(0.0f), glm::vec3(0.0f)));
+    }
+
+    EnvironmentSpec two;
+    two.layout = EnvironmentLayout::sphere;
+    two.files = {"/m/a.exr", "/m/b.exr"};
+    EXPECT_NE(input_error([&] {
+                  SceneBuilder().environment(two).build();
+              }).find("SceneBuilder: environment/files: expected one image, got 2"),
+              std::string::npos);
+    EnvironmentSpec bad;
+    bad.files = {"/m/a.exr"};
+    bad.filter = "box";
+    EXPECT_NE(input_error([&] {
+                  SceneBuilder().environment(bad).build();
+              }).find("SceneBuilder: environment/file/filter"),
               std::string::npos);
 }
 

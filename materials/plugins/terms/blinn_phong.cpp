@@ -35,7 +35,6 @@ struct BlinnCosine {
 using BlinnPhongTerm = HighlightTerm<BlinnCosine>;
 
 const PluginInfo& info() {
-    static const double inf = std::numeric_limits<double>::infinity();
     static const PluginInfo i{
         .kind = PluginKind::Term,
         .name = "blinn_phong",
