@@ -40,9 +40,11 @@ std::string slurp(const fs::path& p) {
 class Cli : public ::testing::Test {
   protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() /
-              ("specula_cli_" +
-               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        // Suite, test and process in the name: checkouts testing side by side on one machine
+        // (and ctest -j) must never share, and delete, each other's folders.
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = fs::temp_directory_path() / ("specula_cli_" + std::string(info->test_suite_name()) +
+                                           "_" + info->name() + "_" + std::to_string(getpid()));
         fs::remove_all(dir);
         fs::create_directories(dir);
     }
