@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -132,7 +133,11 @@ class EmbreeSink final : public GeometrySink {
         rtcSetGeometryOccludedFunction(geom, user_occluded);
         attach(geom);
     }
-    void plane(const glm::vec3& n, float d) override { m_g.m_planes.push_back({n, d, m_object}); }
+    void plane(const glm::vec3& n, float d) override {
+        m_g.m_planes.push_back({n, d, m_object});
+        m_plane = true;
+    }
+    bool was_plane() const { return m_plane; }
 
   private:
     void attach(RTCGeometry geom) {
@@ -145,6 +150,7 @@ class EmbreeSink final : public GeometrySink {
 
     Geometry& m_g;
     int m_object;
+    bool m_plane = false;
 };
 
 Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
@@ -156,6 +162,12 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
         for (std::size_t i = 0; i < shapes.size(); ++i) {
             EmbreeSink sink(*this, int(i));
             shapes[i]->attach(sink);
+            const Aabb b = shapes[i]->bounds();
+            if (b.infinite) {
+                m_unbounded = m_unbounded || !sink.was_plane();
+            } else {
+                m_balls.push_back({0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo)});
+            }
         }
     } catch (...) {
         rtcReleaseScene(m_scene);  // the destructor does not run when the constructor throws
@@ -174,8 +186,204 @@ Geometry::~Geometry() {
     if (m_scene) rtcReleaseScene(m_scene);
 }
 
-bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax,
-                         Hit& hit) const {
+namespace {
+
+// One packet's lanes from rays [first, first + n) of the batch; lanes past n are switched off.
+template <class Packet>
+void load_packet(const RayBatch& rays, int first, int n, Packet& p, int* valid) {
+    for (int k = 0; k < RayBatch::kPacket; ++k) {
+        const int i = first + std::min(k, n - 1);  // idle lanes repeat a live ray, unused
+        valid[k] = k < n ? -1 : 0;
+        p.org_x[k] = rays.o[std::size_t(i)].x;
+        p.org_y[k] = rays.o[std::size_t(i)].y;
+        p.org_z[k] = rays.o[std::size_t(i)].z;
+        p.dir_x[k] = rays.d[std::size_t(i)].x;
+        p.dir_y[k] = rays.d[std::size_t(i)].y;
+        p.dir_z[k] = rays.d[std::size_t(i)].z;
+        p.tnear[k] = rays.tmin[std::size_t(i)];
+        p.tfar[k] = rays.tmax[std::size_t(i)];
+        p.mask[k] = 0xFFFFFFFFu;
+        p.time[k] = 0.0f;
+        p.flags[k] = 0;
+    }
+}
+
+}  // namespace
+
+void Geometry::intersect(const RayBatch& rays, HitBatch& out) const {
+    const int n = rays.size();
+    out.hit.resize(std::size_t(n));
+    out.found.resize(std::size_t(n));
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int first = 0; first < n; first += RayBatch::kPacket) {
+        const int lanes = std::min(RayBatch::kPacket, n - first);
+        alignas(32) RTCRayHit8 rh;
+        alignas(32) int valid[RayBatch::kPacket];
+        load_packet(rays, first, lanes, rh.ray, valid);
+        for (int k = 0; k < RayBatch::kPacket; ++k) {
+            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect8(valid, m_scene, &ctx, &rh);
+        for (int k = 0; k < lanes; ++k) {
+            const std::size_t i = std::size_t(first + k);
+            Hit& hit = out.hit[i];
+            hit.o = rays.o[i];
+            hit.d = rays.d[i];
+            bool found = false;
+            if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) {
+                found = true;
+                hit.t = rh.ray.tfar[k];
+                hit.object = decoded_object(rh.hit.geomID[k]);
+                hit.prim = rh.hit.primID[k];
+                hit.bary = {rh.hit.u[k], rh.hit.v[k]};
+                hit.Ng = {rh.hit.Ng_x[k], rh.hit.Ng_y[k], rh.hit.Ng_z[k]};
+            }
+            out.found[i] = nearer_plane(hit.o, hit.d, rays.tmin[i], rays.tmax[i], found, hit);
+        }
+    }
+}
+
+void Geometry::occluded(const RayBatch& rays, std::vector<char>& out, bool bounded) const {
+    const int n = rays.size();
+    out.resize(std::size_t(n));
+    if (!bounded || n == 1) {  // one ray: the single-ray kernel, same answer, less set-up
+        for (int i = 0; i < n; ++i) {
+            const std::size_t j = std::size_t(i);
+            out[j] = bounded ? occluded(rays.o[j], rays.d[j], rays.tmin[j], rays.tmax[j])
+                             : plane_blocks(rays.o[j], rays.d[j], rays.tmin[j], rays.tmax[j]);
+        }
+        return;
+    }
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int first = 0; first < n; first += RayBatch::kPacket) {
+        const int lanes = std::min(RayBatch::kPacket, n - first);
+        alignas(32) RTCRay8 r;
+        alignas(32) int valid[RayBatch::kPacket];
+        load_packet(rays, first, lanes, r, valid);
+        // A plane in the way settles a ray before Embree sees it, as in the single-ray query.
+        int live = 0;
+        for (int k = 0; k < lanes; ++k) {
+            const std::size_t i = std::size_t(first + k);
+            if (plane_blocks(rays.o[i], rays.d[i], rays.tmin[i], rays.tmax[i])) {
+                valid[k] = 0;
+                out[i] = 1;
+            } else {
+                ++live;
+            }
+        }
+        if (live) rtcOccluded8(valid, m_scene, &ctx, &r);
+        for (int k = 0; k < lanes; ++k)
+            if (valid[k]) out[std::size_t(first + k)] = r.tfar[k] < 0.0f;
+    }
+}
+
+bool Geometry::may_block(const RayBatch& rays) const {
+    if (m_unbounded) return true;
+    if (m_balls.empty()) return false;
+    const int n = rays.size();
+    if (n == 0) return false;
+    // The far ends: all within `spread` of the first one, A. The cone's axis: from A to the
+    // origins' mean.
+    const auto far_end = [&](std::size_t i) {
+        return glm::dvec3(rays.o[i]) + double(rays.tmax[i]) * glm::dvec3(rays.d[i]);
+    };
+    const glm::dvec3 A = far_end(0);
+    double spread2 = 0.0;
+    glm::dvec3 mean(0.0);
+    for (std::size_t i = 0; i < std::size_t(n); ++i) {
+        const glm::dvec3 e = far_end(i) - A;
+        const double e2 = glm::dot(e, e);
+        if (!std::isfinite(e2)) return true;  // a directional light's rays: no common end
+        spread2 = std::max(spread2, e2);
+        mean += glm::dvec3(rays.o[i]);
+    }
+    glm::dvec3 axis = mean / double(n) - A;
+    const double axis_len = glm::length(axis);
+    if (!(axis_len > 0.0)) return true;
+    axis /= axis_len;
+    // The cone from A around `axis` holding every origin: the cosine of its half-angle (its
+    // square, from squares, so that no root is taken per ray), and how far its origins reach.
+    double cos2_half = 1.0, reach2 = 0.0;
+    for (std::size_t i = 0; i < std::size_t(n); ++i) {
+        const glm::dvec3 w = glm::dvec3(rays.o[i]) - A;
+        const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
+        reach2 = std::max(reach2, w2);
+        // Past a quarter turn from the axis the argument below fails: nothing is shown.
+        if (!(c > 0.0)) return true;
+        if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
+    }
+    const double cos_half = std::sqrt(cos2_half), sin_half = std::sqrt(1.0 - cos2_half);
+    const double spread = std::sqrt(spread2), reach = std::sqrt(reach2);
+    if (!(cos_half > 0.1)) return true;
+    // Every point of ray i lies within `spread` of the segment from its origin to A, which lies
+    // in the cone (a convex set) no farther than `reach` from A. A shape's ball, grown by
+    // that spread and by a margin for float rounding in the rays and the shapes' intersectors
+    // (relative 1e-4, some thousand times float's), can meet such a point only if it meets
+    // the cone within that reach: its centre no farther than its grown radius R beyond the
+    // reach, and seen from A at most the half-angle plus asin(R / D) off the axis.
+    for (const Ball& b : m_balls) {
+        const glm::dvec3 w = b.c - A;
+        const double D = glm::length(w);
+        const double R = b.r + spread + 1e-4 * (D + b.r + reach) + 1e-6;
+        if (D <= R) return true;      // A inside the ball
+        if (D - R > reach) continue;  // beyond every origin
+        const double sin_b = R / D, cos_b = std::sqrt(1.0 - sin_b * sin_b);
+        // cos(half + asin(R/D)), or below -1 when that angle passes a half turn.
+        const double cos_limit =
+            cos_half * cos_b - sin_half * sin_b;  // the angle sum is < pi: half < pi/2
+        if (glm::dot(w, axis) / D >= cos_limit) return true;
+    }
+    return false;
+}
+
+int Geometry::decoded_object(unsigned geom) const {
+    // Every geometry was attached through EmbreeSink, which filled the table.
+    if (geom >= m_geom_object.size() || m_geom_object[geom] < 0)
+        throw std::logic_error("Geometry: hit on an Embree geometry no shape attached");
+    return m_geom_object[geom];
+}
+
+// Planes: n.(o + t d) = offset, nearer than the hit found so far (or tmax).
+bool Geometry::nearer_plane(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax,
+                            bool found, Hit& hit) const {
+    for (const PlaneF& p : m_planes) {
+        const float nd = glm::dot(p.n, d);
+        if (nd == 0.0f) continue;
+        const float t = (p.offset - glm::dot(p.n, o)) / nd;
+        const float best = found ? hit.t : tmax;
+        if (t > tmin && t < best) {
+            found = true;
+            hit.t = t;
+            hit.object = p.object;
+            hit.prim = 0;
+            hit.Ng = p.n;
+        }
+    }
+    return found;
+}
+
+bool Geometry::plane_blocks(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const {
+    for (const PlaneF& p : m_planes) {
+        const float nd = glm::dot(p.n, d);
+        if (nd == 0.0f) continue;
+        const float t = (p.offset - glm::dot(p.n, o)) / nd;
+        if (t > tmin && t < tmax) return true;
+    }
+    return false;
+}
+
+bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit,
+                         bool bounded) const {
+    if (!bounded) {
+        hit.o = o;
+        hit.d = d;
+        return nearer_plane(o, d, tmin, tmax, false, hit);
+    }
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh{};
@@ -195,40 +403,18 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
     hit.o = o;
     hit.d = d;
     if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-        // Every geometry was attached through EmbreeSink, which filled the table.
-        if (rh.hit.geomID >= m_geom_object.size() || m_geom_object[rh.hit.geomID] < 0)
-            throw std::logic_error("Geometry: hit on an Embree geometry no shape attached");
         found = true;
         hit.t = rh.ray.tfar;
-        hit.object = m_geom_object[rh.hit.geomID];
+        hit.object = decoded_object(rh.hit.geomID);
         hit.prim = rh.hit.primID;
         hit.bary = {rh.hit.u, rh.hit.v};
         hit.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
     }
-    // Planes: n.(o + t d) = offset.
-    for (const PlaneF& p : m_planes) {
-        const float nd = glm::dot(p.n, d);
-        if (nd == 0.0f) continue;
-        const float t = (p.offset - glm::dot(p.n, o)) / nd;
-        const float best = found ? hit.t : tmax;
-        if (t > tmin && t < best) {
-            found = true;
-            hit.t = t;
-            hit.object = p.object;
-            hit.prim = 0;
-            hit.Ng = p.n;
-        }
-    }
-    return found;
+    return nearer_plane(o, d, tmin, tmax, found, hit);
 }
 
 bool Geometry::occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const {
-    for (const PlaneF& p : m_planes) {
-        const float nd = glm::dot(p.n, d);
-        if (nd == 0.0f) continue;
-        const float t = (p.offset - glm::dot(p.n, o)) / nd;
-        if (t > tmin && t < tmax) return true;
-    }
+    if (plane_blocks(o, d, tmin, tmax)) return true;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay r{};

@@ -30,6 +30,35 @@ inline constexpr float kMinHitDistance = 1e-4f;
 /// SHADOW_TOLERANCE (POVRAY.md 4): it keeps a surface from shadowing itself.
 inline constexpr float kShadowTolerance = 1e-3f;
 
+/// Rays traced together (a tile's camera rays, the shadow rays of a batch of hits), as
+/// arrays: Geometry hands them to Embree in 8-wide packets (`rtcIntersect8`, `rtcOccluded8`).
+/// Each ray's answer is exactly the one the single-ray query gives (tests/renderer).
+struct RayBatch {
+    static constexpr int kPacket = 8;  // Embree's packet width used here (AVX2's 8 floats)
+    std::vector<glm::vec3> o, d;
+    std::vector<float> tmin, tmax;
+
+    int size() const { return int(o.size()); }
+    void clear() {
+        o.clear();
+        d.clear();
+        tmin.clear();
+        tmax.clear();
+    }
+    void push(const glm::vec3& origin, const glm::vec3& dir, float t0, float t1) {
+        o.push_back(origin);
+        d.push_back(dir);
+        tmin.push_back(t0);
+        tmax.push_back(t1);
+    }
+};
+
+/// The nearest hits of a RayBatch: hit[i] answers ray i, found[i] false when it escaped.
+struct HitBatch {
+    std::vector<Hit> hit;
+    std::vector<char> found;
+};
+
 class Geometry {
   public:
     /// `shapes[i]` is object i's placed shape; they must outlive the Geometry.
@@ -41,14 +70,31 @@ class Geometry {
     Geometry& operator=(const Geometry&) = delete;
 
     /// Nearest hit in (tmin, tmax); false when none. Sets hit.o and hit.d to the ray.
-    bool intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit) const;
+    /// `bounded` false asks the planes only (the caller has proven, by may_block, that no
+    /// bounded shape is in the way).
+    bool intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit,
+                   bool bounded = true) const;
     /// Any hit in (tmin, tmax).
     bool occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
+    /// `intersect` for every ray of the batch, through 8-wide packets.
+    void intersect(const RayBatch& rays, HitBatch& out) const;
+    /// `occluded` for every ray of the batch, through 8-wide packets: out[i] for ray i.
+    /// `bounded` false: the planes only, as for intersect.
+    void occluded(const RayBatch& rays, std::vector<char>& out, bool bounded = true) const;
+    /// False proves that no bounded shape meets any ray of the batch within its
+    /// (tmin, tmax): the rays' far ends lie close together (a point light's shadow rays) and
+    /// the cone from there over the rays' origins misses every shape's bounding sphere, with
+    /// a margin far above float rounding. True when that cannot be shown.
+    bool may_block(const RayBatch& rays) const;
     /// The shape of object `i`.
     const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
 
   private:
     friend class EmbreeSink;
+    int decoded_object(unsigned geom) const;
+    bool nearer_plane(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, bool found,
+                      Hit& hit) const;
+    bool plane_blocks(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
     struct PlaneF {
         glm::vec3 n;
         float offset;
@@ -60,6 +106,12 @@ class Geometry {
     std::string m_source;
     std::vector<int> m_geom_object;  // Embree geometry ID -> object: the decoder table
     std::vector<PlaneF> m_planes;
+    struct Ball {
+        glm::dvec3 c;
+        double r;
+    };
+    std::vector<Ball> m_balls;  // bounding spheres of the bounded shapes, for may_block
+    bool m_unbounded = false;   // a shape with no bounds that is not a plane
 };
 
 }  // namespace specula

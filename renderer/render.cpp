@@ -417,44 +417,118 @@ class Tracer {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
-        if (!found) return fog(o, d, kMissDistance, escaped(d, rd, m_reflected > 0), inside);
+        if (!found) return missed(o, d, inside, rd);
+        Shade s;
+        begin(hit, inside, rd, s);
+        if (gouraud(s)) {
+            s.result = gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary);
+        } else {
+            Shade* one = &s;
+            local(&one, 1);
+        }
+        return finish(s, level, weight, inside, rd);
+    }
+
+    /// The camera rays of one sample over a tile, traced in packets and shaded in a batch:
+    /// colour[i] for ray i, the same value trace() gives it to the bit. `rd`: one per ray when
+    /// the plan carries differentials, else empty.
+    void trace_camera(const RayBatch& rays, const std::vector<RayDifferential>& rd,
+                      const Interior& inside, glm::vec3* colour) {
+        const int n = rays.size();
+        m_geo.intersect(rays, m_hits);
+        if (int(m_shades.size()) < n) m_shades.resize(std::size_t(n));
+        m_lit.clear();
+        for (int i = 0; i < n; ++i) {
+            const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
+            if (!m_hits.found[std::size_t(i)]) continue;
+            Shade& s = m_shades[std::size_t(i)];
+            begin(m_hits.hit[std::size_t(i)], inside, r, s);
+            if (gouraud(s))
+                s.result = gouraud_at(m_c.vertex_colors[s.hit.object], s.hit.prim, s.hit.bary);
+            else
+                m_lit.push_back(&s);
+        }
+        local(m_lit.data(), int(m_lit.size()));
+        for (int i = 0; i < n; ++i) {
+            const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
+            m_n.budget = kSecondaryBudget;  // each camera sample's own
+            colour[i] = m_hits.found[std::size_t(i)]
+                            ? finish(m_shades[std::size_t(i)], 1, 1.0f, inside, r)
+                            : missed(rays.o[std::size_t(i)], rays.d[std::size_t(i)], inside, r);
+        }
+    }
+
+  private:
+    // One hit being shaded: its surface, and what the stages after the light loop read.
+    struct Shade {
+        Hit hit;
+        SurfacePoint sp;
+        float record[kMaxRecord];  // sp.inputs points here when the material has patterns
+        const CompiledMaterial* m = nullptr;
+        glm::vec3 raw_normal{0.0f};  // the normal facing the viewer before the bump map
+        float n_here = 1.0f, n_beyond = 1.0f;
+        bool entering = true, front = true;
+        glm::vec3 result{0.0f};  // the local colour, then the mirror's and refraction's
+    };
+
+    glm::vec3 missed(const glm::vec3& o, const glm::vec3& d, const Interior& inside,
+                     const RayDifferential* rd) const {
+        return fog(o, d, kMissDistance, escaped(d, rd, m_reflected > 0), inside);
+    }
+
+    bool gouraud(const Shade& s) const {
+        return m_plan.vertex_shading && !m_c.vertex_colors.empty() &&
+               !m_c.vertex_colors[s.hit.object].empty();
+    }
+
+    // The surface at `hit` and the material's inputs there, up to the light loop.
+    void begin(const Hit& hit, const Interior& inside, const RayDifferential* rd, Shade& s) const {
+        s.hit = hit;
+        s.result = glm::vec3(0.0f);
+        const glm::vec3& d = hit.d;
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
+        s.m = &m;
+        SurfacePoint& sp = s.sp;
+        sp = SurfacePoint{};
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
-        const bool entering = !inside.contains(hit.object);
-        SurfacePoint sp;
-        float record[kMaxRecord];
+        s.entering = !inside.contains(hit.object);
         decode(hit, sp);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
-        const bool front = glm::dot(sp.Ng, d) < 0.0f;
-        sp.N = front ? sp.Ng : -sp.Ng;
+        s.front = glm::dot(sp.Ng, d) < 0.0f;
+        sp.N = s.front ? sp.Ng : -sp.Ng;
         if (m_plan.shading_normals) turn_shading_normal(sp, d);
         // The bump map perturbs that normal, which every term, the mirror and the refracted ray
         // then use (POVRAY.md 2.1, 5); shadow rays start from the same point regardless. A
         // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
-        const glm::vec3 raw_normal = sp.N;
+        s.raw_normal = sp.N;
         if (m.bump && m_plan.patterns) sp.N = bumped_normal(m_c, *m.bump, sp);
         // The footprint first: filtered patterns read it.
         if (rd) {
             sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
             sp.dpdy = transfer(rd->dOdy, rd->dDdy, d, hit.t, sp.Ng);
         }
-        const float pattern_transmit = inputs(m, sp, record);
-        const float n_here = inside.here();
-        const float n_beyond = inside.beyond(hit.object, m.ior, entering);
-        sp.eta = n_beyond / n_here;
+        const float pattern_transmit = inputs(m, sp, s.record);
+        s.n_here = inside.here();
+        s.n_beyond = inside.beyond(hit.object, m.ior, s.entering);
+        sp.eta = s.n_beyond / s.n_here;
         for (const auto& t : m.terms)
             t->prepare(sp);
         apply_pattern_transmit(sp, pattern_transmit);
+    }
 
-        glm::vec3 result = m_plan.vertex_shading && !m_c.vertex_colors.empty() &&
-                                   !m_c.vertex_colors[hit.object].empty()
-                               ? gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary)
-                               : local(m, sp);
+    // After the light loop: the mirror, the refracted ray and fog, added to s.result.
+    glm::vec3 finish(Shade& s, int level, float weight, const Interior& inside,
+                     const RayDifferential* rd) {
+        const CompiledMaterial& m = *s.m;
+        SurfacePoint& sp = s.sp;
+        const glm::vec3& o = s.hit.o;
+        const glm::vec3& d = s.hit.d;
+        glm::vec3 result = s.result;
         const bool transmits = m_plan.refraction && m.transmits &&
                                std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout;
-        const float eta = n_here / n_beyond;
+        const float eta = s.n_here / s.n_beyond;
         // Total internal reflection is known before the surface's own reflection, because it
         // replaces it: POV-Ray traces the totally reflected ray and then skips the reflection of
         // every layer whose normal is the top layer's, so a Fresnel mirror (1 under total
@@ -466,18 +540,18 @@ class Tracer {
             for (const auto& t : m.terms)
                 r += t->reflectivity(sp);
             if (max3(r) > 0.0f) {
-                const RayDifferential next = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-                result += r * mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, raw_normal),
+                const RayDifferential next =
+                    rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
+                result += r * mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal),
                                        level + 1, weight * max3(r), inside, rd ? &next : nullptr);
             }
         }
         if (transmits)
-            result += transmitted(sp, d, hit.object, m.ior, entering, eta, total, level, weight,
-                                  inside, rd, front, m.bump ? &raw_normal : nullptr);
-        return fog(o, d, hit.t, result, inside);
+            result += transmitted(sp, d, s.hit.object, m.ior, s.entering, eta, total, level, weight,
+                                  inside, rd, s.front, m.bump ? &s.raw_normal : nullptr);
+        return fog(o, d, s.hit.t, result, inside);
     }
 
-  private:
     // The surface interaction of `hit` as far as the plan needs.
     void decode(const Hit& hit, SurfacePoint& sp) const {
         sp.P = hit.o + hit.t * hit.d;
@@ -500,14 +574,23 @@ class Tracer {
     // POV-Ray's (POVRAY.md 5).
     glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
                         const Interior& inside, const RayDifferential* rd) {
-        if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
-        if (!(weight <= kMaxPathWeight)) {
-            ++m_n.cut;
-            return glm::vec3(0.0f);
-        }
-        if (!spend()) return glm::vec3(0.0f);
-        ++m_n.secondary;
+        if (!admitted(level, weight, true)) return glm::vec3(0.0f);
         return trace(o, d, level, weight, inside, rd);
+    }
+
+    // The gate of every reflected or refracted ray: within max_trace_level and above
+    // adc_bailout (POVRAY.md 5), and within the sample's budget; a ray to be `traced` into the
+    // scene must also stay under the path weight cap (what it spawns could amplify further; an
+    // environment read spawns nothing). Counts the secondary ray it lets through.
+    bool admitted(int level, float weight, bool traced) {
+        if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return false;
+        if (traced && !(weight <= kMaxPathWeight)) {
+            ++m_n.cut;
+            return false;
+        }
+        if (!spend()) return false;
+        ++m_n.secondary;
+        return true;
     }
 
     // One secondary ray out of the sample's budget; false (and counted) once it is used up.
@@ -540,9 +623,7 @@ class Tracer {
                        const Interior& inside, const RayDifferential* rd) {
         if (!m_c.environment) return secondary(o, d, level, weight, inside, rd);
         if (m_c.environment->classic()) {
-            if (level > m_c.max_trace_level || weight < m_c.adc_bailout) return glm::vec3(0.0f);
-            if (!spend()) return glm::vec3(0.0f);
-            ++m_n.secondary;
+            if (!admitted(level, weight, false)) return glm::vec3(0.0f);
             return fog(o, d, kMissDistance, escaped(d, rd, true), inside);
         }
         ++m_reflected;
@@ -629,46 +710,93 @@ class Tracer {
         return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
     }
 
-    glm::vec3 local(const CompiledMaterial& m, SurfacePoint& sp) {
-        glm::vec3 result(0.0f);
+    // The local colour of a batch of hits, added to each s[i]->result in the order one hit
+    // alone takes (its ambient terms, then each light's terms, light by light), so that every
+    // hit's sum is the same to the bit; the shadow rays of each light go out together.
+    void local(Shade* const* s, int n) {
         if (m_plan.ambient)
-            for (const auto& t : m.terms)
-                result += t->ambient(sp, m_c.ambient_light);
-        if (!m_plan.direct) return result;
-        for (const auto& light : m_c.lights) {
-            LightSample ls;
-            if (!light->illuminate(sp.P, ls)) continue;
-            if (!(glm::dot(sp.N, ls.L) > kBacklightEpsilon)) continue;  // light behind the surface
-            if (m_plan.shadows && light->casts_shadows()) {
-                glm::vec3 visible(0.0f);
-                const int count = light->shadow_ray_count();
-                for (int k = 0; k < count; ++k) {
-                    const ShadowRay r = light->shadow_ray(sp.P, ls, k);
-                    visible += r.weight * transmittance(sp.P, r.dir, r.distance);
-                }
-                if (!(max3(visible) > 0.0f)) continue;
-                ls.Il *= visible;
-            }
-            for (const auto& t : m.terms)
-                result += t->direct(sp, ls);
+            for (int i = 0; i < n; ++i)
+                for (const auto& t : s[i]->m->terms)
+                    s[i]->result += t->ambient(s[i]->sp, m_c.ambient_light);
+        if (!m_plan.direct || n == 0) return;
+        if (int(m_ls.size()) < n) {
+            m_ls.resize(std::size_t(n));
+            m_on.resize(std::size_t(n));
         }
-        return result;
+        for (const auto& light : m_c.lights) {
+            for (int i = 0; i < n; ++i) {
+                const SurfacePoint& sp = s[i]->sp;
+                LightSample& ls = m_ls[std::size_t(i)];
+                ls = LightSample{};
+                // Not lit at all, or the light behind the surface.
+                m_on[std::size_t(i)] =
+                    light->illuminate(sp.P, ls) && glm::dot(sp.N, ls.L) > kBacklightEpsilon;
+            }
+            if (m_plan.shadows && light->casts_shadows()) shadow(*light, s, n);
+            for (int i = 0; i < n; ++i) {
+                if (!m_on[std::size_t(i)]) continue;
+                for (const auto& t : s[i]->m->terms)
+                    s[i]->result += t->direct(s[i]->sp, m_ls[std::size_t(i)]);
+            }
+        }
+    }
+
+    // The shadow rays of `light` from every lit hit of the batch, traced together: each lit
+    // hit's light is scaled by what gets through, and switched off where nothing does.
+    void shadow(const Light& light, Shade* const* s, int n) {
+        const int count = light.shadow_ray_count();
+        m_shadow.clear();
+        m_weight.clear();
+        m_distance.clear();
+        for (int i = 0; i < n; ++i) {
+            if (!m_on[std::size_t(i)]) continue;
+            const SurfacePoint& sp = s[i]->sp;
+            for (int k = 0; k < count; ++k) {
+                const ShadowRay r = light.shadow_ray(sp.P, m_ls[std::size_t(i)], k);
+                m_shadow.push(sp.P, r.dir, kShadowTolerance, r.distance - kShadowTolerance);
+                m_weight.push_back(r.weight);
+                m_distance.push_back(r.distance);
+            }
+        }
+        if (m_shadow.size() == 0) return;
+        // An exact skip: when no bounded shape can meet any of these rays (a tile whose
+        // frustum towards the light holds no object's box), only the planes are asked.
+        const bool bounded = !m_plan.specialized || m_geo.may_block(m_shadow);
+        if (!m_plan.transparent_shadows) {
+            m_n.shadow += std::uint64_t(m_shadow.size());
+            m_geo.occluded(m_shadow, m_blocked, bounded);
+        }
+        int ray = 0;
+        for (int i = 0; i < n; ++i) {
+            if (!m_on[std::size_t(i)]) continue;
+            glm::vec3 visible(0.0f);
+            for (int k = 0; k < count; ++k, ++ray) {
+                const std::size_t j = std::size_t(ray);
+                const glm::vec3 through =
+                    m_plan.transparent_shadows
+                        ? transmittance(m_shadow.o[j], m_shadow.d[j], m_distance[j], bounded)
+                        : (m_blocked[j] ? glm::vec3(0.0f) : glm::vec3(1.0f));
+                visible += m_weight[j] * through;
+            }
+            if (!(max3(visible) > 0.0f))
+                m_on[std::size_t(i)] = false;
+            else
+                m_ls[std::size_t(i)].Il *= visible;
+        }
     }
 
     // How much light gets from the light to P along `dir`. Shadow rays start at the hit point
     // itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
     // position from counting as blockers. Transparent blockers filter the light at every
     // surface crossing and the search goes on from there, unrefracted (POVRAY.md 4).
-    glm::vec3 transmittance(glm::vec3 P, const glm::vec3& dir, float distance) {
+    // `bounded` false: no bounded shape can be in the way (Geometry::may_block), only planes.
+    glm::vec3 transmittance(glm::vec3 P, const glm::vec3& dir, float distance, bool bounded) {
         ++m_n.shadow;
-        if (!m_plan.transparent_shadows)
-            return m_geo.occluded(P, dir, kShadowTolerance, distance - kShadowTolerance)
-                       ? glm::vec3(0.0f)
-                       : glm::vec3(1.0f);
         glm::vec3 through(1.0f);
         for (int crossings = 0; crossings < 64; ++crossings) {
             Hit hit;
-            if (!m_geo.intersect(P, dir, kShadowTolerance, distance - kShadowTolerance, hit))
+            if (!m_geo.intersect(P, dir, kShadowTolerance, distance - kShadowTolerance, hit,
+                                 bounded))
                 return through;
             const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
             if (!m.transmits) return glm::vec3(0.0f);
@@ -705,7 +833,15 @@ class Tracer {
     const Compiled& m_c;
     const Geometry& m_geo;
     const RenderPlan& m_plan;
-    Fill m_fill;          // what each hit's decode fills, from the plan
+    Fill m_fill;  // what each hit's decode fills, from the plan
+    // Scratch of the batched paths, kept across tiles so that the hot path allocates nothing.
+    HitBatch m_hits;
+    std::vector<Shade> m_shades;
+    std::vector<Shade*> m_lit;
+    std::vector<LightSample> m_ls;
+    std::vector<char> m_on, m_blocked;
+    RayBatch m_shadow;
+    std::vector<float> m_weight, m_distance;
     int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
     RenderFrame m_frame;  // where render space sits in the world
     Counters& m_n;
@@ -767,30 +903,43 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         Counters n;
         Tracer tracer(compiled, geo, plan, frame, n);
         const Interior& at_camera = camera_interior;
+        RayBatch rays;
+        std::vector<RayDifferential> rds;
+        std::vector<glm::vec3> colour, sum;
         for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
             for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
-                for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
-                    for (int x = tx * kTile; x < std::min(scene.width, (tx + 1) * kTile); ++x) {
-                        const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
-                        glm::vec3 sum(0.0f);
-                        for (int k = 0; k < opts.spp; ++k) {
+                const int x0 = tx * kTile, x1 = std::min(scene.width, (tx + 1) * kTile);
+                const int y0 = ty * kTile, y1 = std::min(scene.height, (ty + 1) * kTile);
+                const std::size_t pixels = std::size_t((x1 - x0) * (y1 - y0));
+                sum.assign(pixels, glm::vec3(0.0f));
+                colour.resize(pixels);
+                // One batch per sample: the tile's camera rays, row by row.
+                for (int k = 0; k < opts.spp; ++k) {
+                    rays.clear();
+                    rds.clear();
+                    for (int y = y0; y < y1; ++y)
+                        for (int x = x0; x < x1; ++x) {
+                            const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
                             const glm::vec2 s = sample_position(k, opts.spp, pixel);
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
-                            const glm::vec3 d(glm::normalize(dd));
-                            ++n.camera;
-                            n.budget = kSecondaryBudget;
-                            const RayDifferential rd =
-                                plan.derivatives ? camera_differential(
-                                                       glm::vec3(dd), glm::vec3(cam.right),
-                                                       glm::vec3(cam.up), scene.width, scene.height)
-                                                 : RayDifferential{};
-                            sum += tracer.trace(origin, d, 1, 1.0f, at_camera,
-                                                plan.derivatives ? &rd : nullptr);
+                            rays.push(origin, glm::vec3(glm::normalize(dd)), kMinHitDistance,
+                                      std::numeric_limits<float>::infinity());
+                            if (plan.derivatives)
+                                rds.push_back(camera_differential(
+                                    glm::vec3(dd), glm::vec3(cam.right), glm::vec3(cam.up),
+                                    scene.width, scene.height));
                         }
-                        img.set(x, y, sum / float(opts.spp));
-                    }
+                    n.camera += pixels;
+                    tracer.trace_camera(rays, rds, at_camera, colour.data());
+                    for (std::size_t i = 0; i < pixels; ++i)
+                        sum[i] += colour[i];
+                }
+                std::size_t i = 0;
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x)
+                        img.set(x, y, sum[i++] / float(opts.spp));
                 const int done = ++tiles_done;
                 if (opts.progress) opts.progress(done, tiles_x * tiles_y);
             }
@@ -820,6 +969,99 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         }
     }
     return img;
+}
+
+void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
+                      RenderStats& stats, const Registry& reg) {
+    const glm::dvec3 shift = scene.camera.location;
+    const Scene local = translated(scene, shift, reg);
+    const RenderFrame frame{shift};
+    const Compiled compiled = compile(local, reg, frame, opts.textures);
+    std::vector<const Shape*> shapes;
+    for (const auto& s : compiled.shapes)
+        shapes.push_back(s.get());
+    const Geometry geo(shapes, scene.source);
+    const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
+    const glm::vec3 origin(cam.origin);
+    const int tiles_x = (scene.width + kTile - 1) / kTile,
+              tiles_y = (scene.height + kTile - 1) / kTile;
+    std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
+    const auto t0 = std::chrono::steady_clock::now();
+    auto body = [&](const tbb::blocked_range2d<int>& r) {
+        const FlushDenormals ftz;
+        RayBatch rays, shadow;
+        HitBatch hits;
+        std::vector<char> blocked;
+        std::uint64_t n_camera = 0, n_shadow = 0;
+        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
+            for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+                rays.clear();
+                for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
+                    for (int x = tx * kTile; x < std::min(scene.width, (tx + 1) * kTile); ++x)
+                        for (int k = 0; k < opts.spp; ++k) {
+                            const glm::vec2 s =
+                                sample_position(k, opts.spp, std::uint32_t(y) * scene.width + x);
+                            rays.push(origin,
+                                      glm::vec3(glm::normalize(camera_ray(
+                                          cam, x + s.x, y + s.y, scene.width, scene.height))),
+                                      kMinHitDistance, std::numeric_limits<float>::infinity());
+                        }
+                n_camera += std::uint64_t(rays.size());
+                hits.hit.resize(std::size_t(rays.size()));
+                hits.found.resize(std::size_t(rays.size()));
+                if (packets) {
+                    geo.intersect(rays, hits);
+                } else {
+                    for (int i = 0; i < rays.size(); ++i) {
+                        const std::size_t j = std::size_t(i);
+                        hits.found[j] = geo.intersect(rays.o[j], rays.d[j], rays.tmin[j],
+                                                      rays.tmax[j], hits.hit[j]);
+                    }
+                }
+                shadow.clear();
+                for (int i = 0; i < rays.size(); ++i) {
+                    if (!hits.found[std::size_t(i)]) continue;
+                    const Hit& h = hits.hit[std::size_t(i)];
+                    const glm::vec3 P = h.o + h.t * h.d;
+                    glm::vec3 N = glm::normalize(h.Ng);
+                    if (glm::dot(N, h.d) > 0.0f) N = -N;
+                    for (const auto& light : compiled.lights) {
+                        LightSample ls;
+                        if (!light->casts_shadows() || !light->illuminate(P, ls) ||
+                            !(glm::dot(N, ls.L) > kBacklightEpsilon))
+                            continue;
+                        for (int k = 0; k < light->shadow_ray_count(); ++k) {
+                            const ShadowRay sr = light->shadow_ray(P, ls, k);
+                            shadow.push(P, sr.dir, kShadowTolerance,
+                                        sr.distance - kShadowTolerance);
+                        }
+                    }
+                }
+                n_shadow += std::uint64_t(shadow.size());
+                if (packets) {
+                    geo.occluded(shadow, blocked);
+                } else {
+                    blocked.resize(std::size_t(shadow.size()));
+                    for (int i = 0; i < shadow.size(); ++i) {
+                        const std::size_t j = std::size_t(i);
+                        blocked[j] =
+                            geo.occluded(shadow.o[j], shadow.d[j], shadow.tmin[j], shadow.tmax[j]);
+                    }
+                }
+            }
+        camera_rays += n_camera;
+        shadow_rays += n_shadow;
+    };
+    const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
+    if (opts.threads > 0) {
+        tbb::task_arena arena(opts.threads);
+        arena.execute([&] { tbb::parallel_for(range, body); });
+    } else {
+        tbb::parallel_for(range, body);
+    }
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stats.camera_rays = camera_rays;
+    stats.shadow_rays = shadow_rays;
 }
 
 }  // namespace specula

@@ -53,6 +53,14 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
              const Registry& reg = Registry::global());
 
+/// The visibility-only baseline of issue 11: the camera rays `render` traces and, from each
+/// hit, the shadow rays of every shadow-casting light in front of it (the geometric normal
+/// turned to the viewer), through Embree alone with no shading at all. `packets`: 8-wide
+/// (`rtcIntersect8` / `rtcOccluded8`, per 16x16 tile), else single rays. Fills seconds (the
+/// tracing alone, after the scene is built) and the ray counts.
+void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
+                      RenderStats& stats, const Registry& reg = Registry::global());
+
 /// Sub-pixel position of sample k of n in [0,1)^2: the centre for n = 1, else a rotated R2
 /// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed.
 glm::vec2 sample_position(int k, int n, std::uint32_t pixel);

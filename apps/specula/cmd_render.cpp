@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula render SCENE.json -o OUT.exr|OUT.png`: the native renderer.
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 #include <CLI/CLI.hpp>
@@ -35,9 +36,25 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "raytrace, or scanline: the seed's rasterizer with a z-buffer (meshes only, "
                   "local model, docs/meshes.md)")
         ->check(CLI::IsMember({"raytrace", "scanline"}));
+    c->add_option("--visibility-baseline", a.visibility,
+                  "Instead of rendering, trace the render's camera and shadow rays through "
+                  "Embree alone, no shading (issue 11's baseline): single rays or 8-wide packets")
+        ->check(CLI::IsMember({"single", "packets"}));
     c->add_flag("--perspective-correct", a.perspective_correct,
                 "Scanline: interpolate over w (perspective-correct) instead of in screen space");
 }
+
+namespace {
+
+// The process's CPU time: on a loaded machine a render's wall time says little, the CPU its
+// threads used does (TBB's idle workers add a little).
+double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+}  // namespace
 
 int run_render(const RenderArgs& a) {
     const std::string ext = std::filesystem::path(a.output).extension().string();
@@ -57,10 +74,23 @@ int run_render(const RenderArgs& a) {
     opts.specialize = !a.no_specialize;
     opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
     opts.perspective_correct = a.perspective_correct;
+    if (!a.visibility.empty()) {
+        RenderStats vs;
+        const double cpu0 = cpu_seconds();
+        trace_visibility(scene, opts, a.visibility == "packets", vs);
+        std::printf(
+            "visibility baseline (%s rays): %.3f s (%.3f s CPU), %llu camera rays, %llu "
+            "shadow rays\n",
+            a.visibility.c_str(), vs.seconds, cpu_seconds() - cpu0,
+            (unsigned long long)vs.camera_rays, (unsigned long long)vs.shadow_rays);
+        return kExitOk;
+    }
     Progress progress("render: tiles");
     opts.progress = [&](int done, int total) { progress.update(done, total); };
     RenderStats stats;
+    const double cpu0 = cpu_seconds();
     Image img = render(scene, opts, &stats);
+    const double cpu = cpu_seconds() - cpu0;
     progress.finish();
 
     if (ext == ".exr") {
@@ -71,8 +101,8 @@ int run_render(const RenderArgs& a) {
     if (a.show_plan)
         for (const std::string& line : stats.plan.log)
             std::printf("%s\n", line.c_str());
-    std::printf("%s: %dx%d, %d spp, %.3f s, %llu camera rays, %llu shadow rays\n", a.output.c_str(),
-                scene.width, scene.height, a.spp, stats.seconds,
+    std::printf("%s: %dx%d, %d spp, %.3f s (%.3f s CPU), %llu camera rays, %llu shadow rays\n",
+                a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu,
                 (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
     if (stats.cut_rays)
         std::fprintf(stderr,

@@ -19,6 +19,7 @@ struct RenderArgs {
     bool no_specialize = false, show_plan = false;
     std::string renderer = "raytrace";  // or "scanline" (meshes only)
     bool perspective_correct = false;   // scanline: attributes over w, not screen-space
+    std::string visibility;             // "single" or "packets": the Embree-only baseline
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);
