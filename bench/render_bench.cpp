@@ -81,6 +81,51 @@ SPECULA_BENCH(BM_LambertShadowless);
 SPECULA_BENCH(BM_PhongShadowed);
 SPECULA_BENCH(BM_PhongPatterned);
 
+// The hot path against its visibility limit (issue 11): the nine Phong spheres of
+// bench/scenes/nine_spheres.json (at 480x270 here), rendered in full, and the same camera and
+// shadow rays through Embree alone, 8-wide packets and single rays, with no shading.
+Scene nine_spheres() {
+    SceneBuilder b;
+    b.image(480, 270)
+        .camera(looking_at({0, 4, 9}, {0, 0.5, 0}, 50))
+        .point_light({4, 7, 5}, {1, 1, 1}, true)
+        .point_light({-5, 5, 4}, {0.4, 0.4, 0.5}, true)
+        .material("m", kPhong)
+        .material("floor", kLambert)
+        .plane({0, 1, 0}, 0, "floor");
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            b.sphere({-2.5 + 2.5 * i, 0.8, -2.5 + 2.5 * j}, 0.8, "m");
+    return b.build();
+}
+
+void visibility(benchmark::State& state, bool packets) {
+    const Scene scene = nine_spheres();
+    RenderOptions o;
+    o.threads = int(state.range(0));
+    RenderStats stats;
+    double traced = 0.0;
+    for (auto _ : state) {
+        trace_visibility(scene, o, packets, stats);
+        traced += stats.seconds;
+    }
+    state.counters["rays/s"] = benchmark::Counter(double(stats.camera_rays + stats.shadow_rays) *
+                                                  state.iterations() / traced);
+}
+
+void BM_NineSpheresRender(benchmark::State& s) {
+    run(s, nine_spheres(), true);
+}
+void BM_NineSpheresVisibilityPackets(benchmark::State& s) {
+    visibility(s, true);
+}
+void BM_NineSpheresVisibilitySingle(benchmark::State& s) {
+    visibility(s, false);
+}
+SPECULA_BENCH(BM_NineSpheresRender);
+SPECULA_BENCH(BM_NineSpheresVisibilityPackets);
+SPECULA_BENCH(BM_NineSpheresVisibilitySingle);
+
 }  // namespace
 }  // namespace specula
 

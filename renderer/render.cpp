@@ -33,7 +33,7 @@
 namespace specula {
 namespace {
 
-constexpr int kTile = 16;
+constexpr int kTile = 8;
 /// The most floats one material's record may hold (its colour and every term input), so the
 /// per-hit copy lives on the stack at every recursion level.
 constexpr std::size_t kMaxRecord = 64;
@@ -329,7 +329,7 @@ constexpr std::uint32_t kSecondaryBudget = 1024;
 constexpr float kMaxPathWeight = 1e6f;
 
 struct Counters {
-    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0;
+    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0, skipped = 0;
     std::uint32_t budget = kSecondaryBudget;  // secondary rays left for this camera sample
 };
 
@@ -418,14 +418,16 @@ class Tracer {
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
         if (!found) return missed(o, d, inside, rd);
+        SurfacePoint sp;
+        float record[kMaxRecord];
         Shade s;
+        s.sp = &sp;
+        s.record = record;
         begin(hit, inside, rd, s);
-        if (gouraud(s)) {
+        if (gouraud(s))
             s.result = gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary);
-        } else {
-            Shade* one = &s;
-            local(&one, 1);
-        }
+        else
+            local(&sp, &s.m, &s.result, 1);
         return finish(s, level, weight, inside, rd);
     }
 
@@ -436,19 +438,38 @@ class Tracer {
                       const Interior& inside, glm::vec3* colour) {
         const int n = rays.size();
         m_geo.intersect(rays, m_hits);
-        if (int(m_shades.size()) < n) m_shades.resize(std::size_t(n));
-        m_lit.clear();
+        if (int(m_shades.size()) < n) {
+            m_shades.resize(std::size_t(n));
+            m_sp.resize(std::size_t(n));
+            m_mat.resize(std::size_t(n));
+            m_result.resize(std::size_t(n));
+            m_of.resize(std::size_t(n));
+            m_records.resize(std::size_t(n) * kMaxRecord);
+        }
+        // Every hit's surface packed at the front of m_sp in ray order, so that neighbouring
+        // hits of one material form runs for the terms' batch hooks. A Gouraud mesh's hit has
+        // no material there (nullptr): the light loop passes it by.
+        int lit = 0;
         for (int i = 0; i < n; ++i) {
             const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
             if (!m_hits.found[std::size_t(i)]) continue;
             Shade& s = m_shades[std::size_t(i)];
+            const std::size_t j = std::size_t(lit++);
+            s.sp = &m_sp[j];
+            s.record = &m_records[j * kMaxRecord];
             begin(m_hits.hit[std::size_t(i)], inside, r, s);
-            if (gouraud(s))
-                s.result = gouraud_at(m_c.vertex_colors[s.hit.object], s.hit.prim, s.hit.bary);
-            else
-                m_lit.push_back(&s);
+            m_of[j] = i;
+            m_result[j] = glm::vec3(0.0f);
+            if (gouraud(s)) {
+                m_result[j] = gouraud_at(m_c.vertex_colors[s.hit.object], s.hit.prim, s.hit.bary);
+                m_mat[j] = nullptr;
+            } else {
+                m_mat[j] = s.m;
+            }
         }
-        local(m_lit.data(), int(m_lit.size()));
+        local(m_sp.data(), m_mat.data(), m_result.data(), lit);
+        for (int j = 0; j < lit; ++j)
+            m_shades[std::size_t(m_of[std::size_t(j)])].result = m_result[std::size_t(j)];
         for (int i = 0; i < n; ++i) {
             const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
             m_n.budget = kSecondaryBudget;  // each camera sample's own
@@ -462,8 +483,8 @@ class Tracer {
     // One hit being shaded: its surface, and what the stages after the light loop read.
     struct Shade {
         Hit hit;
-        SurfacePoint sp;
-        float record[kMaxRecord];  // sp.inputs points here when the material has patterns
+        SurfacePoint* sp = nullptr;  // its surface (the batch's array, or the caller's)
+        float* record = nullptr;     // kMaxRecord floats: sp->inputs when patterns are bound
         const CompiledMaterial* m = nullptr;
         glm::vec3 raw_normal{0.0f};  // the normal facing the viewer before the bump map
         float n_here = 1.0f, n_beyond = 1.0f;
@@ -488,7 +509,7 @@ class Tracer {
         const glm::vec3& d = hit.d;
         const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
         s.m = &m;
-        SurfacePoint& sp = s.sp;
+        SurfacePoint& sp = *s.sp;
         sp = SurfacePoint{};
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
@@ -522,7 +543,7 @@ class Tracer {
     glm::vec3 finish(Shade& s, int level, float weight, const Interior& inside,
                      const RayDifferential* rd) {
         const CompiledMaterial& m = *s.m;
-        SurfacePoint& sp = s.sp;
+        SurfacePoint& sp = *s.sp;
         const glm::vec3& o = s.hit.o;
         const glm::vec3& d = s.hit.d;
         glm::vec3 result = s.result;
@@ -710,50 +731,68 @@ class Tracer {
         return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
     }
 
-    // The local colour of a batch of hits, added to each s[i]->result in the order one hit
-    // alone takes (its ambient terms, then each light's terms, light by light), so that every
-    // hit's sum is the same to the bit; the shadow rays of each light go out together.
-    void local(Shade* const* s, int n) {
+    // The local colour of a batch of hits, added to result[i] in the order one hit alone
+    // takes (its ambient terms, then each light's terms, light by light), so that every hit's
+    // sum is the same to the bit; the shadow rays of each light go out together, and each
+    // term is called once per run of neighbouring hits of its material (its batch hooks).
+    // mat[i] nullptr: not shaded here.
+    void local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,
+               int n) {
+        // Calls f(a, b) for each run [a, b) of one material where on(i) holds.
+        const auto runs = [&](auto on, auto f) {
+            for (int a = 0; a < n;) {
+                if (!mat[a] || !on(a)) {
+                    ++a;
+                    continue;
+                }
+                int b = a + 1;
+                while (b < n && mat[b] == mat[a] && on(b))
+                    ++b;
+                f(a, b);
+                a = b;
+            }
+        };
         if (m_plan.ambient)
-            for (int i = 0; i < n; ++i)
-                for (const auto& t : s[i]->m->terms)
-                    s[i]->result += t->ambient(s[i]->sp, m_c.ambient_light);
+            runs([](int) { return true; },
+                 [&](int a, int b) {
+                     for (const auto& t : mat[a]->terms)
+                         t->ambient_batch(sp + a, b - a, m_c.ambient_light, result + a);
+                 });
         if (!m_plan.direct || n == 0) return;
         if (int(m_ls.size()) < n) {
             m_ls.resize(std::size_t(n));
             m_on.resize(std::size_t(n));
         }
+        LightSample* ls = m_ls.data();
         for (const auto& light : m_c.lights) {
             for (int i = 0; i < n; ++i) {
-                const SurfacePoint& sp = s[i]->sp;
-                LightSample& ls = m_ls[std::size_t(i)];
-                ls = LightSample{};
+                ls[i] = LightSample{};
                 // Not lit at all, or the light behind the surface.
-                m_on[std::size_t(i)] =
-                    light->illuminate(sp.P, ls) && glm::dot(sp.N, ls.L) > kBacklightEpsilon;
+                m_on[std::size_t(i)] = mat[i] && light->illuminate(sp[i].P, ls[i]) &&
+                                       glm::dot(sp[i].N, ls[i].L) > kBacklightEpsilon;
             }
-            if (m_plan.shadows && light->casts_shadows()) shadow(*light, s, n);
-            for (int i = 0; i < n; ++i) {
-                if (!m_on[std::size_t(i)]) continue;
-                for (const auto& t : s[i]->m->terms)
-                    s[i]->result += t->direct(s[i]->sp, m_ls[std::size_t(i)]);
-            }
+            if (m_plan.shadows && light->casts_shadows()) shadow(*light, sp, n);
+            runs([&](int i) { return m_on[std::size_t(i)] != 0; },
+                 [&](int a, int b) {
+                     for (const auto& t : mat[a]->terms)
+                         t->direct_batch(sp + a, ls + a, b - a, result + a);
+                 });
         }
     }
 
     // The shadow rays of `light` from every lit hit of the batch, traced together: each lit
     // hit's light is scaled by what gets through, and switched off where nothing does.
-    void shadow(const Light& light, Shade* const* s, int n) {
+    void shadow(const Light& light, const SurfacePoint* sp, int n) {
         const int count = light.shadow_ray_count();
         m_shadow.clear();
         m_weight.clear();
         m_distance.clear();
         for (int i = 0; i < n; ++i) {
             if (!m_on[std::size_t(i)]) continue;
-            const SurfacePoint& sp = s[i]->sp;
+            const glm::vec3& P = sp[i].P;
             for (int k = 0; k < count; ++k) {
-                const ShadowRay r = light.shadow_ray(sp.P, m_ls[std::size_t(i)], k);
-                m_shadow.push(sp.P, r.dir, kShadowTolerance, r.distance - kShadowTolerance);
+                const ShadowRay r = light.shadow_ray(P, m_ls[std::size_t(i)], k);
+                m_shadow.push(P, r.dir, kShadowTolerance, r.distance - kShadowTolerance);
                 m_weight.push_back(r.weight);
                 m_distance.push_back(r.distance);
             }
@@ -762,10 +801,12 @@ class Tracer {
         // An exact skip: when no bounded shape can meet any of these rays (a tile whose
         // frustum towards the light holds no object's box), only the planes are asked.
         const bool bounded = !m_plan.specialized || m_geo.may_block(m_shadow);
-        if (!m_plan.transparent_shadows) {
-            m_n.shadow += std::uint64_t(m_shadow.size());
-            m_geo.occluded(m_shadow, m_blocked, bounded);
-        }
+        if (!bounded) m_n.skipped += std::uint64_t(m_shadow.size());
+        // Every ray first asks whether anything is in its way, in packets. Through transparent
+        // blockers only the rays that met something follow their crossings one by one: a ray
+        // that meets nothing lets everything through, as that search's first step finds.
+        m_n.shadow += std::uint64_t(m_shadow.size());
+        m_geo.occluded(m_shadow, m_blocked, bounded);
         int ray = 0;
         for (int i = 0; i < n; ++i) {
             if (!m_on[std::size_t(i)]) continue;
@@ -773,9 +814,10 @@ class Tracer {
             for (int k = 0; k < count; ++k, ++ray) {
                 const std::size_t j = std::size_t(ray);
                 const glm::vec3 through =
-                    m_plan.transparent_shadows
+                    !m_blocked[j] ? glm::vec3(1.0f)
+                    : m_plan.transparent_shadows
                         ? transmittance(m_shadow.o[j], m_shadow.d[j], m_distance[j], bounded)
-                        : (m_blocked[j] ? glm::vec3(0.0f) : glm::vec3(1.0f));
+                        : glm::vec3(0.0f);
                 visible += m_weight[j] * through;
             }
             if (!(max3(visible) > 0.0f))
@@ -791,7 +833,6 @@ class Tracer {
     // surface crossing and the search goes on from there, unrefracted (POVRAY.md 4).
     // `bounded` false: no bounded shape can be in the way (Geometry::may_block), only planes.
     glm::vec3 transmittance(glm::vec3 P, const glm::vec3& dir, float distance, bool bounded) {
-        ++m_n.shadow;
         glm::vec3 through(1.0f);
         for (int crossings = 0; crossings < 64; ++crossings) {
             Hit hit;
@@ -837,7 +878,11 @@ class Tracer {
     // Scratch of the batched paths, kept across tiles so that the hot path allocates nothing.
     HitBatch m_hits;
     std::vector<Shade> m_shades;
-    std::vector<Shade*> m_lit;
+    std::vector<SurfacePoint> m_sp;
+    std::vector<const CompiledMaterial*> m_mat;
+    std::vector<glm::vec3> m_result;
+    std::vector<int> m_of;  // m_sp[j] is the hit of ray m_of[j]
+    std::vector<float> m_records;
     std::vector<LightSample> m_ls;
     std::vector<char> m_on, m_blocked;
     RayBatch m_shadow;
@@ -895,7 +940,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<int> tiles_done{0};
-    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0};
+    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0},
+        skipped_rays{0};
 
     auto body = [&](const tbb::blocked_range2d<int>& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
@@ -947,6 +993,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         secondary_rays += n.secondary;
         shadow_rays += n.shadow;
         cut_rays += n.cut;
+        skipped_rays += n.skipped;
     };
     const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
     if (opts.threads > 0) {
@@ -962,6 +1009,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         stats->shadow_rays = shadow_rays;
         stats->secondary_rays = secondary_rays;
         stats->cut_rays = cut_rays;
+        stats->shadow_rays_skipped = skipped_rays;
         stats->plan = plan;
         if (opts.textures) {
             stats->textures = opts.textures->count();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The native renderer: Embree rays, TBB over 16x16 tiles, float shading, deterministic output
-// for a given scene and sample count (sample positions depend only on pixel and sample index).
+// The native renderer: TBB over 8x8 tiles, each tile's camera and shadow rays traced in 8-wide
+// Embree packets and its hits shaded in a batch, float shading, deterministic output for a
+// given scene and sample count (sample positions depend only on pixel and sample index).
 #pragma once
 
 #include <cstdint>
@@ -42,6 +43,10 @@ struct RenderStats {
     /// Secondary rays not traced because a camera sample had used up its budget (1024 rays)
     /// or a path's weight passed 1e6 (render.cpp); 0 for every suite scene.
     std::uint64_t cut_rays = 0;
+    /// Of shadow_rays, those answered without Embree: a tile's shadow rays towards a light
+    /// whose cone meets no bounded shape (Geometry::may_block) test the planes only. Exact;
+    /// 0 with specialisation off.
+    std::uint64_t shadow_rays_skipped = 0;
     RenderPlan plan;
     std::size_t textures = 0;       // image files the render's texture cache read
     std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)

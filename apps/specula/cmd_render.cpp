@@ -98,9 +98,12 @@ int run_render(const RenderArgs& a) {
     } else {
         write_png8(a.output, cm.to_display(img));
     }
-    if (a.show_plan)
+    if (a.show_plan) {
         for (const std::string& line : stats.plan.log)
             std::printf("%s\n", line.c_str());
+        std::printf("shadow rays answered without Embree (no shape in a tile's cone): %llu\n",
+                    (unsigned long long)stats.shadow_rays_skipped);
+    }
     std::printf("%s: %dx%d, %d spp, %.3f s (%.3f s CPU), %llu camera rays, %llu shadow rays\n",
                 a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu,
                 (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
