@@ -219,22 +219,24 @@ EnvironmentPtr resolve_environment(const Registry& reg, const EnvironmentSpec& s
                               ? std::string(" (a 4x3 cross) or six (the faces)")
                               : std::string()) +
                          ", got " + std::to_string(spec.files.size()));
-    // A cube's faces are planar and `once`, a cross planar, as the JSON loader makes them.
-    const char* map = spec.layout == EnvironmentLayout::sphere     ? "spherical"
-                      : spec.layout == EnvironmentLayout::cylinder ? "cylindrical"
-                                                                   : "planar";
     for (std::size_t i = 0; i < spec.files.size(); ++i) {
         const std::string at =
             where + (faces ? std::string("/faces/") + kCubeFaceKeys[i] : std::string("/file"));
-        env->images.push_back(resolve_use(reg, PluginKind::Pattern, "image",
-                                          {{"file", spec.files[i]},
-                                           {"colorspace", spec.colorspace},
-                                           {"filter", spec.filter},
-                                           {"map_type", std::string(map)},
-                                           {"once", faces}},
-                                          at));
+        env->images.push_back(environment_image(
+            reg, spec.layout, faces,
+            {{"file", spec.files[i]}, {"colorspace", spec.colorspace}, {"filter", spec.filter}},
+            at));
     }
     return env;
+}
+
+PluginUse environment_image(const Registry& reg, EnvironmentLayout layout, bool face,
+                            std::map<std::string, ParamValue> image, const std::string& where) {
+    image["map_type"] = std::string(layout == EnvironmentLayout::sphere     ? "spherical"
+                                    : layout == EnvironmentLayout::cylinder ? "cylindrical"
+                                                                            : "planar");
+    image["once"] = face;
+    return resolve_use(reg, PluginKind::Pattern, "image", std::move(image), where);
 }
 
 Scene SceneBuilder::build() const {

@@ -128,6 +128,13 @@ class SceneBuilder {
 EnvironmentPtr resolve_environment(const Registry& reg, const EnvironmentSpec& spec,
                                    const std::string& where);
 
+/// One image of an environment of `layout` as an `image` pattern use: `image` holds the
+/// pattern's own parameters (file, colour space, filter); the mapping follows from the layout
+/// (a cube's six faces are planar and `once`, a cross planar, a sphere spherical, a cylinder
+/// cylindrical). The JSON loader and resolve_environment share it.
+PluginUse environment_image(const Registry& reg, EnvironmentLayout layout, bool face,
+                            std::map<std::string, ParamValue> image, const std::string& where);
+
 /// Validates one term or light use against its plugin's schema. `where` is the location prefix
 /// for messages ("scene.json: /materials/red/phong/"); unknown types list the known ones.
 PluginUse resolve_use(const Registry& reg, PluginKind kind, const std::string& type,

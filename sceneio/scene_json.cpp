@@ -436,17 +436,15 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
     const PluginInfo* image = reg.find_info(PluginKind::Pattern, "image");
     if (!image) r.fail(ptr, "the image pattern plugin is not registered");
     // The image's parameters as its schema reads them (the file resolved against the scene).
-    const auto use = [&](const json& file, const std::string& at, const char* map, bool once) {
+    const auto use = [&](const json& file, const std::string& at, bool face) {
         if (!file.is_string())
             r.fail(at, "expected the name of an image file, got " + Reader::shown(file));
         json p = json::object();
         p["file"] = file;
         if (j.contains("colorspace")) p["colorspace"] = j["colorspace"];
         if (j.contains("filter")) p["filter"] = j["filter"];
-        std::map<std::string, ParamValue> given = r.params(p, ptr, image->schema, {});
-        given["map_type"] = std::string(map);
-        given["once"] = once;
-        return resolve_use(reg, PluginKind::Pattern, "image", given, r.source() + ": " + ptr);
+        return environment_image(reg, env->layout, face, r.params(p, ptr, image->schema, {}),
+                                 r.source() + ": " + ptr);
     };
     if (j.contains("faces")) {
         if (env->layout != EnvironmentLayout::cube)
@@ -459,7 +457,7 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
             const std::string at = ptr + "/faces/" + key;
             if (!faces.contains(key))
                 r.fail(at, "missing face (expected six: +x, -x, +y, -y, +z, -z)");
-            env->images.push_back(use(faces[key], at, "planar", true));
+            env->images.push_back(use(faces[key], at, true));
         }
     } else {
         if (!j.contains("file"))
@@ -467,10 +465,7 @@ EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json
                             (env->layout == EnvironmentLayout::cube
                                  ? " (a 4x3 cross image) or \"faces\" (six images)"
                                  : ""));
-        const char* map = env->layout == EnvironmentLayout::sphere     ? "spherical"
-                          : env->layout == EnvironmentLayout::cylinder ? "cylindrical"
-                                                                       : "planar";
-        env->images.push_back(use(j["file"], ptr + "/file", map, false));
+        env->images.push_back(use(j["file"], ptr + "/file", false));
     }
     return env;
 }
