@@ -17,6 +17,10 @@ install(TARGETS ${SPECULA_LIBS} specula specula_warnings EXPORT SpeculaTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The imaging module (imaging/module_api.h) is no linked library: libspecula_imaging.so loads it
+# from the specula/ folder beside itself, so it goes there, finding Specula's libraries one up.
+set_target_properties(specula_imaging_oiio PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+install(TARGETS specula_imaging_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/specula)
 set_target_properties(specula_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS specula_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(dir materials renderer sceneio imaging translator validation)

@@ -15,11 +15,16 @@ target_include_directories(specula_texels PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
   $<INSTALL_INTERFACE:include/specula>)
 target_link_libraries(specula_texels PRIVATE Specula::warnings)
 
+# specula_imaging: the image and colour API (image_io.h, color.h, texture_cache.h). It links
+# OpenEXR for the linear EXR output, and no OpenImageIO or OpenColorIO: those live in the
+# imaging module below, which it loads with dlopen on the first image read, non-EXR write or
+# colour transform (module_api.h), so that commands that need none start in milliseconds.
 add_library(specula_imaging SHARED
   atomic_file.cpp
   interrupt.cpp
   color.cpp
   image_io.cpp
+  module_loader.cpp
   texture_cache.cpp
 )
 add_library(Specula::imaging ALIAS specula_imaging)
@@ -31,12 +36,34 @@ target_link_libraries(specula_imaging
     specula_materials
     specula_texels
   PRIVATE
-    OpenImageIO::OpenImageIO
-    OpenColorIO::OpenColorIO
     OpenEXR::OpenEXR
     Imath::Imath
+    ${CMAKE_DL_LIBS}
     Specula::warnings
 )
 # The shipped config, for callers that have no $OCIO (ColorManager::from_environment).
 target_compile_definitions(specula_imaging
-  PUBLIC $<BUILD_INTERFACE:SPECULA_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config.ocio">)
+  PUBLIC $<BUILD_INTERFACE:SPECULA_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config.ocio">
+  PRIVATE SPECULA_IMAGING_MODULE_FILE="$<TARGET_FILE_NAME:specula_imaging_oiio>")
+
+# The imaging module: OpenImageIO and OpenColorIO behind module_api.h, in lib/specula/ beside
+# libspecula_imaging.so (build tree and installed prefix alike), where the loader looks for it.
+add_library(specula_imaging_oiio MODULE
+  module/oiio_module.cpp
+  module/ocio_config.cpp
+)
+target_include_directories(specula_imaging_oiio PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(specula_imaging_oiio
+  PRIVATE
+    specula_materials
+    specula_texels
+    OpenImageIO::OpenImageIO
+    OpenColorIO::OpenColorIO
+    Specula::warnings
+)
+set_target_properties(specula_imaging_oiio PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/specula
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+# Whatever links specula_imaging can load the module: build it too.
+add_dependencies(specula_imaging specula_imaging_oiio)

@@ -1,97 +1,38 @@
 // SPDX-License-Identifier: Apache-2.0
-// ColorManager: OCIO config loading, name checks with helpful errors, and a processor cache.
+// ColorManager: the public face of one OCIO config, whose loading, name checks and processors
+// live in the imaging module (module_api.h), loaded with the first config.
 #include "imaging/color.h"
 
 #include <cstdlib>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <utility>
 
-#include <OpenColorIO/OpenColorIO.h>
-
-#include "materials/error.h"
-
-namespace OCIO = OCIO_NAMESPACE;
+#include "imaging/module_api.h"
 
 namespace specula {
 
-struct ColorManager::Impl {
-    std::string path;
-    OCIO::ConstConfigRcPtr config;
-    mutable std::mutex mutex;
-    // Key: "from\x1fto" or the display key below. Processors are immutable once built.
-    mutable std::map<std::string, OCIO::ConstCPUProcessorRcPtr> cache;
-
-    // Returns the cached processor for `key`, building it with `build` on first use.
-    template <class Build>
-    OCIO::ConstCPUProcessorRcPtr processor(const std::string& key, Build build) const {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(key);
-        if (it == cache.end()) it = cache.emplace(key, build()).first;
-        return it->second;
-    }
-
-    // The processor from `from` to `to`; InputError naming an unknown space and listing the
-    // known ones.
-    OCIO::ConstCPUProcessorRcPtr converter(const std::string& from, const std::string& to) const;
-};
-
 namespace {
 
-constexpr const char* kDisplayKey =
-    "\x1f"
-    "display:sRGB/Standard";
+// OCIO's ROLE_SCENE_LINEAR, spelt here so this side needs no OCIO header.
+constexpr const char* kSceneLinear = "scene_linear";
 
-std::string known_spaces(const OCIO::Config& cfg) {
-    std::string out;
-    const int n = cfg.getNumColorSpaces(OCIO::SEARCH_REFERENCE_SPACE_ALL, OCIO::COLORSPACE_ALL);
-    for (int i = 0; i < n; ++i) {
-        const char* name =
-            cfg.getColorSpaceNameByIndex(OCIO::SEARCH_REFERENCE_SPACE_ALL, OCIO::COLORSPACE_ALL, i);
-        if (!out.empty()) out += ", ";
-        out += name;
-        const auto cs = cfg.getColorSpace(name);
-        if (cs && cs->getNumAliases() > 0) {
-            out += " (aliases";
-            for (size_t a = 0; a < cs->getNumAliases(); ++a)
-                out += std::string(" ") + cs->getAlias(a);
-            out += ")";
-        }
-    }
-    if (cfg.getNumRoles() > 0) {
-        out += "; roles:";
-        for (int i = 0; i < cfg.getNumRoles(); ++i)
-            out += std::string(" ") + cfg.getRoleName(i);
-    }
-    return out;
-}
-
-void apply_processor(const OCIO::ConstCPUProcessorRcPtr& proc, float* pixels, int width, int height,
-                     int channels) {
-    if (width <= 0 || height <= 0) return;
-    OCIO::PackedImageDesc desc(pixels, width, height, channels);
-    proc->apply(desc);
-}
-
-void apply_processor(const OCIO::ConstCPUProcessorRcPtr& proc, Image& img) {
-    if (img.empty()) return;
+// A buffer that does not match its size; the caller has already had the names checked, as the
+// processor is built before any pixel is touched.
+void check_image(const Image& img) {
     if (img.rgb.size() != std::size_t(3) * img.width * img.height)
         throw std::invalid_argument("ColorManager: image buffer does not match its size");
-    apply_processor(proc, img.rgb.data(), img.width, img.height, 3);
 }
 
 }  // namespace
 
+struct ColorManager::Impl {
+    std::string path;
+    std::shared_ptr<const detail::ColorConfig> config;
+};
+
 ColorManager::ColorManager(const std::string& path) : impl_(std::make_shared<Impl>()) {
     impl_->path = path;
-    try {
-        auto cfg = OCIO::Config::CreateFromFile(path.c_str());
-        cfg->validate();
-        impl_->config = cfg;
-    } catch (const OCIO::Exception& e) {
-        throw InputError(path + ": cannot load OCIO config: " + e.what());
-    }
+    impl_->config = detail::imaging_module().load_config(path);
 }
 
 ColorManager ColorManager::from_environment(const std::string& default_path) {
@@ -104,44 +45,24 @@ const std::string& ColorManager::config_path() const {
 }
 
 bool ColorManager::has_space(const std::string& name) const {
-    return !name.empty() && impl_->config->getColorSpace(name.c_str()) != nullptr;
+    return impl_->config->has_space(name);
 }
 
 std::string ColorManager::canonical_space(const std::string& name) const {
-    if (name.empty()) return "";
-    const auto cs = impl_->config->getColorSpace(name.c_str());
-    return cs ? std::string(cs->getName()) : std::string();
+    return impl_->config->canonical_space(name);
 }
 
 std::vector<std::string> ColorManager::space_names() const {
-    const OCIO::Config& cfg = *impl_->config;
-    std::vector<std::string> names;
-    const int n = cfg.getNumColorSpaces(OCIO::SEARCH_REFERENCE_SPACE_ALL, OCIO::COLORSPACE_ALL);
-    for (int i = 0; i < n; ++i)
-        names.emplace_back(cfg.getColorSpaceNameByIndex(OCIO::SEARCH_REFERENCE_SPACE_ALL,
-                                                        OCIO::COLORSPACE_ALL, i));
-    return names;
-}
-
-OCIO::ConstCPUProcessorRcPtr ColorManager::Impl::converter(const std::string& from,
-                                                           const std::string& to) const {
-    for (const std::string* name : {&from, &to}) {
-        if (!name->empty() && config->getColorSpace(name->c_str())) continue;
-        throw InputError(path + ": unknown colour space '" + *name +
-                         "'; known: " + known_spaces(*config));
-    }
-    return processor(from + '\x1f' + to, [&] {
-        try {
-            return config->getProcessor(from.c_str(), to.c_str())
-                ->getOptimizedCPUProcessor(OCIO::OPTIMIZATION_LOSSLESS);
-        } catch (const OCIO::Exception& e) {
-            throw InputError(path + ": cannot convert '" + from + "' to '" + to + "': " + e.what());
-        }
-    });
+    return impl_->config->space_names();
 }
 
 void ColorManager::convert(Image& img, const std::string& from, const std::string& to) const {
-    apply_processor(impl_->converter(from, to), img);
+    if (img.empty() || img.rgb.size() != std::size_t(3) * img.width * img.height) {
+        impl_->config->convert(nullptr, 0, 0, 3, from, to);  // unknown names still reported
+        if (!img.empty()) check_image(img);
+        return;
+    }
+    impl_->config->convert(img.rgb.data(), img.width, img.height, 3, from, to);
 }
 
 void ColorManager::convert(float* pixels, int width, int height, int channels,
@@ -149,35 +70,24 @@ void ColorManager::convert(float* pixels, int width, int height, int channels,
     if (channels != 3 && channels != 4)
         throw std::invalid_argument("ColorManager: expected 3 or 4 channels, got " +
                                     std::to_string(channels));
-    apply_processor(impl_->converter(from, to), pixels, width, height, channels);
+    impl_->config->convert(pixels, width, height, channels, from, to);
 }
 
 void ColorManager::to_scene_linear(Image& img, const std::string& from) const {
-    convert(img, from, OCIO::ROLE_SCENE_LINEAR);
+    convert(img, from, kSceneLinear);
 }
 
 void ColorManager::from_scene_linear(Image& img, const std::string& to) const {
-    convert(img, OCIO::ROLE_SCENE_LINEAR, to);
+    convert(img, kSceneLinear, to);
 }
 
 Image ColorManager::to_display(const Image& linear) const {
-    const auto proc = impl_->processor(kDisplayKey, [&] {
-        try {
-            auto dvt = OCIO::DisplayViewTransform::Create();
-            dvt->setSrc(OCIO::ROLE_SCENE_LINEAR);
-            dvt->setDisplay("sRGB");
-            dvt->setView("Standard");
-            return impl_->config->getProcessor(dvt)->getOptimizedCPUProcessor(
-                OCIO::OPTIMIZATION_LOSSLESS);
-        } catch (const OCIO::Exception& e) {
-            throw InputError(impl_->path +
-                             ": cannot build display 'sRGB' view 'Standard' (the config must "
-                             "define both): " +
-                             e.what());
-        }
-    });
     Image out = linear;
-    apply_processor(proc, out);
+    const bool usable = !out.empty() && out.rgb.size() == std::size_t(3) * out.width * out.height;
+    // Without pixels the processor is still built, so a config lacking the display fails alike.
+    impl_->config->to_display(usable ? out.rgb.data() : nullptr, usable ? out.width : 0,
+                              usable ? out.height : 0);
+    if (!out.empty()) check_image(out);
     return out;
 }
 

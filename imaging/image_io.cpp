@@ -1,49 +1,115 @@
 // SPDX-License-Identifier: Apache-2.0
-// Image file I/O through OpenImageIO, with atomic writes and errors that name the file.
+// Image file I/O with atomic writes and errors that name the file. The linear EXR output goes
+// straight through OpenEXR (ten shared objects); reading and PNG previews go through
+// OpenImageIO in the imaging module (module_api.h), loaded on the first such call.
 #include "imaging/image_io.h"
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <exception>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
 #include <Imath/half.h>
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include "imaging/atomic_file.h"
+#include "imaging/module_api.h"
 #include "materials/error.h"
 
 namespace specula {
 
 namespace {
 
+constexpr const char* kCannotWrite = "cannot write image";
+
 void check_buffer(const std::string& path, const Image& img) {
     if (img.width <= 0 || img.height <= 0 ||
         img.rgb.size() != std::size_t(3) * img.width * img.height)
-        throw InputError(path + ": cannot write image: expected a non-empty RGB image, got " +
+        throw InputError(path + ": " + kCannotWrite + ": expected a non-empty RGB image, got " +
                          std::to_string(img.width) + "x" + std::to_string(img.height) + " with " +
                          std::to_string(img.rgb.size()) + " values");
 }
 
-// Writes `pixels` (interleaved, `type`) through the OIIO plugin `format` to a temporary
-// sibling of `path`, then renames it into place.
-void write_atomic(const std::string& path, const char* format, const OIIO::ImageSpec& spec,
-                  OIIO::TypeDesc type, const void* pixels) {
-    const std::string what = "cannot write image";
+// Runs `write(tmp)` on a temporary sibling of `path` and renames it into place; `write`
+// returns "" or why it failed, and the temporary is removed on failure.
+template <class Write>
+void write_atomic(const std::string& path, Write write) {
     if (const std::string why = detail::unwritable_reason(path); !why.empty())
-        throw InputError(path + ": " + what + ": " + why);
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) throw InputError(path + ": " + what + ": " + OIIO::geterror());
+        throw InputError(path + ": " + kCannotWrite + ": " + why);
     const std::string tmp = detail::temp_sibling(path);
-    const bool ok = out->open(tmp, spec) && out->write_image(type, pixels) && out->close();
-    if (!ok) {
-        const std::string why = out->geterror();
-        out.reset();
-        detail::discard_temp(tmp);
-        throw InputError(path + ": " + what + ": " + (why.empty() ? "unknown error" : why));
+    std::string why;
+    try {
+        why = write(tmp);
+    } catch (const std::exception& e) {
+        why = e.what();
+        if (why.empty()) why = "unknown error";
     }
-    detail::commit_temp(tmp, path, what);
+    if (!why.empty()) {
+        detail::discard_temp(tmp);
+        throw InputError(path + ": " + kCannotWrite + ": " + why);
+    }
+    detail::commit_temp(tmp, path, kCannotWrite);
+}
+
+// The local time as OpenImageIO stamps its files ("DateTime", EXR's capDate):
+// "YYYY:MM:DD hh:mm:ss".
+std::string capture_date() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &local);
+    return buf;
+}
+
+// The file OpenImageIO 2.4's OpenEXR writer made before this writer replaced it, byte for byte
+// (tests/imaging/image_io_test.cpp compares the two): a scanline image, increasing y, ZIP in
+// blocks of 16 lines, R G B channels, OpenEXR's default header (display window = data window,
+// pixel aspect 1, screen window centre 0 and width 1), the time written as OIIO stamps it, and
+// the colour space as a string.
+std::string write_exr_file(const std::string& file, const Image& img, ExrPixel pixel,
+                           const std::string& colorspace) {
+    Imf::Header header(img.width, img.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::addCapDate(header, capture_date());
+    const Imf::PixelType type = pixel == ExrPixel::Half ? Imf::HALF : Imf::FLOAT;
+    for (const char* c : {"R", "G", "B"})
+        header.channels().insert(c, Imf::Channel(type));
+    if (!colorspace.empty()) header.insert("specula:colorspace", Imf::StringAttribute(colorspace));
+    // Half is rounded here, with Imath's round-to-nearest-even, as OIIO did before writing.
+    std::vector<Imath::half> halves;
+    Imf::FrameBuffer fb;
+    const std::size_t px = 3 * sizeof(float), row = px * std::size_t(img.width);
+    if (pixel == ExrPixel::Half) {
+        halves.assign(img.rgb.begin(), img.rgb.end());
+        const std::size_t hpx = 3 * sizeof(Imath::half), hrow = hpx * std::size_t(img.width);
+        char* base = reinterpret_cast<char*>(halves.data());
+        for (int c = 0; c < 3; ++c)
+            fb.insert(c == 0   ? "R"
+                      : c == 1 ? "G"
+                               : "B",
+                      Imf::Slice(Imf::HALF, base + c * sizeof(Imath::half), hpx, hrow));
+    } else {
+        // OpenEXR only reads through the slice pointers.
+        char* base = const_cast<char*>(reinterpret_cast<const char*>(img.rgb.data()));
+        for (int c = 0; c < 3; ++c)
+            fb.insert(c == 0   ? "R"
+                      : c == 1 ? "G"
+                               : "B",
+                      Imf::Slice(Imf::FLOAT, base + c * sizeof(float), px, row));
+    }
+    Imf::OutputFile out(file.c_str(), header);
+    out.setFrameBuffer(fb);
+    out.writePixels(img.height);
+    return "";
 }
 
 }  // namespace
@@ -51,45 +117,15 @@ void write_atomic(const std::string& path, const char* format, const OIIO::Image
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel,
                const std::string& colorspace) {
     check_buffer(path, img);
-    OIIO::ImageSpec spec(img.width, img.height, 3,
-                         pixel == ExrPixel::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
-    spec.attribute("compression", "zip");
-    if (!colorspace.empty()) spec.attribute("specula:colorspace", colorspace);
-    write_atomic(path, "openexr", spec, OIIO::TypeDesc::FLOAT, img.rgb.data());
+    write_atomic(
+        path, [&](const std::string& tmp) { return write_exr_file(tmp, img, pixel, colorspace); });
 }
 
 Image read_image(const std::string& path) {
-    const std::string what = path + ": cannot read image: ";
     std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(what + "file does not exist");
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw InputError(what + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.deep) throw InputError(what + "deep images are not supported");
-    const int nc = spec.nchannels;
-    int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
-    if (r < 0 || g < 0 || b < 0) {
-        const int y = spec.channelindex("Y");
-        const bool grey = nc == 1 || (nc == 2 && spec.alpha_channel == 1) || y >= 0;
-        if (grey) {
-            r = g = b = y >= 0 ? y : 0;
-        } else if (nc >= 3) {
-            r = 0, g = 1, b = 2;
-        } else {
-            throw InputError(what + "expected RGB or grey channels, found " + std::to_string(nc));
-        }
-    }
-    std::vector<float> buf(std::size_t(spec.width) * spec.height * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
-        throw InputError(what + in->geterror());
-    Image img(spec.width, spec.height);
-    const std::size_t n = std::size_t(spec.width) * spec.height;
-    for (std::size_t i = 0; i < n; ++i) {
-        img.rgb[3 * i] = buf[nc * i + r];
-        img.rgb[3 * i + 1] = buf[nc * i + g];
-        img.rgb[3 * i + 2] = buf[nc * i + b];
-    }
-    return img;
+    if (!std::filesystem::exists(path, ec))
+        throw InputError(path + ": cannot read image: file does not exist");
+    return detail::imaging_module().read_image(path);
 }
 
 std::uint8_t quantize_8bit(float v) {
@@ -103,9 +139,10 @@ void write_png8(const std::string& path, const Image& display_encoded) {
     std::vector<std::uint8_t> bytes(display_encoded.rgb.size());
     std::transform(display_encoded.rgb.begin(), display_encoded.rgb.end(), bytes.begin(),
                    quantize_8bit);
-    OIIO::ImageSpec spec(display_encoded.width, display_encoded.height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");  // makes the PNG writer add an sRGB chunk
-    write_atomic(path, "png", spec, OIIO::TypeDesc::UINT8, bytes.data());
+    const detail::ImagingModule& module = detail::imaging_module();
+    write_atomic(path, [&](const std::string& tmp) {
+        return module.write_png8(tmp, bytes.data(), display_encoded.width, display_encoded.height);
+    });
 }
 
 Image round_to_half(const Image& img) {

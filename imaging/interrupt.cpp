@@ -18,13 +18,15 @@ constexpr int kSlots = 64;
 // A temporary file's path, copied in full: the handler cannot follow a std::string.
 constexpr std::size_t kPathMax = 4096;
 
+// Every member has an initialiser, so the tables are constant-initialised in .bss: no
+// constructor runs at load and their 256 KiB are not touched until used (start-up cost).
 struct TempSlot {
     std::atomic<bool> used{false};
     std::atomic<bool> ready{false};  // path written and terminated
-    char path[kPathMax];
+    char path[kPathMax]{};
 };
-TempSlot g_temps[kSlots];
-std::atomic<pid_t> g_groups[kSlots];
+constinit TempSlot g_temps[kSlots];
+constinit std::atomic<pid_t> g_groups[kSlots]{};
 
 void on_interrupt(int sig) {
     for (TempSlot& t : g_temps)

@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
-// TextureCache: the header checks, channel selection, alpha convention and colour conversion
-// of one texture read, and the once-per-key bookkeeping around it.
+// TextureCache: the existence checks and colour conversion of one texture read (the file
+// itself is read by the imaging module), and the once-per-key bookkeeping around it.
 #include "imaging/texture_cache.h"
 
 #include "imaging/image_io.h"
+#include "imaging/module_api.h"
 
-#include <algorithm>
-#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <system_error>
-
-#include <OpenImageIO/imageio.h>
 
 #include "materials/error.h"
 
@@ -63,39 +60,9 @@ std::string canonical_path(const std::string& path) {
     return (ec ? p.lexically_normal() : c).string();
 }
 
-std::string channel_name(const OIIO::ImageSpec& spec, int c) {
-    if (c < int(spec.channelnames.size()) && !spec.channelnames[c].empty())
-        return spec.channelnames[c];
-    return std::to_string(c);
-}
-
-// Source channels of the texture's R, G, B (and A, or -1), following read_image: named RGB,
-// else luminance Y or a lone grey channel (expanded), else the first three channels.
-struct Channels {
-    int r = -1, g = -1, b = -1, a = -1;
-};
-
-Channels select_channels(const OIIO::ImageSpec& spec, const std::string& what) {
-    const int nc = spec.nchannels;
-    Channels ch{spec.channelindex("R"), spec.channelindex("G"), spec.channelindex("B"), -1};
-    if (ch.r < 0 || ch.g < 0 || ch.b < 0) {
-        const int y = spec.channelindex("Y");
-        const bool grey = nc == 1 || (nc == 2 && spec.alpha_channel == 1) || y >= 0;
-        if (grey) {
-            ch.r = ch.g = ch.b = y >= 0 ? y : 0;
-        } else if (nc >= 3) {
-            ch.r = 0, ch.g = 1, ch.b = 2;
-        } else {
-            throw InputError(what + "expected RGB, grey or grey + alpha channels, found " +
-                             std::to_string(nc));
-        }
-    }
-    const int a = spec.alpha_channel >= 0 ? spec.alpha_channel : spec.channelindex("A");
-    if (a >= 0 && a != ch.r && a != ch.g && a != ch.b) ch.a = a;
-    return ch;
-}
-
-// Reads and converts one file; `path` is the caller's spelling, used in every message.
+// Reads and converts one file; `path` is the caller's spelling, used in every message. The
+// file's existence is checked here, so that a missing texture is reported without loading the
+// imaging module; the module reads the rest (header checks, channels, straight alpha).
 Texture load(const std::string& path, const std::string& canonical, const std::string& space,
              const ColorManager& colors, const TextureLimits& limits) {
     const std::string what = path + ": cannot read texture: ";
@@ -103,66 +70,13 @@ Texture load(const std::string& path, const std::string& canonical, const std::s
     if (!fs::exists(canonical, ec)) throw InputError(what + "file does not exist");
     if (fs::is_directory(canonical, ec))
         throw InputError(what + "is a directory; expected an image file");
-
-    // Ask readers that would premultiply (PNG, TIFF) for the stored, straight values: the
-    // colour conversion must see the encoded colour, not colour times alpha.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(canonical, &config);
-    if (!in)
-        throw InputError(what + "expected an image file OpenImageIO can read; " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.deep) throw InputError(what + "deep images are not supported");
-
-    // Everything below is decided from the header, before a single pixel is read or allocated.
-    const int w = spec.width, h = spec.height;
-    const std::string size = std::to_string(w) + "x" + std::to_string(h);
-    if (w <= 0 || h <= 0)
-        throw InputError(path + ": image is " + size + "; expected at least 1x1 texels");
-    const std::uint64_t count = std::uint64_t(w) * std::uint64_t(h);
-    if (w > limits.max_side || h > limits.max_side || count > limits.max_texels)
-        throw InputError(path + ": image header claims " + size + " (" + std::to_string(count) +
-                         " texels); expected at most " + std::to_string(limits.max_side) +
-                         " per side and " + std::to_string(limits.max_texels) + " in all");
-    const Channels ch = select_channels(spec, what);
-
-    // Only the span of channels used is read, so extra layers (EXR AOVs) cost no memory.
-    const int used[] = {ch.r, ch.g, ch.b, ch.a};
-    const int nused = ch.a >= 0 ? 4 : 3;
-    const int first = *std::min_element(used, used + nused);
-    const int last = *std::max_element(used, used + nused);
-    const int span = last - first + 1;
-    std::vector<float> buf(std::size_t(count) * span);
-    if (!in->read_image(0, 0, first, last + 1, OIIO::TypeDesc::FLOAT, buf.data()))
-        throw InputError(what + in->geterror());
-    const bool associated = ch.a >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha") == 0;
-
     Texture tex;
     tex.path = canonical;
     tex.colorspace = space;
-    tex.width = w;
-    tex.height = h;
-    tex.channels = nused;
-    tex.texels.resize(std::size_t(count) * nused);
-    for (std::size_t i = 0; i < count; ++i) {
-        const float* src = buf.data() + i * span;
-        float* dst = tex.texels.data() + i * nused;
-        for (int k = 0; k < nused; ++k) {
-            const float v = src[used[k] - first];
-            if (!std::isfinite(v))
-                throw InputError(path + ": texel (" + std::to_string(i % w) + ", " +
-                                 std::to_string(i / w) + ") channel " +
-                                 channel_name(spec, used[k]) + " is " +
-                                 (std::isnan(v) ? "NaN" : "infinite") + "; expected finite values");
-            dst[k] = v;
-        }
-        // Files that store premultiplied colour (OpenEXR) are brought to straight alpha, the
-        // one convention of Texture; alpha 0 keeps its colour, which cannot be recovered.
-        if (associated && dst[3] > 0.0f)
-            for (int k = 0; k < 3; ++k)
-                dst[k] /= dst[3];
-    }
-    if (space != kRaw) colors.convert(tex.texels.data(), w, h, nused, space, kWorkingSpace);
+    detail::imaging_module().read_texture(path, canonical, limits, tex);
+    if (space != kRaw)
+        colors.convert(tex.texels.data(), tex.width, tex.height, tex.channels, space,
+                       kWorkingSpace);
     return tex;
 }
 
@@ -227,6 +141,44 @@ std::vector<TextureCache::Entry> TextureCache::entries() const {
     for (const auto& [key, tex] : loaded_)  // std::map: already by path, then colour space
         out.push_back({tex->path, tex->colorspace, tex->width, tex->height, tex->bytes()});
     return out;
+}
+
+LazyTextureCache::LazyTextureCache(std::function<ColorManager()> make_colors, TextureLimits limits)
+    : make_colors_(std::move(make_colors)), limits_(limits) {}
+
+TextureCache& LazyTextureCache::cache() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!cache_) {
+        auto colors = std::make_unique<ColorManager>(make_colors_());
+        cache_ = std::make_unique<TextureCache>(*colors, limits_);
+        colors_ = std::move(colors);
+    }
+    return *cache_;
+}
+
+const ColorManager& LazyTextureCache::colors() {
+    cache();
+    return *colors_;
+}
+
+bool LazyTextureCache::made() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cache_ != nullptr;
+}
+
+std::shared_ptr<const Texture> LazyTextureCache::get(const std::string& path,
+                                                     const std::string& colorspace) {
+    return cache().get(path, colorspace);
+}
+
+std::size_t LazyTextureCache::memory_bytes() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cache_ ? cache_->memory_bytes() : 0;
+}
+
+std::size_t LazyTextureCache::count() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cache_ ? cache_->count() : 0;
 }
 
 void write_working_copy(TextureCache& cache, const std::string& path, const std::string& colorspace,

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <map>
 #include <memory>
@@ -79,6 +80,35 @@ class TextureCache final : public TextureSource {
     // Reads in progress, so that a second thread waits for the first instead of reading too;
     // the lock is not held while reading, so different files load in parallel.
     std::map<Key, std::shared_future<Ptr>> loading_;
+};
+
+/// A TextureCache made on the first request for a texture or for its colours, so that a render
+/// whose scene has no image texture and whose output needs no colour transform never loads the
+/// colour config, nor the imaging module behind it (module_api.h). Thread-safe, as
+/// TextureCache; a failed `make_colors` (a bad config) is reported by that request and tried
+/// again by the next.
+class LazyTextureCache final : public TextureSource {
+  public:
+    explicit LazyTextureCache(std::function<ColorManager()> make_colors, TextureLimits limits = {});
+
+    std::shared_ptr<const Texture> get(const std::string& path,
+                                       const std::string& colorspace) override;
+    std::size_t memory_bytes() const override;
+    std::size_t count() const override;
+
+    /// The cache, made now if it was not yet.
+    TextureCache& cache();
+    /// The cache's colours (loading the config now if it was not yet).
+    const ColorManager& colors();
+    /// True once the cache exists.
+    bool made() const;
+
+  private:
+    std::function<ColorManager()> make_colors_;
+    TextureLimits limits_;
+    mutable std::mutex mutex_;
+    std::unique_ptr<ColorManager> colors_;
+    std::unique_ptr<TextureCache> cache_;
 };
 
 /// Writes the texture of (`path`, `colorspace`) as `cache` holds it (converted to the working

@@ -47,9 +47,11 @@ int run_render(const RenderArgs& a) {
         throw InputError(a.output + ": cannot write image: " + why);
     const Scene scene = load_scene_file(a.scene);
 
-    // One colour config for the textures (each file read and converted once) and the preview.
-    const ColorManager cm = ColorManager::from_environment(default_ocio_config());
-    TextureCache textures(cm);
+    // One colour config for the textures (each file read and converted once) and the preview,
+    // loaded only when one of them needs it: a scene without image textures rendered to EXR
+    // never loads OCIO or OIIO (imaging/module_api.h), and starts in milliseconds.
+    LazyTextureCache textures([] { return ColorManager::from_environment(default_ocio_config()); });
+    if (ext == ".png") textures.colors();  // a bad config is reported before rendering
     RenderOptions opts;
     opts.textures = &textures;
     opts.spp = a.spp;
@@ -66,7 +68,7 @@ int run_render(const RenderArgs& a) {
     if (ext == ".exr") {
         write_exr(a.output, img, ExrPixel::Float, "lin_rec709");
     } else {
-        write_png8(a.output, cm.to_display(img));
+        write_png8(a.output, textures.colors().to_display(img));
     }
     if (a.show_plan)
         for (const std::string& line : stats.plan.log)

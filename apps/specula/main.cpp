@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::fprintf(stderr, "specula: %s\n", e.what());
         return kExitBadInput;
+    } catch (const ToolError& e) {
+        // A library or tool the user can act on (the imaging module missing, say): exit 3 as
+        // an internal error, but the message is complete as it is.
+        std::fprintf(stderr, "specula: %s\n", e.what());
+        return kExitInternal;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "specula: internal error: %s\n", e.what());
         return kExitInternal;

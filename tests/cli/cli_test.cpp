@@ -273,6 +273,31 @@ TEST_F(Cli, BadPluginPath) {
     EXPECT_NE(r.err.find("libfake.so: cannot load plugin library"), std::string::npos) << r.err;
 }
 
+// OpenImageIO and OpenColorIO live in the imaging module, loaded only when an image is read, a
+// non-EXR image written or a colour converted (imaging/module_api.h). With the module missing,
+// everything else still works, which shows it is never loaded there; what needs it fails with
+// one message naming the file and where the module belongs, exit 3, and leaves no output.
+TEST_F(Cli, ImagingModuleLoadsOnlyWhenAnImageNeedsIt) {
+    const std::string missing = (dir / "no_such_module.so").string();
+    const std::string env = "SPECULA_IMAGING_MODULE=" + missing;
+    const std::string s = write("s.json", scene());
+    CliRun r = run("plugins", env);
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run("export " + s + " -o " + (dir / "o.pov").string(), env);
+    EXPECT_EQ(r.code, 0) << r.err;
+    r = run("render " + s + " -o " + (dir / "o.exr").string(), env);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "o.exr"));
+
+    r = run("render " + s + " -o " + (dir / "o.png").string(), env);
+    EXPECT_EQ(r.code, 3);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("specula: cannot load the imaging module " + missing + " (", 0), 0u)
+        << r.err;
+    EXPECT_NE(r.err.find("SPECULA_IMAGING_MODULE"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "o.png"));
+}
+
 // ---- Bad image textures, end to end ----
 
 void write_image(const fs::path& file, int w, int h, OIIO::TypeDesc type, const void* px) {

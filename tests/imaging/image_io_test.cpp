@@ -64,6 +64,50 @@ TEST(ImageIo, HalfExrStoresRoundedValues) {
     EXPECT_EQ(in->spec().get_string_attribute("compression"), "zip");
 }
 
+// The EXR as OpenImageIO wrote it before write_exr went straight to OpenEXR: the same spec.
+void write_exr_with_oiio(const std::string& path, const Image& img, ExrPixel pixel,
+                         const std::string& colorspace) {
+    OIIO::ImageSpec spec(img.width, img.height, 3,
+                         pixel == ExrPixel::Half ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+    spec.attribute("compression", "zip");
+    if (!colorspace.empty()) spec.attribute("specula:colorspace", colorspace);
+    auto out = OIIO::ImageOutput::create("openexr");
+    ASSERT_TRUE(out) << OIIO::geterror();
+    ASSERT_TRUE(out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, img.rgb.data()) &&
+                out->close())
+        << out->geterror();
+}
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(ImageIo, ExrIsByteForByteWhatOpenImageIoWrote) {
+    TempDir tmp("exr-bytes");
+    // Over 16 rows (one ZIP block) and with values that half rounds, NaN and infinities.
+    Image img = ramp(37, 41);
+    img.rgb[7] = std::numeric_limits<float>::quiet_NaN();
+    img.rgb[8] = std::numeric_limits<float>::infinity();
+    img.rgb[9] = -70000.0f;  // beyond half: -inf there
+    img.rgb[10] = 1e-9f;     // below half's subnormals: 0 there
+    for (const ExrPixel pixel : {ExrPixel::Float, ExrPixel::Half})
+        for (const std::string space : {"", "lin_rec709"}) {
+            // Both stamp the time to the second (capDate): of ours before and after OIIO's,
+            // one was written in the same second as OIIO's.
+            const std::string before = tmp.file("before.exr"), oiio = tmp.file("oiio.exr"),
+                              after = tmp.file("after.exr");
+            write_exr(before, img, pixel, space);
+            write_exr_with_oiio(oiio, img, pixel, space);
+            write_exr(after, img, pixel, space);
+            const std::string a = file_bytes(before), b = file_bytes(oiio), c = file_bytes(after);
+            EXPECT_GT(b.size(), 1000u);
+            EXPECT_TRUE(a == b || c == b)
+                << (pixel == ExrPixel::Half ? "half" : "float") << " '" << space
+                << "': " << a.size() << " bytes against OIIO's " << b.size();
+        }
+}
+
 TEST(ImageIo, UnwritablePathIsInputErrorAndLeavesNothing) {
     TempDir tmp("exr-bad");
     const std::string missing_dir = tmp.file("no/such/dir/x.exr");

@@ -27,3 +27,11 @@ execute_process(COMMAND "${WORK}/prefix/bin/specula" validate --case ambient_onl
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the installed specula validate failed (${rc})")
 endif()
+# A PNG needs the imaging module (OIIO, OCIO), which the installed libspecula_imaging loads from
+# the specula/ folder beside itself: this fails if the install left it out or put it elsewhere.
+execute_process(COMMAND "${WORK}/prefix/bin/specula" render
+  "${WORK}/prefix/share/specula/suite/ambient_only/scene.json" -o "${WORK}/out/ambient.png"
+  RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/out/ambient.png")
+  message(FATAL_ERROR "the installed specula could not write a PNG (${rc}): ${err}")
+endif()
