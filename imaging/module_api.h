@@ -56,8 +56,6 @@ class ImagingModule {
     /// checks, channel rules and errors of TextureCache::get.
     virtual void read_texture(const std::string& path, const std::string& file,
                               const TextureLimits& limits, Texture& out) const = 0;
-    /// "OpenImageIO X, OpenColorIO Y": the libraries doing the work, for diagnostics.
-    virtual std::string libraries() const = 0;
 };
 
 /// The module's one exported symbol: a function returning its ImagingModule.

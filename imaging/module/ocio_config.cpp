@@ -148,8 +148,4 @@ std::shared_ptr<const ColorConfig> load_ocio_config(const std::string& path) {
     }
 }
 
-std::string ocio_version() {
-    return OCIO::GetVersion();
-}
-
 }  // namespace specula::detail

@@ -13,7 +13,4 @@ namespace specula::detail {
 /// InputError("<path>: cannot load OCIO config: <why>").
 std::shared_ptr<const ColorConfig> load_ocio_config(const std::string& path);
 
-/// OpenColorIO's version string.
-std::string ocio_version();
-
 }  // namespace specula::detail

@@ -3,6 +3,7 @@
 // OpenColorIO (ocio_config.cpp), and the one exported entry point.
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
@@ -161,18 +162,16 @@ class OiioModule final : public ImagingModule {
                     dst[k] /= dst[3];
         }
     }
-
-    std::string libraries() const override {
-        return std::string("OpenImageIO ") + OIIO_VERSION_STRING + ", OpenColorIO " +
-               ocio_version();
-    }
 };
 
 }  // namespace
 
 }  // namespace specula::detail
 
-// The module's only exported symbol (CXX_VISIBILITY_PRESET hidden hides everything else).
+// The module's only exported symbol (CXX_VISIBILITY_PRESET hidden hides everything else),
+// under the name the loader asks for.
+static_assert(std::string_view(specula::detail::kImagingModuleEntry) ==
+              "specula_imaging_module_v1");
 extern "C" __attribute__((visibility("default"))) const specula::detail::ImagingModule*
 specula_imaging_module_v1() {
     static const specula::detail::OiioModule module;
