@@ -315,5 +315,34 @@ TEST(TextureCache, NonFiniteTexelsAreNamed) {
     EXPECT_EQ(cache.entries().size(), 0u);
 }
 
+// The render's cache: no colour config until a texture is asked for; a config that fails to
+// load is reported by that request and tried again by the next.
+TEST(LazyTextureCache, MakesItsColoursOnTheFirstRequestAndRetriesAfterAFailure) {
+    TempDir tmp("tex-lazy");
+    const std::string file = tmp.file("c.exr");
+    write_float(file, 1, 1, 3, {0.25f, 0.5f, 0.75f});
+    int calls = 0;
+    LazyTextureCache lazy([&] {
+        if (++calls == 1) return ColorManager(tmp.file("missing.ocio"));
+        return colors();
+    });
+    EXPECT_FALSE(lazy.made());
+    EXPECT_EQ(lazy.count(), 0u);
+    EXPECT_EQ(lazy.memory_bytes(), 0u);
+    EXPECT_EQ(calls, 0);
+    const std::string msg = input_error([&] { lazy.get(file, "lin_rec709"); });
+    EXPECT_TRUE(contains(msg, "missing.ocio: cannot load OCIO config")) << msg;
+    EXPECT_FALSE(lazy.made());
+    const auto tex = lazy.get(file, "lin_rec709");
+    EXPECT_EQ(calls, 2);
+    EXPECT_TRUE(lazy.made());
+    EXPECT_EQ(tex->texels, (std::vector<float>{0.25f, 0.5f, 0.75f}));
+    EXPECT_EQ(lazy.count(), 1u);
+    EXPECT_EQ(lazy.memory_bytes(), tex->bytes());
+    EXPECT_EQ(lazy.get(file, "lin_rec709"), tex);
+    EXPECT_EQ(lazy.colors().config_path(), SPECULA_DEFAULT_OCIO_CONFIG);
+    EXPECT_EQ(calls, 2);
+}
+
 }  // namespace
 }  // namespace specula
