@@ -2,7 +2,8 @@
 # specula_bench links no image library, so it also runs under valgrind (callgrind counts
 # instructions where the VM's timings are noisy). The texture filters need the texture cache
 # and therefore OIIO: their benchmark is its own program.
-add_executable(specula_bench render_bench.cpp fresnel_bench.cpp noise_bench.cpp mesh_bench.cpp)
+add_executable(specula_bench render_bench.cpp fresnel_bench.cpp noise_bench.cpp mesh_bench.cpp
+  summed_area_bench.cpp)
 target_link_libraries(specula_bench PRIVATE benchmark::benchmark specula_renderer specula_warnings)
 
 add_executable(specula_texture_bench texture_bench.cpp)
