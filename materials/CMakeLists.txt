@@ -38,6 +38,7 @@ add_library(specula_materials SHARED
   binding.cpp
   builder.cpp
   camera.cpp
+  facets.cpp
   format.cpp
   mesh.cpp
   mesh_obj.cpp

@@ -89,6 +89,22 @@ void add_tri(MeshData& m, glm::uvec3 p, glm::uvec3 uv) {
     m.uv_index.push_back(uv);
 }
 
+// The UV grid and the two triangles of every quad of a segments x rings grid without poles
+// (the cylinder's and the torus's): `pos(i, j)` gives the position index of ring i, segment j
+// (j may be `segments`, the seam, and i `rings`), and the UVs repeat the seam's column.
+template <class Pos>
+void add_grid(MeshData& m, int segments, int rings, Pos pos) {
+    grid_uvs(m, segments, rings);
+    for (int i = 0; i < rings; ++i)
+        for (int j = 0; j < segments; ++j) {
+            const glm::uvec3 uv0(grid_uv(i, j, segments), grid_uv(i, j + 1, segments),
+                                 grid_uv(i + 1, j + 1, segments));
+            add_tri(m, {pos(i, j), pos(i, j + 1), pos(i + 1, j + 1)}, uv0);
+            add_tri(m, {pos(i, j), pos(i + 1, j + 1), pos(i + 1, j)},
+                    {uv0.x, uv0.z, grid_uv(i + 1, j, segments)});
+        }
+}
+
 }  // namespace
 
 MeshData uv_sphere(double radius, int segments, int rings) {
@@ -144,16 +160,8 @@ MeshData cylinder(double radius, double height, int segments, int rings) {
             m.positions.emplace_back(radius * std::cos(th), height * (double(i) / rings - 0.5),
                                      -radius * std::sin(th));
         }
-    const auto pos = [&](int i, int j) { return unsigned(i * segments + (j % segments)); };
-    grid_uvs(m, segments, rings);
-    for (int i = 0; i < rings; ++i)
-        for (int j = 0; j < segments; ++j) {
-            const glm::uvec3 uv0(grid_uv(i, j, segments), grid_uv(i, j + 1, segments),
-                                 grid_uv(i + 1, j + 1, segments));
-            add_tri(m, {pos(i, j), pos(i, j + 1), pos(i + 1, j + 1)}, uv0);
-            add_tri(m, {pos(i, j), pos(i + 1, j + 1), pos(i + 1, j)},
-                    {uv0.x, uv0.z, grid_uv(i + 1, j, segments)});
-        }
+    add_grid(m, segments, rings,
+             [&](int i, int j) { return unsigned(i * segments + (j % segments)); });
     return m;
 }
 
@@ -169,17 +177,9 @@ MeshData torus(double major, double minor, int segments, int rings) {
                                   glm::dvec3(0, minor * std::sin(ph), 0));
         }
     }
-    const auto pos = [&](int i, int j) { return unsigned((j % segments) * rings + (i % rings)); };
-    grid_uvs(m, segments, rings);
-    for (int i = 0; i < rings; ++i)
-        for (int j = 0; j < segments; ++j) {
-            // Along theta then up phi: outward, as the sphere's quads (u around, v up).
-            const glm::uvec3 uv0(grid_uv(i, j, segments), grid_uv(i, j + 1, segments),
-                                 grid_uv(i + 1, j + 1, segments));
-            add_tri(m, {pos(i, j), pos(i, j + 1), pos(i + 1, j + 1)}, uv0);
-            add_tri(m, {pos(i, j), pos(i + 1, j + 1), pos(i + 1, j)},
-                    {uv0.x, uv0.z, grid_uv(i + 1, j, segments)});
-        }
+    // Along theta then up phi: outward, as the sphere's quads (u around, v up).
+    add_grid(m, segments, rings,
+             [&](int i, int j) { return unsigned((j % segments) * rings + (i % rings)); });
     return m;
 }
 

@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "materials/error.h"
+#include "materials/facets.h"
 #include "materials/format.h"
 
 namespace specula {
@@ -45,6 +46,34 @@ bool colour_ok(const glm::dvec3& c) {
     for (int i = 0; i < 3; ++i)
         if (!(c[i] >= 0 && c[i] <= kMaxColorComponent)) return false;
     return true;
+}
+
+// Facets: known materials that shade like the parent's interior, a positive depth, and
+// polygons a facet can be (materials/facets.h).
+void check_facets(const Scene& s, const ObjectDesc& o, const std::string& at) {
+    for (std::size_t k = 0; k < o.facets.size(); ++k) {
+        const FacetSet& f = o.facets[k];
+        const std::string fat = at + "/facets/" + std::to_string(k);
+        if (f.material < 0 || f.material >= int(s.materials.size()))
+            throw InputError(fat + "/material: refers to no material");
+        const MaterialDesc &mine = s.materials[f.material], &parent = s.materials[o.material];
+        // The interior belongs to the object (POV-Ray's interior is the object's, not its
+        // texture's), so a facet cannot change the index of refraction behind it.
+        if (mine.ior != parent.ior)
+            throw InputError(fat + "/material: material '" + mine.name + "' has ior " +
+                             format_number(mine.ior) + " and the object's '" + parent.name + "' " +
+                             format_number(parent.ior) +
+                             "; a facet shades the surface, the object's interior stays its own, "
+                             "so expected the same ior");
+        if (!(f.depth > 0 && f.depth <= kMaxCoordinate))
+            throw InputError(fat + "/depth: expected a number in (0, 1e15], got " +
+                             format_number(f.depth));
+        if (f.polygons.empty()) throw InputError(fat + "/polygons: expected at least one polygon");
+        for (std::size_t j = 0; j < f.polygons.size(); ++j) {
+            const std::string why = facet_polygon_error(f.polygons[j]);
+            if (!why.empty()) throw InputError(fat + "/polygons/" + std::to_string(j) + ": " + why);
+        }
+    }
 }
 
 }  // namespace
@@ -131,6 +160,7 @@ void check_scene(const Scene& s) {
                 throw InputError(at + "/" + name + ": expected coordinates within +-1e15");
             else if (const double* d = std::get_if<double>(&v); d && std::abs(*d) > kMaxCoordinate)
                 throw InputError(at + "/" + name + ": expected a number within +-1e15");
+        check_facets(s, o, at);
     }
 }
 

@@ -56,11 +56,21 @@ struct MaterialDesc {
 /// laid out in the material's record like any term parameter.
 const ParamSchema& material_schema();
 
+/// Surface-detail polygons of one material laid on an object (materials/facets.h): where one
+/// holds the object's hit point, `material` shades it; the object alone decides visibility.
+struct FacetSet {
+    int material = 0;  // index into Scene::materials
+    double depth = 0;  // half the thickness of the slab each polygon claims, object space
+    std::vector<std::vector<glm::dvec3>> polygons;  // planar polygons, object space
+};
+
 /// An object: a shape plugin use, placed by a transformation (object space -> world).
 struct ObjectDesc {
     PluginUse shape;
     Transform transform;
     int material = 0;  // index into Scene::materials
+    /// Facets in order (the first holding a point shades it); none for most objects.
+    std::vector<FacetSet> facets;
 };
 
 struct Scene {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/plan.h"
 
+#include <algorithm>
+
 #include "materials/bump.h"
 #include "materials/environment.h"
 #include "materials/pattern.h"
@@ -75,6 +77,10 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.derivatives = has(term_needs, Need::Derivatives);
     plan.shading_normals = has(shape_needs, Need::ShadingNormals);
     plan.vertex_shading = has(shape_needs, Need::VertexShading);
+    // Facets choose the material by the object-space point, before any input is read.
+    plan.facets = std::any_of(scene.objects.begin(), scene.objects.end(),
+                              [](const ObjectDesc& o) { return !o.facets.empty(); });
+    plan.object_point = plan.object_point || plan.facets;
     const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
         plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
     };
@@ -92,6 +98,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     line("ray differentials dP/dx, dP/dy", plan.derivatives, "carried", "skipped");
     line("interpolated mesh normals", plan.shading_normals, "turned per hit", "none");
     line("Gouraud vertex intensities", plan.vertex_shading, "interpolated", "none");
+    line("facets", plan.facets, "looked up per hit", "none");
     if (scene.environment)
         plan.log.push_back(std::string("environment map: ") + to_string(scene.environment->layout) +
                            ", " + to_string(scene.environment->mode) +

@@ -30,6 +30,7 @@ struct RenderPlan {
     bool derivatives = true;          // ray differentials and each hit's footprint
     bool shading_normals = true;      // turn Phong meshes' interpolated normals per hit
     bool vertex_shading = true;       // Gouraud meshes: interpolated vertex intensities
+    bool facets = true;               // look up surface-detail polygons at each hit
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

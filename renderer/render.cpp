@@ -20,6 +20,7 @@
 #include "materials/bump.h"
 #include "materials/camera.h"
 #include "materials/error.h"
+#include "materials/facets.h"
 #include "materials/hash.h"
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
@@ -82,6 +83,8 @@ struct Compiled {
     std::vector<glm::dmat3> object_from_render;
     /// Per object, a Gouraud mesh's vertex intensities; empty when no object has them.
     std::vector<VertexColors> vertex_colors;
+    /// Per object, its facets (materials/facets.h); empty when no object has any.
+    std::vector<FacetLookup> facets;
     glm::vec3 ambient_light, background;
     std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none
     int max_trace_level = 5;
@@ -173,6 +176,15 @@ Compiled compile(const Scene& scene, const Registry& reg, const RenderFrame& fra
                                .create(o.shape.params, o.transform, frame));
         c.object_material.push_back(o.material);
         c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
+    }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectDesc& o = scene.objects[i];
+        if (o.facets.empty()) continue;
+        const std::string why =
+            facets_parent_error(o, reg, scene.source + ": /objects/" + std::to_string(i));
+        if (!why.empty()) throw InputError(why);
+        c.facets.resize(scene.objects.size());
+        c.facets[i] = FacetLookup(o.facets);
     }
     c.vertex_colors = gouraud_tables(scene, c.shapes, reg);
     c.ambient_light = glm::vec3(scene.ambient_light);
@@ -418,13 +430,13 @@ class Tracer {
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
         if (!found) return fog(o, d, kMissDistance, escaped(d, rd, m_reflected > 0), inside);
-        const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
         // Entering or leaving follows the ray's interiors, not the normal: a plane whose normal
         // points away from the camera has the camera inside it (POVRAY.md 6).
         const bool entering = !inside.contains(hit.object);
         SurfacePoint sp;
         float record[kMaxRecord];
         decode(hit, sp);
+        const CompiledMaterial& m = material(sp);
         sp.V = -d;
         // Back faces shade like front faces: the normal turns towards the viewer (POVRAY.md 2.1).
         const bool front = glm::dot(sp.Ng, d) < 0.0f;
@@ -484,6 +496,14 @@ class Tracer {
         sp.object = hit.object;
         sp.prim = hit.prim;
         m_geo.shape(hit.object).decode(hit, sp, m_fill);
+    }
+
+    // The material shading a decoded hit: its object's, or a facet's that holds the point.
+    const CompiledMaterial& material(const SurfacePoint& sp) const {
+        const int own = m_c.object_material[sp.object];
+        if (!m_plan.facets || m_c.facets.empty() || m_c.facets[sp.object].empty())
+            return m_c.materials[own];
+        return m_c.materials[m_c.facets[sp.object].material_at(sp.P_object, own)];
     }
 
     // The material's inputs there (sp.inputs points at its record, or at `record` when a
@@ -670,14 +690,19 @@ class Tracer {
             Hit hit;
             if (!m_geo.intersect(P, dir, kShadowTolerance, distance - kShadowTolerance, hit))
                 return through;
-            const CompiledMaterial& m = m_c.materials[m_c.object_material[hit.object]];
-            if (!m.transmits) return glm::vec3(0.0f);
+            // Facets may make an opaque object's point transparent, or the reverse.
+            const bool faceted =
+                m_plan.facets && !m_c.facets.empty() && !m_c.facets[hit.object].empty();
+            if (!faceted && !m_c.materials[m_c.object_material[hit.object]].transmits)
+                return glm::vec3(0.0f);
             // The blocker's own inputs at the crossing: its colour and filter may follow
             // patterns. However small filter + transmit are, they pass their share: POV-Ray's
             // bailout test there reads channels that never fall below it (POVRAY.md 4 erred).
             SurfacePoint sp;
             float record[kMaxRecord];
             decode(hit, sp);
+            const CompiledMaterial& m = material(sp);
+            if (!m.transmits) return glm::vec3(0.0f);
             const float pattern_transmit = inputs(m, sp, record);
             for (const auto& t : m.terms)
                 t->prepare(sp);

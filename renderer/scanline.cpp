@@ -139,6 +139,10 @@ Image render_scanline(const Scene& scene, const RenderOptions& opts, RenderStats
         const std::string where = scene.source + ": /objects/" + std::to_string(o);
         const ShapePlugin* plugin = reg.find<ShapePlugin>(od.shape.type);
         if (!plugin) throw InputError(where + ": unknown shape '" + od.shape.type + "'");
+        if (!od.facets.empty())
+            throw InputError(where +
+                             "/facets: the scanline rasterizer has no facets (render the scene "
+                             "with the ray tracer)");
         const auto shape = plugin->create(od.shape.params, od.transform, frame);
         const MeshData* mesh = shape->mesh();
         if (!mesh)

@@ -13,6 +13,7 @@
 #include "materials/builder.h"
 #include "materials/environment.h"
 #include "materials/error.h"
+#include "materials/facets.h"
 #include "materials/format.h"
 
 namespace specula {
@@ -344,7 +345,46 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
     return m;
 }
 
-// {"type": shape plugin, "material": name, "transform": [...], shape parameters...}
+// "facets": [{"material": name, "depth": d, "polygons": [[[x, y, z], ...], ...]}, ...]; the
+// geometry is checked with the scene (check_scene), where the C++ API's facets are too.
+std::vector<FacetSet> read_facets(const Reader& r, const Scene& s, const json& j,
+                                  const std::string& ptr) {
+    if (!j.is_array() || j.empty())
+        r.fail(ptr, "expected a non-empty array of facet sets, got " + Reader::shown(j));
+    std::vector<FacetSet> sets;
+    for (std::size_t k = 0; k < j.size(); ++k) {
+        const std::string at = ptr + "/" + std::to_string(k);
+        const json& f = r.object(j[k], at);
+        r.only_keys(f, at, {"material", "depth", "polygons"});
+        for (const char* key : {"material", "depth", "polygons"})
+            if (!f.contains(key)) r.fail(at, std::string("missing key \"") + key + "\"");
+        FacetSet set;
+        const std::string mat = r.string(f["material"], at + "/material");
+        set.material = s.find_material(mat);
+        if (set.material < 0)
+            r.fail(at + "/material", "unknown material \"" + printable(mat) + "\"");
+        set.depth = r.number(f["depth"], at + "/depth");
+        const json& polys = f["polygons"];
+        if (!polys.is_array() || polys.empty())
+            r.fail(at + "/polygons",
+                   "expected a non-empty array of polygons, got " + Reader::shown(polys));
+        for (std::size_t i = 0; i < polys.size(); ++i) {
+            const std::string pat = at + "/polygons/" + std::to_string(i);
+            if (!polys[i].is_array())
+                r.fail(pat,
+                       "expected an array of [x, y, z] vertices, got " + Reader::shown(polys[i]));
+            std::vector<glm::dvec3> v;
+            for (std::size_t q = 0; q < polys[i].size(); ++q)
+                v.push_back(r.vec3(polys[i][q], pat + "/" + std::to_string(q)));
+            set.polygons.push_back(std::move(v));
+        }
+        sets.push_back(std::move(set));
+    }
+    return sets;
+}
+
+// {"type": shape plugin, "material": name, "transform": [...], "facets": [...], shape
+// parameters...}
 ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, const json& o,
                        const std::string& ptr) {
     if (!o.contains("type")) r.fail(ptr, "missing key \"type\"");
@@ -355,20 +395,25 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
         r.fail(ptr + "/type", "unknown object type \"" + printable(type) +
                                   "\" (known: " + reg.names(PluginKind::Shape) + ")");
     for (const auto& [k, v] : o.items())
-        if (k != "type" && k != "material" && k != "transform" && !info->schema.find(k))
+        if (k != "type" && k != "material" && k != "transform" && k != "facets" &&
+            !info->schema.find(k))
             r.fail(ptr + "/" + pointer_token(k),
-                   "unknown key (expected type, material, transform or a parameter of " + type +
-                       ": " + info->schema.names() + ")");
+                   "unknown key (expected type, material, transform, facets or a parameter of " +
+                       type + ": " + info->schema.names() + ")");
     ObjectDesc od;
-    od.shape = resolve_use(reg, PluginKind::Shape, type,
-                           r.params(o, ptr, info->schema, {"type", "material", "transform"}),
-                           r.source() + ": " + ptr);
+    od.shape =
+        resolve_use(reg, PluginKind::Shape, type,
+                    r.params(o, ptr, info->schema, {"type", "material", "transform", "facets"}),
+                    r.source() + ": " + ptr);
     if (o.contains("transform"))
         od.transform = resolve_placement(r.transform(o["transform"], ptr + "/transform"),
                                          r.source() + ": " + ptr + "/transform");
     const std::string mat = r.string(o["material"], ptr + "/material");
     od.material = s.find_material(mat);
     if (od.material < 0) r.fail(ptr + "/material", "unknown material \"" + printable(mat) + "\"");
+    if (o.contains("facets")) od.facets = read_facets(r, s, o["facets"], ptr + "/facets");
+    const std::string why = facets_parent_error(od, reg, r.source() + ": " + ptr);
+    if (!why.empty()) throw InputError(why);
     return od;
 }
 

@@ -32,6 +32,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/translator/procedural_export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/facets_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp

@@ -10,6 +10,7 @@ add_library(specula_translator SHARED
   conventions.cpp
   declarations.cpp
   environment_sdl.cpp
+  facets_sdl.cpp
   mesh_sdl.cpp
   pov_impl.cpp
   povray_writer.cpp

@@ -4,8 +4,10 @@
 #include <set>
 
 #include "materials/error.h"
+#include "materials/facets.h"
 #include "translator/conventions.h"
 #include "translator/environment_sdl.h"
+#include "translator/facets_sdl.h"
 #include "translator/pov_impl.h"
 #include "translator/sdl.h"
 #include "translator/templates.h"
@@ -67,17 +69,23 @@ std::string material_sdl(const MaterialDesc& m, const std::string& id, const Reg
 // The shape's own template, then its texture and interior, then its placement: POV-Ray
 // carries a texture written before the transformations along with the object (so patterns
 // stay on it), exactly as Specula evaluates them in object space.
-std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::string& material_id,
+// Facets (translator/facets_sdl.h) replace the plain texture by object patterns whose unions
+// are declared just before the object.
+std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::vector<std::string>& ids,
                        bool has_interior, const Registry& reg, const PovContext& ctx) {
-    const std::string modifiers =
-        "texture { " + material_id + " }" +
-        (has_interior ? " interior { " + interior_id(material_id) + " }" : "") +
-        pov_transform(o.transform.steps()) + environment_object_modifiers(ctx.scene);
+    const std::string& material_id = ids[o.material];
     PovContext shape_ctx = ctx;
     shape_ctx.where = ctx.scene.source + ": /objects/" + std::to_string(index);
     shape_ctx.object = int(index);
+    const std::string why = facets_parent_error(o, reg, shape_ctx.where);
+    if (!why.empty()) throw InputError(why);
+    std::string facets;
+    const std::string modifiers =
+        facet_texture(o, index, ids, facets) +
+        (has_interior ? " interior { " + interior_id(material_id) + " }" : "") +
+        pov_transform(o.transform.steps()) + environment_object_modifiers(ctx.scene);
     const PovPlugin p = require_pov_plugin(reg, PluginKind::Shape, o.shape.type, shape_ctx.where);
-    return p.impl.emit(p.info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
+    return facets + p.impl.emit(p.info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -129,8 +137,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];
-        objects.push_back(
-            object_sdl(o, i, ids[o.material], scene.materials[o.material].ior != 1, reg, ctx));
+        objects.push_back(object_sdl(o, i, ids, scene.materials[o.material].ior != 1, reg, ctx));
     }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +

@@ -278,3 +278,50 @@ TEST(MeshExport, EachMethodWritesItsMesh2) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// FNV-1a over a mesh's topology (faces, uv indices) and its UVs' bits: j / segments is
+// correctly rounded, so the digest is the same on every IEEE machine. Positions (cos, sin)
+// are left out, as they may differ by libm.
+std::uint64_t topology_digest(const MeshData& m) {
+    std::uint64_t h = 1469598103934665603ull;
+    const auto add = [&](const void* p, std::size_t n) {
+        const unsigned char* b = static_cast<const unsigned char*>(p);
+        for (std::size_t i = 0; i < n; ++i)
+            h = (h ^ b[i]) * 1099511628211ull;
+    };
+    add(m.faces.data(), m.faces.size() * sizeof(glm::uvec3));
+    add(m.uv_index.data(), m.uv_index.size() * sizeof(glm::uvec3));
+    add(m.uvs.data(), m.uvs.size() * sizeof(glm::dvec2));
+    return h;
+}
+
+// The cylinder's and torus's quad grids share one triangulation helper; these digests were
+// taken from the builders before it was factored out, so the meshes stay identical.
+TEST(MeshPrimitives, GridTriangulationUnchangedByRefactor) {
+    struct Case {
+        int segments, rings;
+        std::uint64_t cylinder, torus;
+    };
+    const Case cases[] = {
+        {3, 2, 10934084859811332124ull, 1058679702100610866ull},
+        {12, 6, 11876767262109881803ull, 4850910313165228107ull},
+        {7, 5, 16210079350743043809ull, 9179138816890440284ull},
+    };
+    for (const Case& c : cases) {
+        const MeshData cy = cylinder(1.0, 2.0, c.segments, c.rings);
+        const MeshData to = torus(1.0, 0.25, c.segments, c.rings);
+        std::printf("grid %d x %d: cylinder %llu torus %llu\n", c.segments, c.rings,
+                    (unsigned long long)topology_digest(cy),
+                    (unsigned long long)topology_digest(to));
+        EXPECT_EQ(topology_digest(cy), c.cylinder) << c.segments << " x " << c.rings;
+        EXPECT_EQ(topology_digest(to), c.torus) << c.segments << " x " << c.rings;
+        EXPECT_EQ(cy.faces.size(), std::size_t(2 * c.segments * c.rings));
+        EXPECT_EQ(to.faces.size(), std::size_t(2 * c.segments * c.rings));
+    }
+}
+
+}  // namespace
+}  // namespace specula
