@@ -230,9 +230,10 @@ TEST(LoadSceneText, BadShapes) {
     EXPECT_EQ(
         error_of(with("/objects/0/type", "cone")),
         "t.json: /objects/0/type: unknown object type \"cone\" (known: box, mesh, plane, sphere)");
-    EXPECT_EQ(error_of(with("/objects/0/height", 2)),
-              "t.json: /objects/0/height: unknown key (expected type, material, transform or a "
-              "parameter of sphere: center, radius)");
+    EXPECT_EQ(
+        error_of(with("/objects/0/height", 2)),
+        "t.json: /objects/0/height: unknown key (expected type, material, transform, facets or a "
+        "parameter of sphere: center, radius)");
 }
 
 TEST(LoadSceneText, UnknownMaterialReference) {
