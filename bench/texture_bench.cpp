@@ -63,32 +63,29 @@ double mean_abs(const Image& a, const Image& b) {
     return sum / double(a.rgb.size());
 }
 
-void BM_TextureFilter(benchmark::State& state) {
-    const std::string filter = kFilters[state.range(0)];
-    state.SetLabel(filter);
-    const Scene scene = with_filter(filter);
-    const Image& reference = truth();
+// One benchmark row: `scene` rendered at `spp` on 2 threads, its error against `reference`
+// reported beside the time. Shared by the texture and the environment benchmarks.
+void render_against(benchmark::State& state, const Scene& scene, const Image& reference, int spp) {
     RenderOptions o;
     o.threads = 2;
+    o.spp = spp;
     o.textures = &textures();
     Image img;
     for (auto _ : state)
         benchmark::DoNotOptimize(img = render(scene, o));
     state.counters["mean_abs_vs_truth"] = mean_abs(img, reference);
 }
+
+void BM_TextureFilter(benchmark::State& state) {
+    const std::string filter = kFilters[state.range(0)];
+    state.SetLabel(filter);
+    render_against(state, with_filter(filter), truth(), 1);
+}
 BENCHMARK(BM_TextureFilter)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The ground truth's own cost: what supersampling pays for the same scene.
 void BM_TextureSupersampled(benchmark::State& state) {
-    const Scene scene = with_filter("nearest");
-    RenderOptions o;
-    o.threads = 2;
-    o.spp = int(state.range(0));
-    o.textures = &textures();
-    Image img;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(img = render(scene, o));
-    state.counters["mean_abs_vs_truth"] = mean_abs(img, truth());
+    render_against(state, with_filter("nearest"), truth(), int(state.range(0)));
 }
 BENCHMARK(BM_TextureSupersampled)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -117,28 +114,12 @@ const Image& env_truth() {
 void BM_EnvironmentFilter(benchmark::State& state) {
     const std::string filter = kEnvFilters[state.range(0)];
     state.SetLabel(filter);
-    const Scene scene = env_with_filter(filter);
-    const Image& reference = env_truth();
-    RenderOptions o;
-    o.threads = 2;
-    o.textures = &textures();
-    Image img;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(img = render(scene, o));
-    state.counters["mean_abs_vs_truth"] = mean_abs(img, reference);
+    render_against(state, env_with_filter(filter), env_truth(), 1);
 }
 BENCHMARK(BM_EnvironmentFilter)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_EnvironmentSupersampled(benchmark::State& state) {
-    const Scene scene = env_with_filter("nearest");
-    RenderOptions o;
-    o.threads = 2;
-    o.spp = int(state.range(0));
-    o.textures = &textures();
-    Image img;
-    for (auto _ : state)
-        benchmark::DoNotOptimize(img = render(scene, o));
-    state.counters["mean_abs_vs_truth"] = mean_abs(img, env_truth());
+    render_against(state, env_with_filter("nearest"), env_truth(), int(state.range(0)));
 }
 BENCHMARK(BM_EnvironmentSupersampled)
     ->Arg(4)

@@ -27,6 +27,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/include/specula/specula.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/specula)
 install(FILES ${PROJECT_SOURCE_DIR}/imaging/config.ocio DESTINATION ${CMAKE_INSTALL_DATADIR}/specula)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/validation/suite DESTINATION ${CMAKE_INSTALL_DATADIR}/specula)
+# `specula bench` finds its scenes in share/specula/bench when installed.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/bench/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/specula/bench)
 
 install(EXPORT SpeculaTargets NAMESPACE Specula:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Specula)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/SpeculaConfig.cmake.in

@@ -38,7 +38,8 @@ target_link_libraries(specula_validation
 )
 
 # The suite runner: ties scene loading, both renderers, comparison and the report together.
-add_library(specula_validate STATIC suite.cpp study_run.cpp pov_bakes.cpp)
+add_library(specula_validate STATIC suite.cpp study_run.cpp pov_bakes.cpp bench_spec.cpp
+  bench_run.cpp bench_report.cpp bench_html.cpp)
 add_library(Specula::validate ALIAS specula_validate)
 target_compile_definitions(specula_validate PRIVATE SPECULA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(specula_validate PUBLIC specula_validation specula_renderer specula_sceneio

@@ -15,6 +15,7 @@
 #include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "sceneio/scene_overrides.h"
 
 namespace specula {
 
@@ -37,6 +38,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::IsMember({"raytrace", "scanline"}));
     c->add_flag("--perspective-correct", a.perspective_correct,
                 "Scanline: interpolate over w (perspective-correct) instead of in screen space");
+    c->add_option("--set", a.sets,
+                  "POINTER=VALUE: replace one value of the scene before loading it, e.g. "
+                  "--set /lights/0/samples1=8 --set /image/width=320 (repeatable; VALUE is "
+                  "JSON, or else a string)");
 }
 
 int run_render(const RenderArgs& a) {
@@ -45,7 +50,11 @@ int run_render(const RenderArgs& a) {
         throw InputError(a.output + ": expected an output name ending in .exr or .png");
     if (const std::string why = detail::unwritable_reason(a.output); !why.empty())
         throw InputError(a.output + ": cannot write image: " + why);
-    const Scene scene = load_scene_file(a.scene);
+    std::vector<SceneOverride> sets;
+    for (const std::string& t : a.sets)
+        sets.push_back(parse_override(t, "--set"));
+    const Scene scene = sets.empty() ? load_scene_file(a.scene)
+                                     : load_scene_text(scene_text_with(a.scene, sets), a.scene);
 
     // One colour config for the textures (each file read and converted once) and the preview.
     const ColorManager cm = ColorManager::from_environment(default_ocio_config());

@@ -19,6 +19,7 @@ struct RenderArgs {
     bool no_specialize = false, show_plan = false;
     std::string renderer = "raytrace";  // or "scanline" (meshes only)
     bool perspective_correct = false;   // scanline: attributes over w, not screen-space
+    std::vector<std::string> sets;      // --set POINTER=VALUE, applied before loading
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);
@@ -52,6 +53,18 @@ struct ReportArgs {
 };
 void add_report_command(CLI::App& app, ReportArgs& a);
 int run_report(const ReportArgs& a);
+
+struct BenchArgs {
+    std::string suite, out = "out/bench";
+    std::vector<std::string> scenes;
+    int repetitions = 3, threads = 0;
+    std::string resolution;  // "WxH"; "": each scene's own
+    bool no_povray = false;
+    std::string povray;
+    double timeout = 600;
+};
+void add_bench_command(CLI::App& app, BenchArgs& a);
+int run_bench(const BenchArgs& a);
 
 struct PluginsArgs {
     bool markdown = false;

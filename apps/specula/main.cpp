@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The `specula` command: render, export, validate, report, plugins. Exit codes: 0 success, 1 a
+// The `specula` command: render, export, validate, report, bench, plugins. Exit codes: 0 success, 1 a
 // validation case did not pass, 2 bad usage or input, 3 an internal error.
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     add_validate_command(app, va);
     ReportArgs rpa;
     add_report_command(app, rpa);
+    BenchArgs ba;
+    add_bench_command(app, ba);
     PluginsArgs pa;
     add_plugins_command(app, pa);
 
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("export")) return run_export(ea);
         if (app.got_subcommand("validate")) return run_validate(va);
         if (app.got_subcommand("report")) return run_report(rpa);
+        if (app.got_subcommand("bench")) return run_bench(ba);
         if (app.got_subcommand("plugins")) return run_plugins(pa);
     } catch (const InputError& e) {
         std::fprintf(stderr, "specula: %s\n", e.what());

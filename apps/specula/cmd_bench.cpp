@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: Apache-2.0
+// `specula bench`: run time against error, native and POV-Ray in the same run
+// (validation/bench.h, docs/benchmark.md).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/specula/commands.h"
+#include "apps/specula/progress.h"
+#include "apps/specula/resources.h"
+#include "materials/error.h"
+#include "validation/bench.h"
+
+namespace specula {
+
+void add_bench_command(CLI::App& app, BenchArgs& a) {
+    CLI::App* c = app.add_subcommand(
+        "bench",
+        "Run time against error for each benchmark scene and quality knob, native and "
+        "POV-Ray (bench.json, bench.html, a table)");
+    a.suite = resource_path("bench", SPECULA_DEFAULT_BENCH_SUITE);
+    c->add_option("--suite", a.suite, "Benchmark folder (one sub-folder per scene, bench.json)")
+        ->capture_default_str();
+    c->add_option("--out", a.out, "Output folder (references are cached here)")
+        ->capture_default_str();
+    c->add_option("--scene", a.scenes, "Run only this scene (repeatable)");
+    c->add_option("--repetitions,-n", a.repetitions, "Renders per point (median, min, max)")
+        ->check(CLI::Range(1, 100))
+        ->capture_default_str();
+    c->add_option("--resolution", a.resolution,
+                  "WxH: every scene at this size instead of its own (e.g. 320x180 for a quick "
+                  "look)");
+    c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
+        ->check(CLI::Range(0, 1024));
+    c->add_flag("--no-povray", a.no_povray, "Native points only");
+    c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
+    c->add_option("--timeout", a.timeout, "Seconds before one render is killed")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+}
+
+int run_bench(const BenchArgs& a) {
+    BenchOptions o;
+    o.suite_dir = a.suite;
+    o.out_dir = a.out;
+    o.only = a.scenes;
+    o.repetitions = a.repetitions;
+    o.threads = a.threads;
+    o.povray = !a.no_povray;
+    o.povray_binary = a.povray;
+    o.povray_timeout_s = a.timeout;
+    o.ocio_config = std::getenv("OCIO") && *std::getenv("OCIO") ? "" : default_ocio_config();
+    if (!a.resolution.empty()) {
+        int w = 0, h = 0;
+        char tail = 0;
+        if (std::sscanf(a.resolution.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 ||
+            w > 16384 || h > 16384)
+            throw InputError("--resolution " + a.resolution +
+                             ": expected WxH, e.g. 320x180 (each in [1, 16384])");
+        o.width = w;
+        o.height = h;
+    }
+    std::error_code ec;
+    o.specula_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    if (ec) throw InputError("specula bench: cannot find its own binary (/proc/self/exe)");
+    Progress progress("bench: renders");
+    o.progress = [&](int done, int total, const std::string& what) {
+        progress.update(done, total, what);
+    };
+    const BenchResult r = specula::run_bench(o);
+    progress.finish();
+    std::fputs(bench_table(r).c_str(), stdout);
+    std::printf("bench.json: %s\nbench.html: %s\n", r.json_path.c_str(), r.html_path.c_str());
+    return kExitOk;
+}
+
+}  // namespace specula

@@ -1,0 +1,303 @@
+// SPDX-License-Identifier: Apache-2.0
+// `specula bench` exercised for real on a tiny configuration (two benchmark scenes at 48x27,
+// one repetition: seconds, and no threshold on any time), then bench.html opened in headless
+// Chromium to find the plots; plus the pieces that need no run (medians, Pareto fronts,
+// manifest errors, scene overrides). One ctest test: the cases share the run. The POV-Ray
+// and Chromium checks skip, saying why, when either is missing.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "materials/error.h"
+#include "sceneio/scene_overrides.h"
+#include "validation/bench.h"
+
+namespace specula {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+const fs::path kOut = SPECULA_BENCH_TEST_OUT;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s)
+        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+struct CmdRun {
+    int code = -1;
+    std::string out, err;
+};
+
+CmdRun sh(const std::string& cmd, const std::string& tag) {
+    const fs::path o = kOut / (tag + ".stdout"), e = kOut / (tag + ".stderr");
+    const int status = std::system((cmd + " > " + quote(o) + " 2> " + quote(e)).c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+}
+
+TEST(BenchPieces, MedianMinMax) {
+    const Timing odd = timing_of({3, 1, 2});
+    EXPECT_EQ(odd.median, 2);
+    EXPECT_EQ(odd.min, 1);
+    EXPECT_EQ(odd.max, 3);
+    EXPECT_EQ(odd.runs, (std::vector<double>{3, 1, 2}));  // in the order run
+    EXPECT_EQ(timing_of({4, 1, 2, 3}).median, 2.5);
+}
+
+BenchPoint point(double t, double rmse) {
+    BenchPoint p;
+    p.render_s = timing_of({t});
+    p.error.rmse = rmse;
+    return p;
+}
+
+TEST(BenchPieces, ParetoFrontPerRenderer) {
+    BenchSceneResult s;
+    s.series = {{"native", "spp", {point(1, 0.1), point(2, 0.05), point(3, 0.07)}},
+                {"native", "area_samples", {point(1.5, 0.2), point(4, 0.01)}},
+                {"povray", "spp", {point(2.5, 0.2)}}};
+    mark_pareto(s);
+    EXPECT_TRUE(s.series[0].points[0].pareto);
+    EXPECT_TRUE(s.series[0].points[1].pareto);
+    EXPECT_FALSE(s.series[0].points[2].pareto);  // slower and worse than (2, 0.05)
+    EXPECT_FALSE(s.series[1].points[0].pareto);  // beaten by (1, 0.1) of another knob
+    EXPECT_TRUE(s.series[1].points[1].pareto);
+    // Beaten by native points, but fronts are per renderer.
+    EXPECT_TRUE(s.series[2].points[0].pareto);
+}
+
+void write(const fs::path& p, const std::string& text) {
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+}
+
+std::string input_error(const fs::path& suite) {
+    try {
+        load_bench_suite(suite.string());
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+TEST(BenchPieces, ManifestErrorsNameFileAndPointer) {
+    const fs::path d = kOut / "bad-suite";
+    fs::remove_all(d);
+    write(d / "a" / "scene.json", R"({"image": {"width": 8, "height": 6}})");
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"spp": [1, 2]}})");
+    const std::string m = (d / "a" / "bench.json").lexically_normal().string();
+    EXPECT_EQ(input_error(d), m + ": /knobs/spp/1: expected a perfect square (1, 4, 9, 16, ...)");
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"area_samples": [2]}})");
+    EXPECT_NE(input_error(d).find(m + ": /knobs/area_samples: expected a scene with an area"),
+              std::string::npos);
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"spp": [1]},
+        "parameters": [{"name": "f", "set": ["/materials/x"], "values": [1]}]})");
+    EXPECT_NE(input_error(d).find(m + ": /parameters/0/set/0: expected a value of"),
+              std::string::npos);
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knob": {}})");
+    EXPECT_NE(input_error(d).find(m + ": /knob: expected one of"), std::string::npos);
+    EXPECT_THROW(load_bench_suite(d.string(), {"nope"}), InputError);
+}
+
+TEST(BenchPieces, SceneOverrides) {
+    const SceneOverride n = parse_override("/lights/0/samples1=8", "--set");
+    EXPECT_EQ(n.pointer, "/lights/0/samples1");
+    EXPECT_EQ(n.value, 8);
+    EXPECT_EQ(parse_override("/m/filter=mipmap", "--set").value, "mipmap");
+    EXPECT_EQ(parse_override("/c=[1, 0, 0]", "--set").value, json::array({1, 0, 0}));
+    EXPECT_EQ(override_text(parse_override("/m/filter=mipmap", "--set")), "/m/filter=\"mipmap\"");
+    EXPECT_THROW(parse_override("no-equals", "--set"), InputError);
+    EXPECT_THROW(parse_override("bad=1", "--set"), InputError);
+    json scene = {{"lights", json::array({json::object()})}, {"image", {{"width", 4}}}};
+    apply_overrides(scene, {{"/lights/0/samples1", 8}, {"/image/height", 3}}, "s.json");
+    EXPECT_EQ(scene["lights"][0]["samples1"], 8);
+    EXPECT_EQ(scene["image"]["height"], 3);
+    try {
+        apply_overrides(scene, {{"/lights/3/samples1", 8}}, "s.json");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "s.json: /lights/3/samples1: no object or array at /lights/3 to "
+                     "set it in");
+    }
+}
+
+// The real command on two benchmark scenes: a primary-ray one and one with an area light.
+class BenchRun : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        fs::remove_all(kOut / "run");
+        fs::create_directories(kOut);
+        run_ = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                      " --scene nine_spheres --scene area_soft_shadows --resolution 48x27"
+                      " --repetitions 1 --threads 2 --out " +
+                      quote(kOut / "run"),
+                  "bench");
+        if (fs::exists(kOut / "run" / "bench.json"))
+            bench_ = json::parse(slurp(kOut / "run" / "bench.json"));
+    }
+    void SetUp() override {
+        ASSERT_EQ(run_.code, 0) << run_.out << run_.err;
+        ASSERT_TRUE(bench_.is_object());
+    }
+    static inline CmdRun run_;
+    static inline json bench_;
+};
+
+TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
+    ASSERT_EQ(bench_["scenes"].size(), 2u);
+    const bool povray = bench_["meta"]["options"]["povray"];
+    for (const json& s : bench_["scenes"]) {
+        SCOPED_TRACE(s["name"].get<std::string>());
+        EXPECT_EQ(s["width"], 48);
+        EXPECT_EQ(s["height"], 27);
+        EXPECT_TRUE(fs::is_regular_file(kOut / "run" / s["reference"]["file"].get<std::string>()));
+        // The reference is closer to converged than the coarsest point is to it.
+        const double conv = s["reference"]["convergence"]["lower_vs_reference"]["rmse"];
+        for (const json& se : s["series"]) {
+            if (!povray) EXPECT_EQ(se["renderer"], "native");
+            for (const json& p : se["points"]) {
+                ASSERT_FALSE(p.contains("message")) << p.dump();
+                EXPECT_EQ(p["render_s"]["runs"].size(), 1u);
+                EXPECT_GT(p["process_s"]["median"].get<double>(),
+                          p["render_s"]["median"].get<double>());
+            }
+            if (se["knob"] == "spp") {
+                const auto& pts = se["points"];
+                EXPECT_EQ(pts.front()["value"], "1");
+                EXPECT_LT(pts.back()["error"]["rmse"].get<double>(),
+                          pts.front()["error"]["rmse"].get<double>());
+                EXPECT_LT(conv, pts.front()["error"]["rmse"].get<double>());
+            }
+        }
+        if (povray) {
+            // At 1 spp both trace pixel centres: the suite's agreement, so the ratio is fair.
+            EXPECT_LT(s["native_vs_povray_base"]["mean_abs"].get<double>(), 1e-3);
+            EXPECT_GT(s["povray_over_native_render"].get<double>(), 0);
+        }
+    }
+    EXPECT_NE(run_.out.find("nine_spheres"), std::string::npos);
+    EXPECT_NE(run_.out.find("rmse"), std::string::npos);
+    // A second run reuses the cached references.
+    const CmdRun again = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                                " --scene nine_spheres --resolution 48x27 --repetitions 1 "
+                                "--no-povray --out " +
+                                quote(kOut / "run"),
+                            "again");
+    ASSERT_EQ(again.code, 0) << again.err;
+    EXPECT_NE(again.out.find("cached"), std::string::npos) << again.out;
+}
+
+TEST_F(BenchRun, BadResolutionIsExit2) {
+    const CmdRun r =
+        sh(quote(SPECULA_CLI) + " bench --resolution 48by27 --out " + quote(kOut / "never"),
+           "bad-res");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--resolution 48by27: expected WxH"), std::string::npos) << r.err;
+}
+
+std::string chromium(const std::string& args) {
+    const char* env = std::getenv("SPECULA_CHROMIUM");
+    const std::string bin = env && *env ? env : "chromium";
+    return quote(bin) + " --headless --no-sandbox --disable-gpu --hide-scrollbars " +
+           "--user-data-dir=" + quote(kOut / "chromium-profile") + " " + args;
+}
+
+// Observes the page as drawn: each plot's size on screen, its curves, points and fronts.
+const char* kObserver = R"(<script>
+window.addEventListener("load", function () {
+  const plots = Array.from(document.querySelectorAll("svg.bench-plot")).map(function (svg) {
+    const box = svg.getBoundingClientRect();
+    return { scene: svg.dataset.scene, width: box.width, height: box.height,
+             curves: Array.from(svg.querySelectorAll("g.curve")).map(function (g) {
+               return g.dataset.renderer + ":" + g.dataset.knob; }),
+             points: svg.querySelectorAll(".point").length,
+             on_front: svg.querySelectorAll(".point.on-front").length,
+             fronts: svg.querySelectorAll("path.pareto").length };
+  });
+  const pre = document.createElement("pre");
+  pre.id = "observed";
+  pre.textContent = JSON.stringify({ plots: plots,
+    images: Array.from(document.images).filter(function (i) { return i.naturalWidth > 0; }).length,
+    sections: document.querySelectorAll("section").length });
+  document.body.appendChild(pre);
+});
+</script>)";
+
+TEST_F(BenchRun, ChromiumFindsThePlots) {
+    const CmdRun probe = sh(chromium("--dump-dom 'data:text/html,<p id=\"ok\">ok</p>'"), "probe");
+    if (probe.code != 0 || probe.out.find("id=\"ok\"") == std::string::npos)
+        GTEST_SKIP() << "Chromium cannot start (set SPECULA_CHROMIUM, or install the Debian "
+                        "package chromium); exit "
+                     << probe.code << ": " << probe.err.substr(0, 400);
+    const fs::path dir = kOut / "run";
+    std::string html = slurp(dir / "bench.html");
+    ASSERT_EQ(html.find("<script"), std::string::npos) << "the page itself has no script";
+    html.replace(html.rfind("</body>"), 7, std::string(kObserver) + "</body>");
+    std::ofstream(dir / "bench.observed.html") << html;
+    const CmdRun dom =
+        sh(chromium("--virtual-time-budget=5000 --window-size=1400,2000 --dump-dom " +
+                    quote("file://" + (dir / "bench.observed.html").string())),
+           "dom");
+    ASSERT_EQ(dom.code, 0) << dom.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(dom.out, m, std::regex("<pre id=\"observed\">([^<]*)</pre>")))
+        << dom.err.substr(0, 2000);
+    std::string text = m[1];
+    for (std::size_t p = 0; (p = text.find("&quot;", p)) != std::string::npos;)
+        text.replace(p, 6, "\"");
+    const json seen = json::parse(text);
+    SCOPED_TRACE(seen.dump(1));
+    ASSERT_EQ(seen["plots"].size(), bench_["scenes"].size());
+    EXPECT_EQ(seen["sections"], bench_["scenes"].size());
+    EXPECT_EQ(seen["images"], bench_["scenes"].size());  // each scene's reference
+    for (std::size_t i = 0; i < seen["plots"].size(); ++i) {
+        const json& p = seen["plots"][i];
+        const json& s = bench_["scenes"][i];
+        EXPECT_EQ(p["scene"], s["name"]);
+        EXPECT_GT(p["width"].get<double>(), 300);
+        EXPECT_GT(p["height"].get<double>(), 200);
+        std::size_t points = 0, on_front = 0;
+        std::vector<std::string> curves;
+        std::set<std::string> renderers;
+        for (const json& se : s["series"]) {
+            curves.push_back(se["renderer"].get<std::string>() + ":" +
+                             se["knob"].get<std::string>());
+            renderers.insert(se["renderer"].get<std::string>());
+            for (const json& pt : se["points"])
+                ++points, on_front += pt["pareto"].get<bool>();
+        }
+        EXPECT_EQ(p["curves"], curves);  // one per renderer and knob
+        EXPECT_EQ(p["points"], points);
+        EXPECT_EQ(p["on_front"], on_front);
+        EXPECT_GE(on_front, renderers.size());
+        EXPECT_EQ(p["fronts"], renderers.size());
+    }
+    // The plot files written beside the page are the same drawings.
+    for (const json& s : bench_["scenes"])
+        EXPECT_NE(slurp(dir / ("plot_" + s["name"].get<std::string>() + ".svg"))
+                      .find("class=\"bench-plot\""),
+                  std::string::npos);
+}
+
+}  // namespace
+}  // namespace specula

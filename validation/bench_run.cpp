@@ -1,0 +1,520 @@
+// SPDX-License-Identifier: Apache-2.0
+// Running `specula bench` (validation/bench.h): every point rendered by the real programs, so
+// the whole-process time is what a user waits for. The native renderer runs as `specula
+// render SCENE --set ... --spp N --threads T` and prints its in-render time; POV-Ray renders
+// the exported scene through PovrayRunner, whose log gives its trace time.
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "imaging/color.h"
+#include "imaging/image_io.h"
+#include "imaging/texture_cache.h"
+#include "materials/error.h"
+#include "sceneio/scene_json.h"
+#include "translator/povray_writer.h"
+#include "validation/bench.h"
+#include "validation/pov_bakes.h"
+#include "validation/povray_runner.h"
+#include "validation/process.h"
+
+#ifndef SPECULA_VERSION
+#define SPECULA_VERSION "unknown"
+#endif
+
+extern char** environ;
+
+namespace specula {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+std::string fnv1a64(const std::string& text) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char c : text)
+        h = (h ^ c) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h);
+    return hex;
+}
+
+std::string first_line_with(const std::string& file, const std::string& key) {
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(key, 0) == 0) return line;
+    return "";
+}
+
+// The machine as the figures need it: CPU, cores, load before and after (other work shares
+// a VM; the load says how noisy the times are).
+json machine() {
+    json m;
+    const std::string cpu = first_line_with("/proc/cpuinfo", "model name");
+    m["cpu"] = cpu.empty() ? "unknown" : cpu.substr(cpu.find(':') + 2);
+    m["cores"] = std::max(1u, std::thread::hardware_concurrency());
+    utsname u{};
+    if (uname(&u) == 0) m["system"] = std::string(u.sysname) + " " + u.release + " " + u.machine;
+    return m;
+}
+
+std::string loadavg() {
+    std::string s = slurp("/proc/loadavg");
+    while (!s.empty() && (s.back() == '\n'))
+        s.pop_back();
+    return s;
+}
+
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+    return buf;
+}
+
+std::string value_text(const json& v) {
+    return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// "out.exr: 1920x1080, 16 spp, 2.345 s, ..." -> 2.345; -1 when absent.
+double parse_render_seconds(const std::string& out) {
+    const auto spp = out.find(" spp, ");
+    if (spp == std::string::npos) return -1;
+    const auto s = out.find(" s,", spp);
+    if (s == std::string::npos) return -1;
+    try {
+        return std::stod(out.substr(spp + 6, s - spp - 6));
+    } catch (const std::exception&) {
+        return -1;
+    }
+}
+
+// What one point renders: the scene's overrides and samples per pixel.
+struct Setting {
+    std::vector<SceneOverride> overrides;
+    int spp = 1;
+    std::string key() const {
+        std::string k = "spp=" + std::to_string(spp);
+        for (const SceneOverride& o : overrides)
+            k += " " + override_text(o);
+        return k;
+    }
+};
+
+std::vector<SceneOverride> area_overrides(const BenchSceneSpec& s, int n) {
+    std::vector<SceneOverride> out;
+    for (const std::string& l : s.area_lights) {
+        out.push_back({l + "/samples1", n});
+        out.push_back({l + "/samples2", n});
+    }
+    return out;
+}
+
+// POV-Ray's supersampling matching `spp` = n^2: every pixel (threshold 0), an n x n grid plus
+// the centre (method 1, tracetask.cpp SupersampleOnePixel), no jitter. 1: no anti-aliasing.
+std::vector<std::string> povray_aa(int spp) {
+    if (spp <= 1) return {"-A"};
+    const int n = int(std::lround(std::sqrt(double(spp))));
+    return {"+A0.0", "+AM1", "+R" + std::to_string(n), "-J"};
+}
+
+std::string joined(const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& a : v)
+        s += (s.empty() ? "" : " ") + a;
+    return s;
+}
+
+class Runner {
+  public:
+    Runner(const BenchOptions& o, const ColorManager& cm, int threads)
+        : o_(o), cm_(cm), threads_(threads), pov_(povray_options(o, threads)) {
+        for (char** e = environ; *e; ++e)
+            env_.emplace_back(*e);
+    }
+
+    const PovrayRunner& povray() const { return pov_; }
+
+    struct Native {
+        std::vector<double> render_s, process_s;
+        Image image;
+        std::string message;
+    };
+
+    // `specula render` of `set`, `reps` times, writing `exr` (kept by the caller or not).
+    Native native(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& exr) {
+        Native r;
+        detail::ProcessSpec p;
+        p.binary = o_.specula_binary;
+        p.args = {"render",    s.scene_file,
+                  "-o",        exr.string(),
+                  "--spp",     std::to_string(set.spp),
+                  "--threads", std::to_string(threads_)};
+        for (const SceneOverride& ov : set.overrides) {
+            p.args.push_back("--set");
+            p.args.push_back(override_text(ov));
+        }
+        p.env = env_;
+        p.output = exr.string() + ".log";
+        p.timeout_s = o_.povray_timeout_s;
+        for (int i = 0; i < reps; ++i) {
+            const detail::ProcessResult pr = detail::run_process(p);
+            const std::string log = slurp(p.output);
+            if (!pr.started || pr.timed_out || pr.exit_code != 0) {
+                r.message = "specula render failed (" +
+                            (pr.started ? "exit " + std::to_string(pr.exit_code) : pr.start_error) +
+                            "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + "\n" +
+                            log.substr(0, 2000);
+                return r;
+            }
+            r.process_s.push_back(pr.wall_s);
+            r.render_s.push_back(parse_render_seconds(log));
+        }
+        r.image = read_image(exr.string());
+        return r;
+    }
+
+    struct Pov {
+        std::vector<double> render_s, process_s;
+        Image image;
+        std::string message;
+        std::string args;
+    };
+
+    Pov povray_point(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& dir) {
+        Pov r;
+        const Scene scene =
+            load_scene_text(scene_text_with(s.scene_file, set.overrides), s.scene_file);
+        const PovExport pex = export_povray_to(scene, dir.string());
+        if (!pex.bakes.empty()) {
+            TextureCache cache(cm_);
+            write_pov_bakes(cache, pex.bakes);
+        }
+        const std::vector<std::string> aa = povray_aa(set.spp);
+        r.args = joined(aa);
+        PovrayOptions po = povray_options(o_, threads_);
+        po.extra_args = aa;
+        const PovrayRunner runner(po);
+        for (int i = 0; i < reps; ++i) {
+            PovrayResult pr = runner.render(pex.text, scene.width, scene.height, dir.string());
+            if (!pr.ok) {
+                r.message = pr.error;
+                return r;
+            }
+            r.process_s.push_back(pr.wall_s);
+            r.render_s.push_back(pr.trace_s);
+            if (i + 1 == reps) {
+                r.image = std::move(pr.image);
+                cm_.to_scene_linear(r.image, "lin_rec709");
+            }
+        }
+        return r;
+    }
+
+  private:
+    static PovrayOptions povray_options(const BenchOptions& o, int threads) {
+        PovrayOptions po;
+        po.binary = o.povray_binary;
+        po.timeout_s = o.povray_timeout_s;
+        po.threads = threads;
+        return po;
+    }
+
+    const BenchOptions& o_;
+    const ColorManager& cm_;
+    int threads_;
+    PovrayRunner pov_;
+    std::vector<std::string> env_;
+};
+
+struct Reference {
+    Image image;
+    double seconds = 0;
+    bool cached = false;
+    std::string file;  // relative to the out folder
+};
+
+// The native render of `set`, cached in <out>/references/ by the scene text with the overrides,
+// the samples and the version: a second run (or a larger --repetitions) reuses it.
+Reference reference(Runner& run, const BenchSceneSpec& s, const Setting& set, const fs::path& out,
+                    const std::string& tag) {
+    const std::string key = fnv1a64(scene_text_with(s.scene_file, set.overrides) + "\n" +
+                                    set.key() + "\n" + SPECULA_VERSION);
+    const std::string rel = "references/" + s.name + "-" + tag + "-" + key + ".exr";
+    const fs::path exr = out / rel;
+    const fs::path meta = exr.string() + ".json";
+    Reference r;
+    r.file = rel;
+    std::error_code ec;
+    if (fs::is_regular_file(exr, ec) && fs::is_regular_file(meta, ec)) {
+        r.image = read_image(exr.string());
+        r.seconds = json::parse(slurp(meta), nullptr, false).value("render_s", 0.0);
+        r.cached = true;
+        return r;
+    }
+    fs::create_directories(exr.parent_path());
+    Runner::Native n = run.native(s, set, 1, exr);
+    if (!n.message.empty())
+        throw InputError(s.manifest + ": the reference did not render: " + n.message);
+    r.image = std::move(n.image);
+    r.seconds = n.render_s.at(0);
+    std::ofstream(meta) << json{{"render_s", r.seconds}, {"settings", set.key()}}.dump(1) << "\n";
+    return r;
+}
+
+// The base setting: the scene as written at 1 spp (the resolution override only).
+Setting base_setting(const std::vector<SceneOverride>& size) {
+    Setting s;
+    s.overrides = size;
+    return s;
+}
+
+Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
+                     const std::vector<SceneOverride>& size) {
+    Setting set = base_setting(size);
+    switch (k.kind) {
+        case KnobKind::Spp:
+            set.spp = v.get<int>();
+            break;
+        case KnobKind::AreaSamples:
+            for (SceneOverride& o : area_overrides(s, v.get<int>()))
+                set.overrides.push_back(o);
+            break;
+        case KnobKind::Parameter:
+            for (const std::string& p : k.pointers)
+                set.overrides.push_back({p, v});
+            break;
+    }
+    return set;
+}
+
+std::string native_settings(const Setting& set, const std::vector<SceneOverride>& size) {
+    std::string t = "--spp " + std::to_string(set.spp);
+    for (std::size_t i = size.size(); i < set.overrides.size(); ++i)
+        t += " --set " + override_text(set.overrides[i]);
+    return t;
+}
+
+}  // namespace
+
+Timing timing_of(std::vector<double> runs) {
+    Timing t;
+    t.runs = runs;
+    if (runs.empty()) return t;
+    std::sort(runs.begin(), runs.end());
+    const std::size_t n = runs.size();
+    t.min = runs.front();
+    t.max = runs.back();
+    t.median = n % 2 ? runs[n / 2] : 0.5 * (runs[n / 2 - 1] + runs[n / 2]);
+    return t;
+}
+
+BenchResult run_bench(const BenchOptions& opts) {
+    if (opts.repetitions < 1) throw InputError("--repetitions: expected at least 1");
+    if (opts.specula_binary.empty()) throw InputError("specula bench: no specula binary to run");
+    const std::vector<BenchSceneSpec> specs = load_bench_suite(opts.suite_dir, opts.only);
+    const ColorManager cm = opts.ocio_config.empty()
+                                ? ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG)
+                                : ColorManager(opts.ocio_config);
+    const int threads =
+        opts.threads > 0 ? opts.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    const fs::path out = fs::absolute(opts.out_dir).lexically_normal();
+    fs::create_directories(out);
+    Runner run(opts, cm, threads);
+    const bool with_povray = opts.povray && !run.povray().binary().empty();
+
+    BenchResult res;
+    json& meta = res.meta;
+    meta["machine"] = machine();
+    meta["started"] = utc_now();
+    meta["load_before"] = loadavg();
+    meta["specula_version"] = SPECULA_VERSION;
+    meta["povray_version"] = with_povray ? run.povray().version() : "not run";
+    meta["options"] = {{"suite", fs::absolute(opts.suite_dir).lexically_normal().string()},
+                       {"repetitions", opts.repetitions},
+                       {"threads", threads},
+                       {"resolution", opts.width > 0 ? std::to_string(opts.width) + "x" +
+                                                           std::to_string(opts.height)
+                                                     : "as each scene"},
+                       {"povray", with_povray}};
+
+    // Renders in all, for progress: each distinct setting per renderer, plus two references.
+    int total = 0, done = 0;
+    for (const BenchSceneSpec& s : specs) {
+        total += 2;
+        for (const BenchKnob& k : s.knobs)
+            total += int(k.values.size()) * (with_povray && k.povray ? 2 : 1);
+    }
+    const auto step = [&](const std::string& what) {
+        if (opts.progress) opts.progress(done, total, what);
+        ++done;
+    };
+
+    res.json_path = (out / "bench.json").string();
+    res.html_path = (out / "bench.html").string();
+    // Written after every scene, so a long run that is stopped keeps what it measured.
+    const auto write_outputs = [&] {
+        meta["finished"] = utc_now();
+        meta["load_after"] = loadavg();
+        for (const BenchSceneResult& s : res.scenes)
+            std::ofstream(out / ("plot_" + s.name + ".svg")) << bench_svg(s);
+        std::ofstream(res.json_path) << to_json(res).dump(1) << "\n";
+        std::ofstream(res.html_path) << bench_html(res);
+    };
+
+    for (const BenchSceneSpec& s : specs) {
+        BenchSceneResult sr;
+        sr.name = s.name;
+        sr.description = s.description;
+        std::vector<SceneOverride> size;
+        sr.width = s.width;
+        sr.height = s.height;
+        if (opts.width > 0) {
+            size = {{"/image/width", opts.width}, {"/image/height", opts.height}};
+            sr.width = opts.width;
+            sr.height = opts.height;
+        }
+        const fs::path work = out / "work" / s.name;
+        fs::create_directories(work);
+
+        // The reference and the level below it (a quarter of the samples per pixel, half the
+        // area-light samples per axis): their distance bounds how far the reference is from
+        // converged.
+        Setting ref = base_setting(size);
+        ref.spp = s.ref_spp;
+        Setting low = ref;
+        low.spp = s.ref_spp / 4;
+        if (s.ref_area_samples > 0) {
+            for (SceneOverride& o : area_overrides(s, s.ref_area_samples))
+                ref.overrides.push_back(o);
+            for (SceneOverride& o : area_overrides(s, std::max(1, s.ref_area_samples / 2)))
+                low.overrides.push_back(o);
+        }
+        for (const SceneOverride& o : s.ref_overrides) {
+            ref.overrides.push_back(o);
+            low.overrides.push_back(o);
+        }
+        step(s.name + ": reference");
+        const Reference rimg = reference(run, s, ref, out, "ref");
+        step(s.name + ": reference, one level below");
+        const Reference limg = reference(run, s, low, out, "low");
+        sr.reference = rimg.file;
+        sr.ref_settings = native_settings(ref, size);
+        sr.low_settings = native_settings(low, size);
+        sr.ref_s = rimg.seconds;
+        sr.ref_cached = rimg.cached;
+        sr.ref_vs_low = compare_images(limg.image, rimg.image, cm);
+        write_png8((out / ("references/" + s.name + ".png")).string(), cm.to_display(rimg.image));
+
+        // Points with the same setting (a knob at the scene's own value) are measured once.
+        std::map<std::string, BenchPoint> native_done, povray_done;
+        std::map<std::string, Image> base_images;
+        for (const BenchKnob& k : s.knobs) {
+            BenchSeries nat{"native", k.name, {}}, pov{"povray", k.name, {}};
+            for (const json& v : k.values) {
+                const Setting set = knob_setting(s, k, v, size);
+                const std::string key = set.key();
+                const bool is_base = key == base_setting(size).key();
+                const std::string label = s.name + ": " + k.name + " " + value_text(v);
+                if (!native_done.count(key)) {
+                    step(label + " (native)");
+                    BenchPoint p;
+                    p.value = value_text(v);
+                    p.settings = native_settings(set, size);
+                    Runner::Native n = run.native(s, set, opts.repetitions, work / "native.exr");
+                    p.message = n.message;
+                    if (p.ok()) {
+                        p.render_s = timing_of(n.render_s);
+                        p.process_s = timing_of(n.process_s);
+                        p.error = compare_images(n.image, rimg.image, cm);
+                        if (is_base) base_images["native"] = std::move(n.image);
+                    }
+                    native_done[key] = p;
+                } else {
+                    --total;
+                }
+                BenchPoint np = native_done[key];
+                np.value = value_text(v);
+                nat.points.push_back(np);
+                if (!with_povray || !k.povray) continue;
+                if (!povray_done.count(key)) {
+                    step(label + " (POV-Ray)");
+                    BenchPoint p;
+                    p.value = value_text(v);
+                    Runner::Pov r = run.povray_point(s, set, opts.repetitions, work / "povray");
+                    p.settings = r.args;
+                    p.message = r.message;
+                    if (p.ok()) {
+                        p.render_s = timing_of(r.render_s);
+                        p.process_s = timing_of(r.process_s);
+                        p.error = compare_images(r.image, rimg.image, cm);
+                        if (is_base) base_images["povray"] = std::move(r.image);
+                    }
+                    povray_done[key] = p;
+                } else {
+                    --total;
+                }
+                BenchPoint pp = povray_done[key];
+                pp.value = value_text(v);
+                pov.points.push_back(pp);
+            }
+            sr.series.push_back(std::move(nat));
+            if (!pov.points.empty()) sr.series.push_back(std::move(pov));
+        }
+        // The base point side by side: the images must agree, then the ratios mean something.
+        const std::string base = base_setting(size).key();
+        if (native_done.count(base) && povray_done.count(base) && base_images.count("native") &&
+            base_images.count("povray")) {
+            const BenchPoint &n = native_done[base], &p = povray_done[base];
+            sr.native_vs_povray = compare_images(base_images["native"], base_images["povray"], cm);
+            if (n.render_s.median > 0) sr.trace_ratio = p.render_s.median / n.render_s.median;
+            if (n.process_s.median > 0) sr.process_ratio = p.process_s.median / n.process_s.median;
+        }
+        mark_pareto(sr);
+        res.scenes.push_back(std::move(sr));
+        fs::remove(work / "native.exr");
+        write_outputs();
+    }
+    write_outputs();
+    return res;
+}
+
+void mark_pareto(BenchSceneResult& scene) {
+    for (BenchSeries& a : scene.series)
+        for (BenchPoint& p : a.points) {
+            if (!p.ok()) continue;
+            p.pareto = true;
+            for (const BenchSeries& b : scene.series) {
+                if (b.renderer != a.renderer) continue;
+                for (const BenchPoint& q : b.points) {
+                    if (!q.ok()) continue;
+                    const double pt = p.render_s.median, qt = q.render_s.median;
+                    const double pe = p.error.rmse, qe = q.error.rmse;
+                    if (qt <= pt && qe <= pe && (qt < pt || qe < pe)) p.pareto = false;
+                }
+            }
+        }
+}
+
+}  // namespace specula
