@@ -55,6 +55,11 @@ std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
 struct BenchOptions {
     std::string suite_dir, out_dir;
     std::vector<std::string> only;
+    /// Quick looks: only these knobs (names); the spp knob's values replaced (each a square);
+    /// the references' samples per pixel replaced (>= 4; the level below is a quarter).
+    std::vector<std::string> knobs;
+    std::vector<int> spp;
+    int ref_spp = 0;
     int repetitions = 3;
     int width = 0, height = 0;   // > 0: every scene at this size (a quick look)
     int threads = 0;             // 0: all cores; passed to both renderers explicitly

@@ -333,7 +333,30 @@ Timing timing_of(std::vector<double> runs) {
 BenchResult run_bench(const BenchOptions& opts) {
     if (opts.repetitions < 1) throw InputError("--repetitions: expected at least 1");
     if (opts.specula_binary.empty()) throw InputError("specula bench: no specula binary to run");
-    const std::vector<BenchSceneSpec> specs = load_bench_suite(opts.suite_dir, opts.only);
+    std::vector<BenchSceneSpec> specs = load_bench_suite(opts.suite_dir, opts.only);
+    for (int n : opts.spp) {
+        const int r = int(std::lround(std::sqrt(double(n))));
+        if (n < 1 || r * r != n)
+            throw InputError("--spp " + std::to_string(n) +
+                             ": expected perfect squares (1, 4, 9, 16, ...): POV-Ray's match "
+                             "is an n x n grid");
+    }
+    if (opts.ref_spp != 0 && opts.ref_spp < 4)
+        throw InputError("--ref-spp " + std::to_string(opts.ref_spp) +
+                         ": expected at least 4 (its convergence check is a quarter of it)");
+    for (BenchSceneSpec& s : specs) {
+        if (opts.ref_spp > 0) s.ref_spp = opts.ref_spp;
+        std::vector<BenchKnob> kept;
+        for (BenchKnob& k : s.knobs) {
+            if (!opts.knobs.empty() &&
+                std::find(opts.knobs.begin(), opts.knobs.end(), k.name) == opts.knobs.end())
+                continue;
+            if (k.kind == KnobKind::Spp && !opts.spp.empty())
+                k.values.assign(opts.spp.begin(), opts.spp.end());
+            kept.push_back(std::move(k));
+        }
+        s.knobs = std::move(kept);
+    }
     const ColorManager cm = opts.ocio_config.empty()
                                 ? ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG)
                                 : ColorManager(opts.ocio_config);

@@ -32,6 +32,13 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     c->add_option("--resolution", a.resolution,
                   "WxH: every scene at this size instead of its own (e.g. 320x180 for a quick "
                   "look)");
+    c->add_option("--knob", a.knobs,
+                  "Measure only this knob (repeatable: spp, area_samples, "
+                  "or a parameter knob's name)");
+    c->add_option("--spp", a.spp, "Replace the spp knob's values (perfect squares), e.g. --spp 1,4")
+        ->delimiter(',');
+    c->add_option("--ref-spp", a.ref_spp,
+                  "Replace the references' samples per pixel (>= 4; the level below is a quarter)");
     c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
         ->check(CLI::Range(0, 1024));
     c->add_flag("--no-povray", a.no_povray, "Native points only");
@@ -46,6 +53,9 @@ int run_bench(const BenchArgs& a) {
     o.suite_dir = a.suite;
     o.out_dir = a.out;
     o.only = a.scenes;
+    o.knobs = a.knobs;
+    o.spp = a.spp;
+    o.ref_spp = a.ref_spp;
     o.repetitions = a.repetitions;
     o.threads = a.threads;
     o.povray = !a.no_povray;

@@ -56,8 +56,9 @@ int run_report(const ReportArgs& a);
 
 struct BenchArgs {
     std::string suite, out = "out/bench";
-    std::vector<std::string> scenes;
-    int repetitions = 3, threads = 0;
+    std::vector<std::string> scenes, knobs;
+    std::vector<int> spp;
+    int repetitions = 3, threads = 0, ref_spp = 0;
     std::string resolution;  // "WxH"; "": each scene's own
     bool no_povray = false;
     std::string povray;

@@ -192,9 +192,25 @@ TEST_F(Cli, BadUsage) {
     EXPECT_EQ(run("render " + s).code, 2);  // -o is required
 }
 
+TEST_F(Cli, RenderSetReplacesSceneValues) {
+    const std::string s = write("s.json", scene());
+    const std::string o = (dir / "set.exr").string();
+    CliRun r = run("render " + s + " -o " + o + " --set /image/width=8 --set /image/height=6");
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find(o + ": 8x6, 1 spp"), std::string::npos) << r.out;
+    r = run("render " + s + " -o " + o + " --set /lights/7/color=[1,1,1]");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(s + ": /lights/7/color: no object or array at /lights/7"),
+              std::string::npos)
+        << r.err;
+    r = run("render " + s + " -o " + o + " --set image");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--set image: expected POINTER=VALUE"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, HelpForEverySubcommand) {
-    for (const char* sub :
-         {"render", "export", "validate", "report", "report compare", "report merge", "plugins"}) {
+    for (const char* sub : {"render", "export", "validate", "report", "report compare",
+                            "report merge", "bench", "plugins"}) {
         const CliRun r = run(std::string(sub) + " --help");
         EXPECT_EQ(r.code, 0) << sub;
         EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;

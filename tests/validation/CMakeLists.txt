@@ -54,7 +54,7 @@ add_dependencies(specula_shard_merge_tests specula_cli)
 gtest_discover_tests(specula_shard_merge_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
   RUN_SERIAL TRUE)
 
-# `specula bench` for real on a tiny configuration (two scenes at 48x27, one repetition: a few
+# `specula bench` for real on a tiny configuration (two scenes at 48x27, 1 and 4 spp, one repetition: a few
 # seconds, no time thresholds), its page in headless Chromium, and the benchmark's pieces.
 # One ctest test: its cases share the run.
 add_executable(specula_bench_tests bench_test.cpp)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula bench` exercised for real on a tiny configuration (two benchmark scenes at 48x27,
-// one repetition: seconds, and no threshold on any time), then bench.html opened in headless
+// 1 and 4 spp, one repetition: seconds, and no threshold on any time), then bench.html opened in headless
 // Chromium to find the plots; plus the pieces that need no run (medians, Pareto fronts,
 // manifest errors, scene overrides). One ctest test: the cases share the run. The POV-Ray
 // and Chromium checks skip, saying why, when either is missing.
@@ -149,7 +149,7 @@ class BenchRun : public ::testing::Test {
         fs::create_directories(kOut);
         run_ = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
                       " --scene nine_spheres --scene area_soft_shadows --resolution 48x27"
-                      " --repetitions 1 --threads 2 --out " +
+                      " --spp 1,4 --ref-spp 16 --repetitions 1 --threads 2 --out " +
                       quote(kOut / "run"),
                   "bench");
         if (fs::exists(kOut / "run" / "bench.json"))
@@ -174,7 +174,9 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
         // The reference is closer to converged than the coarsest point is to it.
         const double conv = s["reference"]["convergence"]["lower_vs_reference"]["rmse"];
         for (const json& se : s["series"]) {
-            if (!povray) EXPECT_EQ(se["renderer"], "native");
+            if (!povray) {
+                EXPECT_EQ(se["renderer"], "native");
+            }
             for (const json& p : se["points"]) {
                 ASSERT_FALSE(p.contains("message")) << p.dump();
                 EXPECT_EQ(p["render_s"]["runs"].size(), 1u);
@@ -197,11 +199,15 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
     }
     EXPECT_NE(run_.out.find("nine_spheres"), std::string::npos);
     EXPECT_NE(run_.out.find("rmse"), std::string::npos);
-    // A second run reuses the cached references.
+    // A second run with the same references reuses them (in its own folder: the page of the
+    // first run is the browser test's).
+    fs::remove_all(kOut / "again");
+    fs::create_directories(kOut / "again");
+    fs::copy(kOut / "run" / "references", kOut / "again" / "references");
     const CmdRun again = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
-                                " --scene nine_spheres --resolution 48x27 --repetitions 1 "
-                                "--no-povray --out " +
-                                quote(kOut / "run"),
+                                " --scene nine_spheres --resolution 48x27 --spp 1 --ref-spp 16"
+                                " --repetitions 1 --no-povray --out " +
+                                quote(kOut / "again"),
                             "again");
     ASSERT_EQ(again.code, 0) << again.err;
     EXPECT_NE(again.out.find("cached"), std::string::npos) << again.out;
