@@ -6,4 +6,4 @@ target_compile_definitions(specula_cli_tests PRIVATE
   SPECULA_CLI="$<TARGET_FILE:specula_cli>"
   SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
 add_dependencies(specula_cli_tests specula_cli specula_brilliance)
-gtest_discover_tests(specula_cli_tests)
+gtest_discover_tests(specula_cli_tests DISCOVERY_TIMEOUT 30)

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "materials/error.h"
+#include "sceneio/scene_json.h"
 #include "sceneio/scene_overrides.h"
 #include "validation/bench.h"
 
@@ -116,6 +117,32 @@ TEST(BenchPieces, ManifestErrorsNameFileAndPointer) {
     write(d / "a" / "bench.json", R"({"scene": "scene.json", "knob": {}})");
     EXPECT_NE(input_error(d).find(m + ": /knob: expected one of"), std::string::npos);
     EXPECT_THROW(load_bench_suite(d.string(), {"nope"}), InputError);
+}
+
+// Every shipped benchmark scene loads, also at every value of its parameter knobs and its
+// reference settings: a typo there would stop a long run at that scene.
+TEST(BenchPieces, EveryBenchmarkSceneLoadsAtEveryKnobValue) {
+    const std::vector<BenchSceneSpec> specs = load_bench_suite(SPECULA_BENCH_SUITE);
+    EXPECT_EQ(specs.size(), 7u);
+    for (const BenchSceneSpec& s : specs) {
+        SCOPED_TRACE(s.name);
+        EXPECT_EQ(s.width, 1920);
+        EXPECT_EQ(s.height, 1080);
+        EXPECT_NO_THROW(load_scene_file(s.scene_file));
+        EXPECT_NO_THROW(
+            load_scene_text(scene_text_with(s.scene_file, s.ref_overrides), s.scene_file));
+        for (const BenchKnob& k : s.knobs)
+            for (const json& v : k.values) {
+                std::vector<SceneOverride> set;
+                for (const std::string& p : k.pointers)
+                    set.push_back({p, v});
+                for (const std::string& l : s.area_lights)
+                    if (k.kind == KnobKind::AreaSamples)
+                        set.push_back({l + "/samples1", v}), set.push_back({l + "/samples2", v});
+                EXPECT_NO_THROW(load_scene_text(scene_text_with(s.scene_file, set), s.scene_file))
+                    << k.name << " " << v.dump();
+            }
+    }
 }
 
 TEST(BenchPieces, SceneOverrides) {
