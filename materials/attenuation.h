@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "materials/params.h"
@@ -25,14 +26,15 @@ struct Attenuation {
     bool has_fade() const { return fade_distance > kFadeEpsilon && fade_power > 0; }
     bool has_polynomial() const { return a0 != 1 || a1 != 0 || a2 != 0; }
 
-    /// The factor at distance d from the light (POVRAY.md 3 for the fade form).
-    float factor(float d) const {
-        float f = 1.0f;
-        if (has_fade()) f = 2.0f / (1.0f + std::pow(d / float(fade_distance), float(fade_power)));
+    /// The factor at distance d from the light (POVRAY.md 3 for the fade form), in the
+    /// precision of d. The classic polynomial is summed in double in both.
+    template <class T = float>
+    T factor(std::type_identity_t<T> d) const {
+        T f = T(1);
+        if (has_fade()) f = T(2) / (T(1) + std::pow(d / T(fade_distance), T(fade_power)));
         // Floored so that a light on the surface (d = 0 with a0 = 0) or a tiny a0 gives at
         // most kMaxClassicFactor, not an infinity.
-        if (has_polynomial())
-            f /= std::max(float(a0 + (a1 + a2 * d) * d), 1.0f / kMaxClassicFactor);
+        if (has_polynomial()) f /= std::max(T(a0 + (a1 + a2 * d) * d), T(1) / kMaxClassicFactor);
         return f;
     }
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "materials/params.h"
+#include "materials/precision.h"
 #include "materials/shading.h"
 
 namespace specula {
@@ -21,18 +22,20 @@ inline std::vector<ParamSpec> fog_params() {
 /// The values of fog_params(), read once.
 struct FogColour {
     double distance;
-    glm::vec3 color;
-    float filter, transmit;
+    BothVec3 color;
+    BothScalar filter, transmit;
 
     explicit FogColour(const ParamSet& p)
         : distance(p.number("distance")),
           color(p.vec("color")),
-          filter(float(p.number("filter"))),
-          transmit(float(p.number("transmit"))) {}
+          filter(p.number("filter")),
+          transmit(p.number("transmit")) {}
 
-    /// POV-Ray's mixing for a raw transmittance t: floored by transmit, then fog_mix.
-    Atmosphere::Effect mix(double t) const {
-        return fog_mix(std::max(float(t), transmit), color, filter);
+    /// POV-Ray's mixing for a raw transmittance t (computed in double by both precisions):
+    /// floored by transmit, then fog_mix, in precision T.
+    template <class T>
+    BasicFogEffect<T> mix(double t) const {
+        return fog_mix(std::max(T(t), transmit.at<T>()), color.at<T>(), filter.at<T>());
     }
 };
 

@@ -14,7 +14,9 @@ namespace specula {
 /// Total internal reflection (g^2 <= 0) gives 1. W(0) = ((eta - 1)/(eta + 1))^2.
 inline double fresnel_dielectric(double cos_i, double eta) {
     const double c = std::clamp(cos_i, 0.0, 1.0);
-    const double g2 = eta * eta + c * c - 1.0;
+    // eta^2 - 1 first: (eta^2 + c^2) - 1 loses c^2 below 1e-16 and called a grazing ray at
+    // eta = 1 totally reflected (W = 1 instead of 0; tests/precision found it).
+    const double g2 = (eta * eta - 1.0) + c * c;
     if (g2 <= 0.0) return 1.0;
     const double g = std::sqrt(g2);
     const double a = (g - c) / (g + c);

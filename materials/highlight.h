@@ -12,17 +12,18 @@
 
 namespace specula {
 
-/// ks * Il * c^ns for the cosine that `Cosine` computes, 0 where it is not positive or the
+/// ks * Il * c^ns for the cosine that `Cosine` computes (in either precision), 0 where it is not positive or the
 /// light is shadowless (POV-Ray gives such lights no highlights, POVRAY.md 3).
 template <class Cosine>
-class HighlightTerm final : public ShadingTerm {
+class HighlightTerm final : public TermOf<HighlightTerm<Cosine>> {
   public:
     explicit HighlightTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
-    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
-        if (!ls.highlights) return glm::vec3(0.0f);
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> direct_at(const SP& sp, const BasicLightSample<T>& ls) const {
+        if (!ls.highlights) return Vec3T<T>(T(0));
         // Clamped to 1: rounding can push a unit dot just above it, and c^ns then explodes.
-        const float c = std::min(Cosine()(sp, ls), 1.0f);
-        return c > 0.0f ? sp.input(m_ks) * std::pow(c, sp.input(m_ns)) * ls.Il : glm::vec3(0.0f);
+        const T c = std::min(Cosine()(sp, ls), T(1));
+        return c > T(0) ? sp.input(m_ks) * std::pow(c, sp.input(m_ns)) * ls.Il : Vec3T<T>(T(0));
     }
 
   private:

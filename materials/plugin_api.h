@@ -9,8 +9,9 @@
 /// Bumped whenever plugin.h, shading.h, params.h, shape.h, pattern.h or registry.h change
 /// incompatibly (4: one plugin template for every kind, inputs read from a record, shapes
 /// and patterns as plugins, string and enumeration parameters; 5: a surface's interpolated
-/// normal Ns, and shapes that are meshes).
-#define SPECULA_PLUGIN_ABI_VERSION 5
+/// normal Ns, and shapes that are meshes; 6: every term, light and medium hook also in double,
+/// for the reference, materials/precision.h).
+#define SPECULA_PLUGIN_ABI_VERSION 6
 
 extern "C" {
 typedef int (*specula_plugin_abi_version_fn)();

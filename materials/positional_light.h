@@ -10,6 +10,7 @@
 
 #include "materials/attenuation.h"
 #include "materials/params.h"
+#include "materials/precision.h"
 #include "materials/shading.h"
 
 namespace specula {
@@ -25,7 +26,7 @@ std::vector<ParamSpec> aimed_light_params();
 std::string check_aimed_light(const ParamSet& p);
 
 struct PositionalLight {
-    glm::vec3 position, color;
+    BothVec3 position, color;
     bool shadows;
     Attenuation attenuation;
 
@@ -36,18 +37,20 @@ struct PositionalLight {
           attenuation(read_attenuation(p)) {}
 
     /// Direction and distance from P to the light; false when P is the light itself.
-    bool toward(const glm::vec3& P, LightSample& out) const {
-        const glm::vec3 d = position - P;
-        const float dist = glm::length(d);
-        if (!(dist > 0.0f)) return false;
+    template <class T>
+    bool toward(const Vec3T<T>& P, BasicLightSample<T>& out) const {
+        const Vec3T<T> d = position.at<T>() - P;
+        const T dist = robust_length(d);  // finite for any finite point
+        if (!(dist > T(0))) return false;
         out.L = d / dist;
         out.distance = dist;
         out.highlights = shadows;  // a shadowless POV-Ray light gives no highlights
         return true;
     }
     /// The colour reaching the point, with an angular factor k (1 for a point light).
-    void shine(LightSample& out, float k = 1.0f) const {
-        out.Il = color * (k * attenuation.factor(out.distance));
+    template <class T>
+    void shine(BasicLightSample<T>& out, T k = T(1)) const {
+        out.Il = color.at<T>() * (k * attenuation.factor<T>(out.distance));
     }
 };
 
@@ -56,17 +59,18 @@ struct PositionalLight {
 /// parameters, maps that cosine to a factor; where it is 0 the point gets no light and so
 /// needs no shadow ray (POV-Ray skips it the same way).
 template <class Falloff>
-class AimedLight final : public Light {
+class AimedLight final : public LightOf<AimedLight<Falloff>> {
   public:
     explicit AimedLight(const ParamSet& p)
         : m_light(p),
           m_axis(glm::normalize(p.vec("point_at") - p.vec("position"))),  // in double
           m_falloff(p) {}
 
-    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+    template <class T>
+    bool illuminate_at(const Vec3T<T>& P, BasicLightSample<T>& out) const {
         if (!m_light.toward(P, out)) return false;
-        const float k = m_falloff(-glm::dot(out.L, m_axis));
-        if (!(k > 0.0f)) return false;
+        const T k = m_falloff(-glm::dot(out.L, m_axis.at<T>()));
+        if (!(k > T(0))) return false;
         m_light.shine(out, k);
         return true;
     }
@@ -74,7 +78,7 @@ class AimedLight final : public Light {
 
   private:
     PositionalLight m_light;
-    glm::vec3 m_axis;
+    BothVec3 m_axis;
     Falloff m_falloff;
 };
 

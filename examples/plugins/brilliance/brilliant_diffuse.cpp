@@ -27,16 +27,19 @@ namespace {
 
 using namespace specula;
 
-class BrilliantDiffuse final : public ShadingTerm {
+// Written once over the precision: TermOf instantiates it for the float renderer and the
+// double reference (materials/shading.h).
+class BrilliantDiffuse final : public TermOf<BrilliantDiffuse> {
   public:
     // Inputs, not constants: either may follow a pattern, read at each shaded point.
     explicit BrilliantDiffuse(const ParamSet& p)
         : m_kd(p.input("kd")), m_b(p.input("brilliance")) {}
-    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
-        const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> direct_at(const SP& sp, const BasicLightSample<T>& ls) const {
+        const T nl = glm::dot(sp.N, ls.L);
+        return nl > T(0)
                    ? (sp.input(m_kd) * sp.opacity * std::pow(nl, sp.input(m_b))) * sp.base * ls.Il
-                   : glm::vec3(0.0f);
+                   : Vec3T<T>(T(0));
     }
 
   private:

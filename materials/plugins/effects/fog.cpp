@@ -24,11 +24,12 @@
 namespace specula {
 namespace {
 
-class ConstantFog final : public Atmosphere {
+class ConstantFog final : public AtmosphereOf<ConstantFog> {
   public:
     explicit ConstantFog(const ParamSet& p) : m_fog(p) {}
-    Effect effect(const glm::dvec3&, const glm::vec3&, float d) const override {
-        return m_fog.mix(std::exp(-double(d) / m_fog.distance));
+    template <class T>
+    BasicFogEffect<T> effect_at(const glm::dvec3&, const Vec3T<T>&, T d) const {
+        return m_fog.mix<T>(std::exp(-double(d) / m_fog.distance));
     }
 
   private:

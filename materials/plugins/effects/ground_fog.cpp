@@ -36,19 +36,20 @@ double mean_density(double s, double e) {
     return (std::atan(s) - std::atan(e)) / (s - e);
 }
 
-class GroundFog final : public Atmosphere {
+class GroundFog final : public AtmosphereOf<GroundFog> {
   public:
     explicit GroundFog(const ParamSet& p)
         : m_fog(p),
           m_offset(p.number("offset")),
           m_altitude(p.number("altitude")),
           m_up(glm::normalize(p.vec("up"))) {}
-    Effect effect(const glm::dvec3& o, const glm::vec3& dir, float d) const override {
-        // Heights in double: a missed ray ends 2e10 away.
+    template <class T>
+    BasicFogEffect<T> effect_at(const glm::dvec3& o, const Vec3T<T>& dir, T d) const {
+        // Heights in double in both precisions: a missed ray ends 2e10 away.
         const glm::dvec3 p2 = o + double(d) * glm::dvec3(dir);
         const double s = (glm::dot(o, m_up) - m_offset) / m_altitude;
         const double e = (glm::dot(p2, m_up) - m_offset) / m_altitude;
-        return m_fog.mix(std::exp(-double(d) * mean_density(s, e) / m_fog.distance));
+        return m_fog.mix<T>(std::exp(-double(d) * mean_density(s, e) / m_fog.distance));
     }
 
   private:

@@ -35,7 +35,7 @@
 namespace specula {
 namespace {
 
-class AreaLight final : public Light {
+class AreaLight final : public LightOf<AreaLight> {
   public:
     explicit AreaLight(const ParamSet& p)
         : m_light(p),
@@ -48,7 +48,8 @@ class AreaLight final : public Light {
           m_w1(area_light_weights(m_n1)),
           m_w2(area_light_weights(m_n2)) {}
 
-    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+    template <class T>
+    bool illuminate_at(const Vec3T<T>& P, BasicLightSample<T>& out) const {
         // Direction, distance and attenuation from the centre, as POV-Ray's.
         if (!m_light.toward(P, out)) return false;
         m_light.shine(out);
@@ -57,28 +58,30 @@ class AreaLight final : public Light {
     bool casts_shadows() const override { return m_light.shadows; }
     int shadow_ray_count() const override { return m_n1 * m_n2; }
 
-    ShadowRay shadow_ray(const glm::vec3& P, const LightSample&, int k) const override {
+    template <class T>
+    BasicShadowRay<T> shadow_ray_at(const Vec3T<T>& P, const BasicLightSample<T>&, int k) const {
         const int iu = k % m_n1, iv = k / m_n1;
-        float u = float(iu), v = float(iv);
+        T u = T(iu), v = T(iv);
         if (m_jitter) {
-            // Keyed on the point and the sample, so the pattern is fixed for a given seed.
+            // Keyed on the point (as float, so both precisions jitter alike) and the sample,
+            // so the pattern is fixed for a given seed.
             std::uint32_t h = m_seed * 0x9e3779b9U + std::uint32_t(k);
-            for (float c : {P.x, P.y, P.z})
-                h = hash32(h ^ std::bit_cast<std::uint32_t>(c));
-            u += float(h & 0xFFFF) / 65536.0f - 0.5f;
-            v += float(hash32(h) & 0xFFFF) / 65536.0f - 0.5f;
+            for (T c : {P.x, P.y, P.z})
+                h = hash32(h ^ std::bit_cast<std::uint32_t>(float(c)));
+            u += T(h & 0xFFFF) / T(65536) - T(0.5);
+            v += T(hash32(h) & 0xFFFF) / T(65536) - T(0.5);
         }
-        const float su = m_n1 > 1 ? u / float(m_n1 - 1) - 0.5f : 0.0f;
-        const float sv = m_n2 > 1 ? v / float(m_n2 - 1) - 0.5f : 0.0f;
-        const glm::vec3 s = m_light.position + su * m_a1 + sv * m_a2;
-        const glm::vec3 d = s - P;
-        const float dist = glm::length(d);
-        return {d / dist, dist, float(m_w1[iu] * m_w2[iv])};
+        const T su = m_n1 > 1 ? u / T(m_n1 - 1) - T(0.5) : T(0);
+        const T sv = m_n2 > 1 ? v / T(m_n2 - 1) - T(0.5) : T(0);
+        const Vec3T<T> s = m_light.position.at<T>() + su * m_a1.at<T>() + sv * m_a2.at<T>();
+        const Vec3T<T> d = s - P;
+        const T dist = robust_length(d);
+        return {d / dist, dist, T(m_w1[iu] * m_w2[iv])};
     }
 
   private:
     PositionalLight m_light;
-    glm::vec3 m_a1, m_a2;
+    BothVec3 m_a1, m_a2;
     int m_n1, m_n2;
     bool m_jitter;
     std::uint32_t m_seed;

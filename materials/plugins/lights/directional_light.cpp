@@ -21,24 +21,25 @@
 namespace specula {
 namespace {
 
-class DirectionalLight final : public Light {
+class DirectionalLight final : public LightOf<DirectionalLight> {
   public:
     // Normalised in double: a tiny valid direction would underflow in float.
     explicit DirectionalLight(const ParamSet& p)
         : m_L(-glm::normalize(p.vec("direction"))),
           m_color(p.vec("color")),
           m_shadows(p.flag("shadows")) {}
-    bool illuminate(const glm::vec3&, LightSample& out) const override {
-        out.L = m_L;
-        out.distance = std::numeric_limits<float>::infinity();
-        out.Il = m_color;
+    template <class T>
+    bool illuminate_at(const Vec3T<T>&, BasicLightSample<T>& out) const {
+        out.L = m_L.at<T>();
+        out.distance = std::numeric_limits<T>::infinity();
+        out.Il = m_color.at<T>();
         out.highlights = m_shadows;
         return true;
     }
     bool casts_shadows() const override { return m_shadows; }
 
   private:
-    glm::vec3 m_L, m_color;
+    BothVec3 m_L, m_color;
     bool m_shadows;
 };
 

@@ -25,10 +25,11 @@
 namespace specula {
 namespace {
 
-class PointLight final : public Light {
+class PointLight final : public LightOf<PointLight> {
   public:
     explicit PointLight(const ParamSet& p) : m_light(p) {}
-    bool illuminate(const glm::vec3& P, LightSample& out) const override {
+    template <class T>
+    bool illuminate_at(const Vec3T<T>& P, BasicLightSample<T>& out) const {
         if (!m_light.toward(P, out)) return false;
         m_light.shine(out);
         return true;

@@ -30,11 +30,13 @@ struct PovSpotFalloff {
     explicit PovSpotFalloff(const ParamSet& p)
         : cos_radius(cos_degrees(p.number("radius"))),
           cos_falloff(cos_degrees(p.number("falloff"))),
-          tightness(float(p.number("tightness"))) {}
-    float operator()(float cos_axis) const {
-        return pov_spot_factor(cos_axis, cos_radius, cos_falloff, tightness);
+          tightness(p.number("tightness")) {}
+    template <class T>
+    T operator()(T cos_axis) const {
+        return pov_spot_factor(cos_axis, cos_radius.at<T>(), cos_falloff.at<T>(),
+                               tightness.at<T>());
     }
-    float cos_radius, cos_falloff, tightness;
+    BothScalar cos_radius, cos_falloff, tightness;
 };
 using SpotLight = AimedLight<PovSpotFalloff>;
 

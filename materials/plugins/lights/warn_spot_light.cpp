@@ -29,11 +29,12 @@ namespace {
 // Warn's cos^p inside the cut-off cone.
 struct WarnFalloff {
     explicit WarnFalloff(const ParamSet& p)
-        : cos_cutoff(cos_degrees(p.number("cutoff"))), exponent(float(p.number("exponent"))) {}
-    float operator()(float cos_axis) const {
-        return warn_spot_factor(cos_axis, cos_cutoff, exponent);
+        : cos_cutoff(cos_degrees(p.number("cutoff"))), exponent(p.number("exponent")) {}
+    template <class T>
+    T operator()(T cos_axis) const {
+        return warn_spot_factor(cos_axis, cos_cutoff.at<T>(), exponent.at<T>());
     }
-    float cos_cutoff, exponent;
+    BothScalar cos_cutoff, exponent;
 };
 using WarnSpotLight = AimedLight<WarnFalloff>;
 

@@ -19,10 +19,11 @@
 namespace specula {
 namespace {
 
-class AmbientTerm final : public ShadingTerm {
+class AmbientTerm final : public TermOf<AmbientTerm> {
   public:
     explicit AmbientTerm(const ParamSet& p) : m_ka(p.input("ka")) {}
-    glm::vec3 ambient(const SurfacePoint& sp, const glm::vec3& Ia) const override {
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> ambient_at(const SP& sp, const Vec3T<T>& Ia) const {
         return sp.input(m_ka) * sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
     }
 

@@ -25,11 +25,12 @@ namespace {
 
 // N.H with H = (L + V) / |L + V|, the halfway vector.
 struct BlinnCosine {
-    float operator()(const SurfacePoint& sp, const LightSample& ls) const {
-        const glm::vec3 h = ls.L + sp.V;
-        const float len = glm::length(h);
+    template <class SP, class T = typename SP::Scalar>
+    T operator()(const SP& sp, const BasicLightSample<T>& ls) const {
+        const Vec3T<T> h = ls.L + sp.V;
+        const T len = glm::length(h);
         // L = -V cannot pass the N.L > 0 gate together with N.V > 0, but guard the division.
-        return len > 0.0f ? glm::dot(sp.N, h) / len : 0.0f;
+        return len > T(0) ? glm::dot(sp.N, h) / len : T(0);
     }
 };
 using BlinnPhongTerm = HighlightTerm<BlinnCosine>;

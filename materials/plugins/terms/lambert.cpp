@@ -19,12 +19,13 @@
 namespace specula {
 namespace {
 
-class LambertTerm final : public ShadingTerm {
+class LambertTerm final : public TermOf<LambertTerm> {
   public:
     explicit LambertTerm(const ParamSet& p) : m_kd(p.input("kd")) {}
-    glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const override {
-        const float nl = glm::dot(sp.N, ls.L);
-        return nl > 0.0f ? (sp.input(m_kd) * sp.opacity * nl) * sp.base * ls.Il : glm::vec3(0.0f);
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> direct_at(const SP& sp, const BasicLightSample<T>& ls) const {
+        const T nl = glm::dot(sp.N, ls.L);
+        return nl > T(0) ? (sp.input(m_kd) * sp.opacity * nl) * sp.base * ls.Il : Vec3T<T>(T(0));
     }
 
   private:

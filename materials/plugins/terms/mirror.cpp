@@ -26,15 +26,18 @@
 namespace specula {
 namespace {
 
-class MirrorTerm final : public ShadingTerm {
+class MirrorTerm final : public TermOf<MirrorTerm> {
   public:
     explicit MirrorTerm(const ParamSet& p)
         : m_kr(p.color_input("kr")), m_fresnel(p.flag("fresnel")), m_schlick(p.flag("schlick")) {}
-    glm::vec3 reflectivity(const SurfacePoint& sp) const override {
+    // The Fresnel coefficient is evaluated in double in both precisions: only the cosine
+    // (and the product with kr) is float on the hot path.
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> reflectivity_at(const SP& sp) const {
         if (!m_fresnel) return sp.input(m_kr);
         const double c = glm::dot(sp.N, sp.V);
         const double w = m_schlick ? fresnel_schlick(c, sp.eta) : fresnel_dielectric(c, sp.eta);
-        return sp.input(m_kr) * float(w);
+        return sp.input(m_kr) * T(w);
     }
 
   private:

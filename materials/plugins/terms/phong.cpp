@@ -28,8 +28,9 @@ namespace {
 
 // V.R with R = 2 (N.L) N - L, the light reflected about the normal.
 struct PhongCosine {
-    float operator()(const SurfacePoint& sp, const LightSample& ls) const {
-        const glm::vec3 R = 2.0f * glm::dot(sp.N, ls.L) * sp.N - ls.L;
+    template <class SP, class T = typename SP::Scalar>
+    T operator()(const SP& sp, const BasicLightSample<T>& ls) const {
+        const Vec3T<T> R = T(2) * glm::dot(sp.N, ls.L) * sp.N - ls.L;
         return glm::dot(sp.V, R);
     }
 };

@@ -21,14 +21,15 @@
 namespace specula {
 namespace {
 
-class TransparentTerm final : public ShadingTerm {
+class TransparentTerm final : public TermOf<TransparentTerm> {
   public:
     explicit TransparentTerm(const ParamSet& p)
         : m_filter(p.input("filter")), m_transmit(p.input("transmit")) {}
-    void prepare(SurfacePoint& sp) const override {
-        const float f = sp.input(m_filter), t = sp.input(m_transmit);
-        sp.opacity = 1.0f - f - t;
-        sp.transmission = sp.base * f + glm::vec3(t);
+    template <class SP, class T = typename SP::Scalar>
+    void prepare_at(SP& sp) const {
+        const T f = sp.input(m_filter), t = sp.input(m_transmit);
+        sp.opacity = T(1) - f - t;
+        sp.transmission = sp.base * f + Vec3T<T>(t);
     }
 
   private:

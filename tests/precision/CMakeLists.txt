@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: Apache-2.0
+# specula_precision_tests: the property tests over every plugin's schema, float against the
+# double-precision reference, and the geometric robustness of hits and shadow rays
+# (docs/precision.md). Its own executable, so CI can time it and `ctest -L precision` runs it.
+add_executable(specula_precision_tests
+  generate.cpp
+  models.cpp
+  property_test.cpp
+  geometry_test.cpp
+)
+target_link_libraries(specula_precision_tests PRIVATE
+  GTest::gtest_main
+  specula_materials
+  specula_renderer
+  specula_sceneio
+  specula_warnings
+)
+target_include_directories(specula_precision_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(specula_precision_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS precision)

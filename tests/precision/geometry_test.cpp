@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: Apache-2.0
+// Geometric robustness of hits and secondary rays: spheres, planes and boxes at 1e-4, 1, 1e4
+// and 1e6 scale, 1e6 from the origin, and seen and lit at grazing angles. Each scene is the
+// same scene scaled, so a convex object alone must show (docs/precision.md):
+// - no shadow acne: with shadows on, every pixel lit at N.L > kLitCosine is as bright as with
+//   the light shadowless (a convex solid cannot shadow its own lit side);
+// - no self-intersection: as a perfect mirror it reflects only the background (every pixel
+//   is exactly the background colour: a reflected ray that hit its own surface would darken);
+// - no lost hits: the pixels it covers are those it covers at scale 1, but for a few on its
+//   outline.
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+
+namespace specula {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+const glm::vec3 kBackground(0.25f, 0.5f, 0.75f);
+// Below this N.L a shadow ray leaves nearly tangent to the surface, and the documented limit
+// applies (docs/precision.md: the shadow tolerance against the hit point's error).
+constexpr float kLitCosine = 0.02f;
+
+std::string num(double x) {
+    std::ostringstream o;
+    o.precision(17);
+    o << x;
+    return o.str();
+}
+std::string vec(double x, double y, double z) {
+    return "[" + num(x) + ", " + num(y) + ", " + num(z) + "]";
+}
+
+enum class Shape { Sphere, Plane, Box };
+enum class View { Front, Grazing };
+
+struct Setup {
+    Shape shape;
+    double scale;   // the scene's size: sphere radius, box half-side, plane depth below 0
+    double offset;  // everything moved by (offset, offset, offset) from the origin
+    View view = View::Front;
+};
+
+std::string describe(const Setup& s) {
+    const char* shapes[] = {"sphere", "plane", "box"};
+    return std::string(shapes[int(s.shape)]) + " scale " + num(s.scale) + " offset " +
+           num(s.offset) + (s.view == View::Grazing ? " grazing" : "");
+}
+
+// The scene of `s` with material "lit" (Lambert, kd 1) or "mirror" (kr 1 only).
+std::string scene(const Setup& s, bool mirror, bool shadows) {
+    const double k = s.scale, o = s.offset;
+    auto at = [&](double x, double y, double z) { return vec(o + k * x, o + k * y, o + k * z); };
+    std::string camera, light;
+    if (s.view == View::Front) {
+        camera = "\"location\": " + at(0.3, 1.5, 4) + ", \"look_at\": " + at(0, 0, 0);
+        light = at(3, 5, 4);
+    } else {
+        // The camera 1/100 above the plane y = -1 (the sphere's and box's bottom), looking
+        // along it; the light low over it as well, so that both rays graze.
+        camera = "\"location\": " + at(0, -0.99, 6) + ", \"look_at\": " + at(0, -1, -6);
+        light = at(2, -0.9, -20);
+    }
+    std::string object;
+    switch (s.shape) {
+        case Shape::Sphere:
+            object = "{\"type\": \"sphere\", \"center\": " + at(0, 0, 0) +
+                     ", \"radius\": " + num(k) + ", \"material\": \"m\"}";
+            break;
+        case Shape::Plane:
+            object = "{\"type\": \"plane\", \"normal\": [0, 1, 0], \"offset\": " + num(o - k) +
+                     ", \"material\": \"m\"}";
+            break;
+        case Shape::Box:
+            object = "{\"type\": \"box\", \"min\": " + at(-1, -1, -1) +
+                     ", \"max\": " + at(1, 1, 1) + ", \"material\": \"m\"}";
+            break;
+    }
+    const std::string material = mirror ? R"({"mirror": {"kr": [1, 1, 1]}})"
+                                        : R"({"color": [1, 1, 1], "lambert": {"kd": 1}})";
+    return "{\"image\": {\"width\": " + std::to_string(kW) + ", \"height\": " + std::to_string(kH) +
+           "}, \"camera\": {" + camera + ", \"angle\": 50}, \"background\": [0.25, 0.5, 0.75]," +
+           " \"lights\": [{\"type\": \"point\", \"position\": " + light +
+           ", \"shadows\": " + (shadows ? "true" : "false") +
+           "}], \"materials\": {\"m\": " + material + "}, \"objects\": [" + object + "]}";
+}
+
+Image render_scene(const std::string& text) {
+    RenderOptions o;
+    o.threads = 2;
+    return render(load_scene_text(text, "geometry.json"), o);
+}
+
+bool is_background(const glm::vec3& c) {
+    return c == kBackground;
+}
+
+struct Findings {
+    int acne = 0;           // lit pixels darker with shadows on
+    int reflected = 0;      // mirror pixels other than the background
+    int coverage = 0;       // pixels covered here and not at scale 1, or the reverse
+    float darkest_lit = 0;  // the largest N.L (unshadowed value) of an acne pixel
+};
+
+Findings examine(const Setup& s) {
+    Findings f;
+    const Image lit = render_scene(scene(s, false, true));
+    const Image free = render_scene(scene(s, false, false));
+    const Image mirror = render_scene(scene(s, true, true));
+    Setup unit = s;
+    unit.scale = 1;
+    unit.offset = 0;
+    const Image ref = render_scene(scene(unit, false, false));
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const glm::vec3 a = lit.at(x, y), b = free.at(x, y);
+            if (b.r > kLitCosine && !(a == b)) {
+                ++f.acne;
+                f.darkest_lit = std::max(f.darkest_lit, b.r);
+            }
+            if (!is_background(mirror.at(x, y))) ++f.reflected;
+            if (is_background(free.at(x, y)) != is_background(ref.at(x, y))) ++f.coverage;
+        }
+    return f;
+}
+
+void expect_robust(const Setup& s, int outline_pixels) {
+    const Findings f = examine(s);
+    EXPECT_EQ(f.acne, 0) << describe(s) << ": shadow acne on " << f.acne
+                         << " lit pixels (brightest unshadowed value " << f.darkest_lit << ")";
+    EXPECT_EQ(f.reflected, 0) << describe(s) << ": " << f.reflected
+                              << " mirror pixels are not the background (self-intersection)";
+    EXPECT_LE(f.coverage, outline_pixels)
+        << describe(s) << ": coverage differs from scale 1 on " << f.coverage << " pixels";
+}
+
+const double kScales[] = {1e-4, 1.0, 1e4, 1e6};
+
+TEST(Geometry, SphereAtEveryScale) {
+    for (double k : kScales)
+        expect_robust({Shape::Sphere, k, 0}, 8);
+}
+TEST(Geometry, PlaneAtEveryScale) {
+    for (double k : kScales)
+        expect_robust({Shape::Plane, k, 0}, 8);
+}
+TEST(Geometry, BoxAtEveryScale) {
+    for (double k : kScales)
+        expect_robust({Shape::Box, k, 0}, 8);
+}
+TEST(Geometry, FarFromTheOrigin) {
+    for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
+        for (double k : {1.0, 1e4})
+            expect_robust({sh, k, 1e6}, 8);
+}
+TEST(Geometry, GrazingAngles) {
+    for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
+        for (double k : kScales)
+            expect_robust({sh, k, 0, View::Grazing}, 16);
+}
+
+}  // namespace
+}  // namespace specula

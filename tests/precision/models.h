@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: Apache-2.0
+// What the property tests know of each plugin: the bound its model puts on its result (the
+// energy it may give at most), how far float may stray from the double reference, and how
+// fast the result may change under a small perturbation. A new term, light or medium is
+// covered by adding its entry here; the tests fail for any registered plugin without one.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "materials/shading.h"
+
+namespace specula::props {
+
+/// One configuration of a term: its parameters and a shaded point with one light, in float
+/// and the same numbers in double.
+struct TermCase {
+    std::map<std::string, ParamValue> given;
+    ParamSet params;
+    std::vector<double> record_d;
+    SurfacePoint f;
+    SurfacePointD d;
+    LightSample lf;
+    LightSampleD ld;
+    glm::vec3 Ia{1.0f};
+    double number(const char* name) const { return params.number(name); }
+};
+
+struct TermModel {
+    /// Per channel, the most each hook may give (0 when nullptr).
+    glm::dvec3 (*ambient)(const TermCase&) = nullptr;
+    glm::dvec3 (*direct)(const TermCase&) = nullptr;
+    glm::dvec3 (*reflect)(const TermCase&) = nullptr;
+    /// |float - double| allowed, as a multiple of FLT_EPSILON times the case's scale (the
+    /// largest channel of the bounds above, or 1 for prepare's opacity and transmission).
+    double (*error_ulps)(const TermCase&) = nullptr;
+    const char* error_text = "";  // the same bound in words, for the docs and messages
+    /// The change allowed when N, V and L turn by at most `delta` radians, per unit of scale;
+    /// a negative value: the case is next to a discontinuity of the model, not checked.
+    double (*continuity)(const TermCase&, double delta) = nullptr;
+};
+
+/// One configuration of a light: its parameters and a point to illuminate.
+struct LightCase {
+    std::map<std::string, ParamValue> given;
+    ParamSet params;
+    glm::vec3 Pf{0.0f};
+    glm::dvec3 Pd{0.0};
+    double number(const char* name) const { return params.number(name); }
+};
+
+struct LightModel {
+    /// The most the light's colour may reach at any point: colour x attenuation's maximum.
+    glm::dvec3 (*max_il)(const LightCase&) = nullptr;
+    /// |float - double| of Il over FLT_EPSILON x max_il (largest channel).
+    double (*error_ulps)(const LightCase&) = nullptr;
+    const char* error_text = "";
+    /// The change of Il / max_il allowed when P moves by `delta` times its distance to the
+    /// light (in a random direction); negative: next to a discontinuity.
+    double (*continuity)(const LightCase&, double delta) = nullptr;
+};
+
+/// One configuration of a medium: its parameters and a ray segment.
+struct FogCase {
+    std::map<std::string, ParamValue> given;
+    ParamSet params;
+    glm::dvec3 origin{0.0};
+    glm::vec3 dir{0.0f};
+    float distance = 0;
+};
+
+struct FogModel {
+    /// |float - double| of attenuation and added light, over FLT_EPSILON x max(1, fog colour).
+    double (*error_ulps)(const FogCase&) = nullptr;
+    const char* error_text = "";
+};
+
+const std::map<std::string, TermModel>& term_models();
+const std::map<std::string, LightModel>& light_models();
+const std::map<std::string, FogModel>& fog_models();
+
+}  // namespace specula::props
