@@ -229,15 +229,21 @@ class Light {
     virtual bool casts_shadows() const = 0;
     /// Shadow rays per shaded point: 1 for point-like lights, N1 x N2 for area lights.
     virtual int shadow_ray_count() const { return 1; }
-    /// Shadow ray k towards the light from P; the weights of all k sum to 1.
-    virtual ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const = 0;
-    virtual ShadowRayD shadow_ray(const glm::dvec3& P, const LightSampleD& ls, int k) const = 0;
+    /// Shadow ray k towards the light from P; the weights of all k sum to 1. The default is
+    /// the single ray along the illumination direction (kept here, visible to the renderer,
+    /// which inlines it for point-like lights).
+    virtual ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const {
+        return {ls.L, ls.distance, 1.0f};
+    }
+    virtual ShadowRayD shadow_ray(const glm::dvec3& P, const LightSampleD& ls, int k) const {
+        return {ls.L, ls.distance, 1.0};
+    }
 };
 
 /// The base of a light written once over the precision: `Impl` defines
 ///   template <class T> bool illuminate_at(const Vec3T<T>& P, BasicLightSample<T>& out)
-/// and may define shadow_ray_at(P, ls, k) likewise; without it the one shadow ray runs along
-/// the illumination direction.
+/// A light with several shadow rays (area) overrides both shadow_ray hooks with its own
+/// template; the others keep Light's single ray along the illumination direction.
 template <class Impl>
 class LightOf : public Light {
   public:
@@ -247,22 +253,9 @@ class LightOf : public Light {
     bool illuminate(const glm::dvec3& P, LightSampleD& out) const final {
         return self().illuminate_at(P, out);
     }
-    ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const final {
-        return shadow_ray_of(P, ls, k);
-    }
-    ShadowRayD shadow_ray(const glm::dvec3& P, const LightSampleD& ls, int k) const final {
-        return shadow_ray_of(P, ls, k);
-    }
 
   private:
     const Impl& self() const { return static_cast<const Impl&>(*this); }
-    template <class T>
-    BasicShadowRay<T> shadow_ray_of(const Vec3T<T>& P, const BasicLightSample<T>& ls, int k) const {
-        if constexpr (requires { self().shadow_ray_at(P, ls, k); })
-            return self().shadow_ray_at(P, ls, k);
-        else
-            return {ls.L, ls.distance, T(1)};
-    }
 };
 
 /// A light whose N.L is below this is skipped entirely: no diffuse and no highlight. POV-Ray

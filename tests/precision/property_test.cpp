@@ -258,7 +258,7 @@ TEST(Properties, TermsAreFiniteBoundedAndCloseToTheReference) {
                 else {
                     const double err = max_abs(got - ref);
                     const double tol = model.error_ulps(c) * kEps * scale + 1e-37;
-                    if (scale > 0) worst = std::max(worst, err / (kEps * scale));
+                    if (scale > 1e-30) worst = std::max(worst, err / (kEps * scale));
                     used = std::max(used, err / tol);
                     if (max_abs(ref) > 1e-3 * scale && scale > 0)
                         worst_rel = std::max(worst_rel, err / max_abs(ref));
@@ -365,7 +365,7 @@ TEST(Properties, LightsAreFiniteBoundedAndCloseToTheReference) {
                 what = "Il above colour x attenuation's maximum " + describe(bound);
             else {
                 const double err = max_abs(got - ref);
-                if (scale > 0) worst = std::max(worst, err / (kEps * scale));
+                if (scale > 1e-30) worst = std::max(worst, err / (kEps * scale));
                 if (scale > 0 && max_abs(ref) > 1e-3 * scale)
                     worst_rel = std::max(worst_rel, err / max_abs(ref));
                 used = std::max(used, err / (model.error_ulps(c) * kEps * scale + 1e-37));

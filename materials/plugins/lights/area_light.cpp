@@ -57,6 +57,12 @@ class AreaLight final : public LightOf<AreaLight> {
     }
     bool casts_shadows() const override { return m_light.shadows; }
     int shadow_ray_count() const override { return m_n1 * m_n2; }
+    ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const override {
+        return shadow_ray_at(P, ls, k);
+    }
+    ShadowRayD shadow_ray(const glm::dvec3& P, const LightSampleD& ls, int k) const override {
+        return shadow_ray_at(P, ls, k);
+    }
 
     template <class T>
     BasicShadowRay<T> shadow_ray_at(const Vec3T<T>& P, const BasicLightSample<T>&, int k) const {
