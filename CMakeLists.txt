@@ -47,6 +47,7 @@ endfunction()
 specula_drop_missing_includes(OpenImageIO::OpenImageIO)
 specula_drop_missing_includes(OpenColorIO::OpenColorIO)
 
+include(cmake/SpeculaSanitize.cmake)
 include(cmake/SpeculaWarnings.cmake)
 include(cmake/SpeculaEmbed.cmake)
 
@@ -67,6 +68,9 @@ target_link_libraries(specula INTERFACE specula_materials specula_sceneio specul
   specula_renderer specula_translator specula_validation)
 
 add_subdirectory(examples)
+if(SPECULA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 
 if(SPECULA_BUILD_TESTS)
   enable_testing()

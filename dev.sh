@@ -3,7 +3,10 @@
 # The Quick start, in one script. Each command installs the missing Debian packages (only
 # when absent), configures and builds (CMake, Release, build/), then:
 #   ./dev.sh validate [specula validate options]   the main job: the bundled validation suite
-#   ./dev.sh test [ctest options]                  every test (this is what .ci/run calls)
+#   ./dev.sh test [ctest options]                  every test (this is what .ci/run calls): the
+#                                                  Release tree, then the sanitizer tree below
+#   ./dev.sh sanitize [ctest options]              only the sanitizer tree (build-asan: clang,
+#                                                  ASan+UBSan, the libFuzzer runs; README "Robustness")
 #   ./dev.sh build                                 just the set-up and build
 # Running it again is fast: packages are checked, not reinstalled; the build is incremental.
 set -euo pipefail
@@ -11,6 +14,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(
   cmake g++ make pkg-config clang-format
+  clang libclang-rt-dev llvm ccache
   povray chromium
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools
   libopenexr-dev libimath-dev libglm-dev
@@ -50,11 +54,61 @@ build() {
   cmake --build build -j"$(nproc)"
 }
 
+# The sanitizer tree: every library and test compiled by clang with AddressSanitizer and
+# UndefinedBehaviorSanitizer (any finding aborts), plus the libFuzzer targets. ccache, since it
+# repeats the Release tree's sources.
+sanitize_build() {
+  [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    "-DSPECULA_SANITIZE=address;undefined" -DSPECULA_BUILD_FUZZERS=ON \
+    -DSPECULA_BUILD_BENCHMARKS=OFF
+  sanitizer_env
+  cmake --build build-asan -j"$(nproc)"
+}
+
+# Findings fail loudly, with stacks; each suppression in tests/sanitizers/ says why.
+sanitizer_env() {
+  export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
+}
+
+# Not run in the sanitizer tree: clang_format (the sources, checked once by the Release tree)
+# and install_and_find_package (it builds a consumer without -fsanitize, which cannot link the
+# sanitized libraries; the Release tree runs it).
+SANITIZE_SKIP='^(clang_format|install_and_find_package)$'
+
+# The renderer under ThreadSanitizer (build-tsan): only what one multi-threaded render needs
+# is built (tests/sanitizers/), then rendered on four threads.
+tsan_test() {
+  [ -f build-tsan/CMakeCache.txt ] || cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    -DSPECULA_SANITIZE=thread -DSPECULA_BUILD_BENCHMARKS=OFF
+  cmake --build build-tsan -j"$(nproc)" --target specula_tsan_render || return $?
+  ctest --test-dir build-tsan --output-on-failure -R '^tsan_'
+}
+
+sanitize_test() {
+  local rc=0
+  sanitize_build || return $?
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$SANITIZE_SKIP" "$@" || rc=$?
+  tsan_test || rc=$?
+  return "$rc"
+}
+
 cmd="${1:-}"
 [ $# -gt 0 ] && shift
 case "$cmd" in
   validate) build; exec build/bin/specula validate "$@" ;;
-  test) build; ensure_test_locale; exec ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" ;;
+  test)
+    build
+    ensure_test_locale
+    rc=0
+    ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" || rc=$?
+    sanitize_test "$@" || rc=$?
+    exit "$rc"
+    ;;
+  sanitize) install_missing; ensure_test_locale; sanitize_test "$@" ;;
   build) build ;;
-  *) echo "usage: ./dev.sh validate|test|build [args]" >&2; exit 2 ;;
+  *) echo "usage: ./dev.sh validate|test|sanitize|build [args]" >&2; exit 2 ;;
 esac

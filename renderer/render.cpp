@@ -25,6 +25,7 @@
 #include "renderer/differentials.h"
 #include "renderer/environment.h"
 #include "renderer/geometry.h"
+#include "renderer/image_memory.h"
 #include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
@@ -731,6 +732,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (opts.threads < 0 || opts.threads > 1024)
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
+    check_image_fits(scene.source, scene.width, scene.height);
     if (opts.renderer == RendererKind::Scanline) return render_scanline(scene, opts, stats, reg);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);

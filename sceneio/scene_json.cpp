@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -26,6 +28,22 @@ using json = nlohmann::ordered_json;
 // refusing deeper files while parsing keeps every recursive step after it (nlohmann's dump()
 // for messages, destruction) far from the stack's limit: a 100000-deep array crashed them.
 constexpr int kMaxDepth = 64;
+
+// Scene files hold a description of the scene, not its data (meshes come from OBJ files,
+// textures from images): the largest suite scene is 6 KB. 64 MiB leaves four orders of
+// magnitude and bounds what a file can make the loader hold (its DOM takes about 10x the text).
+constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
+
+std::string too_large(const std::string& source, std::uintmax_t size) {
+    return source + ": " + (size ? std::to_string(size) + " bytes" : std::string("too large")) +
+           ": a scene file may hold at most " + std::to_string(kMaxSceneBytes) +
+           " bytes (64 MiB); meshes belong in OBJ files, images in image files";
+}
+
+// The most keys one object may hold. The parser keeps each object's keys in file order in a
+// list (nlohmann::ordered_json), so an object of n keys takes n^2 / 2 comparisons to build:
+// 10^5 keys took 77 s. 10^4 (10^4 materials) takes well under a second.
+constexpr std::size_t kMaxKeys = 10000;
 
 // Pointers in messages are cut to this many bytes (a 64-deep pointer of long keys).
 constexpr std::size_t kMaxPointerShown = 256;
@@ -534,7 +552,7 @@ struct DuplicateKeyCheck {
     struct Frame {
         bool array = false;
         std::size_t index = 0;
-        std::vector<std::string> keys;
+        std::set<std::string> keys;  // a set: an object of 10^6 keys must not take 10^12 steps
         std::string key;
     };
     std::vector<Frame> frames;
@@ -572,9 +590,11 @@ struct DuplicateKeyCheck {
                 Frame& f = frames.back();
                 const std::string k = v.get<std::string>();
                 f.key = k;
-                if (duplicate.empty() && std::find(f.keys.begin(), f.keys.end(), k) != f.keys.end())
-                    duplicate = pointer();
-                f.keys.push_back(k);
+                if (!f.keys.insert(k).second && duplicate.empty()) duplicate = pointer();
+                if (f.keys.size() > kMaxKeys)
+                    throw InputError(source + ": " + printable(pointer(), kMaxPointerShown) +
+                                     ": an object of more than " + std::to_string(kMaxKeys) +
+                                     " keys (the largest a scene needs is its materials)");
                 break;
             }
             case E::object_end:
@@ -631,6 +651,7 @@ struct ErrorPosition : nlohmann::json_sax<json> {
 }  // namespace
 
 Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
+    if (text.size() > kMaxSceneBytes) throw InputError(too_large(source, text.size()));
     json root;
     DuplicateKeyCheck dup;
     dup.source = source;
@@ -660,9 +681,18 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
 Scene load_scene_file(const std::string& path, const Registry& reg) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open scene file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return load_scene_text(ss.str(), path, reg);
+    // Read at most one byte past the limit, so neither a huge file nor an endless one
+    // (/dev/zero, a FIFO) is ever held whole.
+    std::string text;
+    char chunk[1 << 16];
+    while (text.size() <= kMaxSceneBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+        text.append(chunk, std::size_t(in.gcount()));
+    if (text.size() > kMaxSceneBytes) {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(path, ec);
+        throw InputError(too_large(path, ec ? 0 : std::uintmax_t(size)));
+    }
+    return load_scene_text(text, path, reg);
 }
 
 }  // namespace specula

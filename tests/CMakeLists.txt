@@ -5,6 +5,7 @@ add_subdirectory(validation)
 include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
 add_subdirectory(cli)
 add_subdirectory(integration)
+add_subdirectory(sanitizers)
 
 # One house style (.clang-format), checked like any other test.
 find_program(CLANG_FORMAT clang-format)

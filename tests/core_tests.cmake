@@ -30,6 +30,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/pattern_export_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/procedural_export_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/povray_parse_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
@@ -37,6 +38,7 @@ add_executable(specula_core_tests
   ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/procedural_render_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/extreme_render_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/resource_bounds_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/environment_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/renderer/scan_interp_test.cpp
 )

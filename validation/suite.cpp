@@ -65,13 +65,13 @@ Thresholds read_thresholds(const json& j, const std::string& file, const std::st
     return t;
 }
 
-CaseSpec read_case(const fs::path& dir) {
-    const std::string file = (dir / "case.json").string();
-    std::ifstream in(file);
-    if (!in) throw InputError(file + ": cannot open");
+}  // namespace
+
+CaseSpec parse_case(const std::string& text, const std::string& file, const std::string& dir_name) {
+    const fs::path dir(dir_name);
     json j;
     try {
-        j = json::parse(in);
+        j = json::parse(text);
     } catch (const json::parse_error& e) {
         throw InputError(file + ": malformed JSON: " + e.what());
     }
@@ -122,6 +122,17 @@ CaseSpec read_case(const fs::path& dir) {
     if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
     if (!j.contains("thresholds")) bad(file, "/thresholds", "missing");
     return c;
+}
+
+namespace {
+
+CaseSpec read_case(const fs::path& dir) {
+    const std::string file = (dir / "case.json").string();
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file + ": cannot open");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_case(text.str(), file, dir.string());
 }
 
 std::string now_utc() {

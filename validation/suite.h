@@ -24,6 +24,10 @@ struct CaseSpec {
     StudySpec study;  // a parameter swept against a supersampled truth (validation/study.h)
 };
 
+/// One case.json's text (`file` names it in messages; `dir` is its folder, which names the case
+/// and anchors its relative paths). InputError naming the file and JSON path on any problem.
+CaseSpec parse_case(const std::string& text, const std::string& file, const std::string& dir);
+
 /// Reads <suite>/<name>/case.json for every sub-folder holding one, sorted by name.
 /// InputError naming the file and JSON path on any problem.
 std::vector<CaseSpec> load_suite(const std::string& suite_dir);

@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
-add_executable(specula_cli_tests cli_test.cpp)
-# OIIO writes the test images of the bad-texture cases.
-target_link_libraries(specula_cli_tests PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO specula_warnings)
+add_executable(specula_cli_tests cli_test.cpp povray_faults_test.cpp)
+# OIIO writes the test images of the bad-texture cases; the fault tests read report.json.
+target_link_libraries(specula_cli_tests PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO
+  nlohmann_json::nlohmann_json specula_warnings)
 target_compile_definitions(specula_cli_tests PRIVATE
   SPECULA_CLI="$<TARGET_FILE:specula_cli>"
-  SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+  SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
+  SPECULA_REPORT_SUITE="${PROJECT_SOURCE_DIR}/tests/validation/report_suite")
 add_dependencies(specula_cli_tests specula_cli specula_brilliance)
-gtest_discover_tests(specula_cli_tests)
+gtest_discover_tests(specula_cli_tests DISCOVERY_TIMEOUT 30)

@@ -336,6 +336,10 @@ class CliTexture : public Cli {
         s.erase(s.find(constant), constant.size());
         return s;
     }
+    // Defined below, after the helpers it uses. `acescg`: images read as "auto" are declared
+    // ACEScg instead, the colour space the export must bake (and so read).
+    void expect_each_bad_texture_refused(const std::string& command, const std::string& out,
+                                         bool acescg);
 };
 
 int lines(const std::string& s) {
@@ -351,13 +355,17 @@ void expect_only(const fs::path& dir, const std::vector<std::string>& names) {
     }
 }
 
-TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
-    for (const BadTexture& b : bad_textures()) {
+// Every bad texture through `command` (render or export, writing `out`): exit 2 with one line
+// naming the scene, the JSON pointer, the image and the reason; no output, no partial file.
+void CliTexture::expect_each_bad_texture_refused(const std::string& command, const std::string& out,
+                                                 bool acescg) {
+    for (BadTexture b : bad_textures()) {
         SCOPED_TRACE(b.file);
+        if (acescg && b.colorspace == "auto") b.colorspace = "acescg";
         if (b.make) b.make(dir / b.file);
         const std::string s = write("s.json", image_scene(b.file, b.colorspace));
-        const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
-        std::cout << "render, " << b.file << ": " << r.err;
+        const CliRun r = run(command + " " + s + " -o " + (dir / out).string());
+        std::cout << command << ", " << b.file << ": " << r.err;
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_EQ(lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
@@ -368,24 +376,14 @@ TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
     }
 }
 
+TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
+    expect_each_bad_texture_refused("render", "o.exr", false);
+}
+
 // The export reads an image only where it bakes a linear copy for POV-Ray (a colour space
 // POV-Ray cannot decode, here ACEScg): there the same refusal, and neither .pov nor copy.
 TEST_F(CliTexture, BadImageTextureExportIsOneMessageAndNoOutput) {
-    for (BadTexture b : bad_textures()) {
-        SCOPED_TRACE(b.file);
-        if (b.colorspace == "auto") b.colorspace = "acescg";
-        if (b.make) b.make(dir / b.file);
-        const std::string s = write("s.json", image_scene(b.file, b.colorspace));
-        const CliRun r = run("export " + s + " -o " + (dir / "o.pov").string());
-        std::cout << "export, " << b.file << ": " << r.err;
-        EXPECT_EQ(r.code, 2) << r.err;
-        EXPECT_EQ(lines(r.err), 1) << r.err;
-        EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find(b.file + ": "), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find(b.reason), std::string::npos) << r.err;
-        expect_only(dir, {"s.json", b.file, "stdout", "stderr"});
-        fs::remove(dir / b.file);
-    }
+    expect_each_bad_texture_refused("export", "o.pov", true);
 }
 
 // The same scene with a good ACEScg texture exports, baking its copy beside the .pov.

@@ -6,7 +6,7 @@ target_compile_definitions(specula_integration_tests PRIVATE
   SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   SPECULA_NOT_A_PLUGIN="$<TARGET_FILE:specula_materials>")
 add_dependencies(specula_integration_tests specula_brilliance)
-gtest_discover_tests(specula_integration_tests)
+gtest_discover_tests(specula_integration_tests DISCOVERY_TIMEOUT 30)
 
 # The bundled suite, end to end: both renderers, comparisons, report. Exit 0 = all pass.
 add_test(NAME validate_suite

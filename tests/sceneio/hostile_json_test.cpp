@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // Scene files written to break the loader (issue 12, "found when tried as a hostile user
 // would"): each gives one printable message of bounded length, never a crash.
+#include <unistd.h>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,17 +25,19 @@ bool printable_line(const std::string& m) {
 
 TEST(HostileJson, DeepNestingIsRefusedBeforeAnythingRecurses) {
     // 100000 levels crashed render and export (stack overflow in the message's dump()).
-    for (const auto& [open, close] : {std::pair{"[", "]"}, std::pair{"{\"a\":", "}"}}) {
-        std::string text;
-        for (int i = 0; i < 100000; ++i)
-            text += open;
-        text += "1";
-        for (int i = 0; i < 100000; ++i)
-            text += close;
-        const std::string m = load_error(text);
-        EXPECT_NE(m.find("nested deeper than 64 levels"), std::string::npos) << m.substr(0, 300);
-        EXPECT_LT(m.size(), 400u);
-    }
+    for (int depth : {10000, 100000})
+        for (const auto& [open, close] : {std::pair{"[", "]"}, std::pair{"{\"a\":", "}"}}) {
+            std::string text;
+            for (int i = 0; i < depth; ++i)
+                text += open;
+            text += "1";
+            for (int i = 0; i < depth; ++i)
+                text += close;
+            const std::string m = load_error(text);
+            EXPECT_NE(m.find("nested deeper than 64 levels"), std::string::npos)
+                << m.substr(0, 300);
+            EXPECT_LT(m.size(), 400u);
+        }
 }
 
 TEST(HostileJson, DepthLimitSitsAtSixtyFour) {
@@ -80,6 +87,62 @@ TEST(HostileJson, OverflowingNumberHasLineAndColumn) {
     EXPECT_NE(m.find("t.json: line 2, column 22: malformed JSON: number overflow parsing '1e999'"),
               std::string::npos)
         << m;
+}
+
+// Resource bounds: a 100 MB scene file is refused with its size, after reading no more than
+// the 64 MiB limit (so /dev/zero is refused too); one just under the limit loads.
+TEST(HostileJson, SceneFilesBeyondSixtyFourMebibytesAreRefusedWithTheirSize) {
+    const std::filesystem::path f = std::filesystem::temp_directory_path() /
+                                    ("specula_huge_scene_" + std::to_string(getpid()) + ".json");
+    const std::string scene = R"({"image": {"width": 4, "height": 3}})";
+    const auto write_padded = [&](std::size_t bytes) {
+        std::ofstream out(f, std::ios::binary);
+        out << scene;
+        const std::string spaces(1 << 20, ' ');
+        for (std::size_t n = scene.size(); n < bytes; n += spaces.size())
+            out.write(spaces.data(), std::streamsize(std::min(spaces.size(), bytes - n)));
+    };
+    write_padded(100'000'000);
+    ASSERT_EQ(std::filesystem::file_size(f), 100'000'000u);
+    try {
+        load_scene_file(f.string());
+        ADD_FAILURE() << "a 100 MB scene file loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(": 100000000 bytes: a scene file may hold at most "
+                                             "67108864 bytes (64 MiB)"),
+                  std::string::npos)
+            << e.what();
+    }
+    write_padded(60'000'000);
+    EXPECT_EQ(load_scene_file(f.string()).width, 4);
+    std::filesystem::remove(f);
+    try {
+        load_scene_file("/dev/zero");
+        ADD_FAILURE() << "/dev/zero loaded";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/dev/zero: too large"), std::string::npos)
+            << e.what();
+    }
+}
+
+// An object's keys are kept in file order in a list, so n keys cost n^2 / 2 comparisons: 10^5
+// keys took 77 s. Objects are refused beyond 10^4 keys, as they are met; 10^4 keys are quick.
+std::string object_of(int keys) {
+    std::string text = "{\"x\": {";
+    for (int i = 0; i < keys; ++i)
+        text += (i ? ",\"k" : "\"k") + std::to_string(i) + "\": 0";
+    return text + "}}";
+}
+
+TEST(HostileJson, AnObjectOfManyKeysIsRefusedQuickly) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string m = load_error(object_of(100000));
+    EXPECT_NE(m.find("t.json: /x/k10000: an object of more than 10000 keys"), std::string::npos)
+        << m.substr(0, 300);
+    m = load_error(object_of(10000));
+    EXPECT_NE(m.find("t.json: /x: unknown key"), std::string::npos) << m.substr(0, 300);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(s, 10.0);
 }
 
 }  // namespace

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: Apache-2.0
+// Resource bounds (issue 12): an image that cannot be allocated is refused before allocating,
+// with the numbers; 10^4 lights load and render a finite image in time proportional to their
+// number.
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "materials/error.h"
+#include "renderer/image_memory.h"
+#include "renderer/render.h"
+#include "sceneio/scene_json.h"
+
+namespace specula {
+namespace {
+
+TEST(ImageMemory, PixelsAreCountedAsTheImageAndOneCopy) {
+    EXPECT_EQ(render_image_bytes(16384, 16384), 2ull * 3 * 4 * 16384 * 16384);
+    EXPECT_EQ(render_image_bytes(1, 1), 24u);
+}
+
+TEST(ImageMemory, AnImageBeyondWhatCanBeAllocatedIsRefusedWithTheNumbers) {
+    try {
+        check_image_fits("s.json", 16384, 16384, std::uint64_t(1) << 30);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "s.json: /image: a 16384x16384 render needs 6.0 GiB (6442450944 bytes) for "
+                     "its pixels (the float image and one converted copy); only 1.0 GiB "
+                     "(1073741824 bytes) can be allocated");
+    }
+    EXPECT_NO_THROW(check_image_fits("s.json", 16384, 16384, 6442450944ull));
+    EXPECT_THROW(check_image_fits("s.json", 16384, 16384, 6442450943ull), InputError);
+    // This machine can hold a small render.
+    EXPECT_NO_THROW(check_image_fits("s.json", 320, 240));
+    EXPECT_GT(allocatable_bytes(), render_image_bytes(320, 240));
+}
+
+// N point lights around a sphere; light i sits at the position of light i mod 1000, so the
+// scene of 10^4 lights is ten copies of the scene of 10^3 and needs exactly ten times the
+// shadow rays.
+std::string many_lights(int n) {
+    std::string lights;
+    for (int i = 0; i < n; ++i) {
+        const int k = i % 1000;
+        const double a = 0.0062831853 * k, h = 1 + (k % 7) * 0.5;
+        lights += std::string(i ? ",\n" : "") + R"({"type": "point", "position": [)" +
+                  std::to_string(5 * std::cos(a)) + ", " + std::to_string(h) + ", " +
+                  std::to_string(5 * std::sin(a)) + R"(], "color": [0.0005, 0.0005, 0.0005]})";
+    }
+    return R"({"image": {"width": 16, "height": 12},
+      "camera": {"location": [0, 1, 5], "look_at": [0, 0, 0], "angle": 50},
+      "lights": [)" +
+           lights + R"(],
+      "materials": {"m": {"color": [0.8, 0.7, 0.6], "lambert": {"kd": 0.8},
+                          "phong": {"ks": 0.3, "ns": 20}}},
+      "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"},
+                  {"type": "plane", "normal": [0, 1, 0], "offset": -1, "material": "m"}]})";
+}
+
+struct Timed {
+    double seconds = 0;  // the fastest of two loads and renders
+    RenderStats stats;
+    Image image;
+};
+
+Timed load_and_render(const std::string& text) {
+    Timed best;
+    for (int i = 0; i < 2; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        RenderOptions o;
+        o.threads = 1;
+        RenderStats stats;
+        Image img = render(load_scene_text(text, "t.json"), o, &stats);
+        const double s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (i == 0 || s < best.seconds) best = {s, stats, std::move(img)};
+    }
+    return best;
+}
+
+TEST(ManyLights, TenThousandLightsAreFiniteAndCostInProportion) {
+    const Timed small = load_and_render(many_lights(1000));
+    const Timed large = load_and_render(many_lights(10000));
+    ASSERT_GT(small.stats.shadow_rays, 0u);
+    EXPECT_EQ(large.stats.shadow_rays, 10 * small.stats.shadow_rays);
+    float most = 0;
+    for (float v : large.image.rgb) {
+        ASSERT_TRUE(std::isfinite(v) && v >= 0) << v;
+        most = std::max(most, v);
+    }
+    EXPECT_GT(most, 0.f);
+    // Ten times the lights: about ten times the work (a quadratic step would give 100).
+    std::cout << "1000 lights: " << small.seconds << " s, 10000 lights: " << large.seconds
+              << " s\n";
+    EXPECT_LT(large.seconds, 30 * small.seconds + 0.5);
+}
+
+}  // namespace
+}  // namespace specula

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: Apache-2.0
+# The renderer under ThreadSanitizer, in a tree configured with SPECULA_SANITIZE=thread
+# (dev.sh's build-tsan). Scenes: textures, bump and environment maps read lazily by the
+# threads (env_combined), procedural patterns with reflections (proc_showcase), area lights
+# and glass (bump_glass).
+if("thread" IN_LIST SPECULA_SANITIZE)
+  add_executable(specula_tsan_render tsan_render.cpp)
+  target_link_libraries(specula_tsan_render PRIVATE specula_sceneio specula_renderer
+    specula_imaging specula_warnings)
+  target_include_directories(specula_tsan_render PRIVATE ${PROJECT_SOURCE_DIR})
+  set(suite ${PROJECT_SOURCE_DIR}/validation/suite)
+  add_test(NAME tsan_render_four_threads COMMAND specula_tsan_render 4
+    ${suite}/env_combined/scene.json ${suite}/proc_showcase/scene.json
+    ${suite}/bump_glass/scene.json)
+  set_tests_properties(tsan_render_four_threads PROPERTIES TIMEOUT 600
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tsan.supp")
+endif()
