@@ -424,6 +424,30 @@ TEST_F(Cli, OutputOntoFifoIsRefusedAndSymlinkWrittenThrough) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator{}), 1);
 }
 
+// A resolution whose pixels cannot be allocated is refused before anything is allocated, with
+// the numbers: a 16384x16384 render (6 GiB of pixels) under a 4 GiB address-space limit.
+TEST_F(Cli, AnImageThatCannotBeAllocatedIsRefusedWithTheNumbers) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
+#endif
+#endif
+    std::string text = scene();
+    const std::string small = R"("width": 16, "height": 12)";
+    text.replace(text.find(small), small.size(), R"("width": 16384, "height": 16384)");
+    const std::string s = write("s.json", text);
+    const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string(), "ulimit -v 4194304;");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(s + ": /image: a 16384x16384 render needs 6.0 GiB (6442450944 bytes) "
+                             "for its pixels"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("can be allocated"), std::string::npos) << r.err;
+    expect_only(dir, {"s.json", "stdout", "stderr"});
+}
+
 // Killing `validate` must not orphan its POV-Ray: SIGTERM kills the child's process group
 // (interrupt.h), SIGKILL reaches it through PR_SET_PDEATHSIG.
 TEST_F(Cli, KilledValidateTakesItsPovrayAlong) {

@@ -35,10 +35,12 @@ const Fault kFaults[] = {
     {"hang", "exec sleep 300", "POV-Ray failed: timed out after 10 s"},
     // The real image cut to half its bytes, and to all but its last 10.
     {"truncated_exr",
-     "\"$real\" \"$@\" || exit; head -c $(($(wc -c < \"$out\") / 2)) \"$out\" > t; mv t \"$out\"",
+     "\"$real\" \"$@\" || exit; head -c $(($(wc -c < \"$out\") / 2)) \"$out\" > t; mv t \"$out\"; "
+     "exit 0",
      "Cannot read POV-Ray's output"},
     {"exr_short_by_10_bytes",
-     "\"$real\" \"$@\" || exit; head -c $(($(wc -c < \"$out\") - 10)) \"$out\" > t; mv t \"$out\"",
+     "\"$real\" \"$@\" || exit; head -c $(($(wc -c < \"$out\") - 10)) \"$out\" > t; mv t \"$out\"; "
+     "exit 0",
      "Cannot read POV-Ray's output"},
     {"failure", "echo 'Parse Error: made up'; exit 1", "POV-Ray failed: exit code 1"},
 };

@@ -2,8 +2,8 @@
 // Resource bounds (issue 12): an image that cannot be allocated is refused before allocating,
 // with the numbers; 10^4 lights load and render a finite image in time proportional to their
 // number.
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -61,22 +61,22 @@ std::string many_lights(int n) {
 }
 
 struct Timed {
-    double seconds = 0;  // the fastest of two loads and renders
+    double cpu_seconds = 0;  // the least of three loads and renders
     RenderStats stats;
     Image image;
 };
 
+// CPU time, not wall time: the machine may be shared, and the claim is about work.
 Timed load_and_render(const std::string& text) {
     Timed best;
-    for (int i = 0; i < 2; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 3; ++i) {
+        const std::clock_t t0 = std::clock();
         RenderOptions o;
         o.threads = 1;
         RenderStats stats;
         Image img = render(load_scene_text(text, "t.json"), o, &stats);
-        const double s =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (i == 0 || s < best.seconds) best = {s, stats, std::move(img)};
+        const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
+        if (i == 0 || s < best.cpu_seconds) best = {s, stats, std::move(img)};
     }
     return best;
 }
@@ -93,9 +93,9 @@ TEST(ManyLights, TenThousandLightsAreFiniteAndCostInProportion) {
     }
     EXPECT_GT(most, 0.f);
     // Ten times the lights: about ten times the work (a quadratic step would give 100).
-    std::cout << "1000 lights: " << small.seconds << " s, 10000 lights: " << large.seconds
-              << " s\n";
-    EXPECT_LT(large.seconds, 30 * small.seconds + 0.5);
+    std::cout << "1000 lights: " << small.cpu_seconds << " s, 10000 lights: " << large.cpu_seconds
+              << " s of CPU\n";
+    EXPECT_LT(large.cpu_seconds, 30 * small.cpu_seconds + 0.05);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // Scene files written to break the loader (issue 12, "found when tried as a hostile user
 // would"): each gives one printable message of bounded length, never a crash.
 #include <unistd.h>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -135,14 +135,13 @@ std::string object_of(int keys) {
 }
 
 TEST(HostileJson, AnObjectOfManyKeysIsRefusedQuickly) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();  // CPU time: the machine may be shared
     std::string m = load_error(object_of(100000));
     EXPECT_NE(m.find("t.json: /x/k10000: an object of more than 10000 keys"), std::string::npos)
         << m.substr(0, 300);
     m = load_error(object_of(10000));
     EXPECT_NE(m.find("t.json: /x: unknown key"), std::string::npos) << m.substr(0, 300);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(s, 10.0);
+    EXPECT_LT(double(std::clock() - t0) / CLOCKS_PER_SEC, 10.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Every scene the loader accepts exports to SDL that POV-Ray parses without a warning (issue
-// 12). Random scenes are drawn from the plugin schemas of the registry, so a new plugin is
+// Every scene the loader accepts exports to SDL that POV-Ray parses without a warning, or is
+// refused by the export with the reason (a feature POV-Ray cannot express: Schlick's Fresnel,
+// the classic attenuation beyond one power of d, ...; docs/povray-mapping.md) (issue 12). Random scenes are drawn from the plugin schemas of the registry, so a new plugin is
 // covered by declaring it: each use gets random values within its declared ranges (and their
 // edges), material inputs are now and then bound to a random pattern. The scenes the loader or
 // the export refuse are counted and skipped; the accepted ones are parsed and rendered at 1x1
@@ -250,6 +251,15 @@ FrameLog read_frames(const std::string& log) {
     return f;
 }
 
+// An export refusal without its place: "/materials/m1/phong/ns: x" -> "phong/ns: x", digits
+// dropped, so that refusals of one kind count together.
+std::string reason_kind(const std::string& message) {
+    std::string m = std::regex_replace(message, std::regex(R"(^random\.json: )"), "");
+    m = std::regex_replace(m, std::regex(R"(/(materials|objects|lights|atmosphere)/[^/: ]+)"), "");
+    m = std::regex_replace(m, std::regex(R"([-0-9.e+]+[0-9])"), "N");
+    return m.substr(0, 160);
+}
+
 TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     const std::string povray = povray_binary();
     if (povray.empty()) GTEST_SKIP() << "povray not installed";
@@ -266,6 +276,7 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     std::vector<std::string> scenes;  // the JSON of frame k + 1
     std::map<std::string, int> accepted_uses;
     int drawn = 0, refused_by_loader = 0, refused_by_export = 0;
+    std::map<std::string, int> export_refusals;  // why the export refused, without the place
     while (int(scenes.size()) < kScenes && drawn < 20 * kScenes) {
         ++drawn;
         draw.used.clear();
@@ -275,8 +286,9 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
             const Scene scene = load_scene_text(text, "random.json");
             try {
                 sdl = export_povray(scene);
-            } catch (const InputError&) {
+            } catch (const InputError& e) {
                 ++refused_by_export;
+                ++export_refusals[reason_kind(e.what())];
                 continue;
             }
         } catch (const InputError&) {
@@ -291,12 +303,15 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     std::cout << "seed " << seed << ": " << drawn << " drawn, " << refused_by_loader
               << " refused by the loader, " << refused_by_export << " by the export, "
               << scenes.size() << " parsed by POV-Ray\n";
+    for (const auto& [why, n] : export_refusals)
+        std::cout << "  export refused " << n << ": " << why << "\n";
     ASSERT_EQ(int(scenes.size()), kScenes) << "too few random scenes are accepted";
     // The generator reaches every plugin: each is in accepted scenes several times.
     for (PluginKind k : kAllPluginKinds)
         for (const PluginInfo* p : Registry::global().list(k))
-            if (!kNeedsAFile.count(p->name))
+            if (!kNeedsAFile.count(p->name)) {
                 EXPECT_GE(accepted_uses[p->name], 5) << p->name << " is rarely accepted";
+            }
 
     std::ofstream(dir / "batch.pov")
         << "#version 3.7;\n#include concat(\"s\", str(frame_number, 0, 0), \".pov\")\n";
