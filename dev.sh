@@ -73,10 +73,11 @@ sanitizer_env() {
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 }
 
-# Not run in the sanitizer tree: clang_format (the sources, checked once by the Release tree)
-# and install_and_find_package (it builds a consumer without -fsanitize, which cannot link the
-# sanitized libraries; the Release tree runs it).
-SANITIZE_SKIP='^(clang_format|install_and_find_package)$'
+# Not run in the sanitizer tree: clang_format (the sources, checked once by the Release tree),
+# install_and_find_package (it builds a consumer without -fsanitize, which cannot link the
+# sanitized libraries) and the summed-area table's 10 s build-time bound (a bound on the
+# Release build; ASan makes it 38 s). The Release tree runs all three.
+SANITIZE_SKIP='^(clang_format|install_and_find_package|imaging\.SummedAreaTable\.BoxAveragesOfA4096SquaredSixteenBitTextureKeepPrecision)$'
 
 # The renderer under ThreadSanitizer (build-tsan): only what one multi-threaded render needs
 # is built (tests/sanitizers/), then rendered on four threads.
