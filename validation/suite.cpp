@@ -72,7 +72,9 @@ CaseSpec parse_case(const std::string& text, const std::string& file, const std:
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // parse_error, and out_of_range for a number beyond a double (1e999): the fuzzer's
+        // regression fuzz/regressions/fuzz_case_reader/number_overflow.json escaped as such.
         throw InputError(file + ": malformed JSON: " + e.what());
     }
     if (!j.is_object()) bad(file, "/", "expected an object");

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
-add_executable(specula_integration_tests integration_test.cpp)
+add_executable(specula_integration_tests integration_test.cpp fuzz_regressions_test.cpp)
 target_link_libraries(specula_integration_tests PRIVATE GTest::gtest_main specula_validate specula_warnings)
 target_compile_definitions(specula_integration_tests PRIVATE
   SPECULA_SUITE_DIR="${PROJECT_SOURCE_DIR}/validation/suite"
+  SPECULA_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
   SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   SPECULA_NOT_A_PLUGIN="$<TARGET_FILE:specula_materials>")
 add_dependencies(specula_integration_tests specula_brilliance)
