@@ -220,7 +220,7 @@ LoadedReport read_report(const std::string& dir) {
     json j;
     try {
         j = json::parse(in);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw InputError(r.file + ": malformed JSON: " + e.what());
     }
     LoadedReport out;

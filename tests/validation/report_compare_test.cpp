@@ -145,6 +145,10 @@ TEST(ReadReport, NamesTheFileAndPointer) {
     }
     std::ofstream(tmp.path() / "report.json") << "{not json";
     EXPECT_THROW(read_report(tmp.path().string()), InputError);
+    // A number beyond a double is nlohmann's out_of_range, not a parse_error: it escaped as an
+    // internal error (the case reader had the same hole, found by its fuzzer's regression).
+    std::ofstream(tmp.path() / "report.json") << R"({"meta": 1e999})";
+    EXPECT_THROW(read_report(tmp.path().string()), InputError);
 }
 
 TEST(Baseline, MarksRegressionsImprovementsNewAndMissing) {
