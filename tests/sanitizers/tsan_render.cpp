@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
                 if (run == 0) {
                     first = std::move(img);
                 } else if (img.rgb != first.rgb) {
-                    std::fprintf(stderr, "%s: two renders on %d threads differ\n", argv[i], threads);
+                    std::fprintf(stderr, "%s: two renders on %d threads differ\n", argv[i],
+                                 threads);
                     return 1;
                 }
                 std::printf("%s: %dx%d on %d threads, %.2f s, %llu camera rays\n", argv[i],
