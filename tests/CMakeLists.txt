@@ -6,6 +6,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
 add_subdirectory(cli)
 add_subdirectory(integration)
 add_subdirectory(precision)
+add_subdirectory(sanitizers)
 
 # One house style (.clang-format), checked like any other test.
 find_program(CLANG_FORMAT clang-format)

@@ -377,6 +377,10 @@ class CliTexture : public Cli {
         s.erase(s.find(constant), constant.size());
         return s;
     }
+    // Defined below, after the helpers it uses. `acescg`: images read as "auto" are declared
+    // ACEScg instead, the colour space the export must bake (and so read).
+    void expect_each_bad_texture_refused(const std::string& command, const std::string& out,
+                                         bool acescg);
 };
 
 int lines(const std::string& s) {
@@ -392,13 +396,17 @@ void expect_only(const fs::path& dir, const std::vector<std::string>& names) {
     }
 }
 
-TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
-    for (const BadTexture& b : bad_textures()) {
+// Every bad texture through `command` (render or export, writing `out`): exit 2 with one line
+// naming the scene, the JSON pointer, the image and the reason; no output, no partial file.
+void CliTexture::expect_each_bad_texture_refused(const std::string& command, const std::string& out,
+                                                 bool acescg) {
+    for (BadTexture b : bad_textures()) {
         SCOPED_TRACE(b.file);
+        if (acescg && b.colorspace == "auto") b.colorspace = "acescg";
         if (b.make) b.make(dir / b.file);
         const std::string s = write("s.json", image_scene(b.file, b.colorspace));
-        const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string());
-        std::cout << "render, " << b.file << ": " << r.err;
+        const CliRun r = run(command + " " + s + " -o " + (dir / out).string());
+        std::cout << command << ", " << b.file << ": " << r.err;
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_EQ(lines(r.err), 1) << r.err;
         EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
@@ -409,24 +417,14 @@ TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
     }
 }
 
+TEST_F(CliTexture, BadImageTextureRenderIsOneMessageAndNoOutput) {
+    expect_each_bad_texture_refused("render", "o.exr", false);
+}
+
 // The export reads an image only where it bakes a linear copy for POV-Ray (a colour space
 // POV-Ray cannot decode, here ACEScg): there the same refusal, and neither .pov nor copy.
 TEST_F(CliTexture, BadImageTextureExportIsOneMessageAndNoOutput) {
-    for (BadTexture b : bad_textures()) {
-        SCOPED_TRACE(b.file);
-        if (b.colorspace == "auto") b.colorspace = "acescg";
-        if (b.make) b.make(dir / b.file);
-        const std::string s = write("s.json", image_scene(b.file, b.colorspace));
-        const CliRun r = run("export " + s + " -o " + (dir / "o.pov").string());
-        std::cout << "export, " << b.file << ": " << r.err;
-        EXPECT_EQ(r.code, 2) << r.err;
-        EXPECT_EQ(lines(r.err), 1) << r.err;
-        EXPECT_NE(r.err.find(s + ": /materials/red/color/file: "), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find(b.file + ": "), std::string::npos) << r.err;
-        EXPECT_NE(r.err.find(b.reason), std::string::npos) << r.err;
-        expect_only(dir, {"s.json", b.file, "stdout", "stderr"});
-        fs::remove(dir / b.file);
-    }
+    expect_each_bad_texture_refused("export", "o.pov", true);
 }
 
 // The same scene with a good ACEScg texture exports, baking its copy beside the .pov.
@@ -465,6 +463,30 @@ TEST_F(Cli, OutputOntoFifoIsRefusedAndSymlinkWrittenThrough) {
     EXPECT_TRUE(fs::is_symlink(dir / "link.exr"));
     EXPECT_TRUE(fs::is_regular_file(dir / "real" / "x.exr"));
     EXPECT_EQ(std::distance(fs::directory_iterator(dir / "real"), fs::directory_iterator{}), 1);
+}
+
+// A resolution whose pixels cannot be allocated is refused before anything is allocated, with
+// the numbers: a 16384x16384 render (6 GiB of pixels) under a 4 GiB address-space limit.
+TEST_F(Cli, AnImageThatCannotBeAllocatedIsRefusedWithTheNumbers) {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
+#endif
+#endif
+    std::string text = scene();
+    const std::string small = R"("width": 16, "height": 12)";
+    text.replace(text.find(small), small.size(), R"("width": 16384, "height": 16384)");
+    const std::string s = write("s.json", text);
+    const CliRun r = run("render " + s + " -o " + (dir / "o.exr").string(), "ulimit -v 4194304;");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(s + ": /image: a 16384x16384 render needs 6.0 GiB (6442450944 bytes) "
+                             "for its pixels"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("can be allocated"), std::string::npos) << r.err;
+    expect_only(dir, {"s.json", "stdout", "stderr"});
 }
 
 // Killing `validate` must not orphan its POV-Ray: SIGTERM kills the child's process group
