@@ -34,6 +34,7 @@ target_compile_definitions(specula_report_browser_tests PRIVATE
   SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"
   SPECULA_REPORT_SELFTEST_JS="${CMAKE_CURRENT_SOURCE_DIR}/report_selftest.js"
   SPECULA_REPORT_TEST_OUT="${CMAKE_BINARY_DIR}/report-browser-test")
+target_include_directories(specula_report_browser_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_report_browser_tests specula_cli)
 add_test(NAME report_in_browser COMMAND specula_report_browser_tests)
 set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)
@@ -68,6 +69,7 @@ target_compile_definitions(specula_bench_tests PRIVATE
   SPECULA_CLI="$<TARGET_FILE:specula_cli>"
   SPECULA_BENCH_SUITE="${PROJECT_SOURCE_DIR}/bench/scenes"
   SPECULA_BENCH_TEST_OUT="${CMAKE_BINARY_DIR}/bench-test")
+target_include_directories(specula_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_bench_tests specula_cli)
 add_test(NAME bench_quick COMMAND specula_bench_tests)
 set_tests_properties(bench_quick PROPERTIES TIMEOUT 300)

@@ -20,6 +20,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/shell.h"
+
 #include "imaging/image_io.h"
 
 namespace specula {
@@ -30,29 +32,12 @@ using json = nlohmann::json;
 
 const fs::path kOut = SPECULA_REPORT_TEST_OUT;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s)
-        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-struct CmdRun {
-    int code = -1;
-    std::string out, err;
-};
+using testing::CmdRun;
+using testing::quote;
+using testing::slurp;
 
 CmdRun sh(const std::string& cmd, const std::string& tag) {
-    const fs::path o = kOut / (tag + ".stdout"), e = kOut / (tag + ".stderr");
-    const int status = std::system((cmd + " > " + quote(o) + " 2> " + quote(e)).c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(o), slurp(e)};
+    return testing::run_shell(kOut, cmd, tag);
 }
 
 CmdRun specula_cli(const std::string& args, const std::string& tag) {
