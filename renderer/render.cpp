@@ -918,6 +918,31 @@ class Tracer {
     Counters& m_n;
 };
 
+std::vector<const Shape*> shape_list(const Compiled& c) {
+    std::vector<const Shape*> shapes;
+    for (const auto& s : c.shapes)
+        shapes.push_back(s.get());
+    return shapes;
+}
+
+// The scene as the renderer and the visibility baseline both trace it, so the baseline's rays
+// are the render's: camera-relative (renderer/rebase.h; fog gets world positions), compiled
+// (image textures from the caller's source: the CLI and validation pass a TextureCache, one
+// read per file; the renderer itself links no image library), in Embree, and the camera.
+struct Prepared {
+    RenderFrame frame;
+    Scene local;
+    Compiled compiled;
+    Geometry geo;
+    CameraFrame cam;
+    Prepared(const Scene& scene, const RenderOptions& opts, const Registry& reg)
+        : frame{scene.camera.location},
+          local(translated(scene, frame.origin, reg)),
+          compiled(compile(local, reg, frame, opts.textures)),
+          geo(shape_list(compiled), scene.source),
+          cam(camera_frame(local.camera, local.width, local.height)) {}
+};
+
 }  // namespace
 
 glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
@@ -942,18 +967,12 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (opts.renderer == RendererKind::Scanline) return render_scanline(scene, opts, stats, reg);
     const auto t0 = std::chrono::steady_clock::now();
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);
-    // Everything native happens camera-relative (renderer/rebase.h); fog gets world positions.
-    const glm::dvec3 shift = scene.camera.location;
-    const Scene local = translated(scene, shift, reg);
-    const RenderFrame frame{shift};
-    // Image textures come from the caller's source (the CLI and validation pass a TextureCache,
-    // one read per file); the renderer itself links no image library.
-    const Compiled compiled = compile(local, reg, frame, opts.textures);
-    std::vector<const Shape*> shapes;
-    for (const auto& s : compiled.shapes)
-        shapes.push_back(s.get());
-    const Geometry geo(shapes, scene.source);
-    const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
+    const Prepared prep(scene, opts, reg);
+    const RenderFrame& frame = prep.frame;
+    const Scene& local = prep.local;
+    const Compiled& compiled = prep.compiled;
+    const Geometry& geo = prep.geo;
+    const CameraFrame& cam = prep.cam;
     const glm::vec3 origin(cam.origin);
 
     // The solids around the camera, as POV-Ray's initial interior list (local origin = camera).
@@ -1048,15 +1067,10 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
 
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
                       RenderStats& stats, const Registry& reg) {
-    const glm::dvec3 shift = scene.camera.location;
-    const Scene local = translated(scene, shift, reg);
-    const RenderFrame frame{shift};
-    const Compiled compiled = compile(local, reg, frame, opts.textures);
-    std::vector<const Shape*> shapes;
-    for (const auto& s : compiled.shapes)
-        shapes.push_back(s.get());
-    const Geometry geo(shapes, scene.source);
-    const CameraFrame cam = camera_frame(local.camera, local.width, local.height);
+    const Prepared prep(scene, opts, reg);
+    const Compiled& compiled = prep.compiled;
+    const Geometry& geo = prep.geo;
+    const CameraFrame& cam = prep.cam;
     const glm::vec3 origin(cam.origin);
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
