@@ -199,6 +199,30 @@ double warn_k(const LightCase& c, double x) {
 // The float error of the spot cosine: L and the axis each rounded.
 constexpr double kSpotCosineUlps = 16;
 
+// Both spotlights: a point light's bound, plus twice the change of the spot factor `K` (POV-Ray's
+// or Warn's) when its cosine moves by float's error.
+template <double (*K)(const LightCase&, double)>
+LightModel spot_model() {
+    return {.max_il = attenuated_colour,
+            .error_ulps =
+                [](const LightCase& c) {
+                    return 64 + 4 * c.number("fade_power") +
+                           2 *
+                               sensitivity([&](double x) { return K(c, x); }, spot_cosine(c),
+                                           kSpotCosineUlps * kEps) /
+                               kEps;
+                },
+            .error_text =
+                "(64 + 4 fade_power) eps + 2x the spot factor's change when its cosine "
+                "moves by 16 eps, x colour x max attenuation",
+            .continuity =
+                [](const LightCase& c, double delta) {
+                    return std::min(2.0, 2 * attenuation_slope(c) * delta +
+                                             2 * sensitivity([&](double x) { return K(c, x); },
+                                                             spot_cosine(c), 1.5 * delta));
+                }};
+}
+
 }  // namespace
 
 const std::map<std::string, LightModel>& light_models() {
@@ -218,44 +242,8 @@ const std::map<std::string, LightModel>& light_models() {
                             .error_ulps = [](const LightCase&) { return 1.0; },
                             .error_text = "eps x colour",
                             .continuity = [](const LightCase&, double) { return 0.0; }};
-        t["spot"] = {.max_il = attenuated_colour,
-                     .error_ulps =
-                         [](const LightCase& c) {
-                             return 64 + 4 * c.number("fade_power") +
-                                    2 *
-                                        sensitivity([&](double x) { return pov_k(c, x); },
-                                                    spot_cosine(c), kSpotCosineUlps * kEps) /
-                                        kEps;
-                         },
-                     .error_text =
-                         "(64 + 4 fade_power) eps + 2x the spot factor's change when its cosine "
-                         "moves by 16 eps, x colour x max attenuation",
-                     .continuity =
-                         [](const LightCase& c, double delta) {
-                             return std::min(
-                                 2.0, 2 * attenuation_slope(c) * delta +
-                                          2 * sensitivity([&](double x) { return pov_k(c, x); },
-                                                          spot_cosine(c), 1.5 * delta));
-                         }};
-        t["warn_spot"] = {
-            .max_il = attenuated_colour,
-            .error_ulps =
-                [](const LightCase& c) {
-                    return 64 + 4 * c.number("fade_power") +
-                           2 *
-                               sensitivity([&](double x) { return warn_k(c, x); }, spot_cosine(c),
-                                           kSpotCosineUlps * kEps) /
-                               kEps;
-                },
-            .error_text =
-                "(64 + 4 fade_power) eps + 2x the spot factor's change when its cosine "
-                "moves by 16 eps, x colour x max attenuation",
-            .continuity =
-                [](const LightCase& c, double delta) {
-                    return std::min(2.0, 2 * attenuation_slope(c) * delta +
-                                             2 * sensitivity([&](double x) { return warn_k(c, x); },
-                                                             spot_cosine(c), 1.5 * delta));
-                }};
+        t["spot"] = spot_model<pov_k>();
+        t["warn_spot"] = spot_model<warn_k>();
         return t;
     }();
     return m;
