@@ -144,7 +144,9 @@ ParamSet random_params(const PluginInfo& info, Rng& r, std::map<std::string, Par
 
 glm::vec3 random_unit(Rng& r) {
     for (;;) {
-        const glm::dvec3 v(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1));
+        // Braces: the draws in order, so a seed means one configuration under every compiler
+        // (function arguments are evaluated in an unspecified order; gcc and clang differ).
+        const glm::dvec3 v{r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-1, 1)};
         const double l = glm::length(v);
         if (l > 1e-3 && l <= 1) return narrow(v / l);
     }
@@ -153,9 +155,10 @@ glm::vec3 random_unit(Rng& r) {
 glm::vec3 with_cosine(const glm::vec3& n, double c, Rng& r) {
     const glm::dvec3 nd = widen(n);
     glm::dvec3 t;
-    do
-        t = widen(random_unit(r)) - nd * glm::dot(nd, widen(random_unit(r)));
-    while (glm::length(t - nd * glm::dot(t, nd)) < 1e-3);
+    do {
+        const glm::dvec3 u = widen(random_unit(r));
+        t = u - nd * glm::dot(nd, u);
+    } while (glm::length(t - nd * glm::dot(t, nd)) < 1e-3);
     t -= nd * glm::dot(t, nd);
     t = glm::normalize(t);
     return narrow(c * nd + std::sqrt(std::max(0.0, 1 - c * c)) * t);

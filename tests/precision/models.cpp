@@ -29,6 +29,7 @@ double nl(const TermCase& c) {
 
 // How far f moves when its input x moves by up to dx: the conditioning that turns a float
 // rounding of x into an error of f (and a small turn of the geometry into a change of f).
+// Exact for a monotone f (the ends are sampled): c^ns and the spot factors are.
 template <class F>
 double sensitivity(F f, double x, double dx) {
     const double at = f(x);
@@ -78,6 +79,32 @@ double fresnel_of(const TermCase& c, double cosine) {
     const double eta = c.d.eta;
     return c.params.flag("schlick") ? fresnel_schlick(cosine, eta)
                                     : fresnel_dielectric(cosine, eta);
+}
+
+// How far W moves from W(x) when the cosine moves by up to dx. W is not monotone, so
+// sensitivity's samples can miss its extreme: it is quasi-convex in the cosine, with one
+// minimum (Brewster's dip to about 1/2 for eta << 1, as narrow as eta^3 / 2 rad just inside
+// the critical angle; the dip at c ~ 1/g for a large eta) and flat at 1 under total internal
+// reflection. Its extremes over an interval are then the ends and the minimum, which a ternary
+// search finds where W is strictly quasi-convex (from the critical cosine on).
+double fresnel_change(const TermCase& c, double x, double dx) {
+    const auto W = [&](double t) { return fresnel_of(c, t); };
+    const double at = W(x);
+    const double eta = c.d.eta;
+    const double critical = eta < 1 ? std::sqrt((1 - eta) * (1 + eta)) : 0.0;
+    double lo = std::clamp(x - dx, 0.0, 1.0), hi = std::clamp(x + dx, 0.0, 1.0);
+    double most = std::max(std::abs(W(lo) - at), std::abs(W(hi) - at));
+    lo = std::max(lo, critical);
+    for (int i = 0; i < 100 && lo < hi; ++i) {  // (2/3)^100 of the interval
+        const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+        const double wa = W(a), wb = W(b);
+        most = std::max({most, std::abs(wa - at), std::abs(wb - at)});
+        if (wa < wb)
+            hi = b;
+        else
+            lo = a;
+    }
+    return most;
 }
 
 const TermModel kHighlight{
@@ -140,9 +167,7 @@ const std::map<std::string, TermModel>& term_models() {
                 [](const TermCase& c) {
                     if (!c.params.flag("fresnel")) return 1.0;
                     const double cosine = glm::dot(c.d.N, c.d.V);
-                    return 4 + sensitivity([&](double x) { return fresnel_of(c, x); }, cosine,
-                                           4 * kEps) /
-                                   kEps;
+                    return 4 + fresnel_change(c, cosine, 4 * kEps) / kEps;
                 },
             .error_text =
                 "eps x kr without Fresnel; with it 4 eps + W's change when N.V moves "
@@ -151,8 +176,7 @@ const std::map<std::string, TermModel>& term_models() {
                 [](const TermCase& c, double delta) {
                     if (!c.params.flag("fresnel")) return 0.0;
                     const double cosine = glm::dot(c.d.N, c.d.V);
-                    return sensitivity([&](double x) { return fresnel_of(c, x); }, cosine,
-                                       2 * delta);
+                    return fresnel_change(c, cosine, 2 * delta);
                 }};
         t["transparent"] = {.error_ulps = [](const TermCase&) { return 4.0; },
                             .error_text = "4 eps (opacity and transmission)",

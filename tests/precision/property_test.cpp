@@ -153,7 +153,10 @@ TermCase make_term_case(const PluginInfo& info, Rng& r) {
     const glm::vec3 n = glm::length(f.N) > 0.5f ? f.N : random_unit(r);
     l.L = how < 0.05 ? -f.V : how < 0.07 ? glm::vec3(0.0f) : with_cosine(n, random_cosine(r), r);
     if (how >= 0.07 && how < 0.09) f.V = glm::vec3(1e-40f, 0.0f, 0.0f);
-    l.Il = narrow(widen(random_colour(r, 1e6)) * (r.chance(0.2) ? r.log_uniform(1e-6, 2e6) : 1.0));
+    // One draw per statement where the order of evaluation is unspecified, so that a seed
+    // means one configuration under every compiler.
+    const glm::dvec3 colour = widen(random_colour(r, 1e6));
+    l.Il = narrow(colour * (r.chance(0.2) ? r.log_uniform(1e-6, 2e6) : 1.0));
     l.distance = narrow(r.log_uniform(1e-6, 1e30));
     l.highlights = r.chance(0.9);
     c.Ia = random_colour(r, 1e6);
@@ -315,10 +318,12 @@ LightCase make_light_case(const PluginInfo& info, Rng& r) {
     glm::dvec3 P;
     if (how < 0.05)
         P = at;  // on the light
-    else if (how < 0.2)
-        P = at + glm::dvec3(random_unit(r)) * r.log_uniform(1e-6, 1e30);
-    else
-        P = glm::dvec3(r.uniform(-20, 20), r.uniform(-20, 20), r.uniform(-20, 20));
+    else if (how < 0.2) {
+        const glm::dvec3 u(random_unit(r));
+        P = at + u * r.log_uniform(1e-6, 1e30);
+    } else {
+        P = glm::dvec3{r.uniform(-20, 20), r.uniform(-20, 20), r.uniform(-20, 20)};
+    }
     c.Pf = narrow(P);
     c.Pd = widen(c.Pf);
     return c;
@@ -445,8 +450,8 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
             FogCase c;
             c.params = random_params(*info, r, c.given);
             const auto fog = plugin->create(c.params);
-            c.origin = glm::dvec3(r.uniform(-1e3, 1e3), r.chance(0.2) ? 0.0 : r.uniform(-1e3, 1e3),
-                                  r.uniform(-1e3, 1e3));
+            c.origin = glm::dvec3{r.uniform(-1e3, 1e3), r.chance(0.2) ? 0.0 : r.uniform(-1e3, 1e3),
+                                  r.uniform(-1e3, 1e3)};
             c.dir = random_unit(r);
             const double ds[] = {0.0, 1e-6, 1.0, double(kMissDistance), 1e30};
             c.distance = narrow(r.chance(0.3) ? r.pick(ds) : r.log_uniform(1e-6, 1e30));
