@@ -21,6 +21,8 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "support/shell.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -30,12 +32,7 @@ struct CliRun {
     std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using specula::testing::slurp;
 
 class Cli : public ::testing::Test {
   protected:

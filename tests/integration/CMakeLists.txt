@@ -6,6 +6,7 @@ target_compile_definitions(specula_integration_tests PRIVATE
   SPECULA_FUZZ_REGRESSIONS="${PROJECT_SOURCE_DIR}/fuzz/regressions"
   SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   SPECULA_NOT_A_PLUGIN="$<TARGET_FILE:specula_materials>")
+target_include_directories(specula_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_integration_tests specula_brilliance)
 # Listing the tests loads OIIO and OCIO: seconds on a loaded machine, past the 5 s default.
 gtest_discover_tests(specula_integration_tests DISCOVERY_TIMEOUT 30)

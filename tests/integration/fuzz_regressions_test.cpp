@@ -12,6 +12,7 @@
 
 #include "materials/error.h"
 #include "sceneio/scene_json.h"
+#include "support/shell.h"
 #include "translator/povray_writer.h"
 #include "validation/suite.h"
 
@@ -27,12 +28,7 @@ std::vector<fs::path> inputs(const std::string& target) {
     return found;
 }
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::slurp;
 
 // Runs f on every input of `target`: success or InputError, nothing else.
 template <class F>

@@ -15,7 +15,7 @@ namespace specula::testing {
 
 /// The whole file; "" when it cannot be read (the test's own expectations then fail).
 inline std::string slurp(const std::filesystem::path& p) {
-    std::ifstream in(p);
+    std::ifstream in(p, std::ios::binary);
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();

@@ -28,6 +28,7 @@
 #include "materials/plugin.h"
 #include "materials/registry.h"
 #include "sceneio/scene_json.h"
+#include "support/shell.h"
 #include "translator/povray_writer.h"
 
 namespace fs = std::filesystem;
@@ -213,12 +214,7 @@ class SceneDraw {
     std::mt19937 rng_;
 };
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::slurp;
 
 std::string povray_binary() {
     if (const char* b = std::getenv("SPECULA_POVRAY"); b && *b) return b;

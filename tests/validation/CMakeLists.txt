@@ -18,6 +18,7 @@ target_link_libraries(specula_validation_tests PRIVATE
   GTest::gtest_main
   Specula::warnings
 )
+target_include_directories(specula_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)
 
 # The report in a real browser (headless Chromium) after real `specula validate` runs on a
@@ -47,6 +48,7 @@ target_link_libraries(specula_shard_merge_tests PRIVATE
   GTest::gtest_main
   Specula::warnings
 )
+target_include_directories(specula_shard_merge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(specula_shard_merge_tests PRIVATE
   SPECULA_CLI="$<TARGET_FILE:specula_cli>"
   SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"

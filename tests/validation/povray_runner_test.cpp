@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/image_io.h"
+#include "support/shell.h"
 #include "temp_dir.h"
 
 namespace specula {
@@ -22,12 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_util::TempDir;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::slurp;
 
 // Writes an executable /bin/sh script; `body` runs after a --version answer.
 std::string fake_povray(const TempDir& tmp, const std::string& name, const std::string& body) {

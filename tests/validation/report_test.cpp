@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "materials/error.h"
+#include "support/shell.h"
 #include "temp_dir.h"
 
 namespace specula {
@@ -18,12 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_util::TempDir;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testing::slurp;
 
 std::vector<CaseReport> two_cases() {
     CaseReport good;
