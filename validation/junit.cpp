@@ -14,33 +14,6 @@ namespace specula {
 
 namespace {
 
-// XML 1.0 text and attribute escaping; control characters XML cannot carry become spaces.
-std::string xml(const std::string& s) {
-    std::string out;
-    for (unsigned char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            default:
-                out += c < 0x20 && c != '\n' && c != '\t' ? ' ' : char(c);
-        }
-    }
-    return out;
-}
-
 std::string seconds(double s) {
     if (!(s >= 0) || !std::isfinite(s)) s = 0;
     char buf[32];
@@ -65,17 +38,17 @@ std::string junit_xml(const ReportMeta& meta, const std::vector<CaseReport>& cas
     for (const CaseReport& c : cases) {
         const double t = std::max(0.0, c.native_s) + std::max(0.0, c.povray_s);
         total += t;
-        body << "    <testcase classname=\"specula.validate." << xml(case_family(c.name))
-             << "\" name=\"" << xml(c.name) << "\" time=\"" << seconds(t) << "\">\n";
+        body << "    <testcase classname=\"specula.validate." << html_escape(case_family(c.name))
+             << "\" name=\"" << html_escape(c.name) << "\" time=\"" << seconds(t) << "\">\n";
         const std::string first = c.messages.empty() ? c.status : c.messages.front();
         if (c.status == "error") {
             ++errors;
-            body << "      <error type=\"error\" message=\"" << xml(first) << "\">"
-                 << xml(joined(c.messages)) << "</error>\n";
+            body << "      <error type=\"error\" message=\"" << html_escape(first) << "\">"
+                 << html_escape(joined(c.messages)) << "</error>\n";
         } else if (c.status != "pass") {
             ++failures;
-            body << "      <failure type=\"fail\" message=\"" << xml(first) << "\">"
-                 << xml(joined(c.messages)) << "</failure>\n";
+            body << "      <failure type=\"fail\" message=\"" << html_escape(first) << "\">"
+                 << html_escape(joined(c.messages)) << "</failure>\n";
         } else if (c.baseline.change == "regressed") {
             ++failures;
             std::string why;
@@ -86,11 +59,11 @@ std::string junit_xml(const ReportMeta& meta, const std::vector<CaseReport>& cas
                            ")\n";
             body << "      <failure type=\"regression\" message=\"regressed against the "
                     "baseline run\">"
-                 << xml(why) << "</failure>\n";
+                 << html_escape(why) << "</failure>\n";
         }
         if (!report_href.empty())
-            body << "      <system-out>" << xml(report_href) << " (case " << xml(c.name)
-                 << ")</system-out>\n";
+            body << "      <system-out>" << html_escape(report_href) << " (case "
+                 << html_escape(c.name) << ")</system-out>\n";
         body << "    </testcase>\n";
     }
     std::ostringstream x;
@@ -98,15 +71,15 @@ std::string junit_xml(const ReportMeta& meta, const std::vector<CaseReport>& cas
       << "tests=\"" << cases.size() << "\" failures=\"" << failures << "\" errors=\"" << errors
       << "\" time=\"" << seconds(total) << "\">\n  <testsuite name=\"specula.validate\" tests=\""
       << cases.size() << "\" failures=\"" << failures << "\" errors=\"" << errors
-      << "\" skipped=\"0\" time=\"" << seconds(total) << "\" timestamp=\"" << xml(meta.created_utc)
-      << "\">\n    <properties>\n";
+      << "\" skipped=\"0\" time=\"" << seconds(total) << "\" timestamp=\""
+      << html_escape(meta.created_utc) << "\">\n    <properties>\n";
     const std::pair<const char*, const std::string*> props[] = {
         {"specula_version", &meta.specula_version},
         {"povray_version", &meta.povray_version},
         {"ocio_config", &meta.ocio_config},
         {"suite_dir", &meta.suite_dir}};
     for (const auto& [k, v] : props)
-        x << "      <property name=\"" << k << "\" value=\"" << xml(*v) << "\"/>\n";
+        x << "      <property name=\"" << k << "\" value=\"" << html_escape(*v) << "\"/>\n";
     x << "    </properties>\n" << body.str() << "  </testsuite>\n</testsuites>\n";
     return x.str();
 }

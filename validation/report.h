@@ -117,7 +117,8 @@ nlohmann::json report_json(const ReportMeta& meta, const std::vector<CaseReport>
 /// The report.html text: inline CSS and script, no network, every string HTML-escaped.
 std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& cases);
 
-/// Text made safe for HTML content and attribute values (& < > " ').
+/// Text made safe for HTML and XML 1.0 content and attribute values (& < > " '); control
+/// characters other than tab and newline, which XML cannot carry, become spaces.
 std::string html_escape(const std::string& s);
 
 /// Writes <dir>/report.json, <dir>/report.html and the shared <dir>/colorbar.png, each

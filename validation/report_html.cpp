@@ -19,7 +19,7 @@ namespace specula {
 std::string html_escape(const std::string& s) {
     std::string out;
     out.reserve(s.size());
-    for (char c : s) {
+    for (unsigned char c : s) {
         switch (c) {
             case '&':
                 out += "&amp;";
@@ -37,7 +37,8 @@ std::string html_escape(const std::string& s) {
                 out += "&#39;";
                 break;
             default:
-                out += c;
+                // Control characters XML 1.0 cannot carry (JUnit uses this too) become spaces.
+                out += c < 0x20 && c != '\n' && c != '\t' ? ' ' : char(c);
         }
     }
     return out;
