@@ -45,7 +45,21 @@ Only only() {
     return o;
 }
 
-// Runs `body(seed)` for `n` configurations of `plugin` (or the one SPECULA_PROPERTY_ONLY names).
+// Configurations that once failed, run first in every run: a failure becomes a regression
+// test by adding its reproduce line here, with what it found.
+struct Regression {
+    const char* plugin;
+    std::uint64_t seed;
+};
+constexpr Regression kRegressions[] = {
+    // The Fresnel mirror at normal incidence with eta = 0.0011: W dips to 1/2 at Brewster's
+    // angle, 6.7e-10 rad wide inside the critical angle; the continuity bound sampled six
+    // cosines and allowed 0.0044 where the change can be 1/2 (models.cpp fresnel_change).
+    {"mirror", 13703485883367412823ull},
+};
+
+// Runs `body(seed)` for `n` configurations of `plugin` (or the one SPECULA_PROPERTY_ONLY names),
+// after its regressions.
 template <class F>
 void for_cases(const std::string& plugin, long n, F body) {
     const Only o = only();
@@ -53,6 +67,8 @@ void for_cases(const std::string& plugin, long n, F body) {
         if (o.plugin == plugin) body(o.seed);
         return;
     }
+    for (const Regression& r : kRegressions)
+        if (plugin == r.plugin) body(r.seed);
     const std::uint64_t run = run_seed();
     for (long i = 0; i < n; ++i)
         body(case_seed(run, plugin, i));
