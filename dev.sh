@@ -4,9 +4,10 @@
 # when absent), configures and builds (CMake, Release, build/), then:
 #   ./dev.sh validate [specula validate options]   the main job: the bundled validation suite
 #   ./dev.sh test [ctest options]                  every test (this is what .ci/run calls): the
-#                                                  Release tree
-#   ./dev.sh sanitize [ctest options]              only the sanitizer tree (build-asan: clang,
-#                                                  ASan+UBSan, the libFuzzer runs; README "Robustness")
+#                                                  Release tree, then the sanitizer trees
+#   ./dev.sh sanitize [ctest options]              only the sanitizer trees (build-asan: clang,
+#                                                  ASan+UBSan, the libFuzzer runs; build-tsan;
+#                                                  README "Robustness")
 #   ./dev.sh build                                 just the set-up and build
 # Running it again is fast: packages are checked, not reinstalled; the build is incremental.
 set -euo pipefail
@@ -47,10 +48,18 @@ ensure_test_locale() {
     echo "dev.sh: could not generate de_DE.UTF-8; the locale test will be skipped" >&2
 }
 
+# ccache for every tree: the sanitizer trees repeat the Release tree's sources, and a clean
+# clone anywhere on the machine reuses earlier builds (paths are hashed relative to the clone).
+# The sanitizer trees carry line tables, for which ccache would also hash the build folder;
+# NOHASHDIR lets a clone elsewhere hit (its reports then name the first clone's paths, with the
+# same lines). CCACHE_DISABLE=1 gives a cold build.
+export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR-1}"
+
 build() {
   install_missing
   # Configure once; later runs let the existing build tree regenerate itself if needed.
-  [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+  [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
   cmake --build build -j"$(nproc)"
 }
 
@@ -61,7 +70,7 @@ sanitize_build() {
   [ -f build-asan/CMakeCache.txt ] || cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
     "-DSPECULA_SANITIZE=address;undefined" -DSPECULA_BUILD_FUZZERS=ON \
-    -DSPECULA_BUILD_BENCHMARKS=OFF
+    -DSPECULA_FUZZ_SECONDS="${SPECULA_FUZZ_SECONDS:-30}" -DSPECULA_BUILD_BENCHMARKS=OFF
   sanitizer_env
   cmake --build build-asan -j"$(nproc)"
 }
@@ -73,11 +82,18 @@ sanitizer_env() {
   export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 }
 
-# Not run in the sanitizer tree: clang_format (the sources, checked once by the Release tree),
-# install_and_find_package (it builds a consumer without -fsanitize, which cannot link the
-# sanitized libraries) and the summed-area table's 10 s build-time bound (a bound on the
-# Release build; ASan makes it 38 s). The Release tree runs all three.
-SANITIZE_SKIP='^(clang_format|install_and_find_package|imaging\.SummedAreaTable\.BoxAveragesOfA4096SquaredSixteenBitTextureKeepPrecision)$'
+# Not run in the sanitizer tree, each also run by the Release tree:
+# - clang_format: the sources, not the code;
+# - install_and_find_package: it builds a consumer without -fsanitize, which cannot link the
+#   sanitized libraries;
+# - validate_suite_unspecialized: the whole suite a second time with every skip off (4 min
+#   under ASan, the largest single test); ASan still renders every case once (validate_suite),
+#   and the unit tests render with and without the skips;
+# - report_in_browser: Chromium loading the report (its time is Chromium's, not ours; the
+#   report writer runs under ASan in the validation tests);
+# - the summed-area table's 4096^2 precision check (40 s under ASan): its arithmetic is the
+#   smaller SAT tests', which run.
+SANITIZE_SKIP='^(clang_format|install_and_find_package|validate_suite_unspecialized|report_in_browser|imaging\.SummedAreaTable\.BoxAveragesOfA4096SquaredSixteenBitTextureKeepPrecision)$'
 
 # The renderer under ThreadSanitizer (build-tsan): only what one multi-threaded render needs
 # is built (tests/sanitizers/), then rendered on four threads.
@@ -104,9 +120,11 @@ case "$cmd" in
   test)
     build
     ensure_test_locale
-    # The sanitizer trees (./dev.sh sanitize) join this command once a clean clone has run
-    # them green within CI's time budget; until then they are run apart (README "Robustness").
-    exec ctest --test-dir build --output-on-failure -j"$(nproc)" "$@"
+    # Both trees run even when the first fails, so one CI run reports every failure.
+    rc=0
+    ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" || rc=$?
+    sanitize_test "$@" || rc=$?
+    exit "$rc"
     ;;
   sanitize) install_missing; ensure_test_locale; sanitize_test "$@" ;;
   build) build ;;
