@@ -981,6 +981,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         if (compiled.shapes[i]->inside(glm::dvec3(0.0)))
             camera_interior = camera_interior.crossed(
                 int(i), compiled.materials[compiled.object_material[i]].ior, true);
+    const auto traced_from = std::chrono::steady_clock::now();
 
     Image img(scene.width, scene.height);
     const int tiles_x = (scene.width + kTile - 1) / kTile,
@@ -1051,6 +1052,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (stats) {
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        stats->setup_seconds = std::chrono::duration<double>(traced_from - t0).count();
         stats->camera_rays = camera_rays;
         stats->shadow_rays = shadow_rays;
         stats->secondary_rays = secondary_rays;

@@ -39,6 +39,10 @@ struct RenderOptions {
 
 struct RenderStats {
     double seconds = 0;
+    /// Of seconds, the set-up before the first ray: the plan, the scene moved to the camera and
+    /// compiled, Embree's BVH built (POV-Ray counts its equivalent as parse and bounding time,
+    /// not trace time). 0 for the scanline rasterizer.
+    double setup_seconds = 0;
     std::uint64_t camera_rays = 0, shadow_rays = 0, secondary_rays = 0;
     /// Secondary rays not traced because a camera sample had used up its budget (1024 rays)
     /// or a path's weight passed 1e6 (render.cpp); 0 for every suite scene.

@@ -80,14 +80,16 @@ struct Timing {
 };
 Timing timing_of(std::vector<double> runs);
 
-/// The in-render seconds of `specula render`'s summary line ("out.exr: 1920x1080, 16 spp,
-/// 2.345 s (4.567 s CPU), ..." -> 2.345); -1 when the line is absent.
+/// The tracing seconds of `specula render`'s summary line: in-render time less the set-up
+/// ("out.exr: 1920x1080, 16 spp, 2.345 s (4.567 s CPU; set-up 0.045 s), ..." -> 2.300), the
+/// counterpart of POV-Ray's trace time; the in-render time when no set-up is stated; -1 when
+/// the line is absent.
 double parse_render_seconds(const std::string& out);
 
 struct BenchPoint {
     std::string value;     // the knob's value as text ("16", "mipmap")
     std::string settings;  // what the renderer was given ("--spp 16", "+A0.0 +AM1 +R4 -J")
-    Timing render_s;       // in-render: ours as `specula render` prints it, POV-Ray's trace
+    Timing render_s;       // tracing: ours after the set-up (parse_render_seconds), POV-Ray's trace
     Timing process_s;      // the whole process
     Metrics error;         // against the reference
     bool pareto = false;   // on its renderer's Pareto front in this scene

@@ -153,7 +153,7 @@ std::string bench_svg(const BenchSceneResult& s) {
     g += "<rect x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(pw) +
          "\" height=\"" + num(ph) + "\" fill=\"none\" stroke=\"#444\"/>\n";
     g += "<text x=\"" + num(kLeft + pw / 2) + "\" y=\"" + num(kH - 12) +
-         "\" text-anchor=\"middle\">in-render time, s (native: specula render; POV-Ray: trace "
+         "\" text-anchor=\"middle\">tracing time, s (native: after its set-up; POV-Ray: trace "
          "time), median; bars min-max</text>\n";
     g += "<text transform=\"translate(16 " + num(kTop + ph / 2) +
          ") rotate(-90)\" text-anchor=\"middle\">RMSE against the reference</text>\n";
@@ -263,8 +263,10 @@ std::string bench_html(const BenchResult& r) {
          str("finished") + ". " + str("specula_version") + "; " + str("povray_version") +
          ". Options: <code>" + html_escape(m.value("options", nlohmann::json::object()).dump()) +
          "</code>.</p>\n"
-         "<p>Each point is the median of the repetitions (bars: min to max) of the in-render "
-         "time: ours as <code>specula render</code> reports it, POV-Ray's its own trace time. "
+         "<p>Each point is the median of the repetitions (bars: min to max) of the tracing "
+         "time: ours as <code>specula render</code> reports it less its set-up (the scene "
+         "compiled, the BVH built), POV-Ray's its own trace time, which leaves out parsing and "
+         "bounding. "
          "The error is the RMSE (linear, all channels) against a native reference rendered at "
          "higher settings; its convergence is the RMSE of the level below it. Knobs vary one at "
          "a time from the scene as written at 1 spp.</p>\n";

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Running `specula bench` (validation/bench.h): every point rendered by the real programs, so
 // the whole-process time is what a user waits for. The native renderer runs as `specula
-// render SCENE --set ... --spp N --threads T` and prints its in-render time; POV-Ray renders
-// the exported scene through PovrayRunner, whose log gives its trace time.
+// render SCENE --set ... --spp N --threads T` and prints its in-render time and set-up, whose
+// difference is its tracing; POV-Ray renders the exported scene through PovrayRunner, whose log
+// gives its trace time.
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -310,8 +311,12 @@ double parse_render_seconds(const std::string& out) {
     if (spp == std::string::npos) return -1;
     const auto s = out.find(" s", spp + 6);
     if (s == std::string::npos) return -1;
+    const auto eol = out.find('\n', spp);
+    const auto setup = out.find("; set-up ", s);
     try {
-        return std::stod(out.substr(spp + 6, s - spp - 6));
+        const double in_render = std::stod(out.substr(spp + 6, s - spp - 6));
+        if (setup == std::string::npos || setup > eol) return in_render;
+        return in_render - std::stod(out.substr(setup + 9));
     } catch (const std::exception&) {
         return -1;
     }

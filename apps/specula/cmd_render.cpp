@@ -115,9 +115,13 @@ int run_render(const RenderArgs& a) {
         std::printf("shadow rays answered without Embree (no shape in a tile's cone): %llu\n",
                     (unsigned long long)stats.shadow_rays_skipped);
     }
-    std::printf("%s: %dx%d, %d spp, %.3f s (%.3f s CPU), %llu camera rays, %llu shadow rays\n",
-                a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu,
-                (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
+    // The set-up (compile, BVH) is stated apart: the benchmark compares the tracing after it
+    // with POV-Ray's trace time, which excludes its parse and bounding.
+    std::printf(
+        "%s: %dx%d, %d spp, %.3f s (%.3f s CPU; set-up %.3f s), %llu camera rays, %llu shadow "
+        "rays\n",
+        a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu, stats.setup_seconds,
+        (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
     if (stats.cut_rays)
         std::fprintf(stderr,
                      "specula: warning: %llu reflected or transmitted rays were not traced: a "

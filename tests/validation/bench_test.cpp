@@ -29,8 +29,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The summary line as `specula render` prints it, with and without the CPU figure.
-TEST(Bench, ParsesTheRenderersInRenderSeconds) {
+// The summary line as `specula render` prints it: tracing is the in-render time less the set-up.
+TEST(Bench, ParsesTheRenderersTracingSeconds) {
+    EXPECT_DOUBLE_EQ(parse_render_seconds("o.exr: 1920x1080, 16 spp, 2.345 s (4.567 s CPU; "
+                                          "set-up 0.045 s), 9 camera rays, 0 shadow rays\n"),
+                     2.345 - 0.045);
     EXPECT_DOUBLE_EQ(parse_render_seconds("o.exr: 1920x1080, 16 spp, 2.345 s (4.567 s CPU), 9 "
                                           "camera rays, 0 shadow rays\n"),
                      2.345);
