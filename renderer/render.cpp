@@ -424,13 +424,24 @@ class Tracer {
           m_frame(frame),
           m_n(n) {}
 
-    /// `rd`: the ray's differentials when the plan carries them, else nullptr.
-    glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                    const Interior& inside, const RayDifferential* rd = nullptr) {
+  private:
+    // A colour known at once, or (depth >= 1) the colour of deferred hit `idx` at that depth of
+    // the tile's ray tree, known once its level is shaded and folded (trace_camera).
+    struct Ref {
+        glm::vec3 c{0.0f};
+        int depth = 0, idx = 0;
+    };
+
+  public:
+    /// `rd`: the ray's differentials when the plan carries them, else nullptr. With m_defer
+    /// set (inside trace_camera), a hit is recorded for its level's batch instead of shaded.
+    Ref trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+              const Interior& inside, const RayDifferential* rd = nullptr) {
         Hit hit;
         const bool found =
             m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
-        if (!found) return missed(o, d, inside, rd);
+        if (!found) return {missed(o, d, inside, rd)};
+        if (m_defer) return deferred(hit, level, weight, inside, rd);
         SurfacePoint sp;
         float record[kMaxRecord];
         Shade s;
@@ -441,7 +452,7 @@ class Tracer {
             s.result = gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary);
         else
             local(&sp, &s.m, &s.result, 1);
-        return finish(s, level, weight, inside, rd);
+        return {finish(s, level, weight, inside, rd)};
     }
 
     /// The camera rays of one sample over a tile, traced in packets and shaded in a batch:
@@ -483,13 +494,40 @@ class Tracer {
         local(m_sp.data(), m_mat.data(), m_result.data(), lit);
         for (int j = 0; j < lit; ++j)
             m_shades[std::size_t(m_of[std::size_t(j)])].result = m_result[std::size_t(j)];
+        if (!m_plan.specialized) {
+            // The reference: each pixel's reflected and refracted rays traced and shaded one by
+            // one, depth first.
+            for (int i = 0; i < n; ++i) {
+                const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
+                m_n.budget = kSecondaryBudget;  // each camera sample's own
+                colour[i] = m_hits.found[std::size_t(i)]
+                                ? finish(m_shades[std::size_t(i)], 1, 1.0f, inside, r)
+                                : missed(rays.o[std::size_t(i)], rays.d[std::size_t(i)], inside, r);
+            }
+            return;
+        }
+        // The secondary rays go out in the same order (depth first, pixel by pixel), so every
+        // gate (trace level, bailout, the sample's budget) decides as above. Their hits are
+        // only recorded, one batch per depth of the tile's ray tree; each batch is then shaded
+        // together (its shadow rays in packets), and the tree folded bottom-up with the
+        // recursion's own expressions: the image is the same to the bit.
+        if (int(m_slots.size()) < n) m_slots.resize(std::size_t(n));
+        m_defer = true;
         for (int i = 0; i < n; ++i) {
             const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
-            m_n.budget = kSecondaryBudget;  // each camera sample's own
-            colour[i] = m_hits.found[std::size_t(i)]
-                            ? finish(m_shades[std::size_t(i)], 1, 1.0f, inside, r)
-                            : missed(rays.o[std::size_t(i)], rays.d[std::size_t(i)], inside, r);
+            m_n.budget = kSecondaryBudget;
+            m_depth = 0;
+            if (m_hits.found[std::size_t(i)])
+                m_slots[std::size_t(i)] = children(m_shades[std::size_t(i)], 1, 1.0f, inside, r);
+            else
+                colour[i] = missed(rays.o[std::size_t(i)], rays.d[std::size_t(i)], inside, r);
         }
+        m_defer = false;
+        shade_deferred();
+        const bool fogged = in_atmosphere(inside);
+        for (int i = 0; i < n; ++i)
+            if (m_hits.found[std::size_t(i)])
+                colour[i] = compose(m_shades[std::size_t(i)], m_slots[std::size_t(i)], fogged);
     }
 
   private:
@@ -504,6 +542,107 @@ class Tracer {
         bool entering = true, front = true;
         glm::vec3 result{0.0f};  // the local colour, then the mirror's and refraction's
     };
+
+    // What finish adds to a hit's local colour: the mirror ray's colour times r, and what
+    // comes through (times the filter when `scaled`), each only when present.
+    struct Slots {
+        bool reflect = false, transmit = false, scaled = false;
+        glm::vec3 r{0.0f}, filter{0.0f};
+        Ref R, T;
+    };
+
+    // The hits of one depth of a tile's ray tree, recorded for one batch (trace_camera).
+    struct Node {
+        Shade s;
+        Slots k;
+        bool fogged = false;  // fog applies along the ray that found it
+    };
+    struct Level {
+        int n = 0;
+        std::vector<Node> nodes;
+        std::vector<SurfacePoint> sp;
+        std::vector<float> records;  // kMaxRecord per node, for materials with patterns
+        std::vector<char> bound;     // sp[j].inputs is node j's record
+        std::vector<const CompiledMaterial*> mat;  // nullptr: a Gouraud mesh's, not lit
+        std::vector<glm::vec3> result, colour;     // local colour; the folded one
+        // Room for `count` nodes; only grows, so that tiles after the first allocate nothing.
+        void fit(int count) {
+            if (count <= int(nodes.size())) return;
+            const std::size_t c = std::size_t(std::max(16, 2 * count));
+            nodes.resize(c);
+            sp.resize(c);
+            records.resize(c * kMaxRecord);
+            bound.resize(c);
+            mat.resize(c);
+            result.resize(c);
+            colour.resize(c);
+        }
+    };
+
+    Level& level_at(int depth) {
+        while (int(m_levels.size()) <= depth)
+            m_levels.push_back(std::make_unique<Level>());
+        return *m_levels[std::size_t(depth)];
+    }
+
+    glm::vec3 value(const Ref& r) const {
+        return r.depth ? m_levels[std::size_t(r.depth)]->colour[std::size_t(r.idx)] : r.c;
+    }
+
+    // A secondary hit recorded at the next depth, its own rays followed at once (depth first).
+    Ref deferred(const Hit& hit, int level, float weight, const Interior& inside,
+                 const RayDifferential* rd) {
+        const int depth = m_depth + 1;
+        Level& L = level_at(depth);
+        const int j = L.n++;
+        L.fit(L.n);  // only this depth grows here: the nodes being finished are shallower
+        const std::size_t u = std::size_t(j);
+        Shade& s = L.nodes[u].s;
+        s.sp = &L.sp[u];
+        s.record = &L.records[u * kMaxRecord];
+        begin(hit, inside, rd, s);
+        L.bound[u] = s.sp->inputs == s.record;
+        if (gouraud(s)) {
+            L.result[u] = gouraud_at(m_c.vertex_colors[hit.object], hit.prim, hit.bary);
+            L.mat[u] = nullptr;
+        } else {
+            L.result[u] = glm::vec3(0.0f);
+            L.mat[u] = s.m;
+        }
+        L.nodes[u].fogged = in_atmosphere(inside);
+        m_depth = depth;
+        const Slots k = children(s, level, weight, inside, rd);  // deeper levels grow only
+        m_depth = depth - 1;
+        L.nodes[u].k = k;
+        return {glm::vec3(0.0f), depth, j};
+    }
+
+    // Shades every recorded depth as one batch, then folds the colours from the deepest up.
+    void shade_deferred() {
+        int top = 0;
+        for (std::size_t depth = 1; depth < m_levels.size() && m_levels[depth]->n; ++depth) {
+            Level& L = *m_levels[depth];
+            // The arrays may have moved since a node was recorded: point it at its own again.
+            for (std::size_t j = 0; j < std::size_t(L.n); ++j) {
+                Shade& s = L.nodes[j].s;
+                s.sp = &L.sp[j];
+                s.record = &L.records[j * kMaxRecord];
+                if (L.bound[j]) L.sp[j].inputs = s.record;
+            }
+            local(L.sp.data(), L.mat.data(), L.result.data(), L.n);
+            top = int(depth);
+        }
+        for (int depth = top; depth >= 1; --depth) {
+            Level& L = *m_levels[std::size_t(depth)];
+            for (std::size_t j = 0; j < std::size_t(L.n); ++j) {
+                Node& node = L.nodes[j];
+                node.s.result = L.result[j];
+                L.colour[j] = compose(node.s, node.k, node.fogged);
+            }
+        }
+        for (int depth = 1; depth <= top; ++depth)
+            m_levels[std::size_t(depth)]->n = 0;
+    }
 
     glm::vec3 missed(const glm::vec3& o, const glm::vec3& d, const Interior& inside,
                      const RayDifferential* rd) const {
@@ -555,11 +694,25 @@ class Tracer {
     // After the light loop: the mirror, the refracted ray and fog, added to s.result.
     glm::vec3 finish(Shade& s, int level, float weight, const Interior& inside,
                      const RayDifferential* rd) {
+        const Slots k = children(s, level, weight, inside, rd);
+        return compose(s, k, in_atmosphere(inside));
+    }
+
+    // The local colour, then the mirror's and what comes through, then fog: the sum's order.
+    glm::vec3 compose(const Shade& s, const Slots& k, bool fogged) const {
+        glm::vec3 result = s.result;
+        if (k.reflect) result += k.r * value(k.R);
+        if (k.transmit) result += k.scaled ? k.filter * value(k.T) : value(k.T);
+        return fogged ? fog_effect(s.hit.o, s.hit.d, s.hit.t, result) : result;
+    }
+
+    // The mirror ray and the refracted one of a shaded hit, traced (or recorded) in that order.
+    Slots children(Shade& s, int level, float weight, const Interior& inside,
+                   const RayDifferential* rd) {
         const CompiledMaterial& m = *s.m;
         SurfacePoint& sp = *s.sp;
-        const glm::vec3& o = s.hit.o;
         const glm::vec3& d = s.hit.d;
-        glm::vec3 result = s.result;
+        Slots k;
         const bool transmits = m_plan.refraction && m.transmits &&
                                std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout;
         const float eta = s.n_here / s.n_beyond;
@@ -576,14 +729,18 @@ class Tracer {
             if (max3(r) > 0.0f) {
                 const RayDifferential next =
                     rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-                result += r * mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal),
-                                       level + 1, weight * max3(r), inside, rd ? &next : nullptr);
+                k.reflect = true;
+                k.r = r;
+                k.R = mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal),
+                               level + 1, weight * max3(r), inside, rd ? &next : nullptr);
             }
         }
-        if (transmits)
-            result += transmitted(sp, d, s.hit.object, m.ior, s.entering, eta, total, level, weight,
-                                  inside, rd, s.front, m.bump ? &s.raw_normal : nullptr);
-        return fog(o, d, s.hit.t, result, inside);
+        if (transmits) {
+            k.transmit = true;
+            transmitted(sp, d, s.hit.object, m.ior, s.entering, eta, total, level, weight, inside,
+                        rd, s.front, m.bump ? &s.raw_normal : nullptr, k);
+        }
+        return k;
     }
 
     // The surface interaction of `hit` as far as the plan needs.
@@ -614,9 +771,9 @@ class Tracer {
 
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
     // POV-Ray's (POVRAY.md 5).
-    glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                        const Interior& inside, const RayDifferential* rd) {
-        if (!admitted(level, weight, true)) return glm::vec3(0.0f);
+    Ref secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                  const Interior& inside, const RayDifferential* rd) {
+        if (!admitted(level, weight, true)) return {};
         return trace(o, d, level, weight, inside, rd);
     }
 
@@ -661,15 +818,15 @@ class Tracer {
     // in classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection`
     // on every object, which its reflection rays, TIR's included, skip), within the same trace
     // limits as a traced ray.
-    glm::vec3 mirrored(const glm::vec3& o, const glm::vec3& d, int level, float weight,
-                       const Interior& inside, const RayDifferential* rd) {
+    Ref mirrored(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+                 const Interior& inside, const RayDifferential* rd) {
         if (!m_c.environment) return secondary(o, d, level, weight, inside, rd);
         if (m_c.environment->classic()) {
-            if (!admitted(level, weight, false)) return glm::vec3(0.0f);
-            return fog(o, d, kMissDistance, escaped(d, rd, true), inside);
+            if (!admitted(level, weight, false)) return {};
+            return {fog(o, d, kMissDistance, escaped(d, rd, true), inside)};
         }
         ++m_reflected;
-        const glm::vec3 c = secondary(o, d, level, weight, inside, rd);
+        const Ref c = secondary(o, d, level, weight, inside, rd);
         --m_reflected;
         return c;
     }
@@ -712,31 +869,35 @@ class Tracer {
     // may face away; POV-Ray's ComputeRefraction turns it), or, under total internal
     // reflection (`total`), the mirror ray, whose colour is not filtered. `raw`: the
     // unperturbed normal facing the viewer of a bumped surface, else nullptr.
-    glm::vec3 transmitted(const SurfacePoint& sp, const glm::vec3& d, int obj, float ior,
-                          bool entering, float eta, bool total, int level, float weight,
-                          const Interior& inside, const RayDifferential* rd, bool front,
-                          const glm::vec3* raw) {
+    // Fills k.T (and k.scaled, k.filter).
+    void transmitted(const SurfacePoint& sp, const glm::vec3& d, int obj, float ior, bool entering,
+                     float eta, bool total, int level, float weight, const Interior& inside,
+                     const RayDifferential* rd, bool front, const glm::vec3* raw, Slots& k) {
         const glm::vec3& filter = sp.transmission;
         const float w = weight * max3(glm::abs(filter));
         const Interior next = inside.crossed(obj, ior, entering);
         if (std::abs(eta - 1.0f) < kSameIor) {
             // A "continued" ray: it does not use up a trace level.
-            if (w < m_c.adc_bailout) return glm::vec3(0.0f);
+            if (w < m_c.adc_bailout) return;
             if (!(w <= kMaxPathWeight)) {
                 ++m_n.cut;
-                return glm::vec3(0.0f);
+                return;
             }
-            if (!spend()) return glm::vec3(0.0f);
+            if (!spend()) return;
             ++m_n.secondary;
             // Straight on: only the origin moves (no normal derivative needed).
             const RayDifferential on =
                 rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
-            return filter * trace(sp.P, d, level, w, next, rd ? &on : nullptr);
+            k.scaled = true;
+            k.filter = filter;
+            k.T = trace(sp.P, d, level, w, next, rd ? &on : nullptr);
+            return;
         }
         if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            return mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
-                            w, inside, rd ? &r : nullptr);
+            k.T = mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
+                           w, inside, rd ? &r : nullptr);
+            return;
         }
         // Against the turned normal the shape's normal derivative turns too.
         const glm::vec3 Nl = facing(d, sp.N);
@@ -749,7 +910,9 @@ class Tracer {
                              return refract_differential(d, Nl, eta, dD, turn * dN);
                          })
                : RayDifferential{};
-        return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
+        k.scaled = true;
+        k.filter = filter;
+        k.T = secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
     }
 
     // The local colour of a batch of hits, added to result[i] in the order one hit alone
@@ -887,7 +1050,11 @@ class Tracer {
     // Fog acts on rays travelling in the atmosphere, not inside solids (POVRAY.md 7).
     glm::vec3 fog(const glm::vec3& o, const glm::vec3& d, float depth, glm::vec3 c,
                   const Interior& inside) const {
-        if (!m_plan.atmosphere || inside.count) return c;
+        return in_atmosphere(inside) ? fog_effect(o, d, depth, c) : c;
+    }
+    bool in_atmosphere(const Interior& inside) const { return m_plan.atmosphere && !inside.count; }
+    glm::vec3 fog_effect(const glm::vec3& o, const glm::vec3& d, float depth,
+                         const glm::vec3& c) const {
         glm::vec3 attenuation(1.0f), added(0.0f);
         for (const auto& a : m_c.atmosphere) {
             const Atmosphere::Effect e = a->effect(m_frame.world(o), d, depth);
@@ -914,6 +1081,13 @@ class Tracer {
     RayBatch m_shadow;
     std::vector<float> m_weight, m_distance;
     int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
+    // The deferred secondary hits (trace_camera): on while a tile's ray tree is walked; the
+    // depth of the hit whose rays are being followed; the hits per depth (index 0 unused);
+    // each camera hit's slots.
+    bool m_defer = false;
+    int m_depth = 0;
+    std::vector<std::unique_ptr<Level>> m_levels;
+    std::vector<Slots> m_slots;
     RenderFrame m_frame;  // where render space sits in the world
     Counters& m_n;
 };
