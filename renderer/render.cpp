@@ -494,9 +494,9 @@ class Tracer {
         local(m_sp.data(), m_mat.data(), m_result.data(), lit);
         for (int j = 0; j < lit; ++j)
             m_shades[std::size_t(m_of[std::size_t(j)])].result = m_result[std::size_t(j)];
-        if (!m_plan.specialized) {
+        if (!m_plan.specialized || !(m_plan.reflection || m_plan.refraction)) {
             // The reference: each pixel's reflected and refracted rays traced and shaded one by
-            // one, depth first.
+            // one, depth first (and the whole of a scene that has none).
             for (int i = 0; i < n; ++i) {
                 const RayDifferential* r = rd.empty() ? nullptr : &rd[std::size_t(i)];
                 m_n.budget = kSecondaryBudget;  // each camera sample's own
@@ -518,7 +518,7 @@ class Tracer {
             m_n.budget = kSecondaryBudget;
             m_depth = 0;
             if (m_hits.found[std::size_t(i)])
-                m_slots[std::size_t(i)] = children(m_shades[std::size_t(i)], 1, 1.0f, inside, r);
+                children(m_shades[std::size_t(i)], 1, 1.0f, inside, r, m_slots[std::size_t(i)]);
             else
                 colour[i] = missed(rays.o[std::size_t(i)], rays.d[std::size_t(i)], inside, r);
         }
@@ -611,9 +611,8 @@ class Tracer {
         }
         L.nodes[u].fogged = in_atmosphere(inside);
         m_depth = depth;
-        const Slots k = children(s, level, weight, inside, rd);  // deeper levels grow only
+        children(s, level, weight, inside, rd, L.nodes[u].k);  // deeper levels grow only
         m_depth = depth - 1;
-        L.nodes[u].k = k;
         return {glm::vec3(0.0f), depth, j};
     }
 
@@ -694,7 +693,11 @@ class Tracer {
     // After the light loop: the mirror, the refracted ray and fog, added to s.result.
     glm::vec3 finish(Shade& s, int level, float weight, const Interior& inside,
                      const RayDifferential* rd) {
-        const Slots k = children(s, level, weight, inside, rd);
+        // A scene with neither: compose's sum, with nothing to add.
+        if (!(m_plan.reflection || m_plan.refraction))
+            return fog(s.hit.o, s.hit.d, s.hit.t, s.result, inside);
+        Slots k;
+        children(s, level, weight, inside, rd, k);
         return compose(s, k, in_atmosphere(inside));
     }
 
@@ -707,12 +710,12 @@ class Tracer {
     }
 
     // The mirror ray and the refracted one of a shaded hit, traced (or recorded) in that order.
-    Slots children(Shade& s, int level, float weight, const Interior& inside,
-                   const RayDifferential* rd) {
+    void children(Shade& s, int level, float weight, const Interior& inside,
+                  const RayDifferential* rd, Slots& k) {
         const CompiledMaterial& m = *s.m;
         SurfacePoint& sp = *s.sp;
         const glm::vec3& d = s.hit.d;
-        Slots k;
+        k.reflect = k.transmit = k.scaled = false;
         const bool transmits = m_plan.refraction && m.transmits &&
                                std::min(1.0f, std::abs(grey(sp.transmission))) > m_c.adc_bailout;
         const float eta = s.n_here / s.n_beyond;
@@ -740,7 +743,6 @@ class Tracer {
             transmitted(sp, d, s.hit.object, m.ior, s.entering, eta, total, level, weight, inside,
                         rd, s.front, m.bump ? &s.raw_normal : nullptr, k);
         }
-        return k;
     }
 
     // The surface interaction of `hit` as far as the plan needs.
@@ -874,6 +876,7 @@ class Tracer {
                      float eta, bool total, int level, float weight, const Interior& inside,
                      const RayDifferential* rd, bool front, const glm::vec3* raw, Slots& k) {
         const glm::vec3& filter = sp.transmission;
+        k.T = Ref{};  // what a ray the gates stop brings: nothing, unfiltered
         const float w = weight * max3(glm::abs(filter));
         const Interior next = inside.crossed(obj, ior, entering);
         if (std::abs(eta - 1.0f) < kSameIor) {
