@@ -734,8 +734,8 @@ class Tracer {
                     rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
                 k.reflect = true;
                 k.r = r;
-                k.R = mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal),
-                               level + 1, weight * max3(r), inside, rd ? &next : nullptr);
+                k.R = mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal), level + 1,
+                               weight * max3(r), inside, rd ? &next : nullptr);
             }
         }
         if (transmits) {
@@ -898,8 +898,8 @@ class Tracer {
         }
         if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            k.T = mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
-                           w, inside, rd ? &r : nullptr);
+            k.T = mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1, w,
+                           inside, rd ? &r : nullptr);
             return;
         }
         // Against the turned normal the shape's normal derivative turns too.

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // The packet hot path (issue 11): the exact shadow-ray skip changes no pixel and does fire,
-// the off switch turns it off, and the visibility-only baseline traces the render's rays.
+// the off switch turns it off, the deferred secondary hits give the depth-first recursion's
+// image to the bit, and the visibility-only baseline traces the render's rays.
 #include <cstring>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "materials/builder.h"
 #include "renderer/render.h"
+#include "sceneio/scene_json.h"
 
 namespace specula {
 namespace {
@@ -58,6 +61,57 @@ TEST(Packets, ShadowSkipIsExactAndFires) {
         EXPECT_GT(on.shadow_rays_skipped, 0u) << "glass " << glass;
         EXPECT_LT(on.shadow_rays_skipped, on.shadow_rays);
         EXPECT_EQ(off.shadow_rays_skipped, 0u);
+    }
+}
+
+// Specialised, a tile's reflected and refracted hits are shaded a depth at a time and the
+// colours folded afterwards; --no-specialize traces them depth first. Mirrors, refraction in
+// and out of glass (total internal reflection inside it), a glass sphere inside another
+// (relative ior), fog along every segment outside the solids, an area light, and a trace
+// depth whose per-sample budget runs out (the cut rays must be the same ones).
+TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
+    const auto text = [](int max_level, double bailout) {
+        return R"({"image": {"width": 64, "height": 48},
+          "camera": {"location": [0, 1.5, 6], "look_at": [0, 0.7, 0], "angle": 50},
+          "max_trace_level": )" +
+               std::to_string(max_level) + R"(, "adc_bailout": )" + std::to_string(bailout) + R"(,
+          "background": [0.3, 0.45, 0.7],
+          "lights": [{"type": "point", "position": [3, 6, 5]},
+                     {"type": "area", "position": [-2, 5, 3], "axis1": [1, 0, 0],
+                      "axis2": [0, 0, 1], "samples1": 2, "samples2": 2,
+                      "color": [0.4, 0.4, 0.4]}],
+          "atmosphere": [{"type": "fog", "distance": 12, "color": [0.7, 0.7, 0.75]}],
+          "materials": {
+            "floor": {"color": [0.7, 0.7, 0.7], "lambert": {"kd": 0.7},
+                      "mirror": {"kr": [0.2, 0.2, 0.2]}},
+            "mir": {"color": [0.1, 0.1, 0.1], "lambert": {"kd": 0.1},
+                    "mirror": {"kr": [0.8, 0.8, 0.8]}},
+            "red": {"color": [0.9, 0.2, 0.1], "lambert": {"kd": 0.7},
+                    "phong": {"ks": 0.4, "ns": 30}},
+            "glass": {"color": [0.95, 0.97, 1.0], "ior": 1.5, "lambert": {"kd": 0.05},
+                      "phong": {"ks": 0.9, "ns": 300}, "mirror": {"kr": [1, 1, 1], "fresnel": true},
+                      "transparent": {"filter": 0.1, "transmit": 0.8}},
+            "core": {"color": [1, 0.9, 0.8], "ior": 1.2,
+                     "transparent": {"filter": 0.2, "transmit": 0.7}}},
+          "objects": [
+            {"type": "plane", "normal": [0, 1, 0], "offset": 0, "material": "floor"},
+            {"type": "box", "min": [-3, 0, -3.2], "max": [3, 2.5, -3], "material": "mir"},
+            {"type": "sphere", "center": [-1.8, 0.6, -1], "radius": 0.6, "material": "red"},
+            {"type": "sphere", "center": [0.3, 1, 0], "radius": 1, "material": "glass"},
+            {"type": "sphere", "center": [0.3, 1, 0], "radius": 0.4, "material": "core"}]})";
+    };
+    for (const auto& [max_level, bailout] : {std::pair{5, 1.0 / 255}, std::pair{64, 0.0}}) {
+        const Scene s = load_scene_text(text(max_level, bailout), "t.json");
+        RenderStats on, off;
+        const Image a = draw(s, true, &on), b = draw(s, false, &off);
+        ASSERT_EQ(a.rgb.size(), b.rgb.size());
+        EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)))
+            << "max_trace_level " << max_level;
+        EXPECT_GT(on.secondary_rays, on.camera_rays);
+        EXPECT_EQ(on.secondary_rays, off.secondary_rays);
+        EXPECT_EQ(on.cut_rays, off.cut_rays);
+        EXPECT_EQ(on.shadow_rays, off.shadow_rays);
+        if (max_level == 64) EXPECT_GT(on.cut_rays, 0u);  // the budget ran out somewhere
     }
 }
 
