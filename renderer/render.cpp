@@ -969,7 +969,7 @@ class Tracer {
 
     // The shadow rays of `light` from every lit hit of the batch, traced together: each lit
     // hit's light is scaled by what gets through, and switched off where nothing does.
-    void shadow(const Light& light, const SurfacePoint* sp, int n) {
+    [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, int n) {
         const int count = light.shadow_ray_count();
         m_shadow.clear();
         m_weight.clear();
