@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The native renderer: TBB over 8x8 tiles, each tile's camera and shadow rays traced in 8-wide
-// Embree packets and its hits shaded in a batch, float shading, deterministic output for a
-// given scene and sample count (sample positions depend only on pixel and sample index).
+// Embree packets and its hits shaded in a batch (its reflected and refracted hits one batch per
+// depth of its ray tree), float shading, deterministic output for a given scene and sample
+// count (sample positions depend only on pixel and sample index).
 #pragma once
 
 #include <cstdint>
