@@ -310,6 +310,9 @@ bool Geometry::may_block(const RayBatch& rays) const {
     // square, from squares, so that no root is taken per ray), and how far its origins reach.
     double cos2_half = 1.0, reach2 = 0.0;
     for (std::size_t i = 0; i < std::size_t(n); ++i) {
+        // An origin like the ray before's (an area light's samples from one point) changes
+        // neither bound below.
+        if (i > 0 && rays.o[i] == rays.o[i - 1]) continue;
         const glm::dvec3 w = glm::dvec3(rays.o[i]) - A;
         const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
         reach2 = std::max(reach2, w2);
