@@ -111,7 +111,9 @@ TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
         EXPECT_EQ(on.secondary_rays, off.secondary_rays);
         EXPECT_EQ(on.cut_rays, off.cut_rays);
         EXPECT_EQ(on.shadow_rays, off.shadow_rays);
-        if (max_level == 64) EXPECT_GT(on.cut_rays, 0u);  // the budget ran out somewhere
+        if (max_level == 64) {
+            EXPECT_GT(on.cut_rays, 0u);  // the budget ran out somewhere
+        }
     }
 }
 
