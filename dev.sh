@@ -86,14 +86,9 @@ sanitizer_env() {
 # - clang_format: the sources, not the code;
 # - install_and_find_package: it builds a consumer without -fsanitize, which cannot link the
 #   sanitized libraries;
-# - validate_suite_unspecialized: the whole suite a second time with every skip off (4 min
-#   under ASan, the largest single test); ASan still renders every case once (validate_suite),
-#   and the unit tests render with and without the skips;
-# - report_in_browser: Chromium loading the report (its time is Chromium's, not ours; the
-#   report writer runs under ASan in the validation tests);
-# - the summed-area table's 4096^2 precision check (40 s under ASan): its arithmetic is the
-#   smaller SAT tests', which run.
-SANITIZE_SKIP='^(clang_format|install_and_find_package|validate_suite_unspecialized|report_in_browser|imaging\.SummedAreaTable\.BoxAveragesOfA4096SquaredSixteenBitTextureKeepPrecision)$'
+# - report_in_browser: Chromium loading the report; its time is Chromium's, and the report
+#   writer runs under ASan in the validation tests.
+SANITIZE_SKIP='^(clang_format|install_and_find_package|report_in_browser)$'
 
 # The renderer under ThreadSanitizer (build-tsan): only what one multi-threaded render needs
 # is built (tests/sanitizers/), then rendered on four threads.

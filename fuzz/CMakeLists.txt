@@ -38,7 +38,7 @@ function(specula_fuzzer name seed_kind)
     -DSEEDS=${seeds}/${seed_kind} -DREGRESSIONS=${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   math(EXPR limit "${SPECULA_FUZZ_SECONDS} * 3 + 120")
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${limit} LABELS fuzz)
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${limit} LABELS fuzz COST ${SPECULA_FUZZ_SECONDS})
 endfunction()
 
 specula_fuzzer(fuzz_scene_loader scene specula_sceneio)

@@ -14,11 +14,13 @@ gtest_discover_tests(specula_integration_tests DISCOVERY_TIMEOUT 30)
 # The bundled suite, end to end: both renderers, comparisons, report. Exit 0 = all pass.
 add_test(NAME validate_suite
   COMMAND specula_cli validate --out ${CMAKE_BINARY_DIR}/validation-ctest)
-set_tests_properties(validate_suite PROPERTIES TIMEOUT 600)
+# COST: the longest tests start first under ctest -j, also in a fresh tree that has no
+# timings of its own yet (the sanitizer trees of a clean clone), instead of last, alone.
+set_tests_properties(validate_suite PROPERTIES TIMEOUT 600 COST 200)
 # The same suite with every skip switched off must meet the same references (STYLE.md habit 6).
 add_test(NAME validate_suite_unspecialized
   COMMAND specula_cli validate --no-specialize --out ${CMAKE_BINARY_DIR}/validation-ctest-unspecialized)
-set_tests_properties(validate_suite_unspecialized PROPERTIES TIMEOUT 600)
+set_tests_properties(validate_suite_unspecialized PROPERTIES TIMEOUT 600 COST 200)
 
 add_test(NAME example_author_scene
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:author_scene> -DOUT=${CMAKE_BINARY_DIR}/example-ctest
@@ -27,7 +29,7 @@ add_test(NAME example_author_scene
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -DWORK=${CMAKE_BINARY_DIR}/install-ctest -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
-set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900 COST 20)
 
 add_test(NAME plugins_doc_current
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:specula_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md

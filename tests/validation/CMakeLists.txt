@@ -38,7 +38,7 @@ target_compile_definitions(specula_report_browser_tests PRIVATE
 target_include_directories(specula_report_browser_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_report_browser_tests specula_cli)
 add_test(NAME report_in_browser COMMAND specula_report_browser_tests)
-set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300)
+set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300 COST 60)
 
 # Scale-out end to end: `validate --jobs 2` against two `--shard` runs joined by
 # `report merge`, on the two-case report suite (a few seconds).
@@ -74,4 +74,4 @@ target_compile_definitions(specula_bench_tests PRIVATE
 target_include_directories(specula_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_bench_tests specula_cli)
 add_test(NAME bench_quick COMMAND specula_bench_tests)
-set_tests_properties(bench_quick PROPERTIES TIMEOUT 300)
+set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 COST 50)
