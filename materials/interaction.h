@@ -21,6 +21,9 @@ struct SurfaceInteraction {
     glm::vec3 P{0.0f};
     /// Unit geometric normal, pointing out of the solid (as the shape defines it).
     glm::vec3 Ng{0.0f};
+    /// How far P may lie from the true surface in float (renderer/offsets.h): the distance by
+    /// which rays leaving P step off it where their own surface could otherwise meet them.
+    float P_error = 0.0f;
     /// An interpolated normal (a Phong-shaded mesh's), not turned, or zero when the shape has
     /// none: the renderer then turns it to the viewer as POV-Ray turns a smooth triangle's.
     glm::vec3 Ns{0.0f};

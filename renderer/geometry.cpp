@@ -96,6 +96,8 @@ class EmbreeSink final : public GeometrySink {
         auto* buf = static_cast<glm::vec4*>(rtcSetNewGeometryBuffer(
             geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, sizeof(glm::vec4), cr.size()));
         std::copy(cr.begin(), cr.end(), buf);
+        for (const glm::vec4& s : cr)
+            grow(std::abs(s.w));
         attach(geom);
     }
     void triangles(const std::vector<glm::vec3>& v, const std::vector<glm::uvec3>& idx) override {
@@ -120,8 +122,10 @@ class EmbreeSink final : public GeometrySink {
         auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
             geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size()));
         for (std::size_t k = 0; k < idx.size(); ++k)
-            for (int a = 0; a < 3; ++a)
+            for (int a = 0; a < 3; ++a) {
                 ib[3 * k + a] = idx[k][a];
+                grow(glm::length(v[idx[k][a]] - v[idx[k][(a + 1) % 3]]));
+            }
         attach(geom);
     }
     void user(unsigned count) override {
@@ -131,15 +135,22 @@ class EmbreeSink final : public GeometrySink {
         rtcSetGeometryBoundsFunction(geom, user_bounds, nullptr);
         rtcSetGeometryIntersectFunction(geom, user_intersect);
         rtcSetGeometryOccludedFunction(geom, user_occluded);
+        const Aabb b = m_g.m_shapes[std::size_t(m_object)]->bounds();
+        grow(float(0.5 * glm::length(b.hi - b.lo)));
         attach(geom);
     }
     void plane(const glm::vec3& n, float d) override {
         m_g.m_planes.push_back({n, d, m_object});
+        grow(std::abs(d));
         m_plane = true;
     }
     bool was_plane() const { return m_plane; }
 
   private:
+    void grow(float scale) {
+        float& e = m_g.m_error_scale[std::size_t(m_object)];
+        e = std::max(e, scale);
+    }
     void attach(RTCGeometry geom) {
         rtcCommitGeometry(geom);
         const unsigned id = rtcAttachGeometry(m_g.m_scene, geom);
@@ -154,7 +165,7 @@ class EmbreeSink final : public GeometrySink {
 };
 
 Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
-    : m_shapes(shapes), m_source(std::move(source)) {
+    : m_shapes(shapes), m_source(std::move(source)), m_error_scale(shapes.size(), 0.0f) {
     m_device = shared_device();
     m_scene = rtcNewScene(m_device);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
@@ -167,8 +178,11 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
                 m_unbounded = m_unbounded || !sink.was_plane();
             } else {
                 m_balls.push_back({0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo)});
+                m_extent = std::max(m_extent, glm::length(m_balls.back().c) + m_balls.back().r);
             }
         }
+        for (const PlaneF& p : m_planes)
+            m_extent = std::max(m_extent, double(std::abs(p.offset)));
     } catch (...) {
         rtcReleaseScene(m_scene);  // the destructor does not run when the constructor throws
         m_scene = nullptr;

@@ -88,6 +88,13 @@ class Geometry {
     bool may_block(const RayBatch& rays) const;
     /// The shape of object `i`.
     const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
+    /// How large object `i`'s own float arithmetic is, in render units, beside the ray's:
+    /// a sphere's radius, the longest edge of a triangle, a plane's distance from the camera,
+    /// the bounding radius of a user shape. A hit's error grows with it (renderer/offsets.h).
+    float error_scale(int i) const { return m_error_scale[std::size_t(i)]; }
+    /// How far the shapes reach from the camera (render space's origin): the farthest point
+    /// of any bounded shape's bounding sphere, and the nearest point of any plane.
+    double extent() const { return m_extent; }
 
   private:
     friend class EmbreeSink;
@@ -104,7 +111,8 @@ class Geometry {
     RTCScene m_scene = nullptr;
     std::vector<const Shape*> m_shapes;
     std::string m_source;
-    std::vector<int> m_geom_object;  // Embree geometry ID -> object: the decoder table
+    std::vector<int> m_geom_object;    // Embree geometry ID -> object: the decoder table
+    std::vector<float> m_error_scale;  // per object, error_scale()
     std::vector<PlaneF> m_planes;
     struct Ball {
         glm::dvec3 c;
@@ -112,6 +120,7 @@ class Geometry {
     };
     std::vector<Ball> m_balls;  // bounding spheres of the bounded shapes, for may_block
     bool m_unbounded = false;   // a shape with no bounds that is not a plane
+    double m_extent = 0.0;
 };
 
 }  // namespace specula

@@ -28,6 +28,7 @@
 #include "renderer/geometry.h"
 #include "renderer/image_memory.h"
 #include "renderer/mesh_shading.h"
+#include "renderer/offsets.h"
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
 #include "renderer/scanline.h"
@@ -416,20 +417,23 @@ class FlushDenormals {
 class Tracer {
   public:
     Tracer(const Compiled& c, const Geometry& g, const RenderPlan& p, const RenderFrame& frame,
-           Counters& n)
+           const RayTolerances& tol, Counters& n)
         : m_c(c),
           m_geo(g),
           m_plan(p),
+          m_tol(tol),
           m_fill{p.object_point, p.uv, p.tangents},
           m_frame(frame),
           m_n(n) {}
 
     /// `rd`: the ray's differentials when the plan carries them, else nullptr.
-    glm::vec3 trace(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+    /// `from`: the ray's origin and nearest hit (RayTolerances::leave).
+    glm::vec3 trace(const Departure& from, const glm::vec3& d, int level, float weight,
                     const Interior& inside, const RayDifferential* rd = nullptr) {
         Hit hit;
+        const glm::vec3& o = from.o;
         const bool found =
-            m_geo.intersect(o, d, kMinHitDistance, std::numeric_limits<float>::infinity(), hit);
+            m_geo.intersect(o, d, from.tmin, std::numeric_limits<float>::infinity(), hit);
         if (!found) return missed(o, d, inside, rd);
         SurfacePoint sp;
         float record[kMaxRecord];
@@ -576,8 +580,9 @@ class Tracer {
             if (max3(r) > 0.0f) {
                 const RayDifferential next =
                     rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-                result += r * mirrored(sp.P, mirror_dir(d, sp, m.bump != nullptr, s.raw_normal),
-                                       level + 1, weight * max3(r), inside, rd ? &next : nullptr);
+                const glm::vec3 R = mirror_dir(d, sp, m.bump != nullptr, s.raw_normal);
+                result += r * mirrored(leave(sp, R), R, level + 1, weight * max3(r), inside,
+                                       rd ? &next : nullptr);
             }
         }
         if (transmits)
@@ -589,9 +594,15 @@ class Tracer {
     // The surface interaction of `hit` as far as the plan needs.
     void decode(const Hit& hit, SurfacePoint& sp) const {
         sp.P = hit.o + hit.t * hit.d;
+        sp.P_error = hit_error(hit.o, hit.t, m_geo.error_scale(hit.object));
         sp.object = hit.object;
         sp.prim = hit.prim;
         m_geo.shape(hit.object).decode(hit, sp, m_fill);
+    }
+
+    // Where a reflected or refracted ray along `dir` leaves the decoded hit (renderer/offsets.h).
+    Departure leave(const SurfacePoint& sp, const glm::vec3& dir) const {
+        return RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.hit);
     }
 
     // The material shading a decoded hit: its object's, or a facet's that holds the point.
@@ -614,10 +625,10 @@ class Tracer {
 
     // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
     // POV-Ray's (POVRAY.md 5).
-    glm::vec3 secondary(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+    glm::vec3 secondary(const Departure& from, const glm::vec3& d, int level, float weight,
                         const Interior& inside, const RayDifferential* rd) {
         if (!admitted(level, weight, true)) return glm::vec3(0.0f);
-        return trace(o, d, level, weight, inside, rd);
+        return trace(from, d, level, weight, inside, rd);
     }
 
     // The gate of every reflected or refracted ray: within max_trace_level and above
@@ -661,15 +672,15 @@ class Tracer {
     // in classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection`
     // on every object, which its reflection rays, TIR's included, skip), within the same trace
     // limits as a traced ray.
-    glm::vec3 mirrored(const glm::vec3& o, const glm::vec3& d, int level, float weight,
+    glm::vec3 mirrored(const Departure& from, const glm::vec3& d, int level, float weight,
                        const Interior& inside, const RayDifferential* rd) {
-        if (!m_c.environment) return secondary(o, d, level, weight, inside, rd);
+        if (!m_c.environment) return secondary(from, d, level, weight, inside, rd);
         if (m_c.environment->classic()) {
             if (!admitted(level, weight, false)) return glm::vec3(0.0f);
-            return fog(o, d, kMissDistance, escaped(d, rd, true), inside);
+            return fog(from.o, d, kMissDistance, escaped(d, rd, true), inside);
         }
         ++m_reflected;
-        const glm::vec3 c = secondary(o, d, level, weight, inside, rd);
+        const glm::vec3 c = secondary(from, d, level, weight, inside, rd);
         --m_reflected;
         return c;
     }
@@ -731,12 +742,12 @@ class Tracer {
             // Straight on: only the origin moves (no normal derivative needed).
             const RayDifferential on =
                 rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
-            return filter * trace(sp.P, d, level, w, next, rd ? &on : nullptr);
+            return filter * trace(leave(sp, d), d, level, w, next, rd ? &on : nullptr);
         }
         if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
             const RayDifferential r = rd ? reflected(sp, d, front, *rd) : RayDifferential{};
-            return mirrored(sp.P, mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N), level + 1,
-                            w, inside, rd ? &r : nullptr);
+            const glm::vec3 R = mirror_dir(d, sp, raw != nullptr, raw ? *raw : sp.N);
+            return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
         }
         // Against the turned normal the shape's normal derivative turns too.
         const glm::vec3 Nl = facing(d, sp.N);
@@ -749,7 +760,7 @@ class Tracer {
                              return refract_differential(d, Nl, eta, dD, turn * dN);
                          })
                : RayDifferential{};
-        return filter * secondary(sp.P, T, level + 1, w, next, rd ? &r : nullptr);
+        return filter * secondary(leave(sp, T), T, level + 1, w, next, rd ? &r : nullptr);
     }
 
     // The local colour of a batch of hits, added to result[i] in the order one hit alone
@@ -810,10 +821,12 @@ class Tracer {
         m_distance.clear();
         for (int i = 0; i < n; ++i) {
             if (!m_on[std::size_t(i)]) continue;
-            const glm::vec3& P = sp[i].P;
+            const SurfacePoint& at = sp[i];
             for (int k = 0; k < count; ++k) {
-                const ShadowRay r = light.shadow_ray(P, m_ls[std::size_t(i)], k);
-                m_shadow.push(P, r.dir, kShadowTolerance, r.distance - kShadowTolerance);
+                const ShadowRay r = light.shadow_ray(at.P, m_ls[std::size_t(i)], k);
+                const Departure from =
+                    RayTolerances::leave(at.P, at.Ng, at.P_error, r.dir, m_tol.shadow);
+                m_shadow.push(from.o, r.dir, from.tmin, m_tol.shadow_end(r.distance, at.P_error));
                 m_weight.push_back(r.weight);
                 m_distance.push_back(r.distance);
             }
@@ -837,7 +850,8 @@ class Tracer {
                 const glm::vec3 through =
                     !m_blocked[j] ? glm::vec3(1.0f)
                     : m_plan.transparent_shadows
-                        ? transmittance(m_shadow.o[j], m_shadow.d[j], m_distance[j], bounded)
+                        ? transmittance({m_shadow.o[j], m_shadow.tmin[j]}, m_shadow.d[j],
+                                        m_distance[j], sp[i].P_error, bounded)
                         : glm::vec3(0.0f);
                 visible += m_weight[j] * through;
             }
@@ -853,11 +867,14 @@ class Tracer {
     // position from counting as blockers. Transparent blockers filter the light at every
     // surface crossing and the search goes on from there, unrefracted (POVRAY.md 4).
     // `bounded` false: no bounded shape can be in the way (Geometry::may_block), only planes.
-    glm::vec3 transmittance(glm::vec3 P, const glm::vec3& dir, float distance, bool bounded) {
+    // `from` is the shadow ray's start and `err` its error bound (renderer/offsets.h); each
+    // crossing's search goes on from that crossing with its own.
+    glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance, float err,
+                            bool bounded) {
         glm::vec3 through(1.0f);
         for (int crossings = 0; crossings < 64; ++crossings) {
             Hit hit;
-            if (!m_geo.intersect(P, dir, kShadowTolerance, distance - kShadowTolerance, hit,
+            if (!m_geo.intersect(from.o, dir, from.tmin, m_tol.shadow_end(distance, err), hit,
                                  bounded))
                 return through;
             // Facets may make an opaque object's point transparent, or the reverse.
@@ -878,7 +895,8 @@ class Tracer {
                 t->prepare(sp);
             apply_pattern_transmit(sp, pattern_transmit);
             through *= sp.transmission;
-            P += hit.t * dir;
+            from = RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.shadow);
+            err = sp.P_error;
             distance -= hit.t;
         }
         return glm::vec3(0.0f);  // a pathological stack of surfaces: treat as opaque
@@ -900,7 +918,8 @@ class Tracer {
     const Compiled& m_c;
     const Geometry& m_geo;
     const RenderPlan& m_plan;
-    Fill m_fill;  // what each hit's decode fills, from the plan
+    const RayTolerances m_tol;  // this render's (renderer/offsets.h)
+    Fill m_fill;                // what each hit's decode fills, from the plan
     // Scratch of the batched paths, kept across tiles so that the hot path allocates nothing.
     HitBatch m_hits;
     std::vector<Shade> m_shades;
@@ -935,12 +954,14 @@ struct Prepared {
     Compiled compiled;
     Geometry geo;
     CameraFrame cam;
+    RayTolerances tol;  // from the scene's extent in render space (renderer/offsets.h)
     Prepared(const Scene& scene, const RenderOptions& opts, const Registry& reg)
         : frame{scene.camera.location},
           local(translated(scene, frame.origin, reg)),
           compiled(compile(local, reg, frame, opts.textures)),
           geo(shape_list(compiled), scene.source),
-          cam(camera_frame(local.camera, local.width, local.height)) {}
+          cam(camera_frame(local.camera, local.width, local.height)),
+          tol(RayTolerances::for_extent(scene_extent(local, geo, reg))) {}
 };
 
 }  // namespace
@@ -993,7 +1014,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         const FlushDenormals ftz;
         Counters n;
-        Tracer tracer(compiled, geo, plan, frame, n);
+        Tracer tracer(compiled, geo, plan, frame, prep.tol, n);
         const Interior& at_camera = camera_interior;
         RayBatch rays;
         std::vector<RayDifferential> rds;
@@ -1016,7 +1037,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
-                            rays.push(origin, glm::vec3(glm::normalize(dd)), kMinHitDistance,
+                            rays.push(origin, glm::vec3(glm::normalize(dd)), prep.tol.hit,
                                       std::numeric_limits<float>::infinity());
                             if (plan.derivatives)
                                 rds.push_back(camera_differential(
@@ -1071,6 +1092,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
     const Compiled& compiled = prep.compiled;
     const Geometry& geo = prep.geo;
     const CameraFrame& cam = prep.cam;
+    const RayTolerances& tol = prep.tol;
     const glm::vec3 origin(cam.origin);
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
@@ -1093,7 +1115,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                             rays.push(origin,
                                       glm::vec3(glm::normalize(camera_ray(
                                           cam, x + s.x, y + s.y, scene.width, scene.height))),
-                                      kMinHitDistance, std::numeric_limits<float>::infinity());
+                                      tol.hit, std::numeric_limits<float>::infinity());
                         }
                 n_camera += std::uint64_t(rays.size());
                 hits.hit.resize(std::size_t(rays.size()));
@@ -1112,8 +1134,9 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                     if (!hits.found[std::size_t(i)]) continue;
                     const Hit& h = hits.hit[std::size_t(i)];
                     const glm::vec3 P = h.o + h.t * h.d;
-                    glm::vec3 N = glm::normalize(h.Ng);
-                    if (glm::dot(N, h.d) > 0.0f) N = -N;
+                    const float err = hit_error(h.o, h.t, geo.error_scale(h.object));
+                    const glm::vec3 Ng = glm::normalize(h.Ng);
+                    const glm::vec3 N = glm::dot(Ng, h.d) > 0.0f ? -Ng : Ng;
                     for (const auto& light : compiled.lights) {
                         LightSample ls;
                         if (!light->casts_shadows() || !light->illuminate(P, ls) ||
@@ -1121,8 +1144,10 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                             continue;
                         for (int k = 0; k < light->shadow_ray_count(); ++k) {
                             const ShadowRay sr = light->shadow_ray(P, ls, k);
-                            shadow.push(P, sr.dir, kShadowTolerance,
-                                        sr.distance - kShadowTolerance);
+                            const Departure from =
+                                RayTolerances::leave(P, Ng, err, sr.dir, tol.shadow);
+                            shadow.push(from.o, sr.dir, from.tmin,
+                                        tol.shadow_end(sr.distance, err));
                         }
                     }
                 }

@@ -10,11 +10,15 @@
 //   outline.
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "materials/registry.h"
+#include "renderer/geometry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 
@@ -179,6 +183,81 @@ TEST(Geometry, GrazingAnglesFrom1e2To10) {
     for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
         for (double k : {1e-2, 1.0, 10.0})
             expect_robust({sh, k, 0, View::Grazing}, 16);
+}
+
+// ---- The float hit point's error, measured against the exact surface in double ----
+
+// A shape placed in render space with its exact (double) signed distance, for the error study.
+struct Exact {
+    std::string type;
+    Transform place;
+    // signed distance of p from the surface, render space, in double
+    std::function<double(const glm::dvec3&)> distance;
+};
+
+Exact exact_shape(Shape shape, double k, const glm::dvec3& c) {
+    switch (shape) {
+        case Shape::Sphere:
+            return {"sphere", Transform(Placement().scale(k).translate(c).steps()),
+                    [=](const glm::dvec3& p) { return glm::length(p - c) - k; }};
+        case Shape::Plane:  // y = c.y - k
+            return {"plane", Transform(Placement().translate(c - glm::dvec3(0, k, 0)).steps()),
+                    [=](const glm::dvec3& p) { return p.y - (c.y - k); }};
+        case Shape::Box:
+        default:
+            return {"box", Transform(Placement().scale(k).translate(c).steps()),
+                    [=](const glm::dvec3& p) {
+                        const glm::dvec3 q = glm::abs(p - c) - glm::dvec3(k);
+                        return glm::length(glm::max(q, glm::dvec3(0.0))) +
+                               std::min(std::max(q.x, std::max(q.y, q.z)), 0.0);
+                    }};
+    }
+}
+
+TEST(Geometry, DISABLED_HitError) {
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box}) {
+        double worst = 0, worst_abs_rel_t = 0;
+        for (double k : {1e-4, 1e-2, 1.0, 1e2, 1e4, 1e6}) {
+            for (double dist : {4.0, 1.02, 40.0, 1000.0}) {
+                const glm::dvec3 c = glm::dvec3(0.3, 1.5, 4.0) * (-k * dist / 4.3);
+                const Exact ex = exact_shape(sh, k, c);
+                const ShapePlugin* p = Registry::global().find<ShapePlugin>(ex.type);
+                const auto s = p->create(validate_params(p->info().schema, {}, "t: "), ex.place,
+                                         RenderFrame{});
+                const Geometry geo(std::vector<const specula::Shape*>{s.get()});
+                const double scale = geo.error_scale(0);
+                for (int i = 0; i < 100000; ++i) {
+                    // camera rays from the origin at random points of the object's region,
+                    // then one secondary ray from the hit in a random direction
+                    glm::dvec3 target = c + k * glm::dvec3(u(rng), u(rng), u(rng)) * 1.2;
+                    if (i % 2) {  // near the outline seen from the camera
+                        const glm::dvec3 v = glm::normalize(c);
+                        glm::dvec3 w =
+                            glm::normalize(glm::cross(v, glm::dvec3(u(rng), u(rng), u(rng))));
+                        target = c + k * w * (1.0 + 1e-3 * u(rng));
+                    }
+                    glm::vec3 o(0.0f), d = glm::vec3(glm::normalize(target));
+                    for (int bounce = 0; bounce < 2; ++bounce) {
+                        Hit h;
+                        if (!geo.intersect(o, d, 0.0f, INFINITY, h)) break;
+                        const glm::vec3 P = h.o + h.t * h.d;
+                        const double e = std::abs(ex.distance(glm::dvec3(P)));
+                        const double om =
+                            std::max(std::abs(o.x), std::max(std::abs(o.y), std::abs(o.z)));
+                        worst = std::max(worst, e / (om + h.t + scale));
+                        // next: from P, a random direction (half the time into the surface)
+                        glm::dvec3 r(u(rng), u(rng), u(rng));
+                        o = P;
+                        d = glm::vec3(glm::normalize(r));
+                    }
+                }
+            }
+        }
+        std::printf("%d worst |dist| / (|o| + t + scale) = %.3g (x eps %.2f)\n", int(sh), worst,
+                    worst / 5.96e-8);
+    }
 }
 
 }  // namespace
