@@ -97,8 +97,8 @@ struct RayTolerances {
     /// light) from an origin of error bound `err`: `shadow` short of the light, or, where the
     /// end's own float error is larger, that error.
     float shadow_end(float distance, float err) const {
-        const float e = err + kHitError * distance;
-        return e <= shadow ? distance - shadow : distance * (1.0f - kHitError) - err;
+        // The smaller is the first exactly when err + kHitError distance <= shadow.
+        return std::min(distance - shadow, distance * (1.0f - kHitError) - err);
     }
 };
 

@@ -822,10 +822,15 @@ class Tracer {
         for (int i = 0; i < n; ++i) {
             if (!m_on[std::size_t(i)]) continue;
             const SurfacePoint& at = sp[i];
+            // Above this |Ng.dir| the ray is POV-Ray's (RayTolerances::leave's first case),
+            // found once per hit rather than per ray.
+            const float cut = at.P_error / m_tol.shadow;
             for (int k = 0; k < count; ++k) {
                 const ShadowRay r = light.shadow_ray(at.P, m_ls[std::size_t(i)], k);
                 const Departure from =
-                    RayTolerances::leave(at.P, at.Ng, at.P_error, r.dir, m_tol.shadow);
+                    std::abs(glm::dot(at.Ng, r.dir)) > cut
+                        ? Departure{at.P, m_tol.shadow}
+                        : RayTolerances::leave(at.P, at.Ng, at.P_error, r.dir, m_tol.shadow);
                 m_shadow.push(from.o, r.dir, from.tmin, m_tol.shadow_end(r.distance, at.P_error));
                 m_weight.push_back(r.weight);
                 m_distance.push_back(r.distance);

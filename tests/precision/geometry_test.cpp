@@ -2,7 +2,7 @@
 // Geometric robustness of hits and secondary rays: spheres, planes and boxes at 1e-4, 1, 1e4
 // and 1e6 scale, 1e6 from the origin, and seen and lit at grazing angles. Each scene is the
 // same scene scaled, so a convex object alone must show (docs/precision.md):
-// - no shadow acne: with shadows on, every pixel lit at N.L > kLitCosine is as bright as with
+// - no shadow acne: with shadows on, every pixel the light reaches is as bright as with
 //   the light shadowless (a convex solid cannot shadow its own lit side);
 // - no self-intersection: as a perfect mirror it reflects only the background (every pixel
 //   is exactly the background colour: a reflected ray that hit its own surface would darken);
@@ -19,6 +19,7 @@
 
 #include "materials/registry.h"
 #include "renderer/geometry.h"
+#include "renderer/offsets.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 
@@ -27,9 +28,9 @@ namespace {
 
 constexpr int kW = 64, kH = 48;
 const glm::vec3 kBackground(0.25f, 0.5f, 0.75f);
-// Below this N.L a shadow ray leaves nearly tangent to the surface, and the documented limit
-// applies (docs/precision.md: the shadow tolerance against the hit point's error).
-constexpr float kLitCosine = 0.02f;
+// Every pixel the light reaches at all is checked: with the offsets of renderer/offsets.h a
+// shadow ray leaving at any angle, however grazing, cannot meet its own surface.
+constexpr float kLitCosine = 0.0f;
 
 std::string num(double x) {
     std::ostringstream o;
@@ -42,7 +43,7 @@ std::string vec(double x, double y, double z) {
 }
 
 enum class Shape { Sphere, Plane, Box };
-enum class View { Front, Grazing };
+enum class View { Front, Grazing, Skimming };
 
 struct Setup {
     Shape shape;
@@ -54,7 +55,8 @@ struct Setup {
 std::string describe(const Setup& s) {
     const char* shapes[] = {"sphere", "plane", "box"};
     return std::string(shapes[int(s.shape)]) + " scale " + num(s.scale) + " offset " +
-           num(s.offset) + (s.view == View::Grazing ? " grazing" : "");
+           num(s.offset) + (s.view == View::Grazing ? " grazing" : "") +
+           (s.view == View::Skimming ? " skimming" : "");
 }
 
 // The scene of `s` with material "lit" (Lambert, kd 1) or "mirror" (kr 1 only).
@@ -65,11 +67,15 @@ std::string scene(const Setup& s, bool mirror, bool shadows) {
     if (s.view == View::Front) {
         camera = "\"location\": " + at(0.3, 1.5, 4) + ", \"look_at\": " + at(0, 0, 0);
         light = at(3, 5, 4);
-    } else {
+    } else if (s.view == View::Grazing) {
         // The camera 1/100 above the plane y = -1 (the sphere's and box's bottom), looking
         // along it; the light low over it as well, so that both rays graze.
         camera = "\"location\": " + at(0, -0.99, 6) + ", \"look_at\": " + at(0, -1, -6);
         light = at(2, -0.9, -20);
+    } else {
+        // Closer still: the camera 1e-4 of the scale above the plane, the light 1e-3.
+        camera = "\"location\": " + at(0, -0.9999, 6) + ", \"look_at\": " + at(0, -1, -6);
+        light = at(2, -0.999, -20);
     }
     std::string object;
     switch (s.shape) {
@@ -146,7 +152,7 @@ void expect_robust(const Setup& s, int outline_pixels) {
 
 // Prints what fails where: the figures docs/precision.md gives (run with --gtest_filter=*Scan).
 TEST(Geometry, DISABLED_Scan) {
-    for (View v : {View::Front, View::Grazing})
+    for (View v : {View::Front, View::Grazing, View::Skimming})
         for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
             for (double off : {0.0, 1e6})
                 for (double k :
@@ -158,20 +164,19 @@ TEST(Geometry, DISABLED_Scan) {
                 }
 }
 
-// Inside the range where the fixed tolerances hold (docs/precision.md: 1e-3 to 100 scene
-// units for front views, 1e-2 to 10 at grazing angles; the DISABLED_Scan above measures the
-// edges: at 300 and beyond mirrors self-intersect and shadows acne, because a hit point's
-// float error, about 1e-7 of its distance from the camera, passes the 1e-3 shadow and 1e-4
-// hit tolerances; below 1e-3 a light closer than 2e-3 is lost to its own tolerances).
-TEST(Geometry, EveryShapeFrom1e3To100) {
+constexpr double kEveryScale[] = {1e-4, 1e-2, 1.0, 1e2, 1e4, 1e6};
+
+// Every shape, lit and as a mirror, from 1e-4 to 1e6 scene units (docs/precision.md: the
+// tolerances follow the scene's extent below unit size and float's error above).
+TEST(Geometry, EveryShapeAtEveryScale) {
     for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
-        for (double k : {1e-3, 1e-2, 1.0, 100.0})
+        for (double k : kEveryScale)
             expect_robust({sh, k, 0}, 8);
 }
 TEST(Geometry, FarFromTheOriginAsAtIt) {
     // Render space puts the camera at the origin (renderer/rebase.h): 1e6 away changes nothing.
     for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
-        for (double k : {1e-3, 1.0, 100.0}) {
+        for (double k : {1e-4, 1.0, 1e4, 1e6}) {
             const Findings at = examine({sh, k, 0}), far = examine({sh, k, 1e6});
             EXPECT_EQ(far.acne, at.acne) << describe({sh, k, 1e6});
             EXPECT_EQ(far.reflected, at.reflected) << describe({sh, k, 1e6});
@@ -179,10 +184,22 @@ TEST(Geometry, FarFromTheOriginAsAtIt) {
             expect_robust({sh, k, 1e6}, 8);
         }
 }
-TEST(Geometry, GrazingAnglesFrom1e2To10) {
+TEST(Geometry, GrazingAtEveryScale) {
     for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
-        for (double k : {1e-2, 1.0, 10.0})
+        for (double k : kEveryScale)
             expect_robust({sh, k, 0, View::Grazing}, 16);
+}
+// The camera 1e-4 of the scale above the plane holds from unit scale up. Below it the camera
+// comes nearer the plane than POV-Ray's hit tolerance 1e-4 (the scene's extent, set by the
+// light 20 scale units away, stays above 1, so the tolerance stays POV-Ray's), and the
+// nearest plane hits are lost as in POV-Ray: the documented limit (docs/precision.md).
+TEST(Geometry, SkimmingFromUnitScaleUp) {
+    for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box})
+        for (double k : {1.0, 1e2, 1e4, 1e6})
+            expect_robust({sh, k, 0, View::Skimming}, 16);
+    // The edge: at scale 0.1 the camera is 1e-5 above the plane, and hits nearer than 1e-4
+    // are not taken.
+    EXPECT_GT(examine({Shape::Plane, 0.1, 0, View::Skimming}).coverage, 16);
 }
 
 // ---- The float hit point's error, measured against the exact surface in double ----
@@ -214,11 +231,16 @@ Exact exact_shape(Shape shape, double k, const glm::dvec3& c) {
     }
 }
 
-TEST(Geometry, DISABLED_HitError) {
+// The bound renderer/offsets.h takes for a hit point's distance from its surface, kHitError
+// (|o| + t + the object's error scale), holds with its margin: camera rays from the origin at
+// random points of a sphere, a plane and a box (half of them near the outline) and one
+// secondary ray from each hit in a random direction, at every scale and at 1.02 to 1000
+// scale units from the camera; the distance is measured in double from the exact surface.
+TEST(Geometry, HitErrorIsWithinItsBound) {
     std::mt19937_64 rng(12);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (Shape sh : {Shape::Sphere, Shape::Plane, Shape::Box}) {
-        double worst = 0, worst_abs_rel_t = 0;
+        double worst = 0;
         for (double k : {1e-4, 1e-2, 1.0, 1e2, 1e4, 1e6}) {
             for (double dist : {4.0, 1.02, 40.0, 1000.0}) {
                 const glm::dvec3 c = glm::dvec3(0.3, 1.5, 4.0) * (-k * dist / 4.3);
@@ -228,7 +250,7 @@ TEST(Geometry, DISABLED_HitError) {
                                          RenderFrame{});
                 const Geometry geo(std::vector<const specula::Shape*>{s.get()});
                 const double scale = geo.error_scale(0);
-                for (int i = 0; i < 100000; ++i) {
+                for (int i = 0; i < 10000; ++i) {
                     // camera rays from the origin at random points of the object's region,
                     // then one secondary ray from the hit in a random direction
                     glm::dvec3 target = c + k * glm::dvec3(u(rng), u(rng), u(rng)) * 1.2;
@@ -255,8 +277,12 @@ TEST(Geometry, DISABLED_HitError) {
                 }
             }
         }
-        std::printf("%d worst |dist| / (|o| + t + scale) = %.3g (x eps %.2f)\n", int(sh), worst,
-                    worst / 5.96e-8);
+        // Measured (100000 rays per setting): sphere 2.8e-7, plane 5.6e-8, box 1.6e-7, at
+        // most 4.7 float epsilons; kHitError is 3.6 times the largest.
+        EXPECT_LT(3.0 * worst, kHitError)
+            << "shape " << int(sh) << ": worst relative error " << worst;
+        std::printf("shape %d: worst |distance| / (|o| + t + scale) = %.3g (%.2f float epsilons)\n",
+                    int(sh), worst, worst / 5.96e-8);
     }
 }
 
