@@ -827,11 +827,11 @@ class Tracer {
             const float cut = at.P_error / m_tol.shadow;
             for (int k = 0; k < count; ++k) {
                 const ShadowRay r = light.shadow_ray(at.P, m_ls[std::size_t(i)], k);
-                const Departure from =
-                    std::abs(glm::dot(at.Ng, r.dir)) > cut
-                        ? Departure{at.P, m_tol.shadow}
-                        : RayTolerances::leave(at.P, at.Ng, at.P_error, r.dir, m_tol.shadow);
-                m_shadow.push(from.o, r.dir, from.tmin, m_tol.shadow_end(r.distance, at.P_error));
+                const float tmax = m_tol.shadow_end(r.distance, at.P_error);
+                if (std::abs(glm::dot(at.Ng, r.dir)) > cut) [[likely]]
+                    m_shadow.push(at.P, r.dir, m_tol.shadow, tmax);
+                else
+                    push_leaving(at, r.dir, tmax);
                 m_weight.push_back(r.weight);
                 m_distance.push_back(r.distance);
             }
@@ -867,6 +867,13 @@ class Tracer {
         }
     }
 
+    // A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is
+    // rare (grazing light, or far from the camera), so that the common path stays short.
+    [[gnu::noinline]] void push_leaving(const SurfacePoint& at, const glm::vec3& dir, float tmax) {
+        const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
+        m_shadow.push(from.o, dir, from.tmin, tmax);
+    }
+
     // How much light gets from the light to P along `dir`. Shadow rays start at the hit point
     // itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
     // position from counting as blockers. Transparent blockers filter the light at every
@@ -874,8 +881,8 @@ class Tracer {
     // `bounded` false: no bounded shape can be in the way (Geometry::may_block), only planes.
     // `from` is the shadow ray's start and `err` its error bound (renderer/offsets.h); each
     // crossing's search goes on from that crossing with its own.
-    glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance, float err,
-                            bool bounded) {
+    [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
+                                              float err, bool bounded) {
         glm::vec3 through(1.0f);
         for (int crossings = 0; crossings < 64; ++crossings) {
             Hit hit;
@@ -1000,6 +1007,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     const Geometry& geo = prep.geo;
     const CameraFrame& cam = prep.cam;
     const glm::vec3 origin(cam.origin);
+    const float camera_tmin = prep.tol.hit;
 
     // The solids around the camera, as POV-Ray's initial interior list (local origin = camera).
     Interior camera_interior{};
@@ -1042,7 +1050,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
-                            rays.push(origin, glm::vec3(glm::normalize(dd)), prep.tol.hit,
+                            rays.push(origin, glm::vec3(glm::normalize(dd)), camera_tmin,
                                       std::numeric_limits<float>::infinity());
                             if (plan.derivatives)
                                 rds.push_back(camera_differential(
