@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
