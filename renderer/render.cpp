@@ -1153,6 +1153,19 @@ struct Prepared {
           tol(RayTolerances::for_extent(scene_extent(local, geo, reg))) {}
 };
 
+// Runs body over the tile grid on `threads` workers (0: TBB's default, every core); the render
+// and the visibility baseline share it, so the baseline is parallel exactly as the render is.
+template <class Body>
+void for_tiles(int tiles_x, int tiles_y, int threads, const Body& body) {
+    const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
+    if (threads > 0) {
+        tbb::task_arena arena(threads);
+        arena.execute([&] { tbb::parallel_for(range, body); });
+    } else {
+        tbb::parallel_for(range, body);
+    }
+}
+
 }  // namespace
 
 glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
@@ -1253,13 +1266,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         cut_rays += n.cut;
         skipped_rays += n.skipped;
     };
-    const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
-    if (opts.threads > 0) {
-        tbb::task_arena arena(opts.threads);
-        arena.execute([&] { tbb::parallel_for(range, body); });
-    } else {
-        tbb::parallel_for(range, body);
-    }
+    for_tiles(tiles_x, tiles_y, opts.threads, body);
     if (stats) {
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -1358,13 +1365,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
         camera_rays += n_camera;
         shadow_rays += n_shadow;
     };
-    const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
-    if (opts.threads > 0) {
-        tbb::task_arena arena(opts.threads);
-        arena.execute([&] { tbb::parallel_for(range, body); });
-    } else {
-        tbb::parallel_for(range, body);
-    }
+    for_tiles(tiles_x, tiles_y, opts.threads, body);
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     stats.camera_rays = camera_rays;
     stats.shadow_rays = shadow_rays;
