@@ -586,9 +586,15 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     return s;
 }
 
-// Finds the first key repeated within one object, with its JSON pointer: nlohmann would keep
-// the last value silently, and a repeated key is as much a typo as an unknown one.
-struct DuplicateKeyCheck {
+// A DOM-less pass over the text before nlohmann builds its DOM, for what the DOM cannot say:
+// the first key repeated within one object, with its JSON pointer (nlohmann would keep the last
+// value silently, and a repeated key is as much a typo as an unknown one); nesting deeper than
+// kMaxDepth, refused as soon as it starts; objects of more than kMaxKeys keys; and the byte of
+// a parse error that nlohmann reports without a position ("1e999"). A separate pass, not
+// nlohmann's parser callback: with a callback, nlohmann 3.11 scans the enclosing array for
+// discarded values after every object it closes, so an array of n objects took n^2 / 2 steps
+// (10^4 lights took 30 times as long as 10^3 under ASan).
+struct Prescan : nlohmann::json_sax<json> {
     struct Frame {
         bool array = false;
         std::size_t index = 0;
@@ -597,6 +603,7 @@ struct DuplicateKeyCheck {
     };
     std::vector<Frame> frames;
     std::string duplicate;  // pointer of the first repeat, "" if none
+    std::size_t error_byte = 0;
     std::string source;
 
     std::string pointer() const {
@@ -605,48 +612,49 @@ struct DuplicateKeyCheck {
             p += "/" + (f.array ? std::to_string(f.index) : pointer_token(f.key));
         return p;
     }
-    void element_done() {
+    bool element_done() {
         if (!frames.empty() && frames.back().array) ++frames.back().index;
+        return true;
     }
-    // Refuses nesting beyond kMaxDepth as soon as it starts, before anything recurses into it.
-    void check_depth() const {
+    bool open(bool array) {
+        frames.push_back({array});
         if (frames.size() > std::size_t(kMaxDepth))
             throw InputError(source + ": " + printable(pointer(), kMaxPointerShown) +
                              ": nested deeper than " + std::to_string(kMaxDepth) +
                              " levels of arrays and objects (a scene needs about 8)");
-    }
-    bool on_event(json::parse_event_t ev, const json& v) {
-        using E = json::parse_event_t;
-        switch (ev) {
-            case E::object_start:
-                frames.push_back({});
-                check_depth();
-                break;
-            case E::array_start:
-                frames.push_back({true});
-                check_depth();
-                break;
-            case E::key: {
-                Frame& f = frames.back();
-                const std::string k = v.get<std::string>();
-                f.key = k;
-                if (!f.keys.insert(k).second && duplicate.empty()) duplicate = pointer();
-                if (f.keys.size() > kMaxKeys)
-                    throw InputError(source + ": " + printable(pointer(), kMaxPointerShown) +
-                                     ": an object of more than " + std::to_string(kMaxKeys) +
-                                     " keys (the largest a scene needs is its materials)");
-                break;
-            }
-            case E::object_end:
-            case E::array_end:
-                frames.pop_back();
-                element_done();
-                break;
-            case E::value:
-                element_done();
-                break;
-        }
         return true;
+    }
+    bool close() {
+        frames.pop_back();
+        return element_done();
+    }
+    bool null() override { return element_done(); }
+    bool boolean(bool) override { return element_done(); }
+    bool number_integer(number_integer_t) override { return element_done(); }
+    bool number_unsigned(number_unsigned_t) override { return element_done(); }
+    bool number_float(number_float_t, const string_t&) override { return element_done(); }
+    bool string(string_t&) override { return element_done(); }
+    bool binary(binary_t&) override { return element_done(); }
+    bool start_object(std::size_t) override { return open(false); }
+    bool start_array(std::size_t) override { return open(true); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool key(string_t& k) override {
+        Frame& f = frames.back();
+        f.key = k;
+        if (!f.keys.insert(k).second && duplicate.empty()) duplicate = pointer();
+        if (f.keys.size() > kMaxKeys)
+            throw InputError(source + ": " + printable(pointer(), kMaxPointerShown) +
+                             ": an object of more than " + std::to_string(kMaxKeys) +
+                             " keys (the largest a scene needs is its materials)");
+        return true;
+    }
+    // `pos` is just past the token: record where the token starts, and stop; the DOM parse
+    // then throws the same error with nlohmann's message.
+    bool parse_error(std::size_t pos, const std::string& token,
+                     const nlohmann::detail::exception&) override {
+        error_byte = pos >= token.size() ? pos - token.size() + 1 : pos;
+        return false;
     }
 };
 
@@ -664,43 +672,18 @@ std::string line_col(const std::string& text, std::size_t byte) {
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
-// Where a parse error is, for the errors nlohmann reports without a position (a number that
-// overflows a double, "1e999"): a second, DOM-less pass that only records the error's byte.
-struct ErrorPosition : nlohmann::json_sax<json> {
-    std::size_t byte = 0;
-    bool null() override { return true; }
-    bool boolean(bool) override { return true; }
-    bool number_integer(number_integer_t) override { return true; }
-    bool number_unsigned(number_unsigned_t) override { return true; }
-    bool number_float(number_float_t, const string_t&) override { return true; }
-    bool string(string_t&) override { return true; }
-    bool binary(binary_t&) override { return true; }
-    bool start_object(std::size_t) override { return true; }
-    bool key(string_t&) override { return true; }
-    bool end_object() override { return true; }
-    bool start_array(std::size_t) override { return true; }
-    bool end_array() override { return true; }
-    // `pos` is just past the token: report where the token starts.
-    bool parse_error(std::size_t pos, const std::string& token,
-                     const nlohmann::detail::exception&) override {
-        byte = pos >= token.size() ? pos - token.size() + 1 : pos;
-        return false;
-    }
-};
-
 }  // namespace
 
 Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
     if (text.size() > kMaxSceneBytes) throw InputError(too_large(source, text.size()));
+    Prescan scan;
+    scan.source = source;
+    if (json::sax_parse(text, &scan) && !scan.duplicate.empty())
+        throw InputError(source + ": " + scan.duplicate +
+                         ": duplicate key (JSON keeps only one of them, silently)");
     json root;
-    DuplicateKeyCheck dup;
-    dup.source = source;
     try {
-        root = json::parse(
-            text, [&dup](int, json::parse_event_t ev, json& v) { return dup.on_event(ev, v); });
-        if (!dup.duplicate.empty())
-            throw InputError(source + ": " + dup.duplicate +
-                             ": duplicate key (JSON keeps only one of them, silently)");
+        root = json::parse(text);
     } catch (const json::parse_error& e) {
         std::string what = e.what();
         // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
@@ -710,9 +693,8 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
         // e.g. out_of_range.406 "number overflow parsing '1e999'": no position is reported.
         std::string what = e.what();
         if (auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-        ErrorPosition at;
-        json::sax_parse(text, &at);
-        throw InputError(source + ": " + (at.byte ? line_col(text, at.byte) + ": " : "") +
+        throw InputError(source + ": " +
+                         (scan.error_byte ? line_col(text, scan.error_byte) + ": " : "") +
                          "malformed JSON: " + printable(what, 200));
     }
     return read_scene(Reader(source, reg), reg, root);

@@ -98,5 +98,28 @@ TEST(ManyLights, TenThousandLightsAreFiniteAndCostInProportion) {
     EXPECT_LT(large.cpu_seconds, 30 * small.cpu_seconds + 0.05);
 }
 
+// Loading alone, where a quadratic step hid behind the render's linear cost: nlohmann's parser
+// callback rescanned the lights array after each light (sceneio/scene_json.cpp, Prescan). Its
+// constant is small once optimised (15x here in the Release tree); the ASan tree, whose
+// iterators are not inlined, showed it at 30x and more.
+TEST(ManyLights, LoadingTakesTimeInProportionToTheLights) {
+    auto load_seconds = [](int n) {
+        const std::string text = many_lights(n);
+        double best = 0;
+        for (int i = 0; i < 3; ++i) {
+            const std::clock_t t0 = std::clock();
+            const Scene s = load_scene_text(text, "t.json");
+            const double secs = double(std::clock() - t0) / CLOCKS_PER_SEC;
+            if (i == 0 || secs < best) best = secs;
+            EXPECT_EQ(s.lights.size(), std::size_t(n));
+        }
+        return best;
+    };
+    const double small = load_seconds(1000);
+    const double large = load_seconds(10000);
+    std::cout << "loading 1000 lights: " << small << " s, 10000 lights: " << large << " s of CPU\n";
+    EXPECT_LT(large, 30 * small + 0.05);
+}
+
 }  // namespace
 }  // namespace specula
