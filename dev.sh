@@ -4,7 +4,8 @@
 # when absent), configures and builds (CMake, Release, build/), then:
 #   ./dev.sh validate [specula validate options]   the main job: the bundled validation suite
 #   ./dev.sh test [ctest options]                  every test (this is what .ci/run calls): the
-#                                                  Release tree, then the ASan+UBSan tree
+#                                                  Release tree, the ASan+UBSan tree, then the
+#                                                  TSan renders
 #   ./dev.sh sanitize [ctest options]              only the sanitizer trees (build-asan: clang,
 #                                                  ASan+UBSan, the libFuzzer runs; build-tsan;
 #                                                  README "Robustness")
@@ -96,7 +97,7 @@ tsan_test() {
   [ -f build-tsan/CMakeCache.txt ] || cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
     -DSPECULA_SANITIZE=thread -DSPECULA_BUILD_BENCHMARKS=OFF
-  cmake --build build-tsan -j"$(nproc)" --target specula_tsan_render || return $?
+  cmake --build build-tsan -j"$(nproc)" --target specula_tsan_render specula_tsan_tiles || return $?
   ctest --test-dir build-tsan --output-on-failure -R '^tsan_'
 }
 
@@ -119,15 +120,11 @@ case "$cmd" in
   test)
     build
     ensure_test_locale
-    # Both trees run even when the first fails, so one CI run reports every failure. The TSan
-    # tree is not among them: libtbb is not instrumented, so on a machine where TBB's worker
-    # really steals tiles TSan reports TBB's own hand-overs (and our reads of what the caller
-    # wrote before the loop) as races, 69 to 198 per run; it passed only while a loaded machine
-    # kept the worker idle. It stays in `./dev.sh sanitize` until the hand-overs are annotated
-    # (README "Robustness").
+    # Every tree runs even when one fails, so one CI run reports every failure.
     rc=0
     ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" || rc=$?
     asan_test "$@" || rc=$?
+    tsan_test || rc=$?
     exit "$rc"
     ;;
   sanitize) install_missing; ensure_test_locale; sanitize_test "$@" ;;

@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # The native renderer: Embree intersection, TBB tiles.
 add_library(specula_renderer SHARED environment.cpp geometry.cpp mesh_shading.cpp plan.cpp
-  image_memory.cpp offsets.cpp rebase.cpp render.cpp scanline.cpp)
+  image_memory.cpp offsets.cpp rebase.cpp render.cpp scanline.cpp tiles.cpp)
 add_library(Specula::renderer ALIAS specula_renderer)
 target_link_libraries(specula_renderer PUBLIC specula_materials PRIVATE embree TBB::tbb specula_warnings)
+# Under ThreadSanitizer the tile loop is compiled as libtbb is, uninstrumented, and tells TSan
+# the hand-overs TBB makes (renderer/tiles.cpp says why).
+if("thread" IN_LIST SPECULA_SANITIZE)
+  set_source_files_properties(tiles.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=thread
+    COMPILE_DEFINITIONS SPECULA_TSAN_HANDOVERS)
+endif()

@@ -9,9 +9,6 @@
 #include <cmath>
 #include <memory>
 
-#include <tbb/blocked_range2d.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vector_relational.hpp>
@@ -32,6 +29,7 @@
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
 #include "renderer/scanline.h"
+#include "renderer/tiles.h"
 
 namespace specula {
 namespace {
@@ -1153,19 +1151,6 @@ struct Prepared {
           tol(RayTolerances::for_extent(scene_extent(local, geo, reg))) {}
 };
 
-// Runs body over the tile grid on `threads` workers (0: TBB's default, every core); the render
-// and the visibility baseline share it, so the baseline is parallel exactly as the render is.
-template <class Body>
-void for_tiles(int tiles_x, int tiles_y, int threads, const Body& body) {
-    const tbb::blocked_range2d<int> range(0, tiles_y, 1, 0, tiles_x, 1);
-    if (threads > 0) {
-        tbb::task_arena arena(threads);
-        arena.execute([&] { tbb::parallel_for(range, body); });
-    } else {
-        tbb::parallel_for(range, body);
-    }
-}
-
 }  // namespace
 
 glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
@@ -1214,7 +1199,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0},
         skipped_rays{0};
 
-    auto body = [&](const tbb::blocked_range2d<int>& r) {
+    auto body = [&](const TileBlock& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         const FlushDenormals ftz;
         Counters n;
@@ -1223,8 +1208,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         RayBatch rays;
         std::vector<RayDifferential> rds;
         std::vector<glm::vec3> colour, sum;
-        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
-            for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+        for (int ty = r.row_begin; ty < r.row_end; ++ty)
+            for (int tx = r.col_begin; tx < r.col_end; ++tx) {
                 const int x0 = tx * kTile, x1 = std::min(scene.width, (tx + 1) * kTile);
                 const int y0 = ty * kTile, y1 = std::min(scene.height, (ty + 1) * kTile);
                 const std::size_t pixels = std::size_t((x1 - x0) * (y1 - y0));
@@ -1297,14 +1282,14 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
               tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
     const auto t0 = std::chrono::steady_clock::now();
-    auto body = [&](const tbb::blocked_range2d<int>& r) {
+    auto body = [&](const TileBlock& r) {
         const FlushDenormals ftz;
         RayBatch rays, shadow;
         HitBatch hits;
         std::vector<char> blocked;
         std::uint64_t n_camera = 0, n_shadow = 0;
-        for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
-            for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
+        for (int ty = r.row_begin; ty < r.row_end; ++ty)
+            for (int tx = r.col_begin; tx < r.col_end; ++tx) {
                 rays.clear();
                 for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
                     for (int x = tx * kTile; x < std::min(scene.width, (tx + 1) * kTile); ++x)

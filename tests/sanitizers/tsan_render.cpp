@@ -9,6 +9,8 @@
 #include <exception>
 #include <string>
 
+#include <tbb/global_control.h>
+
 #include "imaging/color.h"
 #include "imaging/texture_cache.h"
 #include "renderer/render.h"
@@ -21,6 +23,10 @@ int main(int argc, char** argv) {
     }
     try {
         const int threads = std::atoi(argv[1]);
+        // TBB caps its workers at the cores less one; lift the cap, so that a two-core machine
+        // also runs the render on `threads` threads, each stealing tiles from the others.
+        const tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
+                                          std::size_t(threads));
         const specula::ColorManager cm =
             specula::ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG);
         for (int i = 2; i < argc; ++i) {

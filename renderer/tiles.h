@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: Apache-2.0
+// The tile grid's parallel loop: the one place the renderer meets TBB's scheduler, shared by the
+// render and the visibility baseline so that both are parallel in the same way.
+#pragma once
+
+#include <functional>
+
+namespace specula {
+
+// A block of tiles, as TBB's partitioner cut the grid: rows [row_begin, row_end) and columns
+// [col_begin, col_end), in tiles.
+struct TileBlock {
+    int row_begin, row_end, col_begin, col_end;
+};
+
+// Runs body over every block of the tiles_x x tiles_y grid on `threads` workers (0: TBB's
+// default, every core). Everything the caller did before the call happens before every block,
+// and every block happens before the call returns; blocks are unordered among themselves, so a
+// body must write only what belongs to its own tiles (or atomics).
+void for_tiles(int tiles_x, int tiles_y, int threads,
+               const std::function<void(const TileBlock&)>& body);
+
+}  // namespace specula
