@@ -14,6 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "materials/shape.h"
+#include "renderer/scratch_vector.h"
 
 namespace specula {
 
@@ -35,8 +36,8 @@ inline constexpr float kShadowTolerance = 1e-3f;
 /// Each ray's answer is exactly the one the single-ray query gives (tests/renderer).
 struct RayBatch {
     static constexpr int kPacket = 8;  // Embree's packet width used here (AVX2's 8 floats)
-    std::vector<glm::vec3> o, d;
-    std::vector<float> tmin, tmax;
+    ScratchVector<glm::vec3> o, d;
+    ScratchVector<float> tmin, tmax;
 
     int size() const { return int(o.size()); }
     void clear() {
@@ -50,6 +51,20 @@ struct RayBatch {
         d.push_back(dir);
         tmin.push_back(t0);
         tmax.push_back(t1);
+    }
+    /// Room for n rays, left unwritten: fill each with set(), then resize to those written.
+    void resize(int n) {
+        o.resize(std::size_t(n));
+        d.resize(std::size_t(n));
+        tmin.resize(std::size_t(n));
+        tmax.resize(std::size_t(n));
+    }
+    void set(int i, const glm::vec3& origin, const glm::vec3& dir, float t0, float t1) {
+        const std::size_t j = std::size_t(i);
+        o[j] = origin;
+        d[j] = dir;
+        tmin[j] = t0;
+        tmax[j] = t1;
     }
 };
 

@@ -29,6 +29,7 @@
 #include "renderer/optics.h"
 #include "renderer/rebase.h"
 #include "renderer/scanline.h"
+#include "renderer/scratch_vector.h"
 #include "renderer/tiles.h"
 
 namespace specula {
@@ -980,26 +981,29 @@ class Tracer {
     // hit's light is scaled by what gets through, and switched off where nothing does.
     [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, int n) {
         const int count = light.shadow_ray_count();
-        m_shadow.clear();
-        m_weight.clear();
-        m_distance.clear();
+        // Sized for every hit lit, filled by index, then cut to the rays written.
+        m_shadow.resize(n * count);
+        m_weight.resize(std::size_t(n * count));
+        m_distance.resize(std::size_t(n * count));
+        int rays = 0;
         for (int i = 0; i < n; ++i) {
             if (!m_on[std::size_t(i)]) continue;
             const SurfacePoint& at = sp[i];
             // Above this |Ng.dir| the ray is POV-Ray's (RayTolerances::leave's first case),
             // found once per hit rather than per ray.
             const float cut = at.P_error / m_tol.shadow;
-            for (int k = 0; k < count; ++k) {
+            for (int k = 0; k < count; ++k, ++rays) {
                 const ShadowRay r = light.shadow_ray(at.P, m_ls[std::size_t(i)], k);
                 const float tmax = m_tol.shadow_end(r.distance, at.P_error);
                 if (std::abs(glm::dot(at.Ng, r.dir)) > cut) [[likely]]
-                    m_shadow.push(at.P, r.dir, m_tol.shadow, tmax);
+                    m_shadow.set(rays, at.P, r.dir, m_tol.shadow, tmax);
                 else
-                    push_leaving(at, r.dir, tmax);
-                m_weight.push_back(r.weight);
-                m_distance.push_back(r.distance);
+                    set_leaving(rays, at, r.dir, tmax);
+                m_weight[std::size_t(rays)] = r.weight;
+                m_distance[std::size_t(rays)] = r.distance;
             }
         }
+        m_shadow.resize(rays);
         if (m_shadow.size() == 0) return;
         // An exact skip: when no bounded shape can meet any of these rays (a tile whose
         // frustum towards the light holds no object's box), only the planes are asked.
@@ -1033,9 +1037,10 @@ class Tracer {
 
     // A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is
     // rare (grazing light, or far from the camera), so that the common path stays short.
-    [[gnu::noinline]] void push_leaving(const SurfacePoint& at, const glm::vec3& dir, float tmax) {
+    [[gnu::noinline]] void set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
+                                       float tmax) {
         const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
-        m_shadow.push(from.o, dir, from.tmin, tmax);
+        m_shadow.set(ray, from.o, dir, from.tmin, tmax);
     }
 
     // How much light gets from the light to P along `dir`. Shadow rays start at the hit point
@@ -1111,7 +1116,7 @@ class Tracer {
     std::vector<LightSample> m_ls;
     std::vector<char> m_on, m_blocked;
     RayBatch m_shadow;
-    std::vector<float> m_weight, m_distance;
+    ScratchVector<float> m_weight, m_distance;
     int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
     // The deferred secondary hits (trace_camera): on while a tile's ray tree is walked; the
     // depth of the hit whose rays are being followed; the hits per depth (index 0 unused);
@@ -1207,36 +1212,41 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         const Interior& at_camera = camera_interior;
         RayBatch rays;
         std::vector<RayDifferential> rds;
-        std::vector<glm::vec3> colour, sum;
+        ScratchVector<glm::vec3> colour, sum;
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
                 const int x0 = tx * kTile, x1 = std::min(scene.width, (tx + 1) * kTile);
                 const int y0 = ty * kTile, y1 = std::min(scene.height, (ty + 1) * kTile);
                 const std::size_t pixels = std::size_t((x1 - x0) * (y1 - y0));
-                sum.assign(pixels, glm::vec3(0.0f));
+                sum.resize(pixels);
                 colour.resize(pixels);
                 // One batch per sample: the tile's camera rays, row by row.
                 for (int k = 0; k < opts.spp; ++k) {
-                    rays.clear();
+                    rays.resize(int(pixels));
                     rds.clear();
+                    int ray = 0;
                     for (int y = y0; y < y1; ++y)
                         for (int x = x0; x < x1; ++x) {
                             const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
-                            const glm::vec2 s = sample_position(k, opts.spp, pixel);
+                            // One sample is the pixel's centre (sample_position's first case).
+                            const glm::vec2 s = opts.spp == 1 ? glm::vec2(0.5f)
+                                                              : sample_position(k, opts.spp, pixel);
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
-                            rays.push(origin, glm::vec3(glm::normalize(dd)), camera_tmin,
-                                      std::numeric_limits<float>::infinity());
+                            rays.set(ray++, origin, glm::vec3(glm::normalize(dd)), camera_tmin,
+                                     std::numeric_limits<float>::infinity());
                             if (plan.derivatives)
                                 rds.push_back(camera_differential(
                                     glm::vec3(dd), glm::vec3(cam.right), glm::vec3(cam.up),
                                     scene.width, scene.height));
                         }
                     n.camera += pixels;
-                    tracer.trace_camera(rays, rds, at_camera, colour.data());
-                    for (std::size_t i = 0; i < pixels; ++i)
-                        sum[i] += colour[i];
+                    // The first sample lands in the sum itself: no zeroing, no adding.
+                    tracer.trace_camera(rays, rds, at_camera, k ? colour.data() : sum.data());
+                    if (k)
+                        for (std::size_t i = 0; i < pixels; ++i)
+                            sum[i] += colour[i];
                 }
                 std::size_t i = 0;
                 for (int y = y0; y < y1; ++y)

@@ -116,9 +116,11 @@ int run_render(const RenderArgs& a) {
                     (unsigned long long)stats.shadow_rays_skipped);
     }
     // The set-up (compile, BVH) is stated apart: the benchmark compares the tracing after it
-    // with POV-Ray's trace time, which excludes its parse and bounding.
+    // with POV-Ray's trace time, which excludes its parse and bounding. Four significant
+    // digits, not milliseconds: a small render's tracing is the difference of the two, and
+    // "0.005 s; set-up 0.004 s" left it 1 ms give or take a rounding.
     std::printf(
-        "%s: %dx%d, %d spp, %.3f s (%.3f s CPU; set-up %.3f s), %llu camera rays, %llu shadow "
+        "%s: %dx%d, %d spp, %.4g s (%.3f s CPU; set-up %.4g s), %llu camera rays, %llu shadow "
         "rays\n",
         a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu, stats.setup_seconds,
         (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);

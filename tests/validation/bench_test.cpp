@@ -38,6 +38,10 @@ TEST(Bench, ParsesTheRenderersTracingSeconds) {
                                           "camera rays, 0 shadow rays\n"),
                      2.345);
     EXPECT_DOUBLE_EQ(parse_render_seconds("o.exr: 8x8, 1 spp, 0.5 s, 64 camera rays"), 0.5);
+    // A small render's tracing, in the four significant digits it is printed with.
+    EXPECT_DOUBLE_EQ(parse_render_seconds("o.exr: 48x27, 1 spp, 0.006243 s (0.009 s CPU; "
+                                          "set-up 0.005289 s), 1296 camera rays\n"),
+                     0.006243 - 0.005289);
     EXPECT_EQ(parse_render_seconds("specula: scene.json: /image: bad"), -1);
 }
 using json = nlohmann::json;
