@@ -85,6 +85,9 @@ class ShadingTerm {
     /// Runs before the other hooks: a term that makes the surface transparent sets
     /// sp.opacity and sp.transmission here.
     virtual void prepare(SurfacePoint& sp) const {}
+    /// Whether prepare() does anything: the renderer calls it only on the terms that do, and
+    /// spares every other term a virtual call per hit.
+    virtual bool prepares() const { return true; }
     /// Mirror reflectivity per channel; the reflected ray is traced when it is non-zero.
     virtual glm::vec3 reflectivity(const SurfacePoint& sp) const { return glm::vec3(0.0f); }
 
@@ -130,6 +133,11 @@ class TermOf : public ShadingTerm {
         return direct_of(sp, ls);
     }
     void prepare(SurfacePoint& sp) const final { prepare_of(sp); }
+    bool prepares() const final {
+        return requires(const Impl& term, SurfacePoint& sp) {
+            term.prepare_at(sp);
+        };
+    }
     glm::vec3 reflectivity(const SurfacePoint& sp) const final { return reflectivity_of(sp); }
     glm::dvec3 ambient(const SurfacePointD& sp, const glm::dvec3& Ia) const final {
         return ambient_of(sp, Ia);

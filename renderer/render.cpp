@@ -69,6 +69,7 @@ struct CompiledMaterial {
     float ior = 1.0f;
     bool reflects = false, transmits = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
+    std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
     std::unique_ptr<CompiledBump> bump;
 };
 
@@ -141,6 +142,7 @@ CompiledMaterial compile_material(const MaterialDesc& m, const Registry& reg, co
         params.set_base(int(cm.record.size()));
         append(params, at + "/" + t.type);
         cm.terms.push_back(plugin_of<TermPlugin>(reg, t.type, scene).create(params));
+        if (cm.terms.back()->prepares()) cm.preparing.push_back(cm.terms.back().get());
     }
     if (m.normal) {
         const BumpDesc& bd = *m.normal;
@@ -688,7 +690,7 @@ class Tracer {
         s.n_here = inside.here();
         s.n_beyond = inside.beyond(hit.object, m.ior, s.entering);
         sp.eta = s.n_beyond / s.n_here;
-        for (const auto& t : m.terms)
+        for (const ShadingTerm* t : m.preparing)
             t->prepare(sp);
         apply_pattern_transmit(sp, pattern_transmit);
     }
@@ -1072,7 +1074,7 @@ class Tracer {
             const CompiledMaterial& m = material(sp);
             if (!m.transmits) return glm::vec3(0.0f);
             const float pattern_transmit = inputs(m, sp, record);
-            for (const auto& t : m.terms)
+            for (const ShadingTerm* t : m.preparing)
                 t->prepare(sp);
             apply_pattern_transmit(sp, pattern_transmit);
             through *= sp.transmission;

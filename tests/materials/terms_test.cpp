@@ -347,3 +347,32 @@ TEST(TermBatches, EqualThePointwiseHooks) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// The renderer calls prepare() only on the terms that say they prepare (ShadingTerm::prepares):
+// every other term's prepare() must leave the point as it was, and the transparent term,
+// which sets the opacity, must say so.
+TEST(ShadingTerm, OnlyTermsThatPrepareChangeThePointInPrepare) {
+    int checked = 0;
+    for (const PluginInfo* info : Registry::global().list(PluginKind::Term)) {
+        SCOPED_TRACE(info->name);
+        const BoundTerm t = make_term(info->name, {});  // its defaults
+        SurfacePoint sp = surface({0, 0, 1}, {0, 0, 1});
+        const SurfacePoint before = t.bound(sp);
+        t.prepare(sp);
+        const bool changed = sp.opacity != before.opacity ||
+                             sp.transmission != before.transmission || sp.N != before.N ||
+                             sp.base != before.base || sp.eta != before.eta;
+        if (!t.term().prepares()) EXPECT_FALSE(changed);
+        if (info->name == "transparent") EXPECT_TRUE(changed);  // what the check looks at
+        ++checked;
+    }
+    EXPECT_GT(checked, 3);
+    EXPECT_TRUE(make_term("transparent", {{"transmit", 0.5}}).term().prepares());
+    EXPECT_FALSE(make_term("lambert", {}).term().prepares());
+}
+
+}  // namespace
+}  // namespace specula
