@@ -68,14 +68,16 @@ target_link_libraries(specula INTERFACE specula_materials specula_sceneio specul
   specula_renderer specula_translator specula_validation)
 
 add_subdirectory(examples)
-if(SPECULA_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
-endif()
 
 if(SPECULA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+# After enable_testing(): a directory added before it registers no ctest tests, and the fuzz
+# tests went unrun that way (the targets built, ctest never listed them).
+if(SPECULA_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(SPECULA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
