@@ -129,8 +129,7 @@ case "$cmd" in
     # Every tree runs even when one fails, so one CI run reports every failure.
     rc=0
     ctest --test-dir build --output-on-failure -j"$(nproc)" "$@" || rc=$?
-    asan_test "$@" || rc=$?
-    tsan_test || rc=$?
+    sanitize_test "$@" || rc=$?
     exit "$rc"
     ;;
   sanitize) install_missing; ensure_test_locale; sanitize_test "$@" ;;

@@ -18,7 +18,6 @@
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/facets.h"
-#include "materials/hash.h"
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
 #include "renderer/environment.h"
@@ -1160,16 +1159,6 @@ struct Prepared {
 
 }  // namespace
 
-glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
-    if (n <= 1) return {0.5f, 0.5f};
-    // R2 sequence: the plastic constant's reciprocals give well-spread 2-D points.
-    const double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
-    const std::uint32_t h = hash32(pixel);
-    const double r1 = (h & 0xFFFF) / 65536.0, r2 = (h >> 16) / 65536.0;
-    double x = 0.5 + a1 * (k + 1) + r1, y = 0.5 + a2 * (k + 1) + r2;
-    return {float(x - std::floor(x)), float(y - std::floor(y))};
-}
-
 Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
              const Registry& reg) {
     if (opts.spp < 1 || opts.spp > 65536)
@@ -1230,9 +1219,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                     for (int y = y0; y < y1; ++y)
                         for (int x = x0; x < x1; ++x) {
                             const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
-                            // One sample is the pixel's centre (sample_position's first case).
-                            const glm::vec2 s = opts.spp == 1 ? glm::vec2(0.5f)
-                                                              : sample_position(k, opts.spp, pixel);
+                            const glm::vec2 s = sample_position(k, opts.spp, pixel);
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);

@@ -5,11 +5,13 @@
 // count (sample positions depend only on pixel and sample index).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 
 #include <glm/vec2.hpp>
 
+#include "materials/hash.h"
 #include "materials/image.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
@@ -73,6 +75,15 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
 
 /// Sub-pixel position of sample k of n in [0,1)^2: the centre for n = 1, else a rotated R2
 /// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed.
-glm::vec2 sample_position(int k, int n, std::uint32_t pixel);
+/// Inline: the tile loop calls it per camera ray, and at one sample it is a constant.
+inline glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
+    if (n <= 1) return {0.5f, 0.5f};
+    // R2 sequence: the plastic constant's reciprocals give well-spread 2-D points.
+    const double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
+    const std::uint32_t h = hash32(pixel);
+    const double r1 = (h & 0xFFFF) / 65536.0, r2 = (h >> 16) / 65536.0;
+    double x = 0.5 + a1 * (k + 1) + r1, y = 0.5 + a2 * (k + 1) + r2;
+    return {float(x - std::floor(x)), float(y - std::floor(y))};
+}
 
 }  // namespace specula

@@ -345,12 +345,6 @@ TEST(TermBatches, EqualThePointwiseHooks) {
     }
 }
 
-}  // namespace
-}  // namespace specula
-
-namespace specula {
-namespace {
-
 // The renderer calls prepare() only on the terms that say they prepare (ShadingTerm::prepares):
 // every other term's prepare() must leave the point as it was, and the transparent term,
 // which sets the opacity, must say so.
@@ -365,8 +359,12 @@ TEST(ShadingTerm, OnlyTermsThatPrepareChangeThePointInPrepare) {
         const bool changed = sp.opacity != before.opacity ||
                              sp.transmission != before.transmission || sp.N != before.N ||
                              sp.base != before.base || sp.eta != before.eta;
-        if (!t.term().prepares()) EXPECT_FALSE(changed);
-        if (info->name == "transparent") EXPECT_TRUE(changed);  // what the check looks at
+        if (!t.term().prepares()) {
+            EXPECT_FALSE(changed);
+        }
+        if (info->name == "transparent") {
+            EXPECT_TRUE(changed);  // what the check looks at
+        }
         ++checked;
     }
     EXPECT_GT(checked, 3);

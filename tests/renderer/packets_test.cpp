@@ -2,7 +2,6 @@
 // The packet hot path (issue 11): the exact shadow-ray skip changes no pixel and does fire,
 // the off switch turns it off, the deferred secondary hits give the depth-first recursion's
 // image to the bit, and the visibility-only baseline traces the render's rays.
-#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -10,9 +9,12 @@
 #include "materials/builder.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "support/same_bits.h"
 
 namespace specula {
 namespace {
+
+using testing::same_bits;
 
 // Spheres and a box on a floor, under point lights and a small area light, with a glass
 // sphere (transparent shadows) when `glass`: tiles whose cone towards a light meets no shape,
@@ -52,11 +54,8 @@ TEST(Packets, ShadowSkipIsExactAndFires) {
     for (bool glass : {false, true}) {
         const Scene s = scene(glass);
         RenderStats on, off;
-        const Image a = draw(s, true, &on), b = draw(s, false, &off);
-        ASSERT_EQ(a.rgb.size(), b.rgb.size());
         // To the bit: the skip answers only rays that Embree would not have found blocked.
-        EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)))
-            << "glass " << glass;
+        EXPECT_TRUE(same_bits(draw(s, true, &on), draw(s, false, &off))) << "glass " << glass;
         EXPECT_EQ(on.shadow_rays, off.shadow_rays);
         EXPECT_GT(on.shadow_rays_skipped, 0u) << "glass " << glass;
         EXPECT_LT(on.shadow_rays_skipped, on.shadow_rays);
@@ -103,9 +102,7 @@ TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
     for (const auto& [max_level, bailout] : {std::pair{5, 1.0 / 255}, std::pair{64, 0.0}}) {
         const Scene s = load_scene_text(text(max_level, bailout), "t.json");
         RenderStats on, off;
-        const Image a = draw(s, true, &on), b = draw(s, false, &off);
-        ASSERT_EQ(a.rgb.size(), b.rgb.size());
-        EXPECT_EQ(0, std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)))
+        EXPECT_TRUE(same_bits(draw(s, true, &on), draw(s, false, &off)))
             << "max_trace_level " << max_level;
         EXPECT_GT(on.secondary_rays, on.camera_rays);
         EXPECT_EQ(on.secondary_rays, off.secondary_rays);

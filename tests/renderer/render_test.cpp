@@ -4,7 +4,6 @@
 #include "renderer/render.h"
 
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -15,9 +14,12 @@
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "renderer/plan.h"
+#include "support/same_bits.h"
 
 namespace specula {
 namespace {
+
+using testing::same_bits;
 
 // A sphere resting above a floor under a point light straight above it.
 SceneBuilder shadow_builder(bool shadows = true) {
@@ -65,11 +67,6 @@ glm::ivec2 pixel_of(const CameraFrame& f, const glm::dvec3& P, int w, int h) {
 glm::dvec3 floor_hit(const CameraFrame& f, glm::ivec2 p, int w, int h) {
     const glm::dvec3 d = glm::normalize(camera_ray(f, p.x + 0.5, p.y + 0.5, w, h));
     return f.origin + (-f.origin.y / d.y) * d;
-}
-
-bool same_bits(const Image& a, const Image& b) {
-    return a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size() &&
-           std::memcmp(a.rgb.data(), b.rgb.data(), a.rgb.size() * sizeof(float)) == 0;
 }
 
 TEST(Render, IsDeterministic) {

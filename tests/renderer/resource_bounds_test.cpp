@@ -60,25 +60,34 @@ std::string many_lights(int n) {
                   {"type": "plane", "normal": [0, 1, 0], "offset": -1, "material": "m"}]})";
 }
 
+// The least CPU time of three runs of f. CPU time, not wall time: the machine may be shared,
+// and the claim is about work.
+template <class F>
+double least_cpu_seconds(F f) {
+    double best = 0;
+    for (int i = 0; i < 3; ++i) {
+        const std::clock_t t0 = std::clock();
+        f();
+        const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
+        if (i == 0 || s < best) best = s;
+    }
+    return best;
+}
+
 struct Timed {
     double cpu_seconds = 0;  // the least of three loads and renders
-    RenderStats stats;
+    RenderStats stats;       // of the last (every run renders the same)
     Image image;
 };
 
-// CPU time, not wall time: the machine may be shared, and the claim is about work.
 Timed load_and_render(const std::string& text) {
-    Timed best;
-    for (int i = 0; i < 3; ++i) {
-        const std::clock_t t0 = std::clock();
+    Timed t;
+    t.cpu_seconds = least_cpu_seconds([&] {
         RenderOptions o;
         o.threads = 1;
-        RenderStats stats;
-        Image img = render(load_scene_text(text, "t.json"), o, &stats);
-        const double s = double(std::clock() - t0) / CLOCKS_PER_SEC;
-        if (i == 0 || s < best.cpu_seconds) best = {s, stats, std::move(img)};
-    }
-    return best;
+        t.image = render(load_scene_text(text, "t.json"), o, &t.stats);
+    });
+    return t;
 }
 
 TEST(ManyLights, TenThousandLightsAreFiniteAndCostInProportion) {
@@ -105,15 +114,8 @@ TEST(ManyLights, TenThousandLightsAreFiniteAndCostInProportion) {
 TEST(ManyLights, LoadingTakesTimeInProportionToTheLights) {
     auto load_seconds = [](int n) {
         const std::string text = many_lights(n);
-        double best = 0;
-        for (int i = 0; i < 3; ++i) {
-            const std::clock_t t0 = std::clock();
-            const Scene s = load_scene_text(text, "t.json");
-            const double secs = double(std::clock() - t0) / CLOCKS_PER_SEC;
-            if (i == 0 || secs < best) best = secs;
-            EXPECT_EQ(s.lights.size(), std::size_t(n));
-        }
-        return best;
+        return least_cpu_seconds(
+            [&] { EXPECT_EQ(load_scene_text(text, "t.json").lights.size(), std::size_t(n)); });
     };
     const double small = load_seconds(1000);
     const double large = load_seconds(10000);
