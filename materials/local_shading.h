@@ -17,6 +17,26 @@ namespace specula {
 /// light's colour scaled by `visibility[i]` (its shadow factor; all 1 when empty). This is the
 /// composition the renderer's Tracer::local makes (renderer/render.cpp), which computes the
 /// visibility by tracing shadow rays; SP is SurfacePoint (float) or SurfacePointD (double).
+/// A float hit as the double-precision reference sees it: its point, normal and view
+/// direction, its colour and the values its terms' prepare() left (eta, opacity,
+/// transmission), all widened exactly, and its `count` inputs copied into `record`, which the
+/// result points at. The renderer's `--precision double` shades from this, so that float and
+/// double start from the same numbers and differ by the shading alone.
+inline SurfacePointD widened(const SurfacePoint& sp, std::size_t count, double* record) {
+    SurfacePointD d;
+    for (std::size_t i = 0; i < count; ++i)
+        record[i] = double(sp.inputs[i]);
+    d.inputs = record;
+    d.base = glm::dvec3(sp.base);
+    d.eta = double(sp.eta);
+    d.opacity = double(sp.opacity);
+    d.transmission = glm::dvec3(sp.transmission);
+    d.P = glm::dvec3(sp.P);
+    d.N = glm::dvec3(sp.N);
+    d.V = glm::dvec3(sp.V);
+    return d;
+}
+
 template <class SP, class T = typename SP::Scalar>
 Vec3T<T> shade_local(std::span<const ShadingTerm* const> terms, SP& sp,
                      std::span<const Light* const> lights, const Vec3T<T>& Ia,

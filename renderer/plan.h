@@ -31,6 +31,7 @@ struct RenderPlan {
     bool shading_normals = true;      // turn Phong meshes' interpolated normals per hit
     bool vertex_shading = true;       // Gouraud meshes: interpolated vertex intensities
     bool facets = true;               // look up surface-detail polygons at each hit
+    bool double_shading = false;      // the local model in double (ShadingPrecision::Double)
     bool specialized = true;
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };

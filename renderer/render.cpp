@@ -18,6 +18,7 @@
 #include "materials/camera.h"
 #include "materials/error.h"
 #include "materials/facets.h"
+#include "materials/local_shading.h"
 #include "materials/pattern.h"
 #include "renderer/differentials.h"
 #include "renderer/environment.h"
@@ -936,6 +937,7 @@ class Tracer {
     // mat[i] nullptr: not shaded here.
     void local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,
                int n) {
+        if (m_plan.double_shading) return local_reference(sp, mat, result, n);
         // Calls f(a, b) for each run [a, b) of one material where on(i) holds.
         const auto runs = [&](auto on, auto f) {
             for (int a = 0; a < n;) {
@@ -978,9 +980,62 @@ class Tracer {
         }
     }
 
+    // local() with every term and light in double (ShadingPrecision::Double, the reference):
+    // the same hits, the same lights found in front by float (which traced their shadow rays)
+    // and in double, the same shadow visibility, each hit's sum in double, rounded once.
+    void local_reference(const SurfacePoint* sp, const CompiledMaterial* const* mat,
+                         glm::vec3* result, int n) {
+        if (int(m_ref_sp.size()) < n) {
+            m_ref_sp.resize(std::size_t(n));
+            m_ref_records.resize(std::size_t(n) * kMaxRecord);
+            m_ref_sum.resize(std::size_t(n));
+            m_visible.resize(std::size_t(n));
+            m_ls.resize(std::size_t(n));
+            m_on.resize(std::size_t(n));
+        }
+        const glm::dvec3 Ia(m_c.ambient_light);
+        for (int i = 0; i < n; ++i) {
+            const std::size_t u = std::size_t(i);
+            m_ref_sum[u] = glm::dvec3(0.0);
+            if (!mat[i]) continue;
+            m_ref_sp[u] = widened(sp[i], mat[i]->record.size(), &m_ref_records[u * kMaxRecord]);
+            if (m_plan.ambient)
+                for (const auto& t : mat[i]->terms)
+                    m_ref_sum[u] += t->ambient(m_ref_sp[u], Ia);
+        }
+        if (m_plan.direct)
+            for (const auto& light : m_c.lights) {
+                for (int i = 0; i < n; ++i) {
+                    m_ls[std::size_t(i)] = LightSample{};
+                    m_on[std::size_t(i)] =
+                        mat[i] && light->illuminate(sp[i].P, m_ls[std::size_t(i)]) &&
+                        glm::dot(sp[i].N, m_ls[std::size_t(i)].L) > kBacklightEpsilon;
+                    m_visible[std::size_t(i)] = glm::vec3(1.0f);
+                }
+                if (m_plan.shadows && light->casts_shadows())
+                    shadow<true>(*light, sp, n, m_visible.data());
+                for (int i = 0; i < n; ++i) {
+                    const std::size_t u = std::size_t(i);
+                    LightSampleD ls;
+                    if (!m_on[u] || !light->illuminate(m_ref_sp[u].P, ls) ||
+                        !(glm::dot(m_ref_sp[u].N, ls.L) > double(kBacklightEpsilon)))
+                        continue;
+                    ls.Il *= glm::dvec3(m_visible[u]);
+                    for (const auto& t : mat[i]->terms)
+                        m_ref_sum[u] += t->direct(m_ref_sp[u], ls);
+                }
+            }
+        for (int i = 0; i < n; ++i)
+            result[i] += glm::vec3(m_ref_sum[std::size_t(i)]);
+    }
+
     // The shadow rays of `light` from every lit hit of the batch, traced together: each lit
     // hit's light is scaled by what gets through, and switched off where nothing does.
-    [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, int n) {
+    // With `Seen`, also what gets through per hit, into seen[i] (the double reference's
+    // shadow factor); a template, so that the float path's code stays as it was.
+    template <bool Seen = false>
+    [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, int n,
+                                  glm::vec3* seen = nullptr) {
         const int count = light.shadow_ray_count();
         // Sized for every hit lit, filled by index, then cut to the rays written.
         m_shadow.resize(n * count);
@@ -1033,6 +1088,7 @@ class Tracer {
                 m_on[std::size_t(i)] = false;
             else
                 m_ls[std::size_t(i)].Il *= visible;
+            if constexpr (Seen) seen[i] = visible;
         }
     }
 
@@ -1116,6 +1172,11 @@ class Tracer {
     std::vector<float> m_records;
     std::vector<LightSample> m_ls;
     std::vector<char> m_on, m_blocked;
+    // The double reference's scratch (local_reference).
+    std::vector<SurfacePointD> m_ref_sp;
+    std::vector<double> m_ref_records;
+    std::vector<glm::dvec3> m_ref_sum;
+    std::vector<glm::vec3> m_visible;
     RayBatch m_shadow;
     ScratchVector<float> m_weight, m_distance;
     int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
@@ -1168,9 +1229,19 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
     check_image_fits(scene.source, scene.width, scene.height);
-    if (opts.renderer == RendererKind::Scanline) return render_scanline(scene, opts, stats, reg);
+    if (opts.renderer == RendererKind::Scanline) {
+        if (opts.precision == ShadingPrecision::Double)
+            throw InputError(
+                "--precision double: the ray tracer's shading reference; the "
+                "scanline rasterizer shades in float only");
+        return render_scanline(scene, opts, stats, reg);
+    }
     const auto t0 = std::chrono::steady_clock::now();
-    const RenderPlan plan = make_plan(scene, reg, opts.specialize);
+    RenderPlan plan = make_plan(scene, reg, opts.specialize);
+    if (opts.precision == ShadingPrecision::Double) {
+        plan.double_shading = true;
+        plan.log.push_back("local shading: in double, the reference (--precision double)");
+    }
     const Prepared prep(scene, opts, reg);
     const RenderFrame& frame = prep.frame;
     const Scene& local = prep.local;

@@ -24,6 +24,12 @@ class TextureSource;
 /// The ray tracer, or the seed's scanline rasterizer (meshes only, renderer/scanline.h).
 enum class RendererKind { RayTrace, Scanline };
 
+/// The precision of the local shading: float (the renderer's), or double, the reference of
+/// DESIGN.md "Precision" (docs/precision.md): every term and light evaluated in double from
+/// the same hits, inputs and shadow visibility, so that the two images differ by float's
+/// shading error alone. Rays, hits and patterns are float (Embree's) in both.
+enum class ShadingPrecision { Float, Double };
+
 struct RenderOptions {
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
@@ -38,6 +44,8 @@ struct RenderOptions {
     /// Scanline only: interpolate attributes over w (perspective-correct) instead of the
     /// seed's screen-space interpolation, to measure the difference between the two.
     bool perspective_correct = false;
+    /// Ray tracer only: double is the shading reference (slower; `specula render --precision`).
+    ShadingPrecision precision = ShadingPrecision::Float;
 };
 
 struct RenderStats {

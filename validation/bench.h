@@ -23,8 +23,9 @@ namespace specula {
 /// matched by POV-Ray's `+A0.0 +AM1 +Rn -J`, which traces an n x n grid plus the centre);
 /// AreaSamples: samples1 = samples2 = N on every area light (the same in both renderers);
 /// Parameter: scene values set through JSON pointers (a texture filter, a mesh's shading).
-/// A render option such as float/double precision is one more kind: a value applied to the
-/// native render's command line (bench_run.cpp, native_args), with POV-Ray's row omitted.
+/// Float against double (`specula render --precision double`) is not a manifest knob: every
+/// scene's base point is also rendered in double, a native-only "precision" series, and
+/// BenchSceneResult::float_vs_double compares the two images.
 enum class KnobKind { Spp, AreaSamples, Parameter };
 
 struct BenchKnob {
@@ -86,6 +87,16 @@ Timing timing_of(std::vector<double> runs);
 /// the line is absent.
 double parse_render_seconds(const std::string& out);
 
+/// The seconds of `specula render --visibility-baseline`'s line ("visibility baseline (packets
+/// rays): 0.187 s (...)"): the same camera and shadow rays through Embree alone, no shading;
+/// -1 when the line is absent.
+double parse_visibility_seconds(const std::string& out);
+
+/// The secondary (reflected, refracted, continued) rays of `specula render`'s summary line;
+/// -1 when it states none. A render with none is a primary-ray one: the visibility baseline
+/// then traces every ray it traces.
+long long parse_secondary_rays(const std::string& out);
+
 struct BenchPoint {
     std::string value;     // the knob's value as text ("16", "mipmap")
     std::string settings;  // what the renderer was given ("--spp 16", "+A0.0 +AM1 +R4 -J")
@@ -118,6 +129,20 @@ struct BenchSceneResult {
     /// and the trace-time ratio POV-Ray / native; ratio < 0 when either is missing.
     Metrics native_vs_povray;
     double trace_ratio = -1, process_ratio = -1;
+    /// The base point's rays through Embree alone (8-wide packets, no shading; `specula render
+    /// --visibility-baseline packets`), measured beside the native base point in the same run,
+    /// and native tracing / that time; ratio < 0 when either is missing. The baseline traces
+    /// camera rays and the shadow rays of their hits: every ray of the render only when the
+    /// render has no secondary rays (`primary_only`).
+    Timing visibility_s;
+    double visibility_ratio = -1;
+    bool primary_only = false;
+    std::string visibility_message;  // why there is no baseline, else ""
+    /// The base point with its local shading in double (`--precision double`, the reference
+    /// of DESIGN.md "Precision"; also the "precision" series' second point) against the float
+    /// one: float's shading error in this scene, the hits and shadows being the same.
+    Metrics float_vs_double;
+    bool has_double = false;
     std::vector<BenchSeries> series;
 };
 

@@ -80,8 +80,13 @@ std::string summary_rows(const BenchResult& r) {
              (pb ? num(pb->process_s.median, "%.3f") : "-") + "</td><td>" +
              (s.process_ratio > 0 ? num(s.process_ratio) + "x" : "-") + "</td><td>" +
              (s.trace_ratio > 0 ? num(s.native_vs_povray.mean_abs, "%.2g") : "-") + "</td><td>" +
-             html_escape(s.ref_settings) + "</td><td>" + num(s.ref_vs_low.rmse, "%.2g") +
-             "</td></tr>\n";
+             (s.visibility_ratio > 0 ? num(s.visibility_s.median, "%.3f") : "-") + "</td><td>" +
+             (s.visibility_ratio > 0
+                  ? num(s.visibility_ratio) + "x" + (s.primary_only ? "" : " (primary rays only)")
+                  : "-") +
+             "</td><td>" + (s.has_double ? num(s.float_vs_double.max_abs, "%.2g") : "-") +
+             "</td><td>" + html_escape(s.ref_settings) + "</td><td>" +
+             num(s.ref_vs_low.rmse, "%.2g") + "</td></tr>\n";
     }
     return h;
 }
@@ -269,11 +274,20 @@ std::string bench_html(const BenchResult& r) {
          "bounding. "
          "The error is the RMSE (linear, all channels) against a native reference rendered at "
          "higher settings; its convergence is the RMSE of the level below it. Knobs vary one at "
-         "a time from the scene as written at 1 spp.</p>\n";
+         "a time from the scene as written at 1 spp. <em>Embree alone</em> traces the base "
+         "point's camera rays and the shadow rays of their hits in 8-wide packets with no "
+         "shading (<code>specula render --visibility-baseline packets</code>), beside it in the "
+         "same run: the floor the render's own work sits on. It has no reflected or refracted "
+         "rays, so in a scene with them it covers the primary rays only. <em>Float vs "
+         "double</em> compares the base point with the same render shaded in double (<code>"
+         "--precision double</code>, the same hits and shadows): float's own shading error, "
+         "also drawn as the <em>precision</em> curve.</p>\n";
     h += "<h2>Summary at 1 spp</h2>\n<table class=\"summary\"><tr><th>scene</th><th>size</th>"
          "<th>native render s</th><th>POV-Ray trace s</th><th>POV-Ray / native</th>"
          "<th>native process s</th><th>POV-Ray process s</th><th>POV-Ray / native</th>"
-         "<th>native vs POV-Ray mean_abs</th><th>reference</th><th>reference convergence "
+         "<th>native vs POV-Ray mean_abs</th><th>Embree alone s</th><th>native / Embree "
+         "alone</th><th>float vs double max_abs</th><th>reference</th><th>reference "
+         "convergence "
          "(rmse)</th></tr>\n" +
          summary_rows(r) + "</table>\n";
     for (const BenchSceneResult& s : r.scenes) {

@@ -36,6 +36,20 @@ double geomean(const std::vector<double>& v) {
     return n ? std::exp(s / n) : -1;
 }
 
+json visibility_json(const BenchSceneResult& s) {
+    json v = {{"what",
+               "the base point's camera rays and the shadow rays of their hits through "
+               "Embree alone, 8-wide packets, no shading"},
+              {"primary_only", s.primary_only}};
+    if (!s.visibility_message.empty()) {
+        v["message"] = s.visibility_message;
+    } else if (!s.visibility_s.runs.empty()) {
+        v["seconds"] = timing_json(s.visibility_s);
+        v["native_over_visibility"] = s.visibility_ratio;
+    }
+    return v;
+}
+
 }  // namespace
 
 json to_json(const BenchResult& r) {
@@ -57,7 +71,9 @@ json to_json(const BenchResult& r) {
                        {"lower_vs_reference", error_json(s.ref_vs_low)}}}}},
                    {"native_vs_povray_base", error_json(s.native_vs_povray)},
                    {"povray_over_native_render", s.trace_ratio},
-                   {"povray_over_native_process", s.process_ratio}};
+                   {"povray_over_native_process", s.process_ratio},
+                   {"visibility_baseline", visibility_json(s)}};
+        if (s.has_double) sj["float_vs_double"] = error_json(s.float_vs_double);
         for (const BenchSeries& se : s.series) {
             json pj = json::array();
             for (const BenchPoint& p : se.points) {
@@ -124,6 +140,26 @@ std::string bench_table(const BenchResult& r) {
                           "images differ by mean_abs %.2g\n",
                           s.name.c_str(), s.trace_ratio, s.process_ratio,
                           s.native_vs_povray.mean_abs);
+            t += line;
+        }
+        if (s.visibility_ratio > 0) {
+            std::snprintf(line, sizeof line,
+                          "%-18s native / Embree alone (the same rays, packets, no shading): "
+                          "%.2fx (%.3f s against %.3f s)%s\n",
+                          s.name.c_str(), s.visibility_ratio,
+                          s.visibility_ratio * s.visibility_s.median, s.visibility_s.median,
+                          s.primary_only ? "" : "; the baseline has no secondary rays");
+            t += line;
+        } else if (!s.visibility_message.empty()) {
+            std::snprintf(line, sizeof line, "%-18s visibility baseline failed: %.200s\n",
+                          s.name.c_str(), s.visibility_message.c_str());
+            t += line;
+        }
+        if (s.has_double) {
+            std::snprintf(line, sizeof line,
+                          "%-18s float / double shading (the reference, same hits): rmse %.3g, "
+                          "max_abs %.3g\n",
+                          s.name.c_str(), s.float_vs_double.rmse, s.float_vs_double.max_abs);
             t += line;
         }
         trace.push_back(s.trace_ratio);

@@ -146,41 +146,42 @@ class Runner {
 
     struct Native {
         std::vector<double> render_s, process_s;
+        long long secondary_rays = -1;  // the last repetition's
         Image image;
         std::string message;
     };
 
     // `specula render` of `set`, `reps` times, writing `exr` (kept by the caller or not).
-    Native native(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& exr) {
+    // `extra`: more arguments (a render option such as `--precision double`).
+    Native native(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& exr,
+                  const std::vector<std::string>& extra = {}) {
         Native r;
-        detail::ProcessSpec p;
-        p.binary = o_.specula_binary;
-        p.args = {"render",    s.scene_file,
-                  "-o",        exr.string(),
-                  "--spp",     std::to_string(set.spp),
-                  "--threads", std::to_string(threads_)};
-        for (const SceneOverride& ov : set.overrides) {
-            p.args.push_back("--set");
-            p.args.push_back(override_text(ov));
-        }
-        p.env = env_;
-        p.output = exr.string() + ".log";
-        p.timeout_s = o_.povray_timeout_s;
-        for (int i = 0; i < reps; ++i) {
-            const detail::ProcessResult pr = detail::run_process(p);
-            const std::string log = slurp(p.output);
-            if (!pr.started || pr.timed_out || pr.exit_code != 0) {
-                r.message = "specula render failed (" +
-                            (pr.started ? "exit " + std::to_string(pr.exit_code) : pr.start_error) +
-                            "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + "\n" +
-                            log.substr(0, 2000);
-                return r;
-            }
+        const detail::ProcessSpec p = render_process(s, set, exr, extra);
+        r.message = repeat(p, reps, [&](const detail::ProcessResult& pr, const std::string& log) {
             r.process_s.push_back(pr.wall_s);
             r.render_s.push_back(parse_render_seconds(log));
-        }
-        r.image = read_image(exr.string());
+            r.secondary_rays = parse_secondary_rays(log);
+        });
+        if (r.message.empty()) r.image = read_image(exr.string());
         return r;
+    }
+
+    // The same rays as `native` at `set`, through Embree alone in packets, `reps` times: their
+    // seconds, or why there are none.
+    std::pair<std::vector<double>, std::string> visibility(const BenchSceneSpec& s,
+                                                           const Setting& set, int reps,
+                                                           const fs::path& exr) {
+        std::vector<double> seconds;
+        const detail::ProcessSpec p =
+            render_process(s, set, exr, {"--visibility-baseline", "packets"});
+        std::string message =
+            repeat(p, reps, [&](const detail::ProcessResult&, const std::string& log) {
+                seconds.push_back(parse_visibility_seconds(log));
+            });
+        if (message.empty() && std::find(seconds.begin(), seconds.end(), -1.0) != seconds.end())
+            message = "no visibility baseline line in the output of " +
+                      detail::shell_quote(p.binary) + " " + joined(p.args);
+        return {seconds, message};
     }
 
     struct Pov {
@@ -221,6 +222,42 @@ class Runner {
     }
 
   private:
+    detail::ProcessSpec render_process(const BenchSceneSpec& s, const Setting& set,
+                                       const fs::path& exr,
+                                       const std::vector<std::string>& extra) const {
+        detail::ProcessSpec p;
+        p.binary = o_.specula_binary;
+        p.args = {"render",    s.scene_file,
+                  "-o",        exr.string(),
+                  "--spp",     std::to_string(set.spp),
+                  "--threads", std::to_string(threads_)};
+        for (const SceneOverride& ov : set.overrides) {
+            p.args.push_back("--set");
+            p.args.push_back(override_text(ov));
+        }
+        p.args.insert(p.args.end(), extra.begin(), extra.end());
+        p.env = env_;
+        p.output = exr.string() + ".log";
+        p.timeout_s = o_.povray_timeout_s;
+        return p;
+    }
+
+    // Runs `p` `reps` times, handing each run and its output to `each`; "" or why it failed.
+    template <class Each>
+    static std::string repeat(const detail::ProcessSpec& p, int reps, Each each) {
+        for (int i = 0; i < reps; ++i) {
+            const detail::ProcessResult pr = detail::run_process(p);
+            const std::string log = slurp(p.output);
+            if (!pr.started || pr.timed_out || pr.exit_code != 0)
+                return "specula render failed (" +
+                       (pr.started ? "exit " + std::to_string(pr.exit_code) : pr.start_error) +
+                       "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + "\n" +
+                       log.substr(0, 2000);
+            each(pr, log);
+        }
+        return "";
+    }
+
     static PovrayOptions povray_options(const BenchOptions& o, int threads) {
         PovrayOptions po;
         po.binary = o.povray_binary;
@@ -306,6 +343,32 @@ std::string native_settings(const Setting& set, const std::vector<SceneOverride>
 
 }  // namespace
 
+double parse_visibility_seconds(const std::string& out) {
+    const std::string key = "visibility baseline (";
+    const auto at = out.find(key);
+    if (at == std::string::npos) return -1;
+    const auto colon = out.find("): ", at);
+    if (colon == std::string::npos) return -1;
+    try {
+        return std::stod(out.substr(colon + 3));
+    } catch (const std::exception&) {
+        return -1;
+    }
+}
+
+long long parse_secondary_rays(const std::string& out) {
+    const auto spp = out.find(" spp, ");
+    const auto end = out.find(" secondary rays", spp == std::string::npos ? 0 : spp);
+    if (spp == std::string::npos || end == std::string::npos) return -1;
+    const auto start = out.rfind(", ", end);
+    if (start == std::string::npos || start < spp) return -1;
+    try {
+        return std::stoll(out.substr(start + 2, end - start - 2));
+    } catch (const std::exception&) {
+        return -1;
+    }
+}
+
 double parse_render_seconds(const std::string& out) {
     const auto spp = out.find(" spp, ");
     if (spp == std::string::npos) return -1;
@@ -348,15 +411,36 @@ BenchResult run_bench(const BenchOptions& opts) {
     if (opts.ref_spp != 0 && opts.ref_spp < 4)
         throw InputError("--ref-spp " + std::to_string(opts.ref_spp) +
                          ": expected at least 4 (its convergence check is a quarter of it)");
+    const auto named = [&](const std::string& knob) {
+        return std::find(opts.knobs.begin(), opts.knobs.end(), knob) != opts.knobs.end();
+    };
+    // Float against the double-precision reference: a render option, not a manifest knob, so
+    // every scene has it; `--knob` leaves it out unless named.
+    const bool with_precision = opts.knobs.empty() || named("precision");
+    for (const std::string& name : opts.knobs) {
+        std::vector<std::string> known = {"precision"};
+        for (const BenchSceneSpec& s : specs)
+            for (const BenchKnob& k : s.knobs)
+                if (std::find(known.begin(), known.end(), k.name) == known.end())
+                    known.push_back(k.name);
+        if (std::find(known.begin(), known.end(), name) != known.end()) continue;
+        std::string list;
+        for (const std::string& k : known)
+            list += (list.empty() ? "" : ", ") + k;
+        throw InputError("--knob " + name + ": expected one of " + list +
+                         " (the knobs of the scenes selected)");
+    }
     for (BenchSceneSpec& s : specs) {
         if (opts.ref_spp > 0) s.ref_spp = opts.ref_spp;
         std::vector<BenchKnob> kept;
         for (BenchKnob& k : s.knobs) {
-            if (!opts.knobs.empty() &&
-                std::find(opts.knobs.begin(), opts.knobs.end(), k.name) == opts.knobs.end())
-                continue;
-            if (k.kind == KnobKind::Spp && !opts.spp.empty())
+            if (!opts.knobs.empty() && !named(k.name)) {
+                // The precision pair is the base point's: 1 spp stays measured for it.
+                if (k.kind != KnobKind::Spp || !with_precision) continue;
+                k.values = {1};
+            } else if (k.kind == KnobKind::Spp && !opts.spp.empty()) {
                 k.values.assign(opts.spp.begin(), opts.spp.end());
+            }
             kept.push_back(std::move(k));
         }
         s.knobs = std::move(kept);
@@ -389,7 +473,7 @@ BenchResult run_bench(const BenchOptions& opts) {
     // Renders in all, for progress: each distinct setting per renderer, plus two references.
     int total = 0, done = 0;
     for (const BenchSceneSpec& s : specs) {
-        total += 2;
+        total += 3 + with_precision;  // the references, the visibility baseline, double
         for (const BenchKnob& k : s.knobs)
             total += int(k.values.size()) * (with_povray && k.povray ? 2 : 1);
     }
@@ -457,6 +541,7 @@ BenchResult run_bench(const BenchOptions& opts) {
         // Points with the same setting (a knob at the scene's own value) are measured once.
         std::map<std::string, BenchPoint> native_done, povray_done;
         std::map<std::string, Image> base_images;
+        BenchSeries precision{"native", "precision", {}};
         for (const BenchKnob& k : s.knobs) {
             BenchSeries nat{"native", k.name, {}}, pov{"povray", k.name, {}};
             for (const json& v : k.values) {
@@ -475,9 +560,46 @@ BenchResult run_bench(const BenchOptions& opts) {
                         p.render_s = timing_of(n.render_s);
                         p.process_s = timing_of(n.process_s);
                         p.error = compare_images(n.image, rimg.image, cm);
-                        if (is_base) base_images["native"] = std::move(n.image);
+                        if (is_base) {
+                            base_images["native"] = std::move(n.image);
+                            sr.primary_only = n.secondary_rays == 0;
+                        }
                     }
                     native_done[key] = p;
+                    // Embree alone on the base point's rays, right after it: the same minutes.
+                    if (is_base && p.ok()) {
+                        step(s.name + ": visibility baseline");
+                        auto [seconds, why] =
+                            run.visibility(s, set, opts.repetitions, work / "visibility.exr");
+                        sr.visibility_message = why;
+                        if (why.empty()) {
+                            sr.visibility_s = timing_of(seconds);
+                            if (sr.visibility_s.median > 0)
+                                sr.visibility_ratio = p.render_s.median / sr.visibility_s.median;
+                        }
+                    }
+                    // The same point with the local shading in double: float's own error.
+                    if (is_base && p.ok() && with_precision) {
+                        step(s.name + ": precision double (native)");
+                        BenchPoint f = p, d;
+                        f.value = "float";
+                        d.value = "double";
+                        d.settings = p.settings + " --precision double";
+                        Runner::Native dn =
+                            run.native(s, set, opts.repetitions, work / "double.exr",
+                                       {"--precision", "double"});
+                        d.message = dn.message;
+                        if (d.ok()) {
+                            d.render_s = timing_of(dn.render_s);
+                            d.process_s = timing_of(dn.process_s);
+                            d.error = compare_images(dn.image, rimg.image, cm);
+                            sr.float_vs_double =
+                                compare_images(base_images["native"], dn.image, cm);
+                            sr.has_double = true;
+                        }
+                        precision.points = {f, d};
+                        fs::remove(work / "double.exr");
+                    }
                 } else {
                     --total;
                 }
@@ -509,6 +631,9 @@ BenchResult run_bench(const BenchOptions& opts) {
             sr.series.push_back(std::move(nat));
             if (!pov.points.empty()) sr.series.push_back(std::move(pov));
         }
+        if (!precision.points.empty()) sr.series.push_back(std::move(precision));
+        if (sr.visibility_s.runs.empty() && sr.visibility_message.empty())
+            total -= 1 + with_precision;  // no base point measured: no baseline, no double
         // The base point side by side: the images must agree, then the ratios mean something.
         const std::string base = base_setting(size).key();
         if (native_done.count(base) && povray_done.count(base) && base_images.count("native") &&

@@ -33,8 +33,8 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
                   "WxH: every scene at this size instead of its own (e.g. 320x180 for a quick "
                   "look)");
     c->add_option("--knob", a.knobs,
-                  "Measure only this knob (repeatable: spp, area_samples, "
-                  "or a parameter knob's name)");
+                  "Measure only this knob (repeatable: spp, area_samples, a parameter knob's "
+                  "name, or precision: the base point shaded in float and in double)");
     c->add_option("--spp", a.spp, "Replace the spp knob's values (perfect squares), e.g. --spp 1,4")
         ->delimiter(',');
     c->add_option("--ref-spp", a.ref_spp,

@@ -41,6 +41,10 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "Instead of rendering, trace the render's camera and shadow rays through "
                   "Embree alone, no shading (issue 11's baseline): single rays or 8-wide packets")
         ->check(CLI::IsMember({"single", "packets"}));
+    c->add_option("--precision", a.precision,
+                  "Local shading in float (the renderer's) or double: the reference float's "
+                  "error is measured against, the same hits and shadows (docs/precision.md)")
+        ->check(CLI::IsMember({"float", "double"}));
     c->add_flag("--perspective-correct", a.perspective_correct,
                 "Scanline: interpolate over w (perspective-correct) instead of in screen space");
     c->add_option("--set", a.sets,
@@ -85,12 +89,13 @@ int run_render(const RenderArgs& a) {
     opts.specialize = !a.no_specialize;
     opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
     opts.perspective_correct = a.perspective_correct;
+    opts.precision = a.precision == "double" ? ShadingPrecision::Double : ShadingPrecision::Float;
     if (!a.visibility.empty()) {
         RenderStats vs;
         const double cpu0 = cpu_seconds();
         trace_visibility(scene, opts, a.visibility == "packets", vs);
         std::printf(
-            "visibility baseline (%s rays): %.3f s (%.3f s CPU), %llu camera rays, %llu "
+            "visibility baseline (%s rays): %.4g s (%.3f s CPU), %llu camera rays, %llu "
             "shadow rays\n",
             a.visibility.c_str(), vs.seconds, cpu_seconds() - cpu0,
             (unsigned long long)vs.camera_rays, (unsigned long long)vs.shadow_rays);
@@ -121,9 +126,10 @@ int run_render(const RenderArgs& a) {
     // "0.005 s; set-up 0.004 s" left it 1 ms give or take a rounding.
     std::printf(
         "%s: %dx%d, %d spp, %.4g s (%.3f s CPU; set-up %.4g s), %llu camera rays, %llu shadow "
-        "rays\n",
+        "rays, %llu secondary rays\n",
         a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu, stats.setup_seconds,
-        (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays);
+        (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays,
+        (unsigned long long)stats.secondary_rays);
     if (stats.cut_rays)
         std::fprintf(stderr,
                      "specula: warning: %llu reflected or transmitted rays were not traced: a "

@@ -21,6 +21,7 @@ struct RenderArgs {
     bool perspective_correct = false;   // scanline: attributes over w, not screen-space
     std::string visibility;             // "single" or "packets": the Embree-only baseline
     std::vector<std::string> sets;      // --set POINTER=VALUE, applied before loading
+    std::string precision = "float";    // or "double": the shading reference
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);

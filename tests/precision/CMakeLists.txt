@@ -7,6 +7,7 @@ add_executable(specula_precision_tests
   models.cpp
   property_test.cpp
   geometry_test.cpp
+  reference_render_test.cpp
 )
 target_link_libraries(specula_precision_tests PRIVATE
   GTest::gtest_main

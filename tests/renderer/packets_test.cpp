@@ -9,6 +9,7 @@
 #include "materials/builder.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "support/lit_floor.h"
 #include "support/same_bits.h"
 
 namespace specula {
@@ -20,18 +21,8 @@ using testing::same_bits;
 // sphere (transparent shadows) when `glass`: tiles whose cone towards a light meets no shape,
 // tiles where it does, and shadow edges between.
 Scene scene(bool glass) {
-    SceneBuilder b;
-    b.image(96, 64)
-        .camera(looking_at({0, 4, 9}, {0, 0.5, 0}, 55))
-        .point_light({4, 7, 5}, {1, 1, 1})
-        .point_light({-5, 5, 4}, {0.4, 0.4, 0.5})
-        .light("area", {{"position", glm::dvec3(0, 6, -2)},
-                        {"axis1", glm::dvec3(0.5, 0, 0)},
-                        {"axis2", glm::dvec3(0, 0, 0.5)},
-                        {"samples1", 2.0},
-                        {"samples2", 2.0},
-                        {"color", glm::dvec3(0.3, 0.3, 0.3)}})
-        .material("m", Material::phong().color({0.8, 0.3, 0.2}).ks(0.5).ns(40))
+    SceneBuilder b = testing::lit_floor(96, 64, 2.0);
+    b.material("m", Material::phong().color({0.8, 0.3, 0.2}).ks(0.5).ns(40))
         .material("floor", Material::lambert().color({0.8, 0.8, 0.8}))
         .material("glass", Material::phong()
                                .color({0.9, 0.95, 1.0})

@@ -44,6 +44,24 @@ TEST(Bench, ParsesTheRenderersTracingSeconds) {
                      0.006243 - 0.005289);
     EXPECT_EQ(parse_render_seconds("specula: scene.json: /image: bad"), -1);
 }
+
+// The visibility baseline's line, and the secondary rays that say whether it covers them all.
+TEST(Bench, ParsesTheBaselineAndTheSecondaryRays) {
+    EXPECT_DOUBLE_EQ(parse_visibility_seconds("visibility baseline (packets rays): 0.1874 s "
+                                              "(0.371 s CPU), 2073600 camera rays, 3 shadow "
+                                              "rays\n"),
+                     0.1874);
+    EXPECT_EQ(parse_visibility_seconds("o.exr: 8x8, 1 spp, 0.5 s, 64 camera rays"), -1);
+    EXPECT_EQ(parse_visibility_seconds("visibility baseline (packets rays): n/a"), -1);
+    EXPECT_EQ(parse_secondary_rays("o.exr: 8x8, 1 spp, 0.5 s (0.9 s CPU; set-up 0.1 s), 64 "
+                                   "camera rays, 12 shadow rays, 0 secondary rays\n"),
+              0);
+    EXPECT_EQ(parse_secondary_rays("o.exr: 8x8, 4 spp, 0.5 s, 256 camera rays, 12 shadow rays, "
+                                   "918 secondary rays\n"),
+              918);
+    EXPECT_EQ(parse_secondary_rays("o.exr: 8x8, 1 spp, 0.5 s, 64 camera rays, 0 shadow rays\n"),
+              -1);
+}
 using json = nlohmann::json;
 
 const fs::path kOut = SPECULA_BENCH_TEST_OUT;
@@ -219,6 +237,29 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
                 EXPECT_LT(conv, pts.front()["error"]["rmse"].get<double>());
             }
         }
+        // Embree alone on the base point's rays, measured in the same run: both scenes are
+        // primary-ray ones, so the baseline traces every ray the render traces.
+        const json& vis = s["visibility_baseline"];
+        ASSERT_FALSE(vis.contains("message")) << vis.dump();
+        EXPECT_TRUE(vis["primary_only"].get<bool>());
+        EXPECT_EQ(vis["seconds"]["runs"].size(), 1u);
+        EXPECT_GT(vis["seconds"]["median"].get<double>(), 0);
+        EXPECT_GT(vis["native_over_visibility"].get<double>(), 0);
+        // The base point shaded in double beside it: float's shading error, far below the
+        // 1e-2 of a lost shadow or term (its own bounds: tests/precision).
+        ASSERT_TRUE(s.contains("float_vs_double")) << s.dump();
+        EXPECT_LT(s["float_vs_double"]["max_abs"].get<double>(), 1e-4);
+        const json* precision = nullptr;
+        for (const json& se : s["series"])
+            if (se["knob"] == "precision") precision = &se;
+        ASSERT_NE(precision, nullptr);
+        EXPECT_EQ((*precision)["renderer"], "native");
+        ASSERT_EQ((*precision)["points"].size(), 2u);
+        EXPECT_EQ((*precision)["points"][0]["value"], "float");
+        EXPECT_EQ((*precision)["points"][1]["value"], "double");
+        EXPECT_NE(
+            (*precision)["points"][1]["settings"].get<std::string>().find("--precision double"),
+            std::string::npos);
         if (povray) {
             // At 1 spp both trace pixel centres: the suite's agreement, so the ratio is fair.
             EXPECT_LT(s["native_vs_povray_base"]["mean_abs"].get<double>(), 1e-3);
@@ -227,6 +268,7 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
     }
     EXPECT_NE(run_.out.find("nine_spheres"), std::string::npos);
     EXPECT_NE(run_.out.find("rmse"), std::string::npos);
+    EXPECT_NE(run_.out.find("native / Embree alone"), std::string::npos) << run_.out;
     // A second run with the same references reuses them (in its own folder: the page of the
     // first run is the browser test's).
     fs::remove_all(kOut / "again");
@@ -247,6 +289,16 @@ TEST_F(BenchRun, BadResolutionIsExit2) {
            "bad-res");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--resolution 48by27: expected WxH"), std::string::npos) << r.err;
+}
+
+TEST_F(BenchRun, UnknownKnobIsExit2) {
+    const CmdRun r = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                            " --scene nine_spheres --knob sppp --out " + quote(kOut / "never"),
+                        "bad-knob");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--knob sppp: expected one of precision, spp"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(kOut / "never" / "bench.json"));
 }
 
 std::string chromium(const std::string& args) {
