@@ -47,6 +47,7 @@ add_library(specula_materials SHARED
   noise.cpp
   params.cpp
   pattern.cpp
+  pixel_allocator.cpp
   plugin_helpers.cpp
   positional_light.cpp
   registry.cpp

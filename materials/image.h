@@ -8,16 +8,28 @@
 
 #include <glm/vec3.hpp>
 
+#include "materials/pixel_allocator.h"
+
 namespace specula {
 
 /// Interleaved RGB float32 pixels, row-major, row 0 at the top.
 struct Image {
     int width = 0;
     int height = 0;
-    std::vector<float> rgb;  // size 3 * width * height
+    std::vector<float, PixelAllocator<float>> rgb;  // size 3 * width * height
 
     Image() = default;
+    /// Black.
     Image(int w, int h) : width(w), height(h), rgb(std::size_t(3) * w * h, 0.0f) {}
+    /// Pixels left unset, for a writer that sets every one (the renderer's tiles): no zeroing
+    /// pass, and a large raster's pages are first touched by the threads that write them.
+    static Image unfilled(int w, int h) {
+        Image img;
+        img.width = w;
+        img.height = h;
+        img.rgb.resize(std::size_t(3) * w * h);
+        return img;
+    }
 
     std::size_t index(int x, int y) const { return 3 * (std::size_t(y) * width + x); }
     glm::vec3 at(int x, int y) const {

@@ -1259,7 +1259,8 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                 int(i), compiled.materials[compiled.object_material[i]].ior, true);
     const auto traced_from = std::chrono::steady_clock::now();
 
-    Image img(scene.width, scene.height);
+    // Every pixel is set by its tile below.
+    Image img = Image::unfilled(scene.width, scene.height);
     const int tiles_x = (scene.width + kTile - 1) / kTile,
               tiles_y = (scene.height + kTile - 1) / kTile;
     std::atomic<int> tiles_done{0};

@@ -3,31 +3,23 @@
 #pragma once
 
 #include <memory>
-#include <type_traits>
-#include <utility>
 #include <vector>
+
+#include "materials/pixel_allocator.h"
 
 namespace specula {
 
-/// An allocator whose value-less construct default-initialises: for trivial types (floats,
-/// GLM vectors) resize() then leaves the new elements as they are instead of zeroing them, so
-/// a batch sized once and filled by index costs one store per element, not a store, a
-/// capacity check and an end-pointer update (push_back) or a zeroing pass first (resize).
+/// std::allocator with DefaultInitConstruct (materials/pixel_allocator.h): a batch sized once
+/// and filled by index costs one store per element, not a store, a capacity check and an
+/// end-pointer update (push_back) or a zeroing pass first (resize).
 template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
+struct DefaultInitAllocator : std::allocator<T>, DefaultInitConstruct {
     template <class U>
     struct rebind {
         using other = DefaultInitAllocator<U>;
     };
     using std::allocator<T>::allocator;
-    template <class U>
-    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
+    using DefaultInitConstruct::construct;
 };
 
 /// Scratch storage: resize(n), then write every element.

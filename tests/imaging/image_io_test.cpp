@@ -155,8 +155,8 @@ TEST(ImageIo, GreyIsExpandedAndAlphaDropped) {
         ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, p));
         ASSERT_TRUE(out->close());
     }
-    EXPECT_EQ(read_image(grey).rgb, (std::vector<float>{0.25f, 0.25f, 0.25f, 0.5f, 0.5f, 0.5f}));
-    EXPECT_EQ(read_image(rgba).rgb, (std::vector<float>{0.1f, 0.2f, 0.3f}));
+    EXPECT_EQ(read_image(grey).rgb, (decltype(Image::rgb){0.25f, 0.25f, 0.25f, 0.5f, 0.5f, 0.5f}));
+    EXPECT_EQ(read_image(rgba).rgb, (decltype(Image::rgb){0.1f, 0.2f, 0.3f}));
 }
 
 TEST(ImageIo, Quantize8BitClampsAndRounds) {
