@@ -12,11 +12,6 @@
 
 namespace specula {
 
-/// The point's terms prepared, then the sum of their ambient parts and, for every light that
-/// reaches the point from in front (N.L > kBacklightEpsilon), of their direct parts, with that
-/// light's colour scaled by `visibility[i]` (its shadow factor; all 1 when empty). This is the
-/// composition the renderer's Tracer::local makes (renderer/render.cpp), which computes the
-/// visibility by tracing shadow rays; SP is SurfacePoint (float) or SurfacePointD (double).
 /// A float hit as the double-precision reference sees it: its point, normal and view
 /// direction, its colour and the values its terms' prepare() left (eta, opacity,
 /// transmission), all widened exactly, and its `count` inputs copied into `record`, which the
@@ -37,6 +32,11 @@ inline SurfacePointD widened(const SurfacePoint& sp, std::size_t count, double* 
     return d;
 }
 
+/// The point's terms prepared, then the sum of their ambient parts and, for every light that
+/// reaches the point from in front (N.L > kBacklightEpsilon), of their direct parts, with that
+/// light's colour scaled by `visibility[i]` (its shadow factor; all 1 when empty). This is the
+/// composition the renderer's Tracer::local makes (renderer/render.cpp), which computes the
+/// visibility by tracing shadow rays; SP is SurfacePoint (float) or SurfacePointD (double).
 template <class SP, class T = typename SP::Scalar>
 Vec3T<T> shade_local(std::span<const ShadingTerm* const> terms, SP& sp,
                      std::span<const Light* const> lights, const Vec3T<T>& Ia,

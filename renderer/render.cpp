@@ -4,6 +4,7 @@
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -959,24 +960,32 @@ class Tracer {
                          t->ambient_batch(sp + a, b - a, m_c.ambient_light, result + a);
                  });
         if (!m_plan.direct || n == 0) return;
-        if (int(m_ls.size()) < n) {
-            m_ls.resize(std::size_t(n));
-            m_on.resize(std::size_t(n));
-        }
-        LightSample* ls = m_ls.data();
         for (const auto& light : m_c.lights) {
-            for (int i = 0; i < n; ++i) {
-                ls[i] = LightSample{};
-                // Not lit at all, or the light behind the surface.
-                m_on[std::size_t(i)] = mat[i] && light->illuminate(sp[i].P, ls[i]) &&
-                                       glm::dot(sp[i].N, ls[i].L) > kBacklightEpsilon;
-            }
+            in_front(*light, sp, mat, n);  // sizes m_ls: read its data only after
+            const LightSample* ls = m_ls.data();
             if (m_plan.shadows && light->casts_shadows()) shadow(*light, sp, n);
             runs([&](int i) { return m_on[std::size_t(i)] != 0; },
                  [&](int a, int b) {
                      for (const auto& t : mat[a]->terms)
                          t->direct_batch(sp + a, ls + a, b - a, result + a);
                  });
+        }
+    }
+
+    // m_ls[i] and m_on[i] for `light` at each hit of the batch: on where the hit is shaded
+    // here (mat[i]) and the light reaches it from in front.
+    void in_front(const Light& light, const SurfacePoint* sp, const CompiledMaterial* const* mat,
+                  int n) {
+        if (int(m_ls.size()) < n) {
+            m_ls.resize(std::size_t(n));
+            m_on.resize(std::size_t(n));
+        }
+        LightSample* ls = m_ls.data();
+        for (int i = 0; i < n; ++i) {
+            ls[i] = LightSample{};
+            // Not lit at all, or the light behind the surface.
+            m_on[std::size_t(i)] = mat[i] && light.illuminate(sp[i].P, ls[i]) &&
+                                   glm::dot(sp[i].N, ls[i].L) > kBacklightEpsilon;
         }
     }
 
@@ -990,8 +999,6 @@ class Tracer {
             m_ref_records.resize(std::size_t(n) * kMaxRecord);
             m_ref_sum.resize(std::size_t(n));
             m_visible.resize(std::size_t(n));
-            m_ls.resize(std::size_t(n));
-            m_on.resize(std::size_t(n));
         }
         const glm::dvec3 Ia(m_c.ambient_light);
         for (int i = 0; i < n; ++i) {
@@ -1005,13 +1012,8 @@ class Tracer {
         }
         if (m_plan.direct)
             for (const auto& light : m_c.lights) {
-                for (int i = 0; i < n; ++i) {
-                    m_ls[std::size_t(i)] = LightSample{};
-                    m_on[std::size_t(i)] =
-                        mat[i] && light->illuminate(sp[i].P, m_ls[std::size_t(i)]) &&
-                        glm::dot(sp[i].N, m_ls[std::size_t(i)].L) > kBacklightEpsilon;
-                    m_visible[std::size_t(i)] = glm::vec3(1.0f);
-                }
+                in_front(*light, sp, mat, n);
+                std::fill_n(m_visible.begin(), n, glm::vec3(1.0f));
                 if (m_plan.shadows && light->casts_shadows())
                     shadow<true>(*light, sp, n, m_visible.data());
                 for (int i = 0; i < n; ++i) {

@@ -334,6 +334,17 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
     return set;
 }
 
+// A point from one renderer's repetitions (Runner::Native or Runner::Pov): its times, and
+// the error of its last image against the reference; or why it has none.
+template <class Run>
+void measured(BenchPoint& p, const Run& r, const Image& reference, const ColorManager& cm) {
+    p.message = r.message;
+    if (!p.ok()) return;
+    p.render_s = timing_of(r.render_s);
+    p.process_s = timing_of(r.process_s);
+    p.error = compare_images(r.image, reference, cm);
+}
+
 std::string native_settings(const Setting& set, const std::vector<SceneOverride>& size) {
     std::string t = "--spp " + std::to_string(set.spp);
     for (std::size_t i = size.size(); i < set.overrides.size(); ++i)
@@ -358,10 +369,10 @@ double parse_visibility_seconds(const std::string& out) {
 
 long long parse_secondary_rays(const std::string& out) {
     const auto spp = out.find(" spp, ");
-    const auto end = out.find(" secondary rays", spp == std::string::npos ? 0 : spp);
-    if (spp == std::string::npos || end == std::string::npos) return -1;
-    const auto start = out.rfind(", ", end);
-    if (start == std::string::npos || start < spp) return -1;
+    if (spp == std::string::npos) return -1;
+    const auto end = out.find(" secondary rays", spp);
+    if (end == std::string::npos) return -1;
+    const auto start = out.rfind(", ", end);  // found: the " spp, " itself is before end
     try {
         return std::stoll(out.substr(start + 2, end - start - 2));
     } catch (const std::exception&) {
@@ -417,12 +428,12 @@ BenchResult run_bench(const BenchOptions& opts) {
     // Float against the double-precision reference: a render option, not a manifest knob, so
     // every scene has it; `--knob` leaves it out unless named.
     const bool with_precision = opts.knobs.empty() || named("precision");
+    std::vector<std::string> known = {"precision"};
+    for (const BenchSceneSpec& s : specs)
+        for (const BenchKnob& k : s.knobs)
+            if (std::find(known.begin(), known.end(), k.name) == known.end())
+                known.push_back(k.name);
     for (const std::string& name : opts.knobs) {
-        std::vector<std::string> known = {"precision"};
-        for (const BenchSceneSpec& s : specs)
-            for (const BenchKnob& k : s.knobs)
-                if (std::find(known.begin(), known.end(), k.name) == known.end())
-                    known.push_back(k.name);
         if (std::find(known.begin(), known.end(), name) != known.end()) continue;
         std::string list;
         for (const std::string& k : known)
@@ -470,10 +481,11 @@ BenchResult run_bench(const BenchOptions& opts) {
                                                      : "as each scene"},
                        {"povray", with_povray}};
 
-    // Renders in all, for progress: each distinct setting per renderer, plus two references.
+    // Renders in all, for progress: each distinct setting per renderer, plus per scene the two
+    // references, the visibility baseline and the double render.
     int total = 0, done = 0;
     for (const BenchSceneSpec& s : specs) {
-        total += 3 + with_precision;  // the references, the visibility baseline, double
+        total += 3 + with_precision;
         for (const BenchKnob& k : s.knobs)
             total += int(k.values.size()) * (with_povray && k.povray ? 2 : 1);
     }
@@ -555,15 +567,10 @@ BenchResult run_bench(const BenchOptions& opts) {
                     p.value = value_text(v);
                     p.settings = native_settings(set, size);
                     Runner::Native n = run.native(s, set, opts.repetitions, work / "native.exr");
-                    p.message = n.message;
-                    if (p.ok()) {
-                        p.render_s = timing_of(n.render_s);
-                        p.process_s = timing_of(n.process_s);
-                        p.error = compare_images(n.image, rimg.image, cm);
-                        if (is_base) {
-                            base_images["native"] = std::move(n.image);
-                            sr.primary_only = n.secondary_rays == 0;
-                        }
+                    measured(p, n, rimg.image, cm);
+                    if (p.ok() && is_base) {
+                        base_images["native"] = std::move(n.image);
+                        sr.primary_only = n.secondary_rays == 0;
                     }
                     native_done[key] = p;
                     // Embree alone on the base point's rays, right after it: the same minutes.
@@ -588,11 +595,8 @@ BenchResult run_bench(const BenchOptions& opts) {
                         Runner::Native dn =
                             run.native(s, set, opts.repetitions, work / "double.exr",
                                        {"--precision", "double"});
-                        d.message = dn.message;
+                        measured(d, dn, rimg.image, cm);
                         if (d.ok()) {
-                            d.render_s = timing_of(dn.render_s);
-                            d.process_s = timing_of(dn.process_s);
-                            d.error = compare_images(dn.image, rimg.image, cm);
                             sr.float_vs_double =
                                 compare_images(base_images["native"], dn.image, cm);
                             sr.has_double = true;
@@ -613,13 +617,8 @@ BenchResult run_bench(const BenchOptions& opts) {
                     p.value = value_text(v);
                     Runner::Pov r = run.povray_point(s, set, opts.repetitions, work / "povray");
                     p.settings = r.args;
-                    p.message = r.message;
-                    if (p.ok()) {
-                        p.render_s = timing_of(r.render_s);
-                        p.process_s = timing_of(r.process_s);
-                        p.error = compare_images(r.image, rimg.image, cm);
-                        if (is_base) base_images["povray"] = std::move(r.image);
-                    }
+                    measured(p, r, rimg.image, cm);
+                    if (p.ok() && is_base) base_images["povray"] = std::move(r.image);
                     povray_done[key] = p;
                 } else {
                     --total;
