@@ -2,7 +2,7 @@
 // Triangle meshes: a UV sphere of about a million triangles (1000 x 500), Phong-shaded,
 // through the scanline rasterizer (Mtriangles/s, one thread) and the ray tracer (Mrays/s,
 // camera and shadow rays, scene build included), and the mesh build itself (tessellation and
-// the seed's vertex normals).
+// the averaged vertex normals).
 // The ray-traced render includes the BVH build, which BM_MeshGeometry measures alone.
 //   build/bin/specula_bench --benchmark_filter=Mesh
 #include <benchmark/benchmark.h>

@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
-# The seed's claims about the polygon shading methods, measured: a UV sphere at three
+# The textbook claims about the polygon shading methods, measured: a UV sphere at three
 # tessellations under a light with a sharp highlight (Phong ns 200), shaded flat, Gouraud and
 # Phong, ray traced and by the scanline rasterizer, against the analytic sphere with the same
 # material (ray traced, no shadows fall on it). Prints the mean |difference| over the image

@@ -81,7 +81,7 @@ SPECULA_BENCH(BM_LambertShadowless);
 SPECULA_BENCH(BM_PhongShadowed);
 SPECULA_BENCH(BM_PhongPatterned);
 
-// The hot path against its visibility limit (issue 11): the nine Phong spheres of
+// The hot path against its visibility limit: the nine Phong spheres of
 // bench/scenes/nine_spheres.json (at 480x270 here), rendered in full, and the same camera and
 // shadow rays through Embree alone, 8-wide packets and single rays, with no shading.
 Scene nine_spheres() {

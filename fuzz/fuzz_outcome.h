@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula::fuzz {
 

@@ -1,21 +1,22 @@
 # SPDX-License-Identifier: Apache-2.0
-# specula_imaging: image files (OIIO), colour management (OCIO and the shipped config.ocio) and
-# the texture cache with its filters (mip pyramid, summed-area table). Below both the renderer
-# and validation, depending on neither.
-# specula_texels: textures in memory and their filters (mip pyramid, summed-area table, the
-# lookups), with no image library, so that the materials library's image pattern can sample
-# them without pulling OIIO and OCIO into every program that links it.
+# The ground floor of the project: nothing here includes materials/, the renderer or validation.
+# specula_texels: images and textures in memory (Image and its pixel allocator, the error types
+# every layer throws) and the texture filters (mip pyramid, summed-area table, the lookups),
+# with no image library, so that the materials library's image pattern can sample them
+# without pulling OIIO and OCIO into every program that links it.
 add_library(specula_texels SHARED
   mip_pyramid.cpp
+  pixel_allocator.cpp
   summed_area.cpp
   texture_sample.cpp
 )
 add_library(Specula::texels ALIAS specula_texels)
 target_include_directories(specula_texels PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/specula>)
-target_link_libraries(specula_texels PRIVATE Specula::warnings)
+target_link_libraries(specula_texels PUBLIC glm::glm PRIVATE Specula::warnings)
 
-# specula_imaging: the image and colour API (image_io.h, color.h, texture_cache.h). It links
+# specula_imaging: the image and colour API (image_io.h, color.h, texture_cache.h), above
+# specula_texels and below the materials library. It links
 # OpenEXR for the linear EXR output, and no OpenImageIO or OpenColorIO: those live in the
 # imaging module below, which it loads with dlopen on the first image read, non-EXR write or
 # colour transform (module_api.h), so that commands that need none start in milliseconds.
@@ -30,10 +31,9 @@ add_library(specula_imaging SHARED
 add_library(Specula::imaging ALIAS specula_imaging)
 target_include_directories(specula_imaging PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/specula>)
-# materials only for Image and InputError; the image libraries stay out of public headers.
+# The image libraries stay out of public headers.
 target_link_libraries(specula_imaging
   PUBLIC
-    specula_materials
     specula_texels
   PRIVATE
     OpenEXR::OpenEXR
@@ -55,7 +55,6 @@ add_library(specula_imaging_oiio MODULE
 target_include_directories(specula_imaging_oiio PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(specula_imaging_oiio
   PRIVATE
-    specula_materials
     specula_texels
     OpenImageIO::OpenImageIO
     OpenColorIO::OpenColorIO

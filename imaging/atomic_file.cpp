@@ -15,7 +15,7 @@
 
 #include "imaging/interrupt.h"
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula {
 

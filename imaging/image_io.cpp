@@ -23,8 +23,8 @@
 #include <OpenEXR/ImfThreading.h>
 
 #include "imaging/atomic_file.h"
+#include "imaging/error.h"
 #include "imaging/module_api.h"
-#include "materials/error.h"
 
 namespace specula {
 

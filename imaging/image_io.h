@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula {
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "imaging/image.h"
 #include "imaging/texture.h"
-#include "materials/image.h"
 
 namespace specula {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <mutex>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula::detail {
 

@@ -15,9 +15,9 @@ namespace specula {
 /// Per channel, S(x, y) = the sum of the texels [0, x) x [0, y), so that a rectangle's sum is
 /// four reads. The table's corner grows to width * height times the mean, and a small box is
 /// the difference of four nearly equal corners: in float a 1x1 box at 2048^2 is off by 0.12
-/// (measured in the project's validation notes, VALIDATION-COLOR-PERF.md 3.2). The project
-/// requires every box average of a 4096^2 16-bit texture to be within 1e-6 (relative) of the
-/// direct sum, so the sums are stored as:
+/// (docs/textures.md, "Precision of the summed-area table"). The project requires every box
+/// average of a 4096^2 16-bit texture to be within 1e-6 (relative) of the direct sum, so the
+/// sums are stored as:
 ///
 /// - `exact_codes`: when every value is a 16-bit code k / 65535 (within 4 float ulps; 8-bit
 ///   codes k / 255 are codes too, k * 257), the codes are summed in uint64. Every box sum is

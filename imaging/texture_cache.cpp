@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace fs = std::filesystem;
 
@@ -19,7 +19,7 @@ namespace specula {
 namespace {
 
 // The working space every texture is converted to: the config's scene-linear role, which is
-// what the renderer shades in (DESIGN.md, Conventions).
+// what the renderer shades in (docs/architecture.md, Conventions).
 constexpr const char* kWorkingSpace = "scene_linear";
 
 // The key and the Texture's colour space for data textures (bump heights, masks): never

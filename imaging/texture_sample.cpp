@@ -138,4 +138,10 @@ void sample_texture(const Texture& tex, TextureFilter filter, const TexelFootpri
     }
 }
 
+TextureFilter texture_filter(const std::string& name) {
+    for (int f = 0; f < int(std::size(kTextureFilterNames)); ++f)
+        if (name == kTextureFilterNames[f]) return TextureFilter(f);
+    return TextureFilter::nearest;
+}
+
 }  // namespace specula

@@ -38,6 +38,7 @@ add_library(specula_materials SHARED
   binding.cpp
   builder.cpp
   camera.cpp
+  compiled_material.cpp
   facets.cpp
   format.cpp
   mesh.cpp
@@ -47,7 +48,6 @@ add_library(specula_materials SHARED
   noise.cpp
   params.cpp
   pattern.cpp
-  pixel_allocator.cpp
   plugin_helpers.cpp
   positional_light.cpp
   registry.cpp

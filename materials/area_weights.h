@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The weights POV-Ray gives to the samples of an area light when it subdivides fully (its
-// default): not uniform, but the recursive halving of POVRAY.md 3.1, restated here.
+// default): not uniform, but the recursive halving of docs/povray-semantics.md 3.1, restated here.
 #pragma once
 
 #include <vector>

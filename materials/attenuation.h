@@ -14,7 +14,7 @@
 
 namespace specula {
 
-/// A fade distance at or below this is "no fade", as POV-Ray's EPSILON test (POVRAY.md 3).
+/// A fade distance at or below this is "no fade", as POV-Ray's EPSILON test (docs/povray-semantics.md 3).
 inline constexpr double kFadeEpsilon = 1e-10;
 /// The classic factor's largest value, 1e6 (README "Robustness": the bound on radiance).
 inline constexpr float kMaxClassicFactor = 1e6f;
@@ -26,7 +26,7 @@ struct Attenuation {
     bool has_fade() const { return fade_distance > kFadeEpsilon && fade_power > 0; }
     bool has_polynomial() const { return a0 != 1 || a1 != 0 || a2 != 0; }
 
-    /// The factor at distance d from the light (POVRAY.md 3 for the fade form), in the
+    /// The factor at distance d from the light (docs/povray-semantics.md 3 for the fade form), in the
     /// precision of d. The classic polynomial is summed in double in both.
     template <class T = float>
     T factor(std::type_identity_t<T> d) const {

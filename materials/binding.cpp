@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/format.h"
 #include "materials/scene.h"
 

@@ -40,7 +40,7 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
 struct BumpRequest {
     BindingRequest height;
     double size = 0.5;
-    BumpMethod method = BumpMethod::Seed;
+    BumpMethod method = BumpMethod::Blinn;
     double step = 0.02;
 };
 

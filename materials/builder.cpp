@@ -3,7 +3,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// Registration of a built-in plugin: one line at the end of its file, one line in
-// materials/CMakeLists.txt, and the generated builtin_plugins.cpp calls it.
+// Registration of a built-in plugin: one line at the end of its file. materials/CMakeLists.txt
+// finds every file under plugins/<kind>/ by glob, and the builtin_plugins.cpp it generates
+// calls each file's registration function.
 #pragma once
 
 #include <memory>

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// Bump mapping: a pattern that perturbs the shading normal (DESIGN.md). Two methods, each a
+// Bump mapping: a pattern that perturbs the shading normal (docs/architecture.md). Two methods, each a
 // small pure function here so that it is tested on its own:
-// - the seed's: the surface displaced by a height b(u, v) along its normal, P' = P + b n, whose
+// - Blinn's: the surface displaced by a height b(u, v) along its normal, P' = P + b n, whose
 //   normal is N' = P_u x P_v + b_v (P_u x n) + b_u (n x P_v) (exact to first order in b: the
 //   derivatives of n are dropped), with b_u, b_v by central differences;
-// - POV-Ray's, which the export matches: `bump_map` (three texels and a fixed frame, POVRAY.md
+// - POV-Ray's, which the export matches: `bump_map` (three texels and a fixed frame, docs/povray-semantics.md
 //   10.2) for raster maps and the slope method of its other normal patterns (four tetrahedral
-//   samples, `accuracy`, POVRAY.md 10.4) for procedural ones.
+//   samples, `accuracy`, docs/povray-semantics.md 10.4) for procedural ones.
 #pragma once
 
 #include <algorithm>
@@ -22,12 +22,12 @@
 namespace specula {
 
 enum class BumpMethod {
-    Seed,    // the seed's formula by finite differences of b(u, v): the native default
+    Blinn,   // Blinn's perturbation, by finite differences of b(u, v): the native default
     PovRay,  // POV-Ray's bump_map / slope method, what the export matches
 };
 
 inline const char* to_string(BumpMethod m) {
-    return m == BumpMethod::Seed ? "seed" : "povray";
+    return m == BumpMethod::Blinn ? "blinn" : "povray";
 }
 
 /// A material's normal perturbation: the height pattern (its point placed and mapped as any
@@ -36,14 +36,14 @@ inline const char* to_string(BumpMethod m) {
 struct BumpDesc {
     PatternBinding height;  // map empty: the value (or greyscale) is the height
     double size = 0.5;      // POV-Ray's bump_size A: b = A * height
-    BumpMethod method = BumpMethod::Seed;
+    BumpMethod method = BumpMethod::Blinn;
     /// Seed: the finite-difference step in (u, v) (uv mapping) or along dP/du, dP/dv scaled to
     /// that step (solid). POV-Ray's slope method: its `accuracy`, in pattern space.
     double step = 0.02;
 };
 using BumpPtr = std::shared_ptr<const BumpDesc>;
 
-/// POV-Ray's greyscale (POVRAY.md 2.3), the height of a colour texel.
+/// POV-Ray's greyscale (docs/povray-semantics.md 2.3), the height of a colour texel.
 inline double bump_greyscale(const glm::dvec3& c) {
     return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
 }
@@ -56,11 +56,11 @@ inline bool same_height(double a, double b) {
            16 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b));
 }
 
-/// The seed's perturbed normal, unnormalised: the normal of P + b n with unit n, oriented to
+/// Blinn's perturbed normal, unnormalised: the normal of P + b n with unit n, oriented to
 /// the side of n, from the tangents P_u, P_v and the height's derivatives b_u, b_v. A zero
 /// (b_u, b_v) returns P_u x P_v itself, oriented.
-inline glm::dvec3 seed_bump_normal(const glm::dvec3& pu, const glm::dvec3& pv, const glm::dvec3& n,
-                                   double bu, double bv) {
+inline glm::dvec3 blinn_bump_normal(const glm::dvec3& pu, const glm::dvec3& pv, const glm::dvec3& n,
+                                    double bu, double bv) {
     const glm::dvec3 N = glm::cross(pu, pv);
     const glm::dvec3 Np = N + bv * glm::cross(pu, n) + bu * glm::cross(n, pv);
     // P_u x P_v may point away from n (a back face turned to the viewer): the displaced
@@ -74,7 +74,7 @@ double central_difference(F f, double h) {
     return (f(h) - f(-h)) / (2.0 * h);
 }
 
-/// POV-Ray's bump_map (POVRAY.md 10.2), in POV-Ray's axes: the unit pattern-space normal `n`
+/// POV-Ray's bump_map (docs/povray-semantics.md 10.2), in POV-Ray's axes: the unit pattern-space normal `n`
 /// perturbed by the greyscales g1 at the point, g2 one texel left and one row down, g3 one
 /// texel right and one row down, with amplitude A. The triangle (0, A g1, 0), (-1, A g2, 1),
 /// (1, A g3, 1) gives a normal b in a frame whose Y' is n and X' is n x (0, 1, 0) (+x where
@@ -98,7 +98,7 @@ inline glm::dvec3 povray_bump_map_normal(const glm::dvec3& n, double g1, double 
     return b.x * x + b.y * y - b.z * z;
 }
 
-/// The four directions of POV-Ray's slope method (POVRAY.md 10.4), in its axes: a regular
+/// The four directions of POV-Ray's slope method (docs/povray-semantics.md 10.4), in its axes: a regular
 /// tetrahedron's vertices, one on +y, the others 1/3 below the centre.
 inline const glm::dvec3* slope_directions() {
     static const double r2 = std::sqrt(2.0), r6 = std::sqrt(6.0);
@@ -122,7 +122,7 @@ inline glm::dvec3 povray_slope_normal(const glm::dvec3& n, const double values[4
     return out;
 }
 
-/// The mirror direction about a perturbed normal N, as POV-Ray's ComputeReflection (POVRAY.md
+/// The mirror direction about a perturbed normal N, as POV-Ray's ComputeReflection (docs/povray-semantics.md
 /// 5): where it would go below the true surface (against `raw`, the unperturbed normal turned
 /// to the viewer), it is reflected about `raw` instead when it also lies below N, else reflected
 /// back over the surface about `raw`. Normalised.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Camera frame and primary rays with POV-Ray 3.7's perspective semantics (POVRAY.md 1.1-1.2).
+// Camera frame and primary rays with POV-Ray 3.7's perspective semantics (docs/povray-semantics.md 1.1-1.2).
 #pragma once
 
 #include <glm/vec3.hpp>

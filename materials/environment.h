@@ -36,7 +36,7 @@ struct EnvironmentDesc {
     /// see Scene::background and only reflected rays see the map.
     bool background = true;
     /// Map space -> world: the direction is carried back by its inverse as a point, as
-    /// POV-Ray's sky_sphere transforms do (POVRAY.md 8), so rotations are what make sense.
+    /// POV-Ray's sky_sphere transforms do (docs/povray-semantics.md 8), so rotations are what make sense.
     Transform transform;
     /// Uses of the `image` pattern that hold the texels, with the map's file, colour space and
     /// filter: one for the sphere (map_type spherical), the cylinder (cylindrical) and a cube

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Environment maps: a direction to the coordinates of the map that surrounds the scene at
 // infinity, for each layout, and each map's inverse (coordinates back to the direction), in
-// POV-Ray's conventions (POVRAY.md 8, 9.1) so that the native lookup and the exported
+// POV-Ray's conventions (docs/povray-semantics.md 8, 9.1) so that the native lookup and the exported
 // sky_sphere read the same texel:
 // - sphere: image_map map_type 1 on the direction (latitude-longitude);
 // - cylinder: image_map map_type 2 on the direction with its height y in [-1, 1] stretched

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Surface-detail polygons ("facets"), as the seed's model describes them: small polygons laid
+// Surface-detail polygons ("facets"), as the classic model describes them: small polygons laid
 // on a parent surface (the squares of a checkerboard, a label on a box) that take no part in
 // visibility. The parent is intersected alone; where its hit point lies on a facet, the
 // facet's material shades the point instead of the parent's. The facets are planar polygons

@@ -9,7 +9,7 @@ namespace specula {
 
 /// Unpolarised reflectance of a smooth dielectric. cos_i is the cosine between the incoming
 /// direction and the normal on the incident side, eta = n_beyond / n_here. Uses the closed
-/// form with g = sqrt(eta^2 + cos^2 - 1) that POV-Ray also uses (POVRAY.md 5):
+/// form with g = sqrt(eta^2 + cos^2 - 1) that POV-Ray also uses (docs/povray-semantics.md 5):
 ///   F = 1/2 (g - c)^2 / (g + c)^2 * (1 + (c (g + c) - 1)^2 / (c (g - c) + 1)^2)
 /// Total internal reflection (g^2 <= 0) gives 1. W(0) = ((eta - 1)/(eta + 1))^2.
 inline double fresnel_dielectric(double cos_i, double eta) {

@@ -13,7 +13,7 @@
 namespace specula {
 
 /// ks * Il * c^ns for the cosine that `Cosine` computes (in either precision), 0 where it is not positive or the
-/// light is shadowless (POV-Ray gives such lights no highlights, POVRAY.md 3).
+/// light is shadowless (POV-Ray gives such lights no highlights, docs/povray-semantics.md 3).
 template <class Cosine>
 class HighlightTerm final : public TermOf<HighlightTerm<Cosine>> {
   public:

@@ -19,7 +19,7 @@ inline std::string lower_extension(const std::string& file) {
 
 /// `declared` unless it is "auto"; then linear Rec.709 for EXR and Radiance HDR (scene-linear
 /// by their format) and sRGB for everything else (PNG, JPEG, TIFF: display-encoded images),
-/// as POV-Ray decodes them by default (POVRAY.md 9.3). Names are those of the shipped config.
+/// as POV-Ray decodes them by default (docs/povray-semantics.md 9.3). Names are those of the shipped config.
 inline std::string image_colorspace(const std::string& file, const std::string& declared) {
     if (declared != "auto") return declared;
     const std::string ext = lower_extension(file);

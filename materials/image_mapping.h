@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Inverse mapping for image textures: a pattern-space point to image coordinates, and the
-// forward maps back to the surface, as POV-Ray's image_map computes them (POVRAY.md 9.1). Kept
+// forward maps back to the surface, as POV-Ray's image_map computes them (docs/povray-semantics.md 9.1). Kept
 // apart from the image pattern so that every formula, its inverse, the seam and the poles are
 // tested on their own.
 #pragma once
@@ -88,7 +88,7 @@ inline ImageCoordinates image_coordinates(ImageMapType type, const glm::dvec3& q
 
 /// The forward maps of the unit surfaces, for tests and for placing things on a texture:
 /// (s, t) -> the point of the unit sphere (spherical), of the unit cylinder round y
-/// (cylindrical: x = cos(2 pi s), z' = sin(2 pi s), y = t: the seed's x = r cos u, y = r sin u,
+/// (cylindrical: x = cos(2 pi s), z' = sin(2 pi s), y = t: the textbook x = r cos u, y = r sin u,
 /// z = v with POV-Ray's axes, the cylinder's axis named y), or of the z = 0 plane (planar).
 inline glm::dvec3 image_surface_point(ImageMapType type, double s, double t) {
     using namespace image_mapping_detail;

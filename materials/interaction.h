@@ -27,7 +27,7 @@ struct SurfaceInteraction {
     /// An interpolated normal (a Phong-shaded mesh's), not turned, or zero when the shape has
     /// none: the renderer then turns it to the viewer as POV-Ray turns a smooth triangle's.
     glm::vec3 Ns{0.0f};
-    /// Unit shading normal, turned to face the viewer (POVRAY.md 2.1).
+    /// Unit shading normal, turned to face the viewer (docs/povray-semantics.md 2.1).
     glm::vec3 N{0.0f};
     /// Unit vector towards the viewer (minus the ray direction).
     glm::vec3 V{0.0f};

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Triangle meshes in object space: read from Wavefront OBJ or tessellated from a primitive,
-// with vertex normals (the seed's average of the adjacent faces' normals, an angle-weighted
+// with vertex normals (the plain average of the adjacent faces' normals, an angle-weighted
 // average, or the file's) and UVs when present. Shared by the `mesh` shape plugin, the
 // Gouraud vertex shading (materials/mesh_shading.h) and the POV-Ray export (mesh2), so that
 // all three see the same triangles, normals and UVs.
@@ -17,7 +17,7 @@ namespace specula {
 
 class ParamSet;
 
-/// How a mesh is shaded (the seed's three polygon-rendering methods).
+/// How a mesh is shaded (the three classic polygon-rendering methods).
 enum class MeshShading {
     Flat,     // one normal per face: the face's own
     Gouraud,  // the illumination model at the vertices, intensities interpolated

@@ -8,7 +8,7 @@
 
 #include <tiny_obj_loader.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/mesh.h"
 
 namespace specula {

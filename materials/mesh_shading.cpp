@@ -6,7 +6,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
+#include "materials/local_model.h"
 #include "materials/mesh.h"
 #include "materials/plugin.h"
 
@@ -26,9 +27,6 @@ LocalModel::LocalModel(const Scene& scene, std::size_t object, const Registry& r
     if (m.normal) refuse("has a bump map, which needs the model per pixel (use phong)");
     if (std::holds_alternative<BindingPtr>(m.color))
         refuse("has a colour that follows a pattern (use phong)");
-    // The material's record (colour, then each term's inputs) and its terms, as the renderer
-    // lays them out (renderer/render.cpp: compile_material).
-    m_record = validate_params(material_schema(), {{"color", m.color}}, where).record();
     for (const PluginUse& t : m.terms) {
         const TermPlugin* plugin = reg.find<TermPlugin>(t.type);
         if (!plugin) refuse("uses the unknown term '" + t.type + "'");
@@ -36,11 +34,9 @@ LocalModel::LocalModel(const Scene& scene, std::size_t object, const Registry& r
         if (has(n, Need::ReflectionRays) || has(n, Need::RefractionRays))
             refuse("reflects or transmits light ('" + t.type + "')");
         if (t.params.any_binding()) refuse("has inputs that follow patterns (use phong)");
-        ParamSet params = t.params;
-        params.set_base(int(m_record.size()));
-        m_record.insert(m_record.end(), params.record().begin(), params.record().end());
-        m_terms.push_back(plugin->create(params));
     }
+    m_material =
+        std::make_unique<CompiledMaterial>(CompiledMaterial::compile(m, reg, scene, nullptr));
     m_shift = scene.camera.location;
     for (const PluginUse& l : scene.lights)
         if (const LightPlugin* plugin = reg.find<LightPlugin>(l.type)) {
@@ -62,27 +58,16 @@ glm::vec3 LocalModel::at(const glm::dvec3& P, const glm::vec3& N) const {
     sp.V = glm::normalize(-sp.P);  // the camera is at the origin of this frame
     sp.N = glm::dot(N, sp.V) < 0.0f ? -N : N;
     sp.object = m_object;
-    sp.inputs = m_record.data();
-    sp.base = glm::vec3(m_record[0], m_record[1], m_record[2]);
-    for (const auto& t : m_terms)
-        t->prepare(sp);
-    glm::vec3 I(0.0f);
-    for (const auto& t : m_terms)
-        I += t->ambient(sp, m_ambient_light);
-    for (const auto& light : m_lights) {
-        LightSample ls;
-        if (!light->illuminate(sp.P, ls)) continue;
-        if (!(glm::dot(sp.N, ls.L) > kBacklightEpsilon)) continue;
-        for (const auto& t : m_terms)
-            I += t->direct(sp, ls);
-    }
-    return I;
+    sp.inputs = m_material->record.data();
+    sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
+    return shade_point(*m_material, sp, m_lights, m_ambient_light);
 }
 
 VertexColors gouraud_vertex_colors(const Scene& scene, std::size_t object, const Shape& shape,
                                    const Registry& reg) {
-    const MeshData* mesh = shape.mesh();
-    if (!mesh) return {};
+    const MeshSurface* surface = shape.as_mesh();
+    if (!surface) return {};
+    const MeshData* mesh = &surface->mesh();
     const LocalModel model(scene, object, reg, "shading", "gouraud shading");
     VertexColors out;
     out.index.resize(mesh->faces.size());

@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "materials/compiled_material.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
 #include "materials/shape.h"
@@ -37,8 +38,7 @@ class LocalModel {
     glm::vec3 at(const glm::dvec3& P, const glm::vec3& N) const;
 
   private:
-    std::vector<float> m_record;
-    std::vector<std::unique_ptr<ShadingTerm>> m_terms;
+    std::unique_ptr<CompiledMaterial> m_material;
     std::vector<std::unique_ptr<Light>> m_lights;
     glm::dvec3 m_shift{0.0};
     glm::vec3 m_ambient_light{1.0f};

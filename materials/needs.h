@@ -37,4 +37,14 @@ constexpr bool has(Need set, Need n) {
 /// "direct_light|shadow_rays": stable names for logs and for `specula plugins`.
 std::string describe(Need n);
 
+class Registry;
+struct MaterialDesc;
+struct PatternBinding;
+
+/// What one material needs: its terms' instance needs and those of its bindings.
+Need material_needs(const MaterialDesc& m, const Registry& reg);
+
+/// What a pattern binding needs: the per-hit evaluation and the point it reads.
+Need binding_needs(const PatternBinding& b, const Registry& reg);
+
 }  // namespace specula

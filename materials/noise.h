@@ -2,7 +2,7 @@
 // Specula's own gradient noise and turbulence, defined from arithmetic alone so that POV-Ray's
 // function VM can evaluate the very same expression (translator/procedural_sdl.h writes it as
 // `#declare` functions). POV-Ray's own noise needs its RTable data, which may not enter this
-// tree (DESIGN.md, licence), so a POV-Ray scene's `bozo` or `granite` does not look like ours.
+// tree (docs/architecture.md, licence), so a POV-Ray scene's `bozo` or `granite` does not look like ours.
 //
 // The construction is classic gradient noise (Perlin 1985, with the quintic fade of Perlin's
 // 2002 "Improving noise"); the lattice hash is the permutation polynomial (34 t^2 + t) mod 289

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/format.h"
 #include "materials/pattern.h"
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Patterns: a value at a surface interaction (checker, gradient; noise, marble and image
-// textures to come), and the binding that makes any number or colour input of a material
+// Patterns: a value at a surface interaction (checker, gradient, noise, marble, wood, granite,
+// image textures: materials/plugins/patterns/), and the binding that makes any number or colour input of a material
 // follow one through a map, as POV-Ray's pigment { pattern color_map { ... } } and pbrt's
 // textures bound to parameters.
 #pragma once
@@ -40,6 +40,16 @@ struct PatternColor {
     double transmit = 0.0;
 };
 
+/// A raster pattern (an image) used as a bump map: POV-Ray's bump_map samples at q
+/// (docs/povray-semantics.md 10.2), the greyscales of the texel at q's image coordinates (g[0]),
+/// of the one left of it a row down (g[1]) and right of it a row down (g[2]). False off a
+/// `once` image.
+class RasterHeights {
+  public:
+    virtual ~RasterHeights() = default;
+    virtual bool bump_map_heights(const glm::dvec3& q, double g[3]) const = 0;
+};
+
 /// The native side of a pattern plugin.
 class Pattern {
   public:
@@ -55,18 +65,9 @@ class Pattern {
     /// The pattern's value at pattern-space point q (the point after every placement, see
     /// PatternBinding), before the map. `si` gives what else the plan filled in.
     virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
-    /// Raster patterns (images): POV-Ray's bump_map samples at q (POVRAY.md 10.2), the
-    /// greyscales of the texel at q's image coordinates (g[0]), of the one left of it a row
-    /// down (g[1]) and right of it a row down (g[2]). False off a `once` image, and for every
-    /// pattern that is no raster (see is_raster).
-    virtual bool bump_map_heights(const glm::dvec3& q, double g[3]) const { return false; }
-    virtual bool is_raster() const { return false; }
-    /// A batch of points (a packet of hits); the default loops over value().
-    virtual void values(const glm::dvec3* q, const SurfaceInteraction* si, int n,
-                        double* out) const {
-        for (int i = 0; i < n; ++i)
-            out[i] = value(q[i], si[i]);
-    }
+    /// What the pattern can do beyond a value, asked once when a material is compiled: null
+    /// for patterns that are no raster.
+    virtual const RasterHeights* raster() const { return nullptr; }
 };
 
 /// How a map turns a pattern value into its output.
@@ -74,7 +75,7 @@ enum class MapStyle {
     /// A list of entries, one per integer value 0, 1, ... (checker): POV-Ray writes them as
     /// `checker A, B` and any input, linear or not, can follow it exactly.
     List,
-    /// A colour_map: piecewise linear between entries (POVRAY.md 11.7).
+    /// A colour_map: piecewise linear between entries (docs/povray-semantics.md 11.7).
     Blend,
     /// No map: the pattern gives the colour itself (an image texture, POV-Ray's image_map).
     Direct,
@@ -106,7 +107,7 @@ struct PatternBinding {
     std::vector<MapEntry> map;  // sorted by value, at least one entry; empty for Direct
 };
 
-/// POV-Ray's Search_Blend_Map (POVRAY.md 11.7): the first entry at or below the first value,
+/// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the first entry at or below the first value,
 /// the last at or above the last; else linear between the neighbours, an exact match taken
 /// as is. List maps pick the entry of index floor(v), clamped.
 glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v);

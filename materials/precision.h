@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The two precisions the shading formulas run in (DESIGN.md "Precision"): float on the hot
+// The two precisions the shading formulas run in (docs/architecture.md "Precision"): float on the hot
 // path, double for the reference. Each formula is written once, as a template over the
 // scalar type T, and instantiated for both; the float instantiation is the code the renderer
 // always ran, operation for operation, so its results stay bit-identical.

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/plugin_api.h"
 
 namespace specula {
@@ -50,6 +50,10 @@ static std::string target_key(const std::string& target, PluginKind kind, const 
 void Registry::add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
                                std::shared_ptr<const TargetImpl> impl) {
     m_targets[target_key(target, kind, name)] = std::move(impl);
+}
+
+void Registry::throw_unknown(PluginKind kind, const std::string& name, const std::string& where) {
+    throw InputError(where + ": unknown " + to_string(kind) + " plugin '" + name + "'");
 }
 
 const Plugin* Registry::find_any(PluginKind kind, const std::string& name) const {

@@ -32,6 +32,13 @@ class Registry {
         const Plugin* p = find_any(P::kKind, name);
         return p ? dynamic_cast<const P*>(p) : nullptr;
     }
+    /// The plugin `name` of P's kind; InputError "<where>: unknown <kind> plugin '<name>'"
+    /// when there is none.
+    template <class P>
+    const P& require(const std::string& name, const std::string& where) const {
+        if (const P* p = find<P>(name)) return *p;
+        throw_unknown(P::kKind, name, where);
+    }
     /// The declaration of plugin `name` of `kind`, or nullptr.
     const PluginInfo* find_info(PluginKind kind, const std::string& name) const;
     const TargetImpl* find_target_impl(const std::string& target, PluginKind kind,
@@ -49,6 +56,8 @@ class Registry {
 
   private:
     const Plugin* find_any(PluginKind kind, const std::string& name) const;
+    [[noreturn]] static void throw_unknown(PluginKind kind, const std::string& name,
+                                           const std::string& where);
 
     std::map<std::string, std::shared_ptr<const Plugin>> m_plugins;  // sorted by name
     std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;

@@ -16,7 +16,7 @@
 
 namespace specula {
 
-/// A perspective camera with POV-Ray's semantics (POVRAY.md 1.1): the frame is rebuilt from
+/// A perspective camera with POV-Ray's semantics (docs/povray-semantics.md 1.1): the frame is rebuilt from
 /// look_at and sky, and only the lengths (and handedness) of right and up survive.
 struct CameraDesc {
     glm::dvec3 location{0, 0, 0};

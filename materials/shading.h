@@ -24,7 +24,7 @@ struct ShadingValues {
     /// for Fresnel; 1 when the material has no ior.
     T eta = T(1);
     /// Share of the local light the surface shows: 1 - filter - transmit (POV-Ray 3.7's
-    /// alpha, POVRAY.md 2.2). Ambient and diffuse terms scale by it; highlights do not.
+    /// alpha, docs/povray-semantics.md 2.2). Ambient and diffuse terms scale by it; highlights do not.
     T opacity = T(1);
     /// What the surface lets through from behind: C * filter + transmit per channel.
     Vec3T<T> transmission{T(0)};
@@ -58,7 +58,7 @@ using LightSample = BasicLightSample<float>;
 using LightSampleD = BasicLightSample<double>;
 
 /// One ray of a light's shadow test: only the shadow factor is sampled over an area light;
-/// its direction, distance and attenuation come from the centre (POVRAY.md 3.1).
+/// its direction, distance and attenuation come from the centre (docs/povray-semantics.md 3.1).
 template <class T>
 struct BasicShadowRay {
     Vec3T<T> dir{T(0)};  // unit, from the shaded point towards a point of the light
@@ -69,7 +69,7 @@ using ShadowRay = BasicShadowRay<float>;
 using ShadowRayD = BasicShadowRay<double>;
 
 /// One additive term of the illumination model (ambient, Lambert, Phong...). Each hook exists
-/// in float (the renderer's) and in double (the reference, DESIGN.md "Precision"); a term
+/// in float (the renderer's) and in double (the reference, docs/architecture.md "Precision"); a term
 /// writes each formula once, as a template, and TermOf instantiates it for both.
 class ShadingTerm {
   public:
@@ -225,14 +225,14 @@ class AtmosphereOf : public Atmosphere {
 };
 
 /// POV-Ray's fog mixing for a transmittance a (already floored by the fog's transmit):
-/// (1 - a) * fog + a * ((1 - filter) + filter * fog) * c (POVRAY.md 7).
+/// (1 - a) * fog + a * ((1 - filter) + filter * fog) * c (docs/povray-semantics.md 7).
 template <class T>
 BasicFogEffect<T> fog_mix(T a, const Vec3T<T>& fog, T filter) {
     return {a * ((T(1) - filter) + filter * fog), (T(1) - a) * fog};
 }
 
 /// The depth at which an escaping ray meets the background, as POV-Ray's BOUND_HUGE
-/// (POVRAY.md 7): fog covers the background too.
+/// (docs/povray-semantics.md 7): fog covers the background too.
 inline constexpr float kMissDistance = 2e10f;
 
 /// A light source, bound to its parameters. Each hook exists in float and in double (the
@@ -278,7 +278,7 @@ class LightOf : public Light {
 };
 
 /// A light whose N.L is below this is skipped entirely: no diffuse and no highlight. POV-Ray
-/// uses the same bound (POVRAY.md 2.2), which is what makes "light behind the surface" exact.
+/// uses the same bound (docs/povray-semantics.md 2.2), which is what makes "light behind the surface" exact.
 inline constexpr float kBacklightEpsilon = 1e-10f;
 
 }  // namespace specula

@@ -19,6 +19,14 @@ namespace specula {
 struct MeshData;         // materials/mesh.h
 enum class MeshShading;  // materials/mesh.h
 
+/// A shape that is a triangle mesh: its triangles (object space) and how they are shaded.
+class MeshSurface {
+  public:
+    virtual ~MeshSurface() = default;
+    virtual const MeshData& mesh() const = 0;
+    virtual MeshShading shading() const = 0;
+};
+
 /// An axis-aligned box in render space; `infinite` for unbounded shapes (planes).
 struct Aabb {
     glm::dvec3 lo{0.0}, hi{0.0};
@@ -88,10 +96,10 @@ class Shape {
     }
     virtual Aabb bounds_of(unsigned prim) const { return bounds(); }
 
-    /// Triangle meshes: their triangles (object space) and how they are shaded, for the
-    /// Gouraud vertex shading and the scanline rasterizer; nullptr for every other shape.
-    virtual const MeshData* mesh() const { return nullptr; }
-    virtual MeshShading mesh_shading() const;
+    /// What the shape can do beyond being traced, asked once per render: a triangle mesh's
+    /// triangles, for Gouraud's vertex shading and the scanline rasterizer; null for every
+    /// other shape.
+    virtual const MeshSurface* as_mesh() const { return nullptr; }
 
     const Transform& to_render() const { return m_to_render; }
     const RenderFrame& frame() const { return m_frame; }

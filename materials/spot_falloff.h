@@ -20,7 +20,7 @@ T smoothstep_cos(T lo, std::type_identity_t<T> hi, std::type_identity_t<T> x) {
     return s * s * (T(3) - T(2) * s);
 }
 
-/// POV-Ray's spotlight (POVRAY.md 3): cos_theta is the cosine between the spot axis and the
+/// POV-Ray's spotlight (docs/povray-semantics.md 3): cos_theta is the cosine between the spot axis and the
 /// direction from the light to the point; cos_radius >= cos_falloff are the cosines of the
 /// radius and falloff angles.
 template <class T>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// POV-Ray's frequency, phase and wave shaping of a pattern value (POVRAY.md 11.6), shared by
+// POV-Ray's frequency, phase and wave shaping of a pattern value (docs/povray-semantics.md 11.6), shared by
 // every continuous pattern so that each declares the same three parameters.
 #pragma once
 

@@ -1,5 +1,5 @@
 //! Perspective camera. POV-Ray applies the modifiers in a fixed order whatever their order
-//! here (POVRAY.md 1.1): right/up lengths, angle, then look_at re-orients the frame.
+//! here (docs/povray-semantics.md 1.1): right/up lengths, angle, then look_at re-orients the frame.
 camera {
   perspective
   location {{location}}

@@ -1,7 +1,24 @@
 # SPDX-License-Identifier: Apache-2.0
 # The native renderer: Embree intersection, TBB tiles.
-add_library(specula_renderer SHARED environment.cpp geometry.cpp mesh_shading.cpp plan.cpp
-  image_memory.cpp offsets.cpp rebase.cpp render.cpp scanline.cpp tiles.cpp)
+add_library(specula_renderer SHARED
+  bump_mapping.cpp
+  compile.cpp
+  environment.cpp
+  geometry.cpp
+  image_memory.cpp
+  light_loop.cpp
+  mesh_shading.cpp
+  offsets.cpp
+  pattern_inputs.cpp
+  plan.cpp
+  rebase.cpp
+  render.cpp
+  scanline.cpp
+  secondary_rays.cpp
+  tiles.cpp
+  tracer.cpp
+  visibility_baseline.cpp
+)
 add_library(Specula::renderer ALIAS specula_renderer)
 target_link_libraries(specula_renderer PUBLIC specula_materials PRIVATE embree TBB::tbb specula_warnings)
 # Under ThreadSanitizer the tile loop is compiled as libtbb is, uninstrumented, and tells TSan

@@ -3,7 +3,7 @@
 
 #include <glm/mat3x3.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/interaction.h"
 
 namespace specula {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The environment map as the renderer reads it: what a ray that leaves the scene sees along
-// its direction, filtered over the footprint its differentials give. Kept out of render.cpp so
+// its direction, filtered over the footprint its differentials give. Kept out of the tracer so
 // that the tracer only asks "what does this escaped ray see".
 #pragma once
 
@@ -21,7 +21,7 @@ class EnvironmentLookup {
   public:
     /// Binds the map's images (the `image` pattern, prepared through `textures`). `background`:
     /// what shows where the map has no colour (the cylinder's axis, a cube face's far edge),
-    /// as POV-Ray composites the background behind a transparent sky_sphere (POVRAY.md 8).
+    /// as POV-Ray composites the background behind a transparent sky_sphere (docs/povray-semantics.md 8).
     EnvironmentLookup(const EnvironmentDesc& env, const Registry& reg, TextureSource* textures,
                       const glm::dvec3& background);
 

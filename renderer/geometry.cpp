@@ -10,7 +10,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/format.h"
 
 namespace specula {

@@ -25,10 +25,10 @@ struct Hit : RayHit {
 };
 
 /// The smallest hit distance of any camera, reflected or transmitted ray: POV-Ray's
-/// MIN_ISECT_DEPTH (POVRAY.md 0).
+/// MIN_ISECT_DEPTH (docs/povray-semantics.md 0).
 inline constexpr float kMinHitDistance = 1e-4f;
 /// Shadow blockers closer than this to either end of a shadow ray are ignored, as POV-Ray's
-/// SHADOW_TOLERANCE (POVRAY.md 4): it keeps a surface from shadowing itself.
+/// SHADOW_TOLERANCE (docs/povray-semantics.md 4): it keeps a surface from shadowing itself.
 inline constexpr float kShadowTolerance = 1e-3f;
 
 /// Rays traced together (a tile's camera rays, the shadow rays of a batch of hits), as

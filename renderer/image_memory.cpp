@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 namespace {

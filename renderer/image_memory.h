@@ -2,7 +2,7 @@
 // The pixels of a render must fit in memory: a resolution whose image cannot be allocated is
 // refused before anything is allocated, with the numbers, instead of ending in std::bad_alloc
 // or, with overcommit, in the OOM killer half-way through the render. The sample count does not
-// enter: samples are summed per pixel as they are traced (render.cpp), never stored.
+// enter: samples are summed per pixel as they are traced (render.cpp, by tile), never stored.
 #pragma once
 
 #include <cstdint>

@@ -10,7 +10,8 @@ std::vector<VertexColors> gouraud_tables(const Scene& scene,
                                          const Registry& reg) {
     std::vector<VertexColors> out;
     for (std::size_t i = 0; i < shapes.size(); ++i) {
-        if (!shapes[i]->mesh() || shapes[i]->mesh_shading() != MeshShading::Gouraud) continue;
+        const MeshSurface* mesh = shapes[i]->as_mesh();
+        if (!mesh || mesh->shading() != MeshShading::Gouraud) continue;
         out.resize(shapes.size());
         out[i] = gouraud_vertex_colors(scene, i, *shapes[i], reg);
     }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The ray tracer's side of mesh shading, kept out of render.cpp: the interpolated normal turned
+// The ray tracer's side of mesh shading, kept out of the tracer: the interpolated normal turned
 // to the viewer (Phong), and the vertex intensities interpolated over a face (Gouraud). Both use
 // the hit's barycentrics, which are the ray's own and so perspective-correct.
 #pragma once

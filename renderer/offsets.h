@@ -3,7 +3,7 @@
 // (docs/precision.md, "Geometric robustness"). Two bounds meet here:
 // - POV-Ray's fixed tolerances, with which the suite is compared: camera, reflected and
 //   refracted rays ignore hits nearer than 1e-4, shadow rays blockers within 1e-3 of either
-//   end (POVRAY.md 0, 4). They presume a scene of about unit size, so a scene whose extent
+//   end (docs/povray-semantics.md 0, 4). They presume a scene of about unit size, so a scene whose extent
 //   from the camera S is below 1 gets them times S, as if it were scaled up to unit size;
 //   every scene with S >= 1 keeps them exactly.
 // - float's error: a hit point lies within P_error = kHitError (|o| + t + s) of its surface
@@ -50,8 +50,8 @@ struct Departure {
     float tmin;
 };
 
-/// The tolerances of one render, computed once from the scene (Prepared in render.cpp) and
-/// used by every ray that leaves the camera or a surface.
+/// The tolerances of one render, computed once from the scene (PreparedScene,
+/// renderer/prepared_scene.h) and used by every ray that leaves the camera or a surface.
 struct RayTolerances {
     float hit = kMinHitDistance;      // camera, reflected and refracted rays: tmin
     float shadow = kShadowTolerance;  // shadow rays: ignored at both ends

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Mirror reflection and Snell refraction of a ray direction, as POV-Ray computes them
-// (POVRAY.md 5, 6), kept apart so the tests can check them against the closed forms.
+// (docs/povray-semantics.md 5, 6), kept apart so the tests can check them against the closed forms.
 #pragma once
 
 #include <cmath>
 
 #include <glm/geometric.hpp>
+
+#include "materials/bump.h"
 
 namespace specula {
 
@@ -38,6 +40,16 @@ inline bool refract_dir(const glm::vec3& d, const glm::vec3& N, float eta, glm::
     if (t < 0.0f) return false;
     T = glm::normalize(eta * d + (eta * n - std::sqrt(t)) * N);
     return true;
+}
+
+/// The mirror direction of d at a surface of unit shading normal N: about the perturbed normal,
+/// folded back over the surface about `raw` (the unperturbed normal facing the viewer) where
+/// it would dive below it, as POV-Ray's ComputeReflection, when the surface is `bumped`;
+/// plain reflection about N otherwise.
+inline glm::vec3 mirror_dir(const glm::vec3& d, const glm::vec3& N, bool bumped,
+                            const glm::vec3& raw) {
+    return bumped ? glm::vec3(bumped_reflection(glm::dvec3(d), glm::dvec3(N), glm::dvec3(raw)))
+                  : reflect_dir(d, N);
 }
 
 }  // namespace specula

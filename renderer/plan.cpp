@@ -9,33 +9,6 @@
 
 namespace specula {
 
-Need binding_needs(const PatternBinding& b, const Registry& reg) {
-    Need n = Need::Patterns | (b.mapping == Mapping::UV ? Need::UV : Need::ObjectPoint);
-    if (const PluginInfo* info = reg.find_info(PluginKind::Pattern, b.pattern.type))
-        n |= info->instance_needs(b.pattern.params);
-    // A filtered uv-mapped pattern turns the footprint into (u, v) steps through dP/du, dP/dv.
-    if (b.mapping == Mapping::UV && has(n, Need::Derivatives)) n |= Need::TangentFrame;
-    return n;
-}
-
-Need material_needs(const MaterialDesc& m, const Registry& reg) {
-    Need n = Need::None;
-    if (const BindingPtr* b = std::get_if<BindingPtr>(&m.color)) n |= binding_needs(**b, reg);
-    for (const PluginUse& t : m.terms) {
-        if (const PluginInfo* info = reg.find_info(PluginKind::Term, t.type))
-            n |= info->instance_needs(t.params);
-        for (const auto& [name, v] : t.params.values())
-            if (const BindingPtr* b = std::get_if<BindingPtr>(&v)) n |= binding_needs(**b, reg);
-    }
-    // A bump map reads its pattern at every hit; the seed's method differentiates along
-    // dP/du, dP/dv (and uv-mapped heights read (u, v) besides).
-    if (m.normal) {
-        n |= binding_needs(m.normal->height, reg);
-        if (m.normal->method == BumpMethod::Seed) n |= Need::TangentFrame | Need::UV;
-    }
-    return n;
-}
-
 RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     RenderPlan plan;
     plan.specialized = specialize;

@@ -36,12 +36,6 @@ struct RenderPlan {
     std::vector<std::string> log;  // one line per decision, for `specula render --plan`
 };
 
-/// What one material needs: its terms' instance needs and those of its bindings.
-Need material_needs(const MaterialDesc& m, const Registry& reg);
-
-/// What a pattern binding needs: the per-hit evaluation and the point it reads.
-Need binding_needs(const PatternBinding& b, const Registry& reg);
-
 RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize = true);
 
 }  // namespace specula

@@ -11,8 +11,8 @@
 
 #include <glm/vec2.hpp>
 
+#include "imaging/image.h"
 #include "materials/hash.h"
-#include "materials/image.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
 #include "renderer/plan.h"
@@ -21,11 +21,11 @@ namespace specula {
 
 class TextureSource;
 
-/// The ray tracer, or the seed's scanline rasterizer (meshes only, renderer/scanline.h).
+/// The ray tracer, or the scanline rasterizer (meshes only, renderer/scanline.h).
 enum class RendererKind { RayTrace, Scanline };
 
 /// The precision of the local shading: float (the renderer's), or double, the reference of
-/// DESIGN.md "Precision" (docs/precision.md): every term and light evaluated in double from
+/// docs/architecture.md "Precision" (docs/precision.md): every term and light evaluated in double from
 /// the same hits, inputs and shadow visibility, so that the two images differ by float's
 /// shading error alone. Rays, hits and patterns are float (Embree's) in both.
 enum class ShadingPrecision { Float, Double };
@@ -42,7 +42,7 @@ struct RenderOptions {
     /// Last, so that positional initialisers of the members above keep their meaning.
     RendererKind renderer = RendererKind::RayTrace;
     /// Scanline only: interpolate attributes over w (perspective-correct) instead of the
-    /// seed's screen-space interpolation, to measure the difference between the two.
+    /// classic screen-space interpolation, to measure the difference between the two.
     bool perspective_correct = false;
     /// Ray tracer only: double is the shading reference (slower; `specula render --precision`).
     ShadingPrecision precision = ShadingPrecision::Float;
@@ -56,7 +56,7 @@ struct RenderStats {
     double setup_seconds = 0;
     std::uint64_t camera_rays = 0, shadow_rays = 0, secondary_rays = 0;
     /// Secondary rays not traced because a camera sample had used up its budget (1024 rays)
-    /// or a path's weight passed 1e6 (render.cpp); 0 for every suite scene.
+    /// or a path's weight passed 1e6 (renderer/tracer.h); 0 for every suite scene.
     std::uint64_t cut_rays = 0;
     /// Of shadow_rays, those answered without Embree: a tile's shadow rays towards a light
     /// whose cone meets no bounded shape (Geometry::may_block) test the planes only. Exact;
@@ -73,10 +73,10 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
              const Registry& reg = Registry::global());
 
-/// The visibility-only baseline of issue 11: the camera rays `render` traces and, from each
+/// The visibility-only baseline: the camera rays `render` traces and, from each
 /// hit, the shadow rays of every shadow-casting light in front of it (the geometric normal
 /// turned to the viewer), through Embree alone with no shading at all. `packets`: 8-wide
-/// (`rtcIntersect8` / `rtcOccluded8`, per 16x16 tile), else single rays. Fills seconds (the
+/// (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds (the
 /// tracing alone, after the scene is built) and the ray counts.
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
                       RenderStats& stats, const Registry& reg = Registry::global());

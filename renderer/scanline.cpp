@@ -8,8 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "imaging/error.h"
 #include "materials/camera.h"
-#include "materials/error.h"
 #include "materials/mesh.h"
 #include "materials/mesh_shading.h"
 #include "materials/plugin.h"
@@ -144,11 +144,12 @@ Image render_scanline(const Scene& scene, const RenderOptions& opts, RenderStats
                              "/facets: the scanline rasterizer has no facets (render the scene "
                              "with the ray tracer)");
         const auto shape = plugin->create(od.shape.params, od.transform, frame);
-        const MeshData* mesh = shape->mesh();
-        if (!mesh)
+        const MeshSurface* surface = shape->as_mesh();
+        if (!surface)
             throw InputError(where + ": the scanline rasterizer draws meshes only, not a '" +
                              od.shape.type + "' (render it with the ray tracer)");
-        const MeshShading method = shape->mesh_shading();
+        const MeshData* mesh = &surface->mesh();
+        const MeshShading method = surface->shading();
         const LocalModel model(local, o, reg, "shading", "the scanline rasterizer");
         const VertexColors vc = method == MeshShading::Gouraud
                                     ? gouraud_vertex_colors(local, o, *shape, reg)

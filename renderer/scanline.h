@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The seed's polygon renderer: a scanline rasterizer with a z-buffer over a scene's triangle
+// The classic polygon renderer: a scanline rasterizer with a z-buffer over a scene's triangle
 // meshes. Each triangle is projected through the camera, walked scan line by scan line down
-// its edges and pixel by pixel along each span with the seed's incremental updates
+// its edges and pixel by pixel along each span with the classic incremental updates
 // (renderer/scan_interp.h), and shaded by its mesh's method with the same LocalModel that
 // gives the ray tracer's Gouraud intensities (materials/mesh_shading.h): flat, one intensity
 // per triangle at its centroid; Gouraud, the vertex intensities interpolated; Phong, normals
@@ -9,7 +9,7 @@
 // shadows, reflections or fog: the scanline renderer's local model.
 #pragma once
 
-#include "materials/image.h"
+#include "imaging/image.h"
 #include "materials/registry.h"
 #include "materials/scene.h"
 #include "renderer/render.h"

@@ -5,11 +5,11 @@
 #include <memory>
 #include <vector>
 
-#include "materials/pixel_allocator.h"
+#include "imaging/pixel_allocator.h"
 
 namespace specula {
 
-/// std::allocator with DefaultInitConstruct (materials/pixel_allocator.h): a batch sized once
+/// std::allocator with DefaultInitConstruct (imaging/pixel_allocator.h): a batch sized once
 /// and filled by index costs one store per element, not a store, a capacity check and an
 /// end-pointer update (push_back) or a zeroing pass first (resize).
 template <class T>

@@ -12,9 +12,9 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
 #include "materials/environment.h"
-#include "materials/error.h"
 #include "materials/facets.h"
 #include "materials/format.h"
 
@@ -277,7 +277,7 @@ class Reader {
         return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
     }
 
-    // {"pattern": name, "bump_size": A, "method": "seed"|"povray", "step": h, "transform": [...],
+    // {"pattern": name, "bump_size": A, "method": "blinn"|"povray", "step": h, "transform": [...],
     //  "mapping": "solid"|"uv", the pattern's parameters...}
     BumpPtr bump(const json& j, const std::string& ptr) const {
         object(j, ptr);
@@ -301,9 +301,13 @@ class Reader {
         if (j.contains("step")) req.step = number(j["step"], ptr + "/step");
         if (j.contains("method")) {
             const std::string m = string(j["method"], ptr + "/method");
-            if (m != "seed" && m != "povray")
-                fail(ptr + "/method", "expected \"seed\" or \"povray\", got " + shown(j["method"]));
-            req.method = m == "seed" ? BumpMethod::Seed : BumpMethod::PovRay;
+            if (m == "seed")
+                fail(ptr + "/method",
+                     "\"seed\" is not a bump method: Blinn's perturbation is \"blinn\"");
+            if (m != "blinn" && m != "povray")
+                fail(ptr + "/method",
+                     "expected \"blinn\" or \"povray\", got " + shown(j["method"]));
+            req.method = m == "blinn" ? BumpMethod::Blinn : BumpMethod::PovRay;
         }
         return resolve_bump(*m_reg, req, m_src + ": " + ptr);
     }

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

@@ -20,7 +20,7 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/validation/*.h ${PROJECT_SOURCE_DIR}/validation/*.cpp
     ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
     ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
-    ${PROJECT_SOURCE_DIR}/include/*.h
+    ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/povray_templates/*.cpp
     ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
   add_test(NAME clang_format COMMAND ${CLANG_FORMAT} --dry-run --Werror ${SPECULA_FORMATTED})
 endif()

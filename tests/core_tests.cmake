@@ -3,47 +3,14 @@
 # the POV-Ray translator and the native renderer. Included from tests/CMakeLists.txt, so
 # CMAKE_CURRENT_SOURCE_DIR is tests/ and SPECULA_TEST_DIR locates the golden files.
 include(GoogleTest)
-add_executable(specula_core_tests
-  ${CMAKE_CURRENT_LIST_DIR}/materials/params_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/terms_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/lights_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/optics_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/camera_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/builder_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/transform_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/pattern_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/shape_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/binding_builder_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/doc_block_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/noise_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/image_mapping_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/environment_mapping_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/bump_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/materials/mesh_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sceneio/scene_json_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sceneio/string_params_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sceneio/binding_json_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sceneio/hostile_json_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/sceneio/numeric_range_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/sdl_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/conventions_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/export_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/pattern_export_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/procedural_export_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/translator/povray_parse_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/lambert_sphere_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/render_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/packets_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/facets_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/lights_render_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/differentials_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/plan_needs_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/procedural_render_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/extreme_render_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/resource_bounds_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/environment_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/scan_interp_test.cpp
-)
+# Every test file of these folders: adding a test is adding its file.
+file(GLOB SPECULA_CORE_TEST_FILES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_LIST_DIR}/materials/*_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/sceneio/*_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/translator/*_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/*_test.cpp)
+list(SORT SPECULA_CORE_TEST_FILES)
+add_executable(specula_core_tests ${SPECULA_CORE_TEST_FILES})
 target_link_libraries(specula_core_tests PRIVATE
   GTest::gtest_main
   specula_materials

@@ -3,7 +3,7 @@
 
 #include <charconv>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/mesh.h"
 #include "materials/mesh_shading.h"
 #include "translator/sdl.h"

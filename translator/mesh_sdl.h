@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // A `mesh` shape as POV-Ray's mesh2: its vertices (z mirrored), and as its shading asks, the
 // vertex normals (phong: normal_vectors, which POV-Ray interpolates barycentrically and
-// renormalises, POVRAY.md 12) or the Gouraud vertex intensities as per-vertex textures that
-// add no light of their own (POV-Ray blends the three textures' colours barycentrically).
+// renormalises, docs/povray-semantics.md 12) or the Gouraud vertex intensities as per-vertex
+// textures that add no light of their own (POV-Ray blends the three textures' colours
+// barycentrically).
 #pragma once
 
 #include "translator/pov_impl.h"

@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/registry.h"
 #include "translator/sdl.h"
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The POV-Ray implementation of a plugin: a template plus an optional function deriving the
 // values POV-Ray needs that are not plain parameters (e.g. roughness = 1/ns). Built-in plugins
-// get theirs from builtin_impls.cpp; external plugins attach one to the Registry under target
-// "povray".
+// get theirs from their template and their own file beside it (translator/pov_derive.h);
+// external plugins attach one to the Registry under target "povray".
 #pragma once
 
 #include <functional>
@@ -20,8 +20,8 @@ namespace specula {
 inline constexpr const char* kPovrayTarget = "povray";
 
 /// An image the scene declares in a colour space POV-Ray cannot decode (or a Radiance HDR
-/// file, which POV-Ray decodes differently, POVRAY.md 9.3): the exported scene reads `target`,
-/// a linear copy in the working space that the caller writes (imaging/texture_cache.h:
+/// file, which POV-Ray decodes differently, docs/povray-semantics.md 9.3): the exported scene reads
+/// `target`, a linear copy in the working space that the caller writes (imaging/texture_cache.h:
 /// write_working_copy) before POV-Ray runs.
 struct PovTextureBake {
     std::string source, colorspace, target;

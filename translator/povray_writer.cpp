@@ -3,7 +3,7 @@
 
 #include <set>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/facets.h"
 #include "translator/conventions.h"
 #include "translator/environment_sdl.h"

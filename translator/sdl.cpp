@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/format.h"
 
 namespace specula {

@@ -4,8 +4,8 @@
 #include <map>
 #include <set>
 
+#include "imaging/error.h"
 #include "materials/bump.h"
-#include "materials/error.h"
 #include "materials/format.h"
 #include "materials/pattern.h"
 #include "translator/conventions.h"
@@ -119,10 +119,10 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
     return "pigment { " + body + pov_transform(b.placement.steps()) + undo(outer) + " }";
 }
 
-// The material's bump map as a normal block (POVRAY.md 10): an image as `bump_map` with its
-// mapping and filter, any other pattern as a slope-method normal pattern with its `accuracy`.
-// POV-Ray knows only its own methods, so a bump with the seed's method is written as POV-Ray's
-// with a comment saying so (the two differ; docs/povray-mapping.md).
+// The material's bump map as a normal block (docs/povray-semantics.md 10): an image as `bump_map`
+// with its mapping and filter, any other pattern as a slope-method normal pattern with its
+// `accuracy`. POV-Ray knows only its own methods, so a bump with Blinn's method is written as
+// POV-Ray's with a comment saying so (the two differ; docs/povray-mapping.md).
 std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
                        const PatternBinding* outer) {
     if (!m.normal) return "";
@@ -145,8 +145,8 @@ std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovCont
         body += amount + " accuracy " + sdl_number(bump.step);
     }
     const std::string note =
-        bump.method == BumpMethod::Seed
-            ? "  // Specula's seed method has no POV-Ray form: POV-Ray's own method instead"
+        bump.method == BumpMethod::Blinn
+            ? "  // Specula's Blinn method has no POV-Ray form: POV-Ray's own method instead"
             : "";
     // uv-mapped, POV-Ray reads (u, v, 0) whatever encloses the normal, as for a pigment.
     if (h.mapping == Mapping::UV)

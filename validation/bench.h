@@ -139,8 +139,8 @@ struct BenchSceneResult {
     bool primary_only = false;
     std::string visibility_message;  // why there is no baseline, else ""
     /// The base point with its local shading in double (`--precision double`, the reference
-    /// of DESIGN.md "Precision"; also the "precision" series' second point) against the float
-    /// one: float's shading error in this scene, the hits and shadows being the same.
+    /// of docs/architecture.md "Precision"; also the "precision" series' second point) against the
+    /// float one: float's shading error in this scene, the hits and shadows being the same.
     Metrics float_vs_double;
     bool has_double = false;
     std::vector<BenchSeries> series;

@@ -22,9 +22,9 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/color.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
-#include "materials/error.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "validation/bench.h"

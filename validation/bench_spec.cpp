@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "validation/bench.h"
 
 namespace specula {

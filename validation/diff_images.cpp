@@ -5,8 +5,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "materials/error.h"
 #include "validation/metrics.h"
 
 namespace specula {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "imaging/color.h"
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula {
 

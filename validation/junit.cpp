@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "imaging/atomic_file.h"
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "materials/error.h"
 #include "validation/ciede2000.h"
 
 namespace specula {

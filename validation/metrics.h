@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/color.h"
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "validation/pov_bakes.h"
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula {
 
@@ -56,9 +56,9 @@ class PovrayRunner {
     /// stdout and stderr go to workdir/povray.log; workdir/povray.cmd records the command line,
     /// exit status and version; workdir/.povray/3.7/povray.conf restricts file I/O to
     /// /usr/share/povray-3.7 (read) and workdir (read+write) on builds that enforce it
-    /// (Debian's 3.7.0.10 does not; POVRAY.md 13.3). Stale outputs are removed first.
-    /// Never throws for POV-Ray or file-system problems (missing binary, exit status, signal,
-    /// timeout, missing or unreadable output): returns ok=false with `error`.
+    /// (Debian's 3.7.0.10 does not; docs/povray-semantics.md 13.3). Stale outputs are removed
+    /// first. Never throws for POV-Ray or file-system problems (missing binary, exit status,
+    /// signal, timeout, missing or unreadable output): returns ok=false with `error`.
     /// Throws std::invalid_argument if width or height < 1 or workdir is empty.
     PovrayResult render(const std::string& pov_text, int width, int height,
                         const std::string& workdir) const;

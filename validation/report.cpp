@@ -9,8 +9,8 @@
 #include <system_error>
 
 #include "imaging/atomic_file.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "materials/error.h"
 #include "validation/diff_images.h"
 
 namespace specula {

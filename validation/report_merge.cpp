@@ -7,7 +7,7 @@
 #include <set>
 #include <system_error>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

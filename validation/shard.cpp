@@ -3,7 +3,7 @@
 
 #include <charconv>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

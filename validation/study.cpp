@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

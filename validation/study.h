@@ -3,7 +3,7 @@
 // render at the case's spp against a supersampled native ground truth, beside POV-Ray with its
 // own anti-aliasing against the same truth; error and time for every row, images side by side.
 // This is how the aliasing case shows what each filter buys and what it costs, and how the bump
-// methods case shows how far the seed's method is from POV-Ray's (a row kept between bounds).
+// methods case shows how far Blinn's method is from POV-Ray's (a row kept between bounds).
 #pragma once
 
 #include <map>

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/color.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"

@@ -17,9 +17,9 @@
 
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
-#include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
@@ -260,8 +260,9 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         return error(pr.error);
     }
     r.image_povray = rel + "povray/" + fs::path(pr.image_path).filename().string();
-    // With assumed_gamma 1.0 POV-Ray's EXR holds its raw, scene-linear values (POVRAY.md 13.1);
-    // the conversion is an identity today, and the place to change if the working space does.
+    // With assumed_gamma 1.0 POV-Ray's EXR holds its raw, scene-linear values
+    // (docs/povray-semantics.md 13.1); the conversion is an identity today, and the place to change
+    // if the working space does.
     Image pov_image = pr.image;
     cm.to_scene_linear(pov_image, kPovrayOutputSpace);
     write_png8((dir / "povray.png").string(), cm.to_display(pov_image));
@@ -270,7 +271,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         Comparison& cmp = r.native_vs_povray;
         cmp.present = true;
         cmp.thresholds = c.vs_povray;
-        // POV-Ray writes half floats (POVRAY.md 0): compare like with like.
+        // POV-Ray writes half floats (docs/povray-semantics.md 0): compare like with like.
         const Image native_half = round_to_half(native);
         cmp.metrics = compare_images(native_half, pov_image, cm);
         set_diff_images(cmp,

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula {
 

@@ -10,7 +10,7 @@
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/resources.h"
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "validation/bench.h"
 
 namespace specula {

@@ -11,9 +11,9 @@
 #include "apps/specula/resources.h"
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
-#include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "sceneio/scene_overrides.h"
@@ -34,12 +34,12 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                 "Run every render stage even if the scene does not need it");
     c->add_flag("--plan", a.show_plan, "Print the render plan (what runs, what is skipped)");
     c->add_option("--renderer", a.renderer,
-                  "raytrace, or scanline: the seed's rasterizer with a z-buffer (meshes only, "
+                  "raytrace, or scanline: a rasterizer with a z-buffer (meshes only, "
                   "local model, docs/meshes.md)")
         ->check(CLI::IsMember({"raytrace", "scanline"}));
     c->add_option("--visibility-baseline", a.visibility,
                   "Instead of rendering, trace the render's camera and shadow rays through "
-                  "Embree alone, no shading (issue 11's baseline): single rays or 8-wide packets")
+                  "Embree alone, no shading (the hot path's limit): single rays or 8-wide packets")
         ->check(CLI::IsMember({"single", "packets"}));
     c->add_option("--precision", a.precision,
                   "Local shading in float (the renderer's) or double: the reference float's "

@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "imaging/error.h"
 #include "imaging/interrupt.h"
-#include "materials/error.h"
 #include "materials/registry.h"
 
 int main(int argc, char** argv) {

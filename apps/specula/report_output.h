@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "imaging/atomic_file.h"
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "validation/report.h"
 
 namespace specula {

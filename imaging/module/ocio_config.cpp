@@ -8,7 +8,7 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 

@@ -8,10 +8,10 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "imaging/error.h"
 #include "imaging/module/ocio_config.h"
 #include "imaging/module_api.h"
 #include "imaging/texture_cache.h"
-#include "materials/error.h"
 
 namespace specula::detail {
 

@@ -3,9 +3,9 @@
 // and image files.
 #pragma once
 
+#include "imaging/image.h"
 #include "imaging/image_io.h"
 #include "materials/builder.h"
-#include "materials/image.h"
 #include "materials/scene.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"

@@ -437,7 +437,7 @@ TEST_F(CliTexture, GoodAcescgTextureExportsWithItsBakedCopy) {
 
 }  // namespace
 
-// -o onto a device, FIFO or symlink (issue 12): a rename would replace it with a regular file
+// -o onto a device, FIFO or symlink: a rename would replace it with a regular file
 // (as root, -o /dev/null destroyed /dev/null). Devices and FIFOs are refused, links written
 // through.
 TEST_F(Cli, OutputOntoFifoIsRefusedAndSymlinkWrittenThrough) {

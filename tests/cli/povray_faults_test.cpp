@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// POV-Ray failing in every way we know (issue 12, faults): missing, crashing, printing garbage,
+// POV-Ray failing in every way we know: missing, crashing, printing garbage,
 // hanging past its timeout, writing garbage or a truncated EXR. Each makes its case `error`
 // with the reason in the report, and the other case of the suite still runs and passes. A
 // fake POV-Ray misbehaves in the folder of one case (broken_light) and runs the real one

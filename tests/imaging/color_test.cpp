@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// ColorManager against the numbers verified for the shipped config
-// (notes/VALIDATION-COLOR-PERF.md section 2.2).
+// ColorManager against the numbers verified for the shipped config (docs/validation.md,
+// "Colour").
 #include "imaging/color.h"
 
 #include <cstdlib>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "temp_dir.h"
 
 namespace specula {

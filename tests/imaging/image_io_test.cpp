@@ -10,7 +10,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "support/input_error.h"
 #include "temp_dir.h"
 
@@ -199,7 +199,8 @@ TEST(ImageIo, RoundToHalfIsNearestEven) {
     const Image h = round_to_half(img);
     EXPECT_EQ(h.rgb[0], 1.0f);
     EXPECT_EQ(h.rgb[1], 1.0f + std::ldexp(1.0f, -9));
-    EXPECT_FLOAT_EQ(h.rgb[2], 0.180053711f);  // POVRAY.md: 0.18 is stored as 0.18005
+    // docs/povray-semantics.md 13.1: 0.18 is stored as 0.18005.
+    EXPECT_FLOAT_EQ(h.rgb[2], 0.180053711f);
     EXPECT_EQ(h.rgb[3], 0.25f);
     EXPECT_EQ(h.rgb[4], 3.0f);
     EXPECT_EQ(h.rgb[5], -0.5f);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// An interrupted write leaves nothing behind (issue 12): SIGTERM, SIGINT and SIGHUP remove the
+// An interrupted write leaves nothing behind: SIGTERM, SIGINT and SIGHUP remove the
 // temporary file of a write in flight, and a write past the file-size limit fails with a
 // message (SIGXFSZ ignored) instead of killing the process beside its partial file. Each case
 // runs in a forked child, so the handlers and limits stay out of the test process.
@@ -16,9 +16,9 @@
 #include <gtest/gtest.h>
 
 #include "imaging/atomic_file.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/interrupt.h"
-#include "materials/error.h"
 
 namespace fs = std::filesystem;
 

@@ -2,7 +2,7 @@
 // Our trilinear mip-map filter against OpenImageIO's TextureSystem (bilinear within a level,
 // trilinear between levels, periodic wrap, both set explicitly) on the same textures and
 // footprints: a check of our filter by an independent implementation, not a dependency of the
-// renderer (VALIDATION-COLOR-PERF.md 3.1).
+// renderer (docs/textures.md, "Cross-check against OpenImageIO's TextureSystem").
 //
 // Why the two differ, and by how much at most. Both build the pyramid with a 2x2 box filter
 // (a power-of-two square texture, so the levels are identical up to float rounding), both

@@ -15,7 +15,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "support/input_error.h"
 #include "temp_dir.h"
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // sample_texture (imaging/texture_sample.h) on tiny textures with known texels: POV-Ray's point
-// filters against hand-worked weights (POVRAY.md 9.2), the edges under repeat and clamp, and the
-// footprint filters against what they must equal: mip-mapping the block average of the level
-// its footprint selects, anisotropic the mip-map where the footprint is round and nearer the
-// box average where it is long, the summed-area table bilinear for one texel and the exact box
+// filters against hand-worked weights (docs/povray-semantics.md 9.2), the edges under repeat and
+// clamp, and the footprint filters against what they must equal: mip-mapping the block average of
+// the level its footprint selects, anisotropic the mip-map where the footprint is round and nearer
+// the box average where it is long, the summed-area table bilinear for one texel and the exact box
 // average for more. The SAT's own precision (4096^2 16-bit within 1e-6 relative) is proved in
 // summed_area_test.cpp and not repeated here.
 #include "imaging/texture_sample.h"

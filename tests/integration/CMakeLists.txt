@@ -17,7 +17,8 @@ add_test(NAME validate_suite
 # COST: the longest tests start first under ctest -j, also in a fresh tree that has no
 # timings of its own yet (the sanitizer trees of a clean clone), instead of last, alone.
 set_tests_properties(validate_suite PROPERTIES TIMEOUT 600 COST 200)
-# The same suite with every skip switched off must meet the same references (STYLE.md habit 6).
+# The same suite with every skip switched off must meet the same references
+# (docs/contributing.md habit 6).
 add_test(NAME validate_suite_unspecialized
   COMMAND specula_cli validate --no-specialize --out ${CMAKE_BINARY_DIR}/validation-ctest-unspecialized)
 set_tests_properties(validate_suite_unspecialized PROPERTIES TIMEOUT 600 COST 200)

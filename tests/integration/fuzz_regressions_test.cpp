@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "sceneio/scene_json.h"
 #include "support/shell.h"
 #include "translator/povray_writer.h"

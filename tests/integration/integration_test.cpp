@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/color.h"
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/registry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -31,7 +31,7 @@ bool passes(const Metrics& m, const Thresholds& t) {
            m.frac_over_1_255 <= t.max_frac_over_1_255;
 }
 
-// Habit 5 of STYLE.md: thresholds must separate renders that really differ.
+// Habit 5 of docs/contributing.md: thresholds must separate renders that really differ.
 TEST(Thresholds, RejectADeliberatelyPerturbedRender) {
     const CaseSpec& c = lambert_case();
     Scene s = load_scene_file(c.scene_file);

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
-#include "materials/error.h"
 #include "materials/pattern.h"
 #include "materials/plugin_helpers.h"
 #include "materials/registry.h"

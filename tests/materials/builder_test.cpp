@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "support/input_error.h"
 
 namespace specula {

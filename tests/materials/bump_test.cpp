@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// Bump mapping: the seed's formula against the closed form of b = a sin(k u) on a plane, the
+// Bump mapping: Blinn's formula against the closed form of b = a sin(k u) on a plane, the
 // convergence of its finite differences, POV-Ray's bump_map frame and slope method on cases
 // worked by hand, the mirror ray about a perturbed normal, and, through the renderer, that a
 // flat height map leaves every pixel unchanged to the last bit while a sloped one does not, and
-// the seed's method against closed forms on a plane (solid) and a sphere (uv-mapped).
+// Blinn's method against closed forms on a plane (solid) and a sphere (uv-mapped).
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 
 #include "imaging/color.h"
+#include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
 #include "materials/bump.h"
-#include "materials/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
@@ -29,20 +29,20 @@ double b_of(double u) {
 
 // The plane P(u, v) = (u, v, 0), n = +z: the displaced surface z = b(u) has the normal
 // (-b'(u), 0, 1), exactly, for a height that is linear in the displacement.
-TEST(Bump, SeedFormulaMatchesTheClosedFormOnAPlane) {
+TEST(Bump, BlinnFormulaMatchesTheClosedFormOnAPlane) {
     const glm::dvec3 pu(1, 0, 0), pv(0, 1, 0), n(0, 0, 1);
     for (double u : {0.0, 0.1, 0.37, 1.2, 2.5}) {
         const double bu = kA * kK * std::cos(kK * u);
-        const glm::dvec3 got = seed_bump_normal(pu, pv, n, bu, 0.0);
+        const glm::dvec3 got = blinn_bump_normal(pu, pv, n, bu, 0.0);
         EXPECT_EQ(got, glm::dvec3(-bu, 0, 1)) << "u = " << u;
     }
-    // Scaled tangents (P = (2u, 3v, 0)): the formula keeps the seed's unnormalised N = P_u x P_v,
+    // Scaled tangents (P = (2u, 3v, 0)): the formula keeps Blinn's unnormalised N = P_u x P_v,
     // so the direction is still that of the surface z = b(u) seen in x: (-b_u / 2, 0, 1).
-    const glm::dvec3 got = glm::normalize(seed_bump_normal({2, 0, 0}, {0, 3, 0}, n, 0.8, 0.0));
+    const glm::dvec3 got = glm::normalize(blinn_bump_normal({2, 0, 0}, {0, 3, 0}, n, 0.8, 0.0));
     const glm::dvec3 want = glm::normalize(glm::dvec3(-0.4, 0, 1));
     EXPECT_NEAR(glm::length(got - want), 0.0, 1e-15);
     // A back face (n against P_u x P_v) turns the whole normal to n's side.
-    const glm::dvec3 back = seed_bump_normal(pu, pv, -n, 0.5, 0.0);
+    const glm::dvec3 back = blinn_bump_normal(pu, pv, -n, 0.5, 0.0);
     EXPECT_LT(back.z, 0.0);
     EXPECT_NEAR(glm::length(glm::normalize(back) - glm::normalize(glm::dvec3(-0.5, 0, -1))), 0,
                 1e-15);
@@ -63,16 +63,17 @@ TEST(Bump, FiniteDifferencesConvergeQuadratically) {
         previous = err;
         // And so does the normal's.
         const glm::dvec3 nd =
-            glm::normalize(seed_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, d, 0));
+            glm::normalize(blinn_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, d, 0));
         const glm::dvec3 ne =
-            glm::normalize(seed_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, exact, 0));
+            glm::normalize(blinn_bump_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, exact, 0));
         EXPECT_LT(glm::length(nd - ne), 2 * err);
     }
 }
 
-// POVRAY.md 10.2 for a plane facing -z (POV-Ray's axes): X' = +x, Z' = +y, so a height rising
-// to the right (g3 > g2) tilts the normal towards -x, and one rising down the image (g2 = g3 >
-// g1, the lower row higher) tilts it towards +y, away from the image's down direction -Z'.
+// docs/povray-semantics.md 10.2 for a plane facing -z (POV-Ray's axes): X' = +x, Z' = +y, so a
+// height rising to the right (g3 > g2) tilts the normal towards -x, and one rising down the
+// image (g2 = g3 > g1, the lower row higher) tilts it towards +y, away from the image's down
+// direction -Z'.
 TEST(Bump, PovRayBumpMapFrameOnAPlane) {
     const glm::dvec3 n(0, 0, -1);
     const glm::dvec3 flat = glm::normalize(povray_bump_map_normal(n, 0.4, 0.4, 0.4, 0.5));
@@ -160,7 +161,7 @@ std::string bump_scene(const std::string& method, const std::string& extra = "")
 }
 
 std::string plain_scene() {
-    std::string s = bump_scene("seed");
+    std::string s = bump_scene("blinn");
     const std::size_t a = s.find(",\n          \"normal\"");
     const std::size_t b = s.find("}}", a);
     return s.substr(0, a) + "}" + s.substr(b + 2);
@@ -196,7 +197,7 @@ class BumpRender : public ::testing::Test {
 TEST_F(BumpRender, AFlatMapLeavesTheNormalUnchangedToTheLastBit) {
     write_map(true);
     const Image plain = render_text(plain_scene());
-    for (const char* method : {"seed", "povray"}) {
+    for (const char* method : {"blinn", "povray"}) {
         const Image bumped = render_text(bump_scene(method));
         ASSERT_EQ(plain.rgb.size(), bumped.rgb.size());
         for (std::size_t i = 0; i < plain.rgb.size(); ++i)
@@ -204,7 +205,7 @@ TEST_F(BumpRender, AFlatMapLeavesTheNormalUnchangedToTheLastBit) {
     }
     // And a sloped map does change the picture, with either method.
     write_map(false);
-    for (const char* method : {"seed", "povray"}) {
+    for (const char* method : {"blinn", "povray"}) {
         const Image bumped = render_text(bump_scene(method));
         double diff = 0;
         for (std::size_t i = 0; i < plain.rgb.size(); ++i)
@@ -223,11 +224,11 @@ TEST_F(BumpRender, ExportsPovRaysNormalBlocks) {
                        "\" gamma 1.0 map_type 0 interpolate 2 bump_size 2 } }"),
               std::string::npos)
         << sdl;
-    EXPECT_EQ(sdl.find("seed method"), std::string::npos);
-    // The seed's method has no POV-Ray form: POV-Ray's is written, and says so.
+    EXPECT_EQ(sdl.find("Blinn method"), std::string::npos);
+    // Blinn's method has no POV-Ray form: POV-Ray's is written, and says so.
     const std::string seed =
-        export_povray(load_scene_text(bump_scene("seed"), (m_dir / "scene.json").string()));
-    EXPECT_NE(seed.find("bump_size 2 } }  // Specula's seed method has no POV-Ray form"),
+        export_povray(load_scene_text(bump_scene("blinn"), (m_dir / "scene.json").string()));
+    EXPECT_NE(seed.find("bump_size 2 } }  // Specula's Blinn method has no POV-Ray form"),
               std::string::npos)
         << seed;
     // uv-mapped: POV-Ray's uv_mapping reads (u, v, 0) whatever encloses the normal.
@@ -248,11 +249,11 @@ TEST_F(BumpRender, ExportsPovRaysNormalBlocks) {
     EXPECT_NE(proc.find("bump_size 2 accuracy 0.01 }"), std::string::npos) << proc;
 }
 
-// Through the renderer: the seed's method on the plane z = 0 with b = A (1 + sin(2 pi x)) / 2 (a
+// Through the renderer: Blinn's method on the plane z = 0 with b = A (1 + sin(2 pi x)) / 2 (a
 // gradient with the sine wave), one pixel looking straight down at (x0, 0, 0), white Lambert
 // under a directional light L: the pixel is N'.L with N' = norm(-b_x, 0, 1), b_x = A pi
 // cos(2 pi x0), up to the central difference's error, which falls as the step squared.
-TEST_F(BumpRender, SeedMethodOnASinePlaneMatchesTheClosedForm) {
+TEST_F(BumpRender, BlinnMethodOnASinePlaneMatchesTheClosedForm) {
     const double A = 0.2;
     const glm::dvec3 L = glm::normalize(glm::dvec3(0.6, 0, 0.8));
     for (double step : {0.02, 0.002}) {
@@ -284,13 +285,13 @@ TEST_F(BumpRender, SeedMethodOnASinePlaneMatchesTheClosedForm) {
     }
 }
 
-// Through the renderer: the seed's method with uv mapping on the unit sphere, whose (u, v) is
+// Through the renderer: Blinn's method with uv mapping on the unit sphere, whose (u, v) is
 // POV-Ray's spherical map (v = 1/2 + latitude / pi). The height b = A v rises northwards by A
 // per pi of arc, so the perturbed normal is that of the surface tilted by that slope:
 // N' = norm(n - (A / pi) e_north), e_north the unit dP/dv, at every longitude. b is linear, so
 // the central differences are exact; one pixel looks straight at the point with normal n,
 // white Lambert under a directional light L gives N'.L.
-TEST_F(BumpRender, SeedMethodWithUvMappingOnASphereMatchesTheClosedForm) {
+TEST_F(BumpRender, BlinnMethodWithUvMappingOnASphereMatchesTheClosedForm) {
     const double A = 0.5;
     for (double lat : {-40.0, 0.0, 25.0, 50.0})
         for (double lon : {20.0, 75.0, 160.0}) {
@@ -333,10 +334,20 @@ TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
             << e.what();
     }
     try {
-        load_scene_text(bump_scene("seed", R"(, "step": 0)"), (m_dir / "scene.json").string());
+        load_scene_text(bump_scene("blinn", R"(, "step": 0)"), (m_dir / "scene.json").string());
         FAIL();
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("/materials/m/normal/step"), std::string::npos)
+            << e.what();
+    }
+    // The method's former name is refused with the name it has.
+    try {
+        load_scene_text(bump_scene("seed"), (m_dir / "scene.json").string());
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/materials/m/normal/method: \"seed\" is not a bump "
+                                             "method: Blinn's perturbation is \"blinn\""),
+                  std::string::npos)
             << e.what();
     }
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// camera_frame and camera_ray against POV-Ray 3.7's camera rules (POVRAY.md 1.1-1.2).
+// camera_frame and camera_ray against POV-Ray 3.7's camera rules
+// (docs/povray-semantics.md 1.1-1.2).
 #include "materials/camera.h"
 
 #include <cmath>
@@ -133,7 +134,8 @@ TEST(CameraFrame, NegativeRightFlipsTheImageAndSurvivesLookAt) {
     cam.look_at = {0, 0, 0};
     cam.right = glm::dvec3(-4.0 / 3.0, 0, 0);
     const CameraFrame f = camera_frame(cam, 64, 48);
-    // The handedness sign of the given right is kept after re-orientation (POVRAY.md 1.1).
+    // The handedness sign of the given right is kept after re-orientation
+    // (docs/povray-semantics.md 1.1).
     expect_vec(f.right, {-4.0 / 3.0, 0, 0});
     const glm::dvec3 d = camera_ray(f, 0.5, 0.5, 64, 48);
     EXPECT_GT(d.x, 0);  // the left column now looks towards +x

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The environment maps' direction <-> coordinate functions (materials/environment_mapping.h)
-// against POV-Ray's conventions (POVRAY.md 8, 9.1, warp cubic and the cubic pattern): each
-// layout's inverse, the sphere's poles and seam, the cylinder's axis and the extremes of its
-// height, the cube's faces, edges, corners and tie-breaking, and the cross layout's cells.
+// against POV-Ray's conventions (docs/povray-semantics.md 8, 9.1, warp cubic and the cubic
+// pattern): each layout's inverse, the sphere's poles and seam, the cylinder's axis and the
+// extremes of its height, the cube's faces, edges, corners and tie-breaking, and the cross
+// layout's cells.
 #include "materials/environment_mapping.h"
 
 #include <cmath>
@@ -57,8 +58,8 @@ TEST(EnvironmentMapping, CoordinatesSurviveTheRoundTrip) {
             }
 }
 
-// POVRAY.md 8: +x is s = 0, POV-Ray's +z (Specula's -z) a quarter, -x a half; straight up is
-// t = 1, the top row of the image.
+// docs/povray-semantics.md 8: +x is s = 0, POV-Ray's +z (Specula's -z) a quarter, -x a half;
+// straight up is t = 1, the top row of the image.
 TEST(EnvironmentMapping, SphereFollowsPovRaysSkySphere) {
     EXPECT_DOUBLE_EQ(environment_coordinates(kSphere, {1, 0, 0}).s, 0.0);
     EXPECT_DOUBLE_EQ(environment_coordinates(kSphere, {0, 0, -1}).s, 0.25);

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The image mappings (materials/image_mapping.h) against POV-Ray's conventions (POVRAY.md 9.1):
-// every formula and its inverse, the +x meridian seam, the sphere's poles, the cylinder's axis,
-// `once`'s bounds, and the binding's placement as the renderer applies it (inputs_at: q =
-// placement^-1 * P). The seam and placement checks go through the image pattern itself, on a
-// small in-memory texture whose texels name their own column and row.
+// The image mappings (materials/image_mapping.h) against POV-Ray's conventions
+// (docs/povray-semantics.md 9.1): every formula and its inverse, the +x meridian seam, the sphere's
+// poles, the cylinder's axis, `once`'s bounds, and the binding's placement as the renderer applies
+// it (inputs_at: q = placement^-1 * P). The seam and placement checks go through the image pattern
+// itself, on a small in-memory texture whose texels name their own column and row.
 #include "materials/image_mapping.h"
 
 #include <cmath>
@@ -16,8 +16,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "imaging/error.h"
 #include "imaging/texture.h"
-#include "materials/error.h"
 #include "materials/pattern.h"
 #include "materials/registry.h"
 #include "sceneio/scene_json.h"
@@ -290,9 +290,9 @@ TEST(ImageMapping, SeamColourIsContinuousThroughThePattern) {
     }
 }
 
-// The sphere's poles read column 0. Rows follow POVRAY.md 9.1 to the letter: row = wrap(-(t h +
-// 1e-10), h), so the south pole (t = 0) reads the bottom row, and so does the north pole
-// itself (t = 1 exactly: -(h + 1e-10) wraps to just below h), while a hair below the north
+// The sphere's poles read column 0. Rows follow docs/povray-semantics.md 9.1 to the letter: row =
+// wrap(-(t h + 1e-10), h), so the south pole (t = 0) reads the bottom row, and so does the north
+// pole itself (t = 1 exactly: -(h + 1e-10) wraps to just below h), while a hair below the north
 // pole reads the top row. POV-Ray computes the same; it is confined to the exact pole.
 TEST(ImageMapping, PolesReadColumnZeroOfTheEdgeRows) {
     IndexTextures tex(8, 4);
@@ -344,7 +344,7 @@ TEST(ImageMapping, PlacementMapsTheImageOntoTheIntendedSquare) {
     EXPECT_EQ(texel({-1.1, 0.9, 0}), glm::ivec2(3, 0));  // and the previous ends at -1
 }
 
-// The seed's texture-surface transformation u = a_u s + b_u t + c_u, v = a_v s + b_v t + c_v,
+// The textbook texture-surface transformation u = a_u s + b_u t + c_u, v = a_v s + b_v t + c_v,
 // scanned inversely: the point (u, v) reads the texel at (s, t). Here the image covers u in
 // [0.25, 0.75] (a_u = 0.5, c_u = 0.25) and v in [0, 2] (a_v = 0, b_v = 2), sheared by b_u.
 TEST(ImageMapping, TextureSurfaceTransformIsScannedInversely) {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "imaging/error.h"
 #include "materials/area_weights.h"
 #include "materials/attenuation.h"
-#include "materials/error.h"
 #include "materials/registry.h"
 #include "materials/spot_falloff.h"
 #include "sceneio/scene_json.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Triangle meshes: the seed's vertex-normal average and the angle-weighted one against values
+// Triangle meshes: the plain vertex-normal average and the angle-weighted one against values
 // worked by hand, degenerate input (zero-area faces, cancelling normals, non-manifold edges,
 // non-finite coordinates), the tessellated primitives' counts and orientation, the Phong
 // normal and uv of a hit, Gouraud vertex intensities, and the mesh2 export of each method.

@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
-#include "materials/error.h"
 #include "materials/fresnel.h"
 #include "materials/registry.h"
 #include "renderer/optics.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The built-in patterns against POV-Ray's formulas (POVRAY.md 11.5-11.7 and the research
-// renders behind them): checker's cells and nudges, gradient's fmod and the 1.00001 modulus,
+// The built-in patterns against POV-Ray's formulas (docs/povray-semantics.md 11.5-11.7 and the
+// renders of its Appendix A): checker's cells and nudges, gradient's fmod and the 1.00001 modulus,
 // the waves, and the map lookup.
 #include <cmath>
 #include <memory>
@@ -40,7 +40,8 @@ TEST(Checker, AlternatesUnitCubesWithPovRaysNudge) {
 }
 
 TEST(Gradient, ReproducesPovRaysValuesAtExactPoints) {
-    // POV-Ray 3.7.0.10, gradient y with the default frequency (research grad.pov).
+    // POV-Ray 3.7.0.10, gradient y with the default frequency (the grad render,
+    // docs/povray-semantics.md Appendix A).
     const auto g = make("gradient", {{"direction", glm::dvec3(0, 2, 0)}});
     const std::pair<double, double> table[] = {{2.0, 0}, {1.75, 0.75},  {1.0, 1.0},
                                                {0.0, 0}, {-0.25, 0.75}, {-1.0, 0}};

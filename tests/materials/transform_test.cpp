@@ -76,7 +76,7 @@ TEST(Transform, SimilaritiesKeepSpheresSpheres) {
 
 // The exported placement must map POV-Ray's mirrored points exactly as Specula maps its own:
 // to_pov(M p) == M_pov(to_pov(p)), with M_pov read in POV-Ray's conventions (which, for
-// rotate and matrix, are the same textbook formulas: POVRAY research 1.2).
+// rotate and matrix, are the same textbook formulas: docs/povray-mapping.md, `rotate`).
 TEST(PovTransform, RotationAndMatrixConjugateByTheZMirror) {
     const glm::dvec3 p(0.3, -1.2, 2.5);
     for (const glm::dvec3 r : {glm::dvec3(30, 0, 0), glm::dvec3(0, 40, 0), glm::dvec3(0, 0, 50),

@@ -8,7 +8,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 
 namespace specula::props {
 

@@ -17,7 +17,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "materials/local_shading.h"
+#include "materials/local_model.h"
 #include "materials/registry.h"
 #include "precision/generate.h"
 #include "precision/models.h"
@@ -514,9 +514,9 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
     }
 }
 
-// Whole materials (several random terms) under random lights through shade_local, the
-// reference's composition: a light behind the surface adds nothing at all, in either
-// precision, and the float result stays within the sum of the terms' declared errors.
+// Whole materials (several random terms) under random lights through the local model the
+// renderer runs (materials/local_model.h): a light behind the surface adds nothing at all, in
+// either precision.
 TEST(Properties, NoLightFromBehindASurface) {
     const Registry& reg = Registry::global();
     const auto terms = reg.list(PluginKind::Term);
@@ -525,22 +525,22 @@ TEST(Properties, NoLightFromBehindASurface) {
     const long n = scaled(100000);
     for_cases("material", n, [&](std::uint64_t seed) {
         Rng r(seed);
+        // One material per term: each term reads its own record through a point of its own.
         std::vector<TermCase> cases;
-        std::vector<std::unique_ptr<ShadingTerm>> owned;
-        std::vector<const ShadingTerm*> used;
+        std::vector<CompiledMaterial> materials;
         const int count = 1 + r.below(4);
         for (int i = 0; i < count; ++i) {
             const PluginInfo* info = terms[std::size_t(r.below(int(terms.size())))];
             cases.push_back(make_term_case(*info, r));
-            owned.push_back(reg.find<TermPlugin>(info->name)->create(cases.back().params));
-            used.push_back(owned.back().get());
+            std::vector<std::unique_ptr<ShadingTerm>> one;
+            one.push_back(reg.find<TermPlugin>(info->name)->create(cases.back().params));
+            materials.push_back(CompiledMaterial::of_terms(std::move(one)));
         }
-        // One record for all, as a material concatenates its terms' records: here each term
-        // reads its own through a point of its own, so shade each point separately.
         const PluginInfo* linfo = lights[std::size_t(r.below(int(lights.size())))];
         LightCase lc = make_light_case(*linfo, r);
         const auto light = reg.find<LightPlugin>(linfo->name)->create(lc.params);
         const Light* lp = light.get();
+        const std::span<const Light* const> none;
         for (std::size_t i = 0; i < cases.size(); ++i) {
             TermCase& c = cases[i];
             c.f.P = lc.Pf;
@@ -550,14 +550,12 @@ TEST(Properties, NoLightFromBehindASurface) {
             // Turn the normal away from the light: N.L <= 0 exactly, in float.
             if (glm::dot(c.f.N, ls.L) > 0) c.f.N = -c.f.N;
             c.d.N = widen(c.f.N);
-            const ShadingTerm* t[] = {used[i]};
             SurfacePoint a = c.f, b = c.f;
-            const glm::vec3 with = shade_local<SurfacePoint>(t, a, std::span(&lp, 1), c.Ia);
-            const glm::vec3 without = shade_local<SurfacePoint>(t, b, {}, c.Ia);
+            const glm::vec3 with = shade_point(materials[i], a, std::span(&lp, 1), c.Ia);
+            const glm::vec3 without = shade_point(materials[i], b, none, c.Ia);
             SurfacePointD ad = c.d, bd = c.d;
-            const glm::dvec3 withd =
-                shade_local<SurfacePointD>(t, ad, std::span(&lp, 1), widen(c.Ia));
-            const glm::dvec3 withoutd = shade_local<SurfacePointD>(t, bd, {}, widen(c.Ia));
+            const glm::dvec3 withd = shade_point(materials[i], ad, std::span(&lp, 1), widen(c.Ia));
+            const glm::dvec3 withoutd = shade_point(materials[i], bd, none, widen(c.Ia));
             if (!(with == without))
                 verdict.fail(seed,
                              "float: a light behind the surface added " +

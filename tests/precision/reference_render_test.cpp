@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
-#include "materials/error.h"
 #include "renderer/render.h"
 #include "support/lit_floor.h"
 

@@ -151,7 +151,8 @@ TEST(Environment, BuilderMatchesTheJsonKey) {
               std::string::npos);
 }
 
-// POVRAY.md 8: +x is column 0, Specula's -z (POV-Ray's +z) a quarter round, up the top row.
+// docs/povray-semantics.md 8: +x is column 0, Specula's -z (POV-Ray's +z) a quarter round,
+// up the top row.
 TEST(Environment, SphereReadsPovRaysTexels) {
     const Env e(R"({"type": "sphere", "file": "sky.exr"})", 8, 4);
     EXPECT_EQ(e.at({1, 0.01f, -0.01f}).x, 0.0f);

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // Scenes at the edges of what the loader accepts render a finite, non-negative image in
-// bounded time (issue 12); what the float kernels cannot intersect is refused with the reason.
+// bounded time; what the float kernels cannot intersect is refused with the reason.
 #include <chrono>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 

@@ -32,7 +32,7 @@ SceneBuilder floor_under_area_light(int samples) {
     return b;
 }
 
-// POVRAY.md 3.1, render al2: with only the centre sample blocked a 5 x 5 light gives
+// docs/povray-semantics.md 3.1, render al2: with only the centre sample blocked a 5 x 5 light gives
 // 1 - 1/4 * 1/4 = 0.9375, not 1 - 1/25.
 TEST(AreaLight, CentreSampleBlockedGivesPovRaysWeight) {
     const Image open = render(floor_under_area_light(5).build());
@@ -114,8 +114,8 @@ TEST(Attenuation, FadeScalesTheDiffuseTerm) {
 namespace specula {
 namespace {
 
-// POVRAY.md 5, render mtl: two facing mirrors with ambient 0.1 and reflection 1. The camera
-// ray is level 1, so max_trace_level 5 sums five hits (0.5) and 7 sums seven (0.7); with
+// docs/povray-semantics.md 5, render mtl: two facing mirrors with ambient 0.1 and reflection 1. The
+// camera ray is level 1, so max_trace_level 5 sums five hits (0.5) and 7 sums seven (0.7); with
 // reflection 0.5 the ray of weight 1/256 < adc_bailout is cut: sum_{k=0..7} 0.1 * 0.5^k.
 double facing_mirrors(int max_level, double kr) {
     CameraDesc cam;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The packet hot path (issue 11): the exact shadow-ray skip changes no pixel and does fire,
+// The packet hot path: the exact shadow-ray skip changes no pixel and does fire,
 // the off switch turns it off, the deferred secondary hits give the depth-first recursion's
 // image to the bit, and the visibility-only baseline traces the render's rays.
 #include <string>

@@ -10,9 +10,9 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
 #include "materials/camera.h"
-#include "materials/error.h"
 #include "renderer/plan.h"
 #include "support/same_bits.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Resource bounds (issue 12): an image that cannot be allocated is refused before allocating,
+// Resource bounds: an image that cannot be allocated is refused before allocating,
 // with the numbers; 10^4 lights load and render a finite image in time proportional to their
 // number.
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "renderer/image_memory.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"

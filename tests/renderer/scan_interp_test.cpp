@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The seed's incremental interpolation (renderer/scan_interp.h) against values worked by
+// The classic incremental interpolation (renderer/scan_interp.h) against values worked by
 // hand, incremental against direct evaluation over long spans with the error bound stated,
 // and the scanline rasterizer against the ray tracer on the same Gouraud and Phong meshes.
 #include <cmath>
@@ -19,7 +19,7 @@ namespace {
 TEST(ScanInterp, EdgeAndSpanByHand) {
     // Edge (y1, I1) = (8, 0.9) to (y2, I2) = (2, 0.3): at y = 6, I = 0.9 (4/6) + 0.3 (2/6) = 0.7.
     EXPECT_NEAR(edge_value(6.0, 8.0, 0.9, 2.0, 0.3), 0.7, 1e-15);
-    // The seed's update down one line: I' = I + (I2 - I1)/(y1 - y2) = I - 0.1: 0.9, 0.8, 0.7.
+    // The classic update down one line: I' = I + (I2 - I1)/(y1 - y2) = I - 0.1: 0.9, 0.8, 0.7.
     const double seed_step = (0.3 - 0.9) / (8.0 - 2.0);
     EXPECT_NEAR(0.9 + 2 * seed_step, 0.7, 1e-15);
     // The same edge walked with y growing (screen rows) from y = 2: +0.1 per row.

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/pattern.h"
 #include "materials/registry.h"
 #include "sceneio/scene_json.h"

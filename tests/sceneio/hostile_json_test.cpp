@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Scene files written to break the loader (issue 12, "found when tried as a hostile user
-// would"): each gives one printable message of bounded length, never a crash.
+// Scene files written to break the loader, as a hostile user would: each gives one printable
+// message of bounded length, never a crash.
 #include <unistd.h>
 #include <cstdio>
 #include <ctime>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The values that crashed Embree or rendered NaN/Inf with exit 0 (issue 12) are refused, each
+// The values that crashed Embree or rendered NaN/Inf with exit 0 are refused, each
 // with the range it must lie in; everything accepted renders finite
 // (tests/renderer/extreme_render_test.cpp).
 #include <string>

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "support/load_error.h"
 
 namespace specula {

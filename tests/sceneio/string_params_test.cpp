@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/error.h"
 #include "materials/builtin.h"
-#include "materials/error.h"
 #include "sceneio/scene_json.h"
 
 namespace specula {

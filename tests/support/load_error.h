@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "sceneio/scene_json.h"
 
 namespace specula::testing {

@@ -4,7 +4,7 @@
 
 #include <cstring>
 
-#include "materials/image.h"
+#include "imaging/image.h"
 
 namespace specula::testing {
 

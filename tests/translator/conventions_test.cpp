@@ -78,7 +78,8 @@ TEST(ParallelLightCenter, LiesUpstreamOfEveryFiniteObject) {
         // Upstream of the whole bounding sphere, not merely of its centre.
         EXPECT_LT(glm::dot(c - b.center, d), -b.radius);
         // POV-Ray finds blockers only downstream of the plane through the centre, so every
-        // point of every finite object must be strictly downstream of it (POVRAY.md 3).
+        // point of every finite object must be strictly downstream of it
+        // (docs/povray-semantics.md 3).
         const auto downstream = [&](const glm::dvec3& p) { return glm::dot(p - c, d); };
         EXPECT_GT(downstream({3, 1, -2}) - 1.5, 0);
         EXPECT_GT(downstream({-20, 0, 5}) - 0.5, 0);

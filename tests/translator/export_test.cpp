@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
-#include "materials/error.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"
 

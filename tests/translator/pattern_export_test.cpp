@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/error.h"
 #include "materials/builder.h"
-#include "materials/error.h"
 #include "support/input_error.h"
 #include "translator/povray_writer.h"
 

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // Every scene the loader accepts exports to SDL that POV-Ray parses without a warning, or is
 // refused by the export with the reason (a feature POV-Ray cannot express: Schlick's Fresnel,
-// the classic attenuation beyond one power of d, ...; docs/povray-mapping.md) (issue 12). Random scenes are drawn from the plugin schemas of the registry, so a new plugin is
-// covered by declaring it: each use gets random values within its declared ranges (and their
-// edges), material inputs are now and then bound to a random pattern. The scenes the loader or
-// the export refuse are counted and skipped; the accepted ones are parsed and rendered at 1x1
-// by POV-Ray, many per process as the frames of an animation that includes one scene each.
+// the classic attenuation beyond one power of d, ...; docs/povray-mapping.md). Random scenes are
+// drawn from the plugin schemas of the registry, so a new plugin is covered by declaring it: each
+// use gets random values within its declared ranges (and their edges), material inputs are now and
+// then bound to a random pattern. The scenes the loader or the export refuse are counted and
+// skipped; the accepted ones are parsed and rendered at 1x1 by POV-Ray, many per process as the
+// frames of an animation that includes one scene each.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -23,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/params.h"
 #include "materials/plugin.h"
 #include "materials/registry.h"

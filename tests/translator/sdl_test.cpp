@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "materials/scene.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
@@ -201,7 +201,7 @@ TEST(BuiltinTemplate, EmbeddedFilesAndMissingOnes) {
 namespace specula {
 namespace {
 
-// End to end (issue 12): a texture file whose name is written to break out of its SDL string
+// End to end: a texture file whose name is written to break out of its SDL string
 // (quotes, braces, #include, #system, #fopen, comment terminators) is exported with every one
 // of those inside a string literal, and a name with a newline is refused.
 TEST(SdlString, HostileFileNamesNeverBecomeSdl) {

@@ -19,7 +19,7 @@
 
 #include "support/shell.h"
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "sceneio/scene_json.h"
 #include "sceneio/scene_overrides.h"
 #include "validation/bench.h"

@@ -10,8 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "materials/error.h"
 #include "validation/ciede2000.h"
 #include "validation/report.h"
 

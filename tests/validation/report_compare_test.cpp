@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "temp_dir.h"
 #include "validation/junit.h"
 #include "validation/report_compare.h"

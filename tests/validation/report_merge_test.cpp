@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "temp_dir.h"
 #include "validation/report_merge.h"
 #include "validation/shard.h"

@@ -9,7 +9,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "support/shell.h"
 #include "temp_dir.h"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/error.h"
+#include "imaging/error.h"
 #include "validation/diff_images.h"
 #include "validation/report.h"
 #include "validation/viewer_data.h"

@@ -10,8 +10,8 @@
  * | kd         | number | 0.6     | >= 0  | diffuse coefficient                      |
  * | brilliance | number | 1       | > 0   | exponent on N.L; 1 is Lambert            |
  *
- * POV-Ray: `diffuse kd brilliance b`, the same formula (POVRAY.md 2.2). The template is the
- * file brilliant_diffuse.pov beside this one, embedded into the library at build time.
+ * POV-Ray: `diffuse kd brilliance b`, the same formula (docs/povray-semantics.md 2.2). The template
+ * is the file brilliant_diffuse.pov beside this one, embedded into the library at build time.
  */
 #include <cmath>
 #include <limits>

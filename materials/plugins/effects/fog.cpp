@@ -10,9 +10,9 @@
  * | transmit  | number | 0               | [0, 1] | floor of the transmittance              |
  *
  * With a = max(exp(-d/D), transmit), a ray bringing colour c back over depth d returns
- * (1 - a) * fog + a * ((1 - filter) + filter * fog) * c, per channel (POVRAY.md 7). Rays that
- * miss count as depth 2e10, so the fog covers the background. Depth cueing is this fog with
- * the background colour. Applied to camera, reflected and refracted rays travelling outside
+ * (1 - a) * fog + a * ((1 - filter) + filter * fog) * c, per channel (docs/povray-semantics.md 7).
+ * Rays that miss count as depth 2e10, so the fog covers the background. Depth cueing is this fog
+ * with the background colour. Applied to camera, reflected and refracted rays travelling outside
  * objects; shadow rays are not fogged (POV-Ray's default). POV-Ray: `fog { fog_type 1
  * distance D color rgbft <fog, filter, transmit> }`.
  */

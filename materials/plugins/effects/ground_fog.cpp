@@ -14,8 +14,8 @@
  *
  * The density at height h is 1 below `offset` and 1/(1 + y^2) above, y = (h - offset) /
  * altitude; a ray uses its mean over the segment (in closed form with atan), and then
- * a = max(exp(-d * density / D), transmit) mixes as for `fog` (POVRAY.md 7). POV-Ray:
- * `fog { fog_type 2 fog_offset fog_alt up ... }`.
+ * a = max(exp(-d * density / D), transmit) mixes as for `fog` (docs/povray-semantics.md 7).
+ * POV-Ray: `fog { fog_type 2 fog_offset fog_alt up ... }`.
  */
 #include <cmath>
 

@@ -9,8 +9,8 @@
  * | shadows   | bool   | true       |          | false: no shadow test, no highlights    |
  *
  * POV-Ray: a `parallel` light. POV measures its shadow rays only back to the plane through
- * the light's `center` (POVRAY.md 3), so the translator puts `center` beyond every finite
- * object of the scene (translator/conventions.h: parallel_light_center).
+ * the light's `center` (docs/povray-semantics.md 3), so the translator puts `center` beyond every
+ * finite object of the scene (translator/conventions.h: parallel_light_center).
  */
 #include <limits>
 

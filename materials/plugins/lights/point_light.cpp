@@ -13,9 +13,9 @@
  *
  * Without attenuation the intensity is constant (the classic model). POV-Ray:
  * `light_source { position color rgb Il [fade_distance fd fade_power fp] [shadowless] }`; a
- * shadowless POV-Ray light also gives no highlights (POVRAY.md 3), and Specula follows that
- * convention so the two renders agree. The classic form translates when POV-Ray's fade can
- * express it (translator/conventions.h: pov_fade), and is refused otherwise.
+ * shadowless POV-Ray light also gives no highlights (docs/povray-semantics.md 3), and Specula
+ * follows that convention so the two renders agree. The classic form translates when POV-Ray's fade
+ * can express it (translator/conventions.h: pov_fade), and is refused otherwise.
  */
 #include <glm/geometric.hpp>
 

@@ -13,7 +13,7 @@
  *
  * With cos_t the cosine between the axis and the direction from the light to the point:
  * k = cos_t^tightness, times smoothstep(cos falloff, cos radius, cos_t) outside the radius
- * cone, 0 for cos_t <= 0 (POVRAY.md 3). POV-Ray: `spotlight radius falloff tightness
+ * cone, 0 for cos_t <= 0 (docs/povray-semantics.md 3). POV-Ray: `spotlight radius falloff tightness
  * point_at`. Half-angles are limited to 90 degrees: a cone wider than 180 degrees is refused.
  */
 #include <glm/geometric.hpp>
@@ -51,7 +51,7 @@ const PluginInfo& info() {
     static const PluginInfo i = light_info(
         {.name = "spot",
          .summary = "POV-Ray spotlight: radius, falloff, tightness",
-         .doc = "POV-Ray `spotlight` with the same parameters (POVRAY.md 3).",
+         .doc = "POV-Ray `spotlight` with the same parameters (docs/povray-semantics.md 3).",
          .schema =
              ParamSchema(aimed_light_params())
                  .with(

@@ -7,8 +7,8 @@
  * No parameters: size and orientation come from the binding's transform. The map is a list of
  * two entries (`colors` or `values`), the first where the value is 0.
  *
- * POV-Ray: `checker A, B` (POVRAY.md 11.5), whose 1e-10 nudges keep integer faces stable;
- * the frequency step does not apply to it. The formula is not symmetric in z, so it is
+ * POV-Ray: `checker A, B` (docs/povray-semantics.md 11.5), whose 1e-10 nudges keep integer faces
+ * stable; the frequency step does not apply to it. The formula is not symmetric in z, so it is
  * evaluated in POV-Ray's axes, z' = -z (translator/conventions.h), where the exported scene
  * evaluates it: both renderers then pick the same entry on either side of every face.
  */

@@ -11,8 +11,8 @@
  * | phase     | number | 0         |          | offset added after the frequency        |
  * | wave      | enum   | ramp      |          | ramp, triangle, sine, scallop, cubic    |
  *
- * The wave step is POV-Ray's (POVRAY.md 11.6): v = fmod(v f + phase, 1.00001), wrapped to
- * v >= 0, then shaped. The map is a blend (`color_map` or `map` of numbers).
+ * The wave step is POV-Ray's (docs/povray-semantics.md 11.6): v = fmod(v f + phase, 1.00001),
+ * wrapped to v >= 0, then shaped. The map is a blend (`color_map` or `map` of numbers).
  * POV-Ray: `gradient <d> frequency f phase p <wave>_wave` (the direction converted to
  * POV-Ray's axes; the dot product is the same in both).
  */

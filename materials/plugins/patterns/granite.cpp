@@ -10,8 +10,8 @@
  * | phase     | number | 0       |       | offset added after the frequency     |
  * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic |
  *
- * POV-Ray's granite (POVRAY.md 11.5: t_i = min(|1 - 2 Noise|, 0.5) with Noise in [0, 1])
- * with Specula's noise N in [-1, 1] in place of 2 Noise - 1, so t_i = min(|N|, 0.5) and the
+ * POV-Ray's granite (docs/povray-semantics.md 11.5: t_i = min(|1 - 2 Noise|, 0.5) with Noise in [0,
+ * 1]) with Specula's noise N in [-1, 1] in place of 2 Noise - 1, so t_i = min(|N|, 0.5) and the
  * value before the wave lies in [0, 0.984375]; p is the pattern-space point in POV-Ray's axes.
  * The map is a blend.
  *

@@ -22,8 +22,8 @@
  * same six numbers, written before the binding's transform.
  *
  * Inverse mapping, pixel -> surface point -> pattern point q -> image (x, y), as POV-Ray's
- * image_map computes it (POVRAY.md 9.1), in POV-Ray's axes (z' = -z, translator/conventions.h)
- * so that both renderers pick the same texel:
+ * image_map computes it (docs/povray-semantics.md 9.1), in POV-Ray's axes (z' = -z,
+ * translator/conventions.h) so that both renderers pick the same texel:
  * - planar: (x, y) of q spans the image over [0, 1]^2, repeating with period 1;
  * - spherical: the direction of q from the origin, longitude from +x towards POV-Ray's +z (0 to
  *   1 round the y axis), latitude 0 at the south pole to 1 at the north;
@@ -34,10 +34,10 @@
  * POV-Ray adds 1e-10 to both coordinates before it wraps them.
  *
  * Filters: nearest, bilinear and bicubic are POV-Ray's `interpolate` 0, 2 and 3, matched
- * exactly (POVRAY.md 9.2). mipmap (trilinear), anisotropic and sat (the summed-area table over
- * the footprint's bounding box) integrate the texture over the pixel's footprint, carried from
- * the camera by ray differentials through the mapping, and have no POV-Ray form: the export
- * writes `interpolate 2` and POV-Ray anti-aliases by supersampling instead.
+ * exactly (docs/povray-semantics.md 9.2). mipmap (trilinear), anisotropic and sat (the summed-area
+ * table over the footprint's bounding box) integrate the texture over the pixel's footprint,
+ * carried from the camera by ray differentials through the mapping, and have no POV-Ray form: the
+ * export writes `interpolate 2` and POV-Ray anti-aliases by supersampling instead.
  *
  * `once`: outside [0, 1] the pattern is white and fully transmitting (POV-Ray returns
  * rgbt <1, 1, 1, 1>), so the surface shows what lies behind it; filters clamp at the edges.
@@ -51,35 +51,23 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "imaging/error.h"
 #include "imaging/texture.h"
 #include "imaging/texture_sample.h"
 #include "materials/builtin.h"
-#include "materials/error.h"
 #include "materials/image_colorspace.h"
 #include "materials/image_mapping.h"
 
 namespace specula {
 namespace {
 
-// POV-Ray's EPSILON, added to both image coordinates before they wrap (POVRAY.md 9.1).
+// POV-Ray's EPSILON, added to both image coordinates before they wrap
+// (docs/povray-semantics.md 9.1).
 constexpr double kImageNudge = 1e-10;
 ImageMapType map_type_of(const std::string& s) {
     if (s == "spherical") return ImageMapType::spherical;
     if (s == "cylindrical") return ImageMapType::cylindrical;
     return ImageMapType::planar;
-}
-
-TextureFilter filter_of(const std::string& s) {
-    if (s == "bilinear") return TextureFilter::bilinear;
-    if (s == "bicubic") return TextureFilter::bicubic;
-    if (s == "mipmap") return TextureFilter::mipmap;
-    if (s == "anisotropic") return TextureFilter::anisotropic;
-    if (s == "sat") return TextureFilter::sat;
-    return TextureFilter::nearest;
-}
-
-bool integrates_footprint(TextureFilter f) {
-    return f == TextureFilter::mipmap || f == TextureFilter::anisotropic || f == TextureFilter::sat;
 }
 
 // POV-Ray's wrap: fmod into [0, n), a negative remainder shifted up, a result of n made 0.
@@ -90,7 +78,7 @@ double pov_wrap(double v, double n) {
     return r;
 }
 
-class ImagePattern final : public Pattern {
+class ImagePattern final : public Pattern, public RasterHeights {
   public:
     explicit ImagePattern(const ParamSet& p)
         : m_st_from_uv(st_from_uv(p)),
@@ -98,7 +86,7 @@ class ImagePattern final : public Pattern {
           m_colorspace(p.str("colorspace")),
           m_map(map_type_of(p.str("map_type"))),
           m_once(p.flag("once")),
-          m_filter(filter_of(p.str("filter"))) {}
+          m_filter(texture_filter(p.str("filter"))) {}
 
     void prepare(const PatternContext& ctx) override {
         if (!ctx.textures)
@@ -142,11 +130,11 @@ class ImagePattern final : public Pattern {
         return {glm::dvec3(rgb[0], rgb[1], rgb[2]), 0.0};
     }
 
-    bool is_raster() const override { return true; }
+    const RasterHeights* raster() const override { return this; }
 
     // POV-Ray's bump_map: the texel coordinates as for the colour, then one texel left and a
     // row down, then two texels right, each wrapped back into the image by one width or
-    // height (POVRAY.md 10.2).
+    // height (docs/povray-semantics.md 10.2).
     bool bump_map_heights(const glm::dvec3& q, double g[3]) const override {
         const PatternPoint p = to_texture_space({q, {}, {}});
         const double w = m_tex->width, h = m_tex->height;
@@ -260,7 +248,7 @@ class ImagePattern final : public Pattern {
 
 Need image_needs(const ParamSet& p) {
     Need n = Need::None;
-    if (integrates_footprint(filter_of(p.str("filter")))) n |= Need::Derivatives;
+    if (integrates_footprint(texture_filter(p.str("filter")))) n |= Need::Derivatives;
     // Outside a `once` image the surface transmits, so the ray goes on through it.
     if (p.flag("once")) n |= Need::RefractionRays;
     return n;
@@ -291,7 +279,7 @@ const PluginInfo& info() {
                           "planar, spherical, cylindrical"),
                    flag("once", false, "one copy, transparent around it, instead of tiles"),
                    choice("filter", "nearest",
-                          {"nearest", "bilinear", "bicubic", "mipmap", "anisotropic", "sat"},
+                          {std::begin(kTextureFilterNames), std::end(kTextureFilterNames)},
                           "nearest, bilinear, bicubic, mipmap, anisotropic, sat"),
                    vector("u_from_st", {1, 0, 0}, "a_u, b_u, c_u: u = a_u s + b_u t + c_u"),
                    vector("v_from_st", {0, 1, 0}, "a_v, b_v, c_v: v = a_v s + b_v t + c_v")},

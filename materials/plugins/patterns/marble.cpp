@@ -11,10 +11,10 @@
  * | phase     | number | 0        |       | offset added after the frequency     |
  * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
  *
- * POV-Ray's marble (POVRAY.md 11.5) with Specula's scalar turbulence T (materials/noise.h:
- * sum of omega^i |N(lambda^i p)|) in place of POV-Ray's; p is the pattern-space point in
- * POV-Ray's axes. As in POV-Ray the turbulence acts inside the pattern, not as a displacement,
- * and the default wave is the triangle. The map is a blend.
+ * POV-Ray's marble (docs/povray-semantics.md 11.5) with Specula's scalar turbulence T
+ * (materials/noise.h: sum of omega^i |N(lambda^i p)|) in place of POV-Ray's; p is the pattern-space
+ * point in POV-Ray's axes. As in POV-Ray the turbulence acts inside the pattern, not as a
+ * displacement, and the default wave is the triangle. The map is a blend.
  *
  * POV-Ray: without turbulence, the built-in `marble frequency f phase p <wave>_wave` (no noise
  * involved); with it, a `function { }` pattern evaluating the same expression

@@ -16,8 +16,8 @@
  *
  * N is materials/noise.h's gradient noise, in [-1, 1], so the value before the wave lies in
  * [0, 1]; D is its vector turbulence (octaves, omega, lambda), which displaces the point as
- * POV-Ray's turbulence warp does (POVRAY.md 11.1), and p is the pattern-space point in
- * POV-Ray's axes (z mirrored). The map is a blend.
+ * POV-Ray's turbulence warp does (docs/povray-semantics.md 11.1), and p is the pattern-space point
+ * in POV-Ray's axes (z mirrored). The map is a blend.
  *
  * POV-Ray: a `function { }` pattern evaluating the same expression with the noise declared once
  * per scene (translator/procedural_sdl.h). It is not POV-Ray's `bozo`, whose noise comes from

@@ -12,9 +12,9 @@
  * | phase     | number | 0        |       | offset added after the frequency     |
  * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
  *
- * POV-Ray's wood (POVRAY.md 11.5) with t = turbulence and D Specula's vector turbulence
- * (materials/noise.h) in place of POV-Ray's DTurbulence; cycloidal(v) = sin(2 pi frac v) as
- * in the waves, p the pattern-space point in POV-Ray's axes. Without turbulence the value is
+ * POV-Ray's wood (docs/povray-semantics.md 11.5) with t = turbulence and D Specula's vector
+ * turbulence (materials/noise.h) in place of POV-Ray's DTurbulence; cycloidal(v) = sin(2 pi frac v)
+ * as in the waves, p the pattern-space point in POV-Ray's axes. Without turbulence the value is
  * wave(sqrt(p_x^2 + p_y^2)). The default wave is the triangle; the map is a blend.
  *
  * POV-Ray: without turbulence, the built-in `wood frequency f phase p <wave>_wave`; with it,

@@ -15,7 +15,7 @@
  * | normals      | enum    | average |             | average, angle, file                    |
  * | shading      | enum    | phong   |             | flat, gouraud, phong                    |
  *
- * Vertex normals: `average` is the seed's N_v = sum_k N_k / |sum_k N_k| over the unit normals
+ * Vertex normals: `average` is the plain N_v = sum_k N_k / |sum_k N_k| over the unit normals
  * of the faces around the vertex, `angle` weights each by the face's angle there, `file` takes
  * the OBJ's `vn` (materials/mesh.h; degenerate input is handled there). Shading: `flat` uses
  * the face normal; `phong` interpolates the vertex normals with the hit's barycentrics
@@ -31,14 +31,14 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "imaging/error.h"
 #include "materials/builtin.h"
-#include "materials/error.h"
 #include "materials/mesh.h"
 
 namespace specula {
 namespace {
 
-class MeshShape final : public Shape {
+class MeshShape final : public Shape, public MeshSurface {
   public:
     MeshShape(const ParamSet& p, const Transform& t, const RenderFrame& f)
         : Shape(t, f), m_mesh(build_mesh(p)), m_shading(mesh_shading_from(p.str("shading"))) {
@@ -113,8 +113,9 @@ class MeshShape final : public Shape {
         return b;
     }
 
-    const MeshData* mesh() const override { return m_mesh.get(); }
-    MeshShading mesh_shading() const override { return m_shading; }
+    const MeshSurface* as_mesh() const override { return this; }
+    const MeshData& mesh() const override { return *m_mesh; }
+    MeshShading shading() const override { return m_shading; }
 
   private:
     std::shared_ptr<const MeshData> m_mesh;
@@ -161,7 +162,7 @@ const PluginInfo& info() {
                    integer("rings", 16, 2, 100000,
                            "divisions along it (the torus: round the tube)"),
                    choice("normals", "average", {"average", "angle", "file"},
-                          "vertex normals: the seed's average, angle-weighted, or the file's"),
+                          "vertex normals: the plain average, angle-weighted, or the file's"),
                    choice("shading", "phong", {"flat", "gouraud", "phong"},
                           "flat (face normal), gouraud (vertex intensities), phong (normals)")},
         .needs = Need::ShadingNormals | Need::VertexShading,
@@ -171,10 +172,6 @@ const PluginInfo& info() {
 }
 
 }  // namespace
-
-MeshShading Shape::mesh_shading() const {
-    return MeshShading::Flat;
-}
 
 SPECULA_PLUGIN(mesh, ShapePlugin, MeshShape, info)
 }  // namespace specula

@@ -14,8 +14,8 @@
  * the inverse transpose.
  *
  * (u, v) is POV-Ray's spherical map about the centre, in POV-Ray's left-handed axes
- * (POVRAY.md 9.1): u = 0 on +x turning towards POV-Ray's +z (Specula's -z), v = 0 at the
- * bottom pole and 1 at the top. POV-Ray: `sphere { center, radius }`.
+ * (docs/povray-semantics.md 9.1): u = 0 on +x turning towards POV-Ray's +z (Specula's -z), v = 0 at
+ * the bottom pole and 1 at the top. POV-Ray: `sphere { center, radius }`.
  */
 #include <algorithm>
 #include <cmath>
@@ -111,7 +111,8 @@ class SphereShape final : public Shape {
     }
 
     // The hit relative to the centre, in object space: the root of the ray's quadratic in
-    // double nearest the structure's t, as POV-Ray intersects (POVRAY.md research 1.5).
+    // double nearest the structure's t, as POV-Ray intersects in
+    // double (docs/povray-semantics.md 0).
     glm::dvec3 precise_local(const RayHit& h) const {
         const glm::dvec3 oo = to_render().inverse_point(glm::dvec3(h.o)) - m_center;
         const glm::dvec3 dd = glm::dmat3(to_render().inverse()) * glm::dvec3(h.d);

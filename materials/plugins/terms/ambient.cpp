@@ -10,9 +10,9 @@
  *
  * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
  * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
- * (POVRAY.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula never emits.
- * On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as in
- * POV-Ray 3.7.
+ * (docs/povray-semantics.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula
+ * never emits. On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as
+ * in POV-Ray 3.7.
  */
 #include "materials/builtin.h"
 

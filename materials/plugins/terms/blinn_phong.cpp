@@ -10,8 +10,8 @@
  * | ns        | number | 40      | > 0   | Blinn exponent          |
  *
  * POV-Ray: `specular ks roughness 1/ns`. POV stores 1/roughness as the exponent and computes
- * c = H.N/|H| with H = (L - I)/2, the same normalised halfway vector (POVRAY.md 2.2). The
- * exponent must be > 0 because roughness = 1/ns has to exist.
+ * c = H.N/|H| with H = (L - I)/2, the same normalised halfway vector (docs/povray-semantics.md
+ * 2.2). The exponent must be > 0 because roughness = 1/ns has to exist.
  */
 #include <cmath>
 

@@ -9,7 +9,7 @@
  * | kd        | number | 0.6     | [0, 1e3] | diffuse coefficient |
  *
  * POV-Ray: `diffuse kd` with the default `brilliance 1`, which computes the same product
- * (POVRAY.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF. On a
+ * (docs/povray-semantics.md 2.2). No 1/pi: this is the classic model, not a radiometric BRDF. On a
  * transparent surface the term is scaled by its opacity 1 - filter - transmit, as in POV-Ray.
  */
 #include <glm/geometric.hpp>

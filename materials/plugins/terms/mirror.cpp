@@ -15,7 +15,7 @@
  * max_trace_level and below adc_bailout, as POV-Ray's.
  *
  * POV-Ray: `reflection { kr }`, or `reflection { kr fresnel on }` with `interior { ior n }`,
- * which computes the same exact formula (POVRAY.md 5). Schlick's form has no POV-Ray
+ * which computes the same exact formula (docs/povray-semantics.md 5). Schlick's form has no POV-Ray
  * equivalent: such a material is refused by the exporter, never silently changed.
  */
 #include <glm/geometric.hpp>

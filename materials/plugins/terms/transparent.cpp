@@ -7,8 +7,8 @@
  * | filter    | number | 0       | [0, 1] | share of light let through tinted by C       |
  * | transmit  | number | 0.9     | [0, 1] | share let through untinted; filter + transmit <= 1 |
  *
- * POV-Ray 3.7's semantics (POVRAY.md 2.2, 6): the surface's own ambient and diffuse light is
- * scaled by its opacity 1 - filter - transmit; the light from behind is multiplied by
+ * POV-Ray 3.7's semantics (docs/povray-semantics.md 2.2, 6): the surface's own ambient and diffuse
+ * light is scaled by its opacity 1 - filter - transmit; the light from behind is multiplied by
  * C * filter + transmit. The ray refracts by Snell's law with the material's `ior` (Heckbert's
  * form, the ray's nested interiors tracked); under total internal reflection it reflects,
  * unfiltered. Shadow rays are not refracted: each surface they cross multiplies the light by

@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "materials/pixel_allocator.h"
+#include "imaging/pixel_allocator.h"
 
 namespace specula {
 

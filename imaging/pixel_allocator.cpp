@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "materials/pixel_allocator.h"
+#include "imaging/pixel_allocator.h"
 
 #include <cstdlib>
 

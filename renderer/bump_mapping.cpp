@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "renderer/bump_mapping.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace specula {
+namespace {
+
+// The height pattern's value at pattern-space point q: an image's greyscale, else the value.
+double bump_height(const CompiledBump& b, const glm::dvec3& q, const SurfaceInteraction& si) {
+    if (b.raster) return bump_greyscale(b.pattern->color({q, {}, {}}, si).rgb);
+    return b.pattern->value(q, si);
+}
+
+}  // namespace
+
+glm::vec3 bumped_normal(const CompiledBump& b, const SurfaceInteraction& si,
+                        const glm::dmat3& object_from_render) {
+    const glm::dvec3 n(si.N);
+    if (b.method == BumpMethod::PovRay) {
+        // docs/povray-semantics.md 10.1: the normal into pattern space by the inverse transpose of the
+        // pattern-to-render map M (that is, by M^T), normalised; perturbed in POV-Ray's axes
+        // (z mirrored, translator/conventions.h); back by M^-T and normalised again.
+        // uv-mapped, POV-Ray reads the pattern at (u, v, 0) through the normal's own transforms
+        // only and perturbs the world normal carried through those same transforms: the
+        // object's transformation is never applied (normal.cpp: Perturb_Normal's uv_mapping
+        // branch skips the outer warps, where the object's transform lands), and nothing of
+        // the uv directions enters the frame, which stays X' = N x y.
+        const bool uv = b.mapping == Mapping::UV;
+        const glm::dmat3 pattern_from_render =
+            uv ? glm::dmat3(b.from_object) : glm::dmat3(b.from_object) * object_from_render;
+        const glm::dvec3 q = glm::dvec3(b.from_object * (uv ? glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0)
+                                                            : glm::dvec4(si.P_object, 1.0)));
+        glm::dvec3 np = glm::normalize(glm::inverse(glm::transpose(pattern_from_render)) * n);
+        np.z = -np.z;
+        glm::dvec3 out;
+        if (b.raster) {
+            double g[3];
+            // Off a `once` image the normal is not changed.
+            if (!b.raster->bump_map_heights(q, g)) return si.N;
+            if (same_height(g[0], g[1]) && same_height(g[1], g[2])) return si.N;
+            out = povray_bump_map_normal(np, g[0], g[1], g[2], b.size);
+        } else {
+            double v[4];
+            const glm::dvec3* dir = slope_directions();
+            for (int k = 0; k < 4; ++k) {
+                const glm::dvec3 dk(dir[k].x, dir[k].y, -dir[k].z);
+                v[k] = b.pattern->value(q + b.step * dk, si);
+            }
+            if (same_height(v[0], v[1]) && same_height(v[1], v[2]) && same_height(v[2], v[3]))
+                return si.N;
+            out = povray_slope_normal(np, v, b.size, b.step);
+        }
+        out = glm::normalize(out);
+        out.z = -out.z;
+        return glm::vec3(glm::normalize(glm::transpose(pattern_from_render) * out));
+    }
+    // Blinn's: b = A h(u, v), differentiated centrally along u and v.
+    const glm::dvec3 pu(si.dpdu), pv(si.dpdv);
+    const glm::dmat3& to_object = object_from_render;
+    const auto height = [&](double du, double dv) {
+        glm::dvec3 q;
+        if (b.mapping == Mapping::UV)
+            q = glm::dvec3(b.from_object * glm::dvec4(si.uv.x + du, si.uv.y + dv, 0.0, 1.0));
+        else
+            q = glm::dvec3(b.from_object *
+                           glm::dvec4(si.P_object + to_object * (du * pu + dv * pv), 1.0));
+        return b.size * bump_height(b, q, si);
+    };
+    const double u0 = height(-b.step, 0.0), u1 = height(b.step, 0.0);
+    const double v0 = height(0.0, -b.step), v1 = height(0.0, b.step);
+    if (same_height(u0, u1) && same_height(v0, v1)) return si.N;
+    const double bu = (u1 - u0) / (2.0 * b.step), bv = (v1 - v0) / (2.0 * b.step);
+    const glm::dvec3 out = blinn_bump_normal(pu, pv, n, bu, bv);
+    const double len = glm::length(out);
+    // Degenerate tangents (a sphere's pole): no frame to perturb in.
+    if (!(len > 0.0) || !std::isfinite(len)) return si.N;
+    return glm::vec3(out / len);
+}
+
+}  // namespace specula

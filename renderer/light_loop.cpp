@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: Apache-2.0
+// The tracer's light loop: the local illumination model (materials/local_model.h) over a
+// batch of hits, with each light's visibility from its shadow rays, traced in packets and
+// followed through transparent blockers; and the same model in double, the reference.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/tracer.h"
+
+namespace specula {
+
+// The local colour of a batch of hits, added to result[i] (materials/local_model.h: in the
+// order one hit alone takes, so every hit's sum is the same to the bit), the shadow rays of
+// each light going out together. mat[i] nullptr: not shaded here.
+void Tracer::local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,
+                   int n) {
+    if (m_plan.double_shading) return local_reference(sp, mat, result, n);
+    fit_light_scratch(n);
+    const auto shadowed = [&](const Light& light, std::size_t, const SurfacePoint* at,
+                              LightSample* ls, char* lit, int count) {
+        if (m_plan.shadows && light.casts_shadows()) shadow(light, at, ls, lit, count);
+    };
+    shade_local(sp, mat, n, m_scene.lights, m_scene.ambient_light, result, m_samples.data(),
+                m_lit.data(), shadowed, {m_plan.ambient, m_plan.direct});
+}
+
+void Tracer::fit_light_scratch(int n) {
+    if (int(m_samples.size()) >= n) return;
+    m_samples.resize(std::size_t(n));
+    m_lit.resize(std::size_t(n));
+}
+
+// local() with every term and light in double (ShadingPrecision::Double, the reference): the
+// same hits widened, the same model, each light's visibility the float hit's (which traced
+// the shadow rays: a light that float finds behind the surface or fully blocked adds nothing),
+// each hit's sum in double, rounded once.
+void Tracer::local_reference(const SurfacePoint* sp, const CompiledMaterial* const* mat,
+                             glm::vec3* result, int n) {
+    fit_light_scratch(n);
+    if (int(m_ref_points.size()) < n) {
+        m_ref_points.resize(std::size_t(n));
+        m_ref_records.resize(std::size_t(n) * kMaxRecord);
+        m_ref_sum.resize(std::size_t(n));
+        m_ref_samples.resize(std::size_t(n));
+        m_ref_lit.resize(std::size_t(n));
+        m_visible.resize(std::size_t(n));
+    }
+    for (int i = 0; i < n; ++i) {
+        const std::size_t u = std::size_t(i);
+        m_ref_sum[u] = glm::dvec3(0.0);
+        if (mat[i])
+            m_ref_points[u] = widened(sp[i], mat[i]->record.size(), &m_ref_records[u * kMaxRecord]);
+    }
+    const auto as_float = [&](const Light& light, std::size_t, const SurfacePointD*,
+                              LightSampleD* ls, char* lit, int count) {
+        lights_in_front(light, sp, mat, count, m_samples.data(), m_lit.data());
+        std::fill_n(m_visible.begin(), count, glm::vec3(1.0f));
+        if (m_plan.shadows && light.casts_shadows())
+            shadow<true>(light, sp, m_samples.data(), m_lit.data(), count, m_visible.data());
+        for (int i = 0; i < count; ++i) {
+            const std::size_t u = std::size_t(i);
+            lit[i] = lit[i] && m_lit[u];
+            if (lit[i]) ls[i].Il *= glm::dvec3(m_visible[u]);
+        }
+    };
+    shade_local(m_ref_points.data(), mat, n, m_scene.lights, glm::dvec3(m_scene.ambient_light),
+                m_ref_sum.data(), m_ref_samples.data(), m_ref_lit.data(), as_float,
+                {m_plan.ambient, m_plan.direct});
+    for (int i = 0; i < n; ++i)
+        result[i] += glm::vec3(m_ref_sum[std::size_t(i)]);
+}
+
+// The shadow rays of `light` from every hit it lights (lit[i]), traced together: each such
+// hit's light ls[i] is scaled by what gets through, and lit[i] cleared where nothing does.
+// With `Seen`, also what gets through per hit, into seen[i] (the double reference's shadow
+// factor); a template, so that the float path's code stays as it is.
+template <bool Seen>
+[[gnu::noinline]] void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
+                                      char* lit, int n, glm::vec3* seen) {
+    const int count = light.shadow_ray_count();
+    // Sized for every hit lit, filled by index, then cut to the rays written.
+    m_shadow.resize(n * count);
+    m_weight.resize(std::size_t(n * count));
+    m_distance.resize(std::size_t(n * count));
+    int rays = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!lit[i]) continue;
+        const SurfacePoint& at = sp[i];
+        // Above this |Ng.dir| the ray is POV-Ray's (RayTolerances::leave's first case), found
+        // once per hit rather than per ray.
+        const float cut = at.P_error / m_tol.shadow;
+        for (int k = 0; k < count; ++k, ++rays) {
+            const ShadowRay r = light.shadow_ray(at.P, ls[i], k);
+            const float tmax = m_tol.shadow_end(r.distance, at.P_error);
+            if (std::abs(glm::dot(at.Ng, r.dir)) > cut) [[likely]]
+                m_shadow.set(rays, at.P, r.dir, m_tol.shadow, tmax);
+            else
+                set_leaving(rays, at, r.dir, tmax);
+            m_weight[std::size_t(rays)] = r.weight;
+            m_distance[std::size_t(rays)] = r.distance;
+        }
+    }
+    m_shadow.resize(rays);
+    if (m_shadow.size() == 0) return;
+    // An exact skip: when no bounded shape can meet any of these rays (a tile whose frustum
+    // towards the light holds no object's box), only the planes are asked.
+    const bool bounded = !m_plan.specialized || m_geometry.may_block(m_shadow);
+    if (!bounded) m_count.skipped += std::uint64_t(m_shadow.size());
+    // Every ray first asks whether anything is in its way, in packets. Through transparent
+    // blockers only the rays that met something follow their crossings one by one: a ray that
+    // meets nothing lets everything through, as that search's first step finds.
+    m_count.shadow += std::uint64_t(m_shadow.size());
+    m_geometry.occluded(m_shadow, m_blocked, bounded);
+    int ray = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!lit[i]) continue;
+        glm::vec3 visible(0.0f);
+        for (int k = 0; k < count; ++k, ++ray) {
+            const std::size_t j = std::size_t(ray);
+            const glm::vec3 through =
+                !m_blocked[j] ? glm::vec3(1.0f)
+                : m_plan.transparent_shadows
+                    ? transmittance({m_shadow.o[j], m_shadow.tmin[j]}, m_shadow.d[j], m_distance[j],
+                                    sp[i].P_error, bounded)
+                    : glm::vec3(0.0f);
+            visible += m_weight[j] * through;
+        }
+        if (!(max3(visible) > 0.0f))
+            lit[i] = false;
+        else
+            ls[i].Il *= visible;
+        if constexpr (Seen) seen[i] = visible;
+    }
+}
+
+// A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is rare
+// (grazing light, or far from the camera), so that the common path stays short.
+[[gnu::noinline]] void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
+                                           float tmax) {
+    const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
+    m_shadow.set(ray, from.o, dir, from.tmin, tmax);
+}
+
+// How much light gets from the light to P along `dir`. Shadow rays start at the hit point
+// itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
+// position from counting as blockers. Transparent blockers filter the light at every surface
+// crossing and the search goes on from there, unrefracted (docs/povray-semantics.md 4). `bounded` false: no
+// bounded shape can be in the way (Geometry::may_block), only planes. `from` is the shadow
+// ray's start and `err` its error bound (renderer/offsets.h); each crossing's search goes on
+// from that crossing with its own.
+[[gnu::noinline]] glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir,
+                                                  float distance, float err, bool bounded) {
+    glm::vec3 through(1.0f);
+    for (int crossings = 0; crossings < 64; ++crossings) {
+        Hit hit;
+        if (!m_geometry.intersect(from.o, dir, from.tmin, m_tol.shadow_end(distance, err), hit,
+                                  bounded))
+            return through;
+        // Facets may make an opaque object's point transparent, or the reverse.
+        const bool faceted = m_plan.facets && m_scene.faceted(hit.object);
+        if (!faceted &&
+            !m_scene.materials[std::size_t(m_scene.object_material[std::size_t(hit.object)])]
+                 .transmits)
+            return glm::vec3(0.0f);
+        // The blocker's own inputs at the crossing: its colour and filter may follow patterns.
+        // However small filter + transmit are, they pass their share: POV-Ray's bailout test
+        // there reads channels that never fall below it (docs/povray-semantics.md 4).
+        SurfacePoint sp;
+        float record[kMaxRecord];
+        decode(hit, sp);
+        const CompiledMaterial& m = material(sp);
+        if (!m.transmits) return glm::vec3(0.0f);
+        prepare_surface(m, sp, record, 1.0f);
+        through *= sp.transmission;
+        from = RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.shadow);
+        err = sp.P_error;
+        distance -= hit.t;
+    }
+    return glm::vec3(0.0f);  // a pathological stack of surfaces: treat as opaque
+}
+
+}  // namespace specula

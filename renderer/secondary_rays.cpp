@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: Apache-2.0
+// The tracer's secondary rays: the mirror ray, the refracted (or continued, or totally
+// reflected) one, the gates they pass (trace level, bailout, the sample's budget, the path
+// weight), their differentials, and what a ray that leaves the scene sees.
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/optics.h"
+#include "renderer/tracer.h"
+
+namespace specula {
+
+// A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
+// POV-Ray's (docs/povray-semantics.md 5).
+Tracer::ColourRef Tracer::secondary(const Departure& from, const glm::vec3& d, int level,
+                                    float weight, const Interior& inside,
+                                    const RayDifferential* rd) {
+    if (level > m_scene.max_trace_level || !admitted(weight, true)) return {};
+    return trace(from, d, level, weight, inside, rd);
+}
+
+// The gate of every secondary ray after its trace level: above adc_bailout (docs/povray-semantics.md 5) and
+// within the sample's budget; a ray to be `traced` into the scene must also stay under the
+// path weight cap (what it spawns could amplify further; an environment read spawns nothing).
+// Counts the secondary ray it lets through.
+bool Tracer::admitted(float weight, bool traced) {
+    if (weight < m_scene.adc_bailout) return false;
+    if (traced && !(weight <= kMaxPathWeight)) {
+        ++m_count.cut;
+        return false;
+    }
+    if (!spend()) return false;
+    ++m_count.secondary;
+    return true;
+}
+
+// One secondary ray out of the sample's budget; false (and counted) once it is used up.
+bool Tracer::spend() {
+    if (m_count.budget == 0) {
+        ++m_count.cut;
+        return false;
+    }
+    --m_count.budget;
+    return true;
+}
+
+// What a ray that leaves the scene sees: the environment map, filtered over the footprint of
+// its direction, or the background colour. Rays never reflected (camera rays, and those only
+// refracted or continued) see the map only when it is the background too; once reflected, a
+// ray and all it spawns see the map (POV-Ray's reflection-ray flag, which its refracted
+// descendants keep).
+glm::vec3 Tracer::escaped(const glm::vec3& d, const RayDifferential* rd, bool reflected) const {
+    const EnvironmentLookup* env = m_scene.environment.get();
+    if (!env || (!reflected && !env->seen_by_camera())) return m_scene.background;
+    return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
+              : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
+}
+
+// A mirror ray (reflection, or total internal reflection). Traced; with an environment map in
+// classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection` on
+// every object, which its reflection rays, TIR's included, skip), within the same trace limits
+// as a traced ray.
+Tracer::ColourRef Tracer::mirrored(const Departure& from, const glm::vec3& d, int level,
+                                   float weight, const Interior& inside,
+                                   const RayDifferential* rd) {
+    if (!m_scene.environment) return secondary(from, d, level, weight, inside, rd);
+    if (m_scene.environment->classic()) {
+        if (level > m_scene.max_trace_level || !admitted(weight, false)) return {};
+        return {fog(from.o, d, kMissDistance, escaped(d, rd, true), inside)};
+    }
+    ++m_reflected;
+    const ColourRef c = secondary(from, d, level, weight, inside, rd);
+    --m_reflected;
+    return c;
+}
+
+// The viewer-facing normal's change across the footprint: the shape's outward one, turned.
+glm::vec3 Tracer::facing_dn(const SurfacePoint& sp, const glm::vec3& dP, bool front) const {
+    const glm::vec3 dn = m_geometry.shape(sp.object).normal_derivative(sp, dP);
+    return front ? dn : -dn;
+}
+
+// The differentials of a ray leaving the hit: its origin moves with the footprint, and
+// `bend` (dD, dN) -> the new direction's change, for each pixel axis.
+template <class Bend>
+RayDifferential Tracer::leaving(const SurfacePoint& sp, bool front, const RayDifferential& in,
+                                Bend bend) const {
+    return {sp.dpdx, sp.dpdy, bend(in.dDdx, facing_dn(sp, sp.dpdx, front)),
+            bend(in.dDdy, facing_dn(sp, sp.dpdy, front))};
+}
+
+// Of the mirror ray (and of a totally reflected one).
+RayDifferential Tracer::reflected(const SurfacePoint& sp, const glm::vec3& d, bool front,
+                                  const RayDifferential& in) const {
+    return leaving(sp, front, in, [&](const glm::vec3& dD, const glm::vec3& dN) {
+        return reflect_differential(d, sp.N, dD, dN);
+    });
+}
+
+// Light through the surface of shaded hit s (docs/povray-semantics.md 6): straight on when the index does not
+// change, else Heckbert's refraction about the normal turned to the incoming ray (a perturbed
+// one may face away; POV-Ray's ComputeRefraction turns it), or, under total internal
+// reflection (`total`), the mirror ray, whose colour is not filtered. `eta`: n_here / n_beyond.
+// Fills next.through (and next.filtered, next.filter).
+void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float weight,
+                         const Interior& inside, const RayDifferential* rd, Secondaries& next) {
+    const SurfacePoint& sp = *s.sp;
+    const glm::vec3& d = s.hit.d;
+    const glm::vec3& filter = sp.transmission;
+    next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
+    const float w = weight * max3(glm::abs(filter));
+    const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
+    if (std::abs(eta - 1.0f) < kSameIor) {
+        // A "continued" ray: it does not use up a trace level.
+        if (!admitted(w, true)) return;
+        // Straight on: only the origin moves (no normal derivative needed).
+        const RayDifferential on =
+            rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
+        next.filtered = true;
+        next.filter = filter;
+        next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
+        return;
+    }
+    if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
+        const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
+        const bool bumped = s.m->bump != nullptr;
+        const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
+        next.through = mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
+        return;
+    }
+    // Against the turned normal the shape's normal derivative turns too.
+    const glm::vec3 Nl = facing(d, sp.N);
+    const float turn = Nl == sp.N ? 1.0f : -1.0f;
+    glm::vec3 T;
+    refract_dir(d, Nl, eta, T);
+    const RayDifferential r =
+        rd ? leaving(sp, s.front, *rd,
+                     [&](const glm::vec3& dD, const glm::vec3& dN) {
+                         return refract_differential(d, Nl, eta, dD, turn * dN);
+                     })
+           : RayDifferential{};
+    next.filtered = true;
+    next.filter = filter;
+    next.through = secondary(leave(sp, T), T, level + 1, w, beyond, rd ? &r : nullptr);
+}
+
+}  // namespace specula

@@ -1,0 +1,258 @@
+// SPDX-License-Identifier: Apache-2.0
+// The ray tracer of one worker: camera rays traced in packets and their hits shaded in a batch
+// by the local illumination model (materials/local_model.h), then each hit's reflected and
+// refracted rays, recorded one batch per depth of the tile's ray tree and folded back up. Its
+// methods live in three rooms: tracer.cpp (hits, their set-up and the ray tree),
+// secondary_rays.cpp (mirror and refracted rays, the trace limits, what escaping rays see) and
+// light_loop.cpp (the local model with shadow rays, transparent blockers, the double
+// reference).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "materials/local_model.h"
+#include "renderer/compile.h"
+#include "renderer/differentials.h"
+#include "renderer/geometry.h"
+#include "renderer/interior.h"
+#include "renderer/internal.h"
+#include "renderer/offsets.h"
+#include "renderer/pattern_inputs.h"
+#include "renderer/plan.h"
+#include "renderer/scratch_vector.h"
+
+namespace specula {
+
+/// The work one camera sample may spawn, and how strongly one path may amplify light. A
+/// surface that both reflects and transmits everything doubles its rays at every level, so
+/// max_trace_level 256 with adc_bailout 0 asks for 2^255 of them; a transparent colour above 1
+/// makes a path's weight grow at every crossing. Rays past either limit are not traced (black,
+/// as beyond max_trace_level), and are counted in RayCounters::cut, which `render` reports. No
+/// suite case comes near them.
+inline constexpr std::uint32_t kSecondaryBudget = 1024;
+inline constexpr float kMaxPathWeight = 1e6f;
+
+/// One worker's rays, added to the render's totals when its tiles are done.
+struct RayCounters {
+    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0, skipped = 0;
+    std::uint32_t budget = kSecondaryBudget;  // secondary rays left for this camera sample
+};
+
+class SPECULA_RENDERER_INTERNAL Tracer {
+  public:
+    Tracer(const CompiledScene& scene, const Geometry& geometry, const RenderPlan& plan,
+           const RenderFrame& frame, const RayTolerances& tolerances, RayCounters& count)
+        : m_scene(scene),
+          m_geometry(geometry),
+          m_plan(plan),
+          m_tol(tolerances),
+          m_fill{plan.object_point, plan.uv, plan.tangents},
+          m_frame(frame),
+          m_count(count) {}
+
+    /// The camera rays of one sample over a tile, traced in packets and shaded in a batch:
+    /// colour[i] for ray i, the same value a ray traced alone gives it, to the bit. `rd`: one
+    /// per ray when the plan carries differentials, else empty.
+    void trace_camera(const RayBatch& rays, const std::vector<RayDifferential>& rd,
+                      const Interior& inside, glm::vec3* colour);
+
+  private:
+    // A colour known at once, or (depth >= 1) the colour of deferred hit `index` at that depth
+    // of the tile's ray tree, known once its level is shaded and folded (trace_camera).
+    struct ColourRef {
+        glm::vec3 known{0.0f};
+        int depth = 0, index = 0;
+    };
+
+    // One hit being shaded: its surface, and what the stages after the light loop read.
+    struct Shade {
+        Hit hit;
+        SurfacePoint* sp = nullptr;  // its surface (the batch's array, or the caller's)
+        float* record = nullptr;     // kMaxRecord floats: sp->inputs when patterns are bound
+        const CompiledMaterial* m = nullptr;
+        glm::vec3 raw_normal{0.0f};  // the normal facing the viewer before the bump map
+        float n_here = 1.0f, n_beyond = 1.0f;
+        bool entering = true, front = true;
+        glm::vec3 result{0.0f};  // the local colour, then the mirror's and refraction's
+    };
+
+    // What a hit's secondary rays add to its local colour: the mirror ray's colour times
+    // `mirror`, and what comes through (times `filter` when `filtered`), each when present.
+    struct Secondaries {
+        bool reflects = false, transmits = false, filtered = false;
+        glm::vec3 mirror{0.0f}, filter{0.0f};
+        ColourRef reflected, through;
+    };
+
+    // The hits of one depth of a tile's ray tree, recorded for one batch (trace_camera).
+    struct Node {
+        Shade s;
+        Secondaries next;
+        bool fogged = false;  // fog applies along the ray that found it
+    };
+    struct Level {
+        int n = 0;
+        std::vector<Node> nodes;
+        std::vector<SurfacePoint> sp;
+        std::vector<float> records;  // kMaxRecord per node, for materials with patterns
+        std::vector<char> bound;     // sp[j].inputs is node j's record
+        std::vector<const CompiledMaterial*> mat;  // nullptr: a Gouraud mesh's, not lit
+        std::vector<glm::vec3> result, colour;     // local colour; the folded one
+        // Room for `count` nodes; only grows, so that tiles after the first allocate nothing.
+        void fit(int count);
+    };
+
+    // tracer.cpp: hits, their set-up, the ray tree.
+    ColourRef trace(const Departure& from, const glm::vec3& d, int level, float weight,
+                    const Interior& inside, const RayDifferential* rd = nullptr);
+    ColourRef deferred(const Hit& hit, int level, float weight, const Interior& inside,
+                       const RayDifferential* rd);
+    void shade_deferred();
+    Level& level_at(int depth);
+    glm::vec3 value(const ColourRef& r) const;
+    const CompiledMaterial* set_up(const Hit& hit, const Interior& inside,
+                                   const RayDifferential* rd, Shade& s, glm::vec3& local) const;
+    void begin(const Hit& hit, const Interior& inside, const RayDifferential* rd, Shade& s) const;
+    void prepare_surface(const CompiledMaterial& m, SurfacePoint& sp, float* record,
+                         float eta) const;
+    glm::vec3 finish(Shade& s, int level, float weight, const Interior& inside,
+                     const RayDifferential* rd);
+    glm::vec3 compose(const Shade& s, const Secondaries& next, bool fogged) const;
+    void children(Shade& s, int level, float weight, const Interior& inside,
+                  const RayDifferential* rd, Secondaries& next);
+    void decode(const Hit& hit, SurfacePoint& sp) const;
+    Departure leave(const SurfacePoint& sp, const glm::vec3& dir) const;
+    const CompiledMaterial& material(const SurfacePoint& sp) const;
+    glm::vec3 missed(const glm::vec3& o, const glm::vec3& d, const Interior& inside,
+                     const RayDifferential* rd) const;
+    glm::vec3 fog(const glm::vec3& o, const glm::vec3& d, float depth, glm::vec3 c,
+                  const Interior& inside) const;
+    bool in_atmosphere(const Interior& inside) const { return m_plan.atmosphere && !inside.count; }
+    glm::vec3 fog_effect(const glm::vec3& o, const glm::vec3& d, float depth,
+                         const glm::vec3& c) const;
+
+    // secondary_rays.cpp: the mirror and refracted rays, their gates, what escaping rays see.
+    ColourRef secondary(const Departure& from, const glm::vec3& d, int level, float weight,
+                        const Interior& inside, const RayDifferential* rd);
+    bool admitted(float weight, bool traced);
+    bool spend();
+    glm::vec3 escaped(const glm::vec3& d, const RayDifferential* rd, bool reflected) const;
+    ColourRef mirrored(const Departure& from, const glm::vec3& d, int level, float weight,
+                       const Interior& inside, const RayDifferential* rd);
+    glm::vec3 facing_dn(const SurfacePoint& sp, const glm::vec3& dP, bool front) const;
+    template <class Bend>
+    RayDifferential leaving(const SurfacePoint& sp, bool front, const RayDifferential& in,
+                            Bend bend) const;
+    RayDifferential reflected(const SurfacePoint& sp, const glm::vec3& d, bool front,
+                              const RayDifferential& in) const;
+    void transmitted(const Shade& s, float eta, bool total, int level, float weight,
+                     const Interior& inside, const RayDifferential* rd, Secondaries& next);
+
+    // light_loop.cpp: the local model with its shadow rays, and its double reference.
+    void local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,
+               int n);
+    void local_reference(const SurfacePoint* sp, const CompiledMaterial* const* mat,
+                         glm::vec3* result, int n);
+    void fit_light_scratch(int n);
+    template <bool Seen = false>
+    [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
+                                  char* lit, int n, glm::vec3* seen = nullptr);
+    [[gnu::noinline]] void set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
+                                       float tmax);
+    [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
+                                              float err, bool bounded);
+
+    const CompiledScene& m_scene;
+    const Geometry& m_geometry;
+    const RenderPlan& m_plan;
+    const RayTolerances m_tol;  // this render's (renderer/offsets.h)
+    Fill m_fill;                // what each hit's decode fills, from the plan
+    // Scratch of the batched paths, kept across tiles so that the hot path allocates nothing.
+    HitBatch m_hits;
+    std::vector<Shade> m_shades;
+    std::vector<SurfacePoint> m_points;  // the camera hits lit by the model, packed
+    std::vector<const CompiledMaterial*> m_materials;
+    std::vector<glm::vec3> m_local;
+    std::vector<int> m_ray_of;  // m_points[j] is the hit of camera ray m_ray_of[j]
+    std::vector<float> m_records;
+    std::vector<LightSample> m_samples;  // one light's sample at each point of a batch
+    std::vector<char> m_lit, m_blocked;  // whether that light lights it; each shadow ray's
+    // The double reference's scratch (local_reference).
+    std::vector<SurfacePointD> m_ref_points;
+    std::vector<double> m_ref_records;
+    std::vector<glm::dvec3> m_ref_sum;
+    std::vector<LightSampleD> m_ref_samples;
+    std::vector<char> m_ref_lit;
+    std::vector<glm::vec3> m_visible;
+    RayBatch m_shadow;
+    ScratchVector<float> m_weight, m_distance;
+    int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
+    // The deferred secondary hits (trace_camera): on while a tile's ray tree is walked; the
+    // depth of the hit whose rays are being followed; the hits per depth (index 0 unused);
+    // each camera hit's secondary rays.
+    bool m_defer = false;
+    int m_depth = 0;
+    std::vector<std::unique_ptr<Level>> m_levels;
+    std::vector<Secondaries> m_camera_next;
+    RenderFrame m_frame;  // where render space sits in the world
+    RayCounters& m_count;
+};
+
+// The steps of a hit the tracer's rooms share, inline in each.
+
+// The material's inputs at the decoded hit (sp.inputs points at its record, or at `record`
+// when a pattern is bound), the index ratio `eta` across it, and its terms prepared: what
+// they leave (opacity, transmission), with what Direct patterns let through.
+inline void Tracer::prepare_surface(const CompiledMaterial& m, SurfacePoint& sp, float* record,
+                                    float eta) const {
+    float transmit = 0.0f;
+    // Constant inputs, the common case, read the record in place, with no call at all.
+    sp.inputs = m.bindings.empty()
+                    ? m.record.data()
+                    : bound_inputs(m, sp, m_scene.object_from_render[std::size_t(sp.object)],
+                                   record, transmit);
+    sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
+    sp.eta = eta;
+    m.prepare(sp);
+    apply_pattern_transmit(sp, transmit);
+}
+
+// The surface interaction of `hit` as far as the plan needs.
+inline void Tracer::decode(const Hit& hit, SurfacePoint& sp) const {
+    sp.P = hit.o + hit.t * hit.d;
+    sp.P_error = hit_error(hit.o, hit.t, m_geometry.error_scale(hit.object));
+    sp.object = hit.object;
+    sp.prim = hit.prim;
+    m_geometry.shape(hit.object).decode(hit, sp, m_fill);
+}
+
+// Where a reflected or refracted ray along `dir` leaves the decoded hit (renderer/offsets.h).
+inline Departure Tracer::leave(const SurfacePoint& sp, const glm::vec3& dir) const {
+    return RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.hit);
+}
+
+// The material shading a decoded hit: its object's, or a facet's that holds the point.
+inline const CompiledMaterial& Tracer::material(const SurfacePoint& sp) const {
+    const int own = m_scene.object_material[std::size_t(sp.object)];
+    if (!m_plan.facets || !m_scene.faceted(sp.object)) return m_scene.materials[std::size_t(own)];
+    return m_scene.materials[std::size_t(
+        m_scene.facets[std::size_t(sp.object)].material_at(sp.P_object, own))];
+}
+
+// Fog acts on rays travelling in the atmosphere, not inside solids (docs/povray-semantics.md 7).
+inline glm::vec3 Tracer::fog(const glm::vec3& o, const glm::vec3& d, float depth, glm::vec3 c,
+                             const Interior& inside) const {
+    return in_atmosphere(inside) ? fog_effect(o, d, depth, c) : c;
+}
+
+/// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).
+inline float max3(const glm::vec3& c) {
+    return std::max(c.r, std::max(c.g, c.b));
+}
+inline float grey(const glm::vec3& c) {
+    return 0.297f * c.r + 0.589f * c.g + 0.114f * c.b;
+}
+
+}  // namespace specula
