@@ -8,7 +8,6 @@
 #pragma once
 
 #include <cstddef>
-#include <span>
 
 #include <glm/geometric.hpp>
 
@@ -19,25 +18,6 @@ namespace specula {
 /// The parts of the sum a render asks for (its plan may skip either when no term needs it).
 struct LocalParts {
     bool ambient = true, direct = true;
-};
-
-/// No shadows: every light that reaches a point from in front lights it fully.
-struct Unshadowed {
-    template <class SP, class T = typename SP::Scalar>
-    void operator()(const Light&, std::size_t, const SP*, BasicLightSample<T>*, char*, int) const {}
-};
-
-/// One shadow factor per light, the same at every point (the property tests' visibility):
-/// light i's colour is scaled by factor[i].
-template <class T>
-struct ScaledBy {
-    std::span<const Vec3T<T>> factor;
-    template <class SP>
-    void operator()(const Light&, std::size_t i, const SP*, BasicLightSample<T>* ls, char* on,
-                    int n) const {
-        for (int j = 0; j < n; ++j)
-            if (on[j]) ls[j].Il *= factor[i];
-    }
 };
 
 /// For `light` at each point of the batch: ls[i] its sample, on[i] whether it lights point i
@@ -109,7 +89,7 @@ template <class On, class F>
 /// bit however the batch is cut. Each term is called once per run of neighbouring points of
 /// its material. The points' terms must be prepared (CompiledMaterial::prepare).
 ///
-/// `ls` and `on` are scratch for n points. `visible(light, index, sp, ls, on, n)` runs after
+/// `ls` and `on` are scratch for n points. `visible(light, sp, ls, on, n)` runs after
 /// each light's samples are found: it scales ls[i].Il by the light's visibility from point i
 /// and clears on[i] where nothing gets through (the ray tracer traces shadow rays there).
 template <class SP, class Lights, class Visibility, class T = typename SP::Scalar>
@@ -125,10 +105,9 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
                     local_detail::add_ambient(*t, sp + a, b - a, Ia, result + a);
             });
     if (!parts.direct || n == 0) return;
-    std::size_t index = 0;
     for (const auto& light : lights) {
         lights_in_front(*light, sp, mat, n, ls, on);
-        visible(*light, index++, sp, ls, on, n);
+        visible(*light, sp, ls, on, n);
         runs(
             mat, n, [&](int i) { return on[i] != 0; },
             [&](int a, int b) {
@@ -138,16 +117,17 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
     }
 }
 
-/// One point: its material's terms prepared, then the sum above.
-template <class SP, class Lights, class Visibility = Unshadowed, class T = typename SP::Scalar>
-Vec3T<T> shade_point(const CompiledMaterial& m, SP& sp, const Lights& lights, const Vec3T<T>& Ia,
-                     Visibility&& visible = {}) {
+/// One point: its material's terms prepared, then the sum above with no shadows (every light
+/// that reaches the point from in front lights it fully).
+template <class SP, class Lights, class T = typename SP::Scalar>
+Vec3T<T> shade_point(const CompiledMaterial& m, SP& sp, const Lights& lights, const Vec3T<T>& Ia) {
     m.prepare(sp);
     Vec3T<T> result(T(0));
     BasicLightSample<T> ls;
     char on = 0;
     const CompiledMaterial* mat = &m;
-    shade_local(&sp, &mat, 1, lights, Ia, &result, &ls, &on, visible);
+    const auto unshadowed = [](const Light&, const SP*, BasicLightSample<T>*, char*, int) {};
+    shade_local(&sp, &mat, 1, lights, Ia, &result, &ls, &on, unshadowed);
     return result;
 }
 

@@ -35,8 +35,7 @@ LocalModel::LocalModel(const Scene& scene, std::size_t object, const Registry& r
             refuse("reflects or transmits light ('" + t.type + "')");
         if (t.params.any_binding()) refuse("has inputs that follow patterns (use phong)");
     }
-    m_material =
-        std::make_unique<CompiledMaterial>(CompiledMaterial::compile(m, reg, scene, nullptr));
+    m_material = CompiledMaterial::compile(m, reg, scene, nullptr);
     m_shift = scene.camera.location;
     for (const PluginUse& l : scene.lights)
         if (const LightPlugin* plugin = reg.find<LightPlugin>(l.type)) {
@@ -58,9 +57,9 @@ glm::vec3 LocalModel::at(const glm::dvec3& P, const glm::vec3& N) const {
     sp.V = glm::normalize(-sp.P);  // the camera is at the origin of this frame
     sp.N = glm::dot(N, sp.V) < 0.0f ? -N : N;
     sp.object = m_object;
-    sp.inputs = m_material->record.data();
+    sp.inputs = m_material.record.data();
     sp.base = glm::vec3(sp.inputs[0], sp.inputs[1], sp.inputs[2]);
-    return shade_point(*m_material, sp, m_lights, m_ambient_light);
+    return shade_point(m_material, sp, m_lights, m_ambient_light);
 }
 
 VertexColors gouraud_vertex_colors(const Scene& scene, std::size_t object, const Shape& shape,

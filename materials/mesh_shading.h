@@ -38,7 +38,7 @@ class LocalModel {
     glm::vec3 at(const glm::dvec3& P, const glm::vec3& N) const;
 
   private:
-    std::unique_ptr<CompiledMaterial> m_material;
+    CompiledMaterial m_material;
     std::vector<std::unique_ptr<Light>> m_lights;
     glm::dvec3 m_shift{0.0};
     glm::vec3 m_ambient_light{1.0f};

@@ -18,8 +18,8 @@ void Tracer::local(const SurfacePoint* sp, const CompiledMaterial* const* mat, g
                    int n) {
     if (m_plan.double_shading) return local_reference(sp, mat, result, n);
     fit_light_scratch(n);
-    const auto shadowed = [&](const Light& light, std::size_t, const SurfacePoint* at,
-                              LightSample* ls, char* lit, int count) {
+    const auto shadowed = [&](const Light& light, const SurfacePoint* at, LightSample* ls,
+                              char* lit, int count) {
         if (m_plan.shadows && light.casts_shadows()) shadow(light, at, ls, lit, count);
     };
     shade_local(sp, mat, n, m_scene.lights, m_scene.ambient_light, result, m_samples.data(),
@@ -53,8 +53,8 @@ void Tracer::local_reference(const SurfacePoint* sp, const CompiledMaterial* con
         if (mat[i])
             m_ref_points[u] = widened(sp[i], mat[i]->record.size(), &m_ref_records[u * kMaxRecord]);
     }
-    const auto as_float = [&](const Light& light, std::size_t, const SurfacePointD*,
-                              LightSampleD* ls, char* lit, int count) {
+    const auto as_float = [&](const Light& light, const SurfacePointD*, LightSampleD* ls, char* lit,
+                              int count) {
         lights_in_front(light, sp, mat, count, m_samples.data(), m_lit.data());
         std::fill_n(m_visible.begin(), count, glm::vec3(1.0f));
         if (m_plan.shadows && light.casts_shadows())
@@ -77,8 +77,8 @@ void Tracer::local_reference(const SurfacePoint* sp, const CompiledMaterial* con
 // With `Seen`, also what gets through per hit, into seen[i] (the double reference's shadow
 // factor); a template, so that the float path's code stays as it is.
 template <bool Seen>
-[[gnu::noinline]] void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
-                                      char* lit, int n, glm::vec3* seen) {
+void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls, char* lit, int n,
+                    glm::vec3* seen) {
     const int count = light.shadow_ray_count();
     // Sized for every hit lit, filled by index, then cut to the rays written.
     m_shadow.resize(n * count);
@@ -137,8 +137,7 @@ template <bool Seen>
 
 // A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is rare
 // (grazing light, or far from the camera), so that the common path stays short.
-[[gnu::noinline]] void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
-                                           float tmax) {
+void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, float tmax) {
     const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
     m_shadow.set(ray, from.o, dir, from.tmin, tmax);
 }
@@ -150,8 +149,8 @@ template <bool Seen>
 // bounded shape can be in the way (Geometry::may_block), only planes. `from` is the shadow
 // ray's start and `err` its error bound (renderer/offsets.h); each crossing's search goes on
 // from that crossing with its own.
-[[gnu::noinline]] glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir,
-                                                  float distance, float err, bool bounded) {
+glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float distance, float err,
+                                bool bounded) {
     glm::vec3 through(1.0f);
     for (int crossings = 0; crossings < 64; ++crossings) {
         Hit hit;

@@ -44,9 +44,8 @@ PatternPoint pattern_point(const CompiledBinding& b, const SurfaceInteraction& s
 
 }  // namespace
 
-[[gnu::noinline]] const float* bound_inputs(const CompiledMaterial& m, const SurfaceInteraction& si,
-                                            const glm::dmat3& object_from_render, float* buf,
-                                            float& transmit) {
+const float* bound_inputs(const CompiledMaterial& m, const SurfaceInteraction& si,
+                          const glm::dmat3& object_from_render, float* buf, float& transmit) {
     transmit = 0.0f;
     std::copy(m.record.begin(), m.record.end(), buf);
     for (const CompiledBinding& b : m.bindings) {

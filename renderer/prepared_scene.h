@@ -2,6 +2,7 @@
 // The scene made ready to trace, shared by the render and the visibility baseline.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "materials/camera.h"
@@ -42,5 +43,19 @@ struct PreparedScene {
 
 /// The 8x8 pixel tiles both trace, each a batch of camera rays per sample.
 inline constexpr int kTile = 8;
+
+/// How many tiles cover `pixels` pixels along one axis.
+inline int tiles_across(int pixels) {
+    return (pixels + kTile - 1) / kTile;
+}
+
+/// The pixels [x0, x1) x [y0, y1) of tile (tx, ty) of a width x height image.
+struct TilePixels {
+    int x0, x1, y0, y1;
+};
+inline TilePixels tile_pixels(int tx, int ty, int width, int height) {
+    return {tx * kTile, std::min(width, (tx + 1) * kTile), ty * kTile,
+            std::min(height, (ty + 1) * kTile)};
+}
 
 }  // namespace specula

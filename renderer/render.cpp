@@ -71,8 +71,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
 
     // Every pixel is set by its tile below.
     Image img = Image::unfilled(scene.width, scene.height);
-    const int tiles_x = (scene.width + kTile - 1) / kTile,
-              tiles_y = (scene.height + kTile - 1) / kTile;
+    const int tiles_x = tiles_across(scene.width), tiles_y = tiles_across(scene.height);
     std::atomic<int> tiles_done{0};
     std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0},
         skipped_rays{0};
@@ -88,8 +87,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         ScratchVector<glm::vec3> colour, sum;
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
-                const int x0 = tx * kTile, x1 = std::min(scene.width, (tx + 1) * kTile);
-                const int y0 = ty * kTile, y1 = std::min(scene.height, (ty + 1) * kTile);
+                const auto [x0, x1, y0, y1] = tile_pixels(tx, ty, scene.width, scene.height);
                 const std::size_t pixels = std::size_t((x1 - x0) * (y1 - y0));
                 sum.resize(pixels);
                 colour.resize(pixels);

@@ -24,8 +24,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
     const CameraFrame& cam = prep.cam;
     const RayTolerances& tol = prep.tol;
     const glm::vec3 origin(cam.origin);
-    const int tiles_x = (scene.width + kTile - 1) / kTile,
-              tiles_y = (scene.height + kTile - 1) / kTile;
+    const int tiles_x = tiles_across(scene.width), tiles_y = tiles_across(scene.height);
     std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
     const auto t0 = std::chrono::steady_clock::now();
     auto body = [&](const TileBlock& r) {
@@ -37,8 +36,9 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
                 rays.clear();
-                for (int y = ty * kTile; y < std::min(scene.height, (ty + 1) * kTile); ++y)
-                    for (int x = tx * kTile; x < std::min(scene.width, (tx + 1) * kTile); ++x)
+                const auto [x0, x1, y0, y1] = tile_pixels(tx, ty, scene.width, scene.height);
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x)
                         for (int k = 0; k < opts.spp; ++k) {
                             const glm::vec2 s =
                                 sample_position(k, opts.spp, std::uint32_t(y) * scene.width + x);

@@ -8,6 +8,7 @@
 #include "materials/registry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "support/registry.h"
 #include "validation/metrics.h"
 #include "validation/suite.h"
 
@@ -58,8 +59,7 @@ TEST(Thresholds, RejectANonFinitePixel) {
 }
 
 TEST(ExternalPlugin, LoadsIntoARegistryAndRenders) {
-    Registry reg;
-    register_builtin_plugins(reg);
+    Registry reg = testing::builtins_with();
     const std::string lib = std::string(SPECULA_PLUGIN_DIR) + "/libspecula_brilliance.so";
     reg.load_library(lib);
     ASSERT_NE(reg.find<TermPlugin>("brilliant_diffuse"), nullptr);

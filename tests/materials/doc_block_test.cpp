@@ -33,6 +33,7 @@
 #include <gtest/gtest.h>
 
 #include "materials/registry.h"
+#include "support/registry.h"
 
 namespace specula {
 namespace {
@@ -426,14 +427,8 @@ std::vector<DocBlock> builtin_doc_blocks(std::vector<std::string>& problems) {
     return blocks;
 }
 
-Registry builtins() {
-    Registry r;
-    register_builtin_plugins(r);
-    return r;
-}
-
 TEST(DocBlock, EveryBuiltinPluginFileAgreesWithItsSchema) {
-    const Registry reg = builtins();
+    const Registry reg = testing::builtins_with();
     std::vector<std::string> problems;
     const std::vector<DocBlock> blocks = builtin_doc_blocks(problems);
     std::map<std::string, const DocBlock*> by_name;  // "kind name" -> block
@@ -475,7 +470,7 @@ TEST(DocBlock, EveryBuiltinPluginFileAgreesWithItsSchema) {
 
 // The checker itself: a block for `phong` as it should be, then one wrong thing at a time.
 std::vector<std::string> check_text(const std::string& text) {
-    const Registry reg = builtins();
+    const Registry reg = testing::builtins_with();
     std::string why;
     std::optional<DocBlock> b = read_doc_block("phong.cpp", text, why);
     if (!b) return {why};

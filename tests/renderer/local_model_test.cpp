@@ -14,6 +14,7 @@
 #include "materials/builtin.h"
 #include "materials/local_model.h"
 #include "renderer/render.h"
+#include "support/registry.h"
 
 namespace specula {
 namespace {
@@ -48,13 +49,6 @@ const PluginInfo& probe_info() {
     return i;
 }
 
-Registry probe_registry() {
-    Registry r;
-    register_builtin_plugins(r);
-    r.add(std::make_shared<NativePlugin<TermPlugin, ProbeTerm>>(probe_info));
-    return r;
-}
-
 // Four pixels of a sphere under two point lights (one behind it for some pixels) and a
 // directional one, the camera at the origin so that render space is the scene's own.
 Scene probe_scene(const Registry& reg) {
@@ -80,7 +74,8 @@ Scene probe_scene(const Registry& reg) {
 }
 
 TEST(LocalModel, TheRendererShadesByTheModelTheTestsCall) {
-    const Registry reg = probe_registry();
+    const Registry reg =
+        testing::builtins_with({std::make_shared<NativePlugin<TermPlugin, ProbeTerm>>(probe_info)});
     const Scene scene = probe_scene(reg);
     for (const bool specialize : {true, false}) {
         seen().clear();

@@ -9,6 +9,7 @@
 #include "imaging/error.h"
 #include "materials/builtin.h"
 #include "sceneio/scene_json.h"
+#include "support/registry.h"
 
 namespace specula {
 namespace {
@@ -30,10 +31,7 @@ const PluginInfo& info() {
 }
 
 Registry registry() {
-    Registry reg;
-    register_builtin_plugins(reg);
-    reg.add(std::make_shared<NativePlugin<TermPlugin, NoTerm>>(info));
-    return reg;
+    return testing::builtins_with({std::make_shared<NativePlugin<TermPlugin, NoTerm>>(info)});
 }
 
 Scene load(const std::string& term, const std::string& source, const Registry& reg) {

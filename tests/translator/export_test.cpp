@@ -15,6 +15,7 @@
 
 #include "imaging/error.h"
 #include "materials/builder.h"
+#include "support/registry.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"
 
@@ -195,9 +196,7 @@ class GlowTerm final : public TermPlugin {
 };
 
 TEST(ExportPovray, RefusesATermWithoutAPovrayImplementation) {
-    Registry reg;
-    register_builtin_plugins(reg);
-    reg.add(std::make_shared<GlowTerm>());
+    const Registry reg = testing::builtins_with({std::make_shared<GlowTerm>()});
     const Scene s = SceneBuilder(reg)
                         .material("lamp", Material::none().term("ambient").term("glow"))
                         .sphere({0, 0, -3}, 1, "lamp")
