@@ -45,18 +45,6 @@ bool Tracer::spend() {
     return true;
 }
 
-// What a ray that leaves the scene sees: the environment map, filtered over the footprint of
-// its direction, or the background colour. Rays never reflected (camera rays, and those only
-// refracted or continued) see the map only when it is the background too; once reflected, a
-// ray and all it spawns see the map (POV-Ray's reflection-ray flag, which its refracted
-// descendants keep).
-glm::vec3 Tracer::escaped(const glm::vec3& d, const RayDifferential* rd, bool reflected) const {
-    const EnvironmentLookup* env = m_scene.environment.get();
-    if (!env || (!reflected && !env->seen_by_camera())) return m_scene.background;
-    return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
-              : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
-}
-
 // A mirror ray (reflection, or total internal reflection). Traced; with an environment map in
 // classic mode it reads the map at once, no object in its way (POV-Ray: `no_reflection` on
 // every object, which its reflection rays, TIR's included, skip), within the same trace limits

@@ -247,6 +247,19 @@ inline glm::vec3 Tracer::fog(const glm::vec3& o, const glm::vec3& d, float depth
     return in_atmosphere(inside) ? fog_effect(o, d, depth, c) : c;
 }
 
+// What a ray that leaves the scene sees: the environment map, filtered over the footprint of
+// its direction, or the background colour. Rays never reflected (camera rays, and those only
+// refracted or continued) see the map only when it is the background too; once reflected, a
+// ray and all it spawns see the map (POV-Ray's reflection-ray flag, which its refracted
+// descendants keep).
+inline glm::vec3 Tracer::escaped(const glm::vec3& d, const RayDifferential* rd,
+                                 bool reflected) const {
+    const EnvironmentLookup* env = m_scene.environment.get();
+    if (!env || (!reflected && !env->seen_by_camera())) return m_scene.background;
+    return rd ? env->radiance(d, rd->dDdx, rd->dDdy)
+              : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
+}
+
 /// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).
 inline float max3(const glm::vec3& c) {
     return std::max(c.r, std::max(c.g, c.b));
