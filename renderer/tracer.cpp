@@ -20,18 +20,6 @@ namespace specula {
 // when small).
 #define SPECULA_PER_HIT [[gnu::always_inline]] inline
 
-void Tracer::Level::fit(int count) {
-    if (count <= int(nodes.size())) return;
-    const std::size_t c = std::size_t(std::max(16, 2 * count));
-    nodes.resize(c);
-    sp.resize(c);
-    records.resize(c * kMaxRecord);
-    bound.resize(c);
-    mat.resize(c);
-    result.resize(c);
-    colour.resize(c);
-}
-
 // `rd`: the ray's differentials when the plan carries them, else nullptr. `from`: the ray's
 // origin and nearest hit (RayTolerances::leave). With m_defer set (inside trace_camera), a hit
 // is recorded for its level's batch instead of shaded.
@@ -116,12 +104,6 @@ void Tracer::trace_camera(const RayBatch& rays, const std::vector<RayDifferentia
     for (int i = 0; i < n; ++i)
         if (m_hits.found[std::size_t(i)])
             colour[i] = compose(m_shades[std::size_t(i)], m_camera_next[std::size_t(i)], fogged);
-}
-
-Tracer::Level& Tracer::level_at(int depth) {
-    while (int(m_levels.size()) <= depth)
-        m_levels.push_back(std::make_unique<Level>());
-    return *m_levels[std::size_t(depth)];
 }
 
 glm::vec3 Tracer::value(const ColourRef& r) const {
@@ -284,17 +266,6 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
         next.transmits = true;
         transmitted(s, eta, total, level, weight, inside, rd, next);
     }
-}
-
-glm::vec3 Tracer::fog_effect(const glm::vec3& o, const glm::vec3& d, float depth,
-                             const glm::vec3& c) const {
-    glm::vec3 attenuation(1.0f), added(0.0f);
-    for (const auto& a : m_scene.atmosphere) {
-        const Atmosphere::Effect e = a->effect(m_frame.world(o), d, depth);
-        attenuation *= e.attenuation;
-        added += e.added;
-    }
-    return added + attenuation * c;
 }
 
 }  // namespace specula

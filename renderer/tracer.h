@@ -260,6 +260,35 @@ inline glm::vec3 Tracer::escaped(const glm::vec3& d, const RayDifferential* rd,
               : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
 }
 
+inline void Tracer::Level::fit(int count) {
+    if (count <= int(nodes.size())) return;
+    const std::size_t c = std::size_t(std::max(16, 2 * count));
+    nodes.resize(c);
+    sp.resize(c);
+    records.resize(c * kMaxRecord);
+    bound.resize(c);
+    mat.resize(c);
+    result.resize(c);
+    colour.resize(c);
+}
+
+inline Tracer::Level& Tracer::level_at(int depth) {
+    while (int(m_levels.size()) <= depth)
+        m_levels.push_back(std::make_unique<Level>());
+    return *m_levels[std::size_t(depth)];
+}
+
+inline glm::vec3 Tracer::fog_effect(const glm::vec3& o, const glm::vec3& d, float depth,
+                                    const glm::vec3& c) const {
+    glm::vec3 attenuation(1.0f), added(0.0f);
+    for (const auto& a : m_scene.atmosphere) {
+        const Atmosphere::Effect e = a->effect(m_frame.world(o), d, depth);
+        attenuation *= e.attenuation;
+        added += e.added;
+    }
+    return added + attenuation * c;
+}
+
 /// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).
 inline float max3(const glm::vec3& c) {
     return std::max(c.r, std::max(c.g, c.b));
