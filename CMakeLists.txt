@@ -57,6 +57,8 @@ add_subdirectory(imaging)
 add_subdirectory(renderer)
 add_subdirectory(translator)
 add_subdirectory(validation)
+add_subdirectory(report)
+add_subdirectory(benchmark)
 add_subdirectory(apps/specula)
 
 # Specula::specula: everything a user program links (include <specula/specula.h>).
@@ -65,7 +67,7 @@ add_library(Specula::specula ALIAS specula)
 target_include_directories(specula INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(specula INTERFACE specula_materials specula_sceneio specula_imaging
-  specula_renderer specula_translator specula_validation)
+  specula_renderer specula_translator specula_validation specula_report)
 
 add_subdirectory(examples)
 

@@ -18,6 +18,8 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/translator/*.h ${PROJECT_SOURCE_DIR}/translator/*.cpp
     ${PROJECT_SOURCE_DIR}/imaging/*.h ${PROJECT_SOURCE_DIR}/imaging/*.cpp
     ${PROJECT_SOURCE_DIR}/validation/*.h ${PROJECT_SOURCE_DIR}/validation/*.cpp
+    ${PROJECT_SOURCE_DIR}/report/*.h ${PROJECT_SOURCE_DIR}/report/*.cpp
+    ${PROJECT_SOURCE_DIR}/benchmark/*.h ${PROJECT_SOURCE_DIR}/benchmark/*.cpp
     ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
     ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.cpp
     ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/povray_templates/*.cpp

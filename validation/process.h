@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Runs one external program without a shell: own process group, explicit environment,
-// output to a file, and a wall-clock timeout that kills the whole group. Internal to validation/.
+// output to a file, and a wall-clock timeout that kills the whole group. Internal to
+// validation/ and benchmark/.
 #pragma once
 
 #include <string>

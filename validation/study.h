@@ -78,8 +78,4 @@ StudyResult run_study(const StudySpec& spec, const std::string& case_file,
                       const ColorManager& cm, const PovrayOptions& pov, const RenderOptions& ro,
                       const Registry& reg);
 
-/// The study's report section: a table (row, error, time, bound) and the images side by side,
-/// every string HTML-escaped; "" when there is no study.
-std::string study_html(const StudyResult& s);
-
 }  // namespace specula

@@ -21,13 +21,13 @@
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
 #include "renderer/render.h"
+#include "report/viewer_data.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "validation/diff_images.h"
 #include "validation/metrics.h"
 #include "validation/pov_bakes.h"
 #include "validation/povray_runner.h"
-#include "validation/viewer_data.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"

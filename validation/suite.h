@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "materials/registry.h"
-#include "validation/report.h"
+#include "report/report.h"
 #include "validation/study.h"
 
 namespace specula {

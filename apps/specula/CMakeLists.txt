@@ -6,5 +6,6 @@ target_compile_definitions(specula_cli PRIVATE
   SPECULA_VERSION_STRING="specula ${PROJECT_VERSION}"
   SPECULA_DEFAULT_SUITE="${PROJECT_SOURCE_DIR}/validation/suite"
   SPECULA_DEFAULT_BENCH_SUITE="${PROJECT_SOURCE_DIR}/bench/scenes")
-target_link_libraries(specula_cli PRIVATE specula_validate CLI11::CLI11 specula_warnings)
+target_link_libraries(specula_cli PRIVATE specula_validate specula_benchmark CLI11::CLI11
+  specula_warnings)
 set_target_properties(specula_cli PROPERTIES OUTPUT_NAME specula)

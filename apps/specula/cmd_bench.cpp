@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula bench`: run time against error, native and POV-Ray in the same run
-// (validation/bench.h, docs/benchmark.md).
+// (benchmark/bench.h, docs/benchmark.md).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,8 +10,8 @@
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/resources.h"
+#include "benchmark/bench.h"
 #include "imaging/error.h"
-#include "validation/bench.h"
 
 namespace specula {
 

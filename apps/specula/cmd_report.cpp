@@ -11,9 +11,9 @@
 
 #include "apps/specula/commands.h"
 #include "apps/specula/report_output.h"
-#include "validation/junit.h"
-#include "validation/report_compare.h"
-#include "validation/report_merge.h"
+#include "report/junit.h"
+#include "report/report_compare.h"
+#include "report/report_merge.h"
 
 namespace specula {
 

@@ -10,8 +10,8 @@
 #include "apps/specula/progress.h"
 #include "apps/specula/report_output.h"
 #include "apps/specula/resources.h"
-#include "validation/junit.h"
-#include "validation/report_compare.h"
+#include "report/junit.h"
+#include "report/report_compare.h"
 #include "validation/shard.h"
 #include "validation/suite.h"
 

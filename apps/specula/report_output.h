@@ -10,7 +10,7 @@
 
 #include "imaging/atomic_file.h"
 #include "imaging/error.h"
-#include "validation/report.h"
+#include "report/report.h"
 
 namespace specula {
 

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# specula_validation_tests: unit tests of the validation components (POV-Ray tests skip
-# themselves when povray is not installed).
+# specula_validation_tests: unit tests of the validation components and of the report built on
+# them (POV-Ray tests skip themselves when povray is not installed).
 include(GoogleTest)
 add_executable(specula_validation_tests
   ciede2000_test.cpp
@@ -13,6 +13,7 @@ add_executable(specula_validation_tests
 )
 target_link_libraries(specula_validation_tests PRIVATE
   Specula::validation
+  Specula::report
   OpenImageIO::OpenImageIO
   Imath::Imath
   GTest::gtest_main
@@ -25,7 +26,7 @@ gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)
 # two-case test suite. One ctest test: its cases share the runs.
 add_executable(specula_report_browser_tests report_browser_test.cpp)
 target_link_libraries(specula_report_browser_tests PRIVATE
-  Specula::validation
+  Specula::report
   nlohmann_json::nlohmann_json
   GTest::gtest_main
   Specula::warnings
@@ -62,7 +63,7 @@ gtest_discover_tests(specula_shard_merge_tests DISCOVERY_TIMEOUT 30 PROPERTIES T
 # One ctest test: its cases share the run.
 add_executable(specula_bench_tests bench_test.cpp)
 target_link_libraries(specula_bench_tests PRIVATE
-  Specula::validate
+  Specula::benchmark
   nlohmann_json::nlohmann_json
   GTest::gtest_main
   Specula::warnings

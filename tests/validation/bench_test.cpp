@@ -19,10 +19,10 @@
 
 #include "support/shell.h"
 
+#include "benchmark/bench.h"
 #include "imaging/error.h"
 #include "sceneio/scene_json.h"
 #include "sceneio/scene_overrides.h"
-#include "validation/bench.h"
 
 namespace specula {
 namespace {

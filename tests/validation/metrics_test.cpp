@@ -12,8 +12,8 @@
 
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "report/report.h"
 #include "validation/ciede2000.h"
-#include "validation/report.h"
 
 namespace specula {
 namespace {

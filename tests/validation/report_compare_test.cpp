@@ -9,9 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
+#include "report/junit.h"
+#include "report/report_compare.h"
 #include "temp_dir.h"
-#include "validation/junit.h"
-#include "validation/report_compare.h"
 #include "validation/study.h"
 
 namespace specula {

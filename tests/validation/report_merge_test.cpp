@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
+#include "report/report_merge.h"
 #include "temp_dir.h"
-#include "validation/report_merge.h"
 #include "validation/shard.h"
 
 namespace specula {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // write_report: JSON keys and nulls, HTML order (failures first), escaping, atomic writes.
-#include "validation/report.h"
+#include "report/report.h"
 
 #include <filesystem>
 #include <fstream>

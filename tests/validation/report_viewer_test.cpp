@@ -8,9 +8,9 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
+#include "report/report.h"
+#include "report/viewer_data.h"
 #include "validation/diff_images.h"
-#include "validation/report.h"
-#include "validation/viewer_data.h"
 
 namespace specula {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "validation/report_compare.h"
+#include "report/report_compare.h"
 
 #include <cmath>
 #include <filesystem>

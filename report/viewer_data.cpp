@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "validation/viewer_data.h"
+#include "report/viewer_data.h"
 
 #include <bit>
 #include <cstdint>

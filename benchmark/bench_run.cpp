@@ -1,65 +1,39 @@
 // SPDX-License-Identifier: Apache-2.0
-// Running `specula bench` (validation/bench.h): every point rendered by the real programs, so
-// the whole-process time is what a user waits for. The native renderer runs as `specula
-// render SCENE --set ... --spp N --threads T` and prints its in-render time and set-up, whose
-// difference is its tracing; POV-Ray renders the exported scene through PovrayRunner, whose log
-// gives its trace time.
+// Running `specula bench` (benchmark/bench.h): the manifests' knobs turned into settings, each
+// distinct setting measured once per renderer (bench_points.cpp) against the scene's reference
+// (bench_references.cpp), the machine and its load recorded, and bench.json and bench.html
+// rewritten after every scene.
 #include <sys/utsname.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <cstdint>
-#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "benchmark/bench.h"
+#include "benchmark/bench_points.h"
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
-#include "imaging/texture_cache.h"
-#include "sceneio/scene_json.h"
-#include "translator/povray_writer.h"
-#include "validation/bench.h"
-#include "validation/pov_bakes.h"
-#include "validation/povray_runner.h"
-#include "validation/process.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"
 #endif
 
-extern char** environ;
-
 namespace specula {
 
 namespace fs = std::filesystem;
+using bench::Reference;
+using bench::Runner;
+using bench::Setting;
 using nlohmann::json;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::string fnv1a64(const std::string& text) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text)
-        h = (h ^ c) * 1099511628211ull;
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h);
-    return hex;
-}
 
 std::string first_line_with(const std::string& file, const std::string& key) {
     std::ifstream in(file);
@@ -81,7 +55,7 @@ json machine() {
 }
 
 std::string loadavg() {
-    std::string s = slurp("/proc/loadavg");
+    std::string s = bench::slurp("/proc/loadavg");
     while (!s.empty() && (s.back() == '\n'))
         s.pop_back();
     return s;
@@ -98,18 +72,6 @@ std::string value_text(const json& v) {
     return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
-// What one point renders: the scene's overrides and samples per pixel.
-struct Setting {
-    std::vector<SceneOverride> overrides;
-    int spp = 1;
-    std::string key() const {
-        std::string k = "spp=" + std::to_string(spp);
-        for (const SceneOverride& o : overrides)
-            k += " " + override_text(o);
-        return k;
-    }
-};
-
 std::vector<SceneOverride> area_overrides(const BenchSceneSpec& s, int n) {
     std::vector<SceneOverride> out;
     for (const std::string& l : s.area_lights) {
@@ -117,195 +79,6 @@ std::vector<SceneOverride> area_overrides(const BenchSceneSpec& s, int n) {
         out.push_back({l + "/samples2", n});
     }
     return out;
-}
-
-// POV-Ray's supersampling matching `spp` = n^2: every pixel (threshold 0), an n x n grid plus
-// the centre (method 1, tracetask.cpp SupersampleOnePixel), no jitter. 1: no anti-aliasing.
-std::vector<std::string> povray_aa(int spp) {
-    if (spp <= 1) return {"-A"};
-    const int n = int(std::lround(std::sqrt(double(spp))));
-    return {"+A0.0", "+AM1", "+R" + std::to_string(n), "-J"};
-}
-
-std::string joined(const std::vector<std::string>& v) {
-    std::string s;
-    for (const std::string& a : v)
-        s += (s.empty() ? "" : " ") + a;
-    return s;
-}
-
-class Runner {
-  public:
-    Runner(const BenchOptions& o, const ColorManager& cm, int threads)
-        : o_(o), cm_(cm), threads_(threads), pov_(povray_options(o, threads)) {
-        for (char** e = environ; *e; ++e)
-            env_.emplace_back(*e);
-    }
-
-    const PovrayRunner& povray() const { return pov_; }
-
-    struct Native {
-        std::vector<double> render_s, process_s;
-        long long secondary_rays = -1;  // the last repetition's
-        Image image;
-        std::string message;
-    };
-
-    // `specula render` of `set`, `reps` times, writing `exr` (kept by the caller or not).
-    // `extra`: more arguments (a render option such as `--precision double`).
-    Native native(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& exr,
-                  const std::vector<std::string>& extra = {}) {
-        Native r;
-        const detail::ProcessSpec p = render_process(s, set, exr, extra);
-        r.message = repeat(p, reps, [&](const detail::ProcessResult& pr, const std::string& log) {
-            r.process_s.push_back(pr.wall_s);
-            r.render_s.push_back(parse_render_seconds(log));
-            r.secondary_rays = parse_secondary_rays(log);
-        });
-        if (r.message.empty()) r.image = read_image(exr.string());
-        return r;
-    }
-
-    // The same rays as `native` at `set`, through Embree alone in packets, `reps` times: their
-    // seconds, or why there are none.
-    std::pair<std::vector<double>, std::string> visibility(const BenchSceneSpec& s,
-                                                           const Setting& set, int reps,
-                                                           const fs::path& exr) {
-        std::vector<double> seconds;
-        const detail::ProcessSpec p =
-            render_process(s, set, exr, {"--visibility-baseline", "packets"});
-        std::string message =
-            repeat(p, reps, [&](const detail::ProcessResult&, const std::string& log) {
-                seconds.push_back(parse_visibility_seconds(log));
-            });
-        if (message.empty() && std::find(seconds.begin(), seconds.end(), -1.0) != seconds.end())
-            message = "no visibility baseline line in the output of " +
-                      detail::shell_quote(p.binary) + " " + joined(p.args);
-        return {seconds, message};
-    }
-
-    struct Pov {
-        std::vector<double> render_s, process_s;
-        Image image;
-        std::string message;
-        std::string args;
-    };
-
-    Pov povray_point(const BenchSceneSpec& s, const Setting& set, int reps, const fs::path& dir) {
-        Pov r;
-        const Scene scene =
-            load_scene_text(scene_text_with(s.scene_file, set.overrides), s.scene_file);
-        const PovExport pex = export_povray_to(scene, dir.string());
-        if (!pex.bakes.empty()) {
-            TextureCache cache(cm_);
-            write_pov_bakes(cache, pex.bakes);
-        }
-        const std::vector<std::string> aa = povray_aa(set.spp);
-        r.args = joined(aa);
-        PovrayOptions po = povray_options(o_, threads_);
-        po.extra_args = aa;
-        const PovrayRunner runner(po);
-        for (int i = 0; i < reps; ++i) {
-            PovrayResult pr = runner.render(pex.text, scene.width, scene.height, dir.string());
-            if (!pr.ok) {
-                r.message = pr.error;
-                return r;
-            }
-            r.process_s.push_back(pr.wall_s);
-            r.render_s.push_back(pr.trace_s);
-            if (i + 1 == reps) {
-                r.image = std::move(pr.image);
-                cm_.to_scene_linear(r.image, "lin_rec709");
-            }
-        }
-        return r;
-    }
-
-  private:
-    detail::ProcessSpec render_process(const BenchSceneSpec& s, const Setting& set,
-                                       const fs::path& exr,
-                                       const std::vector<std::string>& extra) const {
-        detail::ProcessSpec p;
-        p.binary = o_.specula_binary;
-        p.args = {"render",    s.scene_file,
-                  "-o",        exr.string(),
-                  "--spp",     std::to_string(set.spp),
-                  "--threads", std::to_string(threads_)};
-        for (const SceneOverride& ov : set.overrides) {
-            p.args.push_back("--set");
-            p.args.push_back(override_text(ov));
-        }
-        p.args.insert(p.args.end(), extra.begin(), extra.end());
-        p.env = env_;
-        p.output = exr.string() + ".log";
-        p.timeout_s = o_.povray_timeout_s;
-        return p;
-    }
-
-    // Runs `p` `reps` times, handing each run and its output to `each`; "" or why it failed.
-    template <class Each>
-    static std::string repeat(const detail::ProcessSpec& p, int reps, Each each) {
-        for (int i = 0; i < reps; ++i) {
-            const detail::ProcessResult pr = detail::run_process(p);
-            const std::string log = slurp(p.output);
-            if (!pr.started || pr.timed_out || pr.exit_code != 0)
-                return "specula render failed (" +
-                       (pr.started ? "exit " + std::to_string(pr.exit_code) : pr.start_error) +
-                       "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + "\n" +
-                       log.substr(0, 2000);
-            each(pr, log);
-        }
-        return "";
-    }
-
-    static PovrayOptions povray_options(const BenchOptions& o, int threads) {
-        PovrayOptions po;
-        po.binary = o.povray_binary;
-        po.timeout_s = o.povray_timeout_s;
-        po.threads = threads;
-        return po;
-    }
-
-    const BenchOptions& o_;
-    const ColorManager& cm_;
-    int threads_;
-    PovrayRunner pov_;
-    std::vector<std::string> env_;
-};
-
-struct Reference {
-    Image image;
-    double seconds = 0;
-    bool cached = false;
-    std::string file;  // relative to the out folder
-};
-
-// The native render of `set`, cached in <out>/references/ by the scene text with the overrides,
-// the samples and the version: a second run (or a larger --repetitions) reuses it.
-Reference reference(Runner& run, const BenchSceneSpec& s, const Setting& set, const fs::path& out,
-                    const std::string& tag) {
-    const std::string key = fnv1a64(scene_text_with(s.scene_file, set.overrides) + "\n" +
-                                    set.key() + "\n" + SPECULA_VERSION);
-    const std::string rel = "references/" + s.name + "-" + tag + "-" + key + ".exr";
-    const fs::path exr = out / rel;
-    const fs::path meta = exr.string() + ".json";
-    Reference r;
-    r.file = rel;
-    std::error_code ec;
-    if (fs::is_regular_file(exr, ec) && fs::is_regular_file(meta, ec)) {
-        r.image = read_image(exr.string());
-        r.seconds = json::parse(slurp(meta), nullptr, false).value("render_s", 0.0);
-        r.cached = true;
-        return r;
-    }
-    fs::create_directories(exr.parent_path());
-    Runner::Native n = run.native(s, set, 1, exr);
-    if (!n.message.empty())
-        throw InputError(s.manifest + ": the reference did not render: " + n.message);
-    r.image = std::move(n.image);
-    r.seconds = n.render_s.at(0);
-    std::ofstream(meta) << json{{"render_s", r.seconds}, {"settings", set.key()}}.dump(1) << "\n";
-    return r;
 }
 
 // The base setting: the scene as written at 1 spp (the resolution override only).
@@ -334,17 +107,6 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
     return set;
 }
 
-// A point from one renderer's repetitions (Runner::Native or Runner::Pov): its times, and
-// the error of its last image against the reference; or why it has none.
-template <class Run>
-void measured(BenchPoint& p, const Run& r, const Image& reference, const ColorManager& cm) {
-    p.message = r.message;
-    if (!p.ok()) return;
-    p.render_s = timing_of(r.render_s);
-    p.process_s = timing_of(r.process_s);
-    p.error = compare_images(r.image, reference, cm);
-}
-
 std::string native_settings(const Setting& set, const std::vector<SceneOverride>& size) {
     std::string t = "--spp " + std::to_string(set.spp);
     for (std::size_t i = size.size(); i < set.overrides.size(); ++i)
@@ -353,60 +115,6 @@ std::string native_settings(const Setting& set, const std::vector<SceneOverride>
 }
 
 }  // namespace
-
-double parse_visibility_seconds(const std::string& out) {
-    const std::string key = "visibility baseline (";
-    const auto at = out.find(key);
-    if (at == std::string::npos) return -1;
-    const auto colon = out.find("): ", at);
-    if (colon == std::string::npos) return -1;
-    try {
-        return std::stod(out.substr(colon + 3));
-    } catch (const std::exception&) {
-        return -1;
-    }
-}
-
-long long parse_secondary_rays(const std::string& out) {
-    const auto spp = out.find(" spp, ");
-    if (spp == std::string::npos) return -1;
-    const auto end = out.find(" secondary rays", spp);
-    if (end == std::string::npos) return -1;
-    const auto start = out.rfind(", ", end);  // found: the " spp, " itself is before end
-    try {
-        return std::stoll(out.substr(start + 2, end - start - 2));
-    } catch (const std::exception&) {
-        return -1;
-    }
-}
-
-double parse_render_seconds(const std::string& out) {
-    const auto spp = out.find(" spp, ");
-    if (spp == std::string::npos) return -1;
-    const auto s = out.find(" s", spp + 6);
-    if (s == std::string::npos) return -1;
-    const auto eol = out.find('\n', spp);
-    const auto setup = out.find("; set-up ", s);
-    try {
-        const double in_render = std::stod(out.substr(spp + 6, s - spp - 6));
-        if (setup == std::string::npos || setup > eol) return in_render;
-        return in_render - std::stod(out.substr(setup + 9));
-    } catch (const std::exception&) {
-        return -1;
-    }
-}
-
-Timing timing_of(std::vector<double> runs) {
-    Timing t;
-    t.runs = runs;
-    if (runs.empty()) return t;
-    std::sort(runs.begin(), runs.end());
-    const std::size_t n = runs.size();
-    t.min = runs.front();
-    t.max = runs.back();
-    t.median = n % 2 ? runs[n / 2] : 0.5 * (runs[n / 2 - 1] + runs[n / 2]);
-    return t;
-}
 
 BenchResult run_bench(const BenchOptions& opts) {
     if (opts.repetitions < 1) throw InputError("--repetitions: expected at least 1");
@@ -539,9 +247,9 @@ BenchResult run_bench(const BenchOptions& opts) {
             low.overrides.push_back(o);
         }
         step(s.name + ": reference");
-        const Reference rimg = reference(run, s, ref, out, "ref");
+        const Reference rimg = bench::reference(run, s, ref, out, "ref");
         step(s.name + ": reference, one level below");
-        const Reference limg = reference(run, s, low, out, "low");
+        const Reference limg = bench::reference(run, s, low, out, "low");
         sr.reference = rimg.file;
         sr.ref_settings = native_settings(ref, size);
         sr.low_settings = native_settings(low, size);
@@ -567,7 +275,7 @@ BenchResult run_bench(const BenchOptions& opts) {
                     p.value = value_text(v);
                     p.settings = native_settings(set, size);
                     Runner::Native n = run.native(s, set, opts.repetitions, work / "native.exr");
-                    measured(p, n, rimg.image, cm);
+                    bench::measured(p, n, rimg.image, cm);
                     if (p.ok() && is_base) {
                         base_images["native"] = std::move(n.image);
                         sr.primary_only = n.secondary_rays == 0;
@@ -595,7 +303,7 @@ BenchResult run_bench(const BenchOptions& opts) {
                         Runner::Native dn =
                             run.native(s, set, opts.repetitions, work / "double.exr",
                                        {"--precision", "double"});
-                        measured(d, dn, rimg.image, cm);
+                        bench::measured(d, dn, rimg.image, cm);
                         if (d.ok()) {
                             sr.float_vs_double =
                                 compare_images(base_images["native"], dn.image, cm);
@@ -617,7 +325,7 @@ BenchResult run_bench(const BenchOptions& opts) {
                     p.value = value_text(v);
                     Runner::Pov r = run.povray_point(s, set, opts.repetitions, work / "povray");
                     p.settings = r.args;
-                    measured(p, r, rimg.image, cm);
+                    bench::measured(p, r, rimg.image, cm);
                     if (p.ok() && is_base) base_images["povray"] = std::move(r.image);
                     povray_done[key] = p;
                 } else {

@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "validation/report.h"
-#include "validation/report_assets.h"
+#include "report/report.h"
+#include "report/report_assets.h"
 
 namespace specula {
 

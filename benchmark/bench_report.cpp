@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
-// bench.json and the terminal table of `specula bench` (validation/bench.h).
+// bench.json and the terminal table of `specula bench` (benchmark/bench.h).
 #include <cmath>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
-#include "validation/bench.h"
+#include "benchmark/bench.h"
 
 namespace specula {
 

@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "benchmark/bench.h"
 #include "imaging/error.h"
-#include "validation/bench.h"
 
 namespace specula {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "validation/report_compare.h"
+#include "report/report_compare.h"
 
 namespace specula {
 

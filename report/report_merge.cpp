@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "validation/report_merge.h"
+#include "report/report_merge.h"
 
 #include <algorithm>
 #include <filesystem>

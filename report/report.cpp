@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // report.json and write_report; the HTML side is in report_html.cpp.
-#include "validation/report.h"
+#include "report/report.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "validation/junit.h"
+#include "report/junit.h"
 
 #include <charconv>
 #include <cmath>

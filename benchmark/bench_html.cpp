@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// bench.html and the per-scene SVG plots of `specula bench` (validation/bench.h): drawn here,
+// bench.html and the per-scene SVG plots of `specula bench` (benchmark/bench.h): drawn here,
 // as text, so the page needs no script, no library and no network.
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "validation/bench.h"
-#include "validation/report.h"
+#include "benchmark/bench.h"
+#include "report/report.h"
 
 namespace specula {
 

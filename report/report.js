@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// report.html's script, inlined into the page at build time (validation/CMakeLists.txt).
+// report.html's script, inlined into the page at build time (report/CMakeLists.txt).
 // Per case, one viewer flips between the images in place (buttons or keys), zooms them with
 // nearest-neighbour scaling and reads the linear values under the pointer; above the cases,
 // filters by status, family and change. No network and no framework: the values come from a

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "validation/report.h"
+#include "report/report.h"
 
 namespace specula {
 

@@ -78,7 +78,7 @@ struct BaselineInfo {
 };
 
 /// What a run was asked to do. The shards of one run agree on all of it but `shard`, and
-/// `specula report merge` refuses any that do not (validation/report_merge.h).
+/// `specula report merge` refuses any that do not (report/report_merge.h).
 struct RunInfo {
     bool present = false;  // false only for reports written before runs were recorded
     /// Digest of every file of the selected cases' folders (validation/suite.h).
@@ -116,6 +116,10 @@ nlohmann::json report_json(const ReportMeta& meta, const std::vector<CaseReport>
 
 /// The report.html text: inline CSS and script, no network, every string HTML-escaped.
 std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& cases);
+
+/// A study's section of a case (validation/study.h): a table (row, error, time, bound) and the
+/// images side by side, every string HTML-escaped; "" when there is no study.
+std::string study_html(const StudyResult& s);
 
 /// Text made safe for HTML and XML 1.0 content and attribute values (& < > " '); control
 /// characters other than tab and newline, which XML cannot carry, become spaces.
