@@ -5,7 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "materials/fresnel.h"
+#include "materials/model/fresnel.h"
 
 namespace specula {
 namespace {

@@ -7,8 +7,8 @@
 //   build/bin/specula_bench --benchmark_filter=Mesh
 #include <benchmark/benchmark.h>
 
-#include "materials/builder.h"
-#include "materials/mesh.h"
+#include "materials/meshes/mesh.h"
+#include "materials/params/builder.h"
 #include "renderer/geometry.h"
 #include "renderer/render.h"
 

@@ -8,8 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "materials/builder.h"
-#include "materials/noise.h"
+#include "materials/mapping/noise.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 
 namespace specula {

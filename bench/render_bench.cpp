@@ -4,7 +4,7 @@
 //   build/bin/specula_bench --benchmark_filter=Lambert
 #include <benchmark/benchmark.h>
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 
 namespace specula {

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // The ray tracer's bump mapping: a material's height pattern read around the hit and the
-// shading normal perturbed by it, with either method of materials/bump.h.
+// shading normal perturbed by it, with either method of materials/mapping/bump.h.
 #pragma once
 
 #include <glm/mat3x3.hpp>
 
-#include "materials/compiled_material.h"
+#include "materials/model/compiled_material.h"
 #include "renderer/internal.h"
 
 namespace specula {

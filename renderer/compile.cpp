@@ -2,7 +2,7 @@
 #include "renderer/compile.h"
 
 #include "imaging/error.h"
-#include "materials/plugin.h"
+#include "materials/model/plugin.h"
 #include "renderer/mesh_shading.h"
 
 namespace specula {

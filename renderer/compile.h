@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The scene bound to native plugin instances, built once per render: its materials compiled
-// (materials/compiled_material.h), its lights, media and shapes created, and what each hit
+// (materials/model/compiled_material.h), its lights, media and shapes created, and what each hit
 // looks up per object (its material, facets, Gouraud intensities).
 #pragma once
 
@@ -9,12 +9,12 @@
 
 #include <glm/mat3x3.hpp>
 
-#include "materials/compiled_material.h"
-#include "materials/facets.h"
-#include "materials/mesh_shading.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
-#include "materials/shape.h"
+#include "materials/mapping/facets.h"
+#include "materials/meshes/mesh_shading.h"
+#include "materials/model/compiled_material.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
+#include "materials/model/shape.h"
 #include "renderer/environment.h"
 #include "renderer/internal.h"
 
@@ -31,7 +31,7 @@ struct CompiledScene {
     std::vector<glm::dmat3> object_from_render;
     /// Per object, a Gouraud mesh's vertex intensities; empty when no object has them.
     std::vector<VertexColors> vertex_colors;
-    /// Per object, its facets (materials/facets.h); empty when no object has any.
+    /// Per object, its facets (materials/mapping/facets.h); empty when no object has any.
     std::vector<FacetLookup> facets;
     glm::vec3 ambient_light{1.0f}, background{0.0f};
     std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none

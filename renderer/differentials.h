@@ -25,7 +25,7 @@ inline glm::vec3 normalized_derivative(const glm::vec3& d, const glm::vec3& dd) 
 }
 
 /// The camera ray through pixel position (px, py) is norm(direction + x0 right + y0 up), x0 =
-/// px/W - 1/2, y0 = 1/2 - py/H (materials/camera.h): one pixel step changes the unnormalised
+/// px/W - 1/2, y0 = 1/2 - py/H (materials/model/camera.h): one pixel step changes the unnormalised
 /// direction by right/W and -up/H. The origin does not move (a pinhole).
 inline RayDifferential camera_differential(const glm::vec3& d, const glm::vec3& right,
                                            const glm::vec3& up, int width, int height) {

@@ -4,7 +4,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "imaging/error.h"
-#include "materials/interaction.h"
+#include "materials/model/interaction.h"
 
 namespace specula {
 namespace {

@@ -9,9 +9,9 @@
 
 #include <glm/vec3.hpp>
 
-#include "materials/environment.h"
-#include "materials/pattern.h"
-#include "materials/registry.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/environment.h"
+#include "materials/model/registry.h"
 
 namespace specula {
 

@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
-#include "materials/format.h"
+#include "materials/params/format.h"
 
 namespace specula {
 namespace {

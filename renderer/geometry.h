@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Ray casting for the scene's shapes. Each object's shape describes itself through the
-// GeometrySink (materials/shape.h); Embree holds the bounded ones, a short list the infinite
+// GeometrySink (materials/model/shape.h); Embree holds the bounded ones, a short list the infinite
 // planes. A decoder table indexed by Embree geometry ID leads from a hit back to its object,
 // so no code here knows any particular shape. Queries are thread-safe after construction.
 #pragma once
@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "materials/shape.h"
+#include "materials/model/shape.h"
 #include "renderer/scratch_vector.h"
 
 namespace specula {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The tracer's light loop: the local illumination model (materials/local_model.h) over a
+// The tracer's light loop: the local illumination model (materials/model/local_model.h) over a
 // batch of hits, with each light's visibility from its shadow rays, traced in packets and
 // followed through transparent blockers; and the same model in double, the reference.
 #include <algorithm>
@@ -11,7 +11,7 @@
 
 namespace specula {
 
-// The local colour of a batch of hits, added to result[i] (materials/local_model.h: in the
+// The local colour of a batch of hits, added to result[i] (materials/model/local_model.h: in the
 // order one hit alone takes, so every hit's sum is the same to the bit), the shadow rays of
 // each light going out together. mat[i] nullptr: not shaded here.
 void Tracer::local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,

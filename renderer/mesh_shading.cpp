@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/mesh_shading.h"
 
-#include "materials/mesh.h"
+#include "materials/meshes/mesh.h"
 
 namespace specula {
 

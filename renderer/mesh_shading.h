@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/mesh_shading.h"
+#include "materials/meshes/mesh_shading.h"
 
 namespace specula {
 

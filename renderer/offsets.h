@@ -22,8 +22,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "renderer/geometry.h"
 
 namespace specula {

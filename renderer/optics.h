@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/bump.h"
+#include "materials/mapping/bump.h"
 
 namespace specula {
 

@@ -5,7 +5,7 @@
 
 #include <glm/mat3x3.hpp>
 
-#include "materials/compiled_material.h"
+#include "materials/model/compiled_material.h"
 #include "renderer/internal.h"
 
 namespace specula {

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "materials/bump.h"
-#include "materials/environment.h"
-#include "materials/pattern.h"
+#include "materials/mapping/bump.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/environment.h"
 
 namespace specula {
 

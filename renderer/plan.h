@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "materials/needs.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/needs.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 
 namespace specula {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "materials/camera.h"
+#include "materials/model/camera.h"
 #include "renderer/compile.h"
 #include "renderer/geometry.h"
 #include "renderer/offsets.h"

@@ -7,8 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 
 namespace specula {
 

@@ -12,9 +12,9 @@
 #include <glm/vec2.hpp>
 
 #include "imaging/image.h"
-#include "materials/hash.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/hash.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "renderer/plan.h"
 
 namespace specula {

@@ -9,10 +9,10 @@
 #include <glm/matrix.hpp>
 
 #include "imaging/error.h"
-#include "materials/camera.h"
-#include "materials/mesh.h"
-#include "materials/mesh_shading.h"
-#include "materials/plugin.h"
+#include "materials/meshes/mesh.h"
+#include "materials/meshes/mesh_shading.h"
+#include "materials/model/camera.h"
+#include "materials/model/plugin.h"
 #include "renderer/rebase.h"
 #include "renderer/scan_interp.h"
 

@@ -3,15 +3,15 @@
 // meshes. Each triangle is projected through the camera, walked scan line by scan line down
 // its edges and pixel by pixel along each span with the classic incremental updates
 // (renderer/scan_interp.h), and shaded by its mesh's method with the same LocalModel that
-// gives the ray tracer's Gouraud intensities (materials/mesh_shading.h): flat, one intensity
+// gives the ray tracer's Gouraud intensities (materials/meshes/mesh_shading.h): flat, one intensity
 // per triangle at its centroid; Gouraud, the vertex intensities interpolated; Phong, normals
 // and points interpolated, the normal renormalised and the model evaluated per pixel. No
 // shadows, reflections or fog: the scanline renderer's local model.
 #pragma once
 
 #include "imaging/image.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "renderer/render.h"
 
 namespace specula {

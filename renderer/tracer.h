@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The ray tracer of one worker: camera rays traced in packets and their hits shaded in a batch
-// by the local illumination model (materials/local_model.h), then each hit's reflected and
+// by the local illumination model (materials/model/local_model.h), then each hit's reflected and
 // refracted rays, recorded one batch per depth of the tile's ray tree and folded back up. Its
 // methods live in three rooms: tracer.cpp (hits, their set-up and the ray tree),
 // secondary_rays.cpp (mirror and refracted rays, the trace limits, what escaping rays see) and
@@ -12,7 +12,7 @@
 #include <memory>
 #include <vector>
 
-#include "materials/local_model.h"
+#include "materials/model/local_model.h"
 #include "renderer/compile.h"
 #include "renderer/differentials.h"
 #include "renderer/geometry.h"

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "imaging/error.h"
-#include "materials/format.h"
+#include "materials/params/format.h"
 
 namespace specula {
 namespace {

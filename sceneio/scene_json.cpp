@@ -12,10 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
-#include "materials/environment.h"
-#include "materials/facets.h"
-#include "materials/format.h"
+#include "materials/mapping/facets.h"
+#include "materials/model/environment.h"
+#include "materials/params/builder.h"
+#include "materials/params/format.h"
 #include "sceneio/json_document.h"
 
 namespace specula {

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 
 namespace specula {
 

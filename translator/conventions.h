@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "materials/attenuation.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
-#include "materials/transform.h"
+#include "materials/model/attenuation.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
+#include "materials/model/transform.h"
 
 namespace specula {
 

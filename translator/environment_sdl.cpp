@@ -3,7 +3,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/environment.h"
+#include "materials/model/environment.h"
 #include "translator/sdl.h"
 
 namespace specula {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The environment map in POV-Ray SDL: a sky_sphere whose pigment reads the map by direction
-// (docs/povray-semantics.md 8), with the same conventions as materials/environment_mapping.h.
+// (docs/povray-semantics.md 8), with the same conventions as materials/mapping/environment_mapping.h.
 #pragma once
 
 #include <string>

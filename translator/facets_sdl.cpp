@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/facets_sdl.h"
 
-#include "materials/facets.h"
+#include "materials/mapping/facets.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"
 

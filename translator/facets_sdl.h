@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// An object's facets (materials/facets.h) in POV-Ray: each facet set a union of thin prisms,
+// An object's facets (materials/mapping/facets.h) in POV-Ray: each facet set a union of thin prisms,
 // one per polygon (its plane coordinates swept from -depth to +depth along the polygon's
 // normal, placed by the polygon's frame with z mirrored), and the object's texture an
 // `object` pattern over each union in turn, inside it the facet set's material, outside it
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "materials/scene.h"
+#include "materials/model/scene.h"
 
 namespace specula {
 

@@ -2,7 +2,7 @@
 #include "translator/light_sdl.h"
 
 #include "imaging/error.h"
-#include "materials/attenuation.h"
+#include "materials/model/attenuation.h"
 #include "translator/sdl.h"
 
 namespace specula {

@@ -4,8 +4,8 @@
 #include <charconv>
 
 #include "imaging/error.h"
-#include "materials/mesh.h"
-#include "materials/mesh_shading.h"
+#include "materials/meshes/mesh.h"
+#include "materials/meshes/mesh_shading.h"
 #include "translator/sdl.h"
 
 namespace specula {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "imaging/error.h"
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 #include "translator/sdl.h"
 
 namespace specula {

@@ -8,9 +8,9 @@
 #include <functional>
 #include <string>
 
-#include "materials/plugin.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "translator/conventions.h"
 #include "translator/declarations.h"
 #include "translator/templates.h"

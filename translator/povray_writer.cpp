@@ -4,7 +4,7 @@
 #include <set>
 
 #include "imaging/error.h"
-#include "materials/facets.h"
+#include "materials/mapping/facets.h"
 #include "translator/conventions.h"
 #include "translator/environment_sdl.h"
 #include "translator/facets_sdl.h"

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "translator/pov_impl.h"
 
 namespace specula {

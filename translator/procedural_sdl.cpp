@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Each function below mirrors one in materials/noise.cpp or materials/wave.h, operation for
+// Each function below mirrors one in materials/mapping/noise.cpp or materials/mapping/wave.h, operation for
 // operation; POV-Ray's functions have no local variables, so a value used twice is passed on
 // as a parameter of the next function.
 #include "translator/procedural_sdl.h"
@@ -10,7 +10,7 @@ namespace specula {
 namespace {
 
 constexpr const char* kFunctions =
-    R"(// Specula's gradient noise and waves (materials/noise.h, materials/wave.h): its own
+    R"(// Specula's gradient noise and waves (materials/mapping/noise.h, materials/mapping/wave.h): its own
 // arithmetic, not POV-Ray's noise, evaluated by POV-Ray's function VM in double.
 #declare specula_mod289 = function(n) { n - 289*floor((n + 0.5)/289) }
 #declare specula_perm = function(n) { specula_mod289((34*n + 1)*n) }

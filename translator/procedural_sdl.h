@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Specula's noise, turbulence and waves (materials/noise.h, materials/wave.h) as POV-Ray
+// Specula's noise, turbulence and waves (materials/mapping/noise.h, materials/mapping/wave.h) as POV-Ray
 // function text: the helper functions are declared once per scene, and each procedural
 // pattern becomes `function { ... }` evaluating the same expression in the same order, so that
 // POV-Ray's function VM (double precision) reproduces the native values.
@@ -11,17 +11,17 @@
 //     colour map can tell from the unclamped one (map values lie in [0, 1], and a map holds its
 //     end entries beyond its ends);
 //   - a division by a constant compiles into a product with its reciprocal, as written in
-//     materials/noise.cpp;
+//     materials/mapping/noise.cpp;
 //   - `mod` is C's fmod, `select(a, b, c)` is b for a < 0 and c otherwise.
 // In a function pattern x, y, z are the pattern-space point in POV-Ray's axes, where the
-// native patterns evaluate too (materials/noise.h: pov_axes).
+// native patterns evaluate too (materials/mapping/noise.h: pov_axes).
 #pragma once
 
 #include <array>
 #include <string>
 
-#include "materials/noise.h"
-#include "materials/wave.h"
+#include "materials/mapping/noise.h"
+#include "materials/mapping/wave.h"
 #include "translator/pov_impl.h"
 
 namespace specula {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "imaging/error.h"
-#include "materials/format.h"
+#include "materials/params/format.h"
 
 namespace specula {
 

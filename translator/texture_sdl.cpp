@@ -5,9 +5,9 @@
 #include <set>
 
 #include "imaging/error.h"
-#include "materials/bump.h"
-#include "materials/format.h"
-#include "materials/pattern.h"
+#include "materials/mapping/bump.h"
+#include "materials/mapping/pattern.h"
+#include "materials/params/format.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"
 

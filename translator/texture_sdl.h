@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "translator/pov_impl.h"
 
 namespace specula {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 #include "report/report.h"
 #include "validation/study.h"
 

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 
 namespace specula {
 

@@ -12,7 +12,7 @@
 #include "apps/specula/commands.h"
 #include "imaging/error.h"
 #include "imaging/interrupt.h"
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 
 int main(int argc, char** argv) {
     using namespace specula;

@@ -5,8 +5,8 @@
 
 #include "imaging/image.h"
 #include "imaging/image_io.h"
-#include "materials/builder.h"
-#include "materials/scene.h"
+#include "materials/model/scene.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"

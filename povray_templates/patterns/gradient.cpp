@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The `gradient` pattern's POV-Ray side: its wave keyword.
-#include "materials/wave.h"
+#include "materials/mapping/wave.h"
 #include "translator/pov_derive.h"
 
 namespace specula {

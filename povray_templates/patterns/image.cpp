@@ -4,7 +4,7 @@
 
 #include "imaging/error.h"
 #include "imaging/texture_sample.h"
-#include "materials/image_colorspace.h"
+#include "materials/mapping/image_colorspace.h"
 #include "translator/pov_derive.h"
 #include "translator/sdl.h"
 

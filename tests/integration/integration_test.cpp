@@ -5,7 +5,7 @@
 
 #include "imaging/color.h"
 #include "imaging/error.h"
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "support/registry.h"

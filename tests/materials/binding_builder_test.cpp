@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
-#include "materials/pattern.h"
-#include "materials/plugin_helpers.h"
-#include "materials/registry.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/registry.h"
+#include "materials/params/builder.h"
+#include "materials/params/plugin_helpers.h"
 #include "support/input_error.h"
 
 namespace specula {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // SceneBuilder and Material: the fluent API builds the scene it reads like, and rejects what
 // the JSON loader rejects.
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 
 #include <cmath>
 #include <limits>

@@ -14,7 +14,7 @@
 #include "imaging/error.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
-#include "materials/bump.h"
+#include "materials/mapping/bump.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // camera_frame and camera_ray against POV-Ray 3.7's camera rules
 // (docs/povray-semantics.md 1.1-1.2).
-#include "materials/camera.h"
+#include "materials/model/camera.h"
 
 #include <cmath>
 

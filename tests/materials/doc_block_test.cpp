@@ -32,7 +32,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 #include "support/registry.h"
 
 namespace specula {

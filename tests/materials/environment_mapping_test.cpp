@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The environment maps' direction <-> coordinate functions (materials/environment_mapping.h)
+// The environment maps' direction <-> coordinate functions (materials/mapping/environment_mapping.h)
 // against POV-Ray's conventions (docs/povray-semantics.md 8, 9.1, warp cubic and the cubic
 // pattern): each layout's inverse, the sphere's poles and seam, the cylinder's axis and the
 // extremes of its height, the cube's faces, edges, corners and tie-breaking, and the cross
 // layout's cells.
-#include "materials/environment_mapping.h"
+#include "materials/mapping/environment_mapping.h"
 
 #include <cmath>
 #include <random>

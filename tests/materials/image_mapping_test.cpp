@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// The image mappings (materials/image_mapping.h) against POV-Ray's conventions
+// The image mappings (materials/mapping/image_mapping.h) against POV-Ray's conventions
 // (docs/povray-semantics.md 9.1): every formula and its inverse, the +x meridian seam, the sphere's
 // poles, the cylinder's axis, `once`'s bounds, and the binding's placement as the renderer applies
 // it (inputs_at: q = placement^-1 * P). The seam and placement checks go through the image pattern
 // itself, on a small in-memory texture whose texels name their own column and row.
-#include "materials/image_mapping.h"
+#include "materials/mapping/image_mapping.h"
 
 #include <cmath>
 #include <cstdint>
@@ -18,8 +18,8 @@
 
 #include "imaging/error.h"
 #include "imaging/texture.h"
-#include "materials/pattern.h"
-#include "materials/registry.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/registry.h"
 #include "sceneio/scene_json.h"
 
 namespace specula {

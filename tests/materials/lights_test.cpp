@@ -8,10 +8,10 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
-#include "materials/area_weights.h"
-#include "materials/attenuation.h"
-#include "materials/registry.h"
-#include "materials/spot_falloff.h"
+#include "materials/model/area_weights.h"
+#include "materials/model/attenuation.h"
+#include "materials/model/registry.h"
+#include "materials/model/spot_falloff.h"
 #include "sceneio/scene_json.h"
 #include "translator/conventions.h"
 #include "translator/povray_writer.h"

@@ -12,10 +12,10 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/builder.h"
-#include "materials/mesh.h"
-#include "materials/mesh_shading.h"
-#include "materials/registry.h"
+#include "materials/meshes/mesh.h"
+#include "materials/meshes/mesh_shading.h"
+#include "materials/model/registry.h"
+#include "materials/params/builder.h"
 #include "renderer/mesh_shading.h"
 #include "sceneio/scene_json.h"
 #include "support/input_error.h"

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-// Specula's gradient noise and turbulence (materials/noise.h): the hash is a permutation, the
+// Specula's gradient noise and turbulence (materials/mapping/noise.h): the hash is a permutation, the
 // noise vanishes on the lattice, is continuous, repeats every 289 units, and stays in [-1, 1]
 // (proved below from its worst case over every gradient choice, not only sampled); the
 // turbulence is self-similar and within its bound; and the procedural patterns keep to their
 // stated ranges.
-#include "materials/noise.h"
+#include "materials/mapping/noise.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,9 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/interaction.h"
-#include "materials/plugin.h"
-#include "materials/registry.h"
+#include "materials/model/interaction.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
 
 namespace specula {
 namespace {

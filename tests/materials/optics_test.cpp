@@ -10,9 +10,9 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
-#include "materials/fresnel.h"
-#include "materials/registry.h"
+#include "materials/model/fresnel.h"
+#include "materials/model/registry.h"
+#include "materials/params/builder.h"
 #include "renderer/optics.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // validate_params: defaults, every range kind, non-finite and mistyped values, unknown names,
 // and the exact wording of the messages that the JSON loader and the builder both print.
-#include "materials/params.h"
+#include "materials/params/params.h"
 
 #include <cmath>
 #include <limits>

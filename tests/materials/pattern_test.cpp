@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/pattern.h"
-#include "materials/registry.h"
-#include "materials/wave.h"
+#include "materials/mapping/pattern.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/registry.h"
 
 namespace specula {
 namespace {

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 
 namespace specula {
 namespace {

@@ -10,14 +10,14 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/params.h"
-#include "materials/plugin.h"
-#include "materials/registry.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
+#include "materials/params/params.h"
 
 namespace specula {
 namespace {
 
-// A term with its own record of inputs (materials/params.h): each call points the surface
+// A term with its own record of inputs (materials/params/params.h): each call points the surface
 // point at that record, as the renderer points it at the material's.
 class BoundTerm {
   public:

@@ -2,7 +2,7 @@
 // Placements: steps compose in the order written, rotations turn x then y then z by the
 // right-hand rule, POV-Ray's matrix layout, normals by the inverse transpose, and the
 // conversions to POV-Ray's frame (checked as maps of points, not as text).
-#include "materials/transform.h"
+#include "materials/model/transform.h"
 
 #include <stdexcept>
 

@@ -13,8 +13,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "materials/params.h"
-#include "materials/plugin.h"
+#include "materials/model/plugin.h"
+#include "materials/params/params.h"
 
 namespace specula::props {
 
@@ -44,7 +44,7 @@ long scaled(long n);
 /// The seed of configuration `index` of `plugin` in this run.
 std::uint64_t case_seed(std::uint64_t run, const std::string& plugin, long index);
 
-/// A value for `s` within what the loader accepts (materials/params.h: |x| <= 1e15, non-zero
+/// A value for `s` within what the loader accepts (materials/params/params.h: |x| <= 1e15, non-zero
 /// magnitudes >= 1e-15, colours <= 1e6), rounded to float so that both precisions start from
 /// the same numbers. Edges come about a third of the time.
 ParamValue random_value(const ParamSpec& s, Rng& r);

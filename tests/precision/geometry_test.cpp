@@ -17,7 +17,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 #include "renderer/geometry.h"
 #include "renderer/offsets.h"
 #include "renderer/render.h"

@@ -11,8 +11,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/fresnel.h"
-#include "materials/spot_falloff.h"
+#include "materials/model/fresnel.h"
+#include "materials/model/spot_falloff.h"
 
 namespace specula::props {
 namespace {

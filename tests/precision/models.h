@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "materials/shading.h"
+#include "materials/model/shading.h"
 
 namespace specula::props {
 

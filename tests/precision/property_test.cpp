@@ -18,8 +18,8 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "materials/local_model.h"
-#include "materials/registry.h"
+#include "materials/model/local_model.h"
+#include "materials/model/registry.h"
 #include "precision/generate.h"
 #include "precision/models.h"
 
@@ -516,7 +516,7 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
 }
 
 // Whole materials (several random terms) under random lights through the local model the
-// renderer runs (materials/local_model.h): a light behind the surface adds nothing at all, in
+// renderer runs (materials/model/local_model.h): a light behind the surface adds nothing at all, in
 // either precision.
 TEST(Properties, NoLightFromBehindASurface) {
     const Registry& reg = Registry::global();

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "support/lit_floor.h"
 

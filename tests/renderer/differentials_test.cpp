@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/camera.h"
-#include "materials/registry.h"
-#include "materials/scene.h"
+#include "materials/model/camera.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
 #include "renderer/optics.h"
 
 namespace specula {

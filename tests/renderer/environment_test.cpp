@@ -14,8 +14,8 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/texture.h"
-#include "materials/builder.h"
-#include "materials/registry.h"
+#include "materials/model/registry.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "support/input_error.h"

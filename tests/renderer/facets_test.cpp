@@ -5,8 +5,8 @@
 // materials), the plan that skips them, the scanline rasterizer's refusal and the export.
 #include <gtest/gtest.h>
 
-#include "materials/facets.h"
-#include "materials/registry.h"
+#include "materials/mapping/facets.h"
+#include "materials/model/registry.h"
 #include "renderer/plan.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/builder.h"
-#include "materials/camera.h"
+#include "materials/model/camera.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 
 namespace specula {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 
 namespace specula {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The renderer shades by the local model the property tests prove (materials/local_model.h):
+// The renderer shades by the local model the property tests prove (materials/model/local_model.h):
 // a probe term records the surface point each hit reaches the light loop with, and the model
 // evaluated directly at that point, with the scene's own compiled material and lights, must give
 // the rendered pixel to the bit. A term, light or order of summation that differs between the
@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/builder.h"
-#include "materials/builtin.h"
-#include "materials/local_model.h"
+#include "materials/model/builtin.h"
+#include "materials/model/local_model.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "support/registry.h"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "support/lit_floor.h"

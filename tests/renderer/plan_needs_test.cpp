@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/builder.h"
-#include "materials/camera.h"
+#include "materials/model/camera.h"
+#include "materials/params/builder.h"
 #include "renderer/plan.h"
 #include "renderer/render.h"
 

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/builder.h"
-#include "materials/pattern.h"
+#include "materials/mapping/pattern.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 
 namespace specula {

@@ -11,8 +11,8 @@
 #include <glm/vec2.hpp>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
-#include "materials/camera.h"
+#include "materials/model/camera.h"
+#include "materials/params/builder.h"
 #include "renderer/plan.h"
 #include "support/same_bits.h"
 

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "renderer/render.h"
 #include "renderer/scan_interp.h"
 #include "support/input_error.h"

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
-#include "materials/pattern.h"
-#include "materials/registry.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/registry.h"
 #include "sceneio/scene_json.h"
 #include "support/load_error.h"
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/builtin.h"
+#include "materials/model/builtin.h"
 #include "sceneio/scene_json.h"
 #include "support/registry.h"
 

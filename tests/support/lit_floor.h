@@ -4,7 +4,7 @@
 // and penumbrae). Tests add their own materials and objects.
 #pragma once
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 
 namespace specula::testing {
 

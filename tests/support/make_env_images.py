@@ -19,7 +19,7 @@ import subprocess
 import sys
 import tempfile
 
-FACES = ["+x", "+y", "-z", "-x", "-y", "+z"]  # materials/environment.h, CubeFace order
+FACES = ["+x", "+y", "-z", "-x", "-y", "+z"]  # materials/model/environment.h, CubeFace order
 TINT = {"+x": (1.0, 0.35, 0.3), "-x": (0.3, 1.0, 0.35), "+y": (0.35, 0.3, 1.0),
         "-y": (1.0, 1.0, 0.3), "+z": (1.0, 0.3, 1.0), "-z": (0.3, 1.0, 1.0)}
 # Lower-left cell of each face in the 4x3 cross, (column, row from the bottom).

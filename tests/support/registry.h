@@ -5,7 +5,7 @@
 #include <initializer_list>
 #include <memory>
 
-#include "materials/registry.h"
+#include "materials/model/registry.h"
 
 namespace specula::testing {
 

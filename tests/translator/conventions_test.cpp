@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 
 namespace specula {
 namespace {

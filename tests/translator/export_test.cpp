@@ -14,7 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "support/registry.h"
 #include "translator/conventions.h"
 #include "translator/sdl.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/builder.h"
+#include "materials/params/builder.h"
 #include "support/input_error.h"
 #include "translator/povray_writer.h"
 

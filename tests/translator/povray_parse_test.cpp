@@ -25,9 +25,9 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
-#include "materials/params.h"
-#include "materials/plugin.h"
-#include "materials/registry.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
+#include "materials/params/params.h"
 #include "sceneio/scene_json.h"
 #include "support/shell.h"
 #include "translator/povray_writer.h"

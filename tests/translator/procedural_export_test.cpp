@@ -16,9 +16,9 @@
 
 #include <gtest/gtest.h>
 
-#include "materials/builder.h"
-#include "materials/noise.h"
-#include "materials/registry.h"
+#include "materials/mapping/noise.h"
+#include "materials/model/registry.h"
+#include "materials/params/builder.h"
 #include "translator/declarations.h"
 #include "translator/pov_impl.h"
 #include "translator/povray_writer.h"

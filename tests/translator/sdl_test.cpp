@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/scene.h"
+#include "materials/model/scene.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "translator/templates.h"

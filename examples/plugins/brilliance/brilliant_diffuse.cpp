@@ -19,8 +19,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/plugin_api.h"
-#include "materials/plugin_helpers.h"
+#include "materials/model/plugin_api.h"
+#include "materials/params/plugin_helpers.h"
 #include "translator/pov_impl.h"
 
 namespace {
@@ -28,7 +28,7 @@ namespace {
 using namespace specula;
 
 // Written once over the precision: TermOf instantiates it for the float renderer and the
-// double reference (materials/shading.h).
+// double reference (materials/model/shading.h).
 class BrilliantDiffuse final : public TermOf<BrilliantDiffuse> {
   public:
     // Inputs, not constants: either may follow a pattern, read at each shaded point.

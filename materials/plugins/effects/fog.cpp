@@ -18,8 +18,8 @@
  */
 #include <cmath>
 
-#include "materials/builtin.h"
-#include "materials/fog_common.h"
+#include "materials/model/builtin.h"
+#include "materials/model/fog_common.h"
 
 namespace specula {
 namespace {

@@ -21,8 +21,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/fog_common.h"
+#include "materials/model/builtin.h"
+#include "materials/model/fog_common.h"
 
 namespace specula {
 namespace {

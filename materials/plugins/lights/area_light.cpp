@@ -17,7 +17,7 @@
  * Sample (u, v) sits at position + axis1 (u/(N1-1) - 1/2) + axis2 (v/(N2-1) - 1/2), ends
  * included (an axis with one sample uses the centre). As in POV-Ray, only the shadow factor
  * is sampled: direction, distance and attenuation come from the centre, and the samples are
- * weighted by POV-Ray's recursive halving (materials/area_weights.h), so without jitter both
+ * weighted by POV-Ray's recursive halving (materials/model/area_weights.h), so without jitter both
  * renderers average exactly the same shadow rays. POV-Ray: `area_light axis1, axis2, N1, N2`
  * (full subdivision, its default). POV-Ray's jitter comes from an unseeded per-thread
  * sequence, so a jittered light agrees with it only statistically.
@@ -27,10 +27,10 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/area_weights.h"
-#include "materials/builtin.h"
-#include "materials/hash.h"
-#include "materials/positional_light.h"
+#include "materials/model/area_weights.h"
+#include "materials/model/builtin.h"
+#include "materials/model/hash.h"
+#include "materials/model/positional_light.h"
 
 namespace specula {
 namespace {

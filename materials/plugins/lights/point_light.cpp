@@ -19,8 +19,8 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/positional_light.h"
+#include "materials/model/builtin.h"
+#include "materials/model/positional_light.h"
 
 namespace specula {
 namespace {

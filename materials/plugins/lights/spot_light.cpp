@@ -18,9 +18,9 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/positional_light.h"
-#include "materials/spot_falloff.h"
+#include "materials/model/builtin.h"
+#include "materials/model/positional_light.h"
+#include "materials/model/spot_falloff.h"
 
 namespace specula {
 namespace {

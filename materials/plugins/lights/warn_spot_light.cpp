@@ -14,14 +14,14 @@
  *
  * gamma is the angle between the spot axis and the direction from the light to the point.
  * POV-Ray: a `spotlight` with tightness p and radius = falloff = cutoff, whose smoothstep
- * then degenerates into Warn's hard cut-off (materials/spot_falloff.h; a unit test checks the
+ * then degenerates into Warn's hard cut-off (materials/model/spot_falloff.h; a unit test checks the
  * two formulas agree).
  */
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/positional_light.h"
-#include "materials/spot_falloff.h"
+#include "materials/model/builtin.h"
+#include "materials/model/positional_light.h"
+#include "materials/model/spot_falloff.h"
 
 namespace specula {
 namespace {

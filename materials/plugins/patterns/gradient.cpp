@@ -20,8 +20,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/wave.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

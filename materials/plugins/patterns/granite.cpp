@@ -19,9 +19,9 @@
  * does not reproduce POV-Ray's own granite, whose noise comes from data tables that may not
  * enter this tree (docs/povray-mapping.md).
  */
-#include "materials/builtin.h"
-#include "materials/noise.h"
-#include "materials/wave.h"
+#include "materials/mapping/noise.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

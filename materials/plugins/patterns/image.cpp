@@ -54,9 +54,9 @@
 #include "imaging/error.h"
 #include "imaging/texture.h"
 #include "imaging/texture_sample.h"
-#include "materials/builtin.h"
-#include "materials/image_colorspace.h"
-#include "materials/image_mapping.h"
+#include "materials/mapping/image_colorspace.h"
+#include "materials/mapping/image_mapping.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

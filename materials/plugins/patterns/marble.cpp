@@ -12,7 +12,7 @@
  * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
  *
  * POV-Ray's marble (docs/povray-semantics.md 11.5) with Specula's scalar turbulence T
- * (materials/noise.h: sum of omega^i |N(lambda^i p)|) in place of POV-Ray's; p is the pattern-space
+ * (materials/mapping/noise.h: sum of omega^i |N(lambda^i p)|) in place of POV-Ray's; p is the pattern-space
  * point in POV-Ray's axes. As in POV-Ray the turbulence acts inside the pattern, not as a
  * displacement, and the default wave is the triangle. The map is a blend.
  *
@@ -20,9 +20,9 @@
  * involved); with it, a `function { }` pattern evaluating the same expression
  * (translator/procedural_sdl.h).
  */
-#include "materials/builtin.h"
-#include "materials/noise.h"
-#include "materials/wave.h"
+#include "materials/mapping/noise.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

@@ -14,7 +14,7 @@
  * | phase      | number  | 0       |           | offset added after the frequency          |
  * | wave       | enum    | ramp    |           | ramp, triangle, sine, scallop, cubic      |
  *
- * N is materials/noise.h's gradient noise, in [-1, 1], so the value before the wave lies in
+ * N is materials/mapping/noise.h's gradient noise, in [-1, 1], so the value before the wave lies in
  * [0, 1]; D is its vector turbulence (octaves, omega, lambda), which displaces the point as
  * POV-Ray's turbulence warp does (docs/povray-semantics.md 11.1), and p is the pattern-space point
  * in POV-Ray's axes (z mirrored). The map is a blend.
@@ -23,9 +23,9 @@
  * per scene (translator/procedural_sdl.h). It is not POV-Ray's `bozo`, whose noise comes from
  * data tables that may not enter this tree (docs/povray-mapping.md).
  */
-#include "materials/noise.h"
-#include "materials/builtin.h"
-#include "materials/wave.h"
+#include "materials/mapping/noise.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

@@ -13,7 +13,7 @@
  * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
  *
  * POV-Ray's wood (docs/povray-semantics.md 11.5) with t = turbulence and D Specula's vector
- * turbulence (materials/noise.h) in place of POV-Ray's DTurbulence; cycloidal(v) = sin(2 pi frac v)
+ * turbulence (materials/mapping/noise.h) in place of POV-Ray's DTurbulence; cycloidal(v) = sin(2 pi frac v)
  * as in the waves, p the pattern-space point in POV-Ray's axes. Without turbulence the value is
  * wave(sqrt(p_x^2 + p_y^2)). The default wave is the triangle; the map is a blend.
  *
@@ -22,9 +22,9 @@
  */
 #include <cmath>
 
-#include "materials/builtin.h"
-#include "materials/noise.h"
-#include "materials/wave.h"
+#include "materials/mapping/noise.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

@@ -17,7 +17,7 @@
  *
  * Vertex normals: `average` is the plain N_v = sum_k N_k / |sum_k N_k| over the unit normals
  * of the faces around the vertex, `angle` weights each by the face's angle there, `file` takes
- * the OBJ's `vn` (materials/mesh.h; degenerate input is handled there). Shading: `flat` uses
+ * the OBJ's `vn` (materials/meshes/mesh.h; degenerate input is handled there). Shading: `flat` uses
  * the face normal; `phong` interpolates the vertex normals with the hit's barycentrics
  * (perspective-correct, since they are the ray's), renormalises, and the illumination model
  * runs per pixel; `gouraud` evaluates the model at the vertices and interpolates the
@@ -32,8 +32,8 @@
 #include <glm/matrix.hpp>
 
 #include "imaging/error.h"
-#include "materials/builtin.h"
-#include "materials/mesh.h"
+#include "materials/meshes/mesh.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

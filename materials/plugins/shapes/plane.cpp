@@ -20,8 +20,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/scene.h"
+#include "materials/model/builtin.h"
+#include "materials/model/scene.h"
 
 namespace specula {
 namespace {

@@ -23,7 +23,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "materials/builtin.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

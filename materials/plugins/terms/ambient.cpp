@@ -14,7 +14,7 @@
  * never emits. On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as
  * in POV-Ray 3.7.
  */
-#include "materials/builtin.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

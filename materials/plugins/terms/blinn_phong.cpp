@@ -17,8 +17,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/highlight.h"
+#include "materials/model/builtin.h"
+#include "materials/model/highlight.h"
 
 namespace specula {
 namespace {

@@ -14,7 +14,7 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

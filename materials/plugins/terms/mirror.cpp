@@ -11,7 +11,7 @@
  * | schlick   | bool   | false           |       | Schlick's form instead of the exact one |
  *
  * Without Fresnel W = 1. With it, W is the unpolarised reflectance for the material's `ior`
- * (materials/fresnel.h), 1 under total internal reflection. Recursion stops at the scene's
+ * (materials/model/fresnel.h), 1 under total internal reflection. Recursion stops at the scene's
  * max_trace_level and below adc_bailout, as POV-Ray's.
  *
  * POV-Ray: `reflection { kr }`, or `reflection { kr fresnel on }` with `interior { ior n }`,
@@ -20,8 +20,8 @@
  */
 #include <glm/geometric.hpp>
 
-#include "materials/builtin.h"
-#include "materials/fresnel.h"
+#include "materials/model/builtin.h"
+#include "materials/model/fresnel.h"
 
 namespace specula {
 namespace {

@@ -16,7 +16,7 @@
  *
  * POV-Ray: `pigment { rgb C filter f transmit t }` and `interior { ior n }`.
  */
-#include "materials/builtin.h"
+#include "materials/model/builtin.h"
 
 namespace specula {
 namespace {

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/mapping/pattern.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace specula {
+
+const char* to_string(Mapping m) {
+    return m == Mapping::UV ? "uv" : "solid";
+}
+
+glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v) {
+    if (style == MapStyle::List) {
+        const double i = std::floor(v);
+        const std::size_t k = i <= 0 ? 0 : std::min(map.size() - 1, std::size_t(i));
+        return map[k].out;
+    }
+    if (v <= map.front().value) return map.front().out;
+    if (v >= map.back().value) return map.back().out;
+    std::size_t c = 1;
+    while (v > map[c].value)
+        ++c;
+    const MapEntry& cur = map[c];
+    if (v == cur.value) return cur.out;
+    const MapEntry& prev = map[c - 1];
+    const double f = (v - prev.value) / (cur.value - prev.value);
+    return prev.out + f * (cur.out - prev.out);
+}
+
+}  // namespace specula

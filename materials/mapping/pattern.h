@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: Apache-2.0
+// Patterns: a value at a surface interaction (checker, gradient, noise, marble, wood, granite,
+// image textures: materials/plugins/patterns/), and the binding that makes any number or colour input of a material
+// follow one through a map, as POV-Ray's pigment { pattern color_map { ... } } and pbrt's
+// textures bound to parameters.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "materials/model/interaction.h"
+#include "materials/model/transform.h"
+#include "materials/params/params.h"
+
+namespace specula {
+
+class TextureSource;
+
+/// What a pattern may need from the render it is created for, beyond its parameters.
+struct PatternContext {
+    TextureSource* textures = nullptr;  // image files, read and converted once per render
+    /// Where the pattern's binding was written, for messages: "scene.json: /materials/m/color".
+    std::string where;
+};
+
+/// The point a pattern reads, in pattern space, and how it moves over the pixel: the pixel's
+/// footprint carried into pattern space (zero when the plan computes no derivatives). Filtered
+/// patterns (image textures) integrate over it; the others read `q` alone.
+struct PatternPoint {
+    glm::dvec3 q{0.0};
+    glm::dvec3 dqdx{0.0}, dqdy{0.0};
+};
+
+/// A pattern's output where it gives a colour of its own (MapStyle::Direct): the colour and
+/// the share of light it lets through untinted (POV-Ray's transmit; an image_map `once`
+/// outside the image is fully transparent white).
+struct PatternColor {
+    glm::dvec3 rgb{0.0};
+    double transmit = 0.0;
+};
+
+/// A raster pattern (an image) used as a bump map: POV-Ray's bump_map samples at q
+/// (docs/povray-semantics.md 10.2), the greyscales of the texel at q's image coordinates (g[0]),
+/// of the one left of it a row down (g[1]) and right of it a row down (g[2]). False off a
+/// `once` image.
+class RasterHeights {
+  public:
+    virtual ~RasterHeights() = default;
+    virtual bool bump_map_heights(const glm::dvec3& q, double g[3]) const = 0;
+};
+
+/// The native side of a pattern plugin.
+class Pattern {
+  public:
+    virtual ~Pattern() = default;
+    /// Acquires what the pattern needs from the render (an image pattern loads its texture),
+    /// once, before any evaluation; throws InputError naming ctx.where for bad input.
+    virtual void prepare(const PatternContext& ctx) {}
+    /// Direct patterns: the colour at a point. The default is the grey of value().
+    virtual PatternColor color(const PatternPoint& p, const SurfaceInteraction& si) const {
+        const double v = value(p.q, si);
+        return {glm::dvec3(v), 0.0};
+    }
+    /// The pattern's value at pattern-space point q (the point after every placement, see
+    /// PatternBinding), before the map. `si` gives what else the plan filled in.
+    virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
+    /// What the pattern can do beyond a value, asked once when a material is compiled: null
+    /// for patterns that are no raster.
+    virtual const RasterHeights* raster() const { return nullptr; }
+};
+
+/// How a map turns a pattern value into its output.
+enum class MapStyle {
+    /// A list of entries, one per integer value 0, 1, ... (checker): POV-Ray writes them as
+    /// `checker A, B` and any input, linear or not, can follow it exactly.
+    List,
+    /// A colour_map: piecewise linear between entries (docs/povray-semantics.md 11.7).
+    Blend,
+    /// No map: the pattern gives the colour itself (an image texture, POV-Ray's image_map).
+    Direct,
+};
+
+/// Where the pattern reads its point.
+enum class Mapping {
+    Solid,  // the object-space point: the pattern moves with its object (POV-Ray's default)
+    UV,     // (u, v, 0) of the surface (POV-Ray's uv_mapping)
+};
+
+const char* to_string(Mapping m);
+
+struct MapEntry {
+    double value = 0;
+    glm::dvec3 out{0.0};  // a number in out.x
+};
+
+/// A number or colour input that follows a pattern:
+///   output = map(pattern(placement^-1(point)))
+/// where point is the object-space hit (Solid) or (u, v, 0) (UV), and the placement is the
+/// pattern's own transformation relative to its object.
+struct PatternBinding {
+    PluginUse pattern;  // validated against the pattern plugin's schema
+    Transform placement;
+    Mapping mapping = Mapping::Solid;
+    ParamType yields = ParamType::Color;  // Number or Color
+    MapStyle style = MapStyle::Blend;
+    std::vector<MapEntry> map;  // sorted by value, at least one entry; empty for Direct
+};
+
+/// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the first entry at or below the first value,
+/// the last at or above the last; else linear between the neighbours, an exact match taken
+/// as is. List maps pick the entry of index floor(v), clamped.
+glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v);
+
+}  // namespace specula

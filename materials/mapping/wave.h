@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: Apache-2.0
+// POV-Ray's frequency, phase and wave shaping of a pattern value (docs/povray-semantics.md 11.6), shared by
+// every continuous pattern so that each declares the same three parameters.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "materials/params/params.h"
+
+namespace specula {
+
+/// frequency, phase and wave, to follow a pattern's own parameters.
+std::vector<ParamSpec> wave_params(const std::string& default_wave = "ramp");
+
+/// POV-Ray's cut of the frequency step: values in [0, 1.00001) pass unchanged, so 1 stays 1.
+inline constexpr double kFrequencyModulus = 1.00001;
+
+struct Wave {
+    enum class Shape { Ramp, Triangle, Sine, Scallop, Cubic };
+    double frequency = 1, phase = 0;
+    Shape shape = Shape::Ramp;
+
+    explicit Wave(const ParamSet& p);
+
+    /// v -> fmod(v f + phase, 1.00001) wrapped to >= 0 when f != 0, then the wave.
+    double operator()(double v) const {
+        if (frequency != 0) {
+            v = std::fmod(v * frequency + phase, kFrequencyModulus);
+            if (v < 0) v -= std::floor(v);
+        }
+        switch (shape) {
+            case Shape::Ramp:
+                return v;
+            case Shape::Triangle: {
+                const double o = v - std::floor(v);
+                return o < 0.5 ? 2 * o : 2 * (1 - o);
+            }
+            case Shape::Sine:
+                return 0.5 * (1 + cycloidal(v));
+            case Shape::Scallop:
+                return std::abs(cycloidal(0.5 * v));
+            case Shape::Cubic:
+                return v * v * (3 - 2 * v);
+        }
+        return v;
+    }
+
+    /// sin(2 pi frac(v)), odd-symmetric for negative v, as POV-Ray's cycloidal.
+    static double cycloidal(double v) {
+        if (v >= 0) return std::sin(2 * M_PI * (v - std::floor(v)));
+        return -std::sin(2 * M_PI * (-v - std::floor(-v)));
+    }
+};
+
+/// The POV-Ray keyword of a wave shape ("ramp_wave", "triangle_wave", ...).
+const char* pov_wave_keyword(Wave::Shape s);
+
+}  // namespace specula

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/model/compiled_material.h"
+
+#include "imaging/error.h"
+#include "materials/model/needs.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
+#include "materials/model/scene.h"
+
+namespace specula {
+namespace {
+
+CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const Registry& reg,
+                                const Scene& scene, PatternContext ctx) {
+    CompiledBinding c;
+    c.slot = std::uint16_t(slot);
+    c.colour = b.yields == ParamType::Color;
+    c.pattern = reg.require<PatternPlugin>(b.pattern.type, scene.source).create(b.pattern.params);
+    c.pattern->prepare(ctx);
+    c.direct = b.style == MapStyle::Direct;
+    c.from_object = b.placement.inverse();
+    c.mapping = b.mapping;
+    c.style = b.style;
+    c.map = b.map;
+    return c;
+}
+
+std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& reg,
+                                           const Scene& scene, PatternContext ctx) {
+    auto b = std::make_unique<CompiledBump>();
+    b->pattern = reg.require<PatternPlugin>(bd.height.pattern.type, scene.source)
+                     .create(bd.height.pattern.params);
+    b->pattern->prepare(ctx);
+    b->from_object = bd.height.placement.inverse();
+    b->mapping = bd.height.mapping;
+    b->raster = b->pattern->raster();
+    b->method = bd.method;
+    b->size = bd.size;
+    b->step = bd.step;
+    return b;
+}
+
+}  // namespace
+
+CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry& reg,
+                                           const Scene& scene, TextureSource* textures) {
+    CompiledMaterial cm;
+    cm.ior = float(m.ior);
+    const Need needs = material_needs(m, reg);
+    cm.reflects = has(needs, Need::ReflectionRays);
+    cm.transmits = has(needs, Need::RefractionRays);
+    // The colour's record (its three floats at slot 0), then each term's after it; every
+    // bound input becomes a binding at its slot.
+    // `at`: the JSON path of the inputs' owner, for the messages of patterns that read files.
+    const auto append = [&](const ParamSet& params, const std::string& at) {
+        for (const auto& [name, slot] : params.slots())
+            if (const PatternBinding* b = params.binding(name))
+                cm.bindings.push_back(
+                    compile_binding(*b, cm.record.size() + slot, reg, scene,
+                                    {textures, scene.source + ": " + at + "/" + name}));
+        cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
+    };
+    const std::string at = "/materials/" + m.name;
+    append(validate_params(material_schema(), {{"color", m.color}}, scene.source + ": "), at);
+    for (const PluginUse& t : m.terms) {
+        ParamSet params = t.params;
+        params.set_base(int(cm.record.size()));
+        append(params, at + "/" + t.type);
+        cm.terms.push_back(reg.require<TermPlugin>(t.type, scene.source).create(params));
+        if (cm.terms.back()->prepares()) cm.preparing.push_back(cm.terms.back().get());
+    }
+    if (m.normal)
+        cm.bump =
+            compile_bump(*m.normal, reg, scene, {textures, scene.source + ": " + at + "/normal"});
+    if (cm.record.size() > kMaxRecord)
+        throw InputError(scene.source + ": material '" + m.name + "' has " +
+                         std::to_string(cm.record.size()) + " number and colour inputs; at most " +
+                         std::to_string(kMaxRecord) + " fit the renderer's per-hit record");
+    return cm;
+}
+
+CompiledMaterial CompiledMaterial::of_terms(std::vector<std::unique_ptr<ShadingTerm>> terms) {
+    CompiledMaterial cm;
+    cm.terms = std::move(terms);
+    for (const auto& t : cm.terms)
+        if (t->prepares()) cm.preparing.push_back(t.get());
+    return cm;
+}
+
+}  // namespace specula

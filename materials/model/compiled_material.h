@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+// A material bound to its native plugin instances: the record its terms read their inputs
+// from, the patterns those inputs follow, its bump map and its terms. Compiled once per render
+// (and once per Gouraud or scanline model); materials/model/local_model.h sums its terms under a
+// scene's lights, the one place the local illumination model is written.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "materials/mapping/bump.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/shading.h"
+
+namespace specula {
+
+class Registry;
+struct Scene;
+struct MaterialDesc;
+
+/// The most floats one material's record may hold (its colour and every term input), so that a
+/// per-hit copy of it fits on the stack at every recursion level.
+inline constexpr std::size_t kMaxRecord = 64;
+
+/// A number or colour input following a pattern, ready to evaluate.
+struct CompiledBinding {
+    std::uint16_t slot = 0;  // where its value goes in the record
+    bool colour = true;      // three floats from `slot`, else one
+    std::unique_ptr<Pattern> pattern;
+    glm::dmat4 from_object{1.0};  // the inverse of the pattern's placement
+    Mapping mapping = Mapping::Solid;
+    bool direct = false;  // the pattern gives the colour itself (MapStyle::Direct)
+    MapStyle style = MapStyle::Blend;
+    std::vector<MapEntry> map;
+};
+
+/// A material's bump map, ready to evaluate.
+struct CompiledBump {
+    std::unique_ptr<Pattern> pattern;
+    glm::dmat4 from_object{1.0};  // the inverse of the height pattern's placement
+    Mapping mapping = Mapping::Solid;
+    /// An image's: POV-Ray's bump_map samples, greyscale heights; null for other patterns.
+    const RasterHeights* raster = nullptr;
+    BumpMethod method = BumpMethod::Blinn;
+    double size = 0.5, step = 0.02;
+};
+
+/// A material as a flat record of coefficients (materials/params/params.h) plus its terms. The record
+/// is [C.r, C.g, C.b, the first term's inputs, the second's, ...]; an input bound to a pattern
+/// holds 0 there and its binding says where the pattern's value goes.
+struct CompiledMaterial {
+    std::vector<float> record;
+    std::vector<CompiledBinding> bindings;
+    float ior = 1.0f;
+    bool reflects = false, transmits = false;  // some term asks for mirror / refracted rays
+    std::vector<std::unique_ptr<ShadingTerm>> terms;
+    std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
+    std::unique_ptr<CompiledBump> bump;         // null: no bump map
+
+    /// Binds `m` of `scene` to the plugins of `reg`. Pattern inputs and the bump map read image
+    /// files through `textures` (may be null when the material has none). Throws InputError
+    /// for an unknown plugin or a record over kMaxRecord.
+    static CompiledMaterial compile(const MaterialDesc& m, const Registry& reg, const Scene& scene,
+                                    TextureSource* textures);
+
+    /// A material of these terms alone, with no record of its own: the caller's surface point
+    /// brings the inputs (the property tests, which build terms from random parameters).
+    static CompiledMaterial of_terms(std::vector<std::unique_ptr<ShadingTerm>> terms);
+
+    /// Runs the prepare() hook of every term that has one, in the terms' order: what makes the
+    /// surface transparent (opacity, transmission) before any term is summed.
+    template <class SP>
+    void prepare(SP& sp) const {
+        for (const ShadingTerm* t : preparing)
+            t->prepare(sp);
+    }
+};
+
+}  // namespace specula

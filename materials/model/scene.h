@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: Apache-2.0
+// The scene model: plain, immutable-after-load data shared by the native renderer and the
+// POV-Ray translator. Coordinates are right-handed, y up; the camera looks along -z by default
+// (translator/conventions.h converts to POV-Ray's left-handed frame).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "materials/model/transform.h"
+#include "materials/params/params.h"
+
+namespace specula {
+
+/// A perspective camera with POV-Ray's semantics (docs/povray-semantics.md 1.1): the frame is rebuilt from
+/// look_at and sky, and only the lengths (and handedness) of right and up survive.
+struct CameraDesc {
+    glm::dvec3 location{0, 0, 0};
+    glm::dvec3 look_at{0, 0, -1};
+    glm::dvec3 sky{0, 1, 0};
+    double angle = 60.0;              // full horizontal field of view along `right`, degrees
+    std::optional<glm::dvec3> right;  // default: width/height along x
+    std::optional<glm::dvec3> up;     // default: unit y
+};
+
+/// A camera at `location` looking at `look_at` with a horizontal field of view `angle`, the
+/// other members at their defaults (designated initialisers would warn for the optional ones).
+inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_at,
+                             double angle = 60.0) {
+    CameraDesc c;
+    c.location = location;
+    c.look_at = look_at;
+    c.angle = angle;
+    return c;
+}
+
+struct BumpDesc;         // materials/mapping/bump.h
+struct EnvironmentDesc;  // materials/model/environment.h
+
+struct MaterialDesc {
+    std::string name;
+    /// C, scene-linear Rec.709: a colour, or a pattern binding yielding one.
+    ParamValue color = glm::dvec3(1, 1, 1);
+    double ior = 1;                // index of refraction of the solid (1 = none)
+    std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
+    /// A bump map perturbing the shading normal before every term, reflection and refraction
+    /// (materials/mapping/bump.h); none when null.
+    std::shared_ptr<const BumpDesc> normal;
+};
+
+/// The schema of a material's own inputs (its colour), so that the colour is validated and
+/// laid out in the material's record like any term parameter.
+const ParamSchema& material_schema();
+
+/// Surface-detail polygons of one material laid on an object (materials/mapping/facets.h): where one
+/// holds the object's hit point, `material` shades it; the object alone decides visibility.
+struct FacetSet {
+    int material = 0;  // index into Scene::materials
+    double depth = 0;  // half the thickness of the slab each polygon claims, object space
+    std::vector<std::vector<glm::dvec3>> polygons;  // planar polygons, object space
+};
+
+/// An object: a shape plugin use, placed by a transformation (object space -> world).
+struct ObjectDesc {
+    PluginUse shape;
+    Transform transform;
+    int material = 0;  // index into Scene::materials
+    /// Facets in order (the first holding a point shades it); none for most objects.
+    std::vector<FacetSet> facets;
+};
+
+struct Scene {
+    std::string source = "<scene>";  // file name for messages and report headers
+    int width = 320, height = 240;
+    CameraDesc camera;
+    glm::dvec3 ambient_light{1, 1, 1};  // Ia
+    glm::dvec3 background{0, 0, 0};     // colour of rays that hit nothing
+    /// The environment map that rays leaving the scene read (materials/model/environment.h); none
+    /// when null, and then nothing of it is ever evaluated.
+    std::shared_ptr<const EnvironmentDesc> environment;
+    std::vector<PluginUse> lights;
+    std::vector<MaterialDesc> materials;
+    std::vector<ObjectDesc> objects;
+    std::vector<PluginUse> atmosphere;  // effect plugins (fog), applied in order
+    /// POV-Ray's max_trace_level: the camera ray is level 1, so 5 allows 4 bounces.
+    int max_trace_level = 5;
+    /// POV-Ray's adc_bailout: reflected and transmitted rays of lesser weight are not traced.
+    double adc_bailout = 1.0 / 255.0;
+
+    int find_material(const std::string& name) const;  // -1 when absent
+};
+
+/// Coordinates beyond this cannot be resolved by the float renderer at all (float's spacing
+/// there exceeds 1e8); check_scene refuses them rather than render garbage.
+inline constexpr double kMaxCoordinate = 1e15;
+/// The accepted indices of refraction: positive, and within float's comfortable range.
+inline constexpr double kMinIor = 1e-3, kMaxIor = 1e3;
+/// The nearest look_at to location: POV-Ray's own limit (squared distance >= EPSILON 1e-10).
+inline constexpr double kMinViewDistance = 1e-5;
+/// The least spacing of adjacent pixels' rays along the unit view direction: two float steps
+/// at 1 (2^-22), so that they stay distinct rays.
+inline constexpr double kMinPixelSpacing = 2.384185791015625e-07;
+
+/// Names of materials must be safe everywhere they travel (SDL identifiers, file names, HTML):
+/// 1-64 characters of [A-Za-z0-9_-], starting with a letter or '_'.
+bool is_valid_name(const std::string& name);
+
+/// Checks what no single parameter can: sizes, references, the camera. Throws InputError
+/// naming `scene.source` and the offending item.
+void check_scene(const Scene& scene);
+
+}  // namespace specula

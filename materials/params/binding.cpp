@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/params/binding.h"
+
+#include <cmath>
+
+#include "imaging/error.h"
+#include "materials/model/scene.h"
+#include "materials/params/format.h"
+
+namespace specula {
+
+const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
+                                  const std::string& where) {
+    const PatternPlugin* plugin = reg.find<PatternPlugin>(name);
+    if (!plugin)
+        throw InputError(where + "/pattern: unknown pattern \"" + printable(name) +
+                         "\" (known: " + reg.names(PluginKind::Pattern) + ")");
+    return *plugin;
+}
+
+BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
+                           const std::string& where) {
+    if (!is_input(target.type))
+        throw InputError(where + ": expected " + target.expectation() +
+                         "; only numbers and colours can follow a pattern");
+    const PatternPlugin* plugin = &find_pattern(reg, req.pattern, where);
+    auto b = std::make_shared<PatternBinding>();
+    b->pattern = {req.pattern, validate_params(plugin->info().schema, req.params, where + "/")};
+    if (plugin->info().check)
+        if (const std::string why = plugin->info().check(b->pattern.params); !why.empty())
+            throw InputError(where + "/" + why);
+    try {
+        b->placement = Transform(req.placement);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(where + "/transform: " + e.what());
+    }
+    b->mapping = req.mapping;
+    b->yields = target.type;
+    const PatternTraits traits = plugin->info().pattern;
+    b->style = traits.style;
+    const bool colour = target.type == ParamType::Color;
+    const std::string what = colour ? "colours" : "numbers";
+    if (traits.style == MapStyle::Direct) {
+        // The pattern is the colour: there is nothing to map, and no number to take from it.
+        if (!colour)
+            throw InputError(where + ": pattern \"" + req.pattern +
+                             "\" gives a colour of its own; it can drive colour inputs only");
+        if (!req.map.empty())
+            throw InputError(where + "/map: pattern \"" + req.pattern +
+                             "\" gives a colour of its own and takes no map");
+        return b;
+    }
+    if (traits.style == MapStyle::List) {
+        if (int(req.map.size()) != traits.list_entries)
+            throw InputError(where + "/map: pattern \"" + req.pattern + "\" takes a list of " +
+                             std::to_string(traits.list_entries) + " " + what + ", got " +
+                             std::to_string(req.map.size()) + " entries");
+    } else if (req.map.empty()) {
+        throw InputError(where + "/map: expected at least one [value, " +
+                         (colour ? std::string("colour") : std::string("number")) + "] entry");
+    }
+    for (std::size_t i = 0; i < req.map.size(); ++i) {
+        MapEntry e = req.map[i];
+        const std::string at = where + "/map/" + std::to_string(i);
+        if (traits.style == MapStyle::List) {
+            e.value = double(i);
+        } else {
+            if (!std::isfinite(e.value) || e.value < 0 || e.value > 1)
+                throw InputError(at + "/0: expected a map value in [0, 1], got " +
+                                 format_number(e.value));
+            if (i > 0 && e.value < b->map.back().value)
+                throw InputError(at + "/0: expected map values in non-decreasing order, got " +
+                                 format_number(e.value) + " after " +
+                                 format_number(b->map.back().value));
+        }
+        // Beyond this no float shading can carry the value (materials/model/scene.h, as for the
+        // constant colours check_scene accepts).
+        for (int c = 0; c < (colour ? 3 : 1); ++c)
+            if (!(std::abs(e.out[c]) <= kMaxCoordinate))
+                throw InputError(at +
+                                 ": expected map outputs within +-1e15 (what float shading can "
+                                 "carry), got " +
+                                 format_number(e.out[c]));
+        // The entry's output must be a valid value of the input it feeds.
+        const ParamValue out = colour ? ParamValue(e.out) : ParamValue(e.out.x);
+        ParamSpec spec = target;
+        spec.name = traits.style == MapStyle::List ? std::to_string(i) : "1";
+        validate_params(ParamSchema{spec}, {{spec.name, out}},
+                        (traits.style == MapStyle::List ? where + "/map/" : at + "/"));
+        b->map.push_back(e);
+    }
+    return b;
+}
+
+BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::string& where) {
+    const PatternPlugin* plugin = &find_pattern(reg, req.height.pattern, where);
+    if (!req.height.map.empty())
+        throw InputError(where +
+                         "/map: a bump pattern takes no map; its value (an image's "
+                         "greyscale) is the height");
+    if (!(std::abs(req.size) <= 1e6))
+        throw InputError(where + "/bump_size: expected a number within +-1e6, got " +
+                         format_number(req.size));
+    if (!(req.step > 0 && req.step <= 1e6))
+        throw InputError(where + "/step: expected a number in (0, 1e6], got " +
+                         format_number(req.step));
+    auto bump = std::make_shared<BumpDesc>();
+    std::map<std::string, ParamValue> params = req.height.params;
+    // A height map is data: read it as stored unless the scene says otherwise.
+    if (plugin->info().schema.find("colorspace") && !params.count("colorspace"))
+        params["colorspace"] = std::string("raw");
+    PatternBinding& b = bump->height;
+    b.pattern = {req.height.pattern, validate_params(plugin->info().schema, params, where + "/")};
+    if (plugin->info().check)
+        if (const std::string why = plugin->info().check(b.pattern.params); !why.empty())
+            throw InputError(where + "/" + why);
+    try {
+        b.placement = Transform(req.height.placement);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(where + "/transform: " + e.what());
+    }
+    b.mapping = req.height.mapping;
+    b.yields = ParamType::Number;
+    b.style = plugin->info().pattern.style;
+    bump->size = req.size;
+    bump->method = req.method;
+    bump->step = req.step;
+    return bump;
+}
+
+PatternRef& PatternRef::param(const std::string& name, ParamValue v) {
+    m_req.params[name] = std::move(v);
+    return *this;
+}
+PatternRef& PatternRef::translate(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Translate, v});
+    return *this;
+}
+PatternRef& PatternRef::rotate(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Rotate, v});
+    return *this;
+}
+PatternRef& PatternRef::scale(const glm::dvec3& v) {
+    m_req.placement.push_back({TransformStep::Kind::Scale, v});
+    return *this;
+}
+PatternRef& PatternRef::uv_mapping() {
+    m_req.mapping = Mapping::UV;
+    return *this;
+}
+PatternRef& PatternRef::colors(const std::vector<glm::dvec3>& outputs) {
+    m_req.map.clear();
+    for (const glm::dvec3& o : outputs)
+        m_req.map.push_back({0, o});
+    return *this;
+}
+PatternRef& PatternRef::values(const std::vector<double>& outputs) {
+    m_req.map.clear();
+    for (double o : outputs)
+        m_req.map.push_back({0, {o, 0, 0}});
+    return *this;
+}
+PatternRef& PatternRef::color_map(const std::vector<std::pair<double, glm::dvec3>>& entries) {
+    m_req.map.clear();
+    for (const auto& [v, o] : entries)
+        m_req.map.push_back({v, o});
+    return *this;
+}
+PatternRef& PatternRef::value_map(const std::vector<std::pair<double, double>>& entries) {
+    m_req.map.clear();
+    for (const auto& [v, o] : entries)
+        m_req.map.push_back({v, {o, 0, 0}});
+    return *this;
+}
+
+}  // namespace specula

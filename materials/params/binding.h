@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: Apache-2.0
+// Building a PatternBinding from what a scene file or the C++ builder says, with the same
+// checks and messages for both: the pattern and its parameters, the map against the input it
+// feeds, the placement.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "materials/mapping/bump.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/registry.h"
+#include "materials/model/transform.h"
+
+namespace specula {
+
+/// A binding as written, before validation.
+struct BindingRequest {
+    std::string pattern;                       // pattern plugin name
+    std::map<std::string, ParamValue> params;  // the pattern's own parameters
+    std::vector<TransformStep> placement;      // the pattern's placement in object space
+    Mapping mapping = Mapping::Solid;
+    /// List patterns: one output per entry, in order (value ignored). Blend patterns: value
+    /// and output per entry, values non-decreasing. Numbers are in out.x.
+    std::vector<MapEntry> map;
+};
+
+/// The pattern plugin `name`, or InputError "<where>/pattern: unknown pattern ..." listing the
+/// known ones (the JSON reader needs it before the map, to read the map by its style).
+const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
+                                  const std::string& where);
+
+/// Validates `req` for the input `target` (a number or colour parameter): InputError naming
+/// `where` ("scene.json: /materials/m/lambert/kd") and what was expected.
+BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
+                           const std::string& where);
+
+/// A bump map as written: its height pattern (no map), amplitude, method and step.
+struct BumpRequest {
+    BindingRequest height;
+    double size = 0.5;
+    BumpMethod method = BumpMethod::Blinn;
+    double step = 0.02;
+};
+
+/// Validates `req` as a material's "normal": InputError naming `where`
+/// ("scene.json: /materials/m/normal"). An image's colour space defaults to raw (a height map
+/// is data, as POV-Ray reads bump_map files without gamma).
+BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::string& where);
+
+/// A fluent form of BindingRequest for C++ scenes:
+///   bind("checker").scale({0.5, 0.5, 0.5}).colors({{1, 1, 1}, {0, 0, 0}})
+class PatternRef {
+  public:
+    explicit PatternRef(std::string pattern) { m_req.pattern = std::move(pattern); }
+    PatternRef& param(const std::string& name, ParamValue v);
+    PatternRef& translate(const glm::dvec3& v);
+    PatternRef& rotate(const glm::dvec3& degrees);
+    PatternRef& scale(const glm::dvec3& v);
+    PatternRef& uv_mapping();
+    /// List entries (checker), for a colour input or a number input.
+    PatternRef& colors(const std::vector<glm::dvec3>& outputs);
+    PatternRef& values(const std::vector<double>& outputs);
+    /// Blend entries (value, output), for a colour input or a number input.
+    PatternRef& color_map(const std::vector<std::pair<double, glm::dvec3>>& entries);
+    PatternRef& value_map(const std::vector<std::pair<double, double>>& entries);
+    const BindingRequest& request() const { return m_req; }
+
+  private:
+    BindingRequest m_req;
+};
+
+inline PatternRef bind(const std::string& pattern) {
+    return PatternRef(pattern);
+}
+
+}  // namespace specula
