@@ -2,6 +2,8 @@
 include(GoogleTest)
 add_subdirectory(imaging)
 add_subdirectory(validation)
+add_subdirectory(report)
+add_subdirectory(benchmark)
 include(${CMAKE_CURRENT_SOURCE_DIR}/core_tests.cmake)
 add_subdirectory(cli)
 add_subdirectory(integration)

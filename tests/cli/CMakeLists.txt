@@ -6,7 +6,7 @@ target_link_libraries(specula_cli_tests PRIVATE GTest::gtest_main OpenImageIO::O
 target_compile_definitions(specula_cli_tests PRIVATE
   SPECULA_CLI="$<TARGET_FILE:specula_cli>"
   SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
-  SPECULA_REPORT_SUITE="${PROJECT_SOURCE_DIR}/tests/validation/report_suite")
+  SPECULA_REPORT_SUITE="${PROJECT_SOURCE_DIR}/tests/report/report_suite")
 target_include_directories(specula_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(specula_cli_tests specula_cli specula_brilliance)
 gtest_discover_tests(specula_cli_tests DISCOVERY_TIMEOUT 30)

@@ -13,9 +13,7 @@ add_executable(specula_imaging_tests
   texture_filters_test.cpp
   texture_sample_test.cpp
 )
-# temp_dir.h is shared with the validation tests.
-target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation
-  ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(specula_imaging_tests PRIVATE
   Specula::imaging
   OpenImageIO::OpenImageIO
@@ -31,8 +29,7 @@ gtest_discover_tests(specula_imaging_tests TEST_PREFIX "imaging." DISCOVERY_TIME
 # 184-byte implementation through a base of size 1 (inside libOpenImageIO; ASan cannot
 # suppress one library's finding by stack). Every other test keeps the check.
 add_executable(specula_imaging_oiio_tests oiio_texture_crosscheck_test.cpp)
-target_include_directories(specula_imaging_oiio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../validation
-  ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(specula_imaging_oiio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(specula_imaging_oiio_tests PRIVATE Specula::imaging OpenImageIO::OpenImageIO
   Imath::Imath GTest::gtest_main Specula::warnings)
 set(oiio_test_env "")

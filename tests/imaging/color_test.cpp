@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "imaging/error.h"
 #include "support/input_error.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {

@@ -35,7 +35,7 @@
 
 #include "imaging/texture.h"
 #include "imaging/texture_sample.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/texture_cache.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {

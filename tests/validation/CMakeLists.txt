@@ -1,19 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
-# specula_validation_tests: unit tests of the validation components and of the report built on
-# them (POV-Ray tests skip themselves when povray is not installed).
+# specula_validation_tests: unit tests of the validation components (POV-Ray tests skip
+# themselves when povray is not installed).
 include(GoogleTest)
 add_executable(specula_validation_tests
   ciede2000_test.cpp
   metrics_test.cpp
   povray_runner_test.cpp
-  report_compare_test.cpp
-  report_merge_test.cpp
-  report_test.cpp
-  report_viewer_test.cpp
 )
 target_link_libraries(specula_validation_tests PRIVATE
   Specula::validation
-  Specula::report
   OpenImageIO::OpenImageIO
   Imath::Imath
   GTest::gtest_main
@@ -21,58 +16,3 @@ target_link_libraries(specula_validation_tests PRIVATE
 )
 target_include_directories(specula_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)
-
-# The report in a real browser (headless Chromium) after real `specula validate` runs on a
-# two-case test suite. One ctest test: its cases share the runs.
-add_executable(specula_report_browser_tests report_browser_test.cpp)
-target_link_libraries(specula_report_browser_tests PRIVATE
-  Specula::report
-  nlohmann_json::nlohmann_json
-  GTest::gtest_main
-  Specula::warnings
-)
-target_compile_definitions(specula_report_browser_tests PRIVATE
-  SPECULA_CLI="$<TARGET_FILE:specula_cli>"
-  SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"
-  SPECULA_REPORT_SELFTEST_JS="${CMAKE_CURRENT_SOURCE_DIR}/report_selftest.js"
-  SPECULA_REPORT_TEST_OUT="${CMAKE_BINARY_DIR}/report-browser-test")
-target_include_directories(specula_report_browser_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(specula_report_browser_tests specula_cli)
-add_test(NAME report_in_browser COMMAND specula_report_browser_tests)
-set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300 COST 60)
-
-# Scale-out end to end: `validate --jobs 2` against two `--shard` runs joined by
-# `report merge`, on the two-case report suite (a few seconds).
-add_executable(specula_shard_merge_tests shard_merge_test.cpp)
-target_link_libraries(specula_shard_merge_tests PRIVATE
-  nlohmann_json::nlohmann_json
-  GTest::gtest_main
-  Specula::warnings
-)
-target_include_directories(specula_shard_merge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(specula_shard_merge_tests PRIVATE
-  SPECULA_CLI="$<TARGET_FILE:specula_cli>"
-  SPECULA_REPORT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/report_suite"
-  SPECULA_SHARD_TEST_OUT="${CMAKE_BINARY_DIR}/shard-merge-test")
-add_dependencies(specula_shard_merge_tests specula_cli)
-gtest_discover_tests(specula_shard_merge_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 120
-  RUN_SERIAL TRUE)
-
-# `specula bench` for real on a tiny configuration (two scenes at 48x27, 1 and 4 spp, one repetition: a few
-# seconds, no time thresholds), its page in headless Chromium, and the benchmark's pieces.
-# One ctest test: its cases share the run.
-add_executable(specula_bench_tests bench_test.cpp)
-target_link_libraries(specula_bench_tests PRIVATE
-  Specula::benchmark
-  nlohmann_json::nlohmann_json
-  GTest::gtest_main
-  Specula::warnings
-)
-target_compile_definitions(specula_bench_tests PRIVATE
-  SPECULA_CLI="$<TARGET_FILE:specula_cli>"
-  SPECULA_BENCH_SUITE="${PROJECT_SOURCE_DIR}/bench/scenes"
-  SPECULA_BENCH_TEST_OUT="${CMAKE_BINARY_DIR}/bench-test")
-target_include_directories(specula_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-add_dependencies(specula_bench_tests specula_cli)
-add_test(NAME bench_quick COMMAND specula_bench_tests)
-set_tests_properties(bench_quick PROPERTIES TIMEOUT 300 COST 50)

@@ -15,7 +15,7 @@
 
 #include "imaging/image_io.h"
 #include "support/shell.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {

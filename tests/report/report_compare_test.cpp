@@ -11,7 +11,7 @@
 #include "imaging/error.h"
 #include "report/junit.h"
 #include "report/report_compare.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 #include "validation/study.h"
 
 namespace specula {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shard arithmetic (--shard K/N) and `specula report merge`'s checks on synthesized shard
-// reports; the end-to-end equality with a single run is tests/validation/shard_merge_test.cpp.
+// reports; the end-to-end equality with a single run is tests/report/shard_merge_test.cpp.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -10,7 +10,7 @@
 
 #include "imaging/error.h"
 #include "report/report_merge.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 #include "validation/shard.h"
 
 namespace specula {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The report as a reader meets it: `specula validate` on a test suite with one case that
-// fails on purpose (tests/validation/report_suite), against a real earlier run in which it
+// fails on purpose (tests/report/report_suite), against a real earlier run in which it
 // passed, then the page opened in headless Chromium. Checks through the DOM that every image loaded,
 // every index link reaches its section, the flip control changes the image shown, filters
 // hide what they should and the pointer read-out shows the pixel's linear values; also the

@@ -369,8 +369,12 @@ TEST_F(BenchRun, ChromiumFindsThePlots) {
             curves.push_back(se["renderer"].get<std::string>() + ":" +
                              se["knob"].get<std::string>());
             renderers.insert(se["renderer"].get<std::string>());
+            // The plot's time axis is logarithmic: a point timed at 0 (POV-Ray prints its
+            // render time to the millisecond, and a 48x27 render may take less) has no place on
+            // it and is left off, as bench_svg leaves it.
             for (const json& pt : se["points"])
-                ++points, on_front += pt["pareto"].get<bool>();
+                if (pt["render_s"]["median"].get<double>() > 0)
+                    ++points, on_front += pt["pareto"].get<bool>();
         }
         EXPECT_EQ(p["curves"], curves);  // one per renderer and knob
         EXPECT_EQ(p["points"], points);

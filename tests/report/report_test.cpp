@@ -11,7 +11,7 @@
 
 #include "imaging/error.h"
 #include "support/shell.h"
-#include "temp_dir.h"
+#include "support/temp_dir.h"
 
 namespace specula {
 namespace {
