@@ -48,6 +48,7 @@ add_library(specula_materials SHARED
   model/positional_light.cpp
   model/registry.cpp
   model/scene.cpp
+  model/scene_schema.cpp
   model/transform.cpp
   params/binding.cpp
   params/builder.cpp

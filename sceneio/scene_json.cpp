@@ -14,6 +14,7 @@
 #include "imaging/error.h"
 #include "materials/mapping/facets.h"
 #include "materials/model/environment.h"
+#include "materials/model/scene_schema.h"
 #include "materials/params/builder.h"
 #include "materials/params/format.h"
 #include "sceneio/json_document.h"
@@ -199,6 +200,29 @@ class Reader {
         return steps;
     }
 
+    Mapping mapping(const json& j, const std::string& ptr) const {
+        const std::string m = string(j, ptr);
+        if (m != "solid" && m != "uv") fail(ptr, "expected \"solid\" or \"uv\", got " + shown(j));
+        return m == "uv" ? Mapping::UV : Mapping::Solid;
+    }
+
+    // The scene's own keys of one group (materials/model/scene_schema.h), typed and validated
+    // by its schema; `skip` are the group's keys that are not values (objects, arrays).
+    ParamSet group(const json& j, const std::string& ptr, const ParamSchema& schema,
+                   std::initializer_list<const char*> skip = {}) const {
+        object(j, ptr);
+        for (const auto& [k, v] : j.items()) {
+            if (schema.find(k) || std::find_if(skip.begin(), skip.end(),
+                                               [&](const char* s) { return k == s; }) != skip.end())
+                continue;
+            std::string list = schema.names();
+            for (const char* s : skip)
+                list += std::string(", ") + s;
+            fail(ptr + "/" + pointer_token(k), "unknown key (expected one of: " + list + ")");
+        }
+        return validate_params(schema, params(j, ptr, schema, skip), m_src + ": " + ptr + "/");
+    }
+
     // {"pattern": name, "map": [...], "transform": [...], "mapping": "solid"|"uv", params...}
     BindingPtr binding(const json& j, const std::string& ptr, const ParamSpec& target) const {
         if (!j.contains("pattern"))
@@ -210,12 +234,7 @@ class Reader {
         req.params =
             params(j, ptr, plugin->info().schema, {"pattern", "map", "transform", "mapping"});
         if (j.contains("transform")) req.placement = transform(j["transform"], ptr + "/transform");
-        if (j.contains("mapping")) {
-            const std::string m = string(j["mapping"], ptr + "/mapping");
-            if (m != "solid" && m != "uv")
-                fail(ptr + "/mapping", "expected \"solid\" or \"uv\", got " + shown(j["mapping"]));
-            req.mapping = m == "uv" ? Mapping::UV : Mapping::Solid;
-        }
+        if (j.contains("mapping")) req.mapping = mapping(j["mapping"], ptr + "/mapping");
         if (plugin->info().pattern.style == MapStyle::Direct) {
             if (j.contains("map"))
                 fail(ptr + "/map", "pattern \"" + printable(req.pattern) +
@@ -259,24 +278,18 @@ class Reader {
         h.params = params(j, ptr, plugin->info().schema,
                           {"pattern", "transform", "mapping", "bump_size", "method", "step"});
         if (j.contains("transform")) h.placement = transform(j["transform"], ptr + "/transform");
-        if (j.contains("mapping")) {
-            const std::string m = string(j["mapping"], ptr + "/mapping");
-            if (m != "solid" && m != "uv")
-                fail(ptr + "/mapping", "expected \"solid\" or \"uv\", got " + shown(j["mapping"]));
-            h.mapping = m == "uv" ? Mapping::UV : Mapping::Solid;
-        }
-        if (j.contains("bump_size")) req.size = number(j["bump_size"], ptr + "/bump_size");
-        if (j.contains("step")) req.step = number(j["step"], ptr + "/step");
-        if (j.contains("method")) {
-            const std::string m = string(j["method"], ptr + "/method");
-            if (m == "seed")
-                fail(ptr + "/method",
-                     "\"seed\" is not a bump method: Blinn's perturbation is \"blinn\"");
-            if (m != "blinn" && m != "povray")
-                fail(ptr + "/method",
-                     "expected \"blinn\" or \"povray\", got " + shown(j["method"]));
-            req.method = m == "blinn" ? BumpMethod::Blinn : BumpMethod::PovRay;
-        }
+        if (j.contains("mapping")) h.mapping = mapping(j["mapping"], ptr + "/mapping");
+        if (j.contains("method") && j["method"] == "seed")
+            fail(ptr + "/method",
+                 "\"seed\" is not a bump method: Blinn's perturbation is \"blinn\"");
+        json own = json::object();
+        for (const char* key : {"bump_size", "method", "step"})
+            if (j.contains(key)) own[key] = j[key];
+        const ParamSet p = validate_params(bump_schema(), params(own, ptr, bump_schema(), {}),
+                                           m_src + ": " + ptr + "/");
+        req.size = p.number("bump_size");
+        req.step = p.number("step");
+        req.method = p.str("method") == "blinn" ? BumpMethod::Blinn : BumpMethod::PovRay;
         return resolve_bump(*m_reg, req, m_src + ": " + ptr);
     }
 
@@ -287,19 +300,6 @@ class Reader {
     const Registry* m_reg;
 };
 
-CameraDesc read_camera(const Reader& r, const json& j) {
-    r.object(j, "/camera");
-    r.only_keys(j, "/camera", {"location", "look_at", "sky", "angle", "right", "up"});
-    CameraDesc c;
-    if (j.contains("location")) c.location = r.vec3(j["location"], "/camera/location");
-    if (j.contains("look_at")) c.look_at = r.vec3(j["look_at"], "/camera/look_at");
-    if (j.contains("sky")) c.sky = r.vec3(j["sky"], "/camera/sky");
-    if (j.contains("angle")) c.angle = r.number(j["angle"], "/camera/angle");
-    if (j.contains("right")) c.right = r.vec3(j["right"], "/camera/right");
-    if (j.contains("up")) c.up = r.vec3(j["up"], "/camera/up");
-    return c;
-}
-
 MaterialDesc read_material(const Reader& r, const Registry& reg, const std::string& name,
                            const json& j, const std::string& ptr) {
     r.object(j, ptr);
@@ -308,14 +308,14 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
     for (const auto& [k, v] : j.items()) {
         const std::string at = ptr + "/" + pointer_token(k);
         if (k == "color") {
-            const ParamSpec& spec = *material_schema().find("color");
-            m.color = validate_params(material_schema(), {{"color", r.value(v, at, spec)}},
-                                      r.source() + ": " + ptr + "/")
-                          .value("color");
+            m.color = r.value(v, at, *material_schema().find("color"));
             continue;
         }
-        if (k == "ior") {
-            m.ior = r.number(v, at);  // its range is checked with the scene (check_scene)
+        if (k == "ior") {  // a number of the interior: no pattern can carry it
+            const ParamSpec& spec = *material_schema().find("ior");
+            if (!v.is_number())
+                r.fail(at, "expected " + spec.expectation() + ", got " + Reader::shown(v));
+            m.ior = v.get<double>();
             continue;
         }
         if (k == "normal") {
@@ -332,6 +332,9 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
                                       r.params(v, at, p->info().schema, {}),
                                       r.source() + ": " + at));
     }
+    const ParamSet own =
+        validate_params(material_schema(), material_values(m), r.source() + ": " + ptr + "/");
+    m.color = own.value("color");
     return m;
 }
 
@@ -435,36 +438,16 @@ std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const jso
 EnvironmentPtr read_environment(const Reader& r, const Registry& reg, const json& j) {
     const std::string ptr = "/environment";
     r.object(j, ptr);
-    r.only_keys(
-        j, ptr,
-        {"type", "file", "faces", "colorspace", "filter", "mode", "background", "transform"});
     auto env = std::make_shared<EnvironmentDesc>();
     env->where = r.source() + ": " + ptr;
-    if (!j.contains("type")) r.fail(ptr, "missing key \"type\" (sphere, cylinder or cube)");
-    const std::string type = r.string(j["type"], ptr + "/type");
-    if (type == "sphere")
-        env->layout = EnvironmentLayout::sphere;
-    else if (type == "cylinder")
-        env->layout = EnvironmentLayout::cylinder;
-    else if (type == "cube")
-        env->layout = EnvironmentLayout::cube;
-    else
-        r.fail(ptr + "/type",
-               "expected \"sphere\", \"cylinder\" or \"cube\", got " + Reader::shown(j["type"]));
-    if (j.contains("mode")) {
-        const std::string mode = r.string(j["mode"], ptr + "/mode");
-        if (mode == "classic")
-            env->mode = EnvironmentMode::classic;
-        else if (mode != "traced")
-            r.fail(ptr + "/mode",
-                   "expected \"traced\" or \"classic\", got " + Reader::shown(j["mode"]));
-    }
-    if (j.contains("background")) {
-        if (!j["background"].is_boolean())
-            r.fail(ptr + "/background",
-                   "expected true or false, got " + Reader::shown(j["background"]));
-        env->background = j["background"].get<bool>();
-    }
+    const ParamSet own = r.group(j, ptr, environment_schema(),
+                                 {"file", "faces", "colorspace", "filter", "transform"});
+    const std::string type = own.str("type");
+    env->layout = type == "sphere"     ? EnvironmentLayout::sphere
+                  : type == "cylinder" ? EnvironmentLayout::cylinder
+                                       : EnvironmentLayout::cube;
+    env->mode = own.str("mode") == "classic" ? EnvironmentMode::classic : EnvironmentMode::traced;
+    env->background = own.flag("background");
     if (j.contains("transform"))
         env->transform = resolve_placement(r.transform(j["transform"], ptr + "/transform"),
                                            r.source() + ": " + ptr + "/transform");
@@ -514,15 +497,19 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
     if (root.contains("image")) {
-        const json& im = r.object(root["image"], "/image");
-        r.only_keys(im, "/image", {"width", "height"});
-        if (im.contains("width")) s.width = r.integer(im["width"], "/image/width", 1, 16384);
-        if (im.contains("height")) s.height = r.integer(im["height"], "/image/height", 1, 16384);
+        const ParamSet image = r.group(root["image"], "/image", image_schema());
+        s.width = int(image.number("width"));
+        s.height = int(image.number("height"));
     }
-    if (root.contains("camera")) s.camera = read_camera(r, root["camera"]);
-    if (root.contains("ambient_light"))
-        s.ambient_light = r.vec3(root["ambient_light"], "/ambient_light");
-    if (root.contains("background")) s.background = r.vec3(root["background"], "/background");
+    if (root.contains("camera"))
+        s.camera = camera_of(r.group(root["camera"], "/camera", camera_schema()));
+    const ParamSet settings = r.group(root, "", settings_schema(),
+                                      {"description", "image", "camera", "environment", "lights",
+                                       "materials", "objects", "atmosphere"});
+    s.ambient_light = settings.vec("ambient_light");
+    s.background = settings.vec("background");
+    s.max_trace_level = int(settings.number("max_trace_level"));
+    s.adc_bailout = settings.number("adc_bailout");
     if (root.contains("environment")) s.environment = read_environment(r, reg, root["environment"]);
 
     if (root.contains("materials")) {
@@ -537,14 +524,6 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
         }
     }
     s.lights = read_uses(r, reg, root, "lights", PluginKind::Light);
-    if (root.contains("max_trace_level"))
-        s.max_trace_level = r.integer(root["max_trace_level"], "/max_trace_level", 1, 256);
-    if (root.contains("adc_bailout")) {
-        s.adc_bailout = r.number(root["adc_bailout"], "/adc_bailout");
-        if (!(s.adc_bailout >= 0 && s.adc_bailout < 1))
-            r.fail("/adc_bailout",
-                   "expected a number in [0, 1), got " + Reader::shown(root["adc_bailout"]));
-    }
     s.atmosphere = read_uses(r, reg, root, "atmosphere", PluginKind::Effect);
     if (root.contains("objects")) {
         const json& objs = root["objects"];

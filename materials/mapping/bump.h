@@ -37,7 +37,7 @@ struct BumpDesc {
     PatternBinding height;  // map empty: the value (or greyscale) is the height
     double size = 0.5;      // POV-Ray's bump_size A: b = A * height
     BumpMethod method = BumpMethod::Blinn;
-    /// Seed: the finite-difference step in (u, v) (uv mapping) or along dP/du, dP/dv scaled to
+    /// Blinn: the finite-difference step in (u, v) (uv mapping) or along dP/du, dP/dv scaled to
     /// that step (solid). POV-Ray's slope method: its `accuracy`, in pattern space.
     double step = 0.02;
 };

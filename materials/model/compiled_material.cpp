@@ -6,6 +6,7 @@
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
 #include "materials/model/scene.h"
+#include "materials/model/scene_schema.h"
 
 namespace specula {
 namespace {
@@ -61,7 +62,9 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
         cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
     };
     const std::string at = "/materials/" + m.name;
-    append(validate_params(material_schema(), {{"color", m.color}}, scene.source + ": "), at);
+    // The colour is the record's first input; the ior belongs to the interior, not the record.
+    static const ParamSchema colour_only{*material_schema().find("color")};
+    append(validate_params(colour_only, {{"color", m.color}}, scene.source + ": "), at);
     for (const PluginUse& t : m.terms) {
         ParamSet params = t.params;
         params.set_base(int(cm.record.size()));

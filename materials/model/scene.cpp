@@ -9,14 +9,10 @@
 
 #include "imaging/error.h"
 #include "materials/mapping/facets.h"
+#include "materials/model/scene_schema.h"
 #include "materials/params/format.h"
 
 namespace specula {
-
-const ParamSchema& material_schema() {
-    static const ParamSchema s{color("color", {1, 1, 1}, "surface colour C, scene-linear")};
-    return s;
-}
 
 int Scene::find_material(const std::string& name) const {
     for (std::size_t i = 0; i < materials.size(); ++i)
@@ -39,12 +35,6 @@ namespace {
 bool finite(const glm::dvec3& v) {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(v[i]) || std::abs(v[i]) > kMaxCoordinate) return false;
-    return true;
-}
-
-bool colour_ok(const glm::dvec3& c) {
-    for (int i = 0; i < 3; ++i)
-        if (!(c[i] >= 0 && c[i] <= kMaxColorComponent)) return false;
     return true;
 }
 
@@ -80,16 +70,10 @@ void check_facets(const Scene& s, const ObjectDesc& o, const std::string& at) {
 
 void check_scene(const Scene& s) {
     const std::string& src = s.source;
-    // 16384 keeps width*height*3 floats far from any overflow and is beyond any sane preview.
-    if (s.width < 1 || s.width > 16384 || s.height < 1 || s.height > 16384)
-        throw InputError(src + ": /image: expected width and height in [1, 16384], got " +
-                         std::to_string(s.width) + "x" + std::to_string(s.height));
+    validate_params(image_schema(), image_values(s), src + ": /image/");
+    validate_params(camera_schema(), values_of(s.camera), src + ": /camera/");
+    validate_params(settings_schema(), settings_values(s), src + ": /");
     const CameraDesc& c = s.camera;
-    if (!(c.angle > 0 && c.angle < 180))
-        throw InputError(src + ": /camera/angle: expected a number in (0, 180) degrees, got " +
-                         format_number(c.angle));
-    if (!finite(c.location) || !finite(c.look_at) || !finite(c.sky))
-        throw InputError(src + ": /camera: expected finite vectors");
     const glm::dvec3 d = c.look_at - c.location;
     // POV-Ray refuses a view direction whose squared length is below its EPSILON 1e-10
     // ("Camera location and look_at point must be different"), so the exported scene would
@@ -99,14 +83,10 @@ void check_scene(const Scene& s) {
                          ": /camera/look_at: expected a point at least 1e-5 from location "
                          "(POV-Ray refuses nearer ones), got " +
                          format_number(glm::length(d)) + " away");
-    if (glm::length(c.sky) == 0 || glm::length(glm::cross(glm::normalize(d), c.sky)) < 1e-9)
+    if (glm::length(glm::cross(glm::normalize(d), c.sky)) < 1e-9)
         throw InputError(src +
-                         ": /camera/sky: must be non-zero and not parallel to the view "
+                         ": /camera/sky: expected a direction not parallel to the view "
                          "direction look_at - location");
-    for (const auto& [name, v] : {std::pair{"right", c.right}, std::pair{"up", c.up}})
-        if (v && (!finite(*v) || !(glm::length(*v) >= kMinMagnitude)))
-            throw InputError(src + ": /camera/" + name +
-                             ": expected a vector of numbers within +-1e15, of length >= 1e-15");
     // Adjacent pixels' rays must stay apart in float: their spacing along the unit view
     // direction is 2 tan(angle / 2) / pixels, which must span at least two float steps at 1
     // (2^-22). Narrower, the image plane collapses (an angle of 1e-307 made the view direction
@@ -119,29 +99,13 @@ void check_scene(const Scene& s) {
                          " pixels across (narrower, float rays of adjacent pixels coincide), "
                          "got " +
                          format_number(c.angle));
-    if (s.max_trace_level < 1 || s.max_trace_level > 256)
-        throw InputError(src + ": /max_trace_level: expected an integer in [1, 256], got " +
-                         std::to_string(s.max_trace_level));
-    if (!(s.adc_bailout >= 0 && s.adc_bailout < 1))
-        throw InputError(src + ": /adc_bailout: expected a number in [0, 1), got " +
-                         format_number(s.adc_bailout));
-    if (!colour_ok(s.ambient_light))
-        throw InputError(src + ": /ambient_light: expected a colour of numbers in [0, 1e6]");
-    if (!colour_ok(s.background))
-        throw InputError(src + ": /background: expected a colour of numbers in [0, 1e6]");
     for (const MaterialDesc& m : s.materials) {
         if (!is_valid_name(m.name))
             throw InputError(src + ": /materials: invalid name '" + m.name +
                              "': expected 1-64 characters of [A-Za-z0-9_-] starting with a "
                              "letter or '_'");
-        if (const glm::dvec3* c = std::get_if<glm::dvec3>(&m.color); c && !colour_ok(*c))
-            throw InputError(src + ": /materials/" + m.name +
-                             "/color: expected a colour of numbers in [0, 1e6]");
-        if (!(m.ior >= kMinIor && m.ior <= kMaxIor))
-            throw InputError(src + ": /materials/" + m.name + "/ior: expected a number in [" +
-                             format_number(kMinIor) + ", " + format_number(kMaxIor) +
-                             "] (an index of refraction > 0 that float shading can use), got " +
-                             format_number(m.ior));
+        validate_params(material_schema(), material_values(m),
+                        src + ": /materials/" + m.name + "/");
     }
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const ObjectDesc& o = s.objects[i];

@@ -52,10 +52,6 @@ struct MaterialDesc {
     std::shared_ptr<const BumpDesc> normal;
 };
 
-/// The schema of a material's own inputs (its colour), so that the colour is validated and
-/// laid out in the material's record like any term parameter.
-const ParamSchema& material_schema();
-
 /// Surface-detail polygons of one material laid on an object (materials/mapping/facets.h): where one
 /// holds the object's hit point, `material` shades it; the object alone decides visibility.
 struct FacetSet {
@@ -109,8 +105,9 @@ inline constexpr double kMinPixelSpacing = 2.384185791015625e-07;
 /// 1-64 characters of [A-Za-z0-9_-], starting with a letter or '_'.
 bool is_valid_name(const std::string& name);
 
-/// Checks what no single parameter can: sizes, references, the camera. Throws InputError
-/// naming `scene.source` and the offending item.
+/// Checks the scene's own keys against their schemas (materials/model/scene_schema.h), then what
+/// no single key can: references, the camera's geometry, coordinates within range. Throws
+/// InputError naming `scene.source` and the offending item.
 void check_scene(const Scene& scene);
 
 }  // namespace specula

@@ -5,6 +5,7 @@
 
 #include "imaging/error.h"
 #include "materials/model/scene.h"
+#include "materials/model/scene_schema.h"
 #include "materials/params/format.h"
 
 namespace specula {
@@ -98,12 +99,11 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
         throw InputError(where +
                          "/map: a bump pattern takes no map; its value (an image's "
                          "greyscale) is the height");
-    if (!(std::abs(req.size) <= 1e6))
-        throw InputError(where + "/bump_size: expected a number within +-1e6, got " +
-                         format_number(req.size));
-    if (!(req.step > 0 && req.step <= 1e6))
-        throw InputError(where + "/step: expected a number in (0, 1e6], got " +
-                         format_number(req.step));
+    validate_params(bump_schema(),
+                    {{"bump_size", req.size},
+                     {"step", req.step},
+                     {"method", std::string(to_string(req.method))}},
+                    where + "/");
     auto bump = std::make_shared<BumpDesc>();
     std::map<std::string, ParamValue> params = req.height.params;
     // A height map is data: read it as stored unless the scene says otherwise.

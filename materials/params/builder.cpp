@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
+#include "materials/model/scene_schema.h"
 
 namespace specula {
 
@@ -97,14 +98,16 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
                                const std::string& where) const {
     MaterialDesc m;
     m.name = name;
-    m.ior = m_ior;
     const ParamSpec& color_spec = *material_schema().find("color");
-    if (const BindingRequest* b = std::get_if<BindingRequest>(&m_color))
-        m.color = resolve_binding(reg, color_spec, *b, where + "/color");
-    else
-        m.color = validate_params(material_schema(), {{"color", std::get<ParamValue>(m_color)}},
-                                  where + "/")
-                      .value("color");
+    const BindingRequest* bound = std::get_if<BindingRequest>(&m_color);
+    const ParamSet own = validate_params(
+        material_schema(),
+        {{"color", bound ? ParamValue(resolve_binding(reg, color_spec, *bound, where + "/color"))
+                         : std::get<ParamValue>(m_color)},
+         {"ior", m_ior}},
+        where + "/");
+    m.color = own.value("color");
+    m.ior = own.number("ior");
     auto terms = m_terms;
     for (const auto& [param, value] : m_sets) {
         std::map<std::string, ParamValue>* target = nullptr;
@@ -245,7 +248,7 @@ Scene SceneBuilder::build() const {
     for (const auto& [name, m] : m_materials) {
         if (s.find_material(name) >= 0)
             throw InputError("SceneBuilder: material '" + name + "' defined twice");
-        s.materials.push_back(m.resolve(name, *m_reg, "SceneBuilder: material '" + name + "'"));
+        s.materials.push_back(m.resolve(name, *m_reg, "SceneBuilder: /materials/" + name));
     }
     for (std::size_t i = 0; i < m_lights.size(); ++i)
         s.lights.push_back(resolve_use(*m_reg, PluginKind::Light, m_lights[i].first,

@@ -58,14 +58,29 @@ std::string ParamSpec::expectation() const {
     }
     const std::string what = type == ParamType::Integer ? "an integer" : "a number";
     const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
-    if (has_min && has_max && !min_exclusive)
-        return what + " in [" + format_number(min) + ", " + format_number(max) + "]";
-    std::string s = what;
-    if (has_min) s += (min_exclusive ? " > " : " >= ") + format_number(min);
-    if (has_min && has_max) s += " and";
-    if (has_max) s += " <= " + format_number(max);
-    if (!has_min && !has_max) s = "a finite number";
-    return s;
+    std::string s;
+    if (has_min && has_max)
+        s = what + " in " + (min_exclusive ? "(" : "[") + format_number(min) + ", " +
+            format_number(max) + (max_exclusive ? ")" : "]");
+    else if (has_min)
+        s = what + (min_exclusive ? " > " : " >= ") + format_number(min);
+    else if (has_max)
+        s = what + (max_exclusive ? " < " : " <= ") + format_number(max);
+    else
+        s = "a finite number";
+    return units.empty() ? s : s + " " + units;
+}
+
+std::string ParamSpec::default_text() const {
+    switch (presence) {
+        case Presence::Optional:
+            return "derived";
+        case Presence::Required:
+            return "required";
+        case Presence::Defaulted:
+            break;
+    }
+    return "`" + describe(default_value) + "`";
 }
 
 ParamSpec number(std::string name, double def, double min, double max, std::string doc) {
@@ -151,6 +166,21 @@ ParamSpec choice(std::string name, std::string def, std::vector<std::string> cho
     ParamSpec s = text(std::move(name), std::move(def), std::move(doc));
     s.type = ParamType::Enum;
     s.choices = std::move(choices);
+    return s;
+}
+
+ParamSpec with_units(ParamSpec s, std::string units) {
+    s.units = std::move(units);
+    return s;
+}
+
+ParamSpec optional(ParamSpec s) {
+    s.presence = ParamSpec::Presence::Optional;
+    return s;
+}
+
+ParamSpec required(ParamSpec s) {
+    s.presence = ParamSpec::Presence::Required;
     return s;
 }
 
@@ -262,7 +292,7 @@ namespace {
 bool in_range(const ParamSpec& s, double d) {
     if (!std::isfinite(d)) return false;
     if (s.min_exclusive ? !(d > s.min) : !(d >= s.min)) return false;
-    return d <= s.max;
+    return s.max_exclusive ? d < s.max : d <= s.max;
 }
 
 // Why a value that meets its declared range still cannot be rendered in float (the limits of
@@ -342,6 +372,10 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
     ParamSet out;
     for (const ParamSpec& s : schema.specs()) {
         auto it = given.find(s.name);
+        if (it == given.end() && s.presence == ParamSpec::Presence::Optional) continue;
+        if (it == given.end() && s.presence == ParamSpec::Presence::Required)
+            throw InputError(where_prefix + s.name + ": missing (expected " + s.expectation() +
+                             ")");
         const ParamValue& v = it == given.end() ? s.default_value : it->second;
         if (!acceptable(s, v))
             throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", got " +

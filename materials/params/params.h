@@ -54,7 +54,11 @@ struct ParamSpec {
     ParamValue default_value = 0.0;
     double min = -std::numeric_limits<double>::infinity();  // numbers: inclusive bounds
     double max = std::numeric_limits<double>::infinity();
-    bool min_exclusive = false;   // e.g. "ns > 0"
+    bool min_exclusive = false;  // e.g. "ns > 0"
+    bool max_exclusive = false;  // e.g. a field of view "< 180"
+    /// How a missing value is handled: filled from default_value; left absent (the reader of
+    /// the set derives it, see ParamSet::has); or refused.
+    enum class Presence { Defaulted, Optional, Required } presence = Presence::Defaulted;
     bool nonzero_vector = false;  // vectors: must have a length (directions)
     bool is_point = false;        // vectors: a position, which moves when the scene moves
     /// Strings: a file name, resolved relative to the scene file by the loader.
@@ -66,10 +70,12 @@ struct ParamSpec {
     /// False for exponents and the like, which only list patterns (checker) can carry there.
     bool blends_linearly = true;
     std::string doc;
-    std::string units;  // free text: "degrees", "scene units", "" for none
+    std::string units;  // free text after a number's range: "degrees", "" for none
 
     /// The expectation in words, as error messages print it: "a number >= 0".
     std::string expectation() const;
+    /// The default as the docs show it: "`1`", "derived" (optional), "required".
+    std::string default_text() const;
 };
 
 /// Fluent helpers so a plugin's declaration reads like a table.
@@ -87,6 +93,10 @@ ParamSpec text(std::string name, std::string def, std::string doc);
 ParamSpec path(std::string name, std::string doc);  // a file name; "" = none given
 ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices,
                  std::string doc);
+/// Modifiers for the less common cases, applied to a spec in place of a setter chain.
+ParamSpec with_units(ParamSpec s, std::string units);
+ParamSpec optional(ParamSpec s);  // absent stays absent
+ParamSpec required(ParamSpec s);  // absent is an error
 
 /// Whether values of this type are shading inputs: numbers and colours, which a material can
 /// bind to a pattern and which live in its flat record of coefficients.
@@ -135,6 +145,8 @@ class ParamSet {
     glm::dvec3 vec(const std::string& name) const;
     const std::string& str(const std::string& name) const;
     const ParamValue& value(const std::string& name) const;
+    /// False only for an optional parameter the scene did not give.
+    bool has(const std::string& name) const { return m_values.count(name) != 0; }
     /// The binding of a number or colour parameter, or nullptr when it is a constant.
     const PatternBinding* binding(const std::string& name) const;
     bool any_binding() const;

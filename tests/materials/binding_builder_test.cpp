@@ -99,36 +99,36 @@ TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
         input_error([] {
             with_material(Material::lambert().color(bind("onion").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: material 'm'/color/pattern: unknown pattern \"onion\" (known: "
+        "SceneBuilder: /materials/m/color/pattern: unknown pattern \"onion\" (known: "
         "checker, gradient, granite, image, marble, noise, wood)");
     EXPECT_EQ(
         input_error([] {
             with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));
         }),
-        "SceneBuilder: material 'm'/lambert/kd/map/1: expected a number in [0, 1000], got -1");
+        "SceneBuilder: /materials/m/lambert/kd/map/1: expected a number in [0, 1000], got -1");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set(
                       "kd", bind("gradient").value_map({{0.5, 0.2}, {0.25, 0.8}})));
               }),
-              "SceneBuilder: material 'm'/lambert/kd/map/1/0: expected map values in "
+              "SceneBuilder: /materials/m/lambert/kd/map/1/0: expected map values in "
               "non-decreasing order, got 0.25 after 0.5");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set("kd", bind("gradient").value_map({})));
               }),
-              "SceneBuilder: material 'm'/lambert/kd/map: expected at least one [value, number] "
+              "SceneBuilder: /materials/m/lambert/kd/map: expected at least one [value, number] "
               "entry");
     // A flag cannot follow a pattern: the builder reaches resolve_binding's own refusal.
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().term("mirror").set(
                       "fresnel", bind("checker").values({0.0, 1.0})));
               }),
-              "SceneBuilder: material 'm'/mirror/fresnel: expected true or false; only numbers "
+              "SceneBuilder: /materials/m/mirror/fresnel: expected true or false; only numbers "
               "and colours can follow a pattern");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().color(
                       bind("checker").scale({1, 0, 1}).colors({{1, 1, 1}, {0, 0, 0}})));
               }),
-              "SceneBuilder: material 'm'/color/transform: the transformation is singular (its "
+              "SceneBuilder: /materials/m/color/transform: the transformation is singular (its "
               "determinant is 0): it flattens the object");
 }
 
@@ -172,7 +172,7 @@ TEST(BindingBuilder, FilterPlusTransmitUsesTheLargestFilterOfTheMap) {
                           .set("filter",
                                bind("gradient").value_map({{0.0, 0.1}, {0.5, 0.8}, {1.0, 0.2}})));
               }),
-              "SceneBuilder: material 'm'/transparent/transmit: expected filter + transmit <= 1");
+              "SceneBuilder: /materials/m/transparent/transmit: expected filter + transmit <= 1");
     // With the largest entry at 0.5 the sum is exactly 1, which is allowed.
     const Scene ok = with_material(
         Material::lambert()
@@ -186,7 +186,7 @@ TEST(BindingBuilder, FilterPlusTransmitUsesTheLargestFilterOfTheMap) {
                                     .set("filter", bind("checker").values({0.0, 0.6}))
                                     .set("transmit", bind("checker").values({0.5, 0.0})));
               }),
-              "SceneBuilder: material 'm'/transparent/transmit: expected filter + transmit <= 1");
+              "SceneBuilder: /materials/m/transparent/transmit: expected filter + transmit <= 1");
 }
 
 TEST(SceneBuilderPlace, StepsComposeInTheOrderWritten) {

@@ -94,7 +94,7 @@ TEST(SceneBuilder, BuildsTheSceneItDescribes) {
 TEST(SceneBuilder, OutOfRangeParameterNamesMaterialTermAndParameter) {
     const std::string msg =
         input_error([] { basic().material("shiny", Material::phong().ks(0.5).ns(-3)).build(); });
-    EXPECT_EQ(msg, "SceneBuilder: material 'shiny'/phong/ns: expected a number >= 0, got -3");
+    EXPECT_EQ(msg, "SceneBuilder: /materials/shiny/phong/ns: expected a number >= 0, got -3");
 }
 
 TEST(SceneBuilder, UnknownMaterialReference) {
@@ -205,12 +205,12 @@ TEST(SceneBuilder, MaterialColourIsValidatedLikeJson) {
         [] {
             basic().material("neg", Material::lambert().color({-0.5, 0, 0})).build();
         },
-        "material 'neg'/color"));
+        "/materials/neg/color"));
     EXPECT_TRUE(fails_mentioning(
         [] {
             basic().material("nan", Material::lambert().color({kNaN, 0, 0})).build();
         },
-        "material 'nan'/color"));
+        "/materials/nan/color"));
 }
 
 // ambient_light and background end up in the SDL as numbers; they must be finite.
@@ -243,7 +243,7 @@ TEST(SceneBuilder, SetNamesTheMaterialWhenNoTermHasTheParameter) {
         ADD_FAILURE() << "built";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find(
-                      "material 'm': no term of this material has a parameter 'ks'"),
+                      "/materials/m: no term of this material has a parameter 'ks'"),
                   std::string::npos)
             << e.what();
     }

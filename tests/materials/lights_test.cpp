@@ -152,7 +152,7 @@ TEST(LightParameters, BadValuesNameTheParameter) {
     expect_error(R"({"type": "spot", "radius": 40, "falloff": 30})",
                  "l.json: /lights/0/falloff: expected falloff >= radius");
     expect_error(R"({"type": "warn_spot", "cutoff": 0})",
-                 "l.json: /lights/0/cutoff: expected a number > 0 and <= 90, got 0");
+                 "l.json: /lights/0/cutoff: expected a number in (0, 90], got 0");
     expect_error(R"({"type": "warn_spot", "point_at": [0, 0, 0]})",
                  "l.json: /lights/0/point_at: expected a point different from position");
     expect_error(R"({"type": "area", "samples1": 0})",

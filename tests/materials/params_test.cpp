@@ -183,7 +183,7 @@ TEST(ParamSpecExpectation, MaximumOnlyAndExclusiveWithMaximum) {
     EXPECT_EQ(number("a", 0, -kInf, 5, "").expectation(), "a number <= 5");
     ParamSpec s = number("b", 0.5, 0, 1, "");
     s.min_exclusive = true;
-    EXPECT_EQ(s.expectation(), "a number > 0 and <= 1");
+    EXPECT_EQ(s.expectation(), "a number in (0, 1]");
     EXPECT_EQ(flag("f", true, "").expectation(), "true or false");
 }
 

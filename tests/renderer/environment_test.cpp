@@ -82,7 +82,8 @@ TEST(Environment, JsonKeysAndMessages) {
 
     const auto error = [](const std::string& j) { return input_error([&] { load(j); }); };
     EXPECT_NE(error(R"({"type": "torus", "file": "a.png"})")
-                  .find("/environment/type: expected \"sphere\", \"cylinder\" or \"cube\""),
+                  .find("/environment/type: expected one of \"sphere\", \"cylinder\", \"cube\", "
+                        "got \"torus\""),
               std::string::npos);
     EXPECT_NE(error(R"({"type": "sphere"})").find("/environment: missing key \"file\""),
               std::string::npos);
@@ -92,7 +93,7 @@ TEST(Environment, JsonKeysAndMessages) {
                   .find("/environment/faces/+y: missing face"),
               std::string::npos);
     EXPECT_NE(error(R"({"type": "sphere", "file": "a.png", "mode": "fast"})")
-                  .find("/environment/mode: expected \"traced\" or \"classic\""),
+                  .find("/environment/mode: expected one of \"traced\", \"classic\", got \"fast\""),
               std::string::npos);
     EXPECT_NE(error(R"({"type": "sphere", "file": "a.png", "filter": "box"})")
                   .find("/environment/filter"),

@@ -34,13 +34,16 @@ void refused(const std::string& text, const std::string& expected) {
 TEST(NumericRange, CameraValuesThatMadeEmbreeAbort) {
     refused(scene(R"({"location": [0, 1, 5], "look_at": [0, 0.5, 0], "angle": 1e-307})", kLight,
                   kMaterial),
+            "/camera/angle: expected a number in (0, 180) degrees, 0 or of magnitude >= 1e-15");
+    refused(scene(R"({"location": [0, 1, 5], "look_at": [0, 0.5, 0], "angle": 1e-5})", kLight,
+                  kMaterial),
             "/camera/angle: expected at least 0.000218");
     refused(scene(R"({"location": [0, 1, 5], "look_at": [0, 0.5, 0], "right": [1e308, 0, 0]})",
                   kLight, kMaterial),
-            "/camera/right: expected a vector of numbers within +-1e15");
+            "/camera/right: expected a non-zero vector [x, y, z] of finite numbers, within +-1e15");
     refused(scene(R"({"location": [0, 1, 5], "look_at": [0, 0.5, 0], "up": [0, 1e308, 0]})", kLight,
                   kMaterial),
-            "/camera/up: expected a vector of numbers within +-1e15");
+            "/camera/up: expected a non-zero vector [x, y, z] of finite numbers, within +-1e15");
     refused(
         scene(kCamera, R"([{"type": "area", "position": [3, 5, 4], "axis1": [1e308, 0, 0]}])",
               kMaterial),
@@ -83,8 +86,8 @@ TEST(NumericRange, HugeFiniteInputsThatRenderedNaN) {
             "/materials/m/mirror/kr: expected an RGB colour [r, g, b] of numbers in [0, 1]");
     refused(scene(kCamera, kLight, R"("mirror": {"kr": [1.5, 0, 0]})"), "numbers in [0, 1]");
     refused(R"({"ambient_light": [1e7, 0, 0]})",
-            "/ambient_light: expected a colour of numbers in "
-            "[0, 1e6]");
+            "/ambient_light: expected an RGB colour [r, g, b] of finite numbers >= 0, with "
+            "components <= 1e6");
 }
 
 TEST(NumericRange, EdgesOfTheRangesAreAccepted) {

@@ -204,7 +204,7 @@ TEST(LoadSceneText, NumberTooLargeForADoubleIsAnInputError) {
 
 TEST(LoadSceneText, VectorOfTheWrongLength) {
     EXPECT_EQ(error_of(with("/camera/location", {0, 1})),
-              "t.json: /camera/location: expected an array of 3 numbers, got [0,1]");
+              "t.json: /camera/location: expected a vector [x, y, z] of finite numbers, got [0,1]");
     EXPECT_EQ(error_of(with("/objects/0/center", {0, 0, 0, 1})),
               "t.json: /objects/0/center: expected a vector [x, y, z] of finite numbers, got "
               "[0,0,0,1]");

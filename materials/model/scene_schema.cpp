@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/model/scene_schema.h"
+
+#include <limits>
+
+#include "materials/mapping/bump.h"
+#include "materials/model/environment.h"
+
+namespace specula {
+
+const ParamSchema& image_schema() {
+    // 16384 keeps width x height x 3 floats far from any overflow and beyond any sane preview.
+    static const ParamSchema s{
+        integer("width", 320, 1, 16384, "image width in pixels"),
+        integer("height", 240, 1, 16384, "image height in pixels"),
+    };
+    return s;
+}
+
+const ParamSchema& camera_schema() {
+    static const ParamSchema s = [] {
+        ParamSpec angle = with_units(
+            number("angle", 60, 0, 180, "full horizontal field of view along right"), "degrees");
+        angle.min_exclusive = angle.max_exclusive = true;
+        return ParamSchema{
+            point("location", {0, 0, 0}, "the eye"),
+            point("look_at", {0, 0, -1}, "the point the view centres on"),
+            vector("sky", {0, 1, 0}, "the up direction the frame is rebuilt around", true),
+            angle,
+            optional(vector("right", {1, 0, 0},
+                            "only its length and handedness survive; derived: width/height "
+                            "along x",
+                            true)),
+            optional(vector("up", {0, 1, 0},
+                            "only its length and handedness survive; derived: unit y", true)),
+        };
+    }();
+    return s;
+}
+
+const ParamSchema& settings_schema() {
+    static const ParamSchema s = [] {
+        ParamSpec bailout = number("adc_bailout", 1.0 / 255.0, 0, 1,
+                                   "reflected and transmitted rays of lesser weight are not traced "
+                                   "(POV-Ray's adc_bailout)");
+        bailout.max_exclusive = true;
+        return ParamSchema{
+            color("ambient_light", {1, 1, 1}, "Ia, the ambient light every ambient term scales"),
+            color("background", {0, 0, 0}, "the colour of rays that hit nothing"),
+            integer("max_trace_level", 5, 1, 256,
+                    "the camera ray is level 1, so 5 allows 4 bounces (POV-Ray's)"),
+            bailout,
+        };
+    }();
+    return s;
+}
+
+const ParamSchema& material_schema() {
+    static const ParamSchema s{
+        color("color", {1, 1, 1}, "surface colour C, scene-linear"),
+        number("ior", 1, kMinIor, kMaxIor,
+               "index of refraction of the solid, for refraction and Fresnel (1: none)"),
+    };
+    return s;
+}
+
+const ParamSchema& bump_schema() {
+    static const ParamSchema s = [] {
+        ParamSpec step = number("step", 0.02, 0, 1e6,
+                                "blinn: the finite-difference step; povray: POV-Ray's accuracy, "
+                                "in pattern space");
+        step.min_exclusive = true;
+        return ParamSchema{
+            number("bump_size", 0.5, -1e6, 1e6, "the height's scale (POV-Ray's bump_size)"),
+            choice("method", "blinn", {"blinn", "povray"},
+                   "blinn: Blinn's perturbation by finite differences; povray: POV-Ray's "
+                   "bump_map and slope method, what the export matches"),
+            step,
+        };
+    }();
+    return s;
+}
+
+const ParamSchema& environment_schema() {
+    static const ParamSchema s{
+        required(choice("type", "", {"sphere", "cylinder", "cube"},
+                        "the layout: a lat-long image, a cylinder's, a cube's cross or six "
+                        "faces")),
+        choice("mode", "traced", {"traced", "classic"},
+               "traced: only rays that leave the scene read the map; classic: mirror rays "
+               "read it at once"),
+        flag("background", true, "camera rays see the map too (POV-Ray's sky_sphere)"),
+    };
+    return s;
+}
+
+std::vector<SceneKeyGroup> scene_key_groups() {
+    return {
+        {"/image", "The image size.", &image_schema()},
+        {"/camera", "A perspective camera with POV-Ray's semantics.", &camera_schema()},
+        {"/", "The scene's single values beside its arrays and objects.", &settings_schema()},
+        {"/materials/<name>",
+         "A material's own keys; every other key names a term plugin, and \"normal\" a bump map.",
+         &material_schema()},
+        {"/materials/<name>/normal",
+         "A bump map: these keys beside \"pattern\", \"transform\", \"mapping\" and the "
+         "pattern's own parameters.",
+         &bump_schema()},
+        {"/environment",
+         "An environment map: these keys beside \"file\" (or a cube's \"faces\"), "
+         "\"transform\" and the image pattern's \"colorspace\" and \"filter\".",
+         &environment_schema()},
+    };
+}
+
+std::map<std::string, ParamValue> values_of(const CameraDesc& c) {
+    std::map<std::string, ParamValue> v{
+        {"location", c.location}, {"look_at", c.look_at}, {"sky", c.sky}, {"angle", c.angle}};
+    if (c.right) v["right"] = *c.right;
+    if (c.up) v["up"] = *c.up;
+    return v;
+}
+
+CameraDesc camera_of(const ParamSet& p) {
+    CameraDesc c;
+    c.location = p.vec("location");
+    c.look_at = p.vec("look_at");
+    c.sky = p.vec("sky");
+    c.angle = p.number("angle");
+    if (p.has("right")) c.right = p.vec("right");
+    if (p.has("up")) c.up = p.vec("up");
+    return c;
+}
+
+std::map<std::string, ParamValue> image_values(const Scene& s) {
+    return {{"width", double(s.width)}, {"height", double(s.height)}};
+}
+
+std::map<std::string, ParamValue> settings_values(const Scene& s) {
+    return {{"ambient_light", s.ambient_light},
+            {"background", s.background},
+            {"max_trace_level", double(s.max_trace_level)},
+            {"adc_bailout", s.adc_bailout}};
+}
+
+std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
+    return {{"color", m.color}, {"ior", m.ior}};
+}
+
+}  // namespace specula
