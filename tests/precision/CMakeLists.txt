@@ -2,9 +2,13 @@
 # specula_precision_tests: the property tests over every plugin's schema, float against the
 # double-precision reference, and the geometric robustness of hits and shadow rays
 # (docs/precision.md). Its own executable, so CI can time it and `ctest -L precision` runs it.
+# Each plugin's model is a file of its own (models/<kind>s/), so a new plugin adds one here.
+file(GLOB SPECULA_PLUGIN_MODELS CONFIGURE_DEPENDS models/*/*.cpp)
 add_executable(specula_precision_tests
+  ${SPECULA_PLUGIN_MODELS}
   generate.cpp
   models.cpp
+  models/shared.cpp
   property_test.cpp
   geometry_test.cpp
   reference_render_test.cpp

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the property tests know of each plugin: the bound its model puts on its result (the
 // energy it may give at most), how far float may stray from the double reference, and how
-// fast the result may change under a small perturbation. A new term, light or medium is
-// covered by adding its entry here; the tests fail for any registered plugin without one.
+// fast the result may change under a small perturbation. Each plugin declares its model in a
+// file of its own, tests/precision/models/<kind>s/<plugin file>, found by glob; the tests fail
+// for any registered plugin without one.
 #pragma once
 
 #include <map>
@@ -79,5 +80,12 @@ struct FogModel {
 const std::map<std::string, TermModel>& term_models();
 const std::map<std::string, LightModel>& light_models();
 const std::map<std::string, FogModel>& fog_models();
+
+/// Adds a plugin's model to its table; called at static initialisation from the plugin's model
+/// file (`const bool declared = declare_term_model("phong", ...);`). Declaring a name twice is
+/// a test-build error (std::logic_error at start-up).
+bool declare_term_model(const std::string& name, const TermModel& model);
+bool declare_light_model(const std::string& name, const LightModel& model);
+bool declare_fog_model(const std::string& name, const FogModel& model);
 
 }  // namespace specula::props

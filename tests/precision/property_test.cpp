@@ -55,7 +55,7 @@ struct Regression {
 constexpr Regression kRegressions[] = {
     // The Fresnel mirror at normal incidence with eta = 0.0011: W dips to 1/2 at Brewster's
     // angle, 6.7e-10 rad wide inside the critical angle; the continuity bound sampled six
-    // cosines and allowed 0.0044 where the change can be 1/2 (models.cpp fresnel_change).
+    // cosines and allowed 0.0044 where the change can be 1/2 (models/shared.cpp fresnel_change).
     {"mirror", 13703485883367412823ull},
 };
 
@@ -218,13 +218,13 @@ TEST(Properties, EveryRegisteredPluginIsDeclared) {
     const Registry& reg = Registry::global();
     for (const PluginInfo* i : reg.list(PluginKind::Term))
         EXPECT_TRUE(term_models().count(i->name))
-            << "term " << i->name << ": declare its model in tests/precision/models.cpp";
+            << "term " << i->name << ": declare its model in tests/precision/models/terms/";
     for (const PluginInfo* i : reg.list(PluginKind::Light))
         EXPECT_TRUE(light_models().count(i->name))
-            << "light " << i->name << ": declare its model in tests/precision/models.cpp";
+            << "light " << i->name << ": declare its model in tests/precision/models/lights/";
     for (const PluginInfo* i : reg.list(PluginKind::Effect))
         EXPECT_TRUE(fog_models().count(i->name))
-            << "effect " << i->name << ": declare its model in tests/precision/models.cpp";
+            << "effect " << i->name << ": declare its model in tests/precision/models/effects/";
 }
 
 constexpr double kEps = FLT_EPSILON;
