@@ -102,7 +102,8 @@ nlohmann::json case_json(const CaseReport& c) {
         {"margin", finite_or_null(case_margin(c))},
         {"metrics",
          {{"native_vs_povray", comparison_json(c.native_vs_povray)},
-          {"native_vs_reference", comparison_json(c.native_vs_reference)}}},
+          {"native_vs_reference", comparison_json(c.native_vs_reference)},
+          {"native_vs_handwritten", comparison_json(c.native_vs_handwritten)}}},
         {"timings",
          {{"native_s", seconds_or_null(c.native_s)},
           {"povray_s", seconds_or_null(c.povray_s)},
@@ -111,6 +112,7 @@ nlohmann::json case_json(const CaseReport& c) {
          {{"native", str_or_null(c.image_native)},
           {"povray", str_or_null(c.image_povray)},
           {"reference", str_or_null(c.image_reference)},
+          {"handwritten", str_or_null(c.image_handwritten)},
           {"heatmap", str_or_null(c.native_vs_povray.heatmap)},
           {"heatmap_reference", str_or_null(c.native_vs_reference.heatmap)}}},
         {"previews",
@@ -118,6 +120,7 @@ nlohmann::json case_json(const CaseReport& c) {
           {"povray", str_or_null(c.preview_povray)},
           {"reference", str_or_null(c.preview_reference)}}},
         {"pov", str_or_null(c.pov)},
+        {"pov_handwritten", str_or_null(c.pov_handwritten)},
         {"povray_log", str_or_null(c.povray_log)},
         {"reference_colorspace", str_or_null(c.reference_colorspace)},
         {"pixels", str_or_null(c.pixels)},
@@ -147,7 +150,8 @@ double threshold_use(const Comparison& c) {
 
 double case_margin(const CaseReport& c) {
     double m = std::numeric_limits<double>::quiet_NaN();
-    for (const Comparison* cmp : {&c.native_vs_povray, &c.native_vs_reference})
+    for (const Comparison* cmp :
+         {&c.native_vs_povray, &c.native_vs_reference, &c.native_vs_handwritten})
         if (cmp->present)
             m = std::isnan(m) ? threshold_use(*cmp) : std::max(m, threshold_use(*cmp));
     return m;

@@ -57,9 +57,13 @@ struct CaseReport {
     std::string status;                 // "pass" | "fail" | "error"
     std::vector<std::string> messages;  // why it failed or errored, human sentences
     Comparison native_vs_povray, native_vs_reference;
+    /// Native against POV-Ray rendering a hand-written .pov of the same scene (not Specula's
+    /// export), so that a mapping mistake made alike in renderer and exporter shows.
+    Comparison native_vs_handwritten;
     double native_s = 0, povray_s = 0, povray_trace_s = -1;  // < 0: unknown
     // Paths relative to the report folder; "" when absent.
-    std::string image_native, image_povray, image_reference, pov;   // EXR / .pov
+    std::string image_native, image_povray, image_reference, pov;  // EXR / .pov
+    std::string image_handwritten, pov_handwritten;  // the hand-written scene and its render
     std::string preview_native, preview_povray, preview_reference;  // sRGB PNGs for the HTML
     std::string povray_log, reference_colorspace;
     std::string pixels;  // pixels.js: linear values for the viewer's pointer read-out

@@ -145,6 +145,10 @@ CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
     c.native_vs_reference =
         read_comparison(r, r.at(metrics, ptr + "/metrics", "native_vs_reference"),
                         ptr + "/metrics/native_vs_reference");
+    // Absent from the reports of runs that had no hand-written scenes.
+    if (metrics.is_object() && metrics.contains("native_vs_handwritten"))
+        c.native_vs_handwritten = read_comparison(r, metrics["native_vs_handwritten"],
+                                                  ptr + "/metrics/native_vs_handwritten");
     const json& t = r.at(j, ptr, "timings");
     c.native_s = r.number(t, ptr + "/timings", "native_s", -1);
     c.povray_s = r.number(t, ptr + "/timings", "povray_s", -1);

@@ -311,6 +311,8 @@ void case_section(std::ostringstream& h, const CaseReport& c, const std::string&
     baseline_block(h, c);
     comparison(h, c.native_vs_povray, "native vs POV-Ray");
     comparison(h, c.native_vs_reference, "native vs reference");
+    if (c.native_vs_handwritten.present)
+        comparison(h, c.native_vs_handwritten, "native vs POV-Ray on the hand-written scene");
     h << study_html(c.study);
     h << "<p class=\"small\">Timings: native " << num(c.native_s) << " s, POV-Ray "
       << num(c.povray_s) << " s";
@@ -322,6 +324,8 @@ void case_section(std::ostringstream& h, const CaseReport& c, const std::string&
     link(h, c.native_vs_povray.diff_exr, "native - POV-Ray (linear EXR)");
     link(h, c.native_vs_reference.diff_exr, "native - reference (linear EXR)");
     link(h, c.pov, "scene.pov");
+    link(h, c.pov_handwritten, "hand-written .pov");
+    link(h, c.image_handwritten, "its POV-Ray render");
     link(h, c.povray_log, "POV-Ray log");
     h << "</p>\n</section>\n";
 }

@@ -30,9 +30,11 @@ std::string join(const std::vector<std::string>& names) {
 // Every file a case's report links, relative to its report folder.
 std::vector<std::string> linked_files(const CaseReport& c) {
     std::vector<std::string> f = {
-        c.image_native,   c.image_povray,      c.image_reference, c.pov,    c.preview_native,
-        c.preview_povray, c.preview_reference, c.povray_log,      c.pixels, c.study.truth_preview};
-    for (const Comparison* cmp : {&c.native_vs_povray, &c.native_vs_reference})
+        c.image_native,   c.image_povray,        c.image_reference,   c.pov,
+        c.preview_native, c.preview_povray,      c.preview_reference, c.povray_log,
+        c.pixels,         c.study.truth_preview, c.image_handwritten, c.pov_handwritten};
+    for (const Comparison* cmp :
+         {&c.native_vs_povray, &c.native_vs_reference, &c.native_vs_handwritten})
         f.insert(f.end(), {cmp->heatmap, cmp->mask, cmp->diff_exr});
     for (const StudyRow& row : c.study.rows)
         f.insert(f.end(), {row.preview, row.heatmap});

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <set>
+#include <vector>
 
 #include "imaging/error.h"
 #include "materials/mapping/bump.h"
@@ -14,17 +15,25 @@
 namespace specula {
 namespace {
 
-// A term's finish lines, re-indented for wherever the texture ends up nested.
-void add_finish_lines(const std::string& text, std::string& finish) {
+// The non-blank lines of a term's finish text, trimmed of their indentation.
+std::vector<std::string> split_lines(const std::string& text) {
+    std::vector<std::string> lines;
     std::size_t pos = 0;
     while (pos < text.size()) {
         std::size_t end = text.find('\n', pos);
         if (end == std::string::npos) end = text.size();
         const std::string line = text.substr(pos, end - pos);
         const std::size_t first = line.find_first_not_of(' ');
-        if (first != std::string::npos) finish += "\n  " + line.substr(first);
+        if (first != std::string::npos) lines.push_back(line.substr(first));
         pos = end + 1;
     }
+    return lines;
+}
+
+// A term's finish lines, indented for wherever the texture ends up nested.
+void add_finish_lines(const std::string& text, std::string& finish) {
+    for (const std::string& line : split_lines(text))
+        finish += "\n  " + line;
 }
 
 std::string where_of(const PovContext& ctx, const MaterialDesc& m) {
@@ -36,6 +45,7 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
                std::string& finish, std::string& pigment) {
     std::set<std::string> seen;
     std::map<std::string, std::string> keyword_owner;  // SDL keyword -> term that set it
+    std::set<std::string> emitted;                     // finish lines, trimmed
     for (const PluginUse& t : m.terms) {
         const PovPlugin p = require_pov_plugin(reg, PluginKind::Term, t.type, where_of(ctx, m));
         // One finish holds each keyword once, so a repeated term cannot be expressed.
@@ -44,7 +54,13 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
                              "' appears twice; a POV-Ray finish can express it only once");
         PovContext term_ctx = ctx;
         term_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/" + t.type;
-        const PovImpl::TermParts parts = p.impl.emit_term(p.info, t.params, term_ctx);
+        PovImpl::TermParts parts = p.impl.emit_term(p.info, t.params, term_ctx);
+        // A finish-level line two terms share word for word (both highlights' "metallic 1")
+        // is written once: POV-Ray's one value serves both.
+        std::string own;
+        for (const std::string& line : split_lines(parts.finish))
+            if (emitted.insert(line).second) own += line + "\n";
+        parts.finish = own;
         // POV-Ray keeps the last value of a repeated keyword, so two terms writing the same
         // one (lambert's and an external term's `diffuse`) would silently lose one.
         for (const std::string& kw : sdl_keywords(parts.finish + "\n" + parts.pigment)) {

@@ -108,19 +108,36 @@ CaseSpec parse_case(const std::string& text, const std::string& file, const std:
                     c.vs_povray = read_thresholds(tv, file, at + "/" + tk);
                 else if (tk == "native_vs_reference")
                     c.vs_reference = read_thresholds(tv, file, at + "/" + tk);
+                else if (tk == "native_vs_handwritten")
+                    c.vs_handwritten = read_thresholds(tv, file, at + "/" + tk);
                 else
                     bad(file, at + "/" + tk,
-                        "unknown key (expected native_vs_povray, native_vs_reference)");
+                        "unknown key (expected native_vs_povray, native_vs_reference, "
+                        "native_vs_handwritten)");
             }
             if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
                 bad(file, at, "expected both native_vs_povray and native_vs_reference");
         } else if (k == "study") {
             c.study = read_study(v, file, at);
+        } else if (k == "handwritten_pov") {
+            // A file of the case's own folder: a case never reaches outside it.
+            const std::string name = v.is_string() ? v.get<std::string>() : "";
+            if (name.empty() || name.find('/') != std::string::npos || name[0] == '.' ||
+                fs::path(name).extension() != ".pov")
+                bad(file, at, "expected the name of a .pov file in the case's folder");
+            c.handwritten_pov = (dir / name).string();
         } else {
             bad(file, at,
-                "unknown key (expected description, scene, spp, reference, thresholds, study)");
+                "unknown key (expected description, scene, spp, reference, thresholds, study, "
+                "handwritten_pov)");
         }
     }
+    const bool hw_thresholds = j.contains("thresholds") && j["thresholds"].is_object() &&
+                               j["thresholds"].contains("native_vs_handwritten");
+    if (c.handwritten_pov.empty() == hw_thresholds)
+        bad(file, "/thresholds/native_vs_handwritten",
+            c.handwritten_pov.empty() ? "given without a handwritten_pov to compare with"
+                                      : "missing: a handwritten_pov needs its thresholds");
     if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
     if (!j.contains("thresholds")) bad(file, "/thresholds", "missing");
     return c;
@@ -277,6 +294,36 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         set_diff_images(cmp,
                         write_diff_images(native_half, pov_image, cm, dir.string(), rel, "povray"));
     }
+    if (!c.handwritten_pov.empty()) {
+        std::ifstream in(c.handwritten_pov, std::ios::binary);
+        if (!in) {
+            write_pixels(&pov_image);
+            return error(c.handwritten_pov + ": cannot read the hand-written scene");
+        }
+        std::ostringstream text;
+        text << in.rdbuf();
+        fs::copy_file(c.handwritten_pov, dir / "handwritten.pov",
+                      fs::copy_options::overwrite_existing);
+        r.pov_handwritten = rel + "handwritten.pov";
+        const PovrayResult hw = pov.render(text.str(), scene.width, scene.height,
+                                           (dir / "povray_handwritten").string());
+        if (!hw.ok) {
+            write_pixels(&pov_image);
+            return error("the hand-written " + fs::path(c.handwritten_pov).filename().string() +
+                         ": " + hw.error);
+        }
+        r.image_handwritten =
+            rel + "povray_handwritten/" + fs::path(hw.image_path).filename().string();
+        Image hw_image = hw.image;
+        cm.to_scene_linear(hw_image, kPovrayOutputSpace);
+        Comparison& cmp = r.native_vs_handwritten;
+        cmp.present = true;
+        cmp.thresholds = c.vs_handwritten;
+        const Image native_half = round_to_half(native);
+        cmp.metrics = compare_images(native_half, hw_image, cm);
+        set_diff_images(
+            cmp, write_diff_images(native_half, hw_image, cm, dir.string(), rel, "handwritten"));
+    }
     write_pixels(&pov_image);
 
     auto judge = [&](Comparison& cmp, const std::string& what) {
@@ -296,6 +343,8 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     };
     const bool ok_pov = judge(r.native_vs_povray, "native vs POV-Ray");
     const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
+    const bool ok_hw = !r.native_vs_handwritten.present ||
+                       judge(r.native_vs_handwritten, "native vs the hand-written POV-Ray scene");
     if (!r.native_vs_reference.present)
         return error(r.messages.empty() ? "no reference" : r.messages.back());
     bool ok_study = true;
@@ -322,7 +371,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         }
         ok_study = r.study.pass();
     }
-    r.status = ok_pov && ok_ref && ok_study ? "pass" : "fail";
+    r.status = ok_pov && ok_ref && ok_hw && ok_study ? "pass" : "fail";
     return r;
 }
 

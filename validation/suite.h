@@ -21,6 +21,10 @@ struct CaseSpec {
     std::string reference_colorspace;  // an OCIO colour space of the shipped config
     int spp = 1;
     Thresholds vs_povray, vs_reference;
+    /// A .pov written by hand in POV-Ray's own terms for the same scene (absolute; "" = none):
+    /// POV-Ray renders it too, and native must match it within vs_handwritten.
+    std::string handwritten_pov;
+    Thresholds vs_handwritten;
     StudySpec study;  // a parameter swept against a supersampled truth (validation/study.h)
 };
 

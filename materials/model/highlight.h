@@ -1,34 +1,70 @@
 // SPDX-License-Identifier: Apache-2.0
-// What the two highlight terms (Phong's V.R and Blinn's N.H) share: the inputs ks and ns,
-// the rule that shadowless lights give none, the clamp of the cosine, and their needs. Each
-// term supplies only its cosine.
+// What the two highlight terms (Phong's V.R and Blinn's N.H) share: the inputs ks, ns and
+// metallic, the rule that shadowless lights give none, the clamp of the cosine, POV-Ray's
+// metallic tint, and their needs. Each term supplies only its cosine.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "materials/model/shading.h"
 #include "materials/params/plugin_helpers.h"
 
 namespace specula {
 
-/// ks * Il * c^ns for the cosine that `Cosine` computes (in either precision), 0 where it is not positive or the
-/// light is shadowless (POV-Ray gives such lights no highlights, docs/povray-semantics.md 3).
-template <class Cosine>
-class HighlightTerm final : public TermOf<HighlightTerm<Cosine>> {
+/// POV-Ray's metallic tint of a highlight (docs/povray-semantics.md 2.2): the light's colour
+/// moves towards the surface colour C by metallic * (1 - F), where F is an empirical Fresnel
+/// curve of the angle of incidence: F = 0.014567225 / (x - 1.12)^2 - 0.011612903, clamped to
+/// [0, 1], with x = acos(N.L) / (pi / 2). F is about 0 at normal incidence (the highlight takes
+/// the full surface colour) and reaches 1 at grazing incidence (the light's own colour).
+template <class T>
+Vec3T<T> metallic_tint(T nl, T metallic, const Vec3T<T>& C) {
+    const T x = std::acos(std::min(nl, T(1))) / T(1.5707963267948966);
+    const T d = x - T(1.12);
+    const T F = std::clamp(T(0.014567225) / (d * d) - T(0.011612903), T(0), T(1));
+    return Vec3T<T>(T(1)) + (metallic * (T(1) - F)) * (C - Vec3T<T>(T(1)));
+}
+
+/// ks * Il * c^ns for the cosine that `Cosine` computes (in either precision), 0 where it is
+/// not positive or the light is shadowless (POV-Ray gives such lights no highlights,
+/// docs/povray-semantics.md 3); with kMetallic, tinted by metallic_tint.
+template <class Cosine, bool kMetallic>
+class HighlightTerm final : public TermOf<HighlightTerm<Cosine, kMetallic>> {
   public:
-    explicit HighlightTerm(const ParamSet& p) : m_ks(p.input("ks")), m_ns(p.input("ns")) {}
+    explicit HighlightTerm(const ParamSet& p)
+        : m_ks(p.input("ks")), m_ns(p.input("ns")), m_metallic(p.input("metallic")) {}
     template <class SP, class T = typename SP::Scalar>
     Vec3T<T> direct_at(const SP& sp, const BasicLightSample<T>& ls) const {
         if (!ls.highlights) return Vec3T<T>(T(0));
         // Clamped to 1: rounding can push a unit dot just above it, and c^ns then explodes.
         const T c = std::min(Cosine()(sp, ls), T(1));
-        return c > T(0) ? sp.input(m_ks) * std::pow(c, sp.input(m_ns)) * ls.Il : Vec3T<T>(T(0));
+        if (!(c > T(0))) return Vec3T<T>(T(0));
+        const Vec3T<T> I = sp.input(m_ks) * std::pow(c, sp.input(m_ns)) * ls.Il;
+        if constexpr (kMetallic)
+            return I * metallic_tint(T(glm::dot(sp.N, ls.L)), sp.input(m_metallic), sp.base);
+        return I;
     }
 
   private:
-    NumberInput m_ks, m_ns;
+    NumberInput m_ks, m_ns, m_metallic;
 };
+
+/// The plugin's product: the plain highlight while metallic is the constant 0.
+template <class Cosine>
+struct Highlight {
+    static std::unique_ptr<ShadingTerm> create(const ParamSet& p) {
+        if (is_constant(p, "metallic", 0.0))
+            return std::make_unique<HighlightTerm<Cosine, false>>(p);
+        return std::make_unique<HighlightTerm<Cosine, true>>(p);
+    }
+};
+
+/// A highlight's metallic parameter, the same for Phong's and Blinn's.
+inline ParamSpec metallic_param() {
+    return number("metallic", 0.0, 0.0, 1.0,
+                  "how far the highlight takes the surface colour (POV-Ray's metallic)");
+}
 
 /// A highlight with ks = 0 needs nothing.
 inline Need highlight_needs(const ParamSet& p) {

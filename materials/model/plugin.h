@@ -84,7 +84,9 @@ using PatternPlugin = PluginFor<PluginKind::Pattern, Pattern>;
 
 /// The plugin of kind `Base` whose native implementation is `Impl`, constructed from the
 /// parameters (and the kind's extra arguments): what every built-in plugin is, so that a
-/// plugin file holds its declaration and its native code and nothing else.
+/// plugin file holds its declaration and its native code and nothing else. An `Impl` with a
+/// static `create(params, args...)` chooses the product itself (a cheaper class where a
+/// parameter keeps its neutral value, so the common case pays nothing for the feature).
 template <class Base, class Impl, class = typename Base::Arguments>
 class NativePlugin;
 
@@ -94,7 +96,10 @@ class NativePlugin<Base, Impl, std::tuple<Args...>> final : public Base {
     explicit NativePlugin(const PluginInfo& (*info)()) : m_info(info) {}
     const PluginInfo& info() const override { return m_info(); }
     std::unique_ptr<typename Base::Product> create(const ParamSet& p, Args... args) const override {
-        return std::make_unique<Impl>(p, args...);
+        if constexpr (requires { Impl::create(p, args...); })
+            return Impl::create(p, args...);
+        else
+            return std::make_unique<Impl>(p, args...);
     }
 
   private:

@@ -20,6 +20,11 @@ bool is_zero(const ParamSet& p, const std::string& name) {
     return false;
 }
 
+bool is_constant(const ParamSet& p, const std::string& name, double v) {
+    const double* d = std::get_if<double>(&p.value(name));
+    return d && *d == v;
+}
+
 double upper_bound(const ParamSet& p, const std::string& name) {
     if (const PatternBinding* b = p.binding(name)) {
         double m = b->map.front().out.x;

@@ -14,6 +14,10 @@ namespace specula {
 /// gives only zeros. Such a term contributes nothing, so it needs nothing.
 bool is_zero(const ParamSet& p, const std::string& name);
 
+/// Whether number `name` is the constant `v` (unbound): a term keeps its plainer, faster form
+/// while an optional factor stays at its neutral value.
+bool is_constant(const ParamSet& p, const std::string& name, double v);
+
 /// The largest value number `name` takes: the constant, or the largest in its pattern's map.
 double upper_bound(const ParamSet& p, const std::string& name);
 

@@ -1,2 +1,3 @@
-//! Term `blinn_phong`: roughness = 1/ns (translator/conventions.h).
-    specular {{ks}} roughness {{roughness}}
+//! Term `blinn_phong`: roughness = 1/ns (translator/conventions.h); {{metallic}} is empty
+//! or the finish-level line "metallic m".
+    specular {{ks}} roughness {{roughness}}{{metallic}}

@@ -8,6 +8,9 @@ namespace {
 
 void phong(const ParamSet& p, const PovContext&, TemplateArgs& a) {
     a.erase("ns");
+    const double m = p.number("metallic");
+    // A finish-level keyword on its own line: both highlights may write it, if alike.
+    a["metallic"] = m == 0 ? "" : "\n    metallic " + sdl_number(m);
     a["phong_size"] = sdl_number(phong_size_from_ns(p.number("ns")));
 }
 

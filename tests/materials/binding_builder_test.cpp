@@ -99,8 +99,8 @@ TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
         input_error([] {
             with_material(Material::lambert().color(bind("onion").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: /materials/m/color/pattern: unknown pattern \"onion\" (known: "
-        "checker, gradient, granite, image, marble, noise, wood)");
+        "SceneBuilder: /materials/m/color/pattern: unknown pattern \"onion\" (known: " +
+            Registry::global().names(PluginKind::Pattern) + ")");
     EXPECT_EQ(
         input_error([] {
             with_material(Material::lambert().set("kd", bind("checker").values({0.5, -1.0})));

@@ -119,8 +119,7 @@ TEST(SceneBuilder, InvalidMaterialName) {
 TEST(SceneBuilder, UnknownTermAndLight) {
     EXPECT_TRUE(fails_mentioning(
         [] { basic().material("m", Material::none().term("phnog")).build(); },
-        "unknown term plugin 'phnog' (known: ambient, blinn_phong, lambert, mirror, phong, "
-        "transparent)"));
+        "unknown term plugin 'phnog' (known: " + Registry::global().names(PluginKind::Term) + ")"));
     EXPECT_TRUE(fails_mentioning([] { basic().light("laser", {}).build(); },
                                  "SceneBuilder: light 0/type: unknown light plugin 'laser'"));
 }

@@ -121,14 +121,14 @@ TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {
 
 TEST(BindingJson, UnknownPatternListsTheKnownOnes) {
     EXPECT_EQ(error_of(with("/materials/m/color/pattern", "onion")),
-              "t.json: /materials/m/color/pattern: unknown pattern \"onion\" "
-              "(known: checker, gradient, granite, image, marble, noise, wood)");
+              "t.json: /materials/m/color/pattern: unknown pattern \"onion\" (known: " +
+                  Registry::global().names(PluginKind::Pattern) + ")");
 }
 
 TEST(BindingJson, PatternObjectWithoutPattern) {
     EXPECT_EQ(error_of(with("/materials/m/color", json::parse(R"({"map": [0, 1]})"))),
-              "t.json: /materials/m/color: a pattern object needs \"pattern\" "
-              "(known: checker, gradient, granite, image, marble, noise, wood)");
+              "t.json: /materials/m/color: a pattern object needs \"pattern\" (known: " +
+                  Registry::global().names(PluginKind::Pattern) + ")");
 }
 
 TEST(BindingJson, CheckerTakesExactlyTwoEntries) {

@@ -170,7 +170,7 @@ TEST(LoadSceneText, ParameterOutOfRange) {
 
 TEST(LoadSceneText, UnknownParameterOfATerm) {
     EXPECT_EQ(error_of(with("/materials/red/phong/nss", 3)),
-              "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns)");
+              "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns, metallic)");
     EXPECT_EQ(error_of(with("/lights/0/intensity", 3)),
               "t.json: /lights/0/intensity: unknown parameter (known: position, color, shadows, "
               "fade_distance, fade_power, atten_a0, atten_a1, atten_a2)");
@@ -227,9 +227,9 @@ TEST(LoadSceneText, BadShapes) {
               "got [0, 0, 0]");
     EXPECT_EQ(error_of(with("/objects/2/max", {1, -1, 3})),
               "t.json: /objects/2/max: expected max > min on every axis");
-    EXPECT_EQ(
-        error_of(with("/objects/0/type", "cone")),
-        "t.json: /objects/0/type: unknown object type \"cone\" (known: box, mesh, plane, sphere)");
+    EXPECT_EQ(error_of(with("/objects/0/type", "cone")),
+              "t.json: /objects/0/type: unknown object type \"cone\" (known: " +
+                  Registry::global().names(PluginKind::Shape) + ")");
     EXPECT_EQ(
         error_of(with("/objects/0/height", 2)),
         "t.json: /objects/0/height: unknown key (expected type, material, transform, facets or a "

@@ -3,12 +3,14 @@
 # themselves when povray is not installed).
 include(GoogleTest)
 add_executable(specula_validation_tests
+  case_spec_test.cpp
   ciede2000_test.cpp
   metrics_test.cpp
   povray_runner_test.cpp
 )
 target_link_libraries(specula_validation_tests PRIVATE
   Specula::validation
+  Specula::validate
   OpenImageIO::OpenImageIO
   Imath::Imath
   GTest::gtest_main

@@ -2,16 +2,21 @@
 /**
  * Plugin `blinn_phong` (term): Blinn's highlight with the halfway vector.
  *
- *   I = ks * Il * max(N.H, 0)^ns,   H = (L + V) / |L + V|
+ *   I = ks * Il * max(N.H, 0)^ns * M,   H = (L + V) / |L + V|
+ *   M = 1 + metallic (1 - F(N.L)) (C - 1)   (1 without metallic)
  *
- * | parameter | type   | default | range | doc                     |
- * |-----------|--------|---------|-------|-------------------------|
- * | ks        | number | 0.5     | [0, 1e3] | specular coefficient |
- * | ns        | number | 40      | > 0   | Blinn exponent          |
+ * | parameter | type   | default | range    | doc                                   |
+ * |-----------|--------|---------|----------|---------------------------------------|
+ * | ks        | number | 0.5     | [0, 1e3] | specular coefficient                  |
+ * | ns        | number | 40      | > 0      | Blinn exponent                        |
+ * | metallic  | number | 0       | [0, 1]   | how far the highlight takes colour C  |
  *
  * POV-Ray: `specular ks roughness 1/ns`. POV stores 1/roughness as the exponent and computes
  * c = H.N/|H| with H = (L - I)/2, the same normalised halfway vector (docs/povray-semantics.md
- * 2.2). The exponent must be > 0 because roughness = 1/ns has to exist.
+ * 2.2). The exponent must be > 0 because roughness = 1/ns has to exist. `metallic m` tints
+ * the highlight by the surface colour through POV-Ray's empirical Fresnel curve F
+ * (materials/model/highlight.h, docs/povray-semantics.md 2.2); POV-Ray accepts any amount,
+ * but above 1 the tint turns negative where C < 1, so the range stops at 1.
  */
 #include <cmath>
 
@@ -33,7 +38,7 @@ struct BlinnCosine {
         return len > T(0) ? glm::dot(sp.N, h) / len : T(0);
     }
 };
-using BlinnPhongTerm = HighlightTerm<BlinnCosine>;
+using BlinnPhongTerm = Highlight<BlinnCosine>;
 
 const PluginInfo& info() {
     static const PluginInfo i{
@@ -42,7 +47,8 @@ const PluginInfo& info() {
         .summary = "Blinn-Phong highlight: ks * Il * max(N.H, 0)^ns",
         .doc = "POV-Ray finish `specular ks roughness 1/ns` (identical formula).",
         .schema = {number("ks", 0.5, 0.0, kMaxCoefficient, "specular coefficient"),
-                   nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns"))},
+                   nonlinear(positive("ns", 40.0, "Blinn exponent; POV-Ray roughness = 1/ns")),
+                   metallic_param()},
         .needs = Need::DirectLight,
         .needs_of = highlight_needs};
     return i;

@@ -61,16 +61,48 @@ double fresnel_change(const TermCase& c, double x, double dx) {
 }
 
 TermModel highlight_model() {
-    return {
+    return {.direct =
+                [](const TermCase& c) {
+                    if (!c.ld.highlights) return glm::dvec3(0);
+                    const glm::dvec3 tint = c.number("metallic") > 0
+                                                ? glm::max(glm::dvec3(1), c.d.base)
+                                                : glm::dvec3(1);
+                    return c.number("ks") * c.ld.Il * tint;
+                },
+            .error_text =
+                "16 eps + the change of c^ns when c moves by 8 eps (ns eps near c = 1 "
+                "for ns >= 1, (8 eps)^ns near c = 0 for ns < 1), x ks Il; with "
+                "metallic, + 16 eps + metallic |C - 1| x F's change when N.L moves by "
+                "8 eps, x max(1, C)"};
+}
 
-        .direct =
-            [](const TermCase& c) {
-                return c.ld.highlights ? c.number("ks") * c.ld.Il : glm::dvec3(0);
-            },
-        .error_text =
-            "16 eps + the change of c^ns when c moves by 8 eps (ns eps near c = 1 for "
-            "ns >= 1, (8 eps)^ns near c = 0 for ns < 1), x ks Il",
-    };
+double metallic_fresnel(double nl) {
+    const double x = std::acos(std::min(nl, 1.0)) / (std::acos(-1.0) / 2);
+    return std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
+}
+
+namespace {
+
+// metallic |C - 1| / max(1, C), the largest over the channels: how much of the scale the
+// tint's Fresnel factor moves.
+double metallic_weight(const TermCase& c) {
+    double w = 0;
+    for (int i = 0; i < 3; ++i)
+        w = std::max(w, std::abs(c.d.base[i] - 1) / std::max(1.0, c.d.base[i]));
+    return c.number("metallic") * w;
+}
+
+}  // namespace
+
+double metallic_error(const TermCase& c) {
+    if (c.number("metallic") == 0) return 0;
+    return 16 +
+           metallic_weight(c) * sensitivity(metallic_fresnel, nl(c), kCosineUlps * kEps) / kEps;
+}
+
+double metallic_change(const TermCase& c, double dnl) {
+    if (c.number("metallic") == 0) return 0;
+    return metallic_weight(c) * sensitivity(metallic_fresnel, nl(c), dnl);
 }
 
 glm::dvec3 attenuated_colour(const LightCase& c) {

@@ -44,8 +44,15 @@ inline constexpr double kCosineUlps = 8;
 double highlight_error(const TermCase& c, double cosine, double cosine_ulps);
 /// The highlight's change when its cosine moves by dc; -1 next to the renderer's N.L gate.
 double highlight_continuity(const TermCase& c, double cosine, double dc, double delta);
-/// A highlight term's bound (ks Il), without its cosine-specific error and continuity.
+/// A highlight term's bound (ks Il, times max(1, C) with metallic), without its
+/// cosine-specific error and continuity.
 TermModel highlight_model();
+/// POV-Ray's empirical Fresnel curve of the metallic tint, in double, at N.L = nl.
+double metallic_fresnel(double nl);
+/// The metallic tint's float error and its change when N.L moves by dnl, in units of the
+/// highlight's scale: metallic |C - 1| / max(1, C) times F's change, plus its roundings.
+double metallic_error(const TermCase& c);
+double metallic_change(const TermCase& c, double dnl);
 
 /// How far Fresnel's W moves from W(x) when the cosine moves by up to dx.
 double fresnel_change(const TermCase& c, double x, double dx);
