@@ -35,7 +35,8 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
         plan.log.push_back("plan: all stages (specialisation off)");
         return plan;
     }
-    plan.ambient = has(term_needs, Need::AmbientLight);
+    // Emitted light is summed where the ambient light is, independent of the lights.
+    plan.ambient = has(term_needs, Need::AmbientLight) || has(term_needs, Need::Emission);
     plan.direct = has(term_needs, Need::DirectLight) && has(light_needs, Need::DirectLight);
     plan.shadows = plan.direct && has(light_needs, Need::ShadowRays);
     plan.reflection = has(term_needs, Need::ReflectionRays);
@@ -57,7 +58,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
         plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
     };
-    line("ambient terms", plan.ambient, "evaluated", "skipped");
+    line("ambient and emitted light", plan.ambient, "evaluated", "skipped");
     line("light loop", plan.direct, "evaluated", "skipped");
     plan.log.push_back(std::string("shadow rays: ") + (plan.shadows ? "traced" : "skipped") +
                        (plan.transparent_shadows ? ", through transparent blockers" : ""));

@@ -135,6 +135,8 @@ class Reader {
                                  shown(v));
                 return v.get<double>();
             case ParamType::Color:
+                if (v.is_number()) return v.get<double>();  // a grey, promoted by validation
+                [[fallthrough]];
             case ParamType::Vector:
                 if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
                     !v[2].is_number())

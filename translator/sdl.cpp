@@ -17,6 +17,10 @@ std::string sdl_number(double v) {
     return format_number(v);
 }
 
+std::string sdl_finish_colour(const glm::dvec3& c) {
+    return c.x == c.y && c.y == c.z ? sdl_number(c.x) : "rgb " + sdl_vector(c);
+}
+
 std::string sdl_vector(const glm::dvec3& v) {
     return "<" + sdl_number(v.x) + ", " + sdl_number(v.y) + ", " + sdl_number(v.z) + ">";
 }

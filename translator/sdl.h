@@ -15,6 +15,9 @@ namespace specula {
 std::string sdl_number(double v);
 /// "<x, y, z>" of the components as given (no coordinate conversion here).
 std::string sdl_vector(const glm::dvec3& v);
+/// A colour as a finish writes it: one number for a grey (POV-Ray promotes it), "rgb <r, g, b>"
+/// otherwise.
+std::string sdl_finish_colour(const glm::dvec3& c);
 /// A double-quoted SDL string literal. Backslash and quote are escaped; anything outside
 /// printable ASCII is rejected with InputError (`what` names the value in the message), so a
 /// file name can never close the string and inject SDL.

@@ -11,6 +11,7 @@ namespace specula {
 std::string describe(Need n) {
     static const std::pair<Need, const char*> names[] = {{Need::AmbientLight, "ambient_light"},
                                                          {Need::DirectLight, "direct_light"},
+                                                         {Need::Emission, "emission"},
                                                          {Need::ShadowRays, "shadow_rays"},
                                                          {Need::UV, "uv"},
                                                          {Need::TangentFrame, "tangent_frame"},

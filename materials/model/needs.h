@@ -12,6 +12,7 @@ enum class Need : std::uint32_t {
     None = 0,
     AmbientLight = 1u << 0,     // the global ambient intensity Ia
     DirectLight = 1u << 1,      // a per-light loop (N.L, light colour)
+    Emission = 1u << 2,         // light the surface gives off, summed with the ambient terms
     ShadowRays = 1u << 3,       // occlusion tests towards lights
     UV = 1u << 4,               // surface parameters (u, v): uv-mapped patterns
     TangentFrame = 1u << 5,     // dP/du, dP/dv (bump mapping, next)

@@ -115,6 +115,12 @@ ParamSpec unit_color(std::string name, glm::dvec3 def, std::string doc) {
     return s;
 }
 
+ParamSpec coefficient_color(std::string name, glm::dvec3 def, std::string doc) {
+    ParamSpec s = color(std::move(name), def, std::move(doc));
+    s.max = kMaxCoefficient;
+    return s;
+}
+
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero) {
     ParamSpec s;
     s.name = std::move(name);
@@ -376,7 +382,15 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
         if (it == given.end() && s.presence == ParamSpec::Presence::Required)
             throw InputError(where_prefix + s.name + ": missing (expected " + s.expectation() +
                              ")");
-        const ParamValue& v = it == given.end() ? s.default_value : it->second;
+        ParamValue v = it == given.end() ? s.default_value : it->second;
+        // One number n for a colour is the grey [n, n, n], as in POV-Ray.
+        if (const double* grey = std::get_if<double>(&v); grey && s.type == ParamType::Color) {
+            const double n = *grey;
+            v = glm::dvec3(n);
+            if (!acceptable(s, v) || !beyond_float(s, v).empty())
+                throw InputError(where_prefix + s.name + ": expected " + s.expectation() +
+                                 " or one number for a grey, got " + describe(n));
+        }
         if (!acceptable(s, v))
             throw InputError(where_prefix + s.name + ": expected " + s.expectation() + ", got " +
                              describe(v));

@@ -85,6 +85,8 @@ ParamSpec color(std::string name, glm::dvec3 def, std::string doc);
 /// A colour of components in [0, 1]: a share of the light, such as a mirror's kr (a mirror
 /// returning more than it receives would grow as kr^level along a chain of reflections).
 ParamSpec unit_color(std::string name, glm::dvec3 def, std::string doc);
+/// A colour of coefficients in [0, kMaxCoefficient], such as POV-Ray's ambient colour.
+ParamSpec coefficient_color(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero = false);
 ParamSpec point(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec flag(std::string name, bool def, std::string doc);
@@ -178,7 +180,8 @@ struct PluginUse {
     ParamSet params;
 };
 
-/// Checks `given` against `schema` and fills defaults. Every error is an InputError whose
+/// Checks `given` against `schema` and fills defaults; a number given for a colour is the
+/// grey of that number (POV-Ray's promotion). Every error is an InputError whose
 /// message starts with `where_prefix` followed by the parameter name, e.g. "scene.json:
 /// /materials/red/phong/ns: expected a number >= 0, got -3". Unknown names are errors.
 ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, ParamValue>& given,

@@ -78,7 +78,7 @@ TEST(SceneBuilder, BuildsTheSceneItDescribes) {
     EXPECT_EQ(red.terms[2].type, "phong");
     EXPECT_EQ(red.terms[2].params.number("ks"), 0.25);
     EXPECT_EQ(red.terms[2].params.number("ns"), 7);
-    EXPECT_EQ(red.terms[0].params.number("ka"), 0.1);  // defaults are filled in
+    EXPECT_EQ(red.terms[0].params.vec("ka"), glm::dvec3(0.1));  // defaults are filled in
     const MaterialDesc& grey = s.materials[s.find_material("grey")];
     EXPECT_EQ(grey.terms[1].params.number("kd"), 0.3);
     EXPECT_EQ(grey.terms[2].type, "blinn_phong");

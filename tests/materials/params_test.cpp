@@ -154,8 +154,18 @@ TEST(ValidateParams, WrongTypeIsRejected) {
     EXPECT_EQ(error_of({{"ns", glm::dvec3(1, 2, 3)}}),
               kPrefix + "ns: expected a number >= 0, got [1, 2, 3]");
     EXPECT_EQ(error_of({{"on", 1.0}}), kPrefix + "on: expected true or false, got 1");
-    EXPECT_EQ(error_of({{"tint", 0.5}}),
-              kPrefix + "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got 0.5");
+    EXPECT_EQ(error_of({{"tint", true}}),
+              kPrefix + "tint: expected an RGB colour [r, g, b] of finite numbers >= 0, got true");
+}
+
+// One number for a colour is its grey, as in POV-Ray; out of range, the message shows the
+// number as given.
+TEST(ValidateParams, ANumberForAColourIsItsGrey) {
+    EXPECT_EQ(validate_params(schema(), {{"tint", 0.5}}, "test: ").vec("tint"), glm::dvec3(0.5));
+    EXPECT_EQ(error_of({{"tint", -0.5}}),
+              kPrefix +
+                  "tint: expected an RGB colour [r, g, b] of finite numbers >= 0 or one number "
+                  "for a grey, got -0.5");
 }
 
 TEST(ValidateParams, UnknownParameterListsTheKnownOnes) {

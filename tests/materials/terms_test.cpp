@@ -241,7 +241,9 @@ TEST(TermSchemas, MatchTheDocTables) {
         return std::get<double>(
             reg.find<TermPlugin>(term)->info().schema.find(param)->default_value);
     };
-    EXPECT_EQ(def("ambient", "ka"), 0.1);
+    EXPECT_EQ(std::get<glm::dvec3>(
+                  reg.find<TermPlugin>("ambient")->info().schema.find("ka")->default_value),
+              glm::dvec3(0.1));
     EXPECT_EQ(def("lambert", "kd"), 0.6);
     EXPECT_EQ(def("phong", "ks"), 0.5);
     EXPECT_EQ(def("phong", "ns"), 40);

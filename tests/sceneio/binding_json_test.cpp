@@ -96,7 +96,7 @@ TEST(BindingJson, CheckerOnColourAndOnKdLoads) {
     EXPECT_TRUE(kd->placement.identity());
     // The constant inputs beside it stay constants.
     EXPECT_EQ(term(m, "ambient").params.binding("ka"), nullptr);
-    EXPECT_EQ(term(m, "ambient").params.number("ka"), 0.1);
+    EXPECT_EQ(term(m, "ambient").params.vec("ka"), glm::dvec3(0.1));
 }
 
 TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {

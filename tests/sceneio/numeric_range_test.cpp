@@ -77,7 +77,8 @@ TEST(NumericRange, HugeFiniteInputsThatRenderedNaN) {
                   kMaterial),
             "/lights/0/atten_a0: expected a number >= 0, 0 or of magnitude >= 1e-15");
     refused(scene(kCamera, kLight, R"("ambient": {"ka": 1e200})"),
-            "/materials/m/ambient/ka: expected a number in [0, 1000]");
+            "/materials/m/ambient/ka: expected an RGB colour [r, g, b] of numbers in [0, 1000] or "
+            "one number for a grey, got 1e+200");
     refused(scene(kCamera, kLight, R"("lambert": {"kd": 1e300})"),
             "/materials/m/lambert/kd: expected a number in [0, 1000]");
     refused(scene(kCamera, kLight, R"("phong": {"ks": 1e308})"),

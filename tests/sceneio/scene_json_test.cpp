@@ -90,7 +90,7 @@ TEST(LoadSceneText, FullValidScene) {
     ASSERT_EQ(r.terms.size(), 3u);
     for (const PluginUse& t : r.terms) {
         if (t.type == "ambient") {
-            EXPECT_EQ(t.params.number("ka"), 0.2);
+            EXPECT_EQ(t.params.vec("ka"), glm::dvec3(0.2));  // one number: a grey
         } else if (t.type == "lambert") {
             EXPECT_EQ(t.params.number("kd"), 0.6);  // the schema default
         } else {

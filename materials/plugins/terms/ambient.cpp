@@ -2,14 +2,15 @@
 /**
  * Plugin `ambient` (term): constant ambient light.
  *
- *   I = ka * Ia * C
+ *   I = ka * Ia * C   (per channel: ka is a colour)
  *
  * | parameter | type   | default | range  | doc                                  |
  * |-----------|--------|---------|--------|--------------------------------------|
- * | ka        | number | 0.1     | [0, 1e3] | ambient coefficient                  |
+ * | ka        | colour | [0.1, 0.1, 0.1] | [0, 1e3] | ambient coefficient       |
  *
- * Ia is the scene's `ambient_light` colour and C the material colour. POV-Ray: `ambient ka`
- * in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
+ * Ia is the scene's `ambient_light` colour and C the material colour. ka is a colour, as
+ * POV-Ray's ambient is (a scene may give one number for a grey). POV-Ray: `ambient ka` (a
+ * number for a grey, `rgb <..>` otherwise) in the finish, with `global_settings { ambient_light Ia }`; its formula is the same
  * (docs/povray-semantics.md 2.2: pig * ambient * ambient_light). Without radiosity, which Specula
  * never emits. On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as
  * in POV-Ray 3.7.
@@ -21,14 +22,14 @@ namespace {
 
 class AmbientTerm final : public TermOf<AmbientTerm> {
   public:
-    explicit AmbientTerm(const ParamSet& p) : m_ka(p.input("ka")) {}
+    explicit AmbientTerm(const ParamSet& p) : m_ka(p.color_input("ka")) {}
     template <class SP, class T = typename SP::Scalar>
     Vec3T<T> ambient_at(const SP& sp, const Vec3T<T>& Ia) const {
         return sp.input(m_ka) * sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
     }
 
   private:
-    NumberInput m_ka;
+    ColorInput m_ka;
 };
 
 const PluginInfo& info() {
@@ -37,7 +38,7 @@ const PluginInfo& info() {
         .name = "ambient",
         .summary = "Constant ambient light: ka * Ia * C",
         .doc = "Ia is the scene's ambient_light; POV-Ray finish `ambient ka`.",
-        .schema = {number("ka", 0.1, 0.0, kMaxCoefficient, "ambient coefficient")},
+        .schema = {coefficient_color("ka", {0.1, 0.1, 0.1}, "ambient coefficient, per channel")},
         .needs = Need::AmbientLight,
         .needs_of = [](const ParamSet& p) {
             return is_zero(p, "ka") ? Need::None : Need::AmbientLight;

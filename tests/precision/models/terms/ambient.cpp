@@ -8,7 +8,8 @@ namespace {
 const bool declared = declare_term_model(
     "ambient", TermModel{.ambient =
                              [](const TermCase& c) {
-                                 return c.number("ka") * double(c.d.opacity) * dv(c.Ia) * c.d.base;
+                                 return c.params.vec("ka") * double(c.d.opacity) * dv(c.Ia) *
+                                        c.d.base;
                              },
                          .error_ulps = [](const TermCase&) { return 4.0; },
                          .error_text = "4 eps x ka Ia C",
