@@ -347,7 +347,10 @@ BenchResult run_bench(const BenchOptions& opts) {
             base_images.count("povray")) {
             const BenchPoint &n = native_done[base], &p = povray_done[base];
             sr.native_vs_povray = compare_images(base_images["native"], base_images["povray"], cm);
-            if (n.render_s.median > 0) sr.trace_ratio = p.render_s.median / n.render_s.median;
+            // POV-Ray states its trace time in milliseconds: a trace it reports as 0 s is below
+            // that resolution, and the ratio stays unknown rather than becoming 0.
+            if (n.render_s.median > 0 && p.render_s.median > 0)
+                sr.trace_ratio = p.render_s.median / n.render_s.median;
             if (n.process_s.median > 0) sr.process_ratio = p.process_s.median / n.process_s.median;
         }
         mark_pareto(sr);

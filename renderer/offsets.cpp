@@ -10,7 +10,8 @@ double scene_extent(const Scene& local, const Geometry& geo, const Registry& reg
     for (const PluginUse& l : local.lights)
         if (const PluginInfo* info = reg.find_info(PluginKind::Light, l.type))
             for (const ParamSpec& spec : info->schema.specs())
-                if (spec.is_point) S = std::max(S, glm::length(l.params.vec(spec.name)));
+                if (spec.is_point && l.params.has(spec.name))
+                    S = std::max(S, glm::length(l.params.vec(spec.name)));
     return S;
 }
 

@@ -9,7 +9,8 @@ namespace {
 void shift_points(PluginUse& use, const PluginInfo* info, const glm::dvec3& offset) {
     if (!info) return;
     for (const ParamSpec& spec : info->schema.specs())
-        if (spec.is_point) use.params.set_unchecked(spec.name, use.params.vec(spec.name) - offset);
+        if (spec.is_point && use.params.has(spec.name))
+            use.params.set_unchecked(spec.name, use.params.vec(spec.name) - offset);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
 
 #include "renderer/bump_mapping.h"
@@ -227,7 +228,11 @@ SPECULA_PER_HIT glm::vec3 Tracer::finish(Shade& s, int level, float weight, cons
 SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& next,
                                           bool fogged) const {
     glm::vec3 result = s.result;
-    if (next.reflects) result += next.mirror * value(next.reflected);
+    if (next.reflects) {
+        const glm::vec3 mirrored = value(next.reflected);
+        const float power = s.m->reflection_power;
+        result += next.mirror * (power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(power)));
+    }
     if (next.transmits)
         result += next.filtered ? next.filter * value(next.through) : value(next.through);
     return fogged ? fog_effect(s.hit.o, s.hit.d, s.hit.t, result) : result;
@@ -254,12 +259,18 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
         for (const auto& t : m.terms)
             r += t->reflectivity(sp);
         if (max3(r) > 0.0f) {
+            glm::vec3 w = r;  // what weighs the ray against adc_bailout
+            if (m.weighs_reflection) {
+                w = glm::vec3(0.0f);
+                for (const auto& t : m.terms)
+                    w += t->reflection_weight(sp);
+            }
             const RayDifferential dr = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
             next.reflects = true;
             next.mirror = r;
             const glm::vec3 R = mirror_dir(d, sp.N, m.bump != nullptr, s.raw_normal);
             next.reflected =
-                mirrored(leave(sp, R), R, level + 1, weight * max3(r), inside, rd ? &dr : nullptr);
+                mirrored(leave(sp, R), R, level + 1, weight * max3(w), inside, rd ? &dr : nullptr);
         }
     }
     if (transmits) {

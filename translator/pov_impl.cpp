@@ -52,6 +52,7 @@ PovImpl::TermParts PovImpl::emit_term(const PluginInfo& info, const ParamSet& pa
 
 void PovImpl::fill_args(const PluginInfo& info, const ParamSet& params, TemplateArgs& args) const {
     for (const ParamSpec& spec : info.schema.specs()) {
+        if (!params.has(spec.name)) continue;  // an optional parameter the scene left out
         const ParamValue& v = params.value(spec.name);
         if (std::holds_alternative<BindingPtr>(v))
             throw std::logic_error(m_name + ": parameter '" + spec.name +

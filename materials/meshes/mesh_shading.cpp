@@ -41,7 +41,8 @@ LocalModel::LocalModel(const Scene& scene, std::size_t object, const Registry& r
         if (const LightPlugin* plugin = reg.find<LightPlugin>(l.type)) {
             ParamSet params = l.params;
             for (const ParamSpec& spec : plugin->info().schema.specs())
-                if (spec.is_point) params.set_unchecked(spec.name, params.vec(spec.name) - m_shift);
+                if (spec.is_point && params.has(spec.name))
+                    params.set_unchecked(spec.name, params.vec(spec.name) - m_shift);
             m_lights.push_back(plugin->create(params));
         }
     m_ambient_light = glm::vec3(scene.ambient_light);

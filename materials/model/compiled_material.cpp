@@ -65,12 +65,24 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
     // The colour is the record's first input; the ior belongs to the interior, not the record.
     static const ParamSchema colour_only{*material_schema().find("color")};
     append(validate_params(colour_only, {{"color", m.color}}, scene.source + ": "), at);
+    const std::string* power_owner = nullptr;  // the term that sets reflection_power
     for (const PluginUse& t : m.terms) {
         ParamSet params = t.params;
         params.set_base(int(cm.record.size()));
         append(params, at + "/" + t.type);
         cm.terms.push_back(reg.require<TermPlugin>(t.type, scene.source).create(params));
-        if (cm.terms.back()->prepares()) cm.preparing.push_back(cm.terms.back().get());
+        const ShadingTerm& term = *cm.terms.back();
+        if (term.prepares()) cm.preparing.push_back(&term);
+        cm.weighs_reflection = cm.weighs_reflection || term.weighs_reflection();
+        if (term.reflection_power() != 1.0f) {
+            if (power_owner)
+                throw InputError(scene.source + ": " + at + ": terms '" + *power_owner + "' and '" +
+                                 t.type +
+                                 "' both raise the mirrored colour to a power; one mirror ray "
+                                 "serves the material, so at most one term may");
+            power_owner = &t.type;
+            cm.reflection_power = term.reflection_power();
+        }
     }
     if (m.normal)
         cm.bump =

@@ -58,6 +58,11 @@ struct CompiledMaterial {
     std::vector<CompiledBinding> bindings;
     float ior = 1.0f;
     bool reflects = false, transmits = false;  // some term asks for mirror / refracted rays
+    /// Some reflecting term weighs the mirror ray other than by its reflectivity.
+    bool weighs_reflection = false;
+    /// The power the mirrored colour is raised to (1 / POV-Ray's reflection exponent): one
+    /// per material, as one mirror ray serves every reflecting term.
+    float reflection_power = 1.0f;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
     std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
     std::unique_ptr<CompiledBump> bump;         // null: no bump map

@@ -8,27 +8,15 @@
 #include <cmath>
 #include <memory>
 
+#include "materials/model/metallic.h"
 #include "materials/model/shading.h"
 #include "materials/params/plugin_helpers.h"
 
 namespace specula {
 
-/// POV-Ray's metallic tint of a highlight (docs/povray-semantics.md 2.2): the light's colour
-/// moves towards the surface colour C by metallic * (1 - F), where F is an empirical Fresnel
-/// curve of the angle of incidence: F = 0.014567225 / (x - 1.12)^2 - 0.011612903, clamped to
-/// [0, 1], with x = acos(N.L) / (pi / 2). F is about 0 at normal incidence (the highlight takes
-/// the full surface colour) and reaches 1 at grazing incidence (the light's own colour).
-template <class T>
-Vec3T<T> metallic_tint(T nl, T metallic, const Vec3T<T>& C) {
-    const T x = std::acos(std::min(nl, T(1))) / T(1.5707963267948966);
-    const T d = x - T(1.12);
-    const T F = std::clamp(T(0.014567225) / (d * d) - T(0.011612903), T(0), T(1));
-    return Vec3T<T>(T(1)) + (metallic * (T(1) - F)) * (C - Vec3T<T>(T(1)));
-}
-
 /// ks * Il * c^ns for the cosine that `Cosine` computes (in either precision), 0 where it is
 /// not positive or the light is shadowless (POV-Ray gives such lights no highlights,
-/// docs/povray-semantics.md 3); with kMetallic, tinted by metallic_tint.
+/// docs/povray-semantics.md 3); with kMetallic, tinted by metallic_tint at N.L.
 template <class Cosine, bool kMetallic>
 class HighlightTerm final : public TermOf<HighlightTerm<Cosine, kMetallic>> {
   public:

@@ -90,6 +90,14 @@ class ShadingTerm {
     virtual bool prepares() const { return true; }
     /// Mirror reflectivity per channel; the reflected ray is traced when it is non-zero.
     virtual glm::vec3 reflectivity(const SurfacePoint& sp) const { return glm::vec3(0.0f); }
+    /// What the mirror ray's weight (against adc_bailout) takes from this term, when that is
+    /// not its reflectivity (POV-Ray weighs a min/max reflection by the larger of the two);
+    /// asked only of the terms whose weighs_reflection() is true.
+    virtual glm::vec3 reflection_weight(const SurfacePoint& sp) const { return reflectivity(sp); }
+    virtual bool weighs_reflection() const { return false; }
+    /// The power the mirrored colour is raised to, per channel, before the reflectivity scales
+    /// it: 1 / POV-Ray's reflection exponent.
+    virtual float reflection_power() const { return 1.0f; }
 
     /// The same four hooks in double precision, for the reference.
     virtual glm::dvec3 ambient(const SurfacePointD& sp, const glm::dvec3& Ia) const {
@@ -121,6 +129,7 @@ class ShadingTerm {
 ///   template <class SP> Vec3T<typename SP::Scalar> direct_at(const SP&, const BasicLightSample<...>&)
 ///   template <class SP> void prepare_at(SP&)
 ///   template <class SP> Vec3T<typename SP::Scalar> reflectivity_at(const SP&)
+///   template <class SP> Vec3T<typename SP::Scalar> reflection_weight_at(const SP&)
 /// with SP = SurfacePoint or SurfacePointD, and TermOf overrides the matching float and double
 /// hooks with them (a hook it does not define keeps the base's zero).
 template <class Impl>
@@ -139,6 +148,17 @@ class TermOf : public ShadingTerm {
         };
     }
     glm::vec3 reflectivity(const SurfacePoint& sp) const final { return reflectivity_of(sp); }
+    glm::vec3 reflection_weight(const SurfacePoint& sp) const final {
+        if constexpr (requires { self().reflection_weight_at(sp); })
+            return self().reflection_weight_at(sp);
+        else
+            return reflectivity_of(sp);
+    }
+    bool weighs_reflection() const final {
+        return requires(const Impl& term, const SurfacePoint& sp) {
+            term.reflection_weight_at(sp);
+        };
+    }
     glm::dvec3 ambient(const SurfacePointD& sp, const glm::dvec3& Ia) const final {
         return ambient_of(sp, Ia);
     }

@@ -263,7 +263,9 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
         if (povray) {
             // At 1 spp both trace pixel centres: the suite's agreement, so the ratio is fair.
             EXPECT_LT(s["native_vs_povray_base"]["mean_abs"].get<double>(), 1e-3);
-            EXPECT_GT(s["povray_over_native_render"].get<double>(), 0);
+            // Unknown (-1) only when POV-Ray's trace fell below its millisecond resolution.
+            const double ratio = s["povray_over_native_render"].get<double>();
+            EXPECT_TRUE(ratio > 0 || ratio == -1) << ratio;
         }
     }
     EXPECT_NE(run_.out.find("nine_spheres"), std::string::npos);

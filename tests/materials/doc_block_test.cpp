@@ -354,9 +354,12 @@ void check_row(const DocBlock& b, const Line& row, const PluginInfo& info, const
             problems.push_back(where + "the type column says '" + type +
                                "', the schema's type is " + type_words(*spec));
         const std::string& written = defaults.size() == 1 ? defaults[0] : defaults[k];
-        if (!(parse_value(written) == parse_value(expected)))
+        // An optional parameter has no default to state: its column says "derived".
+        const bool optional = spec->presence == ParamSpec::Presence::Optional;
+        if (optional ? written != "derived" : !(parse_value(written) == parse_value(expected)))
             problems.push_back(where + "the default column says '" + written +
-                               "', the schema's default is " + expected);
+                               "', the schema's default is " +
+                               (optional ? std::string("derived") : expected));
     }
 }
 

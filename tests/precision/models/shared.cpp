@@ -77,7 +77,7 @@ TermModel highlight_model() {
 }
 
 double metallic_fresnel(double nl) {
-    const double x = std::acos(std::min(nl, 1.0)) / (std::acos(-1.0) / 2);
+    const double x = std::acos(std::clamp(nl, -1.0, 1.0)) / (std::acos(-1.0) / 2);
     return std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
 }
 
@@ -94,15 +94,15 @@ double metallic_weight(const TermCase& c) {
 
 }  // namespace
 
-double metallic_error(const TermCase& c) {
+double metallic_error(const TermCase& c, double cosine) {
     if (c.number("metallic") == 0) return 0;
     return 16 +
-           metallic_weight(c) * sensitivity(metallic_fresnel, nl(c), kCosineUlps * kEps) / kEps;
+           metallic_weight(c) * sensitivity(metallic_fresnel, cosine, kCosineUlps * kEps) / kEps;
 }
 
-double metallic_change(const TermCase& c, double dnl) {
+double metallic_change(const TermCase& c, double cosine, double d) {
     if (c.number("metallic") == 0) return 0;
-    return metallic_weight(c) * sensitivity(metallic_fresnel, nl(c), dnl);
+    return metallic_weight(c) * sensitivity(metallic_fresnel, cosine, d);
 }
 
 glm::dvec3 attenuated_colour(const LightCase& c) {

@@ -49,10 +49,11 @@ double highlight_continuity(const TermCase& c, double cosine, double dc, double 
 TermModel highlight_model();
 /// POV-Ray's empirical Fresnel curve of the metallic tint, in double, at N.L = nl.
 double metallic_fresnel(double nl);
-/// The metallic tint's float error and its change when N.L moves by dnl, in units of the
-/// highlight's scale: metallic |C - 1| / max(1, C) times F's change, plus its roundings.
-double metallic_error(const TermCase& c);
-double metallic_change(const TermCase& c, double dnl);
+/// The metallic tint's float error and its change when its cosine (N.L for a highlight, N.V for
+/// a reflection) moves by `d`, in units of the tinted result's scale: metallic |C - 1| /
+/// max(1, C) times F's change, plus its roundings. 0 without metallic.
+double metallic_error(const TermCase& c, double cosine);
+double metallic_change(const TermCase& c, double cosine, double d);
 
 /// How far Fresnel's W moves from W(x) when the cosine moves by up to dx.
 double fresnel_change(const TermCase& c, double x, double dx);

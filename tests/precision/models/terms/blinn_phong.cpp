@@ -18,14 +18,14 @@ TermModel model() {
     m.error_ulps = [](const TermCase& c) {
         double inv = 0;
         const double cosine = blinn_cosine(c, inv);
-        return highlight_error(c, cosine, kCosineUlps * (1 + inv)) + metallic_error(c);
+        return highlight_error(c, cosine, kCosineUlps * (1 + inv)) + metallic_error(c, nl(c));
     };
     m.continuity = [](const TermCase& c, double delta) {
         double inv = 0;
         const double cosine = blinn_cosine(c, inv);
         if (inv > 100) return -1.0;  // L = -V: no halfway vector, N.H jumps
         const double h = highlight_continuity(c, cosine, delta + 8 * delta * inv, delta);
-        return h < 0 ? h : h + metallic_change(c, 2 * delta);
+        return h < 0 ? h : h + metallic_change(c, nl(c), 2 * delta);
     };
     return m;
 }

@@ -13,11 +13,11 @@ double phong_cosine(const TermCase& c) {
 TermModel model() {
     TermModel m = highlight_model();
     m.error_ulps = [](const TermCase& c) {
-        return highlight_error(c, phong_cosine(c), kCosineUlps) + metallic_error(c);
+        return highlight_error(c, phong_cosine(c), kCosineUlps) + metallic_error(c, nl(c));
     };
     m.continuity = [](const TermCase& c, double delta) {
         const double h = highlight_continuity(c, phong_cosine(c), 8 * delta, delta);
-        return h < 0 ? h : h + metallic_change(c, 2 * delta);
+        return h < 0 ? h : h + metallic_change(c, nl(c), 2 * delta);
     };
     return m;
 }
