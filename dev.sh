@@ -17,7 +17,7 @@ cd "$(dirname "$0")"
 PACKAGES=(
   cmake g++ make pkg-config clang-format
   clang libclang-rt-dev llvm ccache
-  povray chromium
+  povray povray-includes chromium
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools
   libopenexr-dev libimath-dev libglm-dev
   libembree-dev libtbb-dev

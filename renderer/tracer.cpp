@@ -245,6 +245,16 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     next.reflects = next.transmits = next.filtered = false;
+    glm::vec3 r(0.0f);
+    bool reflectivity_known = false;
+    // POV-Ray's conserve_energy: what the surface reflects is taken from what it lets
+    // through, before that is weighed against adc_bailout.
+    if (m.conserves_energy && m_plan.reflection && m.reflects) {
+        for (const auto& t : m.terms)
+            r += t->reflectivity(sp);
+        reflectivity_known = true;
+        sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
+    }
     const bool transmits = m_plan.refraction && m.transmits &&
                            std::min(1.0f, std::abs(grey(sp.transmission))) > m_scene.adc_bailout;
     const float eta = s.n_here / s.n_beyond;
@@ -255,9 +265,9 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     const bool total =
         transmits && std::abs(eta - 1.0f) >= kSameIor && totally_reflects(d, facing(d, sp.N), eta);
     if (m_plan.reflection && m.reflects && !total) {
-        glm::vec3 r(0.0f);
-        for (const auto& t : m.terms)
-            r += t->reflectivity(sp);
+        if (!reflectivity_known)
+            for (const auto& t : m.terms)
+                r += t->reflectivity(sp);
         if (max3(r) > 0.0f) {
             glm::vec3 w = r;  // what weighs the ray against adc_bailout
             if (m.weighs_reflection) {

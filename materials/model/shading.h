@@ -98,6 +98,9 @@ class ShadingTerm {
     /// The power the mirrored colour is raised to, per channel, before the reflectivity scales
     /// it: 1 / POV-Ray's reflection exponent.
     virtual float reflection_power() const { return 1.0f; }
+    /// POV-Ray's conserve_energy: the light let through the surface loses the share it
+    /// reflects, transmission x min(1, 1 - reflectivity) per channel.
+    virtual bool conserves_energy() const { return false; }
 
     /// The same four hooks in double precision, for the reference.
     virtual glm::dvec3 ambient(const SurfacePointD& sp, const glm::dvec3& Ia) const {

@@ -1,2 +1,3 @@
-//! Term `transparent`: nothing in the finish; filter and transmit belong to the pigment in
-//! POV-Ray (transparent.pigment.pov).
+//! Term `transparent`: filter and transmit belong to the pigment in POV-Ray
+//! (transparent.pigment.pov); the finish holds {{conserve_energy}}, empty or the keyword.
+{{conserve_energy}}

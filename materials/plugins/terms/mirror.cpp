@@ -94,7 +94,7 @@ class FullMirror final : public TermOf<FullMirror> {
         const Vec3T<T> kr = sp.input(m_kr), lo = min_of(sp);
         return Vec3T<T>(std::max(std::max({kr.x, kr.y, kr.z}), std::max({lo.x, lo.y, lo.z})));
     }
-    float reflection_power() const { return m_power; }
+    float reflection_power() const override { return m_power; }
 
   private:
     template <class SP, class T = typename SP::Scalar>

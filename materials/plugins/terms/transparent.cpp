@@ -6,6 +6,7 @@
  * |-----------|--------|---------|--------|----------------------------------------------|
  * | filter    | number | 0       | [0, 1] | share of light let through tinted by C       |
  * | transmit  | number | 0.9     | [0, 1] | share let through untinted; filter + transmit <= 1 |
+ * | conserve_energy | bool | false |     | the light let through loses the share reflected |
  *
  * POV-Ray 3.7's semantics (docs/povray-semantics.md 2.2, 6): the surface's own ambient and diffuse
  * light is scaled by its opacity 1 - filter - transmit; the light from behind is multiplied by
@@ -14,7 +15,12 @@
  * unfiltered. Shadow rays are not refracted: each surface they cross multiplies the light by
  * C * filter + transmit, so a solid filters twice.
  *
- * POV-Ray: `pigment { rgb C filter f transmit t }` and `interior { ior n }`.
+ * With conserve_energy the light from behind is further multiplied by min(1, 1 - rho) per
+ * channel, rho the material's mirror reflectivity at the point (POV-Ray's order: before the
+ * transmitted ray is weighed against adc_bailout); shadow rays are not affected, as in POV-Ray.
+ *
+ * POV-Ray: `pigment { rgb C filter f transmit t }`, `interior { ior n }` and, with
+ * conserve_energy, the finish keyword `conserve_energy`.
  */
 #include "materials/model/builtin.h"
 
@@ -24,7 +30,10 @@ namespace {
 class TransparentTerm final : public TermOf<TransparentTerm> {
   public:
     explicit TransparentTerm(const ParamSet& p)
-        : m_filter(p.input("filter")), m_transmit(p.input("transmit")) {}
+        : m_filter(p.input("filter")),
+          m_transmit(p.input("transmit")),
+          m_conserve(p.flag("conserve_energy")) {}
+    bool conserves_energy() const override { return m_conserve; }
     template <class SP, class T = typename SP::Scalar>
     void prepare_at(SP& sp) const {
         const T f = sp.input(m_filter), t = sp.input(m_transmit);
@@ -34,6 +43,7 @@ class TransparentTerm final : public TermOf<TransparentTerm> {
 
   private:
     NumberInput m_filter, m_transmit;
+    bool m_conserve;
 };
 
 // With a pattern on either, the check applies to the largest value its map can give.
@@ -50,7 +60,9 @@ const PluginInfo& info() {
         .summary = "Transparency with filter and transmit, refraction by Snell's law",
         .doc = "POV-Ray pigment `filter f transmit t` and `interior { ior }`.",
         .schema = {number("filter", 0, 0, 1, "share of light let through tinted by the colour"),
-                   number("transmit", 0.9, 0, 1, "share of light let through untinted")},
+                   number("transmit", 0.9, 0, 1, "share of light let through untinted"),
+                   flag("conserve_energy", false,
+                        "the light let through loses the share the surface reflects")},
         .needs = Need::RefractionRays,
         .check = check_transparent,
         .needs_of = [](const ParamSet& p) {
