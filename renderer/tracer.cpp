@@ -238,6 +238,25 @@ SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& nex
     return fogged ? fog_effect(s.hit.o, s.hit.d, s.hit.t, result) : result;
 }
 
+namespace {
+
+// Off the hot path: the few materials that conserve energy or weigh their mirror ray pay here.
+[[gnu::noinline]] void conserve_energy(const CompiledMaterial& m, SurfacePoint& sp) {
+    glm::vec3 r(0.0f);
+    for (const auto& t : m.terms)
+        r += t->reflectivity(sp);
+    sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
+}
+
+[[gnu::noinline]] glm::vec3 reflection_weight(const CompiledMaterial& m, const SurfacePoint& sp) {
+    glm::vec3 w(0.0f);
+    for (const auto& t : m.terms)
+        w += t->reflection_weight(sp);
+    return w;
+}
+
+}  // namespace
+
 // The mirror ray and the refracted one of a shaded hit, traced (or recorded) in that order.
 void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
                       const RayDifferential* rd, Secondaries& next) {
@@ -245,16 +264,10 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     next.reflects = next.transmits = next.filtered = false;
-    glm::vec3 r(0.0f);
-    bool reflectivity_known = false;
     // POV-Ray's conserve_energy: what the surface reflects is taken from what it lets
     // through, before that is weighed against adc_bailout.
-    if (m.conserves_energy && m_plan.reflection && m.reflects) {
-        for (const auto& t : m.terms)
-            r += t->reflectivity(sp);
-        reflectivity_known = true;
-        sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
-    }
+    if (m.conserves_energy) [[unlikely]]
+        conserve_energy(m, sp);
     const bool transmits = m_plan.refraction && m.transmits &&
                            std::min(1.0f, std::abs(grey(sp.transmission))) > m_scene.adc_bailout;
     const float eta = s.n_here / s.n_beyond;
@@ -265,22 +278,18 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     const bool total =
         transmits && std::abs(eta - 1.0f) >= kSameIor && totally_reflects(d, facing(d, sp.N), eta);
     if (m_plan.reflection && m.reflects && !total) {
-        if (!reflectivity_known)
-            for (const auto& t : m.terms)
-                r += t->reflectivity(sp);
+        glm::vec3 r(0.0f);
+        for (const auto& t : m.terms)
+            r += t->reflectivity(sp);
         if (max3(r) > 0.0f) {
-            glm::vec3 w = r;  // what weighs the ray against adc_bailout
-            if (m.weighs_reflection) {
-                w = glm::vec3(0.0f);
-                for (const auto& t : m.terms)
-                    w += t->reflection_weight(sp);
-            }
+            // What weighs the ray against adc_bailout: the reflectivity, unless a term says.
+            const float w = m.weighs_reflection ? max3(reflection_weight(m, sp)) : max3(r);
             const RayDifferential dr = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
             next.reflects = true;
             next.mirror = r;
             const glm::vec3 R = mirror_dir(d, sp.N, m.bump != nullptr, s.raw_normal);
             next.reflected =
-                mirrored(leave(sp, R), R, level + 1, weight * max3(w), inside, rd ? &dr : nullptr);
+                mirrored(leave(sp, R), R, level + 1, weight * w, inside, rd ? &dr : nullptr);
         }
     }
     if (transmits) {

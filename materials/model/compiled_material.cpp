@@ -74,7 +74,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
         const ShadingTerm& term = *cm.terms.back();
         if (term.prepares()) cm.preparing.push_back(&term);
         cm.weighs_reflection = cm.weighs_reflection || term.weighs_reflection();
-        cm.conserves_energy = cm.conserves_energy || term.conserves_energy();
+        cm.conserves_energy = cm.conserves_energy || (cm.reflects && term.conserves_energy());
         if (term.reflection_power() != 1.0f) {
             if (power_owner)
                 throw InputError(scene.source + ": " + at + ": terms '" + *power_owner + "' and '" +

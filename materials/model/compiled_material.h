@@ -63,7 +63,8 @@ struct CompiledMaterial {
     /// The power the mirrored colour is raised to (1 / POV-Ray's reflection exponent): one
     /// per material, as one mirror ray serves every reflecting term.
     float reflection_power = 1.0f;
-    /// Some term asks that the transmitted light lose what the surface reflects.
+    /// Some term asks that the transmitted light lose what the surface reflects, and the
+    /// material reflects (false otherwise: nothing to lose).
     bool conserves_energy = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
     std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something

@@ -15,21 +15,38 @@
  * never emits. On a transparent surface the term is scaled by its opacity 1 - filter - transmit, as
  * in POV-Ray 3.7.
  */
+#include <memory>
+
 #include "materials/model/builtin.h"
 
 namespace specula {
 namespace {
 
-class AmbientTerm final : public TermOf<AmbientTerm> {
+// kGrey: ka is a constant grey, read as one number (its red slot), so the common case costs
+// one product, not three.
+template <bool kGrey>
+class AmbientTerm final : public TermOf<AmbientTerm<kGrey>> {
   public:
     explicit AmbientTerm(const ParamSet& p) : m_ka(p.color_input("ka")) {}
     template <class SP, class T = typename SP::Scalar>
     Vec3T<T> ambient_at(const SP& sp, const Vec3T<T>& Ia) const {
-        return sp.input(m_ka) * sp.opacity * Ia * sp.base;  // scaled by opacity, as POV-Ray 3.7
+        // Scaled by the opacity, as in POV-Ray 3.7.
+        if constexpr (kGrey)
+            return sp.input(NumberInput{m_ka.slot}) * sp.opacity * Ia * sp.base;
+        else
+            return sp.input(m_ka) * sp.opacity * Ia * sp.base;
     }
 
   private:
     ColorInput m_ka;
+};
+
+struct Ambient {
+    static std::unique_ptr<ShadingTerm> create(const ParamSet& p) {
+        const glm::dvec3* ka = std::get_if<glm::dvec3>(&p.value("ka"));
+        if (ka && ka->x == ka->y && ka->y == ka->z) return std::make_unique<AmbientTerm<true>>(p);
+        return std::make_unique<AmbientTerm<false>>(p);
+    }
 };
 
 const PluginInfo& info() {
@@ -47,5 +64,5 @@ const PluginInfo& info() {
 }
 
 }  // namespace
-SPECULA_PLUGIN(ambient, TermPlugin, AmbientTerm, info)
+SPECULA_PLUGIN(ambient, TermPlugin, Ambient, info)
 }  // namespace specula
