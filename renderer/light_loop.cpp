@@ -173,6 +173,9 @@ glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float dist
         if (!m.transmits) return glm::vec3(0.0f);
         prepare_surface(m, sp, record, 1.0f);
         through *= sp.transmission;
+        // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
+        if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]
+            through *= fade_factor(m.fade, hit.t);
         from = RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.shadow);
         err = sp.P_error;
         distance -= hit.t;

@@ -295,6 +295,14 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     if (transmits) {
         next.transmits = true;
         transmitted(s, eta, total, level, weight, inside, rd, next);
+        // POV-Ray's interior fade: where the ray leaves a fading solid, what comes through
+        // (refracted or totally reflected) keeps fade_factor of the length it ran inside.
+        // After the ray's weight: POV-Ray weighs it by the filter alone.
+        if (!s.entering && m.fade.on()) [[unlikely]] {
+            const glm::vec3 f = fade_factor(m.fade, s.hit.t);
+            next.filter = next.filtered ? next.filter * f : f;
+            next.filtered = true;
+        }
     }
 }
 

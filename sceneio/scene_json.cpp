@@ -213,10 +213,12 @@ class Reader {
     ParamSet group(const json& j, const std::string& ptr, const ParamSchema& schema,
                    std::initializer_list<const char*> skip = {}) const {
         object(j, ptr);
-        for (const auto& [k, v] : j.items()) {
-            if (schema.find(k) || std::find_if(skip.begin(), skip.end(),
-                                               [&](const char* s) { return k == s; }) != skip.end())
-                continue;
+        for (const auto& item : j.items()) {
+            const std::string& k = item.key();
+            bool known = schema.find(k) != nullptr;
+            for (const char* s : skip)
+                known = known || k == s;
+            if (known) continue;
             std::string list = schema.names();
             for (const char* s : skip)
                 list += std::string(", ") + s;
@@ -313,11 +315,23 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             m.color = r.value(v, at, *material_schema().find("color"));
             continue;
         }
-        if (k == "ior") {  // a number of the interior: no pattern can carry it
-            const ParamSpec& spec = *material_schema().find("ior");
+        // The interior's values: no pattern can carry them (the interior is the object's).
+        if (k == "ior" || k == "fade_distance" || k == "fade_power") {
+            const ParamSpec& spec = *material_schema().find(k);
             if (!v.is_number())
                 r.fail(at, "expected " + spec.expectation() + ", got " + Reader::shown(v));
-            m.ior = v.get<double>();
+            (k == "ior"             ? m.ior
+             : k == "fade_distance" ? m.fade_distance
+                                    : m.fade_power) = v.get<double>();
+            continue;
+        }
+        if (k == "fade_color") {
+            const ParamSpec& spec = *material_schema().find(k);
+            if (v.is_object())
+                r.fail(at, "expected " + spec.expectation() + "; the interior follows no pattern");
+            const ParamValue c = r.value(v, at, spec);
+            m.fade_color =
+                validate_params(ParamSchema{spec}, {{k, c}}, r.source() + ": " + ptr + "/").vec(k);
             continue;
         }
         if (k == "normal") {
@@ -327,8 +341,10 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
         if (!p)
-            r.fail(at, "unknown key: expected \"color\", \"ior\", \"normal\" or a term plugin (" +
-                           reg.names(PluginKind::Term) + ")");
+            r.fail(at,
+                   "unknown key: expected \"color\", \"ior\", \"fade_distance\", "
+                   "\"fade_power\", \"fade_color\", \"normal\" or a term plugin (" +
+                       reg.names(PluginKind::Term) + ")");
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),

@@ -55,11 +55,25 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
+// Whether the material's solid needs an interior block: an ior or a fade.
+bool has_interior(const MaterialDesc& m) {
+    return m.ior != 1 || m.fade_distance != 0;
+}
+
+// POV-Ray's interior: the ior, and the fade where there is one (its keywords, its defaults).
+std::string interior_sdl(const MaterialDesc& m) {
+    std::string s = "interior {";
+    if (m.ior != 1) s += " ior " + sdl_number(m.ior);
+    if (m.fade_distance != 0)
+        s += " fade_distance " + sdl_number(m.fade_distance) + " fade_power " +
+             sdl_number(m.fade_power) + " fade_color rgb " + sdl_vector(m.fade_color);
+    return s + " }";
+}
+
 std::string material_sdl(const MaterialDesc& m, const std::string& id, const Registry& reg,
                          const PovContext& ctx) {
-    const std::string interior = m.ior != 1 ? "\n#declare " + interior_id(id) +
-                                                  " = interior { ior " + sdl_number(m.ior) + " }"
-                                            : "";
+    const std::string interior =
+        has_interior(m) ? "\n#declare " + interior_id(id) + " = " + interior_sdl(m) : "";
     return render_template(
         builtin_template("material.pov"),
         {{"id", id}, {"texture", texture_sdl(m, reg, ctx)}, {"interior", interior}},
@@ -137,7 +151,8 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
         materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];
-        objects.push_back(object_sdl(o, i, ids, scene.materials[o.material].ior != 1, reg, ctx));
+        objects.push_back(
+            object_sdl(o, i, ids, has_interior(scene.materials[o.material]), reg, ctx));
     }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +

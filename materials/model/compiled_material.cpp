@@ -47,6 +47,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
                                            const Scene& scene, TextureSource* textures) {
     CompiledMaterial cm;
     cm.ior = float(m.ior);
+    cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);
     cm.transmits = has(needs, Need::RefractionRays);

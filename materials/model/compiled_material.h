@@ -15,6 +15,7 @@
 
 #include "materials/mapping/bump.h"
 #include "materials/mapping/pattern.h"
+#include "materials/model/fade.h"
 #include "materials/model/shading.h"
 
 namespace specula {
@@ -57,6 +58,7 @@ struct CompiledMaterial {
     std::vector<float> record;
     std::vector<CompiledBinding> bindings;
     float ior = 1.0f;
+    Fade fade;                                 // the solid's interior fade (materials/model/fade.h)
     bool reflects = false, transmits = false;  // some term asks for mirror / refracted rays
     /// Some reflecting term weighs the mirror ray other than by its reflectivity.
     bool weighs_reflection = false;

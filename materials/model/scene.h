@@ -45,7 +45,13 @@ struct MaterialDesc {
     std::string name;
     /// C, scene-linear Rec.709: a colour, or a pattern binding yielding one.
     ParamValue color = glm::dvec3(1, 1, 1);
-    double ior = 1;                // index of refraction of the solid (1 = none)
+    double ior = 1;  // index of refraction of the solid (1 = none)
+    /// POV-Ray's interior fade: light leaving the solid after d inside is multiplied by
+    /// fade_color + (1 - fade_color) / (1 + (d / fade_distance)^fade_power), or by
+    /// exp(-(1 - fade_color) d / fade_distance) for fade_power >= 1000 (materials/model/fade.h);
+    /// none while fade_distance is 0.
+    double fade_distance = 0, fade_power = 0;
+    glm::dvec3 fade_color{0, 0, 0};
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
     /// A bump map perturbing the shading normal before every term, reflection and refraction
     /// (materials/mapping/bump.h); none when null.

@@ -60,6 +60,13 @@ const ParamSchema& material_schema() {
         color("color", {1, 1, 1}, "surface colour C, scene-linear"),
         number("ior", 1, kMinIor, kMaxIor,
                "index of refraction of the solid, for refraction and Fresnel (1: none)"),
+        number("fade_distance", 0, 0, kMaxCoordinate,
+               "interior fade: the distance inside at which light is fade_color + (1 - "
+               "fade_color) / 2 (0: no fade; POV-Ray's fade_distance)"),
+        number("fade_power", 0, 0, 1e6,
+               "interior fade's exponent; 1000 and above: exponential (POV-Ray's fade_power)"),
+        unit_color("fade_color", {0, 0, 0},
+                   "what the fade tends to far inside (POV-Ray's fade_color)"),
     };
     return s;
 }
@@ -144,7 +151,11 @@ std::map<std::string, ParamValue> settings_values(const Scene& s) {
 }
 
 std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
-    return {{"color", m.color}, {"ior", m.ior}};
+    return {{"color", m.color},
+            {"ior", m.ior},
+            {"fade_distance", m.fade_distance},
+            {"fade_power", m.fade_power},
+            {"fade_color", m.fade_color}};
 }
 
 }  // namespace specula

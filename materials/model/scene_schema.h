@@ -19,7 +19,8 @@ namespace specula {
 const ParamSchema& image_schema();     // "/image"
 const ParamSchema& camera_schema();    // "/camera"
 const ParamSchema& settings_schema();  // the top level's single values
-/// A material's own keys: its colour (the first input of its record) and its solid's ior.
+/// A material's own keys: its colour (the first input of its record) and its solid's interior
+/// (ior, fade).
 const ParamSchema& material_schema();
 const ParamSchema& bump_schema();         // a material's "normal", besides its pattern's keys
 const ParamSchema& environment_schema();  // "/environment", besides its image's keys

@@ -77,6 +77,13 @@ Material& Material::ior(double n) {
     return *this;
 }
 
+Material& Material::fade(double distance, double power, const glm::dvec3& color) {
+    m_fade_distance = distance;
+    m_fade_power = power;
+    m_fade_color = color;
+    return *this;
+}
+
 Material& Material::term(const std::string& type, std::map<std::string, ParamValue> params) {
     m_terms.emplace_back(type, std::move(params));
     return *this;
@@ -104,10 +111,16 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
         material_schema(),
         {{"color", bound ? ParamValue(resolve_binding(reg, color_spec, *bound, where + "/color"))
                          : std::get<ParamValue>(m_color)},
-         {"ior", m_ior}},
+         {"ior", m_ior},
+         {"fade_distance", m_fade_distance},
+         {"fade_power", m_fade_power},
+         {"fade_color", m_fade_color}},
         where + "/");
     m.color = own.value("color");
     m.ior = own.number("ior");
+    m.fade_distance = own.number("fade_distance");
+    m.fade_power = own.number("fade_power");
+    m.fade_color = own.vec("fade_color");
     auto terms = m_terms;
     for (const auto& [param, value] : m_sets) {
         std::map<std::string, ParamValue>* target = nullptr;

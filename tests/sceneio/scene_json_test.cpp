@@ -148,7 +148,8 @@ TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
     EXPECT_TRUE(starts_with(msg,
                             "t.json: /materials/red/phnog: unknown key: expected \"color\", "
-                            "\"ior\", \"normal\" or a term plugin ("))
+                            "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", "
+                            "\"normal\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
