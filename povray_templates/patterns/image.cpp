@@ -58,10 +58,11 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     const TextureFilter filter = texture_filter(p.str("filter"));
     if (filter == TextureFilter::bilinear) options += " interpolate 2";
     if (filter == TextureFilter::bicubic) options += " interpolate 3";
-    // POV-Ray has no footprint filter: it anti-aliases by supersampling the pixel instead.
+    // POV-Ray has no footprint filter: it anti-aliases by supersampling the pixel instead. The
+    // remark is a block comment: a line comment would swallow the block's closing braces.
     if (integrates_footprint(filter))
-        options += " interpolate 2  // Specula's " + std::string(to_string(filter)) +
-                   " filter: no POV-Ray form";
+        options += " interpolate 2 /* Specula's " + std::string(to_string(filter)) +
+                   " filter: no POV-Ray form */";
     if (p.flag("once")) options += " once";
     a["options"] = options;
     // The texture-surface transformation: POV-Ray's matrix rows are the images of x, y, z and

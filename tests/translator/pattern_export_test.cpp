@@ -45,6 +45,27 @@ std::string texture_of(const std::string& sdl) {
     return sdl.substr(b, e == std::string::npos ? std::string::npos : e + 2 - b);
 }
 
+// POV-Ray's `//` runs to the end of the line: what follows it on an image_map's line must not
+// be the block's closing braces. The footprint filters, which have no POV-Ray form, say so in
+// a block comment inside the block.
+TEST(PatternExport, AFilterWithoutAPovRayFormIsRemarkedWithoutEndingTheBlock) {
+    for (const char* filter : {"mipmap", "anisotropic", "sat"}) {
+        SCOPED_TRACE(filter);
+        const std::string sdl =
+            exported(Material::lambert().color(bind("image")
+                                                   .param("file", std::string("/textures/a.png"))
+                                                   .param("colorspace", std::string("srgb_texture"))
+                                                   .param("filter", std::string(filter))));
+        const std::size_t at = sdl.find("image_map {");
+        ASSERT_NE(at, std::string::npos) << sdl;
+        const std::string line = sdl.substr(at, sdl.find('\n', at) - at);
+        EXPECT_EQ(line.find("//"), std::string::npos) << line;
+        EXPECT_TRUE(contains(line, std::string("interpolate 2 /* Specula's ") + filter +
+                                       " filter: no POV-Ray form */ }"))
+            << line;
+    }
+}
+
 // The entries "[v ... ]" of the first texture_map in `text`, in order.
 std::vector<std::string> texture_map_entries(const std::string& text) {
     std::vector<std::string> out;
