@@ -55,17 +55,14 @@ class Reader {
 
     // Rejects keys outside `allowed`: a typo must never pass silently.
     void only_keys(const json& j, const std::string& ptr,
-                   std::initializer_list<const char*> allowed) const {
-        for (const auto& [k, v] : j.items()) {
-            bool ok = false;
-            for (const char* a : allowed)
-                ok = ok || k == a;
-            if (!ok) {
-                std::string list;
-                for (const char* a : allowed)
-                    list += (list.empty() ? "" : ", ") + std::string(a);
-                fail(ptr + "/" + pointer_token(k), "unknown key (expected one of: " + list + ")");
-            }
+                   const std::vector<std::string>& allowed) const {
+        for (const auto& item : j.items()) {
+            if (std::find(allowed.begin(), allowed.end(), item.key()) != allowed.end()) continue;
+            std::string list;
+            for (const std::string& a : allowed)
+                list += (list.empty() ? "" : ", ") + a;
+            fail(ptr + "/" + pointer_token(item.key()),
+                 "unknown key (expected one of: " + list + ")");
         }
     }
 
@@ -118,8 +115,12 @@ class Reader {
         return out;
     }
 
-    ParamValue value(const json& v, const std::string& at, const ParamSpec& spec) const {
-        if (v.is_object() && is_input(spec.type)) return binding(v, at, spec);
+    // `bindable`: an object for a number or colour is a pattern binding; false for values no
+    // pattern can carry (a solid's interior).
+    ParamValue value(const json& v, const std::string& at, const ParamSpec& spec,
+                     bool bindable = true) const {
+        bindable = bindable && is_input(spec.type);
+        if (v.is_object() && bindable) return binding(v, at, spec);
         switch (spec.type) {
             case ParamType::Bool:
                 if (!v.is_boolean())
@@ -131,8 +132,7 @@ class Reader {
             case ParamType::Integer:
                 if (!v.is_number())
                     fail(at, "expected " + spec.expectation() +
-                                 (is_input(spec.type) ? " or a pattern object" : "") + ", got " +
-                                 shown(v));
+                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
                 return v.get<double>();
             case ParamType::Color:
                 if (v.is_number()) return v.get<double>();  // a grey, promoted by validation
@@ -141,8 +141,7 @@ class Reader {
                 if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
                     !v[2].is_number())
                     fail(at, "expected " + spec.expectation() +
-                                 (is_input(spec.type) ? " or a pattern object" : "") + ", got " +
-                                 shown(v));
+                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
                 return glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
             case ParamType::String:
             case ParamType::Enum: {
@@ -213,17 +212,11 @@ class Reader {
     ParamSet group(const json& j, const std::string& ptr, const ParamSchema& schema,
                    std::initializer_list<const char*> skip = {}) const {
         object(j, ptr);
-        for (const auto& item : j.items()) {
-            const std::string& k = item.key();
-            bool known = schema.find(k) != nullptr;
-            for (const char* s : skip)
-                known = known || k == s;
-            if (known) continue;
-            std::string list = schema.names();
-            for (const char* s : skip)
-                list += std::string(", ") + s;
-            fail(ptr + "/" + pointer_token(k), "unknown key (expected one of: " + list + ")");
-        }
+        std::vector<std::string> keys;
+        for (const ParamSpec& s : schema.specs())
+            keys.push_back(s.name);
+        keys.insert(keys.end(), skip.begin(), skip.end());
+        only_keys(j, ptr, keys);
         return validate_params(schema, params(j, ptr, schema, skip), m_src + ": " + ptr + "/");
     }
 
@@ -309,29 +302,13 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
     r.object(j, ptr);
     MaterialDesc m;
     m.name = name;
+    std::map<std::string, ParamValue> own;
     for (const auto& [k, v] : j.items()) {
         const std::string at = ptr + "/" + pointer_token(k);
-        if (k == "color") {
-            m.color = r.value(v, at, *material_schema().find("color"));
-            continue;
-        }
-        // The interior's values: no pattern can carry them (the interior is the object's).
-        if (k == "ior" || k == "fade_distance" || k == "fade_power") {
-            const ParamSpec& spec = *material_schema().find(k);
-            if (!v.is_number())
-                r.fail(at, "expected " + spec.expectation() + ", got " + Reader::shown(v));
-            (k == "ior"             ? m.ior
-             : k == "fade_distance" ? m.fade_distance
-                                    : m.fade_power) = v.get<double>();
-            continue;
-        }
-        if (k == "fade_color") {
-            const ParamSpec& spec = *material_schema().find(k);
-            if (v.is_object())
-                r.fail(at, "expected " + spec.expectation() + "; the interior follows no pattern");
-            const ParamValue c = r.value(v, at, spec);
-            m.fade_color =
-                validate_params(ParamSchema{spec}, {{k, c}}, r.source() + ": " + ptr + "/").vec(k);
+        // The material's own keys: its colour (which may follow a pattern) and its solid's
+        // interior (which no pattern can carry: the interior is the object's).
+        if (const ParamSpec* spec = material_schema().find(k)) {
+            own[k] = r.value(v, at, *spec, k == "color");
             continue;
         }
         if (k == "normal") {
@@ -350,9 +327,7 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
                                       r.params(v, at, p->info().schema, {}),
                                       r.source() + ": " + at));
     }
-    const ParamSet own =
-        validate_params(material_schema(), material_values(m), r.source() + ": " + ptr + "/");
-    m.color = own.value("color");
+    set_material_values(m, validate_params(material_schema(), own, r.source() + ": " + ptr + "/"));
     return m;
 }
 

@@ -158,4 +158,12 @@ std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
             {"fade_color", m.fade_color}};
 }
 
+void set_material_values(MaterialDesc& m, const ParamSet& p) {
+    m.color = p.value("color");
+    m.ior = p.number("ior");
+    m.fade_distance = p.number("fade_distance");
+    m.fade_power = p.number("fade_power");
+    m.fade_color = p.vec("fade_color");
+}
+
 }  // namespace specula

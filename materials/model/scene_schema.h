@@ -39,5 +39,7 @@ CameraDesc camera_of(const ParamSet& p);
 std::map<std::string, ParamValue> image_values(const Scene& s);
 std::map<std::string, ParamValue> settings_values(const Scene& s);
 std::map<std::string, ParamValue> material_values(const MaterialDesc& m);
+/// Sets m's colour and interior from a set validated against material_schema().
+void set_material_values(MaterialDesc& m, const ParamSet& p);
 
 }  // namespace specula

@@ -116,11 +116,7 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
          {"fade_power", m_fade_power},
          {"fade_color", m_fade_color}},
         where + "/");
-    m.color = own.value("color");
-    m.ior = own.number("ior");
-    m.fade_distance = own.number("fade_distance");
-    m.fade_power = own.number("fade_power");
-    m.fade_color = own.vec("fade_color");
+    set_material_values(m, own);
     auto terms = m_terms;
     for (const auto& [param, value] : m_sets) {
         std::map<std::string, ParamValue>* target = nullptr;
