@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "renderer/bump_mapping.h"
+#include "renderer/mesh_shading.h"
 #include "renderer/tracer.h"
 
 namespace specula {
@@ -55,13 +57,14 @@ void Tracer::local_reference(const SurfacePoint* sp, const CompiledMaterial* con
     }
     const auto as_float = [&](const Light& light, const SurfacePointD*, LightSampleD* ls, char* lit,
                               int count) {
-        lights_in_front(light, sp, mat, count, m_samples.data(), m_lit.data());
+        // The double samples carry the light's number (light_cases has set them).
+        light_cases(light, ls[0].light, sp, mat, count, m_samples.data(), m_lit.data());
         std::fill_n(m_visible.begin(), count, glm::vec3(1.0f));
         if (m_plan.shadows && light.casts_shadows())
             shadow<true>(light, sp, m_samples.data(), m_lit.data(), count, m_visible.data());
         for (int i = 0; i < count; ++i) {
             const std::size_t u = std::size_t(i);
-            lit[i] = lit[i] && m_lit[u];
+            if (!m_lit[u]) lit[i] = kUnlit;
             if (lit[i]) ls[i].Il *= glm::dvec3(m_visible[u]);
         }
     };
@@ -149,6 +152,17 @@ void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, 
 // bounded shape can be in the way (Geometry::may_block), only planes. `from` is the shadow
 // ray's start and `err` its error bound (renderer/offsets.h); each crossing's search goes on
 // from that crossing with its own.
+// POV-Ray's fake caustics at a transparent blocker: 1 + |N.D|^(45 caustics), N the normal
+// the surface shades with (turned to the ray, smoothed, bumped, as at a camera hit).
+float Tracer::caustic_gain(const CompiledMaterial& m, SurfacePoint& sp,
+                           const glm::vec3& dir) const {
+    sp.N = glm::dot(sp.Ng, dir) < 0.0f ? sp.Ng : -sp.Ng;
+    if (m_plan.shading_normals) turn_shading_normal(sp, dir);
+    if (m.bump && m_plan.patterns)
+        sp.N = bumped_normal(*m.bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
+    return 1.0f + std::pow(std::abs(glm::dot(sp.N, dir)), m.caustics);
+}
+
 glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float distance, float err,
                                 bool bounded) {
     glm::vec3 through(1.0f);
@@ -173,6 +187,8 @@ glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float dist
         if (!m.transmits) return glm::vec3(0.0f);
         prepare_surface(m, sp, record, 1.0f);
         through *= sp.transmission;
+        if (m.caustics > 0.0f) [[unlikely]]
+            through *= caustic_gain(m, sp, dir);
         // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
         if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]
             through *= fade_factor(m.fade, hit.t);

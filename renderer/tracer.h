@@ -163,6 +163,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                                        float tmax);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
                                               float err, bool bounded);
+    [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, SurfacePoint& sp,
+                                         const glm::vec3& dir) const;
 
     const CompiledScene& m_scene;
     const Geometry& m_geometry;

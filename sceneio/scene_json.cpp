@@ -27,6 +27,14 @@ namespace {
 // magnitude and bounds what a file can make the loader hold (its DOM takes about 10x the text).
 constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
 
+// The material's own keys, quoted, as an unknown key's message lists them.
+std::string material_keys() {
+    std::string s;
+    for (const ParamSpec& spec : material_schema().specs())
+        s += "\"" + spec.name + "\", ";
+    return s.substr(0, s.size() - 2);
+}
+
 std::string too_large(const std::string& source, std::uintmax_t size) {
     return source + ": " + (size ? std::to_string(size) + " bytes" : std::string("too large")) +
            ": a scene file may hold at most " + std::to_string(kMaxSceneBytes) +
@@ -318,10 +326,8 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
         if (!p)
-            r.fail(at,
-                   "unknown key: expected \"color\", \"ior\", \"fade_distance\", "
-                   "\"fade_power\", \"fade_color\", \"normal\" or a term plugin (" +
-                       reg.names(PluginKind::Term) + ")");
+            r.fail(at, "unknown key: expected " + material_keys() +
+                           ", \"normal\" or a term plugin (" + reg.names(PluginKind::Term) + ")");
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),

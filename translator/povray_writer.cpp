@@ -55,18 +55,20 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
-// Whether the material's solid needs an interior block: an ior or a fade.
+// Whether the material's solid needs an interior block: an ior, a fade or caustics.
 bool has_interior(const MaterialDesc& m) {
-    return m.ior != 1 || m.fade_distance != 0;
+    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0;
 }
 
-// POV-Ray's interior: the ior, and the fade where there is one (its keywords, its defaults).
+// POV-Ray's interior: the ior, the fade and the caustics where there are (its keywords, its
+// defaults).
 std::string interior_sdl(const MaterialDesc& m) {
     std::string s = "interior {";
     if (m.ior != 1) s += " ior " + sdl_number(m.ior);
     if (m.fade_distance != 0)
         s += " fade_distance " + sdl_number(m.fade_distance) + " fade_power " +
              sdl_number(m.fade_power) + " fade_color rgb " + sdl_vector(m.fade_color);
+    if (m.caustics != 0) s += " caustics " + sdl_number(m.caustics);
     return s + " }";
 }
 

@@ -55,10 +55,11 @@ std::string sdl_comment_text(const std::string& s) {
 }
 
 std::vector<std::string> sdl_keywords(const std::string& text) {
-    // Words that only ever stand for values, never for a setting of their own.
+    // Words that only ever stand for values or qualify the keyword before them, never for a
+    // setting of their own ("diffuse albedo 0.6" and "phong albedo 0.3" set two things).
     static const char* const kValueWords[] = {"rgb",   "rgbf",   "rgbt", "rgbft", "srgb",
                                               "color", "colour", "on",   "off",   "true",
-                                              "false", "yes",    "no"};
+                                              "false", "yes",    "no",   "albedo"};
     std::vector<std::string> out;
     auto ident_start = [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';

@@ -48,6 +48,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
     CompiledMaterial cm;
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
+    cm.caustics = float(kCausticsScale * m.caustics);
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);
     cm.transmits = has(needs, Need::RefractionRays);
@@ -75,6 +76,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
         const ShadingTerm& term = *cm.terms.back();
         if (term.prepares()) cm.preparing.push_back(&term);
         cm.weighs_reflection = cm.weighs_reflection || term.weighs_reflection();
+        cm.lit_from_behind = cm.lit_from_behind || term.lit_from_behind();
         cm.conserves_energy = cm.conserves_energy || (cm.reflects && term.conserves_energy());
         if (term.reflection_power() != 1.0f) {
             if (power_owner)
@@ -99,8 +101,10 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
 CompiledMaterial CompiledMaterial::of_terms(std::vector<std::unique_ptr<ShadingTerm>> terms) {
     CompiledMaterial cm;
     cm.terms = std::move(terms);
-    for (const auto& t : cm.terms)
+    for (const auto& t : cm.terms) {
         if (t->prepares()) cm.preparing.push_back(t.get());
+        cm.lit_from_behind = cm.lit_from_behind || t->lit_from_behind();
+    }
     return cm;
 }
 

@@ -58,7 +58,8 @@ struct CompiledMaterial {
     std::vector<float> record;
     std::vector<CompiledBinding> bindings;
     float ior = 1.0f;
-    Fade fade;                                 // the solid's interior fade (materials/model/fade.h)
+    Fade fade;              // the solid's interior fade (materials/model/fade.h)
+    float caustics = 0.0f;  // the exponent of the fake caustics' gain: kCausticsScale x caustics
     bool reflects = false, transmits = false;  // some term asks for mirror / refracted rays
     /// Some reflecting term weighs the mirror ray other than by its reflectivity.
     bool weighs_reflection = false;
@@ -68,6 +69,9 @@ struct CompiledMaterial {
     /// Some term asks that the transmitted light lose what the surface reflects, and the
     /// material reflects (false otherwise: nothing to lose).
     bool conserves_energy = false;
+    /// Some term takes light from behind the surface (ShadingTerm::lit_from_behind): the
+    /// lights behind it are then traced and summed too, for those terms alone.
+    bool lit_from_behind = false;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
     std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
     std::unique_ptr<CompiledBump> bump;         // null: no bump map

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 
@@ -20,17 +21,28 @@ struct LocalParts {
     bool ambient = true, direct = true;
 };
 
-/// For `light` at each point of the batch: ls[i] its sample, on[i] whether it lights point i
-/// at all (mat[i] non-null, the light reaches it and N.L > kBacklightEpsilon: a light behind
-/// the surface adds nothing, no diffuse and no highlight, as in POV-Ray).
+/// How one light meets each point of a batch (LightCase in `on`): not at all; from in front
+/// (N.L > kBacklightEpsilon, N facing the viewer), which every term sums; or from behind, which
+/// only the terms lit from behind sum (POV-Ray's backside diffuse) and which is kept only for a
+/// material that has one: a light behind any other surface adds nothing, no diffuse and no
+/// highlight, as in POV-Ray.
+enum LightCase : char { kUnlit = 0, kInFront = 1, kBehind = 2 };
+
+/// For `light`, the scene's light number `index`, at each point of the batch: ls[i] its sample
+/// and on[i] its LightCase (kUnlit where mat[i] is null or the light does not reach the point).
 template <class SP, class T = typename SP::Scalar>
-[[gnu::always_inline]] inline void lights_in_front(const Light& light, const SP* sp,
-                                                   const CompiledMaterial* const* mat, int n,
-                                                   BasicLightSample<T>* ls, char* on) {
+[[gnu::always_inline]] inline void light_cases(const Light& light, std::uint32_t index,
+                                               const SP* sp, const CompiledMaterial* const* mat,
+                                               int n, BasicLightSample<T>* ls, char* on) {
     for (int i = 0; i < n; ++i) {
         ls[i] = BasicLightSample<T>{};
-        on[i] = mat[i] && light.illuminate(sp[i].P, ls[i]) &&
-                glm::dot(sp[i].N, ls[i].L) > T(kBacklightEpsilon);
+        ls[i].light = index;
+        on[i] = kUnlit;
+        if (!mat[i] || !light.illuminate(sp[i].P, ls[i])) continue;
+        if (glm::dot(sp[i].N, ls[i].L) > T(kBacklightEpsilon))
+            on[i] = kInFront;
+        else if (mat[i]->lit_from_behind) [[unlikely]]
+            on[i] = kBehind;
     }
 }
 
@@ -64,17 +76,25 @@ inline void add_direct(const ShadingTerm& t, const SurfacePointD* sp, const Ligh
     for (int i = 0; i < n; ++i)
         out[i] += t.direct(sp[i], ls[i]);
 }
+// A light behind the surface, for the terms lit from behind: rare, so one point at a time.
+template <class SP, class T = typename SP::Scalar>
+void add_behind(const ShadingTerm& t, const SP* sp, const BasicLightSample<T>* ls, int n,
+                Vec3T<T>* out) {
+    if (!t.lit_from_behind()) return;
+    for (int i = 0; i < n; ++i)
+        out[i] += t.direct_behind(sp[i], ls[i]);
+}
 
-// Calls f(a, b) for each run [a, b) of points of one material where on(i) holds.
-template <class On, class F>
-[[gnu::always_inline]] inline void runs(const CompiledMaterial* const* mat, int n, On on, F f) {
+// Calls f(a, b) for each run [a, b) of points of one material and one non-zero key(i).
+template <class Key, class F>
+[[gnu::always_inline]] inline void runs(const CompiledMaterial* const* mat, int n, Key key, F f) {
     for (int a = 0; a < n;) {
-        if (!mat[a] || !on(a)) {
+        if (!mat[a] || !key(a)) {
             ++a;
             continue;
         }
         int b = a + 1;
-        while (b < n && mat[b] == mat[a] && on(b))
+        while (b < n && mat[b] == mat[a] && key(b) == key(a))
             ++b;
         f(a, b);
         a = b;
@@ -91,7 +111,8 @@ template <class On, class F>
 ///
 /// `ls` and `on` are scratch for n points. `visible(light, sp, ls, on, n)` runs after
 /// each light's samples are found: it scales ls[i].Il by the light's visibility from point i
-/// and clears on[i] where nothing gets through (the ray tracer traces shadow rays there).
+/// and clears on[i] (to kUnlit) where nothing gets through (the ray tracer traces shadow rays
+/// there); it keeps every other value of on[i].
 template <class SP, class Lights, class Visibility, class T = typename SP::Scalar>
 void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const Lights& lights,
                  const Vec3T<T>& Ia, Vec3T<T>* result, BasicLightSample<T>* ls, char* on,
@@ -105,20 +126,25 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
                     local_detail::add_ambient(*t, sp + a, b - a, Ia, result + a);
             });
     if (!parts.direct || n == 0) return;
+    std::uint32_t index = 0;
     for (const auto& light : lights) {
-        lights_in_front(*light, sp, mat, n, ls, on);
+        light_cases(*light, index++, sp, mat, n, ls, on);
         visible(*light, sp, ls, on, n);
         runs(
-            mat, n, [&](int i) { return on[i] != 0; },
+            mat, n, [&](int i) { return on[i]; },
             [&](int a, int b) {
-                for (const auto& t : mat[a]->terms)
-                    local_detail::add_direct(*t, sp + a, ls + a, b - a, result + a);
+                if (on[a] == kInFront)
+                    for (const auto& t : mat[a]->terms)
+                        local_detail::add_direct(*t, sp + a, ls + a, b - a, result + a);
+                else
+                    for (const auto& t : mat[a]->terms)
+                        local_detail::add_behind(*t, sp + a, ls + a, b - a, result + a);
             });
     }
 }
 
 /// One point: its material's terms prepared, then the sum above with no shadows (every light
-/// that reaches the point from in front lights it fully).
+/// that reaches the point lights it fully).
 template <class SP, class Lights, class T = typename SP::Scalar>
 Vec3T<T> shade_point(const CompiledMaterial& m, SP& sp, const Lights& lights, const Vec3T<T>& Ia) {
     m.prepare(sp);

@@ -50,11 +50,12 @@ void check_facets(const Scene& s, const ObjectDesc& o, const std::string& at) {
         // The interior belongs to the object (POV-Ray's interior is the object's, not its
         // texture's), so a facet cannot change the index of refraction behind it.
         if (mine.fade_distance != parent.fade_distance || mine.fade_power != parent.fade_power ||
-            mine.fade_color != parent.fade_color)
+            mine.fade_color != parent.fade_color || mine.caustics != parent.caustics)
             throw InputError(fat + "/material: material '" + mine.name +
                              "' fades differently from the object's '" + parent.name +
                              "'; a facet shades the surface, the object's interior stays its "
-                             "own, so expected the same fade_distance, fade_power and fade_color");
+                             "own, so expected the same fade_distance, fade_power, fade_color "
+                             "and caustics");
         if (mine.ior != parent.ior)
             throw InputError(fat + "/material: material '" + mine.name + "' has ior " +
                              format_number(mine.ior) + " and the object's '" + parent.name + "' " +

@@ -41,6 +41,10 @@ inline CameraDesc looking_at(const glm::dvec3& location, const glm::dvec3& look_
 struct BumpDesc;         // materials/mapping/bump.h
 struct EnvironmentDesc;  // materials/model/environment.h
 
+/// POV-Ray's interior multiplies the caustics value it reads by 45, the exponent its shadow
+/// rays use (docs/povray-semantics.md 6).
+inline constexpr double kCausticsScale = 45.0;
+
 struct MaterialDesc {
     std::string name;
     /// C, scene-linear Rec.709: a colour, or a pattern binding yielding one.
@@ -52,6 +56,10 @@ struct MaterialDesc {
     /// none while fade_distance is 0.
     double fade_distance = 0, fade_power = 0;
     glm::dvec3 fade_color{0, 0, 0};
+    /// POV-Ray's fake caustics: a shadow ray crossing the surface along D lets through
+    /// (1 + |N.D|^(kCausticsScale caustics)) times what the surface transmits, brightening
+    /// the light that passes straight through; none while 0.
+    double caustics = 0;
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
     /// A bump map perturbing the shading normal before every term, reflection and refraction
     /// (materials/mapping/bump.h); none when null.

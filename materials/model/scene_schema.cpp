@@ -67,6 +67,9 @@ const ParamSchema& material_schema() {
                "interior fade's exponent; 1000 and above: exponential (POV-Ray's fade_power)"),
         unit_color("fade_color", {0, 0, 0},
                    "what the fade tends to far inside (POV-Ray's fade_color)"),
+        number("caustics", 0, 0, kMaxCoefficient,
+               "fake caustics: light through the surface is multiplied by 1 + |N.D|^(45 "
+               "caustics) (0: none; POV-Ray's caustics)"),
     };
     return s;
 }
@@ -155,7 +158,8 @@ std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
             {"ior", m.ior},
             {"fade_distance", m.fade_distance},
             {"fade_power", m.fade_power},
-            {"fade_color", m.fade_color}};
+            {"fade_color", m.fade_color},
+            {"caustics", m.caustics}};
 }
 
 void set_material_values(MaterialDesc& m, const ParamSet& p) {
@@ -164,6 +168,7 @@ void set_material_values(MaterialDesc& m, const ParamSet& p) {
     m.fade_distance = p.number("fade_distance");
     m.fade_power = p.number("fade_power");
     m.fade_color = p.vec("fade_color");
+    m.caustics = p.number("caustics");
 }
 
 }  // namespace specula

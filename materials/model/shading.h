@@ -3,6 +3,8 @@
 // implementations are immutable after construction, so any thread may call them.
 #pragma once
 
+#include <cstdint>
+
 #include <glm/vec3.hpp>
 
 #include "materials/model/interaction.h"
@@ -53,6 +55,9 @@ struct BasicLightSample {
     T distance = T(0);       // to the light along L (+inf for directional lights)
     Vec3T<T> Il{T(0)};       // light colour reaching the point
     bool highlights = true;  // false for shadowless ("fill") lights, as in POV-Ray
+    /// The light's index in the scene, set by the local model: what a term that draws a
+    /// random number per light and point (POV-Ray's crand) draws it by.
+    std::uint32_t light = 0;
 };
 using LightSample = BasicLightSample<float>;
 using LightSampleD = BasicLightSample<double>;
@@ -82,6 +87,13 @@ class ShadingTerm {
     virtual glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const {
         return glm::vec3(0.0f);
     }
+    /// Part due to one light behind the surface (N.L <= kBacklightEpsilon, N facing the
+    /// viewer): POV-Ray's backside diffuse illumination. Called only on the terms whose
+    /// lit_from_behind() is true; a light behind the surface adds nothing to any other term.
+    virtual glm::vec3 direct_behind(const SurfacePoint& sp, const LightSample& ls) const {
+        return glm::vec3(0.0f);
+    }
+    virtual bool lit_from_behind() const { return false; }
     /// Runs before the other hooks: a term that makes the surface transparent sets
     /// sp.opacity and sp.transmission here.
     virtual void prepare(SurfacePoint& sp) const {}
@@ -109,6 +121,9 @@ class ShadingTerm {
     virtual glm::dvec3 direct(const SurfacePointD& sp, const LightSampleD& ls) const {
         return glm::dvec3(0.0);
     }
+    virtual glm::dvec3 direct_behind(const SurfacePointD& sp, const LightSampleD& ls) const {
+        return glm::dvec3(0.0);
+    }
     virtual void prepare(SurfacePointD& sp) const {}
     virtual glm::dvec3 reflectivity(const SurfacePointD& sp) const { return glm::dvec3(0.0); }
 
@@ -130,6 +145,7 @@ class ShadingTerm {
 /// The base of a term written once over the precision: `Impl` defines any of
 ///   template <class SP> Vec3T<typename SP::Scalar> ambient_at(const SP&, const Vec3T<...>& Ia)
 ///   template <class SP> Vec3T<typename SP::Scalar> direct_at(const SP&, const BasicLightSample<...>&)
+///   template <class SP> Vec3T<typename SP::Scalar> behind_at(const SP&, const BasicLightSample<...>&)
 ///   template <class SP> void prepare_at(SP&)
 ///   template <class SP> Vec3T<typename SP::Scalar> reflectivity_at(const SP&)
 ///   template <class SP> Vec3T<typename SP::Scalar> reflection_weight_at(const SP&)
@@ -143,6 +159,9 @@ class TermOf : public ShadingTerm {
     }
     glm::vec3 direct(const SurfacePoint& sp, const LightSample& ls) const final {
         return direct_of(sp, ls);
+    }
+    glm::vec3 direct_behind(const SurfacePoint& sp, const LightSample& ls) const final {
+        return behind_of(sp, ls);
     }
     void prepare(SurfacePoint& sp) const final { prepare_of(sp); }
     bool prepares() const final {
@@ -167,6 +186,9 @@ class TermOf : public ShadingTerm {
     }
     glm::dvec3 direct(const SurfacePointD& sp, const LightSampleD& ls) const final {
         return direct_of(sp, ls);
+    }
+    glm::dvec3 direct_behind(const SurfacePointD& sp, const LightSampleD& ls) const final {
+        return behind_of(sp, ls);
     }
     void prepare(SurfacePointD& sp) const final { prepare_of(sp); }
     glm::dvec3 reflectivity(const SurfacePointD& sp) const final { return reflectivity_of(sp); }
@@ -195,6 +217,13 @@ class TermOf : public ShadingTerm {
     Vec3T<T> direct_of(const SP& sp, const BasicLightSample<T>& ls) const {
         if constexpr (requires { self().direct_at(sp, ls); })
             return self().direct_at(sp, ls);
+        else
+            return Vec3T<T>(T(0));
+    }
+    template <class SP, class T = typename SP::Scalar>
+    Vec3T<T> behind_of(const SP& sp, const BasicLightSample<T>& ls) const {
+        if constexpr (requires { self().behind_at(sp, ls); })
+            return self().behind_at(sp, ls);
         else
             return Vec3T<T>(T(0));
     }

@@ -84,6 +84,11 @@ Material& Material::fade(double distance, double power, const glm::dvec3& color)
     return *this;
 }
 
+Material& Material::caustics(double c) {
+    m_caustics = c;
+    return *this;
+}
+
 Material& Material::term(const std::string& type, std::map<std::string, ParamValue> params) {
     m_terms.emplace_back(type, std::move(params));
     return *this;
@@ -114,7 +119,8 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
          {"ior", m_ior},
          {"fade_distance", m_fade_distance},
          {"fade_power", m_fade_power},
-         {"fade_color", m_fade_color}},
+         {"fade_color", m_fade_color},
+         {"caustics", m_caustics}},
         where + "/");
     set_material_values(m, own);
     auto terms = m_terms;

@@ -1,3 +1,3 @@
 //! Term `blinn_phong`: roughness = 1/ns (translator/conventions.h); {{metallic}} is empty
-//! or the finish-level line "metallic m".
-    specular {{ks}} roughness {{roughness}}{{metallic}}
+//! or the finish-level line "metallic m"; {{albedo}} empty or "albedo ".
+    specular {{albedo}}{{ks}} roughness {{roughness}}{{metallic}}

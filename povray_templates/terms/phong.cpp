@@ -8,6 +8,7 @@ namespace {
 
 void phong(const ParamSet& p, const PovContext&, TemplateArgs& a) {
     a.erase("ns");
+    a["albedo"] = p.flag("albedo") ? "albedo " : "";
     const double m = p.number("metallic");
     // A finish-level keyword on its own line: both highlights may write it, if alike.
     a["metallic"] = m == 0 ? "" : "\n    metallic " + sdl_number(m);

@@ -500,15 +500,18 @@ bool any_contains(const std::vector<std::string>& problems, const std::string& p
 TEST(DocBlock, AcceptsTheGrammarItDocuments) {
     EXPECT_EQ(check_text(phong_block(" * | ks | number | 0.5 | >= 0 | x |\n"
                                      " * | `ns` | number | `40.0` | >= 0 | y |\n"
-                                     " * | metallic | number | 0 | [0, 1] | z |\n")),
+                                     " * | metallic | number | 0 | [0, 1] | z |\n"
+                                     " * | albedo | bool | false | | w |\n")),
               std::vector<std::string>{});
     EXPECT_EQ(check_text(phong_block(" * | ks, ns | number | 0.5, 40 | >= 0 | both |\n"
-                                     " * | metallic | number | 0 | [0, 1] | z |\n")),
+                                     " * | metallic | number | 0 | [0, 1] | z |\n"
+                                     " * | albedo | bool | false | | w |\n")),
               std::vector<std::string>{});
     // A reference row: `blinn_phong` declares ks with the same type and default.
     EXPECT_EQ(check_text(phong_block(" * | ks | | | | as `blinn_phong` |\n"
                                      " * | ns | number | 40 | >= 0 | y |\n"
-                                     " * | metallic | number | 0 | [0, 1] | z |\n")),
+                                     " * | metallic | number | 0 | [0, 1] | z |\n"
+                                     " * | albedo | bool | false | | w |\n")),
               std::vector<std::string>{});
 }
 
@@ -516,7 +519,8 @@ TEST(DocBlock, RejectsAWrongRowNamingFileParameterAndDifference) {
     const std::vector<std::string> wrong_default =
         check_text(phong_block(" * | ks | number | 0.6 | >= 0 | x |\n"
                                " * | ns | number | 40 | >= 0 | y |\n"
-                               " * | metallic | number | 0 | [0, 1] | z |\n"));
+                               " * | metallic | number | 0 | [0, 1] | z |\n"
+                               " * | albedo | bool | false | | w |\n"));
     ASSERT_EQ(wrong_default.size(), 1u);
     EXPECT_EQ(wrong_default[0],
               "phong.cpp:7: parameter 'ks': the default column says '0.6', the schema's "

@@ -33,6 +33,8 @@ struct TermModel {
     glm::dvec3 (*ambient)(const TermCase&) = nullptr;
     glm::dvec3 (*direct)(const TermCase&) = nullptr;
     glm::dvec3 (*reflect)(const TermCase&) = nullptr;
+    /// Per channel, how far below zero the direct part may go (0 when nullptr: never).
+    glm::dvec3 (*below)(const TermCase&) = nullptr;
     /// |float - double| allowed, as a multiple of FLT_EPSILON times the case's scale (the
     /// largest channel of the bounds above, or 1 for prepare's opacity and transmission).
     double (*error_ulps)(const TermCase&) = nullptr;

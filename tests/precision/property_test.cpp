@@ -110,6 +110,12 @@ glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
            axis * glm::dot(axis, v) * (1 - std::cos(angle));
 }
 
+// How the renderer's local model meets a light for this term (local_model.h light_cases).
+char light_case(const ShadingTerm& t, const glm::vec3& N, const glm::vec3& L) {
+    if (glm::dot(N, L) > kBacklightEpsilon) return kInFront;
+    return t.lit_from_behind() ? kBehind : kUnlit;
+}
+
 // What the float and the double path of one term gave for one case.
 struct TermResult {
     glm::dvec3 ambient{0}, direct{0}, reflect{0}, transmission{0};
@@ -117,24 +123,26 @@ struct TermResult {
 };
 
 TermResult eval(const ShadingTerm& t, SurfacePoint sp, const LightSample& ls, const glm::vec3& Ia,
-                bool lit) {
+                char lit) {
     t.prepare(sp);
     TermResult r;
     r.opacity = sp.opacity;
     r.transmission = glm::dvec3(sp.transmission);
     r.ambient = glm::dvec3(t.ambient(sp, Ia));
-    if (lit) r.direct = glm::dvec3(t.direct(sp, ls));
+    if (lit == kInFront) r.direct = glm::dvec3(t.direct(sp, ls));
+    if (lit == kBehind) r.direct = glm::dvec3(t.direct_behind(sp, ls));
     r.reflect = glm::dvec3(t.reflectivity(sp));
     return r;
 }
 TermResult eval(const ShadingTerm& t, SurfacePointD sp, const LightSampleD& ls,
-                const glm::dvec3& Ia, bool lit) {
+                const glm::dvec3& Ia, char lit) {
     t.prepare(sp);
     TermResult r;
     r.opacity = sp.opacity;
     r.transmission = sp.transmission;
     r.ambient = t.ambient(sp, Ia);
-    if (lit) r.direct = t.direct(sp, ls);
+    if (lit == kInFront) r.direct = t.direct(sp, ls);
+    if (lit == kBehind) r.direct = t.direct_behind(sp, ls);
     r.reflect = t.reflectivity(sp);
     return r;
 }
@@ -177,6 +185,8 @@ TermCase make_term_case(const PluginInfo& info, Rng& r) {
     l.distance = narrow(r.log_uniform(1e-6, 1e30));
     l.highlights = r.chance(0.9);
     c.Ia = random_colour(r, 1e6);
+    for (int k = 0; k < 3; ++k)
+        f.P[k] = narrow(r.uniform(-10, 10));  // what a per-point random draw (crand) reads
     f.inputs = c.params.record().data();
     // The same numbers in double.
     SurfacePointD& d = c.d;
@@ -246,19 +256,22 @@ TEST(Properties, TermsAreFiniteBoundedAndCloseToTheReference) {
             TermCase c = make_term_case(*info, r);
             const auto term = plugin->create(c.params);
             ++count;
-            // The renderer calls direct() only for lights in front (shading.h); both paths
-            // take the float decision, so they are compared on the same thing.
-            const bool lit = glm::dot(c.f.N, c.lf.L) > kBacklightEpsilon;
+            // The renderer calls direct() only for lights in front and direct_behind() for
+            // those behind a term lit from behind (local_model.h); both paths take the float
+            // decision, so they are compared on the same thing.
+            const char lit = light_case(*term, c.f.N, c.lf.L);
             const TermResult f = eval(*term, c.f, c.lf, c.Ia, lit);
             const TermResult d = eval(*term, c.d, c.ld, widen(c.Ia), lit);
             const glm::dvec3 zero(0);
             const glm::dvec3 ba = model.ambient ? model.ambient(c) : zero;
             const glm::dvec3 bd = model.direct && lit ? model.direct(c) : zero;
+            // What the direct part may fall below zero by (crand's darkening).
+            const glm::dvec3 below = model.below && lit ? model.below(c) : zero;
             const glm::dvec3 br = model.reflect ? model.reflect(c) : zero;
             const std::pair<const char*, std::pair<glm::dvec3, std::pair<glm::dvec3, glm::dvec3>>>
                 hooks[] = {
                     {"ambient", {ba, {f.ambient, d.ambient}}},
-                    {"direct", {bd, {f.direct, d.direct}}},
+                    {"direct", {bd + below, {f.direct + below, d.direct + below}}},
                     {"reflectivity", {br, {f.reflect, d.reflect}}},
                     {"transmission",
                      {glm::max(glm::dvec3(c.d.base), glm::dvec3(1)),
@@ -303,7 +316,7 @@ TEST(Properties, TermsAreFiniteBoundedAndCloseToTheReference) {
                 turn(p.f.N);
                 turn(p.f.V);
                 turn(p.lf.L);
-                const bool plit = glm::dot(p.f.N, p.lf.L) > kBacklightEpsilon;
+                const char plit = light_case(*term, p.f.N, p.lf.L);
                 const TermResult q = eval(*term, p.f, p.lf, p.Ia, plit);
                 const double scale = std::max(
                     {max3(ba), max3(model.direct ? model.direct(c) : zero), max3(br), 1e-300});
@@ -517,7 +530,8 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
 
 // Whole materials (several random terms) under random lights through the local model the
 // renderer runs (materials/model/local_model.h): a light behind the surface adds nothing at all, in
-// either precision.
+// either precision, unless a term is lit from behind (POV-Ray's backside diffuse, whose part
+// the term test above checks).
 TEST(Properties, NoLightFromBehindASurface) {
     const Registry& reg = Registry::global();
     const auto terms = reg.list(PluginKind::Term);
@@ -544,6 +558,7 @@ TEST(Properties, NoLightFromBehindASurface) {
         const std::span<const Light* const> none;
         for (std::size_t i = 0; i < cases.size(); ++i) {
             TermCase& c = cases[i];
+            if (materials[i].lit_from_behind) continue;
             c.f.P = lc.Pf;
             c.d.P = lc.Pd;
             LightSample ls;

@@ -146,10 +146,11 @@ TEST(LoadSceneText, UnknownKeyInCamera) {
 
 TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
-    EXPECT_TRUE(starts_with(msg,
-                            "t.json: /materials/red/phnog: unknown key: expected \"color\", "
-                            "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", "
-                            "\"normal\" or a term plugin ("))
+    EXPECT_TRUE(
+        starts_with(msg,
+                    "t.json: /materials/red/phnog: unknown key: expected \"color\", "
+                    "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
+                    "\"normal\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
@@ -170,8 +171,9 @@ TEST(LoadSceneText, ParameterOutOfRange) {
 }
 
 TEST(LoadSceneText, UnknownParameterOfATerm) {
-    EXPECT_EQ(error_of(with("/materials/red/phong/nss", 3)),
-              "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns, metallic)");
+    EXPECT_EQ(
+        error_of(with("/materials/red/phong/nss", 3)),
+        "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns, metallic, albedo)");
     EXPECT_EQ(error_of(with("/lights/0/intensity", 3)),
               "t.json: /lights/0/intensity: unknown parameter (known: position, color, shadows, "
               "fade_distance, fade_power, atten_a0, atten_a1, atten_a2)");

@@ -241,7 +241,10 @@ FrameLog read_frames(const std::string& log) {
             frame = f.last_frame = std::stoi(m[1]);
         } else if (frame > 0 && std::regex_search(line, complaint) &&
                    line.find("Warning Stream") == std::string::npos &&
-                   line.find("Error Stream") == std::string::npos) {
+                   line.find("Error Stream") == std::string::npos &&
+                   // POV-Ray's notice that a feature it supports is labelled experimental
+                   // (backside diffuse), not a complaint about the scene.
+                   line.find("uses the following experimental feature(s)") == std::string::npos) {
             f.complaints[frame] += line + "\n";
         }
     }

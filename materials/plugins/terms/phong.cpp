@@ -10,6 +10,7 @@
  * | ks        | number | 0.5     | [0, 1e3] | specular coefficient                 |
  * | ns        | number | 40      | >= 0     | Phong exponent (shininess)           |
  * | metallic  | number | 0       | [0, 1]   | how far the highlight takes colour C |
+ * | albedo    | bool   | false   |          | ks is an albedo: times (ns + 1) / 2  |
  *
  * The highlight is the light's colour (with metallic, tinted towards C) and vanishes when the
  * light is behind the surface (N.L <= 1e-10) or the light is shadowless.
@@ -19,6 +20,7 @@
  * the term when ns >= 60 and V.R <= 0.0008; there V.R^ns < 1e-186, so we do not copy that.
  * `metallic m` is POV-Ray's tint through its empirical Fresnel curve F (materials/model/
  * highlight.h, docs/povray-semantics.md 2.2); above 1 it would turn negative where C < 1.
+ * `phong albedo ks` is POV-Ray's parse-time rescaling of ks by (phong_size + 1) / 2.
  */
 #include <cmath>
 
@@ -37,6 +39,11 @@ struct PhongCosine {
         const Vec3T<T> R = T(2) * glm::dot(sp.N, ls.L) * sp.N - ls.L;
         return glm::dot(sp.V, R);
     }
+    // POV-Ray's `phong albedo`: ks (ns + 1) / 2.
+    template <class T>
+    static T albedo(T ns) {
+        return (ns + T(1)) / T(2);
+    }
 };
 using PhongTerm = Highlight<PhongCosine>;
 
@@ -49,7 +56,7 @@ const PluginInfo& info() {
         .doc = "POV-Ray finish `phong ks phong_size ns` (identical formula).",
         .schema = {number("ks", 0.5, 0.0, kMaxCoefficient, "specular coefficient"),
                    nonlinear(number("ns", 40.0, 0.0, inf, "Phong exponent (shininess)")),
-                   metallic_param()},
+                   metallic_param(), albedo_param()},
         .needs = Need::DirectLight,
         .needs_of = highlight_needs};
     return i;

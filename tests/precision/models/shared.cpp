@@ -60,20 +60,20 @@ double fresnel_change(const TermCase& c, double x, double dx) {
     return most;
 }
 
+glm::dvec3 highlight_bound(const TermCase& c, double albedo) {
+    if (!c.ld.highlights) return glm::dvec3(0);
+    const glm::dvec3 tint =
+        c.number("metallic") > 0 ? glm::max(glm::dvec3(1), c.d.base) : glm::dvec3(1);
+    return c.number("ks") * albedo * c.ld.Il * tint;
+}
+
 TermModel highlight_model() {
-    return {.direct =
-                [](const TermCase& c) {
-                    if (!c.ld.highlights) return glm::dvec3(0);
-                    const glm::dvec3 tint = c.number("metallic") > 0
-                                                ? glm::max(glm::dvec3(1), c.d.base)
-                                                : glm::dvec3(1);
-                    return c.number("ks") * c.ld.Il * tint;
-                },
+    return {.direct = [](const TermCase& c) { return highlight_bound(c, 1.0); },
             .error_text =
                 "16 eps + the change of c^ns when c moves by 8 eps (ns eps near c = 1 "
                 "for ns >= 1, (8 eps)^ns near c = 0 for ns < 1), x ks Il; with "
                 "metallic, + 16 eps + metallic |C - 1| x F's change when N.L moves by "
-                "8 eps, x max(1, C)"};
+                "8 eps, x max(1, C); with albedo, + 8 eps, x ks' Il"};
 }
 
 double metallic_fresnel(double nl) {

@@ -45,8 +45,14 @@ double highlight_error(const TermCase& c, double cosine, double cosine_ulps);
 /// The highlight's change when its cosine moves by dc; -1 next to the renderer's N.L gate.
 double highlight_continuity(const TermCase& c, double cosine, double dc, double delta);
 /// A highlight term's bound (ks Il, times max(1, C) with metallic), without its
-/// cosine-specific error and continuity.
+/// cosine-specific error and continuity; highlight_bound with ks times `albedo`, the scale of
+/// POV-Ray's albedo keyword.
 TermModel highlight_model();
+glm::dvec3 highlight_bound(const TermCase& c, double albedo);
+/// The float error of the albedo scale, in eps of the result.
+inline double albedo_error(const TermCase& c) {
+    return c.params.flag("albedo") ? 8.0 : 0.0;
+}
 /// POV-Ray's empirical Fresnel curve of the metallic tint, in double, at N.L = nl.
 double metallic_fresnel(double nl);
 /// The metallic tint's float error and its change when its cosine (N.L for a highlight, N.V for

@@ -15,10 +15,16 @@ double blinn_cosine(const TermCase& c, double& inv_len) {
 
 TermModel model() {
     TermModel m = highlight_model();
+    m.direct = [](const TermCase& c) {
+        const double ns = c.number("ns");
+        const double albedo = (ns + 2) / (4 * (2 - std::exp2(-ns / 2)));
+        return highlight_bound(c, c.params.flag("albedo") ? albedo : 1.0);
+    };
     m.error_ulps = [](const TermCase& c) {
         double inv = 0;
         const double cosine = blinn_cosine(c, inv);
-        return highlight_error(c, cosine, kCosineUlps * (1 + inv)) + metallic_error(c, nl(c));
+        return highlight_error(c, cosine, kCosineUlps * (1 + inv)) + metallic_error(c, nl(c)) +
+               albedo_error(c);
     };
     m.continuity = [](const TermCase& c, double delta) {
         double inv = 0;

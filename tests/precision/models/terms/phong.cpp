@@ -12,8 +12,12 @@ double phong_cosine(const TermCase& c) {
 
 TermModel model() {
     TermModel m = highlight_model();
+    m.direct = [](const TermCase& c) {
+        return highlight_bound(c, c.params.flag("albedo") ? (c.number("ns") + 1) / 2 : 1.0);
+    };
     m.error_ulps = [](const TermCase& c) {
-        return highlight_error(c, phong_cosine(c), kCosineUlps) + metallic_error(c, nl(c));
+        return highlight_error(c, phong_cosine(c), kCosineUlps) + metallic_error(c, nl(c)) +
+               albedo_error(c);
     };
     m.continuity = [](const TermCase& c, double delta) {
         const double h = highlight_continuity(c, phong_cosine(c), 8 * delta, delta);
