@@ -37,9 +37,20 @@ nlohmann::json positive_or_null(double v) {
 nlohmann::json comparison_json(const Comparison& c) {
     if (!c.present) return nullptr;
     nlohmann::json j = to_json(c.metrics);
-    j["thresholds"] = {{"max_mean_abs", c.thresholds.max_mean_abs},
-                       {"max_frac_over_1_255", c.thresholds.max_frac_over_1_255},
-                       {"reason", c.thresholds.reason}};
+    // The pairs the case gave and only those, as in case.json: a limit that does not apply
+    // is not written as if it did.
+    const Thresholds& t = c.thresholds;
+    nlohmann::json& tj = j["thresholds"] = nlohmann::json::object();
+    if (t.pixelwise) {
+        tj["max_mean_abs"] = t.max_mean_abs;
+        tj["max_frac_over_1_255"] = t.max_frac_over_1_255;
+    }
+    if (t.statistical) {
+        tj["max_mean_difference"] = t.max_mean_difference;
+        tj["max_std_ratio_error"] = t.max_std_ratio_error;
+    }
+    tj["reason"] = t.reason;
+    j["statistics"] = t.statistical ? to_json(c.statistics) : nlohmann::json();
     j["pass"] = c.pass;
     j["heatmap"] = str_or_null(c.heatmap);
     j["mask"] = str_or_null(c.mask);
@@ -144,8 +155,15 @@ double threshold_use(const Comparison& c) {
         if (!(value > 0)) return value == 0 ? 0.0 : kInf;  // NaN counts as over
         return limit > 0 ? value / limit : kInf;
     };
-    return std::max(use(c.metrics.mean_abs, c.thresholds.max_mean_abs),
-                    use(c.metrics.frac_over_1_255, c.thresholds.max_frac_over_1_255));
+    const Thresholds& t = c.thresholds;
+    double u = 0;
+    if (t.pixelwise)
+        u = std::max({u, use(c.metrics.mean_abs, t.max_mean_abs),
+                      use(c.metrics.frac_over_1_255, t.max_frac_over_1_255)});
+    if (t.statistical)
+        u = std::max({u, use(c.statistics.mean_difference, t.max_mean_difference),
+                      use(c.statistics.std_ratio_error, t.max_std_ratio_error)});
+    return u;
 }
 
 double case_margin(const CaseReport& c) {

@@ -13,12 +13,19 @@
 
 namespace specula {
 
-/// A case passes a comparison when mean_abs <= max_mean_abs, frac_over_1_255 <=
-/// max_frac_over_1_255 and no pixel is non-finite. `reason` says why these values.
+/// A case passes a comparison when no pixel is non-finite and every pair of limits it gives
+/// holds: pixel-wise, mean_abs <= max_mean_abs and frac_over_1_255 <= max_frac_over_1_255;
+/// statistical, mean_difference <= max_mean_difference and std_ratio_error <=
+/// max_std_ratio_error (ImageStatistics). At least one pair is given. `reason` says why these
+/// values.
 struct Thresholds {
     double max_mean_abs = 1e-3;
     double max_frac_over_1_255 = 1e-3;
     std::string reason;
+    bool pixelwise = true;     // max_mean_abs and max_frac_over_1_255 are given
+    bool statistical = false;  // max_mean_difference and max_std_ratio_error are given
+    double max_mean_difference = 0;
+    double max_std_ratio_error = 0;
 };
 
 /// One image pair of a case; ignored unless `present`.
@@ -26,6 +33,8 @@ struct Comparison {
     bool present = false;
     Metrics metrics;
     Thresholds thresholds;
+    /// Of native (a) and the other image (b); measured only when thresholds.statistical.
+    ImageStatistics statistics;
     bool pass = false;
     // Relative to the report folder: the false-colour heat map (white at heatmap_scale), the
     // mask of pixels over 1/255 and the signed linear difference a - b as float EXR.
@@ -35,8 +44,9 @@ struct Comparison {
 
 /// One thresholded metric of this run against the same metric of a baseline run.
 struct MetricChange {
-    std::string pair;    // "native_vs_povray" | "native_vs_reference"
-    std::string metric;  // "mean_abs" | "frac_over_1_255"
+    std::string pair;  // "native_vs_povray" | "native_vs_reference"
+    /// "mean_abs" | "frac_over_1_255" (pixel-wise) | "mean_difference" | "std_ratio_error"
+    std::string metric;
     double old_value = 0, new_value = 0, limit = 0;
     bool worse = false;  // new - old > tolerance * limit
 };
@@ -99,9 +109,11 @@ struct ReportMeta {
     BaselineInfo baseline;
 };
 
-/// How much of its thresholds a comparison uses: the larger of mean_abs / max_mean_abs and
-/// frac_over_1_255 / max_frac_over_1_255 (0 / 0 counts 0, x / 0 with x > 0 and any
-/// non-finite pixel +inf). Above 1 the comparison fails; NaN when not present.
+/// How much of its thresholds a comparison uses: the largest of value / limit over the limits
+/// it gives (mean_abs / max_mean_abs and frac_over_1_255 / max_frac_over_1_255;
+/// mean_difference / max_mean_difference and std_ratio_error / max_std_ratio_error), 0 / 0
+/// counting 0, x / 0 with x > 0 and any non-finite pixel +inf. Above 1 the comparison fails;
+/// NaN when not present.
 double threshold_use(const Comparison& c);
 
 /// The case's margin as the report shows it: the largest threshold_use of its comparisons,
@@ -138,9 +150,12 @@ std::string html_escape(const std::string& s);
 ///   "tolerance", "regressed", "improved", "missing"}},
 ///   "summary": {"total","pass","fail","error"}, "cases": [{
 ///   "name", "family", "description", "status", "messages", "margin" (null: none),
-///   "metrics": {"native_vs_povray": {<to_json(Metrics)>, "thresholds": {...}, "pass",
-///               "heatmap", "mask", "diff_exr", "heatmap_scale", "threshold_use"} | null,
-///               "native_vs_reference": ... | null},
+///   "metrics": {"native_vs_povray": {<to_json(Metrics)>, "thresholds": {["max_mean_abs",
+///               "max_frac_over_1_255",] ["max_mean_difference", "max_std_ratio_error",]
+///               "reason"} (the pairs it gives), "statistics": <to_json(ImageStatistics)> |
+///               null (null unless the thresholds are statistical), "pass", "heatmap",
+///               "mask", "diff_exr", "heatmap_scale", "threshold_use"} | null,
+///               "native_vs_reference": ... | null, "native_vs_handwritten": ... | null},
 ///   "timings": {"native_s", "povray_s", "povray_trace_s"},
 ///   "images": {"native", "povray", "reference", "heatmap", "heatmap_reference"},
 ///   "previews": {"native", "povray", "reference"}, "pixels",

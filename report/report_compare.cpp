@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "report/report_compare.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -106,15 +108,94 @@ StudyResult read_study_result(const Reader& r, const json& j, const std::string&
     return s;
 }
 
+// A limit as the writer wrote it: a finite number >= 0 (case.json allows no other).
+double limit(const Reader& r, const json& t, const std::string& ptr, const char* key) {
+    const json& v = r.at(t, ptr, key);
+    if (!v.is_number() || !(v.get<double>() >= 0)) r.bad(ptr + "/" + key, "expected a number >= 0");
+    return v.get<double>();
+}
+
+// The pairs a comparison's thresholds give, under the rules of case.json
+// (validation/thresholds.h): both keys of a pair or neither, at least one pair. Reports written
+// before the statistical pair always have the pixel-wise one.
+Thresholds read_thresholds(const Reader& r, const json& t, const std::string& ptr) {
+    Thresholds th;
+    if (!t.is_object()) r.bad(ptr, "expected an object");
+    for (const auto& [k, v] : t.items())
+        if (k != "max_mean_abs" && k != "max_frac_over_1_255" && k != "max_mean_difference" &&
+            k != "max_std_ratio_error" && k != "reason")
+            r.bad(ptr + "/" + k,
+                  "unknown key (expected max_mean_abs, max_frac_over_1_255, "
+                  "max_mean_difference, max_std_ratio_error, reason)");
+    th.pixelwise = t.contains("max_mean_abs") || t.contains("max_frac_over_1_255");
+    th.statistical = t.contains("max_mean_difference") || t.contains("max_std_ratio_error");
+    if (!th.pixelwise && !th.statistical)
+        r.bad(ptr,
+              "expected max_mean_abs and max_frac_over_1_255, or max_mean_difference and "
+              "max_std_ratio_error, or both pairs");
+    if (th.pixelwise) {
+        th.max_mean_abs = limit(r, t, ptr, "max_mean_abs");
+        th.max_frac_over_1_255 = limit(r, t, ptr, "max_frac_over_1_255");
+    }
+    if (th.statistical) {
+        th.max_mean_difference = limit(r, t, ptr, "max_mean_difference");
+        th.max_std_ratio_error = limit(r, t, ptr, "max_std_ratio_error");
+    }
+    th.reason = r.str(t, ptr, "reason");
+    return th;
+}
+
+// Three numbers, R, G, B (each >= 0 for a standard deviation); null reads as NaN (a
+// non-finite image's).
+std::array<double, 3> rgb(const Reader& r, const json& j, const std::string& ptr, const char* key,
+                          bool non_negative) {
+    const json& v = r.at(j, ptr, key);
+    if (!v.is_array() || v.size() != 3) r.bad(ptr + "/" + key, "expected [R, G, B]");
+    std::array<double, 3> out{};
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (v[i].is_null()) {
+            out[i] = std::numeric_limits<double>::quiet_NaN();
+        } else {
+            if (!v[i].is_number() || (non_negative && v[i].get<double>() < 0))
+                r.bad(
+                    ptr + "/" + key + "/" + std::to_string(i),
+                    non_negative ? "expected a number >= 0 or null" : "expected a number or null");
+            out[i] = v[i].get<double>();
+        }
+    }
+    return out;
+}
+
+ImageStatistics read_statistics(const Reader& r, const json& j, const std::string& ptr) {
+    ImageStatistics s;
+    if (!j.is_object()) r.bad(ptr, "expected an object (the thresholds are statistical)");
+    s.mean_a = rgb(r, j, ptr, "mean_a", false);
+    s.std_a = rgb(r, j, ptr, "std_a", true);
+    s.mean_b = rgb(r, j, ptr, "mean_b", false);
+    s.std_b = rgb(r, j, ptr, "std_b", true);
+    // Null is the writer's infinity; an error is never negative.
+    for (auto [key, value] : {std::pair{"mean_difference", &s.mean_difference},
+                              std::pair{"std_ratio_error", &s.std_ratio_error}}) {
+        *value = r.number(j, ptr, key, kInf);
+        if (!(*value >= 0)) r.bad(ptr + "/" + key, "expected a number >= 0 or null");
+    }
+    return s;
+}
+
 Comparison read_comparison(const Reader& r, const json& j, const std::string& ptr) {
     Comparison c;
     if (j.is_null()) return c;
     c.present = true;
     c.metrics = read_metrics(r, j, ptr);
-    const json& t = r.at(j, ptr, "thresholds");
-    c.thresholds.max_mean_abs = r.number(t, ptr + "/thresholds", "max_mean_abs", 0);
-    c.thresholds.max_frac_over_1_255 = r.number(t, ptr + "/thresholds", "max_frac_over_1_255", 0);
-    c.thresholds.reason = r.str(t, ptr + "/thresholds", "reason");
+    c.thresholds = read_thresholds(r, r.at(j, ptr, "thresholds"), ptr + "/thresholds");
+    // The statistics are there exactly when the thresholds judge them; reports from before
+    // them have no key.
+    const json none;
+    const json& st = j.is_object() && j.contains("statistics") ? j["statistics"] : none;
+    if (c.thresholds.statistical)
+        c.statistics = read_statistics(r, r.at(j, ptr, "statistics"), ptr + "/statistics");
+    else if (!st.is_null())
+        r.bad(ptr + "/statistics", "expected null (the thresholds are not statistical)");
     c.pass = boolean(r, j, ptr, "pass");
     c.heatmap = r.str(j, ptr, "heatmap");
     // Reports from before the viewer have no mask, difference EXR or scale: optional.
@@ -288,17 +369,32 @@ void compare_with_baseline(ReportMeta& meta, std::vector<CaseReport>& cases,
         for (const auto& [pair, member] : pairs) {
             const Comparison &n = c.*member, &p = o.*member;
             if (!n.present || !p.present) continue;
-            const std::pair<const char*, double> metrics[][2] = {
-                {{"mean_abs", n.metrics.mean_abs}, {"", p.metrics.mean_abs}},
-                {{"frac_over_1_255", n.metrics.frac_over_1_255}, {"", p.metrics.frac_over_1_255}}};
-            const double limits[] = {n.thresholds.max_mean_abs, n.thresholds.max_frac_over_1_255};
-            for (int k = 0; k < 2; ++k) {
+            // The metrics the current thresholds judge; the statistics only when the baseline
+            // measured them too.
+            struct Judged {
+                const char* metric;
+                double new_value, old_value, limit;
+            };
+            std::vector<Judged> judged;
+            if (n.thresholds.pixelwise) {
+                judged.push_back({"mean_abs", n.metrics.mean_abs, p.metrics.mean_abs,
+                                  n.thresholds.max_mean_abs});
+                judged.push_back({"frac_over_1_255", n.metrics.frac_over_1_255,
+                                  p.metrics.frac_over_1_255, n.thresholds.max_frac_over_1_255});
+            }
+            if (n.thresholds.statistical && p.thresholds.statistical) {
+                judged.push_back({"mean_difference", n.statistics.mean_difference,
+                                  p.statistics.mean_difference, n.thresholds.max_mean_difference});
+                judged.push_back({"std_ratio_error", n.statistics.std_ratio_error,
+                                  p.statistics.std_ratio_error, n.thresholds.max_std_ratio_error});
+            }
+            for (const Judged& jm : judged) {
                 MetricChange m;
                 m.pair = pair;
-                m.metric = metrics[k][0].first;
-                m.new_value = metrics[k][0].second;
-                m.old_value = metrics[k][1].second;
-                m.limit = limits[k];
+                m.metric = jm.metric;
+                m.new_value = jm.new_value;
+                m.old_value = jm.old_value;
+                m.limit = jm.limit;
                 const double slack = tolerance * m.limit;
                 // A metric that became non-finite is worse; one that stayed so is not news.
                 m.worse = m.new_value - m.old_value > slack ||

@@ -22,8 +22,9 @@ LoadedReport read_report(const std::string& dir);
 
 /// Marks each case of `cases` against `old`, read from `old_dir`: "new" when the baseline has no
 /// such case; "regressed" when its status got worse (pass -> fail -> error) or a thresholded
-/// metric (mean_abs, frac_over_1_255 of either pair) grew by more than tolerance x the current
-/// threshold; "improved" when the status got better or a metric shrank by that much and none
+/// metric of either pair grew by more than tolerance x the current threshold (mean_abs and
+/// frac_over_1_255 when the current thresholds are pixel-wise; mean_difference and
+/// std_ratio_error when they are statistical and the baseline's were too); "improved" when the status got better or a metric shrank by that much and none
 /// grew; else "unchanged". The baseline's native preview and heat maps of every case it
 /// has are copied to <out_dir>/baseline/cases/<name>/, so the new report shows old and new
 /// side by side without linking outside its folder. Sets meta.baseline and each case's

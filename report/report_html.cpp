@@ -4,6 +4,7 @@
 // Failures and errors come first, then the cases closest to their thresholds: that is what a
 // reader looks for.
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -116,6 +117,25 @@ void metric_row(std::ostringstream& h, const std::string& name, double value, do
       << "</td></tr>";
 }
 
+// The statistical pair in one line, then the per-channel figures it comes from.
+void statistics_line(std::ostringstream& h, const ImageStatistics& s, const Thresholds& t,
+                     const std::string& other) {
+    auto judged = [&](const char* name, double value, double limit) {
+        h << name << " <span class=\"" << (value <= limit ? "pass" : "fail") << "\">" << num(value)
+          << "</span> (max " << num(limit) << ")";
+    };
+    auto rgb = [](const std::array<double, 3>& v) {
+        return num(v[0]) + " / " + num(v[1]) + " / " + num(v[2]);
+    };
+    h << "<p class=\"statistics\">statistics: ";
+    judged("mean difference", s.mean_difference, t.max_mean_difference);
+    h << ", ";
+    judged("std ratio error", s.std_ratio_error, t.max_std_ratio_error);
+    h << "<br><span class=\"small\">R / G / B over all pixels: mean " << rgb(s.mean_a)
+      << " (native), " << rgb(s.mean_b) << " (" << esc(other) << "); std " << rgb(s.std_a)
+      << " (native), " << rgb(s.std_b) << " (" << esc(other) << ")</span></p>";
+}
+
 void comparison(std::ostringstream& h, const Comparison& c, const std::string& title) {
     h << "<h3>" << esc(title) << ": ";
     if (!c.present) {
@@ -125,10 +145,12 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
     h << (c.pass ? "pass" : "fail") << " <span class=\"small\">(margin "
       << percent(threshold_use(c)) << " of threshold)</span></h3>";
     const Metrics& m = c.metrics;
+    const Thresholds& t = c.thresholds;
     h << "<table><tr><th>metric</th><th>value</th><th>threshold</th><th>result</th></tr>";
-    metric_row(h, "mean |a-b|", m.mean_abs, c.thresholds.max_mean_abs);
+    // Without the pixel-wise pair these two are informational: the case compares noise.
+    metric_row(h, "mean |a-b|", m.mean_abs, t.pixelwise ? t.max_mean_abs : -1, "not judged");
     metric_row(h, "pixels over 1/255 (sRGB 8-bit)", m.frac_over_1_255,
-               c.thresholds.max_frac_over_1_255);
+               t.pixelwise ? t.max_frac_over_1_255 : -1, "not judged");
     metric_row(h, "non-finite pixels", double(m.nonfinite), 0);
     metric_row(h, "max |a-b|", m.max_abs, -1,
                "at (" + std::to_string(m.max_x) + ", " + std::to_string(m.max_y) + ")");
@@ -139,6 +161,11 @@ void comparison(std::ostringstream& h, const Comparison& c, const std::string& t
       << num(m.de2000_p95) << " / " << num(m.de2000_max) << "</td><td>"
       << (m.nonfinite > 0 ? "finite pixels only" : "") << "</td><td></td></tr>";
     h << "</table>";
+    if (t.statistical) {
+        const std::string prefix = "native vs ";
+        statistics_line(h, c.statistics, t,
+                        title.starts_with(prefix) ? title.substr(prefix.size()) : title);
+    }
     if (!c.thresholds.reason.empty())
         h << "<p class=\"small\">Thresholds: " << esc(c.thresholds.reason) << "</p>";
 }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// compare_images, heatmap and the JSON form of Metrics.
+// compare_images, image_statistics, heatmap and the JSON forms of Metrics and ImageStatistics.
 #include "validation/metrics.h"
 
 #include <algorithm>
@@ -129,6 +129,43 @@ Metrics compare_images(const Image& a, const Image& b, const ColorManager& cm) {
     return m;
 }
 
+ImageStatistics image_statistics(const Image& a, const Image& b) {
+    check_same_size(a, b, "image_statistics");
+    ImageStatistics s;
+    const std::size_t npix = std::size_t(a.width) * a.height;
+    if (npix == 0) return s;
+    bool finite = true;
+    // Two passes (mean, then squared deviations from it): one-pass sums of squares lose the
+    // small variance of a noisy but bright image to cancellation.
+    auto channel = [&](const Image& img, int c, double& mean, double& sd) {
+        double sum = 0;
+        for (std::size_t p = 0; p < npix; ++p) {
+            const float v = img.rgb[3 * p + std::size_t(c)];
+            finite = finite && std::isfinite(v);
+            sum += double(v);
+        }
+        mean = sum / double(npix);
+        double sq = 0;
+        for (std::size_t p = 0; p < npix; ++p) {
+            const double d = double(img.rgb[3 * p + std::size_t(c)]) - mean;
+            sq += d * d;
+        }
+        sd = std::sqrt(sq / double(npix));
+    };
+    for (int c = 0; c < 3; ++c) {
+        const auto k = std::size_t(c);
+        channel(a, c, s.mean_a[k], s.std_a[k]);
+        channel(b, c, s.mean_b[k], s.std_b[k]);
+        s.mean_difference = std::max(s.mean_difference, std::abs(s.mean_a[k] - s.mean_b[k]));
+        const double ratio_error = s.std_b[k] > 0    ? std::abs(s.std_a[k] / s.std_b[k] - 1)
+                                   : s.std_a[k] == 0 ? 0.0
+                                                     : kInf;
+        s.std_ratio_error = std::max(s.std_ratio_error, ratio_error);
+    }
+    if (!finite) s.mean_difference = s.std_ratio_error = kInf;
+    return s;
+}
+
 Image heatmap(const Image& a, const Image& b, double full_scale) {
     check_same_size(a, b, "heatmap");
     if (!(full_scale > 0)) throw InputError("heatmap: full_scale must be > 0");
@@ -181,6 +218,19 @@ nlohmann::json to_json(const Metrics& m) {
             {"de2000_mean", num(m.de2000_mean)},
             {"de2000_p95", num(m.de2000_p95)},
             {"de2000_max", num(m.de2000_max)}};
+}
+
+nlohmann::json to_json(const ImageStatistics& s) {
+    auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+    auto rgb = [&](const std::array<double, 3>& v) {
+        return nlohmann::json::array({num(v[0]), num(v[1]), num(v[2])});
+    };
+    return {{"mean_a", rgb(s.mean_a)},
+            {"std_a", rgb(s.std_a)},
+            {"mean_b", rgb(s.mean_b)},
+            {"std_b", rgb(s.std_b)},
+            {"mean_difference", num(s.mean_difference)},
+            {"std_ratio_error", num(s.std_ratio_error)}};
 }
 
 }  // namespace specula

@@ -25,9 +25,9 @@
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "validation/diff_images.h"
-#include "validation/metrics.h"
 #include "validation/pov_bakes.h"
 #include "validation/povray_runner.h"
+#include "validation/thresholds.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"
@@ -44,25 +44,6 @@ constexpr const char* kPovrayOutputSpace = "lin_rec709";
 
 [[noreturn]] void bad(const std::string& file, const std::string& ptr, const std::string& what) {
     throw InputError(file + ": " + ptr + ": " + what);
-}
-
-Thresholds read_thresholds(const json& j, const std::string& file, const std::string& ptr) {
-    Thresholds t;
-    if (!j.is_object()) bad(file, ptr, "expected an object");
-    for (const auto& [k, v] : j.items()) {
-        const std::string at = ptr + "/" + k;
-        if (k == "reason") {
-            if (!v.is_string()) bad(file, at, "expected a string");
-            t.reason = v.get<std::string>();
-        } else if (k == "max_mean_abs" || k == "max_frac_over_1_255") {
-            if (!v.is_number() || v.get<double>() < 0) bad(file, at, "expected a number >= 0");
-            (k == "max_mean_abs" ? t.max_mean_abs : t.max_frac_over_1_255) = v.get<double>();
-        } else {
-            bad(file, at, "unknown key (expected max_mean_abs, max_frac_over_1_255, reason)");
-        }
-    }
-    if (t.reason.empty()) bad(file, ptr + "/reason", "every threshold needs a reason");
-    return t;
 }
 
 }  // namespace
@@ -255,7 +236,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
                                  std::to_string(native.height));
             cmp.present = false;
         } else {
-            cmp.metrics = compare_images(native, ref, cm);
+            measure_comparison(cmp, native, ref, cm);
             set_diff_images(cmp,
                             write_diff_images(native, ref, cm, dir.string(), rel, "reference"));
             reference = std::move(ref);
@@ -290,7 +271,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         cmp.thresholds = c.vs_povray;
         // POV-Ray writes half floats (docs/povray-semantics.md 0): compare like with like.
         const Image native_half = round_to_half(native);
-        cmp.metrics = compare_images(native_half, pov_image, cm);
+        measure_comparison(cmp, native_half, pov_image, cm);
         set_diff_images(cmp,
                         write_diff_images(native_half, pov_image, cm, dir.string(), rel, "povray"));
     }
@@ -320,7 +301,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         cmp.present = true;
         cmp.thresholds = c.vs_handwritten;
         const Image native_half = round_to_half(native);
-        cmp.metrics = compare_images(native_half, hw_image, cm);
+        measure_comparison(cmp, native_half, hw_image, cm);
         set_diff_images(
             cmp, write_diff_images(native_half, hw_image, cm, dir.string(), rel, "handwritten"));
     }
@@ -328,17 +309,8 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
 
     auto judge = [&](Comparison& cmp, const std::string& what) {
         if (!cmp.present) return false;
-        const Metrics& m = cmp.metrics;
-        cmp.pass = m.nonfinite == 0 && m.mean_abs <= cmp.thresholds.max_mean_abs &&
-                   m.frac_over_1_255 <= cmp.thresholds.max_frac_over_1_255;
-        if (!cmp.pass) {
-            std::ostringstream s;
-            s << what << ": mean_abs " << m.mean_abs << " (max " << cmp.thresholds.max_mean_abs
-              << "), frac_over_1_255 " << m.frac_over_1_255 << " (max "
-              << cmp.thresholds.max_frac_over_1_255 << ")";
-            if (m.nonfinite) s << ", " << m.nonfinite << " non-finite pixels";
-            r.messages.push_back(s.str());
-        }
+        if (std::string why = judge_comparison(cmp, what); !why.empty())
+            r.messages.push_back(std::move(why));
         return cmp.pass;
     };
     const bool ok_pov = judge(r.native_vs_povray, "native vs POV-Ray");

@@ -11,6 +11,7 @@
 #include "support/registry.h"
 #include "validation/metrics.h"
 #include "validation/suite.h"
+#include "validation/thresholds.h"
 
 namespace specula {
 namespace {
@@ -27,9 +28,14 @@ const CaseSpec& lambert_case() {
     throw std::runtime_error("lambert_kd case missing");
 }
 
-bool passes(const Metrics& m, const Thresholds& t) {
-    return m.nonfinite == 0 && m.mean_abs <= t.max_mean_abs &&
-           m.frac_over_1_255 <= t.max_frac_over_1_255;
+// The suite's own judgement (validation/thresholds.h), so this test cannot drift from it.
+bool passes(const Image& native, const Image& other, const Thresholds& t) {
+    Comparison cmp;
+    cmp.present = true;
+    cmp.thresholds = t;
+    measure_comparison(cmp, native, other, cm());
+    judge_comparison(cmp, "test");
+    return cmp.pass;
 }
 
 // Habit 5 of docs/contributing.md: thresholds must separate renders that really differ.
@@ -37,7 +43,7 @@ TEST(Thresholds, RejectADeliberatelyPerturbedRender) {
     const CaseSpec& c = lambert_case();
     Scene s = load_scene_file(c.scene_file);
     const Image base = render(s);
-    EXPECT_TRUE(passes(compare_images(base, base, cm()), c.vs_povray));
+    EXPECT_TRUE(passes(base, base, c.vs_povray));
 
     // kd 2% higher on every material: the kind of mapping slip validation exists to catch.
     for (MaterialDesc& m : s.materials)
@@ -45,9 +51,9 @@ TEST(Thresholds, RejectADeliberatelyPerturbedRender) {
             if (t.type == "lambert") t.params.set_unchecked("kd", t.params.number("kd") * 1.02);
     const Image perturbed = render(s);
     const Metrics m = compare_images(base, perturbed, cm());
-    EXPECT_FALSE(passes(m, c.vs_povray))
+    EXPECT_FALSE(passes(base, perturbed, c.vs_povray))
         << "mean_abs " << m.mean_abs << " frac " << m.frac_over_1_255;
-    EXPECT_FALSE(passes(m, c.vs_reference));
+    EXPECT_FALSE(passes(base, perturbed, c.vs_reference));
 }
 
 TEST(Thresholds, RejectANonFinitePixel) {
@@ -55,7 +61,7 @@ TEST(Thresholds, RejectANonFinitePixel) {
     const Image base = render(load_scene_file(c.scene_file));
     Image bad = base;
     bad.rgb[0] = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_FALSE(passes(compare_images(base, bad, cm()), c.vs_povray));
+    EXPECT_FALSE(passes(base, bad, c.vs_povray));
 }
 
 TEST(ExternalPlugin, LoadsIntoARegistryAndRenders) {

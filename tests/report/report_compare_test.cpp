@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "imaging/error.h"
 #include "report/junit.h"
 #include "report/report_compare.h"
+#include "support/shell.h"
 #include "support/temp_dir.h"
 #include "validation/study.h"
 
@@ -19,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using test_util::TempDir;
+using testing::slurp;
 
 CaseReport make_case(const std::string& name, const std::string& status, double mean) {
     CaseReport c;
@@ -90,6 +93,127 @@ TEST(ReadReport, RoundTripsWhatWriteReportWrote) {
         return std::string(std::istreambuf_iterator<char>(in), {});
     };
     EXPECT_EQ(slurp(again.path() / "report.json"), slurp(tmp.path() / "report.json"));
+}
+
+// A comparison judged on statistics (validation/thresholds.h): only the statistical pair
+// in its thresholds, the statistics beside the metrics.
+void make_statistical(Comparison& c, double mean_difference, bool with_pixelwise = false) {
+    c.thresholds.pixelwise = with_pixelwise;
+    c.thresholds.statistical = true;
+    c.thresholds.max_mean_difference = 0.005;
+    c.thresholds.max_std_ratio_error = 0.05;
+    c.statistics.mean_a = {0.5, 0.25, 0.125};
+    c.statistics.std_a = {0.0575, 0.03, 0};
+    c.statistics.mean_b = {0.5004, 0.25, 0.125};
+    c.statistics.std_b = {0.0577, 0.03, 0};
+    c.statistics.mean_difference = mean_difference;
+    c.statistics.std_ratio_error = 0.012;
+}
+
+TEST(ReadReport, RoundTripsStatisticalThresholdsAndStatistics) {
+    TempDir tmp("roundtrip-stats");
+    std::vector<CaseReport> cases = {make_case("finish_crand", "pass", 0.06),
+                                     make_case("lambert", "pass", 1e-4)};
+    make_statistical(cases[0].native_vs_povray, 4e-4);
+    Comparison& both = cases[0].native_vs_reference = cases[0].native_vs_povray;
+    make_statistical(both, 1e-3, true);
+    both.statistics.std_ratio_error = std::numeric_limits<double>::infinity();  // flat other
+    write_report(tmp.path().string(), ReportMeta{}, cases);
+    const auto j = nlohmann::json::parse(slurp(tmp.path() / "report.json"));
+    const auto& pov = j["cases"][0]["metrics"]["native_vs_povray"];
+    // Only the pair the case gave: a limit that does not apply is not written.
+    EXPECT_EQ(pov["thresholds"], nlohmann::json::parse(R"({"max_mean_difference": 0.005,
+        "max_std_ratio_error": 0.05, "reason": "why"})"));
+    EXPECT_DOUBLE_EQ(pov["statistics"]["mean_b"][0].get<double>(), 0.5004);
+    EXPECT_DOUBLE_EQ(pov["threshold_use"].get<double>(), 0.012 / 0.05);
+    EXPECT_EQ(j["cases"][0]["metrics"]["native_vs_reference"]["thresholds"].size(), 5u);
+    EXPECT_TRUE(
+        j["cases"][0]["metrics"]["native_vs_reference"]["statistics"]["std_ratio_error"].is_null());
+    EXPECT_TRUE(j["cases"][1]["metrics"]["native_vs_povray"]["statistics"].is_null());
+    EXPECT_FALSE(
+        j["cases"][1]["metrics"]["native_vs_povray"]["thresholds"].contains("max_mean_difference"));
+
+    const LoadedReport r = read_report(tmp.path().string());
+    const Comparison& p = r.cases[0].native_vs_povray;
+    EXPECT_FALSE(p.thresholds.pixelwise);
+    EXPECT_TRUE(p.thresholds.statistical);
+    EXPECT_DOUBLE_EQ(p.thresholds.max_mean_difference, 0.005);
+    EXPECT_DOUBLE_EQ(p.thresholds.max_std_ratio_error, 0.05);
+    EXPECT_DOUBLE_EQ(p.statistics.mean_difference, 4e-4);
+    EXPECT_DOUBLE_EQ(p.statistics.std_ratio_error, 0.012);
+    EXPECT_DOUBLE_EQ(p.statistics.std_a[0], 0.0575);
+    EXPECT_DOUBLE_EQ(p.statistics.mean_b[0], 0.5004);
+    const Comparison& b = r.cases[0].native_vs_reference;
+    EXPECT_TRUE(b.thresholds.pixelwise && b.thresholds.statistical);
+    EXPECT_TRUE(std::isinf(b.statistics.std_ratio_error));  // null comes back as +inf
+    const Comparison& plain = r.cases[1].native_vs_povray;
+    EXPECT_TRUE(plain.thresholds.pixelwise);
+    EXPECT_FALSE(plain.thresholds.statistical);
+    TempDir again("roundtrip-stats-again");
+    write_report(again.path().string(), r.meta, r.cases);
+    EXPECT_EQ(slurp(again.path() / "report.json"), slurp(tmp.path() / "report.json"));
+}
+
+// report.json is read from wherever a run left it: the statistical half is checked as
+// strictly as case.json is.
+TEST(ReadReport, RefusesMalformedStatisticalThresholdsAndStatistics) {
+    TempDir tmp("bad-stats");
+    std::vector<CaseReport> cases = {make_case("finish_crand", "pass", 0.06)};
+    make_statistical(cases[0].native_vs_povray, 4e-4);
+    write_report(tmp.path().string(), ReportMeta{}, cases);
+    const auto good = nlohmann::json::parse(slurp(tmp.path() / "report.json"));
+    const std::string at = "/cases/0/metrics/native_vs_povray";
+    const auto refused = [&](const std::function<void(nlohmann::json&)>& edit,
+                             const std::string& message) {
+        nlohmann::json j = good;
+        edit(j["cases"][0]["metrics"]["native_vs_povray"]);
+        std::ofstream(tmp.path() / "report.json") << j.dump();
+        try {
+            read_report(tmp.path().string());
+            ADD_FAILURE() << "accepted: " << message;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("report.json: " + at + message), std::string::npos)
+                << e.what();
+        }
+    };
+    refused([](auto& c) { c["thresholds"].erase("max_std_ratio_error"); },
+            "/thresholds/max_std_ratio_error: missing");
+    refused([](auto& c) { c["thresholds"]["max_mean_difference"] = -1; },
+            "/thresholds/max_mean_difference: expected a number >= 0");
+    refused([](auto& c) { c["thresholds"]["max_mean_difference"] = nullptr; },
+            "/thresholds/max_mean_difference: expected a number >= 0");
+    refused([](auto& c) { c["thresholds"]["max_mean_abs"] = 0.1; },
+            "/thresholds/max_frac_over_1_255: missing");
+    refused([](auto& c) { c["thresholds"]["max_ratio"] = 0.1; },
+            "/thresholds/max_ratio: unknown key");
+    refused(
+        [](auto& c) {
+            c["thresholds"] = {{"reason", "r"}};
+        },
+        "/thresholds: expected max_mean_abs and max_frac_over_1_255, or max_mean_difference "
+        "and max_std_ratio_error, or both pairs");
+    refused([](auto& c) { c.erase("statistics"); }, "/statistics: missing");
+    refused([](auto& c) { c["statistics"] = nullptr; },
+            "/statistics: expected an object (the thresholds are statistical)");
+    refused(
+        [](auto& c) {
+            c["statistics"]["mean_a"] = {0.5, 0.25};
+        },
+        "/statistics/mean_a: expected [R, G, B]");
+    refused([](auto& c) { c["statistics"]["std_b"][1] = -0.1; },
+            "/statistics/std_b/1: expected a number >= 0 or null");
+    refused([](auto& c) { c["statistics"]["mean_b"][2] = "0.1"; },
+            "/statistics/mean_b/2: expected a number or null");
+    refused([](auto& c) { c["statistics"]["mean_difference"] = -0.001; },
+            "/statistics/mean_difference: expected a number >= 0 or null");
+    refused([](auto& c) { c["statistics"].erase("std_ratio_error"); },
+            "/statistics/std_ratio_error: missing");
+    refused(
+        [](auto& c) {
+            c["thresholds"] = {
+                {"max_mean_abs", 0.1}, {"max_frac_over_1_255", 0.1}, {"reason", "r"}};
+        },
+        "/statistics: expected null (the thresholds are not statistical)");
 }
 
 // A study's bounds: both ends read, each row bound named, and a lower bound above the upper
@@ -192,6 +316,33 @@ TEST(Baseline, MarksRegressionsImprovementsNewAndMissing) {
                  InputError);
     EXPECT_THROW(check_distinct_folders(old_dir.string(), (old_dir / ".").string()), InputError);
     EXPECT_NO_THROW(check_distinct_folders(old_dir.string(), new_dir.string()));
+}
+
+// A statistical comparison regresses on the statistics it is judged by, not on the pixel-wise
+// metrics it ignores (they measure the noise).
+TEST(Baseline, StatisticalComparisonsAreComparedOnTheirStatistics) {
+    TempDir tmp("baseline-stats");
+    LoadedReport old;
+    old.cases = {make_case("crand", "pass", 0.06), make_case("was_pixelwise", "pass", 0.06)};
+    make_statistical(old.cases[0].native_vs_povray, 1e-3);
+    std::vector<CaseReport> now = {make_case("crand", "pass", 0.2),  // noise: not judged
+                                   make_case("was_pixelwise", "pass", 0.06)};
+    make_statistical(now[0].native_vs_povray, 2e-3);  // +0.2 of its threshold
+    make_statistical(now[1].native_vs_povray, 1e-3);
+    ReportMeta meta;
+    compare_with_baseline(meta, now, old, (tmp.path() / "old").string(),
+                          (tmp.path() / "new").string(), 0.1);
+    EXPECT_EQ(now[0].baseline.change, "regressed");
+    ASSERT_EQ(now[0].baseline.metrics.size(), 2u);
+    EXPECT_EQ(now[0].baseline.metrics[0].metric, "mean_difference");
+    EXPECT_TRUE(now[0].baseline.metrics[0].worse);
+    EXPECT_DOUBLE_EQ(now[0].baseline.metrics[0].old_value, 1e-3);
+    EXPECT_DOUBLE_EQ(now[0].baseline.metrics[0].limit, 0.005);
+    EXPECT_EQ(now[0].baseline.metrics[1].metric, "std_ratio_error");
+    EXPECT_FALSE(now[0].baseline.metrics[1].worse);
+    // The baseline had no statistics: nothing to compare but the status.
+    EXPECT_EQ(now[1].baseline.change, "unchanged");
+    EXPECT_TRUE(now[1].baseline.metrics.empty());
 }
 
 TEST(Junit, OneTestcasePerCaseEscaped) {

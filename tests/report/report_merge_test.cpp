@@ -92,7 +92,7 @@ class Merge : public ::testing::Test {
         return m;
     }
 
-    static CaseReport make_case(const std::string& name) {
+    CaseReport make_case(const std::string& name) const {
         CaseReport c;
         c.name = name;
         c.status = "pass";
@@ -101,8 +101,19 @@ class Merge : public ::testing::Test {
         c.native_vs_reference.thresholds = {1e-5, 0, "round-off"};
         c.preview_native = "cases/" + name + "/native.png";
         c.native_s = 0.5;
+        if (name == statistical) {
+            Comparison& p = c.native_vs_povray;
+            p.present = p.pass = true;
+            p.thresholds = {0, 0, "crand", false, true, 0.005, 0.05};
+            p.statistics.mean_a = {0.5, 0.5, 0.5};
+            p.statistics.std_b = {0.06, 0.06, 0.06};
+            p.statistics.mean_difference = 4e-4;
+            p.statistics.std_ratio_error = 0.012;
+        }
         return c;
     }
+
+    std::string statistical;  // the case judged on statistics, if any
 
     std::string shard(const std::string& name, const ReportMeta& m,
                       const std::vector<std::string>& names) {
@@ -151,6 +162,21 @@ TEST_F(Merge, JoinsShardsInSuiteOrderWithTheirFiles) {
         in >> text;
         EXPECT_EQ(text, n);
     }
+}
+
+TEST_F(Merge, KeepsAStatisticalComparison) {
+    statistical = "b_two";
+    const LoadedReport r = merge_shards(two_shards(), out());
+    const Comparison& p = r.cases[1].native_vs_povray;
+    ASSERT_TRUE(p.present);
+    EXPECT_FALSE(p.thresholds.pixelwise);
+    EXPECT_TRUE(p.thresholds.statistical);
+    EXPECT_DOUBLE_EQ(p.thresholds.max_mean_difference, 0.005);
+    EXPECT_DOUBLE_EQ(p.thresholds.max_std_ratio_error, 0.05);
+    EXPECT_DOUBLE_EQ(p.statistics.mean_difference, 4e-4);
+    EXPECT_DOUBLE_EQ(p.statistics.std_ratio_error, 0.012);
+    EXPECT_DOUBLE_EQ(p.statistics.std_b[2], 0.06);
+    EXPECT_FALSE(r.cases[0].native_vs_povray.thresholds.statistical);
 }
 
 TEST_F(Merge, AWholeRunMergesAlone) {

@@ -94,6 +94,8 @@ TEST(Report, JsonHasTheDocumentedShape) {
     EXPECT_TRUE(nvp["psnr"].is_null());  // identical images
     EXPECT_EQ(nvp["pass"], true);
     EXPECT_EQ(nvp["thresholds"]["max_mean_abs"], 1e-3);
+    EXPECT_FALSE(nvp["thresholds"].contains("max_mean_difference"));  // not given
+    EXPECT_TRUE(nvp["statistics"].is_null());
     EXPECT_EQ(nvp["thresholds"]["reason"], "deterministic, half quantisation only");
     EXPECT_TRUE(good["metrics"]["native_vs_reference"].is_null());
     EXPECT_EQ(good["images"]["native"], "lambert_sphere/native.exr");
@@ -185,6 +187,42 @@ TEST(Report, HtmlStatesScalesMarginsAndFamilies) {
     // Index links point at ids that exist.
     EXPECT_NE(html.find("href=\"#case-lambert_sphere\""), std::string::npos);
     EXPECT_NE(html.find("id=\"case-lambert_sphere\""), std::string::npos);
+}
+
+// A comparison judged on statistics shows them in one line; the pixel-wise metrics stay, as
+// information, and the margin comes from the statistics.
+TEST(Report, HtmlShowsTheStatisticsOfAStatisticalComparison) {
+    std::vector<CaseReport> cases = two_cases();
+    Comparison& c = cases[0].native_vs_povray;
+    c.metrics.mean_abs = 0.06;  // the noise, which a pixel-wise threshold would fail
+    c.metrics.frac_over_1_255 = 0.9;
+    c.thresholds.pixelwise = false;
+    c.thresholds.statistical = true;
+    c.thresholds.max_mean_difference = 0.005;
+    c.thresholds.max_std_ratio_error = 0.05;
+    c.statistics.mean_a = {0.5, 0.25, 0.125};
+    c.statistics.mean_b = {0.5004, 0.25, 0.125};
+    c.statistics.std_a = {0.058, 0.03, 0.01};
+    c.statistics.std_b = {0.057, 0.03, 0.01};
+    c.statistics.mean_difference = 0.0004;
+    c.statistics.std_ratio_error = 0.012;
+    const std::string html = report_html(meta(), cases);
+    EXPECT_NE(html.find("<p class=\"statistics\">statistics: mean difference <span "
+                        "class=\"pass\">0.0004</span> (max 0.005), std ratio error <span "
+                        "class=\"pass\">0.012</span> (max 0.05)"),
+              std::string::npos)
+        << html;
+    EXPECT_NE(html.find("mean 0.5 / 0.25 / 0.125 (native), 0.5004 / 0.25 / 0.125 (POV-Ray)"),
+              std::string::npos);
+    EXPECT_NE(html.find("<tr><td>mean |a-b|</td><td>0.06</td><td>not judged</td>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<td class=\"margin\">24&nbsp;%</td>"), std::string::npos);  // 0.012/0.05
+    // The pixel-wise comparisons show no statistics.
+    EXPECT_EQ(html.find("statistics:"), html.rfind("statistics:"));
+    c.statistics.std_ratio_error = 0.5;
+    EXPECT_NE(report_html(meta(), cases)
+                  .find("std ratio error <span class=\"fail\">0.5</span> (max 0.05)"),
+              std::string::npos);
 }
 
 TEST(Report, UnwritableFolderIsInputError) {

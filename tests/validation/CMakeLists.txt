@@ -7,6 +7,8 @@ add_executable(specula_validation_tests
   ciede2000_test.cpp
   metrics_test.cpp
   povray_runner_test.cpp
+  statistics_test.cpp
+  thresholds_test.cpp
 )
 target_link_libraries(specula_validation_tests PRIVATE
   Specula::validation
