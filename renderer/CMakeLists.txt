@@ -16,6 +16,7 @@ add_library(specula_renderer SHARED
   scanline.cpp
   secondary_rays.cpp
   tiles.cpp
+  layered.cpp
   tracer.cpp
   visibility_baseline.cpp
 )

@@ -12,6 +12,7 @@ CompiledScene compile_scene(const Scene& scene, const Registry& reg, const Rende
     CompiledScene c;
     for (const MaterialDesc& m : scene.materials)
         c.materials.push_back(CompiledMaterial::compile(m, reg, scene, textures));
+    CompiledMaterial::link_layers(c.materials, scene);
     for (const PluginUse& l : scene.lights)
         c.lights.push_back(reg.require<LightPlugin>(l.type, scene.source).create(l.params));
     for (const PluginUse& e : scene.atmosphere)

@@ -152,15 +152,32 @@ void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, 
 // bounded shape can be in the way (Geometry::may_block), only planes. `from` is the shadow
 // ray's start and `err` its error bound (renderer/offsets.h); each crossing's search goes on
 // from that crossing with its own.
-// POV-Ray's fake caustics at a transparent blocker: 1 + |N.D|^(45 caustics), N the normal
-// the surface shades with (turned to the ray, smoothed, bumped, as at a camera hit).
-float Tracer::caustic_gain(const CompiledMaterial& m, SurfacePoint& sp,
-                           const glm::vec3& dir) const {
+// POV-Ray's fake caustics at a transparent blocker of interior `m`: 1 + |N.D|^(45 caustics),
+// N the normal the surface (or layer) `shading` shades with: turned to the ray, smoothed,
+// bumped, as at a camera hit.
+float Tracer::caustic_gain(const CompiledMaterial& m, const CompiledMaterial& shading,
+                           SurfacePoint& sp, const glm::vec3& dir) const {
     sp.N = glm::dot(sp.Ng, dir) < 0.0f ? sp.Ng : -sp.Ng;
     if (m_plan.shading_normals) turn_shading_normal(sp, dir);
-    if (m.bump && m_plan.patterns)
-        sp.N = bumped_normal(*m.bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
+    if (shading.bump && m_plan.patterns)
+        sp.N = bumped_normal(*shading.bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
     return 1.0f + std::pow(std::abs(glm::dot(sp.N, dir)), m.caustics);
+}
+
+// What a layered blocker lets through: the product over all its layers (POV-Ray's shadow
+// test has no cut-off) of what each transmits, times each layer's caustic gain.
+glm::vec3 Tracer::layers_let_through(const CompiledMaterial& m, const SurfacePoint& at,
+                                     const glm::vec3& dir) const {
+    glm::vec3 through(1.0f);
+    float record[kMaxRecord];
+    for (const CompiledMaterial* layer : m.layers) {
+        SurfacePoint sp;
+        static_cast<SurfaceInteraction&>(sp) = static_cast<const SurfaceInteraction&>(at);
+        prepare_surface(*layer, sp, record, 1.0f);
+        through *= sp.transmission;
+        if (m.caustics > 0.0f) through *= caustic_gain(m, *layer, sp, dir);
+    }
+    return through;
 }
 
 glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float distance, float err,
@@ -185,10 +202,14 @@ glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float dist
         decode(hit, sp);
         const CompiledMaterial& m = material(sp);
         if (!m.transmits) return glm::vec3(0.0f);
-        prepare_surface(m, sp, record, 1.0f);
-        through *= sp.transmission;
-        if (m.caustics > 0.0f) [[unlikely]]
-            through *= caustic_gain(m, sp, dir);
+        if (!m.layers.empty()) [[unlikely]] {
+            through *= layers_let_through(m, sp, dir);
+        } else {
+            prepare_surface(m, sp, record, 1.0f);
+            through *= sp.transmission;
+            if (m.caustics > 0.0f) [[unlikely]]
+                through *= caustic_gain(m, m, sp, dir);
+        }
         // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
         if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]
             through *= fade_factor(m.fade, hit.t);

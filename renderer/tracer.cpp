@@ -37,8 +37,11 @@ Tracer::ColourRef Tracer::trace(const Departure& from, const glm::vec3& d, int l
     Shade s;
     s.sp = &sp;
     s.record = record;
-    if (const CompiledMaterial* lit = set_up(hit, inside, rd, s, s.result))
+    m_trace_layers.n = 0;
+    if (const CompiledMaterial* lit = set_up(hit, inside, rd, s, s.result, m_trace_layers, 0)) {
         local(&sp, &lit, &s.result, 1);
+        shade_layers(m_trace_layers, &s.result);
+    }
     return {finish(s, level, weight, inside, rd)};
 }
 
@@ -58,6 +61,8 @@ void Tracer::trace_camera(const RayBatch& rays, const std::vector<RayDifferentia
     // Every hit's surface packed at the front of m_points in ray order, so that neighbouring
     // hits of one material form runs for the terms' batch hooks.
     int lit = 0;
+    m_camera_layers.n = 0;
+    m_mirrors.clear();
     for (int i = 0; i < n; ++i) {
         if (!m_hits.found[std::size_t(i)]) continue;
         Shade& s = m_shades[std::size_t(i)];
@@ -65,9 +70,11 @@ void Tracer::trace_camera(const RayBatch& rays, const std::vector<RayDifferentia
         s.sp = &m_points[j];
         s.record = &m_records[j * kMaxRecord];
         m_ray_of[j] = i;
-        m_materials[j] = set_up(m_hits.hit[std::size_t(i)], inside, differential(i), s, m_local[j]);
+        m_materials[j] = set_up(m_hits.hit[std::size_t(i)], inside, differential(i), s, m_local[j],
+                                m_camera_layers, int(j));
     }
     local(m_points.data(), m_materials.data(), m_local.data(), lit);
+    shade_layers(m_camera_layers, m_local.data());
     for (int j = 0; j < lit; ++j)
         m_shades[std::size_t(m_ray_of[std::size_t(j)])].result = m_local[std::size_t(j)];
     if (!m_plan.specialized || !(m_plan.reflection || m_plan.refraction)) {
@@ -122,7 +129,7 @@ Tracer::ColourRef Tracer::deferred(const Hit& hit, int level, float weight, cons
     Shade& s = L.nodes[u].s;
     s.sp = &L.sp[u];
     s.record = &L.records[u * kMaxRecord];
-    L.mat[u] = set_up(hit, inside, rd, s, L.result[u]);
+    L.mat[u] = set_up(hit, inside, rd, s, L.result[u], L.layers, j);
     L.bound[u] = s.sp->inputs == s.record;
     L.nodes[u].fogged = in_atmosphere(inside);
     m_depth = depth;
@@ -144,6 +151,7 @@ void Tracer::shade_deferred() {
             if (L.bound[j]) L.sp[j].inputs = s.record;
         }
         local(L.sp.data(), L.mat.data(), L.result.data(), L.n);
+        shade_layers(L.layers, L.result.data());
         top = int(depth);
     }
     for (int depth = top; depth >= 1; --depth) {
@@ -155,7 +163,7 @@ void Tracer::shade_deferred() {
         }
     }
     for (int depth = 1; depth <= top; ++depth)
-        m_levels[std::size_t(depth)]->n = 0;
+        m_levels[std::size_t(depth)]->n = m_levels[std::size_t(depth)]->layers.n = 0;
 }
 
 SPECULA_PER_HIT glm::vec3 Tracer::missed(const glm::vec3& o, const glm::vec3& d,
@@ -166,16 +174,20 @@ SPECULA_PER_HIT glm::vec3 Tracer::missed(const glm::vec3& o, const glm::vec3& d,
 // The hit set up to the light loop (begin), and the start of its local colour in `local`: a
 // Gouraud mesh's interpolated vertex intensities, which the light loop passes by (nullptr is
 // returned), or zero, with the material the light loop shades it by.
+// A layered hit's lower layers go into `layers`, owned by entry `owner` of the batch.
 SPECULA_PER_HIT const CompiledMaterial* Tracer::set_up(const Hit& hit, const Interior& inside,
                                                        const RayDifferential* rd, Shade& s,
-                                                       glm::vec3& local) const {
+                                                       glm::vec3& local, Layers& layers,
+                                                       int owner) const {
     begin(hit, inside, rd, s);
     if (m_plan.vertex_shading && m_scene.vertex_shaded(hit.object)) {
         local = gouraud_at(m_scene.vertex_colors[std::size_t(hit.object)], hit.prim, hit.bary);
         return nullptr;
     }
     local = glm::vec3(0.0f);
-    return s.m;
+    if (!s.m->layers.empty()) [[unlikely]]
+        add_layers(s, layers, owner);
+    return s.top;
 }
 
 // The surface at `hit` and the material's inputs there, up to the light loop.
@@ -192,6 +204,9 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     decode(hit, sp);
     const CompiledMaterial& m = material(sp);
     s.m = &m;
+    s.top = &m.top();
+    s.layers = nullptr;
+    s.layer_count = 0;
     sp.V = -d;
     // Back faces shade like front faces: the normal turns towards the viewer (docs/povray-semantics.md 2.1).
     s.front = glm::dot(sp.Ng, d) < 0.0f;
@@ -201,8 +216,8 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     // then use (docs/povray-semantics.md 2.1, 5); shadow rays start from the same point regardless. A
     // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
     s.raw_normal = sp.N;
-    if (m.bump && m_plan.patterns)
-        sp.N = bumped_normal(*m.bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
+    if (s.top->bump && m_plan.patterns)
+        sp.N = bumped_normal(*s.top->bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
     // The footprint first: filtered patterns read it.
     if (rd) {
         sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
@@ -210,7 +225,7 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     }
     s.n_here = inside.here();
     s.n_beyond = inside.beyond(hit.object, m.ior, s.entering);
-    prepare_surface(m, sp, s.record, s.n_beyond / s.n_here);
+    prepare_surface(*s.top, sp, s.record, s.n_beyond / s.n_here);
 }
 
 // After the light loop: the mirror, the refracted ray and fog, added to s.result.
@@ -219,9 +234,13 @@ SPECULA_PER_HIT glm::vec3 Tracer::finish(Shade& s, int level, float weight, cons
     // A scene with neither: compose's sum, with nothing to add.
     if (!(m_plan.reflection || m_plan.refraction))
         return fog(s.hit.o, s.hit.d, s.hit.t, s.result, inside);
+    // The lower layers' mirrors this hit records, read by its compose and then dropped.
+    const std::size_t mark = m_mirrors.size();
     Secondaries next;
     children(s, level, weight, inside, rd, next);
-    return compose(s, next, in_atmosphere(inside));
+    const glm::vec3 c = compose(s, next, in_atmosphere(inside));
+    m_mirrors.resize(mark);
+    return c;
 }
 
 // The local colour, then the mirror's and what comes through, then fog: the sum's order.
@@ -230,42 +249,34 @@ SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& nex
     glm::vec3 result = s.result;
     if (next.reflects) {
         const glm::vec3 mirrored = value(next.reflected);
-        const float power = s.m->reflection_power;
+        const float power = s.top->reflection_power;
         result += next.mirror * (power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(power)));
     }
+    for (int k = 0; k < next.extras; ++k)
+        [[unlikely]] {
+            const LayerMirror& e = m_mirrors[std::size_t(next.extra + k)];
+            const glm::vec3 mirrored = value(e.reflected);
+            result +=
+                e.mirror * (e.power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(e.power)));
+        }
     if (next.transmits)
         result += next.filtered ? next.filter * value(next.through) : value(next.through);
     return fogged ? fog_effect(s.hit.o, s.hit.d, s.hit.t, result) : result;
 }
 
-namespace {
-
-// Off the hot path: the few materials that conserve energy or weigh their mirror ray pay here.
-[[gnu::noinline]] void conserve_energy(const CompiledMaterial& m, SurfacePoint& sp) {
-    glm::vec3 r(0.0f);
-    for (const auto& t : m.terms)
-        r += t->reflectivity(sp);
-    sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
-}
-
-[[gnu::noinline]] glm::vec3 reflection_weight(const CompiledMaterial& m, const SurfacePoint& sp) {
-    glm::vec3 w(0.0f);
-    for (const auto& t : m.terms)
-        w += t->reflection_weight(sp);
-    return w;
-}
-
-}  // namespace
-
-// The mirror ray and the refracted one of a shaded hit, traced (or recorded) in that order.
+// The mirror ray and the refracted one of a shaded hit, traced (or recorded) in that order;
+// a layered hit's lower layers each have a mirror ray of their own after the top's.
 void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
                       const RayDifferential* rd, Secondaries& next) {
     const CompiledMaterial& m = *s.m;
+    const CompiledMaterial& top = *s.top;
     SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     next.reflects = next.transmits = next.filtered = false;
+    next.extras = 0;
     // POV-Ray's conserve_energy: what the surface reflects is taken from what it lets
-    // through, before that is weighed against adc_bailout.
+    // through, before that is weighed against adc_bailout (a layered stack's, layer by layer,
+    // in add_layers).
     if (m.conserves_energy) [[unlikely]]
         conserve_energy(m, sp);
     const bool transmits = m_plan.refraction && m.transmits &&
@@ -277,17 +288,21 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     // reflection) is not added a second time (trace.cpp: ComputeLightedTexture).
     const bool total =
         transmits && std::abs(eta - 1.0f) >= kSameIor && totally_reflects(d, facing(d, sp.N), eta);
-    if (m_plan.reflection && m.reflects && !total) {
+    // A layered hit's lower layers first: tracing the top's ray may reuse the scratch their
+    // surface points live in.
+    if (m_plan.reflection && s.layer_count) [[unlikely]]
+        lower_mirrors(s, total, level, weight, inside, rd, next);
+    if (m_plan.reflection && top.reflects && !total) {
         glm::vec3 r(0.0f);
-        for (const auto& t : m.terms)
+        for (const auto& t : top.terms)
             r += t->reflectivity(sp);
         if (max3(r) > 0.0f) {
             // What weighs the ray against adc_bailout: the reflectivity, unless a term says.
-            const float w = m.weighs_reflection ? max3(reflection_weight(m, sp)) : max3(r);
+            const float w = top.weighs_reflection ? max3(reflection_weight(top, sp)) : max3(r);
             const RayDifferential dr = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
             next.reflects = true;
             next.mirror = r;
-            const glm::vec3 R = mirror_dir(d, sp.N, m.bump != nullptr, s.raw_normal);
+            const glm::vec3 R = mirror_dir(d, sp.N, top.bump != nullptr, s.raw_normal);
             next.reflected =
                 mirrored(leave(sp, R), R, level + 1, weight * w, inside, rd ? &dr : nullptr);
         }

@@ -66,12 +66,33 @@ class SPECULA_RENDERER_INTERNAL Tracer {
         int depth = 0, index = 0;
     };
 
+    // The lower layers of the layered hits of one batch (materials/model/layers.h): each a
+    // surface point of its own, shaded by the light loop like the batch's, then added to its
+    // owner's local colour times `weight`, what the layers above it let through.
+    struct Layers {
+        int n = 0;
+        std::vector<SurfacePoint> sp;
+        std::vector<float> records;  // kMaxRecord per entry, for layers with patterns
+        std::vector<char> bound;     // sp[k].inputs is entry k's record
+        std::vector<const CompiledMaterial*> mat;
+        std::vector<glm::vec3> result, weight;
+        std::vector<float> trans;  // min(1, |grey(weight)|): what weighs the layer's mirror ray
+        std::vector<int> owner;    // the index of the hit's local colour in its batch
+        // Room for `count` entries; only grows.
+        void fit(int count);
+        // Entry k, its inputs pointed at its own record again (the arrays may have moved).
+        SurfacePoint& at(int k);
+    };
+
     // One hit being shaded: its surface, and what the stages after the light loop read.
     struct Shade {
         Hit hit;
         SurfacePoint* sp = nullptr;  // its surface (the batch's array, or the caller's)
         float* record = nullptr;     // kMaxRecord floats: sp->inputs when patterns are bound
-        const CompiledMaterial* m = nullptr;
+        const CompiledMaterial* m = nullptr;    // the object's: its interior, what it transmits
+        const CompiledMaterial* top = nullptr;  // whose terms shade sp: m, or its top layer
+        Layers* layers = nullptr;               // a layered hit's lower layers, from layer_first
+        int layer_first = 0, layer_count = 0;
         glm::vec3 raw_normal{0.0f};  // the normal facing the viewer before the bump map
         float n_here = 1.0f, n_beyond = 1.0f;
         bool entering = true, front = true;
@@ -79,11 +100,27 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     };
 
     // What a hit's secondary rays add to its local colour: the mirror ray's colour times
-    // `mirror`, and what comes through (times `filter` when `filtered`), each when present.
+    // `mirror`, and what comes through (times `filter` when `filtered`), each when present;
+    // a layered hit's lower layers' mirrors are m_mirrors[extra, extra + extras).
     struct Secondaries {
         bool reflects = false, transmits = false, filtered = false;
         glm::vec3 mirror{0.0f}, filter{0.0f};
         ColourRef reflected, through;
+        int extra = 0, extras = 0;
+    };
+    // A lower layer's mirror ray before it is traced: where it leaves and goes, its weight
+    // against adc_bailout, its differentials.
+    struct MirrorRay {
+        glm::vec3 mirror{0.0f}, dir{0.0f};
+        Departure from{};
+        float weight = 0.0f, power = 1.0f;
+        RayDifferential rd;
+    };
+    // A lower layer's mirror ray: its colour, raised to `power`, times `mirror`.
+    struct LayerMirror {
+        glm::vec3 mirror{0.0f};
+        float power = 1.0f;
+        ColourRef reflected;
     };
 
     // The hits of one depth of a tile's ray tree, recorded for one batch (trace_camera).
@@ -100,6 +137,7 @@ class SPECULA_RENDERER_INTERNAL Tracer {
         std::vector<char> bound;     // sp[j].inputs is node j's record
         std::vector<const CompiledMaterial*> mat;  // nullptr: a Gouraud mesh's, not lit
         std::vector<glm::vec3> result, colour;     // local colour; the folded one
+        Layers layers;                             // the layered nodes' lower layers
         // Room for `count` nodes; only grows, so that tiles after the first allocate nothing.
         void fit(int count);
     };
@@ -113,7 +151,13 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     Level& level_at(int depth);
     glm::vec3 value(const ColourRef& r) const;
     const CompiledMaterial* set_up(const Hit& hit, const Interior& inside,
-                                   const RayDifferential* rd, Shade& s, glm::vec3& local) const;
+                                   const RayDifferential* rd, Shade& s, glm::vec3& local,
+                                   Layers& layers, int owner) const;
+    void add_layers(Shade& s, Layers& into, int owner) const;
+    void shade_layers(Layers& layers, glm::vec3* result);
+    [[gnu::noinline]] void lower_mirrors(const Shade& s, bool total, int level, float weight,
+                                         const Interior& inside, const RayDifferential* rd,
+                                         Secondaries& next);
     void begin(const Hit& hit, const Interior& inside, const RayDifferential* rd, Shade& s) const;
     void prepare_surface(const CompiledMaterial& m, SurfacePoint& sp, float* record,
                          float eta) const;
@@ -163,8 +207,11 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                                        float tmax);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
                                               float err, bool bounded);
-    [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, SurfacePoint& sp,
-                                         const glm::vec3& dir) const;
+    [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, const CompiledMaterial& shading,
+                                         SurfacePoint& sp, const glm::vec3& dir) const;
+    [[gnu::noinline]] glm::vec3 layers_let_through(const CompiledMaterial& m,
+                                                   const SurfacePoint& at,
+                                                   const glm::vec3& dir) const;
 
     const CompiledScene& m_scene;
     const Geometry& m_geometry;
@@ -198,7 +245,9 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     int m_depth = 0;
     std::vector<std::unique_ptr<Level>> m_levels;
     std::vector<Secondaries> m_camera_next;
-    RenderFrame m_frame;  // where render space sits in the world
+    Layers m_camera_layers, m_trace_layers;  // the camera batch's; one traced hit's
+    std::vector<LayerMirror> m_mirrors;      // lower layers' mirrors (Secondaries::extra)
+    RenderFrame m_frame;                     // where render space sits in the world
     RayCounters& m_count;
 };
 
@@ -262,6 +311,25 @@ inline glm::vec3 Tracer::escaped(const glm::vec3& d, const RayDifferential* rd,
               : env->radiance(d, glm::vec3(0.0f), glm::vec3(0.0f));
 }
 
+inline void Tracer::Layers::fit(int count) {
+    if (count <= int(sp.size())) return;
+    const std::size_t c = std::size_t(std::max(16, 2 * count));
+    sp.resize(c);
+    records.resize(c * kMaxRecord);
+    bound.resize(c);
+    mat.resize(c);
+    result.resize(c);
+    weight.resize(c);
+    trans.resize(c);
+    owner.resize(c);
+}
+
+inline SurfacePoint& Tracer::Layers::at(int k) {
+    const std::size_t u = std::size_t(k);
+    if (bound[u]) sp[u].inputs = &records[u * kMaxRecord];
+    return sp[u];
+}
+
 inline void Tracer::Level::fit(int count) {
     if (count <= int(nodes.size())) return;
     const std::size_t c = std::size_t(std::max(16, 2 * count));
@@ -289,6 +357,22 @@ inline glm::vec3 Tracer::fog_effect(const glm::vec3& o, const glm::vec3& d, floa
         added += e.added;
     }
     return added + attenuation * c;
+}
+
+// Off the hot path: the few materials that conserve energy or weigh their mirror ray pay here.
+[[gnu::noinline]] inline void conserve_energy(const CompiledMaterial& m, SurfacePoint& sp) {
+    glm::vec3 r(0.0f);
+    for (const auto& t : m.terms)
+        r += t->reflectivity(sp);
+    sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
+}
+
+[[gnu::noinline]] inline glm::vec3 reflection_weight(const CompiledMaterial& m,
+                                                     const SurfacePoint& sp) {
+    glm::vec3 w(0.0f);
+    for (const auto& t : m.terms)
+        w += t->reflection_weight(sp);
+    return w;
 }
 
 /// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).

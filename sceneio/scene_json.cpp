@@ -323,11 +323,19 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
             m.normal = r.bump(v, at);
             continue;
         }
+        if (k == "layers") {  // names, resolved with the scene (check_layers)
+            if (!v.is_array() || v.empty())
+                r.fail(at, "expected a non-empty array of material names, bottom layer first");
+            for (std::size_t i = 0; i < v.size(); ++i)
+                m.layers.push_back(r.string(v[i], at + "/" + std::to_string(i)));
+            continue;
+        }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
         if (!p)
             r.fail(at, "unknown key: expected " + material_keys() +
-                           ", \"normal\" or a term plugin (" + reg.names(PluginKind::Term) + ")");
+                           ", \"normal\", \"layers\" or a term plugin (" +
+                           reg.names(PluginKind::Term) + ")");
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),

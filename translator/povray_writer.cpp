@@ -5,6 +5,7 @@
 
 #include "imaging/error.h"
 #include "materials/mapping/facets.h"
+#include "materials/model/layers.h"
 #include "translator/conventions.h"
 #include "translator/environment_sdl.h"
 #include "translator/facets_sdl.h"
@@ -72,14 +73,39 @@ std::string interior_sdl(const MaterialDesc& m) {
     return s + " }";
 }
 
-std::string material_sdl(const MaterialDesc& m, const std::string& id, const Registry& reg,
-                         const PovContext& ctx) {
+// A layered material is POV-Ray's layered texture: its layers' textures, bottom first, nested
+// layered materials flattened (materials/model/layers.h).
+// POV-Ray layers plain textures only ("Cannot layer a patterned texture"), so a layer whose
+// term inputs follow patterns, which export as a texture_map, is refused; its colour may.
+std::string layered_sdl(const Scene& s, int material, const std::vector<std::string>& ids) {
+    const std::vector<int> stack = layer_stack(s, material);
+    for (int j : stack)
+        for (const PluginUse& t : s.materials[std::size_t(j)].terms)
+            if (t.params.any_binding())
+                throw InputError(s.source + ": /materials/" +
+                                 s.materials[std::size_t(material)].name + "/layers: layer '" +
+                                 s.materials[std::size_t(j)].name + "' has '" + t.type +
+                                 "' inputs that follow a pattern, which POV-Ray writes as a "
+                                 "patterned texture, and POV-Ray cannot layer one; expected "
+                                 "constant term inputs in a layer (its colour may follow a "
+                                 "pattern)");
+    std::string text;
+    for (auto it = stack.rbegin(); it != stack.rend(); ++it)
+        text += (text.empty() ? "" : "\n  ") + ("texture { " + ids[std::size_t(*it)] + " }");
+    return text;
+}
+
+std::string material_sdl(const Scene& s, int i, const std::vector<std::string>& ids,
+                         const Registry& reg, const PovContext& ctx) {
+    const MaterialDesc& m = s.materials[std::size_t(i)];
+    const std::string& id = ids[std::size_t(i)];
     const std::string interior =
         has_interior(m) ? "\n#declare " + interior_id(id) + " = " + interior_sdl(m) : "";
-    return render_template(
-        builtin_template("material.pov"),
-        {{"id", id}, {"texture", texture_sdl(m, reg, ctx)}, {"interior", interior}},
-        "material.pov");
+    const std::string texture =
+        m.layers.empty() ? texture_sdl(m, reg, ctx) : layered_sdl(s, i, ids);
+    return render_template(builtin_template("material.pov"),
+                           {{"id", id}, {"texture", texture}, {"interior", interior}},
+                           "material.pov");
 }
 
 // The shape's own template, then its texture and interior, then its placement: POV-Ray
@@ -149,8 +175,11 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
         emit_uses(reg, scene.atmosphere, PluginKind::Effect, "atmosphere", ctx);
     const std::vector<std::string> ids = material_ids(scene);
     std::vector<std::string> materials, objects;
-    for (std::size_t i = 0; i < scene.materials.size(); ++i)
-        materials.push_back(material_sdl(scene.materials[i], ids[i], reg, ctx));
+    // Layered materials after the plain ones: their textures name their layers'.
+    for (bool layered : {false, true})
+        for (std::size_t i = 0; i < scene.materials.size(); ++i)
+            if (scene.materials[i].layers.empty() != layered)
+                materials.push_back(material_sdl(scene, int(i), ids, reg, ctx));
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];
         objects.push_back(

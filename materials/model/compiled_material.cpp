@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "materials/model/compiled_material.h"
 
+#include "materials/model/layers.h"
+
 #include "imaging/error.h"
 #include "materials/model/needs.h"
 #include "materials/model/plugin.h"
@@ -49,6 +51,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
     cm.caustics = float(kCausticsScale * m.caustics);
+    if (!m.layers.empty()) return cm;  // shaded by its layers alone (link_layers)
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);
     cm.transmits = has(needs, Need::RefractionRays);
@@ -96,6 +99,21 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
                          std::to_string(cm.record.size()) + " number and colour inputs; at most " +
                          std::to_string(kMaxRecord) + " fit the renderer's per-hit record");
     return cm;
+}
+
+void CompiledMaterial::link_layers(std::vector<CompiledMaterial>& all, const Scene& scene) {
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        if (scene.materials[i].layers.empty()) continue;
+        CompiledMaterial& cm = all[i];
+        cm.transmits = true;
+        for (int j : layer_stack(scene, int(i))) {
+            const CompiledMaterial& layer = all[std::size_t(j)];
+            cm.layers.push_back(&layer);
+            cm.reflects = cm.reflects || layer.reflects;
+            // Light passes through the stack only if every layer lets some through.
+            cm.transmits = cm.transmits && layer.transmits;
+        }
+    }
 }
 
 CompiledMaterial CompiledMaterial::of_terms(std::vector<std::unique_ptr<ShadingTerm>> terms) {

@@ -75,12 +75,24 @@ struct CompiledMaterial {
     std::vector<std::unique_ptr<ShadingTerm>> terms;
     std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
     std::unique_ptr<CompiledBump> bump;         // null: no bump map
+    /// A layered material's layers, top first (materials/model/layers.h), each a plain
+    /// material of the same scene; it has no record, terms or bump of its own, only the
+    /// interior (ior, fade, caustics). `reflects` holds when a layer reflects, `transmits` when
+    /// every layer transmits. Empty for a plain material.
+    std::vector<const CompiledMaterial*> layers;
+
+    /// The material whose terms shade the surface's top: the first layer, or itself.
+    const CompiledMaterial& top() const { return layers.empty() ? *this : *layers.front(); }
 
     /// Binds `m` of `scene` to the plugins of `reg`. Pattern inputs and the bump map read image
     /// files through `textures` (may be null when the material has none). Throws InputError
     /// for an unknown plugin or a record over kMaxRecord.
     static CompiledMaterial compile(const MaterialDesc& m, const Registry& reg, const Scene& scene,
                                     TextureSource* textures);
+
+    /// Points each layered material of `all` (compiled from `scene`'s materials, in order) at
+    /// its layers there; `all` must not move afterwards.
+    static void link_layers(std::vector<CompiledMaterial>& all, const Scene& scene);
 
     /// A material of these terms alone, with no record of its own: the caller's surface point
     /// brings the inputs (the property tests, which build terms from random parameters).

@@ -9,6 +9,7 @@
 
 #include "imaging/error.h"
 #include "materials/mapping/facets.h"
+#include "materials/model/layers.h"
 #include "materials/model/scene_schema.h"
 #include "materials/params/format.h"
 
@@ -114,6 +115,7 @@ void check_scene(const Scene& s) {
         validate_params(material_schema(), material_values(m),
                         src + ": /materials/" + m.name + "/");
     }
+    check_layers(s);
     for (std::size_t i = 0; i < s.objects.size(); ++i) {
         const ObjectDesc& o = s.objects[i];
         const std::string at = src + ": /objects/" + std::to_string(i);

@@ -60,6 +60,10 @@ struct MaterialDesc {
     /// (1 + |N.D|^(kCausticsScale caustics)) times what the surface transmits, brightening
     /// the light that passes straight through; none while 0.
     double caustics = 0;
+    /// A layered material's layers by name, in POV-Ray's order: the first is the bottom, each
+    /// next lies on top (materials/model/layers.h). A layered material has no colour, terms or
+    /// normal of its own; empty for a plain material.
+    std::vector<std::string> layers;
     std::vector<PluginUse> terms;  // summed: I = sum of each term's contribution
     /// A bump map perturbing the shading normal before every term, reflection and refraction
     /// (materials/mapping/bump.h); none when null.

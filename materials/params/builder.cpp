@@ -84,6 +84,11 @@ Material& Material::fade(double distance, double power, const glm::dvec3& color)
     return *this;
 }
 
+Material& Material::layers(std::vector<std::string> names) {
+    m_layers = std::move(names);
+    return *this;
+}
+
 Material& Material::caustics(double c) {
     m_caustics = c;
     return *this;
@@ -147,6 +152,7 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
     }
     for (const auto& [type, params] : terms)
         m.terms.push_back(resolve_use(reg, PluginKind::Term, type, params, where + "/" + type));
+    m.layers = m_layers;
     return m;
 }
 

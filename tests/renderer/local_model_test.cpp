@@ -49,6 +49,22 @@ const PluginInfo& probe_info() {
     return i;
 }
 
+// The scene rendered on one thread with the probe's record cleared first.
+Image probed_render(const Scene& scene, const Registry& reg, bool specialize) {
+    seen().clear();
+    RenderOptions opts;
+    opts.threads = 1;
+    opts.specialize = specialize;
+    return render(scene, opts, nullptr, reg);
+}
+
+std::vector<std::unique_ptr<Light>> scene_lights(const Scene& scene, const Registry& reg) {
+    std::vector<std::unique_ptr<Light>> lights;
+    for (const PluginUse& l : scene.lights)
+        lights.push_back(reg.find<LightPlugin>(l.type)->create(l.params));
+    return lights;
+}
+
 // Four pixels of a sphere under two point lights (one behind it for some pixels) and a
 // directional one, the camera at the origin so that render space is the scene's own.
 Scene probe_scene(const Registry& reg) {
@@ -78,23 +94,72 @@ TEST(LocalModel, TheRendererShadesByTheModelTheTestsCall) {
         testing::builtins_with({std::make_shared<NativePlugin<TermPlugin, ProbeTerm>>(probe_info)});
     const Scene scene = probe_scene(reg);
     for (const bool specialize : {true, false}) {
-        seen().clear();
-        RenderOptions opts;
-        opts.threads = 1;
-        opts.specialize = specialize;
-        const Image img = render(scene, opts, nullptr, reg);
+        const Image img = probed_render(scene, reg, specialize);
         ASSERT_EQ(seen().size(), 4u) << "one hit per pixel";
 
         const CompiledMaterial m =
             CompiledMaterial::compile(scene.materials[0], reg, scene, nullptr);
-        std::vector<std::unique_ptr<Light>> lights;
-        for (const PluginUse& l : scene.lights)
-            lights.push_back(reg.find<LightPlugin>(l.type)->create(l.params));
+        const auto lights = scene_lights(scene, reg);
         // The tiles' rays go row by row; the probe saw them in that order.
         for (int i = 0; i < 4; ++i) {
             SurfacePoint sp = seen()[std::size_t(i)];
             sp.inputs = m.record.data();
             const glm::vec3 model = shade_point(m, sp, lights, glm::vec3(scene.ambient_light));
+            const glm::vec3 pixel = img.at(i % 2, i / 2);
+            EXPECT_EQ(0, std::memcmp(&model, &pixel, sizeof model))
+                << "pixel " << i << (specialize ? "" : " (--no-specialize)") << ": model ("
+                << model.x << ", " << model.y << ", " << model.z << "), rendered (" << pixel.x
+                << ", " << pixel.y << ", " << pixel.z << ")";
+        }
+    }
+}
+
+// A layered material (materials/model/layers.h): each hit's pixel is its top layer's model
+// plus the lower layer's times what the top lets through, to the bit. The probe sees each
+// hit's top, then its lower layer, in the order the renderer prepares them.
+TEST(LocalModel, ALayeredPixelIsTheTopPlusTheLowerThroughTheTop) {
+    const Registry reg =
+        testing::builtins_with({std::make_shared<NativePlugin<TermPlugin, ProbeTerm>>(probe_info)});
+    CameraDesc cam;
+    cam.location = {0, 0, 0};
+    cam.look_at = {0, 0, -4};
+    cam.angle = 20;
+    const Scene scene =
+        SceneBuilder(reg)
+            .image(2, 2)
+            .camera(cam)
+            .ambient_light({0.3, 0.4, 0.5})
+            .point_light({2, 3, 1}, {0.9, 0.8, 0.7})
+            .material("under", Material::none()
+                                   .color({0.8, 0.5, 0.3})
+                                   .term("probe", {})
+                                   .term("ambient", {{"ka", 0.2}})
+                                   .term("lambert", {{"kd", 0.7}}))
+            .material("over", Material::none()
+                                  .color({0.2, 0.4, 0.9})
+                                  .term("probe", {})
+                                  .term("lambert", {{"kd", 0.5}})
+                                  .term("phong", {{"ks", 0.6}, {"ns", 25.0}})
+                                  .term("transparent", {{"filter", 0.5}, {"transmit", 0.2}}))
+            .material("layered", Material::none().layers({"under", "over"}))
+            .sphere({0, 0, -4}, 1.2, "layered")
+            .build();
+    for (const bool specialize : {true, false}) {
+        const Image img = probed_render(scene, reg, specialize);
+        ASSERT_EQ(seen().size(), 8u) << "two layers per pixel";
+        const CompiledMaterial under =
+            CompiledMaterial::compile(scene.materials[0], reg, scene, nullptr);
+        const CompiledMaterial over =
+            CompiledMaterial::compile(scene.materials[1], reg, scene, nullptr);
+        const auto lights = scene_lights(scene, reg);
+        const glm::vec3 Ia(scene.ambient_light);
+        for (int i = 0; i < 4; ++i) {
+            SurfacePoint top = seen()[std::size_t(2 * i)];
+            SurfacePoint low = seen()[std::size_t(2 * i + 1)];
+            top.inputs = over.record.data();
+            low.inputs = under.record.data();
+            glm::vec3 model = shade_point(over, top, lights, Ia);
+            model += top.transmission * shade_point(under, low, lights, Ia);
             const glm::vec3 pixel = img.at(i % 2, i / 2);
             EXPECT_EQ(0, std::memcmp(&model, &pixel, sizeof model))
                 << "pixel " << i << (specialize ? "" : " (--no-specialize)") << ": model ("

@@ -150,7 +150,7 @@ TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
         starts_with(msg,
                     "t.json: /materials/red/phnog: unknown key: expected \"color\", "
                     "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
-                    "\"normal\" or a term plugin ("))
+                    "\"normal\", \"layers\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
