@@ -35,6 +35,7 @@ file(COPY_FILE "${gen}.tmp" "${gen}" ONLY_IF_DIFFERENT)
 add_library(specula_materials SHARED
   mapping/facets.cpp
   mapping/noise.cpp
+  mapping/pov_noise.cpp
   mapping/pattern.cpp
   mapping/wave.cpp
   meshes/mesh.cpp

@@ -21,7 +21,7 @@ namespace specula {
 void Tracer::add_layers(Shade& s, Layers& into, int owner) const {
     const CompiledMaterial& m = *s.m;
     SurfacePoint& top = *s.sp;
-    if (s.top->conserves_energy) conserve_energy(*s.top, top);
+    if (m.top().conserves_energy) conserve_energy(m.top(), top);
     glm::vec3 filter = top.transmission;
     s.layers = &into;
     s.layer_first = into.n;

@@ -4,6 +4,7 @@
 // followed through transparent blockers; and the same model in double, the reference.
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <glm/geometric.hpp>
 
@@ -164,13 +165,18 @@ float Tracer::caustic_gain(const CompiledMaterial& m, const CompiledMaterial& sh
     return 1.0f + std::pow(std::abs(glm::dot(sp.N, dir)), m.caustics);
 }
 
-// What a layered blocker lets through: the product over all its layers (POV-Ray's shadow
-// test has no cut-off) of what each transmits, times each layer's caustic gain.
+// What a blocker with layers or caustics lets through: the product over all its layers (one
+// for a plain material; POV-Ray's shadow test has no cut-off) of what each transmits, times
+// each layer's caustic gain.
 glm::vec3 Tracer::layers_let_through(const CompiledMaterial& m, const SurfacePoint& at,
                                      const glm::vec3& dir) const {
     glm::vec3 through(1.0f);
     float record[kMaxRecord];
-    for (const CompiledMaterial* layer : m.layers) {
+    const CompiledMaterial* plain[] = {&m};
+    const std::span<const CompiledMaterial* const> stack =
+        m.layers.empty() ? std::span<const CompiledMaterial* const>(plain)
+                         : std::span<const CompiledMaterial* const>(m.layers);
+    for (const CompiledMaterial* layer : stack) {
         SurfacePoint sp;
         static_cast<SurfaceInteraction&>(sp) = static_cast<const SurfaceInteraction&>(at);
         prepare_surface(*layer, sp, record, 1.0f);
@@ -202,13 +208,11 @@ glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float dist
         decode(hit, sp);
         const CompiledMaterial& m = material(sp);
         if (!m.transmits) return glm::vec3(0.0f);
-        if (!m.layers.empty()) [[unlikely]] {
-            through *= layers_let_through(m, sp, dir);
-        } else {
+        if (!m.shadow_extras) [[likely]] {
             prepare_surface(m, sp, record, 1.0f);
             through *= sp.transmission;
-            if (m.caustics > 0.0f) [[unlikely]]
-                through *= caustic_gain(m, m, sp, dir);
+        } else {
+            through *= layers_let_through(m, sp, dir);
         }
         // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
         if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]

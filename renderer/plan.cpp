@@ -32,6 +32,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.needs = light_needs | term_needs | shape_needs;
 
     if (!specialize) {
+        plan.layered = true;
         plan.log.push_back("plan: all stages (specialisation off)");
         return plan;
     }
@@ -55,6 +56,8 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.facets = std::any_of(scene.objects.begin(), scene.objects.end(),
                               [](const ObjectDesc& o) { return !o.facets.empty(); });
     plan.object_point = plan.object_point || plan.facets;
+    plan.layered = std::any_of(scene.materials.begin(), scene.materials.end(),
+                               [](const MaterialDesc& m) { return !m.layers.empty(); });
     const auto line = [&](const char* what, bool on, const char* yes, const char* no) {
         plan.log.push_back(std::string(what) + ": " + (on ? yes : no));
     };
@@ -73,6 +76,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     line("interpolated mesh normals", plan.shading_normals, "turned per hit", "none");
     line("Gouraud vertex intensities", plan.vertex_shading, "interpolated", "none");
     line("facets", plan.facets, "looked up per hit", "none");
+    line("layered materials", plan.layered, "lower layers shaded per hit", "none");
     if (scene.environment)
         plan.log.push_back(std::string("environment map: ") + to_string(scene.environment->layout) +
                            ", " + to_string(scene.environment->mode) +

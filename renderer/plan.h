@@ -30,6 +30,7 @@ struct RenderPlan {
     bool derivatives = true;          // ray differentials and each hit's footprint
     bool shading_normals = true;      // turn Phong meshes' interpolated normals per hit
     bool vertex_shading = true;       // Gouraud meshes: interpolated vertex intensities
+    bool layered = false;             // some material is layered (materials/model/layers.h)
     bool facets = true;               // look up surface-detail polygons at each hit
     bool double_shading = false;      // the local model in double (ShadingPrecision::Double)
     bool specialized = true;

@@ -37,10 +37,14 @@ Tracer::ColourRef Tracer::trace(const Departure& from, const glm::vec3& d, int l
     Shade s;
     s.sp = &sp;
     s.record = record;
-    m_trace_layers.n = 0;
-    if (const CompiledMaterial* lit = set_up(hit, inside, rd, s, s.result, m_trace_layers, 0)) {
+    if (const CompiledMaterial* lit = set_up(hit, inside, rd, s, s.result)) {
+        if (m_plan.layered) [[unlikely]] {
+            m_trace_layers.n = 0;
+            if (s.m->top_layer) add_layers(s, m_trace_layers, 0);
+        }
         local(&sp, &lit, &s.result, 1);
-        shade_layers(m_trace_layers, &s.result);
+        if (m_plan.layered) [[unlikely]]
+            shade_layers(m_trace_layers, &s.result);
     }
     return {finish(s, level, weight, inside, rd)};
 }
@@ -70,11 +74,16 @@ void Tracer::trace_camera(const RayBatch& rays, const std::vector<RayDifferentia
         s.sp = &m_points[j];
         s.record = &m_records[j * kMaxRecord];
         m_ray_of[j] = i;
-        m_materials[j] = set_up(m_hits.hit[std::size_t(i)], inside, differential(i), s, m_local[j],
-                                m_camera_layers, int(j));
+        m_materials[j] = set_up(m_hits.hit[std::size_t(i)], inside, differential(i), s, m_local[j]);
     }
+    if (m_plan.layered) [[unlikely]]
+        for (int j = 0; j < lit; ++j) {
+            Shade& s = m_shades[std::size_t(m_ray_of[std::size_t(j)])];
+            if (m_materials[std::size_t(j)] && s.m->top_layer) add_layers(s, m_camera_layers, j);
+        }
     local(m_points.data(), m_materials.data(), m_local.data(), lit);
-    shade_layers(m_camera_layers, m_local.data());
+    if (m_plan.layered) [[unlikely]]
+        shade_layers(m_camera_layers, m_local.data());
     for (int j = 0; j < lit; ++j)
         m_shades[std::size_t(m_ray_of[std::size_t(j)])].result = m_local[std::size_t(j)];
     if (!m_plan.specialized || !(m_plan.reflection || m_plan.refraction)) {
@@ -129,7 +138,9 @@ Tracer::ColourRef Tracer::deferred(const Hit& hit, int level, float weight, cons
     Shade& s = L.nodes[u].s;
     s.sp = &L.sp[u];
     s.record = &L.records[u * kMaxRecord];
-    L.mat[u] = set_up(hit, inside, rd, s, L.result[u], L.layers, j);
+    L.mat[u] = set_up(hit, inside, rd, s, L.result[u]);
+    if (m_plan.layered && L.mat[u] && s.m->top_layer) [[unlikely]]
+        add_layers(s, L.layers, j);
     L.bound[u] = s.sp->inputs == s.record;
     L.nodes[u].fogged = in_atmosphere(inside);
     m_depth = depth;
@@ -151,7 +162,8 @@ void Tracer::shade_deferred() {
             if (L.bound[j]) L.sp[j].inputs = s.record;
         }
         local(L.sp.data(), L.mat.data(), L.result.data(), L.n);
-        shade_layers(L.layers, L.result.data());
+        if (m_plan.layered) [[unlikely]]
+            shade_layers(L.layers, L.result.data());
         top = int(depth);
     }
     for (int depth = top; depth >= 1; --depth) {
@@ -174,20 +186,17 @@ SPECULA_PER_HIT glm::vec3 Tracer::missed(const glm::vec3& o, const glm::vec3& d,
 // The hit set up to the light loop (begin), and the start of its local colour in `local`: a
 // Gouraud mesh's interpolated vertex intensities, which the light loop passes by (nullptr is
 // returned), or zero, with the material the light loop shades it by.
-// A layered hit's lower layers go into `layers`, owned by entry `owner` of the batch.
+// A layered hit's lower layers are added after (add_layers), where the plan has them.
 SPECULA_PER_HIT const CompiledMaterial* Tracer::set_up(const Hit& hit, const Interior& inside,
                                                        const RayDifferential* rd, Shade& s,
-                                                       glm::vec3& local, Layers& layers,
-                                                       int owner) const {
+                                                       glm::vec3& local) const {
     begin(hit, inside, rd, s);
     if (m_plan.vertex_shading && m_scene.vertex_shaded(hit.object)) {
         local = gouraud_at(m_scene.vertex_colors[std::size_t(hit.object)], hit.prim, hit.bary);
         return nullptr;
     }
     local = glm::vec3(0.0f);
-    if (!s.m->layers.empty()) [[unlikely]]
-        add_layers(s, layers, owner);
-    return s.top;
+    return &s.m->top();
 }
 
 // The surface at `hit` and the material's inputs there, up to the light loop.
@@ -203,10 +212,8 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     s.entering = !inside.contains(hit.object);
     decode(hit, sp);
     const CompiledMaterial& m = material(sp);
+    const CompiledMaterial& top = m.top();
     s.m = &m;
-    s.top = &m.top();
-    s.layers = nullptr;
-    s.layer_count = 0;
     sp.V = -d;
     // Back faces shade like front faces: the normal turns towards the viewer (docs/povray-semantics.md 2.1).
     s.front = glm::dot(sp.Ng, d) < 0.0f;
@@ -216,8 +223,8 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     // then use (docs/povray-semantics.md 2.1, 5); shadow rays start from the same point regardless. A
     // perturbed normal that turns away from the viewer is kept as it is, as POV-Ray keeps it.
     s.raw_normal = sp.N;
-    if (s.top->bump && m_plan.patterns)
-        sp.N = bumped_normal(*s.top->bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
+    if (top.bump && m_plan.patterns)
+        sp.N = bumped_normal(*top.bump, sp, m_scene.object_from_render[std::size_t(sp.object)]);
     // The footprint first: filtered patterns read it.
     if (rd) {
         sp.dpdx = transfer(rd->dOdx, rd->dDdx, d, hit.t, sp.Ng);
@@ -225,7 +232,7 @@ SPECULA_PER_HIT void Tracer::begin(const Hit& hit, const Interior& inside,
     }
     s.n_here = inside.here();
     s.n_beyond = inside.beyond(hit.object, m.ior, s.entering);
-    prepare_surface(*s.top, sp, s.record, s.n_beyond / s.n_here);
+    prepare_surface(top, sp, s.record, s.n_beyond / s.n_here);
 }
 
 // After the light loop: the mirror, the refracted ray and fog, added to s.result.
@@ -249,7 +256,7 @@ SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& nex
     glm::vec3 result = s.result;
     if (next.reflects) {
         const glm::vec3 mirrored = value(next.reflected);
-        const float power = s.top->reflection_power;
+        const float power = s.m->top().reflection_power;
         result += next.mirror * (power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(power)));
     }
     for (int k = 0; k < next.extras; ++k)
@@ -269,7 +276,7 @@ SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& nex
 void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
                       const RayDifferential* rd, Secondaries& next) {
     const CompiledMaterial& m = *s.m;
-    const CompiledMaterial& top = *s.top;
+    const CompiledMaterial& top = m.top();
     SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     next.reflects = next.transmits = next.filtered = false;
@@ -290,7 +297,7 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
         transmits && std::abs(eta - 1.0f) >= kSameIor && totally_reflects(d, facing(d, sp.N), eta);
     // A layered hit's lower layers first: tracing the top's ray may reuse the scratch their
     // surface points live in.
-    if (m_plan.reflection && s.layer_count) [[unlikely]]
+    if (m_plan.reflection && m.top_layer && s.layer_count) [[unlikely]]
         lower_mirrors(s, total, level, weight, inside, rd, next);
     if (m_plan.reflection && top.reflects && !total) {
         glm::vec3 r(0.0f);

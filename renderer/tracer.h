@@ -89,9 +89,10 @@ class SPECULA_RENDERER_INTERNAL Tracer {
         Hit hit;
         SurfacePoint* sp = nullptr;  // its surface (the batch's array, or the caller's)
         float* record = nullptr;     // kMaxRecord floats: sp->inputs when patterns are bound
-        const CompiledMaterial* m = nullptr;    // the object's: its interior, what it transmits
-        const CompiledMaterial* top = nullptr;  // whose terms shade sp: m, or its top layer
-        Layers* layers = nullptr;               // a layered hit's lower layers, from layer_first
+        // The object's material: its interior, what it transmits; its top() shades sp.
+        const CompiledMaterial* m = nullptr;
+        // A layered hit's lower layers (add_layers; set only when m is layered).
+        Layers* layers = nullptr;
         int layer_first = 0, layer_count = 0;
         glm::vec3 raw_normal{0.0f};  // the normal facing the viewer before the bump map
         float n_here = 1.0f, n_beyond = 1.0f;
@@ -151,8 +152,7 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     Level& level_at(int depth);
     glm::vec3 value(const ColourRef& r) const;
     const CompiledMaterial* set_up(const Hit& hit, const Interior& inside,
-                                   const RayDifferential* rd, Shade& s, glm::vec3& local,
-                                   Layers& layers, int owner) const;
+                                   const RayDifferential* rd, Shade& s, glm::vec3& local) const;
     void add_layers(Shade& s, Layers& into, int owner) const;
     void shade_layers(Layers& layers, glm::vec3* result);
     [[gnu::noinline]] void lower_mirrors(const Shade& s, bool total, int level, float weight,

@@ -7,6 +7,7 @@ add_library(specula_validation SHARED
   diff_images.cpp
   metrics.cpp
   pov_bakes.cpp
+  pov_noise_table.cpp
   povray_runner.cpp
   process.cpp
   shard.cpp

@@ -51,6 +51,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
     cm.caustics = float(kCausticsScale * m.caustics);
+    cm.shadow_extras = cm.caustics > 0.0f || !m.layers.empty();
     if (!m.layers.empty()) return cm;  // shaded by its layers alone (link_layers)
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);
@@ -103,8 +104,9 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
 
 void CompiledMaterial::link_layers(std::vector<CompiledMaterial>& all, const Scene& scene) {
     for (std::size_t i = 0; i < all.size(); ++i) {
-        if (scene.materials[i].layers.empty()) continue;
         CompiledMaterial& cm = all[i];
+        cm.shading = &cm;
+        if (scene.materials[i].layers.empty()) continue;
         cm.transmits = true;
         for (int j : layer_stack(scene, int(i))) {
             const CompiledMaterial& layer = all[std::size_t(j)];
@@ -113,6 +115,7 @@ void CompiledMaterial::link_layers(std::vector<CompiledMaterial>& all, const Sce
             // Light passes through the stack only if every layer lets some through.
             cm.transmits = cm.transmits && layer.transmits;
         }
+        cm.top_layer = cm.shading = cm.layers.front();
     }
 }
 

@@ -80,9 +80,16 @@ struct CompiledMaterial {
     /// interior (ior, fade, caustics). `reflects` holds when a layer reflects, `transmits` when
     /// every layer transmits. Empty for a plain material.
     std::vector<const CompiledMaterial*> layers;
+    const CompiledMaterial* top_layer = nullptr;  // layers.front() of a layered material
+    /// What a shadow ray crossing the surface needs beyond its transmission: several layers,
+    /// or fake caustics.
+    bool shadow_extras = false;
+    /// The material whose terms shade the surface's top: the first layer, or itself. Set by
+    /// link_layers, for the materials of a compiled scene (which stay where they are); one
+    /// load per hit, where a test of top_layer would add a branch.
+    const CompiledMaterial* shading = nullptr;
 
-    /// The material whose terms shade the surface's top: the first layer, or itself.
-    const CompiledMaterial& top() const { return layers.empty() ? *this : *layers.front(); }
+    const CompiledMaterial& top() const { return *shading; }
 
     /// Binds `m` of `scene` to the plugins of `reg`. Pattern inputs and the bump map read image
     /// files through `textures` (may be null when the material has none). Throws InputError

@@ -36,13 +36,11 @@ template <class SP, class T = typename SP::Scalar>
                                                int n, BasicLightSample<T>* ls, char* on) {
     for (int i = 0; i < n; ++i) {
         ls[i] = BasicLightSample<T>{};
+        const bool reaches = mat[i] && light.illuminate(sp[i].P, ls[i]);
         ls[i].light = index;
-        on[i] = kUnlit;
-        if (!mat[i] || !light.illuminate(sp[i].P, ls[i])) continue;
-        if (glm::dot(sp[i].N, ls[i].L) > T(kBacklightEpsilon))
-            on[i] = kInFront;
-        else if (mat[i]->lit_from_behind) [[unlikely]]
-            on[i] = kBehind;
+        on[i] = reaches && glm::dot(sp[i].N, ls[i].L) > T(kBacklightEpsilon) ? kInFront
+                : reaches && mat[i]->lit_from_behind                         ? kBehind
+                                                                             : kUnlit;
     }
 }
 

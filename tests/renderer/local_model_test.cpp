@@ -115,8 +115,8 @@ TEST(LocalModel, TheRendererShadesByTheModelTheTestsCall) {
 }
 
 // A layered material (materials/model/layers.h): each hit's pixel is its top layer's model
-// plus the lower layer's times what the top lets through, to the bit. The probe sees each
-// hit's top, then its lower layer, in the order the renderer prepares them.
+// plus the lower layer's times what the top lets through, to the bit. The probe sees the
+// batch's tops, then their lower layers, in the order the renderer prepares them.
 TEST(LocalModel, ALayeredPixelIsTheTopPlusTheLowerThroughTheTop) {
     const Registry reg =
         testing::builtins_with({std::make_shared<NativePlugin<TermPlugin, ProbeTerm>>(probe_info)});
@@ -154,8 +154,8 @@ TEST(LocalModel, ALayeredPixelIsTheTopPlusTheLowerThroughTheTop) {
         const auto lights = scene_lights(scene, reg);
         const glm::vec3 Ia(scene.ambient_light);
         for (int i = 0; i < 4; ++i) {
-            SurfacePoint top = seen()[std::size_t(2 * i)];
-            SurfacePoint low = seen()[std::size_t(2 * i + 1)];
+            SurfacePoint top = seen()[std::size_t(i)];
+            SurfacePoint low = seen()[std::size_t(4 + i)];
             top.inputs = over.record.data();
             low.inputs = under.record.data();
             glm::vec3 model = shade_point(over, top, lights, Ia);

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/mapping/pov_noise.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace specula {
+namespace {
+
+// POV-Ray's table generator: s <- s * 1812433253 + 12345 (mod 2^32), read as bits 16..30.
+struct Lcg {
+    std::uint32_t s;
+    int next() {
+        s = s * 1812433253u + 12345u;
+        return int((s >> 16) & 0x7FFF);
+    }
+};
+
+// The hash permutation of 0..4095, duplicated to 8192 entries, drawn from s = 0
+// (docs/povray-semantics.md 11.2).
+const std::array<std::uint16_t, 8192>& hash_table() {
+    static const std::array<std::uint16_t, 8192> h = [] {
+        std::array<std::uint16_t, 8192> t{};
+        for (int i = 0; i < 4096; ++i)
+            t[std::size_t(i)] = std::uint16_t(i);
+        Lcg r{0};
+        for (int i = 4095; i >= 0; --i)
+            std::swap(t[std::size_t(i)], t[std::size_t(r.next() % 4096)]);
+        for (int i = 0; i < 4096; ++i)
+            t[std::size_t(4096 + i)] = t[std::size_t(i)];
+        return t;
+    }();
+    return h;
+}
+
+constexpr int kEntries = 2048;  // Perlin noise's gradients and permutation
+constexpr double kRollover = 10000000.023157213;
+constexpr int kMin = -10000;  // the lattice's offset, so that negative cells index the table
+
+// Generator 3's gradients on the unit sphere and its permutation, drawn from s = 1.
+struct Solid {
+    std::vector<int> perm;
+    std::vector<glm::dvec3> grad;
+};
+const Solid& solid_tables() {
+    static const Solid t = [] {
+        Solid s;
+        s.perm.resize(2 * (kEntries + 1));
+        s.grad.resize(2 * (kEntries + 1));
+        Lcg r{1};
+        for (int i = 0; i < kEntries; ++i) {
+            glm::dvec3 v;
+            double len2 = 0;
+            do {
+                for (int j = 0; j < 3; ++j)
+                    v[j] = double((r.next() % (kEntries << 1)) - kEntries) / double(kEntries);
+                len2 = v.x * v.x + v.y * v.y + v.z * v.z;
+            } while (len2 > 1.0 || len2 < 1.0e-5);
+            const double k = 1.0 / std::sqrt(len2);
+            s.grad[std::size_t(i)] = {v.x * k, v.y * k, v.z * k};
+        }
+        for (int i = 0; i < kEntries; ++i)
+            s.perm[std::size_t(i)] = i;
+        for (int i = kEntries; i > 0; i -= 2) {
+            const int k = s.perm[std::size_t(i)];
+            const int j = r.next() % kEntries;
+            s.perm[std::size_t(i)] = s.perm[std::size_t(j)];
+            s.perm[std::size_t(j)] = k;
+        }
+        for (int i = 0; i < kEntries + 2; ++i) {
+            s.perm[std::size_t(kEntries + i)] = s.perm[std::size_t(i)];
+            s.grad[std::size_t(kEntries + i)] = s.grad[std::size_t(i)];
+        }
+        return s;
+    }();
+    return t;
+}
+
+// POV-Ray keeps a turbulence's lambda and omega in single precision.
+double stored(double v) {
+    return double(float(v));
+}
+
+double scurve(double a) {
+    return a * a * (3.0 - 2.0 * a);
+}
+
+double lerp(double t, double a, double b) {
+    return a + t * (b - a);
+}
+
+// One axis of the lattice: the table index of the cell and the fraction in it.
+struct Axis {
+    int i;
+    double f;
+};
+Axis axis(double v) {
+    const int tmp = PovNoise::cell(v);
+    return {(tmp - kMin) & 0xFFF, v - tmp};
+}
+
+int hash2(int a, int b) {
+    const auto& h = hash_table();
+    return h[std::size_t(h[std::size_t(a)] ^ b)];
+}
+
+// The offset into the interleaved table of the key at (hash of x and y, z).
+std::size_t entry(int xy_hash, int z) {
+    return std::size_t((hash_table()[std::size_t(xy_hash ^ z)] & 0xFF) * 2);
+}
+
+// A corner's share: s (E[k]/2 + gx dx + gy dy + gz dz), read from m = &rt[2k + 8c].
+double incr(const double* m, double s, double x, double y, double z) {
+    return s * (m[1] + m[2] * x + m[4] * y + m[6] * z);
+}
+
+}  // namespace
+
+int PovNoise::cell(double v) {
+    return v >= 0 ? int(v) : int(v - (1 - 1e-10));
+}
+
+int PovNoise::key(int x, int y, int z) {
+    const int ix = (x - kMin) & 0xFFF, iy = (y - kMin) & 0xFFF, iz = (z - kMin) & 0xFFF;
+    return int(entry(hash2(ix, iy), iz) / 2);
+}
+
+PovNoise::PovNoise(const PovNoiseTable& table) {
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        m_rt[2 * i] = table[i];
+        m_rt[2 * i + 1] = table[i] * 0.5;
+    }
+}
+
+double PovNoise::solid(const glm::dvec3& p) const {
+    const Solid& t = solid_tables();
+    int b0[3], b1[3];
+    double r0[3], r1[3];
+    for (int a = 0; a < 3; ++a) {
+        const double v = p[a] + kRollover;
+        const int it = int(std::floor(v));
+        b0[a] = it & (kEntries - 1);
+        b1[a] = (b0[a] + 1) & (kEntries - 1);
+        r0[a] = v - it;
+        r1[a] = r0[a] - 1.0;
+    }
+    const auto& P = t.perm;
+    const int i = P[std::size_t(b0[0])], j = P[std::size_t(b1[0])];
+    const int b00 = P[std::size_t(i + b0[1])], b10 = P[std::size_t(j + b0[1])];
+    const int b01 = P[std::size_t(i + b1[1])], b11 = P[std::size_t(j + b1[1])];
+    const double sx = scurve(r0[0]), sy = scurve(r0[1]), sz = scurve(r0[2]);
+    const auto at = [&](int b, double rx, double ry, double rz) {
+        const glm::dvec3& q = t.grad[std::size_t(b)];
+        return rx * q.x + ry * q.y + rz * q.z;
+    };
+    double a = lerp(sx, at(b00 + b0[2], r0[0], r0[1], r0[2]), at(b10 + b0[2], r1[0], r0[1], r0[2]));
+    double b = lerp(sx, at(b01 + b0[2], r0[0], r1[1], r0[2]), at(b11 + b0[2], r1[0], r1[1], r0[2]));
+    const double c = lerp(sy, a, b);
+    a = lerp(sx, at(b00 + b1[2], r0[0], r0[1], r1[2]), at(b10 + b1[2], r1[0], r0[1], r1[2]));
+    b = lerp(sx, at(b01 + b1[2], r0[0], r1[1], r1[2]), at(b11 + b1[2], r1[0], r1[1], r1[2]));
+    const double d = lerp(sy, a, b);
+    return lerp(sz, c, d);
+}
+
+double PovNoise::noise(const glm::dvec3& p, int generator) const {
+    if (generator == 3) return std::clamp(0.5 * (1.59 * solid(p) + 0.985), 0.0, 1.0);
+    const Axis X = axis(p.x), Y = axis(p.y), Z = axis(p.z);
+    const double x_ix = X.f, y_iy = Y.f, z_iz = Z.f;
+    const double x_jx = x_ix - 1, y_jy = y_iy - 1, z_jz = z_iz - 1;
+    const double sx = scurve(x_ix), sy = scurve(y_iy), sz = scurve(z_iz);
+    const double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
+    const double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+    const int ixiy = hash2(X.i, Y.i), jxiy = hash2(X.i + 1, Y.i);
+    const int ixjy = hash2(X.i, Y.i + 1), jxjy = hash2(X.i + 1, Y.i + 1);
+    const double* rt = m_rt.data();
+    const int iz = Z.i;
+    double sum = incr(rt + entry(ixiy, iz), txty * tz, x_ix, y_iy, z_iz);
+    sum += incr(rt + entry(jxiy, iz), sxty * tz, x_jx, y_iy, z_iz);
+    sum += incr(rt + entry(ixjy, iz), txsy * tz, x_ix, y_jy, z_iz);
+    sum += incr(rt + entry(jxjy, iz), sxsy * tz, x_jx, y_jy, z_iz);
+    sum += incr(rt + entry(ixiy, iz + 1), txty * sz, x_ix, y_iy, z_jz);
+    sum += incr(rt + entry(jxiy, iz + 1), sxty * sz, x_jx, y_iy, z_jz);
+    sum += incr(rt + entry(ixjy, iz + 1), txsy * sz, x_ix, y_jy, z_jz);
+    sum += incr(rt + entry(jxjy, iz + 1), sxsy * sz, x_jx, y_jy, z_jz);
+    if (generator == 2) {
+        sum += 1.05242;
+        sum *= 0.48985582;
+    } else {
+        sum = sum + 0.5;
+    }
+    return std::clamp(sum, 0.0, 1.0);
+}
+
+glm::dvec3 PovNoise::dnoise(const glm::dvec3& p) const {
+    const Axis X = axis(p.x), Y = axis(p.y), Z = axis(p.z);
+    const double x_ix = X.f, y_iy = Y.f, z_iz = Z.f;
+    const double x_jx = x_ix - 1, y_jy = y_iy - 1, z_jz = z_iz - 1;
+    const double sx = scurve(x_ix), sy = scurve(y_iy), sz = scurve(z_iz);
+    const double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
+    const double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
+    const int ixiy = hash2(X.i, Y.i), jxiy = hash2(X.i + 1, Y.i);
+    const int ixjy = hash2(X.i, Y.i + 1), jxjy = hash2(X.i + 1, Y.i + 1);
+    const int iz = Z.i;
+    glm::dvec3 r(0.0);
+    bool first = true;
+    // POV-Ray's corner order for the vector noise, which differs from the scalar one's.
+    const auto corner = [&](int xy, int z, double s, double x, double y, double zz) {
+        const double* m = m_rt.data() + entry(xy, z);
+        for (int c = 0; c < 3; ++c) {
+            const double v = incr(m + 8 * c, s, x, y, zz);
+            r[c] = first ? v : r[c] + v;
+        }
+        first = false;
+    };
+    corner(ixiy, iz, txty * tz, x_ix, y_iy, z_iz);
+    corner(jxiy, iz, sxty * tz, x_jx, y_iy, z_iz);
+    corner(jxjy, iz, sxsy * tz, x_jx, y_jy, z_iz);
+    corner(ixjy, iz, txsy * tz, x_ix, y_jy, z_iz);
+    corner(ixjy, iz + 1, txsy * sz, x_ix, y_jy, z_jz);
+    corner(jxjy, iz + 1, sxsy * sz, x_jx, y_jy, z_jz);
+    corner(jxiy, iz + 1, sxty * sz, x_jx, y_iy, z_jz);
+    corner(ixiy, iz + 1, txty * sz, x_ix, y_iy, z_jz);
+    return r;
+}
+
+double PovNoise::turbulence(const glm::dvec3& p, const PovTurbulence& t, int generator) const {
+    double value = generator > 1 ? std::min(std::max(2.0 * noise(p, generator) - 0.5, 0.0), 1.0)
+                                 : noise(p, generator);
+    const double lambda = stored(t.lambda), omega = stored(t.omega);
+    double l = lambda, o = omega;
+    for (int i = 2; i <= t.octaves; ++i) {
+        const glm::dvec3 q(p.x * l, p.y * l, p.z * l);
+        if (generator > 1)
+            value += o * (2.0 * noise(q, generator) - 0.5);
+        else
+            value += o * noise(q, generator);
+        if (i < t.octaves) {
+            l *= lambda;
+            o *= omega;
+        }
+    }
+    return value;
+}
+
+glm::dvec3 PovNoise::dturbulence(const glm::dvec3& p, const PovTurbulence& t) const {
+    glm::dvec3 r = dnoise(p);
+    const double lambda = stored(t.lambda), omega = stored(t.omega);
+    double l = lambda, o = omega;
+    for (int i = 2; i <= t.octaves; ++i) {
+        const glm::dvec3 v = dnoise(glm::dvec3(p.x * l, p.y * l, p.z * l));
+        r.x += o * v.x;
+        r.y += o * v.y;
+        r.z += o * v.z;
+        if (i < t.octaves) {
+            l *= lambda;
+            o *= omega;
+        }
+    }
+    return r;
+}
+
+}  // namespace specula
