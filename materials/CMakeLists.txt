@@ -44,6 +44,7 @@ add_library(specula_materials SHARED
   model/attenuation.cpp
   model/camera.cpp
   model/compiled_material.cpp
+  model/dispersion.cpp
   model/layers.cpp
   model/needs.cpp
   model/positional_light.cpp

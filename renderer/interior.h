@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The solids a ray is inside, for the relative index of refraction at each surface it meets
-// and for fog, which acts only outside every solid.
+// and for fog, which acts only outside every solid; and the spectral band of a ray split by
+// dispersion, which travels with it the same way.
 #pragma once
 
 namespace specula {
@@ -12,6 +13,11 @@ struct Interior {
     int objects[kMax];
     float iors[kMax];
     int count = 0;
+    /// The centre of the band a dispersing surface split this ray into, in nm; 0 for white
+    /// light. Every ray it spawns, reflected or refracted, copies it (POV-Ray's monochromatic
+    /// ray), and refracts by that band's index at later dispersing surfaces without splitting
+    /// again (renderer/dispersion.h).
+    float wavelength = 0.0f;
 
     float here() const { return count ? iors[count - 1] : 1.0f; }
     bool contains(int obj) const {

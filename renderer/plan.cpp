@@ -41,6 +41,11 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
     plan.shadows = plan.direct && has(light_needs, Need::ShadowRays);
     plan.reflection = has(term_needs, Need::ReflectionRays);
     plan.refraction = has(term_needs, Need::RefractionRays);
+    // Dispersion acts only on refracted rays, and only where some solid's differs from 1.
+    plan.dispersion = plan.refraction && std::any_of(scene.materials.begin(), scene.materials.end(),
+                                                     [](const MaterialDesc& m) {
+                                                         return m.dispersion != kDefaultDispersion;
+                                                     });
     // Without a transparent material any blocker is opaque, and Embree's any-hit test is enough.
     plan.transparent_shadows = plan.shadows && plan.refraction;
     plan.atmosphere = !scene.atmosphere.empty();
@@ -64,6 +69,7 @@ RenderPlan make_plan(const Scene& scene, const Registry& reg, bool specialize) {
                        (plan.transparent_shadows ? ", through transparent blockers" : ""));
     line("reflected rays", plan.reflection, "traced", "skipped");
     line("transmitted rays", plan.refraction, "traced", "skipped");
+    line("dispersion", plan.dispersion, "refracted rays split into bands", "none");
     line("atmosphere", plan.atmosphere, "applied", "skipped");
     line("patterns", plan.patterns, "evaluated per hit", "none (constant inputs)");
     line("object-space point", plan.object_point, "computed", "skipped");

@@ -21,6 +21,7 @@ struct RenderPlan {
     bool shadows = true;              // trace shadow rays (some light casts shadows)
     bool reflection = true;           // trace mirror rays (some term reflects)
     bool refraction = true;           // trace transmitted rays (some term is transparent)
+    bool dispersion = true;           // split refracted rays into bands (some solid disperses)
     bool transparent_shadows = true;  // shadow rays pass through transparent blockers
     bool atmosphere = true;           // apply fog
     bool patterns = true;             // evaluate inputs bound to patterns at each hit

@@ -1,15 +1,36 @@
 // SPDX-License-Identifier: Apache-2.0
 // The tracer's secondary rays: the mirror ray, the refracted (or continued, or totally
-// reflected) one, the gates they pass (trace level, bailout, the sample's budget, the path
-// weight), their differentials, and what a ray that leaves the scene sees.
+// reflected, or dispersed) one, the gates they pass (trace level, bailout, the sample's budget,
+// the path weight), their differentials, and what a ray that leaves the scene sees.
 #include <cmath>
+#include <utility>
 
 #include <glm/geometric.hpp>
 
+#include "renderer/dispersion.h"
 #include "renderer/optics.h"
 #include "renderer/tracer.h"
 
 namespace specula {
+
+namespace {
+
+// POV-Ray's split (docs/povray-semantics.md 6.1): band i of n refracts by its own index, into a
+// ray that carries the band (`beyond`, the interiors across, with its wavelength), and
+// `traced(index, interiors)` gives its colour; that is weighed by the band's hue, and the sum
+// divided by n.
+template <class Traced>
+glm::vec3 dispersed(const SurfaceDispersion& disp, float eta, Interior beyond, Traced traced) {
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < disp.bands; ++i) {
+        const SpectralBand band = spectral_band(i, disp.bands);
+        beyond.wavelength = band.wavelength;
+        sum += traced(band_ior(eta, disp.ratio, band.wavelength), beyond) * band_hue(band);
+    }
+    return sum / float(disp.bands);
+}
+
+}  // namespace
 
 // A reflected or refracted ray: black beyond max_trace_level or below adc_bailout, as
 // POV-Ray's (docs/povray-semantics.md 5).
@@ -86,10 +107,11 @@ RayDifferential Tracer::reflected(const SurfacePoint& sp, const glm::vec3& d, bo
     });
 }
 
-// Light through the surface of shaded hit s (docs/povray-semantics.md 6): straight on when the index does not
-// change, else Heckbert's refraction about the normal turned to the incoming ray (a perturbed
-// one may face away; POV-Ray's ComputeRefraction turns it), or, under total internal
-// reflection (`total`), the mirror ray, whose colour is not filtered. `eta`: n_here / n_beyond.
+// Light through the surface of shaded hit s (docs/povray-semantics.md 6): straight on when
+// neither the index nor the dispersion changes, else Heckbert's refraction about the normal
+// turned to the incoming ray (a perturbed one may face away; POV-Ray's ComputeRefraction turns
+// it), or, under total internal reflection (`total`), the mirror ray, whose colour is not
+// filtered. Where white light disperses it splits into bands (6.1). `eta`: n_here / n_beyond.
 // Fills next.through (and next.filtered, next.filter).
 void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float weight,
                          const Interior& inside, const RayDifferential* rd, Secondaries& next) {
@@ -99,7 +121,10 @@ void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float
     next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
     const float w = weight * max3(glm::abs(filter));
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
-    if (std::abs(eta - 1.0f) < kSameIor) {
+    const SurfaceDispersion disp =
+        m_plan.dispersion ? dispersion_across(m_scene, inside, s.hit.object, s.entering)
+                          : SurfaceDispersion{};
+    if (!bends(eta, disp)) {
         // A "continued" ray: it does not use up a trace level.
         if (!admitted(w, true)) return;
         // Straight on: only the origin moves (no normal derivative needed).
@@ -110,27 +135,45 @@ void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float
         next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
         return;
     }
-    if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
+    // Reflected inside: about the bumped normal as a mirror's, and for the incoming ray's
+    // light (a band beyond the critical angle reflects the white ray it was split from).
+    const auto reflected_inside = [&] {
         const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
         const bool bumped = s.m->bump != nullptr;
         const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
-        next.through = mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
+        return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
+    };
+    if (total) {  // unfiltered
+        next.through = reflected_inside();
         return;
     }
     // Against the turned normal the shape's normal derivative turns too.
     const glm::vec3 Nl = facing(d, sp.N);
     const float turn = Nl == sp.N ? 1.0f : -1.0f;
-    glm::vec3 T;
-    refract_dir(d, Nl, eta, T);
-    const RayDifferential r =
-        rd ? leaving(sp, s.front, *rd,
-                     [&](const glm::vec3& dD, const glm::vec3& dN) {
-                         return refract_differential(d, Nl, eta, dD, turn * dN);
-                     })
-           : RayDifferential{};
+    const auto refracted = [&](float e, const Interior& to) {
+        glm::vec3 T;
+        refract_dir(d, Nl, e, T);
+        const RayDifferential r =
+            rd ? leaving(sp, s.front, *rd,
+                         [&](const glm::vec3& dD, const glm::vec3& dN) {
+                             return refract_differential(d, Nl, e, dD, turn * dN);
+                         })
+               : RayDifferential{};
+        return secondary(leave(sp, T), T, level + 1, w, to, rd ? &r : nullptr);
+    };
     next.filtered = true;
     next.filter = filter;
-    next.through = secondary(leave(sp, T), T, level + 1, w, beyond, rd ? &r : nullptr);
+    if (splits(disp, inside)) {
+        // The bands' colours are summed here, so each is traced and shaded at once, depth
+        // first, the order a deferred tree records rays in: the same gates decide alike.
+        const bool defer = std::exchange(m_defer, false);
+        next.through = {dispersed(disp, eta, beyond, [&](float e, const Interior& band) {
+            return value(totally_reflects(d, Nl, e) ? reflected_inside() : refracted(e, band));
+        })};
+        m_defer = defer;
+        return;
+    }
+    next.through = refracted(refracting_eta(eta, disp, inside), beyond);
 }
 
 }  // namespace specula

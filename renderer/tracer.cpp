@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/bump_mapping.h"
+#include "renderer/dispersion.h"
 #include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/pattern_inputs.h"
@@ -285,9 +286,15 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     // Total internal reflection is known before the surface's own reflection, because it
     // replaces it: POV-Ray traces the totally reflected ray and then skips the reflection of
     // every layer whose normal is the top layer's, so a Fresnel mirror (1 under total
-    // reflection) is not added a second time (trace.cpp: ComputeLightedTexture).
-    const bool total =
-        transmits && std::abs(eta - 1.0f) >= kSameIor && totally_reflects(d, facing(d, sp.N), eta);
+    // reflection) is not added a second time (trace.cpp: ComputeLightedTexture). A ray that
+    // splits into bands is never reflected as a whole, and one band refracts by its own index
+    // (renderer/dispersion.h).
+    const SurfaceDispersion disp =
+        transmits && m_plan.dispersion
+            ? dispersion_across(m_scene, inside, s.hit.object, s.entering)
+            : SurfaceDispersion{};
+    const bool total = transmits && bends(eta, disp) && !splits(disp, inside) &&
+                       totally_reflects(d, facing(d, sp.N), refracting_eta(eta, disp, inside));
     // A layered hit's lower layers first: tracing the top's ray may reuse the scratch their
     // surface points live in.
     if (m_plan.reflection && s.layer_count) [[unlikely]]

@@ -56,16 +56,22 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
-// Whether the material's solid needs an interior block: an ior, a fade or caustics.
+// Whether the material's solid needs an interior block: an ior, a fade, caustics or dispersion.
 bool has_interior(const MaterialDesc& m) {
-    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0;
+    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0 ||
+           m.dispersion != kDefaultDispersion || m.dispersion_samples != kDefaultDispersionSamples;
 }
 
-// POV-Ray's interior: the ior, the fade and the caustics where there are (its keywords, its
-// defaults).
+// POV-Ray's interior: the ior, the dispersion, the fade and the caustics where there are (its
+// keywords, its defaults). dispersion_samples is written whenever it is not the default, even
+// without a dispersion: a ray leaving a dispersing solid into this one splits into the larger
+// of the two counts.
 std::string interior_sdl(const MaterialDesc& m) {
     std::string s = "interior {";
     if (m.ior != 1) s += " ior " + sdl_number(m.ior);
+    if (m.dispersion != kDefaultDispersion) s += " dispersion " + sdl_number(m.dispersion);
+    if (m.dispersion_samples != kDefaultDispersionSamples)
+        s += " dispersion_samples " + std::to_string(m.dispersion_samples);
     if (m.fade_distance != 0)
         s += " fade_distance " + sdl_number(m.fade_distance) + " fade_power " +
              sdl_number(m.fade_power) + " fade_color rgb " + sdl_vector(m.fade_color);

@@ -51,6 +51,8 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
     cm.caustics = float(kCausticsScale * m.caustics);
+    cm.dispersion = float(m.dispersion);
+    cm.dispersion_samples = m.dispersion_samples;
     if (!m.layers.empty()) return cm;  // shaded by its layers alone (link_layers)
     const Need needs = material_needs(m, reg);
     cm.reflects = has(needs, Need::ReflectionRays);

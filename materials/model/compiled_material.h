@@ -15,6 +15,7 @@
 
 #include "materials/mapping/bump.h"
 #include "materials/mapping/pattern.h"
+#include "materials/model/dispersion.h"
 #include "materials/model/fade.h"
 #include "materials/model/shading.h"
 
@@ -60,6 +61,10 @@ struct CompiledMaterial {
     float ior = 1.0f;
     Fade fade;              // the solid's interior fade (materials/model/fade.h)
     float caustics = 0.0f;  // the exponent of the fake caustics' gain: kCausticsScale x caustics
+    /// The solid's dispersion and its bands (materials/model/dispersion.h); POV-Ray holds the
+    /// dispersion as a float too.
+    float dispersion = 1.0f;
+    int dispersion_samples = kDefaultDispersionSamples;
     bool reflects = false, transmits = false;  // some term asks for mirror / refracted rays
     /// Some reflecting term weighs the mirror ray other than by its reflectivity.
     bool weighs_reflection = false;

@@ -42,7 +42,8 @@ std::vector<int> bottom_first(const Scene& s, int material, const std::string& a
 }
 
 bool has_interior(const MaterialDesc& m) {
-    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0;
+    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0 ||
+           m.dispersion != kDefaultDispersion || m.dispersion_samples != kDefaultDispersionSamples;
 }
 
 }  // namespace
@@ -70,11 +71,12 @@ void check_layers(const Scene& s) {
                              std::to_string(kMaxLayers));
         for (int j : stack)
             if (has_interior(s.materials[std::size_t(j)]))
-                throw InputError(at + "/layers: layer '" + s.materials[std::size_t(j)].name +
-                                 "' has an interior of its own (ior, fade or caustics); a layer "
-                                 "shades the surface and the interior is the layered "
-                                 "material's, so expected them on '" +
-                                 m.name + "'");
+                throw InputError(
+                    at + "/layers: layer '" + s.materials[std::size_t(j)].name +
+                    "' has an interior of its own (ior, fade, caustics or dispersion); a "
+                    "layer shades the surface and the interior is the layered material's, so "
+                    "expected them on '" +
+                    m.name + "'");
     }
 }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Layered materials: POV-Ray's layered textures, several materials laid on one surface, each
 // seen through the filter and transmit of the layers above it. A layered material names its
-// layers; the object's interior (ior, fade, caustics) stays the layered material's own.
+// layers; the object's interior (ior, fade, caustics, dispersion) stays the layered material's
+// own.
 #pragma once
 
 #include <vector>

@@ -57,6 +57,15 @@ void check_facets(const Scene& s, const ObjectDesc& o, const std::string& at) {
                              "'; a facet shades the surface, the object's interior stays its "
                              "own, so expected the same fade_distance, fade_power, fade_color "
                              "and caustics");
+        if (mine.dispersion != parent.dispersion ||
+            mine.dispersion_samples != parent.dispersion_samples)
+            throw InputError(fat + "/material: material '" + mine.name + "' disperses as " +
+                             format_number(mine.dispersion) + " in " +
+                             std::to_string(mine.dispersion_samples) + " bands and the object's '" +
+                             parent.name + "' as " + format_number(parent.dispersion) + " in " +
+                             std::to_string(parent.dispersion_samples) +
+                             "; a facet shades the surface, the object's interior stays its own, "
+                             "so expected the same dispersion and dispersion_samples");
         if (mine.ior != parent.ior)
             throw InputError(fat + "/material: material '" + mine.name + "' has ior " +
                              format_number(mine.ior) + " and the object's '" + parent.name + "' " +

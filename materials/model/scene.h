@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "materials/model/dispersion.h"
 #include "materials/model/transform.h"
 #include "materials/params/params.h"
 
@@ -60,6 +61,12 @@ struct MaterialDesc {
     /// (1 + |N.D|^(kCausticsScale caustics)) times what the surface transmits, brightening
     /// the light that passes straight through; none while 0.
     double caustics = 0;
+    /// POV-Ray's dispersion: where the relative dispersion across a surface differs from 1, a
+    /// refracted ray of white light splits into dispersion_samples bands, each refracted by
+    /// ior x dispersion^(-(wavelength - 555 nm) / 350 nm) and weighed by its hue
+    /// (materials/model/dispersion.h); none while 1.
+    double dispersion = kDefaultDispersion;
+    int dispersion_samples = kDefaultDispersionSamples;
     /// A layered material's layers by name, in POV-Ray's order: the first is the bottom, each
     /// next lies on top (materials/model/layers.h). A layered material has no colour, terms or
     /// normal of its own; empty for a plain material.

@@ -56,21 +56,34 @@ const ParamSchema& settings_schema() {
 }
 
 const ParamSchema& material_schema() {
-    static const ParamSchema s{
-        color("color", {1, 1, 1}, "surface colour C, scene-linear"),
-        number("ior", 1, kMinIor, kMaxIor,
-               "index of refraction of the solid, for refraction and Fresnel (1: none)"),
-        number("fade_distance", 0, 0, kMaxCoordinate,
-               "interior fade: the distance inside at which light is fade_color + (1 - "
-               "fade_color) / 2 (0: no fade; POV-Ray's fade_distance)"),
-        number("fade_power", 0, 0, 1e6,
-               "interior fade's exponent; 1000 and above: exponential (POV-Ray's fade_power)"),
-        unit_color("fade_color", {0, 0, 0},
-                   "what the fade tends to far inside (POV-Ray's fade_color)"),
-        number("caustics", 0, 0, kMaxCoefficient,
-               "fake caustics: light through the surface is multiplied by 1 + |N.D|^(45 "
-               "caustics) (0: none; POV-Ray's caustics)"),
-    };
+    static const ParamSchema s = [] {
+        ParamSpec dispersion = number("dispersion", kDefaultDispersion, 0, kMaxDispersion,
+                                      "the index's spread over the spectrum: a refracted ray "
+                                      "splits into bands of index ior x "
+                                      "dispersion^(-(wavelength - 555 nm) / 350 nm) (1: none; "
+                                      "POV-Ray's dispersion)");
+        dispersion.min_exclusive = true;
+        return ParamSchema{
+            color("color", {1, 1, 1}, "surface colour C, scene-linear"),
+            number("ior", 1, kMinIor, kMaxIor,
+                   "index of refraction of the solid, for refraction and Fresnel (1: none)"),
+            number("fade_distance", 0, 0, kMaxCoordinate,
+                   "interior fade: the distance inside at which light is fade_color + (1 - "
+                   "fade_color) / 2 (0: no fade; POV-Ray's fade_distance)"),
+            number("fade_power", 0, 0, 1e6,
+                   "interior fade's exponent; 1000 and above: exponential (POV-Ray's fade_power)"),
+            unit_color("fade_color", {0, 0, 0},
+                       "what the fade tends to far inside (POV-Ray's fade_color)"),
+            number("caustics", 0, 0, kMaxCoefficient,
+                   "fake caustics: light through the surface is multiplied by 1 + |N.D|^(45 "
+                   "caustics) (0: none; POV-Ray's caustics)"),
+            dispersion,
+            integer("dispersion_samples", kDefaultDispersionSamples, kMinDispersionSamples,
+                    kMaxDispersionSamples,
+                    "how many bands a dispersing surface splits a ray into (POV-Ray's "
+                    "dispersion_samples)"),
+        };
+    }();
     return s;
 }
 
@@ -159,7 +172,9 @@ std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
             {"fade_distance", m.fade_distance},
             {"fade_power", m.fade_power},
             {"fade_color", m.fade_color},
-            {"caustics", m.caustics}};
+            {"caustics", m.caustics},
+            {"dispersion", m.dispersion},
+            {"dispersion_samples", double(m.dispersion_samples)}};
 }
 
 void set_material_values(MaterialDesc& m, const ParamSet& p) {
@@ -169,6 +184,8 @@ void set_material_values(MaterialDesc& m, const ParamSet& p) {
     m.fade_power = p.number("fade_power");
     m.fade_color = p.vec("fade_color");
     m.caustics = p.number("caustics");
+    m.dispersion = p.number("dispersion");
+    m.dispersion_samples = int(p.number("dispersion_samples"));
 }
 
 }  // namespace specula

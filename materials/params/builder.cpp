@@ -94,6 +94,12 @@ Material& Material::caustics(double c) {
     return *this;
 }
 
+Material& Material::dispersion(double d, int samples) {
+    m_dispersion = d;
+    m_dispersion_samples = samples;
+    return *this;
+}
+
 Material& Material::term(const std::string& type, std::map<std::string, ParamValue> params) {
     m_terms.emplace_back(type, std::move(params));
     return *this;
@@ -125,7 +131,9 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
          {"fade_distance", m_fade_distance},
          {"fade_power", m_fade_power},
          {"fade_color", m_fade_color},
-         {"caustics", m_caustics}},
+         {"caustics", m_caustics},
+         {"dispersion", m_dispersion},
+         {"dispersion_samples", double(m_dispersion_samples)}},
         where + "/");
     set_material_values(m, own);
     auto terms = m_terms;

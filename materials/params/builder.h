@@ -42,6 +42,9 @@ class Material {
     Material& fade(double distance, double power, const glm::dvec3& color = {0, 0, 0});
     /// POV-Ray's fake caustics of the solid (materials/model/scene.h MaterialDesc).
     Material& caustics(double c);
+    /// POV-Ray's dispersion of the solid and the bands it splits light into
+    /// (materials/model/scene.h MaterialDesc).
+    Material& dispersion(double d, int samples = kDefaultDispersionSamples);
     /// A layered material: the named materials laid on the surface, the first at the bottom
     /// (POV-Ray's order; materials/model/layers.h). It has no colour or terms of its own.
     Material& layers(std::vector<std::string> names);
@@ -68,6 +71,8 @@ class Material {
     double m_fade_distance = 0, m_fade_power = 0;
     glm::dvec3 m_fade_color{0, 0, 0};
     double m_caustics = 0;
+    double m_dispersion = kDefaultDispersion;
+    int m_dispersion_samples = kDefaultDispersionSamples;
     std::vector<std::string> m_layers;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
     std::vector<std::pair<std::string, Value>> m_sets;  // applied in order by resolve()

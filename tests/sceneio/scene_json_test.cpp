@@ -146,11 +146,11 @@ TEST(LoadSceneText, UnknownKeyInCamera) {
 
 TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
-    EXPECT_TRUE(
-        starts_with(msg,
-                    "t.json: /materials/red/phnog: unknown key: expected \"color\", "
-                    "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
-                    "\"normal\", \"layers\" or a term plugin ("))
+    EXPECT_TRUE(starts_with(
+        msg,
+        "t.json: /materials/red/phnog: unknown key: expected \"color\", "
+        "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
+        "\"dispersion\", \"dispersion_samples\", \"normal\", \"layers\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
