@@ -21,6 +21,7 @@ struct RenderPlan {
     bool shadows = true;              // trace shadow rays (some light casts shadows)
     bool reflection = true;           // trace mirror rays (some term reflects)
     bool refraction = true;           // trace transmitted rays (some term is transparent)
+    bool dispersion = true;           // split refracted rays into bands (some solid disperses)
     bool transparent_shadows = true;  // shadow rays pass through transparent blockers
     bool atmosphere = true;           // apply fog
     bool patterns = true;             // evaluate inputs bound to patterns at each hit
@@ -30,7 +31,7 @@ struct RenderPlan {
     bool derivatives = true;          // ray differentials and each hit's footprint
     bool shading_normals = true;      // turn Phong meshes' interpolated normals per hit
     bool vertex_shading = true;       // Gouraud meshes: interpolated vertex intensities
-    bool layered = false;             // some material is layered (materials/model/layers.h)
+    bool layered = true;              // shade lower layers (some material is layered)
     bool facets = true;               // look up surface-detail polygons at each hit
     bool double_shading = false;      // the local model in double (ShadingPrecision::Double)
     bool specialized = true;
