@@ -113,17 +113,71 @@ RayDifferential Tracer::reflected(const SurfacePoint& sp, const glm::vec3& d, bo
 // it), or, under total internal reflection (`total`), the mirror ray, whose colour is not
 // filtered. Where white light disperses it splits into bands (6.1). `eta`: n_here / n_beyond.
 // Fills next.through (and next.filtered, next.filter).
+// Whether the ray reflects totally where a solid of the scene disperses: a ray that splits
+// into bands never does as a whole, and one band refracts by its own index.
+bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interior& inside) const {
+    const SurfaceDispersion disp = dispersion_across(m_scene, inside, s.hit.object, s.entering);
+    return bends(eta, disp) && !splits(disp, inside) &&
+           totally_reflects(s.hit.d, facing(s.hit.d, s.sp->N), refracting_eta(eta, disp, inside));
+}
+
 void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float weight,
                          const Interior& inside, const RayDifferential* rd, Secondaries& next) {
+    // A scene with a dispersing solid takes the path that knows of bands.
+    if (m_plan.dispersion) [[unlikely]]
+        return transmitted_bands(s, eta, total, level, weight, inside, rd, next);
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     const glm::vec3& filter = sp.transmission;
     next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
     const float w = weight * max3(glm::abs(filter));
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
-    const SurfaceDispersion disp =
-        m_plan.dispersion ? dispersion_across(m_scene, inside, s.hit.object, s.entering)
-                          : SurfaceDispersion{};
+    if (std::abs(eta - 1.0f) < kSameIor) {
+        // A "continued" ray: it does not use up a trace level.
+        if (!admitted(w, true)) return;
+        // Straight on: only the origin moves (no normal derivative needed).
+        const RayDifferential on =
+            rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
+        next.filtered = true;
+        next.filter = filter;
+        next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
+        return;
+    }
+    if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
+        const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
+        const bool bumped = s.m->bump != nullptr;
+        const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
+        next.through = mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
+        return;
+    }
+    // Against the turned normal the shape's normal derivative turns too.
+    const glm::vec3 Nl = facing(d, sp.N);
+    const float turn = Nl == sp.N ? 1.0f : -1.0f;
+    glm::vec3 T;
+    refract_dir(d, Nl, eta, T);
+    const RayDifferential r =
+        rd ? leaving(sp, s.front, *rd,
+                     [&](const glm::vec3& dD, const glm::vec3& dN) {
+                         return refract_differential(d, Nl, eta, dD, turn * dN);
+                     })
+           : RayDifferential{};
+    next.filtered = true;
+    next.filter = filter;
+    next.through = secondary(leave(sp, T), T, level + 1, w, beyond, rd ? &r : nullptr);
+}
+
+// transmitted() where a solid of the scene disperses (renderer/dispersion.h): a white ray
+// splits into bands at a surface of unequal dispersion, a band refracts by its own index.
+void Tracer::transmitted_bands(const Shade& s, float eta, bool total, int level, float weight,
+                               const Interior& inside, const RayDifferential* rd,
+                               Secondaries& next) {
+    const SurfacePoint& sp = *s.sp;
+    const glm::vec3& d = s.hit.d;
+    const glm::vec3& filter = sp.transmission;
+    next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
+    const float w = weight * max3(glm::abs(filter));
+    const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
+    const SurfaceDispersion disp = dispersion_across(m_scene, inside, s.hit.object, s.entering);
     if (!bends(eta, disp)) {
         // A "continued" ray: it does not use up a trace level.
         if (!admitted(w, true)) return;

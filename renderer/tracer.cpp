@@ -10,7 +10,6 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/bump_mapping.h"
-#include "renderer/dispersion.h"
 #include "renderer/mesh_shading.h"
 #include "renderer/optics.h"
 #include "renderer/pattern_inputs.h"
@@ -296,12 +295,10 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     // reflection) is not added a second time (trace.cpp: ComputeLightedTexture). A ray that
     // splits into bands is never reflected as a whole, and one band refracts by its own index
     // (renderer/dispersion.h).
-    const SurfaceDispersion disp =
-        transmits && m_plan.dispersion
-            ? dispersion_across(m_scene, inside, s.hit.object, s.entering)
-            : SurfaceDispersion{};
-    const bool total = transmits && bends(eta, disp) && !splits(disp, inside) &&
-                       totally_reflects(d, facing(d, sp.N), refracting_eta(eta, disp, inside));
+    const bool total =
+        transmits && (m_plan.dispersion ? totally_reflects_dispersed(s, eta, inside)
+                                        : std::abs(eta - 1.0f) >= kSameIor &&
+                                              totally_reflects(d, facing(d, sp.N), eta));
     // A layered hit's lower layers first: tracing the top's ray may reuse the scratch their
     // surface points live in.
     if (m_plan.reflection && m.top_layer && s.layer_count) [[unlikely]]

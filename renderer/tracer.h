@@ -193,6 +193,11 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                               const RayDifferential& in) const;
     void transmitted(const Shade& s, float eta, bool total, int level, float weight,
                      const Interior& inside, const RayDifferential* rd, Secondaries& next);
+    [[gnu::noinline]] void transmitted_bands(const Shade& s, float eta, bool total, int level,
+                                             float weight, const Interior& inside,
+                                             const RayDifferential* rd, Secondaries& next);
+    [[gnu::noinline]] bool totally_reflects_dispersed(const Shade& s, float eta,
+                                                      const Interior& inside) const;
 
     // light_loop.cpp: the local model with its shadow rays, and its double reference.
     void local(const SurfacePoint* sp, const CompiledMaterial* const* mat, glm::vec3* result,
