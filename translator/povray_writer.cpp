@@ -56,12 +56,6 @@ std::vector<std::string> material_ids(const Scene& s) {
     return ids;
 }
 
-// Whether the material's solid needs an interior block: an ior, a fade, caustics or dispersion.
-bool has_interior(const MaterialDesc& m) {
-    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0 ||
-           m.dispersion != kDefaultDispersion || m.dispersion_samples != kDefaultDispersionSamples;
-}
-
 // POV-Ray's interior: the ior, the dispersion, the fade and the caustics where there are (its
 // keywords, its defaults). dispersion_samples is written whenever it is not the default, even
 // without a dispersion: a ray leaving a dispersing solid into this one splits into the larger
@@ -106,7 +100,7 @@ std::string material_sdl(const Scene& s, int i, const std::vector<std::string>& 
     const MaterialDesc& m = s.materials[std::size_t(i)];
     const std::string& id = ids[std::size_t(i)];
     const std::string interior =
-        has_interior(m) ? "\n#declare " + interior_id(id) + " = " + interior_sdl(m) : "";
+        m.has_interior() ? "\n#declare " + interior_id(id) + " = " + interior_sdl(m) : "";
     const std::string texture =
         m.layers.empty() ? texture_sdl(m, reg, ctx) : layered_sdl(s, i, ids);
     return render_template(builtin_template("material.pov"),
@@ -189,7 +183,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];
         objects.push_back(
-            object_sdl(o, i, ids, has_interior(scene.materials[o.material]), reg, ctx));
+            object_sdl(o, i, ids, scene.materials[o.material].has_interior(), reg, ctx));
     }
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +

@@ -41,11 +41,6 @@ std::vector<int> bottom_first(const Scene& s, int material, const std::string& a
     return out;
 }
 
-bool has_interior(const MaterialDesc& m) {
-    return m.ior != 1 || m.fade_distance != 0 || m.caustics != 0 ||
-           m.dispersion != kDefaultDispersion || m.dispersion_samples != kDefaultDispersionSamples;
-}
-
 }  // namespace
 
 std::vector<int> layer_stack(const Scene& s, int material) {
@@ -70,7 +65,7 @@ void check_layers(const Scene& s) {
                              " layers after nested layered materials are expanded; at most " +
                              std::to_string(kMaxLayers));
         for (int j : stack)
-            if (has_interior(s.materials[std::size_t(j)]))
+            if (s.materials[std::size_t(j)].has_interior())
                 throw InputError(
                     at + "/layers: layer '" + s.materials[std::size_t(j)].name +
                     "' has an interior of its own (ior, fade, caustics or dispersion); a "

@@ -75,6 +75,13 @@ struct MaterialDesc {
     /// A bump map perturbing the shading normal before every term, reflection and refraction
     /// (materials/mapping/bump.h); none when null.
     std::shared_ptr<const BumpDesc> normal;
+
+    /// Whether any interior key differs from its default: the solid then has an interior of
+    /// its own (POV-Ray's `interior { }` block).
+    bool has_interior() const {
+        return ior != 1 || fade_distance != 0 || caustics != 0 ||
+               dispersion != kDefaultDispersion || dispersion_samples != kDefaultDispersionSamples;
+    }
 };
 
 /// Surface-detail polygons of one material laid on an object (materials/mapping/facets.h): where one
