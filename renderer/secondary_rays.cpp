@@ -121,49 +121,70 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
            totally_reflects(s.hit.d, facing(s.hit.d, s.sp->N), refracting_eta(eta, disp, inside));
 }
 
+// The transmitted ray's three ways, shared by the plain path and the one that knows of bands.
+// Straight on, where the index does not change: a "continued" ray, which does not use up a
+// trace level; only the origin moves (no normal derivative needed).
+[[gnu::always_inline]] inline void Tracer::continued(const Shade& s, float w,
+                                                     const Interior& beyond, int level,
+                                                     const RayDifferential* rd, Secondaries& next) {
+    const SurfacePoint& sp = *s.sp;
+    const glm::vec3& d = s.hit.d;
+    if (!admitted(w, true)) return;
+    const RayDifferential on =
+        rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
+    next.filtered = true;
+    next.filter = sp.transmission;
+    next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
+}
+
+// Reflected inside (total internal reflection): about the bumped normal as a mirror's.
+[[gnu::always_inline]] inline Tracer::ColourRef Tracer::reflected_inside(
+    const Shade& s, float w, int level, const Interior& inside, const RayDifferential* rd) {
+    const SurfacePoint& sp = *s.sp;
+    const glm::vec3& d = s.hit.d;
+    const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
+    const bool bumped = s.m->bump != nullptr;
+    const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
+    return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
+}
+
+// Refracted by the index ratio e into `to`, about Nl, the normal turned against the ray
+// (against which the shape's normal derivative turns too).
+[[gnu::always_inline]] inline Tracer::ColourRef Tracer::refracted(const Shade& s,
+                                                                  const glm::vec3& Nl, float e,
+                                                                  float w, int level,
+                                                                  const Interior& to,
+                                                                  const RayDifferential* rd) {
+    const SurfacePoint& sp = *s.sp;
+    const glm::vec3& d = s.hit.d;
+    const float turn = Nl == sp.N ? 1.0f : -1.0f;
+    glm::vec3 T;
+    refract_dir(d, Nl, e, T);
+    const RayDifferential r = rd ? leaving(sp, s.front, *rd,
+                                           [&](const glm::vec3& dD, const glm::vec3& dN) {
+                                               return refract_differential(d, Nl, e, dD, turn * dN);
+                                           })
+                                 : RayDifferential{};
+    return secondary(leave(sp, T), T, level + 1, w, to, rd ? &r : nullptr);
+}
+
 void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float weight,
                          const Interior& inside, const RayDifferential* rd, Secondaries& next) {
     // A scene with a dispersing solid takes the path that knows of bands.
     if (m_plan.dispersion) [[unlikely]]
         return transmitted_bands(s, eta, total, level, weight, inside, rd, next);
     const SurfacePoint& sp = *s.sp;
-    const glm::vec3& d = s.hit.d;
-    const glm::vec3& filter = sp.transmission;
     next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
-    const float w = weight * max3(glm::abs(filter));
+    const float w = weight * max3(glm::abs(sp.transmission));
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
-    if (std::abs(eta - 1.0f) < kSameIor) {
-        // A "continued" ray: it does not use up a trace level.
-        if (!admitted(w, true)) return;
-        // Straight on: only the origin moves (no normal derivative needed).
-        const RayDifferential on =
-            rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
-        next.filtered = true;
-        next.filter = filter;
-        next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
+    if (std::abs(eta - 1.0f) < kSameIor) return continued(s, w, beyond, level, rd, next);
+    if (total) {  // unfiltered
+        next.through = reflected_inside(s, w, level, inside, rd);
         return;
     }
-    if (total) {  // reflected inside: unfiltered, and about the bumped normal as a mirror's
-        const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-        const bool bumped = s.m->bump != nullptr;
-        const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
-        next.through = mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
-        return;
-    }
-    // Against the turned normal the shape's normal derivative turns too.
-    const glm::vec3 Nl = facing(d, sp.N);
-    const float turn = Nl == sp.N ? 1.0f : -1.0f;
-    glm::vec3 T;
-    refract_dir(d, Nl, eta, T);
-    const RayDifferential r =
-        rd ? leaving(sp, s.front, *rd,
-                     [&](const glm::vec3& dD, const glm::vec3& dN) {
-                         return refract_differential(d, Nl, eta, dD, turn * dN);
-                     })
-           : RayDifferential{};
     next.filtered = true;
-    next.filter = filter;
-    next.through = secondary(leave(sp, T), T, level + 1, w, beyond, rd ? &r : nullptr);
+    next.filter = sp.transmission;
+    next.through = refracted(s, facing(s.hit.d, sp.N), eta, w, level, beyond, rd);
 }
 
 // transmitted() where a solid of the scene disperses (renderer/dispersion.h): a white ray
@@ -173,61 +194,31 @@ void Tracer::transmitted_bands(const Shade& s, float eta, bool total, int level,
                                Secondaries& next) {
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
-    const glm::vec3& filter = sp.transmission;
     next.through = ColourRef{};  // what a ray the gates stop brings: nothing, unfiltered
-    const float w = weight * max3(glm::abs(filter));
+    const float w = weight * max3(glm::abs(sp.transmission));
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
     const SurfaceDispersion disp = dispersion_across(m_scene, inside, s.hit.object, s.entering);
-    if (!bends(eta, disp)) {
-        // A "continued" ray: it does not use up a trace level.
-        if (!admitted(w, true)) return;
-        // Straight on: only the origin moves (no normal derivative needed).
-        const RayDifferential on =
-            rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
-        next.filtered = true;
-        next.filter = filter;
-        next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
-        return;
-    }
-    // Reflected inside: about the bumped normal as a mirror's, and for the incoming ray's
-    // light (a band beyond the critical angle reflects the white ray it was split from).
-    const auto reflected_inside = [&] {
-        const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-        const bool bumped = s.m->bump != nullptr;
-        const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
-        return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
-    };
+    if (!bends(eta, disp)) return continued(s, w, beyond, level, rd, next);
+    // A band beyond the critical angle reflects the white ray it was split from.
     if (total) {  // unfiltered
-        next.through = reflected_inside();
+        next.through = reflected_inside(s, w, level, inside, rd);
         return;
     }
-    // Against the turned normal the shape's normal derivative turns too.
     const glm::vec3 Nl = facing(d, sp.N);
-    const float turn = Nl == sp.N ? 1.0f : -1.0f;
-    const auto refracted = [&](float e, const Interior& to) {
-        glm::vec3 T;
-        refract_dir(d, Nl, e, T);
-        const RayDifferential r =
-            rd ? leaving(sp, s.front, *rd,
-                         [&](const glm::vec3& dD, const glm::vec3& dN) {
-                             return refract_differential(d, Nl, e, dD, turn * dN);
-                         })
-               : RayDifferential{};
-        return secondary(leave(sp, T), T, level + 1, w, to, rd ? &r : nullptr);
-    };
     next.filtered = true;
-    next.filter = filter;
+    next.filter = sp.transmission;
     if (splits(disp, inside)) {
         // The bands' colours are summed here, so each is traced and shaded at once, depth
         // first, the order a deferred tree records rays in: the same gates decide alike.
         const bool defer = std::exchange(m_defer, false);
         next.through = {dispersed(disp, eta, beyond, [&](float e, const Interior& band) {
-            return value(totally_reflects(d, Nl, e) ? reflected_inside() : refracted(e, band));
+            return value(totally_reflects(d, Nl, e) ? reflected_inside(s, w, level, inside, rd)
+                                                    : refracted(s, Nl, e, w, level, band, rd));
         })};
         m_defer = defer;
         return;
     }
-    next.through = refracted(refracting_eta(eta, disp, inside), beyond);
+    next.through = refracted(s, Nl, refracting_eta(eta, disp, inside), w, level, beyond, rd);
 }
 
 }  // namespace specula

@@ -193,6 +193,12 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                               const RayDifferential& in) const;
     void transmitted(const Shade& s, float eta, bool total, int level, float weight,
                      const Interior& inside, const RayDifferential* rd, Secondaries& next);
+    void continued(const Shade& s, float w, const Interior& beyond, int level,
+                   const RayDifferential* rd, Secondaries& next);
+    ColourRef reflected_inside(const Shade& s, float w, int level, const Interior& inside,
+                               const RayDifferential* rd);
+    ColourRef refracted(const Shade& s, const glm::vec3& Nl, float e, float w, int level,
+                        const Interior& to, const RayDifferential* rd);
     [[gnu::noinline]] void transmitted_bands(const Shade& s, float eta, bool total, int level,
                                              float weight, const Interior& inside,
                                              const RayDifferential* rd, Secondaries& next);
