@@ -143,7 +143,7 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-    const bool bumped = s.m->bump != nullptr;
+    const bool bumped = s.m->top().bump != nullptr;  // the layer that shaded sp.N
     const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
     return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
 }
