@@ -163,26 +163,59 @@ double PovNoise::solid(const glm::dvec3& p) const {
     return lerp(sz, c, d);
 }
 
+namespace {
+
+// The lattice cell around a point, as both the scalar and the vector noise read it: per axis
+// the offsets from the cell's low and high corners, the s-curve weights, the hashes of the
+// four (x, y) corners and the z index.
+struct Cell {
+    double f[3][2];           // axis, corner (0 low, 1 high): the offset from it
+    double wxy[2][2], wz[2];  // weights: (x, y) corner products, then z's
+    int hash[2][2], iz;       // the (x, y) corners' hashes
+    explicit Cell(const glm::dvec3& p) {
+        const Axis a[3] = {axis(p.x), axis(p.y), axis(p.z)};
+        double sc[3], tc[3];
+        for (int k = 0; k < 3; ++k) {
+            f[k][0] = a[k].f;
+            f[k][1] = a[k].f - 1;
+            sc[k] = scurve(a[k].f);
+            tc[k] = 1 - sc[k];
+        }
+        wxy[0][0] = tc[0] * tc[1];
+        wxy[1][0] = sc[0] * tc[1];
+        wxy[0][1] = tc[0] * sc[1];
+        wxy[1][1] = sc[0] * sc[1];
+        wz[0] = tc[2];
+        wz[1] = sc[2];
+        for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+                hash[x][y] = hash2(a[0].i + x, a[1].i + y);
+        iz = a[2].i;
+    }
+    // Corner (x, y, z)'s share from the table entries at m (+ 8c for DNoise's component c).
+    double share(const double* rt, int x, int y, int z, int c) const {
+        return incr(rt + entry(hash[x][y], iz + z) + 8 * c, wxy[x][y] * wz[z], f[0][x], f[1][y],
+                    f[2][z]);
+    }
+};
+
+// POV-Ray's corner orders: the scalar noise's, and the vector noise's, which differs.
+constexpr int kNoiseCorners[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                                     {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}};
+constexpr int kDNoiseCorners[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                      {0, 1, 1}, {1, 1, 1}, {1, 0, 1}, {0, 0, 1}};
+
+}  // namespace
+
 double PovNoise::noise(const glm::dvec3& p, int generator) const {
     if (generator == 3) return std::clamp(0.5 * (1.59 * solid(p) + 0.985), 0.0, 1.0);
-    const Axis X = axis(p.x), Y = axis(p.y), Z = axis(p.z);
-    const double x_ix = X.f, y_iy = Y.f, z_iz = Z.f;
-    const double x_jx = x_ix - 1, y_jy = y_iy - 1, z_jz = z_iz - 1;
-    const double sx = scurve(x_ix), sy = scurve(y_iy), sz = scurve(z_iz);
-    const double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
-    const double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-    const int ixiy = hash2(X.i, Y.i), jxiy = hash2(X.i + 1, Y.i);
-    const int ixjy = hash2(X.i, Y.i + 1), jxjy = hash2(X.i + 1, Y.i + 1);
-    const double* rt = m_rt.data();
-    const int iz = Z.i;
-    double sum = incr(rt + entry(ixiy, iz), txty * tz, x_ix, y_iy, z_iz);
-    sum += incr(rt + entry(jxiy, iz), sxty * tz, x_jx, y_iy, z_iz);
-    sum += incr(rt + entry(ixjy, iz), txsy * tz, x_ix, y_jy, z_iz);
-    sum += incr(rt + entry(jxjy, iz), sxsy * tz, x_jx, y_jy, z_iz);
-    sum += incr(rt + entry(ixiy, iz + 1), txty * sz, x_ix, y_iy, z_jz);
-    sum += incr(rt + entry(jxiy, iz + 1), sxty * sz, x_jx, y_iy, z_jz);
-    sum += incr(rt + entry(ixjy, iz + 1), txsy * sz, x_ix, y_jy, z_jz);
-    sum += incr(rt + entry(jxjy, iz + 1), sxsy * sz, x_jx, y_jy, z_jz);
+    const Cell cell(p);
+    double sum = 0;
+    for (int k = 0; k < 8; ++k) {
+        const auto& q = kNoiseCorners[k];
+        const double v = cell.share(m_rt.data(), q[0], q[1], q[2], 0);
+        sum = k == 0 ? v : sum + v;
+    }
     if (generator == 2) {
         sum += 1.05242;
         sum *= 0.48985582;
@@ -193,34 +226,15 @@ double PovNoise::noise(const glm::dvec3& p, int generator) const {
 }
 
 glm::dvec3 PovNoise::dnoise(const glm::dvec3& p) const {
-    const Axis X = axis(p.x), Y = axis(p.y), Z = axis(p.z);
-    const double x_ix = X.f, y_iy = Y.f, z_iz = Z.f;
-    const double x_jx = x_ix - 1, y_jy = y_iy - 1, z_jz = z_iz - 1;
-    const double sx = scurve(x_ix), sy = scurve(y_iy), sz = scurve(z_iz);
-    const double tx = 1 - sx, ty = 1 - sy, tz = 1 - sz;
-    const double txty = tx * ty, sxty = sx * ty, txsy = tx * sy, sxsy = sx * sy;
-    const int ixiy = hash2(X.i, Y.i), jxiy = hash2(X.i + 1, Y.i);
-    const int ixjy = hash2(X.i, Y.i + 1), jxjy = hash2(X.i + 1, Y.i + 1);
-    const int iz = Z.i;
+    const Cell cell(p);
     glm::dvec3 r(0.0);
-    bool first = true;
-    // POV-Ray's corner order for the vector noise, which differs from the scalar one's.
-    const auto corner = [&](int xy, int z, double s, double x, double y, double zz) {
-        const double* m = m_rt.data() + entry(xy, z);
+    for (int k = 0; k < 8; ++k) {
+        const auto& q = kDNoiseCorners[k];
         for (int c = 0; c < 3; ++c) {
-            const double v = incr(m + 8 * c, s, x, y, zz);
-            r[c] = first ? v : r[c] + v;
+            const double v = cell.share(m_rt.data(), q[0], q[1], q[2], c);
+            r[c] = k == 0 ? v : r[c] + v;
         }
-        first = false;
-    };
-    corner(ixiy, iz, txty * tz, x_ix, y_iy, z_iz);
-    corner(jxiy, iz, sxty * tz, x_jx, y_iy, z_iz);
-    corner(jxjy, iz, sxsy * tz, x_jx, y_jy, z_iz);
-    corner(ixjy, iz, txsy * tz, x_ix, y_jy, z_iz);
-    corner(ixjy, iz + 1, txsy * sz, x_ix, y_jy, z_jz);
-    corner(jxjy, iz + 1, sxsy * sz, x_jx, y_jy, z_jz);
-    corner(jxiy, iz + 1, sxty * sz, x_jx, y_iy, z_jz);
-    corner(ixiy, iz + 1, txty * sz, x_ix, y_iy, z_jz);
+    }
     return r;
 }
 
