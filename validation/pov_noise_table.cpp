@@ -12,21 +12,12 @@
 #include <sstream>
 
 #include "imaging/error.h"
+#include "materials/params/format.h"
 
 namespace specula {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string num(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return b;
-}
-
-std::string point(const glm::dvec3& p) {
-    return num(p.x) + ", " + num(p.y) + ", " + num(p.z);
-}
 
 // The shortest decimal of at most 12 significant digits within 1e-12 of x: the literal POV-Ray's
 // table was written with, which the measurement recovers to about 1e-15.
@@ -71,10 +62,16 @@ struct Sample {
     double value = 0;  // Noise's value; DNoise's component
 };
 
-constexpr double kScale = 0.1;  // the turbulence warp's scale in the DNoise functions
+constexpr double kScale = 0.1;
+constexpr std::size_t kNone =
+    std::size_t(-1);  // the turbulence warp's scale in the DNoise functions
 const double kOffsets[] = {0.2, 0.4, 0.6, 0.8};
 
 }  // namespace
+
+std::string sdl_arguments(const glm::dvec3& p) {
+    return format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z);
+}
 
 std::vector<double> povray_values(const PovrayRunner& pov, const std::vector<std::string>& prelude,
                                   const std::vector<std::string>& expressions,
@@ -117,10 +114,10 @@ std::string dturbulence_function(const std::string& name, int c, double scale,
     axis[c] = 1;
     warp[c] = scale;
     // frequency 0: the gradient's own value, frac(p_c + scale D_c), with no wave step after.
-    return "#declare " + name + " = function { pattern { gradient <" + point(axis) +
-           "> frequency 0 warp { turbulence <" + point(warp) + "> octaves " +
-           std::to_string(t.octaves) + " omega " + num(t.omega) + " lambda " + num(t.lambda) +
-           " } } }";
+    return "#declare " + name + " = function { pattern { gradient <" + sdl_arguments(axis) +
+           "> frequency 0 warp { turbulence <" + sdl_arguments(warp) + "> octaves " +
+           std::to_string(t.octaves) + " omega " + format_number(t.omega) + " lambda " +
+           format_number(t.lambda) + " } } }";
 }
 
 double dnoise_from(double w, double p_c, double scale) {
@@ -142,27 +139,39 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
             throw ToolError("measuring POV-Ray's noise: no lattice point found for key " +
                             std::to_string(k));
     std::vector<Sample> samples;
+    // Where each key's samples are: the lattice point's three, then per axis the runs of four
+    // offsets for noise and (the last key only) for DNoise's z component.
+    struct Runs {
+        std::size_t lattice = 0;
+        std::size_t offsets[3][2] = {{0, kNone}, {0, kNone}, {0, kNone}};
+    };
+    std::vector<Runs> runs(256);
     const auto add = [&](Sample::Kind kind, int c, const glm::dvec3& p) {
         samples.push_back({kind, c, p, 0});
     };
     for (int k = 0; k < 256; ++k) {
         const glm::dvec3 P(at[std::size_t(k)]);
+        Runs& r = runs[std::size_t(k)];
+        r.lattice = samples.size();
         add(Sample::Noise1, 0, P);
         add(Sample::DNoise, 1, P);
         add(Sample::DNoise, 2, P);
         for (int a = 0; a < 3; ++a) {
             glm::dvec3 q = P;
+            r.offsets[a][0] = samples.size();
             for (double f : kOffsets) {
                 q[a] = P[a] + f;
                 add(Sample::Noise1, 0, q);
             }
             // The vector noise's own gradients matter only where noise's do not reach them:
             // the last key's z component (E[264..266]).
-            if (k == 255)
+            if (k == 255) {
+                r.offsets[a][1] = samples.size();
                 for (double f : kOffsets) {
                     q[a] = P[a] + f;
                     add(Sample::DNoise, 2, q);
                 }
+            }
         }
     }
     std::vector<std::string> prelude, expr;
@@ -171,8 +180,8 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
         prelude.push_back(dturbulence_function("D" + std::to_string(c), c, kScale, one));
     for (const Sample& s : samples)
         expr.push_back(s.kind == Sample::Noise1
-                           ? "f_noise_generator(" + point(s.p) + ", 1)"
-                           : "D" + std::to_string(s.component) + "(" + point(s.p) + ")");
+                           ? "f_noise_generator(" + sdl_arguments(s.p) + ", 1)"
+                           : "D" + std::to_string(s.component) + "(" + sdl_arguments(s.p) + ")");
     const std::vector<double> v = povray_values(pov, prelude, expr, workdir);
     for (std::size_t i = 0; i < samples.size(); ++i)
         samples[i].value = samples[i].kind == Sample::Noise1
@@ -181,34 +190,32 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
 
     // The constants: noise at a lattice point is E[k]/2 + 1/2, DNoise's component c E[k+4c]/2.
     std::vector<std::vector<double>> est(267);
-    std::size_t i = 0;
     std::vector<double> half(267, std::nan(""));
     for (int k = 0; k < 256; ++k) {
-        const Sample* s = &samples[i];
+        const Sample* s = &samples[runs[std::size_t(k)].lattice];
         est[std::size_t(k)].push_back(2 * (s[0].value - 0.5));
         est[std::size_t(k + 4)].push_back(2 * s[1].value);
         est[std::size_t(k + 8)].push_back(2 * s[2].value);
-        i += 3 + 3 * 4 + (k == 255 ? 3 * 4 : 0);
     }
     for (std::size_t j = 0; j < 267; ++j)
         if (!est[j].empty()) half[j] = est[j][0] / 2;
     // The gradients: along axis a from a lattice point, v = t (E_lo/2 + g_lo f) + s (E_hi/2 +
     // g_hi (f - 1)) with s the s-curve at f and t = 1 - s; two unknowns per axis and point.
-    i = 0;
     for (int k = 0; k < 256; ++k) {
         const glm::ivec3 P = at[std::size_t(k)];
-        i += 3;
         for (int a = 0; a < 3; ++a) {
             glm::ivec3 H = P;
             H[a] += 1;
             const int hi = PovNoise::key(H.x, H.y, H.z);
-            for (int c = 0; c < (k == 255 ? 2 : 1); ++c) {
+            for (int c = 0; c < 2; ++c) {
+                const std::size_t run = runs[std::size_t(k)].offsets[a][c];
+                if (run == kNone) continue;
                 // c 0: noise, constant E[k] (noise's +1/2 removed); c 1: DNoise's z, E[k+8].
                 const int base = c == 0 ? 0 : 8;
                 std::vector<double> p, q, rhs;
                 for (int n = 0; n < 4; ++n) {
                     const double f = kOffsets[n];
-                    const Sample& s = samples[i + std::size_t(c == 0 ? n : 4 + n)];
+                    const Sample& s = samples[run + std::size_t(n)];
                     double value = s.value;
                     if (c == 0) {
                         if (value <= 0 || value >= 1) continue;  // clamped: says nothing
@@ -226,7 +233,6 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
                     est[std::size_t(hi + base + 1 + a)].push_back(ghi);
                 }
             }
-            i += k == 255 ? 8 : 4;
         }
     }
     PovNoiseTable table{};
@@ -241,7 +247,8 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
         }
         if (hi - lo > 1e-9)
             throw ToolError("measuring POV-Ray's noise: table entry " + std::to_string(j) +
-                            " measured inconsistently (" + num(lo) + " to " + num(hi) + ")");
+                            " measured inconsistently (" + format_number(lo) + " to " +
+                            format_number(hi) + ")");
         table[j] = snapped(est[j][0]);
     }
     // Every value POV-Ray printed, reproduced.
@@ -250,8 +257,9 @@ PovNoiseTable measure_pov_noise_table(const PovrayRunner& pov, const std::string
         const double mine =
             s.kind == Sample::Noise1 ? noise.noise(s.p, 1) : noise.dnoise(s.p)[s.component];
         if (!(std::abs(mine - s.value) <= 1e-12))
-            throw ToolError("measuring POV-Ray's noise: the measured table gives " + num(mine) +
-                            " at (" + point(s.p) + "), POV-Ray " + num(s.value));
+            throw ToolError("measuring POV-Ray's noise: the measured table gives " +
+                            format_number(mine) + " at (" + sdl_arguments(s.p) + "), POV-Ray " +
+                            format_number(s.value));
     }
     return table;
 }
@@ -295,7 +303,7 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov) {
             std::ofstream out(tmp);
             out << "specula povray noise table 1\n" << version << "\n";
             for (double e : t)
-                out << num(e) << "\n";
+                out << format_number(e) << "\n";
         }
         fs::rename(tmp, file, ec);  // a cache that cannot be written is measured again
     }

@@ -15,6 +15,10 @@
 
 namespace specula {
 
+/// A point as the three arguments of an SDL function call, "x, y, z", each the shortest
+/// decimal that reads back as the same double.
+std::string sdl_arguments(const glm::dvec3& p);
+
 /// What POV-Ray prints for `expressions` (SDL float expressions, e.g. "f_noise_generator(0, 1,
 /// 2, 1)", with functions.inc included), each with 20 decimals, in one parse in `workdir`.
 /// Throws ToolError naming POV-Ray's failure, or a line it did not print.

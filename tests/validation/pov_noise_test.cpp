@@ -13,21 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#include "materials/params/format.h"
 #include "validation/pov_noise_table.h"
 
 namespace specula {
 namespace {
 namespace fs = std::filesystem;
-
-std::string num(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%.17g", v);
-    return b;
-}
-
-std::string at(const glm::dvec3& p) {
-    return num(p.x) + ", " + num(p.y) + ", " + num(p.z);
-}
 
 // Points where noise is delicate as well as ordinary ones: cell edges from both sides, within
 // POV-Ray's 1e-10 of an integer below it, large coordinates, negative ones.
@@ -50,8 +41,9 @@ std::vector<glm::dvec3> points(int n, double range) {
 std::string turbulence_function(const std::string& name, double scale, const PovTurbulence& t,
                                 int generator) {
     return "#declare " + name + " = function { pattern { marble frequency 0 ramp_wave turbulence " +
-           num(scale) + " octaves " + std::to_string(t.octaves) + " omega " + num(t.omega) +
-           " lambda " + num(t.lambda) + " noise_generator " + std::to_string(generator) + " } }";
+           format_number(scale) + " octaves " + std::to_string(t.octaves) + " omega " +
+           format_number(t.omega) + " lambda " + format_number(t.lambda) + " noise_generator " +
+           std::to_string(generator) + " } }";
 }
 
 class PovNoiseTest : public ::testing::Test {
@@ -91,7 +83,8 @@ TEST_F(PovNoiseTest, NoiseMatchesPovRayForEveryGenerator) {
     std::vector<std::string> expr;
     for (int g = 1; g <= 3; ++g)
         for (const glm::dvec3& p : ps)
-            expr.push_back("f_noise_generator(" + at(p) + ", " + std::to_string(g) + ")");
+            expr.push_back("f_noise_generator(" + sdl_arguments(p) + ", " + std::to_string(g) +
+                           ")");
     const std::vector<double> pov = ask({}, expr);
     double worst = 0;
     std::size_t i = 0;
@@ -99,7 +92,7 @@ TEST_F(PovNoiseTest, NoiseMatchesPovRayForEveryGenerator) {
         for (const glm::dvec3& p : ps) {
             const double d = std::abs(noise.noise(p, g) - pov[i++]);
             worst = std::max(worst, d);
-            EXPECT_LE(d, 1e-12) << "generator " << g << " at (" << at(p) << ")";
+            EXPECT_LE(d, 1e-12) << "generator " << g << " at (" << sdl_arguments(p) << ")";
         }
     std::printf("[pov-noise] noise, %zu points x 3 generators: max |native - POV-Ray| = %.3g\n",
                 ps.size(), worst);
@@ -118,8 +111,8 @@ TEST_F(PovNoiseTest, DNoiseAndDTurbulenceMatchPovRay) {
                 "T" + std::to_string(k) + "_" + std::to_string(c), c, scale, kinds[k]));
         for (const glm::dvec3& p : ps)
             for (int c = 0; c < 3; ++c)
-                expr.push_back("T" + std::to_string(k) + "_" + std::to_string(c) + "(" + at(p) +
-                               ")");
+                expr.push_back("T" + std::to_string(k) + "_" + std::to_string(c) + "(" +
+                               sdl_arguments(p) + ")");
     }
     const std::vector<double> pov = ask(prelude, expr);
     std::size_t i = 0;
@@ -135,7 +128,7 @@ TEST_F(PovNoiseTest, DNoiseAndDTurbulenceMatchPovRay) {
                 const double d = std::abs(mine[c] - theirs);
                 worst = std::max(worst, d);
                 EXPECT_LE(d, tol) << "octaves " << kinds[k].octaves << " omega " << kinds[k].omega
-                                  << " component " << c << " at (" << at(p) << ")";
+                                  << " component " << c << " at (" << sdl_arguments(p) << ")";
             }
         }
     }
@@ -156,7 +149,7 @@ TEST_F(PovNoiseTest, TurbulenceMatchesPovRayForEveryGenerator) {
             prelude.push_back(
                 turbulence_function(name, kinds[k].omega > 1 ? 0.01 : 0.1, kinds[k], g));
             for (const glm::dvec3& p : ps)
-                expr.push_back(name + "(" + at(p) + ")");
+                expr.push_back(name + "(" + sdl_arguments(p) + ")");
         }
     const std::vector<double> pov = ask(prelude, expr);
     std::size_t i = 0;
@@ -169,8 +162,8 @@ TEST_F(PovNoiseTest, TurbulenceMatchesPovRayForEveryGenerator) {
                 const double d = std::abs(noise.turbulence(p, kinds[k], g) - theirs);
                 worst = std::max(worst, d);
                 EXPECT_LE(d, 1e-12 + 4 * std::abs(p.x) * 2.2e-16 / scale)
-                    << "generator " << g << " octaves " << kinds[k].octaves << " at (" << at(p)
-                    << ")";
+                    << "generator " << g << " octaves " << kinds[k].octaves << " at ("
+                    << sdl_arguments(p) << ")";
             }
         }
     std::printf(
