@@ -4,7 +4,6 @@
 // the same image to the bit. The scenes cover glass, mirrors, bump maps with total internal
 // reflection, fades and shadows through transparent blockers, so every path the layered
 // shading takes beside the plain one is held to it.
-#include <cstring>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -14,6 +13,7 @@
 #include "materials/model/scene.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "support/same_bits.h"
 
 namespace specula {
 namespace {
@@ -63,11 +63,8 @@ TEST_P(OneLayer, RendersAsItsLayer) {
         opts.textures = &textures;
         const Image a = render(plain, opts);
         const Image b = render(layered, opts);
-        ASSERT_EQ(a.rgb.size(), b.rgb.size());
-        std::size_t differ = 0;
-        for (std::size_t i = 0; i < a.rgb.size(); ++i)
-            differ += std::memcmp(&a.rgb[i], &b.rgb[i], sizeof a.rgb[i]) != 0;
-        EXPECT_EQ(differ, 0u) << GetParam() << (specialize ? "" : " (--no-specialize)");
+        EXPECT_TRUE(testing::same_bits(a, b))
+            << GetParam() << (specialize ? "" : " (--no-specialize)");
     }
 }
 

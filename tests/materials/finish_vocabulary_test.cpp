@@ -15,6 +15,7 @@
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
 #include "materials/params/params.h"
+#include "support/expect_rgb.h"
 
 namespace specula {
 namespace {
@@ -50,11 +51,7 @@ LightSample light(glm::vec3 L, std::uint32_t index = 0) {
     return ls;
 }
 
-void expect_rgb(const glm::vec3& got, const glm::dvec3& want, double ulps) {
-    for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(got[i], want[i], ulps * FLT_EPSILON * std::abs(want[i]))
-            << "channel " << i << " got " << got[i] << " want " << want[i];
-}
+using testing::expect_rgb;
 
 const glm::vec3 kUp(0, 0, 1);
 const glm::vec3 kFront(0.6f, 0, 0.8f);  // N.L = 0.8, exact in float

@@ -13,6 +13,7 @@
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
 #include "materials/params/params.h"
+#include "support/expect_rgb.h"
 
 namespace specula {
 namespace {
@@ -76,13 +77,7 @@ LightSample light(glm::vec3 L, glm::vec3 Il = {1.0f, 0.5f, 2.0f}, bool highlight
     return ls;
 }
 
-// Relative comparison per channel, in units of FLT_EPSILON: the float roundings between the
-// inputs and the result, counted at each use.
-void expect_rgb(const glm::vec3& got, const glm::dvec3& want, double ulps) {
-    for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(got[i], want[i], ulps * FLT_EPSILON * std::abs(want[i]))
-            << "channel " << i << " got " << got[i] << " want " << want[i];
-}
+using testing::expect_rgb;
 
 void expect_zero(const glm::vec3& got) {
     EXPECT_EQ(got.r, 0.0f);
