@@ -73,14 +73,14 @@ Material& Material::color(const PatternRef& p) {
 }
 
 Material& Material::ior(double n) {
-    m_ior = n;
+    m_own["ior"] = n;
     return *this;
 }
 
 Material& Material::fade(double distance, double power, const glm::dvec3& color) {
-    m_fade_distance = distance;
-    m_fade_power = power;
-    m_fade_color = color;
+    m_own["fade_distance"] = distance;
+    m_own["fade_power"] = power;
+    m_own["fade_color"] = color;
     return *this;
 }
 
@@ -90,13 +90,13 @@ Material& Material::layers(std::vector<std::string> names) {
 }
 
 Material& Material::caustics(double c) {
-    m_caustics = c;
+    m_own["caustics"] = c;
     return *this;
 }
 
 Material& Material::dispersion(double d, int samples) {
-    m_dispersion = d;
-    m_dispersion_samples = samples;
+    m_own["dispersion"] = d;
+    m_own["dispersion_samples"] = double(samples);
     return *this;
 }
 
@@ -123,19 +123,11 @@ MaterialDesc Material::resolve(const std::string& name, const Registry& reg,
     m.name = name;
     const ParamSpec& color_spec = *material_schema().find("color");
     const BindingRequest* bound = std::get_if<BindingRequest>(&m_color);
-    const ParamSet own = validate_params(
-        material_schema(),
-        {{"color", bound ? ParamValue(resolve_binding(reg, color_spec, *bound, where + "/color"))
-                         : std::get<ParamValue>(m_color)},
-         {"ior", m_ior},
-         {"fade_distance", m_fade_distance},
-         {"fade_power", m_fade_power},
-         {"fade_color", m_fade_color},
-         {"caustics", m_caustics},
-         {"dispersion", m_dispersion},
-         {"dispersion_samples", double(m_dispersion_samples)}},
-        where + "/");
-    set_material_values(m, own);
+    // The keys not given take the schema's defaults, as in a JSON scene.
+    std::map<std::string, ParamValue> given = m_own;
+    given["color"] = bound ? ParamValue(resolve_binding(reg, color_spec, *bound, where + "/color"))
+                           : std::get<ParamValue>(m_color);
+    set_material_values(m, validate_params(material_schema(), given, where + "/"));
     auto terms = m_terms;
     for (const auto& [param, value] : m_sets) {
         std::map<std::string, ParamValue>* target = nullptr;

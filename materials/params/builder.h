@@ -67,12 +67,9 @@ class Material {
   private:
     using Value = std::variant<ParamValue, BindingRequest>;
     Value m_color = ParamValue(glm::dvec3(1, 1, 1));
-    double m_ior = 1;
-    double m_fade_distance = 0, m_fade_power = 0;
-    glm::dvec3 m_fade_color{0, 0, 0};
-    double m_caustics = 0;
-    double m_dispersion = kDefaultDispersion;
-    int m_dispersion_samples = kDefaultDispersionSamples;
+    /// The material's own keys set so far (ior, fade, caustics, dispersion: its interior),
+    /// by their names in the material schema.
+    std::map<std::string, ParamValue> m_own;
     std::vector<std::string> m_layers;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
     std::vector<std::pair<std::string, Value>> m_sets;  // applied in order by resolve()
