@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The cost of Specula's procedural texturing: one evaluation of the gradient noise and of its
-// turbulence (ns each), and a whole render with procedural materials against the same scene
-// with plain colours.
+// turbulence (ns each), the same for POV-Ray's noise and turbulence, and a whole render with
+// procedural materials against the same scene with plain colours.
 //   build/bin/specula_bench --benchmark_filter='Noise|Turbulence|Procedural|PlainColours'
 #include <random>
 #include <vector>
@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "materials/mapping/noise.h"
+#include "materials/mapping/pov_noise.h"
 #include "materials/params/builder.h"
 #include "renderer/render.h"
 
@@ -60,6 +61,56 @@ void BM_Granite(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Granite);
+
+// POV-Ray's noise over a stand-in table: its cost does not depend on the constants (the table
+// is measured from POV-Ray at run time, validation/pov_noise_table.h, which this program does
+// not run), so any 267 numbers time it faithfully.
+const PovNoise& pov_noise() {
+    static const PovNoise n = [] {
+        PovNoiseTable t{};
+        std::mt19937_64 rng(2);
+        std::uniform_real_distribution<double> u(-1, 1);
+        for (double& e : t)
+            e = u(rng);
+        return PovNoise(t);
+    }();
+    return n;
+}
+
+// POV-Ray's Noise for generator `range(0)` (1, 2, or 3: Perlin's improved noise).
+void BM_PovNoise(benchmark::State& state) {
+    const int g = int(state.range(0));
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(pov_noise().noise(pts[i], g));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_PovNoise)->Arg(1)->Arg(2)->Arg(3);
+
+// POV-Ray's scalar Turbulence (generator 2) and its vector DTurbulence, `range(0)` octaves.
+void BM_PovTurbulence(benchmark::State& state) {
+    const PovTurbulence t{int(state.range(0)), 0.5, 2};
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(pov_noise().turbulence(pts[i], t, 2));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_PovTurbulence)->Arg(1)->Arg(6);
+
+void BM_PovDTurbulence(benchmark::State& state) {
+    const PovTurbulence t{int(state.range(0)), 0.5, 2};
+    const std::vector<glm::dvec3>& pts = points();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(pov_noise().dturbulence(pts[i], t));
+        i = (i + 1) % pts.size();
+    }
+}
+BENCHMARK(BM_PovDTurbulence)->Arg(1)->Arg(6);
 
 // The showcase's materials (validation/suite/proc_showcase) against plain colours on the same
 // objects: what procedural texturing adds to a render.

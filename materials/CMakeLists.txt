@@ -36,6 +36,7 @@ add_library(specula_materials SHARED
   mapping/facets.cpp
   mapping/noise.cpp
   mapping/pov_noise.cpp
+  mapping/pov_pattern.cpp
   mapping/pattern.cpp
   mapping/wave.cpp
   meshes/mesh.cpp

@@ -8,10 +8,10 @@
 namespace specula {
 
 CompiledScene compile_scene(const Scene& scene, const Registry& reg, const RenderFrame& frame,
-                            TextureSource* textures) {
+                            TextureSource* textures, PovNoiseSource* pov_noise) {
     CompiledScene c;
     for (const MaterialDesc& m : scene.materials)
-        c.materials.push_back(CompiledMaterial::compile(m, reg, scene, textures));
+        c.materials.push_back(CompiledMaterial::compile(m, reg, scene, textures, pov_noise));
     CompiledMaterial::link_layers(c.materials, scene);
     for (const PluginUse& l : scene.lights)
         c.lights.push_back(reg.require<LightPlugin>(l.type, scene.source).create(l.params));

@@ -49,10 +49,11 @@ struct CompiledScene {
 };
 
 /// Compiles `scene` (already in render space, `frame` says where that sits in the world);
-/// image files come through `textures`. Throws InputError naming the scene for what cannot
+/// image files come through `textures`, POV-Ray's noise through `pov_noise`. Throws InputError naming the scene for what cannot
 /// be bound (an unknown plugin, facets on a shape that has none).
 SPECULA_RENDERER_INTERNAL CompiledScene compile_scene(const Scene& scene, const Registry& reg,
                                                       const RenderFrame& frame,
-                                                      TextureSource* textures);
+                                                      TextureSource* textures,
+                                                      PovNoiseSource* pov_noise);
 
 }  // namespace specula

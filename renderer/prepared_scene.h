@@ -35,7 +35,7 @@ struct PreparedScene {
     PreparedScene(const Scene& scene, const RenderOptions& opts, const Registry& reg)
         : frame{scene.camera.location},
           local(translated(scene, frame.origin, reg)),
-          compiled(compile_scene(local, reg, frame, opts.textures)),
+          compiled(compile_scene(local, reg, frame, opts.textures, opts.pov_noise)),
           geo(shape_list(compiled), scene.source),
           cam(camera_frame(local.camera, local.width, local.height)),
           tol(RayTolerances::for_extent(scene_extent(local, geo, reg))) {}

@@ -19,6 +19,7 @@
 
 namespace specula {
 
+class PovNoiseSource;
 class TextureSource;
 
 /// The ray tracer, or the scanline rasterizer (meshes only, renderer/scanline.h).
@@ -46,6 +47,10 @@ struct RenderOptions {
     bool perspective_correct = false;
     /// Ray tracer only: double is the shading reference (slower; `specula render --precision`).
     ShadingPrecision precision = ShadingPrecision::Float;
+    /// Where POV-Ray's noise comes from (its table measured from the installed POV-Ray,
+    /// validation/pov_noise_table.h); required by scenes whose patterns read it, which
+    /// otherwise stop with a message.
+    PovNoiseSource* pov_noise = nullptr;
 };
 
 struct RenderStats {

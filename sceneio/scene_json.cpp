@@ -146,6 +146,7 @@ class Reader {
                 if (v.is_number()) return v.get<double>();  // a grey, promoted by validation
                 [[fallthrough]];
             case ParamType::Vector:
+                if (v.is_number() && spec.promotes_number) return v.get<double>();  // likewise
                 if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
                     !v[2].is_number())
                     fail(at, "expected " + spec.expectation() +
@@ -253,18 +254,26 @@ class Reader {
         const bool colour = target.type == ParamType::Color;
         for (std::size_t i = 0; i < map.size(); ++i) {
             const std::string at = ptr + "/map/" + std::to_string(i);
-            const json* out = &map[i];
-            MapEntry e;
-            if (!list) {
-                if (!map[i].is_array() || map[i].size() != 2)
-                    fail(at, std::string("expected [value, ") + (colour ? "colour" : "number") +
-                                 "], got " + shown(map[i]));
-                e.value = number(map[i][0], at + "/0");
-                out = &map[i][1];
+            const auto output = [&](const json& v, const std::string& oat) {
+                return colour ? vec3(v, oat) : glm::dvec3(number(v, oat), 0, 0);
+            };
+            if (list) {
+                req.map.push_back({0, output(map[i], at)});
+                req.map_where.push_back({i, 0, 1});
+                continue;
             }
-            const std::string oat = list ? at : at + "/1";
-            e.out = colour ? vec3(*out, oat) : glm::dvec3(number(*out, oat), 0, 0);
-            req.map.push_back(e);
+            // [value, out], or POV-Ray's range entry [a, b, out_a, out_b]: two entries.
+            if (!map[i].is_array() || (map[i].size() != 2 && map[i].size() != 4))
+                fail(at, std::string("expected [value, ") + (colour ? "colour" : "number") +
+                             "] or a range [from, to, " +
+                             (colour ? "colour, colour" : "number, number") + "], got " +
+                             shown(map[i]));
+            const std::size_t n = map[i].size() / 2;  // values first, then as many outputs
+            for (std::size_t k = 0; k < n; ++k) {
+                req.map.push_back({number(map[i][k], at + "/" + std::to_string(k)),
+                                   output(map[i][n + k], at + "/" + std::to_string(n + k))});
+                req.map_where.push_back({i, int(k), int(n + k)});
+            }
         }
         return resolve_binding(*m_reg, target, req, m_src + ": " + ptr);
     }

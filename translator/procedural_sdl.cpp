@@ -139,66 +139,99 @@ std::string pov_function_pattern(const std::string& value) {
     return "function { max(0, min(1, " + value + ")) }";
 }
 
+std::string pov_turbulence_modifiers(const ParamSet& p) {
+    const PatternTurbulence t = PatternTurbulence::from(p);
+    if (!t.any()) return "";
+    return " turbulence " + sdl_vector(t.amount) + " octaves " + std::to_string(t.pov.octaves) +
+           " omega " + sdl_number(t.pov.omega) + " lambda " + sdl_number(t.pov.lambda);
+}
+
 namespace {
 
 // What the procedural templates take: the whole pattern block; the parameters are spent here.
 void set_pattern(TemplateArgs& a, const std::string& pattern) {
     for (const ParamSpec& s : Turbulence::params())
         a.erase(s.name);
+    for (const ParamSpec& s : noise_choice_params())
+        a.erase(s.name);
     for (const ParamSpec& s : wave_params())
         a.erase(s.name);
     a["pattern"] = pattern;
 }
 
-// A built-in pattern with its frequency, phase and wave keywords (marble, wood).
-std::string builtin(const std::string& name, const Wave& w) {
-    return name + " frequency " + sdl_number(w.frequency) + " phase " + sdl_number(w.phase) + " " +
+// A built-in pattern with its turbulence, noise generator (when it reads noise), frequency,
+// phase and wave keywords.
+std::string builtin(const std::string& name, const ParamSet& p, bool reads_noise) {
+    const Wave w(p);
+    return name + pov_turbulence_modifiers(p) +
+           (reads_noise ? " noise_generator " + sdl_number(p.number("noise_generator")) : "") +
+           " frequency " + sdl_number(w.frequency) + " phase " + sdl_number(w.phase) + " " +
            pov_wave_keyword(w.shape);
+}
+
+bool povray_noise(const ParamSet& p) {
+    return p.str("noise") == "povray";
+}
+
+// Point + amount * D per component: Specula's vector turbulence at (x, y, z).
+std::array<std::string, 3> displaced(const ParamSet& p) {
+    const PatternTurbulence t = PatternTurbulence::from(p);
+    std::array<std::string, 3> xyz = {"x", "y", "z"};
+    if (!t.any()) return xyz;
+    const std::array<std::string, 3> d = pov_vector_turbulence(t.specula);
+    for (int c = 0; c < 3; ++c)
+        if (t.amount[c] != 0)
+            xyz[std::size_t(c)] += " + " + sdl_number(t.amount[c]) + "*(" + d[std::size_t(c)] + ")";
+    return xyz;
+}
+
+// "e*f", with e in parentheses unless it is a bare axis.
+std::string times(const std::string& e, const std::string& f) {
+    return (e.size() == 1 ? e : "(" + e + ")") + "*" + f;
 }
 
 }  // namespace
 
 void pov_noise_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    if (povray_noise(p)) return set_pattern(a, builtin("bozo", p, true));
     require_procedural_functions(ctx);
-    const double t = p.number("turbulence");
-    std::string n = pov_noise("x", "y", "z");
-    if (t != 0) {
-        const std::array<std::string, 3> d = pov_vector_turbulence(Turbulence::from(p));
-        const std::string ts = sdl_number(t);
-        n = pov_noise("x + " + ts + "*(" + d[0] + ")", "y + " + ts + "*(" + d[1] + ")",
-                      "z + " + ts + "*(" + d[2] + ")");
-    }
+    const std::array<std::string, 3> q = displaced(p);
+    const std::string n = pov_noise(q[0], q[1], q[2]);
     set_pattern(a, pov_function_pattern(pov_wave("0.5*" + n + " + 0.5", Wave(p))));
 }
 
 void pov_marble_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
-    const double t = p.number("turbulence");
-    if (t == 0) return set_pattern(a, builtin("marble", Wave(p)));
+    const double t = p.vec("turbulence").x;
+    if (t == 0 || povray_noise(p)) return set_pattern(a, builtin("marble", p, t != 0));
     require_procedural_functions(ctx);
     const std::string v = "x + " + sdl_number(t) + "*(" + pov_turbulence(Turbulence::from(p)) + ")";
     set_pattern(a, pov_function_pattern(pov_wave(v, Wave(p))));
 }
 
 void pov_wood_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
-    const double t = p.number("turbulence");
-    if (t == 0) return set_pattern(a, builtin("wood", Wave(p)));
+    const PatternTurbulence t = PatternTurbulence::from(p);
+    if (!t.any() || povray_noise(p)) return set_pattern(a, builtin("wood", p, false));
     require_procedural_functions(ctx);
-    const std::array<std::string, 3> d = pov_vector_turbulence(Turbulence::from(p));
-    const std::string ts = sdl_number(t);
-    const std::string ra = "specula_cycloidal((x + (" + d[0] + "))*" + ts + ") + x";
-    const std::string rb = "specula_cycloidal((y + (" + d[1] + "))*" + ts + ") + y";
+    const std::array<std::string, 3> d = pov_vector_turbulence(t.specula);
+    const std::string ra =
+        "specula_cycloidal((x + (" + d[0] + "))*" + sdl_number(t.amount.x) + ") + x";
+    const std::string rb =
+        "specula_cycloidal((y + (" + d[1] + "))*" + sdl_number(t.amount.y) + ") + y";
     set_pattern(a,
                 pov_function_pattern(pov_wave("specula_length2(" + ra + ", " + rb + ")", Wave(p))));
 }
 
 void pov_granite_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
+    if (povray_noise(p)) return set_pattern(a, builtin("granite", p, true));
     require_procedural_functions(ctx);
+    const std::array<std::string, 3> q = displaced(p);
     std::string sum;
     double weight = 1, freq = 4;
     for (int i = 0; i < kGraniteOctaves; ++i) {
         const std::string f = sdl_number(freq);
         sum += (i ? " + " : "") + std::string("min(abs(") +
-               pov_noise("x*" + f, "y*" + f, "z*" + f) + "), 0.5)*" + sdl_number(weight);
+               pov_noise(times(q[0], f), times(q[1], f), times(q[2], f)) + "), 0.5)*" +
+               sdl_number(weight);
         weight *= 0.5;
         freq *= 2;
     }

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "materials/mapping/noise.h"
+#include "materials/mapping/pov_pattern.h"
 #include "materials/mapping/wave.h"
 #include "translator/pov_impl.h"
 
@@ -43,6 +44,10 @@ std::array<std::string, 3> pov_vector_turbulence(const Turbulence& t);
 
 /// Wave's frequency step and shape applied to the expression `v`.
 std::string pov_wave(const std::string& v, const Wave& w);
+
+/// " turbulence <x, y, z> octaves n omega o lambda l" of a pattern's Turbulence::params(), or
+/// "" without turbulence: POV-Ray's own turbulence, on the built-in pattern it follows.
+std::string pov_turbulence_modifiers(const ParamSet& p);
 
 /// `function { ... }` of a pattern value, clamped to [0, 1] (see above).
 std::string pov_function_pattern(const std::string& value);

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -278,7 +279,7 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov) {
     if (version.empty())
         throw ToolError("POV-Ray's noise table is measured from POV-Ray, which was not found");
     const std::string dir = specula_cache_dir();
-    const fs::path file = dir.empty() ? fs::path() : fs::path(dir) / "povray-noise-table.txt";
+    const fs::path file = dir.empty() ? fs::path() : fs::path(dir) / pov_noise_cache_name(version);
     if (!file.empty()) {
         std::ifstream in(file);
         std::string magic, line;
@@ -308,6 +309,30 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov) {
         fs::rename(tmp, file, ec);  // a cache that cannot be written is measured again
     }
     return t;
+}
+
+std::string pov_noise_cache_name(const std::string& version) {
+    // "POV-Ray 3.7.0.10.unofficial" -> "3.7.0.10.unofficial": the first word with a digit,
+    // kept to characters that are safe in a file name.
+    std::istringstream words(version);
+    std::string w, number = "unknown";
+    while (words >> w)
+        if (w.find_first_of("0123456789") != std::string::npos) {
+            number = w;
+            break;
+        }
+    for (char& c : number)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+    return "povray-" + number + "-noise-table.txt";
+}
+
+PovrayNoiseSource::PovrayNoiseSource(PovrayOptions opts) : m_opts(std::move(opts)) {}
+PovrayNoiseSource::~PovrayNoiseSource() = default;
+
+const PovNoise& PovrayNoiseSource::pov_noise() {
+    const std::lock_guard<std::mutex> lock(m_mutex);
+    if (!m_noise) m_noise = std::make_unique<PovNoise>(pov_noise_table(PovrayRunner(m_opts)));
+    return *m_noise;
 }
 
 }  // namespace specula

@@ -5,6 +5,8 @@
 // (docs/povray-semantics.md 11.3).
 #pragma once
 
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -46,5 +48,23 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov);
 
 /// The cache directory above ("" when none of the variables is set).
 std::string specula_cache_dir();
+/// The cache file's name for POV-Ray version `version` (its `--version` line): the version
+/// number is part of it, so that each installed POV-Ray has its own table.
+std::string pov_noise_cache_name(const std::string& version);
+
+/// A render's POV-Ray noise from this POV-Ray's table (pov_noise_table), fetched on the first
+/// request only, so that a scene without POV-Ray's noise never runs POV-Ray. Thread-safe: the
+/// cases of a validation share one.
+class PovrayNoiseSource final : public PovNoiseSource {
+  public:
+    explicit PovrayNoiseSource(PovrayOptions opts = {});
+    ~PovrayNoiseSource() override;
+    const PovNoise& pov_noise() override;
+
+  private:
+    PovrayOptions m_opts;
+    std::mutex m_mutex;
+    std::unique_ptr<PovNoise> m_noise;
+};
 
 }  // namespace specula

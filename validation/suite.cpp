@@ -26,6 +26,7 @@
 #include "translator/povray_writer.h"
 #include "validation/diff_images.h"
 #include "validation/pov_bakes.h"
+#include "validation/pov_noise_table.h"
 #include "validation/povray_runner.h"
 #include "validation/thresholds.h"
 
@@ -152,7 +153,8 @@ void set_diff_images(Comparison& cmp, const DiffImages& d) {
 // Runs one case; every failure inside it is recorded in the report, not thrown.
 CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::path& out,
                     const ColorManager& cm, const PovrayRunner& pov,
-                    const PovrayOptions& pov_options, const Registry& reg) {
+                    const PovrayOptions& pov_options, PovNoiseSource& pov_noise,
+                    const Registry& reg) {
     CaseReport r;
     r.name = c.name;
     r.description = c.description;
@@ -187,6 +189,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     ro.threads = opts.threads;
     ro.specialize = opts.specialize;
     ro.textures = &textures;
+    ro.pov_noise = &pov_noise;
     RenderStats stats;
     const Image native = render(scene, ro, &stats, reg);
     r.native_s = stats.seconds;
@@ -463,6 +466,7 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
     po.timeout_s = opts.povray_timeout_s;
     po.threads = opts.threads;
     const PovrayRunner pov(po);
+    PovrayNoiseSource pov_noise(po);  // measured or read from the cache when a case needs it
 
     const fs::path out = fs::absolute(opts.out_dir);
     std::error_code ec;
@@ -494,7 +498,7 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
             // Whatever goes wrong inside one case (a bad spp, a full disk) is that case's
             // error; the other cases still run and the report is still written.
             try {
-                res.cases[i] = run_case(cases[i], opts, out, cm, pov, po, reg);
+                res.cases[i] = run_case(cases[i], opts, out, cm, pov, po, pov_noise, reg);
             } catch (const std::exception& e) {
                 CaseReport r;
                 r.name = cases[i].name;

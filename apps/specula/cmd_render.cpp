@@ -17,6 +17,7 @@
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "sceneio/scene_overrides.h"
+#include "validation/pov_noise_table.h"
 
 namespace specula {
 
@@ -82,8 +83,12 @@ int run_render(const RenderArgs& a) {
     // never loads OCIO or OIIO (imaging/module_api.h), and starts in milliseconds.
     LazyTextureCache textures([] { return ColorManager::from_environment(default_ocio_config()); });
     if (ext == ".png") textures.colors();  // a bad config is reported before rendering
+    // POV-Ray's noise table, for scenes whose patterns read POV-Ray's noise: from the cache,
+    // else measured from the installed POV-Ray, on the first such pattern only.
+    PovrayNoiseSource pov_noise;
     RenderOptions opts;
     opts.textures = &textures;
+    opts.pov_noise = &pov_noise;
     opts.spp = a.spp;
     opts.threads = a.threads;
     opts.specialize = !a.no_specialize;

@@ -140,9 +140,11 @@ double gradient_noise(const glm::dvec3& p) {
 }
 
 std::vector<ParamSpec> Turbulence::params() {
-    return {number("turbulence", 0, 0, 1e3, "amount of turbulence (0: none)"),
+    return {promoting(specula::vector(
+                "turbulence", glm::dvec3(0.0),
+                "amount of turbulence on each axis, or one number for all (0: none)")),
             integer("octaves", 6, 1, 10, "octaves of noise summed by the turbulence"),
-            number("omega", 0.5, 0, 1, "amplitude factor from one octave to the next"),
+            number("omega", 0.5, 0, 10, "amplitude factor from one octave to the next"),
             number("lambda", 2, 1, 16, "frequency factor from one octave to the next")};
 }
 

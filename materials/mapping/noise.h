@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Specula's own gradient noise and turbulence, defined from arithmetic alone so that POV-Ray's
 // function VM can evaluate the very same expression (translator/procedural_sdl.h writes it as
-// `#declare` functions). POV-Ray's own noise needs its RTable data, which may not enter this
-// tree (docs/architecture.md, licence), so a POV-Ray scene's `bozo` or `granite` does not look like ours.
+// `#declare` functions). It is not POV-Ray's noise, which reads a data table measured from the
+// installed POV-Ray (materials/mapping/pov_noise.h); patterns choose between the two
+// (docs/povray-mapping.md, "Two noises").
 //
 // The construction is classic gradient noise (Perlin 1985, with the quintic fade of Perlin's
 // 2002 "Improving noise"); the lattice hash is the permutation polynomial (34 t^2 + t) mod 289

@@ -16,12 +16,14 @@
 namespace specula {
 
 class TextureSource;
+class PovNoiseSource;
 
 /// What a pattern may need from the render it is created for, beyond its parameters.
 struct PatternContext {
     TextureSource* textures = nullptr;  // image files, read and converted once per render
     /// Where the pattern's binding was written, for messages: "scene.json: /materials/m/color".
     std::string where;
+    PovNoiseSource* pov_noise = nullptr;  // POV-Ray's noise, for the patterns that read it
 };
 
 /// The point a pattern reads, in pattern space, and how it moves over the pixel: the pixel's

@@ -53,4 +53,25 @@ class PovNoise {
     std::array<double, 2 * 267> m_rt;  // POV-Ray's layout: E[i] at 2i, E[i] / 2 at 2i + 1
 };
 
+/// Where a render gets POV-Ray's noise. Its table is measured from the installed POV-Ray
+/// (validation/pov_noise_table.h), which the materials library does not run itself, so the
+/// program that renders hands a source to the render (RenderOptions::pov_noise); patterns
+/// that read POV-Ray's noise ask it once, when they are compiled.
+class PovNoiseSource {
+  public:
+    virtual ~PovNoiseSource() = default;
+    /// The noise, made on the first call; throws (naming what failed) when it cannot be.
+    virtual const PovNoise& pov_noise() = 0;
+};
+
+/// A source that holds a table already at hand (tests, benchmarks).
+class FixedPovNoise final : public PovNoiseSource {
+  public:
+    explicit FixedPovNoise(const PovNoiseTable& table) : m_noise(table) {}
+    const PovNoise& pov_noise() override { return m_noise; }
+
+  private:
+    PovNoise m_noise;
+};
+
 }  // namespace specula

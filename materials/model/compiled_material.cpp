@@ -46,7 +46,8 @@ std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& r
 }  // namespace
 
 CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry& reg,
-                                           const Scene& scene, TextureSource* textures) {
+                                           const Scene& scene, TextureSource* textures,
+                                           PovNoiseSource* pov_noise) {
     CompiledMaterial cm;
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
@@ -66,7 +67,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
             if (const PatternBinding* b = params.binding(name))
                 cm.bindings.push_back(
                     compile_binding(*b, cm.record.size() + slot, reg, scene,
-                                    {textures, scene.source + ": " + at + "/" + name}));
+                                    {textures, scene.source + ": " + at + "/" + name, pov_noise}));
         cm.record.insert(cm.record.end(), params.record().begin(), params.record().end());
     };
     const std::string at = "/materials/" + m.name;
@@ -95,8 +96,8 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
         }
     }
     if (m.normal)
-        cm.bump =
-            compile_bump(*m.normal, reg, scene, {textures, scene.source + ": " + at + "/normal"});
+        cm.bump = compile_bump(*m.normal, reg, scene,
+                               {textures, scene.source + ": " + at + "/normal", pov_noise});
     if (cm.record.size() > kMaxRecord)
         throw InputError(scene.source + ": material '" + m.name + "' has " +
                          std::to_string(cm.record.size()) + " number and colour inputs; at most " +

@@ -97,10 +97,11 @@ struct CompiledMaterial {
     const CompiledMaterial& top() const { return *shading; }
 
     /// Binds `m` of `scene` to the plugins of `reg`. Pattern inputs and the bump map read image
-    /// files through `textures` (may be null when the material has none). Throws InputError
-    /// for an unknown plugin or a record over kMaxRecord.
+    /// files through `textures` and POV-Ray's noise through `pov_noise` (either may be null
+    /// when the material needs none). Throws InputError for an unknown plugin or a record over
+    /// kMaxRecord.
     static CompiledMaterial compile(const MaterialDesc& m, const Registry& reg, const Scene& scene,
-                                    TextureSource* textures);
+                                    TextureSource* textures, PovNoiseSource* pov_noise = nullptr);
 
     /// Points each layered material of `all` (compiled from `scene`'s materials, in order) at
     /// its layers there; `all` must not move afterwards.

@@ -62,15 +62,19 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
     }
     for (std::size_t i = 0; i < req.map.size(); ++i) {
         MapEntry e = req.map[i];
-        const std::string at = where + "/map/" + std::to_string(i);
+        const BindingRequest::Source src =
+            i < req.map_where.size() ? req.map_where[i] : BindingRequest::Source{i, 0, 1};
+        const std::string at = where + "/map/" + std::to_string(src.entry);
+        const std::string value_at = at + "/" + std::to_string(src.value);
         if (traits.style == MapStyle::List) {
             e.value = double(i);
         } else {
-            if (!std::isfinite(e.value) || e.value < 0 || e.value > 1)
-                throw InputError(at + "/0: expected a map value in [0, 1], got " +
+            // POV-Ray takes any value; beyond +-1e6 no pattern value reaches it in float.
+            if (!std::isfinite(e.value) || std::abs(e.value) > kMaxMapValue)
+                throw InputError(value_at + ": expected a map value in [-1e6, 1e6], got " +
                                  format_number(e.value));
             if (i > 0 && e.value < b->map.back().value)
-                throw InputError(at + "/0: expected map values in non-decreasing order, got " +
+                throw InputError(value_at + ": expected map values in non-decreasing order, got " +
                                  format_number(e.value) + " after " +
                                  format_number(b->map.back().value));
         }
@@ -79,13 +83,16 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
         for (int c = 0; c < (colour ? 3 : 1); ++c)
             if (!(std::abs(e.out[c]) <= kMaxCoordinate))
                 throw InputError(at +
+                                 (traits.style == MapStyle::List
+                                      ? std::string()
+                                      : "/" + std::to_string(src.output)) +
                                  ": expected map outputs within +-1e15 (what float shading can "
                                  "carry), got " +
                                  format_number(e.out[c]));
         // The entry's output must be a valid value of the input it feeds.
         const ParamValue out = colour ? ParamValue(e.out) : ParamValue(e.out.x);
         ParamSpec spec = target;
-        spec.name = traits.style == MapStyle::List ? std::to_string(i) : "1";
+        spec.name = traits.style == MapStyle::List ? std::to_string(i) : std::to_string(src.output);
         validate_params(ParamSchema{spec}, {{spec.name, out}},
                         (traits.style == MapStyle::List ? where + "/map/" : at + "/"));
         b->map.push_back(e);

@@ -16,6 +16,9 @@
 namespace specula {
 
 /// A binding as written, before validation.
+/// The largest map value accepted (POV-Ray accepts any; usual maps lie in [0, 1]).
+inline constexpr double kMaxMapValue = 1e6;
+
 struct BindingRequest {
     std::string pattern;                       // pattern plugin name
     std::map<std::string, ParamValue> params;  // the pattern's own parameters
@@ -24,6 +27,14 @@ struct BindingRequest {
     /// List patterns: one output per entry, in order (value ignored). Blend patterns: value
     /// and output per entry, values non-decreasing. Numbers are in out.x.
     std::vector<MapEntry> map;
+    /// Where each entry was written, for messages: its JSON entry and the positions of its
+    /// value and output there (a range entry [a, b, out_a, out_b] gives two entries, at 0 and
+    /// 2, and at 1 and 3). Empty: entry i at "/map/<i>", value at 0 and output at 1.
+    struct Source {
+        std::size_t entry = 0;
+        int value = 0, output = 1;
+    };
+    std::vector<Source> map_where;
 };
 
 /// The pattern plugin `name`, or InputError "<where>/pattern: unknown pattern ..." listing the

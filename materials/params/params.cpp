@@ -42,8 +42,9 @@ std::string ParamSpec::expectation() const {
                        ? "an RGB colour [r, g, b] of numbers in [0, " + format_number(max) + "]"
                        : "an RGB colour [r, g, b] of finite numbers >= 0";
         case ParamType::Vector:
-            return nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
-                                  : "a vector [x, y, z] of finite numbers";
+            return std::string(nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
+                                              : "a vector [x, y, z] of finite numbers") +
+                   (promotes_number ? " or one number n for [n, n, n]" : "");
         case ParamType::String:
             return is_path ? "a file name (a string)" : "a string";
         case ParamType::Enum: {
@@ -182,6 +183,11 @@ ParamSpec with_units(ParamSpec s, std::string units) {
 
 ParamSpec optional(ParamSpec s) {
     s.presence = ParamSpec::Presence::Optional;
+    return s;
+}
+
+ParamSpec promoting(ParamSpec s) {
+    s.promotes_number = true;
     return s;
 }
 
@@ -383,6 +389,10 @@ ParamSet validate_params(const ParamSchema& schema, const std::map<std::string, 
             throw InputError(where_prefix + s.name + ": missing (expected " + s.expectation() +
                              ")");
         ParamValue v = it == given.end() ? s.default_value : it->second;
+        // One number n for a vector that promotes it is [n, n, n], as in POV-Ray.
+        if (const double* n = std::get_if<double>(&v);
+            n && s.type == ParamType::Vector && s.promotes_number)
+            v = glm::dvec3(*n);
         // One number n for a colour is the grey [n, n, n], as in POV-Ray.
         if (const double* grey = std::get_if<double>(&v); grey && s.type == ParamType::Color) {
             const double n = *grey;

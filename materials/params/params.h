@@ -61,6 +61,8 @@ struct ParamSpec {
     enum class Presence { Defaulted, Optional, Required } presence = Presence::Defaulted;
     bool nonzero_vector = false;  // vectors: must have a length (directions)
     bool is_point = false;        // vectors: a position, which moves when the scene moves
+    /// Vectors: one number n stands for [n, n, n], as POV-Ray promotes a float (turbulence).
+    bool promotes_number = false;
     /// Strings: a file name, resolved relative to the scene file by the loader.
     bool is_path = false;
     /// Enumerations: the accepted spellings; the first is not implied as default.
@@ -97,8 +99,9 @@ ParamSpec choice(std::string name, std::string def, std::vector<std::string> cho
                  std::string doc);
 /// Modifiers for the less common cases, applied to a spec in place of a setter chain.
 ParamSpec with_units(ParamSpec s, std::string units);
-ParamSpec optional(ParamSpec s);  // absent stays absent
-ParamSpec required(ParamSpec s);  // absent is an error
+ParamSpec optional(ParamSpec s);   // absent stays absent
+ParamSpec promoting(ParamSpec s);  // a vector that also takes one number n for [n, n, n]
+ParamSpec required(ParamSpec s);   // absent is an error
 
 /// Whether values of this type are shading inputs: numbers and colours, which a material can
 /// bind to a pattern and which live in its flat record of coefficients.

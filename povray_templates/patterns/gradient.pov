@@ -1,2 +1,3 @@
-//! Pattern `gradient`: {{wave}} is the POV-Ray wave keyword (materials/mapping/wave.h).
-gradient {{direction}} frequency {{frequency}} phase {{phase}} {{wave}}
+//! Pattern `gradient`: {{wave}} is the POV-Ray wave keyword (materials/mapping/wave.h),
+//! {{turbulence}} POV-Ray's turbulence with its settings, or nothing.
+gradient {{direction}}{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}

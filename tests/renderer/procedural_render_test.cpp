@@ -55,7 +55,7 @@ TEST(ProceduralRender, BuilderBindsMarbleWithItsTurbulence) {
     const BindingPtr* b = std::get_if<BindingPtr>(&s.materials.at(0).color);
     ASSERT_NE(b, nullptr);
     EXPECT_EQ((*b)->pattern.type, "marble");
-    EXPECT_EQ((*b)->pattern.params.number("turbulence"), 1.2);
+    EXPECT_EQ((*b)->pattern.params.vec("turbulence"), glm::dvec3(1.2));  // a number promoted
     EXPECT_EQ((*b)->pattern.params.number("octaves"), 3);
     EXPECT_EQ((*b)->pattern.params.number("omega"), 0.5);  // the default
     EXPECT_EQ((*b)->pattern.params.str("wave"), "sine");

@@ -141,15 +141,42 @@ TEST(BindingJson, CheckerTakesExactlyTwoEntries) {
               "numbers, got 1 entries");
 }
 
-TEST(BindingJson, BlendMapValuesMustLieInZeroOne) {
+TEST(BindingJson, BlendMapValuesLieWithinAMillion) {
     json g = gradient_kd();
-    g["map"] = json::parse("[[0, 0.1], [1.5, 0.9]]");
+    g["map"] = json::parse("[[0, 0.1], [1.001, 0.9]]");  // as stones1.inc writes, accepted
+    EXPECT_NO_THROW(load_scene_text(with("/materials/m/lambert/kd", g), "t.json"));
+    g["map"] = json::parse("[[0, 0.1], [2e6, 0.9]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
-              "t.json: /materials/m/lambert/kd/map/1/0: expected a map value in [0, 1], got 1.5");
-    g["map"] = json::parse("[[-0.25, 0.1], [1, 0.9]]");
+              "t.json: /materials/m/lambert/kd/map/1/0: expected a map value in [-1e6, 1e6], got "
+              "2e+06");
+    g["map"] = json::parse("[[-1.5e6, 0.1], [1, 0.9]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
-              "t.json: /materials/m/lambert/kd/map/0/0: expected a map value in [0, 1], "
-              "got -0.25");
+              "t.json: /materials/m/lambert/kd/map/0/0: expected a map value in [-1e6, 1e6], "
+              "got -1500000");
+}
+
+TEST(BindingJson, RangeEntriesAreTwoEntriesAndTheirErrorsNameTheirPlace) {
+    json g = gradient_kd();
+    g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.5, 1, 0.6, 0.9]]");
+    const Scene s = load_scene_text(with("/materials/m/lambert/kd", g), "t.json");
+    const PatternBinding* b = term(s.materials[0], "lambert").params.binding("kd");
+    ASSERT_NE(b, nullptr);
+    ASSERT_EQ(b->map.size(), 4u);
+    EXPECT_EQ(b->map[1].value, 0.5);
+    EXPECT_EQ(b->map[1].out.x, 0.4);
+    EXPECT_EQ(b->map[2].out.x, 0.6);
+    g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.75, 0.25, 0.6, 0.9]]");
+    EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
+              "t.json: /materials/m/lambert/kd/map/1/1: expected map values in non-decreasing "
+              "order, got 0.25 after 0.75");
+    g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.5, 1, 0.6, -2]]");
+    EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g))
+                  .rfind("t.json: /materials/m/lambert/kd/map/1/3: expected ", 0),
+              0u);
+    g["map"] = json::parse("[[0, 0.5, 0.1]]");
+    EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
+              "t.json: /materials/m/lambert/kd/map/0: expected [value, number] or a range [from, "
+              "to, number, number], got [0,0.5,0.1]");
 }
 
 TEST(BindingJson, BlendMapValuesMustNotDecrease) {
@@ -209,7 +236,7 @@ TEST(BindingJson, UnknownParameterOfThePattern) {
     g["freq"] = 2;
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
               "t.json: /materials/m/lambert/kd/freq: unknown parameter (known: direction, "
-              "frequency, phase, wave)");
+              "turbulence, octaves, omega, lambda, frequency, phase, wave)");
 }
 
 TEST(BindingJson, PatternParameterOutOfRange) {

@@ -7,6 +7,7 @@ add_executable(specula_validation_tests
   ciede2000_test.cpp
   metrics_test.cpp
   pov_noise_test.cpp
+  pov_patterns_test.cpp
   povray_runner_test.cpp
   statistics_test.cpp
   thresholds_test.cpp

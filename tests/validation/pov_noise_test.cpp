@@ -71,7 +71,7 @@ class PovNoiseTest : public ::testing::Test {
 };
 
 TEST_F(PovNoiseTest, TheTableIsCachedAndReadBack) {
-    EXPECT_TRUE(fs::exists(dir / "cache" / "povray-noise-table.txt"));
+    EXPECT_TRUE(fs::exists(dir / "cache" / pov_noise_cache_name(PovrayRunner().version())));
     EXPECT_EQ(pov_noise_table(PovrayRunner()), table);
 }
 

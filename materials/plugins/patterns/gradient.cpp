@@ -2,24 +2,29 @@
 /**
  * Plugin `gradient` (pattern): the distance along a direction, repeating.
  *
- *   value = wave(q . d / |d|), with q . d / |d| > 1 first reduced by fmod(., 1)
+ *   value = wave(q' . d / |d|), with q' . d / |d| > 1 first reduced by fmod(., 1)
  *
  * | parameter | type   | default   | range    | doc                                     |
  * |-----------|--------|-----------|----------|-----------------------------------------|
  * | direction | vector | [1, 0, 0] | non-zero | the axis the value grows along          |
+ * | turbulence, octaves, omega, lambda | | | | as `noise`                         |
  * | frequency | number | 1         |          | repetitions per unit (0: none)          |
  * | phase     | number | 0         |          | offset added after the frequency        |
  * | wave      | enum   | ramp      |          | ramp, triangle, sine, scallop, cubic    |
  *
  * The wave step is POV-Ray's (docs/povray-semantics.md 11.6): v = fmod(v f + phase, 1.00001),
  * wrapped to v >= 0, then shaped. The map is a blend (`color_map` or `map` of numbers).
- * POV-Ray: `gradient <d> frequency f phase p <wave>_wave` (the direction converted to
- * POV-Ray's axes; the dot product is the same in both).
+ * q' is q moved by POV-Ray's turbulence warp (docs/povray-semantics.md 11.1), which reads
+ * POV-Ray's noise; without turbulence q' = q.
+ *
+ * POV-Ray: `gradient <d> frequency f phase p <wave>_wave` with the turbulence (the direction
+ * converted to POV-Ray's axes; the dot product is the same in both).
  */
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "materials/mapping/pov_pattern.h"
 #include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
@@ -29,15 +34,26 @@ namespace {
 class GradientPattern final : public Pattern {
   public:
     explicit GradientPattern(const ParamSet& p)
-        : m_dir(glm::normalize(p.vec("direction"))), m_wave(p) {}
+        : m_dir(glm::normalize(p.vec("direction"))),
+          m_noise(PatternNoise::from(p)),
+          m_turb(PatternTurbulence::from(p)),
+          m_wave(p) {
+        m_noise.povray = m_turb.any();
+    }
+    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "gradient"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        double v = glm::dot(q, m_dir);
+        // The warp acts in POV-Ray's axes, where the dot product is the same.
+        double v = m_noise.povray ? glm::dot(pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb),
+                                             pov_axes(m_dir))
+                                  : glm::dot(q, m_dir);
         if (v > 1) v = std::fmod(v, 1.0);  // POV-Ray's gradient_pattern
         return m_wave(v);
     }
 
   private:
     glm::dvec3 m_dir;
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
     Wave m_wave;
 };
 
@@ -49,6 +65,7 @@ const PluginInfo& info() {
         .doc = "POV-Ray `gradient <d>` with frequency, phase and a wave.",
         .schema =
             ParamSchema{vector("direction", {1, 0, 0}, "the axis the value grows along", true)}
+                .with(Turbulence::params())
                 .with(wave_params())};
     return i;
 }

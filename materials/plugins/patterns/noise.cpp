@@ -1,29 +1,35 @@
 // SPDX-License-Identifier: Apache-2.0
 /**
- * Plugin `noise` (pattern): Specula's gradient noise, POV-Ray's `bozo` in role.
+ * Plugin `noise` (pattern): solid noise in [0, 1] with turbulence: Specula's own, or POV-Ray's
+ * (its `bozo`, `spotted` and `bumps`).
  *
- *   value = wave(0.5 N(p') + 0.5),  p' = p + turbulence * D(p)
+ *   value = wave(0.5 N(p') + 0.5),  p' = p + turbulence * D(p)      (Specula's noise)
+ *   value = wave(Noise_g(p')),      p' = p + turbulence * DTurb(p)  (POV-Ray's)
  *
- * | parameter  | type    | default | range     | doc                                       |
- * |------------|---------|---------|-----------|-------------------------------------------|
- * | turbulence | number  | 0       | [0, 1000] | amount of turbulence (0: none)            |
- * | octaves    | integer | 6       | [1, 10]   | octaves of noise summed by the turbulence |
- * | omega      | number  | 0.5     | [0, 1]    | amplitude factor between octaves          |
- * | lambda     | number  | 2       | [1, 16]   | frequency factor between octaves          |
- * | frequency  | number  | 1       |           | repetitions per unit (0: none)            |
- * | phase      | number  | 0       |           | offset added after the frequency          |
- * | wave       | enum    | ramp    |           | ramp, triangle, sine, scallop, cubic      |
+ * | parameter  | type    | default   | range     | doc                                       |
+ * |------------|---------|-----------|-----------|-------------------------------------------|
+ * | turbulence | vector  | [0, 0, 0] |           | amount on each axis, or one number (0: none) |
+ * | octaves    | integer | 6         | [1, 10]   | octaves of noise summed by the turbulence |
+ * | omega      | number  | 0.5       | [0, 10]   | amplitude factor between octaves          |
+ * | lambda     | number  | 2         | [1, 16]   | frequency factor between octaves          |
+ * | noise      | enum    | specula   |           | specula, povray                           |
+ * | noise_generator | integer | 2    | [1, 3]    | POV-Ray's generator (noise "povray")      |
+ * | frequency  | number  | 1         |           | repetitions per unit (0: none)            |
+ * | phase      | number  | 0         |           | offset added after the frequency          |
+ * | wave       | enum    | ramp      |           | ramp, triangle, sine, scallop, cubic      |
  *
- * N is materials/mapping/noise.h's gradient noise, in [-1, 1], so the value before the wave lies in
- * [0, 1]; D is its vector turbulence (octaves, omega, lambda), which displaces the point as
- * POV-Ray's turbulence warp does (docs/povray-semantics.md 11.1), and p is the pattern-space point
- * in POV-Ray's axes (z mirrored). The map is a blend.
+ * Specula's noise: N is materials/mapping/noise.h's gradient noise, in [-1, 1]; D its vector
+ * turbulence (octaves, omega, lambda), which displaces the point as POV-Ray's turbulence warp
+ * does. POV-Ray's: Noise_g is its solid noise of generator g and DTurb its DTurbulence
+ * (materials/mapping/pov_noise.h), the warp POV-Ray applies (docs/povray-semantics.md 11.1).
+ * p is the pattern-space point in POV-Ray's axes (z mirrored). The map is a blend.
  *
- * POV-Ray: a `function { }` pattern evaluating the same expression with the noise declared once
- * per scene (translator/procedural_sdl.h). It is not POV-Ray's `bozo`, whose noise comes from
- * data tables that may not enter this tree (docs/povray-mapping.md).
+ * POV-Ray: with Specula's noise a `function { }` pattern evaluating the same expression with
+ * the noise declared once per scene (translator/procedural_sdl.h); with POV-Ray's, the
+ * built-in `bozo` with its turbulence and noise_generator.
  */
 #include "materials/mapping/noise.h"
+#include "materials/mapping/pov_pattern.h"
 #include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
@@ -33,16 +39,21 @@ namespace {
 class NoisePattern final : public Pattern {
   public:
     explicit NoisePattern(const ParamSet& p)
-        : m_amount(p.number("turbulence")), m_turb(Turbulence::from(p)), m_wave(p) {}
+        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
+    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "noise"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         glm::dvec3 p = pov_axes(q);
-        if (m_amount != 0) p += m_amount * m_turb.vector(p);
+        if (m_noise.povray) {
+            p = pov_turbulence_warp(*m_noise.pov, p, m_turb);
+            return m_wave(m_noise.pov->noise(p, m_noise.generator));
+        }
+        if (m_turb.any()) p += m_turb.amount * m_turb.specula.vector(p);
         return m_wave(0.5 * gradient_noise(p) + 0.5);
     }
 
   private:
-    double m_amount;
-    Turbulence m_turb;
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
     Wave m_wave;
 };
 
@@ -50,11 +61,12 @@ const PluginInfo& info() {
     static const PluginInfo i{
         .kind = PluginKind::Pattern,
         .name = "noise",
-        .summary = "Specula's gradient noise in [0, 1], with turbulence (POV-Ray's bozo in role)",
+        .summary = "Solid noise in [0, 1] with turbulence: Specula's, or POV-Ray's bozo",
         .doc =
-            "Exported as a POV-Ray function pattern evaluating Specula's own noise; it does "
-            "not reproduce POV-Ray's bozo.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+            "With Specula's noise a POV-Ray function pattern evaluating the same noise; with "
+            "POV-Ray's noise its built-in bozo.",
+        .schema =
+            ParamSchema(Turbulence::params()).with(noise_choice_params()).with(wave_params())};
     return i;
 }
 

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "materials/mapping/pov_pattern.h"
+
+#include <exception>
+
+#include "imaging/error.h"
+
+namespace specula {
+
+std::vector<ParamSpec> noise_choice_params() {
+    return {choice("noise", "specula", {"specula", "povray"},
+                   "Specula's own noise, or POV-Ray's (measured from the installed POV-Ray)"),
+            noise_generator_param()};
+}
+
+ParamSpec noise_generator_param() {
+    return integer("noise_generator", 2, 1, 3,
+                   "POV-Ray's noise: 1 the original, 2 range-corrected, 3 Perlin's improved");
+}
+
+PatternNoise PatternNoise::from(const ParamSet& p) {
+    PatternNoise n;
+    n.povray = !p.has("noise") || p.str("noise") == "povray";
+    // A pattern that reads DNoise alone (the turbulence warp) has no generator to choose.
+    if (p.has("noise_generator")) n.generator = int(p.number("noise_generator"));
+    return n;
+}
+
+void PatternNoise::prepare(const PatternContext& ctx, const std::string& pattern) {
+    if (!povray) return;
+    const std::string what = ctx.where + ": pattern '" + pattern + "' reads POV-Ray's noise";
+    if (!ctx.pov_noise)
+        throw InputError(what +
+                         ", and this render was given no source of it (RenderOptions::"
+                         "pov_noise; `specula render` measures it from POV-Ray)");
+    try {
+        pov = &ctx.pov_noise->pov_noise();
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw ToolError(what + ": " + e.what());
+    }
+}
+
+PatternTurbulence PatternTurbulence::from(const ParamSet& p) {
+    PatternTurbulence t;
+    t.amount = p.vec("turbulence");
+    t.specula = Turbulence::from(p);
+    t.pov = {t.specula.octaves, t.specula.omega, t.specula.lambda};
+    return t;
+}
+
+}  // namespace specula

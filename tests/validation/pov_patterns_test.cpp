@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: Apache-2.0
+// The pattern plugins on POV-Ray's noise against POV-Ray's own patterns: each plugin's value at
+// a few hundred points equals, to 1e-12, what POV-Ray prints for the same built-in pattern with
+// the same keywords (a `function { pattern { ... } }` of it), so the images of the suite's
+// pov_* cases agree for the right reason and not only to half precision. Also how a pattern
+// that reads POV-Ray's noise fails without a source of it.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "imaging/error.h"
+#include "materials/mapping/pattern.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
+#include "validation/pov_noise_table.h"
+
+namespace specula {
+namespace {
+namespace fs = std::filesystem;
+
+struct Case {
+    std::string plugin;
+    std::map<std::string, ParamValue> params;
+    std::string pov;  // the same pattern in POV-Ray's keywords
+};
+
+const std::vector<Case>& cases() {
+    using V = glm::dvec3;
+    static const std::vector<Case> c = {
+        {"noise", {{"noise", "povray"}}, "bozo"},
+        {"noise", {{"noise", "povray"}, {"noise_generator", 1.0}}, "bozo noise_generator 1"},
+        {"noise", {{"noise", "povray"}, {"noise_generator", 3.0}}, "bozo noise_generator 3"},
+        {"noise",
+         {{"noise", "povray"}, {"turbulence", V(0.5, 0.2, 0.8)}, {"octaves", 4.0}},
+         "bozo turbulence <0.5, 0.2, 0.8> octaves 4"},
+        {"granite", {{"noise", "povray"}}, "granite"},
+        {"granite", {{"noise", "povray"}, {"noise_generator", 1.0}}, "granite noise_generator 1"},
+        {"granite",
+         {{"noise", "povray"}, {"noise_generator", 3.0}, {"turbulence", 0.3}},
+         "granite noise_generator 3 turbulence 0.3"},
+        {"marble",
+         {{"noise", "povray"}, {"turbulence", 1.8}, {"wave", "ramp"}},
+         "marble turbulence 1.8 ramp_wave"},
+        {"marble",
+         {{"noise", "povray"},
+          {"turbulence", V(0.9, 0, 0)},
+          {"octaves", 3.0},
+          {"omega", 1.25},
+          {"lambda", 2.5},
+          {"noise_generator", 1.0}},
+         "marble turbulence <0.9, 0, 0> octaves 3 omega 1.25 lambda 2.5 noise_generator 1"},
+        {"wood", {{"noise", "povray"}, {"turbulence", 0.0425}}, "wood turbulence 0.0425"},
+        {"wood",
+         {{"noise", "povray"}, {"turbulence", V(0.3, 0.05, 0)}, {"wave", "sine"}},
+         "wood turbulence <0.3, 0.05, 0> sine_wave"},
+        {"gradient",
+         {{"direction", V(0, 1, 0)}, {"turbulence", V(0.5, 0.1, 0.3)}, {"omega", 0.6}},
+         "gradient y turbulence <0.5, 0.1, 0.3> omega 0.6"},
+    };
+    return c;
+}
+
+std::unique_ptr<Pattern> make(const Case& c, PovNoiseSource* noise) {
+    const PatternPlugin* p = Registry::global().find<PatternPlugin>(c.plugin);
+    if (!p) throw std::logic_error("no pattern " + c.plugin);
+    std::unique_ptr<Pattern> pat = p->create(validate_params(p->info().schema, c.params, "t: "));
+    pat->prepare({nullptr, "t.json: /materials/m/color", noise});
+    return pat;
+}
+
+class PovPatternsTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (PovrayRunner().version().empty()) return;
+        dir = fs::temp_directory_path() / ("specula_pov_patterns_" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        ::setenv("SPECULA_CACHE_DIR", (dir / "cache").c_str(), 1);
+    }
+    static void TearDownTestSuite() {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    void SetUp() override {
+        if (PovrayRunner().version().empty()) GTEST_SKIP() << "povray not installed";
+    }
+    static inline fs::path dir;
+};
+
+TEST_F(PovPatternsTest, EachPatternEqualsPovRaysOwnAtManyPoints) {
+    PovrayNoiseSource noise;
+    std::mt19937_64 rng(24122026);
+    std::uniform_real_distribution<double> u(-40, 40);
+    std::vector<glm::dvec3> points;
+    for (int i = 0; i < 150; ++i)
+        points.emplace_back(u(rng), u(rng), u(rng));
+    std::vector<std::string> prelude, expr;
+    for (std::size_t k = 0; k < cases().size(); ++k) {
+        prelude.push_back("#declare F" + std::to_string(k) + " = function { pattern { " +
+                          cases()[k].pov + " } }");
+        for (const glm::dvec3& p : points)
+            expr.push_back("F" + std::to_string(k) + "(" + sdl_arguments(p) + ")");
+    }
+    const std::vector<double> pov =
+        povray_values(PovrayRunner(), prelude, expr, (dir / "work").string());
+    ASSERT_EQ(pov.size(), expr.size());
+    std::size_t i = 0;
+    for (const Case& c : cases()) {
+        const std::unique_ptr<Pattern> pat = make(c, &noise);
+        double worst = 0;
+        for (const glm::dvec3& p : points) {
+            // The plugins read Specula's axes: POV-Ray's point with z mirrored.
+            const double v = pat->value({p.x, p.y, -p.z}, SurfaceInteraction{});
+            worst = std::max(worst, std::abs(v - pov[i++]));
+        }
+        EXPECT_LT(worst, 1e-12) << c.pov;
+    }
+}
+
+TEST_F(PovPatternsTest, TheCacheFileNamesThePovRayVersion) {
+    EXPECT_EQ(pov_noise_cache_name("POV-Ray 3.7.0.10.unofficial"),
+              "povray-3.7.0.10.unofficial-noise-table.txt");
+    EXPECT_EQ(pov_noise_cache_name("POV-Ray 3.8.0-beta/2"), "povray-3.8.0-beta_2-noise-table.txt");
+    EXPECT_EQ(pov_noise_cache_name("POV-Ray"), "povray-unknown-noise-table.txt");
+}
+
+TEST(PovPatterns, ARenderWithoutASourceNamesThePatternAndWhere) {
+    try {
+        make(cases()[4], nullptr);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("t.json: /materials/m/color: pattern 'granite' "
+                                              "reads POV-Ray's noise, and this render was given "
+                                              "no source of it",
+                                              0),
+                  0u)
+            << e.what();
+    }
+}
+
+TEST(PovPatterns, AMissingPovRayIsAToolErrorNamingThePattern) {
+    PovrayOptions o;
+    o.binary = "/nonexistent/povray";
+    PovrayNoiseSource noise(o);
+    try {
+        make(cases()[0], &noise);
+        FAIL() << "no error";
+    } catch (const ToolError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "t.json: /materials/m/color: pattern 'noise' reads POV-Ray's noise: POV-Ray's "
+                  "noise table is measured from POV-Ray, which was not found");
+    }
+}
+
+TEST(PovPatterns, SpeculasOwnNoiseNeedsNoSource) {
+    Case c{"granite", {{"turbulence", 0.4}}, ""};
+    EXPECT_NO_THROW(make(c, nullptr));
+    Case w{"wood", {{"noise", "povray"}}, ""};  // no turbulence: no noise read
+    EXPECT_NO_THROW(make(w, nullptr));
+}
+
+}  // namespace
+}  // namespace specula
