@@ -53,6 +53,7 @@ include(cmake/SpeculaEmbed.cmake)
 
 add_subdirectory(materials)
 add_subdirectory(sceneio)
+add_subdirectory(importer)
 add_subdirectory(imaging)
 add_subdirectory(renderer)
 add_subdirectory(translator)

@@ -7,7 +7,7 @@ set(SPECULA_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test runs in ctest")
 
 # The code under test carries libFuzzer's coverage counters; the renderer and imaging do not
 # (the fuzzers never reach them, and the sanitizer tree's render tests stay fast).
-foreach(t specula_sceneio specula_translator specula_validate)
+foreach(t specula_sceneio specula_translator specula_validate specula_importer)
   target_compile_options(${t} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
@@ -27,6 +27,14 @@ foreach(f IN LISTS suite_cases)
   configure_file(${f} ${seeds}/case/${name}.json COPYONLY)
 endforeach()
 
+# POV-Ray seeds: the suite's hand-written scenes and the standard include files.
+file(GLOB suite_povs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/validation/suite/*/*.pov)
+file(GLOB pov_includes /usr/share/povray-3.7/include/*.inc)
+foreach(f IN LISTS suite_povs pov_includes)
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${seeds}/pov/${name} COPYONLY)
+endforeach()
+
 function(specula_fuzzer name seed_kind)
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
@@ -44,3 +52,4 @@ endfunction()
 specula_fuzzer(fuzz_scene_loader scene specula_sceneio)
 specula_fuzzer(fuzz_translator scene specula_sceneio specula_translator)
 specula_fuzzer(fuzz_case_reader case specula_validate)
+specula_fuzzer(fuzz_pov_importer pov specula_importer)

@@ -17,6 +17,7 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/materials/*.h ${PROJECT_SOURCE_DIR}/materials/*.cpp
     ${PROJECT_SOURCE_DIR}/renderer/*.h ${PROJECT_SOURCE_DIR}/renderer/*.cpp
     ${PROJECT_SOURCE_DIR}/sceneio/*.h ${PROJECT_SOURCE_DIR}/sceneio/*.cpp
+    ${PROJECT_SOURCE_DIR}/importer/*.h ${PROJECT_SOURCE_DIR}/importer/*.cpp
     ${PROJECT_SOURCE_DIR}/translator/*.h ${PROJECT_SOURCE_DIR}/translator/*.cpp
     ${PROJECT_SOURCE_DIR}/imaging/*.h ${PROJECT_SOURCE_DIR}/imaging/*.cpp
     ${PROJECT_SOURCE_DIR}/validation/*.h ${PROJECT_SOURCE_DIR}/validation/*.cpp

@@ -8,7 +8,8 @@ file(GLOB SPECULA_CORE_TEST_FILES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_LIST_DIR}/materials/*_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sceneio/*_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/translator/*_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/renderer/*_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/renderer/*_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importer/*_test.cpp)
 list(SORT SPECULA_CORE_TEST_FILES)
 add_executable(specula_core_tests ${SPECULA_CORE_TEST_FILES})
 target_link_libraries(specula_core_tests PRIVATE
@@ -17,6 +18,7 @@ target_link_libraries(specula_core_tests PRIVATE
   specula_sceneio
   specula_translator
   specula_renderer
+  specula_importer
   specula_validation
   specula_warnings
   nlohmann_json::nlohmann_json

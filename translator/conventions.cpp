@@ -56,6 +56,26 @@ std::string pov_transform(const std::vector<TransformStep>& steps) {
     return s;
 }
 
+glm::dvec3 from_pov(const glm::dvec3& v) {
+    return to_pov(v);
+}
+
+glm::dvec3 rotation_from_pov(const glm::dvec3& degrees) {
+    return pov_rotation(degrees);
+}
+
+std::array<double, 12> matrix_from_pov(const std::array<double, 12>& m) {
+    return pov_matrix(m);
+}
+
+double ns_from_phong_size(double phong_size) {
+    return phong_size;
+}
+
+double blinn_ns_from_roughness(double roughness) {
+    return 1.0 / roughness;
+}
+
 double phong_size_from_ns(double ns) {
     return ns;
 }

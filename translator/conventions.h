@@ -33,6 +33,17 @@ glm::dvec3 pov_rotation(const glm::dvec3& degrees);
 /// entries that mix z with x or y change sign, and so does the z translation.
 std::array<double, 12> pov_matrix(const std::array<double, 12>& m);
 
+/// The other way, for import: a POV-Ray point or direction, `rotate` and `matrix` in Specula's
+/// frame. Mirroring z is its own inverse, so each is the function above applied again.
+glm::dvec3 from_pov(const glm::dvec3& v);
+glm::dvec3 rotation_from_pov(const glm::dvec3& degrees);
+std::array<double, 12> matrix_from_pov(const std::array<double, 12>& m);
+
+/// `phong_size` -> Phong exponent, and `roughness` -> Blinn exponent (1/roughness), the
+/// inverses of the two functions below.
+double ns_from_phong_size(double phong_size);
+double blinn_ns_from_roughness(double roughness);
+
 /// The SDL of a placement, step by step in the order written (POV-Ray applies them in that
 /// order): " scale <...> rotate <...> translate <...>"; "" for none.
 std::string pov_transform(const std::vector<TransformStep>& steps);

@@ -32,6 +32,14 @@ struct ExportArgs {
 void add_export_command(CLI::App& app, ExportArgs& a);
 int run_export(const ExportArgs& a);
 
+struct ImportArgs {
+    std::vector<std::string> files, materials, library_path, headers;
+    std::string output;
+    bool skip_unsupported = false;
+};
+void add_import_command(CLI::App& app, ImportArgs& a);
+int run_import(const ImportArgs& a);
+
 struct ValidateArgs {
     std::string suite, out = "out/validation";
     std::vector<std::string> cases;

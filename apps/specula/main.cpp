@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The `specula` command: render, export, validate, report, bench, plugins. Exit codes: 0 success, 1 a
+// The `specula` command: render, export, import, validate, report, bench, plugins. Exit codes: 0 success, 1 a
 // validation case did not pass, 2 bad usage or input, 3 an internal error.
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     add_render_command(app, ra);
     ExportArgs ea;
     add_export_command(app, ea);
+    ImportArgs ia;
+    add_import_command(app, ia);
     ValidateArgs va;
     add_validate_command(app, va);
     ReportArgs rpa;
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
             Registry::global().load_plugin_path(p);
         if (app.got_subcommand("render")) return run_render(ra);
         if (app.got_subcommand("export")) return run_export(ea);
+        if (app.got_subcommand("import")) return run_import(ia);
         if (app.got_subcommand("validate")) return run_validate(va);
         if (app.got_subcommand("report")) return run_report(rpa);
         if (app.got_subcommand("bench")) return run_bench(ba);

@@ -16,8 +16,10 @@ glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v) {
         const std::size_t k = i <= 0 ? 0 : std::min(map.size() - 1, std::size_t(i));
         return map[k].out;
     }
-    if (v <= map.front().value) return map.front().out;
+    // POV-Ray's order: the last entry first, which matters for maps whose values do not
+    // increase (POV-Ray accepts them, and so does Specula).
     if (v >= map.back().value) return map.back().out;
+    if (v <= map.front().value) return map.front().out;
     std::size_t c = 1;
     while (v > map[c].value)
         ++c;

@@ -106,12 +106,12 @@ struct PatternBinding {
     Mapping mapping = Mapping::Solid;
     ParamType yields = ParamType::Color;  // Number or Color
     MapStyle style = MapStyle::Blend;
-    std::vector<MapEntry> map;  // sorted by value, at least one entry; empty for Direct
+    std::vector<MapEntry> map;  // at least one entry, in the order written; empty for Direct
 };
 
-/// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the first entry at or below the first value,
-/// the last at or above the last; else linear between the neighbours, an exact match taken
-/// as is. List maps pick the entry of index floor(v), clamped.
+/// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the last entry at or above the
+/// last value; else the first at or below the first; else linear between the first entry at
+/// or above v and the one before it, an exact match taken as is. Values need not increase. List maps pick the entry of index floor(v), clamped.
 glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v);
 
 }  // namespace specula

@@ -73,10 +73,6 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
             if (!std::isfinite(e.value) || std::abs(e.value) > kMaxMapValue)
                 throw InputError(value_at + ": expected a map value in [-1e6, 1e6], got " +
                                  format_number(e.value));
-            if (i > 0 && e.value < b->map.back().value)
-                throw InputError(value_at + ": expected map values in non-decreasing order, got " +
-                                 format_number(e.value) + " after " +
-                                 format_number(b->map.back().value));
         }
         // Beyond this no float shading can carry the value (materials/model/scene.h, as for the
         // constant colours check_scene accepts).

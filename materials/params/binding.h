@@ -25,7 +25,8 @@ struct BindingRequest {
     std::vector<TransformStep> placement;      // the pattern's placement in object space
     Mapping mapping = Mapping::Solid;
     /// List patterns: one output per entry, in order (value ignored). Blend patterns: value
-    /// and output per entry, values non-decreasing. Numbers are in out.x.
+    /// and output per entry, in the order written (values need not increase: POV-Ray's
+    /// lookup, materials/mapping/pattern.h). Numbers are in out.x.
     std::vector<MapEntry> map;
     /// Where each entry was written, for messages: its JSON entry and the positions of its
     /// value and output there (a range entry [a, b, out_a, out_b] gives two entries, at 0 and

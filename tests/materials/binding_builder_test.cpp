@@ -108,10 +108,10 @@ TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
         "SceneBuilder: /materials/m/lambert/kd/map/1: expected a number in [0, 1000], got -1");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set(
-                      "kd", bind("gradient").value_map({{0.5, 0.2}, {0.25, 0.8}})));
+                      "kd", bind("gradient").value_map({{0.5, 0.2}, {2e6, 0.8}})));
               }),
-              "SceneBuilder: /materials/m/lambert/kd/map/1/0: expected map values in "
-              "non-decreasing order, got 0.25 after 0.5");
+              "SceneBuilder: /materials/m/lambert/kd/map/1/0: expected a map value in [-1e6, "
+              "1e6], got 2e+06");
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert().set("kd", bind("gradient").value_map({})));
               }),
@@ -179,14 +179,30 @@ TEST(BindingBuilder, FilterPlusTransmitUsesTheLargestFilterOfTheMap) {
             .term("transparent", {{"transmit", 0.5}})
             .set("filter", bind("gradient").value_map({{0.0, 0.1}, {0.5, 0.5}, {1.0, 0.2}})));
     EXPECT_NE(term(ok, "transparent").params.binding("filter"), nullptr);
-    // Both bound: the two largest entries add up.
+    // Both bound to different patterns: the two largest entries add up.
+    EXPECT_EQ(input_error([] {
+                  with_material(
+                      Material::lambert()
+                          .term("transparent")
+                          .set("filter", bind("checker").values({0.0, 0.6}))
+                          .set("transmit", bind("checker").scale({2, 2, 2}).values({0.5, 0.0})));
+              }),
+              "SceneBuilder: /materials/m/transparent/transmit: expected filter + transmit <= 1");
+    // Both bound to the same pattern at the same place (a POV-Ray rgbft colour map): each
+    // point reads the same entries of both, so the bound holds entry by entry.
+    const Scene parallel = with_material(Material::lambert()
+                                             .term("transparent")
+                                             .set("filter", bind("checker").values({0.0, 0.6}))
+                                             .set("transmit", bind("checker").values({0.5, 0.0})));
+    EXPECT_NE(term(parallel, "transparent").params.binding("transmit"), nullptr);
     EXPECT_EQ(input_error([] {
                   with_material(Material::lambert()
                                     .term("transparent")
                                     .set("filter", bind("checker").values({0.0, 0.6}))
-                                    .set("transmit", bind("checker").values({0.5, 0.0})));
+                                    .set("transmit", bind("checker").values({0.5, 0.5})));
               }),
-              "SceneBuilder: /materials/m/transparent/transmit: expected filter + transmit <= 1");
+              "SceneBuilder: /materials/m/transparent/transmit: expected filter + transmit <= 1 "
+              "(map entry 1)");
 }
 
 TEST(SceneBuilderPlace, StepsComposeInTheOrderWritten) {

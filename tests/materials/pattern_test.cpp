@@ -81,6 +81,18 @@ TEST(Lookup, BlendMapsFollowSearchBlendMap) {
     EXPECT_NEAR(mid.y, 0.25, 1e-15);
 }
 
+TEST(Lookup, MapsWhoseValuesStepBackFollowPovRaysOrderOfTests) {
+    // The last entry is tested first, then the first, then the walk from the front.
+    const std::vector<MapEntry> map = {{0.9, {1, 0, 0}}, {0.2, {0, 1, 0}}, {0.5, {0, 0, 1}}};
+    EXPECT_EQ(lookup(map, MapStyle::Blend, 0.7), glm::dvec3(0, 0, 1));   // >= the last
+    EXPECT_EQ(lookup(map, MapStyle::Blend, 0.95), glm::dvec3(0, 0, 1));  // >= the last
+    EXPECT_EQ(lookup(map, MapStyle::Blend, 0.3), glm::dvec3(1, 0, 0));   // <= the first
+    // Duplicated values only: at the value itself the last entry, as in POV-Ray.
+    const std::vector<MapEntry> same = {{0.5, {1, 0, 0}}, {0.5, {0, 1, 0}}};
+    EXPECT_EQ(lookup(same, MapStyle::Blend, 0.5), glm::dvec3(0, 1, 0));
+    EXPECT_EQ(lookup(same, MapStyle::Blend, 0.4), glm::dvec3(1, 0, 0));
+}
+
 TEST(Lookup, ListMapsPickByIndex) {
     const std::vector<MapEntry> map = {{0, {1, 0, 0}}, {1, {0, 1, 0}}};
     EXPECT_EQ(lookup(map, MapStyle::List, 0), glm::dvec3(1, 0, 0));

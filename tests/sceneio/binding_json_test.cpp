@@ -165,10 +165,10 @@ TEST(BindingJson, RangeEntriesAreTwoEntriesAndTheirErrorsNameTheirPlace) {
     EXPECT_EQ(b->map[1].value, 0.5);
     EXPECT_EQ(b->map[1].out.x, 0.4);
     EXPECT_EQ(b->map[2].out.x, 0.6);
-    g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.75, 0.25, 0.6, 0.9]]");
+    g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.75, 2e6, 0.6, 0.9]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
-              "t.json: /materials/m/lambert/kd/map/1/1: expected map values in non-decreasing "
-              "order, got 0.25 after 0.75");
+              "t.json: /materials/m/lambert/kd/map/1/1: expected a map value in [-1e6, 1e6], got "
+              "2e+06");
     g["map"] = json::parse("[[0, 0.5, 0.1, 0.4], [0.5, 1, 0.6, -2]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g))
                   .rfind("t.json: /materials/m/lambert/kd/map/1/3: expected ", 0),
@@ -179,12 +179,15 @@ TEST(BindingJson, RangeEntriesAreTwoEntriesAndTheirErrorsNameTheirPlace) {
               "to, number, number], got [0,0.5,0.1]");
 }
 
-TEST(BindingJson, BlendMapValuesMustNotDecrease) {
+TEST(BindingJson, BlendMapValuesMayDecreaseAsInPovRay) {
+    // woods.inc writes maps whose values step back; POV-Ray looks them up as written.
     json g = gradient_kd();
     g["map"] = json::parse("[[0, 0.1], [0.75, 0.5], [0.25, 0.9]]");
-    EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
-              "t.json: /materials/m/lambert/kd/map/2/0: expected map values in non-decreasing "
-              "order, got 0.25 after 0.75");
+    const Scene s = load_scene_text(with("/materials/m/lambert/kd", g), "t.json");
+    const PatternBinding* b = term(s.materials[0], "lambert").params.binding("kd");
+    ASSERT_NE(b, nullptr);
+    ASSERT_EQ(b->map.size(), 3u);
+    EXPECT_EQ(b->map[2].value, 0.25);
 }
 
 TEST(BindingJson, MapOutputMustSuitTheInputItFeeds) {

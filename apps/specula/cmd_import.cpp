@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: Apache-2.0
+// `specula import FILE.inc|FILE.pov... -o OUT.json`: the material items of POV-Ray files as a
+// Specula material library (a scene file holding materials only), each item by its name.
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "apps/specula/commands.h"
+#include "imaging/atomic_file.h"
+#include "imaging/error.h"
+#include "importer/pov_parser.h"
+#include "importer/pov_to_specula.h"
+#include "sceneio/scene_json.h"
+
+namespace specula {
+
+void add_import_command(CLI::App& app, ImportArgs& a) {
+    CLI::App* c = app.add_subcommand(
+        "import", "Read POV-Ray files and write their materials as a Specula material library");
+    c->add_option("files", a.files, "POV-Ray files (.inc, .pov)")->required();
+    c->add_option("-o,--output", a.output, "Output library (JSON)")->required();
+    c->add_option("--material", a.materials,
+                  "Only these items (repeatable); default: every material item the files declare")
+        ->allow_extra_args(false);
+    c->add_option("-L,--library-path", a.library_path,
+                  "Folders searched for #include (repeatable), before POV-Ray's include folder")
+        ->allow_extra_args(false);
+    c->add_option("--header", a.headers,
+                  "Files read first, as POV-Ray's +HI (e.g. colors.inc, which stones1.inc "
+                  "expects; repeatable)")
+        ->allow_extra_args(false);
+    c->add_flag("--skip-unsupported", a.skip_unsupported,
+                "Write the items import supports and list the others, instead of stopping");
+}
+
+int run_import(const ImportArgs& a) {
+    namespace fs = std::filesystem;
+    using nlohmann::json;
+    if (fs::path(a.output).extension() != ".json")
+        throw InputError(a.output + ": expected an output name ending in .json");
+    if (const std::string why = detail::unwritable_reason(a.output); !why.empty())
+        throw InputError(a.output + ": cannot write the library: " + why);
+    pov::ParseOptions opts;
+    opts.include_path = a.library_path;
+    if (const std::string dir = pov::povray_include_dir(); !dir.empty())
+        opts.include_path.push_back(dir);
+    pov::Parser parser(opts);
+    // A header as an #include from the working folder, so that the search path applies.
+    for (const std::string& h : a.headers)
+        parser.parse_text("#include \"" + h + "\"\n", "--header " + h);
+    std::set<std::string> own;  // the files named, as the parser names them
+    for (const std::string& f : a.files) {
+        parser.parse_file(f);
+        own.insert(f);
+    }
+    std::set<std::string> wanted(a.materials.begin(), a.materials.end());
+    json materials = json::object();
+    int items = 0;
+    std::vector<std::string> skipped;
+    const bool all = wanted.empty();
+    for (const pov::Declared& d : parser.declared()) {
+        const pov::Value& v = parser.globals().at(d.name);
+        if (!pov::is_material_item(v)) continue;
+        if (all ? !own.count(d.at.source->name) : !wanted.count(d.name)) continue;
+        wanted.erase(d.name);
+        try {
+            for (const auto& [name, m] : pov::to_specula(d.name, v))
+                materials[name] = m;
+            ++items;
+        } catch (const pov::SyntaxError& e) {
+            if (!a.skip_unsupported) throw;
+            skipped.push_back(d.name + ": " + e.what());
+        }
+    }
+    if (!a.materials.empty() && !wanted.empty())
+        throw InputError("--material " + *wanted.begin() +
+                         ": no such material item in the files read");
+    const json library = {{"materials", materials}};
+    const std::string text = library.dump(2) + "\n";
+    // The library must load as Specula reads it: a failure here is the importer's bug.
+    try {
+        load_scene_text(text, a.output);
+    } catch (const InputError& e) {
+        throw std::logic_error(std::string("import wrote a library Specula does not read: ") +
+                               e.what());
+    }
+    detail::write_text_atomic(a.output, text);
+    std::printf("%s: %d item%s as %zu Specula material%s\n", a.output.c_str(), items,
+                items == 1 ? "" : "s", materials.size(), materials.size() == 1 ? "" : "s");
+    for (const std::string& s : skipped)
+        std::printf("skipped %s\n", s.c_str());
+    return kExitOk;
+}
+
+}  // namespace specula

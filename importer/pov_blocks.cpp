@@ -1,0 +1,534 @@
+// SPDX-License-Identifier: Apache-2.0
+// The material blocks of POV-Ray's language: finish, pigment, normal, texture (with layers),
+// interior, material and colour map, each starting from an identifier of its kind when one
+// comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md).
+#include <cmath>
+#include <set>
+
+#include "importer/pov_parser.h"
+
+namespace specula::pov {
+namespace {
+
+const std::set<std::string>& pattern_names() {
+    static const std::set<std::string> n = {
+        "agate",   "boxed",       "bozo",   "brick",    "bumps",   "cells",     "checker",
+        "crackle", "cylindrical", "dents",  "gradient", "granite", "hexagon",   "leopard",
+        "marble",  "onion",       "planar", "radial",   "ripples", "spherical", "spiral1",
+        "spiral2", "spotted",     "waves",  "wood",     "wrinkles"};
+    return n;
+}
+
+// How many colours a list pattern takes (checker A, B).
+int list_entries(const std::string& pattern) {
+    return pattern == "hexagon" ? 3 : pattern == "checker" || pattern == "brick" ? 2 : 0;
+}
+
+Vec scalar(double x) {
+    Vec v;
+    v.size = 1;
+    v.v[0] = x;
+    return v;
+}
+
+}  // namespace
+
+bool Parser::block_keyword(const Token& t) const {
+    return t.kind == Token::Kind::Identifier &&
+           (t.text == "finish" || t.text == "pigment" || t.text == "normal" ||
+            t.text == "texture" || t.text == "interior" || t.text == "material" ||
+            t.text == "color_map" || t.text == "colour_map");
+}
+
+Value Parser::block_value(const Token& k) {
+    if (k.text == "finish") return finish(k);
+    if (k.text == "pigment") return pigment(k);
+    if (k.text == "normal") return normal(k);
+    if (k.text == "interior") return interior(k);
+    if (k.text == "material") return material(k);
+    if (k.text == "color_map" || k.text == "colour_map") return colour_map(k);
+    // A declared texture may have several layers: `texture { A } texture { B }`.
+    Texture t = texture(k);
+    while (peek().word("texture")) {
+        const Token more = next();
+        Texture layer = texture(more);
+        t.layers.insert(t.layers.end(), layer.layers.begin(), layer.layers.end());
+    }
+    return t;
+}
+
+bool Parser::starts_float(const Token& t) const {
+    static const std::set<std::string> words = {
+        "on",  "off",  "true", "false", "yes",     "no",      "pi",     "version", "clock", "abs",
+        "int", "sqrt", "pow",  "min",   "max",     "mod",     "sin",    "cos",     "floor", "ceil",
+        "exp", "log",  "ln",   "div",   "radians", "degrees", "select", "vlength", "vdot"};
+    if (t.kind == Token::Kind::Number || t.symbol("(") || t.symbol("-") || t.symbol("+") ||
+        t.symbol("!"))
+        return true;
+    if (t.kind != Token::Kind::Identifier) return false;
+    const Value* v = lookup(t.text);
+    return v ? std::holds_alternative<double>(*v) : words.count(t.text) != 0;
+}
+
+bool Parser::starts_colour(const Token& t) const {
+    if (t.kind == Token::Kind::Identifier) {
+        static const std::set<std::string> words = {"color", "colour", "rgb",     "rgbf",
+                                                    "rgbt",  "rgbft",  "red",     "green",
+                                                    "blue",  "filter", "transmit"};
+        if (words.count(t.text)) return true;
+        const Value* v = lookup(t.text);
+        return v && (std::holds_alternative<Vec>(*v) || std::holds_alternative<double>(*v));
+    }
+    return t.symbol("<") || starts_float(t);
+}
+
+bool Parser::transform_step(std::vector<Step>& steps, const Token& t) {
+    Step s;
+    if (t.word("translate") || t.word("rotate") || t.word("scale")) {
+        s.kind = t.text == "translate" ? Step::Kind::Translate
+                 : t.text == "rotate"  ? Step::Kind::Rotate
+                                       : Step::Kind::Scale;
+        const Vec v = vector(3);
+        for (int i = 0; i < 3; ++i)
+            s.m[std::size_t(i)] = v.v[std::size_t(i)];
+        // POV-Ray replaces a zero scale by 1, with a warning.
+        if (s.kind == Step::Kind::Scale)
+            for (int i = 0; i < 3; ++i)
+                if (s.m[std::size_t(i)] == 0) s.m[std::size_t(i)] = 1;
+    } else if (t.word("matrix")) {
+        s.kind = Step::Kind::Matrix;
+        expect_symbol("<");
+        ++m_in_vector;
+        for (int i = 0; i < 12; ++i) {
+            if (i > 0) expect_symbol(",");
+            s.m[std::size_t(i)] = number();
+        }
+        --m_in_vector;
+        expect_symbol(">");
+    } else if (t.word("transform")) {
+        unsupported(t, "'transform'");
+    } else {
+        return false;
+    }
+    steps.push_back(s);
+    return true;
+}
+
+Finish Parser::finish(const Token& k) {
+    expect_open("finish");
+    Finish f;
+    f.at = k.at;
+    bool first = true;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return f;
+        if (first && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Finish>(*v)) {
+                f = std::get<Finish>(*v);
+                f.at = k.at;
+                first = false;
+                continue;
+            }
+        }
+        first = false;
+        const std::string& w = t.text;
+        auto albedo = [&](bool& flag) {
+            if (peek().word("albedo")) {
+                next();
+                flag = true;
+            }
+        };
+        if (t.kind != Token::Kind::Identifier) expected(t, "a finish keyword or '}'");
+        if (w == "ambient" || w == "emission") {
+            const std::array<double, 5> c = colour();
+            auto& dst = w == "ambient" ? f.ambient : f.emission;
+            dst = {c[0], c[1], c[2]};
+        } else if (w == "diffuse") {
+            albedo(f.diffuse_albedo);
+            f.diffuse = number();
+            if (peek().symbol(",")) {
+                next();
+                f.diffuse_back = number();
+            }
+        } else if (w == "brilliance") {
+            f.brilliance = number();
+        } else if (w == "crand") {
+            f.crand = number();
+        } else if (w == "phong") {
+            albedo(f.phong_albedo);
+            f.phong = number();
+        } else if (w == "phong_size") {
+            f.phong_size = number();
+        } else if (w == "specular") {
+            albedo(f.specular_albedo);
+            f.specular = number();
+        } else if (w == "roughness") {
+            f.roughness = number();
+        } else if (w == "metallic") {
+            f.metallic = starts_float(peek()) ? number() : 1.0;
+        } else if (w == "reflection") {
+            reflection(f);
+        } else if (w == "reflection_exponent") {
+            f.reflection.exponent = number();
+        } else if (w == "conserve_energy") {
+            f.conserve_energy = true;
+        } else if (w == "irid") {
+            expect_open("irid");
+            f.irid_at = t.at;
+            f.irid = number();
+            for (Token i = next(); !i.symbol("}"); i = next()) {
+                if (i.word("thickness"))
+                    f.irid_thickness = number();
+                else if (i.word("turbulence"))
+                    f.irid_turbulence = vector(3).v[0];
+                else
+                    expected(i, "thickness, turbulence or '}' in an irid block");
+            }
+        } else if (w == "subsurface" || w == "ior" || w == "refraction" || w == "caustics") {
+            unsupported(t, "'" + w + "' in a finish");
+        } else {
+            expected(t, "a finish keyword or '}'");
+        }
+    }
+}
+
+void Parser::reflection(Finish& f) {
+    if (!peek().symbol("{")) {
+        // The old form: one colour for both ends, fresnel off, falloff 1.
+        const std::array<double, 5> c = colour();
+        f.reflection.min = f.reflection.max = {c[0], c[1], c[2]};
+        f.reflection.falloff = 1;
+        f.reflection.fresnel = false;
+        return;
+    }
+    next();
+    const std::array<double, 5> a = colour();
+    if (peek().symbol(",")) next();
+    f.reflection.min = f.reflection.max = {a[0], a[1], a[2]};
+    bool second = false;
+    if (starts_colour(peek())) {
+        const std::array<double, 5> b = colour();
+        f.reflection.max = {b[0], b[1], b[2]};
+        second = true;
+    }
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return;
+        if (t.word("fresnel")) {
+            const bool on = starts_float(peek()) ? number() != 0 : true;
+            f.reflection.fresnel = on;
+            // Fresnel without a second colour reflects nothing at normal incidence.
+            if (on && !second) f.reflection.min = {0, 0, 0};
+        } else if (t.word("falloff")) {
+            f.reflection.falloff = number();
+        } else if (t.word("exponent")) {
+            f.reflection.exponent = number();
+        } else if (t.word("metallic")) {
+            f.reflection.metallic = starts_float(peek()) ? number() : 1.0;
+        } else {
+            expected(t, "fresnel, falloff, exponent, metallic or '}' in a reflection block");
+        }
+    }
+}
+
+ColourMap Parser::colour_map(const Token& k) {
+    expect_open(k.text.c_str());
+    ColourMap m;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) break;
+        if (m.empty() && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<ColourMap>(*v)) {
+                m = std::get<ColourMap>(*v);
+                continue;
+            }
+        }
+        if (!t.symbol("[")) expected(t, "'[' of a colour map entry, or '}'");
+        MapEntry a;
+        // POV-Ray keeps map values in single precision.
+        a.value = double(float(number()));
+        if (peek().symbol(",")) next();
+        // [a, b colour colour] is a range: two entries.
+        if (starts_float(peek())) {
+            MapEntry b;
+            b.value = double(float(number()));
+            a.colour = colour();
+            b.colour = colour();
+            m.push_back(a);
+            m.push_back(b);
+        } else {
+            a.colour = colour();
+            m.push_back(a);
+        }
+        expect_symbol("]");
+        if (m.size() > 256)
+            throw SyntaxError(t.at, "a colour map has at most 256 entries in POV-Ray");
+    }
+    if (m.empty()) throw SyntaxError(k.at, "a colour map needs at least one entry");
+    return m;
+}
+
+bool Parser::pattern_modifier(Pattern& p, const Token& t) {
+    const std::string& w = t.text;
+    if (t.kind != Token::Kind::Identifier) return false;
+    if (transform_step(p.transform, t)) return true;
+    if (w == "turbulence") {
+        p.numbers["turbulence"] = vector(3);
+    } else if (w == "octaves" || w == "omega" || w == "lambda" || w == "frequency" ||
+               w == "phase" || w == "noise_generator" || w == "agate_turb" || w == "mortar" ||
+               w == "metric" || w == "offset") {
+        p.numbers[w] = scalar(number());
+    } else if (w == "brick_size") {
+        p.numbers[w] = vector(3);
+    } else if (w == "ramp_wave" || w == "triangle_wave" || w == "sine_wave" ||
+               w == "scallop_wave" || w == "cubic_wave") {
+        p.wave = w.substr(0, w.size() - 5);
+    } else if (w == "poly_wave") {
+        p.wave = "poly";
+        p.numbers["poly_wave"] = scalar(starts_float(peek()) ? number() : 1.0);
+    } else if (w == "color_map" || w == "colour_map") {
+        p.map = colour_map(t);
+        p.list = false;
+    } else if (w == "solid") {
+        p.numbers["solid"] = scalar(1);
+    } else if (w == "form") {
+        p.numbers["form"] = vector(3);
+    } else if (w == "warp" || w == "pigment_map" || w == "normal_map" || w == "slope_map" ||
+               w == "density_map" || w == "texture_map" || w == "material_map") {
+        unsupported(t, "'" + w + "'");
+    } else {
+        return false;
+    }
+    return true;
+}
+
+Pigment Parser::pigment(const Token& k) {
+    expect_open("pigment");
+    Pigment pg;
+    pg.at = k.at;
+    bool first = true;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return pg;
+        const bool at_start = first;
+        first = false;
+        if (at_start && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Pigment>(*v)) {
+                pg = std::get<Pigment>(*v);
+                pg.at = k.at;
+                continue;
+            }
+        }
+        if (at_start && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
+            Pattern p;
+            p.name = t.text == "spotted" ? "bozo" : t.text;
+            p.at = t.at;
+            if (t.text == "gradient") p.numbers["direction"] = vector(3);
+            if (t.text == "spiral1" || t.text == "spiral2") p.numbers["arms"] = scalar(number());
+            if (const int n = list_entries(t.text); n > 0) {
+                p.list = true;
+                // Optional colours: checker A, B.
+                for (int i = 0; i < n; ++i) {
+                    if (!starts_colour(peek())) break;
+                    MapEntry e;
+                    e.value = i;
+                    e.colour = colour();
+                    p.map.push_back(e);
+                    if (peek().symbol(",")) next();
+                }
+            }
+            pg.pattern = std::move(p);
+            continue;
+        }
+        if (pg.pattern && pattern_modifier(*pg.pattern, t)) continue;
+        if (t.word("image_map") || t.word("function") || t.word("pigment_pattern") ||
+            t.word("average") || t.word("object") || t.word("density_file"))
+            unsupported(t, "the pigment '" + t.text + "'");
+        if (t.word("quick_color") || t.word("quick_colour")) {
+            colour();  // only used by POV-Ray below quality 5
+            continue;
+        }
+        if (!pg.pattern) {
+            std::vector<Step> unused;  // a solid colour is the same everywhere
+            if (transform_step(unused, t)) continue;
+            unget(t);
+            pg.colour = colour();
+            continue;
+        }
+        expected(t, "a pigment keyword or '}'");
+    }
+}
+
+Normal Parser::normal(const Token& k) {
+    expect_open("normal");
+    Normal n;
+    n.at = k.at;
+    bool first = true;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return n;
+        const bool at_start = first;
+        first = false;
+        if (at_start && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Normal>(*v)) {
+                n = std::get<Normal>(*v);
+                continue;
+            }
+            if (pattern_names().count(t.text)) {
+                n.pattern.name = t.text;
+                n.pattern.at = t.at;
+                if (t.text == "gradient") n.pattern.numbers["direction"] = vector(3);
+                if (t.text == "spiral1" || t.text == "spiral2")
+                    n.pattern.numbers["arms"] = scalar(number());
+                if (starts_float(peek())) n.bump_size = number();
+                continue;
+            }
+        }
+        if (t.word("bump_size")) {
+            n.bump_size = number();
+            continue;
+        }
+        if (t.word("accuracy")) {
+            n.pattern.numbers["accuracy"] = scalar(number());
+            continue;
+        }
+        if (pattern_modifier(n.pattern, t)) continue;
+        if (t.word("bump_map") || t.word("function") || t.word("normal_map") ||
+            t.word("slope_map") || t.word("average") || t.word("facets"))
+            unsupported(t, "the normal '" + t.text + "'");
+        expected(t, "a normal keyword or '}'");
+    }
+}
+
+Interior Parser::interior(const Token& k) {
+    expect_open("interior");
+    Interior in;
+    in.at = k.at;
+    bool first = true;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return in;
+        const bool at_start = first;
+        first = false;
+        if (at_start && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Interior>(*v)) {
+                in = std::get<Interior>(*v);
+                in.at = k.at;
+                continue;
+            }
+        }
+        const std::string& w = t.text;
+        if (w == "ior") {
+            in.ior = number();
+        } else if (w == "caustics") {
+            in.caustics = number();
+        } else if (w == "fade_distance") {
+            in.fade_distance = number();
+        } else if (w == "fade_power") {
+            in.fade_power = number();
+        } else if (w == "fade_color" || w == "fade_colour") {
+            const std::array<double, 5> c = colour();
+            in.fade_colour = {c[0], c[1], c[2]};
+        } else if (w == "dispersion") {
+            in.dispersion = number();
+        } else if (w == "dispersion_samples") {
+            in.dispersion_samples = int(number());
+        } else if (w == "media") {
+            unsupported(t, "'media'");
+        } else {
+            expected(t, "an interior keyword or '}'");
+        }
+    }
+}
+
+Texture Parser::texture(const Token& k) {
+    expect_open("texture");
+    Texture tx;
+    TextureLayer layer;
+    layer.at = k.at;
+    bool first = true, from_identifier = false;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) break;
+        const bool at_start = first;
+        first = false;
+        if (at_start && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Texture>(*v)) {
+                tx = std::get<Texture>(*v);
+                from_identifier = true;
+                continue;
+            }
+        }
+        // What follows an identifier modifies its top layer (or all layers, for transforms).
+        TextureLayer& target = from_identifier && !tx.layers.empty() ? tx.layers.back() : layer;
+        if (t.word("pigment")) {
+            target.pigment = pigment(t);
+        } else if (t.word("normal")) {
+            target.normal = normal(t);
+        } else if (t.word("finish")) {
+            target.finish = finish(t);
+        } else if (transform_step(target.transform, t)) {
+            if (from_identifier) {
+                const Step s = target.transform.back();
+                target.transform.pop_back();
+                for (TextureLayer& l : tx.layers)
+                    l.transform.push_back(s);
+            }
+        } else if (pattern_names().count(t.text) || t.word("texture_map") ||
+                   t.word("material_map") || t.word("image_pattern")) {
+            unsupported(t, "a patterned texture ('" + t.text + "')");
+        } else {
+            expected(t, "pigment, normal, finish, a transformation or '}' in a texture");
+        }
+    }
+    if (!from_identifier) tx.layers.push_back(layer);
+    return tx;
+}
+
+Material Parser::material(const Token& k) {
+    expect_open("material");
+    Material m;
+    m.at = k.at;
+    bool first = true;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) return m;
+        const bool at_start = first;
+        first = false;
+        if (at_start && t.kind == Token::Kind::Identifier) {
+            const Value* v = lookup(t.text);
+            if (v && std::holds_alternative<Material>(*v)) {
+                m = std::get<Material>(*v);
+                m.at = k.at;
+                continue;
+            }
+        }
+        if (t.word("texture")) {
+            Texture tx = texture(t);
+            while (peek().word("texture")) {
+                const Token more = next();
+                Texture l = texture(more);
+                tx.layers.insert(tx.layers.end(), l.layers.begin(), l.layers.end());
+            }
+            m.texture = std::move(tx);
+        } else if (t.word("interior")) {
+            m.interior = interior(t);
+        } else if (t.word("translate") || t.word("rotate") || t.word("scale") || t.word("matrix")) {
+            if (!m.texture) expected(t, "a texture before a transformation in a material");
+            std::vector<Step> steps;
+            transform_step(steps, t);
+            for (TextureLayer& l : m.texture->layers)
+                l.transform.push_back(steps.back());
+        } else {
+            expected(t, "texture, interior, a transformation or '}' in a material");
+        }
+    }
+}
+
+}  // namespace specula::pov

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: Apache-2.0
+// A reader of POV-Ray 3.7's scene language for what material libraries and scenes use:
+// the directives (#include on a search path, #declare, #local, #undef, #if/#ifdef/#ifndef/
+// #else/#end, #while, #version, #macro and its calls, #debug, #warning, #error), POV-Ray's
+// expressions (floats, vectors, colours in every form, strings, its operators and functions),
+// and the material blocks (finish, pigment, normal, texture, interior, material, colour map).
+// Directives act at the token level, as in POV-Ray: a macro call or an #if may stand anywhere
+// a token may. Anything else stops with "file:line:column: <construct> is not supported by
+// import".
+//
+// The language follows POV-Ray's documentation and its parser's observable behaviour; the
+// meaning of each block is POV-Ray's (docs/povray-semantics.md), converted to Specula's model
+// by importer/pov_to_specula.h.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "importer/pov_lexer.h"
+#include "importer/pov_value.h"
+
+namespace specula::pov {
+
+struct ParseOptions {
+    /// Folders searched for #include after the including file's own folder, in order
+    /// (POV-Ray's Library_Path; the command line adds POV-Ray's include folder last).
+    std::vector<std::string> include_path;
+    /// Receives #debug and #warning text (default: dropped).
+    std::function<void(const std::string&)> message;
+};
+
+/// A name declared at the top level, in declaration order, with where it was declared.
+struct Declared {
+    std::string name;
+    Position at;
+};
+
+/// POV-Ray's own include folder: $SPECULA_POVRAY_INCLUDE when set, else the one found when
+/// Specula was built (Debian's povray-includes), else "".
+std::string povray_include_dir();
+
+class Parser {
+  public:
+    explicit Parser(ParseOptions opts = {});
+    ~Parser();
+
+    /// Reads a file (or a text, named `name` in messages) to its end. Throws SyntaxError.
+    void parse_file(const std::string& path);
+    void parse_text(const std::string& text, const std::string& name);
+
+    /// The global identifiers after parsing.
+    const std::map<std::string, Value>& globals() const { return m_globals; }
+    /// The identifiers declared in the files parsed, in order (those #undef'd left out), with
+    /// the file each came from.
+    std::vector<Declared> declared() const;
+
+  private:
+    struct Frame;
+    struct Block;
+
+    // The token stream (importer/pov_parser.cpp): directives and macro calls are handled here.
+    Token next();
+    const Token& peek();
+    void unget(Token t);
+    Token raw();
+    bool expand(const Token& t, bool defining);
+    void loop(const Token& t, std::size_t resume, int line, int column, long iterations);
+    void push_file(const std::string& path, const Position& from);
+    void directive(const Token& t);
+    void skip_branch(const Token& from, bool to_else);
+    void call_macro(const Token& name, const Macro& m);
+    void declare(const Token& t, bool local);
+    const Value* lookup(const std::string& name) const;
+    bool is_defined(const std::string& name) const;
+    [[noreturn]] void unsupported(const Token& t, const std::string& what) const;
+    [[noreturn]] void expected(const Token& t, const std::string& what) const;
+    Token expect_symbol(const char* s);
+    void expect_open(const char* block);
+
+    // Expressions (importer/pov_expr.cpp).
+    Value expression();
+    Value conditional();
+    Value logical_or();
+    Value logical_and();
+    Value comparison();
+    Value additive();
+    Value multiplicative();
+    Value unary();
+    Value postfix();
+    Value primary();
+    Value function_call(const Token& name);
+    Value colour_expression(const Token* first);
+    double number();
+    Vec vector(int size);
+    std::array<double, 5> colour();
+    std::string string();
+    bool starts_value(const Token& t) const;
+    bool starts_float(const Token& t) const;
+    bool starts_colour(const Token& t) const;
+
+    // Blocks (importer/pov_blocks.cpp).
+    Value block_value(const Token& keyword);
+    bool block_keyword(const Token& t) const;
+    Finish finish(const Token& keyword);
+    void reflection(Finish& f);
+    Pigment pigment(const Token& keyword);
+    bool pattern_modifier(Pattern& p, const Token& t);
+    bool transform_step(std::vector<Step>& steps, const Token& t);
+    ColourMap colour_map(const Token& keyword);
+    Normal normal(const Token& keyword);
+    Interior interior(const Token& keyword);
+    Texture texture(const Token& keyword);
+    Material material(const Token& keyword);
+
+    ParseOptions m_opts;
+    std::map<std::string, Value> m_globals;
+    std::vector<Declared> m_declared;
+    std::vector<std::unique_ptr<Frame>> m_frames;
+    std::vector<Token> m_pending;  // tokens put back, last first
+    double m_version = 3.7;
+    int m_in_vector = 0;  // inside <...>, where '>' closes the vector
+    int m_in_paren = 0;
+    int m_depth = 0;         // nesting of includes and macro calls, bounded
+    long long m_tokens = 0;  // tokens read, bounded
+};
+
+}  // namespace specula::pov

@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "importer/pov_to_specula.h"
+
+#include <cmath>
+#include <set>
+
+#include "materials/model/plugin.h"
+#include "translator/conventions.h"
+
+namespace specula::pov {
+namespace {
+
+using json = nlohmann::json;
+
+json rgb(const std::array<double, 5>& c) {
+    return json::array({c[0], c[1], c[2]});
+}
+json rgb3(const std::array<double, 3>& c) {
+    return json::array({c[0], c[1], c[2]});
+}
+bool any3(const std::array<double, 3>& c) {
+    return c[0] != 0 || c[1] != 0 || c[2] != 0;
+}
+
+// A POV-Ray step in Specula's frame (translator/conventions.h, backwards).
+json step(const Step& s) {
+    const glm::dvec3 v(s.m[0], s.m[1], s.m[2]);
+    switch (s.kind) {
+        case Step::Kind::Translate: {
+            const glm::dvec3 t = from_pov(v);
+            return {{"translate", json::array({t.x, t.y, t.z})}};
+        }
+        case Step::Kind::Rotate: {
+            const glm::dvec3 r = rotation_from_pov(v);
+            return {{"rotate", json::array({r.x, r.y, r.z})}};
+        }
+        case Step::Kind::Scale:  // a per-axis scale is the same in both frames
+            return {{"scale", json::array({v.x, v.y, v.z})}};
+        case Step::Kind::Matrix: {
+            const std::array<double, 12> m = matrix_from_pov(s.m);
+            return {{"matrix", json(std::vector<double>(m.begin(), m.end()))}};
+        }
+    }
+    return {};
+}
+
+json steps(const std::vector<Step>& a, const std::vector<Step>& b) {
+    json out = json::array();
+    for (const Step& s : a)
+        out.push_back(step(s));
+    for (const Step& s : b)
+        out.push_back(step(s));
+    return out;
+}
+
+// The pattern binding for a POV-Ray pattern, its map giving component `c` of each entry's
+// colour (-1: the rgb colour), with the texture's own steps after the pattern's.
+json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
+    const std::string plugin = p.name == "bozo" ? "noise" : p.name;
+    const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
+    if (!pp) throw SyntaxError(p.at, "the pattern '" + p.name + "' is not supported by import");
+    const ParamSchema& schema = pp->info().schema;
+    json j = {{"pattern", plugin}};
+    if (schema.find("noise")) j["noise"] = "povray";
+    for (const auto& [key, v] : p.numbers) {
+        if (!schema.find(key))
+            throw SyntaxError(
+                p.at, "'" + key + "' on the pattern '" + p.name + "' is not supported by import");
+        if (key == "direction") {
+            const glm::dvec3 d = from_pov({v.v[0], v.v[1], v.v[2]});
+            j[key] = json::array({d.x, d.y, d.z});
+        } else if (v.size == 1) {
+            j[key] = v.v[0];
+        } else if (key == "form" || key == "brick_size") {
+            j[key] = json::array({v.v[0], v.v[1], v.v[2]});
+        } else {
+            // A vector amount acts per axis of POV-Ray's frame, as the plugins read it.
+            j[key] = json::array({v.v[0], v.v[1], v.v[2]});
+        }
+    }
+    if (!p.wave.empty()) {
+        if (p.wave == "poly") throw SyntaxError(p.at, "'poly_wave' is not supported by import");
+        j["wave"] = p.wave;
+    }
+    json map = json::array();
+    std::vector<MapEntry> entries = p.map;
+    if (entries.empty()) {
+        // These patterns have colour maps of their own in POV-Ray; the rest a grey ramp.
+        static const std::set<std::string> own = {"bozo",   "marble",  "wood",    "agate",
+                                                  "radial", "checker", "hexagon", "brick"};
+        if (own.count(p.name))
+            throw SyntaxError(
+                p.at, "the default colour map of '" + p.name + "' is not supported by import");
+        entries = {MapEntry{0, {0, 0, 0, 0, 0}}, MapEntry{1, {1, 1, 1, 0, 0}}};
+    }
+    for (const MapEntry& e : entries) {
+        const json out = c < 0 ? rgb(e.colour) : json(e.colour[std::size_t(c)]);
+        if (p.list)
+            map.push_back(out);
+        else
+            map.push_back(json::array({e.value, out}));
+    }
+    j["map"] = map;
+    const json t = steps(p.transform, outer);
+    if (!t.empty()) j["transform"] = t;
+    return j;
+}
+
+json finish_terms(json m, const Finish& f) {
+    if (f.irid_at.source) throw SyntaxError(f.irid_at, "'irid' is not supported by import");
+    if (any3(f.ambient)) m["ambient"] = {{"ka", rgb3(f.ambient)}};
+    if (f.diffuse != 0 || f.diffuse_back != 0) {
+        json d = {{"kd", f.diffuse}};
+        if (f.brilliance != 1) d["brilliance"] = f.brilliance;
+        if (f.diffuse_albedo) d["albedo"] = true;
+        if (f.diffuse_back != 0) d["kd_back"] = f.diffuse_back;
+        if (f.crand != 0) d["crand"] = f.crand;
+        m["lambert"] = d;
+    }
+    if (f.phong != 0) {
+        json p = {{"ks", f.phong}, {"ns", ns_from_phong_size(f.phong_size)}};
+        if (f.metallic != 0) p["metallic"] = f.metallic;
+        if (f.phong_albedo) p["albedo"] = true;
+        m["phong"] = p;
+    }
+    if (f.specular != 0) {
+        if (f.roughness == 0)
+            throw SyntaxError(f.at, "'specular' with roughness 0 is not supported by import");
+        json s = {{"ks", f.specular}, {"ns", blinn_ns_from_roughness(f.roughness)}};
+        if (f.metallic != 0) s["metallic"] = f.metallic;
+        if (f.specular_albedo) s["albedo"] = true;
+        m["blinn_phong"] = s;
+    }
+    const ReflectionBlock& r = f.reflection;
+    if (any3(r.max) || any3(r.min)) {
+        json mr = {{"kr", rgb3(r.max)}, {"kr_min", rgb3(r.min)}};
+        if (r.fresnel) mr["fresnel"] = true;
+        if (r.falloff != 1) mr["falloff"] = r.falloff;
+        if (r.exponent != 1) mr["exponent"] = r.exponent;
+        if (r.metallic != 0) mr["metallic"] = r.metallic;
+        m["mirror"] = mr;
+    }
+    if (any3(f.emission)) m["emission"] = {{"ke", rgb3(f.emission)}};
+    return m;
+}
+
+// One texture layer as a material; `interior` adds the solid's keys.
+json layer_material(const TextureLayer& l, const Interior* in, const Registry& reg) {
+    json m = json::object();
+    const Pigment pg = l.pigment ? *l.pigment : Pigment{};
+    double filter = 0, transmit = 0;
+    json filter_j, transmit_j;
+    if (pg.pattern) {
+        m["color"] = binding(*pg.pattern, -1, l.transform, reg);
+        bool f = false, t = false;
+        for (const MapEntry& e : pg.pattern->map) {  // (the default maps are opaque)
+            f = f || e.colour[3] != 0;
+            t = t || e.colour[4] != 0;
+        }
+        if (f) filter_j = binding(*pg.pattern, 3, l.transform, reg);
+        if (t) transmit_j = binding(*pg.pattern, 4, l.transform, reg);
+    } else {
+        m["color"] = rgb(pg.colour);
+        filter = pg.colour[3];
+        transmit = pg.colour[4];
+    }
+    if (l.normal) throw SyntaxError(l.normal->at, "a 'normal' is not supported by import yet");
+    const Finish f = l.finish ? *l.finish : Finish{};
+    m = finish_terms(m, f);
+    if (filter != 0 || transmit != 0 || !filter_j.is_null() || !transmit_j.is_null()) {
+        json t = {{"filter", filter_j.is_null() ? json(filter) : filter_j},
+                  {"transmit", transmit_j.is_null() ? json(transmit) : transmit_j}};
+        if (f.conserve_energy) t["conserve_energy"] = true;
+        m["transparent"] = t;
+    }
+    if (in) {
+        if (in->ior != 1) m["ior"] = in->ior;
+        if (in->fade_distance != 0) m["fade_distance"] = in->fade_distance;
+        if (in->fade_power != 0) m["fade_power"] = in->fade_power;
+        if (any3(in->fade_colour)) m["fade_color"] = rgb3(in->fade_colour);
+        if (in->caustics != 0) m["caustics"] = in->caustics;
+        if (in->dispersion != 1) m["dispersion"] = in->dispersion;
+        if (in->dispersion_samples != 7) m["dispersion_samples"] = in->dispersion_samples;
+    }
+    return m;
+}
+
+std::map<std::string, json> texture_materials(const std::string& name, const Texture& t,
+                                              const Interior* in, const Registry& reg) {
+    std::map<std::string, json> out;
+    if (t.layers.size() == 1) {
+        out[name] = layer_material(t.layers[0], in, reg);
+        return out;
+    }
+    json layers = json::array();
+    for (std::size_t i = 0; i < t.layers.size(); ++i) {
+        const std::string ln =
+            name + "-layer" + std::to_string(i);  // no POV-Ray identifier has a -
+        out[ln] = layer_material(t.layers[i], nullptr, reg);
+        layers.push_back(ln);
+    }
+    json m = {{"layers", layers}};
+    if (in) {
+        // The interior belongs to the stack, not to a layer.
+        const json solid = layer_material(TextureLayer{}, in, reg);
+        for (const char* k : {"ior", "fade_distance", "fade_power", "fade_color", "caustics",
+                              "dispersion", "dispersion_samples"})
+            if (solid.contains(k)) m[k] = solid[k];
+    }
+    out[name] = m;
+    return out;
+}
+
+}  // namespace
+
+bool is_material_item(const Value& v) {
+    return std::holds_alternative<Texture>(v) || std::holds_alternative<Material>(v) ||
+           std::holds_alternative<Pigment>(v) || std::holds_alternative<Finish>(v) ||
+           std::holds_alternative<Interior>(v);
+}
+
+std::map<std::string, nlohmann::json> to_specula(const std::string& name, const Value& item,
+                                                 const Registry& reg) {
+    if (const Texture* t = std::get_if<Texture>(&item))
+        return texture_materials(name, *t, nullptr, reg);
+    if (const Material* m = std::get_if<Material>(&item)) {
+        Texture t = m->texture ? *m->texture : Texture{{TextureLayer{}}};
+        return texture_materials(name, t, m->interior ? &*m->interior : nullptr, reg);
+    }
+    if (const Pigment* p = std::get_if<Pigment>(&item)) {
+        TextureLayer l;
+        l.pigment = *p;
+        return {{name, layer_material(l, nullptr, reg)}};
+    }
+    if (const Finish* f = std::get_if<Finish>(&item)) {
+        TextureLayer l;
+        l.finish = *f;
+        return {{name, layer_material(l, nullptr, reg)}};
+    }
+    if (const Interior* in = std::get_if<Interior>(&item)) {
+        TextureLayer l;
+        return {{name, layer_material(l, in, reg)}};
+    }
+    return {};
+}
+
+}  // namespace specula::pov

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: Apache-2.0
+// What a POV-Ray identifier can hold once read: a float, a vector or colour (up to five
+// components), a string, or one of the material blocks (finish, pigment, normal, texture,
+// interior, material, colour map), each with POV-Ray's defaults for what it leaves out, so
+// that `finish { F_Base phong 0.3 }` starts from a copy of F_Base as in POV-Ray.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "importer/pov_lexer.h"
+
+namespace specula::pov {
+
+/// A vector of 1..5 components; a colour is a vector marked as one (r, g, b, filter, transmit).
+struct Vec {
+    int size = 3;
+    std::array<double, 5> v{};
+    bool colour = false;
+};
+
+/// One transformation step as written, in POV-Ray's (left-handed) axes.
+struct Step {
+    enum class Kind { Translate, Rotate, Scale, Matrix } kind = Kind::Translate;
+    std::array<double, 12> m{};  // translate/rotate/scale: m[0..2]; matrix: the 12 values
+};
+
+struct ReflectionBlock {
+    std::array<double, 3> min{0, 0, 0}, max{0, 0, 0};
+    bool fresnel = false;
+    double falloff = 1, exponent = 1, metallic = 0;
+};
+
+/// A finish with POV-Ray 3.7's defaults.
+struct Finish {
+    std::array<double, 3> ambient{0.1, 0.1, 0.1};
+    std::array<double, 3> emission{0, 0, 0};
+    double diffuse = 0.6, diffuse_back = 0, brilliance = 1, crand = 0;
+    bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
+    double phong = 0, phong_size = 40, specular = 0, roughness = 0.05, metallic = 0;
+    ReflectionBlock reflection;
+    bool conserve_energy = false;
+    double irid = 0, irid_thickness = 0, irid_turbulence = 0;
+    Position at;       // where the block starts, for messages about what it holds
+    Position irid_at;  // where its irid block is, when it has one
+};
+
+/// A colour map entry: POV-Ray's value (stored in single precision) and colour.
+struct MapEntry {
+    double value = 0;
+    std::array<double, 5> colour{};
+};
+
+/// A pattern's name and the keywords that modify it, as values.
+struct Pattern {
+    std::string name;                    // "" for a solid colour
+    std::map<std::string, Vec> numbers;  // turbulence, octaves, omega, frequency, direction...
+    std::string wave;                    // "" (the pattern's own), "ramp", "triangle", "poly"...
+    std::vector<MapEntry> map;           // the colour map, or the list pattern's colours
+    bool list = false;                   // a list pattern's colours (checker A, B)
+    std::vector<Step> transform;
+    Position at;
+};
+
+struct Pigment {
+    std::array<double, 5> colour{0, 0, 0, 0, 0};  // a solid pigment (POV-Ray's default: black)
+    std::optional<Pattern> pattern;
+    Position at;
+};
+
+struct Normal {
+    Pattern pattern;
+    double bump_size = 0.5;
+    Position at;
+};
+
+struct Interior {
+    double ior = 1, caustics = 0, fade_distance = 0, fade_power = 0, dispersion = 1;
+    std::array<double, 3> fade_colour{0, 0, 0};
+    int dispersion_samples = 7;
+    Position at;
+};
+
+/// One texture layer: its pigment, normal and finish (absent: POV-Ray's defaults).
+struct TextureLayer {
+    std::optional<Pigment> pigment;
+    std::optional<Normal> normal;
+    std::optional<Finish> finish;
+    std::vector<Step> transform;
+    Position at;
+};
+
+/// A texture: its layers, bottom first (POV-Ray's `texture { } texture { }`).
+struct Texture {
+    std::vector<TextureLayer> layers;
+};
+
+struct Material {
+    std::optional<Texture> texture;
+    std::optional<Interior> interior;
+    Position at;
+};
+
+/// A macro: its parameters and the slice of its file holding the body.
+struct Macro {
+    std::vector<std::string> params;
+    std::shared_ptr<const Source> source;
+    std::size_t begin = 0, end = 0;
+    int line = 1, column = 1;
+    Position at;
+};
+
+using ColourMap = std::vector<MapEntry>;
+
+using Value = std::variant<double, Vec, std::string, Finish, Pigment, Normal, Texture, Interior,
+                           Material, ColourMap, std::shared_ptr<const Macro>>;
+
+/// "a float", "a finish"... for messages.
+const char* describe(const Value& v);
+
+}  // namespace specula::pov
