@@ -18,7 +18,16 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave) {
                    "shape of each repetition")};
 }
 
-Wave::Wave(const ParamSet& p) : frequency(p.number("frequency")), phase(p.number("phase")) {
+namespace {
+
+double held_as(double v, Wave::Held held) {
+    return held == Wave::Held::PovBuiltin ? double(float(v)) : v;
+}
+
+}  // namespace
+
+Wave::Wave(const ParamSet& p, Held held)
+    : frequency(held_as(p.number("frequency"), held)), phase(held_as(p.number("phase"), held)) {
     const std::string& w = p.str("wave");
     for (int i = 0; i < 5; ++i)
         if (w == kShapes[i]) shape = Shape(i);

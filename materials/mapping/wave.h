@@ -22,7 +22,12 @@ struct Wave {
     double frequency = 1, phase = 0;
     Shape shape = Shape::Ramp;
 
-    explicit Wave(const ParamSet& p);
+    /// How the frequency and phase are held: as given (the exported function patterns
+    /// evaluate them in double), or rounded to single precision, as POV-Ray's built-in
+    /// patterns hold them (the fields of its pattern structure are floats).
+    enum class Held { AsGiven, PovBuiltin };
+
+    explicit Wave(const ParamSet& p, Held held = Held::AsGiven);
 
     /// v -> fmod(v f + phase, 1.00001) wrapped to >= 0 when f != 0, then the wave.
     double operator()(double v) const {

@@ -37,7 +37,10 @@ namespace {
 class GranitePattern final : public Pattern {
   public:
     explicit GranitePattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
+        : m_noise(PatternNoise::from(p)),
+          m_turb(PatternTurbulence::from(p)),
+          m_wave(p, m_noise.povray ? Wave::Held::PovBuiltin : Wave::Held::AsGiven) {
+    }  // POV-Ray's granite
     void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "granite"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         glm::dvec3 p = pov_axes(q);

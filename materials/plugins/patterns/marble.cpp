@@ -32,7 +32,12 @@ namespace {
 class MarblePattern final : public Pattern {
   public:
     explicit MarblePattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {
+        : m_noise(PatternNoise::from(p)),
+          m_turb(PatternTurbulence::from(p)),
+          // As POV-Ray's marble holds them, but for the function written for Specula's noise
+          // with turbulence, which holds them in double.
+          m_wave(p, m_noise.povray || m_turb.amount.x == 0 ? Wave::Held::PovBuiltin
+                                                           : Wave::Held::AsGiven) {
         m_noise.povray = m_noise.povray && m_turb.amount.x != 0;  // no noise read otherwise
     }
     void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "marble"); }

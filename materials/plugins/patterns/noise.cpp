@@ -39,7 +39,10 @@ namespace {
 class NoisePattern final : public Pattern {
   public:
     explicit NoisePattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
+        : m_noise(PatternNoise::from(p)),
+          m_turb(PatternTurbulence::from(p)),
+          m_wave(p, m_noise.povray ? Wave::Held::PovBuiltin : Wave::Held::AsGiven) {
+    }  // POV-Ray's bozo
     void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "noise"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         glm::dvec3 p = pov_axes(q);

@@ -35,7 +35,12 @@ namespace {
 class WoodPattern final : public Pattern {
   public:
     explicit WoodPattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {
+        : m_noise(PatternNoise::from(p)),
+          m_turb(PatternTurbulence::from(p)),
+          // As POV-Ray's wood holds them, but for the function written for Specula's noise
+          // with turbulence, which holds them in double.
+          m_wave(p,
+                 m_noise.povray || !m_turb.any() ? Wave::Held::PovBuiltin : Wave::Held::AsGiven) {
         m_noise.povray = m_noise.povray && m_turb.any();  // no noise read otherwise
     }
     void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "wood"); }
