@@ -139,11 +139,17 @@ std::string pov_function_pattern(const std::string& value) {
     return "function { max(0, min(1, " + value + ")) }";
 }
 
-std::string pov_turbulence_modifiers(const ParamSet& p) {
+std::string pov_turbulence_modifiers(const ParamSet& p, bool always) {
     const PatternTurbulence t = PatternTurbulence::from(p);
-    if (!t.any()) return "";
+    if (!t.any() && !always) return "";
     return " turbulence " + sdl_vector(t.amount) + " octaves " + std::to_string(t.pov.octaves) +
            " omega " + sdl_number(t.pov.omega) + " lambda " + sdl_number(t.pov.lambda);
+}
+
+void pov_builtin_pattern_args(const ParamSet& p, const PovContext&, TemplateArgs& a) {
+    for (const ParamSpec& s : Turbulence::params())
+        a.erase(s.name);
+    a["turbulence"] = pov_turbulence_modifiers(p);
 }
 
 namespace {

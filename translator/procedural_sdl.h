@@ -46,8 +46,14 @@ std::array<std::string, 3> pov_vector_turbulence(const Turbulence& t);
 std::string pov_wave(const std::string& v, const Wave& w);
 
 /// " turbulence <x, y, z> octaves n omega o lambda l" of a pattern's Turbulence::params(), or
-/// "" without turbulence: POV-Ray's own turbulence, on the built-in pattern it follows.
-std::string pov_turbulence_modifiers(const ParamSet& p);
+/// "" without turbulence unless `always` (agate sums the turbulence without an amount): POV-Ray's
+/// own turbulence, on the built-in pattern it follows.
+std::string pov_turbulence_modifiers(const ParamSet& p, bool always = false);
+
+/// The derivation of a POV-Ray built-in pattern that takes its parameters as they are but for
+/// the turbulence (PovImpl::Derive): {{turbulence}} is pov_turbulence_modifiers, and the
+/// turbulence parameters are spent.
+void pov_builtin_pattern_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
 
 /// `function { ... }` of a pattern value, clamped to [0, 1] (see above).
 std::string pov_function_pattern(const std::string& value);

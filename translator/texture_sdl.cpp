@@ -105,6 +105,14 @@ std::string all_suffix(const std::string& suffix) {
     return out;
 }
 
+// A list pattern with its entries: POV-Ray reads them right after the pattern's keyword, before
+// its modifiers (brick_size, turbulence), so they go there.
+std::string with_entries(const std::string& pattern, const std::string& entries) {
+    const std::size_t end = pattern.find_first_of(" \n");
+    if (end == std::string::npos) return pattern + entries;
+    return pattern.substr(0, end) + entries + pattern.substr(end);
+}
+
 std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
                         const PovContext& ctx, const PatternBinding* outer) {
     const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
@@ -121,8 +129,10 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
         if (!suffix.empty() && close != std::string::npos)
             body.insert(close, all_suffix(suffix) + " ");
     } else if (b.style == MapStyle::List) {
+        std::string entries;
         for (std::size_t i = 0; i < b.map.size(); ++i)
-            body += (i ? ", " : " ") + colour(b.map[i].out, suffix);
+            entries += (i ? ", " : " ") + colour(b.map[i].out, suffix);
+        body = with_entries(body, entries);
     } else {
         body += " color_map {";
         for (const MapEntry& e : b.map)
@@ -206,7 +216,7 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                                  name +
                                  "' only for inputs the lit colour is linear in; use a list "
                                  "pattern (checker) for this one");
-            std::string body = pattern_sdl(*b, reg, ctx);
+            std::string body = pattern_sdl(*b, reg, ctx), entries;
             if (b->style == MapStyle::Blend) body += "\ntexture_map {";
             for (const MapEntry& e : b->map) {
                 MaterialDesc one = m;
@@ -215,10 +225,11 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                 one.terms[ti].params.set_unchecked(name, value);
                 const std::string inner = texture_body(one, reg, ctx, b);
                 if (b->style == MapStyle::List)
-                    body += "\ntexture {\n" + indent(inner, "  ") + "\n}";
+                    entries += "\ntexture {\n" + indent(inner, "  ") + "\n}";
                 else
                     body += "\n  [" + sdl_number(e.value) + "\n" + indent(inner, "    ") + "\n  ]";
             }
+            if (b->style == MapStyle::List) body = with_entries(body, entries);
             if (b->style == MapStyle::Blend) body += "\n}";
             const std::string place = pov_transform(b->placement.steps()) + undo(outer);
             return body + (place.empty() ? "" : "\n" + place.substr(1));

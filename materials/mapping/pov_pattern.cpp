@@ -50,4 +50,9 @@ PatternTurbulence PatternTurbulence::from(const ParamSet& p) {
     return t;
 }
 
+PovWarp::PovWarp(const ParamSet& p, bool own_turbulence)
+    : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)) {
+    m_noise.povray = own_turbulence || m_turb.any();  // no noise read otherwise
+}
+
 }  // namespace specula

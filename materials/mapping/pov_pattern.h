@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // What the pattern plugins share about noise: which noise a pattern reads (Specula's own,
 // materials/mapping/noise.h, or POV-Ray's, materials/mapping/pov_noise.h), the generator of
-// POV-Ray's, and POV-Ray's turbulence warp (docs/povray-semantics.md 11.1).
+// POV-Ray's, POV-Ray's turbulence warp (docs/povray-semantics.md 11.1), and the frame of
+// POV-Ray's built-in patterns: the point they read and how their values are shaped.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "materials/mapping/noise.h"
 #include "materials/mapping/pattern.h"
 #include "materials/mapping/pov_noise.h"
+#include "materials/mapping/wave.h"
 #include "materials/params/params.h"
 
 namespace specula {
@@ -56,5 +59,67 @@ inline glm::dvec3 pov_turbulence_warp(const PovNoise& n, const glm::dvec3& p,
     const glm::dvec3 d = n.dturbulence(p, t.pov);
     return {p.x + d.x * t.amount.x, p.y + d.y * t.amount.y, p.z + d.z * t.amount.z};
 }
+
+/// The point a POV-Ray built-in pattern reads: the pattern-space point in POV-Ray's axes, moved
+/// by the turbulence warp when there is turbulence; and POV-Ray's scalar Turbulence with the
+/// same settings, which spiral1, spiral2 and agate add inside the pattern as well.
+class PovWarp {
+  public:
+    /// From parameters of Turbulence::params() and, where the pattern reads Turbulence,
+    /// noise_generator_param(). `own_turbulence`: the pattern reads Turbulence itself, so it
+    /// needs POV-Ray's noise without a warp too.
+    PovWarp(const ParamSet& p, bool own_turbulence);
+    /// Fetches POV-Ray's noise when the pattern reads it (see PatternNoise::prepare).
+    void prepare(const PatternContext& ctx, const std::string& pattern) {
+        m_noise.prepare(ctx, pattern);
+    }
+    /// The point in POV-Ray's axes that the pattern reads at Specula's pattern-space point q.
+    glm::dvec3 operator()(const glm::dvec3& q) const {
+        const glm::dvec3 p = pov_axes(q);
+        return m_turb.any() ? pov_turbulence_warp(*m_noise.pov, p, m_turb) : p;
+    }
+    /// POV-Ray's Turbulence(p) with the pattern's octaves, omega, lambda and generator; only
+    /// for a PovWarp made with own_turbulence.
+    double turbulence(const glm::dvec3& p) const {
+        return m_noise.pov->turbulence(p, m_turb.pov, m_noise.generator);
+    }
+    const glm::dvec3& amount() const { return m_turb.amount; }
+
+  private:
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
+};
+
+/// POV-Ray's fall-off of a distance r (its CLIP_DENSITY): 1 - r for r in [0, 1], 0 beyond 1.
+inline double pov_density(double r) {
+    if (r < 0) return 1;
+    return r > 1 ? 0 : 1 - r;
+}
+
+/// POV-Ray's Triangle_Wave, which spiral2 applies inside the pattern as well as by its wave:
+/// its own fraction for negative v, so the rounding is POV-Ray's.
+inline double pov_triangle_wave(double v) {
+    const double o = v >= 0 ? v - std::floor(v) : v + 1 + std::floor(std::abs(v));
+    return o >= 0.5 ? 2 * (1 - o) : 2 * o;
+}
+
+/// A POV-Ray built-in pattern whose value depends on the point alone (onion, leopard,
+/// spherical...), read at the warped point and shaped by POV-Ray's frequency, phase and wave
+/// step. `F` has the pattern's name (F::name) and its value at a point in POV-Ray's axes
+/// (F::value); its schema is Turbulence::params() with wave_params().
+template <class F>
+class PovPointPattern final : public Pattern {
+  public:
+    explicit PovPointPattern(const ParamSet& p)
+        : m_warp(p, false), m_wave(p, Wave::Held::PovBuiltin) {}
+    void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, F::name); }
+    double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
+        return m_wave(F::value(m_warp(q)));
+    }
+
+  private:
+    PovWarp m_warp;
+    Wave m_wave;
+};
 
 }  // namespace specula

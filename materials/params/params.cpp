@@ -41,10 +41,16 @@ std::string ParamSpec::expectation() const {
             return std::isfinite(max)
                        ? "an RGB colour [r, g, b] of numbers in [0, " + format_number(max) + "]"
                        : "an RGB colour [r, g, b] of finite numbers >= 0";
-        case ParamType::Vector:
-            return std::string(nonzero_vector ? "a non-zero vector [x, y, z] of finite numbers"
-                                              : "a vector [x, y, z] of finite numbers") +
-                   (promotes_number ? " or one number n for [n, n, n]" : "");
+        case ParamType::Vector: {
+            // Vectors bound their components from below only (positive_vector).
+            const std::string of =
+                std::isfinite(min)
+                    ? std::string("numbers ") + (min_exclusive ? "> " : ">= ") + format_number(min)
+                    : "finite numbers";
+            return std::string(nonzero_vector ? "a non-zero vector [x, y, z] of "
+                                              : "a vector [x, y, z] of ") +
+                   of + (promotes_number ? " or one number n for [n, n, n]" : "");
+        }
         case ParamType::String:
             return is_path ? "a file name (a string)" : "a string";
         case ParamType::Enum: {
@@ -129,6 +135,13 @@ ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero
     s.default_value = def;
     s.nonzero_vector = nonzero;
     s.doc = std::move(doc);
+    return s;
+}
+
+ParamSpec positive_vector(std::string name, glm::dvec3 def, std::string doc) {
+    ParamSpec s = vector(std::move(name), def, std::move(doc));
+    s.min = 0;
+    s.min_exclusive = true;
     return s;
 }
 
@@ -364,6 +377,7 @@ bool acceptable(const ParamSpec& s, const ParamValue& v) {
             for (int i = 0; i < 3; ++i) {
                 const double x = (*c)[i];
                 if (!std::isfinite(x) || (colour && (x < 0 || x > s.max))) return false;
+                if (!colour && !in_range(s, x)) return false;
             }
             return !s.nonzero_vector || (c->x != 0 || c->y != 0 || c->z != 0);
         }

@@ -52,7 +52,7 @@ struct ParamSpec {
     std::string name;
     ParamType type = ParamType::Number;
     ParamValue default_value = 0.0;
-    double min = -std::numeric_limits<double>::infinity();  // numbers: inclusive bounds
+    double min = -std::numeric_limits<double>::infinity();  // numbers (vectors: each component)
     double max = std::numeric_limits<double>::infinity();
     bool min_exclusive = false;  // e.g. "ns > 0"
     bool max_exclusive = false;  // e.g. a field of view "< 180"
@@ -90,6 +90,8 @@ ParamSpec unit_color(std::string name, glm::dvec3 def, std::string doc);
 /// A colour of coefficients in [0, kMaxCoefficient], such as POV-Ray's ambient colour.
 ParamSpec coefficient_color(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec vector(std::string name, glm::dvec3 def, std::string doc, bool nonzero = false);
+/// A vector of components > 0, such as a size along each axis.
+ParamSpec positive_vector(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec point(std::string name, glm::dvec3 def, std::string doc);
 ParamSpec flag(std::string name, bool def, std::string doc);
 ParamSpec integer(std::string name, double def, double min, double max, std::string doc);

@@ -97,9 +97,9 @@ TEST(BindingBuilder, UvMappingAndPlacementStepsInOrder) {
 TEST(BindingBuilder, ErrorsNameMaterialTermAndParameter) {
     EXPECT_EQ(
         input_error([] {
-            with_material(Material::lambert().color(bind("onion").colors({{1, 1, 1}, {0, 0, 0}})));
+            with_material(Material::lambert().color(bind("tartan").colors({{1, 1, 1}, {0, 0, 0}})));
         }),
-        "SceneBuilder: /materials/m/color/pattern: unknown pattern \"onion\" (known: " +
+        "SceneBuilder: /materials/m/color/pattern: unknown pattern \"tartan\" (known: " +
             Registry::global().names(PluginKind::Pattern) + ")");
     EXPECT_EQ(
         input_error([] {

@@ -120,8 +120,8 @@ TEST(BindingJson, GradientBlendMapKeepsItsValuesAndParameters) {
 }
 
 TEST(BindingJson, UnknownPatternListsTheKnownOnes) {
-    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "onion")),
-              "t.json: /materials/m/color/pattern: unknown pattern \"onion\" (known: " +
+    EXPECT_EQ(error_of(with("/materials/m/color/pattern", "tartan")),
+              "t.json: /materials/m/color/pattern: unknown pattern \"tartan\" (known: " +
                   Registry::global().names(PluginKind::Pattern) + ")");
 }
 
@@ -250,6 +250,25 @@ TEST(BindingJson, PatternParameterOutOfRange) {
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
               "t.json: /materials/m/lambert/kd/wave: expected one of \"ramp\", \"triangle\", "
               "\"sine\", \"scallop\", \"cubic\", got \"square\"");
+}
+
+TEST(BindingJson, BrickRefusesAFlatBrickNegativeMortarAndAWave) {
+    const json brick = json::parse(R"({"pattern": "brick", "map": [[1, 1, 1], [0.6, 0.2, 0.1]]})");
+    json b = brick;
+    b["brick_size"] = json::parse("[8, 0, 4.5]");
+    EXPECT_EQ(error_of(with("/materials/m/color", b)),
+              "t.json: /materials/m/color/brick_size: expected a vector [x, y, z] of numbers > 0, "
+              "got [8, 0, 4.5]");
+    b = brick;
+    b["mortar"] = -0.1;
+    EXPECT_EQ(error_of(with("/materials/m/color", b)),
+              "t.json: /materials/m/color/mortar: expected a number >= 0, got -0.1");
+    // A list pattern has no wave: POV-Ray would blend its entries.
+    b = brick;
+    b["frequency"] = 2;
+    EXPECT_EQ(error_of(with("/materials/m/color", b))
+                  .rfind("t.json: /materials/m/color/frequency: unknown parameter", 0),
+              0u);
 }
 
 TEST(BindingJson, ZeroScaleIsRefusedByTheReader) {

@@ -201,6 +201,27 @@ TEST(PatternExport, ListPatternOnAnExponentIsTwoTextures) {
     EXPECT_FALSE(contains(tex, "texture_map")) << tex;
 }
 
+TEST(PatternExport, AListPatternsEntriesComeBeforeItsModifiers) {
+    // POV-Ray reads a list pattern's entries right after its keyword.
+    const std::string sdl =
+        exported(Material::lambert().color(bind("brick")
+                                               .param("brick_size", glm::dvec3(1, 0.5, 0.75))
+                                               .param("turbulence", 0.25)
+                                               .colors({{1, 1, 1}, {0.5, 0.1, 0}})));
+    // The size as written: its z component is a length, not a coordinate to mirror.
+    EXPECT_TRUE(contains(sdl,
+                         "pigment { brick rgb <1, 1, 1>, rgb <0.5, 0.1, 0> brick_size <1, 0.5, "
+                         "0.75> mortar 0.5 turbulence <0.25, 0.25, 0.25> octaves 6 omega 0.5 "
+                         "lambda 2 }"))
+        << texture_of(sdl);
+    const std::string tex = texture_of(exported(Material::phong().set(
+        "ns", bind("hexagon").param("turbulence", 0.5).values({10.0, 100.0, 1000.0}))));
+    EXPECT_TRUE(contains(tex, "#declare M_m = texture {\n  hexagon\n  texture {")) << tex;
+    EXPECT_EQ(count(tex, "\n  texture {"), 3) << tex;
+    EXPECT_TRUE(contains(tex, "\n  } turbulence <0.5, 0.5, 0.5> octaves 6 omega 0.5 lambda 2"))
+        << tex;
+}
+
 TEST(PatternExport, UvMappedTermInputIsRefused) {
     EXPECT_EQ(input_error([] {
                   exported(Material::lambert().set(

@@ -112,7 +112,8 @@ class SceneDraw {
     }
 
     json vector_value(const ParamSpec& s) {
-        json v = json::array({uniform(-3, 3), uniform(-3, 3), uniform(-3, 3)});
+        const double lo = std::isfinite(s.min) ? s.min + 1e-3 : -3;  // a bounded vector's floor
+        json v = json::array({uniform(lo, 3), uniform(lo, 3), uniform(lo, 3)});
         if (s.nonzero_vector && chance(0.2)) v = json::array({0, 1, 0});  // axis-aligned
         return v;
     }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <random>
 #include <string>
@@ -30,6 +31,9 @@ struct Case {
     std::string plugin;
     std::map<std::string, ParamValue> params;
     std::string pov;  // the same pattern in POV-Ray's keywords
+    // The half-width of the cube the points fill: the patterns that fall to 0 beyond a unit
+    // distance are read near the origin.
+    double extent = 40;
 };
 
 const std::vector<Case>& cases() {
@@ -64,6 +68,90 @@ const std::vector<Case>& cases() {
         {"gradient",
          {{"direction", V(0, 1, 0)}, {"turbulence", V(0.5, 0.1, 0.3)}, {"omega", 0.6}},
          "gradient y turbulence <0.5, 0.1, 0.3> omega 0.6"},
+        // POV-Ray holds the frequency and phase in single precision.
+        {"gradient",
+         {{"direction", V(1, 0, 0)}, {"frequency", 1.7}, {"phase", 0.3}},
+         "gradient x frequency 1.7 phase 0.3"},
+        {"marble", {{"frequency", 0.7}, {"phase", 0.1}}, "marble frequency 0.7 phase 0.1"},
+        {"wood",
+         {{"noise", "povray"}, {"turbulence", 0.1}, {"frequency", 1.3}, {"phase", 0.7}},
+         "wood turbulence 0.1 frequency 1.3 phase 0.7"},
+        // The geometric patterns, each plain and with a turbulence warp and a wave.
+        {"onion", {}, "onion"},
+        {"onion",
+         {{"turbulence", 0.4}, {"frequency", 2.0}, {"phase", 0.3}, {"wave", "sine"}},
+         "onion turbulence 0.4 frequency 2 phase 0.3 sine_wave"},
+        {"leopard", {}, "leopard"},
+        {"leopard",
+         {{"turbulence", V(0.3, 0.6, 0.2)},
+          {"octaves", 3.0},
+          {"frequency", -1.5},
+          {"wave", "triangle"}},
+         "leopard turbulence <0.3, 0.6, 0.2> octaves 3 frequency -1.5 triangle_wave"},
+        {"spherical", {}, "spherical", 1.5},
+        {"spherical",
+         {{"turbulence", 0.25}, {"octaves", 2.0}, {"phase", 0.5}, {"wave", "sine"}},
+         "spherical turbulence 0.25 octaves 2 phase 0.5 sine_wave",
+         1.5},
+        {"cylindrical", {}, "cylindrical", 1.5},
+        {"cylindrical",
+         {{"turbulence", 0.3}, {"frequency", 2.0}, {"wave", "triangle"}},
+         "cylindrical turbulence 0.3 frequency 2 triangle_wave",
+         1.5},
+        {"planar", {}, "planar", 1.5},
+        {"planar",
+         {{"turbulence", V(0, 0.3, 0)}, {"omega", 0.7}, {"lambda", 2.5}, {"phase", 0.25}},
+         "planar turbulence <0, 0.3, 0> omega 0.7 lambda 2.5 phase 0.25",
+         1.5},
+        {"boxed", {}, "boxed", 1.5},
+        {"boxed",
+         {{"turbulence", 0.2}, {"frequency", 0.5}, {"wave", "cubic"}},
+         "boxed turbulence 0.2 frequency 0.5 cubic_wave",
+         1.5},
+        {"radial", {}, "radial"},
+        {"radial", {}, "radial", 0.002},  // the band round the axis, where the value is 1/4
+        {"radial",
+         {{"turbulence", 0.5}, {"frequency", 3.0}, {"phase", 0.1}, {"wave", "scallop"}},
+         "radial turbulence 0.5 frequency 3 phase 0.1 scallop_wave"},
+        // The spirals add the turbulence inside as well as warping the point.
+        {"spiral1", {{"arms", 5.0}}, "spiral1 5"},
+        {"spiral1",
+         {{"arms", 3.0},
+          {"turbulence", 0.6},
+          {"noise_generator", 1.0},
+          {"frequency", 0.5},
+          {"wave", "ramp"}},
+         "spiral1 3 turbulence 0.6 noise_generator 1 frequency 0.5 ramp_wave"},
+        {"spiral2", {{"arms", -4.0}}, "spiral2 -4", 3},
+        {"spiral2",
+         {{"arms", 5.0},
+          {"turbulence", V(0.4, 0.2, 0.1)},
+          {"omega", 1.3},
+          {"noise_generator", 3.0},
+          {"wave", "sine"}},
+         "spiral2 5 turbulence <0.4, 0.2, 0.1> omega 1.3 noise_generator 3 sine_wave"},
+        {"agate", {}, "agate"},
+        {"agate",
+         {{"agate_turb", 0.3},
+          {"turbulence", 0.5},
+          {"octaves", 4.0},
+          {"noise_generator", 1.0},
+          {"frequency", 2.0},
+          {"wave", "triangle"}},
+         "agate agate_turb 0.3 turbulence 0.5 octaves 4 noise_generator 1 frequency 2 "
+         "triangle_wave"},
+        {"agate",
+         {{"noise_generator", 3.0}, {"lambda", 3.0}, {"omega", 0.65}},
+         "agate noise_generator 3 lambda 3 omega 0.65"},
+        // The list patterns: POV-Ray's function of them is the entry's index.
+        {"hexagon", {}, "hexagon"},
+        {"hexagon", {}, "hexagon", 3},
+        {"hexagon", {{"turbulence", 0.4}}, "hexagon turbulence 0.4", 3},
+        {"brick", {}, "brick"},
+        {"brick",
+         {{"brick_size", V(1, 0.4, 0.7)}, {"mortar", 0.05}, {"turbulence", 0.1}},
+         "brick brick_size <1, 0.4, 0.7> mortar 0.05 turbulence 0.1",
+         5},
     };
     return c;
 }
@@ -106,7 +194,8 @@ TEST_F(PovPatternsTest, EachPatternEqualsPovRaysOwnAtManyPoints) {
         prelude.push_back("#declare F" + std::to_string(k) + " = function { pattern { " +
                           cases()[k].pov + " } }");
         for (const glm::dvec3& p : points)
-            expr.push_back("F" + std::to_string(k) + "(" + sdl_arguments(p) + ")");
+            expr.push_back("F" + std::to_string(k) + "(" +
+                           sdl_arguments(p * (cases()[k].extent / 40)) + ")");
     }
     const std::vector<double> pov =
         povray_values(PovrayRunner(), prelude, expr, (dir / "work").string());
@@ -115,12 +204,14 @@ TEST_F(PovPatternsTest, EachPatternEqualsPovRaysOwnAtManyPoints) {
     for (const Case& c : cases()) {
         const std::unique_ptr<Pattern> pat = make(c, &noise);
         double worst = 0;
-        for (const glm::dvec3& p : points) {
+        for (glm::dvec3 p : points) {
+            p *= c.extent / 40;
             // The plugins read Specula's axes: POV-Ray's point with z mirrored.
             const double v = pat->value({p.x, p.y, -p.z}, SurfaceInteraction{});
             worst = std::max(worst, std::abs(v - pov[i++]));
         }
         EXPECT_LT(worst, 1e-12) << c.pov;
+        std::cout << "worst " << worst << ": " << c.pov << "\n";
     }
 }
 

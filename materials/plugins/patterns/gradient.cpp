@@ -34,26 +34,20 @@ namespace {
 class GradientPattern final : public Pattern {
   public:
     explicit GradientPattern(const ParamSet& p)
-        : m_dir(glm::normalize(p.vec("direction"))),
-          m_noise(PatternNoise::from(p)),
-          m_turb(PatternTurbulence::from(p)),
-          m_wave(p) {
-        m_noise.povray = m_turb.any();
-    }
-    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "gradient"); }
+        : m_dir(pov_axes(glm::normalize(p.vec("direction")))),
+          m_warp(p, false),
+          m_wave(p, Wave::Held::PovBuiltin) {}
+    void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, "gradient"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        // The warp acts in POV-Ray's axes, where the dot product is the same.
-        double v = m_noise.povray ? glm::dot(pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb),
-                                             pov_axes(m_dir))
-                                  : glm::dot(q, m_dir);
+        // In POV-Ray's axes, where the warp acts; the dot product is the same in both.
+        double v = glm::dot(m_warp(q), m_dir);
         if (v > 1) v = std::fmod(v, 1.0);  // POV-Ray's gradient_pattern
         return m_wave(v);
     }
 
   private:
-    glm::dvec3 m_dir;
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
+    glm::dvec3 m_dir;  // in POV-Ray's axes
+    PovWarp m_warp;
     Wave m_wave;
 };
 
