@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Patterns: a value at a surface interaction (checker, gradient, noise, marble, wood, granite,
-// image textures: materials/plugins/patterns/), and the binding that makes any number or colour input of a material
-// follow one through a map, as POV-Ray's pigment { pattern color_map { ... } } and pbrt's
-// textures bound to parameters.
+// POV-Ray's geometric patterns, image textures: materials/plugins/patterns/), and the binding
+// that makes any number or colour input of a material follow one through a map, as POV-Ray's
+// pigment { pattern color_map { ... } } and pbrt's textures bound to parameters.
 #pragma once
 
 #include <memory>
