@@ -106,10 +106,13 @@ inline double pov_triangle_wave(double v) {
 /// A POV-Ray built-in pattern whose value depends on the point alone (onion, leopard,
 /// spherical...), read at the warped point and shaped by POV-Ray's frequency, phase and wave
 /// step. `F` has the pattern's name (F::name) and its value at a point in POV-Ray's axes
-/// (F::value); its schema is Turbulence::params() with wave_params().
+/// (F::value).
 template <class F>
 class PovPointPattern final : public Pattern {
   public:
+    /// The parameters it reads: the turbulence's, then the wave's.
+    static ParamSchema schema() { return ParamSchema(Turbulence::params()).with(wave_params()); }
+
     explicit PovPointPattern(const ParamSet& p)
         : m_warp(p, false), m_wave(p, Wave::Held::PovBuiltin) {}
     void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, F::name); }

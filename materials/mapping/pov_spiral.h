@@ -13,11 +13,21 @@ namespace specula {
 /// with r the distance from the axis and phi the angle round it (0 towards -y, pi/2 towards
 /// +x, pi towards +y), F::value(w, r) shapes the winding w = p_z + r + arms phi / (2 pi) + t,
 /// t being the x amount of the turbulence times POV-Ray's Turbulence(p). F also has the
-/// pattern's name (F::name). The schema is `arms`, Turbulence::params(),
-/// noise_generator_param() and wave_params("triangle").
+/// pattern's name (F::name).
 template <class F>
 class PovSpiralPattern final : public Pattern {
   public:
+    /// The parameters it reads: the arms, the turbulence's, the noise generator and the wave's
+    /// (the triangle wave by default, as in POV-Ray).
+    static ParamSchema schema() {
+        return ParamSchema{integer("arms", 1, -1000, 1000,
+                                   "arms of the spiral, POV-Ray's count after the keyword "
+                                   "(negative: turning the other way)")}
+            .with(Turbulence::params())
+            .with({noise_generator_param()})
+            .with(wave_params("triangle"));
+    }
+
     explicit PovSpiralPattern(const ParamSet& p)
         : m_arms(p.number("arms")),
           m_warp(p, p.vec("turbulence").x != 0),
@@ -39,12 +49,5 @@ class PovSpiralPattern final : public Pattern {
     PovWarp m_warp;
     Wave m_wave;
 };
-
-/// The spirals' own parameter, ahead of the turbulence and wave ones.
-inline ParamSpec spiral_arms_param() {
-    return integer("arms", 1, -1000, 1000,
-                   "arms of the spiral, POV-Ray's count after the keyword (negative: turning "
-                   "the other way)");
-}
 
 }  // namespace specula

@@ -36,7 +36,7 @@ const PluginInfo& info() {
         .name = Boxed::name,
         .summary = "1 at the origin falling to 0 on a cube of half-size 1: POV-Ray's boxed",
         .doc = "POV-Ray `boxed` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Boxed>::schema()};
     return i;
 }
 

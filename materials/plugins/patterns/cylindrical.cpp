@@ -35,7 +35,7 @@ const PluginInfo& info() {
         .name = Cylindrical::name,
         .summary = "1 on the y axis falling to 0 at distance 1: POV-Ray's cylindrical",
         .doc = "POV-Ray `cylindrical` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Cylindrical>::schema()};
     return i;
 }
 

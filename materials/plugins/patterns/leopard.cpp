@@ -38,7 +38,7 @@ const PluginInfo& info() {
         .name = Leopard::name,
         .summary = "Regular spots from three sines: POV-Ray's leopard",
         .doc = "POV-Ray `leopard` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Leopard>::schema()};
     return i;
 }
 

@@ -35,7 +35,7 @@ const PluginInfo& info() {
         .name = Onion::name,
         .summary = "Concentric spheres repeating outwards: POV-Ray's onion",
         .doc = "POV-Ray `onion` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Onion>::schema()};
     return i;
 }
 

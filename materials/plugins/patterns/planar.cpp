@@ -33,7 +33,7 @@ const PluginInfo& info() {
         .name = Planar::name,
         .summary = "1 in the plane y = 0 falling to 0 at distance 1: POV-Ray's planar",
         .doc = "POV-Ray `planar` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Planar>::schema()};
     return i;
 }
 

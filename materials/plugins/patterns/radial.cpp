@@ -42,7 +42,7 @@ const PluginInfo& info() {
         .name = Radial::name,
         .summary = "The angle around the y axis, 0 to 1 once round: POV-Ray's radial",
         .doc = "POV-Ray `radial` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Radial>::schema()};
     return i;
 }
 

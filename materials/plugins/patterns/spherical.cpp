@@ -35,7 +35,7 @@ const PluginInfo& info() {
         .name = Spherical::name,
         .summary = "1 at the origin falling to 0 at distance 1: POV-Ray's spherical",
         .doc = "POV-Ray `spherical` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = PovPointPattern<Spherical>::schema()};
     return i;
 }
 

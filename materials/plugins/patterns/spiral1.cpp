@@ -37,10 +37,7 @@ const PluginInfo& info() {
         .name = Spiral1::name,
         .summary = "A spiral of bands winding round the z axis: POV-Ray's spiral1",
         .doc = "POV-Ray `spiral1 arms` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema{spiral_arms_param()}
-                      .with(Turbulence::params())
-                      .with({noise_generator_param()})
-                      .with(wave_params("triangle"))};
+        .schema = PovSpiralPattern<Spiral1>::schema()};
     return i;
 }
 

@@ -36,10 +36,7 @@ const PluginInfo& info() {
         .name = Spiral2::name,
         .summary = "A spiral round the z axis crossed by rings: POV-Ray's spiral2",
         .doc = "POV-Ray `spiral2 arms` with its turbulence, frequency, phase and wave.",
-        .schema = ParamSchema{spiral_arms_param()}
-                      .with(Turbulence::params())
-                      .with({noise_generator_param()})
-                      .with(wave_params("triangle"))};
+        .schema = PovSpiralPattern<Spiral2>::schema()};
     return i;
 }
 
