@@ -20,6 +20,8 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave) {
 
 namespace {
 
+// Rounded in the initialisers: GCC 12.2 at -O2 drops the same rounding written as assignments
+// in the constructor's body (tests/validation/pov_patterns_test.cpp notices either way).
 double held_as(double v, Wave::Held held) {
     return held == Wave::Held::PovBuiltin ? double(float(v)) : v;
 }
