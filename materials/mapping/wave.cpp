@@ -18,7 +18,18 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave) {
                    "shape of each repetition")};
 }
 
-Wave::Wave(const ParamSet& p) : frequency(p.number("frequency")), phase(p.number("phase")) {
+namespace {
+
+// Rounded in the initialisers: GCC 12.2 at -O2 drops the same rounding written as assignments
+// in the constructor's body (tests/validation/pov_patterns_test.cpp notices either way).
+double held_as(double v, Wave::Held held) {
+    return held == Wave::Held::PovBuiltin ? double(float(v)) : v;
+}
+
+}  // namespace
+
+Wave::Wave(const ParamSet& p, Held held)
+    : frequency(held_as(p.number("frequency"), held)), phase(held_as(p.number("phase"), held)) {
     const std::string& w = p.str("wave");
     for (int i = 0; i < 5; ++i)
         if (w == kShapes[i]) shape = Shape(i);
