@@ -35,8 +35,10 @@ file(COPY_FILE "${gen}.tmp" "${gen}" ONLY_IF_DIFFERENT)
 add_library(specula_materials SHARED
   mapping/facets.cpp
   mapping/noise.cpp
+  mapping/pov_crackle.cpp
   mapping/pov_noise.cpp
   mapping/pov_pattern.cpp
+  mapping/pov_waves.cpp
   mapping/pattern.cpp
   mapping/wave.cpp
   meshes/mesh.cpp

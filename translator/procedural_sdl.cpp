@@ -159,14 +159,15 @@ void set_pattern(TemplateArgs& a, const std::string& pattern) {
     a["pattern"] = pattern;
 }
 
-// A built-in pattern with its turbulence, noise generator (when it reads noise), frequency,
-// phase and wave keywords.
-std::string builtin(const std::string& name, const ParamSet& p, bool reads_noise) {
-    const Wave w(p);
-    return name + pov_turbulence_modifiers(p) +
+// A built-in pattern with its own modifiers, turbulence, noise generator (when it reads
+// noise), frequency, phase and wave keywords.
+std::string builtin(const std::string& name, const ParamSet& p, bool reads_noise,
+                    const std::string& modifiers = "") {
+    // The frequency and phase as given: POV-Ray rounds them to single precision as Wave does.
+    return name + modifiers + pov_turbulence_modifiers(p) +
            (reads_noise ? " noise_generator " + sdl_number(p.number("noise_generator")) : "") +
-           " frequency " + sdl_number(w.frequency) + " phase " + sdl_number(w.phase) + " " +
-           pov_wave_keyword(w.shape);
+           " frequency " + sdl_number(p.number("frequency")) + " phase " +
+           sdl_number(p.number("phase")) + " " + pov_wave_keyword(Wave(p).shape);
 }
 
 bool povray_noise(const ParamSet& p) {
@@ -191,6 +192,11 @@ std::string times(const std::string& e, const std::string& f) {
 }
 
 }  // namespace
+
+void pov_builtin_pattern_args(const std::string& name, const std::string& modifiers,
+                              const ParamSet& p, bool reads_noise, TemplateArgs& a) {
+    set_pattern(a, builtin(name, p, reads_noise, modifiers));
+}
 
 void pov_noise_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     if (povray_noise(p)) return set_pattern(a, builtin("bozo", p, true));

@@ -52,6 +52,12 @@ std::string pov_turbulence_modifiers(const ParamSet& p);
 /// `function { ... }` of a pattern value, clamped to [0, 1] (see above).
 std::string pov_function_pattern(const std::string& value);
 
+/// A POV-Ray built-in pattern as the template's {{pattern}}: `name`, its own `modifiers`
+/// (" metric 2 ..."), POV-Ray's turbulence, the noise generator when the pattern reads noise,
+/// frequency, phase and wave. Spends those parameters; the pattern's own are the caller's.
+void pov_builtin_pattern_args(const std::string& name, const std::string& modifiers,
+                              const ParamSet& p, bool reads_noise, TemplateArgs& a);
+
 /// The POV-Ray derivations of the procedural patterns (PovImpl::Derive): each sets the
 /// template's {{pattern}} and spends the parameters.
 void pov_noise_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);

@@ -3,19 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace specula {
 namespace {
-
-// POV-Ray's table generator: s <- s * 1812433253 + 12345 (mod 2^32), read as bits 16..30.
-struct Lcg {
-    std::uint32_t s;
-    int next() {
-        s = s * 1812433253u + 12345u;
-        return int((s >> 16) & 0x7FFF);
-    }
-};
 
 // The hash permutation of 0..4095, duplicated to 8192 entries, drawn from s = 0
 // (docs/povray-semantics.md 11.2).
@@ -24,7 +16,7 @@ const std::array<std::uint16_t, 8192>& hash_table() {
         std::array<std::uint16_t, 8192> t{};
         for (int i = 0; i < 4096; ++i)
             t[std::size_t(i)] = std::uint16_t(i);
-        Lcg r{0};
+        PovRandom r{0};
         for (int i = 4095; i >= 0; --i)
             std::swap(t[std::size_t(i)], t[std::size_t(r.next() % 4096)]);
         for (int i = 0; i < 4096; ++i)
@@ -48,7 +40,7 @@ const Solid& solid_tables() {
         Solid s;
         s.perm.resize(2 * (kEntries + 1));
         s.grad.resize(2 * (kEntries + 1));
-        Lcg r{1};
+        PovRandom r{1};
         for (int i = 0; i < kEntries; ++i) {
             glm::dvec3 v;
             double len2 = 0;
@@ -119,6 +111,24 @@ double incr(const double* m, double s, double x, double y, double z) {
 
 int PovNoise::cell(double v) {
     return v >= 0 ? int(v) : int(v - (1 - 1e-10));
+}
+
+int PovNoise::hash3(int x, int y, int z) {
+    const auto& h = hash_table();
+    return h[std::size_t(h[std::size_t(h[std::size_t(x & 0xFFF)] ^ (y & 0xFFF))] ^ (z & 0xFFF))];
+}
+
+double PovNoise::pattern_random(std::size_t i) {
+    // 32768 draws of uniform_real(0, 1) over a default-seeded mt19937, as POV-Ray makes its
+    // sequence once: each 32-bit draw over 2^32, exact in double.
+    static const std::vector<double> seq = [] {
+        std::mt19937 twister;
+        std::vector<double> v(32768);
+        for (double& d : v)
+            d = double(twister()) / 4294967296.0;
+        return v;
+    }();
+    return seq[i % seq.size()];
 }
 
 int PovNoise::key(int x, int y, int z) {

@@ -11,11 +11,22 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/vec3.hpp>
 
 namespace specula {
+
+/// POV-Ray's generator of its tables: s <- s * 1812433253 + 12345 (mod 2^32), each draw bits
+/// 16..30 of the new state (0..32767).
+struct PovRandom {
+    std::uint32_t s;
+    int next() {
+        s = s * 1812433253u + 12345u;
+        return int((s >> 16) & 0x7FFF);
+    }
+};
 
 /// The 267 constants of POV-Ray's noise table, E[0..266]: at a lattice key k, noise reads the
 /// constant E[k] / 2 and the gradient (E[k+1], E[k+2], E[k+3]); DNoise's component c reads
@@ -47,6 +58,14 @@ class PovNoise {
     /// The lattice cell of coordinate v: POV-Ray's floor, which rounds a value less than 1e-10
     /// below an integer up to it (and leaves a tiny negative fraction).
     static int cell(double v);
+
+    /// POV-Ray's Hash3d: the hash permutation applied to x, then xor y, then xor z, each
+    /// argument reduced to its low 12 bits (two's complement for negative ones); 0..4095.
+    static int hash3(int x, int y, int z);
+    /// POV-Ray's pattern random sequence at index i (modulo its 32768 entries): the Mersenne
+    /// twister mt19937 from its default seed, each draw divided by 2^32, in [0, 1). Cells and
+    /// crackle read it at hash3 of a unit cube.
+    static double pattern_random(std::size_t i);
 
   private:
     double solid(const glm::dvec3& p) const;

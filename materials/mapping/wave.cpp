@@ -18,7 +18,11 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave) {
                    "shape of each repetition")};
 }
 
-Wave::Wave(const ParamSet& p) : frequency(p.number("frequency")), phase(p.number("phase")) {
+// POV-Ray keeps a pattern's frequency and phase in single precision (its pattern structure's
+// fields are floats), so its wave step and the patterns that read them (ripples, waves) see
+// them rounded so.
+Wave::Wave(const ParamSet& p)
+    : frequency(double(float(p.number("frequency")))), phase(double(float(p.number("phase")))) {
     const std::string& w = p.str("wave");
     for (int i = 0; i < 5; ++i)
         if (w == kShapes[i]) shape = Shape(i);

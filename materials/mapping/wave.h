@@ -19,6 +19,7 @@ inline constexpr double kFrequencyModulus = 1.00001;
 
 struct Wave {
     enum class Shape { Ramp, Triangle, Sine, Scallop, Cubic };
+    /// As POV-Ray holds them: rounded to single precision.
     double frequency = 1, phase = 0;
     Shape shape = Shape::Ramp;
 

@@ -277,7 +277,7 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     std::map<std::string, int> accepted_uses;
     int drawn = 0, refused_by_loader = 0, refused_by_export = 0;
     std::map<std::string, int> export_refusals;  // why the export refused, without the place
-    while (int(scenes.size()) < kScenes && drawn < 20 * kScenes) {
+    while (int(scenes.size()) < kScenes && drawn < 30 * kScenes) {
         ++drawn;
         draw.used.clear();
         const std::string text = draw.scene().dump(1);

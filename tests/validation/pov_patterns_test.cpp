@@ -64,6 +64,54 @@ const std::vector<Case>& cases() {
         {"gradient",
          {{"direction", V(0, 1, 0)}, {"turbulence", V(0.5, 0.1, 0.3)}, {"omega", 0.6}},
          "gradient y turbulence <0.5, 0.1, 0.3> omega 0.6"},
+        // POV-Ray's bumps and spotted are bozo's value: the noise plugin, unchanged.
+        {"noise", {{"noise", "povray"}}, "bumps"},
+        {"noise", {{"noise", "povray"}, {"noise_generator", 1.0}}, "spotted noise_generator 1"},
+        // Cell and noise-based patterns (materials/mapping/pov_crackle.h, pov_waves.h).
+        {"crackle", {}, "crackle"},
+        {"crackle", {{"metric", 1.0}}, "crackle metric 1"},
+        {"crackle",
+         {{"metric", 3.0}, {"form", V(1, 0, 0)}, {"offset", 0.2}},
+         "crackle metric 3 form <1, 0, 0> offset 0.2"},
+        {"crackle",
+         {{"form", V(0.6, -0.3, 0.5)}, {"offset", 0.4}, {"wave", "sine"}, {"frequency", 1.5}},
+         "crackle form <0.6, -0.3, 0.5> offset 0.4 sine_wave frequency 1.5"},
+        {"crackle",
+         {{"metric", 1.5}, {"form", V(-0.7, 0.9, 0.25)}, {"offset", 0.1}, {"phase", 0.3}},
+         "crackle metric 1.5 form <-0.7, 0.9, 0.25> offset 0.1 phase 0.3"},
+        {"crackle", {{"solid", true}}, "crackle solid"},
+        {"crackle",
+         {{"solid", true}, {"metric", 1.0}, {"noise_generator", 3.0}},
+         "crackle solid metric 1 noise_generator 3"},
+        {"crackle",
+         {{"turbulence", V(0.3, 0.6, 0.2)}, {"octaves", 5.0}, {"omega", 0.75}, {"lambda", 2.5}},
+         "crackle turbulence <0.3, 0.6, 0.2> octaves 5 omega 0.75 lambda 2.5"},
+        {"crackle",
+         {{"solid", true}, {"turbulence", 0.5}, {"noise_generator", 1.0}},
+         "crackle solid turbulence 0.5 noise_generator 1"},
+        {"cells", {}, "cells"},
+        {"cells",
+         {{"turbulence", 0.7}, {"wave", "triangle"}},
+         "cells turbulence 0.7 triangle_wave"},
+        {"wrinkles", {}, "wrinkles"},
+        {"wrinkles", {{"noise_generator", 1.0}}, "wrinkles noise_generator 1"},
+        {"wrinkles",
+         {{"noise_generator", 3.0}, {"turbulence", 0.65}, {"omega", 0.7}},
+         "wrinkles noise_generator 3 turbulence 0.65 omega 0.7"},
+        {"dents", {}, "dents"},
+        {"dents",
+         {{"noise_generator", 1.0}, {"turbulence", V(0.2, 0.4, 0)}, {"frequency", 3.0}},
+         "dents noise_generator 1 turbulence <0.2, 0.4, 0> frequency 3"},
+        {"ripples", {}, "ripples"},
+        {"ripples", {{"frequency", 2.5}, {"phase", 0.35}}, "ripples frequency 2.5 phase 0.35"},
+        {"ripples",
+         {{"frequency", -0.7}, {"turbulence", 0.4}, {"wave", "cubic"}},
+         "ripples frequency -0.7 turbulence 0.4 cubic_wave"},
+        {"waves", {}, "waves"},
+        {"waves", {{"frequency", 3.0}, {"phase", 0.6}}, "waves frequency 3 phase 0.6"},
+        {"waves",
+         {{"frequency", 0.8}, {"turbulence", V(0.5, 0.1, 0.3)}, {"wave", "scallop"}},
+         "waves frequency 0.8 turbulence <0.5, 0.1, 0.3> scallop_wave"},
     };
     return c;
 }
@@ -114,13 +162,18 @@ TEST_F(PovPatternsTest, EachPatternEqualsPovRaysOwnAtManyPoints) {
     std::size_t i = 0;
     for (const Case& c : cases()) {
         const std::unique_ptr<Pattern> pat = make(c, &noise);
-        double worst = 0;
+        double worst = 0, lo = 1e300, hi = -1e300;
         for (const glm::dvec3& p : points) {
             // The plugins read Specula's axes: POV-Ray's point with z mirrored.
             const double v = pat->value({p.x, p.y, -p.z}, SurfaceInteraction{});
-            worst = std::max(worst, std::abs(v - pov[i++]));
+            worst = std::max(worst, std::abs(v - pov[i]));
+            lo = std::min(lo, pov[i]);
+            hi = std::max(hi, pov[i++]);
         }
         EXPECT_LT(worst, 1e-12) << c.pov;
+        // A row whose values barely vary (a pattern clamped flat) could not tell a wrong
+        // parameter from the right one.
+        EXPECT_GT(hi - lo, 0.25) << c.pov;
     }
 }
 

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `crackle` (pattern): POV-Ray's crackle, cells around random points (a Voronoi
+ * diagram): the distances to the nearest three points, weighed by a form.
+ *
+ *   value = wave(clamp(f_1 d_1 + f_2 d_2 + f_3 d_3, 0, 1))     d_1 <= d_2 <= d_3
+ *   value = wave(Noise_g(nearest point))                       (solid)
+ *
+ * | parameter | type   | default    | range      | doc                                       |
+ * |-----------|--------|------------|------------|-------------------------------------------|
+ * | metric    | number | 2          | [0.1, 100] | the distance's exponent (2 Euclidean)     |
+ * | form      | vector | [-1, 1, 0] |            | weights of the three nearest distances    |
+ * | offset    | number | 0          | >= 0       | added to every distance (its m-th power)  |
+ * | solid     | bool   | false      |            | the noise at the nearest point: flat cells |
+ * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`            |
+ * | frequency | number | 1          |            | repetitions per unit (0: none)            |
+ * | phase     | number | 0          |            | offset added after the frequency          |
+ * | wave      | enum   | ramp       |            | ramp, triangle, sine, scallop, cubic      |
+ *
+ * One random point lies in every unit cube (materials/mapping/pov_crackle.h, from POV-Ray's
+ * hash and random sequence); d_k is the distance to the k-th nearest, in the metric m:
+ * (|dx|^m + |dy|^m + |dz|^m + offset^m)^(1/m). The default form <-1, 1, 0> is d_2 - d_1, 0 on
+ * the cells' borders; <1, 0, 0> is d_1, 0 at the points. `solid` gives each cell one value,
+ * POV-Ray's noise (generator g) at its point. The point is the pattern-space point in POV-Ray's
+ * axes, moved by POV-Ray's turbulence warp (docs/povray-semantics.md 11.1). The map is a blend.
+ * The value reads POV-Ray's noise when solid or turbulent.
+ *
+ * POV-Ray: `crackle metric m form <f> offset o [solid]` with its turbulence, noise_generator,
+ * frequency, phase and wave.
+ */
+#include "materials/mapping/pov_crackle.h"
+#include "materials/mapping/pov_pattern.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
+
+namespace specula {
+namespace {
+
+class CracklePattern final : public Pattern {
+  public:
+    explicit CracklePattern(const ParamSet& p)
+        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {
+        m_crackle.metric = p.number("metric");
+        m_crackle.form = p.vec("form");
+        m_crackle.offset = p.number("offset");
+        m_crackle.solid = p.flag("solid");
+        m_noise.povray = m_crackle.solid || m_turb.any();  // no noise read otherwise
+    }
+    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "crackle"); }
+    double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
+        glm::dvec3 p = pov_axes(q);
+        if (m_turb.any()) p = pov_turbulence_warp(*m_noise.pov, p, m_turb);
+        return m_wave(m_crackle.value(p, m_noise.pov, m_noise.generator));
+    }
+
+  private:
+    PovCrackle m_crackle;
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
+    Wave m_wave;
+};
+
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "crackle",
+        .summary = "POV-Ray's crackle: cells around random points, by distance or solid",
+        .doc = "POV-Ray's built-in crackle with metric, form, offset and solid.",
+        .schema =
+            ParamSchema{
+                number("metric", 2, 0.1, 100,
+                       "the distance's exponent: 2 Euclidean, 1 the sum of the "
+                       "axes' distances"),
+                vector("form", {-1, 1, 0}, "weights of the nearest, second and third distance"),
+                number("offset", 0, 0, kMaxMagnitude,
+                       "added to every distance (as its m-th power)"),
+                flag("solid", false, "each cell one value: POV-Ray's noise at its random point")}
+                .with(Turbulence::params())
+                .with({noise_generator_param()})
+                .with(wave_params())};
+    return i;
+}
+
+}  // namespace
+SPECULA_PLUGIN(crackle, PatternPlugin, CracklePattern, info)
+}  // namespace specula

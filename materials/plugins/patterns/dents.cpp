@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `dents` (pattern): POV-Ray's dents as a value, the cube of POV-Ray's noise.
+ *
+ *   value = wave(Noise_g(p)^3)
+ *
+ * | parameter | type   | default | range | doc                                  |
+ * |-----------|--------|---------|-------|--------------------------------------|
+ * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`   |
+ * | frequency | number | 1       |       | repetitions per unit (0: none)       |
+ * | phase     | number | 0       |       | offset added after the frequency     |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic |
+ *
+ * POV-Ray's dents_pattern (docs/povray-semantics.md 11.5), n n n of its noise of generator g
+ * at p, the pattern-space point in POV-Ray's axes moved by POV-Ray's turbulence warp
+ * (docs/povray-semantics.md 11.1). This is the pigment pattern; POV-Ray's `normal { dents }`
+ * is a perturbation of its own. The map is a blend.
+ *
+ * POV-Ray: `dents` with its turbulence, noise_generator, frequency, phase and wave.
+ */
+#include "materials/mapping/pov_pattern.h"
+#include "materials/mapping/wave.h"
+#include "materials/model/builtin.h"
+
+namespace specula {
+namespace {
+
+class DentsPattern final : public Pattern {
+  public:
+    explicit DentsPattern(const ParamSet& p)
+        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
+    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "dents"); }
+    double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
+        const glm::dvec3 p = pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb);
+        const double n = m_noise.pov->noise(p, m_noise.generator);
+        return m_wave(n * n * n);
+    }
+
+  private:
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
+    Wave m_wave;
+};
+
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "dents",
+        .summary = "POV-Ray's dents as a value: the cube of its noise",
+        .doc = "POV-Ray's built-in dents (the pigment pattern).",
+        .schema =
+            ParamSchema(Turbulence::params()).with({noise_generator_param()}).with(wave_params())};
+    return i;
+}
+
+}  // namespace
+SPECULA_PLUGIN(dents, PatternPlugin, DentsPattern, info)
+}  // namespace specula

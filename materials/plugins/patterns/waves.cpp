@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: Apache-2.0
+/**
+ * Plugin `waves` (pattern): POV-Ray's waves as a value, waves of ten frequencies from ten
+ * sources.
+ *
+ *   value = wave(0.2 (2.5 + mean_i cycloidal(|p - s_i| frequency f_i + phase) / f_i))
+ *
+ * | parameter | type   | default | range | doc                                      |
+ * |-----------|--------|---------|-------|------------------------------------------|
+ * | turbulence, octaves, omega, lambda | | | | as `noise`                         |
+ * | frequency | number | 1       |       | the waves per unit, and the wave step's  |
+ * | phase     | number | 0       |       | the waves' phase, and the wave step's    |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic     |
+ *
+ * POV-Ray's waves_pattern (docs/povray-semantics.md 11.5): as `ripples`, each source s_i with
+ * its own frequency factor f_i in [0.01, 1.01] and amplitude 1/f_i, both placed by POV-Ray
+ * (materials/mapping/pov_waves.h); the low-frequency sources dominate, and the value can leave
+ * [0, 1] (the wave step wraps it). It reads POV-Ray's noise even without turbulence. The
+ * frequency and phase act twice, inside the sum and in the wave step, as in POV-Ray. p is the
+ * pattern-space point in POV-Ray's axes moved by POV-Ray's turbulence warp. This is the pigment
+ * pattern; POV-Ray's `normal { waves }` is a perturbation of its own. The map is a blend.
+ *
+ * POV-Ray: `waves` with its turbulence, frequency, phase and wave.
+ */
+#include "materials/mapping/pov_waves.h"
+#include "materials/model/builtin.h"
+
+namespace specula {
+namespace {
+
+class WavesPattern final : public PovWavePattern {
+  public:
+    explicit WavesPattern(const ParamSet& p) : PovWavePattern(p, "waves", pov_waves) {}
+};
+
+const PluginInfo& info() {
+    static const PluginInfo i{
+        .kind = PluginKind::Pattern,
+        .name = "waves",
+        .summary = "POV-Ray's waves as a value: waves of ten frequencies from ten sources",
+        .doc = "POV-Ray's built-in waves (the pigment pattern).",
+        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+    return i;
+}
+
+}  // namespace
+SPECULA_PLUGIN(waves, PatternPlugin, WavesPattern, info)
+}  // namespace specula

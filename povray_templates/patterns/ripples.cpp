@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: Apache-2.0
+// The `ripples` pattern's POV-Ray side: the built-in ripples with POV-Ray's turbulence and
+// no noise generator (it reads no Noise), frequency, phase and wave.
+#include "translator/pov_derive.h"
+#include "translator/procedural_sdl.h"
+
+namespace specula {
+namespace {
+
+void ripples(const ParamSet& p, const PovContext&, TemplateArgs& a) {
+    pov_builtin_pattern_args("ripples", "", p, false, a);
+}
+
+}  // namespace
+
+SPECULA_POV_DERIVE(Pattern, "ripples", ripples);
+
+}  // namespace specula
