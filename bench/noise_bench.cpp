@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // The cost of Specula's procedural texturing: one evaluation of the gradient noise and of its
-// turbulence (ns each), the same for POV-Ray's noise and turbulence, and a whole render with
-// procedural materials against the same scene with plain colours.
-//   build/bin/specula_bench --benchmark_filter='Noise|Turbulence|Procedural|PlainColours'
+// turbulence (ns each), the same for POV-Ray's noise and turbulence and for POV-Ray's crackle,
+// and a whole render with procedural materials against the same scene with plain colours.
+//   build/bin/specula_bench --benchmark_filter='Noise|Turbulence|Crackle|Procedural|PlainColours'
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
 #include "materials/mapping/noise.h"
+#include "materials/mapping/pov_crackle.h"
 #include "materials/mapping/pov_noise.h"
 #include "materials/params/builder.h"
 #include "renderer/render.h"
@@ -111,6 +112,27 @@ void BM_PovDTurbulence(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PovDTurbulence)->Arg(1)->Arg(6);
+
+// POV-Ray's crackle with metric `range(0)` (2 Euclidean, 3 through pow) per evaluation: 81
+// candidate distances. With `range(1)` 0 every point lies in another unit cube, so each call
+// also places the 81 random points around it; with 1 the points walk through one cube, as
+// neighbouring pixels do, and the points placed for the last cube serve again.
+void BM_PovCrackle(benchmark::State& state) {
+    PovCrackle c;
+    c.metric = double(state.range(0));
+    const bool coherent = state.range(1) != 0;
+    const std::vector<glm::dvec3>& pts = points();
+    std::vector<glm::dvec3> walk(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k)
+        walk[k] = glm::dvec3(3.5) + 0.001 * pts[k];  // within the cube [3, 4)^3
+    const std::vector<glm::dvec3>& at = coherent ? walk : pts;
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(c.value(at[i], nullptr, 2));
+        i = (i + 1) % at.size();
+    }
+}
+BENCHMARK(BM_PovCrackle)->Args({2, 0})->Args({2, 1})->Args({3, 1});
 
 // The showcase's materials (validation/suite/proc_showcase) against plain colours on the same
 // objects: what procedural texturing adds to a render.

@@ -14,7 +14,7 @@ void crackle(const ParamSet& p, const PovContext&, TemplateArgs& a) {
                             sdl_number(p.number("offset")) + (p.flag("solid") ? " solid" : "");
     for (const char* k : {"metric", "form", "offset", "solid"})
         a.erase(k);
-    pov_builtin_pattern_args("crackle", own, p, true, a);
+    pov_builtin_pattern_args("crackle", own, p, p.flag("solid"), a);
 }
 
 }  // namespace

@@ -24,6 +24,11 @@
  * (materials/mapping/pov_noise.h), the warp POV-Ray applies (docs/povray-semantics.md 11.1).
  * p is the pattern-space point in POV-Ray's axes (z mirrored). The map is a blend.
  *
+ * POV-Ray's `bumps` and `spotted` pigment patterns are bozo's value, Noise_g(p') (POV-Ray
+ * evaluates all three alike; tests/validation/pov_patterns_test.cpp checks bumps and spotted
+ * against this plugin), so they are this plugin with "noise": "povray"; only their normal
+ * perturbations differ, which are not pattern values.
+ *
  * POV-Ray: with Specula's noise a `function { }` pattern evaluating the same expression with
  * the noise declared once per scene (translator/procedural_sdl.h); with POV-Ray's, the
  * built-in `bozo` with its turbulence and noise_generator.
@@ -64,7 +69,8 @@ const PluginInfo& info() {
         .summary = "Solid noise in [0, 1] with turbulence: Specula's, or POV-Ray's bozo",
         .doc =
             "With Specula's noise a POV-Ray function pattern evaluating the same noise; with "
-            "POV-Ray's noise its built-in bozo.",
+            "POV-Ray's noise its built-in bozo, whose value POV-Ray's bumps and spotted "
+            "share: use this plugin for those.",
         .schema =
             ParamSchema(Turbulence::params()).with(noise_choice_params()).with(wave_params())};
     return i;
