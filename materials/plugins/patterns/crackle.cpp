@@ -10,7 +10,7 @@
  * |-----------|--------|------------|------------|-------------------------------------------|
  * | metric    | number | 2          | [0.1, 100] | the distance's exponent (2 Euclidean)     |
  * | form      | vector | [-1, 1, 0] |            | weights of the three nearest distances    |
- * | offset    | number | 0          | >= 0       | added to every distance (its m-th power)  |
+ * | offset    | number | 0          | [0, 10]    | added to every distance (its m-th power)  |
  * | solid     | bool   | false      |            | the noise at the nearest point: flat cells |
  * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`            |
  * | frequency | number | 1          |            | repetitions per unit (0: none)            |
@@ -23,7 +23,9 @@
  * the cells' borders; <1, 0, 0> is d_1, 0 at the points. `solid` gives each cell one value,
  * POV-Ray's noise (generator g) at its point. The point is the pattern-space point in POV-Ray's
  * axes, moved by POV-Ray's turbulence warp (docs/povray-semantics.md 11.1). The map is a blend.
- * The value reads POV-Ray's noise when solid or turbulent.
+ * The value reads POV-Ray's noise when solid or turbulent (noise_generator serves `solid`).
+ * The ranges of metric and offset keep every power finite: each candidate point lies within 3
+ * units of the point on every axis.
  *
  * POV-Ray: `crackle metric m form <f> offset o [solid]` with its turbulence, noise_generator,
  * frequency, phase and wave.
@@ -72,8 +74,7 @@ const PluginInfo& info() {
                        "the distance's exponent: 2 Euclidean, 1 the sum of the "
                        "axes' distances"),
                 vector("form", {-1, 1, 0}, "weights of the nearest, second and third distance"),
-                number("offset", 0, 0, kMaxMagnitude,
-                       "added to every distance (as its m-th power)"),
+                number("offset", 0, 0, 10, "added to every distance (as its m-th power)"),
                 flag("solid", false, "each cell one value: POV-Ray's noise at its random point")}
                 .with(Turbulence::params())
                 .with({noise_generator_param()})
