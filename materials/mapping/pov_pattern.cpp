@@ -50,4 +50,19 @@ PatternTurbulence PatternTurbulence::from(const ParamSet& p) {
     return t;
 }
 
+PovWarpedPattern::PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise)
+    : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p), m_name(name) {
+    m_noise.povray = reads_noise || m_turb.any();  // no noise read otherwise
+}
+
+void PovWarpedPattern::prepare(const PatternContext& ctx) {
+    m_noise.prepare(ctx, m_name);
+}
+
+ParamSchema pov_warped_schema(std::vector<ParamSpec> own, bool noise_generator) {
+    ParamSchema s = ParamSchema(std::move(own)).with(Turbulence::params());
+    if (noise_generator) s = s.with({noise_generator_param()});
+    return s.with(wave_params());
+}
+
 }  // namespace specula

@@ -12,6 +12,7 @@
 #include "materials/mapping/noise.h"
 #include "materials/mapping/pattern.h"
 #include "materials/mapping/pov_noise.h"
+#include "materials/mapping/wave.h"
 #include "materials/params/params.h"
 
 namespace specula {
@@ -56,5 +57,35 @@ inline glm::dvec3 pov_turbulence_warp(const PovNoise& n, const glm::dvec3& p,
     const glm::dvec3 d = n.dturbulence(p, t.pov);
     return {p.x + d.x * t.amount.x, p.y + d.y * t.amount.y, p.z + d.z * t.amount.z};
 }
+
+/// What POV-Ray's patterns that have no Specula form share (crackle, cells, wrinkles, dents,
+/// ripples, waves): POV-Ray's noise where the pattern or its turbulence reads it, POV-Ray's
+/// turbulence warp, and the frequency, phase and wave step.
+class PovWarpedPattern : public Pattern {
+  public:
+    /// Fetches POV-Ray's noise when the pattern reads it (see PatternNoise::prepare).
+    void prepare(const PatternContext& ctx) override;
+
+  protected:
+    /// `name` labels errors; `reads_noise` says whether the pattern reads POV-Ray's noise
+    /// itself, besides the turbulence warp.
+    PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise);
+    /// The pattern-space point in POV-Ray's axes, moved by POV-Ray's turbulence warp.
+    glm::dvec3 point(const glm::dvec3& q) const {
+        const glm::dvec3 p = pov_axes(q);
+        return m_turb.any() ? pov_turbulence_warp(*m_noise.pov, p, m_turb) : p;
+    }
+
+    PatternNoise m_noise;
+    PatternTurbulence m_turb;
+    Wave m_wave;
+
+  private:
+    const char* m_name;
+};
+
+/// A PovWarpedPattern's schema: its own parameters, then the turbulence, noise_generator when
+/// the pattern reads Noise, and the wave step.
+ParamSchema pov_warped_schema(std::vector<ParamSpec> own, bool noise_generator);
 
 }  // namespace specula

@@ -50,21 +50,13 @@ double pov_waves(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
     return 0.2 * (2.5 + sum / double(sources.size()));
 }
 
-PovWavePattern::PovWavePattern(const ParamSet& p, const char* name, Sum sum)
-    : m_name(name),
-      m_sum(sum),
-      m_noise(PatternNoise::from(p)),
-      m_turb(PatternTurbulence::from(p)),
-      m_wave(p) {}
-
 void PovWavePattern::prepare(const PatternContext& ctx) {
-    m_noise.prepare(ctx, m_name);
+    PovWarpedPattern::prepare(ctx);
     m_sources = pov_wave_sources(*m_noise.pov);
 }
 
 double PovWavePattern::value(const glm::dvec3& q, const SurfaceInteraction&) const {
-    const glm::dvec3 p = pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb);
-    return m_wave(m_sum(m_sources, p, m_wave.frequency, m_wave.phase));
+    return m_wave(m_sum(m_sources, point(q), m_wave.frequency, m_wave.phase));
 }
 
 }  // namespace specula

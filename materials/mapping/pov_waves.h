@@ -10,7 +10,6 @@
 
 #include "materials/mapping/pov_noise.h"
 #include "materials/mapping/pov_pattern.h"
-#include "materials/mapping/wave.h"
 
 namespace specula {
 
@@ -39,19 +38,16 @@ double pov_waves(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
 /// POV-Ray's axes, moved by POV-Ray's turbulence warp, with the pattern's frequency and phase
 /// inside the sum and again in the wave step, as POV-Ray applies them. The sources are placed
 /// in prepare(), from POV-Ray's noise.
-class PovWavePattern : public Pattern {
+class PovWavePattern : public PovWarpedPattern {
   public:
     using Sum = double (*)(const std::vector<PovWaveSource>&, const glm::dvec3&, double, double);
-    PovWavePattern(const ParamSet& p, const char* name, Sum sum);
+    PovWavePattern(const ParamSet& p, const char* name, Sum sum)
+        : PovWarpedPattern(p, name, true), m_sum(sum) {}
     void prepare(const PatternContext& ctx) override;
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override;
 
   private:
-    const char* m_name;
     Sum m_sum;
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
-    Wave m_wave;
     std::vector<PovWaveSource> m_sources;
 };
 

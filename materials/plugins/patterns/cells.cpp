@@ -23,7 +23,6 @@
 
 #include "materials/mapping/pov_crackle.h"
 #include "materials/mapping/pov_pattern.h"
-#include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
 namespace specula {
@@ -32,26 +31,16 @@ namespace {
 // POV-Ray's nudge onto a face's positive side.
 constexpr double kFaceNudge = 1e-10;
 
-class CellsPattern final : public Pattern {
+class CellsPattern final : public PovWarpedPattern {
   public:
-    explicit CellsPattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {
-        m_noise.povray = m_turb.any();
-    }
-    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "cells"); }
+    explicit CellsPattern(const ParamSet& p) : PovWarpedPattern(p, "cells", false) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        glm::dvec3 p = pov_axes(q);
-        if (m_turb.any()) p = pov_turbulence_warp(*m_noise.pov, p, m_turb);
+        const glm::dvec3 p = point(q);
         const int h =
             PovNoise::hash3(pov_floor_int(p.x + kFaceNudge), pov_floor_int(p.y + kFaceNudge),
                             pov_floor_int(p.z + kFaceNudge));
         return m_wave(std::min(PovNoise::pattern_random(std::size_t(h)), 1.0));
     }
-
-  private:
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
-    Wave m_wave;
 };
 
 const PluginInfo& info() {
@@ -59,7 +48,7 @@ const PluginInfo& info() {
                               .name = "cells",
                               .summary = "POV-Ray's cells: one random value per unit cube",
                               .doc = "POV-Ray's built-in cells.",
-                              .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+                              .schema = pov_warped_schema({}, false)};
     return i;
 }
 

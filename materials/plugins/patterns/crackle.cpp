@@ -32,34 +32,25 @@
  */
 #include "materials/mapping/pov_crackle.h"
 #include "materials/mapping/pov_pattern.h"
-#include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
 namespace specula {
 namespace {
 
-class CracklePattern final : public Pattern {
+class CracklePattern final : public PovWarpedPattern {
   public:
-    explicit CracklePattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {
+    explicit CracklePattern(const ParamSet& p) : PovWarpedPattern(p, "crackle", p.flag("solid")) {
         m_crackle.metric = p.number("metric");
         m_crackle.form = p.vec("form");
         m_crackle.offset = p.number("offset");
         m_crackle.solid = p.flag("solid");
-        m_noise.povray = m_crackle.solid || m_turb.any();  // no noise read otherwise
     }
-    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "crackle"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        glm::dvec3 p = pov_axes(q);
-        if (m_turb.any()) p = pov_turbulence_warp(*m_noise.pov, p, m_turb);
-        return m_wave(m_crackle.value(p, m_noise.pov, m_noise.generator));
+        return m_wave(m_crackle.value(point(q), m_noise.pov, m_noise.generator));
     }
 
   private:
     PovCrackle m_crackle;
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
-    Wave m_wave;
 };
 
 const PluginInfo& info() {
@@ -68,17 +59,13 @@ const PluginInfo& info() {
         .name = "crackle",
         .summary = "POV-Ray's crackle: cells around random points, by distance or solid",
         .doc = "POV-Ray's built-in crackle with metric, form, offset and solid.",
-        .schema =
-            ParamSchema{
-                number("metric", 2, 0.1, 100,
-                       "the distance's exponent: 2 Euclidean, 1 the sum of the "
-                       "axes' distances"),
-                vector("form", {-1, 1, 0}, "weights of the nearest, second and third distance"),
-                number("offset", 0, 0, 10, "added to every distance (as its m-th power)"),
-                flag("solid", false, "each cell one value: POV-Ray's noise at its random point")}
-                .with(Turbulence::params())
-                .with({noise_generator_param()})
-                .with(wave_params())};
+        .schema = pov_warped_schema(
+            {number("metric", 2, 0.1, 100,
+                    "the distance's exponent: 2 Euclidean, 1 the sum of the axes' distances"),
+             vector("form", {-1, 1, 0}, "weights of the nearest, second and third distance"),
+             number("offset", 0, 0, 10, "added to every distance (as its m-th power)"),
+             flag("solid", false, "each cell one value: POV-Ray's noise at its random point")},
+            true)};
     return i;
 }
 

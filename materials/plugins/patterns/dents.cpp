@@ -19,37 +19,26 @@
  * POV-Ray: `dents` with its turbulence, noise_generator, frequency, phase and wave.
  */
 #include "materials/mapping/pov_pattern.h"
-#include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
 namespace specula {
 namespace {
 
-class DentsPattern final : public Pattern {
+class DentsPattern final : public PovWarpedPattern {
   public:
-    explicit DentsPattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
-    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "dents"); }
+    explicit DentsPattern(const ParamSet& p) : PovWarpedPattern(p, "dents", true) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const glm::dvec3 p = pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb);
-        const double n = m_noise.pov->noise(p, m_noise.generator);
+        const double n = m_noise.pov->noise(point(q), m_noise.generator);
         return m_wave(n * n * n);
     }
-
-  private:
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
-    Wave m_wave;
 };
 
 const PluginInfo& info() {
-    static const PluginInfo i{
-        .kind = PluginKind::Pattern,
-        .name = "dents",
-        .summary = "POV-Ray's dents as a value: the cube of its noise",
-        .doc = "POV-Ray's built-in dents (the pigment pattern).",
-        .schema =
-            ParamSchema(Turbulence::params()).with({noise_generator_param()}).with(wave_params())};
+    static const PluginInfo i{.kind = PluginKind::Pattern,
+                              .name = "dents",
+                              .summary = "POV-Ray's dents as a value: the cube of its noise",
+                              .doc = "POV-Ray's built-in dents (the pigment pattern).",
+                              .schema = pov_warped_schema({}, true)};
     return i;
 }
 

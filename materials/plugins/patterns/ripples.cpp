@@ -39,7 +39,7 @@ const PluginInfo& info() {
         .name = "ripples",
         .summary = "POV-Ray's ripples as a value: concentric waves from ten sources",
         .doc = "POV-Ray's built-in ripples (the pigment pattern).",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = pov_warped_schema({}, false)};
     return i;
 }
 

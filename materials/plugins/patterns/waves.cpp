@@ -39,7 +39,7 @@ const PluginInfo& info() {
         .name = "waves",
         .summary = "POV-Ray's waves as a value: waves of ten frequencies from ten sources",
         .doc = "POV-Ray's built-in waves (the pigment pattern).",
-        .schema = ParamSchema(Turbulence::params()).with(wave_params())};
+        .schema = pov_warped_schema({}, false)};
     return i;
 }
 

@@ -23,7 +23,6 @@
 #include <algorithm>
 
 #include "materials/mapping/pov_pattern.h"
-#include "materials/mapping/wave.h"
 #include "materials/model/builtin.h"
 
 namespace specula {
@@ -32,13 +31,11 @@ namespace {
 // POV-Ray's wrinkles sums ten octaves.
 constexpr int kWrinklesOctaves = 10;
 
-class WrinklesPattern final : public Pattern {
+class WrinklesPattern final : public PovWarpedPattern {
   public:
-    explicit WrinklesPattern(const ParamSet& p)
-        : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)), m_wave(p) {}
-    void prepare(const PatternContext& ctx) override { m_noise.prepare(ctx, "wrinkles"); }
+    explicit WrinklesPattern(const ParamSet& p) : PovWarpedPattern(p, "wrinkles", true) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const glm::dvec3 p = pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb);
+        const glm::dvec3 p = point(q);
         const int g = m_noise.generator;
         const auto octave = [&](const glm::dvec3& at) {
             const double n = m_noise.pov->noise(at, g);
@@ -52,21 +49,14 @@ class WrinklesPattern final : public Pattern {
         }
         return m_wave(v / 2.0);
     }
-
-  private:
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
-    Wave m_wave;
 };
 
 const PluginInfo& info() {
-    static const PluginInfo i{
-        .kind = PluginKind::Pattern,
-        .name = "wrinkles",
-        .summary = "POV-Ray's wrinkles as a value: ten octaves of its noise",
-        .doc = "POV-Ray's built-in wrinkles (the pigment pattern).",
-        .schema =
-            ParamSchema(Turbulence::params()).with({noise_generator_param()}).with(wave_params())};
+    static const PluginInfo i{.kind = PluginKind::Pattern,
+                              .name = "wrinkles",
+                              .summary = "POV-Ray's wrinkles as a value: ten octaves of its noise",
+                              .doc = "POV-Ray's built-in wrinkles (the pigment pattern).",
+                              .schema = pov_warped_schema({}, true)};
     return i;
 }
 
