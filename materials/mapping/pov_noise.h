@@ -2,8 +2,9 @@
 // POV-Ray 3.7's own solid noise, so that a POV-Ray material's bozo, granite, turbulence and the
 // rest look the same here as in POV-Ray: its lattice noise for noise_generator 1 (the original)
 // and 2 (range-corrected, the default), Perlin's gradient noise for generator 3, the vector
-// noise DNoise, and the Turbulence and DTurbulence sums. Reimplemented from the algorithm
-// (docs/povray-semantics.md 11.2-11.4), in double, with POV-Ray's order of operations.
+// noise DNoise, and the Turbulence and DTurbulence sums; also the hash and the random sequence
+// its cell patterns read (crackle, cells). Reimplemented from the algorithm
+// (docs/povray-semantics.md 11.2-11.5), in double, with POV-Ray's order of operations.
 //
 // Generators 1 and 2 read a table of 267 constants that POV-Ray's source holds as literal data;
 // Specula's source does not. The table is measured from the installed POV-Ray

@@ -13,12 +13,12 @@
  * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic     |
  *
  * POV-Ray's waves_pattern (docs/povray-semantics.md 11.5): as `ripples`, each source s_i with
- * its own frequency factor f_i in [0.01, 1.01] and amplitude 1/f_i, both placed by POV-Ray
- * (materials/mapping/pov_waves.h); the low-frequency sources dominate, and the value can leave
- * [0, 1] (the wave step wraps it). It reads POV-Ray's noise even without turbulence. The
- * frequency and phase act twice, inside the sum and in the wave step, as in POV-Ray. p is the
- * pattern-space point in POV-Ray's axes moved by POV-Ray's turbulence warp. This is the pigment
- * pattern; POV-Ray's `normal { waves }` is a perturbation of its own. The map is a blend.
+ * its own frequency factor f_i (0.17 to 0.99 for the ten POV-Ray places; materials/mapping/
+ * pov_waves.h) and amplitude 1/f_i, so the slow sources dominate; the value lies in
+ * [0.053, 0.947]. It reads POV-Ray's noise even without turbulence. The frequency and phase
+ * act twice, inside the sum and in the wave step, as in POV-Ray. p is the pattern-space point
+ * in POV-Ray's axes moved by POV-Ray's turbulence warp. This is the pigment pattern; POV-Ray's
+ * `normal { waves }` is a perturbation of its own. The map is a blend.
  *
  * POV-Ray: `waves` with its turbulence, frequency, phase and wave.
  */
