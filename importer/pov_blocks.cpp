@@ -122,14 +122,10 @@ Finish Parser::finish(const Token& k) {
     for (;;) {
         const Token t = next();
         if (t.symbol("}")) return f;
-        if (first && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Finish>(*v)) {
-                f = std::get<Finish>(*v);
-                f.at = k.at;
-                first = false;
-                continue;
-            }
+        if (first && copy_identifier(t, f)) {
+            f.at = k.at;
+            first = false;
+            continue;
         }
         first = false;
         const std::string& w = t.text;
@@ -314,13 +310,9 @@ Pigment Parser::pigment(const Token& k) {
         if (t.symbol("}")) return pg;
         const bool at_start = first;
         first = false;
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Pigment>(*v)) {
-                pg = std::get<Pigment>(*v);
-                pg.at = k.at;
-                continue;
-            }
+        if (at_start && copy_identifier(t, pg)) {
+            pg.at = k.at;
+            continue;
         }
         if (at_start && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
             Pattern p;
@@ -372,12 +364,8 @@ Normal Parser::normal(const Token& k) {
         if (t.symbol("}")) return n;
         const bool at_start = first;
         first = false;
+        if (at_start && copy_identifier(t, n)) continue;
         if (at_start && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Normal>(*v)) {
-                n = std::get<Normal>(*v);
-                continue;
-            }
             if (pattern_names().count(t.text)) {
                 n.pattern.name = t.text;
                 n.pattern.at = t.at;
@@ -414,13 +402,9 @@ Interior Parser::interior(const Token& k) {
         if (t.symbol("}")) return in;
         const bool at_start = first;
         first = false;
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Interior>(*v)) {
-                in = std::get<Interior>(*v);
-                in.at = k.at;
-                continue;
-            }
+        if (at_start && copy_identifier(t, in)) {
+            in.at = k.at;
+            continue;
         }
         const std::string& w = t.text;
         if (w == "ior") {
@@ -457,13 +441,9 @@ Texture Parser::texture(const Token& k) {
         if (t.symbol("}")) break;
         const bool at_start = first;
         first = false;
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Texture>(*v)) {
-                tx = std::get<Texture>(*v);
-                from_identifier = true;
-                continue;
-            }
+        if (at_start && copy_identifier(t, tx)) {
+            from_identifier = true;
+            continue;
         }
         // What follows an identifier modifies its top layer (or all layers, for transforms).
         TextureLayer& target = from_identifier && !tx.layers.empty() ? tx.layers.back() : layer;
@@ -501,13 +481,9 @@ Material Parser::material(const Token& k) {
         if (t.symbol("}")) return m;
         const bool at_start = first;
         first = false;
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            const Value* v = lookup(t.text);
-            if (v && std::holds_alternative<Material>(*v)) {
-                m = std::get<Material>(*v);
-                m.at = k.at;
-                continue;
-            }
+        if (at_start && copy_identifier(t, m)) {
+            m.at = k.at;
+            continue;
         }
         if (t.word("texture")) {
             Texture tx = texture(t);

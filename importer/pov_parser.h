@@ -101,6 +101,17 @@ class Parser {
     bool starts_float(const Token& t) const;
     bool starts_colour(const Token& t) const;
 
+    /// When `t` names a declared T, copies it into `out`: a block may start from an
+    /// identifier of its kind (`finish { F_MetalA phong 0.3 }`).
+    template <class T>
+    bool copy_identifier(const Token& t, T& out) const {
+        if (t.kind != Token::Kind::Identifier) return false;
+        const Value* v = lookup(t.text);
+        if (!v || !std::holds_alternative<T>(*v)) return false;
+        out = std::get<T>(*v);
+        return true;
+    }
+
     // Blocks (importer/pov_blocks.cpp).
     Value block_value(const Token& keyword);
     bool block_keyword(const Token& t) const;

@@ -76,12 +76,13 @@ std::string interior_sdl(const MaterialDesc& m) {
 // A layered material is POV-Ray's layered texture: its layers' textures, bottom first, nested
 // layered materials flattened (materials/model/layers.h).
 // POV-Ray layers plain textures only ("Cannot layer a patterned texture"), so a layer whose
-// term inputs follow patterns, which export as a texture_map, is refused; its colour may.
+// term inputs follow patterns, which export as a texture_map, is refused; its colour may, and
+// so may its filter and transmit when they go into the colour's map (transparency_in_pigment).
 std::string layered_sdl(const Scene& s, int material, const std::vector<std::string>& ids) {
     const std::vector<int> stack = layer_stack(s, material);
     for (int j : stack)
         for (const PluginUse& t : s.materials[std::size_t(j)].terms)
-            if (t.params.any_binding())
+            if (t.params.any_binding() && !transparency_in_pigment(s.materials[std::size_t(j)]))
                 throw InputError(s.source + ": /materials/" +
                                  s.materials[std::size_t(material)].name + "/layers: layer '" +
                                  s.materials[std::size_t(j)].name + "' has '" + t.type +

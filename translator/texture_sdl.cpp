@@ -113,8 +113,10 @@ std::string with_entries(const std::string& pattern, const std::string& entries)
     return pattern.substr(0, end) + entries + pattern.substr(end);
 }
 
+// `entry_suffix`: per map entry, the suffix to write instead of `suffix` (an rgbft colour map).
 std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
-                        const PovContext& ctx, const PatternBinding* outer) {
+                        const PovContext& ctx, const PatternBinding* outer,
+                        const std::vector<std::string>& entry_suffix = {}) {
     const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
     if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
     const PatternBinding& b = **bp;
@@ -131,12 +133,14 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
     } else if (b.style == MapStyle::List) {
         std::string entries;
         for (std::size_t i = 0; i < b.map.size(); ++i)
-            entries += (i ? ", " : " ") + colour(b.map[i].out, suffix);
+            entries += (i ? ", " : " ") +
+                       colour(b.map[i].out, entry_suffix.empty() ? suffix : entry_suffix[i]);
         body = with_entries(body, entries);
     } else {
         body += " color_map {";
-        for (const MapEntry& e : b.map)
-            body += " [" + sdl_number(e.value) + " " + colour(e.out, suffix) + "]";
+        for (std::size_t i = 0; i < b.map.size(); ++i)
+            body += " [" + sdl_number(b.map[i].value) + " " +
+                    colour(b.map[i].out, entry_suffix.empty() ? suffix : entry_suffix[i]) + "]";
         body += " }";
     }
     // A uv-mapped pigment reads (u, v, 0) whatever encloses it, so it undoes nothing.
@@ -193,6 +197,30 @@ std::string indent(const std::string& text, const std::string& by) {
 // entry holds without the `texture` keyword), unindented.
 std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
                          const PatternBinding* outer) {
+    if (transparency_in_pigment(m) && m.terms.size() > 0) {
+        // Each entry's filter and transmit written with its colour: the finish is the same for
+        // all (filter and transmit are pigment keywords), taken from the first entry's.
+        const PatternBinding& b = **std::get_if<BindingPtr>(&m.color);
+        std::vector<std::string> suffixes;
+        std::string finish;
+        for (std::size_t i = 0; i < b.map.size(); ++i) {
+            MaterialDesc one = m;
+            for (PluginUse& t : one.terms)
+                if (t.type == "transparent")
+                    for (const char* name : {"filter", "transmit"})
+                        if (const PatternBinding* tb = t.params.binding(name))
+                            t.params.set_unchecked(name, tb->map[i].out.x);
+            std::string f, pigment;
+            term_text(one, reg, ctx, f, pigment);
+            if (i == 0) finish = f;
+            suffixes.push_back(pigment);
+        }
+        return render_template(builtin_template("texture.pov"),
+                               {{"pigment", pigment_sdl(m, "", reg, ctx, outer, suffixes)},
+                                {"normal", normal_sdl(m, reg, ctx, outer)},
+                                {"terms", finish}},
+                               "texture.pov");
+    }
     // The first term input bound to a pattern becomes the outermost texture pattern.
     for (std::size_t ti = 0; ti < m.terms.size(); ++ti) {
         const PluginUse& t = m.terms[ti];
@@ -245,6 +273,23 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
 }
 
 }  // namespace
+
+bool transparency_in_pigment(const MaterialDesc& m) {
+    const BindingPtr* colour = std::get_if<BindingPtr>(&m.color);
+    if (!colour || (*colour)->style == MapStyle::Direct || (*colour)->mapping == Mapping::UV)
+        return false;
+    bool any = false;
+    for (const PluginUse& t : m.terms)
+        for (const auto& [name, v] : t.params.values()) {
+            const PatternBinding* b = t.params.binding(name);
+            if (!b) continue;
+            if (t.type != "transparent" || (name != "filter" && name != "transmit") ||
+                !parallel(*b, **colour))
+                return false;
+            any = true;
+        }
+    return any;
+}
 
 std::string pattern_sdl(const PatternBinding& b, const Registry& reg, const PovContext& ctx) {
     const PovPlugin p = require_pov_plugin(reg, PluginKind::Pattern, b.pattern.type, ctx.where);

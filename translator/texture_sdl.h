@@ -19,6 +19,11 @@ namespace specula {
 /// continuous pattern on an input the lit colour is not linear in, a uv-mapped term input.
 std::string texture_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx);
 
+/// Whether the term inputs of `m` that follow patterns are only transparent's filter and
+/// transmit, each through the colour's pattern and map values (parallel(), pattern.h): POV-Ray
+/// then has them as one rgbft colour map in the pigment, a plain texture, which it can layer.
+bool transparency_in_pigment(const MaterialDesc& m);
+
 /// The SDL of a pattern's own keywords ("checker", "gradient <1, 0, 0> ...").
 std::string pattern_sdl(const PatternBinding& b, const Registry& reg, const PovContext& ctx);
 

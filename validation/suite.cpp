@@ -97,8 +97,11 @@ CaseSpec parse_case(const std::string& text, const std::string& file, const std:
                         "unknown key (expected native_vs_povray, native_vs_reference, "
                         "native_vs_handwritten)");
             }
-            if (!v.contains("native_vs_povray") || !v.contains("native_vs_reference"))
-                bad(file, at, "expected both native_vs_povray and native_vs_reference");
+            if (!v.contains("native_vs_povray")) bad(file, at, "expected native_vs_povray");
+            if (j.contains("reference") != v.contains("native_vs_reference"))
+                bad(file, at + "/native_vs_reference",
+                    j.contains("reference") ? "missing: a reference needs its thresholds"
+                                            : "given without a reference to compare with");
         } else if (k == "study") {
             c.study = read_study(v, file, at);
         } else if (k == "handwritten_pov") {
@@ -120,7 +123,10 @@ CaseSpec parse_case(const std::string& text, const std::string& file, const std:
         bad(file, "/thresholds/native_vs_handwritten",
             c.handwritten_pov.empty() ? "given without a handwritten_pov to compare with"
                                       : "missing: a handwritten_pov needs its thresholds");
-    if (c.reference_file.empty()) bad(file, "/reference", "missing: every case needs a reference");
+    // Without a reference, the hand-written scene is what POV-Ray renders independently (the
+    // library cases: POV-Ray's own include file, which nothing here wrote).
+    if (c.reference_file.empty() && c.handwritten_pov.empty())
+        bad(file, "/reference", "missing: a case needs a reference or a handwritten_pov");
     if (!j.contains("thresholds")) bad(file, "/thresholds", "missing");
     return c;
 }
@@ -211,17 +217,20 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
     };
 
     // Reference: rewritten only on request, converted from its declared space when read.
-    if (!cm.has_space(c.reference_colorspace))
+    const bool has_reference = !c.reference_file.empty();
+    if (has_reference && !cm.has_space(c.reference_colorspace))
         return error(c.dir + "/case.json: /reference/colorspace: unknown OCIO colour space '" +
                      c.reference_colorspace + "' in " + cm.config_path());
-    if (opts.update_references) {
+    if (opts.update_references && has_reference) {
         Image ref = native;
         cm.from_scene_linear(ref, c.reference_colorspace);
         write_exr(c.reference_file, ref, ExrPixel::Float, c.reference_colorspace);
         r.messages.push_back("reference rewritten from this native render (" +
                              c.reference_colorspace + ")");
     }
-    if (fs::exists(c.reference_file)) {
+    if (!has_reference) {
+        // Compared with POV-Ray's renders alone.
+    } else if (fs::exists(c.reference_file)) {
         Image ref = read_image(c.reference_file);
         fs::copy_file(c.reference_file, dir / "reference.exr",
                       fs::copy_options::overwrite_existing);
@@ -317,10 +326,10 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         return cmp.pass;
     };
     const bool ok_pov = judge(r.native_vs_povray, "native vs POV-Ray");
-    const bool ok_ref = judge(r.native_vs_reference, "native vs reference");
+    const bool ok_ref = !has_reference || judge(r.native_vs_reference, "native vs reference");
     const bool ok_hw = !r.native_vs_handwritten.present ||
                        judge(r.native_vs_handwritten, "native vs the hand-written POV-Ray scene");
-    if (!r.native_vs_reference.present)
+    if (has_reference && !r.native_vs_reference.present)
         return error(r.messages.empty() ? "no reference" : r.messages.back());
     bool ok_study = true;
     if (c.study.present) {
@@ -412,6 +421,7 @@ std::string suite_digest(const std::vector<CaseSpec>& cases) {
         // A scene or reference outside the folder counts too; one not there yet (a reference
         // to be created by --update-references) counts by its name alone.
         for (const std::string& extra : {c.scene_file, c.reference_file}) {
+            if (extra.empty()) continue;
             const fs::path rel = fs::path(extra).lexically_relative(dir);
             if (rel.empty() || *rel.begin() == "..") {
                 f.add(extra);

@@ -3,6 +3,7 @@
 // --baseline, each case marked against an earlier run; with --junit, JUnit XML for CI.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@
 #include "apps/specula/resources.h"
 #include "report/junit.h"
 #include "report/report_compare.h"
+#include "validation/library_suite.h"
 #include "validation/shard.h"
 #include "validation/suite.h"
 
@@ -51,11 +53,36 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     c->add_option("--junit", a.junit, "Also write JUnit XML here (one test per case)");
+    c->add_option("--library", a.library,
+                  "Validate these POV-Ray library files item by item instead of the suite: each "
+                  "material item imported on a probe scene, against POV-Ray rendering the "
+                  "original file (repeatable; a bare name is POV-Ray's own include file)")
+        ->allow_extra_args(false);
+    c->add_option("--library-header", a.library_headers,
+                  "With --library: files read first, as POV-Ray's +HI (colors.inc)")
+        ->allow_extra_args(false);
+    c->add_option("--library-item", a.library_items, "With --library: only these items")
+        ->allow_extra_args(false);
 }
 
 int run_validate(const ValidateArgs& a) {
     ValidateOptions o;
     o.suite_dir = a.suite;
+    if (!a.library.empty()) {
+        // The library's cases are generated into the report folder, then run as a suite.
+        namespace fs = std::filesystem;
+        const std::string dir = (fs::path(a.out) / "library-suite").string();
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+        const LibrarySuite lib =
+            write_library_suite({a.library, a.library_headers, {}, a.library_items}, dir);
+        std::printf("library: %d item%s as validation cases in %s\n", lib.cases,
+                    lib.cases == 1 ? "" : "s", dir.c_str());
+        for (const std::string& s : lib.skipped)
+            std::printf("library: not imported: %s\n", s.c_str());
+        if (lib.cases == 0) throw InputError("--library: no material item to validate");
+        o.suite_dir = dir;
+    }
     o.out_dir = a.out;
     o.only = a.cases;
     if (!a.shard.empty()) o.shard = parse_shard(a.shard);

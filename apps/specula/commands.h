@@ -42,6 +42,8 @@ int run_import(const ImportArgs& a);
 
 struct ValidateArgs {
     std::string suite, out = "out/validation";
+    // --library: POV-Ray library files validated item by item (validation/library_suite.h).
+    std::vector<std::string> library, library_headers, library_items;
     std::vector<std::string> cases;
     bool update_references = false, no_specialize = false;
     int threads = 0, jobs = 1;

@@ -10,6 +10,17 @@ const char* to_string(Mapping m) {
     return m == Mapping::UV ? "uv" : "solid";
 }
 
+bool parallel(const PatternBinding& a, const PatternBinding& b) {
+    if (a.pattern.type != b.pattern.type ||
+        a.pattern.params.values() != b.pattern.params.values() || a.mapping != b.mapping ||
+        a.style != b.style || a.map.size() != b.map.size() ||
+        a.placement.matrix() != b.placement.matrix())
+        return false;
+    for (std::size_t i = 0; i < a.map.size(); ++i)
+        if (a.map[i].value != b.map[i].value) return false;
+    return true;
+}
+
 glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v) {
     if (style == MapStyle::List) {
         const double i = std::floor(v);

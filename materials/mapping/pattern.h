@@ -109,6 +109,11 @@ struct PatternBinding {
     std::vector<MapEntry> map;  // at least one entry, in the order written; empty for Direct
 };
 
+/// Whether two bindings read the same pattern at the same point through maps of the same values
+/// (the colour, filter and transmit of one POV-Ray rgbft colour map): then every point blends
+/// the same entries of both with the same weights.
+bool parallel(const PatternBinding& a, const PatternBinding& b);
+
 /// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the last entry at or above the
 /// last value; else the first at or below the first; else linear between the first entry at
 /// or above v and the one before it, an exact match taken as is. Values need not increase. List maps pick the entry of index floor(v), clamped.

@@ -24,6 +24,27 @@ add_test(NAME validate_suite_unspecialized
   COMMAND specula_cli validate --no-specialize --out ${CMAKE_BINARY_DIR}/validation-ctest-unspecialized)
 set_tests_properties(validate_suite_unspecialized PROPERTIES TIMEOUT 600 COST 200)
 
+# POV-Ray's own library, a fixed sample of items from every file and every feature they use
+# (finishes, metals, golds, glass interiors with dispersion and caustics, marble, agate, layered
+# woods with patterned transparency, granite with crand, crackle), imported and judged against
+# POV-Ray rendering the original include files. The full run is in docs/povray-import.md.
+find_path(SPECULA_TEST_POVRAY_INCLUDES colors.inc PATHS /usr/share/povray-3.7/include NO_DEFAULT_PATH)
+if(SPECULA_TEST_POVRAY_INCLUDES)
+  set(items Phong_Glossy T_Chrome_4D T_Brass_3C T_Gold_5C F_Glass7 I_Glass_Dispersion1
+    I_Glass_Caustics2 T_Green_Glass Jade Candy_Cane Sapphire_Agate DMFWood6 T_Wood33 T_Wood1
+    T_Grnt27 T_Grnt20a T_Stone25)
+  set(item_args)
+  foreach(i IN LISTS items)
+    list(APPEND item_args --library-item ${i})
+  endforeach()
+  add_test(NAME validate_library_sample
+    COMMAND specula_cli validate --library finish.inc --library metals.inc --library golds.inc
+    --library glass.inc --library glass_old.inc --library textures.inc --library woods.inc
+    --library stones1.inc --library stones2.inc --library-header colors.inc ${item_args}
+    --jobs 2 --out ${CMAKE_BINARY_DIR}/validation-library-ctest)
+  set_tests_properties(validate_library_sample PROPERTIES TIMEOUT 600 COST 100)
+endif()
+
 add_test(NAME example_author_scene
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:author_scene> -DOUT=${CMAKE_BINARY_DIR}/example-ctest
   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)

@@ -123,5 +123,41 @@ TEST(Layers, ExportRefusesALayerWithPatternedTermInputs) {
     }
 }
 
+TEST(Layers, ExportWritesFilterAndTransmitOnTheColoursMapAsOneLayerablePigment) {
+    // POV-Ray content writes a layer's transparency in its colour map (rgbt entries); import
+    // binds transmit to the colour's pattern with the same values, and the export writes the
+    // map back as one pigment, which POV-Ray layers.
+    const auto grad = [] { return bind("gradient").param("direction", glm::dvec3(0, 1, 0)); };
+    const Scene s =
+        base()
+            .material("t", Material::lambert()
+                               .color(grad().color_map({{0, {1, 0, 0}}, {1, {0, 0, 1}}}))
+                               .term("transparent")
+                               .set("filter", 0.0)
+                               .set("transmit", grad().value_map({{0, 0.0}, {1, 0.8}})))
+            .material("at", Material::none().layers({"a", "t"}))
+            .sphere({0, 0, -5}, 1, "at")
+            .build();
+    const std::string sdl = export_povray(s);
+    EXPECT_NE(sdl.find("color_map { [0 rgb <1, 0, 0> filter 0 transmit 0] [1 rgb <0, 0, 1> "
+                       "filter 0 transmit 0.8] }"),
+              std::string::npos)
+        << sdl;
+    EXPECT_EQ(sdl.find("texture_map"), std::string::npos) << sdl;
+    // Another pattern (here the same one placed elsewhere) is a patterned texture again.
+    const Scene other =
+        base()
+            .material("t",
+                      Material::lambert()
+                          .color(grad().color_map({{0, {1, 0, 0}}, {1, {0, 0, 1}}}))
+                          .term("transparent")
+                          .set("filter", 0.0)
+                          .set("transmit", grad().scale({2, 2, 2}).value_map({{0, 0.0}, {1, 0.8}})))
+            .material("at", Material::none().layers({"a", "t"}))
+            .sphere({0, 0, -5}, 1, "at")
+            .build();
+    EXPECT_THROW(export_povray(other), InputError);
+}
+
 }  // namespace
 }  // namespace specula

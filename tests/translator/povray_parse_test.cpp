@@ -267,7 +267,7 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     const std::uint32_t seed = std::getenv("SPECULA_PARSE_SEED")
                                    ? std::uint32_t(std::atol(std::getenv("SPECULA_PARSE_SEED")))
                                    : 20261216u;
-    constexpr int kScenes = 300;
+    constexpr int kScenes = 400;  // enough for each of the ~40 patterns to appear 5 times
     const fs::path dir =
         fs::temp_directory_path() / ("specula_povray_parse_" + std::to_string(getpid()));
     fs::remove_all(dir);

@@ -46,20 +46,6 @@ class TransparentTerm final : public TermOf<TransparentTerm> {
     bool m_conserve;
 };
 
-// Whether two bindings read the same pattern at the same point through maps of the same
-// values (a POV-Ray colour map's filter and transmit, as import writes them): then both
-// inputs blend the same two entries with the same weights everywhere.
-bool parallel(const PatternBinding& a, const PatternBinding& b) {
-    if (a.pattern.type != b.pattern.type ||
-        a.pattern.params.values() != b.pattern.params.values() || a.mapping != b.mapping ||
-        a.style != b.style || a.map.size() != b.map.size() ||
-        a.placement.matrix() != b.placement.matrix())
-        return false;
-    for (std::size_t i = 0; i < a.map.size(); ++i)
-        if (a.map[i].value != b.map[i].value) return false;
-    return true;
-}
-
 // With a pattern on either, the check applies to the largest value its map can give; on
 // both through parallel maps, entry by entry (a blend of two entries within the bound stays
 // within it).
