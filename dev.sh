@@ -104,9 +104,9 @@ tsan_test() {
 asan_test() {
   sanitize_build || return $?
   # The fuzz tests once built but were never registered (their directory came before
-  # enable_testing()): a tree without all three is a failure, not a quiet pass.
-  if ! ctest --test-dir build-asan -N -R '^fuzz_' | grep -q 'Total Tests: 3$'; then
-    echo "dev.sh: build-asan lists no three fuzz_ tests (fuzz/CMakeLists.txt)" >&2
+  # enable_testing()): a tree without all four is a failure, not a quiet pass.
+  if ! ctest --test-dir build-asan -N -R '^fuzz_' | grep -q 'Total Tests: 4$'; then
+    echo "dev.sh: build-asan lists no four fuzz_ tests (fuzz/CMakeLists.txt)" >&2
     return 1
   fi
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E "$SANITIZE_SKIP" "$@"
