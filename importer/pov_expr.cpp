@@ -217,12 +217,10 @@ Value Parser::primary() {
             return t.text;
         case Token::Kind::Symbol:
             if (t.symbol("(")) {
-                ++m_in_paren;
                 const int saved = m_in_vector;
                 m_in_vector = 0;
                 Value v = expression();
                 m_in_vector = saved;
-                --m_in_paren;
                 expect_symbol(")");
                 return v;
             }

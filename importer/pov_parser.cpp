@@ -269,10 +269,6 @@ void Parser::declare(const Token& t, bool local) {
     const Token& first = peek();
     Value v = block_keyword(first) ? block_value(next()) : expression();
     if (peek().symbol(";")) next();
-    if (local && m_frames.size() > 1) {
-        m_frames.back()->locals[name.text] = std::move(v);
-        return;
-    }
     if (local) {
         m_frames.back()->locals[name.text] = std::move(v);
         return;

@@ -132,8 +132,7 @@ class Parser {
     std::vector<std::unique_ptr<Frame>> m_frames;
     std::vector<Token> m_pending;  // tokens put back, last first
     double m_version = 3.7;
-    int m_in_vector = 0;  // inside <...>, where '>' closes the vector
-    int m_in_paren = 0;
+    int m_in_vector = 0;     // inside <...>, where '>' closes the vector
     int m_depth = 0;         // nesting of includes and macro calls, bounded
     long long m_tokens = 0;  // tokens read, bounded
 };

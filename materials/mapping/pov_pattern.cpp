@@ -50,21 +50,16 @@ PatternTurbulence PatternTurbulence::from(const ParamSet& p) {
     return t;
 }
 
-PovWarp::PovWarp(const ParamSet& p, bool own_turbulence)
+PovWarp::PovWarp(const ParamSet& p, bool reads_noise)
     : m_noise(PatternNoise::from(p)), m_turb(PatternTurbulence::from(p)) {
-    m_noise.povray = own_turbulence || m_turb.any();  // no noise read otherwise
-}
-
-PovWarpedPattern::PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise)
-    : m_noise(PatternNoise::from(p)),
-      m_turb(PatternTurbulence::from(p)),
-      m_wave(p, Wave::Held::PovBuiltin),
-      m_name(name) {
     m_noise.povray = reads_noise || m_turb.any();  // no noise read otherwise
 }
 
+PovWarpedPattern::PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise)
+    : m_warp(p, reads_noise), m_wave(p, Wave::Held::PovBuiltin), m_name(name) {}
+
 void PovWarpedPattern::prepare(const PatternContext& ctx) {
-    m_noise.prepare(ctx, m_name);
+    m_warp.prepare(ctx, m_name);
 }
 
 ParamSchema pov_warped_schema(std::vector<ParamSpec> own, bool noise_generator) {

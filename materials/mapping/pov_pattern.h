@@ -65,10 +65,10 @@ inline glm::dvec3 pov_turbulence_warp(const PovNoise& n, const glm::dvec3& p,
 /// same settings, which spiral1, spiral2 and agate add inside the pattern as well.
 class PovWarp {
   public:
-    /// From parameters of Turbulence::params() and, where the pattern reads Turbulence,
-    /// noise_generator_param(). `own_turbulence`: the pattern reads Turbulence itself, so it
-    /// needs POV-Ray's noise without a warp too.
-    PovWarp(const ParamSet& p, bool own_turbulence);
+    /// From parameters of Turbulence::params() and, where the pattern reads noise,
+    /// noise_generator_param(). `reads_noise`: the pattern reads POV-Ray's noise itself (its
+    /// Noise or Turbulence), so it needs the noise without a warp too.
+    PovWarp(const ParamSet& p, bool reads_noise);
     /// Fetches POV-Ray's noise when the pattern reads it (see PatternNoise::prepare).
     void prepare(const PatternContext& ctx, const std::string& pattern) {
         m_noise.prepare(ctx, pattern);
@@ -84,6 +84,10 @@ class PovWarp {
         return m_noise.pov->turbulence(p, m_turb.pov, m_noise.generator);
     }
     const glm::dvec3& amount() const { return m_turb.amount; }
+    /// POV-Ray's noise once prepared, when the pattern or its warp reads it (else null), and
+    /// the generator the pattern reads.
+    const PovNoise* noise() const { return m_noise.pov; }
+    int generator() const { return m_noise.generator; }
 
   private:
     PatternNoise m_noise;
@@ -138,13 +142,9 @@ class PovWarpedPattern : public Pattern {
     /// itself, besides the turbulence warp.
     PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise);
     /// The pattern-space point in POV-Ray's axes, moved by POV-Ray's turbulence warp.
-    glm::dvec3 point(const glm::dvec3& q) const {
-        const glm::dvec3 p = pov_axes(q);
-        return m_turb.any() ? pov_turbulence_warp(*m_noise.pov, p, m_turb) : p;
-    }
+    glm::dvec3 point(const glm::dvec3& q) const { return m_warp(q); }
 
-    PatternNoise m_noise;
-    PatternTurbulence m_turb;
+    PovWarp m_warp;
     Wave m_wave;
 
   private:

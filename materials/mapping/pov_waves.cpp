@@ -52,7 +52,7 @@ double pov_waves(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
 
 void PovWavePattern::prepare(const PatternContext& ctx) {
     PovWarpedPattern::prepare(ctx);
-    m_sources = pov_wave_sources(*m_noise.pov);
+    m_sources = pov_wave_sources(*m_warp.noise());
 }
 
 double PovWavePattern::value(const glm::dvec3& q, const SurfaceInteraction&) const {

@@ -46,7 +46,7 @@ class CracklePattern final : public PovWarpedPattern {
         m_crackle.solid = p.flag("solid");
     }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        return m_wave(m_crackle.value(point(q), m_noise.pov, m_noise.generator));
+        return m_wave(m_crackle.value(point(q), m_warp.noise(), m_warp.generator()));
     }
 
   private:

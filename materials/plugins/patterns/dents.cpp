@@ -28,7 +28,7 @@ class DentsPattern final : public PovWarpedPattern {
   public:
     explicit DentsPattern(const ParamSet& p) : PovWarpedPattern(p, "dents", true) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const double n = m_noise.pov->noise(point(q), m_noise.generator);
+        const double n = m_warp.noise()->noise(point(q), m_warp.generator());
         return m_wave(n * n * n);
     }
 };

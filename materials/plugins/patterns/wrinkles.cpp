@@ -36,9 +36,9 @@ class WrinklesPattern final : public PovWarpedPattern {
     explicit WrinklesPattern(const ParamSet& p) : PovWarpedPattern(p, "wrinkles", true) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         const glm::dvec3 p = point(q);
-        const int g = m_noise.generator;
+        const int g = m_warp.generator();
         const auto octave = [&](const glm::dvec3& at) {
-            const double n = m_noise.pov->noise(at, g);
+            const double n = m_warp.noise()->noise(at, g);
             return g > 1 ? std::min(std::max(n * 2.0 - 0.5, 0.0), 1.0) : n;
         };
         double v = octave(p), lambda = 2.0, omega = 0.5;
