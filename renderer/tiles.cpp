@@ -14,7 +14,10 @@
 // race between two tiles is still reported (tests/sanitizers/tsan_tiles.cpp injects one).
 #include "renderer/tiles.h"
 
+#include <new>
+
 #include <tbb/blocked_range2d.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -47,6 +50,18 @@ void for_tiles(int tiles_x, int tiles_y, int threads,
         tbb::parallel_for(range, block);
     }
     SPECULA_TSAN_ACQUIRE(&after);
+}
+
+struct WorkerThreads::Handle {
+    tbb::task_scheduler_handle handle{tbb::attach{}};
+};
+
+WorkerThreads::WorkerThreads() : m_handle(std::make_unique<Handle>()) {}
+
+WorkerThreads::~WorkerThreads() {
+    // False when something still holds the scheduler (a task_arena kept alive past main, say);
+    // the workers then end at exit as they would without this object, which is no worse.
+    (void)tbb::finalize(m_handle->handle, std::nothrow);
 }
 
 }  // namespace specula

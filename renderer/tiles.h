@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 namespace specula {
 
@@ -19,5 +20,22 @@ struct TileBlock {
 // body must write only what belongs to its own tiles (or atomics).
 void for_tiles(int tiles_x, int tiles_y, int threads,
                const std::function<void(const TileBlock&)>& body);
+
+// Held by a program's main(): when it goes out of scope, it waits until TBB's worker threads
+// have ended. TBB's workers otherwise outlive main() and end while the process exits; a leak
+// checker that stops every thread at exit (LeakSanitizer) can then find one half torn down and
+// crash on it ("Tracer caught signal 11"), failing a run that has no leak. With the workers
+// joined, only the main thread is left when the checker runs.
+class WorkerThreads {
+  public:
+    WorkerThreads();
+    ~WorkerThreads();
+    WorkerThreads(const WorkerThreads&) = delete;
+    WorkerThreads& operator=(const WorkerThreads&) = delete;
+
+  private:
+    struct Handle;
+    std::unique_ptr<Handle> m_handle;
+};
 
 }  // namespace specula

@@ -1,5 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
+
+# Every test program's main(): GoogleTest's, with TBB's workers joined before exit.
+add_library(specula_test_main STATIC support/test_main.cpp)
+target_include_directories(specula_test_main PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(specula_test_main PUBLIC GTest::gtest PRIVATE specula_renderer specula_warnings)
+
 add_subdirectory(imaging)
 add_subdirectory(validation)
 add_subdirectory(report)

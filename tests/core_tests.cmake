@@ -13,7 +13,7 @@ file(GLOB SPECULA_CORE_TEST_FILES CONFIGURE_DEPENDS
 list(SORT SPECULA_CORE_TEST_FILES)
 add_executable(specula_core_tests ${SPECULA_CORE_TEST_FILES})
 target_link_libraries(specula_core_tests PRIVATE
-  GTest::gtest_main
+  specula_test_main
   specula_materials
   specula_sceneio
   specula_translator

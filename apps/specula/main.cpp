@@ -13,9 +13,11 @@
 #include "imaging/error.h"
 #include "imaging/interrupt.h"
 #include "materials/model/registry.h"
+#include "renderer/tiles.h"
 
 int main(int argc, char** argv) {
     using namespace specula;
+    WorkerThreads workers;
     CLI::App app{"Specula: the classic surface-rendering model, native and through POV-Ray 3.7"};
     app.require_subcommand(1);
     app.set_version_flag("--version", SPECULA_VERSION_STRING);

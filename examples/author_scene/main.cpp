@@ -9,6 +9,7 @@
 
 int main(int argc, char** argv) {
     using namespace specula;
+    WorkerThreads workers;  // the render's threads end before the program does
     if (argc != 2) {
         std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
         return 2;

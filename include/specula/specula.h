@@ -8,5 +8,6 @@
 #include "materials/model/scene.h"
 #include "materials/params/builder.h"
 #include "renderer/render.h"
+#include "renderer/tiles.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"

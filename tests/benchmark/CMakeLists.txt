@@ -6,7 +6,7 @@ add_executable(specula_bench_tests bench_test.cpp)
 target_link_libraries(specula_bench_tests PRIVATE
   Specula::benchmark
   nlohmann_json::nlohmann_json
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 target_compile_definitions(specula_bench_tests PRIVATE

@@ -18,7 +18,7 @@ target_link_libraries(specula_imaging_tests PRIVATE
   Specula::imaging
   OpenImageIO::OpenImageIO
   Imath::Imath
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 # The prefix names the layer, so `ctest -R imaging` runs all of it.
@@ -31,7 +31,7 @@ gtest_discover_tests(specula_imaging_tests TEST_PREFIX "imaging." DISCOVERY_TIME
 add_executable(specula_imaging_oiio_tests oiio_texture_crosscheck_test.cpp)
 target_include_directories(specula_imaging_oiio_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(specula_imaging_oiio_tests PRIVATE Specula::imaging OpenImageIO::OpenImageIO
-  Imath::Imath GTest::gtest_main Specula::warnings)
+  Imath::Imath specula_test_main Specula::warnings)
 set(oiio_test_env "")
 if("address" IN_LIST SPECULA_SANITIZE)
   set(oiio_test_env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:new_delete_type_mismatch=0")

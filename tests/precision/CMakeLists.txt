@@ -14,7 +14,7 @@ add_executable(specula_precision_tests
   reference_render_test.cpp
 )
 target_link_libraries(specula_precision_tests PRIVATE
-  GTest::gtest_main
+  specula_test_main
   specula_materials
   specula_renderer
   specula_sceneio

@@ -11,7 +11,7 @@ target_link_libraries(specula_report_tests PRIVATE
   Specula::report
   OpenImageIO::OpenImageIO
   Imath::Imath
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 target_include_directories(specula_report_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -23,7 +23,7 @@ add_executable(specula_report_browser_tests report_browser_test.cpp)
 target_link_libraries(specula_report_browser_tests PRIVATE
   Specula::report
   nlohmann_json::nlohmann_json
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 target_compile_definitions(specula_report_browser_tests PRIVATE
@@ -41,7 +41,7 @@ set_tests_properties(report_in_browser PROPERTIES TIMEOUT 300 COST 60)
 add_executable(specula_shard_merge_tests shard_merge_test.cpp)
 target_link_libraries(specula_shard_merge_tests PRIVATE
   nlohmann_json::nlohmann_json
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 target_include_directories(specula_shard_merge_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

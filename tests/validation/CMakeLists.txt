@@ -17,7 +17,7 @@ target_link_libraries(specula_validation_tests PRIVATE
   Specula::validate
   OpenImageIO::OpenImageIO
   Imath::Imath
-  GTest::gtest_main
+  specula_test_main
   Specula::warnings
 )
 target_include_directories(specula_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
