@@ -171,7 +171,6 @@ Finish Parser::finish(const Token& k) {
             f.conserve_energy = true;
         } else if (w == "irid") {
             expect_open("irid");
-            f.irid_at = t.at;
             f.irid = number();
             for (Token i = next(); !i.symbol("}"); i = next()) {
                 if (i.word("thickness"))

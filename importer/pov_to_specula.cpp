@@ -107,7 +107,12 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
 }
 
 json finish_terms(json m, const Finish& f) {
-    if (f.irid_at.source) throw SyntaxError(f.irid_at, "'irid' is not supported by import");
+    // POV-Ray ignores a film whose amount is not positive.
+    if (f.irid > 0) {
+        m["irid"] = f.irid;
+        if (f.irid_thickness != 0) m["irid_thickness"] = f.irid_thickness;
+        if (f.irid_turbulence != 0) m["irid_turbulence"] = f.irid_turbulence;
+    }
     if (any3(f.ambient)) m["ambient"] = {{"ka", rgb3(f.ambient)}};
     if (f.diffuse != 0 || f.diffuse_back != 0) {
         json d = {{"kd", f.diffuse}};

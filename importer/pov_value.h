@@ -46,8 +46,7 @@ struct Finish {
     ReflectionBlock reflection;
     bool conserve_energy = false;
     double irid = 0, irid_thickness = 0, irid_turbulence = 0;
-    Position at;       // where the block starts, for messages about what it holds
-    Position irid_at;  // where its irid block is, when it has one
+    Position at;  // where the block starts, for messages about what it holds
 };
 
 /// A colour map entry: POV-Ray's value (stored in single precision) and colour.

@@ -22,6 +22,9 @@ CompiledScene compile_scene(const Scene& scene, const Registry& reg, const Rende
                                .create(o.shape.params, o.transform, frame));
         c.object_material.push_back(o.material);
         c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
+        glm::dmat4 world = o.transform.matrix();
+        world[3] += glm::dvec4(frame.origin, 0.0);
+        c.world_from_object.push_back(world);
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];

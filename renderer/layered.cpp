@@ -93,6 +93,7 @@ void Tracer::lower_mirrors(const Shade& s, bool total, int level, float weight,
         q.power = layer.reflection_power;
         q.weight = weight * s.layers->trans[std::size_t(e)] * w;
         q.dir = mirror_dir(d, sp.N, layer.bump != nullptr, s.raw_normal);
+        q.tint = mirror_tint(layer, sp, q.dir);
         q.from = leave(sp, q.dir);
         if (rd) q.rd = reflected(sp, d, s.front, *rd);
     }
@@ -100,7 +101,7 @@ void Tracer::lower_mirrors(const Shade& s, bool total, int level, float weight,
     LayerMirror traced[kMaxLayers];
     for (int k = 0; k < n; ++k) {
         const MirrorRay& q = lower[k];
-        traced[k] = {q.mirror, q.power,
+        traced[k] = {q.mirror, q.tint, q.power,
                      mirrored(q.from, q.dir, level + 1, q.weight, inside, rd ? &q.rd : nullptr)};
     }
     next.extra = int(m_mirrors.size());

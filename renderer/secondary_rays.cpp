@@ -123,13 +123,15 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
 
 // The transmitted ray's three ways, shared by the plain path and the one that knows of bands.
 // Straight on, where the index does not change: a "continued" ray, which does not use up a
-// trace level; only the origin moves (no normal derivative needed).
+// trace level but passes the same gate as any other (POV-Ray tests a ray's level before it
+// knows the ray continues, so light through the surface of a hit at the last level is cut);
+// only the origin moves (no normal derivative needed).
 [[gnu::always_inline]] inline void Tracer::continued(const Shade& s, float w,
                                                      const Interior& beyond, int level,
                                                      const RayDifferential* rd, Secondaries& next) {
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
-    if (!admitted(w, true)) return;
+    if (level >= m_scene.max_trace_level || !admitted(w, true)) return;
     const RayDifferential on =
         rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
     next.filtered = true;
@@ -137,14 +139,27 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
     next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
 }
 
-// Reflected inside (total internal reflection): about the bumped normal as a mirror's.
-[[gnu::always_inline]] inline Tracer::ColourRef Tracer::reflected_inside(
-    const Shade& s, float w, int level, const Interior& inside, const RayDifferential* rd) {
+// What an iridescent film of material m at sp does to the colour a mirror ray along R brings
+// back (materials/model/irid.h); 1 for any other material.
+glm::vec3 Tracer::mirror_tint(const CompiledMaterial& m, const SurfacePoint& sp,
+                              const glm::vec3& R) {
+    return m.irid.on() ? m.irid.factor(sp.irid_film, sp.N, R, sp.V) : glm::vec3(1.0f);
+}
+
+// Reflected inside (total internal reflection): about the bumped normal as a mirror's, and
+// tinted as the top layer's mirror is (POV-Ray reflects it with the top finish).
+[[gnu::always_inline]] inline Tracer::ColourRef Tracer::reflected_inside(const Shade& s, float w,
+                                                                         int level,
+                                                                         const Interior& inside,
+                                                                         const RayDifferential* rd,
+                                                                         glm::vec3& tint) {
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
     const RayDifferential r = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
-    const bool bumped = s.m->top().bump != nullptr;  // the layer that shaded sp.N
+    const CompiledMaterial& top = s.m->top();  // the layer that shaded sp.N
+    const bool bumped = top.bump != nullptr;
     const glm::vec3 R = mirror_dir(d, sp.N, bumped, bumped ? s.raw_normal : sp.N);
+    tint = mirror_tint(top, sp, R);
     return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
 }
 
@@ -178,8 +193,13 @@ void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float
     const float w = weight * max3(glm::abs(sp.transmission));
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
     if (std::abs(eta - 1.0f) < kSameIor) return continued(s, w, beyond, level, rd, next);
-    if (total) {  // unfiltered
-        next.through = reflected_inside(s, w, level, inside, rd);
+    if (total) {  // unfiltered, but for an iridescent film's tint
+        glm::vec3 tint;
+        next.through = reflected_inside(s, w, level, inside, rd, tint);
+        if (s.m->top().irid.on()) [[unlikely]] {
+            next.filtered = true;
+            next.filter = tint;
+        }
         return;
     }
     next.filtered = true;
@@ -200,8 +220,13 @@ void Tracer::transmitted_bands(const Shade& s, float eta, bool total, int level,
     const SurfaceDispersion disp = dispersion_across(m_scene, inside, s.hit.object, s.entering);
     if (!bends(eta, disp)) return continued(s, w, beyond, level, rd, next);
     // A band beyond the critical angle reflects the white ray it was split from.
-    if (total) {  // unfiltered
-        next.through = reflected_inside(s, w, level, inside, rd);
+    if (total) {  // unfiltered, but for an iridescent film's tint
+        glm::vec3 tint;
+        next.through = reflected_inside(s, w, level, inside, rd, tint);
+        if (s.m->top().irid.on()) {
+            next.filtered = true;
+            next.filter = tint;
+        }
         return;
     }
     const glm::vec3 Nl = facing(d, sp.N);
@@ -212,8 +237,10 @@ void Tracer::transmitted_bands(const Shade& s, float eta, bool total, int level,
         // first, the order a deferred tree records rays in: the same gates decide alike.
         const bool defer = std::exchange(m_defer, false);
         next.through = {dispersed(disp, eta, beyond, [&](float e, const Interior& band) {
-            return value(totally_reflects(d, Nl, e) ? reflected_inside(s, w, level, inside, rd)
-                                                    : refracted(s, Nl, e, w, level, band, rd));
+            if (!totally_reflects(d, Nl, e)) return value(refracted(s, Nl, e, w, level, band, rd));
+            glm::vec3 tint;
+            const glm::vec3 c = value(reflected_inside(s, w, level, inside, rd, tint));
+            return c * tint;
         })};
         m_defer = defer;
         return;

@@ -255,14 +255,14 @@ SPECULA_PER_HIT glm::vec3 Tracer::compose(const Shade& s, const Secondaries& nex
                                           bool fogged) const {
     glm::vec3 result = s.result;
     if (next.reflects) {
-        const glm::vec3 mirrored = value(next.reflected);
+        const glm::vec3 mirrored = value(next.reflected) * next.tint;
         const float power = s.m->top().reflection_power;
         result += next.mirror * (power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(power)));
     }
     for (int k = 0; k < next.extras; ++k)
         [[unlikely]] {
             const LayerMirror& e = m_mirrors[std::size_t(next.extra + k)];
-            const glm::vec3 mirrored = value(e.reflected);
+            const glm::vec3 mirrored = value(e.reflected) * e.tint;
             result +=
                 e.mirror * (e.power == 1.0f ? mirrored : glm::pow(mirrored, glm::vec3(e.power)));
         }
@@ -314,6 +314,7 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
             next.reflects = true;
             next.mirror = r;
             const glm::vec3 R = mirror_dir(d, sp.N, top.bump != nullptr, s.raw_normal);
+            next.tint = mirror_tint(top, sp, R);
             next.reflected =
                 mirrored(leave(sp, R), R, level + 1, weight * w, inside, rd ? &dr : nullptr);
         }

@@ -100,26 +100,28 @@ class SPECULA_RENDERER_INTERNAL Tracer {
         glm::vec3 result{0.0f};  // the local colour, then the mirror's and refraction's
     };
 
-    // What a hit's secondary rays add to its local colour: the mirror ray's colour times
-    // `mirror`, and what comes through (times `filter` when `filtered`), each when present;
-    // a layered hit's lower layers' mirrors are m_mirrors[extra, extra + extras).
+    // What a hit's secondary rays add to its local colour: the mirror ray's colour tinted by
+    // `tint` (an iridescent film's factor, else 1) times `mirror`, and what comes through
+    // (times `filter` when `filtered`), each when present; a layered hit's lower layers'
+    // mirrors are m_mirrors[extra, extra + extras).
     struct Secondaries {
         bool reflects = false, transmits = false, filtered = false;
-        glm::vec3 mirror{0.0f}, filter{0.0f};
+        glm::vec3 mirror{0.0f}, filter{0.0f}, tint{1.0f};
         ColourRef reflected, through;
         int extra = 0, extras = 0;
     };
     // A lower layer's mirror ray before it is traced: where it leaves and goes, its weight
     // against adc_bailout, its differentials.
     struct MirrorRay {
-        glm::vec3 mirror{0.0f}, dir{0.0f};
+        glm::vec3 mirror{0.0f}, dir{0.0f}, tint{1.0f};
         Departure from{};
         float weight = 0.0f, power = 1.0f;
         RayDifferential rd;
     };
-    // A lower layer's mirror ray: its colour, raised to `power`, times `mirror`.
+    // A lower layer's mirror ray: its colour tinted by `tint`, raised to `power`, times
+    // `mirror`.
     struct LayerMirror {
-        glm::vec3 mirror{0.0f};
+        glm::vec3 mirror{0.0f}, tint{1.0f};
         float power = 1.0f;
         ColourRef reflected;
     };
@@ -196,7 +198,9 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     void continued(const Shade& s, float w, const Interior& beyond, int level,
                    const RayDifferential* rd, Secondaries& next);
     ColourRef reflected_inside(const Shade& s, float w, int level, const Interior& inside,
-                               const RayDifferential* rd);
+                               const RayDifferential* rd, glm::vec3& tint);
+    static glm::vec3 mirror_tint(const CompiledMaterial& m, const SurfacePoint& sp,
+                                 const glm::vec3& R);
     ColourRef refracted(const Shade& s, const glm::vec3& Nl, float e, float w, int level,
                         const Interior& to, const RayDifferential* rd);
     [[gnu::noinline]] void transmitted_bands(const Shade& s, float eta, bool total, int level,
@@ -279,6 +283,9 @@ inline void Tracer::prepare_surface(const CompiledMaterial& m, SurfacePoint& sp,
     sp.eta = eta;
     m.prepare(sp);
     apply_pattern_transmit(sp, transmit);
+    if (m.irid.on()) [[unlikely]]
+        sp.irid_film = m.irid.film_at(glm::dvec3(m_scene.world_from_object[std::size_t(sp.object)] *
+                                                 glm::dvec4(sp.P_object, 1.0)));
 }
 
 // The surface interaction of `hit` as far as the plan needs.

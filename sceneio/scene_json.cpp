@@ -508,7 +508,8 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
     r.only_keys(root, "",
                 {"description", "image", "camera", "ambient_light", "background", "environment",
-                 "lights", "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout"});
+                 "lights", "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout",
+                 "irid_wavelength", "noise_generator"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
@@ -526,6 +527,8 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     s.background = settings.vec("background");
     s.max_trace_level = int(settings.number("max_trace_level"));
     s.adc_bailout = settings.number("adc_bailout");
+    s.irid_wavelength = settings.vec("irid_wavelength");
+    s.noise_generator = int(settings.number("noise_generator"));
     if (root.contains("environment")) s.environment = read_environment(r, reg, root["environment"]);
 
     if (root.contains("materials")) {

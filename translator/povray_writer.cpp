@@ -5,6 +5,7 @@
 
 #include "imaging/error.h"
 #include "materials/mapping/facets.h"
+#include "materials/model/irid.h"
 #include "materials/model/layers.h"
 #include "translator/conventions.h"
 #include "translator/environment_sdl.h"
@@ -54,6 +55,18 @@ std::vector<std::string> material_ids(const Scene& s) {
         ids.push_back(id);
     }
     return ids;
+}
+
+// The global settings beyond the four every scene writes, where they differ from POV-Ray's
+// defaults: what an iridescent film reads.
+std::string settings_sdl(const Scene& scene) {
+    std::string s;
+    if (scene.irid_wavelength !=
+        glm::dvec3(kDefaultIridWavelength[0], kDefaultIridWavelength[1], kDefaultIridWavelength[2]))
+        s += "\n  irid_wavelength rgb " + sdl_vector(scene.irid_wavelength);
+    if (scene.noise_generator != 2)
+        s += "\n  noise_generator " + std::to_string(scene.noise_generator);
+    return s;
 }
 
 // POV-Ray's interior: the ior, the dispersion, the fade and the caustics where there are (its
@@ -200,6 +213,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
              {"ambient_light", sdl_vector(scene.ambient_light)},
              {"max_trace_level", std::to_string(scene.max_trace_level)},
              {"adc_bailout", sdl_number(scene.adc_bailout)},
+             {"settings", settings_sdl(scene)},
              {"declarations", declarations.empty() ? ""
                                                    : "// Declarations shared by the materials\n" +
                                                          declarations.text() + "\n"},

@@ -73,6 +73,12 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
         add_finish_lines(parts.finish, finish);
         pigment += parts.pigment;
     }
+    // The film belongs to the finish as a whole, not to a term (materials/model/irid.h).
+    if (m.irid > 0)
+        add_finish_lines("irid { " + sdl_number(m.irid) + " thickness " +
+                             sdl_number(m.irid_thickness) + " turbulence " +
+                             sdl_number(m.irid_turbulence) + " }",
+                         finish);
 }
 
 // POV-Ray evaluates an entry of a patterned texture at the point its enclosing pattern saw

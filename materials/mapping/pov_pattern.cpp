@@ -26,20 +26,24 @@ PatternNoise PatternNoise::from(const ParamSet& p) {
     return n;
 }
 
-void PatternNoise::prepare(const PatternContext& ctx, const std::string& pattern) {
-    if (!povray) return;
-    const std::string what = ctx.where + ": pattern '" + pattern + "' reads POV-Ray's noise";
-    if (!ctx.pov_noise)
+const PovNoise& require_pov_noise(PovNoiseSource* source, const std::string& what) {
+    if (!source)
         throw InputError(what +
                          ", and this render was given no source of it (RenderOptions::"
                          "pov_noise; `specula render` measures it from POV-Ray)");
     try {
-        pov = &ctx.pov_noise->pov_noise();
+        return source->pov_noise();
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {
         throw ToolError(what + ": " + e.what());
     }
+}
+
+void PatternNoise::prepare(const PatternContext& ctx, const std::string& pattern) {
+    if (povray)
+        pov = &require_pov_noise(ctx.pov_noise,
+                                 ctx.where + ": pattern '" + pattern + "' reads POV-Ray's noise");
 }
 
 PatternTurbulence PatternTurbulence::from(const ParamSet& p) {

@@ -27,6 +27,11 @@ std::vector<ParamSpec> noise_choice_params();
 ParamSpec noise_generator_param();
 
 /// The noise a pattern reads.
+/// POV-Ray's noise from the render's `source`, for `what` reads it ("scene.json:
+/// /materials/m/color: pattern 'granite' reads POV-Ray's noise"): throws InputError naming
+/// `what` when there is no source, ToolError when the source cannot make it.
+const PovNoise& require_pov_noise(PovNoiseSource* source, const std::string& what);
+
 struct PatternNoise {
     bool povray = false;
     int generator = 2;              // POV-Ray's noise_generator: 1, 2 (its default) or 3

@@ -4,6 +4,7 @@
 #include "materials/model/layers.h"
 
 #include "imaging/error.h"
+#include "materials/mapping/pov_pattern.h"
 #include "materials/model/needs.h"
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
@@ -41,6 +42,22 @@ std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& r
     b->size = bd.size;
     b->step = bd.step;
     return b;
+}
+
+Irid compile_irid(const MaterialDesc& m, const Scene& scene, PovNoiseSource* pov_noise,
+                  const std::string& at) {
+    Irid irid;
+    irid.amount = float(m.irid);
+    irid.thickness = float(m.irid_thickness);
+    irid.turbulence = float(m.irid_turbulence);
+    irid.wavelength = glm::vec3(scene.irid_wavelength);
+    irid.noise_generator = scene.noise_generator;
+    if (irid.turbulent())
+        irid.noise =
+            &require_pov_noise(pov_noise, scene.source + ": " + at +
+                                              "/irid_turbulence: the film's turbulence reads "
+                                              "POV-Ray's noise");
+    return irid;
 }
 
 }  // namespace
@@ -95,6 +112,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
             cm.reflection_power = term.reflection_power();
         }
     }
+    if (m.irid > 0) cm.irid = compile_irid(m, scene, pov_noise, at);
     if (m.normal)
         cm.bump = compile_bump(*m.normal, reg, scene,
                                {textures, scene.source + ": " + at + "/normal", pov_noise});

@@ -17,6 +17,7 @@
 #include "materials/mapping/pattern.h"
 #include "materials/model/dispersion.h"
 #include "materials/model/fade.h"
+#include "materials/model/irid.h"
 #include "materials/model/shading.h"
 
 namespace specula {
@@ -77,6 +78,9 @@ struct CompiledMaterial {
     /// Some term takes light from behind the surface (ShadingTerm::lit_from_behind): the
     /// lights behind it are then traced and summed too, for those terms alone.
     bool lit_from_behind = false;
+    /// The finish's iridescence (materials/model/irid.h): a factor on each light's direct
+    /// light and on the mirrored colour; off while its amount is 0.
+    Irid irid;
     std::vector<std::unique_ptr<ShadingTerm>> terms;
     std::vector<const ShadingTerm*> preparing;  // the terms whose prepare() does something
     std::unique_ptr<CompiledBump> bump;         // null: no bump map

@@ -54,11 +54,12 @@ void check_layers(const Scene& s) {
         if (m.layers.empty()) continue;
         const std::string at = s.source + ": /materials/" + m.name;
         const glm::dvec3* c = std::get_if<glm::dvec3>(&m.color);
-        if (!m.terms.empty() || m.normal || !c || *c != glm::dvec3(1))
+        const bool irid = m.irid != 0 || m.irid_thickness != 0 || m.irid_turbulence != 0;
+        if (!m.terms.empty() || m.normal || !c || *c != glm::dvec3(1) || irid)
             throw InputError(at +
                              "/layers: a layered material is shaded by its layers alone; "
-                             "expected no colour, terms or normal beside \"layers\" (give them "
-                             "to a layer)");
+                             "expected no colour, terms, normal or irid beside \"layers\" (give "
+                             "them to a layer)");
         const std::vector<int> stack = bottom_first(s, int(i), at);
         if (int(stack.size()) > kMaxLayers)
             throw InputError(at + "/layers: " + std::to_string(stack.size()) +

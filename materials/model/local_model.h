@@ -83,6 +83,23 @@ void add_behind(const ShadingTerm& t, const SP* sp, const BasicLightSample<T>* l
         out[i] += t.direct_behind(sp[i], ls[i]);
 }
 
+// One light's direct light at a run of points of an iridescent material, in front of them
+// (kInFront) or behind: each point's parts summed first, as POV-Ray sums them, then multiplied
+// by the film's factor for that light (materials/model/irid.h), one point at a time.
+template <class SP, class T = typename SP::Scalar>
+void add_iridescent(const CompiledMaterial& m, const SP* sp, const BasicLightSample<T>* ls, char on,
+                    int n, Vec3T<T>* out) {
+    for (int i = 0; i < n; ++i) {
+        Vec3T<T> light(T(0));
+        for (const auto& t : m.terms)
+            if (on == kInFront)
+                add_direct(*t, sp + i, ls + i, 1, &light);
+            else
+                add_behind(*t, sp + i, ls + i, 1, &light);
+        out[i] += light * m.irid.factor(sp[i].irid_film, sp[i].N, ls[i].L, sp[i].V);
+    }
+}
+
 // Calls f(a, b) for each run [a, b) of points of one material and one non-zero key(i).
 template <class Key, class F>
 [[gnu::always_inline]] inline void runs(const CompiledMaterial* const* mat, int n, Key key, F f) {
@@ -131,7 +148,9 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
         runs(
             mat, n, [&](int i) { return on[i]; },
             [&](int a, int b) {
-                if (on[a] == kInFront)
+                if (mat[a]->irid.on()) [[unlikely]]
+                    local_detail::add_iridescent(*mat[a], sp + a, ls + a, on[a], b - a, result + a);
+                else if (on[a] == kInFront)
                     for (const auto& t : mat[a]->terms)
                         local_detail::add_direct(*t, sp + a, ls + a, b - a, result + a);
                 else
@@ -146,6 +165,9 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
 template <class SP, class Lights, class T = typename SP::Scalar>
 Vec3T<T> shade_point(const CompiledMaterial& m, SP& sp, const Lights& lights, const Vec3T<T>& Ia) {
     m.prepare(sp);
+    // Without the hit's world-space point, the film keeps its thickness: a turbulent film is
+    // the tracer's alone (materials/meshes/mesh_shading.cpp refuses it).
+    if (m.irid.on()) sp.irid_film = m.irid.thickness;
     Vec3T<T> result(T(0));
     BasicLightSample<T> ls;
     char on = 0;
@@ -169,6 +191,7 @@ inline SurfacePointD widened(const SurfacePoint& sp, std::size_t count, double* 
     d.eta = double(sp.eta);
     d.opacity = double(sp.opacity);
     d.transmission = glm::dvec3(sp.transmission);
+    d.irid_film = sp.irid_film;
     d.P = glm::dvec3(sp.P);
     d.N = glm::dvec3(sp.N);
     d.V = glm::dvec3(sp.V);

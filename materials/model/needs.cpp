@@ -52,6 +52,9 @@ Need material_needs(const MaterialDesc& m, const Registry& reg) {
         n |= binding_needs(m.normal->height, reg);
         if (m.normal->method == BumpMethod::Blinn) n |= Need::TangentFrame | Need::UV;
     }
+    // A turbulent iridescent film reads POV-Ray's turbulence at the hit's world-space point,
+    // which the tracer finds from the object-space one.
+    if (m.irid > 0 && m.irid_turbulence != 0) n |= Need::ObjectPoint;
     return n;
 }
 

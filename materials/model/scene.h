@@ -67,6 +67,10 @@ struct MaterialDesc {
     /// (materials/model/dispersion.h); none while 1.
     double dispersion = kDefaultDispersion;
     int dispersion_samples = kDefaultDispersionSamples;
+    /// POV-Ray's iridescence (materials/model/irid.h): the amount (none while 0), the film's
+    /// thickness and the turbulence that varies it. A finish property: each layer of a layered
+    /// material has its own.
+    double irid = 0, irid_thickness = 0, irid_turbulence = 0;
     /// A layered material's layers by name, in POV-Ray's order: the first is the bottom, each
     /// next lies on top (materials/model/layers.h). A layered material has no colour, terms or
     /// normal of its own; empty for a plain material.
@@ -118,6 +122,11 @@ struct Scene {
     int max_trace_level = 5;
     /// POV-Ray's adc_bailout: reflected and transmitted rays of lesser weight are not traced.
     double adc_bailout = 1.0 / 255.0;
+    /// POV-Ray's irid_wavelength: the wavelengths of red, green and blue an iridescent film
+    /// interferes at, in the film thickness's unit (materials/model/irid.h).
+    glm::dvec3 irid_wavelength{0.70, 0.52, 0.48};
+    /// POV-Ray's global noise_generator: the noise an iridescent film's turbulence reads.
+    int noise_generator = 2;
 
     int find_material(const std::string& name) const;  // -1 when absent
 };

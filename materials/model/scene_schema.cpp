@@ -50,6 +50,12 @@ const ParamSchema& settings_schema() {
             integer("max_trace_level", 5, 1, 256,
                     "the camera ray is level 1, so 5 allows 4 bounces (POV-Ray's)"),
             bailout,
+            color("irid_wavelength", {0.70, 0.52, 0.48},
+                  "the wavelengths of red, green and blue an iridescent film interferes at, in "
+                  "its thickness's unit (POV-Ray's irid_wavelength)"),
+            integer("noise_generator", 2, 1, 3,
+                    "the POV-Ray noise an iridescent film's turbulence reads: 1 the original, 2 "
+                    "range-corrected, 3 Perlin's improved (POV-Ray's global noise_generator)"),
         };
     }();
     return s;
@@ -82,6 +88,15 @@ const ParamSchema& material_schema() {
                     kMaxDispersionSamples,
                     "how many bands a dispersing surface splits a ray into (POV-Ray's "
                     "dispersion_samples)"),
+            number("irid", 0, 0, kMaxCoefficient,
+                   "iridescence: each light's direct light and the mirrored colour are "
+                   "multiplied by 1 + irid cos(2 pi d (|N.L| + |N.V|) / wavelength) per channel "
+                   "(0: none; POV-Ray's irid amount)"),
+            number("irid_thickness", 0, -kMaxCoordinate, kMaxCoordinate,
+                   "the iridescent film's thickness d (POV-Ray's irid thickness)"),
+            number("irid_turbulence", 0, -kMaxCoefficient, kMaxCoefficient,
+                   "varies the film: d (1 + u (2 T(P) - 1)), T POV-Ray's 5-octave turbulence at "
+                   "the world-space point (POV-Ray's irid turbulence)"),
         };
     }();
     return s;
@@ -163,7 +178,9 @@ std::map<std::string, ParamValue> settings_values(const Scene& s) {
     return {{"ambient_light", s.ambient_light},
             {"background", s.background},
             {"max_trace_level", double(s.max_trace_level)},
-            {"adc_bailout", s.adc_bailout}};
+            {"adc_bailout", s.adc_bailout},
+            {"irid_wavelength", s.irid_wavelength},
+            {"noise_generator", double(s.noise_generator)}};
 }
 
 std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
@@ -174,7 +191,10 @@ std::map<std::string, ParamValue> material_values(const MaterialDesc& m) {
             {"fade_color", m.fade_color},
             {"caustics", m.caustics},
             {"dispersion", m.dispersion},
-            {"dispersion_samples", double(m.dispersion_samples)}};
+            {"dispersion_samples", double(m.dispersion_samples)},
+            {"irid", m.irid},
+            {"irid_thickness", m.irid_thickness},
+            {"irid_turbulence", m.irid_turbulence}};
 }
 
 void set_material_values(MaterialDesc& m, const ParamSet& p) {
@@ -186,6 +206,9 @@ void set_material_values(MaterialDesc& m, const ParamSet& p) {
     m.caustics = p.number("caustics");
     m.dispersion = p.number("dispersion");
     m.dispersion_samples = int(p.number("dispersion_samples"));
+    m.irid = p.number("irid");
+    m.irid_thickness = p.number("irid_thickness");
+    m.irid_turbulence = p.number("irid_turbulence");
 }
 
 }  // namespace specula

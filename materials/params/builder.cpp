@@ -94,6 +94,12 @@ Material& Material::caustics(double c) {
     return *this;
 }
 
+Material& Material::irid(double amount, double thickness, double turbulence) {
+    m_own["irid"] = amount;
+    m_own["irid_thickness"] = thickness;
+    m_own["irid_turbulence"] = turbulence;
+    return *this;
+}
 Material& Material::dispersion(double d, int samples) {
     m_own["dispersion"] = d;
     m_own["dispersion_samples"] = double(samples);
@@ -186,6 +192,11 @@ SceneBuilder& SceneBuilder::atmosphere(const std::string& type,
 SceneBuilder& SceneBuilder::trace_limits(int max_trace_level, double adc_bailout) {
     m_scene.max_trace_level = max_trace_level;
     m_scene.adc_bailout = adc_bailout;
+    return *this;
+}
+SceneBuilder& SceneBuilder::irid_settings(const glm::dvec3& wavelength, int noise_generator) {
+    m_scene.irid_wavelength = wavelength;
+    m_scene.noise_generator = noise_generator;
     return *this;
 }
 SceneBuilder& SceneBuilder::point_light(const glm::dvec3& position, const glm::dvec3& color,

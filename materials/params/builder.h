@@ -45,6 +45,8 @@ class Material {
     /// POV-Ray's dispersion of the solid and the bands it splits light into
     /// (materials/model/scene.h MaterialDesc).
     Material& dispersion(double d, int samples = kDefaultDispersionSamples);
+    /// POV-Ray's iridescent film of the finish (materials/model/irid.h).
+    Material& irid(double amount, double thickness, double turbulence = 0);
     /// A layered material: the named materials laid on the surface, the first at the bottom
     /// (POV-Ray's order; materials/model/layers.h). It has no colour or terms of its own.
     Material& layers(std::vector<std::string> names);
@@ -67,8 +69,8 @@ class Material {
   private:
     using Value = std::variant<ParamValue, BindingRequest>;
     Value m_color = ParamValue(glm::dvec3(1, 1, 1));
-    /// The material's own keys set so far (ior, fade, caustics, dispersion: its interior),
-    /// by their names in the material schema.
+    /// The material's own keys set so far (its interior: ior, fade, caustics, dispersion; its
+    /// film: irid), by their names in the material schema.
     std::map<std::string, ParamValue> m_own;
     std::vector<std::string> m_layers;
     std::vector<std::pair<std::string, std::map<std::string, ParamValue>>> m_terms;
@@ -104,6 +106,9 @@ class SceneBuilder {
     SceneBuilder& atmosphere(const std::string& type, std::map<std::string, ParamValue> params);
     /// POV-Ray's max_trace_level and adc_bailout (defaults 5 and 1/255).
     SceneBuilder& trace_limits(int max_trace_level, double adc_bailout);
+    /// POV-Ray's irid_wavelength and global noise_generator, what iridescent films read
+    /// (defaults 0.70, 0.52, 0.48 and 2).
+    SceneBuilder& irid_settings(const glm::dvec3& wavelength, int noise_generator = 2);
     SceneBuilder& point_light(const glm::dvec3& position, const glm::dvec3& color,
                               bool shadows = true);
     SceneBuilder& directional_light(const glm::dvec3& direction, const glm::dvec3& color,

@@ -81,8 +81,6 @@ TEST_F(Import, ErrorsNameFileLineAndColumnAndWriteNothing) {
                  "1:44: expected an expression, got '}'");
     expect_error("#declare P = pigment { image_map { png \"a.png\" } }\n",
                  "1:24: the pigment 'image_map' is not supported by import");
-    expect_error("#declare T = texture { finish { irid { 0.3 } } }\n",
-                 "1:33: 'irid' is not supported by import");
     EXPECT_EQ(
         run("import " + write("ok.inc", "#declare A = 1;") + " -o " + (dir / "x.txt").string()), 2);
     EXPECT_NE(err.find("expected an output name ending in .json"), std::string::npos) << err;
@@ -92,13 +90,13 @@ TEST_F(Import, SkipUnsupportedWritesTheRestAndListsWhatItSkipped) {
     const std::string f =
         write("two.inc",
               "#declare Good = texture { pigment { rgb <1, 0, 0> } finish { phong 0.5 } }\n"
-              "#declare Bad = texture { finish { irid { 0.3 } } }\n");
+              "#declare Bad = texture { finish { specular 0.5 roughness 0 } }\n");
     const std::string lib = (dir / "out.json").string();
     EXPECT_EQ(run("import " + f + " -o " + lib), 2);
     EXPECT_FALSE(fs::exists(lib));
     ASSERT_EQ(run("import --skip-unsupported " + f + " -o " + lib), 0) << err;
     EXPECT_EQ(out, lib + ": 1 item as 1 Specula material\nskipped Bad: " + f +
-                       ":2:35: 'irid' is not supported by import\n");
+                       ":2:26: 'specular' with roughness 0 is not supported by import\n");
     ASSERT_EQ(run("import --material Good " + f + " -o " + lib), 0) << err;
     EXPECT_EQ(run("import --material Nope " + f + " -o " + lib), 2);
     EXPECT_EQ(err, "specula: --material Nope: no such material item in the files read\n");

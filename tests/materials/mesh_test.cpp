@@ -245,6 +245,19 @@ TEST(MeshShape, GouraudIntensitiesAreTheModelAtTheVertices) {
                   gouraud_vertex_colors(mirror, 0, *shape, Registry::global());
               }).find("/objects/0/shading: gouraud shading evaluates"),
               std::string::npos);
+    // A film of constant thickness is carried (the vertices' model tints it); a turbulent one
+    // follows the point, which the vertices cannot.
+    const auto with_film = [&](double turbulence) {
+        return SceneBuilder()
+            .material("m", Material::lambert().irid(0.4, 0.5, turbulence))
+            .object("mesh", {{"file", f.path.string()}, {"shading", std::string("gouraud")}}, "m")
+            .build();
+    };
+    EXPECT_EQ(gouraud_vertex_colors(with_film(0), 0, *shape, Registry::global()).color.size(), 3u);
+    EXPECT_NE(testing::input_error([&] {
+                  gouraud_vertex_colors(with_film(0.3), 0, *shape, Registry::global());
+              }).find("material 'm' has a turbulent iridescent film"),
+              std::string::npos);
 }
 
 TEST(MeshExport, EachMethodWritesItsMesh2) {

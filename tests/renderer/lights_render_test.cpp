@@ -148,5 +148,29 @@ TEST(Mirror, WeightsBelowAdcBailoutAreNotTraced) {
     EXPECT_NEAR(facing_mirrors(20, 0.5), expected, 1e-6);
 }
 
+// docs/povray-semantics.md 5: a ray continuing through a surface of ior 1 keeps its level but
+// passes the level test like any other, so what shines through a hit at the last level is cut.
+double through_a_veil(int max_level) {
+    CameraDesc cam;
+    cam.location = {0, 0, 0};
+    cam.look_at = {0, 0, -1};
+    cam.angle = 1;
+    const Scene s = SceneBuilder()
+                        .image(3, 3)
+                        .camera(cam)
+                        .trace_limits(max_level, 1.0 / 255.0)
+                        .material("veil", Material::none().term("transparent", {{"transmit", 1.0}}))
+                        .material("wall", Material::none().term("ambient", {{"ka", 0.5}}))
+                        .plane({0, 0, 1}, -1, "veil")
+                        .plane({0, 0, 1}, -2, "wall")
+                        .build();
+    return render(s).at(1, 1).r;
+}
+
+TEST(Transmission, LightThroughAHitAtTheLastLevelIsCut) {
+    EXPECT_EQ(through_a_veil(1), 0.0);
+    EXPECT_NEAR(through_a_veil(2), 0.5, 1e-6);
+}
+
 }  // namespace
 }  // namespace specula

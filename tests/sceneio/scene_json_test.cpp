@@ -135,7 +135,7 @@ TEST(LoadSceneText, UnknownTopLevelKey) {
     EXPECT_EQ(error_of(with("/camra", json::object())),
               "t.json: /camra: unknown key (expected one of: description, image, camera, "
               "ambient_light, background, environment, lights, materials, objects, atmosphere, "
-              "max_trace_level, adc_bailout)");
+              "max_trace_level, adc_bailout, irid_wavelength, noise_generator)");
 }
 
 TEST(LoadSceneText, UnknownKeyInCamera) {
@@ -146,11 +146,12 @@ TEST(LoadSceneText, UnknownKeyInCamera) {
 
 TEST(LoadSceneText, UnknownTermPluginInAMaterial) {
     const std::string msg = error_of(with("/materials/red/phnog", json::object()));
-    EXPECT_TRUE(starts_with(
-        msg,
-        "t.json: /materials/red/phnog: unknown key: expected \"color\", "
-        "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
-        "\"dispersion\", \"dispersion_samples\", \"normal\", \"layers\" or a term plugin ("))
+    EXPECT_TRUE(
+        starts_with(msg,
+                    "t.json: /materials/red/phnog: unknown key: expected \"color\", "
+                    "\"ior\", \"fade_distance\", \"fade_power\", \"fade_color\", \"caustics\", "
+                    "\"dispersion\", \"dispersion_samples\", \"irid\", \"irid_thickness\", "
+                    "\"irid_turbulence\", \"normal\", \"layers\" or a term plugin ("))
         << msg;
     EXPECT_NE(msg.find("phong"), std::string::npos) << msg;  // the known ones are listed
 }
