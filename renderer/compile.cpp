@@ -11,7 +11,8 @@ CompiledScene compile_scene(const Scene& scene, const Registry& reg, const Rende
                             TextureSource* textures, PovNoiseSource* pov_noise) {
     CompiledScene c;
     for (const MaterialDesc& m : scene.materials)
-        c.materials.push_back(CompiledMaterial::compile(m, reg, scene, textures, pov_noise));
+        c.materials.push_back(
+            CompiledMaterial::compile(m, reg, scene, textures, pov_noise, frame.origin));
     CompiledMaterial::link_layers(c.materials, scene);
     for (const PluginUse& l : scene.lights)
         c.lights.push_back(reg.require<LightPlugin>(l.type, scene.source).create(l.params));
@@ -22,9 +23,6 @@ CompiledScene compile_scene(const Scene& scene, const Registry& reg, const Rende
                                .create(o.shape.params, o.transform, frame));
         c.object_material.push_back(o.material);
         c.object_from_render.push_back(glm::dmat3(o.transform.inverse()));
-        glm::dmat4 world = o.transform.matrix();
-        world[3] += glm::dvec4(frame.origin, 0.0);
-        c.world_from_object.push_back(world);
     }
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const ObjectDesc& o = scene.objects[i];

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
 
 #include "materials/mapping/facets.h"
 #include "materials/meshes/mesh_shading.h"
@@ -30,9 +29,6 @@ struct CompiledScene {
     /// Per object: render-space directions into its own space (the inverse transformation's
     /// linear part), so that a footprint reaches solid patterns.
     std::vector<glm::dmat3> object_from_render;
-    /// Per object: its own space to the world's (not render space), for what reads the
-    /// world-space point (an iridescent film's turbulence).
-    std::vector<glm::dmat4> world_from_object;
     /// Per object, a Gouraud mesh's vertex intensities; empty when no object has them.
     std::vector<VertexColors> vertex_colors;
     /// Per object, its facets (materials/mapping/facets.h); empty when no object has any.

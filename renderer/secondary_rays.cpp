@@ -143,7 +143,8 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
 // back (materials/model/irid.h); 1 for any other material.
 glm::vec3 Tracer::mirror_tint(const CompiledMaterial& m, const SurfacePoint& sp,
                               const glm::vec3& R) {
-    return m.irid.on() ? m.irid.factor(sp.irid_film, sp.N, R, sp.V) : glm::vec3(1.0f);
+    return m.irid.on() ? m.irid.factor(double(sp.inputs[m.irid.slot]), sp.N, R, sp.V)
+                       : glm::vec3(1.0f);
 }
 
 // Reflected inside (total internal reflection): about the bumped normal as a mirror's, and

@@ -283,9 +283,6 @@ inline void Tracer::prepare_surface(const CompiledMaterial& m, SurfacePoint& sp,
     sp.eta = eta;
     m.prepare(sp);
     apply_pattern_transmit(sp, transmit);
-    if (m.irid.on()) [[unlikely]]
-        sp.irid_film = m.irid.film_at(glm::dvec3(m_scene.world_from_object[std::size_t(sp.object)] *
-                                                 glm::dvec4(sp.P_object, 1.0)));
 }
 
 // The surface interaction of `hit` as far as the plan needs.

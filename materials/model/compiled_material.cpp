@@ -64,7 +64,7 @@ Irid compile_irid(const MaterialDesc& m, const Scene& scene, PovNoiseSource* pov
 
 CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry& reg,
                                            const Scene& scene, TextureSource* textures,
-                                           PovNoiseSource* pov_noise) {
+                                           PovNoiseSource* pov_noise, const glm::dvec3& origin) {
     CompiledMaterial cm;
     cm.ior = float(m.ior);
     cm.fade = {float(m.fade_distance), float(m.fade_power), glm::vec3(m.fade_color)};
@@ -112,7 +112,27 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
             cm.reflection_power = term.reflection_power();
         }
     }
-    if (m.irid > 0) cm.irid = compile_irid(m, scene, pov_noise, at);
+    if (m.irid > 0) {
+        // The film's thickness is the record's last input; a turbulent one follows the point.
+        cm.irid = compile_irid(m, scene, pov_noise, at);
+        cm.irid.slot = std::uint16_t(cm.record.size());
+        cm.record.push_back(cm.irid.thickness);
+        if (cm.irid.turbulent()) {
+            auto world = std::make_shared<std::vector<glm::dmat4>>();
+            for (const ObjectDesc& o : scene.objects) {
+                glm::dmat4 w = o.transform.matrix();
+                w[3] += glm::dvec4(origin, 0.0);
+                world->push_back(w);
+            }
+            CompiledBinding film;
+            film.slot = cm.irid.slot;
+            film.colour = false;
+            film.pattern = std::make_unique<IridFilm>(cm.irid, std::move(world));
+            film.direct = true;
+            film.style = MapStyle::Direct;
+            cm.bindings.push_back(std::move(film));
+        }
+    }
     if (m.normal)
         cm.bump = compile_bump(*m.normal, reg, scene,
                                {textures, scene.source + ": " + at + "/normal", pov_noise});

@@ -104,8 +104,11 @@ struct CompiledMaterial {
     /// files through `textures` and POV-Ray's noise through `pov_noise` (either may be null
     /// when the material needs none). Throws InputError for an unknown plugin or a record over
     /// kMaxRecord.
+    /// `origin`: where the scene's render space sits in the world (RenderFrame::origin), for
+    /// a turbulent iridescent film, which reads the world-space point.
     static CompiledMaterial compile(const MaterialDesc& m, const Registry& reg, const Scene& scene,
-                                    TextureSource* textures, PovNoiseSource* pov_noise = nullptr);
+                                    TextureSource* textures, PovNoiseSource* pov_noise = nullptr,
+                                    const glm::dvec3& origin = glm::dvec3(0.0));
 
     /// Points each layered material of `all` (compiled from `scene`'s materials, in order) at
     /// its layers there; `all` must not move afterwards.

@@ -12,15 +12,26 @@
 // turbulence u varies the thickness over the surface: d = t (1 + u (2 T(P) - 1)), T POV-Ray's
 // Turbulence at the world-space point (5 octaves, omega 0.5, lambda 2, the scene's
 // noise_generator), which does not move with the object. The ambient part is not tinted.
+//
+// The thickness at the hit is one of the material's inputs (its record's slot `slot`): the
+// constant, or, for a turbulent film, what IridFilm gives there, evaluated with the
+// material's other pattern inputs.
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <memory>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
 #include "materials/mapping/noise.h"
+#include "materials/mapping/pattern.h"
 #include "materials/mapping/pov_noise.h"
 #include "materials/model/precision.h"
 
@@ -38,6 +49,7 @@ struct Irid {
     glm::vec3 wavelength{0.70f, 0.52f, 0.48f};
     int noise_generator = 2;
     const PovNoise* noise = nullptr;  // for a turbulence; null while turbulence is 0
+    std::uint16_t slot = 0;           // the film's thickness in the material's record
 
     bool on() const { return amount > 0.0f; }
     bool turbulent() const { return on() && turbulence != 0.0f; }
@@ -65,6 +77,26 @@ struct Irid {
                         T(1.0 + a * std::cos(phase / double(wavelength.y))),
                         T(1.0 + a * std::cos(phase / double(wavelength.z))));
     }
+};
+
+/// A turbulent film's thickness as a pattern of the hit: bound Direct to the film's slot with
+/// no placement, it reads the object-space point and carries it to the world through the
+/// object's own transformation (`world_from_object`, per object of the scene).
+class IridFilm final : public Pattern {
+  public:
+    IridFilm(const Irid& irid, std::shared_ptr<const std::vector<glm::dmat4>> world_from_object)
+        : m_irid(irid), m_world(std::move(world_from_object)) {}
+    PatternColor color(const PatternPoint& p, const SurfaceInteraction& si) const override {
+        return {glm::dvec3(value(p.q, si)), 0.0};
+    }
+    double value(const glm::dvec3& q, const SurfaceInteraction& si) const override {
+        const glm::dvec4 world = (*m_world)[std::size_t(si.object)] * glm::dvec4(q, 1.0);
+        return m_irid.film_at(glm::dvec3(world));
+    }
+
+  private:
+    Irid m_irid;
+    std::shared_ptr<const std::vector<glm::dmat4>> m_world;
 };
 
 }  // namespace specula

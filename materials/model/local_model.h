@@ -85,10 +85,12 @@ void add_behind(const ShadingTerm& t, const SP* sp, const BasicLightSample<T>* l
 
 // One light's direct light at a run of points of an iridescent material, in front of them
 // (kInFront) or behind: each point's parts summed first, as POV-Ray sums them, then multiplied
-// by the film's factor for that light (materials/model/irid.h), one point at a time.
+// by the film's factor for that light (materials/model/irid.h), one point at a time. Out of
+// line: the loop above it keeps the code it has for every other material.
 template <class SP, class T = typename SP::Scalar>
-void add_iridescent(const CompiledMaterial& m, const SP* sp, const BasicLightSample<T>* ls, char on,
-                    int n, Vec3T<T>* out) {
+[[gnu::noinline]] void add_iridescent(const CompiledMaterial& m, const SP* sp,
+                                      const BasicLightSample<T>* ls, char on, int n,
+                                      Vec3T<T>* out) {
     for (int i = 0; i < n; ++i) {
         Vec3T<T> light(T(0));
         for (const auto& t : m.terms)
@@ -96,7 +98,8 @@ void add_iridescent(const CompiledMaterial& m, const SP* sp, const BasicLightSam
                 add_direct(*t, sp + i, ls + i, 1, &light);
             else
                 add_behind(*t, sp + i, ls + i, 1, &light);
-        out[i] += light * m.irid.factor(sp[i].irid_film, sp[i].N, ls[i].L, sp[i].V);
+        const double film = double(sp[i].inputs[m.irid.slot]);
+        out[i] += light * m.irid.factor(film, sp[i].N, ls[i].L, sp[i].V);
     }
 }
 
@@ -165,9 +168,6 @@ void shade_local(const SP* sp, const CompiledMaterial* const* mat, int n, const 
 template <class SP, class Lights, class T = typename SP::Scalar>
 Vec3T<T> shade_point(const CompiledMaterial& m, SP& sp, const Lights& lights, const Vec3T<T>& Ia) {
     m.prepare(sp);
-    // Without the hit's world-space point, the film keeps its thickness: a turbulent film is
-    // the tracer's alone (materials/meshes/mesh_shading.cpp refuses it).
-    if (m.irid.on()) sp.irid_film = m.irid.thickness;
     Vec3T<T> result(T(0));
     BasicLightSample<T> ls;
     char on = 0;
@@ -191,7 +191,6 @@ inline SurfacePointD widened(const SurfacePoint& sp, std::size_t count, double* 
     d.eta = double(sp.eta);
     d.opacity = double(sp.opacity);
     d.transmission = glm::dvec3(sp.transmission);
-    d.irid_film = sp.irid_film;
     d.P = glm::dvec3(sp.P);
     d.N = glm::dvec3(sp.N);
     d.V = glm::dvec3(sp.V);

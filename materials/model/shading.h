@@ -30,10 +30,6 @@ struct ShadingValues {
     T opacity = T(1);
     /// What the surface lets through from behind: C * filter + transmit per channel.
     Vec3T<T> transmission{T(0)};
-    /// An iridescent material's film thickness here (materials/model/irid.h), set with the
-    /// inputs; unread by any other material. In double at either precision: the film's phase
-    /// is taken in double, from POV-Ray's double thickness.
-    double irid_film = 0;
 
     T input(NumberInput i) const { return inputs[i.slot]; }
     Vec3T<T> input(ColorInput i) const {

@@ -130,6 +130,8 @@ Lit lit_material(const Irid& irid) {
     }
     l.m = CompiledMaterial::of_terms(std::move(terms));
     l.m.irid = irid;
+    l.m.irid.slot = std::uint16_t(l.record.size());  // the film's thickness, the last input
+    l.record.push_back(irid.thickness);
     return l;
 }
 
