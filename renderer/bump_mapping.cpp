@@ -12,7 +12,8 @@ namespace {
 // The height pattern's value at pattern-space point q: an image's greyscale, else the value.
 double bump_height(const CompiledBump& b, const glm::dvec3& q, const SurfaceInteraction& si) {
     if (b.raster) return bump_greyscale(b.pattern->color({q, {}, {}}, si).rgb);
-    return b.pattern->value(q, si);
+    const double v = b.pattern->value(q, si);
+    return b.slope_map.empty() ? v : povray_slope_map_height(b.slope_map, v);
 }
 
 }  // namespace
@@ -43,12 +44,15 @@ glm::vec3 bumped_normal(const CompiledBump& b, const SurfaceInteraction& si,
             if (!b.raster->bump_map_heights(q, g)) return si.N;
             if (same_height(g[0], g[1]) && same_height(g[1], g[2])) return si.N;
             out = povray_bump_map_normal(np, g[0], g[1], g[2], b.size);
+        } else if (b.form) {
+            out = b.form->perturb(q, np, b.size);
         } else {
             double v[4];
             const glm::dvec3* dir = slope_directions();
             for (int k = 0; k < 4; ++k) {
                 const glm::dvec3 dk(dir[k].x, dir[k].y, -dir[k].z);
                 v[k] = b.pattern->value(q + b.step * dk, si);
+                if (!b.slope_map.empty()) v[k] = povray_slope_map_height(b.slope_map, v[k]);
             }
             if (same_height(v[0], v[1]) && same_height(v[1], v[2]) && same_height(v[2], v[3]))
                 return si.N;

@@ -279,7 +279,8 @@ class Reader {
     }
 
     // {"pattern": name, "bump_size": A, "method": "blinn"|"povray", "step": h, "transform": [...],
-    //  "mapping": "solid"|"uv", the pattern's parameters...}
+    //  "mapping": "solid"|"uv", "slope_map": [[value, [height, slope]], ...], the pattern's
+    //  parameters...}
     BumpPtr bump(const json& j, const std::string& ptr) const {
         object(j, ptr);
         if (!j.contains("pattern"))
@@ -289,8 +290,22 @@ class Reader {
         BindingRequest& h = req.height;
         h.pattern = string(j["pattern"], ptr + "/pattern");
         const PatternPlugin* plugin = &find_pattern(*m_reg, h.pattern, m_src + ": " + ptr);
-        h.params = params(j, ptr, plugin->info().schema,
-                          {"pattern", "transform", "mapping", "bump_size", "method", "step"});
+        h.params =
+            params(j, ptr, plugin->info().schema,
+                   {"pattern", "transform", "mapping", "bump_size", "method", "step", "slope_map"});
+        if (j.contains("slope_map")) {
+            const json& map = j["slope_map"];
+            const std::string at = ptr + "/slope_map";
+            if (!map.is_array() || map.empty()) fail(at, "expected a non-empty array");
+            for (std::size_t i = 0; i < map.size(); ++i) {
+                const std::string e = at + "/" + std::to_string(i);
+                const json& v = map[i];
+                if (!v.is_array() || v.size() != 2 || !v[1].is_array() || v[1].size() != 2)
+                    fail(e, "expected [value, [height, slope]], got " + shown(v));
+                req.slope_map.push_back({number(v[0], e + "/0"), number(v[1][0], e + "/1/0"),
+                                         number(v[1][1], e + "/1/1")});
+            }
+        }
         if (j.contains("transform")) h.placement = transform(j["transform"], ptr + "/transform");
         if (j.contains("mapping")) h.mapping = mapping(j["mapping"], ptr + "/mapping");
         if (j.contains("method") && j["method"] == "seed")

@@ -150,8 +150,9 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
 }
 
 // The material's bump map as a normal block (docs/povray-semantics.md 10): an image as `bump_map`
-// with its mapping and filter, any other pattern as a slope-method normal pattern with its
-// `accuracy`. POV-Ray knows only its own methods, so a bump with Blinn's method is written as
+// with its mapping and filter, any other pattern as a normal pattern with its `accuracy` and
+// `slope_map` (POV-Ray's bumps, dents, wrinkles, ripples and waves then take their own
+// perturbation, which the native side's PovNormalForm matches). POV-Ray knows only its own methods, so a bump with Blinn's method is written as
 // POV-Ray's with a comment saying so (the two differ; docs/povray-mapping.md).
 std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
                        const PatternBinding* outer) {
@@ -173,6 +174,13 @@ std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovCont
             throw InputError(nctx.where + ": pattern '" + h.pattern.type +
                              "' has no POV-Ray normal form");
         body += amount + " accuracy " + sdl_number(bump.step);
+        if (!bump.slope_map.empty()) {
+            body += " slope_map {";
+            for (const SlopeEntry& e : bump.slope_map)
+                body += " [" + sdl_number(e.value) + " <" + sdl_number(e.height) + ", " +
+                        sdl_number(e.slope) + ">]";
+            body += " }";
+        }
     }
     const std::string note =
         bump.method == BumpMethod::Blinn

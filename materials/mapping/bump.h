@@ -5,14 +5,17 @@
 //   normal is N' = P_u x P_v + b_v (P_u x n) + b_u (n x P_v) (exact to first order in b: the
 //   derivatives of n are dropped), with b_u, b_v by central differences;
 // - POV-Ray's, which the export matches: `bump_map` (three texels and a fixed frame, docs/povray-semantics.md
-//   10.2) for raster maps and the slope method of its other normal patterns (four tetrahedral
-//   samples, `accuracy`, docs/povray-semantics.md 10.4) for procedural ones.
+//   10.2) for raster maps, the dedicated perturbations of bumps, dents, wrinkles, ripples and
+//   waves (the patterns' PovNormalForm, docs/povray-semantics.md 10.3), and the slope method of
+//   its other normal patterns (four tetrahedral samples, `accuracy`, `slope_map`,
+//   docs/povray-semantics.md 10.4) for procedural ones.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -30,6 +33,11 @@ inline const char* to_string(BumpMethod m) {
     return m == BumpMethod::Blinn ? "blinn" : "povray";
 }
 
+/// An entry of POV-Ray's slope_map: at pattern value `value`, the height and its slope.
+struct SlopeEntry {
+    double value = 0, height = 0, slope = 0;
+};
+
 /// A material's normal perturbation: the height pattern (its point placed and mapped as any
 /// binding's; an image's height is the greyscale 0.297 R + 0.589 G + 0.114 B of its raw texels,
 /// other patterns' their value, unmapped), its amplitude and the method.
@@ -40,6 +48,9 @@ struct BumpDesc {
     /// Blinn: the finite-difference step in (u, v) (uv mapping) or along dP/du, dP/dv scaled to
     /// that step (solid). POV-Ray's slope method: its `accuracy`, in pattern space.
     double step = 0.02;
+    /// POV-Ray's slope_map, for the slope method: the pattern value mapped to a height before
+    /// the slope is taken (povray_slope_map_height). Empty: the value is the height.
+    std::vector<SlopeEntry> slope_map;
 };
 using BumpPtr = std::shared_ptr<const BumpDesc>;
 
@@ -107,6 +118,31 @@ inline const glm::dvec3* slope_directions() {
                                     {-r2 / 3, -1.0 / 3, -r6 / 3},
                                     {0, 1, 0}};
     return v;
+}
+
+/// POV-Ray's slope_map (its Do_Slope_Map): the entries around v as POV-Ray's Search_Blend_Map
+/// finds them (the last entry at or above its value, else the first at or below its own, else
+/// the first entry above v and the one before it, an exact match alone); one entry gives its
+/// height, two a cubic Hermite from the first's (height, slope) to the second's over the unit
+/// interval of t = (v - v0) / (v1 - v0). The map is not empty.
+inline double povray_slope_map_height(const std::vector<SlopeEntry>& map, double v) {
+    std::size_t c = 0, p = 0;
+    if (v >= map.back().value) {
+        c = p = map.size() - 1;
+    } else {
+        while (v > map[c].value)
+            p = c++;
+    }
+    if (v == map[c].value) p = c;
+    if (p == c) return map[c].height;
+    const SlopeEntry &a = map[p], &b = map[c];
+    const double t = (v - a.value) / (b.value - a.value);
+    const double t2 = t * t, t3 = t2 * t;
+    // The Hermite basis gathered by powers of t, in POV-Ray's order of evaluation.
+    double h = t3 * (a.slope + b.slope + 2.0 * (a.height - b.height));
+    h += -t2 * (2.0 * a.slope + b.slope + 3.0 * (a.height - b.height));
+    h += t * a.slope + a.height;
+    return h;
 }
 
 /// POV-Ray's slope method in its axes: `n` plus the sum of the four samples' values v_k (taken

@@ -52,6 +52,16 @@ class RasterHeights {
     virtual bool bump_map_heights(const glm::dvec3& q, double g[3]) const = 0;
 };
 
+/// POV-Ray's own perturbation of a normal, for the patterns whose `normal { name }` is not the
+/// slope of their value (bumps, dents, wrinkles, ripples, waves: docs/povray-semantics.md 10.3).
+class PovNormalForm {
+  public:
+    virtual ~PovNormalForm() = default;
+    /// The unit normal n, in POV-Ray's axes and pattern space, perturbed with amplitude A at
+    /// Specula's pattern-space point q (the pattern warps it as for its value); unnormalised.
+    virtual glm::dvec3 perturb(const glm::dvec3& q, const glm::dvec3& n, double A) const = 0;
+};
+
 /// The native side of a pattern plugin.
 class Pattern {
   public:
@@ -70,6 +80,9 @@ class Pattern {
     /// What the pattern can do beyond a value, asked once when a material is compiled: null
     /// for patterns that are no raster.
     virtual const RasterHeights* raster() const { return nullptr; }
+    /// POV-Ray's dedicated normal perturbation, asked once when a material is compiled: null
+    /// for patterns whose POV-Ray normal is the slope of their value.
+    virtual const PovNormalForm* pov_normal() const { return nullptr; }
 };
 
 /// How a map turns a pattern value into its output.

@@ -50,6 +50,43 @@ double pov_waves(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
     return 0.2 * (2.5 + sum / double(sources.size()));
 }
 
+namespace {
+
+// One source's share of the ripples and waves normals: the vector from s to p times
+// amount / (|p - s| count), where amount is the source's wave already scaled by A; POV-Ray's
+// guard makes |p - s| 1 at the source itself.
+void add_radial(glm::dvec3& n, const glm::dvec3& p, const glm::dvec3& s, double amount,
+                double length, double count) {
+    const double k = amount / (length * count);
+    n.x += k * (p.x - s.x);
+    n.y += k * (p.y - s.y);
+    n.z += k * (p.z - s.z);
+}
+
+}  // namespace
+
+glm::dvec3 pov_ripples_normal(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
+                              double frequency, double phase, const glm::dvec3& n, double A) {
+    glm::dvec3 out = n;
+    for (const PovWaveSource& s : sources) {
+        const double len = distance(p, s.position);
+        add_radial(out, p, s.position, Wave::cycloidal(len * frequency + phase) * A, len,
+                   double(sources.size()));
+    }
+    return out;
+}
+
+glm::dvec3 pov_waves_normal(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
+                            double frequency, double phase, const glm::dvec3& n, double A) {
+    glm::dvec3 out = n;
+    for (const PovWaveSource& s : sources) {
+        const double len = distance(p, s.position);
+        const double v = Wave::cycloidal(len * frequency * s.frequency + phase);
+        add_radial(out, p, s.position, v * A / s.frequency, len, double(sources.size()));
+    }
+    return out;
+}
+
 void PovWavePattern::prepare(const PatternContext& ctx) {
     PovWarpedPattern::prepare(ctx);
     m_sources = pov_wave_sources(*m_warp.noise());

@@ -34,20 +34,38 @@ double pov_ripples(const std::vector<PovWaveSource>& sources, const glm::dvec3& 
 double pov_waves(const std::vector<PovWaveSource>& sources, const glm::dvec3& p, double frequency,
                  double phase);
 
+/// POV-Ray's ripples normal (docs/povray-semantics.md 10.3): n plus, for each source, the unit
+/// vector from it to p times A cycloidal(|p - s_i| frequency + phase) / count. Not the slope
+/// of pov_ripples: the sine, not its derivative, tilts the normal. Unnormalised.
+glm::dvec3 pov_ripples_normal(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
+                              double frequency, double phase, const glm::dvec3& n, double A);
+/// POV-Ray's waves normal: as pov_ripples_normal with each source's frequency factor f_i inside
+/// the sine and amplitude A / f_i.
+glm::dvec3 pov_waves_normal(const std::vector<PovWaveSource>& sources, const glm::dvec3& p,
+                            double frequency, double phase, const glm::dvec3& n, double A);
+
 /// The ripples and waves plugins: one of the sums above at the pattern-space point in
 /// POV-Ray's axes, moved by POV-Ray's turbulence warp, with the pattern's frequency and phase
 /// inside the sum and again in the wave step, as POV-Ray applies them. The sources are placed
-/// in prepare(), from POV-Ray's noise.
-class PovWavePattern : public PovWarpedPattern {
+/// in prepare(), from POV-Ray's noise. As a POV-Ray normal each has its own perturbation, with
+/// the frequency and phase inside the sum only (POV-Ray's wave step is not applied).
+class PovWavePattern : public PovWarpedPattern, public PovNormalForm {
   public:
     using Sum = double (*)(const std::vector<PovWaveSource>&, const glm::dvec3&, double, double);
-    PovWavePattern(const ParamSet& p, const char* name, Sum sum)
-        : PovWarpedPattern(p, name, true), m_sum(sum) {}
+    using Normal = glm::dvec3 (*)(const std::vector<PovWaveSource>&, const glm::dvec3&, double,
+                                  double, const glm::dvec3&, double);
+    PovWavePattern(const ParamSet& p, const char* name, Sum sum, Normal normal)
+        : PovWarpedPattern(p, name, true), m_sum(sum), m_normal(normal) {}
     void prepare(const PatternContext& ctx) override;
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override;
+    const PovNormalForm* pov_normal() const override { return this; }
+    glm::dvec3 perturb(const glm::dvec3& q, const glm::dvec3& n, double A) const override {
+        return m_normal(m_sources, point(q), m_wave.frequency, m_wave.phase, n, A);
+    }
 
   private:
     Sum m_sum;
+    Normal m_normal;
     std::vector<PovWaveSource> m_sources;
 };
 

@@ -40,6 +40,14 @@ std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& r
     b->method = bd.method;
     b->size = bd.size;
     b->step = bd.step;
+    b->slope_map = bd.slope_map;
+    if (bd.method == BumpMethod::PovRay) {
+        b->form = b->pattern->pov_normal();
+        b->size = double(float(bd.size));
+        b->step = double(float(bd.step));
+        for (SlopeEntry& e : b->slope_map)
+            e.value = double(float(e.value));
+    }
     return b;
 }
 

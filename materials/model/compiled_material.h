@@ -48,8 +48,13 @@ struct CompiledBump {
     Mapping mapping = Mapping::Solid;
     /// An image's: POV-Ray's bump_map samples, greyscale heights; null for other patterns.
     const RasterHeights* raster = nullptr;
+    /// POV-Ray's dedicated perturbation of the pattern (method PovRay only), else null.
+    const PovNormalForm* form = nullptr;
     BumpMethod method = BumpMethod::Blinn;
+    /// POV-Ray's method reads the bump_size, accuracy and slope_map values in single
+    /// precision, as POV-Ray holds them.
     double size = 0.5, step = 0.02;
+    std::vector<SlopeEntry> slope_map;  // the slope method's; empty: none
 };
 
 /// A material as a flat record of coefficients (materials/params/params.h) plus its terms. The record

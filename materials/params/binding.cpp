@@ -128,6 +128,29 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     bump->size = req.size;
     bump->method = req.method;
     bump->step = req.step;
+    if (!req.slope_map.empty()) {
+        // POV-Ray takes a slope_map on the slope method only: not on an image's bump_map, and
+        // its patterns with a normal of their own ignore it.
+        if (b.style == MapStyle::Direct)
+            throw InputError(where + "/slope_map: pattern \"" + req.height.pattern +
+                             "\" is a bump map of its own and takes no slope_map");
+        if (req.method == BumpMethod::PovRay &&
+            plugin->create(b.pattern.params)->pov_normal() != nullptr)
+            throw InputError(where + "/slope_map: POV-Ray's normal \"" + req.height.pattern +
+                             "\" is a perturbation of its own, not a slope, and ignores a "
+                             "slope_map");
+        for (std::size_t i = 0; i < req.slope_map.size(); ++i) {
+            const SlopeEntry& e = req.slope_map[i];
+            if (!std::isfinite(e.value) || std::abs(e.value) > kMaxMapValue)
+                throw InputError(where + "/slope_map/" + std::to_string(i) +
+                                 "/0: expected a map value in [-1e6, 1e6], got " +
+                                 format_number(e.value));
+            if (!(std::abs(e.height) <= kMaxMapValue) || !(std::abs(e.slope) <= kMaxMapValue))
+                throw InputError(where + "/slope_map/" + std::to_string(i) +
+                                 "/1: expected a height and slope in [-1e6, 1e6]");
+        }
+        bump->slope_map = req.slope_map;
+    }
     return bump;
 }
 

@@ -54,6 +54,7 @@ struct BumpRequest {
     double size = 0.5;
     BumpMethod method = BumpMethod::Blinn;
     double step = 0.02;
+    std::vector<SlopeEntry> slope_map;
 };
 
 /// Validates `req` as a material's "normal": InputError naming `where`

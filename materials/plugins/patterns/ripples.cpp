@@ -17,10 +17,16 @@
  * turbulence. The frequency and phase act twice, inside the sum and in the wave step, as in
  * POV-Ray. p is the pattern-space point in POV-Ray's axes moved by POV-Ray's turbulence warp
  * (docs/povray-semantics.md 11.1). POV-Ray's global number_of_waves is its default, 10. This is
- * the pigment pattern; POV-Ray's `normal { ripples }` is a perturbation of its own. The map is
- * a blend.
+ * the pigment pattern. The map is a blend.
  *
- * POV-Ray: `ripples` with its turbulence, frequency, phase and wave.
+ * As a POV-Ray normal (method "povray") it has POV-Ray's own perturbation, not the slope of
+ * this value (materials/mapping/pov_waves.h, docs/povray-semantics.md 10.3):
+ *
+ *   N' = N + A/10 sum_i cycloidal(|p - s_i| frequency + phase) (p - s_i) / |p - s_i|
+ *
+ * with A the bump_size, the frequency and phase once (no wave step).
+ *
+ * POV-Ray: `ripples` with its turbulence, frequency, phase and wave; `normal { ripples A }`.
  */
 #include "materials/mapping/pov_waves.h"
 #include "materials/model/builtin.h"
@@ -30,7 +36,8 @@ namespace {
 
 class RipplesPattern final : public PovWavePattern {
   public:
-    explicit RipplesPattern(const ParamSet& p) : PovWavePattern(p, "ripples", pov_ripples) {}
+    explicit RipplesPattern(const ParamSet& p)
+        : PovWavePattern(p, "ripples", pov_ripples, pov_ripples_normal) {}
 };
 
 const PluginInfo& info() {

@@ -17,10 +17,17 @@
  * pov_waves.h) and amplitude 1/f_i, so the slow sources dominate; the value lies in
  * [0.053, 0.947]. It reads POV-Ray's noise even without turbulence. The frequency and phase
  * act twice, inside the sum and in the wave step, as in POV-Ray. p is the pattern-space point
- * in POV-Ray's axes moved by POV-Ray's turbulence warp. This is the pigment pattern; POV-Ray's
- * `normal { waves }` is a perturbation of its own. The map is a blend.
+ * in POV-Ray's axes moved by POV-Ray's turbulence warp. This is the pigment pattern. The map is
+ * a blend.
  *
- * POV-Ray: `waves` with its turbulence, frequency, phase and wave.
+ * As a POV-Ray normal (method "povray") it has POV-Ray's own perturbation, not the slope of
+ * this value (materials/mapping/pov_waves.h, docs/povray-semantics.md 10.3):
+ *
+ *   N' = N + A/10 sum_i cycloidal(|p - s_i| frequency f_i + phase) / f_i (p - s_i) / |p - s_i|
+ *
+ * with A the bump_size, the frequency and phase once (no wave step).
+ *
+ * POV-Ray: `waves` with its turbulence, frequency, phase and wave; `normal { waves A }`.
  */
 #include "materials/mapping/pov_waves.h"
 #include "materials/model/builtin.h"
@@ -30,7 +37,8 @@ namespace {
 
 class WavesPattern final : public PovWavePattern {
   public:
-    explicit WavesPattern(const ParamSet& p) : PovWavePattern(p, "waves", pov_waves) {}
+    explicit WavesPattern(const ParamSet& p)
+        : PovWavePattern(p, "waves", pov_waves, pov_waves_normal) {}
 };
 
 const PluginInfo& info() {

@@ -15,13 +15,21 @@
  * clamp(2 n - 0.5, 0, 1) otherwise, each octave clamped (unlike POV-Ray's Turbulence, which
  * clamps only the first). Its own octaves, 2 and 0.5, are fixed; the turbulence parameters
  * are POV-Ray's turbulence warp on p, the pattern-space point in POV-Ray's axes
- * (docs/povray-semantics.md 11.1). This is the pigment pattern; POV-Ray's `normal { wrinkles }`
- * is a perturbation of its own, not this value's slope. The map is a blend.
+ * (docs/povray-semantics.md 11.1). This is the pigment pattern. The map is a blend.
  *
- * POV-Ray: `wrinkles` with its turbulence, noise_generator, frequency, phase and wave.
+ * As a POV-Ray normal (method "povray") it has POV-Ray's own perturbation, not the slope of
+ * this value (materials/mapping/pov_normals.h, docs/povray-semantics.md 10.3):
+ *
+ *   N' = N + A sum_{i=0..9} |DNoise(2^i p)| / 2^i      (the absolute value per component)
+ *
+ * with A the bump_size; the noise_generator, frequency, phase and wave do not enter it.
+ *
+ * POV-Ray: `wrinkles` with its turbulence, noise_generator, frequency, phase and wave;
+ * `normal { wrinkles A }`.
  */
 #include <algorithm>
 
+#include "materials/mapping/pov_normals.h"
 #include "materials/mapping/pov_pattern.h"
 #include "materials/model/builtin.h"
 
@@ -31,7 +39,7 @@ namespace {
 // POV-Ray's wrinkles sums ten octaves.
 constexpr int kWrinklesOctaves = 10;
 
-class WrinklesPattern final : public PovWarpedPattern {
+class WrinklesPattern final : public PovWarpedPattern, public PovNormalForm {
   public:
     explicit WrinklesPattern(const ParamSet& p) : PovWarpedPattern(p, "wrinkles", true) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
@@ -48,6 +56,10 @@ class WrinklesPattern final : public PovWarpedPattern {
             omega *= 0.5;
         }
         return m_wave(v / 2.0);
+    }
+    const PovNormalForm* pov_normal() const override { return this; }
+    glm::dvec3 perturb(const glm::dvec3& q, const glm::dvec3& n, double A) const override {
+        return pov_wrinkles_normal(*m_warp.noise(), point(q), n, A);
     }
 };
 
