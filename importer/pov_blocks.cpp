@@ -384,12 +384,44 @@ Normal Parser::normal(const Token& k) {
             n.pattern.numbers["accuracy"] = scalar(number());
             continue;
         }
+        if (t.word("slope_map")) {
+            n.slope_map = slope_map(t);
+            continue;
+        }
         if (pattern_modifier(n.pattern, t)) continue;
-        if (t.word("bump_map") || t.word("function") || t.word("normal_map") ||
-            t.word("slope_map") || t.word("average") || t.word("facets"))
+        if (t.word("bump_map") || t.word("function") || t.word("normal_map") || t.word("average") ||
+            t.word("facets"))
             unsupported(t, "the normal '" + t.text + "'");
         expected(t, "a normal keyword or '}'");
     }
+}
+
+std::vector<SlopeEntry> Parser::slope_map(const Token& k) {
+    expect_open("slope_map");
+    std::vector<SlopeEntry> m;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) break;
+        if (!t.symbol("[")) expected(t, "'[' of a slope map entry, or '}'");
+        SlopeEntry e;
+        // The value stops before a comparison: in `[0 <0, 1>]` the '<' opens the entry's
+        // vector, as POV-Ray reads it.
+        const Token first = peek();
+        const Value at = additive();
+        if (!std::holds_alternative<double>(at)) expected(first, "a float");
+        // POV-Ray keeps map values in single precision.
+        e.value = double(float(std::get<double>(at)));
+        if (peek().symbol(",")) next();
+        const Vec v = vector(2);
+        e.height = v.v[0];
+        e.slope = v.v[1];
+        expect_symbol("]");
+        m.push_back(e);
+        if (m.size() > 256)
+            throw SyntaxError(t.at, "a slope map has at most 256 entries in POV-Ray");
+    }
+    if (m.empty()) throw SyntaxError(k.at, "a slope map needs at least one entry");
+    return m;
 }
 
 Interior Parser::interior(const Token& k) {

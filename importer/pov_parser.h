@@ -95,6 +95,7 @@ class Parser {
     Value colour_expression(const Token* first);
     double number();
     Vec vector(int size);
+    std::vector<SlopeEntry> slope_map(const Token& k);
     std::array<double, 5> colour();
     std::string string();
     bool starts_value(const Token& t) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "materials/mapping/pattern.h"
 #include "materials/model/plugin.h"
 #include "translator/conventions.h"
 
@@ -106,6 +107,52 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
     return j;
 }
 
+// A normal block as a material's "normal" on POV-Ray's method: the pattern's keywords as for
+// a pigment (bozo and spotted are the noise plugin; bumps, dents, wrinkles, ripples and waves
+// bring their own perturbations), its amount as bump_size, `accuracy` as the step, with the
+// texture's own steps after the pattern's.
+json normal_binding(const Normal& n, const std::vector<Step>& outer, const Registry& reg) {
+    const Pattern& p = n.pattern;
+    if (p.name.empty()) throw SyntaxError(n.at, "a 'normal' without a pattern");
+    const std::string plugin = p.name == "bozo" || p.name == "spotted" ? "noise" : p.name;
+    const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
+    if (!pp || pp->info().pattern.style != MapStyle::Blend)
+        throw SyntaxError(p.at, "the normal '" + p.name + "' is not supported by import");
+    const ParamSchema& schema = pp->info().schema;
+    json j = {{"pattern", plugin}, {"method", "povray"}, {"bump_size", n.bump_size}};
+    if (schema.find("noise")) j["noise"] = "povray";
+    for (const auto& [key, v] : p.numbers) {
+        if (key == "accuracy") {
+            j["step"] = v.v[0];
+        } else if (!schema.find(key)) {
+            throw SyntaxError(
+                p.at, "'" + key + "' on the normal '" + p.name + "' is not supported by import");
+        } else if (key == "direction") {
+            const glm::dvec3 d = from_pov({v.v[0], v.v[1], v.v[2]});
+            j[key] = json::array({d.x, d.y, d.z});
+        } else if (v.size == 1) {
+            j[key] = v.v[0];
+        } else {
+            j[key] = json::array({v.v[0], v.v[1], v.v[2]});
+        }
+    }
+    if (!p.wave.empty()) {
+        if (p.wave == "poly") throw SyntaxError(p.at, "'poly_wave' is not supported by import");
+        j["wave"] = p.wave;
+    }
+    // POV-Ray ignores a slope_map on the patterns with a normal of their own.
+    const bool own_normal = pp->create(validate_params(schema, {}, ""))->pov_normal() != nullptr;
+    if (!n.slope_map.empty() && !own_normal) {
+        json map = json::array();
+        for (const SlopeEntry& e : n.slope_map)
+            map.push_back(json::array({e.value, json::array({e.height, e.slope})}));
+        j["slope_map"] = map;
+    }
+    const json t = steps(p.transform, outer);
+    if (!t.empty()) j["transform"] = t;
+    return j;
+}
+
 json finish_terms(json m, const Finish& f) {
     if (f.irid_at.source) throw SyntaxError(f.irid_at, "'irid' is not supported by import");
     if (any3(f.ambient)) m["ambient"] = {{"ka", rgb3(f.ambient)}};
@@ -164,7 +211,7 @@ json layer_material(const TextureLayer& l, const Interior* in, const Registry& r
         filter = pg.colour[3];
         transmit = pg.colour[4];
     }
-    if (l.normal) throw SyntaxError(l.normal->at, "a 'normal' is not supported by import yet");
+    if (l.normal) m["normal"] = normal_binding(*l.normal, l.transform, reg);
     const Finish f = l.finish ? *l.finish : Finish{};
     m = finish_terms(m, f);
     if (filter != 0 || transmit != 0 || !filter_j.is_null() || !transmit_j.is_null()) {

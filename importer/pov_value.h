@@ -73,9 +73,16 @@ struct Pigment {
     Position at;
 };
 
+/// A slope_map entry: the pattern value (single precision, as POV-Ray keeps it), the height
+/// and its slope.
+struct SlopeEntry {
+    double value = 0, height = 0, slope = 0;
+};
+
 struct Normal {
     Pattern pattern;
     double bump_size = 0.5;
+    std::vector<SlopeEntry> slope_map;
     Position at;
 };
 

@@ -11,6 +11,7 @@
 
 #include "importer/pov_parser.h"
 #include "importer/pov_to_specula.h"
+#include "materials/model/registry.h"
 
 namespace specula::pov {
 namespace {
@@ -248,6 +249,36 @@ TEST(PovBlocks, PigmentsPatternsMapsTexturesAndMaterials) {
               "t.inc:1:24: undefined identifier 'Nothing' (expected a colour)");
     EXPECT_EQ(error_of("camera { }"),
               "t.inc:1:1: the scene item 'camera' is not supported by import");
+}
+
+// A normal block becomes the material's "normal" on POV-Ray's method: its pattern (bozo and
+// spotted as the noise plugin), amount, accuracy, slope_map and transforms after the pattern's
+// own; a slope_map on a pattern whose normal POV-Ray computes by its own function is dropped,
+// as POV-Ray ignores it.
+TEST(PovBlocks, NormalsImportOnPovRaysMethod) {
+    const Registry& reg = Registry::global();
+    const auto normal_of = [&](const std::string& block) {
+        const Value v = value_of("#declare X = texture { pigment { rgb 1 } " + block + " }");
+        return to_specula("X", v, reg).at("X").at("normal");
+    };
+    const nlohmann::json w = normal_of("normal { ripples 0.75 frequency 10 } scale 2");
+    EXPECT_EQ(w.at("pattern"), "ripples");
+    EXPECT_EQ(w.at("method"), "povray");
+    EXPECT_EQ(w.at("bump_size"), 0.75);
+    EXPECT_EQ(w.at("frequency"), 10.0);
+    ASSERT_EQ(w.at("transform").size(), 1u);
+    const nlohmann::json b = normal_of("normal { bumps -0.5 scale <1, 0.001, 0.001> }");
+    EXPECT_EQ(b.at("pattern"), "bumps");
+    EXPECT_EQ(b.at("bump_size"), -0.5);
+    const nlohmann::json s = normal_of(
+        "normal { bozo bump_size 0.3 slope_map { [0 <0, 1>] [1, <1, 0>] } accuracy 0.01 }");
+    EXPECT_EQ(s.at("pattern"), "noise");
+    EXPECT_EQ(s.at("noise"), "povray");
+    EXPECT_EQ(s.at("step"), 0.01);
+    EXPECT_EQ(s.at("slope_map"), nlohmann::json::parse("[[0, [0, 1]], [1, [1, 0]]]"));
+    EXPECT_FALSE(normal_of("normal { dents 0.4 slope_map { [0 <0, 1>] } }").contains("slope_map"));
+    EXPECT_EQ(error_of("#declare X = normal { granite slope_map { } }"),
+              "t.inc:1:31: a slope map needs at least one entry");
 }
 
 // The standard library: every file reads, and its material items are POV-Ray's 487.
