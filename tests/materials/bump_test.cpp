@@ -352,5 +352,41 @@ TEST_F(BumpRender, BadBumpsAreRefusedWithTheirPlace) {
     }
 }
 
+// A procedural height in place of the image: `pattern` with `extra` keys.
+std::string procedural_scene(const std::string& pattern, const std::string& extra) {
+    std::string text = bump_scene("povray", extra);
+    const std::size_t a = text.find("\"pattern\": \"image\"");
+    const std::size_t b = text.find("\"bump_size\"");
+    return text.substr(0, a) + "\"pattern\": \"" + pattern + "\", " + text.substr(b);
+}
+
+TEST_F(BumpRender, SlopeMapsAreExportedAndRefusedWherePovRayTakesNone) {
+    write_map(false);
+    const std::string where = (m_dir / "scene.json").string();
+    const std::string sdl = export_povray(load_scene_text(
+        procedural_scene("onion", R"(, "slope_map": [[0, [0, 1]], [0.5, [1, -0.5]]])"), where));
+    EXPECT_NE(sdl.find("bump_size 2 accuracy 0.02 slope_map { [0 <0, 1>] [0.5 <1, -0.5>] }"),
+              std::string::npos)
+        << sdl;
+    const auto refused = [&](const std::string& text, const std::string& what) {
+        try {
+            load_scene_text(text, where);
+            FAIL() << "accepted: " << what;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    };
+    // An image's bump_map takes none, nor do POV-Ray's normals with a perturbation of their own.
+    refused(bump_scene("povray", R"(, "slope_map": [[0, [0, 1]]])"),
+            "/materials/m/normal/slope_map: pattern \"image\" is a bump map of its own");
+    refused(procedural_scene("ripples", R"(, "slope_map": [[0, [0, 1]]])"),
+            "/materials/m/normal/slope_map: POV-Ray's normal \"ripples\" is a perturbation of "
+            "its own");
+    refused(procedural_scene("onion", R"(, "slope_map": [[0, 1]])"),
+            "/materials/m/normal/slope_map/0: expected [value, [height, slope]]");
+    refused(procedural_scene("onion", R"(, "slope_map": [])"),
+            "/materials/m/normal/slope_map: expected a non-empty array");
+}
+
 }  // namespace
 }  // namespace specula
