@@ -123,13 +123,14 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
 
 // The transmitted ray's three ways, shared by the plain path and the one that knows of bands.
 // Straight on, where the index does not change: a "continued" ray, which does not use up a
-// trace level; only the origin moves (no normal derivative needed).
+// trace level; only the origin moves (no normal derivative needed). It is still refused at
+// the last level, as POV-Ray's TraceRay tests the level before it exempts a continued ray.
 [[gnu::always_inline]] inline void Tracer::continued(const Shade& s, float w,
                                                      const Interior& beyond, int level,
                                                      const RayDifferential* rd, Secondaries& next) {
     const SurfacePoint& sp = *s.sp;
     const glm::vec3& d = s.hit.d;
-    if (!admitted(w, true)) return;
+    if (level >= m_scene.max_trace_level || !admitted(w, true)) return;
     const RayDifferential on =
         rd ? RayDifferential{sp.dpdx, sp.dpdy, rd->dDdx, rd->dDdy} : RayDifferential{};
     next.filtered = true;
