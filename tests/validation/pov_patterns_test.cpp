@@ -152,8 +152,11 @@ const std::vector<Case>& cases() {
          {{"brick_size", V(1, 0.4, 0.7)}, {"mortar", 0.05}, {"turbulence", 0.1}},
          "brick brick_size <1, 0.4, 0.7> mortar 0.05 turbulence 0.1",
          5},
-        // POV-Ray's bumps and spotted are bozo's value: the noise plugin, unchanged.
+        // POV-Ray's bumps and spotted are bozo's value: the noise plugin, unchanged, and bumps.
         {"noise", {{"noise", "povray"}}, "bumps"},
+        {"bumps",
+         {{"turbulence", 0.3}, {"noise_generator", 1.0}},
+         "bumps turbulence 0.3 noise_generator 1"},
         {"noise", {{"noise", "povray"}, {"noise_generator", 1.0}}, "spotted noise_generator 1"},
         // Cell and noise-based patterns (materials/mapping/pov_crackle.h, pov_waves.h).
         {"crackle", {}, "crackle"},

@@ -26,8 +26,8 @@
  *
  * POV-Ray's `bumps` and `spotted` pigment patterns are bozo's value, Noise_g(p') (POV-Ray
  * evaluates all three alike; tests/validation/pov_patterns_test.cpp checks bumps and spotted
- * against this plugin), so they are this plugin with "noise": "povray"; only their normal
- * perturbations differ, which are not pattern values.
+ * against this plugin), so they are this plugin with "noise": "povray". As a normal, bozo and
+ * spotted take POV-Ray's slope method and bumps a perturbation of its own: the `bumps` plugin.
  *
  * POV-Ray: with Specula's noise a `function { }` pattern evaluating the same expression with
  * the noise declared once per scene (translator/procedural_sdl.h); with POV-Ray's, the
@@ -73,7 +73,8 @@ const PluginInfo& info() {
         .doc =
             "With Specula's noise a POV-Ray function pattern evaluating the same noise; with "
             "POV-Ray's noise its built-in bozo, whose value POV-Ray's bumps and spotted "
-            "share: use this plugin for those.",
+            "share: use this plugin for their pigments, and `bumps` for POV-Ray's bumps "
+            "normal.",
         .schema =
             ParamSchema(Turbulence::params()).with(noise_choice_params()).with(wave_params())};
     return i;
