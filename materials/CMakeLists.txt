@@ -48,6 +48,7 @@ add_library(specula_materials SHARED
   model/attenuation.cpp
   model/camera.cpp
   model/compiled_material.cpp
+  model/irid.cpp
   model/dispersion.cpp
   model/layers.cpp
   model/needs.cpp

@@ -139,12 +139,9 @@ bool Tracer::totally_reflects_dispersed(const Shade& s, float eta, const Interio
     next.through = trace(leave(sp, d), d, level, w, beyond, rd ? &on : nullptr);
 }
 
-// What an iridescent film of material m at sp does to the colour a mirror ray along R brings
-// back (materials/model/irid.h); 1 for any other material.
-glm::vec3 Tracer::mirror_tint(const CompiledMaterial& m, const SurfacePoint& sp,
-                              const glm::vec3& R) {
-    return m.irid.on() ? m.irid.factor(double(sp.inputs[m.irid.slot]), sp.N, R, sp.V)
-                       : glm::vec3(1.0f);
+// The film's factor for the mirror ray along R (Tracer::mirror_tint).
+glm::vec3 Tracer::irid_tint(const CompiledMaterial& m, const SurfacePoint& sp, const glm::vec3& R) {
+    return m.irid.factor(double(sp.inputs[m.irid.slot]), sp.N, R, sp.V);
 }
 
 // Reflected inside (total internal reflection): about the bumped normal as a mirror's, and

@@ -199,8 +199,14 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                    const RayDifferential* rd, Secondaries& next);
     ColourRef reflected_inside(const Shade& s, float w, int level, const Interior& inside,
                                const RayDifferential* rd, glm::vec3& tint);
+    // What an iridescent film of material m at sp does to the colour a mirror ray along R
+    // brings back (materials/model/irid.h); 1 for any other material, without a call.
     static glm::vec3 mirror_tint(const CompiledMaterial& m, const SurfacePoint& sp,
-                                 const glm::vec3& R);
+                                 const glm::vec3& R) {
+        return m.irid.on() ? irid_tint(m, sp, R) : glm::vec3(1.0f);
+    }
+    [[gnu::noinline]] static glm::vec3 irid_tint(const CompiledMaterial& m, const SurfacePoint& sp,
+                                                 const glm::vec3& R);
     ColourRef refracted(const Shade& s, const glm::vec3& Nl, float e, float w, int level,
                         const Interior& to, const RayDifferential* rd);
     [[gnu::noinline]] void transmitted_bands(const Shade& s, float eta, bool total, int level,

@@ -135,7 +135,7 @@ CompiledMaterial CompiledMaterial::compile(const MaterialDesc& m, const Registry
             CompiledBinding film;
             film.slot = cm.irid.slot;
             film.colour = false;
-            film.pattern = std::make_unique<IridFilm>(cm.irid, std::move(world));
+            film.pattern = make_irid_film(cm.irid, std::move(world));
             film.direct = true;
             film.style = MapStyle::Direct;
             cm.bindings.push_back(std::move(film));

@@ -81,22 +81,9 @@ struct Irid {
 
 /// A turbulent film's thickness as a pattern of the hit: bound Direct to the film's slot with
 /// no placement, it reads the object-space point and carries it to the world through the
-/// object's own transformation (`world_from_object`, per object of the scene).
-class IridFilm final : public Pattern {
-  public:
-    IridFilm(const Irid& irid, std::shared_ptr<const std::vector<glm::dmat4>> world_from_object)
-        : m_irid(irid), m_world(std::move(world_from_object)) {}
-    PatternColor color(const PatternPoint& p, const SurfaceInteraction& si) const override {
-        return {glm::dvec3(value(p.q, si)), 0.0};
-    }
-    double value(const glm::dvec3& q, const SurfaceInteraction& si) const override {
-        const glm::dvec4 world = (*m_world)[std::size_t(si.object)] * glm::dvec4(q, 1.0);
-        return m_irid.film_at(glm::dvec3(world));
-    }
-
-  private:
-    Irid m_irid;
-    std::shared_ptr<const std::vector<glm::dmat4>> m_world;
-};
+/// object's own transformation (`world_from_object`, per object of the scene). Defined out of
+/// sight of the renderer's pattern calls, which it would otherwise make guess at it.
+std::unique_ptr<Pattern> make_irid_film(
+    const Irid& irid, std::shared_ptr<const std::vector<glm::dmat4>> world_from_object);
 
 }  // namespace specula
