@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // POV-Ray's iridescence, `finish { irid { amount thickness t turbulence u } }` with the scene's
-// `irid_wavelength` (docs/povray-semantics.md 2.9): a thin film on the surface whose
+// `irid_wavelength` (docs/povray-semantics.md 2.2.1): a thin film on the surface whose
 // interference tints the light it returns. It is not a term of the sum but a factor on parts of
 // it: each light's direct light (every term's part for that light, diffuse and highlights
 // together) and the mirrored colour are multiplied, channel by channel, by
@@ -14,21 +14,19 @@
 // noise_generator), which does not move with the object. The ambient part is not tinted.
 //
 // The thickness at the hit is one of the material's inputs (its record's slot `slot`): the
-// constant, or, for a turbulent film, what IridFilm gives there, evaluated with the
-// material's other pattern inputs.
+// constant, or, for a turbulent film, what make_irid_film's pattern gives there, evaluated
+// with the material's other pattern inputs.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
-#include <numbers>
-
-#include <glm/geometric.hpp>
-#include <glm/vec3.hpp>
-
 #include <memory>
+#include <numbers>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 #include "materials/mapping/noise.h"
 #include "materials/mapping/pattern.h"
