@@ -161,6 +161,20 @@ glm::vec3 Tracer::irid_tint(const CompiledMaterial& m, const SurfacePoint& sp, c
     return mirrored(leave(sp, R), R, level + 1, w, inside, rd ? &r : nullptr);
 }
 
+// What comes through under total internal reflection: the ray reflected inside, unfiltered
+// but for an iridescent film's tint.
+[[gnu::always_inline]] inline void Tracer::totally_reflected(const Shade& s, float w, int level,
+                                                             const Interior& inside,
+                                                             const RayDifferential* rd,
+                                                             Secondaries& next) {
+    glm::vec3 tint;
+    next.through = reflected_inside(s, w, level, inside, rd, tint);
+    if (s.m->top().irid.on()) [[unlikely]] {
+        next.filtered = true;
+        next.filter = tint;
+    }
+}
+
 // Refracted by the index ratio e into `to`, about Nl, the normal turned against the ray
 // (against which the shape's normal derivative turns too).
 [[gnu::always_inline]] inline Tracer::ColourRef Tracer::refracted(const Shade& s,
@@ -192,12 +206,7 @@ void Tracer::transmitted(const Shade& s, float eta, bool total, int level, float
     const Interior beyond = inside.crossed(s.hit.object, s.m->ior, s.entering);
     if (std::abs(eta - 1.0f) < kSameIor) return continued(s, w, beyond, level, rd, next);
     if (total) {  // unfiltered, but for an iridescent film's tint
-        glm::vec3 tint;
-        next.through = reflected_inside(s, w, level, inside, rd, tint);
-        if (s.m->top().irid.on()) [[unlikely]] {
-            next.filtered = true;
-            next.filter = tint;
-        }
+        totally_reflected(s, w, level, inside, rd, next);
         return;
     }
     next.filtered = true;
@@ -219,12 +228,7 @@ void Tracer::transmitted_bands(const Shade& s, float eta, bool total, int level,
     if (!bends(eta, disp)) return continued(s, w, beyond, level, rd, next);
     // A band beyond the critical angle reflects the white ray it was split from.
     if (total) {  // unfiltered, but for an iridescent film's tint
-        glm::vec3 tint;
-        next.through = reflected_inside(s, w, level, inside, rd, tint);
-        if (s.m->top().irid.on()) {
-            next.filtered = true;
-            next.filter = tint;
-        }
+        totally_reflected(s, w, level, inside, rd, next);
         return;
     }
     const glm::vec3 Nl = facing(d, sp.N);

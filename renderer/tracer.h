@@ -197,6 +197,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                      const Interior& inside, const RayDifferential* rd, Secondaries& next);
     void continued(const Shade& s, float w, const Interior& beyond, int level,
                    const RayDifferential* rd, Secondaries& next);
+    void totally_reflected(const Shade& s, float w, int level, const Interior& inside,
+                           const RayDifferential* rd, Secondaries& next);
     ColourRef reflected_inside(const Shade& s, float w, int level, const Interior& inside,
                                const RayDifferential* rd, glm::vec3& tint);
     // What an iridescent film of material m at sp does to the colour a mirror ray along R

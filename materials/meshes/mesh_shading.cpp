@@ -26,7 +26,7 @@ LocalModel::LocalModel(const Scene& scene, std::size_t object, const Registry& r
     };
     if (m.normal) refuse("has a bump map, which needs the model per pixel (use phong)");
     if (!m.layers.empty()) refuse("is layered, which needs the layers per pixel (use phong)");
-    if (m.irid > 0 && m.irid_turbulence != 0)
+    if (m.turbulent_film())
         refuse("has a turbulent iridescent film, whose thickness follows the point (use phong)");
     if (std::holds_alternative<BindingPtr>(m.color))
         refuse("has a colour that follows a pattern (use phong)");

@@ -54,7 +54,7 @@ Need material_needs(const MaterialDesc& m, const Registry& reg) {
     }
     // A turbulent iridescent film reads POV-Ray's turbulence at the hit's world-space point,
     // which the tracer finds from the object-space one.
-    if (m.irid > 0 && m.irid_turbulence != 0) n |= Need::ObjectPoint;
+    if (m.turbulent_film()) n |= Need::ObjectPoint;
     return n;
 }
 

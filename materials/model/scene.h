@@ -71,6 +71,9 @@ struct MaterialDesc {
     /// thickness and the turbulence that varies it. A finish property: each layer of a layered
     /// material has its own.
     double irid = 0, irid_thickness = 0, irid_turbulence = 0;
+    /// Whether the film is on and its thickness follows the point (POV-Ray's noise at the
+    /// world-space point).
+    bool turbulent_film() const { return irid > 0 && irid_turbulence != 0; }
     /// A layered material's layers by name, in POV-Ray's order: the first is the bottom, each
     /// next lies on top (materials/model/layers.h). A layered material has no colour, terms or
     /// normal of its own; empty for a plain material.

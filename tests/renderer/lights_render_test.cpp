@@ -117,11 +117,17 @@ namespace {
 // docs/povray-semantics.md 5, render mtl: two facing mirrors with ambient 0.1 and reflection 1. The
 // camera ray is level 1, so max_trace_level 5 sums five hits (0.5) and 7 sums seven (0.7); with
 // reflection 0.5 the ray of weight 1/256 < adc_bailout is cut: sum_{k=0..7} 0.1 * 0.5^k.
-double facing_mirrors(int max_level, double kr) {
+// A narrow camera at the origin looking down -z, at planes z = -1, -2, ...
+CameraDesc down_the_axis() {
     CameraDesc cam;
     cam.location = {0, 0, 0};
     cam.look_at = {0, 0, -1};
     cam.angle = 1;
+    return cam;
+}
+
+double facing_mirrors(int max_level, double kr) {
+    const CameraDesc cam = down_the_axis();
     const Scene s = SceneBuilder()
                         .image(3, 3)
                         .camera(cam)
@@ -151,10 +157,7 @@ TEST(Mirror, WeightsBelowAdcBailoutAreNotTraced) {
 // docs/povray-semantics.md 5: a ray continuing through a surface of ior 1 keeps its level but
 // passes the level test like any other, so what shines through a hit at the last level is cut.
 double through_a_veil(int max_level) {
-    CameraDesc cam;
-    cam.location = {0, 0, 0};
-    cam.look_at = {0, 0, -1};
-    cam.angle = 1;
+    const CameraDesc cam = down_the_axis();
     const Scene s = SceneBuilder()
                         .image(3, 3)
                         .camera(cam)
