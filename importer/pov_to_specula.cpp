@@ -54,6 +54,21 @@ json steps(const std::vector<Step>& a, const std::vector<Step>& b) {
     return out;
 }
 
+// A pigment's pattern with its colour map: the one written, or the pattern's own in POV-Ray
+// (bozo, wood, ...) from `maps`; the other patterns show a grey ramp without one.
+Pattern with_default_map(Pattern p, const DefaultMaps& maps) {
+    if (!p.map.empty()) return p;
+    static const std::set<std::string> own = {"bozo",   "marble",  "wood",    "agate",
+                                              "radial", "checker", "hexagon", "brick"};
+    if (!own.count(p.name)) return p;
+    if (maps) p.map = maps(p.name);
+    if (p.map.empty())
+        throw SyntaxError(p.at, "the default colour map of '" + p.name +
+                                    "' is not supported by import" +
+                                    (maps ? "" : " without POV-Ray to measure it from"));
+    return p;
+}
+
 // The pattern binding for a POV-Ray pattern, its map giving component `c` of each entry's
 // colour (-1: the rgb colour), with the texture's own steps after the pattern's.
 json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
@@ -85,15 +100,9 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
     }
     json map = json::array();
     std::vector<MapEntry> entries = p.map;
-    if (entries.empty()) {
-        // These patterns have colour maps of their own in POV-Ray; the rest a grey ramp.
-        static const std::set<std::string> own = {"bozo",   "marble",  "wood",    "agate",
-                                                  "radial", "checker", "hexagon", "brick"};
-        if (own.count(p.name))
-            throw SyntaxError(
-                p.at, "the default colour map of '" + p.name + "' is not supported by import");
+    if (entries.empty())  // no colour map: POV-Ray's grey ramp (the patterns with own maps
+                          // have theirs filled in by with_default_map)
         entries = {MapEntry{0, {0, 0, 0, 0, 0}}, MapEntry{1, {1, 1, 1, 0, 0}}};
-    }
     for (const MapEntry& e : entries) {
         const json out = c < 0 ? rgb(e.colour) : json(e.colour[std::size_t(c)]);
         if (p.list)
@@ -197,20 +206,22 @@ json finish_terms(json m, const Finish& f) {
 }
 
 // One texture layer as a material; `interior` adds the solid's keys.
-json layer_material(const TextureLayer& l, const Interior* in, const Registry& reg) {
+json layer_material(const TextureLayer& l, const Interior* in, const Registry& reg,
+                    const DefaultMaps& maps) {
     json m = json::object();
     const Pigment pg = l.pigment ? *l.pigment : Pigment{};
     double filter = 0, transmit = 0;
     json filter_j, transmit_j;
     if (pg.pattern) {
-        m["color"] = binding(*pg.pattern, -1, l.transform, reg);
+        const Pattern p = with_default_map(*pg.pattern, maps);
+        m["color"] = binding(p, -1, l.transform, reg);
         bool f = false, t = false;
-        for (const MapEntry& e : pg.pattern->map) {  // (the default maps are opaque)
+        for (const MapEntry& e : p.map) {
             f = f || e.colour[3] != 0;
             t = t || e.colour[4] != 0;
         }
-        if (f) filter_j = binding(*pg.pattern, 3, l.transform, reg);
-        if (t) transmit_j = binding(*pg.pattern, 4, l.transform, reg);
+        if (f) filter_j = binding(p, 3, l.transform, reg);
+        if (t) transmit_j = binding(p, 4, l.transform, reg);
     } else {
         m["color"] = rgb(pg.colour);
         filter = pg.colour[3];
@@ -238,23 +249,24 @@ json layer_material(const TextureLayer& l, const Interior* in, const Registry& r
 }
 
 std::map<std::string, json> texture_materials(const std::string& name, const Texture& t,
-                                              const Interior* in, const Registry& reg) {
+                                              const Interior* in, const Registry& reg,
+                                              const DefaultMaps& maps) {
     std::map<std::string, json> out;
     if (t.layers.size() == 1) {
-        out[name] = layer_material(t.layers[0], in, reg);
+        out[name] = layer_material(t.layers[0], in, reg, maps);
         return out;
     }
     json layers = json::array();
     for (std::size_t i = 0; i < t.layers.size(); ++i) {
         const std::string ln =
             name + "-layer" + std::to_string(i);  // no POV-Ray identifier has a -
-        out[ln] = layer_material(t.layers[i], nullptr, reg);
+        out[ln] = layer_material(t.layers[i], nullptr, reg, maps);
         layers.push_back(ln);
     }
     json m = {{"layers", layers}};
     if (in) {
         // The interior belongs to the stack, not to a layer.
-        const json solid = layer_material(TextureLayer{}, in, reg);
+        const json solid = layer_material(TextureLayer{}, in, reg, maps);
         for (const char* k : {"ior", "fade_distance", "fade_power", "fade_color", "caustics",
                               "dispersion", "dispersion_samples"})
             if (solid.contains(k)) m[k] = solid[k];
@@ -272,26 +284,26 @@ bool is_material_item(const Value& v) {
 }
 
 std::map<std::string, nlohmann::json> to_specula(const std::string& name, const Value& item,
-                                                 const Registry& reg) {
+                                                 const Registry& reg, const DefaultMaps& maps) {
     if (const Texture* t = std::get_if<Texture>(&item))
-        return texture_materials(name, *t, nullptr, reg);
+        return texture_materials(name, *t, nullptr, reg, maps);
     if (const Material* m = std::get_if<Material>(&item)) {
         Texture t = m->texture ? *m->texture : Texture{{TextureLayer{}}};
-        return texture_materials(name, t, m->interior ? &*m->interior : nullptr, reg);
+        return texture_materials(name, t, m->interior ? &*m->interior : nullptr, reg, maps);
     }
     if (const Pigment* p = std::get_if<Pigment>(&item)) {
         TextureLayer l;
         l.pigment = *p;
-        return {{name, layer_material(l, nullptr, reg)}};
+        return {{name, layer_material(l, nullptr, reg, maps)}};
     }
     if (const Finish* f = std::get_if<Finish>(&item)) {
         TextureLayer l;
         l.finish = *f;
-        return {{name, layer_material(l, nullptr, reg)}};
+        return {{name, layer_material(l, nullptr, reg, maps)}};
     }
     if (const Interior* in = std::get_if<Interior>(&item)) {
         TextureLayer l;
-        return {{name, layer_material(l, in, reg)}};
+        return {{name, layer_material(l, in, reg, maps)}};
     }
     return {};
 }

@@ -9,6 +9,7 @@
 // (translator/conventions.h). docs/povray-import.md lists what maps to what.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,12 +21,19 @@
 
 namespace specula::pov {
 
+/// POV-Ray's built-in colour map of a blend pattern (wood, bozo, marble, ...), for a pigment that
+/// names none. POV-Ray's source holds these as data, so the caller measures them from the
+/// installed POV-Ray (validation/pov_default_maps.h); no entries: the pattern has none it knows.
+using DefaultMaps = std::function<std::vector<MapEntry>(const std::string& pattern)>;
+
 /// The Specula materials for one POV-Ray item named `name`: the item's own material under
 /// `name`, and its layers (for a layered texture) under "<name>-layer<i>". A finish is
 /// applied to POV-Ray's default pigment and a pigment under POV-Ray's default finish, as POV-Ray
-/// would render either alone. Throws SyntaxError at the construct Specula cannot express.
+/// would render either alone. A pigment without a colour map takes its pattern's from
+/// `default_maps`. Throws SyntaxError at the construct Specula cannot express.
 std::map<std::string, nlohmann::json> to_specula(const std::string& name, const Value& item,
-                                                 const Registry& reg = Registry::global());
+                                                 const Registry& reg = Registry::global(),
+                                                 const DefaultMaps& default_maps = {});
 
 /// Whether a value is a material item (texture, material, pigment, finish or interior).
 bool is_material_item(const Value& v);

@@ -27,7 +27,8 @@ target_link_libraries(specula_validation
 )
 
 # The suite runner: ties scene loading, both renderers, comparison and the report together.
-add_library(specula_validate STATIC suite.cpp study_run.cpp thresholds.cpp library_suite.cpp)
+add_library(specula_validate STATIC suite.cpp study_run.cpp thresholds.cpp library_suite.cpp
+  pov_default_maps.cpp)
 add_library(Specula::validate ALIAS specula_validate)
 target_compile_definitions(specula_validate PRIVATE SPECULA_VERSION="${PROJECT_VERSION}")
 target_link_libraries(specula_validate PUBLIC specula_validation specula_report specula_renderer

@@ -10,6 +10,7 @@
 #include "imaging/error.h"
 #include "importer/pov_parser.h"
 #include "importer/pov_to_specula.h"
+#include "validation/pov_default_maps.h"
 
 namespace specula {
 namespace {
@@ -139,6 +140,7 @@ Use use_of(const std::string& name, const pov::Value& v) {
 LibrarySuite write_library_suite(const LibraryOptions& o, const std::string& suite_dir) {
     LibrarySuite out;
     std::set<std::string> only(o.only.begin(), o.only.end());
+    const pov::DefaultMaps default_maps = povray_default_maps(o.povray);
     fs::create_directories(suite_dir);
     for (const std::string& file : o.files) {
         pov::ParseOptions po;
@@ -166,7 +168,8 @@ LibrarySuite write_library_suite(const LibraryOptions& o, const std::string& sui
             const Use use = use_of(d.name, v);
             json materials = json::object();
             try {
-                for (const auto& [n, m] : pov::to_specula(d.name, use.value))
+                for (const auto& [n, m] :
+                     pov::to_specula(d.name, use.value, Registry::global(), default_maps))
                     materials[n] = m;
             } catch (const pov::SyntaxError& e) {
                 out.skipped.push_back(stem + ": " + d.name + ": " + e.what());

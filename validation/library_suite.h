@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "validation/povray_runner.h"
+
 namespace specula {
 
 struct LibraryOptions {
@@ -16,6 +18,7 @@ struct LibraryOptions {
     std::vector<std::string> headers;       // read first, as POV-Ray's +HI (colors.inc)
     std::vector<std::string> library_path;  // #include search folders before POV-Ray's own
     std::vector<std::string> only;          // these items alone; empty = all
+    PovrayOptions povray;  // the POV-Ray that built-in colour maps are measured from
 };
 
 struct LibrarySuite {

@@ -311,7 +311,7 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov) {
     return t;
 }
 
-std::string pov_noise_cache_name(const std::string& version) {
+std::string pov_version_tag(const std::string& version) {
     // "POV-Ray 3.7.0.10.unofficial" -> "3.7.0.10.unofficial": the first word with a digit,
     // kept to characters that are safe in a file name.
     std::istringstream words(version);
@@ -323,7 +323,11 @@ std::string pov_noise_cache_name(const std::string& version) {
         }
     for (char& c : number)
         if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
-    return "povray-" + number + "-noise-table.txt";
+    return number;
+}
+
+std::string pov_noise_cache_name(const std::string& version) {
+    return "povray-" + pov_version_tag(version) + "-noise-table.txt";
 }
 
 PovrayNoiseSource::PovrayNoiseSource(PovrayOptions opts) : m_opts(std::move(opts)) {}

@@ -48,6 +48,8 @@ PovNoiseTable pov_noise_table(const PovrayRunner& pov);
 
 /// The cache directory above ("" when none of the variables is set).
 std::string specula_cache_dir();
+/// POV-Ray's version number from its `--version` line, in characters safe in a file name.
+std::string pov_version_tag(const std::string& version);
 /// The cache file's name for POV-Ray version `version` (its `--version` line): the version
 /// number is part of it, so that each installed POV-Ray has its own table.
 std::string pov_noise_cache_name(const std::string& version);

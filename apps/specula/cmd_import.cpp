@@ -14,6 +14,7 @@
 #include "importer/pov_parser.h"
 #include "importer/pov_to_specula.h"
 #include "sceneio/scene_json.h"
+#include "validation/pov_default_maps.h"
 
 namespace specula {
 
@@ -32,6 +33,9 @@ void add_import_command(CLI::App& app, ImportArgs& a) {
                   "Files read first, as POV-Ray's +HI (e.g. colors.inc, which stones1.inc "
                   "expects; repeatable)")
         ->allow_extra_args(false);
+    c->add_option("--povray", a.povray,
+                  "POV-Ray binary that built-in colour maps (pigment { wood }) are measured "
+                  "from (default: $SPECULA_POVRAY, then PATH)");
     c->add_flag("--skip-unsupported", a.skip_unsupported,
                 "Write the items import supports and list the others, instead of stopping");
 }
@@ -56,6 +60,9 @@ int run_import(const ImportArgs& a) {
         parser.parse_file(f);
         own.insert(f);
     }
+    PovrayOptions pov;
+    pov.binary = a.povray;
+    const pov::DefaultMaps default_maps = povray_default_maps(pov);
     std::set<std::string> wanted(a.materials.begin(), a.materials.end());
     json materials = json::object();
     int items = 0;
@@ -67,7 +74,8 @@ int run_import(const ImportArgs& a) {
         if (all ? !own.count(d.at.source->name) : !wanted.count(d.name)) continue;
         wanted.erase(d.name);
         try {
-            for (const auto& [name, m] : pov::to_specula(d.name, v))
+            for (const auto& [name, m] :
+                 pov::to_specula(d.name, v, Registry::global(), default_maps))
                 materials[name] = m;
             ++items;
         } catch (const pov::SyntaxError& e) {

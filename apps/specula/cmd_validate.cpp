@@ -74,8 +74,10 @@ int run_validate(const ValidateArgs& a) {
         const std::string dir = (fs::path(a.out) / "library-suite").string();
         std::error_code ec;
         fs::remove_all(dir, ec);
-        const LibrarySuite lib =
-            write_library_suite({a.library, a.library_headers, {}, a.library_items}, dir);
+        LibraryOptions lo{a.library, a.library_headers, {}, a.library_items, {}};
+        lo.povray.binary = a.povray;
+        lo.povray.timeout_s = a.timeout;
+        const LibrarySuite lib = write_library_suite(lo, dir);
         std::printf("library: %d item%s as validation cases in %s\n", lib.cases,
                     lib.cases == 1 ? "" : "s", dir.c_str());
         for (const std::string& s : lib.skipped)

@@ -35,6 +35,7 @@ int run_export(const ExportArgs& a);
 struct ImportArgs {
     std::vector<std::string> files, materials, library_path, headers;
     std::string output;
+    std::string povray;  // measures POV-Ray's built-in colour maps when a pigment needs one
     bool skip_unsupported = false;
 };
 void add_import_command(CLI::App& app, ImportArgs& a);

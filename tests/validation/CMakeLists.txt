@@ -6,6 +6,7 @@ add_executable(specula_validation_tests
   case_spec_test.cpp
   ciede2000_test.cpp
   metrics_test.cpp
+  pov_default_maps_test.cpp
   pov_noise_test.cpp
   pov_patterns_test.cpp
   povray_runner_test.cpp
