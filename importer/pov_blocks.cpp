@@ -37,7 +37,7 @@ bool Parser::block_keyword(const Token& t) const {
     return t.kind == Token::Kind::Identifier &&
            (t.text == "finish" || t.text == "pigment" || t.text == "normal" ||
             t.text == "texture" || t.text == "interior" || t.text == "material" ||
-            t.text == "color_map" || t.text == "colour_map");
+            t.text == "color_map" || t.text == "colour_map" || object_keyword(t));
 }
 
 Value Parser::block_value(const Token& k) {
@@ -47,6 +47,7 @@ Value Parser::block_value(const Token& k) {
     if (k.text == "interior") return interior(k);
     if (k.text == "material") return material(k);
     if (k.text == "color_map" || k.text == "colour_map") return colour_map(k);
+    if (object_keyword(k)) return object(k);
     // A declared texture may have several layers: `texture { A } texture { B }`.
     Texture t = texture(k);
     while (peek().word("texture")) {

@@ -277,6 +277,8 @@ Value Parser::primary() {
     if (w == "false" || w == "no" || w == "off") return 0.0;
     if (w == "version") return m_version;
     if (w == "clock") return 0.0;
+    if (w == "image_width") return double(m_opts.image_width);
+    if (w == "image_height") return double(m_opts.image_height);
     if (w == "clock_on") return 0.0;
     if (peek().symbol("(")) return function_call(t);
     throw SyntaxError(t.at, "undefined identifier '" + w + "'");

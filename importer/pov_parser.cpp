@@ -51,7 +51,7 @@ std::string read_regular(const fs::path& p, std::string& why) {
 const char* describe(const Value& v) {
     static const char* const names[] = {"a float",    "a vector",     "a string",  "a finish",
                                         "a pigment",  "a normal",     "a texture", "an interior",
-                                        "a material", "a colour map", "a macro"};
+                                        "a material", "a colour map", "a macro",   "an object"};
     return names[v.index()];
 }
 
@@ -94,13 +94,8 @@ void Parser::parse_text(const std::string& text, const std::string& name) {
     auto f = std::make_unique<Frame>();
     f->lexer = std::make_unique<Lexer>(src);
     m_frames.push_back(std::move(f));
-    for (Token t = next(); t.kind != Token::Kind::End; t = next()) {
-        if (t.word("global_settings") || t.word("camera") || t.word("light_source") ||
-            t.word("sphere") || t.word("plane") || t.word("box") || t.word("object") ||
-            t.word("union") || t.word("background") || t.word("sky_sphere") || t.word("fog"))
-            unsupported(t, "the scene item '" + t.text + "'");
-        expected(t, "a directive (#declare, #include...)");
-    }
+    for (Token t = next(); t.kind != Token::Kind::End; t = next())
+        if (!scene_item(t)) expected(t, "a directive (#declare, #include...) or a scene item");
 }
 
 void Parser::parse_file(const std::string& path) {

@@ -30,6 +30,8 @@ struct ParseOptions {
     std::vector<std::string> include_path;
     /// Receives #debug and #warning text (default: dropped).
     std::function<void(const std::string&)> message;
+    /// What `image_width` and `image_height` read (POV-Ray's +W and +H).
+    int image_width = 320, image_height = 240;
 };
 
 /// A name declared at the top level, in declaration order, with where it was declared.
@@ -53,6 +55,8 @@ class Parser {
 
     /// The global identifiers after parsing.
     const std::map<std::string, Value>& globals() const { return m_globals; }
+    /// The scene items read: camera, lights, objects, global settings, background, fog.
+    const SceneItems& scene() const { return m_scene; }
     /// The identifiers declared in the files parsed, in order (those #undef'd left out), with
     /// the file each came from.
     std::vector<Declared> declared() const;
@@ -127,7 +131,19 @@ class Parser {
     Texture texture(const Token& keyword);
     Material material(const Token& keyword);
 
+    // Scene items (importer/pov_scene_blocks.cpp).
+    bool object_keyword(const Token& t) const;
+    bool scene_item(const Token& t);
+    Object object(const Token& keyword);
+    void object_modifier(Object& o, const Token& t);
+    Camera camera(const Token& keyword);
+    Light light_source(const Token& keyword);
+    void global_settings(const Token& keyword);
+    Fog fog(const Token& keyword);
+    Vec3 vec3();
+
     ParseOptions m_opts;
+    SceneItems m_scene;
     std::map<std::string, Value> m_globals;
     std::vector<Declared> m_declared;
     std::vector<std::unique_ptr<Frame>> m_frames;

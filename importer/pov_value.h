@@ -123,8 +123,71 @@ struct Macro {
 
 using ColourMap = std::vector<MapEntry>;
 
+using Vec3 = std::array<double, 3>;
+
+/// An object: a sphere, plane or box, or a union of objects, in POV-Ray's axes. Each texture
+/// layer remembers how many of the object's steps came before it: those move the object but
+/// not that layer (`sphere { 0, 1 translate x pigment { P } }` leaves P in place).
+struct Object {
+    enum class Kind { Sphere, Plane, Box, Union } kind = Kind::Sphere;
+    Vec3 a{0, 0, 0}, b{0, 0, 0};  // centre; normal; corners
+    double r = 0;                 // radius; the plane's distance along its unit normal
+    std::optional<Texture> texture;
+    std::vector<std::size_t> layer_steps;  // per layer of `texture`: steps before it
+    std::optional<Interior> interior;
+    std::vector<Step> transform;
+    std::vector<Object> children;  // a union's
+    Position at;
+};
+
 using Value = std::variant<double, Vec, std::string, Finish, Pigment, Normal, Texture, Interior,
-                           Material, ColourMap, std::shared_ptr<const Macro>>;
+                           Material, ColourMap, std::shared_ptr<const Macro>, Object>;
+
+/// A perspective camera as written, with POV-Ray's defaults.
+struct Camera {
+    Vec3 location{0, 0, 0}, direction{0, 0, 1}, right{1.33, 0, 0}, up{0, 1, 0}, sky{0, 1, 0};
+    std::optional<Vec3> look_at;
+    std::optional<double> angle;
+    std::vector<Step> transform;
+    Position at;
+};
+
+/// A light source as written, with POV-Ray's defaults.
+struct Light {
+    enum class Kind { Point, Spot } kind = Kind::Point;
+    Vec3 position{0, 0, 0}, colour{1, 1, 1}, point_at{0, 0, 1};
+    double radius = 30, falloff = 45, tightness = 0;  // degrees, as written
+    bool parallel = false, shadowless = false, jitter = false;
+    bool area = false;
+    Vec3 axis1{0, 0, 0}, axis2{0, 0, 0};
+    int size1 = 1, size2 = 1;
+    double fade_distance = 0, fade_power = 0;
+    std::vector<Step> transform;
+    Position at;
+};
+
+/// A fog: type 1 (constant) or 2 (ground fog), with POV-Ray's defaults.
+struct Fog {
+    int type = 1;
+    double distance = 0, offset = 0, alt = 0;
+    std::array<double, 5> colour{0, 0, 0, 0, 0};
+    Vec3 up{0, 1, 0};
+    Position at;
+};
+
+/// What a scene file holds beside its declarations, in the order written.
+struct SceneItems {
+    std::optional<Camera> camera;
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+    std::vector<Fog> fogs;
+    std::optional<Vec3> background;
+    Vec3 ambient_light{1, 1, 1};
+    std::optional<Vec3> irid_wavelength;
+    int max_trace_level = 5, noise_generator = 2;
+    double adc_bailout = 1.0 / 255;
+    bool any() const { return camera || !lights.empty() || !objects.empty(); }
+};
 
 /// "a float", "a finish"... for messages.
 const char* describe(const Value& v);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// `specula import FILE.inc|FILE.pov... -o OUT.json`: the material items of POV-Ray files as a
-// Specula material library (a scene file holding materials only), each item by its name.
+// `specula import FILE.inc|FILE.pov... -o OUT.json`: a POV-Ray scene as a Specula scene, or,
+// for files without scene items, their material items as a Specula material library (a scene
+// file holding materials only), each item by its name.
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -12,15 +13,34 @@
 #include "imaging/atomic_file.h"
 #include "imaging/error.h"
 #include "importer/pov_parser.h"
+#include "importer/pov_scene_to_specula.h"
 #include "importer/pov_to_specula.h"
 #include "sceneio/scene_json.h"
 #include "validation/pov_default_maps.h"
 
 namespace specula {
 
+namespace {
+
+// Writes what import made, once Specula has read it back: a failure there is the importer's bug.
+void write_checked(const nlohmann::json& j, const std::string& path) {
+    const std::string text = j.dump(2) + "\n";
+    try {
+        load_scene_text(text, path);
+    } catch (const InputError& e) {
+        throw std::logic_error(std::string("import wrote a file Specula does not read: ") +
+                               e.what());
+    }
+    detail::write_text_atomic(path, text);
+}
+
+}  // namespace
+
 void add_import_command(CLI::App& app, ImportArgs& a) {
     CLI::App* c = app.add_subcommand(
-        "import", "Read POV-Ray files and write their materials as a Specula material library");
+        "import",
+        "Read POV-Ray files and write them as a Specula scene (files with a camera, lights or "
+        "objects) or as a material library");
     c->add_option("files", a.files, "POV-Ray files (.inc, .pov)")->required();
     c->add_option("-o,--output", a.output, "Output library (JSON)")->required();
     c->add_option("--material", a.materials,
@@ -36,6 +56,10 @@ void add_import_command(CLI::App& app, ImportArgs& a) {
     c->add_option("--povray", a.povray,
                   "POV-Ray binary that built-in colour maps (pigment { wood }) are measured "
                   "from (default: $SPECULA_POVRAY, then PATH)");
+    c->add_option("--width", a.width, "A scene's image width, POV-Ray's +W (image_width)")
+        ->check(CLI::Range(1, 16384));
+    c->add_option("--height", a.height, "A scene's image height, POV-Ray's +H (image_height)")
+        ->check(CLI::Range(1, 16384));
     c->add_flag("--skip-unsupported", a.skip_unsupported,
                 "Write the items import supports and list the others, instead of stopping");
 }
@@ -49,6 +73,8 @@ int run_import(const ImportArgs& a) {
         throw InputError(a.output + ": cannot write the library: " + why);
     pov::ParseOptions opts;
     opts.include_path = a.library_path;
+    opts.image_width = a.width;
+    opts.image_height = a.height;
     if (const std::string dir = pov::povray_include_dir(); !dir.empty())
         opts.include_path.push_back(dir);
     pov::Parser parser(opts);
@@ -63,6 +89,24 @@ int run_import(const ImportArgs& a) {
     PovrayOptions pov;
     pov.binary = a.povray;
     const pov::DefaultMaps default_maps = povray_default_maps(pov);
+    if (parser.scene().any()) {
+        if (!a.materials.empty())
+            throw InputError("--material: " + a.files.front() +
+                             " is a scene (it has a camera, lights or objects); --material "
+                             "picks items of a material library");
+        pov::SceneImport si;
+        si.width = a.width;
+        si.height = a.height;
+        si.default_maps = default_maps;
+        const json scene = pov::scene_to_specula(parser.scene(), si);
+        write_checked(scene, a.output);
+        std::printf("%s: a scene of %zu object%s, %zu light%s and %zu material%s\n",
+                    a.output.c_str(), scene["objects"].size(),
+                    scene["objects"].size() == 1 ? "" : "s", scene["lights"].size(),
+                    scene["lights"].size() == 1 ? "" : "s", scene["materials"].size(),
+                    scene["materials"].size() == 1 ? "" : "s");
+        return kExitOk;
+    }
     std::set<std::string> wanted(a.materials.begin(), a.materials.end());
     json materials = json::object();
     int items = 0;
@@ -86,16 +130,7 @@ int run_import(const ImportArgs& a) {
     if (!a.materials.empty() && !wanted.empty())
         throw InputError("--material " + *wanted.begin() +
                          ": no such material item in the files read");
-    const json library = {{"materials", materials}};
-    const std::string text = library.dump(2) + "\n";
-    // The library must load as Specula reads it: a failure here is the importer's bug.
-    try {
-        load_scene_text(text, a.output);
-    } catch (const InputError& e) {
-        throw std::logic_error(std::string("import wrote a library Specula does not read: ") +
-                               e.what());
-    }
-    detail::write_text_atomic(a.output, text);
+    write_checked({{"materials", materials}}, a.output);
     std::printf("%s: %d item%s as %zu Specula material%s\n", a.output.c_str(), items,
                 items == 1 ? "" : "s", materials.size(), materials.size() == 1 ? "" : "s");
     for (const std::string& s : skipped)

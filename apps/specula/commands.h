@@ -36,6 +36,7 @@ struct ImportArgs {
     std::vector<std::string> files, materials, library_path, headers;
     std::string output;
     std::string povray;  // measures POV-Ray's built-in colour maps when a pigment needs one
+    int width = 320, height = 240;  // a scene's image, POV-Ray's +W and +H
     bool skip_unsupported = false;
 };
 void add_import_command(CLI::App& app, ImportArgs& a);

@@ -86,6 +86,31 @@ TEST_F(Import, ErrorsNameFileLineAndColumnAndWriteNothing) {
     EXPECT_NE(err.find("expected an output name ending in .json"), std::string::npos) << err;
 }
 
+TEST_F(Import, AScenesCameraLightsAndObjectsBecomeASceneThatRenders) {
+    const std::string f =
+        write("scene.pov",
+              "camera { location <0, 1, -4> look_at 0 right x*image_width/"
+              "image_height }\n"
+              "light_source { <2, 4, -3> rgb 1 }\n"
+              "sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } finish { phong 0.5 } }\n"
+              "plane { y, -1 pigment { checker rgb 0, rgb 1 } }\n");
+    const std::string s = (dir / "scene.json").string();
+    ASSERT_EQ(run("import " + f + " --width 32 --height 16 -o " + s), 0) << err;
+    EXPECT_EQ(out, s + ": a scene of 2 objects, 1 light and 2 materials\n");
+    const nlohmann::json j = nlohmann::json::parse(specula::testing::slurp(s));
+    EXPECT_EQ(j["image"]["width"], 32);
+    EXPECT_EQ(j["camera"]["right"][0], 2.0);
+    EXPECT_EQ(run("render " + s + " -o " + (dir / "o.exr").string()), 0) << err;
+    // A scene has no material items to pick.
+    EXPECT_EQ(run("import --material X " + f + " -o " + s), 2);
+    EXPECT_NE(err.find("is a scene"), std::string::npos) << err;
+    const std::string bad = write("bad.pov", "camera { location 0 }\ntorus { 1, 0.2 }\n");
+    const std::string none = (dir / "none.json").string();
+    EXPECT_EQ(run("import " + bad + " -o " + none), 2);
+    EXPECT_EQ(err, "specula: " + bad + ":2:1: the scene item 'torus' is not supported by import\n");
+    EXPECT_FALSE(fs::exists(none));
+}
+
 TEST_F(Import, SkipUnsupportedWritesTheRestAndListsWhatItSkipped) {
     const std::string f =
         write("two.inc",

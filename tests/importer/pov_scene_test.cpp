@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: Apache-2.0
+// POV-Ray scenes into Specula scenes (importer/pov_scene_to_specula.h): the camera, lights,
+// objects, unions and settings each as POV-Ray reads them, the texture-placement rule, the
+// messages for what has no counterpart, and the suite's imported scenes still what import makes
+// of their POV-Ray files.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "importer/pov_parser.h"
+#include "importer/pov_scene_to_specula.h"
+
+namespace specula::pov {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+json scene_of(const std::string& text) {
+    ParseOptions o;
+    o.image_width = 400;
+    o.image_height = 200;
+    Parser p(o);
+    p.parse_text(text, "s.pov");
+    SceneImport si;
+    si.width = 400;
+    si.height = 200;
+    return scene_to_specula(p.scene(), si);
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        (void)scene_of(text);
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(PovScene, TheCameraTakesPovRaysDefaultsAndItsMirroredAxes) {
+    // No right, no angle: POV-Ray's right <1.33, 0, 0> and the angle direction and right span.
+    const json c = scene_of("camera { location <1, 2, -3> }\n")["camera"];
+    EXPECT_EQ(c["location"], json::array({1.0, 2.0, 3.0}));
+    EXPECT_EQ(c["look_at"], json::array({1.0, 2.0, 2.0}));  // location + direction <0, 0, 1>
+    EXPECT_EQ(c["right"], json::array({1.33, 0.0, 0.0}));
+    EXPECT_NEAR(c["angle"].get<double>(), 2 * std::atan(1.33 / 2) * 180 / M_PI, 1e-12);
+    const json d = scene_of(
+        "camera { location 0 look_at z right x*image_width/image_height "
+        "angle 40 translate <0, 1, 0> }\n")["camera"];
+    EXPECT_EQ(d["right"], json::array({2.0, 0.0, 0.0}));
+    EXPECT_EQ(d["angle"], 40.0);
+    EXPECT_EQ(d["location"], json::array({0.0, 1.0, 0.0}));
+    EXPECT_EQ(d["look_at"], json::array({0.0, 1.0, -1.0}));
+}
+
+TEST(PovScene, LightsReadTheirKeywordsInPovRaysOrder) {
+    const json l = scene_of(
+        "light_source { <1, 2, 3> rgb <1, 0.5, 0.25> radius 5 spotlight point_at 0 falloff 20 }\n"
+        "light_source { <0, 10, 0>, 1 parallel point_at <0, 0, 1> shadowless }\n"
+        "light_source { 0 rgb 1 area_light x, z, 3, 2 jitter fade_distance 2 fade_power 1 }\n"
+        "light_source { 0 rgb 1 fade_distance 2 }\n")["lights"];
+    ASSERT_EQ(l.size(), 4u);
+    // A radius before `spotlight` is lost: the keyword sets the spot's defaults.
+    EXPECT_EQ(l[0]["type"], "spot");
+    EXPECT_EQ(l[0]["radius"], 30.0);
+    EXPECT_EQ(l[0]["falloff"], 20.0);
+    EXPECT_EQ(l[0]["position"], json::array({1.0, 2.0, -3.0}));
+    EXPECT_EQ(l[0]["color"], json::array({1.0, 0.5, 0.25}));
+    EXPECT_EQ(l[1]["type"], "directional");
+    EXPECT_EQ(l[1]["direction"], json::array({0.0, -10.0, -1.0}));
+    EXPECT_EQ(l[1]["shadows"], false);
+    EXPECT_EQ(l[2]["type"], "area");
+    EXPECT_EQ(l[2]["axis2"], json::array({0.0, 0.0, -1.0}));
+    EXPECT_EQ(l[2]["samples1"], 3);
+    EXPECT_EQ(l[2]["jitter"], true);
+    EXPECT_EQ(l[2]["fade_power"], 1.0);
+    EXPECT_FALSE(l[3].contains("fade_distance"));  // POV-Ray fades only with both set
+}
+
+TEST(PovScene, ATextureStaysWhereTheStepsBeforeItLeftIt) {
+    const json s = scene_of(
+        "sphere { 0, 1 translate <2, 0, 0> pigment { checker rgb 0, rgb 1 } }\n"
+        "sphere { 0, 1 pigment { checker rgb 0, rgb 1 } translate <2, 0, 0> }\n");
+    const json& m = s["materials"];
+    ASSERT_EQ(s["objects"].size(), 2u);
+    const std::string a = s["objects"][0]["material"], b = s["objects"][1]["material"];
+    ASSERT_NE(a, b);
+    // The first checker is placed back by the object's translation, the second moves with it.
+    const json t = m[a]["color"]["transform"];
+    ASSERT_EQ(t.size(), 1u);
+    const std::vector<double> mat = t[0]["matrix"];
+    EXPECT_EQ(mat[9], -2.0);
+    EXPECT_FALSE(m[b]["color"].contains("transform"));
+}
+
+TEST(PovScene, UnionsFlattenWithTheirTextureForChildrenWithoutOne) {
+    const json s = scene_of(
+        "#declare Post = box { <-1, 0, -1>, <1, 2, 1> pigment { rgb <1, 0, 0> } }\n"
+        "union { object { Post } sphere { <0, 3, 0>, 1 } pigment { rgb <0, 0, 1> }\n"
+        "        rotate y*90 translate <0, 0, 5> }\n"
+        "plane { y, -1 pigment { rgb <0, 0, 1> } }\n");
+    const json& o = s["objects"];
+    ASSERT_EQ(o.size(), 3u);
+    EXPECT_EQ(o[0]["type"], "box");
+    EXPECT_EQ(o[0]["min"], json::array({-1.0, 0.0, -1.0}));
+    EXPECT_EQ(o[0]["transform"].size(), 2u);
+    EXPECT_EQ(o[0]["transform"][1]["translate"], json::array({0.0, 0.0, -5.0}));
+    EXPECT_EQ(s["materials"][o[0]["material"].get<std::string>()]["color"],
+              json::array({1.0, 0.0, 0.0}));
+    EXPECT_EQ(s["materials"][o[1]["material"].get<std::string>()]["color"],
+              json::array({0.0, 0.0, 1.0}));
+    // The same material twice is one material.
+    EXPECT_EQ(o[2]["material"], o[1]["material"]);
+    EXPECT_EQ(o[2]["normal"], json::array({0.0, 1.0, 0.0}));
+    EXPECT_EQ(o[2]["offset"], -1.0);
+}
+
+TEST(PovScene, GlobalSettingsBackgroundFogAndTheSceneNoiseGenerator) {
+    const json s = scene_of(
+        "global_settings { assumed_gamma 1 ambient_light rgb 0.5 max_trace_level 9 "
+        "adc_bailout 0.01 noise_generator 3 }\n"
+        "background { rgb <0.1, 0.2, 0.3> }\n"
+        "fog { fog_type 2 distance 5 fog_offset 1 fog_alt 0.5 rgbf <1, 1, 1, 0.3> }\n"
+        "sphere { 0, 1 pigment { bozo color_map { [0 rgb 0] [1 rgb 1] } } }\n");
+    EXPECT_EQ(s["ambient_light"], json::array({0.5, 0.5, 0.5}));
+    EXPECT_EQ(s["max_trace_level"], 9);
+    EXPECT_EQ(s["adc_bailout"], 0.01);
+    EXPECT_EQ(s["noise_generator"], 3);
+    EXPECT_EQ(s["background"], json::array({0.1, 0.2, 0.3}));
+    EXPECT_EQ(s["atmosphere"][0]["type"], "ground_fog");
+    EXPECT_EQ(s["atmosphere"][0]["filter"], 0.3);
+    // A pattern that names no generator takes the scene's, as in POV-Ray.
+    const json& m = s["materials"][s["objects"][0]["material"].get<std::string>()];
+    EXPECT_EQ(m["color"]["noise_generator"], 3.0);
+}
+
+TEST(PovScene, WhatSpeculaCannotExpressIsNamedWhereItStands) {
+    EXPECT_EQ(error_of("cylinder { 0, y, 1 }\n"),
+              "s.pov:1:1: the scene item 'cylinder' is not supported by import");
+    EXPECT_EQ(error_of("global_settings { assumed_gamma 2.2 }\n"),
+              "s.pov:1:19: assumed_gamma other than 1 is not supported by import (Specula "
+              "shades in linear light, as POV-Ray does at 1)");
+    EXPECT_EQ(error_of("camera { orthographic }\n"),
+              "s.pov:1:10: the camera's 'orthographic' is not supported by import");
+    EXPECT_EQ(error_of("light_source { 0 rgb 1 area_light x, z, 2, 2 adaptive 1 }\n"),
+              "s.pov:1:46: the light's 'adaptive' is not supported by import");
+    EXPECT_EQ(error_of("sphere { 0, 1 no_shadow }\n"),
+              "s.pov:1:15: 'no_shadow' on an object is not supported by import");
+    EXPECT_EQ(error_of("box { 0, <1, 0, 1> }\n"),
+              "s.pov:1:1: a box with two corners level on an axis has no inside");
+    EXPECT_EQ(error_of("#declare A = 1;\nobject { A }\n"),
+              "s.pov:2:10: expected an object identifier, not a float, got 'A'");
+}
+
+// Each suite case imported from a POV-Ray file holds what import makes of that file now.
+TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
+    const fs::path suite = fs::path(SPECULA_TEST_DIR) / ".." / "validation" / "suite";
+    int n = 0;
+    for (const char* name :
+         {"import_still_life", "import_lights_union_fog", "import_sun_ground_fog"}) {
+        const fs::path dir = suite / name;
+        ParseOptions o;
+        if (const std::string inc = povray_include_dir(); !inc.empty())
+            o.include_path.push_back(inc);
+        else
+            GTEST_SKIP() << "povray-includes not installed";
+        Parser p(o);
+        p.parse_file((dir / (std::string(name) + ".pov")).string());
+        const json mine = scene_to_specula(p.scene(), SceneImport{});
+        std::ifstream in(dir / "scene.json");
+        const json stored = json::parse(in);
+        EXPECT_EQ(mine, stored) << name << ": re-run specula import on " << name << ".pov";
+        ++n;
+    }
+    EXPECT_EQ(n, 3);
+}
+
+}  // namespace
+}  // namespace specula::pov
