@@ -289,6 +289,8 @@ bool Parser::pattern_modifier(Pattern& p, const Token& t) {
         p.list = false;
     } else if (w == "solid") {
         p.numbers["solid"] = scalar(1);
+    } else if (w == "uv_mapping") {
+        p.uv = true;
     } else if (w == "form") {
         p.numbers["form"] = vector(3);
     } else if (w == "warp" || w == "pigment_map" || w == "normal_map" || w == "slope_map" ||
@@ -304,10 +306,17 @@ Pigment Parser::pigment(const Token& k) {
     expect_open("pigment");
     Pigment pg;
     pg.at = k.at;
-    bool first = true;
+    bool first = true, uv = false;
     for (;;) {
         const Token t = next();
-        if (t.symbol("}")) return pg;
+        if (t.symbol("}")) {
+            if (uv && pg.pattern) pg.pattern->uv = true;
+            return pg;
+        }
+        if (t.word("uv_mapping") && !pg.pattern) {  // before the pattern: it applies to it
+            uv = true;
+            continue;
+        }
         const bool at_start = first;
         first = false;
         if (at_start && copy_identifier(t, pg)) {
@@ -362,6 +371,10 @@ Normal Parser::normal(const Token& k) {
     for (;;) {
         const Token t = next();
         if (t.symbol("}")) return n;
+        if (t.word("uv_mapping")) {
+            n.pattern.uv = true;
+            continue;
+        }
         const bool at_start = first;
         first = false;
         if (at_start && copy_identifier(t, n)) continue;
@@ -467,7 +480,7 @@ Texture Parser::texture(const Token& k) {
     Texture tx;
     TextureLayer layer;
     layer.at = k.at;
-    bool first = true, from_identifier = false;
+    bool first = true, from_identifier = false, uv = false;
     for (;;) {
         const Token t = next();
         if (t.symbol("}")) break;
@@ -479,7 +492,9 @@ Texture Parser::texture(const Token& k) {
         }
         // What follows an identifier modifies its top layer (or all layers, for transforms).
         TextureLayer& target = from_identifier && !tx.layers.empty() ? tx.layers.back() : layer;
-        if (t.word("pigment")) {
+        if (t.word("uv_mapping")) {
+            uv = true;
+        } else if (t.word("pigment")) {
             target.pigment = pigment(t);
         } else if (t.word("normal")) {
             target.normal = normal(t);
@@ -500,6 +515,12 @@ Texture Parser::texture(const Token& k) {
         }
     }
     if (!from_identifier) tx.layers.push_back(layer);
+    // A texture's uv_mapping maps each of its patterns.
+    if (uv)
+        for (TextureLayer& l : tx.layers) {
+            if (l.pigment && l.pigment->pattern) l.pigment->pattern->uv = true;
+            if (l.normal) l.normal->pattern.uv = true;
+        }
     return tx;
 }
 

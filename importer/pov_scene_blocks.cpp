@@ -5,10 +5,57 @@
 // Keywords a scene may hold that Specula has no counterpart for stop with "file:line:column:
 // ... is not supported by import".
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "importer/pov_parser.h"
 
 namespace specula::pov {
+
+namespace {
+
+// The shapes and scene items of POV-Ray's language that import does not read.
+bool other_scene_item(const Token& t) {
+    static const std::set<std::string> n = {"sky_sphere",
+                                            "media",
+                                            "photons",
+                                            "radiosity",
+                                            "rainbow",
+                                            "default",
+                                            "mesh",
+                                            "mesh2",
+                                            "cylinder",
+                                            "cone",
+                                            "torus",
+                                            "merge",
+                                            "difference",
+                                            "intersection",
+                                            "polygon",
+                                            "triangle",
+                                            "smooth_triangle",
+                                            "disc",
+                                            "height_field",
+                                            "isosurface",
+                                            "text",
+                                            "lathe",
+                                            "sor",
+                                            "prism",
+                                            "superellipsoid",
+                                            "blob",
+                                            "quadric",
+                                            "poly",
+                                            "cubic",
+                                            "quartic",
+                                            "bicubic_patch",
+                                            "julia_fractal",
+                                            "sphere_sweep",
+                                            "ovus",
+                                            "parametric",
+                                            "light_group"};
+    return t.kind == Token::Kind::Identifier && n.count(t.text);
+}
+
+}  // namespace
 
 Vec3 Parser::vec3() {
     const Vec v = vector(3);
@@ -42,18 +89,7 @@ bool Parser::scene_item(const Token& t) {
         expect_symbol("}");
     } else if (t.text == "fog") {
         m_scene.fogs.push_back(fog(t));
-    } else if (t.text == "sky_sphere" || t.text == "media" || t.text == "photons" ||
-               t.text == "radiosity" || t.text == "rainbow" || t.text == "default" ||
-               t.text == "mesh" || t.text == "mesh2" || t.text == "cylinder" || t.text == "cone" ||
-               t.text == "torus" || t.text == "merge" || t.text == "difference" ||
-               t.text == "intersection" || t.text == "polygon" || t.text == "triangle" ||
-               t.text == "smooth_triangle" || t.text == "disc" || t.text == "height_field" ||
-               t.text == "isosurface" || t.text == "text" || t.text == "lathe" || t.text == "sor" ||
-               t.text == "prism" || t.text == "superellipsoid" || t.text == "blob" ||
-               t.text == "quadric" || t.text == "poly" || t.text == "cubic" ||
-               t.text == "quartic" || t.text == "bicubic_patch" || t.text == "julia_fractal" ||
-               t.text == "sphere_sweep" || t.text == "ovus" || t.text == "parametric" ||
-               t.text == "light_group") {
+    } else if (other_scene_item(t)) {
         unsupported(t, "the scene item '" + t.text + "'");
     } else {
         return false;
@@ -93,8 +129,16 @@ Object Parser::object(const Token& k) {
         o.b = vec3();
     } else {  // union
         o.kind = Object::Kind::Union;
-        while (object_keyword(peek()))
-            o.children.push_back(object(next()));
+        for (;;) {
+            if (object_keyword(peek())) {
+                o.children.push_back(object(next()));
+            } else if (other_scene_item(peek())) {
+                const Token t = next();
+                unsupported(t, "the object '" + t.text + "'");
+            } else {
+                break;
+            }
+        }
         if (o.children.empty()) throw SyntaxError(k.at, "a union needs at least one object");
     }
     for (;;) {
@@ -104,6 +148,8 @@ Object Parser::object(const Token& k) {
             o.children.push_back(object(t));
             continue;
         }
+        if (o.kind == Object::Kind::Union && other_scene_item(t))
+            unsupported(t, "the object '" + t.text + "'");
         object_modifier(o, t);
     }
 }

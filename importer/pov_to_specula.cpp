@@ -85,6 +85,8 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
         if (key == "direction") {
             const glm::dvec3 d = from_pov({v.v[0], v.v[1], v.v[2]});
             j[key] = json::array({d.x, d.y, d.z});
+        } else if (key == "solid") {
+            j[key] = v.v[0] != 0;
         } else if (v.size == 1) {
             j[key] = v.v[0];
         } else if (key == "form" || key == "brick_size") {
@@ -111,6 +113,7 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
             map.push_back(json::array({e.value, out}));
     }
     j["map"] = map;
+    if (p.uv) j["mapping"] = "uv";
     const json t = steps(p.transform, outer);
     if (!t.empty()) j["transform"] = t;
     return j;
@@ -157,6 +160,7 @@ json normal_binding(const Normal& n, const std::vector<Step>& outer, const Regis
             map.push_back(json::array({e.value, json::array({e.height, e.slope})}));
         j["slope_map"] = map;
     }
+    if (p.uv) j["mapping"] = "uv";
     const json t = steps(p.transform, outer);
     if (!t.empty()) j["transform"] = t;
     return j;

@@ -62,6 +62,7 @@ struct Pattern {
     std::string wave;                    // "" (the pattern's own), "ramp", "triangle", "poly"...
     std::vector<MapEntry> map;           // the colour map, or the list pattern's colours
     bool list = false;                   // a list pattern's colours (checker A, B)
+    bool uv = false;                     // uv_mapping: the surface's (u, v, 0), not the point
     std::vector<Step> transform;
     Position at;
 };

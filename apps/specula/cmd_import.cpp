@@ -22,14 +22,14 @@ namespace specula {
 
 namespace {
 
-// Writes what import made, once Specula has read it back: a failure there is the importer's bug.
-void write_checked(const nlohmann::json& j, const std::string& path) {
+// Writes what import made once Specula has read it back: a value POV-Ray accepts and Specula
+// does not (a radius of 1e300) stops here, before anything is written.
+void write_checked(const nlohmann::json& j, const std::string& path, const std::string& from) {
     const std::string text = j.dump(2) + "\n";
     try {
         load_scene_text(text, path);
     } catch (const InputError& e) {
-        throw std::logic_error(std::string("import wrote a file Specula does not read: ") +
-                               e.what());
+        throw InputError(from + ": imported, it is not a scene Specula reads: " + e.what());
     }
     detail::write_text_atomic(path, text);
 }
@@ -99,7 +99,7 @@ int run_import(const ImportArgs& a) {
         si.height = a.height;
         si.default_maps = default_maps;
         const json scene = pov::scene_to_specula(parser.scene(), si);
-        write_checked(scene, a.output);
+        write_checked(scene, a.output, a.files.front());
         std::printf("%s: a scene of %zu object%s, %zu light%s and %zu material%s\n",
                     a.output.c_str(), scene["objects"].size(),
                     scene["objects"].size() == 1 ? "" : "s", scene["lights"].size(),
@@ -130,7 +130,7 @@ int run_import(const ImportArgs& a) {
     if (!a.materials.empty() && !wanted.empty())
         throw InputError("--material " + *wanted.begin() +
                          ": no such material item in the files read");
-    write_checked({{"materials", materials}}, a.output);
+    write_checked({{"materials", materials}}, a.output, a.files.front());
     std::printf("%s: %d item%s as %zu Specula material%s\n", a.output.c_str(), items,
                 items == 1 ? "" : "s", materials.size(), materials.size() == 1 ? "" : "s");
     for (const std::string& s : skipped)

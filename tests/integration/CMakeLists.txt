@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(specula_integration_tests integration_test.cpp fuzz_regressions_test.cpp
-  layered_identity_test.cpp)
+  layered_identity_test.cpp round_trip_test.cpp)
 target_link_libraries(specula_integration_tests PRIVATE specula_test_main specula_validate specula_warnings)
 target_compile_definitions(specula_integration_tests PRIVATE
   SPECULA_SUITE_DIR="${PROJECT_SOURCE_DIR}/validation/suite"
