@@ -247,8 +247,8 @@ TEST(PovBlocks, PigmentsPatternsMapsTexturesAndMaterials) {
               "t.inc:1:24: the pigment 'image_map' is not supported by import");
     EXPECT_EQ(error_of("#declare X = pigment { Nothing }"),
               "t.inc:1:24: undefined identifier 'Nothing' (expected a colour)");
-    EXPECT_EQ(error_of("camera { }"),
-              "t.inc:1:1: the scene item 'camera' is not supported by import");
+    EXPECT_EQ(error_of("sky_sphere { }"),
+              "t.inc:1:1: the scene item 'sky_sphere' is not supported by import");
 }
 
 // A normal block becomes the material's "normal" on POV-Ray's method: its pattern (bozo and
