@@ -323,6 +323,10 @@ Pigment Parser::pigment(const Token& k) {
             pg.at = k.at;
             continue;
         }
+        if (at_start && t.word("image_map")) {
+            pg.pattern = image_map(t, nullptr);
+            continue;
+        }
         if (at_start && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
             Pattern p;
             p.name = t.text == "spotted" ? "bozo" : t.text;
@@ -378,6 +382,12 @@ Normal Parser::normal(const Token& k) {
         const bool at_start = first;
         first = false;
         if (at_start && copy_identifier(t, n)) continue;
+        if (at_start && t.word("bump_map")) {
+            const bool uv = n.pattern.uv;
+            n.pattern = image_map(t, &n);
+            n.pattern.uv = uv;
+            continue;
+        }
         if (at_start && t.kind == Token::Kind::Identifier) {
             if (pattern_names().count(t.text)) {
                 n.pattern.name = t.text;

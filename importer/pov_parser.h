@@ -142,6 +142,11 @@ class Parser {
     Fog fog(const Token& keyword);
     Vec3 vec3();
 
+    // Images (importer/pov_image_blocks.cpp).
+    Pattern image_map(const Token& keyword, Normal* bump);
+    std::string image_file(const std::string& name, const Position& from) const;
+    SkySphere sky_sphere(const Token& keyword);
+
     ParseOptions m_opts;
     SceneItems m_scene;
     std::map<std::string, Value> m_globals;

@@ -89,6 +89,9 @@ bool Parser::scene_item(const Token& t) {
         expect_symbol("}");
     } else if (t.text == "fog") {
         m_scene.fogs.push_back(fog(t));
+    } else if (t.text == "sky_sphere") {
+        if (m_scene.sky_sphere) unsupported(t, "a second sky_sphere");
+        m_scene.sky_sphere = sky_sphere(t);
     } else if (other_scene_item(t)) {
         unsupported(t, "the scene item '" + t.text + "'");
     } else {

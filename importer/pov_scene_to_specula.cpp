@@ -249,6 +249,40 @@ json fog_json(const Fog& f) {
     return j;
 }
 
+// A sky_sphere's image as the environment map: POV-Ray reads its pigment at the ray's
+// direction taken back through the sky's steps, as Specula's environment transform does.
+json environment_json(const SkySphere& sky) {
+    const Pattern& p = *sky.pigment.pattern;
+    const auto type = p.strings.find("map_type");
+    if (type == p.strings.end())
+        throw SyntaxError(p.at,
+                          "a sky_sphere image with map_type 0 (planar) is not supported "
+                          "by import");
+    if (p.uv || p.strings.count("once"))
+        throw SyntaxError(p.at,
+                          "a sky_sphere image with uv_mapping or once is not supported "
+                          "by import");
+    json j = {{"type", type->second == "spherical" ? "sphere" : "cylinder"}};
+    for (const char* k : {"file", "filter", "colorspace"})
+        if (const auto it = p.strings.find(k); it != p.strings.end()) j[k] = it->second;
+    // Specula's cylinder reads t = (1 + y) / 2 where POV-Ray's map_type 2 reads y: its layout,
+    // undone first, leaves the pigment's and the sky's steps as POV-Ray applies them.
+    std::vector<Step> steps;
+    if (type->second == "cylindrical") {
+        Step up, half;
+        up.kind = Step::Kind::Translate;
+        up.m[1] = 1;
+        half.kind = Step::Kind::Scale;
+        half.m = {1, 0.5, 1};
+        steps = {up, half};
+    }
+    steps.insert(steps.end(), p.transform.begin(), p.transform.end());
+    steps.insert(steps.end(), sky.transform.begin(), sky.transform.end());
+    const json t = steps_json(steps);
+    if (!t.empty()) j["transform"] = t;
+    return j;
+}
+
 }  // namespace
 
 json scene_to_specula(const SceneItems& s, const SceneImport& o) {
@@ -256,6 +290,7 @@ json scene_to_specula(const SceneItems& s, const SceneImport& o) {
     json scene = {{"image", {{"width", o.width}, {"height", o.height}}}};
     scene["camera"] = camera_json(s);
     if (s.background) scene["background"] = rgb(*s.background);
+    if (s.sky_sphere) scene["environment"] = environment_json(*s.sky_sphere);
     scene["ambient_light"] = rgb(s.ambient_light);
     scene["max_trace_level"] = s.max_trace_level;
     scene["adc_bailout"] = s.adc_bailout;

@@ -71,7 +71,23 @@ Pattern with_default_map(Pattern p, const DefaultMaps& maps) {
 
 // The pattern binding for a POV-Ray pattern, its map giving component `c` of each entry's
 // colour (-1: the rgb colour), with the texture's own steps after the pattern's.
+// An image's keys, as image_map or bump_map gave them.
+json image_keys(const Pattern& p) {
+    json j = {{"pattern", "image"}};
+    for (const auto& [k, v] : p.strings)
+        j[k] = k == "once" ? json(true) : json(v);
+    if (p.uv) j["mapping"] = "uv";
+    return j;
+}
+
 json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
+    if (p.name == "image") {
+        if (c >= 0) throw SyntaxError(p.at, "an image's filter or transmit channel");
+        json j = image_keys(p);
+        const json t = steps(p.transform, outer);
+        if (!t.empty()) j["transform"] = t;
+        return j;
+    }
     const std::string plugin = p.name == "bozo" ? "noise" : p.name;
     const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
     if (!pp) throw SyntaxError(p.at, "the pattern '" + p.name + "' is not supported by import");
@@ -126,6 +142,14 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
 json normal_binding(const Normal& n, const std::vector<Step>& outer, const Registry& reg) {
     const Pattern& p = n.pattern;
     if (p.name.empty()) throw SyntaxError(n.at, "a 'normal' without a pattern");
+    if (p.name == "image") {  // bump_map: the height is the image's grey
+        json j = image_keys(p);
+        j["bump_size"] = n.bump_size;
+        j["method"] = "povray";
+        const json t = steps(p.transform, outer);
+        if (!t.empty()) j["transform"] = t;
+        return j;
+    }
     const std::string plugin = p.name == "bozo" || p.name == "spotted" ? "noise" : p.name;
     const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
     if (!pp || pp->info().pattern.style != MapStyle::Blend)

@@ -63,6 +63,7 @@ struct Pattern {
     std::vector<MapEntry> map;           // the colour map, or the list pattern's colours
     bool list = false;                   // a list pattern's colours (checker A, B)
     bool uv = false;                     // uv_mapping: the surface's (u, v, 0), not the point
+    std::map<std::string, std::string> strings;  // an image's file, colorspace, filter...
     std::vector<Step> transform;
     Position at;
 };
@@ -176,8 +177,16 @@ struct Fog {
     Position at;
 };
 
+/// A sky_sphere: its image pigment and the sky's own steps.
+struct SkySphere {
+    Pigment pigment;
+    std::vector<Step> transform;
+    Position at;
+};
+
 /// What a scene file holds beside its declarations, in the order written.
 struct SceneItems {
+    std::optional<SkySphere> sky_sphere;
     std::optional<Camera> camera;
     std::vector<Light> lights;
     std::vector<Object> objects;

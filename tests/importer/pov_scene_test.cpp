@@ -3,6 +3,8 @@
 // objects, unions and settings each as POV-Ray reads them, the texture-placement rule, the
 // messages for what has no counterpart, and the suite's imported scenes still what import makes
 // of their POV-Ray files.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -154,6 +156,48 @@ TEST(PovScene, WhatSpeculaCannotExpressIsNamedWhereItStands) {
               "s.pov:1:1: a box with two corners level on an axis has no inside");
     EXPECT_EQ(error_of("#declare A = 1;\nobject { A }\n"),
               "s.pov:2:10: expected an object identifier, not a float, got 'A'");
+}
+
+TEST(PovScene, ImagesBecomeSpeculasImagePatternAndTheSkyItsEnvironment) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("specula_pov_images_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    std::ofstream(dir / "a.png") << "not read by import";
+    const std::string f = (dir / "a.png").string();
+    const json s = scene_of("sphere { 0, 1 pigment { uv_mapping image_map { png \"" + f +
+                            "\" gamma srgb map_type 1 interpolate 2 once } scale 2 }\n"
+                            "  normal { bump_map { png \"" +
+                            f +
+                            "\" gamma 1.0 interpolate 3 bump_size 3 } } }\n"
+                            "sky_sphere { pigment { image_map { png \"" +
+                            f + "\" map_type 2 } } rotate y*30 }\n");
+    const json& m = s["materials"][s["objects"][0]["material"].get<std::string>()];
+    EXPECT_EQ(m["color"]["pattern"], "image");
+    EXPECT_EQ(m["color"]["file"], f);
+    EXPECT_EQ(m["color"]["colorspace"], "sRGB");
+    EXPECT_EQ(m["color"]["map_type"], "spherical");
+    EXPECT_EQ(m["color"]["filter"], "bilinear");
+    EXPECT_EQ(m["color"]["once"], true);
+    EXPECT_EQ(m["color"]["mapping"], "uv");
+    EXPECT_EQ(m["normal"]["colorspace"], "raw");  // a height is data
+    EXPECT_EQ(m["normal"]["filter"], "bicubic");
+    EXPECT_EQ(m["normal"]["bump_size"], 3.0);
+    EXPECT_EQ(m["normal"]["method"], "povray");
+    // The cylinder's layout undone, then the sky's steps.
+    const json& env = s["environment"];
+    EXPECT_EQ(env["type"], "cylinder");
+    ASSERT_EQ(env["transform"].size(), 3u);
+    EXPECT_EQ(env["transform"][1]["scale"], json::array({1.0, 0.5, 1.0}));
+    EXPECT_EQ(env["transform"][2]["rotate"], json::array({0.0, -30.0, 0.0}));
+    const std::string img = "sphere { 0, 1 pigment { image_map { png \"" + f + "\" ";
+    EXPECT_NE(error_of(img + "gamma 2.2 } } }").find("an image gamma other than srgb or 1.0"),
+              std::string::npos);
+    EXPECT_NE(error_of(img + "map_type 5 } } }").find("map_type 5 is not supported"),
+              std::string::npos);
+    EXPECT_EQ(error_of("sphere { 0, 1 pigment { image_map { png \"nowhere.png\" } } }"),
+              "s.pov:1:41: cannot find the image file \"nowhere.png\" (searched beside the "
+              "file that names it and on the search path)");
+    fs::remove_all(dir);
 }
 
 // Each suite case imported from a POV-Ray file holds what import makes of that file now.

@@ -4,6 +4,8 @@
 // picture (to 1e-6 mean per channel, the SDL's numbers being the shortest that read back the
 // same); the others stop at a construct import does not read, and the list below names each
 // with that construct, so that the list stays exact as import grows.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -19,6 +21,7 @@
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
+#include "validation/pov_bakes.h"
 #include "validation/pov_noise_table.h"
 
 namespace specula {
@@ -29,12 +32,6 @@ namespace fs = std::filesystem;
 // The suite scenes import does not read back, with the construct it stops at.
 const std::map<std::string, std::string>& not_round_tripped() {
     static const std::map<std::string, std::string> m = {
-        {"bump_glass", "'bump_map'"},
-        {"bump_methods", "'bump_map'"},
-        {"bump_methods_bicubic", "'bump_map'"},
-        {"bump_mirror", "'bump_map'"},
-        {"bump_plane", "'bump_map'"},
-        {"bump_sphere", "'bump_map'"},
         {"bump_procedural", "undefined identifier"},  // Specula's own noise, as a function
         {"bump_uv", "undefined identifier"},
         {"proc_granite", "undefined identifier"},
@@ -44,16 +41,12 @@ const std::map<std::string, std::string>& not_round_tripped() {
         {"proc_transformed_object", "undefined identifier"},
         {"proc_turbulence", "undefined identifier"},
         {"proc_wood", "undefined identifier"},
-        {"env_background_off", "'sky_sphere'"},
-        {"env_classic", "'sky_sphere'"},
-        {"env_combined", "'sky_sphere'"},
-        {"env_cube_cross", "'sky_sphere'"},
-        {"env_cube_faces", "'sky_sphere'"},
-        {"env_cylinder_mirror", "'sky_sphere'"},
-        {"env_filtered", "'sky_sphere'"},
-        {"env_glass", "'sky_sphere'"},
-        {"env_hdr", "'sky_sphere'"},
-        {"env_sphere_mirror", "'sky_sphere'"},
+        {"env_cube_cross", "'warp'"},  // the cube cross's cell by a cubic warp
+        {"env_glass", "'warp'"},
+        {"env_cube_faces", "undefined identifier 'cubic'"},  // six faces: the cubic pattern
+        {"env_background_off", "'mesh'"},  // the map seen by mirrors only: an enclosing mesh
+        {"env_filtered", "'mesh'"},
+        {"env_classic", "'no_reflection'"},  // mirrors read the map at once
         {"finish_backside", "a patterned texture"},
         {"finish_brilliance", "a patterned texture"},
         {"pattern_checker", "a patterned texture"},
@@ -66,17 +59,7 @@ const std::map<std::string, std::string>& not_round_tripped() {
         {"mesh_flat", "'mesh2'"},
         {"mesh_gouraud", "'mesh2'"},
         {"mesh_phong", "'mesh2'"},
-        {"mesh_obj_uv", "'image_map'"},
-        {"tex_acescg", "'image_map'"},
-        {"tex_aliasing", "'image_map'"},
-        {"tex_cylindrical", "'image_map'"},
-        {"tex_exr_linear", "'image_map'"},
-        {"tex_formats", "'image_map'"},
-        {"tex_once", "'image_map'"},
-        {"tex_planar", "'image_map'"},
-        {"tex_spherical", "'image_map'"},
-        {"tex_surface_transform", "'image_map'"},
-        {"tex_uv", "'image_map'"},
+        {"mesh_obj_uv", "'mesh2'"},
     };
     return m;
 }
@@ -93,6 +76,8 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
     if (pov::povray_include_dir().empty()) GTEST_SKIP() << "povray-includes not installed";
     TextureCache textures(ColorManager(SPECULA_DEFAULT_OCIO_CONFIG));
     PovrayNoiseSource noise;
+    const fs::path work =
+        fs::temp_directory_path() / ("specula_round_trip_" + std::to_string(::getpid()));
     int round_tripped = 0, listed = 0;
     double worst = 0;
     std::string worst_name = "none";
@@ -100,8 +85,11 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
         const std::string name = e.path().filename().string();
         if (!fs::exists(e.path() / "scene.json") || name.rfind("import_", 0) == 0) continue;
         const Scene original = load_scene_file((e.path() / "scene.json").string());
-        // The text as written beside the scene (its bakes are not needed to read it).
-        const std::string sdl = export_povray_to(original, e.path().string()).text;
+        // The text as `specula export` writes it, with the linear copies it bakes.
+        const PovExport ex = export_povray_to(original, (work / name).string());
+        fs::create_directories(work / name);
+        write_pov_bakes(textures, ex.bakes);
+        const std::string sdl = ex.text;
         const auto listed_it = not_round_tripped().find(name);
         nlohmann::json imported;
         try {
@@ -116,14 +104,16 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
             si.height = original.height;
             imported = pov::scene_to_specula(p.scene(), si);
         } catch (const InputError& err) {
-            ASSERT_NE(listed_it, not_round_tripped().end())
-                << name << " does not import: " << err.what();
+            if (listed_it == not_round_tripped().end()) {
+                ADD_FAILURE() << name << " does not import: " << err.what();
+                continue;
+            }
             EXPECT_NE(std::string(err.what()).find(listed_it->second), std::string::npos)
                 << name << ": " << err.what();
             ++listed;
             continue;
         }
-        EXPECT_EQ(listed_it, not_round_tripped().end())
+        EXPECT_TRUE(listed_it == not_round_tripped().end())
             << name << " imports now: take it off the list";
         const Scene back = load_scene_text(imported.dump(), name + ".json");
         RenderOptions opts;
@@ -135,13 +125,15 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
         double sum = 0;
         for (std::size_t i = 0; i < a.rgb.size(); ++i)
             sum += std::abs(double(a.rgb[i]) - double(b.rgb[i]));
-        EXPECT_LE(sum / double(a.rgb.size()), 1e-6) << name;
+        EXPECT_LE(sum / double(a.rgb.size()), 1e-6) << name << " comes back different";
         if (sum / double(a.rgb.size()) > worst) {
             worst = sum / double(a.rgb.size());
             worst_name = name;
         }
         ++round_tripped;
     }
+    std::error_code ec;
+    fs::remove_all(work, ec);
     EXPECT_EQ(listed, int(not_round_tripped().size()));
     std::printf(
         "round trip: %d suite scenes come back (the worst, %s, %.3g mean), %d listed "
