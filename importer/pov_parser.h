@@ -147,6 +147,9 @@ class Parser {
     std::string image_file(const std::string& name, const Position& from) const;
     SkySphere sky_sphere(const Token& keyword);
 
+    // Meshes (importer/pov_mesh_block.cpp).
+    std::shared_ptr<const Mesh2> mesh2();
+
     ParseOptions m_opts;
     SceneItems m_scene;
     std::map<std::string, Value> m_globals;

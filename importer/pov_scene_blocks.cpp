@@ -65,7 +65,7 @@ Vec3 Parser::vec3() {
 bool Parser::object_keyword(const Token& t) const {
     return t.kind == Token::Kind::Identifier &&
            (t.text == "sphere" || t.text == "plane" || t.text == "box" || t.text == "union" ||
-            t.text == "object");
+            t.text == "object" || t.text == "mesh2");
 }
 
 bool Parser::scene_item(const Token& t) {
@@ -130,6 +130,9 @@ Object Parser::object(const Token& k) {
         o.a = vec3();
         expect_symbol(",");
         o.b = vec3();
+    } else if (k.text == "mesh2") {
+        o.kind = Object::Kind::Mesh;
+        o.mesh = mesh2();
     } else {  // union
         o.kind = Object::Kind::Union;
         for (;;) {

@@ -2,6 +2,8 @@
 #include "importer/pov_scene_to_specula.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include <glm/geometric.hpp>
 
@@ -166,10 +168,63 @@ json shape_json(const Object& o) {
                 throw SyntaxError(o.at, "a box with two corners level on an axis has no inside");
             return {{"type", "box"}, {"min", arr(lo)}, {"max", arr(hi)}};
         }
+        case Object::Kind::Mesh:
         case Object::Kind::Union:
             break;
     }
     return {};
+}
+
+void put(std::string& s, double x) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    s += b;
+}
+
+// A mesh2 as an OBJ in Specula's frame: the same vertices, normals, uvs and faces in the same
+// order, 1-based.
+std::string obj_text(const Mesh2& m) {
+    std::string s = "# Imported from a POV-Ray mesh2 by specula import\n";
+    for (const Vec3& v : m.vertices) {
+        const glm::dvec3 p = from_pov(dv(v));
+        s += "v ";
+        put(s, p.x);
+        s += ' ';
+        put(s, p.y);
+        s += ' ';
+        put(s, p.z);
+        s += '\n';
+    }
+    for (const auto& t : m.uvs) {
+        s += "vt ";
+        put(s, t[0]);
+        s += ' ';
+        put(s, t[1]);
+        s += '\n';
+    }
+    for (const Vec3& v : m.normals) {
+        const glm::dvec3 n = from_pov(dv(v));
+        s += "vn ";
+        put(s, n.x);
+        s += ' ';
+        put(s, n.y);
+        s += ' ';
+        put(s, n.z);
+        s += '\n';
+    }
+    const auto& uvi = m.uv_indices.empty() ? m.faces : m.uv_indices;
+    const auto& ni = m.normal_indices.empty() ? m.faces : m.normal_indices;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        s += 'f';
+        for (int k = 0; k < 3; ++k) {
+            s += ' ' + std::to_string(m.faces[f][std::size_t(k)] + 1);
+            if (!m.uvs.empty() || !m.normals.empty()) s += '/';
+            if (!m.uvs.empty()) s += std::to_string(uvi[f][std::size_t(k)] + 1);
+            if (!m.normals.empty()) s += '/' + std::to_string(ni[f][std::size_t(k)] + 1);
+        }
+        s += '\n';
+    }
+    return s;
 }
 
 json camera_json(const SceneItems& s) {
@@ -311,6 +366,7 @@ json scene_to_specula(const SceneItems& s, const SceneImport& o) {
         flatten(obj, {}, nullptr, flat);
     json materials = json::object();
     json objects = json::array();
+    int meshes = 0;
     for (std::size_t i = 0; i < flat.size(); ++i) {
         const Flat& f = flat[i];
         const Transform world = placement(f.world, f.shape->at);
@@ -345,7 +401,22 @@ json scene_to_specula(const SceneItems& s, const SceneImport& o) {
         if (use == name)
             for (auto& [n, mj] : made)
                 materials[n] = std::move(mj);
-        json obj = shape_json(*f.shape);
+        json obj;
+        if (f.shape->kind == Object::Kind::Mesh) {
+            if (!o.files)
+                throw SyntaxError(f.shape->at,
+                                  "a mesh2 is imported as an OBJ file beside the "
+                                  "scene, and this import writes no files");
+            const std::string path = o.mesh_base + "-mesh" + std::to_string(meshes++) + ".obj";
+            o.files->emplace_back(path, obj_text(*f.shape->mesh));
+            // POV-Ray shades a mesh2 with normals smoothly and one without flat.
+            obj = {{"type", "mesh"},
+                   {"file", std::filesystem::path(path).filename().string()},
+                   {"shading", f.shape->mesh->normals.empty() ? "flat" : "phong"}};
+            if (!f.shape->mesh->normals.empty()) obj["normals"] = "file";
+        } else {
+            obj = shape_json(*f.shape);
+        }
         obj["material"] = use;
         const json t = steps_json(f.world);
         if (!t.empty()) obj["transform"] = t;

@@ -7,6 +7,10 @@
 // POV-Ray's rule that an object's steps written before it do not move it.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "importer/pov_to_specula.h"
@@ -16,6 +20,11 @@ namespace specula::pov {
 
 struct SceneImport {
     int width = 320, height = 240;  // POV-Ray's +W and +H
+    /// Where each mesh2 goes as an OBJ: "<mesh_base>-mesh<k>.obj", which the scene names by its
+    /// file name alone (the scene file is written beside it). The OBJ texts are appended to
+    /// `files` as (path, text) for the caller to write; without `files` a mesh2 is refused.
+    std::string mesh_base = "scene";
+    std::vector<std::pair<std::string, std::string>>* files = nullptr;
     const Registry* registry = &Registry::global();
     DefaultMaps default_maps;
 };

@@ -127,18 +127,26 @@ using ColourMap = std::vector<MapEntry>;
 
 using Vec3 = std::array<double, 3>;
 
-/// An object: a sphere, plane or box, or a union of objects, in POV-Ray's axes. Each texture
+/// A mesh2's arrays as written, in POV-Ray's axes; the index arrays are 0-based.
+struct Mesh2 {
+    std::vector<Vec3> vertices, normals;
+    std::vector<std::array<double, 2>> uvs;
+    std::vector<std::array<long long, 3>> faces, normal_indices, uv_indices;
+};
+
+/// An object: a sphere, plane, box or mesh2, or a union of objects, in POV-Ray's axes. Each texture
 /// layer remembers how many of the object's steps came before it: those move the object but
 /// not that layer (`sphere { 0, 1 translate x pigment { P } }` leaves P in place).
 struct Object {
-    enum class Kind { Sphere, Plane, Box, Union } kind = Kind::Sphere;
+    enum class Kind { Sphere, Plane, Box, Mesh, Union } kind = Kind::Sphere;
     Vec3 a{0, 0, 0}, b{0, 0, 0};  // centre; normal; corners
     double r = 0;                 // radius; the plane's distance along its unit normal
     std::optional<Texture> texture;
     std::vector<std::size_t> layer_steps;  // per layer of `texture`: steps before it
     std::optional<Interior> interior;
     std::vector<Step> transform;
-    std::vector<Object> children;  // a union's
+    std::vector<Object> children;       // a union's
+    std::shared_ptr<const Mesh2> mesh;  // a mesh2's, shared by the copies `object { }` makes
     Position at;
 };
 

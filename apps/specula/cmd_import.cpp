@@ -2,6 +2,7 @@
 // `specula import FILE.inc|FILE.pov... -o OUT.json`: a POV-Ray scene as a Specula scene, or,
 // for files without scene items, their material items as a Specula material library (a scene
 // file holding materials only), each item by its name.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -98,8 +99,28 @@ int run_import(const ImportArgs& a) {
         si.width = a.width;
         si.height = a.height;
         si.default_maps = default_maps;
+        std::vector<std::pair<std::string, std::string>> meshes;
+        si.mesh_base = (fs::path(a.output).parent_path() / fs::path(a.output).stem()).string();
+        si.files = &meshes;
         const json scene = pov::scene_to_specula(parser.scene(), si);
-        write_checked(scene, a.output, a.files.front());
+        // The meshes first, since the scene is checked by loading it; none stays on failure.
+        std::vector<std::string> written;
+        try {
+            for (const auto& [path, text] : meshes) {
+                if (std::find(a.files.begin(), a.files.end(), path) != a.files.end())
+                    throw InputError(path +
+                                     ": the mesh file import writes would replace an "
+                                     "input; choose another -o");
+                detail::write_text_atomic(path, text);
+                written.push_back(path);
+            }
+            write_checked(scene, a.output, a.files.front());
+        } catch (...) {
+            std::error_code ec;
+            for (const std::string& w : written)
+                fs::remove(w, ec);
+            throw;
+        }
         std::printf("%s: a scene of %zu object%s, %zu light%s and %zu material%s\n",
                     a.output.c_str(), scene["objects"].size(),
                     scene["objects"].size() == 1 ? "" : "s", scene["lights"].size(),

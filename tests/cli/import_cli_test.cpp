@@ -79,8 +79,11 @@ TEST_F(Import, ErrorsNameFileLineAndColumnAndWriteNothing) {
                  "1:34: undefined identifier 'Undefined' (expected a colour)");
     expect_error("#declare F = finish { phong 0.5 phong_size }\n",
                  "1:44: expected an expression, got '}'");
+    expect_error("#declare P = pigment { function { x } }\n",
+                 "1:24: the pigment 'function' is not supported by import");
     expect_error("#declare P = pigment { image_map { png \"a.png\" } }\n",
-                 "1:24: the pigment 'image_map' is not supported by import");
+                 "1:40: cannot find the image file \"a.png\" (searched beside the file that "
+                 "names it and on the search path)");
     EXPECT_EQ(
         run("import " + write("ok.inc", "#declare A = 1;") + " -o " + (dir / "x.txt").string()), 2);
     EXPECT_NE(err.find("expected an output name ending in .json"), std::string::npos) << err;
@@ -101,6 +104,16 @@ TEST_F(Import, AScenesCameraLightsAndObjectsBecomeASceneThatRenders) {
     EXPECT_EQ(j["image"]["width"], 32);
     EXPECT_EQ(j["camera"]["right"][0], 2.0);
     EXPECT_EQ(run("render " + s + " -o " + (dir / "o.exr").string()), 0) << err;
+    // A mesh2 lands beside the scene as an OBJ the scene names.
+    const std::string m = write("mesh.pov",
+                                "camera { location <0, 0, -3> look_at 0 }\n"
+                                "light_source { <0, 2, -3> rgb 1 }\n"
+                                "mesh2 { vertex_vectors { 3, <-1, -1, 0>, <1, -1, 0>, <0, 1, 0> }\n"
+                                "  face_indices { 1, <0, 1, 2> } pigment { rgb 1 } }\n");
+    const std::string ms = (dir / "tri.json").string();
+    ASSERT_EQ(run("import " + m + " -o " + ms), 0) << err;
+    EXPECT_TRUE(fs::is_regular_file(dir / "tri-mesh0.obj"));
+    EXPECT_EQ(run("render " + ms + " -o " + (dir / "tri.exr").string()), 0) << err;
     // A scene has no material items to pick.
     EXPECT_EQ(run("import --material X " + f + " -o " + s), 2);
     EXPECT_NE(err.find("is a scene"), std::string::npos) << err;

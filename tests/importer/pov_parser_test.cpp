@@ -243,12 +243,12 @@ TEST(PovBlocks, PigmentsPatternsMapsTexturesAndMaterials) {
     ASSERT_TRUE(m.texture && m.interior);
     EXPECT_EQ(m.interior->ior, 1.5);
     EXPECT_EQ(m.texture->layers[0].pigment->colour[3], 0.9);
-    EXPECT_EQ(error_of("#declare X = pigment { image_map { png \"a.png\" } }"),
-              "t.inc:1:24: the pigment 'image_map' is not supported by import");
+    EXPECT_EQ(error_of("#declare X = pigment { function { x } }"),
+              "t.inc:1:24: the pigment 'function' is not supported by import");
     EXPECT_EQ(error_of("#declare X = pigment { Nothing }"),
               "t.inc:1:24: undefined identifier 'Nothing' (expected a colour)");
-    EXPECT_EQ(error_of("sky_sphere { }"),
-              "t.inc:1:1: the scene item 'sky_sphere' is not supported by import");
+    EXPECT_EQ(error_of("rainbow { }"),
+              "t.inc:1:1: the scene item 'rainbow' is not supported by import");
 }
 
 // A normal block becomes the material's "normal" on POV-Ray's method: its pattern (bozo and

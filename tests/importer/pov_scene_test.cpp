@@ -200,6 +200,41 @@ TEST(PovScene, ImagesBecomeSpeculasImagePatternAndTheSkyItsEnvironment) {
     fs::remove_all(dir);
 }
 
+TEST(PovScene, AMesh2BecomesAnObjBesideTheScene) {
+    Parser p;
+    p.parse_text(
+        "mesh2 { vertex_vectors { 3, <0, 0, 0>, <1, 0, 0>, <0, 1, 2> }\n"
+        "  normal_vectors { 1, <0, 0, -1> } uv_vectors { 2, <0, 0>, <1, 1> }\n"
+        "  face_indices { 1, <0, 1, 2> } normal_indices { 1, <0, 0, 0> }\n"
+        "  uv_indices { 1, <0, 1, 1> } pigment { rgb 1 } translate x }\n",
+        "m.pov");
+    std::vector<std::pair<std::string, std::string>> files;
+    SceneImport si;
+    si.mesh_base = "/out/room";
+    si.files = &files;
+    const json s = scene_to_specula(p.scene(), si);
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(files[0].first, "/out/room-mesh0.obj");
+    EXPECT_EQ(files[0].second,
+              "# Imported from a POV-Ray mesh2 by specula import\n"
+              "v 0 0 -0\nv 1 0 -0\nv 0 1 -2\nvt 0 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/2/1\n");
+    const json& o = s["objects"][0];
+    EXPECT_EQ(o["type"], "mesh");
+    EXPECT_EQ(o["file"], "room-mesh0.obj");
+    EXPECT_EQ(o["shading"], "phong");
+    EXPECT_EQ(o["normals"], "file");
+    EXPECT_EQ(o["transform"][0]["translate"], json::array({1.0, 0.0, 0.0}));
+    const std::string tri = "mesh2 { vertex_vectors { 3, 0, x, y } ";
+    EXPECT_EQ(error_of(tri + "face_indices { 1, <0, 1, 3> } }"),
+              "s.pov:1:39: a mesh2's vertex index 3 is past its 3 entries");
+    EXPECT_EQ(error_of(tri + "}"), "s.pov:1:39: a mesh2 needs face_indices");
+    EXPECT_EQ(error_of("mesh2 { vertex_vectors { 1e8, 0 } }"),
+              "s.pov:1:26: a vertex_vectors count must be a whole number in [0, 10^7]");
+    EXPECT_EQ(error_of(tri + "texture_list { 1, texture { } } }"),
+              "s.pov:1:39: a mesh2's texture_list (per-vertex textures) is not supported by "
+              "import");
+}
+
 // Each suite case imported from a POV-Ray file holds what import makes of that file now.
 TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
     const fs::path suite = fs::path(SPECULA_TEST_DIR) / ".." / "validation" / "suite";

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -55,11 +56,8 @@ const std::map<std::string, std::string>& not_round_tripped() {
         {"pattern_transparent_shadows", "a patterned texture"},
         {"pov_list_patterns", "a patterned texture"},
         {"mesh_facets", "'prism'"},
-        {"mesh_far_from_origin", "'mesh2'"},
-        {"mesh_flat", "'mesh2'"},
-        {"mesh_gouraud", "'mesh2'"},
-        {"mesh_phong", "'mesh2'"},
-        {"mesh_obj_uv", "'mesh2'"},
+        {"mesh_far_from_origin", "texture_list"},  // Gouraud: per-vertex textures
+        {"mesh_gouraud", "texture_list"},
     };
     return m;
 }
@@ -92,6 +90,7 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
         const std::string sdl = ex.text;
         const auto listed_it = not_round_tripped().find(name);
         nlohmann::json imported;
+        std::vector<std::pair<std::string, std::string>> files;
         try {
             pov::ParseOptions po;
             po.include_path.push_back(pov::povray_include_dir());
@@ -102,6 +101,8 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
             pov::SceneImport si;
             si.width = original.width;
             si.height = original.height;
+            si.mesh_base = (work / name / name).string();
+            si.files = &files;
             imported = pov::scene_to_specula(p.scene(), si);
         } catch (const InputError& err) {
             if (listed_it == not_round_tripped().end()) {
@@ -115,7 +116,9 @@ TEST(RoundTrip, EverySuiteSceneImportReadsComesBackAsTheSamePicture) {
         }
         EXPECT_TRUE(listed_it == not_round_tripped().end())
             << name << " imports now: take it off the list";
-        const Scene back = load_scene_text(imported.dump(), name + ".json");
+        for (const auto& [path, text] : files)
+            std::ofstream(path) << text;
+        const Scene back = load_scene_text(imported.dump(), (work / name / "back.json").string());
         RenderOptions opts;
         opts.textures = &textures;
         opts.pov_noise = &noise;
