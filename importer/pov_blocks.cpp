@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-// The material blocks of POV-Ray's language: finish, pigment, normal, texture (with layers),
-// interior, material and colour map, each starting from an identifier of its kind when one
-// comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md).
+// The material blocks of POV-Ray's language below a texture: finish, pigment, normal, interior,
+// colour map and the transformations, each starting from an identifier of its kind when one
+// comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md). Textures and
+// materials are importer/pov_texture_blocks.cpp.
 #include <cmath>
 #include <set>
 
+#include "importer/pov_keywords.h"
 #include "importer/pov_parser.h"
 
 namespace specula::pov {
-namespace {
 
 const std::set<std::string>& pattern_names() {
     static const std::set<std::string> n = {
@@ -19,16 +20,73 @@ const std::set<std::string>& pattern_names() {
     return n;
 }
 
-// How many colours a list pattern takes (checker A, B).
 int list_entries(const std::string& pattern) {
     return pattern == "hexagon" ? 3 : pattern == "checker" || pattern == "brick" ? 2 : 0;
 }
+
+namespace {
 
 Vec scalar(double x) {
     Vec v;
     v.size = 1;
     v.v[0] = x;
     return v;
+}
+
+// The steps that undo `steps`: each inverted, in the opposite order. A rotation undoes its
+// three turns last first; a matrix is inverted as the affine map it is.
+std::vector<Step> inverse_steps(const std::vector<Step>& steps, const Position& at) {
+    std::vector<Step> out;
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+        Step s = *it;
+        switch (s.kind) {
+            case Step::Kind::Translate:
+                for (int i = 0; i < 3; ++i)
+                    s.m[std::size_t(i)] = -s.m[std::size_t(i)];
+                out.push_back(s);
+                break;
+            case Step::Kind::Scale:
+                for (int i = 0; i < 3; ++i)
+                    s.m[std::size_t(i)] = 1.0 / s.m[std::size_t(i)];
+                out.push_back(s);
+                break;
+            case Step::Kind::Rotate:
+                for (int axis = 2; axis >= 0; --axis) {
+                    Step r;
+                    r.kind = Step::Kind::Rotate;
+                    r.m[std::size_t(axis)] = -s.m[std::size_t(axis)];
+                    out.push_back(r);
+                }
+                break;
+            case Step::Kind::Matrix: {
+                // Rows a, b, c of the linear part act on row vectors; t the translation.
+                const auto& m = s.m;
+                const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) -
+                                   m[1] * (m[3] * m[8] - m[5] * m[6]) +
+                                   m[2] * (m[3] * m[7] - m[4] * m[6]);
+                if (!(std::abs(det) > 1e-300))
+                    throw SyntaxError(at, "a transform with a singular matrix has no inverse");
+                std::array<double, 12> r{};
+                r[0] = (m[4] * m[8] - m[5] * m[7]) / det;
+                r[1] = (m[2] * m[7] - m[1] * m[8]) / det;
+                r[2] = (m[1] * m[5] - m[2] * m[4]) / det;
+                r[3] = (m[5] * m[6] - m[3] * m[8]) / det;
+                r[4] = (m[0] * m[8] - m[2] * m[6]) / det;
+                r[5] = (m[2] * m[3] - m[0] * m[5]) / det;
+                r[6] = (m[3] * m[7] - m[4] * m[6]) / det;
+                r[7] = (m[1] * m[6] - m[0] * m[7]) / det;
+                r[8] = (m[0] * m[4] - m[1] * m[3]) / det;
+                for (int j = 0; j < 3; ++j)
+                    r[std::size_t(9 + j)] =
+                        -(m[9] * r[std::size_t(j)] + m[10] * r[std::size_t(3 + j)] +
+                          m[11] * r[std::size_t(6 + j)]);
+                s.m = r;
+                out.push_back(s);
+                break;
+            }
+        }
+    }
+    return out;
 }
 
 }  // namespace
@@ -107,7 +165,24 @@ bool Parser::transform_step(std::vector<Step>& steps, const Token& t) {
         --m_in_vector;
         expect_symbol(">");
     } else if (t.word("transform")) {
-        unsupported(t, "'transform'");
+        // transform { steps [inverse] }: the steps, or their inverse, as POV-Ray composes them.
+        expect_open("transform");
+        std::vector<Step> inner;
+        bool inverse = false;
+        for (;;) {
+            const Token u = next();
+            if (u.symbol("}")) break;
+            if (u.word("inverse")) {
+                inverse = true;
+            } else if (!transform_step(inner, u)) {
+                if (u.kind == Token::Kind::Identifier && lookup(u.text))
+                    unsupported(u, "a declared transform");
+                expected(u, "translate, rotate, scale, matrix, inverse or '}' in a transform");
+            }
+        }
+        if (inverse) inner = inverse_steps(inner, t.at);
+        steps.insert(steps.end(), inner.begin(), inner.end());
+        return true;
     } else {
         return false;
     }
@@ -481,91 +556,6 @@ Interior Parser::interior(const Token& k) {
             unsupported(t, "'media'");
         } else {
             expected(t, "an interior keyword or '}'");
-        }
-    }
-}
-
-Texture Parser::texture(const Token& k) {
-    expect_open("texture");
-    Texture tx;
-    TextureLayer layer;
-    layer.at = k.at;
-    bool first = true, from_identifier = false, uv = false;
-    for (;;) {
-        const Token t = next();
-        if (t.symbol("}")) break;
-        const bool at_start = first;
-        first = false;
-        if (at_start && copy_identifier(t, tx)) {
-            from_identifier = true;
-            continue;
-        }
-        // What follows an identifier modifies its top layer (or all layers, for transforms).
-        TextureLayer& target = from_identifier && !tx.layers.empty() ? tx.layers.back() : layer;
-        if (t.word("uv_mapping")) {
-            uv = true;
-        } else if (t.word("pigment")) {
-            target.pigment = pigment(t);
-        } else if (t.word("normal")) {
-            target.normal = normal(t);
-        } else if (t.word("finish")) {
-            target.finish = finish(t);
-        } else if (transform_step(target.transform, t)) {
-            if (from_identifier) {
-                const Step s = target.transform.back();
-                target.transform.pop_back();
-                for (TextureLayer& l : tx.layers)
-                    l.transform.push_back(s);
-            }
-        } else if (pattern_names().count(t.text) || t.word("texture_map") ||
-                   t.word("material_map") || t.word("image_pattern")) {
-            unsupported(t, "a patterned texture ('" + t.text + "')");
-        } else {
-            expected(t, "pigment, normal, finish, a transformation or '}' in a texture");
-        }
-    }
-    if (!from_identifier) tx.layers.push_back(layer);
-    // A texture's uv_mapping maps each of its patterns.
-    if (uv)
-        for (TextureLayer& l : tx.layers) {
-            if (l.pigment && l.pigment->pattern) l.pigment->pattern->uv = true;
-            if (l.normal) l.normal->pattern.uv = true;
-        }
-    return tx;
-}
-
-Material Parser::material(const Token& k) {
-    expect_open("material");
-    Material m;
-    m.at = k.at;
-    bool first = true;
-    for (;;) {
-        const Token t = next();
-        if (t.symbol("}")) return m;
-        const bool at_start = first;
-        first = false;
-        if (at_start && copy_identifier(t, m)) {
-            m.at = k.at;
-            continue;
-        }
-        if (t.word("texture")) {
-            Texture tx = texture(t);
-            while (peek().word("texture")) {
-                const Token more = next();
-                Texture l = texture(more);
-                tx.layers.insert(tx.layers.end(), l.layers.begin(), l.layers.end());
-            }
-            m.texture = std::move(tx);
-        } else if (t.word("interior")) {
-            m.interior = interior(t);
-        } else if (t.word("translate") || t.word("rotate") || t.word("scale") || t.word("matrix")) {
-            if (!m.texture) expected(t, "a texture before a transformation in a material");
-            std::vector<Step> steps;
-            transform_step(steps, t);
-            for (TextureLayer& l : m.texture->layers)
-                l.transform.push_back(steps.back());
-        } else {
-            expected(t, "texture, interior, a transformation or '}' in a material");
         }
     }
 }

@@ -129,6 +129,9 @@ class Parser {
     Normal normal(const Token& keyword);
     Interior interior(const Token& keyword);
     Texture texture(const Token& keyword);
+    Texture texture_body(const Token& keyword, const char* close);
+    void texture_pattern(TextureLayer& layer, const Token& name);
+    void texture_map(TextureLayer& layer, const Token& keyword);
     Material material(const Token& keyword);
 
     // Scene items (importer/pov_scene_blocks.cpp).

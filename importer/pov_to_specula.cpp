@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "importer/pov_to_specula.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -80,14 +81,8 @@ json image_keys(const Pattern& p) {
     return j;
 }
 
-json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
-    if (p.name == "image") {
-        if (c >= 0) throw SyntaxError(p.at, "an image's filter or transmit channel");
-        json j = image_keys(p);
-        const json t = steps(p.transform, outer);
-        if (!t.empty()) j["transform"] = t;
-        return j;
-    }
+// A pattern's keys without its map: the plugin, its keywords, wave, mapping and placement.
+json pattern_keys(const Pattern& p, const std::vector<Step>& outer, const Registry& reg) {
     const std::string plugin = p.name == "bozo" ? "noise" : p.name;
     const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
     if (!pp) throw SyntaxError(p.at, "the pattern '" + p.name + "' is not supported by import");
@@ -116,6 +111,21 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
         if (p.wave == "poly") throw SyntaxError(p.at, "'poly_wave' is not supported by import");
         j["wave"] = p.wave;
     }
+    if (p.uv) j["mapping"] = "uv";
+    const json t = steps(p.transform, outer);
+    if (!t.empty()) j["transform"] = t;
+    return j;
+}
+
+json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
+    if (p.name == "image") {
+        if (c >= 0) throw SyntaxError(p.at, "an image's filter or transmit channel");
+        json j = image_keys(p);
+        const json t = steps(p.transform, outer);
+        if (!t.empty()) j["transform"] = t;
+        return j;
+    }
+    json j = pattern_keys(p, outer, reg);
     json map = json::array();
     std::vector<MapEntry> entries = p.map;
     if (entries.empty())  // no colour map: POV-Ray's grey ramp (the patterns with own maps
@@ -129,9 +139,6 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
             map.push_back(json::array({e.value, out}));
     }
     j["map"] = map;
-    if (p.uv) j["mapping"] = "uv";
-    const json t = steps(p.transform, outer);
-    if (!t.empty()) j["transform"] = t;
     return j;
 }
 
@@ -233,29 +240,197 @@ json finish_terms(json m, const Finish& f) {
     return m;
 }
 
-// One texture layer as a material; `interior` adds the solid's keys.
 json layer_material(const TextureLayer& l, const Interior* in, const Registry& reg,
-                    const DefaultMaps& maps) {
+                    const DefaultMaps& maps, const std::vector<Step>& outer = {});
+
+// A term a texture of a patterned texture leaves out, as the same term at zero, so that the
+// textures can be told apart by their values alone.
+json zero_term(const std::string& term, json like) {
+    static const std::map<std::string, std::vector<std::string>> coefficients = {
+        {"ambient", {"ka"}},
+        {"emission", {"ke"}},
+        {"lambert", {"kd"}},
+        {"phong", {"ks"}},
+        {"blinn_phong", {"ks"}},
+        {"mirror", {"kr", "kr_min"}},
+        {"transparent", {"filter", "transmit"}}};
+    const auto it = coefficients.find(term);
+    if (it == coefficients.end() || !like.is_object()) return nullptr;
+    for (const std::string& k : it->second)
+        like[k] = like.contains(k) && like[k].is_array() ? json::array({0.0, 0.0, 0.0}) : json(0.0);
+    return like;
+}
+
+// The value a texture's material leaves out when it is the default (finish_terms), which a
+// patterned texture's other textures may set.
+json omitted(const std::string& path) {
+    static const std::map<std::string, json> d = {{"/lambert/brilliance", 1.0},
+                                                  {"/lambert/albedo", false},
+                                                  {"/lambert/kd_back", 0.0},
+                                                  {"/lambert/crand", 0.0},
+                                                  {"/phong/metallic", 0.0},
+                                                  {"/phong/albedo", false},
+                                                  {"/blinn_phong/metallic", 0.0},
+                                                  {"/blinn_phong/albedo", false},
+                                                  {"/mirror/fresnel", false},
+                                                  {"/mirror/falloff", 1.0},
+                                                  {"/mirror/exponent", 1.0},
+                                                  {"/mirror/metallic", 0.0},
+                                                  {"/transparent/conserve_energy", false},
+                                                  {"/irid", 0.0},
+                                                  {"/irid_thickness", 0.0},
+                                                  {"/irid_turbulence", 0.0}};
+    const auto it = d.find(path);
+    return it == d.end() ? json(nullptr) : it->second;
+}
+
+// What a texture_map blends: POV-Ray mixes the textures' shaded colours, Specula the inputs
+// it binds, which agree where the colour is affine in each input and no two of them that
+// vary multiply each other.
+bool blends_linearly(const std::vector<std::string>& varying) {
+    static const std::set<std::string> linear = {
+        "/lambert/kd",  "/phong/ks",  "/blinn_phong/ks",     "/ambient/ka",
+        "/emission/ke", "/mirror/kr", "/transparent/filter", "/transparent/transmit"};
+    bool colour = false, scales_colour = false;
+    for (const std::string& v : varying) {
+        if (v == "/color") {
+            colour = true;
+        } else if (!linear.count(v)) {
+            return false;
+        } else if (v == "/lambert/kd" || v == "/ambient/ka" || v == "/transparent/filter") {
+            scales_colour = true;
+        }
+    }
+    return !(colour && scales_colour);
+}
+
+// The materials of a patterned texture's textures made one: where they agree the value stays,
+// where they differ the input follows the pattern, with a map of their values.
+json merge(const std::vector<json>& subs, const std::string& path, const Pattern& p,
+           const std::vector<double>& values, const json& keys, std::vector<std::string>& varying) {
+    bool same = true;
+    for (const json& m : subs)
+        same = same && m == subs[0];
+    if (same) return subs[0];
+    const bool objects = std::all_of(subs.begin(), subs.end(), [](const json& m) {
+        return m.is_object() && !m.contains("pattern");
+    });
+    if (objects) {
+        std::set<std::string> names;
+        for (const json& m : subs)
+            for (const auto& [k, v] : m.items())
+                names.insert(k);
+        json out = json::object();
+        for (const std::string& k : names) {
+            std::vector<json> parts;
+            const json* like = nullptr;
+            for (const json& m : subs)
+                if (m.contains(k)) like = &m[k];
+            for (const json& m : subs) {
+                if (m.contains(k)) {
+                    parts.push_back(m[k]);
+                    continue;
+                }
+                json z = omitted(path + "/" + k);
+                if (z.is_null() && path.empty()) z = zero_term(k, *like);
+                if (z.is_null())
+                    throw SyntaxError(p.at, "the textures of this patterned texture differ in '" +
+                                                path + "/" + k +
+                                                "', which one of them leaves out and Specula "
+                                                "cannot set to nothing");
+                parts.push_back(z);
+            }
+            out[k] = merge(parts, path + "/" + k, p, values, keys, varying);
+        }
+        return out;
+    }
+    for (const json& m : subs)
+        if (!(m.is_number() || (m.is_array() && m.size() == 3)))
+            throw SyntaxError(p.at, "the textures of this patterned texture differ in '" + path +
+                                        "', which Specula cannot bind to the pattern (a "
+                                        "pattern in each, or a setting that is not a number "
+                                        "or a colour)");
+    varying.push_back(path);
+    json b = keys;
+    json map = json::array();
+    for (std::size_t i = 0; i < subs.size(); ++i)
+        map.push_back(p.list ? subs[i] : json::array({values[i], subs[i]}));
+    b["map"] = map;
+    return b;
+}
+
+json patterned_material(const TextureLayer& l, const Registry& reg, const DefaultMaps& maps,
+                        const std::vector<Step>& outer) {
+    const Pattern& p = *l.pattern;
+    if (p.list && int(l.entries.size()) != (p.name == "hexagon" ? 3 : 2))
+        throw SyntaxError(
+            p.at, "'" + p.name + "' takes " + (p.name == "hexagon" ? "3" : "2") + " textures");
+    // The patterned texture's own steps move its pattern and its textures alike.
+    std::vector<Step> all = l.transform;
+    all.insert(all.end(), outer.begin(), outer.end());
+    std::vector<json> subs;
+    std::vector<double> values;
+    for (const auto& [v, t] : l.entries) {
+        if (t->layers.size() != 1)
+            throw SyntaxError(p.at,
+                              "a layered texture within a patterned texture is not "
+                              "supported by import");
+        subs.push_back(layer_material(t->layers[0], nullptr, reg, maps, all));
+        values.push_back(v);
+    }
+    std::vector<std::string> varying;
+    const json keys = pattern_keys(p, all, reg);
+    json m = merge(subs, "", p, values, keys, varying);
+    if (!p.list && !blends_linearly(varying)) {
+        std::string what;
+        for (const std::string& v : varying)
+            what += (what.empty() ? "" : ", ") + v;
+        throw SyntaxError(p.at, "a texture_map whose textures differ in " + what +
+                                    " is not supported by import: POV-Ray blends the textures' "
+                                    "colours, Specula the inputs, and these do not blend alike");
+    }
+    return m;
+}
+
+// One texture layer as a material; `interior` adds the solid's keys; `outer`, the steps of the
+// patterned textures it stands in, moves its patterns after its own.
+json layer_material(const TextureLayer& l, const Interior* in, const Registry& reg,
+                    const DefaultMaps& maps, const std::vector<Step>& outer) {
+    if (l.pattern) {
+        json m = patterned_material(l, reg, maps, outer);
+        if (in) {  // the interior's keys, which no texture sets
+            const json solid = layer_material(TextureLayer{}, in, reg, maps);
+            for (const char* k : {"ior", "fade_distance", "fade_power", "fade_color", "caustics",
+                                  "dispersion", "dispersion_samples"})
+                if (solid.contains(k)) m[k] = solid[k];
+        }
+        return m;
+    }
+    std::vector<Step> steps_out = l.transform;
+    steps_out.insert(steps_out.end(), outer.begin(), outer.end());
     json m = json::object();
     const Pigment pg = l.pigment ? *l.pigment : Pigment{};
     double filter = 0, transmit = 0;
     json filter_j, transmit_j;
     if (pg.pattern) {
         const Pattern p = with_default_map(*pg.pattern, maps);
-        m["color"] = binding(p, -1, l.transform, reg);
+        m["color"] = binding(p, -1, steps_out, reg);
+        // A channel the map holds at one value is that value, not a binding.
         bool f = false, t = false;
         for (const MapEntry& e : p.map) {
-            f = f || e.colour[3] != 0;
-            t = t || e.colour[4] != 0;
+            f = f || e.colour[3] != p.map[0].colour[3];
+            t = t || e.colour[4] != p.map[0].colour[4];
         }
-        if (f) filter_j = binding(p, 3, l.transform, reg);
-        if (t) transmit_j = binding(p, 4, l.transform, reg);
+        if (f) filter_j = binding(p, 3, steps_out, reg);
+        if (t) transmit_j = binding(p, 4, steps_out, reg);
+        if (!f && !p.map.empty()) filter = p.map[0].colour[3];
+        if (!t && !p.map.empty()) transmit = p.map[0].colour[4];
     } else {
         m["color"] = rgb(pg.colour);
         filter = pg.colour[3];
         transmit = pg.colour[4];
     }
-    if (l.normal) m["normal"] = normal_binding(*l.normal, l.transform, reg);
+    if (l.normal) m["normal"] = normal_binding(*l.normal, steps_out, reg);
     const Finish f = l.finish ? *l.finish : Finish{};
     m = finish_terms(m, f);
     if (filter != 0 || transmit != 0 || !filter_j.is_null() || !transmit_j.is_null()) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -94,11 +95,17 @@ struct Interior {
     Position at;
 };
 
-/// One texture layer: its pigment, normal and finish (absent: POV-Ray's defaults).
+struct Texture;
+
+/// One texture layer: its pigment, normal and finish (absent: POV-Ray's defaults), or a
+/// patterned texture: a pattern choosing between textures (checker's two, a texture_map's
+/// [value, texture] entries, whose value is ignored for list patterns).
 struct TextureLayer {
     std::optional<Pigment> pigment;
     std::optional<Normal> normal;
     std::optional<Finish> finish;
+    std::optional<Pattern> pattern;
+    std::vector<std::pair<double, std::shared_ptr<const Texture>>> entries;
     std::vector<Step> transform;
     Position at;
 };

@@ -15,6 +15,7 @@
 
 #include "importer/pov_parser.h"
 #include "importer/pov_scene_to_specula.h"
+#include "materials/model/transform.h"
 
 namespace specula::pov {
 namespace {
@@ -235,12 +236,80 @@ TEST(PovScene, AMesh2BecomesAnObjBesideTheScene) {
               "import");
 }
 
+TEST(PovScene, PatternedTexturesBindWhatTheirTexturesDifferIn) {
+    const json s = scene_of(
+        "sphere { 0, 1 texture { checker\n"
+        "  texture { pigment { rgb 1 } finish { phong 0.5 } }\n"
+        "  texture { pigment { rgb <1, 0, 0> } }\n"
+        "  scale 2 } }\n"
+        "sphere { 0, 1 texture { gradient x texture_map {\n"
+        "  [0 pigment { rgb 1 } finish { diffuse 0.2 }] [1 pigment { rgb 1 } finish { diffuse 0.8 "
+        "}]\n"
+        "  } } }\n");
+    const json& a = s["materials"][s["objects"][0]["material"].get<std::string>()];
+    EXPECT_EQ(a["color"]["pattern"], "checker");
+    EXPECT_EQ(a["color"]["map"], json::parse("[[1.0, 1.0, 1.0], [1.0, 0.0, 0.0]]"));
+    EXPECT_EQ(a["color"]["transform"][0]["scale"], json::array({2.0, 2.0, 2.0}));
+    // The texture without a highlight has the same highlight at zero.
+    EXPECT_EQ(a["phong"]["ks"]["map"], json::parse("[0.5, 0.0]"));
+    EXPECT_EQ(a["phong"]["ns"], 40.0);
+    EXPECT_EQ(a["lambert"]["kd"], 0.6);
+    const json& b = s["materials"][s["objects"][1]["material"].get<std::string>()];
+    EXPECT_EQ(b["lambert"]["kd"]["pattern"], "gradient");
+    EXPECT_EQ(b["lambert"]["kd"]["map"], json::parse("[[0.0, 0.2], [1.0, 0.8]]"));
+    EXPECT_EQ(b["color"], json::array({1.0, 1.0, 1.0}));
+    // POV-Ray blends colours, Specula inputs: an exponent does not blend alike.
+    EXPECT_NE(error_of("sphere { 0, 1 texture { gradient x texture_map {\n"
+                       "  [0 finish { phong 1 phong_size 10 }] [1 finish { phong 1 phong_size "
+                       "90 }] } } }\n")
+                  .find("a texture_map whose textures differ in /phong/ns is not supported"),
+              std::string::npos);
+    EXPECT_EQ(error_of("sphere { 0, 1 texture { checker texture { } texture { } texture { } } "
+                       "}\n"),
+              "s.pov:1:57: expected no more than 2 textures after checker, got 'texture'");
+    EXPECT_EQ(error_of("sphere { 0, 1 texture { checker } }\n"),
+              "s.pov:1:25: a patterned texture needs its textures (a list or a texture_map)");
+}
+
+TEST(PovScene, ATransformBlockAndItsInverseUndoEachOther) {
+    const json s = scene_of(
+        "sphere { 0, 1 pigment { checker rgb 0, rgb 1 rotate <10, 20, 30> scale <1, 2, 3> "
+        "translate <1, 2, 3> matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6>\n"
+        "  transform { rotate <10, 20, 30> scale <1, 2, 3> translate <1, 2, 3>\n"
+        "              matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6> inverse } } }\n");
+    const json t =
+        s["materials"][s["objects"][0]["material"].get<std::string>()]["color"]["transform"];
+    std::vector<TransformStep> steps;
+    for (const json& j : t) {
+        TransformStep st;
+        if (j.contains("rotate")) {
+            st.kind = TransformStep::Kind::Rotate;
+            st.v = {j["rotate"][0], j["rotate"][1], j["rotate"][2]};
+        } else if (j.contains("scale")) {
+            st.kind = TransformStep::Kind::Scale;
+            st.v = {j["scale"][0], j["scale"][1], j["scale"][2]};
+        } else if (j.contains("translate")) {
+            st.kind = TransformStep::Kind::Translate;
+            st.v = {j["translate"][0], j["translate"][1], j["translate"][2]};
+        } else {
+            st.kind = TransformStep::Kind::Matrix;
+            for (int i = 0; i < 12; ++i)
+                st.m[std::size_t(i)] = j["matrix"][std::size_t(i)];
+        }
+        steps.push_back(st);
+    }
+    const glm::dmat4 m = Transform(steps).matrix();
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k)
+            EXPECT_NEAR(m[i][k], i == k ? 1.0 : 0.0, 1e-12) << i << "," << k;
+}
+
 // Each suite case imported from a POV-Ray file holds what import makes of that file now.
 TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
     const fs::path suite = fs::path(SPECULA_TEST_DIR) / ".." / "validation" / "suite";
     int n = 0;
-    for (const char* name :
-         {"import_still_life", "import_lights_union_fog", "import_sun_ground_fog"}) {
+    for (const char* name : {"import_still_life", "import_lights_union_fog",
+                             "import_sun_ground_fog", "import_patterned_textures"}) {
         const fs::path dir = suite / name;
         ParseOptions o;
         if (const std::string inc = povray_include_dir(); !inc.empty())
@@ -255,7 +324,7 @@ TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
         EXPECT_EQ(mine, stored) << name << ": re-run specula import on " << name << ".pov";
         ++n;
     }
-    EXPECT_EQ(n, 3);
+    EXPECT_EQ(n, 4);
 }
 
 }  // namespace

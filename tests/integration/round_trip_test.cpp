@@ -48,13 +48,6 @@ const std::map<std::string, std::string>& not_round_tripped() {
         {"env_background_off", "'mesh'"},  // the map seen by mirrors only: an enclosing mesh
         {"env_filtered", "'mesh'"},
         {"env_classic", "'no_reflection'"},  // mirrors read the map at once
-        {"finish_backside", "a patterned texture"},
-        {"finish_brilliance", "a patterned texture"},
-        {"pattern_checker", "a patterned texture"},
-        {"pattern_far_from_origin", "a patterned texture"},
-        {"pattern_gradient", "a patterned texture"},
-        {"pattern_transparent_shadows", "a patterned texture"},
-        {"pov_list_patterns", "a patterned texture"},
         {"mesh_facets", "'prism'"},
         {"mesh_far_from_origin", "texture_list"},  // Gouraud: per-vertex textures
         {"mesh_gouraud", "texture_list"},
