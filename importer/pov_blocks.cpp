@@ -190,9 +190,11 @@ bool Parser::transform_step(std::vector<Step>& steps, const Token& t) {
     return true;
 }
 
-Finish Parser::finish(const Token& k) {
+Finish Parser::finish(const Token& k, const Finish* base) {
     expect_open("finish");
-    Finish f;
+    // A finish block modifies the finish it stands for (a texture's, copied from an identifier
+    // with the texture), as POV-Ray's Parse_Finish does; a finish identifier first replaces it.
+    Finish f = base ? *base : Finish{};
     f.at = k.at;
     bool first = true;
     for (;;) {

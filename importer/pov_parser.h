@@ -120,7 +120,7 @@ class Parser {
     // Blocks (importer/pov_blocks.cpp).
     Value block_value(const Token& keyword);
     bool block_keyword(const Token& t) const;
-    Finish finish(const Token& keyword);
+    Finish finish(const Token& keyword, const Finish* base = nullptr);
     void reflection(Finish& f);
     Pigment pigment(const Token& keyword);
     bool pattern_modifier(Pattern& p, const Token& t);

@@ -189,7 +189,7 @@ void Parser::object_modifier(Object& o, const Token& t) {
         l.pigment = pigment(t);
     } else if (t.word("finish")) {
         TextureLayer& l = only_layer();
-        l.finish = finish(t);
+        l.finish = finish(t, l.finish ? &*l.finish : nullptr);
     } else if (t.word("normal")) {
         TextureLayer& l = only_layer();
         l.normal = normal(t);

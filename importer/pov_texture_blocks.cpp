@@ -36,7 +36,7 @@ Texture Parser::texture_body(const Token& k, const char* close) {
         } else if (t.word("normal")) {
             target.normal = normal(t);
         } else if (t.word("finish")) {
-            target.finish = finish(t);
+            target.finish = finish(t, target.finish ? &*target.finish : nullptr);
         } else if (transform_step(target.transform, t)) {
             if (from_identifier) {
                 const Step s = target.transform.back();

@@ -215,6 +215,22 @@ TEST(PovBlocks, FinishesStartFromPovRaysDefaultsAndInherit) {
     EXPECT_EQ(i.irid_turbulence, 0.1);
     EXPECT_EQ(error_of("#declare X = finish { phong }"),
               "t.inc:1:29: expected an expression, got '}'");
+    // A finish block in a texture modifies the texture's finish, as POV-Ray's Parse_Finish
+    // does: stones1.inc's T_Stone6 keeps T_Grnt19's crand under its own phong.
+    const Texture t =
+        std::get<Texture>(value_of("#declare T = texture { finish { crand 0.02 ambient 0.3 } }\n"
+                                   "#declare X = texture { T finish { phong 1 phong_size 90 } }"));
+    EXPECT_EQ(t.layers[0].finish->crand, 0.02);
+    EXPECT_EQ(t.layers[0].finish->ambient[0], 0.3);
+    EXPECT_EQ(t.layers[0].finish->phong, 1);
+    // A finish identifier first replaces it.
+    const Texture u =
+        std::get<Texture>(value_of("#declare F = finish { phong 0.5 }\n"
+                                   "#declare T = texture { finish { crand 0.02 } }\n"
+                                   "#declare X = texture { T finish { F diffuse 0.3 } }"));
+    EXPECT_EQ(u.layers[0].finish->crand, 0);
+    EXPECT_EQ(u.layers[0].finish->phong, 0.5);
+    EXPECT_EQ(u.layers[0].finish->diffuse, 0.3);
 }
 
 TEST(PovBlocks, PigmentsPatternsMapsTexturesAndMaterials) {
