@@ -20,6 +20,7 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "materials/params/format.h"
 
 #ifndef SPECULA_VERSION
 #define SPECULA_VERSION "unknown"
@@ -146,7 +147,7 @@ BenchResult run_bench(const BenchOptions& opts) {
         std::string list;
         for (const std::string& k : known)
             list += (list.empty() ? "" : ", ") + k;
-        throw InputError("--knob " + name + ": expected one of " + list +
+        throw InputError("--knob " + printable(name) + ": expected one of " + list +
                          " (the knobs of the scenes selected)");
     }
     for (BenchSceneSpec& s : specs) {

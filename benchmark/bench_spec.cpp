@@ -10,6 +10,7 @@
 
 #include "benchmark/bench.h"
 #include "imaging/error.h"
+#include "imaging/input_file.h"
 
 namespace specula {
 
@@ -19,6 +20,7 @@ using nlohmann::json;
 namespace {
 
 json read_json(const fs::path& p) {
+    check_input_file(p.string(), "benchmark file", kMaxJsonFileBytes);
     std::ifstream in(p, std::ios::binary);
     if (!in) throw InputError(p.string() + ": cannot open");
     std::ostringstream s;

@@ -27,6 +27,17 @@ foreach(f IN LISTS suite_cases)
   configure_file(${f} ${seeds}/case/${name}.json COPYONLY)
 endforeach()
 
+# Hand-made seeds at the edges the checks guard (maps over POV-Ray's 256 entries, file
+# names POV-Ray cannot read back, footprint filters, tessellation products, files outside a
+# case's folder), beside the suite's.
+file(GLOB extra_seeds CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/*/*)
+foreach(f IN LISTS extra_seeds)
+  get_filename_component(d ${f} DIRECTORY)
+  get_filename_component(kind ${d} NAME)
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${seeds}/${kind}/extra_${name} COPYONLY)
+endforeach()
+
 # POV-Ray seeds: the suite's hand-written scenes and the standard include files.
 file(GLOB suite_povs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/validation/suite/*/*.pov)
 file(GLOB pov_includes /usr/share/povray-3.7/include/*.inc)

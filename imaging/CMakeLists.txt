@@ -5,6 +5,7 @@
 # with no image library, so that the materials library's image pattern can sample them
 # without pulling OIIO and OCIO into every program that links it.
 add_library(specula_texels SHARED
+  input_file.cpp
   mip_pyramid.cpp
   pixel_allocator.cpp
   summed_area.cpp

@@ -24,6 +24,7 @@
 
 #include "imaging/atomic_file.h"
 #include "imaging/error.h"
+#include "imaging/input_file.h"
 #include "imaging/module_api.h"
 
 namespace specula {
@@ -140,7 +141,17 @@ Image read_image(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec))
         throw InputError(path + ": cannot read image: file does not exist");
+    check_input_file(path, "image", kMaxImageFileBytes);
     return detail::imaging_module().read_image(path);
+}
+
+ImageFileFormat image_file_format(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec))
+        throw InputError(path + ": cannot read image: file does not exist");
+    check_input_file(path, "image", kMaxImageFileBytes);
+    const auto [name, floating] = detail::imaging_module().image_format(path);
+    return {name, floating};
 }
 
 std::uint8_t quantize_8bit(float v) {

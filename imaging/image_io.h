@@ -26,6 +26,17 @@ void write_exr(const std::string& path, const Image& img, ExrPixel pixel = ExrPi
 /// Missing or unreadable -> InputError("<path>: cannot read image: <why>").
 Image read_image(const std::string& path);
 
+/// What an image file's content says it is, whatever its name: OpenImageIO's format name
+/// ("png", "jpeg", "openexr", "tiff", "hdr", ...) and whether its pixels are floating point.
+struct ImageFileFormat {
+    std::string name;
+    bool floating_point = false;
+};
+
+/// The format of the file at `path` from its content. InputError("<path>: cannot read image:
+/// <why>") when it does not exist or no reader takes it.
+ImageFileFormat image_file_format(const std::string& path);
+
 /// The 8-bit encoding of write_png8 and of the 8-bit metric: clamp to [0,1], round(v*255);
 /// NaN gives 0.
 std::uint8_t quantize_8bit(float v);

@@ -3,6 +3,8 @@
 #include "imaging/interrupt.h"
 
 #include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -28,9 +30,33 @@ struct TempSlot {
 constinit TempSlot g_temps[kSlots];
 constinit std::atomic<pid_t> g_groups[kSlots]{};
 
+// How long the children have to clean up after the signal is passed on, before the groups are
+// killed: a child that is itself `specula` (bench renders its references so) removes its own
+// temporary files in microseconds.
+constexpr long kGraceMs = 500;
+
 void on_interrupt(int sig) {
     for (TempSlot& t : g_temps)
         if (t.ready.load()) unlink(t.path);
+    // The signal first, so that each child can remove its own temporary files; then SIGKILL
+    // for whatever in the group ignores it.
+    bool any = false;
+    for (auto& g : g_groups)
+        if (const pid_t p = g.load(); p > 0) any = kill(-p, sig) == 0 || any;
+    for (long waited = 0; any && waited < kGraceMs; waited += 10) {
+        bool running = false;
+        for (auto& g : g_groups)
+            if (const pid_t p = g.load(); p > 0) {
+                int status = 0;
+                // The leader's exit is what can be seen without a lock: once every leader has
+                // exited (reaped here, the process is ending), no cleanup is pending.
+                const pid_t r = waitpid(p, &status, WNOHANG);
+                running = running || r == 0;
+            }
+        if (!running) break;
+        const struct timespec step { 0, 10'000'000 };
+        nanosleep(&step, nullptr);
+    }
     for (auto& g : g_groups)
         if (const pid_t p = g.load(); p > 0) kill(-p, SIGKILL);
     signal(sig, SIG_DFL);

@@ -2,7 +2,7 @@
 // What an interrupted command must undo before it dies: the temporary files of writes in
 // flight (atomic_file.h) and the process groups of running children (validation's POV-Ray).
 // The registries are fixed arrays of atomics, so the signal handler touches no allocator and
-// no lock (only async-signal-safe calls: unlink, kill, signal, raise).
+// no lock (only async-signal-safe calls: unlink, kill, waitpid, nanosleep, signal, raise).
 #pragma once
 
 #include <sys/types.h>
@@ -11,8 +11,9 @@
 namespace specula::detail {
 
 /// Installs the handlers of the command: SIGTERM, SIGINT and SIGHUP remove every registered
-/// temporary file, SIGKILL every registered process group, then end the process by the same
-/// signal (so the exit status still says what happened). SIGXFSZ is ignored, so a write past
+/// temporary file, pass the signal on to every registered process group, give the children up
+/// to half a second to end (and remove their own temporary files), SIGKILL the groups, then end
+/// the process by the same signal (so the exit status still says what happened). SIGXFSZ is ignored, so a write past
 /// the file-size limit fails with EFBIG and is reported like any failed write (its temporary
 /// file removed) instead of killing the process with the partial file left behind.
 void install_interrupt_cleanup();

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "imaging/image.h"
@@ -56,10 +57,15 @@ class ImagingModule {
     /// checks, channel rules and errors of TextureCache::get.
     virtual void read_texture(const std::string& path, const std::string& file,
                               const TextureLimits& limits, Texture& out) const = 0;
+    /// The format of the existing image file `file` as its content says, OpenImageIO's name
+    /// for it ("png", "jpeg", "openexr", "tiff", "hdr", ...), and whether its pixels are
+    /// stored as floating point; InputError("<file>: cannot read image: <why>") when no
+    /// reader takes it.
+    virtual std::pair<std::string, bool> image_format(const std::string& file) const = 0;
 };
 
 /// The module's one exported symbol: a function returning its ImagingModule.
-inline constexpr const char* kImagingModuleEntry = "specula_imaging_module_v1";
+inline constexpr const char* kImagingModuleEntry = "specula_imaging_module_v2";
 using ImagingModuleEntry = const ImagingModule* (*)();
 
 /// The module, loaded on the first call (thread-safe): the file named by

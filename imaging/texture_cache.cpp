@@ -6,11 +6,13 @@
 #include "imaging/image_io.h"
 #include "imaging/module_api.h"
 
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <system_error>
 
 #include "imaging/error.h"
+#include "imaging/input_file.h"
 
 namespace fs = std::filesystem;
 
@@ -70,13 +72,27 @@ Texture load(const std::string& path, const std::string& canonical, const std::s
     if (!fs::exists(canonical, ec)) throw InputError(what + "file does not exist");
     if (fs::is_directory(canonical, ec))
         throw InputError(what + "is a directory; expected an image file");
+    check_input_file(path, "texture", kMaxImageFileBytes);
     Texture tex;
     tex.path = canonical;
     tex.colorspace = space;
     detail::imaging_module().read_texture(path, canonical, limits, tex);
-    if (space != kRaw)
+    if (space != kRaw) {
         colors.convert(tex.texels.data(), tex.width, tex.height, tex.channels, space,
                        kWorkingSpace);
+        // The module refuses non-finite texels as stored; a finite one near float's limit
+        // (3e38) can still leave the conversion's matrix or curve as an infinity.
+        for (std::size_t i = 0; i < tex.texels.size(); ++i)
+            if (!std::isfinite(tex.texels[i])) {
+                const std::size_t texel = i / std::size_t(tex.channels);
+                throw InputError(path + ": texel (" + std::to_string(texel % tex.width) + ", " +
+                                 std::to_string(texel / tex.width) + ") channel " +
+                                 std::to_string(i % tex.channels) + " is " +
+                                 (std::isnan(tex.texels[i]) ? "NaN" : "infinite") +
+                                 " after conversion from " + space + " to " + kWorkingSpace +
+                                 "; expected values the working space can hold");
+            }
+    }
     return tex;
 }
 

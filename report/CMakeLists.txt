@@ -14,6 +14,7 @@ add_library(specula_report SHARED
   junit.cpp
   report.cpp
   report_compare.cpp
+  report_paths.cpp
   report_html.cpp
   report_merge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp

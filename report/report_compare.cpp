@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
+#include "imaging/input_file.h"
+#include "report/report_paths.h"
 
 namespace specula {
 
@@ -208,7 +210,7 @@ Comparison read_comparison(const Reader& r, const json& j, const std::string& pt
 CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
     CaseReport c;
     c.name = r.str(j, ptr, "name");
-    if (c.name.empty()) r.bad(ptr + "/name", "expected a case name");
+    check_case_name(c.name, r.file + ": " + ptr + "/name");
     c.description = r.str(j, ptr, "description");
     c.status = r.str(j, ptr, "status");
     if (c.status != "pass" && c.status != "fail" && c.status != "error")
@@ -247,6 +249,8 @@ CaseReport read_case(const Reader& r, const json& j, const std::string& ptr) {
     c.reference_colorspace = r.str(j, ptr, "reference_colorspace");
     if (j.contains("pixels")) c.pixels = r.str(j, ptr, "pixels");
     if (j.contains("study")) c.study = read_study_result(r, j["study"], ptr + "/study");
+    for (const std::string& rel : linked_files(c))
+        check_linked_path(c, rel, r.file + ": " + ptr);
     return c;  // an earlier comparison ("baseline") is not carried over: it is recomputed
 }
 
@@ -257,9 +261,11 @@ RunInfo read_run(const Reader& r, const json& j, const std::string& ptr) {
     const json& sel = r.at(j, ptr, "selection");
     if (!sel.is_array()) r.bad(ptr + "/selection", "expected an array of case names");
     for (std::size_t i = 0; i < sel.size(); ++i) {
-        if (!sel[i].is_string() || sel[i].get<std::string>().empty())
+        if (!sel[i].is_string())
             r.bad(ptr + "/selection/" + std::to_string(i), "expected a case name");
         run.selection.push_back(sel[i].get<std::string>());
+        check_case_name(run.selection.back(),
+                        r.file + ": " + ptr + "/selection/" + std::to_string(i));
     }
     run.specialize = boolean(r, j, ptr, "specialize");
     run.update_references = boolean(r, j, ptr, "update_references");
@@ -281,13 +287,19 @@ int status_rank(const std::string& s) {
 }
 
 // Copies <old_dir>/<rel> to <out_dir>/baseline/cases/<name>/<file>; "" when there is nothing.
+// `rel` was checked as written when the report was read; what it resolves to is checked here.
 std::string copy_old(const fs::path& old_dir, const std::string& rel, const fs::path& out_dir,
                      const std::string& name, const std::string& file) {
-    if (rel.empty() || !fs::is_regular_file(old_dir / rel)) return "";
+    if (rel.empty()) return "";
+    const fs::path from = resolve_in_folder(old_dir.string(), rel);
+    if (from.empty()) return "";
+    check_case_name(name, (out_dir / "report.json").string() + ": a case");
     const std::string to = "baseline/cases/" + name + "/" + file;
     std::error_code ec;
     fs::create_directories((out_dir / to).parent_path(), ec);
-    if (!ec) fs::copy_file(old_dir / rel, out_dir / to, fs::copy_options::overwrite_existing, ec);
+    // A link left where the copy goes is replaced, never written through.
+    if (!ec) fs::remove(out_dir / to, ec);
+    if (!ec) fs::copy_file(from, out_dir / to, ec);
     if (ec)
         throw InputError((out_dir / to).string() +
                          ": cannot copy the baseline image: " + ec.message());
@@ -298,6 +310,7 @@ std::string copy_old(const fs::path& old_dir, const std::string& rel, const fs::
 
 LoadedReport read_report(const std::string& dir) {
     const Reader r{(fs::path(dir) / "report.json").string()};
+    check_input_file(r.file, "report", kMaxJsonFileBytes);
     std::ifstream in(r.file);
     if (!in)
         throw InputError(r.file + ": cannot open (expected the report.json of a `specula " +

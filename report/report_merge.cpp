@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "imaging/error.h"
+#include "report/report_paths.h"
 
 namespace specula {
 
@@ -25,21 +26,6 @@ std::string join(const std::vector<std::string>& names) {
     for (const std::string& n : names)
         s += (s.empty() ? "" : ", ") + n;
     return s;
-}
-
-// Every file a case's report links, relative to its report folder.
-std::vector<std::string> linked_files(const CaseReport& c) {
-    std::vector<std::string> f = {
-        c.image_native,   c.image_povray,        c.image_reference,   c.pov,
-        c.preview_native, c.preview_povray,      c.preview_reference, c.povray_log,
-        c.pixels,         c.study.truth_preview, c.image_handwritten, c.pov_handwritten};
-    for (const Comparison* cmp :
-         {&c.native_vs_povray, &c.native_vs_reference, &c.native_vs_handwritten})
-        f.insert(f.end(), {cmp->heatmap, cmp->mask, cmp->diff_exr});
-    for (const StudyRow& row : c.study.rows)
-        f.insert(f.end(), {row.preview, row.heatmap});
-    std::erase(f, std::string());
-    return f;
 }
 
 // A shard's field that must be the same in every shard of one run.
@@ -83,19 +69,13 @@ void check_cases(const ShardReport& s) {
         throw InputError(s.dir + ": shard " + run.shard.str() + " holds cases " + join(have) +
                          ", but its run's selection puts " +
                          (want.empty() ? std::string("none") : join(want)) + " in it");
-    for (const CaseReport& c : s.report.cases) {
-        const std::string prefix = "cases/" + c.name + "/";
-        for (const std::string& rel : linked_files(c)) {
-            const fs::path p = fs::path(rel).lexically_normal();
-            if (p.is_absolute() || rel.compare(0, prefix.size(), prefix) != 0 ||
-                p.generic_string().compare(0, prefix.size(), prefix) != 0)
-                throw InputError(s.dir + "/report.json: case " + c.name + " links " + rel +
-                                 ", outside its folder " + prefix);
-            if (!fs::is_regular_file(fs::path(s.dir) / p))
+    // read_report has checked every name and link as written; what they resolve to is
+    // checked here, where the files are about to be copied.
+    for (const CaseReport& c : s.report.cases)
+        for (const std::string& rel : linked_files(c))
+            if (resolve_in_folder(s.dir, rel).empty())
                 throw InputError(s.dir + ": " + rel + " (linked by case " + c.name +
                                  ") is missing; copy the whole report folder of the shard");
-        }
-    }
 }
 
 }  // namespace
@@ -148,6 +128,12 @@ LoadedReport merge_shards(const std::vector<std::string>& shard_dirs, const std:
     out.meta.baseline = BaselineInfo{};
     for (const ShardReport& s : shards)
         out.meta.created_utc = std::min(out.meta.created_utc, s.report.meta.created_utc);
+    // Case folders an earlier merge into the same folder left, removed once all are copied.
+    const fs::path replaced = fs::path(out_dir) / ".merge-replaced";
+    {
+        std::error_code ec;
+        fs::remove_all(replaced, ec);
+    }
     // Suite order: the i-th selected case is in shard i mod N + 1, at its place there.
     std::vector<std::size_t> taken(std::size_t(count) + 1, 0);
     for (std::size_t i = 0; i < run.selection.size(); ++i) {
@@ -157,14 +143,23 @@ LoadedReport merge_shards(const std::vector<std::string>& shard_dirs, const std:
         const fs::path from = fs::path(s.dir) / "cases" / c.name;
         const fs::path to = fs::path(out_dir) / "cases" / c.name;
         std::error_code ec;
-        fs::remove_all(to, ec);
-        if (!ec && fs::exists(from)) {
-            fs::create_directories(to.parent_path(), ec);
-            if (!ec) fs::copy(from, to, fs::copy_options::recursive, ec);
+        // An earlier merge's folder of the case is moved aside, not deleted where it is: only
+        // the folder this merge made is ever removed.
+        if (fs::symlink_status(to, ec).type() != fs::file_type::not_found) {
+            fs::create_directories(replaced, ec);
+            if (!ec) fs::rename(to, replaced / c.name, ec);
+            if (ec)
+                throw InputError(to.string() + ": cannot replace the case folder: " + ec.message());
         }
-        if (ec) throw InputError(to.string() + ": cannot copy the case folder: " + ec.message());
+        const fs::file_type from_type = fs::symlink_status(from, ec).type();
+        if (from_type == fs::file_type::directory)
+            copy_plain_tree(from, to);
+        else if (from_type != fs::file_type::not_found)
+            throw InputError(from.string() + ": not a folder (a shard's case folder)");
         out.cases.push_back(std::move(c));
     }
+    std::error_code ec;
+    fs::remove_all(replaced, ec);
     return out;
 }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
+#include "imaging/input_file.h"
 #include "materials/mapping/facets.h"
 #include "materials/model/environment.h"
 #include "materials/model/scene_schema.h"
@@ -579,6 +580,7 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
 }
 
 Scene load_scene_file(const std::string& path, const Registry& reg) {
+    check_input_file(path, "scene file", UINTMAX_MAX);  // the size: below, in its own words
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open scene file");
     // Read at most one byte past the limit, so neither a huge file nor an endless one

@@ -2,14 +2,47 @@
 // Scene overrides (sceneio/scene_overrides.h).
 #include "sceneio/scene_overrides.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "imaging/error.h"
+#include "imaging/input_file.h"
+#include "materials/params/format.h"
 
 namespace specula {
 
 using nlohmann::json;
+
+namespace {
+
+// Values nest no deeper than a scene file may (json_document.h). Checked on the text before
+// the value is parsed, since a deep value costs time and memory long before the loader's own
+// check: written back into the scene with indentation, 60000 levels are gigabytes.
+constexpr int kMaxValueDepth = 64;
+
+int nesting(const std::string& text) {
+    int depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+}  // namespace
 
 SceneOverride parse_override(const std::string& text, const std::string& what) {
     const auto eq = text.find('=');
@@ -24,6 +57,10 @@ SceneOverride parse_override(const std::string& text, const std::string& what) {
                          "' is not a JSON pointer (expected /key/0/...)");
     }
     const std::string value = text.substr(eq + 1);
+    if (nesting(value) > kMaxValueDepth)
+        throw InputError(what + " " + printable(o.pointer) +
+                         "=...: the value is nested deeper than " + std::to_string(kMaxValueDepth) +
+                         " levels, as no scene file may be");
     // Numbers, arrays and booleans as JSON; anything else (a filter's name) as the string.
     o.value = json::parse(value, nullptr, false);
     if (o.value.is_discarded()) o.value = value;
@@ -51,6 +88,7 @@ void apply_overrides(json& scene, const std::vector<SceneOverride>& overrides,
 }
 
 std::string scene_text_with(const std::string& file, const std::vector<SceneOverride>& overrides) {
+    check_input_file(file, "scene file", kMaxJsonFileBytes);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file + ": cannot open");
     std::ostringstream s;

@@ -28,6 +28,14 @@ struct PovTextureBake {
     std::string where;  // the image pattern's binding, "scene.json: /materials/m/color"
 };
 
+/// An image the exported scene names as it is: `format` is the keyword the SDL reads it with.
+/// The caller opens it before POV-Ray runs (validation/pov_bakes.h: check_pov_images), since
+/// POV-Ray itself would fail on a file that is missing, corrupt or of another format.
+struct PovImageFile {
+    std::string file, colorspace, format;
+    std::string where;  // the image pattern's binding, "scene.json: /materials/m/color"
+};
+
 struct PovContext {
     const Scene& scene;
     Bounds bounds;
@@ -39,6 +47,8 @@ struct PovContext {
     /// them an emitter that needs a bake refuses, naming the texture.
     std::string bake_dir;
     std::vector<PovTextureBake>* bakes = nullptr;
+    /// Where the images the SDL names directly are listed, when the caller checks them.
+    std::vector<PovImageFile>* images = nullptr;
     /// The registry the scene is exported with, and the index of the object being written
     /// (-1 outside an object): a Gouraud mesh evaluates its material at its vertices.
     const Registry* registry = &Registry::global();

@@ -181,6 +181,7 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
     if (!dir.empty()) {
         ctx.bake_dir = dir;
         ctx.bakes = &result.bakes;
+        ctx.images = &result.images;
     }
 
     const std::vector<std::string> lights =

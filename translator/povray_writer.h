@@ -21,6 +21,7 @@ std::string export_povray(const Scene& scene, const Registry& reg = Registry::gl
 struct PovExport {
     std::string text;
     std::vector<PovTextureBake> bakes;
+    std::vector<PovImageFile> images;  // the images it names as they are, to check first
 };
 PovExport export_povray_to(const Scene& scene, const std::string& dir,
                            const Registry& reg = Registry::global());

@@ -38,6 +38,21 @@ std::string sdl_string(const std::string& s, const std::string& what) {
     return out + "\"";
 }
 
+std::string sdl_file_name(const std::string& file, const std::string& what) {
+    if (file.find_first_of("\\\"") != std::string::npos)
+        throw InputError(what + ": " + sdl_comment_text(file) +
+                         ": POV-Ray reads file names without escapes, so it cannot name a file "
+                         "whose path holds a backslash or a quote; rename it");
+    if (file.size() > kMaxPovFileName)
+        throw InputError(what + ": " + sdl_comment_text(file.substr(0, 64)) + "... (" +
+                         std::to_string(file.size()) +
+                         " bytes): POV-Ray parses file names of "
+                         "at most " +
+                         std::to_string(kMaxPovFileName) +
+                         " bytes; move the file to a shorter path");
+    return sdl_string(file, what);
+}
+
 std::string sdl_identifier(const std::string& prefix, const std::string& name) {
     std::string id = prefix;
     for (char c : name) {

@@ -22,6 +22,13 @@ std::string sdl_finish_colour(const glm::dvec3& c);
 /// printable ASCII is rejected with InputError (`what` names the value in the message), so a
 /// file name can never close the string and inject SDL.
 std::string sdl_string(const std::string& s, const std::string& what);
+/// The longest file name POV-Ray 3.7 parses, in bytes (a longer string is a parse error).
+inline constexpr std::size_t kMaxPovFileName = 255;
+/// A file name as a string literal POV-Ray reads back to the same file: POV-Ray does not
+/// unescape file names, so a backslash or a quote cannot be spelled and is refused, as are
+/// names over kMaxPovFileName bytes and anything outside printable ASCII; InputError
+/// "<what>: <file>: ..." naming the rule.
+std::string sdl_file_name(const std::string& file, const std::string& what);
 /// An identifier from a validated Specula name: "M_" + name with '-' turned into '_'. The
 /// prefix keeps it clear of SDL keywords and of POV-Ray's include files.
 std::string sdl_identifier(const std::string& prefix, const std::string& name);

@@ -36,6 +36,19 @@ void add_finish_lines(const std::string& text, std::string& finish) {
         finish += "\n  " + line;
 }
 
+// POV-Ray's parser holds at most this many entries in one color_map, texture_map or
+// slope_map ("Blend_Map too long" above it).
+constexpr std::size_t kMaxPovMapEntries = 256;
+
+// InputError unless POV-Ray can hold a map of `n` entries. Splitting a longer map into nested
+// maps would change what the pattern's value means at each level, so it is refused instead.
+void check_map_length(std::size_t n, const std::string& where, const char* map) {
+    if (n > kMaxPovMapEntries)
+        throw InputError(where + ": " + std::to_string(n) + " map entries; POV-Ray's " + map +
+                         " holds at most " + std::to_string(kMaxPovMapEntries) +
+                         " (the native renderer takes more; the export cannot)");
+}
+
 std::string where_of(const PovContext& ctx, const MaterialDesc& m) {
     return ctx.scene.source + ": material '" + m.name + "'";
 }
@@ -143,6 +156,7 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
                        colour(b.map[i].out, entry_suffix.empty() ? suffix : entry_suffix[i]);
         body = with_entries(body, entries);
     } else {
+        check_map_length(b.map.size(), colour_ctx.where + "/map", "color_map");
         body += " color_map {";
         for (std::size_t i = 0; i < b.map.size(); ++i)
             body += " [" + sdl_number(b.map[i].value) + " " +
@@ -181,6 +195,7 @@ std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovCont
                              "' has no POV-Ray normal form");
         body += amount + " accuracy " + sdl_number(bump.step);
         if (!bump.slope_map.empty()) {
+            check_map_length(bump.slope_map.size(), nctx.where + "/slope_map", "slope_map");
             body += " slope_map {";
             for (const SlopeEntry& e : bump.slope_map)
                 body += " [" + sdl_number(e.value) + " <" + sdl_number(e.height) + ", " +
@@ -259,7 +274,10 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                                  "' only for inputs the lit colour is linear in; use a list "
                                  "pattern (checker) for this one");
             std::string body = pattern_sdl(*b, reg, ctx), entries;
-            if (b->style == MapStyle::Blend) body += "\ntexture_map {";
+            if (b->style == MapStyle::Blend) {
+                check_map_length(b->map.size(), at + "/map", "texture_map");
+                body += "\ntexture_map {";
+            }
             for (const MapEntry& e : b->map) {
                 MaterialDesc one = m;
                 const ParamValue value =

@@ -15,4 +15,13 @@ namespace specula {
 /// the bake the scene and the binding.
 void write_pov_bakes(TextureCache& cache, const std::vector<PovTextureBake>& bakes);
 
+/// Opens every image the exported SDL names as it is, before anything is written: each is read
+/// through `cache` as the render reads it (a missing, empty, corrupt or oversized file, or a
+/// folder, is refused as there), and its content must be the format the SDL's keyword reads
+/// (a JPEG named .png is refused: POV-Ray goes by the keyword) in a form POV-Ray 3.7 decodes
+/// (not a floating-point TIFF, which aborts it). InputError "<scene>: <JSON path>/file: ...".
+/// Also refused: a bake whose copy would replace one of the scene's own images.
+void check_pov_images(TextureCache& cache, const std::vector<PovImageFile>& images,
+                      const std::vector<PovTextureBake>& bakes);
+
 }  // namespace specula

@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "imaging/error.h"
+#include "materials/params/format.h"
 
 namespace specula {
 
@@ -28,7 +29,7 @@ Shard parse_shard(const std::string& text) {
         throw InputError(
             "--shard: expected K/N, two whole numbers with 1 <= K <= N (e.g. 2/4), "
             "got '" +
-            text + "'");
+            printable(text) + "'");
     return Shard{int(k), int(n)};
 }
 

@@ -10,6 +10,7 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "imaging/input_file.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
@@ -27,6 +28,7 @@ namespace {
 constexpr double kStudyHeatmapScale = 0.25;
 
 std::string text_of(const std::string& path) {
+    check_input_file(path, "scene", kMaxJsonFileBytes);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open");
     std::ostringstream s;

@@ -19,7 +19,9 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "imaging/input_file.h"
 #include "imaging/texture_cache.h"
+#include "materials/params/format.h"
 #include "renderer/render.h"
 #include "report/viewer_data.h"
 #include "sceneio/scene_json.h"
@@ -135,6 +137,7 @@ namespace {
 
 CaseSpec read_case(const fs::path& dir) {
     const std::string file = (dir / "case.json").string();
+    check_input_file(file, "case file", kMaxJsonFileBytes);
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file + ": cannot open");
     std::ostringstream text;
@@ -181,6 +184,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
         scene = load_scene_file(c.scene_file, reg);
         // Textures POV-Ray cannot decode as they are get a linear copy beside scene.pov.
         PovExport pov = export_povray_to(scene, dir.string(), reg);
+        check_pov_images(textures, pov.images, pov.bakes);
         write_pov_bakes(textures, pov.bakes);
         pov_text = std::move(pov.text);
     } catch (const InputError& e) {
@@ -288,6 +292,7 @@ CaseReport run_case(const CaseSpec& c, const ValidateOptions& opts, const fs::pa
                         write_diff_images(native_half, pov_image, cm, dir.string(), rel, "povray"));
     }
     if (!c.handwritten_pov.empty()) {
+        check_input_file(c.handwritten_pov, "hand-written scene", kMaxJsonFileBytes);
         std::ifstream in(c.handwritten_pov, std::ios::binary);
         if (!in) {
             write_pixels(&pov_image);
@@ -391,6 +396,7 @@ struct Fnv1a {
     }
     void add(const std::string& s) { add(s.data(), s.size() + 1); }  // with its terminator
     void add_file(const fs::path& p) {
+        check_input_file(p.string(), "suite file", kMaxImageFileBytes);
         std::ifstream in(p, std::ios::binary);
         if (!in) throw InputError(p.string() + ": cannot read (hashing the suite)");
         char buf[1 << 16];
@@ -443,8 +449,8 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
                 std::string names;
                 for (const CaseSpec& c : cases)
                     names += (names.empty() ? "" : ", ") + c.name;
-                throw InputError("--case: no case named '" + want + "' in " + opts.suite_dir +
-                                 " (cases: " + names + ")");
+                throw InputError("--case: no case named '" + printable(want) + "' in " +
+                                 opts.suite_dir + " (cases: " + names + ")");
             }
         std::erase_if(cases, [&](const CaseSpec& c) {
             return std::find(opts.only.begin(), opts.only.end(), c.name) == opts.only.end();

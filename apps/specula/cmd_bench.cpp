@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula bench`: run time against error, native and POV-Ray in the same run
 // (benchmark/bench.h, docs/benchmark.md).
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,10 +9,12 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "apps/specula/number_checks.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/resources.h"
 #include "benchmark/bench.h"
 #include "imaging/error.h"
+#include "materials/params/format.h"
 
 namespace specula {
 
@@ -44,7 +47,7 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     c->add_flag("--no-povray", a.no_povray, "Native points only");
     c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
     c->add_option("--timeout", a.timeout, "Seconds before one render is killed")
-        ->check(CLI::PositiveNumber)
+        ->check(kFinitePositive)
         ->capture_default_str();
 }
 
@@ -63,11 +66,17 @@ int run_bench(const BenchArgs& a) {
     o.povray_timeout_s = a.timeout;
     o.ocio_config = std::getenv("OCIO") && *std::getenv("OCIO") ? "" : default_ocio_config();
     if (!a.resolution.empty()) {
+        // from_chars, not sscanf: "%d" wraps 4294967297 to 1 where from_chars says it overflows.
+        const std::string& text = a.resolution;
+        const std::size_t x = text.find('x');
         int w = 0, h = 0;
-        char tail = 0;
-        if (std::sscanf(a.resolution.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 ||
-            w > 16384 || h > 16384)
-            throw InputError("--resolution " + a.resolution +
+        const auto whole = [&](std::size_t from, std::size_t to, int& v) {
+            const auto [end, ec] = std::from_chars(text.data() + from, text.data() + to, v);
+            return ec == std::errc() && end == text.data() + to && to > from;
+        };
+        if (x == std::string::npos || !whole(0, x, w) || !whole(x + 1, text.size(), h) || w < 1 ||
+            h < 1 || w > 16384 || h > 16384)
+            throw InputError("--resolution " + printable(text) +
                              ": expected WxH, e.g. 320x180 (each in [1, 16384])");
         o.width = w;
         o.height = h;

@@ -24,13 +24,23 @@ void add_export_command(CLI::App& app, ExportArgs& a) {
 
 int run_export(const ExportArgs& a) {
     namespace fs = std::filesystem;
+    if (a.output.empty()) throw InputError("-o: expected the name of a .pov file, got \"\"");
     const Scene scene = load_scene_file(a.scene);
     const fs::path dir = fs::absolute(a.output).parent_path();
     const PovExport pov = export_povray_to(scene, dir.string());  // before touching the output
+    // The output never replaces an input: the scene or an image it names.
+    std::error_code ec;
+    if (fs::equivalent(a.output, a.scene, ec))
+        throw InputError(a.output + ": the output is the scene file itself; give another -o");
+    for (const PovImageFile& im : pov.images)
+        if (fs::equivalent(a.output, im.file, ec))
+            throw InputError(a.output + ": the output is the scene's image " + im.file +
+                             "; give another -o");
     // Textures POV-Ray cannot decode as they are: their linear copies first, so the .pov never
     // names a file that is missing.
-    if (!pov.bakes.empty()) {
+    if (!pov.bakes.empty() || !pov.images.empty()) {
         TextureCache cache(ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
+        check_pov_images(cache, pov.images, pov.bakes);
         write_pov_bakes(cache, pov.bakes);
         for (const PovTextureBake& b : pov.bakes)
             std::printf("%s: linear copy of %s (%s) for POV-Ray\n", b.target.c_str(),

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "apps/specula/number_checks.h"
 #include "apps/specula/report_output.h"
 #include "report/junit.h"
 #include "report/report_compare.h"
@@ -29,7 +30,7 @@ void add_report_command(CLI::App& app, ReportArgs& a) {
         ->required();
     c->add_option("--tolerance", a.tolerance,
                   "A metric regresses when it grows by more than this share of its threshold")
-        ->check(CLI::NonNegativeNumber)
+        ->check(kFiniteNonNegative)
         ->capture_default_str();
     c->add_option("--junit", a.junit, "Also write JUnit XML here (one test per case)");
     c->callback([&a] { a.action = "compare"; });
@@ -44,7 +45,7 @@ void add_report_command(CLI::App& app, ReportArgs& a) {
     m->add_option("--tolerance", a.tolerance,
                   "With --baseline: a metric regresses when it grows by more than this share of "
                   "its threshold")
-        ->check(CLI::NonNegativeNumber)
+        ->check(kFiniteNonNegative)
         ->capture_default_str();
     m->add_option("--junit", a.junit, "Also write JUnit XML here (one test per case)");
     m->callback([&a] { a.action = "merge"; });
@@ -68,6 +69,7 @@ int run_compare(const ReportArgs& a) {
 }
 
 int run_merge(const ReportArgs& a) {
+    if (a.out.empty()) throw InputError("--out: expected the name of a folder, got \"\"");
     check_writable(a.junit);
     LoadedReport baseline;
     if (!a.old_dir.empty()) {

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "apps/specula/number_checks.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/report_output.h"
 #include "apps/specula/resources.h"
@@ -42,7 +43,7 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
                   "Run only shard K of N (1 <= K <= N): the selected cases in suite order, "
                   "dealt round-robin; join the shards' folders with `specula report merge`");
     c->add_option("--povray-timeout", a.timeout, "Seconds before a POV-Ray render is killed")
-        ->check(CLI::PositiveNumber)
+        ->check(kFinitePositive)
         ->capture_default_str();
     c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
     c->add_option("--baseline", a.baseline,
@@ -50,7 +51,7 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
     c->add_option("--tolerance", a.tolerance,
                   "With --baseline: a metric regresses when it grows by more than this share of "
                   "its threshold")
-        ->check(CLI::NonNegativeNumber)
+        ->check(kFiniteNonNegative)
         ->capture_default_str();
     c->add_option("--junit", a.junit, "Also write JUnit XML here (one test per case)");
     c->add_option("--library", a.library,
@@ -66,6 +67,7 @@ void add_validate_command(CLI::App& app, ValidateArgs& a) {
 }
 
 int run_validate(const ValidateArgs& a) {
+    if (a.out.empty()) throw InputError("--out: expected the name of a folder, got \"\"");
     ValidateOptions o;
     o.suite_dir = a.suite;
     if (!a.library.empty()) {

@@ -17,6 +17,29 @@ namespace specula::detail {
 
 namespace {
 
+// A library's error text as one line of a message: libpng and OpenImageIO each add lines of
+// their own ("libpng error: ...\n..."), folded here with "; ", blank ones dropped.
+std::string one_line(const std::string& text) {
+    std::string out, line;
+    auto flush = [&] {
+        const std::size_t a = line.find_first_not_of(" \t\r");
+        if (a != std::string::npos) {
+            const std::size_t b = line.find_last_not_of(" \t\r");
+            out += (out.empty() ? "" : "; ") + line.substr(a, b - a + 1);
+        }
+        line.clear();
+    };
+    for (char c : text) {
+        if (c == '\n') {
+            flush();
+        } else {
+            line += c;
+        }
+    }
+    flush();
+    return out;
+}
+
 std::string channel_name(const OIIO::ImageSpec& spec, int c) {
     if (c < int(spec.channelnames.size()) && !spec.channelnames[c].empty())
         return spec.channelnames[c];
@@ -55,12 +78,32 @@ class OiioModule final : public ImagingModule {
         return load_ocio_config(path);
     }
 
+    std::pair<std::string, bool> image_format(const std::string& file) const override {
+        auto in = OIIO::ImageInput::open(file);
+        if (!in) throw InputError(file + ": cannot read image: " + one_line(OIIO::geterror()));
+        const OIIO::TypeDesc t = in->spec().format;
+        return {in->format_name(), t.basetype == OIIO::TypeDesc::FLOAT ||
+                                       t.basetype == OIIO::TypeDesc::HALF ||
+                                       t.basetype == OIIO::TypeDesc::DOUBLE};
+    }
+
     Image read_image(const std::string& path) const override {
         const std::string what = path + ": cannot read image: ";
         auto in = OIIO::ImageInput::open(path);
-        if (!in) throw InputError(what + OIIO::geterror());
+        if (!in) throw InputError(what + one_line(OIIO::geterror()));
         const OIIO::ImageSpec& spec = in->spec();
         if (spec.deep) throw InputError(what + "deep images are not supported");
+        // A reference or compared image obeys the texture limits, checked on the header before
+        // anything is allocated.
+        const TextureLimits limits;
+        const std::uint64_t count =
+            std::uint64_t(std::max(spec.width, 0)) * std::uint64_t(std::max(spec.height, 0));
+        if (spec.width <= 0 || spec.height <= 0 || spec.width > limits.max_side ||
+            spec.height > limits.max_side || count > limits.max_texels)
+            throw InputError(what + "image header claims " + std::to_string(spec.width) + "x" +
+                             std::to_string(spec.height) + "; expected at least 1x1 and at most " +
+                             std::to_string(limits.max_side) + " per side and " +
+                             std::to_string(limits.max_texels) + " pixels in all");
         const int nc = spec.nchannels;
         int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
         if (r < 0 || g < 0 || b < 0) {
@@ -77,7 +120,7 @@ class OiioModule final : public ImagingModule {
         }
         std::vector<float> buf(std::size_t(spec.width) * spec.height * nc);
         if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, buf.data()))
-            throw InputError(what + in->geterror());
+            throw InputError(what + one_line(in->geterror()));
         Image img(spec.width, spec.height);
         const std::size_t n = std::size_t(spec.width) * spec.height;
         for (std::size_t i = 0; i < n; ++i) {
@@ -93,10 +136,10 @@ class OiioModule final : public ImagingModule {
         OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
         spec.attribute("oiio:ColorSpace", "sRGB");  // makes the PNG writer add an sRGB chunk
         auto out = OIIO::ImageOutput::create("png");
-        if (!out) return OIIO::geterror();
+        if (!out) return one_line(OIIO::geterror());
         if (out->open(file, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb) && out->close())
             return "";
-        const std::string why = out->geterror();
+        const std::string why = one_line(out->geterror());
         return why.empty() ? "unknown error" : why;
     }
 
@@ -110,7 +153,7 @@ class OiioModule final : public ImagingModule {
         auto in = OIIO::ImageInput::open(file, &config);
         if (!in)
             throw InputError(what + "expected an image file OpenImageIO can read; " +
-                             OIIO::geterror());
+                             one_line(OIIO::geterror()));
         const OIIO::ImageSpec& spec = in->spec();
         if (spec.deep) throw InputError(what + "deep images are not supported");
 
@@ -135,7 +178,7 @@ class OiioModule final : public ImagingModule {
         const int span = last - first + 1;
         std::vector<float> buf(std::size_t(count) * span);
         if (!in->read_image(0, 0, first, last + 1, OIIO::TypeDesc::FLOAT, buf.data()))
-            throw InputError(what + in->geterror());
+            throw InputError(what + one_line(in->geterror()));
         const bool associated = ch.a >= 0 && spec.get_int_attribute("oiio:UnassociatedAlpha") == 0;
 
         tex.width = w;
@@ -171,9 +214,9 @@ class OiioModule final : public ImagingModule {
 // The module's only exported symbol (CXX_VISIBILITY_PRESET hidden hides everything else),
 // under the name the loader asks for.
 static_assert(std::string_view(specula::detail::kImagingModuleEntry) ==
-              "specula_imaging_module_v1");
+              "specula_imaging_module_v2");
 extern "C" __attribute__((visibility("default"))) const specula::detail::ImagingModule*
-specula_imaging_module_v1() {
+specula_imaging_module_v2() {
     static const specula::detail::OiioModule module;
     return &module;
 }

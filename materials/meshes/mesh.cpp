@@ -209,6 +209,13 @@ std::shared_ptr<const MeshData> build_mesh(const ParamSet& p) {
                             : normals == "file" ? NormalRule::File
                                                 : NormalRule::Average;
     const int seg = int(p.number("segments")), rings = int(p.number("rings"));
+    // Each bound alone lets the product ask for 10^10 quads; the grid is bounded as a whole.
+    constexpr long long kMaxGridQuads = 10'000'000;
+    if (source != "file" && (long long)seg * rings > kMaxGridQuads)
+        throw InputError(
+            "segments: " + std::to_string(seg) + " segments x " + std::to_string(rings) +
+            " rings = " + std::to_string((long long)seg * rings) + " quads; expected at most " +
+            std::to_string(kMaxGridQuads) + " (an OBJ file takes more)");
     MeshData m;
     if (source == "uv_sphere")
         m = uv_sphere(p.number("radius"), seg, rings);

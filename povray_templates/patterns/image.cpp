@@ -35,7 +35,8 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     // Raw data (a height map) is read as stored, which `gamma 1.0` gives: value / 255.
     const bool linear = space == "lin_rec709" || space == "linear" || space == "lin_srgb" ||
                         space == "scene_linear_rec709" || space == "raw" || space == "data";
-    if (ext == ".hdr" || !(srgb || linear)) {
+    const bool baked = ext == ".hdr" || !(srgb || linear);
+    if (baked) {
         if (!ctx.bakes)
             throw InputError(ctx.where + "/file: " + file + " (" + space +
                              ") needs a linear copy POV-Ray can read; `specula export` and "
@@ -49,8 +50,11 @@ void image_map(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
     } else {
         a["gamma"] = srgb ? "srgb" : "1.0";
     }
-    a["file"] = sdl_string(std::filesystem::absolute(file).lexically_normal().string(), "file");
+    const std::string named = std::filesystem::absolute(file).lexically_normal().string();
+    a["file"] = sdl_file_name(named, ctx.where + "/file");
     a["format"] = image_format(file, ctx);
+    // A bake is read (and so checked) when it is written; a file named as it is, by the caller.
+    if (ctx.images && !baked) ctx.images->push_back({named, space, a["format"], ctx.where});
     const std::string map = p.str("map_type");
     std::string options = " map_type " + std::string(map == "spherical"     ? "1"
                                                      : map == "cylindrical" ? "2"

@@ -173,6 +173,17 @@ TEST(BenchPieces, SceneOverrides) {
     EXPECT_EQ(override_text(parse_override("/m/filter=mipmap", "--set")), "/m/filter=\"mipmap\"");
     EXPECT_THROW(parse_override("no-equals", "--set"), InputError);
     EXPECT_THROW(parse_override("bad=1", "--set"), InputError);
+    // Values nest as deep as a scene file may, and no deeper: refused before being parsed.
+    const auto nested = [](int n) { return std::string(n, '[') + std::string(n, ']'); };
+    EXPECT_NO_THROW(parse_override("/c=" + nested(64), "--set"));
+    try {
+        parse_override("/c=" + nested(60000), "--set");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "--set /c=...: the value is nested deeper than 64 levels, as no scene file "
+                     "may be");
+    }
     json scene = {{"lights", json::array({json::object()})}, {"image", {{"width", 4}}}};
     apply_overrides(scene, {{"/lights/0/samples1", 8}, {"/image/height", 3}}, "s.json");
     EXPECT_EQ(scene["lights"][0]["samples1"], 8);

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(specula_imaging_tests
   color_test.cpp
   image_io_test.cpp
+  input_file_test.cpp
   interrupt_test.cpp
   mip_pyramid_test.cpp
   summed_area_test.cpp

@@ -2,6 +2,8 @@
 // EXR/PNG round trips, channel handling, atomic writes, errors and half rounding.
 #include "imaging/image_io.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -136,6 +138,30 @@ TEST(ImageIo, ReadErrorsNameTheFile) {
     std::ofstream(junk) << "this is not an image";
     msg = input_error([&] { read_image(junk); });
     EXPECT_NE(msg.find(junk + ": cannot read image"), std::string::npos) << msg;
+}
+
+// A reference image whose header claims 10^10 pixels is refused on the header, before its
+// pixels are allocated; a FIFO is refused before it is opened; and libpng's own lines are one.
+TEST(ImageIo, ReadRefusesHugeHeadersFifosAndFoldsLibraryMessages) {
+    TempDir tmp("read-hostile");
+    const std::string huge = tmp.file("huge.ppm");
+    std::ofstream(huge, std::ios::binary) << "P6\n100000 100000\n255\n";
+    std::string msg = input_error([&] { read_image(huge); });
+    EXPECT_NE(msg.find(huge + ": cannot read image: image header claims 100000x100000"),
+              std::string::npos)
+        << msg;
+    const std::string fifo = tmp.file("fifo.exr");
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    msg = input_error([&] { read_image(fifo); });
+    EXPECT_EQ(msg, fifo + ": image: is a FIFO; expected a regular file");
+    const std::string cut = tmp.file("cut.png");
+    std::ofstream(cut, std::ios::binary) << "\x89PNG\r\n\x1a\n";
+    msg = input_error([&] { read_image(cut); });
+    EXPECT_NE(msg.find(cut + ": cannot read image"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    msg = input_error([&] { image_file_format(cut); });
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_EQ(image_file_format(huge).name, "pnm");
 }
 
 TEST(ImageIo, GreyIsExpandedAndAlphaDropped) {

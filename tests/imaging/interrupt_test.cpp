@@ -61,6 +61,59 @@ TEST(Interrupt, SignalRemovesTheTemporaryFileOfAWriteInFlight) {
     }
 }
 
+// An interrupted command passes the signal on to its children's groups before it kills them,
+// so a child that is itself a command (bench's reference renders) removes its own temporary
+// file; a child that ignores the signal is killed all the same.
+TEST(Interrupt, ChildrenCleanUpBeforeTheirGroupIsKilled) {
+    for (bool ignores : {false, true}) {
+        const fs::path d = fresh_dir(std::string("children") + (ignores ? "_deaf" : ""));
+        const std::string out = (d / "reference.exr").string();
+        const fs::path pid_file = d / "child.pid";
+        const int status = in_child([&] {
+            detail::install_interrupt_cleanup();
+            int ready[2];
+            if (pipe(ready) != 0) _exit(5);
+            const pid_t child = fork();
+            if (child == 0) {
+                setpgid(0, 0);
+                detail::install_interrupt_cleanup();
+                if (ignores) signal(SIGTERM, SIG_IGN);
+                const std::string tmp = detail::temp_sibling(out);
+                std::ofstream(tmp) << "half an image";
+                std::ofstream(pid_file) << getpid();
+                if (write(ready[1], "x", 1) != 1) _exit(6);
+                for (;;)
+                    pause();
+            }
+            setpgid(child, child);
+            detail::remember_group(child);
+            char c = 0;
+            if (read(ready[0], &c, 1) != 1) _exit(6);
+            raise(SIGTERM);
+            _exit(7);
+        });
+        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
+        pid_t child = 0;
+        std::ifstream(pid_file) >> child;
+        ASSERT_GT(child, 0);
+        // The child is gone (a zombie reparented and reaped, or no process at all).
+        bool gone = false;
+        for (int i = 0; i < 200 && !gone; ++i) {
+            std::ifstream stat("/proc/" + std::to_string(child) + "/stat");
+            std::string pid, comm, state;
+            gone = !(stat >> pid >> comm >> state) || state == "Z";
+            if (!gone) usleep(10000);
+        }
+        EXPECT_TRUE(gone) << "the child outlived its parent";
+        fs::remove(pid_file);
+        // A child deaf to the signal is killed before it can clean up.
+        if (!ignores) {
+            EXPECT_TRUE(fs::is_empty(d)) << "left behind: " << fs::directory_iterator(d)->path();
+        }
+        fs::remove_all(d);
+    }
+}
+
 TEST(Interrupt, FileSizeLimitIsAnErrorNotAKill) {
     const fs::path d = fresh_dir("fsize");
     const std::string out = (d / "image.exr").string();

@@ -4,6 +4,8 @@
 // InputError naming the file for each kind of bad input.
 #include "imaging/texture_cache.h"
 
+#include <sys/stat.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -313,6 +315,38 @@ TEST(TextureCache, NonFiniteTexelsAreNamed) {
     msg = input_error([&] { cache.get(inf_file, "raw"); });
     EXPECT_TRUE(contains(msg, inf_file + ": texel (1, 0) channel B is infinite")) << msg;
     EXPECT_EQ(cache.entries().size(), 0u);
+}
+
+// Finite as stored is not enough: 3e38 in ACEScg is beyond float once the conversion's matrix
+// (coefficients above 1) has taken it to the working space, so it is refused after it.
+TEST(TextureCache, TexelsThatTheConversionMakesInfiniteAreNamed) {
+    TempDir tmp("tex-huge");
+    std::vector<float> v(2 * 2 * 3, 0.5f);
+    v[(1 * 2 + 0) * 3 + 0] = 3e38f;  // (0, 1) R
+    const std::string file = tmp.file("huge.exr");
+    write_float(file, 2, 2, 3, v);
+    TextureCache cache(colors());
+    const std::string msg = input_error([&] { cache.get(file, "acescg"); });
+    EXPECT_TRUE(contains(msg, file + ": texel (0, 1) channel ")) << msg;
+    EXPECT_TRUE(contains(msg, "is infinite after conversion from ")) << msg;
+    EXPECT_EQ(cache.entries().size(), 0u);
+    // As data the same texels are not converted, and stay as stored.
+    EXPECT_EQ(cache.get(file, "raw")->texels[(1 * 2 + 0) * 3 + 0], 3e38f);
+}
+
+// A texture that is a FIFO or a device is refused before it is opened: OpenImageIO would
+// block on the one and read the other for ever.
+TEST(TextureCache, FifosAndDevicesAreRefusedBeforeOpening) {
+    TempDir tmp("tex-fifo");
+    const std::string fifo = tmp.file("f.png");
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::string link = tmp.file("zero.exr");
+    fs::create_symlink("/dev/zero", link);
+    TextureCache cache(colors());
+    std::string msg = input_error([&] { cache.get(fifo, "srgb_texture"); });
+    EXPECT_TRUE(contains(msg, fifo + ": texture: is a FIFO; expected a regular file")) << msg;
+    msg = input_error([&] { cache.get(link, "raw"); });
+    EXPECT_TRUE(contains(msg, link + ": texture: is a character device")) << msg;
 }
 
 // The render's cache: no colour config until a texture is asked for; a config that fails to

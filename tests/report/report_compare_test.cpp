@@ -318,6 +318,50 @@ TEST(Baseline, MarksRegressionsImprovementsNewAndMissing) {
     EXPECT_NO_THROW(check_distinct_folders(old_dir.string(), new_dir.string()));
 }
 
+// A baseline read from disk is untrusted: an old report naming a file outside its folder,
+// as written or through a symbolic link, is refused and nothing is copied from it.
+TEST(Baseline, CopiesNothingFromOutsideTheOldFolder) {
+    TempDir tmp("baseline-escape");
+    const fs::path old_dir = tmp.path() / "old", new_dir = tmp.path() / "new";
+    const fs::path secret = tmp.path() / "secret.png";
+    std::ofstream(secret) << "secret";
+    fs::create_directories(old_dir / "cases/x");
+    CaseReport o = make_case("x", "pass", 1e-4);
+    o.preview_native = secret.string();
+    write_report(old_dir.string(), ReportMeta{}, {o});
+    try {
+        read_report(old_dir.string());
+        ADD_FAILURE() << "read a report linking " << secret;
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("outside its folder cases/x/"), std::string::npos)
+            << e.what();
+    }
+    // The copy checks again what each link resolves to.
+    for (const std::string& rel : {secret.string(), std::string("../secret.png")}) {
+        LoadedReport old;
+        old.cases = {make_case("x", "pass", 1e-4)};
+        old.cases[0].preview_native = rel;
+        std::vector<CaseReport> now = {make_case("x", "pass", 1e-4)};
+        ReportMeta meta;
+        EXPECT_THROW(compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), 0.1),
+                     InputError)
+            << rel;
+    }
+    fs::create_symlink(secret, old_dir / "cases/x/native.png");
+    LoadedReport old;
+    old.cases = {make_case("x", "pass", 1e-4)};
+    std::vector<CaseReport> now = {make_case("x", "pass", 1e-4)};
+    ReportMeta meta;
+    try {
+        compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), 0.1);
+        ADD_FAILURE() << "followed a link out of the baseline folder";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("outside the report folder"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_FALSE(fs::exists(new_dir / "baseline/cases/x/native.png"));
+}
+
 // A statistical comparison regresses on the statistics it is judged by, not on the pixel-wise
 // metrics it ignores (they measure the noise).
 TEST(Baseline, StatisticalComparisonsAreComparedOnTheirStatistics) {

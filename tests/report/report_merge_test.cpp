@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Shard arithmetic (--shard K/N) and `specula report merge`'s checks on synthesized shard
 // reports; the end-to-end equality with a single run is tests/report/shard_merge_test.cpp.
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +43,16 @@ TEST(Shard, RejectsWhatIsNotKOverN) {
             EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos)
                 << e.what();
         }
+    }
+}
+
+TEST(Shard, ShowsAValueWithControlCharactersEscaped) {
+    try {
+        parse_shard("1/\n2\x1b[2J");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("got '1/\\u000a2\\u001b[2J'"), std::string::npos)
+            << e.what();
     }
 }
 
@@ -266,6 +278,89 @@ TEST_F(Merge, RefusesOldReportsAndItsOwnInputAsOutput) {
     EXPECT_NE(e.find("old/report.json: /meta/run: missing"), std::string::npos) << e;
     EXPECT_NE(error_of({(tmp.path() / "nothing").string()}).find("report.json: cannot open"),
               std::string::npos);
+}
+
+// A case name from a shard's report.json becomes a folder name under the output: anything but
+// one folder name is refused before any path is built, and nothing outside is touched.
+TEST_F(Merge, RefusesCaseNamesThatAreNotOneFolderName) {
+    const fs::path victim = tmp.path() / "victim";
+    fs::create_directories(victim / "cases");
+    std::ofstream(victim / "keep") << "keep";
+    const std::string names[] = {victim.string(),
+                                 "..",
+                                 ".",
+                                 "../victim",
+                                 "a/b",
+                                 "a\\b",
+                                 std::string("a\0b", 3),
+                                 "a\nb\x1b[2J",
+                                 std::string(300, 'n')};
+    for (const std::string& bad : names) {
+        const fs::path d = tmp.path() / "evil";
+        fs::create_directories(d);
+        selection = {bad};
+        write_report(d.string(), meta(1, 1), {make_case(bad)});
+        const std::string e = error_of({d.string()});
+        EXPECT_NE(e.find("expected a case name (one folder name of at most 200 bytes"),
+                  std::string::npos)
+            << e;
+        EXPECT_EQ(e.find('\0'), std::string::npos) << "the message shows the name escaped";
+        EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+        EXPECT_EQ(e.find('\x1b'), std::string::npos) << e;
+        EXPECT_TRUE(fs::is_regular_file(victim / "keep"));
+        EXPECT_TRUE(fs::is_directory(victim / "cases"));
+        EXPECT_FALSE(fs::exists(out()));
+    }
+}
+
+// The links of a case are checked as written (in its folder) and as resolved (no symbolic
+// link out of the shard's folder, only regular files), and a case folder holding anything
+// but files and folders is not copied.
+TEST_F(Merge, RefusesLinksOutsideTheCaseFolder) {
+    const fs::path victim = tmp.path() / "victim";
+    fs::create_directories(victim);
+    std::ofstream(victim / "secret") << "secret";
+    selection = {"a_one"};
+    for (const std::string& rel :
+         {(victim / "secret").string(), std::string("cases/a_one/../../../victim/secret"),
+          std::string("cases/b_two/native.png"), std::string("cases/a_one/./native.png")}) {
+        const fs::path d = tmp.path() / "evil";
+        fs::create_directories(d / "cases/a_one");
+        CaseReport c = make_case("a_one");
+        c.preview_native = rel;
+        write_report(d.string(), meta(1, 1), {c});
+        const std::string e = error_of({d.string()});
+        EXPECT_NE(e.find("outside its folder cases/a_one/"), std::string::npos) << e;
+    }
+    std::string d = shard("linked", meta(1, 1), {"a_one"});
+    fs::remove(fs::path(d) / "cases/a_one/native.png");
+    fs::create_symlink(victim / "secret", fs::path(d) / "cases/a_one/native.png");
+    std::string e = error_of({d});
+    EXPECT_NE(e.find("outside the report folder"), std::string::npos) << e;
+
+    d = shard("fifo", meta(1, 1), {"a_one"});
+    fs::remove(fs::path(d) / "cases/a_one/native.png");
+    ASSERT_EQ(mkfifo((fs::path(d) / "cases/a_one/native.png").c_str(), 0600), 0);
+    e = error_of({d});
+    EXPECT_NE(e.find("native.png: not a regular file"), std::string::npos) << e;
+
+    d = shard("extra", meta(1, 1), {"a_one"});
+    fs::create_directory_symlink(victim, fs::path(d) / "cases/a_one/more");
+    e = error_of({d});
+    EXPECT_NE(e.find("more: not a regular file or folder"), std::string::npos) << e;
+    EXPECT_FALSE(fs::exists(fs::path(out()) / "cases/a_one/more/secret"));
+    EXPECT_TRUE(fs::is_regular_file(victim / "secret"));
+}
+
+// Merging again into the same folder replaces each case's folder and leaves nothing else.
+TEST_F(Merge, MergingAgainReplacesTheCaseFolders) {
+    merge_shards(two_shards(), out());
+    std::ofstream(fs::path(out()) / "cases/a_one/stale.png") << "old";
+    const LoadedReport r = merge_shards(two_shards(), out());
+    EXPECT_EQ(r.cases.size(), 3u);
+    EXPECT_TRUE(fs::is_regular_file(fs::path(out()) / "cases/a_one/native.png"));
+    EXPECT_FALSE(fs::exists(fs::path(out()) / "cases/a_one/stale.png"));
+    EXPECT_FALSE(fs::exists(fs::path(out()) / ".merge-replaced"));
 }
 
 TEST(ReadReport, RoundTripsTheRun) {

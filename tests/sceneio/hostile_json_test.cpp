@@ -120,7 +120,9 @@ TEST(HostileJson, SceneFilesBeyondSixtyFourMebibytesAreRefusedWithTheirSize) {
         load_scene_file("/dev/zero");
         ADD_FAILURE() << "/dev/zero loaded";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("/dev/zero: too large"), std::string::npos)
+        // Refused before it is opened: a device is not a regular file.
+        EXPECT_NE(std::string(e.what()).find("/dev/zero: scene file: is a character device"),
+                  std::string::npos)
             << e.what();
     }
 }

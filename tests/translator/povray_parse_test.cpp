@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <random>
 #include <regex>
@@ -24,13 +25,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "imaging/color.h"
 #include "imaging/error.h"
+#include "imaging/texture_sample.h"
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
 #include "materials/params/params.h"
 #include "sceneio/scene_json.h"
 #include "support/shell.h"
 #include "translator/povray_writer.h"
+#include "validation/pov_bakes.h"
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -261,6 +265,34 @@ std::string reason_kind(const std::string& message) {
     return m.substr(0, 160);
 }
 
+// Runs POV-Ray over the scenes s1.pov..s<n>.pov in `dir` (as the frames of one animation);
+// the complaints of each frame that did not parse and render silently.
+std::map<int, std::string> povray_complaints(const std::string& povray, const fs::path& dir,
+                                             int n) {
+    std::ofstream(dir / "batch.pov")
+        << "#version 3.7;\n#include concat(\"s\", str(frame_number, 0, 0), \".pov\")\n";
+    // POV-Ray stops an animation at the first frame that fails to parse: start again after it.
+    std::map<int, std::string> complaints;
+    for (int first = 1; first <= n;) {
+        const std::string cmd = "cd " + dir.string() + " && timeout 600 " + povray +
+                                " -D +W1 +H1 +Ibatch.pov +Oframe.exr +FE +KFI1 +KFF" +
+                                std::to_string(n) + " +SF" + std::to_string(first) +
+                                " > log.txt 2>&1";
+        const int rc = std::system(cmd.c_str());
+        const FrameLog f = read_frames(slurp(dir / "log.txt"));
+        for (const auto& [frame, lines] : f.complaints)
+            complaints[frame] += lines;
+        if (rc == 0 && f.last_frame == n) break;
+        if (f.last_frame < first) {
+            complaints[first] += "POV-Ray did not start this frame:\n" + slurp(dir / "log.txt");
+            break;
+        }
+        complaints[f.last_frame] += rc == 0 ? "" : "(POV-Ray stopped at this frame)\n";
+        first = f.last_frame + 1;
+    }
+    return complaints;
+}
+
 TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
     const std::string povray = povray_binary();
     if (povray.empty()) GTEST_SKIP() << "povray not installed";
@@ -314,29 +346,109 @@ TEST(PovrayParse, EveryAcceptedRandomSceneParsesWithoutAWarning) {
                 EXPECT_GE(accepted_uses[p->name], 5) << p->name << " is rarely accepted";
             }
 
-    std::ofstream(dir / "batch.pov")
-        << "#version 3.7;\n#include concat(\"s\", str(frame_number, 0, 0), \".pov\")\n";
-    // POV-Ray stops an animation at the first frame that fails to parse: start again after it.
-    std::map<int, std::string> complaints;
-    for (int first = 1; first <= kScenes;) {
-        const std::string cmd = "cd " + dir.string() + " && timeout 600 " + povray +
-                                " -D +W1 +H1 +Ibatch.pov +Oframe.exr +FE +KFI1 +KFF" +
-                                std::to_string(kScenes) + " +SF" + std::to_string(first) +
-                                " > log.txt 2>&1";
-        const int rc = std::system(cmd.c_str());
-        const FrameLog f = read_frames(slurp(dir / "log.txt"));
-        for (const auto& [frame, lines] : f.complaints)
-            complaints[frame] += lines;
-        if (rc == 0 && f.last_frame == kScenes) break;
-        ASSERT_GE(f.last_frame, first) << "POV-Ray did not start frame " << first << ":\n"
-                                       << slurp(dir / "log.txt");
-        complaints[f.last_frame] += rc == 0 ? "" : "(POV-Ray stopped at this frame)\n";
-        first = f.last_frame + 1;
-    }
+    const std::map<int, std::string> complaints = povray_complaints(povray, dir, kScenes);
     for (const auto& [frame, lines] : complaints)
         ADD_FAILURE() << "seed " << seed << ", scene " << frame << " (s" << frame << ".pov in "
                       << dir.string() << "):\n"
                       << lines << scenes[std::size_t(frame - 1)];
+    if (complaints.empty()) fs::remove_all(dir);
+}
+
+// The export's forms the random scenes cannot reach, each parsed by POV-Ray: an image texture,
+// bump map and environment map with every filter and mapping, read directly (sRGB, raw) and
+// through a baked linear copy (ACEScg); colour, texture and slope maps up to POV-Ray's 256
+// entries.
+TEST(PovrayParse, EveryImageFilterMappingBakeAndMapLengthParses) {
+    const std::string povray = povray_binary();
+    if (povray.empty()) GTEST_SKIP() << "povray not installed";
+    const fs::path dir =
+        fs::temp_directory_path() / ("specula_povray_parse_images_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path png = dir / "grid.png";
+    fs::copy_file(fs::path(SPECULA_TEST_DIR) / "../validation/suite/tex_planar/grid16x8.png", png);
+
+    const json base = {
+        {"image", {{"width", 8}, {"height", 6}}},
+        {"camera", {{"location", {0, 1, 7}}, {"look_at", {0, 0, 0}}}},
+        {"lights", {{{"type", "point"}, {"position", {2, 3, 4}}}}},
+        {"objects",
+         {{{"type", "sphere"}, {"radius", 1}, {"material", "m"}},
+          {{"type", "box"}, {"min", {-3, -2, -1}}, {"max", {-2, -1, 0}}, {"material", "m"}}}}};
+    std::vector<json> scenes;
+    const auto with_material = [&](const json& m) {
+        json s = base;
+        s["materials"]["m"] = m;
+        return s;
+    };
+    // A map of n entries from 0 to 1, each output made by `out`.
+    const auto map_of = [](int n, const std::function<json(double)>& out) {
+        json map = json::array();
+        for (int i = 0; i < n; ++i) {
+            const double t = n == 1 ? 0.0 : double(i) / (n - 1);
+            map.push_back(json::array({t, out(t)}));
+        }
+        return map;
+    };
+    for (const char* filter : kTextureFilterNames)
+        for (const char* space : {"srgb_texture", "raw", "acescg"})
+            for (const char* map_type : {"planar", "spherical", "cylindrical"})
+                for (bool once : {false, true}) {
+                    const json image = {{"pattern", "image"},   {"file", png.string()},
+                                        {"colorspace", space},  {"filter", filter},
+                                        {"map_type", map_type}, {"once", once}};
+                    scenes.push_back(with_material({{"color", image}, {"lambert", {{"kd", 0.6}}}}));
+                }
+    for (const char* filter : kTextureFilterNames) {
+        const json height = {{"pattern", "image"},
+                             {"file", png.string()},
+                             {"colorspace", "raw"},
+                             {"filter", filter}};
+        scenes.push_back(with_material(
+            {{"color", {0.5, 0.5, 0.5}}, {"lambert", {{"kd", 0.6}}}, {"normal", height}}));
+        for (const char* space : {"srgb_texture", "acescg"}) {
+            json s = with_material({{"color", {0.5, 0.5, 0.5}}, {"lambert", {{"kd", 0.6}}}});
+            s["environment"] = {{"type", "sphere"},
+                                {"file", png.string()},
+                                {"colorspace", space},
+                                {"filter", filter}};
+            scenes.push_back(s);
+        }
+    }
+    for (int n : {1, 2, 255, 256}) {
+        const auto grey = [](double t) { return json::array({t, t, t}); };
+        scenes.push_back(
+            with_material({{"color", {{"pattern", "gradient"}, {"map", map_of(n, grey)}}},
+                           {"lambert", {{"kd", 0.6}}}}));
+        const auto kd = [](double t) { return json(0.2 + 0.6 * t); };
+        scenes.push_back(with_material(
+            {{"color", {0.5, 0.5, 0.5}},
+             {"lambert", {{"kd", {{"pattern", "gradient"}, {"map", map_of(n, kd)}}}}}}));
+        const auto slope = [](double t) { return json::array({t, 0.5}); };
+        scenes.push_back(with_material(
+            {{"color", {0.5, 0.5, 0.5}},
+             {"lambert", {{"kd", 0.6}}},
+             {"normal",
+              {{"pattern", "onion"}, {"method", "povray"}, {"slope_map", map_of(n, slope)}}}}));
+    }
+    int bakes = 0;
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+        const fs::path sub = dir / ("b" + std::to_string(i + 1));
+        fs::create_directories(sub);
+        const Scene scene = load_scene_text(scenes[i].dump(), (dir / "scene.json").string());
+        const PovExport pov = export_povray_to(scene, sub.string());
+        TextureCache cache(ColorManager(SPECULA_DEFAULT_OCIO_CONFIG));
+        check_pov_images(cache, pov.images, pov.bakes);
+        write_pov_bakes(cache, pov.bakes);
+        bakes += int(pov.bakes.size());
+        std::ofstream(dir / ("s" + std::to_string(i + 1) + ".pov")) << pov.text;
+    }
+    EXPECT_GT(bakes, 0) << "no scene took the bake path";
+    const std::map<int, std::string> complaints =
+        povray_complaints(povray, dir, int(scenes.size()));
+    for (const auto& [frame, lines] : complaints)
+        ADD_FAILURE() << "scene " << frame << " (s" << frame << ".pov in " << dir.string() << "):\n"
+                      << lines << scenes[std::size_t(frame - 1)].dump(1);
     if (complaints.empty()) fs::remove_all(dir);
 }
 

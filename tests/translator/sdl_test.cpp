@@ -211,8 +211,8 @@ TEST(SdlString, HostileFileNamesNeverBecomeSdl) {
     fs::create_directories(dir);
     // '/' cannot be in a file name, so the comment terminators come from the folders:
     // ".../q\" } ... *" + "/" + "* #fopen ..." gives "*/*".
-    const std::string evil = "q\" } #include \"evil.inc\" #system { rm } *" + std::string("/") +
-                             "* #fopen F \"passwd\" read" + "/{.png";
+    const std::string evil = "q } #include evil.inc #system { rm } *" + std::string("/") +
+                             "* #fopen F passwd read" + "/{.png";
     fs::create_directories((dir / evil).parent_path());
     fs::copy_file(fs::path(SPECULA_TEST_DIR) / "../validation/suite/tex_planar/grid16x8.png",
                   dir / evil);
@@ -220,6 +220,7 @@ TEST(SdlString, HostileFileNamesNeverBecomeSdl) {
         std::string quoted;  // as a JSON string
         for (char c : file)
             quoted += c == '"'    ? std::string("\\\"")
+                      : c == '\\' ? std::string("\\\\")
                       : c == '\n' ? std::string("\\n")
                                   : std::string(1, c);
         const std::string text =
@@ -247,6 +248,19 @@ TEST(SdlString, HostileFileNamesNeverBecomeSdl) {
     EXPECT_NE(pov.find("*/*"), std::string::npos);
     for (const char* bad : {"evil", "#system", "#fopen", "passwd", "*/", "/*", "rm }"})
         EXPECT_EQ(code.find(bad), std::string::npos) << bad << " escaped its string:\n" << pov;
+    // POV-Ray does not unescape file names, so a quote or a backslash cannot be written in one:
+    // the export refuses the name instead of writing SDL that would not read back.
+    for (const std::string name : {"q\" #include \"evil.inc\".png", "back\\slash.png"}) {
+        fs::copy_file(dir / evil, dir / name);
+        try {
+            export_povray(scene_with(name));
+            ADD_FAILURE() << "exported " << name;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("POV-Ray reads file names without escapes"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
     // A newline cannot be written inside an SDL string at all: the export refuses it.
     const std::string newline = "line\n#system {rm}.png";
     fs::copy_file(dir / evil, dir / newline);
