@@ -16,6 +16,7 @@
 #include "imaging/color.h"
 #include "imaging/image_io.h"
 #include "imaging/texture_cache.h"
+#include "materials/params/format.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "validation/pov_bakes.h"
@@ -54,6 +55,24 @@ Runner::Runner(const BenchOptions& o, const ColorManager& cm, int threads)
         env_.emplace_back(*e);
 }
 
+namespace {
+
+// A child's output as one line of a message: its lines joined with "; ", blank ones dropped,
+// control characters escaped.
+std::string one_line(const std::string& log) {
+    std::string out;
+    std::istringstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        const std::size_t a = line.find_first_not_of(" \t\r");
+        if (a == std::string::npos) continue;
+        const std::size_t b = line.find_last_not_of(" \t\r");
+        out += (out.empty() ? "" : "; ") + printable(line.substr(a, b - a + 1), 2000);
+    }
+    return out;
+}
+
+}  // namespace
+
 template <class Each>
 std::string Runner::repeat(const detail::ProcessSpec& p, int reps, Each each) {
     for (int i = 0; i < reps; ++i) {
@@ -62,8 +81,8 @@ std::string Runner::repeat(const detail::ProcessSpec& p, int reps, Each each) {
         if (!pr.started || pr.timed_out || pr.exit_code != 0)
             return "specula render failed (" +
                    (pr.started ? "exit " + std::to_string(pr.exit_code) : pr.start_error) +
-                   "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + "\n" +
-                   log.substr(0, 2000);
+                   "): " + detail::shell_quote(p.binary) + " " + joined(p.args) + ": " +
+                   one_line(log.substr(0, 2000));
         each(pr, log);
     }
     return "";

@@ -6,6 +6,7 @@
 // and Chromium checks skip, saying why, when either is missing.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -302,6 +303,20 @@ TEST_F(BenchRun, BadResolutionIsExit2) {
            "bad-res");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--resolution 48by27: expected WxH"), std::string::npos) << r.err;
+}
+
+// A reference the child render refuses is one line: the child's lines folded into it.
+TEST_F(BenchRun, AFailedChildRenderIsOneLine) {
+    const CmdRun r = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                            " --scene nine_spheres --resolution 8x6 --spp 1 --ref-spp 65537"
+                            " --repetitions 1 --no-povray --out " +
+                            quote(kOut / "ref-spp"),
+                        "ref-spp");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("the reference did not render: specula render failed (exit 2)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(BenchRun, UnknownKnobIsExit2) {
