@@ -71,11 +71,13 @@ void check_cases(const ShardReport& s) {
                          (want.empty() ? std::string("none") : join(want)) + " in it");
     // read_report has checked every name and link as written; what they resolve to is
     // checked here, where the files are about to be copied.
-    for (const CaseReport& c : s.report.cases)
+    for (const CaseReport& c : s.report.cases) {
         for (const std::string& rel : linked_files(c))
             if (resolve_in_folder(s.dir, rel).empty())
                 throw InputError(s.dir + ": " + rel + " (linked by case " + c.name +
                                  ") is missing; copy the whole report folder of the shard");
+        check_plain_tree(fs::path(s.dir) / "cases" / c.name);
+    }
 }
 
 }  // namespace
@@ -151,11 +153,8 @@ LoadedReport merge_shards(const std::vector<std::string>& shard_dirs, const std:
             if (ec)
                 throw InputError(to.string() + ": cannot replace the case folder: " + ec.message());
         }
-        const fs::file_type from_type = fs::symlink_status(from, ec).type();
-        if (from_type == fs::file_type::directory)
-            copy_plain_tree(from, to);
-        else if (from_type != fs::file_type::not_found)
-            throw InputError(from.string() + ": not a folder (a shard's case folder)");
+        // check_cases found it a plain folder, or nothing.
+        if (fs::is_directory(fs::symlink_status(from, ec))) copy_plain_tree(from, to);
         out.cases.push_back(std::move(c));
     }
     std::error_code ec;

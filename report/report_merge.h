@@ -22,7 +22,12 @@ namespace specula {
 ///   - the shards disagree on the count N, the suite (its digest), the case selection
 ///     (--case), --no-specialize, --update-references, the Specula or POV-Ray version;
 ///   - two folders are the same shard (an overlap), or a shard is missing (its cases named);
-///   - a shard's cases are not those its index selects, or a file its report names is absent.
+///   - a shard's cases are not those its index selects, or a file its report names is absent;
+///   - a case name is not one folder name, a link leaves its case folder (as written or
+///     resolved), or a case folder is a link or holds anything but folders and regular files
+///     (report/report_paths.h).
+/// An earlier merge's cases/<name>/ in `out_dir` is moved aside and replaced; nothing outside
+/// `out_dir`/cases/ is removed.
 /// The joined meta: shard 1's povray_command, ocio_config and suite_dir (host fields), the
 /// earliest created_utc, run.shard = 1/1; no baseline (a shard's comparison is not carried).
 LoadedReport merge_shards(const std::vector<std::string>& shard_dirs, const std::string& out_dir);

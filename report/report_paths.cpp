@@ -84,6 +84,22 @@ fs::path resolve_in_folder(const std::string& dir, const std::string& rel) {
     return p;
 }
 
+void check_plain_tree(const fs::path& dir) {
+    std::error_code ec;
+    const fs::file_type t = fs::symlink_status(dir, ec).type();
+    if (t == fs::file_type::not_found) return;
+    if (t != fs::file_type::directory)
+        throw InputError(dir.string() + ": not a folder (a case folder of a report)");
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const fs::file_type e = it->symlink_status().type();
+        if (e != fs::file_type::directory && e != fs::file_type::regular)
+            throw InputError(it->path().string() +
+                             ": not a regular file or folder (a report folder holds only "
+                             "those; a link could name anything)");
+    }
+    if (ec) throw InputError(dir.string() + ": cannot read the folder: " + ec.message());
+}
+
 void copy_plain_tree(const fs::path& from, const fs::path& to) {
     std::error_code ec;
     fs::create_directories(to, ec);

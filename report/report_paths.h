@@ -32,6 +32,10 @@ void check_linked_path(const CaseReport& c, const std::string& rel, const std::s
 /// file (a folder, device, FIFO or socket).
 std::filesystem::path resolve_in_folder(const std::string& dir, const std::string& rel);
 
+/// InputError naming the entry unless `dir` (if it exists at all) is a folder, not a link, that
+/// holds only folders and regular files: what copy_plain_tree copies.
+void check_plain_tree(const std::filesystem::path& dir);
+
 /// Copies the folder `from` to `to` (which must not exist): folders and regular files only.
 /// InputError naming the entry for anything else (a symbolic link, device, FIFO or socket),
 /// or when a copy fails.

@@ -348,7 +348,13 @@ TEST_F(Merge, RefusesLinksOutsideTheCaseFolder) {
     fs::create_directory_symlink(victim, fs::path(d) / "cases/a_one/more");
     e = error_of({d});
     EXPECT_NE(e.find("more: not a regular file or folder"), std::string::npos) << e;
-    EXPECT_FALSE(fs::exists(fs::path(out()) / "cases/a_one/more/secret"));
+    EXPECT_FALSE(fs::exists(out())) << "nothing is copied before every check passed";
+
+    d = shard("linked_folder", meta(1, 1), {"a_one"});
+    fs::rename(fs::path(d) / "cases/a_one", fs::path(d) / "cases/real");
+    fs::create_directory_symlink(fs::path(d) / "cases/real", fs::path(d) / "cases/a_one");
+    e = error_of({d});
+    EXPECT_NE(e.find("a_one: not a folder"), std::string::npos) << e;
     EXPECT_TRUE(fs::is_regular_file(victim / "secret"));
 }
 
