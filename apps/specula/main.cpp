@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -13,7 +15,19 @@
 #include "imaging/error.h"
 #include "imaging/interrupt.h"
 #include "materials/model/registry.h"
+#include "materials/params/format.h"
 #include "renderer/tiles.h"
+
+namespace {
+
+// A message as the one line it must be: a value it echoes from the input (a colour space, a
+// file name, a library's text) cannot break the line or drive the terminal, whatever layer
+// built it, since control characters are shown escaped here.
+std::string one_line(const char* message) {
+    return specula::printable(message, std::numeric_limits<std::size_t>::max());
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace specula;
@@ -57,15 +71,15 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("bench")) return run_bench(ba);
         if (app.got_subcommand("plugins")) return run_plugins(pa);
     } catch (const InputError& e) {
-        std::fprintf(stderr, "specula: %s\n", e.what());
+        std::fprintf(stderr, "specula: %s\n", one_line(e.what()).c_str());
         return kExitBadInput;
     } catch (const ToolError& e) {
         // A library or tool the user can act on (the imaging module missing, say): exit 3 as
         // an internal error, but the message is complete as it is.
-        std::fprintf(stderr, "specula: %s\n", e.what());
+        std::fprintf(stderr, "specula: %s\n", one_line(e.what()).c_str());
         return kExitInternal;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "specula: internal error: %s\n", e.what());
+        std::fprintf(stderr, "specula: internal error: %s\n", one_line(e.what()).c_str());
         return kExitInternal;
     }
     return kExitBadInput;

@@ -116,6 +116,14 @@ TEST_F(Hostile, FilesThatAreNotRegularFilesAreRefused) {
     expect_refused(run("render " + s + " -o " + out.string()),
                    "fifo: OBJ material library: is a FIFO", out);
 
+    // A suite whose case.json is a FIFO: refused before the suite runs.
+    fs::create_directories(dir / "suite/a_case");
+    ASSERT_EQ(mkfifo((dir / "suite/a_case/case.json").c_str(), 0600), 0);
+    const CmdRun v =
+        run("validate --suite " + (dir / "suite").string() + " --out " + (dir / "report").string());
+    EXPECT_EQ(v.code, 2) << v.err;
+    EXPECT_NE(v.err.find("a_case/case.json: case file: is a FIFO"), std::string::npos) << v.err;
+
     s = write("tex.json", textured("noise.png"));
     expect_refused(run("render " + s + " -o " + out.string()),
                    "noise.png: texture: is a character device", out);
@@ -263,6 +271,17 @@ TEST_F(Hostile, NumericOptionsRefuseNan) {
                            r.err.find("4294967297x1: expected WxH") != std::string::npos;
         EXPECT_TRUE(named) << args << ": " << r.err;
     }
+}
+
+// A value echoed in a message is shown escaped, whatever layer wrote the message: a colour
+// space with a newline and an escape sequence stays on the one line.
+TEST_F(Hostile, EchoedValuesAreEscaped) {
+    std::string s = textured("t.png");
+    s.replace(s.find("srgb_texture"), 12, "x\\n\\u001b[2Jy");
+    write_png(dir / "t.png");
+    const std::string file = write("s.json", s);
+    expect_refused(run("render " + file + " -o " + (dir / "o.exr").string()),
+                   "unknown colour space 'x\\u000a\\u001b[2Jy'", dir / "o.exr");
 }
 
 // An empty output name is bad input (exit 2), not an internal error.
