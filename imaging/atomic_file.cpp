@@ -92,6 +92,14 @@ std::string unwritable_reason(const std::string& path) {
     if (fs::exists(st) && !fs::is_regular_file(st))
         return "it is not a regular file (a device, FIFO or socket), which writing by rename "
                "would replace";
+    // A rename needs only the folder's permission, so it would replace a file made read-only
+    // (not writable by this user, or by anyone, which root too respects here); writing in
+    // place would be refused, and so is this.
+    constexpr fs::perms any_write =
+        fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+    if (fs::exists(st) &&
+        ((st.permissions() & any_write) == fs::perms::none || ::access(target.c_str(), W_OK) != 0))
+        return "it is read-only (make it writable to replace it)";
     return "";
 }
 

@@ -28,8 +28,8 @@ void write_text_atomic(const std::string& path, const std::string& text);
 
 /// Why `path` cannot be written, when the cause is visible before trying (missing directory,
 /// the directory is a file, the output is a directory, or an existing output is not a regular
-/// file: a device such as /dev/null, a FIFO or a socket, which the rename would destroy);
-/// "" otherwise.
+/// file: a device such as /dev/null, a FIFO or a socket, which the rename would destroy; or
+/// an existing output is read-only, which the rename would replace all the same); "" otherwise.
 std::string unwritable_reason(const std::string& path);
 
 }  // namespace specula::detail

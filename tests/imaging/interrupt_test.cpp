@@ -148,6 +148,16 @@ TEST(Interrupt, OutputTargetWritesThroughSymlinksAndRefusesDevices) {
     ASSERT_EQ(mkfifo((d / "fifo.exr").c_str(), 0600), 0);
     EXPECT_NE(detail::unwritable_reason((d / "fifo.exr").string()).find("not a regular file"),
               std::string::npos);
+    // A read-only output is not replaced behind its owner's back.
+    std::ofstream(d / "kept.exr") << "kept";
+    fs::permissions(d / "kept.exr", fs::perms::owner_read | fs::perms::group_read);
+    EXPECT_NE(detail::unwritable_reason((d / "kept.exr").string()).find("it is read-only"),
+              std::string::npos);
+    EXPECT_THROW(detail::write_text_atomic((d / "kept.exr").string(), "new"), InputError);
+    std::ifstream kept(d / "kept.exr");
+    std::string text;
+    kept >> text;
+    EXPECT_EQ(text, "kept");
     fs::create_symlink(d / "loop", d / "loop");
     EXPECT_THROW(detail::output_target((d / "loop").string()), InputError);
     fs::remove_all(d);
