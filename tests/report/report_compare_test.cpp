@@ -360,6 +360,16 @@ TEST(Baseline, CopiesNothingFromOutsideTheOldFolder) {
             << e.what();
     }
     EXPECT_FALSE(fs::exists(new_dir / "baseline/cases/x/native.png"));
+
+    // A link where the copy goes is replaced, not written through.
+    fs::remove(old_dir / "cases/x/native.png");
+    std::ofstream(old_dir / "cases/x/native.png") << "old picture";
+    fs::create_directories(new_dir / "baseline/cases/x");
+    fs::create_symlink(secret, new_dir / "baseline/cases/x/native.png");
+    compare_with_baseline(meta, now, old, old_dir.string(), new_dir.string(), 0.1);
+    EXPECT_FALSE(fs::is_symlink(new_dir / "baseline/cases/x/native.png"));
+    EXPECT_EQ(slurp(new_dir / "baseline/cases/x/native.png"), "old picture");
+    EXPECT_EQ(slurp(secret), "secret");
 }
 
 // A statistical comparison regresses on the statistics it is judged by, not on the pixel-wise
