@@ -117,20 +117,27 @@ std::string native_settings(const Setting& set, const std::vector<SceneOverride>
 
 }  // namespace
 
+// The samples a render takes (renderer/render.cpp), and so what a point or a reference may ask:
+// beyond it every child render would fail.
+constexpr int kMaxBenchSpp = 65536;
+
 BenchResult run_bench(const BenchOptions& opts) {
     if (opts.repetitions < 1) throw InputError("--repetitions: expected at least 1");
     if (opts.specula_binary.empty()) throw InputError("specula bench: no specula binary to run");
     std::vector<BenchSceneSpec> specs = load_bench_suite(opts.suite_dir, opts.only);
     for (int n : opts.spp) {
         const int r = int(std::lround(std::sqrt(double(n))));
-        if (n < 1 || r * r != n)
+        if (n < 1 || r * r != n || n > kMaxBenchSpp)
             throw InputError("--spp " + std::to_string(n) +
-                             ": expected perfect squares (1, 4, 9, 16, ...): POV-Ray's match "
-                             "is an n x n grid");
+                             ": expected perfect squares (1, 4, 9, 16, ...) up to " +
+                             std::to_string(kMaxBenchSpp) +
+                             ", as render takes: POV-Ray's match is an n x n grid");
     }
-    if (opts.ref_spp != 0 && opts.ref_spp < 4)
+    if (opts.ref_spp != 0 && (opts.ref_spp < 4 || opts.ref_spp > kMaxBenchSpp))
         throw InputError("--ref-spp " + std::to_string(opts.ref_spp) +
-                         ": expected at least 4 (its convergence check is a quarter of it)");
+                         ": expected at least 4 (its convergence check is a quarter of it) and at "
+                         "most " +
+                         std::to_string(kMaxBenchSpp) + ", as render takes");
     const auto named = [&](const std::string& knob) {
         return std::find(opts.knobs.begin(), opts.knobs.end(), knob) != opts.knobs.end();
     };

@@ -305,16 +305,44 @@ TEST_F(BenchRun, BadResolutionIsExit2) {
     EXPECT_NE(r.err.find("--resolution 48by27: expected WxH"), std::string::npos) << r.err;
 }
 
-// A reference the child render refuses is one line: the child's lines folded into it.
+// Sample counts beyond what render takes are refused before anything runs.
+TEST_F(BenchRun, SampleCountsBeyondRendersAreExit2) {
+    for (const char* option : {" --spp 1048576", " --ref-spp 65537"}) {
+        const CmdRun r =
+            sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                   " --scene nine_spheres --no-povray" + option + " --out " + quote(kOut / "never"),
+               "spp");
+        EXPECT_EQ(r.code, 2) << option << ": " << r.err;
+        EXPECT_NE(r.err.find("65536, as render takes"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(kOut / "never" / "bench.json"));
+    }
+}
+
+// A reference the child render refuses (its first light's colour made a pattern, which only the
+// loader checks) is one line: the child's lines folded into it.
 TEST_F(BenchRun, AFailedChildRenderIsOneLine) {
-    const CmdRun r = sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
-                            " --scene nine_spheres --resolution 8x6 --spp 1 --ref-spp 65537"
+    const fs::path suite = kOut / "broken-suite";
+    fs::remove_all(suite);
+    fs::create_directories(suite);
+    fs::copy(fs::path(SPECULA_BENCH_SUITE) / "nine_spheres", suite / "nine_spheres");
+    std::string scene = slurp(suite / "nine_spheres" / "scene.json");
+    const std::size_t colour = scene.find("\"color\": [");
+    ASSERT_NE(colour, std::string::npos);
+    const std::size_t end = scene.find(']', colour);
+    scene.replace(colour, end + 1 - colour,
+                  R"("color": {"pattern": "image", "file": "missing.png"})");
+    std::ofstream(suite / "nine_spheres" / "scene.json") << scene;
+    const CmdRun r = sh(quote(SPECULA_CLI) + " bench --suite " + quote(suite) +
+                            " --scene nine_spheres --resolution 8x6 --spp 1 --ref-spp 4"
                             " --repetitions 1 --no-povray --out " +
-                            quote(kOut / "ref-spp"),
-                        "ref-spp");
+                            quote(kOut / "broken"),
+                        "broken");
     EXPECT_EQ(r.code, 2) << r.err;
     EXPECT_NE(r.err.find("the reference did not render: specula render failed (exit 2)"),
               std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(": specula: "), std::string::npos) << "the child's message: " << r.err;
+    EXPECT_NE(r.err.find("a light's parameters cannot follow a pattern"), std::string::npos)
         << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
