@@ -6,6 +6,7 @@
 // and Chromium checks skip, saying why, when either is missing.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -173,6 +174,17 @@ TEST(BenchPieces, SceneOverrides) {
     EXPECT_EQ(override_text(parse_override("/m/filter=mipmap", "--set")), "/m/filter=\"mipmap\"");
     EXPECT_THROW(parse_override("no-equals", "--set"), InputError);
     EXPECT_THROW(parse_override("bad=1", "--set"), InputError);
+    // Values nest as deep as a scene file may, and no deeper: refused before being parsed.
+    const auto nested = [](int n) { return std::string(n, '[') + std::string(n, ']'); };
+    EXPECT_NO_THROW(parse_override("/c=" + nested(64), "--set"));
+    try {
+        parse_override("/c=" + nested(60000), "--set");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "--set /c=...: the value is nested deeper than 64 levels, as no scene file "
+                     "may be");
+    }
     json scene = {{"lights", json::array({json::object()})}, {"image", {{"width", 4}}}};
     apply_overrides(scene, {{"/lights/0/samples1", 8}, {"/image/height", 3}}, "s.json");
     EXPECT_EQ(scene["lights"][0]["samples1"], 8);
@@ -291,6 +303,48 @@ TEST_F(BenchRun, BadResolutionIsExit2) {
            "bad-res");
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("--resolution 48by27: expected WxH"), std::string::npos) << r.err;
+}
+
+// Sample counts beyond what render takes are refused before anything runs.
+TEST_F(BenchRun, SampleCountsBeyondRendersAreExit2) {
+    for (const char* option : {" --spp 1048576", " --ref-spp 65537"}) {
+        const CmdRun r =
+            sh(quote(SPECULA_CLI) + " bench --suite " + quote(SPECULA_BENCH_SUITE) +
+                   " --scene nine_spheres --no-povray" + option + " --out " + quote(kOut / "never"),
+               "spp");
+        EXPECT_EQ(r.code, 2) << option << ": " << r.err;
+        EXPECT_NE(r.err.find("65536, as render takes"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(kOut / "never" / "bench.json"));
+    }
+}
+
+// A reference the child render refuses (its first light's colour made a pattern, which only the
+// loader checks) is one line: the child's lines folded into it.
+TEST_F(BenchRun, AFailedChildRenderIsOneLine) {
+    const fs::path suite = kOut / "broken-suite";
+    fs::remove_all(suite);
+    fs::create_directories(suite);
+    fs::copy(fs::path(SPECULA_BENCH_SUITE) / "nine_spheres", suite / "nine_spheres");
+    std::string scene = slurp(suite / "nine_spheres" / "scene.json");
+    const std::size_t colour = scene.find("\"color\": [");
+    ASSERT_NE(colour, std::string::npos);
+    const std::size_t end = scene.find(']', colour);
+    scene.replace(colour, end + 1 - colour,
+                  R"("color": {"pattern": "image", "file": "missing.png"})");
+    std::ofstream(suite / "nine_spheres" / "scene.json") << scene;
+    const CmdRun r = sh(quote(SPECULA_CLI) + " bench --suite " + quote(suite) +
+                            " --scene nine_spheres --resolution 8x6 --spp 1 --ref-spp 4"
+                            " --repetitions 1 --no-povray --out " +
+                            quote(kOut / "broken"),
+                        "broken");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("the reference did not render: specula render failed (exit 2)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(": specula: "), std::string::npos) << "the child's message: " << r.err;
+    EXPECT_NE(r.err.find("a light's parameters cannot follow a pattern"), std::string::npos)
+        << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 }
 
 TEST_F(BenchRun, UnknownKnobIsExit2) {
