@@ -10,6 +10,7 @@
 
 #include "benchmark/bench.h"
 #include "imaging/error.h"
+#include "imaging/suggest.h"
 
 namespace specula {
 
@@ -172,9 +173,20 @@ std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
     });
     for (const std::string& n : only)
         if (std::none_of(out.begin(), out.end(),
-                         [&](const BenchSceneSpec& s) { return s.name == n; }))
-            throw InputError(dir + ": no benchmark scene " + n +
-                             " (expected a folder with a bench.json)");
+                         [&](const BenchSceneSpec& s) { return s.name == n; })) {
+            // The folders are listed apart from the loop above, which skips the others.
+            std::vector<std::string> names;
+            for (const auto& entry : fs::directory_iterator(dir))
+                if (entry.is_directory() && fs::is_regular_file(entry.path() / "bench.json"))
+                    names.push_back(entry.path().filename().string());
+            std::sort(names.begin(), names.end());
+            std::string list;
+            for (const std::string& m : names)
+                list += (list.empty() ? "" : ", ") + m;
+            throw InputError(
+                dir + ": no benchmark scene '" + n + "' (expected a folder with a bench.json)" +
+                did_you_mean(n, names, '\'') + "; scenes: " + (list.empty() ? "none" : list));
+        }
     if (out.empty()) throw InputError(dir + ": no benchmark scene (no <name>/bench.json)");
     return out;
 }

@@ -2,8 +2,10 @@
 #include "sceneio/scene_json.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
+#include "imaging/suggest.h"
 #include "materials/mapping/facets.h"
 #include "materials/model/environment.h"
 #include "materials/model/scene_schema.h"
@@ -33,6 +36,29 @@ std::string material_keys() {
     for (const ParamSpec& spec : material_schema().specs())
         s += "\"" + spec.name + "\", ";
     return s.substr(0, s.size() - 2);
+}
+
+std::vector<std::string> spec_names(const ParamSchema& schema) {
+    std::vector<std::string> out;
+    for (const ParamSpec& spec : schema.specs())
+        out.push_back(spec.name);
+    return out;
+}
+
+std::vector<std::string> plugin_names(const Registry& reg, PluginKind kind) {
+    std::vector<std::string> out;
+    for (const PluginInfo* i : reg.list(kind))
+        out.push_back(i->name);
+    return out;
+}
+
+// An unknown plugin may live in a library that was not loaded: say where they are looked for.
+std::string plugin_hint(const std::string& name, const Registry& reg, PluginKind kind) {
+    const std::string near = did_you_mean(name, plugin_names(reg, kind));
+    return !near.empty() ? near
+                         : std::string(
+                               "; an external plugin's library must be in a directory of "
+                               "SPECULA_PLUGIN_PATH (docs/plugins-external.md)");
 }
 
 std::string too_large(const std::string& source, std::uintmax_t size) {
@@ -70,7 +96,7 @@ class Reader {
             for (const std::string& a : allowed)
                 list += (list.empty() ? "" : ", ") + a;
             fail(ptr + "/" + pointer_token(item.key()),
-                 "unknown key (expected one of: " + list + ")");
+                 "unknown key (expected one of: " + list + ")" + did_you_mean(item.key(), allowed));
         }
     }
 
@@ -106,9 +132,11 @@ class Reader {
     // Converts the JSON values of a plugin's parameters by the types its schema declares; the
     // range checks then happen in validate_params, shared with the C++ builder. A number or
     // colour given as an object is a pattern binding.
+    // `bindable`: false where no pattern can carry a value (a shape's, a light's).
     std::map<std::string, ParamValue> params(const json& j, const std::string& ptr,
                                              const ParamSchema& schema,
-                                             std::initializer_list<const char*> skip) const {
+                                             std::initializer_list<const char*> skip,
+                                             bool bindable = true) const {
         std::map<std::string, ParamValue> out;
         for (const auto& [k, v] : j.items()) {
             bool skipped = false;
@@ -117,8 +145,10 @@ class Reader {
             if (skipped) continue;
             const std::string at = ptr + "/" + pointer_token(k);
             const ParamSpec* spec = schema.find(k);
-            if (!spec) fail(at, "unknown parameter (known: " + schema.names() + ")");
-            out[k] = value(v, at, *spec);
+            if (!spec)
+                fail(at, "unknown parameter (known: " + schema.names() + ")" +
+                             did_you_mean(k, spec_names(schema)));
+            out[k] = value(v, at, *spec, bindable);
         }
         return out;
     }
@@ -356,10 +386,17 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
         }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
-        if (!p)
+        if (!p) {
+            std::vector<std::string> known = spec_names(material_schema());
+            known.insert(known.end(), {"normal", "layers"});
+            const std::vector<std::string> terms = plugin_names(reg, PluginKind::Term);
+            known.insert(known.end(), terms.begin(), terms.end());
+            const std::string near = did_you_mean(k, known);
             r.fail(at, "unknown key: expected " + material_keys() +
                            ", \"normal\", \"layers\" or a term plugin (" +
-                           reg.names(PluginKind::Term) + ")");
+                           reg.names(PluginKind::Term) + ")" +
+                           (near.empty() ? plugin_hint(k, reg, PluginKind::Term) : near));
+        }
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),
@@ -417,18 +454,22 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
     const PluginInfo* info = reg.find_info(PluginKind::Shape, type);
     if (!info)
         r.fail(ptr + "/type", "unknown object type \"" + printable(type) +
-                                  "\" (known: " + reg.names(PluginKind::Shape) + ")");
+                                  "\" (known: " + reg.names(PluginKind::Shape) + ")" +
+                                  plugin_hint(type, reg, PluginKind::Shape));
     for (const auto& [k, v] : o.items())
         if (k != "type" && k != "material" && k != "transform" && k != "facets" &&
-            !info->schema.find(k))
+            !info->schema.find(k)) {
+            std::vector<std::string> known = spec_names(info->schema);
+            known.insert(known.end(), {"type", "material", "transform", "facets"});
             r.fail(ptr + "/" + pointer_token(k),
                    "unknown key (expected type, material, transform, facets or a parameter of " +
-                       type + ": " + info->schema.names() + ")");
+                       type + ": " + info->schema.names() + ")" + did_you_mean(k, known));
+        }
     ObjectDesc od;
-    od.shape =
-        resolve_use(reg, PluginKind::Shape, type,
-                    r.params(o, ptr, info->schema, {"type", "material", "transform", "facets"}),
-                    r.source() + ": " + ptr);
+    od.shape = resolve_use(
+        reg, PluginKind::Shape, type,
+        r.params(o, ptr, info->schema, {"type", "material", "transform", "facets"}, false),
+        r.source() + ": " + ptr);
     if (o.contains("transform"))
         od.transform = resolve_placement(r.transform(o["transform"], ptr + "/transform"),
                                          r.source() + ": " + ptr + "/transform");
@@ -456,8 +497,9 @@ std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const jso
         const PluginInfo* info = reg.find_info(kind, type);
         if (!info)
             r.fail(ptr + "/type", std::string("unknown ") + to_string(kind) + " plugin \"" +
-                                      printable(type) + "\" (known: " + reg.names(kind) + ")");
-        uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}),
+                                      printable(type) + "\" (known: " + reg.names(kind) + ")" +
+                                      plugin_hint(type, reg, kind));
+        uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}, false),
                                    r.source() + ": " + ptr));
     }
     return uses;
@@ -580,7 +622,11 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
 
 Scene load_scene_file(const std::string& path, const Registry& reg) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open scene file");
+    if (!in) {
+        const int err = errno;  // what the open failed with: missing, a folder, no permission
+        throw InputError(path +
+                         ": cannot open scene file: " + (err ? std::strerror(err) : "unreadable"));
+    }
     // Read at most one byte past the limit, so neither a huge file nor an endless one
     // (/dev/zero, a FIFO) is ever held whole.
     std::string text;

@@ -168,6 +168,14 @@ std::vector<std::string> emit_uses(const Registry& reg, const std::vector<Plugin
 
 }  // namespace
 
+std::string povray_command(const std::string& pov_file, const Scene& scene) {
+    // The image is named after the .pov itself (scene.pov.exr): POV-Ray's default, the .pov's
+    // stem with .exr, is what `specula render scene.json -o scene.exr` writes beside it.
+    // Antialiasing off as the comparison renders it, whatever a povray.ini says.
+    return "povray +I" + pov_file + " +O" + pov_file + ".exr +FE +W" + std::to_string(scene.width) +
+           " +H" + std::to_string(scene.height) + " -A -D";
+}
+
 std::string export_povray(const Scene& scene, const Registry& reg) {
     return export_povray_to(scene, "", reg).text;
 }
@@ -202,9 +210,8 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
 
     const std::string header = "// Exported by Specula " SPECULA_VERSION " from " +
                                sdl_comment_text(scene.source) +
-                               "\n// Render: povray +I<this file> +W" +
-                               std::to_string(scene.width) + " +H" + std::to_string(scene.height) +
-                               " +FE -D\n// Coordinates: Specula's right-handed "
+                               "\n// Render: " + povray_command("<this file>", scene) +
+                               "\n// Coordinates: Specula's right-handed "
                                "frame with z mirrored (POV-Ray is left-handed).";
     result.text =
         render_template(

@@ -25,4 +25,9 @@ struct PovExport {
 PovExport export_povray_to(const Scene& scene, const std::string& dir,
                            const Registry& reg = Registry::global());
 
+/// The POV-Ray command that renders the exported `pov_file` as the export means it: its
+/// resolution, a float EXR named `pov_file`.exr (never the native render's name), no
+/// antialiasing, no display. `pov_file` is used as given (quote it for a shell first).
+std::string povray_command(const std::string& pov_file, const Scene& scene);
+
 }  // namespace specula

@@ -19,6 +19,7 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "imaging/suggest.h"
 #include "imaging/texture_cache.h"
 #include "renderer/render.h"
 #include "report/viewer_data.h"
@@ -441,10 +442,13 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
             if (std::none_of(cases.begin(), cases.end(),
                              [&](const CaseSpec& c) { return c.name == want; })) {
                 std::string names;
-                for (const CaseSpec& c : cases)
+                std::vector<std::string> known;
+                for (const CaseSpec& c : cases) {
                     names += (names.empty() ? "" : ", ") + c.name;
+                    known.push_back(c.name);
+                }
                 throw InputError("--case: no case named '" + want + "' in " + opts.suite_dir +
-                                 " (cases: " + names + ")");
+                                 did_you_mean(want, known, '\'') + " (cases: " + names + ")");
             }
         std::erase_if(cases, [&](const CaseSpec& c) {
             return std::find(opts.only.begin(), opts.only.end(), c.name) == opts.only.end();

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The `specula` command line (build/bin/specula).
 add_executable(specula_cli main.cpp cmd_render.cpp cmd_export.cpp cmd_import.cpp cmd_validate.cpp
-  cmd_report.cpp cmd_plugins.cpp cmd_bench.cpp)
+  cmd_report.cpp cmd_plugins.cpp cmd_bench.cpp usage.cpp)
 
 target_compile_definitions(specula_cli PRIVATE
   SPECULA_VERSION_STRING="specula ${PROJECT_VERSION}"

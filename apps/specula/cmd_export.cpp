@@ -22,8 +22,26 @@ void add_export_command(CLI::App& app, ExportArgs& a) {
     c->add_option("-o,--output", a.output, "Output .pov file")->required();
 }
 
+namespace {
+
+// A path as one shell word, quoted only when it needs to be, so the printed command pastes.
+std::string shell_word(const std::string& s) {
+    if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-./+,:=") == std::string::npos)
+        return s;
+    std::string out = "'";
+    for (char c : s)
+        out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+}  // namespace
+
 int run_export(const ExportArgs& a) {
     namespace fs = std::filesystem;
+    // SDL written into x.png or scene.json would overwrite an image or the scene itself.
+    if (fs::path(a.output).extension() != ".pov")
+        throw InputError(a.output + ": expected an output name ending in .pov (POV-Ray SDL)");
     const Scene scene = load_scene_file(a.scene);
     const fs::path dir = fs::absolute(a.output).parent_path();
     const PovExport pov = export_povray_to(scene, dir.string());  // before touching the output
@@ -37,9 +55,8 @@ int run_export(const ExportArgs& a) {
                         b.source.c_str(), b.colorspace.c_str());
     }
     detail::write_text_atomic(a.output, pov.text);
-    std::printf("%s: POV-Ray 3.7 scene (%dx%d); render with: povray +I%s +W%d +H%d +FE -D\n",
-                a.output.c_str(), scene.width, scene.height, a.output.c_str(), scene.width,
-                scene.height);
+    std::printf("%s: POV-Ray 3.7 scene (%dx%d); render with: %s\n", a.output.c_str(), scene.width,
+                scene.height, povray_command(shell_word(a.output), scene).c_str());
     return kExitOk;
 }
 

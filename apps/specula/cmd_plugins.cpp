@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula plugins [--markdown]`: every registered plugin with its parameter schema; the
 // Markdown form is docs/plugins.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include <CLI/CLI.hpp>
 
@@ -26,10 +28,19 @@ void markdown_table(const ParamSchema& schema) {
                     s.default_text().c_str(), s.expectation().c_str(), s.doc.c_str());
 }
 
+// Columns as wide as their longest entry in this table, so a long name or default
+// (irid_thickness, a file name) shifts its whole column rather than the rest of its line.
 void plain_table(const ParamSchema& schema) {
+    int name_w = 0, type_w = 0, default_w = 0;
+    for (const ParamSpec& s : schema.specs()) {
+        name_w = std::max(name_w, int(s.name.size()));
+        type_w = std::max(type_w, int(std::strlen(to_string(s.type))));
+        default_w = std::max(default_w, int(s.default_text().size()));
+    }
     for (const ParamSpec& s : schema.specs())
-        std::printf("    %-10s %-8s default %-12s %s; %s\n", s.name.c_str(), to_string(s.type),
-                    s.default_text().c_str(), s.expectation().c_str(), s.doc.c_str());
+        std::printf("    %-*s  %-*s  default %-*s  %s; %s\n", name_w, s.name.c_str(), type_w,
+                    to_string(s.type), default_w, s.default_text().c_str(), s.expectation().c_str(),
+                    s.doc.c_str());
 }
 
 }  // namespace

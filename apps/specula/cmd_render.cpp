@@ -9,6 +9,7 @@
 #include "apps/specula/commands.h"
 #include "apps/specula/progress.h"
 #include "apps/specula/resources.h"
+#include "apps/specula/usage.h"
 #include "imaging/atomic_file.h"
 #include "imaging/color.h"
 #include "imaging/error.h"
@@ -28,9 +29,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "Output image: .exr = linear float OpenEXR, .png = sRGB preview (via OCIO)")
         ->required();
     c->add_option("--spp", a.spp, "Samples per pixel (1 = pixel centres, as POV-Ray)")
-        ->check(CLI::Range(1, 65536));
+        ->check(integer_in(1, 65536));
     c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")
-        ->check(CLI::Range(0, 1024));
+        ->check(integer_in(0, 1024));
     c->add_flag("--no-specialize", a.no_specialize,
                 "Run every render stage even if the scene does not need it");
     c->add_flag("--plan", a.show_plan, "Print the render plan (what runs, what is skipped)");

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "apps/specula/usage.h"
 #include "imaging/error.h"
 #include "imaging/interrupt.h"
 #include "materials/model/registry.h"
@@ -40,6 +41,12 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
+        if (e.get_exit_code() != 0) {
+            if (const std::string why = misspelt_word(app, argc, argv); !why.empty()) {
+                std::fprintf(stderr, "specula: %s\n", why.c_str());
+                return kExitBadInput;
+            }
+        }
         // --help and --version are "errors" with exit code 0 in CLI11.
         const int code = app.exit(e);
         return code == 0 ? 0 : kExitBadInput;
@@ -47,8 +54,7 @@ int main(int argc, char** argv) {
     // Interrupted, the command leaves no temporary file and no POV-Ray child behind.
     detail::install_interrupt_cleanup();
     try {
-        if (const char* p = std::getenv("SPECULA_PLUGIN_PATH"); p && *p)
-            Registry::global().load_plugin_path(p);
+        Registry::global().load_environment_plugins();
         if (app.got_subcommand("render")) return run_render(ra);
         if (app.got_subcommand("export")) return run_export(ea);
         if (app.got_subcommand("import")) return run_import(ia);

@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -39,8 +40,16 @@ Registry& Registry::global() {
 
 void Registry::add(std::shared_ptr<const Plugin> p) {
     const std::string name = p->info().name;
-    if (m_plugins.count(name)) throw InputError("plugin '" + name + "' is registered twice");
+    const std::string origin = m_loading.empty() ? "built in" : m_loading;
+    if (m_plugins.count(name)) {
+        const std::string first = m_origin.count(name) ? m_origin[name] : "built in";
+        throw InputError(origin + ": plugin '" + name + "' is registered twice: " +
+                         (first == "built in" ? "it is built in" : "first by " + first) +
+                         " (plugin names are one name space; rename one, or drop one "
+                         "library from SPECULA_PLUGIN_PATH)");
+    }
     m_plugins.emplace(name, std::move(p));
+    m_origin[name] = origin;
 }
 
 static std::string target_key(const std::string& target, PluginKind kind, const std::string& name) {
@@ -108,7 +117,14 @@ void Registry::load_library(const std::string& path) {
                          "; rebuild the plugin");
     }
     // The handle is never closed: the registry keeps objects whose code lives in it.
-    reg(this);
+    m_loading = path;
+    try {
+        reg(this);
+    } catch (...) {
+        m_loading.clear();
+        throw;
+    }
+    m_loading.clear();
     m_loaded.push_back(path);
 }
 
@@ -132,6 +148,11 @@ std::vector<std::string> Registry::load_plugin_path(const std::string& path_list
         }
     }
     return loaded;
+}
+
+std::vector<std::string> Registry::load_environment_plugins() {
+    const char* p = std::getenv("SPECULA_PLUGIN_PATH");
+    return p && *p ? load_plugin_path(p) : std::vector<std::string>{};
 }
 
 }  // namespace specula

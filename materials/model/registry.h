@@ -17,10 +17,11 @@ namespace specula {
 class Registry {
   public:
     /// The process-wide registry with every built-in plugin. External plugins are added by
-    /// load_plugin_path() (the command line calls it once at start-up).
+    /// load_environment_plugins() or load_plugin_path() (the command line calls the first
+    /// once at start-up).
     static Registry& global();
 
-    /// Registers a plugin of any kind; InputError if its name is taken.
+    /// Registers a plugin of any kind; InputError naming both origins if its name is taken.
     void add(std::shared_ptr<const Plugin> p);
     /// Attaches a target's implementation (e.g. target "povray") of plugin `name`.
     void add_target_impl(const std::string& target, PluginKind kind, const std::string& name,
@@ -53,6 +54,9 @@ class Registry {
     /// Loads every "*.so" in each directory of a ':'-separated list (e.g. $SPECULA_PLUGIN_PATH).
     /// Returns the libraries loaded, in load order.
     std::vector<std::string> load_plugin_path(const std::string& path_list);
+    /// load_plugin_path($SPECULA_PLUGIN_PATH), nothing when it is unset or empty: the one call
+    /// a program makes to see the plugins the `specula` command sees (it makes the same).
+    std::vector<std::string> load_environment_plugins();
 
   private:
     const Plugin* find_any(PluginKind kind, const std::string& name) const;
@@ -62,6 +66,10 @@ class Registry {
     std::map<std::string, std::shared_ptr<const Plugin>> m_plugins;  // sorted by name
     std::map<std::string, std::shared_ptr<const TargetImpl>> m_targets;
     std::vector<std::string> m_loaded;
+    // Where each plugin came from ("built in" or its library), so a name registered twice
+    // names both sides.
+    std::map<std::string, std::string> m_origin;
+    std::string m_loading;  // the library whose register function runs, or ""
 };
 
 /// Registers the built-in plugins (called once by Registry::global()).

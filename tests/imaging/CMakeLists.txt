@@ -8,6 +8,7 @@ add_executable(specula_imaging_tests
   image_io_test.cpp
   interrupt_test.cpp
   mip_pyramid_test.cpp
+  suggest_test.cpp
   summed_area_test.cpp
   texture_cache_test.cpp
   texture_filters_test.cpp

@@ -295,7 +295,8 @@ TEST(LoadSceneFile, MissingFileNamesThePath) {
         load_scene_file(path);
         ADD_FAILURE() << "a missing file loaded";
     } catch (const InputError& e) {
-        EXPECT_EQ(std::string(e.what()), path + ": cannot open scene file");
+        EXPECT_EQ(std::string(e.what()),
+                  path + ": cannot open scene file: No such file or directory");
     }
 }
 

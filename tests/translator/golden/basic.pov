@@ -1,5 +1,5 @@
 // Exported by Specula <version> from SceneBuilder
-// Render: povray +I<this file> +W64 +H48 +FE -D
+// Render: povray +I<this file> +O<this file>.exr +FE +W64 +H48 -A -D
 // Coordinates: Specula's right-handed frame with z mirrored (POV-Ray is left-handed).
 #version 3.7;
 
