@@ -25,6 +25,7 @@ add_library(specula_imaging SHARED
   interrupt.cpp
   color.cpp
   image_io.cpp
+  image_out.cpp
   module_loader.cpp
   texture_cache.cpp
 )
@@ -44,7 +45,8 @@ target_link_libraries(specula_imaging
 # The shipped config, for callers that have no $OCIO (ColorManager::from_environment).
 target_compile_definitions(specula_imaging
   PUBLIC $<BUILD_INTERFACE:SPECULA_DEFAULT_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config.ocio">
-  PRIVATE SPECULA_IMAGING_MODULE_FILE="$<TARGET_FILE_NAME:specula_imaging_oiio>")
+  PRIVATE SPECULA_IMAGING_MODULE_FILE="$<TARGET_FILE_NAME:specula_imaging_oiio>"
+    SPECULA_SOURCE_OCIO_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config.ocio")
 
 # The imaging module: OpenImageIO and OpenColorIO behind module_api.h, in lib/specula/ beside
 # libspecula_imaging.so (build tree and installed prefix alike), where the loader looks for it.

@@ -5,6 +5,7 @@
 
 #include "imaging/image.h"
 #include "imaging/image_io.h"
+#include "imaging/image_out.h"
 #include "materials/model/scene.h"
 #include "materials/params/builder.h"
 #include "renderer/render.h"

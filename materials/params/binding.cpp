@@ -154,8 +154,8 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     return bump;
 }
 
-PatternRef& PatternRef::param(const std::string& name, ParamValue v) {
-    m_req.params[name] = std::move(v);
+PatternRef& PatternRef::param(const std::string& name, Arg v) {
+    m_req.params[name] = std::move(v.value);
     return *this;
 }
 PatternRef& PatternRef::translate(const glm::dvec3& v) {

@@ -12,6 +12,7 @@
 #include "materials/mapping/pattern.h"
 #include "materials/model/registry.h"
 #include "materials/model/transform.h"
+#include "materials/params/args.h"
 
 namespace specula {
 
@@ -67,7 +68,7 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
 class PatternRef {
   public:
     explicit PatternRef(std::string pattern) { m_req.pattern = std::move(pattern); }
-    PatternRef& param(const std::string& name, ParamValue v);
+    PatternRef& param(const std::string& name, Arg v);
     PatternRef& translate(const glm::dvec3& v);
     PatternRef& rotate(const glm::dvec3& degrees);
     PatternRef& scale(const glm::dvec3& v);

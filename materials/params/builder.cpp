@@ -106,15 +106,15 @@ Material& Material::dispersion(double d, int samples) {
     return *this;
 }
 
-Material& Material::term(const std::string& type, std::map<std::string, ParamValue> params) {
-    m_terms.emplace_back(type, std::move(params));
+Material& Material::term(const std::string& type, Params params) {
+    m_terms.emplace_back(type, std::move(params.values()));
     return *this;
 }
 
-Material& Material::set(const std::string& param, ParamValue value) {
+Material& Material::set(const std::string& param, Arg value) {
     // Resolved in resolve(), against the registry the scene is built with (which may hold
     // external terms), so a misplaced name is reported with the material's name.
-    m_sets.emplace_back(param, std::move(value));
+    m_sets.emplace_back(param, std::move(value.value));
     return *this;
 }
 
@@ -179,14 +179,12 @@ SceneBuilder& SceneBuilder::background(const glm::dvec3& c) {
     m_scene.background = c;
     return *this;
 }
-SceneBuilder& SceneBuilder::light(const std::string& type,
-                                  std::map<std::string, ParamValue> params) {
-    m_lights.emplace_back(type, std::move(params));
+SceneBuilder& SceneBuilder::light(const std::string& type, Params params) {
+    m_lights.emplace_back(type, std::move(params.values()));
     return *this;
 }
-SceneBuilder& SceneBuilder::atmosphere(const std::string& type,
-                                       std::map<std::string, ParamValue> params) {
-    m_effects.emplace_back(type, std::move(params));
+SceneBuilder& SceneBuilder::atmosphere(const std::string& type, Params params) {
+    m_effects.emplace_back(type, std::move(params.values()));
     return *this;
 }
 SceneBuilder& SceneBuilder::trace_limits(int max_trace_level, double adc_bailout) {
@@ -211,10 +209,9 @@ SceneBuilder& SceneBuilder::material(const std::string& name, const Material& m)
     m_materials.emplace_back(name, m);
     return *this;
 }
-SceneBuilder& SceneBuilder::object(const std::string& shape,
-                                   std::map<std::string, ParamValue> params,
+SceneBuilder& SceneBuilder::object(const std::string& shape, Params params,
                                    const std::string& material) {
-    m_objects.push_back({shape, std::move(params), material, {}});
+    m_objects.push_back({shape, std::move(params.values()), material, {}});
     return *this;
 }
 SceneBuilder& SceneBuilder::sphere(const glm::dvec3& c, double r, const std::string& mat) {

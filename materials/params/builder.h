@@ -50,11 +50,11 @@ class Material {
     /// A layered material: the named materials laid on the surface, the first at the bottom
     /// (POV-Ray's order; materials/model/layers.h). It has no colour or terms of its own.
     Material& layers(std::vector<std::string> names);
-    /// Adds a term by plugin name (built-in or external).
-    Material& term(const std::string& type, std::map<std::string, ParamValue> params = {});
+    /// Adds a term by plugin name (built-in or external): term("phong", {{"ks", 0.9}, {"ns", 300}}).
+    Material& term(const std::string& type, Params params = {});
     /// Sets `param` on the one term whose schema declares it; checked when the scene is built
     /// (InputError if no term or several declare it).
-    Material& set(const std::string& param, ParamValue value);
+    Material& set(const std::string& param, Arg value);
     /// Binds number or colour `param` of the term that declares it to a pattern.
     Material& set(const std::string& param, const PatternRef& p);
     Material& ka(double v) { return set("ka", v); }
@@ -101,9 +101,9 @@ class SceneBuilder {
     SceneBuilder& background(const glm::dvec3& c);
     /// The environment map that rays leaving the scene read; validated by build().
     SceneBuilder& environment(const EnvironmentSpec& env);
-    SceneBuilder& light(const std::string& type, std::map<std::string, ParamValue> params);
+    SceneBuilder& light(const std::string& type, Params params);
     /// An atmospheric effect plugin, e.g. "fog".
-    SceneBuilder& atmosphere(const std::string& type, std::map<std::string, ParamValue> params);
+    SceneBuilder& atmosphere(const std::string& type, Params params);
     /// POV-Ray's max_trace_level and adc_bailout (defaults 5 and 1/255).
     SceneBuilder& trace_limits(int max_trace_level, double adc_bailout);
     /// POV-Ray's irid_wavelength and global noise_generator, what iridescent films read
@@ -115,8 +115,7 @@ class SceneBuilder {
                                     bool shadows = true);
     SceneBuilder& material(const std::string& name, const Material& m);
     /// An object of any shape plugin, with its parameters.
-    SceneBuilder& object(const std::string& shape, std::map<std::string, ParamValue> params,
-                         const std::string& material);
+    SceneBuilder& object(const std::string& shape, Params params, const std::string& material);
     SceneBuilder& sphere(const glm::dvec3& center, double radius, const std::string& material);
     SceneBuilder& plane(const glm::dvec3& normal, double offset, const std::string& material);
     SceneBuilder& box(const glm::dvec3& min, const glm::dvec3& max, const std::string& material);

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
-# ctest driver: installs Specula into a scratch prefix, then builds and runs the authoring
-# example as a separate project that finds it with find_package(Specula).
+# ctest driver: installs Specula into a scratch prefix, then builds and runs, as separate
+# projects that find it with find_package(Specula) and see no source tree but their own: the
+# authoring example and the README's C++ example.
 # -DBUILD=<build dir> -DSRC=<source dir> -DWORK=<scratch dir>
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${WORK}/prefix"
@@ -35,3 +36,41 @@ execute_process(COMMAND "${WORK}/prefix/bin/specula" render
 if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/out/ambient.png")
   message(FATAL_ERROR "the installed specula could not write a PNG (${rc}): ${err}")
 endif()
+# The README's C++ example as it is printed there: copied out of README.md, built against the
+# installed package, run; it writes an EXR, a PNG (the shipped colour config, found by the
+# installed library itself) and a .pov.
+file(READ "${SRC}/README.md" readme)
+string(FIND "${readme}" "## Using Specula from C++" at)
+string(SUBSTRING "${readme}" ${at} -1 readme)
+string(FIND "${readme}" "```cpp\n" open)
+math(EXPR open "${open} + 7")
+string(SUBSTRING "${readme}" ${open} -1 readme)
+string(FIND "${readme}" "```" close)
+string(SUBSTRING "${readme}" 0 ${close} example)
+file(WRITE "${WORK}/readme/main.cpp" "${example}")
+file(WRITE "${WORK}/readme/CMakeLists.txt" "cmake_minimum_required(VERSION 3.22)
+project(readme_example LANGUAGES CXX)
+find_package(Specula REQUIRED)
+add_executable(readme_example main.cpp)
+target_compile_features(readme_example PRIVATE cxx_std_20)
+target_link_libraries(readme_example PRIVATE Specula::specula)
+")
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${WORK}/readme" -B "${WORK}/readme/build"
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the README example failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/readme/build" RESULT_VARIABLE rc
+  OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the README's C++ example does not compile as written (${rc}):\n${log}")
+endif()
+file(MAKE_DIRECTORY "${WORK}/readme/out")
+# No $OCIO: the PNG must come through the shipped config without the program naming it.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=OCIO "${WORK}/readme/build/readme_example"
+  WORKING_DIRECTORY "${WORK}/readme/out" RESULT_VARIABLE rc ERROR_VARIABLE err)
+foreach(f scene.exr scene.png scene.pov)
+  if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/readme/out/${f}")
+    message(FATAL_ERROR "the README's C++ example did not write ${f} (${rc}): ${err}")
+  endif()
+endforeach()

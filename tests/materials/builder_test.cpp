@@ -256,3 +256,46 @@ TEST(SceneBuilder, SetNamesTheMaterialWhenNoTermHasTheParameter) {
 
 }  // namespace
 }  // namespace specula
+
+namespace specula {
+namespace {
+
+// Values as a user types them: an int where a number goes, three ints for a colour, a bool,
+// a string literal; each lands as the type the schema declares.
+TEST(SceneBuilder, ParameterValuesTakeIntsDoublesAndNaturalLiterals) {
+    const Scene s =
+        basic()
+            .material("glass", Material::lambert()
+                                   .ior(1.5)
+                                   .term("phong", {{"ks", 0.9}, {"ns", 300}})
+                                   .term("transparent", {{"filter", 0}, {"transmit", 0.8f}})
+                                   .term("mirror", {{"kr", {1, 1, 1}}, {"fresnel", true}}))
+            .light("point", {{"position", {5, 5, 5}}, {"color", {1, 1, 1}}})
+            .object("sphere", {{"center", {0, 0, 0}}, {"radius", 2}}, "glass")
+            .build();
+    const MaterialDesc& glass = s.materials[s.find_material("glass")];
+    EXPECT_EQ(glass.ior, 1.5);
+    ASSERT_EQ(glass.terms.size(), 5u);
+    EXPECT_EQ(glass.terms[2].params.number("ns"), 300);
+    EXPECT_EQ(glass.terms[3].params.number("filter"), 0);
+    EXPECT_FLOAT_EQ(float(glass.terms[3].params.number("transmit")), 0.8f);
+    EXPECT_EQ(glass.terms[4].params.vec("kr"), glm::dvec3(1));
+    EXPECT_TRUE(glass.terms[4].params.flag("fresnel"));
+    EXPECT_EQ(s.lights[0].params.vec("position"), glm::dvec3(5));
+    EXPECT_EQ(s.objects[0].shape.params.number("radius"), 2);
+    // An int is range-checked like the double it becomes.
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().material("m", Material::lambert().term("phong", {{"ns", -3}})).build();
+        },
+        "ns: expected a number >= 0, got -3"));
+    // A bool where a number goes is still refused by the schema, not silently converted.
+    EXPECT_TRUE(fails_mentioning(
+        [] {
+            basic().material("m", Material::lambert().term("phong", {{"ks", true}})).build();
+        },
+        "ks"));
+}
+
+}  // namespace
+}  // namespace specula
