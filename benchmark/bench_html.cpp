@@ -261,6 +261,11 @@ std::string bench_html(const BenchResult& r) {
         ".scene{display:flex;flex-wrap:wrap;gap:1em;align-items:flex-start}\n"
         ".scene img{max-width:480px;border:1px solid #ccc}\n"
         "</style></head><body>\n<h1>Run time against error</h1>\n";
+    if (m.contains("partial"))
+        h += "<p><strong>Partial results: " + std::to_string(m["partial"].value("scenes_done", 0)) +
+             " of " + std::to_string(m["partial"].value("scenes", 0)) +
+             " scenes measured.</strong> The run was stopped before the last scene (or is "
+             "still running); what is here is complete for the scenes shown.</p>\n";
     h += "<p>Machine: " + html_escape(m["machine"].value("cpu", "")) + ", " +
          html_escape(m["machine"].value("system", "")) + ", " +
          std::to_string(m["machine"].value("cores", 0)) + " cores. Load average before " +

@@ -205,7 +205,13 @@ BenchResult run_bench(const BenchOptions& opts) {
     res.json_path = (out / "bench.json").string();
     res.html_path = (out / "bench.html").string();
     // Written after every scene, so a long run that is stopped keeps what it measured.
+    // Until the last scene is in, the files say how far the run got: a run stopped midway
+    // (Ctrl-C, a CI timeout) leaves them marked partial.
     const auto write_outputs = [&] {
+        if (res.scenes.size() < specs.size())
+            meta["partial"] = {{"scenes_done", res.scenes.size()}, {"scenes", specs.size()}};
+        else
+            meta.erase("partial");
         meta["finished"] = utc_now();
         meta["load_after"] = loadavg();
         for (const BenchSceneResult& s : res.scenes)
@@ -225,6 +231,14 @@ BenchResult run_bench(const BenchOptions& opts) {
             size = {{"/image/width", opts.width}, {"/image/height", opts.height}};
             sr.width = opts.width;
             sr.height = opts.height;
+            // A description names the scene's own size ("at 1920x1080"); the page states the
+            // size this run measured.
+            const std::string own = std::to_string(s.width) + "x" + std::to_string(s.height);
+            const std::string run = std::to_string(opts.width) + "x" + std::to_string(opts.height);
+            if (const std::size_t at = sr.description.find("at " + own); at != std::string::npos)
+                sr.description.replace(
+                    at, 3 + own.size(),
+                    "at " + run + " (--resolution; its own size is " + own + ")");
         }
         const fs::path work = out / "work" / s.name;
         fs::create_directories(work);

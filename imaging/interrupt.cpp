@@ -28,11 +28,27 @@ struct TempSlot {
 constinit TempSlot g_temps[kSlots];
 constinit std::atomic<pid_t> g_groups[kSlots]{};
 
-void on_interrupt(int sig) {
-    for (TempSlot& t : g_temps)
-        if (t.ready.load()) unlink(t.path);
+// Lock-free atomics, which a handler may touch.
+constinit std::atomic<bool> g_defer{false};
+constinit std::atomic<int> g_interrupted{0};
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
+
+void kill_groups() {
     for (auto& g : g_groups)
         if (const pid_t p = g.load(); p > 0) kill(-p, SIGKILL);
+}
+
+void on_interrupt(int sig) {
+    if (g_defer.load() && g_interrupted.load() == 0) {
+        // The children's work is lost anyway; the command finishes what it has and asks
+        // again for nothing (a second signal ends it below).
+        g_interrupted.store(sig);
+        kill_groups();
+        return;
+    }
+    for (TempSlot& t : g_temps)
+        if (t.ready.load()) unlink(t.path);
+    kill_groups();
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -48,6 +64,14 @@ void install_interrupt_cleanup() {
     for (int s : {SIGTERM, SIGINT, SIGHUP})
         sigaction(s, &sa, nullptr);
     signal(SIGXFSZ, SIG_IGN);
+}
+
+void defer_interrupts() {
+    g_defer.store(true);
+}
+
+int interrupted() {
+    return g_interrupted.load();
 }
 
 int remember_temp(const std::string& path) {

@@ -17,6 +17,13 @@ namespace specula::detail {
 /// file removed) instead of killing the process with the partial file left behind.
 void install_interrupt_cleanup();
 
+/// For a command that can end early with what it has (validate, which then reports the cases
+/// it finished): from now on the first SIGINT, SIGTERM or SIGHUP kills the registered process
+/// groups and sets interrupted() instead of ending the process; a second one ends it as above.
+void defer_interrupts();
+/// Whether a deferred interrupt arrived; the signal's number, 0 if none.
+int interrupted();
+
 /// A temporary file that the handler removes if the process is interrupted; returns a slot for
 /// forget_temp (-1 when all slots are taken: the file is then not cleaned up by the handler).
 int remember_temp(const std::string& path);

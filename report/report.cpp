@@ -98,6 +98,7 @@ nlohmann::json run_json(const RunInfo& r) {
             {"selection", r.selection},
             {"specialize", r.specialize},
             {"update_references", r.update_references},
+            {"interrupted", r.interrupted},
             {"shard", r.shard.whole()
                           ? nlohmann::json()
                           : nlohmann::json{{"index", r.shard.index}, {"count", r.shard.count}}}};

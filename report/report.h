@@ -100,6 +100,8 @@ struct RunInfo {
     std::vector<std::string> selection;  // the run's cases in suite order, before sharding
     bool specialize = true, update_references = false;
     Shard shard;  // {1, 1}: the whole selection
+    /// Stopped by a signal: the report holds the cases that finished before it, no others.
+    bool interrupted = false;
 };
 
 struct ReportMeta {

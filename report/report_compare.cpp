@@ -263,6 +263,8 @@ RunInfo read_run(const Reader& r, const json& j, const std::string& ptr) {
     }
     run.specialize = boolean(r, j, ptr, "specialize");
     run.update_references = boolean(r, j, ptr, "update_references");
+    // Absent from reports written before runs could be interrupted.
+    run.interrupted = j.contains("interrupted") && boolean(r, j, ptr, "interrupted");
     const json& sh = r.at(j, ptr, "shard");
     if (!sh.is_null()) {
         const std::string sp = ptr + "/shard";

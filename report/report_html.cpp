@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -79,7 +80,10 @@ std::string num(double v) {
 // A margin (threshold use) as a percentage of the threshold; "-" when there is none.
 std::string percent(double use) {
     if (std::isnan(use)) return "-";
-    if (std::isinf(use)) return "&infin;";
+    // A value over a zero threshold, or a non-finite pixel: no finite share to show.
+    if (std::isinf(use))
+        return "<span title=\"a metric above a threshold of 0, or a non-finite pixel\">over "
+               "a 0 limit</span>";
     return num(100 * use) + "&nbsp;%";
 }
 
@@ -428,8 +432,9 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
           << (run.shard.whole() ? "all " : "shard " + run.shard.str() + ": ") << cases.size()
           << " of " << run.selection.size() << " selected cases"
           << (run.specialize ? "" : ", --no-specialize")
-          << (run.update_references ? ", --update-references" : "") << "; suite digest "
-          << esc(run.suite_digest) << "</td></tr>";
+          << (run.update_references ? ", --update-references" : "")
+          << (run.interrupted ? "; <strong>interrupted</strong>: only the cases that finished" : "")
+          << "; suite digest " << esc(run.suite_digest) << "</td></tr>";
     }
     h << "</table>\n";
     baseline_summary(h, meta.baseline);
@@ -438,10 +443,20 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
     h << "<table class=\"index\"><tr><th>case</th><th>status</th><th title=\"the worst "
          "thresholded metric as a share of its threshold; over 100 % fails\">margin</th>"
       << (meta.baseline.present ? "<th>vs baseline</th>" : "")
-      << "<th>mean |a-b| vs POV-Ray</th><th>share of pixels off by &gt; 1/255</th>"
+      << "<th>mean |a-b| vs POV-Ray</th><th title=\"the larger of the two comparisons, "
+         "vs POV-Ray and vs the reference\">share of pixels off by &gt; 1/255, worst "
+         "pair</th>"
          "<th>mean |a-b| vs reference</th><th>native s</th><th>POV-Ray s</th></tr>";
     auto metric = [](const Comparison& cmp, double Metrics::*m) {
         return cmp.present ? num(cmp.metrics.*m) : std::string("-");
+    };
+    // The pair that fails is the one to see: a case off against its reference alone must not
+    // show 0 here.
+    auto worst = [](const CaseReport& c, double Metrics::*m) {
+        double w = std::numeric_limits<double>::quiet_NaN();
+        for (const Comparison* cmp : {&c.native_vs_povray, &c.native_vs_reference})
+            if (cmp->present && !(cmp->metrics.*m <= w)) w = cmp->metrics.*m;
+        return std::isnan(w) ? std::string("-") : num(w);
     };
     for (std::size_t i = 0; i < order.size(); ++i) {
         const CaseReport* c = order[i];
@@ -455,7 +470,7 @@ std::string report_html(const ReportMeta& meta, const std::vector<CaseReport>& c
             h << "<td class=\"" << esc(c->baseline.change) << "\">" << esc(c->baseline.change)
               << "</td>";
         h << "<td>" << metric(c->native_vs_povray, &Metrics::mean_abs) << "</td><td>"
-          << metric(c->native_vs_povray, &Metrics::frac_over_1_255) << "</td><td>"
+          << worst(*c, &Metrics::frac_over_1_255) << "</td><td>"
           << metric(c->native_vs_reference, &Metrics::mean_abs) << "</td><td>" << num(c->native_s)
           << "</td><td>" << num(c->povray_s) << "</td></tr>";
     }

@@ -125,6 +125,8 @@ ProcessResult run_process(const ProcessSpec& spec) {
     setpgid(pid, pid);  // also in the parent, so the group exists before we might signal it
     // SIGTERM or SIGINT of this process kills the group (interrupt.h), grandchildren included.
     const int group_slot = remember_group(pid);
+    // An interrupt deferred before the group was known (validate ending early): no new work.
+    if (interrupted()) kill(-pid, SIGKILL);
 
     int child_errno = 0;
     ssize_t n;

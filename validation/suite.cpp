@@ -19,6 +19,7 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/image_io.h"
+#include "imaging/interrupt.h"
 #include "imaging/suggest.h"
 #include "imaging/texture_cache.h"
 #include "renderer/render.h"
@@ -503,8 +504,11 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
     std::atomic<std::size_t> next{0};
     std::atomic<int> done{0};
     std::mutex progress_mutex;
+    // Cleared for a case that an interrupt may have cut short (its POV-Ray killed): the
+    // report of an interrupted run holds the cases that finished whole, and only those.
+    std::vector<char> whole(n, 0);
     auto worker = [&] {
-        for (std::size_t i; (i = next++) < n;) {
+        for (std::size_t i; !detail::interrupted() && (i = next++) < n;) {
             if (opts.progress) {
                 const std::lock_guard<std::mutex> lock(progress_mutex);
                 opts.progress(done.load(), int(n), cases[i].name);
@@ -521,7 +525,12 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
                 r.messages.push_back(e.what());
                 res.cases[i] = r;
             }
+            whole[i] = !detail::interrupted();
             ++done;
+            if (opts.progress) {  // what finished, for a log that is not a terminal
+                const std::lock_guard<std::mutex> lock(progress_mutex);
+                opts.progress(done.load(), int(n), cases[i].name + ": " + res.cases[i].status);
+            }
         }
     };
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -535,7 +544,15 @@ ValidateResult run_validation(const ValidateOptions& opts, const Registry& reg) 
         for (std::thread& t : pool)
             t.join();
     }
-    if (opts.progress) opts.progress(int(n), int(n), "");
+    if (detail::interrupted()) {
+        run.interrupted = true;
+        std::vector<CaseReport> kept;
+        for (std::size_t i = 0; i < n; ++i)
+            if (whole[i]) kept.push_back(std::move(res.cases[i]));
+        res.cases = std::move(kept);
+    } else if (opts.progress) {
+        opts.progress(int(n), int(n), "");
+    }
     if (opts.before_report) opts.before_report(res.meta, res.cases);
     write_report(out.string(), res.meta, res.cases);
     res.report_html = (out / "report.html").string();

@@ -58,7 +58,8 @@ struct ValidateOptions {
     /// Called with the finished run just before the report is written (the baseline
     /// comparison marks the cases here, so the report is written once).
     std::function<void(ReportMeta&, std::vector<CaseReport>&)> before_report;
-    /// (cases done, total, name of the case starting) for progress display.
+    /// (cases done, total, what) for progress display: called as a case starts (its name) and
+    /// as it ends (the count moved on; "name: status").
     std::function<void(int, int, const std::string&)> progress;
 };
 

@@ -75,7 +75,7 @@ int run_bench(const BenchArgs& a) {
     std::error_code ec;
     o.specula_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
     if (ec) throw InputError("specula bench: cannot find its own binary (/proc/self/exe)");
-    Progress progress("bench: renders");
+    Progress progress("bench: renders", Progress::Piped::Lines);
     o.progress = [&](int done, int total, const std::string& what) {
         progress.update(done, total, what);
     };

@@ -3,6 +3,7 @@
 // --baseline, each case marked against an earlier run; with --junit, JUnit XML for CI.
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 #include "apps/specula/progress.h"
 #include "apps/specula/report_output.h"
 #include "apps/specula/resources.h"
+#include "imaging/interrupt.h"
 #include "report/junit.h"
 #include "report/report_compare.h"
 #include "validation/library_suite.h"
@@ -103,7 +105,9 @@ int run_validate(const ValidateArgs& a) {
             compare_with_baseline(meta, cases, baseline, a.baseline, a.out, a.tolerance);
         };
     }
-    Progress progress("validate: cases");
+    // Ctrl-C (or a CI's SIGTERM) ends the run with the report of the cases that finished.
+    detail::defer_interrupts();
+    Progress progress("validate: cases", Progress::Piped::Lines);
     o.progress = [&](int done, int total, const std::string& name) {
         progress.update(done, total, name);
     };
@@ -120,6 +124,13 @@ int run_validate(const ValidateArgs& a) {
                     res.cases.size(), res.meta.run.selection.size());
     std::printf("%d/%zu cases pass; POV-Ray: %s\nreport: %s\n", pass, res.cases.size(),
                 res.meta.povray_version.c_str(), res.report_html.c_str());
+    if (const int sig = detail::interrupted()) {
+        std::fprintf(stderr,
+                     "specula: validate interrupted (%s): the report holds the %zu of %zu "
+                     "cases that finished\n",
+                     strsignal(sig), res.cases.size(), res.meta.run.selection.size());
+        return 128 + sig;  // as a shell reports a command ended by the signal
+    }
     return res.all_pass() && res.meta.baseline.regressed == 0 ? kExitOk : kExitFailed;
 }
 

@@ -285,6 +285,26 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
     EXPECT_NE(again.out.find("cached"), std::string::npos) << again.out;
 }
 
+// A finished run says nothing of being partial; the page states the size measured, not the
+// scene's own; a log that is not a terminal gets a line per render.
+TEST_F(BenchRun, AFinishedRunIsWholeAndStatesItsSize) {
+    EXPECT_FALSE(bench_["meta"].contains("partial")) << bench_["meta"].dump();
+    const std::string html = slurp(kOut / "run" / "bench.html");
+    EXPECT_EQ(html.find("Partial results"), std::string::npos);
+    EXPECT_NE(html.find("at 48x27 (--resolution; its own size is 1920x1080)"), std::string::npos);
+    EXPECT_EQ(html.find("at 1920x1080:"), std::string::npos);
+    EXPECT_NE(run_.err.find("bench: renders 1/"), std::string::npos) << run_.err;
+}
+
+// What a run stopped after its first scene leaves: marked partial, in the JSON and on the page.
+TEST(BenchPieces, PartialResultsAreMarked) {
+    BenchResult r;
+    r.meta = {{"machine", nlohmann::json::object()},
+              {"partial", {{"scenes_done", 1}, {"scenes", 2}}}};
+    EXPECT_NE(bench_html(r).find("Partial results: 1 of 2 scenes measured."), std::string::npos);
+    EXPECT_EQ(to_json(r)["meta"]["partial"]["scenes"], 2);
+}
+
 TEST_F(BenchRun, BadResolutionIsExit2) {
     const CmdRun r =
         sh(quote(SPECULA_CLI) + " bench --resolution 48by27 --out " + quote(kOut / "never"),

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-add_executable(specula_cli_tests cli_test.cpp import_cli_test.cpp messages_test.cpp
-  povray_faults_test.cpp)
+add_executable(specula_cli_tests cli_test.cpp import_cli_test.cpp long_work_test.cpp
+  messages_test.cpp povray_faults_test.cpp)
 # OIIO writes the test images of the bad-texture cases; the fault tests read report.json.
 target_link_libraries(specula_cli_tests PRIVATE specula_test_main OpenImageIO::OpenImageIO
   nlohmann_json::nlohmann_json specula_warnings)

@@ -486,8 +486,10 @@ TEST_F(Cli, AnImageThatCannotBeAllocatedIsRefusedWithTheNumbers) {
     expect_only(dir, {"s.json", "stdout", "stderr"});
 }
 
-// Killing `validate` must not orphan its POV-Ray: SIGTERM kills the child's process group
-// (interrupt.h), SIGKILL reaches it through PR_SET_PDEATHSIG.
+// Killing `validate` must not orphan its POV-Ray: SIGTERM and SIGINT kill the child's process
+// group (interrupt.h), and validate then ends with the report of the cases that finished (none
+// here: the one case was cut short), exit 128 + the signal; SIGKILL reaches the child through
+// PR_SET_PDEATHSIG.
 TEST_F(Cli, KilledValidateTakesItsPovrayAlong) {
     const fs::path pids = dir / "pids";
     const fs::path fake = dir / "fake-povray";
@@ -523,7 +525,17 @@ TEST_F(Cli, KilledValidateTakesItsPovrayAlong) {
         kill(cli, sig);
         int status = 0;
         waitpid(cli, &status, 0);
-        EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig << ": " << status;
+        const std::string out = (dir / ("out" + std::to_string(sig))).string();
+        if (sig == SIGKILL) {
+            EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << sig << ": " << status;
+        } else {
+            EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + sig)
+                << sig << ": " << status;
+            const std::string report = slurp(out + "/report.json");
+            EXPECT_NE(report.find("\"interrupted\": true"), std::string::npos) << report;
+            EXPECT_EQ(report.find("\"name\": \"ambient_only\""), std::string::npos)
+                << "a case cut short is not reported: " << report;
+        }
         bool gone = false;
         for (int i = 0; i < 200 && !gone; ++i) {
             gone = !alive(child);

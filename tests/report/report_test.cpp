@@ -225,6 +225,35 @@ TEST(Report, HtmlShowsTheStatisticsOfAStatisticalComparison) {
               std::string::npos);
 }
 
+// The index shows the pair that fails: a case off against its reference alone shows that
+// share, not POV-Ray's 0; a metric over a zero threshold is said in words, not as infinity.
+TEST(Report, IndexShowsTheWorstPairAndNoInfiniteMargin) {
+    std::vector<CaseReport> cases = two_cases();
+    CaseReport& good = cases[0];
+    good.status = "fail";
+    good.native_vs_reference.present = true;
+    good.native_vs_reference.metrics.frac_over_1_255 = 0.25;
+    good.native_vs_reference.metrics.mean_abs = 0.003;
+    good.native_vs_reference.thresholds.max_mean_abs = 0;
+    const std::string html = report_html(meta(), cases);
+    const std::size_t row = html.find("<a href=\"#case-lambert_sphere\">");
+    ASSERT_NE(row, std::string::npos);
+    const std::string line = html.substr(row, html.find("</tr>", row) - row);
+    EXPECT_NE(line.find("<td>0.25</td>"), std::string::npos) << line;
+    EXPECT_NE(line.find("over a 0 limit"), std::string::npos) << line;
+    EXPECT_EQ(html.find("&infin;"), std::string::npos);
+}
+
+TEST(Report, AnInterruptedRunSaysSo) {
+    ReportMeta m = meta();
+    m.run.present = true;
+    m.run.selection = {"lambert_sphere", "phong", "other"};
+    EXPECT_EQ(report_html(m, two_cases()).find("interrupted"), std::string::npos);
+    m.run.interrupted = true;
+    EXPECT_NE(report_html(m, two_cases()).find("<strong>interrupted</strong>"), std::string::npos);
+    EXPECT_EQ(report_json(m, two_cases())["meta"]["run"]["interrupted"], true);
+}
+
 TEST(Report, UnwritableFolderIsInputError) {
     TempDir tmp("report-bad");
     std::ofstream(tmp.file("file")) << "x";
