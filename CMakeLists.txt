@@ -50,6 +50,7 @@ specula_drop_missing_includes(OpenColorIO::OpenColorIO)
 include(cmake/SpeculaSanitize.cmake)
 include(cmake/SpeculaWarnings.cmake)
 include(cmake/SpeculaEmbed.cmake)
+include(cmake/SpeculaPlugin.cmake)
 
 add_subdirectory(materials)
 add_subdirectory(sceneio)

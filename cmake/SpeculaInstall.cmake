@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # `cmake --install build --prefix P` gives P/bin/specula, the shared libraries, the headers
-# and P/lib/cmake/Specula, so a user project can find_package(Specula).
+# and P/lib/cmake/Specula, so a user project can find_package(Specula). The targets are
+# Specula::<library without its specula_ prefix>: Specula::specula (everything a program
+# links), Specula::materials, Specula::translator (what a plugin links, through
+# specula_add_plugin), Specula::sceneio, Specula::renderer, Specula::imaging, ...
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -43,4 +46,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/SpeculaConfigVersio
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/SpeculaConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/SpeculaConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/SpeculaPlugin.cmake ${PROJECT_SOURCE_DIR}/cmake/SpeculaEmbed.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Specula)

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # ctest driver: installs Specula into a scratch prefix, then builds and runs, as separate
 # projects that find it with find_package(Specula) and see no source tree but their own: the
-# authoring example and the README's C++ example.
+# authoring example, the README's C++ example, and the brilliance plugin with a program using it.
 # -DBUILD=<build dir> -DSRC=<source dir> -DWORK=<scratch dir>
 file(REMOVE_RECURSE "${WORK}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD}" --prefix "${WORK}/prefix"
@@ -74,3 +74,55 @@ foreach(f scene.exr scene.png scene.pov)
     message(FATAL_ERROR "the README's C++ example did not write ${f} (${rc}): ${err}")
   endif()
 endforeach()
+# An external plugin from the installed package alone: the brilliance example configured
+# against the prefix (specula_add_plugin, Specula::materials, Specula::translator, its template
+# embedded), then loaded by the installed CLI and by a C++ program through SPECULA_PLUGIN_PATH.
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${SRC}/examples/plugins/brilliance"
+  -B "${WORK}/plugin" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix
+  RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the plugin against the install failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/plugin" -j2 RESULT_VARIABLE rc
+  OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/plugin/plugins/libspecula_brilliance.so")
+  message(FATAL_ERROR "building the plugin from the install failed (${rc}):\n${log}")
+endif()
+set(plugin_env SPECULA_PLUGIN_PATH=${WORK}/plugin/plugins)
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula" plugins
+  RESULT_VARIABLE rc OUTPUT_VARIABLE listing ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT listing MATCHES "term brilliant_diffuse: ")
+  message(FATAL_ERROR "the installed specula does not list the plugin (${rc}): ${err}")
+endif()
+file(WRITE "${WORK}/plugin/scene.json" [=[{"image": {"width": 32, "height": 24},
+  "camera": {"location": [0, 0, 4], "look_at": [0, 0, 0], "angle": 40},
+  "lights": [{"type": "point", "position": [2, 3, 4]}],
+  "materials": {"m": {"color": [0.8, 0.6, 0.2], "ambient": {"ka": 0.1},
+                      "brilliant_diffuse": {"kd": 0.7, "brilliance": 3}}},
+  "objects": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}]}
+]=])
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula" export
+  "${WORK}/plugin/scene.json" -o "${WORK}/plugin/scene.pov" RESULT_VARIABLE rc ERROR_VARIABLE err)
+set(pov "")
+if(EXISTS "${WORK}/plugin/scene.pov")
+  file(READ "${WORK}/plugin/scene.pov" pov)
+endif()
+if(NOT rc EQUAL 0 OR NOT pov MATCHES "diffuse 0.7 brilliance 3")
+  message(FATAL_ERROR "the installed specula did not export with the plugin's template (${rc}): ${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula" render
+  "${WORK}/plugin/scene.json" -o "${WORK}/plugin/scene.exr" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the installed specula did not render with the plugin (${rc}): ${err}")
+endif()
+file(MAKE_DIRECTORY "${WORK}/plugin/out")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/plugin/use_brilliance"
+  "${WORK}/plugin/out" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(pov "")
+if(EXISTS "${WORK}/plugin/out/plugin.pov")
+  file(READ "${WORK}/plugin/out/plugin.pov" pov)
+endif()
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/plugin/out/plugin.png" OR
+   NOT pov MATCHES "diffuse 0.7 brilliance 3")
+  message(FATAL_ERROR "the C++ program did not use the plugin (${rc}): ${out} ${err}")
+endif()
