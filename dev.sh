@@ -3,6 +3,7 @@
 # The Quick start, in one script. Each command installs the missing Debian packages (only
 # when absent), configures and builds (CMake, Release, build/), then:
 #   ./dev.sh validate [specula validate options]   the main job: the bundled validation suite
+#                                                  (builds the `specula` command alone)
 #   ./dev.sh test [ctest options]                  every test (this is what .ci/run calls): the
 #                                                  Release tree, the ASan+UBSan tree, then the
 #                                                  TSan renders
@@ -56,12 +57,18 @@ ensure_test_locale() {
 # same lines). CCACHE_DISABLE=1 gives a cold build.
 export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR-1}"
 
+# build [target...]: every target, or only those named (validate needs the command alone:
+# the tests and benchmarks wait for ./dev.sh test).
 build() {
   install_missing
   # Configure once; later runs let the existing build tree regenerate itself if needed.
   [ -f build/CMakeCache.txt ] || cmake -S . -B build -DCMAKE_BUILD_TYPE=Release \
     -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
-  cmake --build build -j"$(nproc)"
+  if [ $# -gt 0 ]; then
+    cmake --build build -j"$(nproc)" --target "$@"
+  else
+    cmake --build build -j"$(nproc)"
+  fi
 }
 
 # The sanitizer tree: every library and test compiled by clang with AddressSanitizer and
@@ -122,7 +129,7 @@ sanitize_test() {
 cmd="${1:-}"
 [ $# -gt 0 ] && shift
 case "$cmd" in
-  validate) build; exec build/bin/specula validate "$@" ;;
+  validate) build specula_cli; exec build/bin/specula validate "$@" ;;
   test)
     build
     ensure_test_locale
