@@ -132,11 +132,13 @@ class Reader {
     // Converts the JSON values of a plugin's parameters by the types its schema declares; the
     // range checks then happen in validate_params, shared with the C++ builder. A number or
     // colour given as an object is a pattern binding.
-    // `bindable`: false where no pattern can carry a value (a shape's, a light's).
+    // `offer_pattern`: false where no pattern can carry a value (a shape's, a light's), so a
+    // wrong value's message does not suggest one; an object given there still reaches
+    // resolve_binding, which says why it cannot follow a pattern.
     std::map<std::string, ParamValue> params(const json& j, const std::string& ptr,
                                              const ParamSchema& schema,
                                              std::initializer_list<const char*> skip,
-                                             bool bindable = true) const {
+                                             bool offer_pattern = true) const {
         std::map<std::string, ParamValue> out;
         for (const auto& [k, v] : j.items()) {
             bool skipped = false;
@@ -148,7 +150,7 @@ class Reader {
             if (!spec)
                 fail(at, "unknown parameter (known: " + schema.names() + ")" +
                              did_you_mean(k, spec_names(schema)));
-            out[k] = value(v, at, *spec, bindable);
+            out[k] = value(v, at, *spec, true, offer_pattern);
         }
         return out;
     }
@@ -156,8 +158,9 @@ class Reader {
     // `bindable`: an object for a number or colour is a pattern binding; false for values no
     // pattern can carry (a solid's interior).
     ParamValue value(const json& v, const std::string& at, const ParamSpec& spec,
-                     bool bindable = true) const {
+                     bool bindable = true, bool offer_pattern = true) const {
         bindable = bindable && is_input(spec.type);
+        const char* or_pattern = bindable && offer_pattern ? " or a pattern object" : "";
         if (v.is_object() && bindable) return binding(v, at, spec);
         switch (spec.type) {
             case ParamType::Bool:
@@ -169,8 +172,7 @@ class Reader {
             case ParamType::Number:
             case ParamType::Integer:
                 if (!v.is_number())
-                    fail(at, "expected " + spec.expectation() +
-                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
+                    fail(at, "expected " + spec.expectation() + or_pattern + ", got " + shown(v));
                 return v.get<double>();
             case ParamType::Color:
                 if (v.is_number()) return v.get<double>();  // a grey, promoted by validation
@@ -179,8 +181,7 @@ class Reader {
                 if (v.is_number() && spec.promotes_number) return v.get<double>();  // likewise
                 if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
                     !v[2].is_number())
-                    fail(at, "expected " + spec.expectation() +
-                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
+                    fail(at, "expected " + spec.expectation() + or_pattern + ", got " + shown(v));
                 return glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
             case ParamType::String:
             case ParamType::Enum: {

@@ -135,7 +135,10 @@ TEST(LoadSceneText, UnknownTopLevelKey) {
     EXPECT_EQ(error_of(with("/camra", json::object())),
               "t.json: /camra: unknown key (expected one of: description, image, camera, "
               "ambient_light, background, environment, lights, materials, objects, atmosphere, "
-              "max_trace_level, adc_bailout, irid_wavelength, noise_generator)");
+              "max_trace_level, adc_bailout, irid_wavelength, noise_generator) (did you mean "
+              "\"camera\"?)");
+    // Nothing near: the list alone.
+    EXPECT_EQ(error_of(with("/zzzzzz", 1)).find("did you mean"), std::string::npos);
 }
 
 TEST(LoadSceneText, UnknownKeyInCamera) {
@@ -174,7 +177,8 @@ TEST(LoadSceneText, ParameterOutOfRange) {
 TEST(LoadSceneText, UnknownParameterOfATerm) {
     EXPECT_EQ(
         error_of(with("/materials/red/phong/nss", 3)),
-        "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns, metallic, albedo)");
+        "t.json: /materials/red/phong/nss: unknown parameter (known: ks, ns, metallic, albedo) "
+        "(did you mean \"ns\"?)");
     EXPECT_EQ(error_of(with("/lights/0/intensity", 3)),
               "t.json: /lights/0/intensity: unknown parameter (known: position, color, shadows, "
               "fade_distance, fade_power, atten_a0, atten_a1, atten_a2)");
@@ -233,7 +237,12 @@ TEST(LoadSceneText, BadShapes) {
               "t.json: /objects/2/max: expected max > min on every axis");
     EXPECT_EQ(error_of(with("/objects/0/type", "cone")),
               "t.json: /objects/0/type: unknown object type \"cone\" (known: " +
-                  Registry::global().names(PluginKind::Shape) + ")");
+                  Registry::global().names(PluginKind::Shape) +
+                  "); an external plugin's library must be in a directory of "
+                  "SPECULA_PLUGIN_PATH (docs/plugins-external.md)");
+    EXPECT_EQ(error_of(with("/objects/0/type", "spere")),
+              "t.json: /objects/0/type: unknown object type \"spere\" (known: " +
+                  Registry::global().names(PluginKind::Shape) + ") (did you mean \"sphere\"?)");
     EXPECT_EQ(
         error_of(with("/objects/0/height", 2)),
         "t.json: /objects/0/height: unknown key (expected type, material, transform, facets or a "
