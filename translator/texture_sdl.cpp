@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "translator/texture_sdl.h"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <vector>
@@ -79,6 +80,15 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
                              sdl_number(m.irid_thickness) + " turbulence " +
                              sdl_number(m.irid_turbulence) + " }",
                          finish);
+    // POV-Ray's own ambient 0.1 and diffuse 0.6 are no part of Specula's model: a finish in
+    // which no term sets one of them states it as 0, and only then, so that each keyword is
+    // written once with the value that holds.
+    const std::vector<std::string> set = sdl_keywords(finish);
+    std::string zero;
+    for (const char* kw : {"ambient", "diffuse"})
+        if (std::find(set.begin(), set.end(), kw) == set.end())
+            zero += std::string("\n  ") + kw + " 0";
+    finish = zero + finish;
 }
 
 // POV-Ray evaluates an entry of a patterned texture at the point its enclosing pattern saw
@@ -232,7 +242,7 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
         return render_template(builtin_template("texture.pov"),
                                {{"pigment", pigment_sdl(m, "", reg, ctx, outer, suffixes)},
                                 {"normal", normal_sdl(m, reg, ctx, outer)},
-                                {"terms", finish}},
+                                {"terms", finish.substr(3)}},
                                "texture.pov");
     }
     // The first term input bound to a pattern becomes the outermost texture pattern.
@@ -282,7 +292,7 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
     return render_template(builtin_template("texture.pov"),
                            {{"pigment", pigment_sdl(m, pigment, reg, ctx, outer)},
                             {"normal", normal_sdl(m, reg, ctx, outer)},
-                            {"terms", finish}},
+                            {"terms", finish.substr(3)}},
                            "texture.pov");
 }
 

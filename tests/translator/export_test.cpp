@@ -100,6 +100,23 @@ TEST(ExportPovray, TermsMapToFinishKeywords) {
     EXPECT_TRUE(contains(sdl, "pigment { rgb <0.8, 0.1, 0.1> }"));
 }
 
+// Each finish keyword once: "ambient 0" and "diffuse 0" (POV-Ray's defaults switched off)
+// only where no term sets the keyword, never followed by the real value.
+TEST(ExportPovray, AFinishStatesAmbientAndDiffuseOnce) {
+    const std::string sdl = export_povray(basic_scene());
+    EXPECT_FALSE(contains(sdl, "ambient 0\n")) << sdl;
+    EXPECT_FALSE(contains(sdl, "diffuse 0\n")) << sdl;
+    const Scene glow = SceneBuilder()
+                           .image(8, 6)
+                           .camera(looking_at({0, 0, 5}, {0, 0, 0}, 45))
+                           .material("glow", Material::none().term("ambient", {{"ka", 0.5}}))
+                           .sphere({0, 0, 0}, 1, "glow")
+                           .build();
+    const std::string g = export_povray(glow);
+    EXPECT_TRUE(contains(g, "finish {\n    diffuse 0\n    ambient 0.5\n  }")) << g;
+    EXPECT_EQ(g.find("ambient 0\n"), std::string::npos) << g;
+}
+
 TEST(ExportPovray, LightsShadowlessAndParallel) {
     const Scene s = basic_scene();
     const std::vector<std::string> blocks = light_blocks(export_povray(s));

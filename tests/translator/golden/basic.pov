@@ -42,8 +42,6 @@ light_source {
 #declare M_red = texture {
   pigment { rgb <0.8, 0.1, 0.1> }
   finish {
-    ambient 0
-    diffuse 0
     ambient 0.1
     diffuse 0.6
     phong 0.5 phong_size 40
@@ -52,8 +50,6 @@ light_source {
 #declare M_floor_tile = texture {
   pigment { rgb <0.5, 0.5, 0.5> }
   finish {
-    ambient 0
-    diffuse 0
     ambient 0.1
     diffuse 0.6
     specular 0.4 roughness 0.025
