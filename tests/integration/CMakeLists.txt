@@ -45,6 +45,11 @@ if(SPECULA_TEST_POVRAY_INCLUDES)
   set_tests_properties(validate_library_sample PROPERTIES TIMEOUT 600 COST 100)
 endif()
 
+# Validating one material from a program: native against POV-Ray, exit 0 when they agree.
+add_test(NAME example_validate_material
+  COMMAND validate_material ${CMAKE_BINARY_DIR}/example-validate-ctest)
+set_tests_properties(example_validate_material PROPERTIES TIMEOUT 120)
+
 add_test(NAME example_author_scene
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:author_scene> -DOUT=${CMAKE_BINARY_DIR}/example-ctest
   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
