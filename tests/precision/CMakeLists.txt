@@ -6,6 +6,7 @@
 file(GLOB SPECULA_PLUGIN_MODELS CONFIGURE_DEPENDS models/*/*.cpp)
 add_executable(specula_precision_tests
   ${SPECULA_PLUGIN_MODELS}
+  external_plugins.cpp
   generate.cpp
   models.cpp
   models/shared.cpp
@@ -21,4 +22,8 @@ target_link_libraries(specula_precision_tests PRIVATE
   specula_warnings
 )
 target_include_directories(specula_precision_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The property tests also cover the external example plugin, loaded from its library.
+target_compile_definitions(specula_precision_tests PRIVATE
+  SPECULA_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
+add_dependencies(specula_precision_tests specula_brilliance)
 gtest_discover_tests(specula_precision_tests DISCOVERY_TIMEOUT 30 PROPERTIES LABELS precision)

@@ -3,18 +3,18 @@
  * External plugin `brilliant_diffuse` (term), built as a shared library to show how plugins
  * come from outside: put the .so on SPECULA_PLUGIN_PATH and scenes can use the term.
  *
- *   I = kd * Il * C * max(N.L, 0)^brilliance
+ *   I = kd * Il * C * min(N.L, 1)^brilliance where N.L > 0, else 0
  *
  * | parameter  | type   | default | range | doc                                      |
  * |------------|--------|---------|-------|------------------------------------------|
- * | kd         | number | 0.6     | >= 0  | diffuse coefficient                      |
- * | brilliance | number | 1       | > 0   | exponent on N.L; 1 is Lambert            |
+ * | kd         | number | 0.6     | [0, 1e3] | diffuse coefficient                   |
+ * | brilliance | number | 1       | [0, 1e3] | exponent on N.L; 1 is Lambert         |
  *
  * POV-Ray: `diffuse kd brilliance b`, the same formula (docs/povray-semantics.md 2.2). The template
  * is the file brilliant_diffuse.pov beside this one, embedded into the library at build time.
  */
+#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <memory>
 
 #include <glm/geometric.hpp>
@@ -36,7 +36,8 @@ class BrilliantDiffuse final : public TermOf<BrilliantDiffuse> {
         : m_kd(p.input("kd")), m_b(p.input("brilliance")) {}
     template <class SP, class T = typename SP::Scalar>
     Vec3T<T> direct_at(const SP& sp, const BasicLightSample<T>& ls) const {
-        const T nl = glm::dot(sp.N, ls.L);
+        // N.L of unit vectors may round past 1, which a large brilliance would amplify.
+        const T nl = std::min(glm::dot(sp.N, ls.L), T(1));
         return nl > T(0)
                    ? (sp.input(m_kd) * sp.opacity * std::pow(nl, sp.input(m_b))) * sp.base * ls.Il
                    : Vec3T<T>(T(0));
@@ -54,9 +55,11 @@ class BrilliantDiffusePlugin final : public TermPlugin {
             .name = "brilliant_diffuse",
             .summary = "Diffuse with a brilliance exponent: kd * Il * C * max(N.L, 0)^brilliance",
             .doc = "External example plugin; POV-Ray `diffuse kd brilliance b`.",
-            .schema = {number("kd", 0.6, 0.0, std::numeric_limits<double>::infinity(),
-                              "diffuse coefficient"),
-                       nonlinear(positive("brilliance", 1.0, "exponent on N.L; 1 is Lambert"))},
+            // Bounded as the built-in coefficients are: the property tests found that an
+            // unbounded kd or brilliance overflows float (and double) in the product.
+            .schema = {number("kd", 0.6, 0.0, kMaxCoefficient, "diffuse coefficient"),
+                       nonlinear(number("brilliance", 1.0, 0.0, kMaxCoefficient,
+                                        "exponent on N.L; 1 is Lambert"))},
             .needs = Need::DirectLight};
         return i;
     }
