@@ -126,3 +126,24 @@ if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/plugin/out/plugin.png" OR
    NOT pov MATCHES "diffuse 0.7 brilliance 3")
   message(FATAL_ERROR "the C++ program did not use the plugin (${rc}): ${out} ${err}")
 endif()
+# The plugin's validation route: a suite of the plugin's own, one case with its term, run by
+# the installed `specula validate` against POV-Ray through the plugin's template.
+file(MAKE_DIRECTORY "${WORK}/plugin/suite/brilliance")
+file(COPY_FILE "${WORK}/plugin/scene.json" "${WORK}/plugin/suite/brilliance/scene.json")
+file(WRITE "${WORK}/plugin/suite/brilliance/case.json" [=[{"description": "The plugin's term.",
+  "scene": "scene.json", "spp": 1,
+  "reference": {"file": "reference.exr", "colorspace": "lin_rec709"},
+  "thresholds": {"native_vs_povray": {"max_mean_abs": 0.001, "max_frac_over_1_255": 0.001,
+                                      "reason": "the suite's 1/1000 gate"},
+                 "native_vs_reference": {"max_mean_abs": 1e-05, "max_frac_over_1_255": 0,
+                                         "reason": "an earlier native render"}}}
+]=])
+# The first run writes the case's reference from the native render, the second judges.
+foreach(pass IN ITEMS --update-references "")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula"
+    validate --suite "${WORK}/plugin/suite" --out "${WORK}/plugin/validation" ${pass}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "1/1 cases pass")
+    message(FATAL_ERROR "the plugin's own suite did not validate (${rc}): ${out} ${err}")
+  endif()
+endforeach()
