@@ -22,6 +22,20 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
+# Debian's ImathTargets.cmake lists the Python bindings, packaged apart (python3-imath), and
+# says so in a message CMake cannot silence; Specula uses no Python. Say so before it does
+# (OpenImageIO's config is the first to load Imath).
+file(GLOB specula_pyimath_listed /usr/lib/*/cmake/Imath/ImathTargets-*.cmake)
+file(GLOB specula_pyimath_present /usr/lib/*/libPyImath_Python3*)
+if(specula_pyimath_listed AND NOT specula_pyimath_present)
+  list(GET specula_pyimath_listed 0 specula_pyimath_file)
+  file(STRINGS "${specula_pyimath_file}" specula_pyimath_lines REGEX "PyImath")
+  if(specula_pyimath_lines)
+    message(STATUS "Imath: the note below that Imath::PyImath_Python3_* references a missing file "
+      "is Debian's packaging (its Python bindings are in python3-imath); Specula does not use "
+      "them, nothing is wrong")
+  endif()
+endif()
 find_package(OpenImageIO 2.4 REQUIRED)
 # Debian puts OpenColorIOConfig.cmake straight into /usr/share/cmake, where CMake's
 # package search does not look; point it there unless the user chose another copy.
@@ -30,19 +44,6 @@ if(NOT OpenColorIO_DIR AND EXISTS /usr/share/cmake/OpenColorIOConfig.cmake)
 endif()
 find_package(OpenColorIO 2.1 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)
-# Debian's ImathTargets.cmake lists the Python bindings, packaged apart (python3-imath), and
-# says so in a message CMake cannot silence; Specula uses no Python. Say so before it does.
-file(GLOB specula_pyimath_listed /usr/lib/*/cmake/Imath/ImathTargets-*.cmake)
-file(GLOB specula_pyimath_present /usr/lib/*/libPyImath_Python3*)
-if(specula_pyimath_listed AND NOT specula_pyimath_present)
-  list(GET specula_pyimath_listed 0 specula_pyimath_file)
-  file(STRINGS "${specula_pyimath_file}" specula_pyimath_lines REGEX "PyImath")
-  if(specula_pyimath_lines)
-    message(STATUS "Imath: a note below that Imath::PyImath_Python3_* references a missing file "
-      "is Debian's packaging (its Python bindings are in python3-imath); Specula does not use "
-      "them, nothing is wrong")
-  endif()
-endif()
 find_package(Imath REQUIRED)
 # Debian's OpenImageIO target lists /usr/include/opencv4 even without OpenCV, and the
 # OpenColorIO config, installed one level too shallow, computes "/include". Drop include
