@@ -14,13 +14,13 @@
 #include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
-#include "imaging/suggest.h"
 #include "materials/mapping/facets.h"
 #include "materials/model/environment.h"
 #include "materials/model/scene_schema.h"
 #include "materials/params/builder.h"
 #include "materials/params/format.h"
 #include "sceneio/json_document.h"
+#include "sceneio/known_names.h"
 
 namespace specula {
 namespace {
@@ -29,37 +29,6 @@ namespace {
 // textures from images): the largest suite scene is 6 KB. 64 MiB leaves four orders of
 // magnitude and bounds what a file can make the loader hold (its DOM takes about 10x the text).
 constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
-
-// The material's own keys, quoted, as an unknown key's message lists them.
-std::string material_keys() {
-    std::string s;
-    for (const ParamSpec& spec : material_schema().specs())
-        s += "\"" + spec.name + "\", ";
-    return s.substr(0, s.size() - 2);
-}
-
-std::vector<std::string> spec_names(const ParamSchema& schema) {
-    std::vector<std::string> out;
-    for (const ParamSpec& spec : schema.specs())
-        out.push_back(spec.name);
-    return out;
-}
-
-std::vector<std::string> plugin_names(const Registry& reg, PluginKind kind) {
-    std::vector<std::string> out;
-    for (const PluginInfo* i : reg.list(kind))
-        out.push_back(i->name);
-    return out;
-}
-
-// An unknown plugin may live in a library that was not loaded: say where they are looked for.
-std::string plugin_hint(const std::string& name, const Registry& reg, PluginKind kind) {
-    const std::string near = did_you_mean(name, plugin_names(reg, kind));
-    return !near.empty() ? near
-                         : std::string(
-                               "; an external plugin's library must be in a directory of "
-                               "SPECULA_PLUGIN_PATH (docs/plugins-external.md)");
-}
 
 std::string too_large(const std::string& source, std::uintmax_t size) {
     return source + ": " + (size ? std::to_string(size) + " bytes" : std::string("too large")) +
@@ -387,17 +356,7 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
         }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
-        if (!p) {
-            std::vector<std::string> known = spec_names(material_schema());
-            known.insert(known.end(), {"normal", "layers"});
-            const std::vector<std::string> terms = plugin_names(reg, PluginKind::Term);
-            known.insert(known.end(), terms.begin(), terms.end());
-            const std::string near = did_you_mean(k, known);
-            r.fail(at, "unknown key: expected " + material_keys() +
-                           ", \"normal\", \"layers\" or a term plugin (" +
-                           reg.names(PluginKind::Term) + ")" +
-                           (near.empty() ? plugin_hint(k, reg, PluginKind::Term) : near));
-        }
+        if (!p) r.fail(at, unknown_material_key(k, reg));
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),
