@@ -35,11 +35,14 @@ constinit std::atomic<pid_t> g_groups[kSlots]{};
 // temporary files in microseconds.
 constexpr long kGraceMs = 500;
 
-void on_interrupt(int sig) {
-    for (TempSlot& t : g_temps)
-        if (t.ready.load()) unlink(t.path);
-    // The signal first, so that each child can remove its own temporary files; then SIGKILL
-    // for whatever in the group ignores it.
+// Lock-free atomics, which a handler may touch.
+constinit std::atomic<bool> g_defer{false};
+constinit std::atomic<int> g_interrupted{0};
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
+
+// The signal first, so that each child can remove its own temporary files, then SIGKILL for
+// whatever in the group ignores it. The leaders are reaped here: the process is ending.
+void pass_on_and_wait(int sig) {
     bool any = false;
     for (auto& g : g_groups)
         if (const pid_t p = g.load(); p > 0) any = kill(-p, sig) == 0 || any;
@@ -48,8 +51,6 @@ void on_interrupt(int sig) {
         for (auto& g : g_groups)
             if (const pid_t p = g.load(); p > 0) {
                 int status = 0;
-                // The leader's exit is what can be seen without a lock: once every leader has
-                // exited (reaped here, the process is ending), no cleanup is pending.
                 const pid_t r = waitpid(p, &status, WNOHANG);
                 running = running || r == 0;
             }
@@ -57,8 +58,25 @@ void on_interrupt(int sig) {
         const struct timespec step { 0, 10'000'000 };
         nanosleep(&step, nullptr);
     }
+}
+
+void kill_groups() {
     for (auto& g : g_groups)
         if (const pid_t p = g.load(); p > 0) kill(-p, SIGKILL);
+}
+
+void on_interrupt(int sig) {
+    if (g_defer.load() && g_interrupted.load() == 0) {
+        // The children's work is lost anyway; the command finishes what it has and asks
+        // again for nothing (a second signal ends it below).
+        g_interrupted.store(sig);
+        kill_groups();
+        return;
+    }
+    for (TempSlot& t : g_temps)
+        if (t.ready.load()) unlink(t.path);
+    pass_on_and_wait(sig);
+    kill_groups();
     signal(sig, SIG_DFL);
     raise(sig);
 }
@@ -74,6 +92,14 @@ void install_interrupt_cleanup() {
     for (int s : {SIGTERM, SIGINT, SIGHUP})
         sigaction(s, &sa, nullptr);
     signal(SIGXFSZ, SIG_IGN);
+}
+
+void defer_interrupts() {
+    g_defer.store(true);
+}
+
+int interrupted() {
+    return g_interrupted.load();
 }
 
 int remember_temp(const std::string& path) {

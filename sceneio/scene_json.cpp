@@ -2,8 +2,10 @@
 #include "sceneio/scene_json.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +21,7 @@
 #include "materials/params/builder.h"
 #include "materials/params/format.h"
 #include "sceneio/json_document.h"
+#include "sceneio/known_names.h"
 
 namespace specula {
 namespace {
@@ -27,14 +30,6 @@ namespace {
 // textures from images): the largest suite scene is 6 KB. 64 MiB leaves four orders of
 // magnitude and bounds what a file can make the loader hold (its DOM takes about 10x the text).
 constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
-
-// The material's own keys, quoted, as an unknown key's message lists them.
-std::string material_keys() {
-    std::string s;
-    for (const ParamSpec& spec : material_schema().specs())
-        s += "\"" + spec.name + "\", ";
-    return s.substr(0, s.size() - 2);
-}
 
 std::string too_large(const std::string& source, std::uintmax_t size) {
     return source + ": " + (size ? std::to_string(size) + " bytes" : std::string("too large")) +
@@ -71,7 +66,7 @@ class Reader {
             for (const std::string& a : allowed)
                 list += (list.empty() ? "" : ", ") + a;
             fail(ptr + "/" + pointer_token(item.key()),
-                 "unknown key (expected one of: " + list + ")");
+                 "unknown key (expected one of: " + list + ")" + did_you_mean(item.key(), allowed));
         }
     }
 
@@ -107,9 +102,13 @@ class Reader {
     // Converts the JSON values of a plugin's parameters by the types its schema declares; the
     // range checks then happen in validate_params, shared with the C++ builder. A number or
     // colour given as an object is a pattern binding.
+    // `offer_pattern`: false where no pattern can carry a value (a shape's, a light's), so a
+    // wrong value's message does not suggest one; an object given there still reaches
+    // resolve_binding, which says why it cannot follow a pattern.
     std::map<std::string, ParamValue> params(const json& j, const std::string& ptr,
                                              const ParamSchema& schema,
-                                             std::initializer_list<const char*> skip) const {
+                                             std::initializer_list<const char*> skip,
+                                             bool offer_pattern = true) const {
         std::map<std::string, ParamValue> out;
         for (const auto& [k, v] : j.items()) {
             bool skipped = false;
@@ -118,8 +117,10 @@ class Reader {
             if (skipped) continue;
             const std::string at = ptr + "/" + pointer_token(k);
             const ParamSpec* spec = schema.find(k);
-            if (!spec) fail(at, "unknown parameter (known: " + schema.names() + ")");
-            out[k] = value(v, at, *spec);
+            if (!spec)
+                fail(at, "unknown parameter (known: " + schema.names() + ")" +
+                             did_you_mean(k, spec_names(schema)));
+            out[k] = value(v, at, *spec, true, offer_pattern);
         }
         return out;
     }
@@ -127,8 +128,9 @@ class Reader {
     // `bindable`: an object for a number or colour is a pattern binding; false for values no
     // pattern can carry (a solid's interior).
     ParamValue value(const json& v, const std::string& at, const ParamSpec& spec,
-                     bool bindable = true) const {
+                     bool bindable = true, bool offer_pattern = true) const {
         bindable = bindable && is_input(spec.type);
+        const char* or_pattern = bindable && offer_pattern ? " or a pattern object" : "";
         if (v.is_object() && bindable) return binding(v, at, spec);
         switch (spec.type) {
             case ParamType::Bool:
@@ -140,8 +142,7 @@ class Reader {
             case ParamType::Number:
             case ParamType::Integer:
                 if (!v.is_number())
-                    fail(at, "expected " + spec.expectation() +
-                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
+                    fail(at, "expected " + spec.expectation() + or_pattern + ", got " + shown(v));
                 return v.get<double>();
             case ParamType::Color:
                 if (v.is_number()) return v.get<double>();  // a grey, promoted by validation
@@ -150,8 +151,7 @@ class Reader {
                 if (v.is_number() && spec.promotes_number) return v.get<double>();  // likewise
                 if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
                     !v[2].is_number())
-                    fail(at, "expected " + spec.expectation() +
-                                 (bindable ? " or a pattern object" : "") + ", got " + shown(v));
+                    fail(at, "expected " + spec.expectation() + or_pattern + ", got " + shown(v));
                 return glm::dvec3(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
             case ParamType::String:
             case ParamType::Enum: {
@@ -357,10 +357,7 @@ MaterialDesc read_material(const Reader& r, const Registry& reg, const std::stri
         }
         // Every other key names a term plugin; its value holds that term's parameters.
         const TermPlugin* p = reg.find<TermPlugin>(k);
-        if (!p)
-            r.fail(at, "unknown key: expected " + material_keys() +
-                           ", \"normal\", \"layers\" or a term plugin (" +
-                           reg.names(PluginKind::Term) + ")");
+        if (!p) r.fail(at, unknown_material_key(k, reg));
         r.object(v, at);
         m.terms.push_back(resolve_use(reg, PluginKind::Term, k,
                                       r.params(v, at, p->info().schema, {}),
@@ -418,18 +415,22 @@ ObjectDesc read_object(const Reader& r, const Registry& reg, const Scene& s, con
     const PluginInfo* info = reg.find_info(PluginKind::Shape, type);
     if (!info)
         r.fail(ptr + "/type", "unknown object type \"" + printable(type) +
-                                  "\" (known: " + reg.names(PluginKind::Shape) + ")");
+                                  "\" (known: " + reg.names(PluginKind::Shape) + ")" +
+                                  plugin_hint(type, reg, PluginKind::Shape));
     for (const auto& [k, v] : o.items())
         if (k != "type" && k != "material" && k != "transform" && k != "facets" &&
-            !info->schema.find(k))
+            !info->schema.find(k)) {
+            std::vector<std::string> known = spec_names(info->schema);
+            known.insert(known.end(), {"type", "material", "transform", "facets"});
             r.fail(ptr + "/" + pointer_token(k),
                    "unknown key (expected type, material, transform, facets or a parameter of " +
-                       type + ": " + info->schema.names() + ")");
+                       type + ": " + info->schema.names() + ")" + did_you_mean(k, known));
+        }
     ObjectDesc od;
-    od.shape =
-        resolve_use(reg, PluginKind::Shape, type,
-                    r.params(o, ptr, info->schema, {"type", "material", "transform", "facets"}),
-                    r.source() + ": " + ptr);
+    od.shape = resolve_use(
+        reg, PluginKind::Shape, type,
+        r.params(o, ptr, info->schema, {"type", "material", "transform", "facets"}, false),
+        r.source() + ": " + ptr);
     if (o.contains("transform"))
         od.transform = resolve_placement(r.transform(o["transform"], ptr + "/transform"),
                                          r.source() + ": " + ptr + "/transform");
@@ -457,8 +458,9 @@ std::vector<PluginUse> read_uses(const Reader& r, const Registry& reg, const jso
         const PluginInfo* info = reg.find_info(kind, type);
         if (!info)
             r.fail(ptr + "/type", std::string("unknown ") + to_string(kind) + " plugin \"" +
-                                      printable(type) + "\" (known: " + reg.names(kind) + ")");
-        uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}),
+                                      printable(type) + "\" (known: " + reg.names(kind) + ")" +
+                                      plugin_hint(type, reg, kind));
+        uses.push_back(resolve_use(reg, kind, type, r.params(u, ptr, info->schema, {"type"}, false),
                                    r.source() + ": " + ptr));
     }
     return uses;
@@ -582,7 +584,11 @@ Scene load_scene_text(const std::string& text, const std::string& source, const 
 Scene load_scene_file(const std::string& path, const Registry& reg) {
     check_input_file(path, "scene file", UINTMAX_MAX);  // the size: below, in its own words
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open scene file");
+    if (!in) {
+        const int err = errno;  // what the open failed with: missing, a folder, no permission
+        throw InputError(path +
+                         ": cannot open scene file: " + (err ? std::strerror(err) : "unreadable"));
+    }
     // Read at most one byte past the limit, so neither a huge file nor an endless one
     // (/dev/zero, a FIFO) is ever held whole.
     std::string text;
