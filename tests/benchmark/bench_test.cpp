@@ -364,7 +364,12 @@ TEST_F(BenchRun, AFailedChildRenderIsOneLine) {
     EXPECT_NE(r.err.find(": specula: "), std::string::npos) << "the child's message: " << r.err;
     EXPECT_NE(r.err.find("a light's parameters cannot follow a pattern"), std::string::npos)
         << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    // One line of message, after the progress lines a run prints when not on a terminal.
+    const std::size_t at = r.err.find("specula: ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin() + std::ptrdiff_t(at), r.err.end(), '\n'), 1) << r.err;
+    for (std::size_t line = 0; line < at; line = r.err.find('\n', line) + 1)
+        EXPECT_EQ(r.err.compare(line, 7, "bench: "), 0) << r.err;
 }
 
 TEST_F(BenchRun, UnknownKnobIsExit2) {

@@ -300,7 +300,9 @@ TEST_F(Hostile, EmptyOutputNamesAreBadInput) {
 
 // An output never replaces an input: the scene or an image the scene names.
 TEST_F(Hostile, ExportNeverReplacesItsInput) {
-    const std::string s = write("s.json", scene(sphere()));
+    // A scene file named like SDL passes the extension check; the output still never
+    // replaces it.
+    const std::string s = write("s.pov", scene(sphere()));
     const std::string before = slurp(s);
     CmdRun r = run("export " + s + " -o " + s);
     EXPECT_EQ(r.code, 2);
@@ -312,7 +314,7 @@ TEST_F(Hostile, ExportNeverReplacesItsInput) {
     const std::string image = slurp(dir / "t.png");
     r = run("export " + t + " -o " + quote((dir / "t.png").string()));
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("the output is the scene's image"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("expected an output name ending in .pov"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(dir / "t.png"), image);
 }
 
