@@ -12,15 +12,7 @@ namespace specula::pov {
 namespace fs = std::filesystem;
 
 std::string Parser::image_file(const std::string& name, const Position& from) const {
-    std::vector<fs::path> candidates;
-    if (fs::path(name).is_absolute()) {
-        candidates.emplace_back(name);
-    } else {
-        if (from.source) candidates.push_back(fs::path(from.source->name).parent_path() / name);
-        for (const std::string& dir : m_opts.include_path)
-            candidates.push_back(fs::path(dir) / name);
-    }
-    for (const fs::path& p : candidates) {
+    for (const fs::path& p : search(name, from)) {
         std::error_code ec;
         if (fs::is_regular_file(p, ec)) return fs::absolute(p, ec).lexically_normal().string();
     }

@@ -105,8 +105,9 @@ void Parser::parse_file(const std::string& path) {
     parse_text(text, path);
 }
 
-void Parser::push_file(const std::string& name, const Position& from) {
-    // The including file's folder first, then the search path, as POV-Ray's Library_Path.
+std::vector<std::filesystem::path> Parser::search(const std::string& name,
+                                                  const Position& from) const {
+    // The naming file's folder first, then the search path, as POV-Ray's Library_Path.
     std::vector<fs::path> candidates;
     if (fs::path(name).is_absolute()) {
         candidates.emplace_back(name);
@@ -115,7 +116,11 @@ void Parser::push_file(const std::string& name, const Position& from) {
         for (const std::string& dir : m_opts.include_path)
             candidates.push_back(fs::path(dir) / name);
     }
-    for (const fs::path& p : candidates) {
+    return candidates;
+}
+
+void Parser::push_file(const std::string& name, const Position& from) {
+    for (const fs::path& p : search(name, from)) {
         std::string why;
         std::string text = read_regular(p, why);
         if (why == "no such file") continue;

@@ -13,6 +13,7 @@
 // by importer/pov_to_specula.h.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -73,6 +74,8 @@ class Parser {
     bool expand(const Token& t, bool defining);
     void loop(const Token& t, std::size_t resume, int line, int column, long iterations);
     void push_file(const std::string& path, const Position& from);
+    /// Where POV-Ray looks for a file named at `from`, in order.
+    std::vector<std::filesystem::path> search(const std::string& name, const Position& from) const;
     void directive(const Token& t);
     void skip_branch(const Token& from, bool to_else);
     void call_macro(const Token& name, const Macro& m);
