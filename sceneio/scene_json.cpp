@@ -22,20 +22,10 @@
 #include "materials/params/format.h"
 #include "sceneio/json_document.h"
 #include "sceneio/known_names.h"
+#include "sceneio/scene_libraries.h"
 
 namespace specula {
 namespace {
-
-// Scene files hold a description of the scene, not its data (meshes come from OBJ files,
-// textures from images): the largest suite scene is 6 KB. 64 MiB leaves four orders of
-// magnitude and bounds what a file can make the loader hold (its DOM takes about 10x the text).
-constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
-
-std::string too_large(const std::string& source, std::uintmax_t size) {
-    return source + ": " + (size ? std::to_string(size) + " bytes" : std::string("too large")) +
-           ": a scene file may hold at most " + std::to_string(kMaxSceneBytes) +
-           " bytes (64 MiB); meshes belong in OBJ files, images in image files";
-}
 
 // Walks one JSON document, carrying the file name and the JSON pointer for messages.
 class Reader {
@@ -526,8 +516,8 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
     r.object(root, "");
     r.only_keys(root, "",
                 {"description", "image", "camera", "ambient_light", "background", "environment",
-                 "lights", "materials", "objects", "atmosphere", "max_trace_level", "adc_bailout",
-                 "irid_wavelength", "noise_generator"});
+                 "lights", "materials", "libraries", "objects", "atmosphere", "max_trace_level",
+                 "adc_bailout", "irid_wavelength", "noise_generator"});
     Scene s;
     s.source = r.source();
     if (root.contains("description")) r.string(root["description"], "/description");
@@ -540,7 +530,7 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
         s.camera = camera_of(r.group(root["camera"], "/camera", camera_schema()));
     const ParamSet settings = r.group(root, "", settings_schema(),
                                       {"description", "image", "camera", "environment", "lights",
-                                       "materials", "objects", "atmosphere"});
+                                       "materials", "libraries", "objects", "atmosphere"});
     s.ambient_light = settings.vec("ambient_light");
     s.background = settings.vec("background");
     s.max_trace_level = int(settings.number("max_trace_level"));
@@ -560,6 +550,16 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
             s.materials.push_back(read_material(r, reg, name, m, ptr));
         }
     }
+    // The library materials the scene uses, each read from its own file.
+    for (const LibraryMaterial& lm : library_materials(root, r.source())) {
+        const std::string ptr = "/materials/" + pointer_token(lm.name);
+        const Reader lr(lm.file, reg);
+        if (!is_valid_name(lm.name))
+            lr.fail(ptr,
+                    "invalid material name: expected 1-64 characters of [A-Za-z0-9_-] "
+                    "starting with a letter or '_'");
+        s.materials.push_back(read_material(lr, reg, lm.name, lm.body, ptr));
+    }
     s.lights = read_uses(r, reg, root, "lights", PluginKind::Light);
     s.atmosphere = read_uses(r, reg, root, "atmosphere", PluginKind::Effect);
     if (root.contains("objects")) {
@@ -577,30 +577,12 @@ Scene read_scene(const Reader& r, const Registry& reg, const json& root) {
 }  // namespace
 
 Scene load_scene_text(const std::string& text, const std::string& source, const Registry& reg) {
-    if (text.size() > kMaxSceneBytes) throw InputError(too_large(source, text.size()));
+    if (text.size() > kMaxSceneFileBytes) throw InputError(scene_too_large(source, text.size()));
     return read_scene(Reader(source, reg), reg, parse_json_document(text, source));
 }
 
 Scene load_scene_file(const std::string& path, const Registry& reg) {
-    check_input_file(path, "scene file", UINTMAX_MAX);  // the size: below, in its own words
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        const int err = errno;  // what the open failed with: missing, a folder, no permission
-        throw InputError(path +
-                         ": cannot open scene file: " + (err ? std::strerror(err) : "unreadable"));
-    }
-    // Read at most one byte past the limit, so neither a huge file nor an endless one
-    // (/dev/zero, a FIFO) is ever held whole.
-    std::string text;
-    char chunk[1 << 16];
-    while (text.size() <= kMaxSceneBytes && in.read(chunk, sizeof chunk).gcount() > 0)
-        text.append(chunk, std::size_t(in.gcount()));
-    if (text.size() > kMaxSceneBytes) {
-        std::error_code ec;
-        const auto size = std::filesystem::file_size(path, ec);
-        throw InputError(too_large(path, ec ? 0 : std::uintmax_t(size)));
-    }
-    return load_scene_text(text, path, reg);
+    return load_scene_text(read_scene_json_text(path, "scene file"), path, reg);
 }
 
 }  // namespace specula
