@@ -134,8 +134,9 @@ TEST(LoadSceneText, MalformedJsonGivesLineAndColumn) {
 TEST(LoadSceneText, UnknownTopLevelKey) {
     EXPECT_EQ(error_of(with("/camra", json::object())),
               "t.json: /camra: unknown key (expected one of: description, image, camera, "
-              "ambient_light, background, environment, lights, materials, objects, atmosphere, "
-              "max_trace_level, adc_bailout, irid_wavelength, noise_generator) (did you mean "
+              "ambient_light, background, environment, lights, materials, libraries, objects, "
+              "atmosphere, max_trace_level, adc_bailout, irid_wavelength, noise_generator) (did "
+              "you mean "
               "\"camera\"?)");
     // Nothing near: the list alone.
     EXPECT_EQ(error_of(with("/zzzzzz", 1)).find("did you mean"), std::string::npos);
