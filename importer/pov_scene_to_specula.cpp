@@ -63,28 +63,6 @@ Transform placement(const std::vector<Step>& steps, const Position& at) {
     }
 }
 
-json steps_json(const std::vector<Step>& steps) {
-    json out = json::array();
-    for (const Step& s : steps) {
-        const TransformStep t = specula_step(s);
-        switch (t.kind) {
-            case TransformStep::Kind::Translate:
-                out.push_back({{"translate", arr(t.v)}});
-                break;
-            case TransformStep::Kind::Rotate:
-                out.push_back({{"rotate", arr(t.v)}});
-                break;
-            case TransformStep::Kind::Scale:
-                out.push_back({{"scale", arr(t.v)}});
-                break;
-            case TransformStep::Kind::Matrix:
-                out.push_back({{"matrix", json(std::vector<double>(t.m.begin(), t.m.end()))}});
-                break;
-        }
-    }
-    return out;
-}
-
 // The POV-Ray matrix step of `m` (Specula's frame, column vectors), or none for the identity.
 std::optional<Step> pov_step(const glm::dmat4& m) {
     std::array<double, 12> s{};
@@ -185,32 +163,23 @@ void put(std::string& s, double x) {
 // order, 1-based.
 std::string obj_text(const Mesh2& m) {
     std::string s = "# Imported from a POV-Ray mesh2 by specula import\n";
+    const auto line = [&](const char* kind, std::initializer_list<double> xs) {
+        s += kind;
+        for (double x : xs) {
+            s += ' ';
+            put(s, x);
+        }
+        s += '\n';
+    };
     for (const Vec3& v : m.vertices) {
         const glm::dvec3 p = from_pov(dv(v));
-        s += "v ";
-        put(s, p.x);
-        s += ' ';
-        put(s, p.y);
-        s += ' ';
-        put(s, p.z);
-        s += '\n';
+        line("v", {p.x, p.y, p.z});
     }
-    for (const auto& t : m.uvs) {
-        s += "vt ";
-        put(s, t[0]);
-        s += ' ';
-        put(s, t[1]);
-        s += '\n';
-    }
+    for (const auto& t : m.uvs)
+        line("vt", {t[0], t[1]});
     for (const Vec3& v : m.normals) {
         const glm::dvec3 n = from_pov(dv(v));
-        s += "vn ";
-        put(s, n.x);
-        s += ' ';
-        put(s, n.y);
-        s += ' ';
-        put(s, n.z);
-        s += '\n';
+        line("vn", {n.x, n.y, n.z});
     }
     const auto& uvi = m.uv_indices.empty() ? m.faces : m.uv_indices;
     const auto& ni = m.normal_indices.empty() ? m.faces : m.normal_indices;
@@ -333,7 +302,7 @@ json environment_json(const SkySphere& sky) {
     }
     steps.insert(steps.end(), p.transform.begin(), p.transform.end());
     steps.insert(steps.end(), sky.transform.begin(), sky.transform.end());
-    const json t = steps_json(steps);
+    const json t = transform_json(steps);
     if (!t.empty()) j["transform"] = t;
     return j;
 }
@@ -418,7 +387,7 @@ json scene_to_specula(const SceneItems& s, const SceneImport& o) {
             obj = shape_json(*f.shape);
         }
         obj["material"] = use;
-        const json t = steps_json(f.world);
+        const json t = transform_json(f.world);
         if (!t.empty()) obj["transform"] = t;
         objects.push_back(obj);
     }

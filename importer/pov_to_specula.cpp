@@ -47,13 +47,16 @@ json step(const Step& s) {
 }
 
 json steps(const std::vector<Step>& a, const std::vector<Step>& b) {
-    json out = json::array();
-    for (const Step& s : a)
-        out.push_back(step(s));
+    json out = transform_json(a);
     for (const Step& s : b)
         out.push_back(step(s));
     return out;
 }
+
+// The keys a material takes from an interior, which no texture sets.
+constexpr const char* kInteriorKeys[] = {
+    "ior",      "fade_distance", "fade_power",        "fade_color",
+    "caustics", "dispersion",    "dispersion_samples"};
 
 // A pigment's pattern with its colour map: the one written, or the pattern's own in POV-Ray
 // (bozo, wood, ...) from `maps`; the other patterns show a grey ramp without one.
@@ -400,8 +403,7 @@ json layer_material(const TextureLayer& l, const Interior* in, const Registry& r
         json m = patterned_material(l, reg, maps, outer);
         if (in) {  // the interior's keys, which no texture sets
             const json solid = layer_material(TextureLayer{}, in, reg, maps);
-            for (const char* k : {"ior", "fade_distance", "fade_power", "fade_color", "caustics",
-                                  "dispersion", "dispersion_samples"})
+            for (const char* k : kInteriorKeys)
                 if (solid.contains(k)) m[k] = solid[k];
         }
         return m;
@@ -470,8 +472,7 @@ std::map<std::string, json> texture_materials(const std::string& name, const Tex
     if (in) {
         // The interior belongs to the stack, not to a layer.
         const json solid = layer_material(TextureLayer{}, in, reg, maps);
-        for (const char* k : {"ior", "fade_distance", "fade_power", "fade_color", "caustics",
-                              "dispersion", "dispersion_samples"})
+        for (const char* k : kInteriorKeys)
             if (solid.contains(k)) m[k] = solid[k];
     }
     out[name] = m;
@@ -479,6 +480,13 @@ std::map<std::string, json> texture_materials(const std::string& name, const Tex
 }
 
 }  // namespace
+
+json transform_json(const std::vector<Step>& steps) {
+    json out = json::array();
+    for (const Step& s : steps)
+        out.push_back(step(s));
+    return out;
+}
 
 bool is_material_item(const Value& v) {
     return std::holds_alternative<Texture>(v) || std::holds_alternative<Material>(v) ||

@@ -35,6 +35,10 @@ std::map<std::string, nlohmann::json> to_specula(const std::string& name, const 
                                                  const Registry& reg = Registry::global(),
                                                  const DefaultMaps& default_maps = {});
 
+/// POV-Ray's steps as Specula's `transform` array, each in Specula's frame (the export's
+/// convention functions backwards: translator/conventions.h).
+nlohmann::json transform_json(const std::vector<Step>& steps);
+
 /// Whether a value is a material item (texture, material, pigment, finish or interior).
 bool is_material_item(const Value& v);
 
