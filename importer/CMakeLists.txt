@@ -2,7 +2,7 @@
 # POV-Ray's scene language -> Specula's scenes and material libraries.
 add_library(specula_importer SHARED pov_lexer.cpp pov_parser.cpp pov_expr.cpp pov_blocks.cpp
   pov_to_specula.cpp pov_scene_blocks.cpp pov_scene_to_specula.cpp
-  pov_image_blocks.cpp pov_mesh_block.cpp pov_texture_blocks.cpp)
+  pov_image_blocks.cpp pov_mesh_block.cpp pov_texture_blocks.cpp pov_pigment_blocks.cpp)
 add_library(Specula::importer ALIAS specula_importer)
 target_link_libraries(specula_importer PUBLIC specula_materials specula_translator
                       nlohmann_json::nlohmann_json

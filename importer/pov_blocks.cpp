@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-// The material blocks of POV-Ray's language below a texture: finish, pigment, normal, interior,
-// colour map and the transformations, each starting from an identifier of its kind when one
-// comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md). Textures and
-// materials are importer/pov_texture_blocks.cpp.
+// The material blocks of POV-Ray's language below a texture: finish, interior, colour map, a
+// pattern's modifiers and the transformations, each starting from an identifier of its kind
+// when one comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md).
+// Pigments and normals are importer/pov_pigment_blocks.cpp; textures and materials
+// importer/pov_texture_blocks.cpp.
 #include <cmath>
 #include <set>
 
@@ -13,10 +14,10 @@ namespace specula::pov {
 
 const std::set<std::string>& pattern_names() {
     static const std::set<std::string> n = {
-        "agate",   "boxed",       "bozo",   "brick",    "bumps",   "cells",     "checker",
-        "crackle", "cylindrical", "dents",  "gradient", "granite", "hexagon",   "leopard",
-        "marble",  "onion",       "planar", "radial",   "ripples", "spherical", "spiral1",
-        "spiral2", "spotted",     "waves",  "wood",     "wrinkles"};
+        "agate",   "average", "boxed",       "bozo",   "brick",    "bumps",   "cells",
+        "checker", "crackle", "cylindrical", "dents",  "gradient", "granite", "hexagon",
+        "leopard", "marble",  "onion",       "planar", "radial",   "ripples", "spherical",
+        "spiral1", "spiral2", "spotted",     "waves",  "wood",     "wrinkles"};
     return n;
 }
 
@@ -25,13 +26,6 @@ int list_entries(const std::string& pattern) {
 }
 
 namespace {
-
-Vec scalar(double x) {
-    Vec v;
-    v.size = 1;
-    v.v[0] = x;
-    return v;
-}
 
 // The steps that undo `steps`: each inverted, in the opposite order. A rotation undoes its
 // three turns last first; a matrix is inverted as the affine map it is.
@@ -363,6 +357,7 @@ bool Parser::pattern_modifier(Pattern& p, const Token& t) {
         p.numbers["poly_wave"] = scalar(starts_float(peek()) ? number() : 1.0);
     } else if (w == "color_map" || w == "colour_map") {
         p.map = colour_map(t);
+        p.pigments.clear();
         p.list = false;
     } else if (w == "solid") {
         p.numbers["solid"] = scalar(1);
@@ -377,151 +372,6 @@ bool Parser::pattern_modifier(Pattern& p, const Token& t) {
         return false;
     }
     return true;
-}
-
-Pigment Parser::pigment(const Token& k) {
-    expect_open("pigment");
-    Pigment pg;
-    pg.at = k.at;
-    bool first = true, uv = false;
-    for (;;) {
-        const Token t = next();
-        if (t.symbol("}")) {
-            if (uv && pg.pattern) pg.pattern->uv = true;
-            return pg;
-        }
-        if (t.word("uv_mapping") && !pg.pattern) {  // before the pattern: it applies to it
-            uv = true;
-            continue;
-        }
-        const bool at_start = first;
-        first = false;
-        if (at_start && copy_identifier(t, pg)) {
-            pg.at = k.at;
-            continue;
-        }
-        if (at_start && t.word("image_map")) {
-            pg.pattern = image_map(t, nullptr);
-            continue;
-        }
-        if (at_start && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
-            Pattern p;
-            p.name = t.text == "spotted" ? "bozo" : t.text;
-            p.at = t.at;
-            if (t.text == "gradient") p.numbers["direction"] = vector(3);
-            if (t.text == "spiral1" || t.text == "spiral2") p.numbers["arms"] = scalar(number());
-            if (const int n = list_entries(t.text); n > 0) {
-                p.list = true;
-                // Optional colours: checker A, B.
-                for (int i = 0; i < n; ++i) {
-                    if (!starts_colour(peek())) break;
-                    MapEntry e;
-                    e.value = i;
-                    e.colour = colour();
-                    p.map.push_back(e);
-                    if (peek().symbol(",")) next();
-                }
-            }
-            pg.pattern = std::move(p);
-            continue;
-        }
-        if (pg.pattern && pattern_modifier(*pg.pattern, t)) continue;
-        if (t.word("image_map") || t.word("function") || t.word("pigment_pattern") ||
-            t.word("average") || t.word("object") || t.word("density_file"))
-            unsupported(t, "the pigment '" + t.text + "'");
-        if (t.word("quick_color") || t.word("quick_colour")) {
-            colour();  // only used by POV-Ray below quality 5
-            continue;
-        }
-        if (!pg.pattern) {
-            std::vector<Step> unused;  // a solid colour is the same everywhere
-            if (transform_step(unused, t)) continue;
-            unget(t);
-            pg.colour = colour();
-            continue;
-        }
-        expected(t, "a pigment keyword or '}'");
-    }
-}
-
-Normal Parser::normal(const Token& k) {
-    expect_open("normal");
-    Normal n;
-    n.at = k.at;
-    bool first = true;
-    for (;;) {
-        const Token t = next();
-        if (t.symbol("}")) return n;
-        if (t.word("uv_mapping")) {
-            n.pattern.uv = true;
-            continue;
-        }
-        const bool at_start = first;
-        first = false;
-        if (at_start && copy_identifier(t, n)) continue;
-        if (at_start && t.word("bump_map")) {
-            const bool uv = n.pattern.uv;
-            n.pattern = image_map(t, &n);
-            n.pattern.uv = uv;
-            continue;
-        }
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            if (pattern_names().count(t.text)) {
-                n.pattern.name = t.text;
-                n.pattern.at = t.at;
-                if (t.text == "gradient") n.pattern.numbers["direction"] = vector(3);
-                if (t.text == "spiral1" || t.text == "spiral2")
-                    n.pattern.numbers["arms"] = scalar(number());
-                if (starts_float(peek())) n.bump_size = number();
-                continue;
-            }
-        }
-        if (t.word("bump_size")) {
-            n.bump_size = number();
-            continue;
-        }
-        if (t.word("accuracy")) {
-            n.pattern.numbers["accuracy"] = scalar(number());
-            continue;
-        }
-        if (t.word("slope_map")) {
-            n.slope_map = slope_map(t);
-            continue;
-        }
-        if (pattern_modifier(n.pattern, t)) continue;
-        if (t.word("bump_map") || t.word("function") || t.word("normal_map") || t.word("average") ||
-            t.word("facets"))
-            unsupported(t, "the normal '" + t.text + "'");
-        expected(t, "a normal keyword or '}'");
-    }
-}
-
-std::vector<SlopeEntry> Parser::slope_map(const Token& k) {
-    expect_open("slope_map");
-    std::vector<SlopeEntry> m;
-    for (;;) {
-        const Token t = next();
-        if (t.symbol("}")) break;
-        if (!t.symbol("[")) expected(t, "'[' of a slope map entry, or '}'");
-        SlopeEntry e;
-        // The value stops before a comparison: in `[0 <0, 1>]` the '<' opens the entry's
-        // vector, as POV-Ray reads it.
-        const Token first = peek();
-        const Value at = additive();
-        if (!std::holds_alternative<double>(at)) expected(first, "a float");
-        // POV-Ray keeps map values in single precision.
-        e.value = double(float(std::get<double>(at)));
-        if (peek().symbol(",")) next();
-        const Vec v = vector(2);
-        e.height = v.v[0];
-        e.slope = v.v[1];
-        expect_symbol("]");
-        m.push_back(e);
-        if (m.size() > 256)
-            throw SyntaxError(t.at, "a slope map has at most 256 entries in POV-Ray");
-    }
-    if (m.empty()) throw SyntaxError(k.at, "a slope map needs at least one entry");
-    return m;
 }
 
 Interior Parser::interior(const Token& k) {

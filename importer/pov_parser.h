@@ -126,6 +126,16 @@ class Parser {
     Finish finish(const Token& keyword, const Finish* base = nullptr);
     void reflection(Finish& f);
     Pigment pigment(const Token& keyword);
+    /// A pigment's inside up to the symbol `close` (`}` of a block, `]` of a map entry).
+    Pigment pigment_body(const Token& at, const char* close);
+    /// A pigment_map's [value PIGMENT_BODY] entries (a list pattern's pigments are read where
+    /// the pattern is).
+    void pigment_map(Pattern& p, const Token& keyword);
+    void blend_entries(const Token& keyword, const char* map, bool average,
+                       const std::function<void(double, const Token&)>& entry);
+    /// A normal's inside up to the symbol `close`.
+    Normal normal_body(const Token& at, const char* close);
+    void normal_map(Normal& n, const Token& keyword);
     bool pattern_modifier(Pattern& p, const Token& t);
     bool transform_step(std::vector<Step>& steps, const Token& t);
     ColourMap colour_map(const Token& keyword);

@@ -120,7 +120,23 @@ json pattern_keys(const Pattern& p, const std::vector<Step>& outer, const Regist
     return j;
 }
 
-json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg) {
+// Whether POV-Ray moves the point of p's map entries by p's turbulence: every pattern but
+// marble and wood, whose turbulence is part of their value.
+bool turbulent(const Pattern& p) {
+    const auto t = p.numbers.find("turbulence");
+    if (t == p.numbers.end() || p.name == "marble" || p.name == "wood") return false;
+    return t->second.v[0] != 0 || t->second.v[1] != 0 || t->second.v[2] != 0;
+}
+
+// The steps `own` then `outer`, as a sub-pattern placed within a pattern sees them.
+std::vector<Step> steps_after(const std::vector<Step>& own, const std::vector<Step>& outer) {
+    std::vector<Step> all = own;
+    all.insert(all.end(), outer.begin(), outer.end());
+    return all;
+}
+
+json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Registry& reg,
+             const DefaultMaps& maps) {
     if (p.name == "image") {
         if (c >= 0) throw SyntaxError(p.at, "an image's filter or transmit channel");
         json j = image_keys(p);
@@ -134,8 +150,23 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
     if (entries.empty())  // no colour map: POV-Ray's grey ramp (the patterns with own maps
                           // have theirs filled in by with_default_map)
         entries = {MapEntry{0, {0, 0, 0, 0, 0}}, MapEntry{1, {1, 1, 1, 0, 0}}};
-    for (const MapEntry& e : entries) {
-        const json out = c < 0 ? rgb(e.colour) : json(e.colour[std::size_t(c)]);
+    const std::vector<Step> around = steps_after(p.transform, outer);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const MapEntry& e = entries[i];
+        const Pigment* sub = i < p.pigments.size() ? p.pigments[i].get() : nullptr;
+        json out;
+        if (sub && sub->pattern) {
+            // A pigment of its own, read at the point the pattern saw: its steps, then the
+            // pattern's. POV-Ray's turbulence would move that point too.
+            if (turbulent(p))
+                throw SyntaxError(sub->at,
+                                  "a pattern in the map of a turbulent pattern is not "
+                                  "supported by import (POV-Ray reads it at the turbulent point)");
+            out = binding(with_default_map(*sub->pattern, maps), c, around, reg, maps);
+        } else {
+            const std::array<double, 5>& colour = sub ? sub->colour : e.colour;
+            out = c < 0 ? rgb(colour) : json(colour[std::size_t(c)]);
+        }
         if (p.list)
             map.push_back(out);
         else
@@ -143,6 +174,20 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
     }
     j["map"] = map;
     return j;
+}
+
+// The values channel c (3 filter, 4 transmit) of p's map takes, at every depth of its
+// pigments. An image adds none: what it lets through is its own (a `once` image's outside).
+void channel_values(const Pattern& p, int c, const DefaultMaps& maps, std::vector<double>& out) {
+    if (p.name == "image") return;
+    for (std::size_t i = 0; i < p.map.size(); ++i) {
+        const Pigment* sub = i < p.pigments.size() ? p.pigments[i].get() : nullptr;
+        if (sub && sub->pattern) {
+            channel_values(with_default_map(*sub->pattern, maps), c, maps, out);
+        } else {
+            out.push_back(sub ? sub->colour[std::size_t(c)] : p.map[i].colour[std::size_t(c)]);
+        }
+    }
 }
 
 // A normal block as a material's "normal" on POV-Ray's method: the pattern's keywords as for
@@ -162,7 +207,11 @@ json normal_binding(const Normal& n, const std::vector<Step>& outer, const Regis
     }
     const std::string plugin = p.name == "bozo" || p.name == "spotted" ? "noise" : p.name;
     const PatternPlugin* pp = reg.find<PatternPlugin>(plugin);
-    if (!pp || pp->info().pattern.style != MapStyle::Blend)
+    // A list pattern or an average is a normal only with its normals.
+    const MapStyle style = pp ? pp->info().pattern.style : MapStyle::Direct;
+    const bool list =
+        (style == MapStyle::List || style == MapStyle::Average) && !n.normal_map.empty();
+    if (!pp || (style != MapStyle::Blend && !list))
         throw SyntaxError(p.at, "the normal '" + p.name + "' is not supported by import");
     const ParamSchema& schema = pp->info().schema;
     json j = {{"pattern", plugin}, {"method", "povray"}, {"bump_size", n.bump_size}};
@@ -197,6 +246,23 @@ json normal_binding(const Normal& n, const std::vector<Step>& outer, const Regis
     if (p.uv) j["mapping"] = "uv";
     const json t = steps(p.transform, outer);
     if (!t.empty()) j["transform"] = t;
+    if (!n.normal_map.empty()) {
+        // The entries perturb, each read at the point the pattern saw: their steps, then the
+        // pattern's; the pattern's own amount, accuracy and slope_map do nothing then.
+        if (turbulent(p))
+            throw SyntaxError(n.at,
+                              "a normal_map of a turbulent pattern is not supported by import "
+                              "(POV-Ray reads its normals at the turbulent point)");
+        for (const char* k : {"bump_size", "step", "slope_map"})
+            j.erase(k);
+        const std::vector<Step> around = steps_after(p.transform, outer);
+        json map = json::array();
+        for (const auto& [value, sub] : n.normal_map) {
+            const json e = normal_binding(*sub, around, reg);
+            map.push_back(pp->info().pattern.style == MapStyle::List ? e : json::array({value, e}));
+        }
+        j["normal_map"] = map;
+    }
     return j;
 }
 
@@ -378,7 +444,12 @@ json patterned_material(const TextureLayer& l, const Registry& reg, const Defaul
             throw SyntaxError(p.at,
                               "a layered texture within a patterned texture is not "
                               "supported by import");
-        subs.push_back(layer_material(t->layers[0], nullptr, reg, maps, all));
+        const TextureLayer& e = t->layers[0];
+        if (turbulent(p) && ((e.pigment && e.pigment->pattern) || e.normal || e.pattern))
+            throw SyntaxError(p.at,
+                              "a patterned texture within a turbulent pattern's textures is not "
+                              "supported by import (POV-Ray reads it at the turbulent point)");
+        subs.push_back(layer_material(e, nullptr, reg, maps, all));
         values.push_back(v);
     }
     std::vector<std::string> varying;
@@ -416,17 +487,16 @@ json layer_material(const TextureLayer& l, const Interior* in, const Registry& r
     json filter_j, transmit_j;
     if (pg.pattern) {
         const Pattern p = with_default_map(*pg.pattern, maps);
-        m["color"] = binding(p, -1, steps_out, reg);
-        // A channel the map holds at one value is that value, not a binding.
-        bool f = false, t = false;
-        for (const MapEntry& e : p.map) {
-            f = f || e.colour[3] != p.map[0].colour[3];
-            t = t || e.colour[4] != p.map[0].colour[4];
-        }
-        if (f) filter_j = binding(p, 3, steps_out, reg);
-        if (t) transmit_j = binding(p, 4, steps_out, reg);
-        if (!f && !p.map.empty()) filter = p.map[0].colour[3];
-        if (!t && !p.map.empty()) transmit = p.map[0].colour[4];
+        m["color"] = binding(p, -1, steps_out, reg, maps);
+        // A channel the map holds at one value, at every depth, is that value, not a binding.
+        const auto one_value = [&](int c, double& value) {
+            std::vector<double> all;
+            channel_values(p, c, maps, all);
+            value = all.empty() ? 0.0 : all[0];
+            return std::all_of(all.begin(), all.end(), [&](double x) { return x == value; });
+        };
+        if (!one_value(3, filter)) filter_j = binding(p, 3, steps_out, reg, maps);
+        if (!one_value(4, transmit)) transmit_j = binding(p, 4, steps_out, reg, maps);
     } else {
         m["color"] = rgb(pg.colour);
         filter = pg.colour[3];

@@ -25,6 +25,14 @@ struct Vec {
     bool colour = false;
 };
 
+/// A number as a Vec of one component.
+inline Vec scalar(double x) {
+    Vec v;
+    v.size = 1;
+    v.v[0] = x;
+    return v;
+}
+
 /// One transformation step as written, in POV-Ray's (left-handed) axes.
 struct Step {
     enum class Kind { Translate, Rotate, Scale, Matrix } kind = Kind::Translate;
@@ -56,14 +64,19 @@ struct MapEntry {
     std::array<double, 5> colour{};
 };
 
+struct Pigment;
+
 /// A pattern's name and the keywords that modify it, as values.
 struct Pattern {
     std::string name;                    // "" for a solid colour
     std::map<std::string, Vec> numbers;  // turbulence, octaves, omega, frequency, direction...
     std::string wave;                    // "" (the pattern's own), "ramp", "triangle", "poly"...
     std::vector<MapEntry> map;           // the colour map, or the list pattern's colours
-    bool list = false;                   // a list pattern's colours (checker A, B)
-    bool uv = false;                     // uv_mapping: the surface's (u, v, 0), not the point
+    /// A pigment_map's (or a list pattern's) pigments, one per map entry (whose colour is
+    /// then unused); empty for colours.
+    std::vector<std::shared_ptr<const Pigment>> pigments;
+    bool list = false;  // a list pattern's colours (checker A, B)
+    bool uv = false;    // uv_mapping: the surface's (u, v, 0), not the point
     std::map<std::string, std::string> strings;  // an image's file, colorspace, filter...
     std::vector<Step> transform;
     Position at;
@@ -85,6 +98,8 @@ struct Normal {
     Pattern pattern;
     double bump_size = 0.5;
     std::vector<SlopeEntry> slope_map;
+    /// A normal_map's (or a list pattern's) normals with their values; empty: none.
+    std::vector<std::pair<double, std::shared_ptr<const Normal>>> normal_map;
     Position at;
 };
 

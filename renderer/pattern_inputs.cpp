@@ -42,6 +42,38 @@ PatternPoint pattern_point(const CompiledBinding& b, const SurfaceInteraction& s
     return pp;
 }
 
+// Binding b's output at si, with what a Direct pattern lets through; a map entry with a
+// pattern of its own gives that pattern's output there, blended as POV-Ray blends a
+// pigment_map's pigments (colour and transmit alike).
+PatternColor output(const CompiledBinding& b, const SurfaceInteraction& si,
+                    const glm::dmat3& object_from_render) {
+    const PatternPoint pp = pattern_point(b, si, object_from_render);
+    if (b.direct) return b.pattern->color(pp, si);
+    const auto entry = [&](std::size_t i) {
+        return b.subs[i] ? output(*b.subs[i], si, object_from_render)
+                         : PatternColor{b.map[i].out, 0.0};
+    };
+    if (b.style == MapStyle::Average) {
+        if (b.subs.empty()) return {lookup(b.map, b.style, 0.0), 0.0};
+        PatternColor sum{glm::dvec3(0.0), 0.0};
+        for (std::size_t i = 0; i < b.map.size(); ++i) {
+            const PatternColor c = entry(i);
+            sum.rgb += b.map[i].value * c.rgb;
+            sum.transmit += b.map[i].value * c.transmit;
+        }
+        const double total = total_weight(b.map);
+        return {sum.rgb / total, sum.transmit / total};
+    }
+    const double v = b.pattern->value(pp.q, si);
+    if (b.subs.empty()) return {lookup(b.map, b.style, v), 0.0};
+    const MapSpan s = map_span(b.map, b.style, v);
+    const PatternColor cur = entry(s.cur);
+    if (s.prev == s.cur) return cur;
+    const PatternColor prev = entry(s.prev);
+    return {prev.rgb + s.f * (cur.rgb - prev.rgb),
+            prev.transmit + s.f * (cur.transmit - prev.transmit)};
+}
+
 }  // namespace
 
 const float* bound_inputs(const CompiledMaterial& m, const SurfaceInteraction& si,
@@ -49,15 +81,9 @@ const float* bound_inputs(const CompiledMaterial& m, const SurfaceInteraction& s
     transmit = 0.0f;
     std::copy(m.record.begin(), m.record.end(), buf);
     for (const CompiledBinding& b : m.bindings) {
-        const PatternPoint pp = pattern_point(b, si, object_from_render);
-        glm::dvec3 out;
-        if (b.direct) {
-            const PatternColor pc = b.pattern->color(pp, si);
-            out = pc.rgb;
-            transmit = std::max(transmit, float(pc.transmit));
-        } else {
-            out = lookup(b.map, b.style, b.pattern->value(pp.q, si));
-        }
+        const PatternColor pc = output(b, si, object_from_render);
+        const glm::dvec3& out = pc.rgb;
+        transmit = std::max(transmit, float(pc.transmit));
         buf[b.slot] = float(out.x);
         if (b.colour) {
             buf[b.slot + 1] = float(out.y);

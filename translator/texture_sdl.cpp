@@ -104,11 +104,22 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
     finish = zero + finish;
 }
 
-// POV-Ray evaluates an entry of a patterned texture at the point its enclosing pattern saw
-// (already through that pattern's placement), so an entry's own pattern first undoes the
-// enclosing placement to stand, like Specula's, directly in object space.
-std::string undo(const PatternBinding* outer) {
-    if (!outer || outer->placement.steps().empty()) return "";
+// POV-Ray evaluates an entry of a patterned texture or pigment at the point its enclosing
+// pattern saw after all its warps (already through that pattern's placement), so an entry's own
+// pattern first undoes the enclosing placement to stand, like Specula's, directly in object
+// space. A turbulent enclosing pattern (but marble and wood, whose turbulence is part of
+// their value, and Specula's noise, written as a function) moves that point by its
+// turbulence, which no step undoes: that is refused, `where` naming the entry.
+std::string undo(const PatternBinding* outer, const std::string& where) {
+    if (!outer) return "";
+    const ParamSet& p = outer->pattern.params;
+    const bool own = outer->pattern.type == "marble" || outer->pattern.type == "wood";
+    const bool function = p.has("noise") && p.str("noise") == "specula";
+    if (!own && !function && p.has("turbulence") && p.vec("turbulence") != glm::dvec3(0.0))
+        throw InputError(where +
+                         ": POV-Ray reads the entries of a turbulent pattern's map at its "
+                         "turbulent point; a pattern within them has no POV-Ray form");
+    if (outer->placement.steps().empty()) return "";
     return " transform {" + pov_transform(outer->placement.steps()) + " inverse }";
 }
 
@@ -142,17 +153,27 @@ std::string with_entries(const std::string& pattern, const std::string& entries)
     return pattern.substr(0, end) + entries + pattern.substr(end);
 }
 
+// The inside of a pigment block for binding b: its pattern, map and placement.
 // `entry_suffix`: per map entry, the suffix to write instead of `suffix` (an rgbft colour map).
-std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
-                        const PovContext& ctx, const PatternBinding* outer,
-                        const std::vector<std::string>& entry_suffix = {}) {
-    const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
-    if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
-    const PatternBinding& b = **bp;
-    // The binding's own JSON path, for the messages of patterns that read files.
-    PovContext colour_ctx = ctx;
-    colour_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/color";
-    std::string body = pattern_sdl(b, reg, colour_ctx);
+// A map with patterns among its entries is POV-Ray's pigment_map (a list pattern's pigment
+// list), each pattern entry a pigment body of its own.
+std::string pigment_body(const PatternBinding& b, const std::string& suffix, const Registry& reg,
+                         const PovContext& ctx, const PatternBinding* outer,
+                         const std::vector<std::string>& entry_suffix = {}) {
+    std::string body = pattern_sdl(b, reg, ctx);
+    const auto own_suffix = [&](std::size_t i) {
+        return entry_suffix.empty() ? suffix : entry_suffix[i];
+    };
+    // Entry i as a pigment body: its colour, or its own pattern's body.
+    const auto entry = [&](std::size_t i) {
+        const MapEntry& e = b.map[i];
+        if (!e.sub) return colour(e.out, own_suffix(i));
+        PovContext sub_ctx = ctx;
+        sub_ctx.where = ctx.where + "/map/" + std::to_string(i);
+        return pigment_body(*e.sub, suffix, reg, sub_ctx, &b);
+    };
+    // POV-Ray's average takes a pigment_map only.
+    const bool pigments = nested(b) || b.style == MapStyle::Average;
     if (b.style == MapStyle::Direct) {
         // The pattern is the pigment (an image_map); a term's filter and transmit apply to all
         // of its texels, written inside its block.
@@ -160,52 +181,73 @@ std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const 
         if (!suffix.empty() && close != std::string::npos)
             body.insert(close, all_suffix(suffix) + " ");
     } else if (b.style == MapStyle::List) {
+        // POV-Ray's list takes colours, or pigments only.
         std::string entries;
         for (std::size_t i = 0; i < b.map.size(); ++i)
-            entries += (i ? ", " : " ") +
-                       colour(b.map[i].out, entry_suffix.empty() ? suffix : entry_suffix[i]);
+            entries += (i ? ", " : " ") + (pigments ? "pigment { " + entry(i) + " }" : entry(i));
         body = with_entries(body, entries);
     } else {
-        check_map_length(b.map.size(), colour_ctx.where + "/map", "color_map");
-        body += " color_map {";
+        check_map_length(b.map.size(), ctx.where + "/map", pigments ? "pigment_map" : "color_map");
+        body += pigments ? " pigment_map {" : " color_map {";
         for (std::size_t i = 0; i < b.map.size(); ++i)
-            body += " [" + sdl_number(b.map[i].value) + " " +
-                    colour(b.map[i].out, entry_suffix.empty() ? suffix : entry_suffix[i]) + "]";
+            body += " [" + sdl_number(b.map[i].value) + " " + entry(i) + "]";
         body += " }";
     }
     // A uv-mapped pigment reads (u, v, 0) whatever encloses it, so it undoes nothing.
-    if (b.mapping == Mapping::UV)
-        return "pigment { uv_mapping " + body + pov_transform(b.placement.steps()) + " }";
-    return "pigment { " + body + pov_transform(b.placement.steps()) + undo(outer) + " }";
+    if (b.mapping == Mapping::UV) return "uv_mapping " + body + pov_transform(b.placement.steps());
+    return body + pov_transform(b.placement.steps()) + undo(outer, ctx.where);
 }
 
-// The material's bump map as a normal block (docs/povray-semantics.md 10): an image as `bump_map`
-// with its mapping and filter, any other pattern as a normal pattern with its `accuracy` and
-// `slope_map` (POV-Ray's bumps, dents, wrinkles, ripples and waves then take their own
-// perturbation, which the native side's PovNormalForm matches). POV-Ray knows only its own methods, so a bump with Blinn's method is written as
-// POV-Ray's with a comment saying so (the two differ; docs/povray-mapping.md).
-std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
-                       const PatternBinding* outer) {
-    if (!m.normal) return "";
-    const BumpDesc& bump = *m.normal;
+std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
+                        const PovContext& ctx, const PatternBinding* outer,
+                        const std::vector<std::string>& entry_suffix = {}) {
+    const BindingPtr* bp = std::get_if<BindingPtr>(&m.color);
+    if (!bp) return "pigment { " + colour(std::get<glm::dvec3>(m.color), suffix) + " }";
+    // The binding's own JSON path, for the messages of patterns that read files.
+    PovContext colour_ctx = ctx;
+    colour_ctx.where = ctx.scene.source + ": /materials/" + m.name + "/color";
+    return "pigment { " + pigment_body(**bp, suffix, reg, colour_ctx, outer, entry_suffix) + " }";
+}
+
+// The inside of a normal block for `bump`: its pattern, amount and maps, and its placement.
+// A normal_map's entries are normal bodies of their own, read at the point (and in the frame)
+// the enclosing pattern saw; a list pattern's as its list of normals.
+std::string normal_body(const BumpDesc& bump, const Registry& reg, const PovContext& ctx,
+                        const PatternBinding* outer) {
     const PatternBinding& h = bump.height;
-    PovContext nctx = ctx;
-    nctx.where = ctx.scene.source + ": /materials/" + m.name + "/normal";
-    std::string body = pattern_sdl(h, reg, nctx);
+    std::string body = pattern_sdl(h, reg, ctx);
     const std::string amount = " bump_size " + sdl_number(bump.size);
     const std::string image = "image_map {";
-    if (body.compare(0, image.size(), image) == 0) {
+    if (!bump.normal_map.empty()) {
+        const auto entry = [&](std::size_t i) {
+            PovContext sub = ctx;
+            sub.where = ctx.where + "/normal_map/" + std::to_string(i);
+            return normal_body(*bump.normal_map[i].normal, reg, sub, &h);
+        };
+        if (h.style == MapStyle::List) {
+            std::string entries;
+            for (std::size_t i = 0; i < bump.normal_map.size(); ++i)
+                entries += std::string(i ? ", " : " ") + "normal { " + entry(i) + " }";
+            body = with_entries(body, entries);
+        } else {
+            check_map_length(bump.normal_map.size(), ctx.where + "/normal_map", "normal_map");
+            body += " normal_map {";
+            for (std::size_t i = 0; i < bump.normal_map.size(); ++i)
+                body += " [" + sdl_number(bump.normal_map[i].value) + " " + entry(i) + "]";
+            body += " }";
+        }
+    } else if (body.compare(0, image.size(), image) == 0) {
         // The image emitter's block with the bump keyword; its texture-surface matrix, if any,
         // follows the block and has no braces, so the last one closes it.
         body.replace(0, image.size(), "bump_map {");
         body.insert(body.rfind('}'), amount.substr(1) + " ");
     } else {
         if (h.style == MapStyle::Direct)
-            throw InputError(nctx.where + ": pattern '" + h.pattern.type +
+            throw InputError(ctx.where + ": pattern '" + h.pattern.type +
                              "' has no POV-Ray normal form");
         body += amount + " accuracy " + sdl_number(bump.step);
         if (!bump.slope_map.empty()) {
-            check_map_length(bump.slope_map.size(), nctx.where + "/slope_map", "slope_map");
+            check_map_length(bump.slope_map.size(), ctx.where + "/slope_map", "slope_map");
             body += " slope_map {";
             for (const SlopeEntry& e : bump.slope_map)
                 body += " [" + sdl_number(e.value) + " <" + sdl_number(e.height) + ", " +
@@ -213,14 +255,27 @@ std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovCont
             body += " }";
         }
     }
+    // uv-mapped, POV-Ray reads (u, v, 0) whatever encloses the normal, as for a pigment.
+    if (h.mapping == Mapping::UV) return "uv_mapping " + body + pov_transform(h.placement.steps());
+    return body + pov_transform(h.placement.steps()) + undo(outer, ctx.where);
+}
+
+// The material's bump map as a normal block (docs/povray-semantics.md 10): an image as `bump_map`
+// with its mapping and filter, any other pattern as a normal pattern with its `accuracy` and
+// `slope_map` (POV-Ray's bumps, dents, wrinkles, ripples and waves then take their own
+// perturbation, which the native side's PovNormalForm matches), a normal_map as one. POV-Ray
+// knows only its own methods, so a bump with Blinn's method is written as POV-Ray's with a
+// comment saying so (the two differ; docs/povray-mapping.md).
+std::string normal_sdl(const MaterialDesc& m, const Registry& reg, const PovContext& ctx,
+                       const PatternBinding* outer) {
+    if (!m.normal) return "";
+    PovContext nctx = ctx;
+    nctx.where = ctx.scene.source + ": /materials/" + m.name + "/normal";
     const std::string note =
-        bump.method == BumpMethod::Blinn
+        m.normal->method == BumpMethod::Blinn
             ? "  // Specula's Blinn method has no POV-Ray form: POV-Ray's own method instead"
             : "";
-    // uv-mapped, POV-Ray reads (u, v, 0) whatever encloses the normal, as for a pigment.
-    if (h.mapping == Mapping::UV)
-        return "\nnormal { uv_mapping " + body + pov_transform(h.placement.steps()) + " }" + note;
-    return "\nnormal { " + body + pov_transform(h.placement.steps()) + undo(outer) + " }" + note;
+    return "\nnormal { " + normal_body(*m.normal, reg, nctx, outer) + " }" + note;
 }
 
 std::string indent(const std::string& text, const std::string& by) {
@@ -278,20 +333,23 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                 throw InputError(at +
                                  ": a uv-mapped pattern on a term input has no POV-Ray form "
                                  "here yet (the material's colour can be uv-mapped)");
-            if (b->style == MapStyle::Blend && spec && !spec->blends_linearly)
+            const bool mapped = b->style == MapStyle::Blend || b->style == MapStyle::Average;
+            if (mapped && spec && !spec->blends_linearly)
                 throw InputError(at + ": POV-Ray blends lit textures, which equals a blend of '" +
                                  name +
                                  "' only for inputs the lit colour is linear in; use a list "
                                  "pattern (checker) for this one");
             std::string body = pattern_sdl(*b, reg, ctx), entries;
-            if (b->style == MapStyle::Blend) {
+            if (mapped) {
                 check_map_length(b->map.size(), at + "/map", "texture_map");
                 body += "\ntexture_map {";
             }
             for (const MapEntry& e : b->map) {
                 MaterialDesc one = m;
-                const ParamValue value =
-                    b->yields == ParamType::Color ? ParamValue(e.out) : ParamValue(e.out.x);
+                // An entry with a pattern of its own is a patterned texture in its turn.
+                const ParamValue value = e.sub                           ? ParamValue(e.sub)
+                                         : b->yields == ParamType::Color ? ParamValue(e.out)
+                                                                         : ParamValue(e.out.x);
                 one.terms[ti].params.set_unchecked(name, value);
                 const std::string inner = texture_body(one, reg, ctx, b);
                 if (b->style == MapStyle::List)
@@ -300,8 +358,8 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
                     body += "\n  [" + sdl_number(e.value) + "\n" + indent(inner, "    ") + "\n  ]";
             }
             if (b->style == MapStyle::List) body = with_entries(body, entries);
-            if (b->style == MapStyle::Blend) body += "\n}";
-            const std::string place = pov_transform(b->placement.steps()) + undo(outer);
+            if (mapped) body += "\n}";
+            const std::string place = pov_transform(b->placement.steps()) + undo(outer, at);
             return body + (place.empty() ? "" : "\n" + place.substr(1));
         }
     }
@@ -318,7 +376,8 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
 
 bool transparency_in_pigment(const MaterialDesc& m) {
     const BindingPtr* colour = std::get_if<BindingPtr>(&m.color);
-    if (!colour || (*colour)->style == MapStyle::Direct || (*colour)->mapping == Mapping::UV)
+    if (!colour || (*colour)->style == MapStyle::Direct || (*colour)->mapping == Mapping::UV ||
+        nested(**colour))
         return false;
     bool any = false;
     for (const PluginUse& t : m.terms)

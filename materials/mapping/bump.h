@@ -38,6 +38,15 @@ struct SlopeEntry {
     double value = 0, height = 0, slope = 0;
 };
 
+struct BumpDesc;
+
+/// An entry of POV-Ray's normal_map: at pattern value `value` (a list pattern's: its index), a
+/// normal of its own.
+struct NormalEntry {
+    double value = 0;
+    std::shared_ptr<const BumpDesc> normal;
+};
+
 /// A material's normal perturbation: the height pattern (its point placed and mapped as any
 /// binding's; an image's height is the greyscale 0.297 R + 0.589 G + 0.114 B of its raw texels,
 /// other patterns' their value, unmapped), its amplitude and the method.
@@ -51,6 +60,10 @@ struct BumpDesc {
     /// POV-Ray's slope_map, for the slope method: the pattern value mapped to a height before
     /// the slope is taken (povray_slope_map_height). Empty: the value is the height.
     std::vector<SlopeEntry> slope_map;
+    /// POV-Ray's normal_map (method PovRay): the height pattern's value picks one or two
+    /// entries, whose perturbed normals blend in the pattern's frame (docs/povray-semantics.md
+    /// 11.9); size, step and slope_map are then unused. Empty: the height perturbs.
+    std::vector<NormalEntry> normal_map;
 };
 using BumpPtr = std::shared_ptr<const BumpDesc>;
 

@@ -94,6 +94,9 @@ enum class MapStyle {
     Blend,
     /// No map: the pattern gives the colour itself (an image texture, POV-Ray's image_map).
     Direct,
+    /// The weighted mean of every entry, each entry's value its weight (POV-Ray's `average`
+    /// with a pigment_map or normal_map): the pattern's own value plays no part.
+    Average,
 };
 
 /// Where the pattern reads its point.
@@ -104,9 +107,14 @@ enum class Mapping {
 
 const char* to_string(Mapping m);
 
+struct PatternBinding;
+
+/// A map entry: its value and output, or a pattern of its own (POV-Ray's pigment_map entry
+/// that is a pigment), whose output at the point replaces `out`.
 struct MapEntry {
     double value = 0;
     glm::dvec3 out{0.0};  // a number in out.x
+    std::shared_ptr<const PatternBinding> sub;
 };
 
 /// A number or colour input that follows a pattern:
@@ -127,9 +135,39 @@ struct PatternBinding {
 /// the same entries of both with the same weights.
 bool parallel(const PatternBinding& a, const PatternBinding& b);
 
+/// Where a value falls in a map: output = out(prev) + f (out(cur) - out(prev)), or out(cur)
+/// alone when prev == cur.
+struct MapSpan {
+    std::size_t prev = 0, cur = 0;
+    double f = 0;
+};
+
 /// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the last entry at or above the
 /// last value; else the first at or below the first; else linear between the first entry at
-/// or above v and the one before it, an exact match taken as is. Values need not increase. List maps pick the entry of index floor(v), clamped.
+/// or above v and the one before it, an exact match taken as is. Values need not increase.
+/// List maps pick the entry of index floor(v), clamped.
+MapSpan map_span(const std::vector<MapEntry>& map, MapStyle style, double v);
+
+/// The output of a map of constant entries at v (no entry with a sub-pattern); an Average map's
+/// weighted mean whatever v.
 glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v);
+
+/// The weights sum of an Average map (never 0: resolve_binding refuses it).
+double total_weight(const std::vector<MapEntry>& map);
+
+/// Whether any entry of b's map, at any depth, is a pattern of its own.
+bool nested(const PatternBinding& b);
+
+/// Calls f(x) for b and for every sub-pattern of its map, at every depth: a nested map's
+/// output is a blend of their constant outputs and Direct colours, so bounds over them hold.
+template <class F>
+void for_each_binding(const PatternBinding& b, F&& f);
+
+template <class F>
+void for_each_binding(const PatternBinding& b, F&& f) {
+    f(b);
+    for (const MapEntry& e : b.map)
+        if (e.sub) for_each_binding(*e.sub, f);
+}
 
 }  // namespace specula

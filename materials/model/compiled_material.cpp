@@ -26,6 +26,11 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
     c.mapping = b.mapping;
     c.style = b.style;
     c.map = b.map;
+    if (nested(b))
+        for (const MapEntry& e : b.map)
+            c.subs.push_back(e.sub ? std::make_unique<CompiledBinding>(
+                                         compile_binding(*e.sub, slot, reg, scene, ctx))
+                                   : nullptr);
     return c;
 }
 
@@ -42,6 +47,11 @@ std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& r
     b->size = bd.size;
     b->step = bd.step;
     b->slope_map = bd.slope_map;
+    b->style = bd.height.style;
+    for (const NormalEntry& e : bd.normal_map) {
+        b->entry_values.push_back({e.value, glm::dvec3(0.0), nullptr});
+        b->entries.push_back(compile_bump(*e.normal, reg, scene, ctx));
+    }
     if (bd.method == BumpMethod::PovRay) {
         b->form = b->pattern->pov_normal();
         b->size = double(float(bd.size));

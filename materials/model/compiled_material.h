@@ -40,6 +40,9 @@ struct CompiledBinding {
     bool direct = false;  // the pattern gives the colour itself (MapStyle::Direct)
     MapStyle style = MapStyle::Blend;
     std::vector<MapEntry> map;
+    /// Per map entry, its own pattern (POV-Ray's pigment_map entry), or null; empty when no
+    /// entry has one. Each reads the object-space point through its own placement.
+    std::vector<std::unique_ptr<CompiledBinding>> subs;
 };
 
 /// A material's bump map, ready to evaluate.
@@ -56,6 +59,11 @@ struct CompiledBump {
     /// precision, as POV-Ray holds them.
     double size = 0.5, step = 0.02;
     std::vector<SlopeEntry> slope_map;  // the slope method's; empty: none
+    /// POV-Ray's normal_map: the entries' values (in `value`), looked up by the pattern's map
+    /// style, and their normals; empty: the height perturbs.
+    MapStyle style = MapStyle::Blend;
+    std::vector<MapEntry> entry_values;
+    std::vector<std::unique_ptr<CompiledBump>> entries;
 };
 
 /// A material as a flat record of coefficients (materials/params/params.h) plus its terms. The record

@@ -34,6 +34,17 @@ Need binding_needs(const PatternBinding& b, const Registry& reg) {
         n |= info->instance_needs(b.pattern.params);
     // A filtered uv-mapped pattern turns the footprint into (u, v) steps through dP/du, dP/dv.
     if (b.mapping == Mapping::UV && has(n, Need::Derivatives)) n |= Need::TangentFrame;
+    for (const MapEntry& e : b.map)
+        if (e.sub) n |= binding_needs(*e.sub, reg);
+    return n;
+}
+
+// A bump reads its pattern at every hit, and a normal_map's entries theirs.
+Need bump_needs(const BumpDesc& b, const Registry& reg) {
+    Need n = binding_needs(b.height, reg);
+    if (b.method == BumpMethod::Blinn) n |= Need::TangentFrame | Need::UV;
+    for (const NormalEntry& e : b.normal_map)
+        n |= bump_needs(*e.normal, reg);
     return n;
 }
 
@@ -48,10 +59,7 @@ Need material_needs(const MaterialDesc& m, const Registry& reg) {
     }
     // A bump map reads its pattern at every hit; Blinn's method differentiates along
     // dP/du, dP/dv (and uv-mapped heights read (u, v) besides).
-    if (m.normal) {
-        n |= binding_needs(m.normal->height, reg);
-        if (m.normal->method == BumpMethod::Blinn) n |= Need::TangentFrame | Need::UV;
-    }
+    if (m.normal) n |= bump_needs(*m.normal, reg);
     // A turbulent iridescent film reads POV-Ray's turbulence at the hit's world-space point,
     // which the tracer finds from the object-space one.
     if (m.turbulent_film()) n |= Need::ObjectPoint;

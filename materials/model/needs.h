@@ -41,11 +41,15 @@ std::string describe(Need n);
 class Registry;
 struct MaterialDesc;
 struct PatternBinding;
+struct BumpDesc;
 
 /// What one material needs: its terms' instance needs and those of its bindings.
 Need material_needs(const MaterialDesc& m, const Registry& reg);
 
 /// What a pattern binding needs: the per-hit evaluation and the point it reads.
 Need binding_needs(const PatternBinding& b, const Registry& reg);
+
+/// What a bump (and its normal_map's entries) needs at every hit.
+Need bump_needs(const BumpDesc& b, const Registry& reg);
 
 }  // namespace specula

@@ -60,6 +60,9 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
         throw InputError(where + "/map: expected at least one [value, " +
                          (colour ? std::string("colour") : std::string("number")) + "] entry");
     }
+    if (!req.subs.empty() && req.subs.size() != req.map.size())
+        throw InputError(where + "/map: " + std::to_string(req.subs.size()) + " sub-patterns for " +
+                         std::to_string(req.map.size()) + " entries");
     for (std::size_t i = 0; i < req.map.size(); ++i) {
         MapEntry e = req.map[i];
         const BindingRequest::Source src =
@@ -73,6 +76,14 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
             if (!std::isfinite(e.value) || std::abs(e.value) > kMaxMapValue)
                 throw InputError(value_at + ": expected a map value in [-1e6, 1e6], got " +
                                  format_number(e.value));
+        }
+        if (i < req.subs.size() && req.subs[i]) {
+            // The entry is a pattern feeding the same input: validated as one, where written.
+            e.sub = resolve_binding(
+                reg, target, *req.subs[i],
+                traits.style == MapStyle::List ? at : at + "/" + std::to_string(src.output));
+            b->map.push_back(e);
+            continue;
         }
         // Beyond this no float shading can carry the value (materials/model/scene.h, as for the
         // constant colours check_scene accepts).
@@ -93,6 +104,9 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
                         (traits.style == MapStyle::List ? where + "/map/" : at + "/"));
         b->map.push_back(e);
     }
+    // An average divides by its weights' sum, as POV-Ray does.
+    if (traits.style == MapStyle::Average && total_weight(b->map) == 0.0)
+        throw InputError(where + "/map: the weights (entry values) of an average sum to 0");
     return b;
 }
 
@@ -125,6 +139,48 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     b.mapping = req.height.mapping;
     b.yields = ParamType::Number;
     b.style = plugin->info().pattern.style;
+    if (!req.normal_map.empty()) {
+        // POV-Ray blends its own normals by the pattern's value: entries in the pattern's
+        // frame, on its method, looked up as a colour map's.
+        if (req.method != BumpMethod::PovRay)
+            throw InputError(where +
+                             "/method: a normal_map blends POV-Ray's normals; expected \"povray\"");
+        if (b.style == MapStyle::Direct)
+            throw InputError(where + "/normal_map: pattern \"" + req.height.pattern +
+                             "\" is a bump map of its own and takes no normal_map");
+        if (b.mapping == Mapping::UV)
+            throw InputError(where +
+                             "/mapping: a normal_map's pattern and its entries read the surface "
+                             "point here (uv mapping in a normal_map has no native form yet)");
+        const PatternTraits traits = plugin->info().pattern;
+        if (traits.style == MapStyle::List && int(req.normal_map.size()) != traits.list_entries)
+            throw InputError(where + "/normal_map: pattern \"" + req.height.pattern +
+                             "\" takes a list of " + std::to_string(traits.list_entries) +
+                             " normals, got " + std::to_string(req.normal_map.size()));
+        for (std::size_t i = 0; i < req.normal_map.size(); ++i) {
+            const auto& [value, sub] = req.normal_map[i];
+            const std::string at = where + "/normal_map/" + std::to_string(i);
+            const bool list = traits.style == MapStyle::List;
+            if (!list && (!std::isfinite(value) || std::abs(value) > kMaxMapValue))
+                throw InputError(at + "/0: expected a map value in [-1e6, 1e6], got " +
+                                 format_number(value));
+            BumpPtr entry = resolve_bump(reg, *sub, list ? at : at + "/1");
+            if (entry->height.mapping == Mapping::UV)
+                throw InputError((list ? at : at + "/1") +
+                                 "/mapping: a normal_map's pattern and its entries read the "
+                                 "surface point here (uv mapping in a normal_map has no native "
+                                 "form yet)");
+            bump->normal_map.push_back({list ? double(i) : value, entry});
+        }
+        double total = 0;
+        for (const NormalEntry& e : bump->normal_map)
+            total += e.value;
+        if (traits.style == MapStyle::Average && total == 0.0)
+            throw InputError(where +
+                             "/normal_map: the weights (entry values) of an average sum to 0");
+    } else if (b.style == MapStyle::Average) {
+        throw InputError(where + ": pattern \"average\" takes its normals from a normal_map");
+    }
     bump->size = req.size;
     bump->method = req.method;
     bump->step = req.step;
@@ -176,24 +232,40 @@ PatternRef& PatternRef::uv_mapping() {
 }
 PatternRef& PatternRef::colors(const std::vector<glm::dvec3>& outputs) {
     m_req.map.clear();
+    m_req.subs.clear();
     for (const glm::dvec3& o : outputs)
         m_req.map.push_back({0, o});
     return *this;
 }
 PatternRef& PatternRef::values(const std::vector<double>& outputs) {
     m_req.map.clear();
+    m_req.subs.clear();
     for (double o : outputs)
         m_req.map.push_back({0, {o, 0, 0}});
     return *this;
 }
 PatternRef& PatternRef::color_map(const std::vector<std::pair<double, glm::dvec3>>& entries) {
     m_req.map.clear();
+    m_req.subs.clear();
     for (const auto& [v, o] : entries)
         m_req.map.push_back({v, o});
     return *this;
 }
+PatternRef& PatternRef::entry(double value, const PatternRef& sub) {
+    // Earlier constant entries have no sub-pattern: the list is filled to the map's length.
+    m_req.subs.resize(m_req.map.size());
+    m_req.map.push_back({value, glm::dvec3(0.0)});
+    m_req.subs.push_back(std::make_shared<BindingRequest>(sub.request()));
+    return *this;
+}
+PatternRef& PatternRef::entry(double value, const glm::dvec3& output) {
+    m_req.map.push_back({value, output});
+    if (!m_req.subs.empty()) m_req.subs.push_back(nullptr);
+    return *this;
+}
 PatternRef& PatternRef::value_map(const std::vector<std::pair<double, double>>& entries) {
     m_req.map.clear();
+    m_req.subs.clear();
     for (const auto& [v, o] : entries)
         m_req.map.push_back({v, {o, 0, 0}});
     return *this;

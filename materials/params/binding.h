@@ -29,6 +29,10 @@ struct BindingRequest {
     /// and output per entry, in the order written (values need not increase: POV-Ray's
     /// lookup, materials/mapping/pattern.h). Numbers are in out.x.
     std::vector<MapEntry> map;
+    /// Per map entry, a pattern of its own in place of its output (POV-Ray's pigment_map entry
+    /// that is a pigment), or null; empty when no entry has one. Each is validated for the
+    /// same input as its parent, in object space like it (its placement is its own).
+    std::vector<std::shared_ptr<const BindingRequest>> subs;
     /// Where each entry was written, for messages: its JSON entry and the positions of its
     /// value and output there (a range entry [a, b, out_a, out_b] gives two entries, at 0 and
     /// 2, and at 1 and 3). Empty: entry i at "/map/<i>", value at 0 and output at 1.
@@ -56,6 +60,8 @@ struct BumpRequest {
     BumpMethod method = BumpMethod::Blinn;
     double step = 0.02;
     std::vector<SlopeEntry> slope_map;
+    /// POV-Ray's normal_map: [value, normal] entries (a list pattern's normals, value unused).
+    std::vector<std::pair<double, std::shared_ptr<const BumpRequest>>> normal_map;
 };
 
 /// Validates `req` as a material's "normal": InputError naming `where`
@@ -79,6 +85,13 @@ class PatternRef {
     /// Blend entries (value, output), for a colour input or a number input.
     PatternRef& color_map(const std::vector<std::pair<double, glm::dvec3>>& entries);
     PatternRef& value_map(const std::vector<std::pair<double, double>>& entries);
+    /// One more entry whose output is a pattern of its own (POV-Ray's pigment_map entry): for
+    /// list patterns the value is ignored. Mixes with the entries above, in the order called.
+    PatternRef& entry(double value, const PatternRef& sub);
+    PatternRef& entry(double value, const glm::dvec3& output);
+    PatternRef& entry(double value, double output) {
+        return entry(value, glm::dvec3(output, 0, 0));
+    }
     const BindingRequest& request() const { return m_req; }
 
   private:

@@ -2,6 +2,7 @@
 #include "materials/params/plugin_helpers.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "materials/mapping/pattern.h"
 #include "materials/model/plugin.h"
@@ -13,9 +14,14 @@ bool is_zero(const ParamSet& p, const std::string& name) {
     if (const double* d = std::get_if<double>(&v)) return *d == 0;
     if (const glm::dvec3* c = std::get_if<glm::dvec3>(&v)) return *c == glm::dvec3(0.0);
     if (const PatternBinding* b = p.binding(name)) {
-        for (const MapEntry& e : b->map)
-            if (e.out != glm::dvec3(0.0)) return false;
-        return true;
+        // A pattern giving a colour of its own (an image), at any depth, is not known zero.
+        bool zero = true;
+        for_each_binding(*b, [&](const PatternBinding& x) {
+            zero = zero && x.style != MapStyle::Direct;
+            for (const MapEntry& e : x.map)
+                zero = zero && (e.sub || e.out == glm::dvec3(0.0));
+        });
+        return zero;
     }
     return false;
 }
@@ -27,9 +33,11 @@ bool is_constant(const ParamSet& p, const std::string& name, double v) {
 
 double upper_bound(const ParamSet& p, const std::string& name) {
     if (const PatternBinding* b = p.binding(name)) {
-        double m = b->map.front().out.x;
-        for (const MapEntry& e : b->map)
-            m = std::max(m, e.out.x);
+        double m = -std::numeric_limits<double>::infinity();
+        for_each_binding(*b, [&](const PatternBinding& x) {
+            for (const MapEntry& e : x.map)
+                if (!e.sub) m = std::max(m, e.out.x);
+        });
         return m;
     }
     return p.number(name);

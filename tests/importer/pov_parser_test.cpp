@@ -43,6 +43,20 @@ Vec vec(const std::string& expr) {
     return std::get<Vec>(value_of("#declare X = " + expr + ";"));
 }
 
+bool contains(const std::string& s, const std::string& part) {
+    return s.find(part) != std::string::npos;
+}
+
+// The message of converting `#declare X = pigment { <pigment> }` to Specula.
+std::string to_specula_error(const std::string& pigment) {
+    try {
+        to_specula("X", value_of("#declare X = pigment { " + pigment + " }"), Registry::global());
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
 std::string error_of(const std::string& text) {
     try {
         Parser p;
@@ -295,6 +309,82 @@ TEST(PovBlocks, NormalsImportOnPovRaysMethod) {
     EXPECT_FALSE(normal_of("normal { dents 0.4 slope_map { [0 <0, 1>] } }").contains("slope_map"));
     EXPECT_EQ(error_of("#declare X = normal { granite slope_map { } }"),
               "t.inc:1:31: a slope map needs at least one entry");
+}
+
+// A pigment_map, and a list pattern's pigments: each entry that is a pattern becomes a pattern
+// object in the map, placed in object space (its steps, then its enclosing pattern's); solid
+// entries stay colours. POV-Ray reads the entries at the turbulent point of a turbulent
+// pattern but marble and wood, which import refuses.
+TEST(PovBlocks, PigmentMapsImportAsPatternEntries) {
+    const Registry& reg = Registry::global();
+    const auto colour_of = [&](const std::string& pigment) {
+        return to_specula("X", value_of("#declare X = pigment { " + pigment + " }"), reg)
+            .at("X")
+            .at("color");
+    };
+    const nlohmann::json g = colour_of(
+        "gradient y pigment_map { [0 rgb <1, 0, 0>] [1 checker rgb 0, rgb 1 scale 0.25] } "
+        "scale 2");
+    EXPECT_EQ(g.at("pattern"), "gradient");
+    ASSERT_EQ(g.at("map").size(), 2u);
+    EXPECT_EQ(g.at("map")[0], nlohmann::json::parse("[0.0, [1.0, 0.0, 0.0]]"));
+    const nlohmann::json& sub = g.at("map")[1][1];
+    EXPECT_EQ(sub.at("pattern"), "checker");
+    EXPECT_EQ(sub.at("transform"),
+              nlohmann::json::parse(R"([{"scale": [0.25, 0.25, 0.25]}, {"scale": [2, 2, 2]}])"));
+    const nlohmann::json c =
+        colour_of("checker pigment { rgb <0, 0, 1> }, pigment { granite scale 0.5 } scale 3");
+    EXPECT_EQ(c.at("map")[0], nlohmann::json::parse("[0.0, 0.0, 1.0]"));
+    EXPECT_EQ(c.at("map")[1].at("pattern"), "granite");
+    EXPECT_EQ(c.at("map")[1].at("transform").size(), 2u);
+    // An identifier's pigment as an entry, and filter that differs between entries.
+    const nlohmann::json t = to_specula("X",
+                                        value_of("#declare P = pigment { rgbf <1, 1, 1, 0.5> }\n"
+                                                 "#declare X = texture { pigment { onion "
+                                                 "pigment_map { [0 rgb 0] [1 P] } } }"),
+                                        reg)
+                                 .at("X");
+    EXPECT_EQ(t.at("transparent").at("filter").at("map"),
+              nlohmann::json::parse("[[0.0, 0.0], [1.0, 0.5]]"));
+    EXPECT_TRUE(contains(to_specula_error("gradient y turbulence 0.5 pigment_map { [0 rgb 0] [1 "
+                                          "checker] }"),
+                         "a pattern in the map of a turbulent pattern is not supported by import"));
+    // An average's entries: weights, 1 where left out.
+    const nlohmann::json a = colour_of("average pigment_map { [2 rgb 1] [granite] }");
+    EXPECT_EQ(a.at("pattern"), "average");
+    EXPECT_EQ(a.at("map")[0], nlohmann::json::parse("[2.0, [1.0, 1.0, 1.0]]"));
+    EXPECT_EQ(a.at("map")[1][0], 1.0);
+    EXPECT_EQ(a.at("map")[1][1].at("pattern"), "granite");
+    EXPECT_EQ(error_of("#declare X = pigment { gradient y pigment_map { } }"),
+              "t.inc:1:35: a pigment_map needs at least one entry");
+}
+
+// A normal_map, and a list pattern's normals: each entry a normal of its own, placed after the
+// enclosing pattern's steps; the pattern's own amount is then unused.
+TEST(PovBlocks, NormalMapsImportAsNormalEntries) {
+    const Registry& reg = Registry::global();
+    const auto normal_of = [&](const std::string& block) {
+        const Value v = value_of("#declare X = texture { pigment { rgb 1 } " + block + " }");
+        return to_specula("X", v, reg).at("X").at("normal");
+    };
+    const nlohmann::json g = normal_of(
+        "normal { gradient y 0.7 normal_map { [0.2 bumps 0.8 scale 0.1] [0.8, dents 0.4] } "
+        "scale 2 }");
+    EXPECT_EQ(g.at("pattern"), "gradient");
+    EXPECT_FALSE(g.contains("bump_size"));
+    ASSERT_EQ(g.at("normal_map").size(), 2u);
+    EXPECT_EQ(g.at("normal_map")[0][0], double(0.2f));
+    EXPECT_EQ(g.at("normal_map")[0][1].at("pattern"), "bumps");
+    EXPECT_EQ(g.at("normal_map")[0][1].at("bump_size"), 0.8);
+    EXPECT_EQ(g.at("normal_map")[0][1].at("transform").size(), 2u);
+    EXPECT_EQ(g.at("normal_map")[1][1].at("pattern"), "dents");
+    const nlohmann::json c =
+        normal_of("normal { checker normal { bumps 0.3 }, normal { ripples 0.5 } scale 0.5 }");
+    EXPECT_EQ(c.at("pattern"), "checker");
+    ASSERT_EQ(c.at("normal_map").size(), 2u);
+    EXPECT_EQ(c.at("normal_map")[1].at("pattern"), "ripples");
+    EXPECT_EQ(error_of("#declare X = normal { gradient x normal_map { } }"),
+              "t.inc:1:34: a normal_map needs at least one entry");
 }
 
 // The standard library: every file reads, and its material items are POV-Ray's 487.

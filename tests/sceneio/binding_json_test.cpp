@@ -176,7 +176,7 @@ TEST(BindingJson, RangeEntriesAreTwoEntriesAndTheirErrorsNameTheirPlace) {
     g["map"] = json::parse("[[0, 0.5, 0.1]]");
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
               "t.json: /materials/m/lambert/kd/map/0: expected [value, number] or a range [from, "
-              "to, number, number], got [0,0.5,0.1]");
+              "to, number, number] (an output may be a pattern object), got [0,0.5,0.1]");
 }
 
 TEST(BindingJson, BlendMapValuesMayDecreaseAsInPovRay) {

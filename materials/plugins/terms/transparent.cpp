@@ -53,11 +53,19 @@ std::string check_transparent(const ParamSet& p) {
     const PatternBinding* f = p.binding("filter");
     const PatternBinding* t = p.binding("transmit");
     if (f && t && parallel(*f, *t)) {
-        for (std::size_t i = 0; i < f->map.size(); ++i)
-            if (f->map[i].out.x + t->map[i].out.x > 1.0)
-                return "transmit: expected filter + transmit <= 1 (map entry " + std::to_string(i) +
-                       ")";
-        return "";
+        // Parallel maps pair their entries, and the sub-patterns of paired entries, alike.
+        const auto within = [](const PatternBinding& a, const PatternBinding& b,
+                               auto& self) -> std::string {
+            for (std::size_t i = 0; i < a.map.size(); ++i) {
+                const MapEntry &x = a.map[i], &y = b.map[i];
+                const std::string inner = x.sub ? self(*x.sub, *y.sub, self) : "";
+                if (!inner.empty() || (!x.sub && x.out.x + y.out.x > 1.0))
+                    return "transmit: expected filter + transmit <= 1 (map entry " +
+                           std::to_string(i) + ")";
+            }
+            return "";
+        };
+        return within(*f, *t, within);
     }
     if (upper_bound(p, "filter") + upper_bound(p, "transmit") > 1.0)
         return "transmit: expected filter + transmit <= 1";
