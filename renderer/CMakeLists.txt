@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The native renderer: Embree intersection, TBB tiles.
 add_library(specula_renderer SHARED
+  adaptive.cpp
   bump_mapping.cpp
   compile.cpp
   environment.cpp
@@ -13,6 +14,7 @@ add_library(specula_renderer SHARED
   plan.cpp
   rebase.cpp
   render.cpp
+  tile_loops.cpp
   scanline.cpp
   secondary_rays.cpp
   tiles.cpp

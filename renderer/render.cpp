@@ -1,24 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-// render(): the scene prepared, the tile grid traced in parallel by one Tracer per worker, the
-// pixels averaged over their samples, and the statistics of the run.
+// render(): the scene prepared, the tile grid traced in parallel (renderer/tile_loops.cpp) at a
+// fixed sample count or adaptively, and the statistics of the run.
 #include "renderer/render.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <limits>
-
-#include <glm/geometric.hpp>
-#include <glm/vec2.hpp>
+#include <cmath>
 
 #include "imaging/error.h"
 #include "imaging/texture.h"
-#include "renderer/flush_denormals.h"
 #include "renderer/image_memory.h"
 #include "renderer/prepared_scene.h"
 #include "renderer/scanline.h"
-#include "renderer/tiles.h"
-#include "renderer/tracer.h"
+#include "renderer/tile_loops.h"
 
 namespace specula {
 namespace {
@@ -41,6 +35,12 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     if (opts.spp < 1 || opts.spp > 65536)
         throw InputError("--spp: expected an integer in [1, 65536], got " +
                          std::to_string(opts.spp));
+    if (!(opts.error_target >= 0) || !std::isfinite(opts.error_target))
+        throw InputError("--error-target: expected a finite number >= 0, got " +
+                         std::to_string(opts.error_target));
+    if (opts.max_spp < 1 || opts.max_spp > 65536)
+        throw InputError("--max-spp: expected an integer in [1, 65536], got " +
+                         std::to_string(opts.max_spp));
     if (opts.threads < 0 || opts.threads > 1024)
         throw InputError("--threads: expected an integer in [0, 1024], got " +
                          std::to_string(opts.threads));
@@ -50,6 +50,10 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
             throw InputError(
                 "--precision double: the ray tracer's shading reference; the "
                 "scanline rasterizer shades in float only");
+        if (opts.error_target > 0)
+            throw InputError(
+                "--error-target: adaptive sampling is the ray tracer's; the scanline "
+                "rasterizer takes one sample per pixel");
         return render_scanline(scene, opts, stats, reg);
     }
     const auto t0 = std::chrono::steady_clock::now();
@@ -59,87 +63,29 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         plan.log.push_back("local shading: in double, the reference (--precision double)");
     }
     const PreparedScene prep(scene, opts, reg);
-    const RenderFrame& frame = prep.frame;
-    const CompiledScene& compiled = prep.compiled;
-    const Geometry& geo = prep.geo;
-    const CameraFrame& cam = prep.cam;
-    const glm::vec3 origin(cam.origin);
-    const float camera_tmin = prep.tol.hit;
-
-    const Interior camera_interior = interior_at_camera(compiled);
+    const Interior camera_interior = interior_at_camera(prep.compiled);
     const auto traced_from = std::chrono::steady_clock::now();
 
-    // Every pixel is set by its tile below.
+    // Every pixel is set by its tile.
     Image img = Image::unfilled(scene.width, scene.height);
-    const int tiles_x = tiles_across(scene.width), tiles_y = tiles_across(scene.height);
-    std::atomic<int> tiles_done{0};
-    std::atomic<std::uint64_t> camera_rays{0}, secondary_rays{0}, shadow_rays{0}, cut_rays{0},
-        skipped_rays{0};
-
-    auto body = [&](const TileBlock& r) {
-        // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
-        const FlushDenormals ftz;
-        RayCounters n;
-        Tracer tracer(compiled, geo, plan, frame, prep.tol, n);
-        const Interior& at_camera = camera_interior;
-        RayBatch rays;
-        std::vector<RayDifferential> rds;
-        ScratchVector<glm::vec3> colour, sum;
-        for (int ty = r.row_begin; ty < r.row_end; ++ty)
-            for (int tx = r.col_begin; tx < r.col_end; ++tx) {
-                const auto [x0, x1, y0, y1] = tile_pixels(tx, ty, scene.width, scene.height);
-                const std::size_t pixels = std::size_t((x1 - x0) * (y1 - y0));
-                sum.resize(pixels);
-                colour.resize(pixels);
-                // One batch per sample: the tile's camera rays, row by row.
-                for (int k = 0; k < opts.spp; ++k) {
-                    rays.resize(int(pixels));
-                    rds.clear();
-                    int ray = 0;
-                    for (int y = y0; y < y1; ++y)
-                        for (int x = x0; x < x1; ++x) {
-                            const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
-                            const glm::vec2 s = sample_position(k, opts.spp, pixel);
-                            // The ray is built in double, as POV-Ray does, then handed over.
-                            const glm::dvec3 dd =
-                                camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);
-                            rays.set(ray++, origin, glm::vec3(glm::normalize(dd)), camera_tmin,
-                                     std::numeric_limits<float>::infinity());
-                            if (plan.derivatives)
-                                rds.push_back(camera_differential(
-                                    glm::vec3(dd), glm::vec3(cam.right), glm::vec3(cam.up),
-                                    scene.width, scene.height));
-                        }
-                    n.camera += pixels;
-                    // The first sample lands in the sum itself: no zeroing, no adding.
-                    tracer.trace_camera(rays, rds, at_camera, k ? colour.data() : sum.data());
-                    if (k)
-                        for (std::size_t i = 0; i < pixels; ++i)
-                            sum[i] += colour[i];
-                }
-                std::size_t i = 0;
-                for (int y = y0; y < y1; ++y)
-                    for (int x = x0; x < x1; ++x)
-                        img.set(x, y, sum[i++] / float(opts.spp));
-                const int done = ++tiles_done;
-                if (opts.progress) opts.progress(done, tiles_x * tiles_y);
-            }
-        camera_rays += n.camera;
-        secondary_rays += n.secondary;
-        shadow_rays += n.shadow;
-        cut_rays += n.cut;
-        skipped_rays += n.skipped;
-    };
-    for_tiles(tiles_x, tiles_y, opts.threads, body);
+    WorkerTotals totals;
+    const bool adaptive = opts.error_target > 0;
+    const TileContext ctx{prep,  plan, opts, camera_interior, adaptive ? opts.max_spp : opts.spp,
+                          totals};
+    if (adaptive)
+        render_adaptive(ctx, img, stats);
+    else
+        render_fixed(ctx, img);
     if (stats) {
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         stats->setup_seconds = std::chrono::duration<double>(traced_from - t0).count();
-        stats->camera_rays = camera_rays;
-        stats->shadow_rays = shadow_rays;
-        stats->secondary_rays = secondary_rays;
-        stats->cut_rays = cut_rays;
-        stats->shadow_rays_skipped = skipped_rays;
+        stats->camera_rays = totals.camera;
+        stats->samples = totals.camera;
+        stats->shadow_rays = totals.shadow;
+        stats->secondary_rays = totals.secondary;
+        stats->cut_rays = totals.cut;
+        stats->shadow_rays_skipped = totals.skipped;
         stats->plan = plan;
         if (opts.textures) {
             stats->textures = opts.textures->count();

@@ -2,7 +2,8 @@
 // The native renderer: TBB over 8x8 tiles, each tile's camera and shadow rays traced in 8-wide
 // Embree packets and its hits shaded in a batch (its reflected and refracted hits one batch per
 // depth of its ray tree), float shading, deterministic output for a given scene and sample
-// count (sample positions depend only on pixel and sample index).
+// count (sample positions depend only on pixel, sample index and seed: renderer/sampler.h);
+// with an error target, adaptive (renderer/adaptive.h).
 #pragma once
 
 #include <cmath>
@@ -12,10 +13,10 @@
 #include <glm/vec2.hpp>
 
 #include "imaging/image.h"
-#include "materials/model/hash.h"
 #include "materials/model/registry.h"
 #include "materials/model/scene.h"
 #include "renderer/plan.h"
+#include "renderer/sampler.h"
 
 namespace specula {
 
@@ -51,6 +52,15 @@ struct RenderOptions {
     /// validation/pov_noise_table.h); required by scenes whose patterns read it, which
     /// otherwise stop with a message.
     PovNoiseSource* pov_noise = nullptr;
+    /// Adaptive sampling when > 0: a first pass of `spp` samples (4 when spp is 1), then
+    /// rounds that double the samples of the pixels where that lowers the estimated error
+    /// most, until the image's estimated RMSE is at or below this target or every pixel left
+    /// has max_spp (renderer/adaptive.h defines the estimate). Its unit is the benchmark's
+    /// RMSE: linear RGB, per channel.
+    double error_target = 0;
+    int max_spp = 256;  // adaptive sampling's cap, in [1, 65536]
+    /// Seeds the pixels' sample patterns (renderer/sampler.h): the same seed, the same image.
+    std::uint32_t seed = 0;
 };
 
 struct RenderStats {
@@ -72,6 +82,14 @@ struct RenderStats {
     std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)
     /// The scanline rasterizer: triangles drawn, and skipped for a vertex behind the camera.
     std::uint64_t triangles = 0, triangles_skipped = 0;
+    /// Camera samples taken (every pixel's, all rounds); samples / (width x height) is the
+    /// mean per pixel.
+    std::uint64_t samples = 0;
+    /// Adaptive sampling only (else 0): the image's estimated RMSE, the root of the mean over
+    /// pixels of each pixel's estimated squared standard error; and the pixels at max_spp
+    /// whose own estimate is still above the target.
+    double estimated_rmse = 0;
+    std::uint64_t pixels_at_max = 0;
 };
 
 /// Renders `scene` into a scene-linear Rec.709 image. Throws InputError for bad options.
@@ -85,18 +103,5 @@ Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* st
 /// tracing alone, after the scene is built) and the ray counts.
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
                       RenderStats& stats, const Registry& reg = Registry::global());
-
-/// Sub-pixel position of sample k of n in [0,1)^2: the centre for n = 1, else a rotated R2
-/// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed.
-/// Inline: the tile loop calls it per camera ray, and at one sample it is a constant.
-inline glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
-    if (n <= 1) return {0.5f, 0.5f};
-    // R2 sequence: the plastic constant's reciprocals give well-spread 2-D points.
-    const double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
-    const std::uint32_t h = hash32(pixel);
-    const double r1 = (h & 0xFFFF) / 65536.0, r2 = (h >> 16) / 65536.0;
-    double x = 0.5 + a1 * (k + 1) + r1, y = 0.5 + a2 * (k + 1) + r2;
-    return {float(x - std::floor(x)), float(y - std::floor(y))};
-}
 
 }  // namespace specula

@@ -40,8 +40,8 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                 for (int y = y0; y < y1; ++y)
                     for (int x = x0; x < x1; ++x)
                         for (int k = 0; k < opts.spp; ++k) {
-                            const glm::vec2 s =
-                                sample_position(k, opts.spp, std::uint32_t(y) * scene.width + x);
+                            const glm::vec2 s = sample_position(
+                                k, opts.spp, std::uint32_t(y) * scene.width + x, opts.seed);
                             rays.push(origin,
                                       glm::vec3(glm::normalize(camera_ray(
                                           cam, x + s.x, y + s.y, scene.width, scene.height))),

@@ -30,6 +30,15 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->required();
     c->add_option("--spp", a.spp, "Samples per pixel (1 = pixel centres, as POV-Ray)")
         ->check(integer_in(1, 65536));
+    c->add_option("--error-target", a.error_target,
+                  "Adaptive sampling: a first pass (--spp, else 4), then more samples only where "
+                  "a pixel's estimated standard error is above this (linear RGB clamped to "
+                  "[0, 1], the unit of the benchmark's RMSE; docs/benchmark.md)")
+        ->check(CLI::Range(0.0, 1.0));
+    c->add_option("--max-spp", a.max_spp, "Adaptive sampling's cap on samples per pixel")
+        ->check(integer_in(1, 65536));
+    c->add_option("--seed", a.seed,
+                  "Seed of the pixels' sample patterns (the same, the same image)");
     c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")
         ->check(integer_in(0, 1024));
     c->add_flag("--no-specialize", a.no_specialize,
@@ -92,6 +101,9 @@ int run_render(const RenderArgs& a) {
     opts.pov_noise = &pov_noise;
     opts.spp = a.spp;
     opts.threads = a.threads;
+    opts.error_target = a.error_target;
+    opts.max_spp = a.max_spp;
+    opts.seed = a.seed;
     opts.specialize = !a.no_specialize;
     opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
     opts.perspective_correct = a.perspective_correct;
@@ -130,12 +142,27 @@ int run_render(const RenderArgs& a) {
     // with POV-Ray's trace time, which excludes its parse and bounding. Four significant
     // digits, not milliseconds: a small render's tracing is the difference of the two, and
     // "0.005 s; set-up 0.004 s" left it 1 ms give or take a rounding.
+    // Adaptive sampling states its mean samples per pixel where a fixed count stands, so that
+    // the benchmark reads the line of either alike.
+    const double pixels = double(scene.width) * double(scene.height);
+    char spp[32];
+    if (a.error_target > 0)
+        std::snprintf(spp, sizeof spp, "%.4g", double(stats.samples) / pixels);
+    else
+        std::snprintf(spp, sizeof spp, "%d", a.spp);
     std::printf(
-        "%s: %dx%d, %d spp, %.4g s (%.3f s CPU; set-up %.4g s), %llu camera rays, %llu shadow "
+        "%s: %dx%d, %s spp, %.4g s (%.3f s CPU; set-up %.4g s), %llu camera rays, %llu shadow "
         "rays, %llu secondary rays\n",
-        a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu, stats.setup_seconds,
+        a.output.c_str(), scene.width, scene.height, spp, stats.seconds, cpu, stats.setup_seconds,
         (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays,
         (unsigned long long)stats.secondary_rays);
+    if (a.error_target > 0)
+        std::printf(
+            "adaptive: error target %g, max %d spp: %llu samples, %.3f per pixel, estimated "
+            "RMSE %.3g, %llu pixels at max spp above the target\n",
+            a.error_target, a.max_spp, (unsigned long long)stats.samples,
+            double(stats.samples) / pixels, stats.estimated_rmse,
+            (unsigned long long)stats.pixels_at_max);
     if (stats.cut_rays)
         std::fprintf(stderr,
                      "specula: warning: %llu reflected or transmitted rays were not traced: a "

@@ -2,6 +2,7 @@
 // The subcommands of `specula`, one file each.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct RenderArgs {
     std::string visibility;             // "single" or "packets": the Embree-only baseline
     std::vector<std::string> sets;      // --set POINTER=VALUE, applied before loading
     std::string precision = "float";    // or "double": the shading reference
+    double error_target = 0;            // > 0: adaptive sampling (renderer/adaptive.h)
+    int max_spp = 256;                  // adaptive sampling's cap
+    std::uint32_t seed = 0;             // the pixels' sample patterns
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);

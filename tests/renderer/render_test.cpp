@@ -83,18 +83,6 @@ TEST(Render, IsDeterministic) {
     EXPECT_TRUE(same_bits(a, one));
 }
 
-TEST(Render, SamplesAreSpreadInsideThePixel) {
-    // One sample is the centre (POV-Ray's single ray); several never leave [0,1)^2.
-    EXPECT_EQ(sample_position(0, 1, 123), glm::vec2(0.5f, 0.5f));
-    for (int k = 0; k < 16; ++k) {
-        const glm::vec2 p = sample_position(k, 16, 77);
-        EXPECT_GE(p.x, 0.0f);
-        EXPECT_LT(p.x, 1.0f);
-        EXPECT_GE(p.y, 0.0f);
-        EXPECT_LT(p.y, 1.0f);
-    }
-}
-
 TEST(Render, HardShadowUnderTheSphere) {
     const Scene s = shadow_builder().build();
     const Image img = render(s);

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: Apache-2.0
+// The render's tile loops (renderer/tile_loops.h): fixed and adaptive sampling.
+#include "renderer/tile_loops.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "renderer/adaptive.h"
+#include "renderer/flush_denormals.h"
+#include "renderer/sampler.h"
+#include "renderer/tiles.h"
+
+namespace specula {
+
+TileWorker::TileWorker(const TileContext& ctx)
+    : m_ctx(ctx),
+      m_tracer(ctx.prep.compiled, ctx.prep.geo, ctx.plan, ctx.prep.frame, ctx.prep.tol, m_count) {}
+
+TileWorker::~TileWorker() {
+    m_ctx.totals.camera += m_count.camera;
+    m_ctx.totals.secondary += m_count.secondary;
+    m_ctx.totals.shadow += m_count.shadow;
+    m_ctx.totals.cut += m_count.cut;
+    m_ctx.totals.skipped += m_count.skipped;
+}
+
+void TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
+    const CameraFrame& cam = m_ctx.prep.cam;
+    const glm::vec3 origin(cam.origin);
+    const int width = m_ctx.prep.local.width, height = m_ctx.prep.local.height;
+    m_rays.resize(count);
+    m_rds.clear();
+    for (int j = 0; j < count; ++j) {
+        const std::uint32_t pixel = pixels[j];
+        const int x = int(pixel % std::uint32_t(width)), y = int(pixel / std::uint32_t(width));
+        const glm::vec2 s = sample_position(k, m_ctx.position_count, pixel, m_ctx.opts.seed);
+        // The ray is built in double, as POV-Ray does, then handed over.
+        const glm::dvec3 dd = camera_ray(cam, x + s.x, y + s.y, width, height);
+        m_rays.set(j, origin, glm::vec3(glm::normalize(dd)), m_ctx.prep.tol.hit,
+                   std::numeric_limits<float>::infinity());
+        if (m_ctx.plan.derivatives)
+            m_rds.push_back(camera_differential(glm::vec3(dd), glm::vec3(cam.right),
+                                                glm::vec3(cam.up), width, height));
+    }
+    m_count.camera += std::uint64_t(count);
+    m_colour.resize(std::size_t(count));
+    m_tracer.trace_camera(m_rays, m_rds, m_ctx.at_camera, m_colour.data());
+}
+
+namespace {
+
+// The image indices of a tile's pixels, row by row.
+void tile_indices(const TilePixels& t, int width, std::vector<std::uint32_t>& out) {
+    out.clear();
+    for (int y = t.y0; y < t.y1; ++y)
+        for (int x = t.x0; x < t.x1; ++x)
+            out.push_back(std::uint32_t(y) * std::uint32_t(width) + std::uint32_t(x));
+}
+
+struct Grid {
+    int width, height, tiles_x, tiles_y;
+    explicit Grid(const Scene& s)
+        : width(s.width),
+          height(s.height),
+          tiles_x(tiles_across(s.width)),
+          tiles_y(tiles_across(s.height)) {}
+    int tiles() const { return tiles_x * tiles_y; }
+};
+
+// Runs tile(worker, pixels of the tile) over every tile, in parallel; progress counts tiles
+// from `done_before` out of `total`.
+template <class F>
+void each_tile(const TileContext& ctx, const Grid& g, std::atomic<int>& done, int total, F tile) {
+    for_tiles(g.tiles_x, g.tiles_y, ctx.opts.threads, [&](const TileBlock& r) {
+        // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
+        const FlushDenormals ftz;
+        TileWorker worker(ctx);
+        std::vector<std::uint32_t> pixels;
+        for (int ty = r.row_begin; ty < r.row_end; ++ty)
+            for (int tx = r.col_begin; tx < r.col_end; ++tx) {
+                tile_indices(tile_pixels(tx, ty, g.width, g.height), g.width, pixels);
+                tile(worker, pixels);
+                const int d = ++done;
+                if (ctx.opts.progress) ctx.opts.progress(d, total);
+            }
+    });
+}
+
+}  // namespace
+
+void render_fixed(const TileContext& ctx, Image& img) {
+    const Grid g(ctx.prep.local);
+    const int spp = ctx.opts.spp;
+    std::atomic<int> done{0};
+    each_tile(ctx, g, done, g.tiles(), [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
+        const int n = int(px.size());
+        ScratchVector<glm::vec3> sum;
+        sum.resize(px.size());
+        // One batch per sample: the tile's camera rays, row by row, summed in sample order.
+        for (int k = 0; k < spp; ++k) {
+            w.trace(k, px.data(), n);
+            for (int i = 0; i < n; ++i)
+                sum[std::size_t(i)] = k ? sum[std::size_t(i)] + w.colour()[i] : w.colour()[i];
+        }
+        for (int i = 0; i < n; ++i)
+            img.set(int(px[std::size_t(i)] % std::uint32_t(g.width)),
+                    int(px[std::size_t(i)] / std::uint32_t(g.width)),
+                    sum[std::size_t(i)] / float(spp));
+    });
+}
+
+namespace {
+
+// The largest squared error of pixel (x, y)'s 3 x 3 neighbourhood: the first round's rank.
+float neighbourhood_error(const std::vector<PixelMoments>& m, int width, int height, int x, int y) {
+    float e = 0.0f;
+    for (int v = std::max(0, y - 1); v <= std::min(height - 1, y + 1); ++v)
+        for (int u = std::max(0, x - 1); u <= std::min(width - 1, x + 1); ++u)
+            e = std::max(e,
+                         m[std::size_t(v) * std::size_t(width) + std::size_t(u)].squared_error());
+    return e;
+}
+
+}  // namespace
+
+void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
+    const Grid g(ctx.prep.local);
+    const int max_spp = ctx.opts.max_spp;
+    const int first = std::min(ctx.opts.spp > 1 ? ctx.opts.spp : 4, max_spp);
+    const double target2 = ctx.opts.error_target * ctx.opts.error_target;
+    const std::size_t pixels = std::size_t(g.width) * std::size_t(g.height);
+    std::vector<glm::vec3> sum(pixels, glm::vec3(0.0f));
+    std::vector<PixelMoments> moments(pixels);
+    std::vector<float> rank(pixels);
+    std::vector<char> refine(pixels, 0);
+    // Progress is counted in passes over the tiles; the number of rounds is not known ahead,
+    // so the total grows as they come.
+    std::atomic<int> done{0};
+    int total = g.tiles();
+    // Each pass writes only its own tiles' pixels and reads others only between passes, so
+    // the image does not depend on the order tiles run in.
+    const auto add = [&](TileWorker& w, int k, const std::uint32_t* px, int n) {
+        w.trace(k, px, n);
+        for (int j = 0; j < n; ++j) {
+            sum[px[j]] += w.colour()[j];
+            moments[px[j]].add(w.colour()[j]);
+        }
+    };
+    each_tile(ctx, g, done, total, [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
+        for (int k = 0; k < first; ++k)
+            add(w, k, px.data(), int(px.size()));
+    });
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x)
+            rank[std::size_t(y) * std::size_t(g.width) + std::size_t(x)] =
+                neighbourhood_error(moments, g.width, g.height, x, y);
+    while (choose_refinements(moments, rank, target2, max_spp, refine) > 0) {
+        total += g.tiles();
+        each_tile(ctx, g, done, total, [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
+            // Each chosen pixel's samples [n, next), one batch per sample index.
+            std::vector<std::uint32_t> batch;
+            int from = max_spp, to = 0;
+            for (const std::uint32_t p : px)
+                if (refine[p]) {
+                    from = std::min(from, moments[p].n);
+                    to = std::max(to, next_sample_count(moments[p].n, max_spp));
+                }
+            std::vector<int> until(px.size());
+            for (std::size_t i = 0; i < px.size(); ++i)
+                until[i] = refine[px[i]] ? next_sample_count(moments[px[i]].n, max_spp) : 0;
+            for (int k = from; k < to; ++k) {
+                batch.clear();
+                for (std::size_t i = 0; i < px.size(); ++i)
+                    if (k >= moments[px[i]].n && k < until[i]) batch.push_back(px[i]);
+                if (!batch.empty()) add(w, k, batch.data(), int(batch.size()));
+            }
+        });
+        for (std::size_t p = 0; p < pixels; ++p)
+            rank[p] = moments[p].squared_error();
+    }
+    for (int y = 0; y < g.height; ++y)
+        for (int x = 0; x < g.width; ++x) {
+            const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
+            img.set(x, y, sum[p] / float(moments[p].n));
+        }
+    if (stats) {
+        double sq = 0;
+        std::uint64_t at_max = 0;
+        for (const PixelMoments& m : moments) {
+            sq += double(m.squared_error());
+            if (m.n >= max_spp && double(m.squared_error()) > target2) ++at_max;
+        }
+        stats->estimated_rmse = std::sqrt(sq / double(pixels));
+        stats->pixels_at_max = at_max;
+    }
+}
+
+}  // namespace specula

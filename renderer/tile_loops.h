@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: Apache-2.0
+// The render's two tile loops over the prepared scene: a fixed number of samples in every
+// pixel, or adaptive sampling to an error target (renderer/adaptive.h). Both trace one batch
+// of camera rays per sample index over a tile's pixels, so a pixel's value depends on its own
+// samples alone: the same on any thread count, and the same in a batch of any size
+// (Tracer::trace_camera).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "imaging/image.h"
+#include "renderer/differentials.h"
+#include "renderer/prepared_scene.h"
+#include "renderer/render.h"
+#include "renderer/tracer.h"
+
+namespace specula {
+
+// The rays of every worker, added up as each one finishes.
+struct WorkerTotals {
+    std::atomic<std::uint64_t> camera{0}, secondary{0}, shadow{0}, cut{0}, skipped{0};
+};
+
+// What every tile shares: the scene, the plan, the camera, the options and the totals.
+struct TileContext {
+    const PreparedScene& prep;
+    const RenderPlan& plan;
+    const RenderOptions& opts;
+    const Interior& at_camera;
+    // The sample count sample_position() places samples for (renderer/sampler.h): the fixed
+    // count, or adaptive sampling's cap.
+    int position_count;
+    WorkerTotals& totals;
+};
+
+// One worker's tracer and scratch, for the tiles of one block; its ray counts join the totals
+// when it ends.
+class SPECULA_RENDERER_INTERNAL TileWorker {
+  public:
+    explicit TileWorker(const TileContext& ctx);
+    ~TileWorker();
+    TileWorker(const TileWorker&) = delete;
+    TileWorker& operator=(const TileWorker&) = delete;
+
+    // Traces sample k of each of `count` pixels (image indices y * width + x); colour j is
+    // colour()[j].
+    void trace(int k, const std::uint32_t* pixels, int count);
+    const glm::vec3* colour() const { return m_colour.data(); }
+
+  private:
+    const TileContext& m_ctx;
+    RayCounters m_count;
+    Tracer m_tracer;
+    RayBatch m_rays;
+    std::vector<RayDifferential> m_rds;
+    ScratchVector<glm::vec3> m_colour;
+};
+
+// Every pixel of `img` at ctx.opts.spp samples.
+SPECULA_RENDERER_INTERNAL void render_fixed(const TileContext& ctx, Image& img);
+
+// Every pixel of `img` adaptively: a first pass, then rounds where the estimate is above
+// ctx.opts.error_target (renderer/adaptive.h). Fills the adaptive figures of `stats`.
+SPECULA_RENDERER_INTERNAL void render_adaptive(const TileContext& ctx, Image& img,
+                                               RenderStats* stats);
+
+}  // namespace specula

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: Apache-2.0
+// The pixel samples (renderer/sampler.h): every power-of-two prefix of a pixel's samples is a
+// (0,m,2)-net, the seed changes the pattern and nothing at one sample, and renders with them
+// (fixed or adaptive) are the same to the bit on any thread count.
+#include "renderer/sampler.h"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "imaging/error.h"
+#include "materials/params/builder.h"
+#include "renderer/render.h"
+#include "support/same_bits.h"
+
+namespace specula {
+namespace {
+
+using testing::same_bits;
+
+TEST(Sampler, SobolDimensionsByTheirDefinition) {
+    // Dimension 0 is the radical inverse; dimension 1 the xor of v1 = 1/2, v2 = 3/4,
+    // v3 = 5/8, v4 = 15/16 (Pascal's triangle mod 2) over the index's bits.
+    EXPECT_EQ(sobol_dim0(1), 0x80000000U);
+    EXPECT_EQ(sobol_dim0(6), 0x60000000U);
+    const double v[] = {0.5, 0.75, 0.625, 0.9375};
+    for (std::uint32_t i = 0; i < 16; ++i) {
+        std::uint32_t x = 0;
+        for (int b = 0; b < 4; ++b)
+            if (i >> b & 1) x ^= std::uint32_t(v[b] * 4294967296.0);
+        EXPECT_EQ(sobol_dim1(i), x) << i;
+    }
+}
+
+// Whether the n = 2^m points are a (0,m,2)-net: one point in every 2^a x 2^(m-a) cell.
+bool is_net(const std::vector<glm::vec2>& p, int m) {
+    for (int a = 0; a <= m; ++a) {
+        const int nx = 1 << a, ny = 1 << (m - a);
+        std::vector<int> count(std::size_t(nx * ny), 0);
+        for (const glm::vec2& s : p)
+            ++count[std::size_t(int(s.y * float(ny)) * nx + int(s.x * float(nx)))];
+        for (const int c : count)
+            if (c != 1) return false;
+    }
+    return true;
+}
+
+TEST(Sampler, EveryPowerOfTwoPrefixIsANet) {
+    for (std::uint32_t pixel : {0U, 1U, 77U, 123456U})
+        for (std::uint32_t seed : {0U, 9U})
+            for (int m = 1; m <= 8; ++m) {
+                std::vector<glm::vec2> p;
+                for (int k = 0; k < 1 << m; ++k)
+                    p.push_back(sample_position(k, 256, pixel, seed));
+                for (const glm::vec2& s : p) {
+                    ASSERT_GE(s.x, 0.0f);
+                    ASSERT_LT(s.x, 1.0f);
+                    ASSERT_GE(s.y, 0.0f);
+                    ASSERT_LT(s.y, 1.0f);
+                }
+                EXPECT_TRUE(is_net(p, m)) << "pixel " << pixel << " seed " << seed << " 2^" << m;
+            }
+}
+
+TEST(Sampler, PixelsAndSeedsGetDifferentPatterns) {
+    // The scramble decorrelates neighbours: the first samples of adjacent pixels differ.
+    EXPECT_NE(sample_position(0, 4, 10), sample_position(0, 4, 11));
+    EXPECT_NE(sample_position(0, 4, 10, 0), sample_position(0, 4, 10, 1));
+    // One sample is the centre whatever the seed: POV-Ray's single ray.
+    EXPECT_EQ(sample_position(0, 1, 10, 5), glm::vec2(0.5f));
+}
+
+Scene edges_scene() {
+    return SceneBuilder()
+        .image(40, 30)
+        .camera(looking_at({1, 2, 6}, {0, 0.5, 0}, 50))
+        .background({0.05, 0.1, 0.2})
+        .point_light({4, 6, 4}, {1, 0.9, 0.8})
+        .material("shiny", Material::phong().color({0.8, 0.2, 0.1}).ns(25))
+        .material("matte", Material::lambert().color({0.2, 0.4, 0.8}))
+        .sphere({0, 1, 0}, 1, "shiny")
+        .box({1.2, 0, -1}, {2.2, 1, 0}, "matte")
+        .plane({0, 1, 0}, 0, "matte")
+        .build();
+}
+
+TEST(Sampler, RendersAreTheSameOnAnyThreadCount) {
+    const Scene s = edges_scene();
+    for (const double target : {0.0, 0.01}) {
+        RenderOptions o;
+        o.spp = 16;
+        o.error_target = target;
+        o.max_spp = 64;
+        o.threads = 1;
+        const Image one = render(s, o);
+        o.threads = 2;
+        const Image two = render(s, o);
+        EXPECT_TRUE(same_bits(one, two)) << "error target " << target;
+    }
+}
+
+TEST(Sampler, TheSeedChangesMultiSampleImagesOnly) {
+    const Scene s = edges_scene();
+    RenderOptions o;
+    const Image centre = render(s, o);
+    o.seed = 3;
+    EXPECT_TRUE(same_bits(centre, render(s, o)));
+    o.spp = 4;
+    const Image three = render(s, o);
+    o.seed = 4;
+    EXPECT_FALSE(same_bits(three, render(s, o)));
+}
+
+TEST(Adaptive, AnUnreachableTargetIsTheFixedCountWhereverSamplesVary) {
+    // With a target no image meets, every pixel with any variation near it doubles up to
+    // max_spp: the fixed render at that count, sample for sample (the sums in the same
+    // order). A pixel whose first samples and its neighbours' all agree stops at the first
+    // pass; its value is the fixed render's unless a detail smaller than the first pass's
+    // spacing lies in it, which only the fixed count meets.
+    const Scene s = edges_scene();
+    RenderOptions fixed;
+    fixed.spp = 16;
+    RenderOptions adaptive = fixed;
+    adaptive.spp = 1;
+    adaptive.error_target = 1e-30;
+    adaptive.max_spp = 16;
+    RenderStats st;
+    const Image a = render(s, fixed), b = render(s, adaptive, &st);
+    int differ = 0;
+    for (std::size_t i = 0; i < a.rgb.size(); i += 3)
+        for (std::size_t c = 0; c < 3; ++c)
+            if (std::abs(a.rgb[i + c] - b.rgb[i + c]) > 1e-6f * std::max(1.0f, a.rgb[i + c])) {
+                ++differ;
+                break;
+            }
+    EXPECT_LE(differ, 40 * 30 / 100) << "pixels that differ from the fixed render";
+    EXPECT_LT(st.samples, std::uint64_t(16) * 40 * 30);  // the uniform pixels stopped at 4
+    EXPECT_GE(st.samples, std::uint64_t(4) * 40 * 30);
+}
+
+TEST(Adaptive, RefusesBadOptions) {
+    const Scene s = edges_scene();
+    RenderOptions o;
+    o.error_target = -1;
+    EXPECT_THROW(render(s, o), InputError);
+    o.error_target = NAN;
+    EXPECT_THROW(render(s, o), InputError);
+    o.error_target = 0.01;
+    o.max_spp = 0;
+    EXPECT_THROW(render(s, o), InputError);
+}
+
+}  // namespace
+}  // namespace specula
