@@ -22,14 +22,16 @@ namespace specula {
 /// What a knob turns. Spp: the native renderer's samples per pixel (perfect squares n^2,
 /// matched by POV-Ray's `+A0.0 +AM1 +Rn -J`, which traces an n x n grid plus the centre);
 /// AreaSamples: samples1 = samples2 = N on every area light (the same in both renderers);
-/// Parameter: scene values set through JSON pointers (a texture filter, a mesh's shading).
+/// Parameter: scene values set through JSON pointers (a texture filter, a mesh's shading);
+/// ErrorTarget: the native renderer's adaptive sampling (`render --error-target E`), no
+/// POV-Ray match.
 /// Float against double (`specula render --precision double`) is not a manifest knob: every
 /// scene's base point is also rendered in double, a native-only "precision" series, and
 /// BenchSceneResult::float_vs_double compares the two images.
-enum class KnobKind { Spp, AreaSamples, Parameter };
+enum class KnobKind { Spp, AreaSamples, ErrorTarget, Parameter };
 
 struct BenchKnob {
-    std::string name;  // "spp", "area_samples", or the parameter knob's own name
+    std::string name;  // "spp", "area_samples", "error_target", or a parameter knob's name
     KnobKind kind = KnobKind::Spp;
     std::vector<nlohmann::json> values;
     std::vector<std::string> pointers;  // Parameter: each set to the value

@@ -159,6 +159,8 @@ detail::ProcessSpec Runner::render_process(const BenchSceneSpec& s, const Settin
         p.args.push_back("--set");
         p.args.push_back(override_text(ov));
     }
+    const std::vector<std::string> own = set.native_args();
+    p.args.insert(p.args.end(), own.begin(), own.end());
     p.args.insert(p.args.end(), extra.begin(), extra.end());
     p.env = env_;
     p.output = exr.string() + ".log";

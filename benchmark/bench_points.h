@@ -5,10 +5,13 @@
 // bench_run.cpp puts together into the run.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "benchmark/bench.h"
 #include "imaging/image.h"
@@ -25,16 +28,30 @@ std::string slurp(const std::filesystem::path& p);
 
 std::string joined(const std::vector<std::string>& v);
 
-// What one point renders: the scene's overrides and samples per pixel.
+// What one point renders: the scene's overrides, samples per pixel, and the native
+// renderer's own options (render's --error-target and --seed; 0 = not given).
 struct Setting {
     std::vector<SceneOverride> overrides;
     int spp = 1;
+    double error_target = 0;
+    std::uint32_t seed = 0;
     std::string key() const {
         std::string k = "spp=" + std::to_string(spp);
+        if (error_target > 0) k += " error_target=" + number_text(error_target);
+        if (seed) k += " seed=" + std::to_string(seed);
         for (const SceneOverride& o : overrides)
             k += " " + override_text(o);
         return k;
     }
+    // render's arguments for the options above that are given.
+    std::vector<std::string> native_args() const {
+        std::vector<std::string> a;
+        if (error_target > 0) a.insert(a.end(), {"--error-target", number_text(error_target)});
+        if (seed) a.insert(a.end(), {"--seed", std::to_string(seed)});
+        return a;
+    }
+    // The shortest text that reads back as `v` (JSON's number form).
+    static std::string number_text(double v) { return nlohmann::json(v).dump(); }
 };
 
 // POV-Ray's supersampling matching `spp` = n^2: every pixel (threshold 0), an n x n grid plus

@@ -96,6 +96,9 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
         case KnobKind::Spp:
             set.spp = v.get<int>();
             break;
+        case KnobKind::ErrorTarget:
+            set.error_target = v.get<double>();
+            break;
         case KnobKind::AreaSamples:
             for (SceneOverride& o : area_overrides(s, v.get<int>()))
                 set.overrides.push_back(o);
@@ -110,6 +113,8 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
 
 std::string native_settings(const Setting& set, const std::vector<SceneOverride>& size) {
     std::string t = "--spp " + std::to_string(set.spp);
+    for (const std::string& a : set.native_args())
+        t += " " + a;
     for (std::size_t i = size.size(); i < set.overrides.size(); ++i)
         t += " --set " + override_text(set.overrides[i]);
     return t;
@@ -254,10 +259,14 @@ BenchResult run_bench(const BenchOptions& opts) {
         // The reference and the level below it (a quarter of the samples per pixel, half the
         // area-light samples per axis): their distance bounds how far the reference is from
         // converged.
+        // Each of its own seed, so that neither shares a sample with the other or with a point
+        // (the pixels' samples are one sequence per seed: renderer/sampler.h).
         Setting ref = base_setting(size);
         ref.spp = s.ref_spp;
+        ref.seed = 1;
         Setting low = ref;
         low.spp = s.ref_spp / 4;
+        low.seed = 2;
         if (s.ref_area_samples > 0) {
             for (SceneOverride& o : area_overrides(s, s.ref_area_samples))
                 ref.overrides.push_back(o);

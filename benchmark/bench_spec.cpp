@@ -56,6 +56,15 @@ std::vector<json> int_values(const json& v, const std::string& file, const std::
     return out;
 }
 
+// Adaptive sampling's targets: numbers in (0, 1], render's --error-target.
+std::vector<json> target_values(const json& v, const std::string& file, const std::string& ptr) {
+    if (!v.is_array() || v.empty()) bad(file, ptr, "a non-empty array of numbers");
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (!v[i].is_number() || !(v[i].get<double>() > 0) || v[i].get<double>() > 1)
+            bad(file, ptr + "/" + std::to_string(i), "a number in (0, 1]");
+    return std::vector<json>(v.begin(), v.end());
+}
+
 }  // namespace
 
 std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
@@ -96,10 +105,11 @@ std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
         const json knobs = j.value("knobs", json::object());
         if (!knobs.is_object()) bad(f, "/knobs", "an object");
         for (const auto& [k, v] : knobs.items())
-            if (k != "spp" && k != "area_samples")
-                bad(f, "/knobs/" + k, "spp or area_samples (other knobs go in /parameters)");
+            if (k != "spp" && k != "area_samples" && k != "error_target")
+                bad(f, "/knobs/" + k,
+                    "spp, area_samples or error_target (other knobs go in /parameters)");
         // In a fixed order (the object's keys come sorted): samples per pixel first.
-        for (const char* k : {"spp", "area_samples"}) {
+        for (const char* k : {"spp", "area_samples", "error_target"}) {
             if (!knobs.contains(k)) continue;
             const json& v = knobs[k];
             BenchKnob kn;
@@ -107,6 +117,10 @@ std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
             if (std::string(k) == "spp") {
                 kn.kind = KnobKind::Spp;
                 kn.values = int_values(v, f, "/knobs/spp", 65536, true);
+            } else if (std::string(k) == "error_target") {
+                kn.kind = KnobKind::ErrorTarget;
+                kn.values = target_values(v, f, "/knobs/error_target");
+                kn.povray = false;  // POV-Ray's adaptive anti-aliasing is another knob
             } else {
                 kn.kind = KnobKind::AreaSamples;
                 kn.values = int_values(v, f, "/knobs/area_samples", 64, false);

@@ -241,6 +241,12 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
                 EXPECT_GT(p["process_s"]["median"].get<double>(),
                           p["render_s"]["median"].get<double>());
             }
+            if (se["knob"] == "error_target") {
+                // Adaptive sampling is the native renderer's alone.
+                EXPECT_EQ(se["renderer"], "native");
+                EXPECT_NE(se["points"][0]["settings"].get<std::string>().find("--error-target"),
+                          std::string::npos);
+            }
             if (se["knob"] == "spp") {
                 const auto& pts = se["points"];
                 EXPECT_EQ(pts.front()["value"], "1");
