@@ -17,6 +17,7 @@ namespace specula {
 
 TileWorker::TileWorker(const TileContext& ctx)
     : m_ctx(ctx),
+      m_seed(render_seed_mix(ctx.opts.seed)),
       m_tracer(ctx.prep.compiled, ctx.prep.geo, ctx.plan, ctx.prep.frame, ctx.prep.tol, m_count) {}
 
 TileWorker::~TileWorker() {
@@ -36,7 +37,7 @@ void TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
     for (int j = 0; j < count; ++j) {
         const std::uint32_t pixel = pixels[j];
         const int x = int(pixel % std::uint32_t(width)), y = int(pixel / std::uint32_t(width));
-        const glm::vec2 s = sample_position(k, m_ctx.position_count, pixel, m_ctx.opts.seed);
+        const glm::vec2 s = sample_position(k, m_ctx.position_count, pixel, m_seed);
         // The ray is built in double, as POV-Ray does, then handed over.
         const glm::dvec3 dd = camera_ray(cam, x + s.x, y + s.y, width, height);
         m_rays.set(j, origin, glm::vec3(glm::normalize(dd)), m_ctx.prep.tol.hit,

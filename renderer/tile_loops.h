@@ -53,6 +53,7 @@ class SPECULA_RENDERER_INTERNAL TileWorker {
 
   private:
     const TileContext& m_ctx;
+    std::uint32_t m_seed;  // render_seed_mix of the render's seed (renderer/sampler.h)
     RayCounters m_count;
     Tracer m_tracer;
     RayBatch m_rays;

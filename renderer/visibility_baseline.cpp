@@ -27,6 +27,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
     const int tiles_x = tiles_across(scene.width), tiles_y = tiles_across(scene.height);
     std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0};
     const auto t0 = std::chrono::steady_clock::now();
+    const std::uint32_t seed = render_seed_mix(opts.seed);
     auto body = [&](const TileBlock& r) {
         const FlushDenormals ftz;
         RayBatch rays, shadow;
@@ -41,7 +42,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                     for (int x = x0; x < x1; ++x)
                         for (int k = 0; k < opts.spp; ++k) {
                             const glm::vec2 s = sample_position(
-                                k, opts.spp, std::uint32_t(y) * scene.width + x, opts.seed);
+                                k, opts.spp, std::uint32_t(y) * scene.width + x, seed);
                             rays.push(origin,
                                       glm::vec3(glm::normalize(camera_ray(
                                           cam, x + s.x, y + s.y, scene.width, scene.height))),

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // Adaptive sampling's error estimate bounds the error it reaches: on the benchmark scenes,
 // small, rendered to an error target, the RMSE measured against a high-spp reference (of
-// another seed, so that it shares no sample with the render) stays within a stated factor of
-// the target; and an image that stops at its first pass, what an estimator that always
-// answers "converged" would give, breaks that same bound.
+// another seed, so that it shares no sample with the render) is at most the render's own
+// estimate, which is at most the target; and an image that stops at its first pass, what an
+// estimator that always answers "converged" would give, is above the target.
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -24,12 +24,12 @@ constexpr int kWidth = 96, kHeight = 54;
 // The reference: 256 samples, its own error several times below each target (each scene's
 // 64-spp image is within 0.006 of it, deep_reflection's, 0.0026 or less the others').
 constexpr int kReferenceSpp = 256;
-// What the measured RMSE may reach, as a multiple of the target. The estimate treats the
-// samples as independent, and stratified samples converge faster, so the measured error is
-// below the target: 0.35 to 0.66 of it on these scenes when this test was written. The
-// bound is kept below 1 so that it can tell a converged image from the first pass, with the
-// margin for the pixels whose first samples missed an edge that no neighbour showed either.
-constexpr double kBound = 0.8;
+// What the measured RMSE may reach, as a multiple of the estimate (itself at most the
+// target). The estimate treats the samples as independent, and stratified samples converge
+// faster, so the measured error is below it: 0.28 to 0.86 of it on these scenes when this
+// test was written (combined_all's the closest, at about 5.5 spp). A factor of 1 is the claim
+// itself, and tight enough that the first pass alone breaks it on every scene.
+constexpr double kBound = 1.0;
 
 struct Case {
     const char* scene;
@@ -75,7 +75,7 @@ TEST_P(AdaptiveError, TheEstimateBoundsTheMeasuredError) {
     RecordProperty("estimated_rmse", std::to_string(st.estimated_rmse));
     RecordProperty("mean_spp", std::to_string(double(st.samples) / pixels));
     EXPECT_LE(st.estimated_rmse, target);
-    EXPECT_LE(measured, kBound * target)
+    EXPECT_LE(measured, kBound * st.estimated_rmse)
         << "estimated " << st.estimated_rmse << ", " << double(st.samples) / pixels << " spp";
     // Adaptive: fewer samples than the cap everywhere would take.
     EXPECT_LT(double(st.samples), 0.5 * pixels * o.max_spp);

@@ -14,11 +14,13 @@
 #include "materials/model/camera.h"
 #include "materials/params/builder.h"
 #include "renderer/plan.h"
+#include "support/busy_scene.h"
 #include "support/same_bits.h"
 
 namespace specula {
 namespace {
 
+using testing::busy_scene;
 using testing::same_bits;
 
 // A sphere resting above a floor under a point light straight above it.
@@ -36,22 +38,6 @@ SceneBuilder shadow_builder(bool shadows = true) {
         .sphere({0, 2, 0}, 1, "floor")
         .plane({0, 1, 0}, 0, "floor");
     return b;
-}
-
-// Every stage in use: ambient, diffuse, both highlights, two lights of both kinds.
-Scene busy_scene() {
-    return SceneBuilder()
-        .image(40, 30)
-        .camera(looking_at({1, 2, 6}, {0, 0.5, 0}, 50))
-        .background({0.05, 0.1, 0.2})
-        .point_light({4, 6, 4}, {1, 0.9, 0.8})
-        .directional_light({-1, -2, -0.5}, {0.3, 0.3, 0.4})
-        .material("shiny", Material::phong().color({0.8, 0.2, 0.1}).ns(25))
-        .material("satin", Material::blinn_phong().color({0.2, 0.4, 0.8}).ns(60))
-        .sphere({0, 1, 0}, 1, "shiny")
-        .box({1.2, 0, -1}, {2.2, 1, 0}, "satin")
-        .plane({0, 1, 0}, 0, "satin")
-        .build();
 }
 
 // The pixel whose square contains the image of world point P.

@@ -10,13 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
-#include "materials/params/builder.h"
 #include "renderer/render.h"
+#include "support/busy_scene.h"
 #include "support/same_bits.h"
 
 namespace specula {
 namespace {
 
+using testing::busy_scene;
 using testing::same_bits;
 
 TEST(Sampler, SobolDimensionsByTheirDefinition) {
@@ -52,7 +53,7 @@ TEST(Sampler, EveryPowerOfTwoPrefixIsANet) {
             for (int m = 1; m <= 8; ++m) {
                 std::vector<glm::vec2> p;
                 for (int k = 0; k < 1 << m; ++k)
-                    p.push_back(sample_position(k, 256, pixel, seed));
+                    p.push_back(sample_position(k, 256, pixel, render_seed_mix(seed)));
                 for (const glm::vec2& s : p) {
                     ASSERT_GE(s.x, 0.0f);
                     ASSERT_LT(s.x, 1.0f);
@@ -65,28 +66,15 @@ TEST(Sampler, EveryPowerOfTwoPrefixIsANet) {
 
 TEST(Sampler, PixelsAndSeedsGetDifferentPatterns) {
     // The scramble decorrelates neighbours: the first samples of adjacent pixels differ.
-    EXPECT_NE(sample_position(0, 4, 10), sample_position(0, 4, 11));
-    EXPECT_NE(sample_position(0, 4, 10, 0), sample_position(0, 4, 10, 1));
+    const std::uint32_t s0 = render_seed_mix(0), s1 = render_seed_mix(1);
+    EXPECT_NE(sample_position(0, 4, 10, s0), sample_position(0, 4, 11, s0));
+    EXPECT_NE(sample_position(0, 4, 10, s0), sample_position(0, 4, 10, s1));
     // One sample is the centre whatever the seed: POV-Ray's single ray.
-    EXPECT_EQ(sample_position(0, 1, 10, 5), glm::vec2(0.5f));
-}
-
-Scene edges_scene() {
-    return SceneBuilder()
-        .image(40, 30)
-        .camera(looking_at({1, 2, 6}, {0, 0.5, 0}, 50))
-        .background({0.05, 0.1, 0.2})
-        .point_light({4, 6, 4}, {1, 0.9, 0.8})
-        .material("shiny", Material::phong().color({0.8, 0.2, 0.1}).ns(25))
-        .material("matte", Material::lambert().color({0.2, 0.4, 0.8}))
-        .sphere({0, 1, 0}, 1, "shiny")
-        .box({1.2, 0, -1}, {2.2, 1, 0}, "matte")
-        .plane({0, 1, 0}, 0, "matte")
-        .build();
+    EXPECT_EQ(sample_position(0, 1, 10, s1), glm::vec2(0.5f));
 }
 
 TEST(Sampler, RendersAreTheSameOnAnyThreadCount) {
-    const Scene s = edges_scene();
+    const Scene s = busy_scene();
     for (const double target : {0.0, 0.01}) {
         RenderOptions o;
         o.spp = 16;
@@ -101,7 +89,7 @@ TEST(Sampler, RendersAreTheSameOnAnyThreadCount) {
 }
 
 TEST(Sampler, TheSeedChangesMultiSampleImagesOnly) {
-    const Scene s = edges_scene();
+    const Scene s = busy_scene();
     RenderOptions o;
     const Image centre = render(s, o);
     o.seed = 3;
@@ -118,7 +106,7 @@ TEST(Adaptive, AnUnreachableTargetIsTheFixedCountWhereverSamplesVary) {
     // order). A pixel whose first samples and its neighbours' all agree stops at the first
     // pass; its value is the fixed render's unless a detail smaller than the first pass's
     // spacing lies in it, which only the fixed count meets.
-    const Scene s = edges_scene();
+    const Scene s = busy_scene();
     RenderOptions fixed;
     fixed.spp = 16;
     RenderOptions adaptive = fixed;
@@ -140,7 +128,7 @@ TEST(Adaptive, AnUnreachableTargetIsTheFixedCountWhereverSamplesVary) {
 }
 
 TEST(Adaptive, RefusesBadOptions) {
-    const Scene s = edges_scene();
+    const Scene s = busy_scene();
     RenderOptions o;
     o.error_target = -1;
     EXPECT_THROW(render(s, o), InputError);
