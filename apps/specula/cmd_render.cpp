@@ -33,7 +33,7 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     c->add_option("--error-target", a.error_target,
                   "Adaptive sampling: a first pass (--spp, else 4), then more samples only where "
                   "a pixel's estimated standard error is above this (linear RGB clamped to "
-                  "[0, 1], the unit of the benchmark's RMSE; docs/benchmark.md)")
+                  "[0, 1], the unit of the benchmark's RMSE; docs/sampling.md)")
         ->check(CLI::Range(0.0, 1.0));
     c->add_option("--max-spp", a.max_spp, "Adaptive sampling's cap on samples per pixel")
         ->check(integer_in(1, 65536));

@@ -189,6 +189,19 @@ TEST_F(Cli, BadUsage) {
     EXPECT_EQ(run("render " + s).code, 2);  // -o is required
 }
 
+TEST_F(Cli, RenderToAnErrorTargetStatesItsSamples) {
+    const std::string s = write("s.json", scene());
+    const std::string o = (dir / "adaptive.exr").string();
+    CliRun r = run("render " + s + " -o " + o + " --error-target 0.01 --max-spp 16 --seed 3");
+    EXPECT_EQ(r.code, 0) << r.err;
+    // The mean samples per pixel stand where a fixed count does (the benchmark reads it).
+    EXPECT_NE(r.out.find(" spp, "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("adaptive: error target 0.01, max 16 spp: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" per pixel, estimated RMSE "), std::string::npos) << r.out;
+    for (const char* bad : {" --error-target -1", " --error-target 2", " --max-spp 0"})
+        EXPECT_EQ(run("render " + s + " -o " + o + bad).code, 2) << bad;
+}
+
 TEST_F(Cli, RenderSetReplacesSceneValues) {
     const std::string s = write("s.json", scene());
     const std::string o = (dir / "set.exr").string();
