@@ -71,8 +71,8 @@ struct Grid {
     int tiles() const { return tiles_x * tiles_y; }
 };
 
-// Runs tile(worker, pixels of the tile) over every tile, in parallel; progress counts tiles
-// from `done_before` out of `total`.
+// Runs tile(worker, pixels of the tile) over every tile, in parallel; progress reports the
+// tiles counted in `done` (over all passes) out of `total`.
 template <class F>
 void each_tile(const TileContext& ctx, const Grid& g, std::atomic<int>& done, int total, F tile) {
     for_tiles(g.tiles_x, g.tiles_y, ctx.opts.threads, [&](const TileBlock& r) {
