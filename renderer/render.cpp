@@ -99,7 +99,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
                     for (int y = y0; y < y1; ++y)
                         for (int x = x0; x < x1; ++x) {
                             const std::uint32_t pixel = std::uint32_t(y) * scene.width + x;
-                            const glm::vec2 s = sample_position(k, opts.spp, pixel);
+                            const glm::vec2 s = sample_position(k, opts.spp, pixel, opts.seed);
                             // The ray is built in double, as POV-Ray does, then handed over.
                             const glm::dvec3 dd =
                                 camera_ray(cam, x + s.x, y + s.y, scene.width, scene.height);

@@ -51,6 +51,10 @@ struct RenderOptions {
     /// validation/pov_noise_table.h); required by scenes whose patterns read it, which
     /// otherwise stop with a message.
     PovNoiseSource* pov_noise = nullptr;
+    /// Which set of per-pixel sample offsets (sample_position): another seed, samples
+    /// independent of seed 0's, so that a reference shares none with the images it judges.
+    /// No effect at 1 spp (pixel centres).
+    std::uint32_t seed = 0;
 };
 
 struct RenderStats {
@@ -78,22 +82,28 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
              const Registry& reg = Registry::global());
 
-/// The visibility-only baseline: the camera rays `render` traces and, from each
-/// hit, the shadow rays of every shadow-casting light in front of it (the geometric normal
-/// turned to the viewer), through Embree alone with no shading at all. `packets`: 8-wide
-/// (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds (the
-/// tracing alone, after the scene is built) and the ray counts.
+/// The visibility-only baseline: the camera rays `render` traces, the reflected, refracted
+/// and continued rays of the ray tree their materials ask for (to max_trace_level, gated by
+/// adc_bailout on the weights of the materials' constant coefficients about the geometric
+/// normal, and by each sample's budget, one ray at a time as the render's), and from every hit
+/// the shadow rays of each shadow-casting light in front of it (the geometric normal turned to
+/// the viewer), through Embree alone with no shading. `packets`: camera and shadow rays
+/// 8-wide (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds
+/// (the tracing alone, after the scene is built) and the ray counts.
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
                       RenderStats& stats, const Registry& reg = Registry::global());
 
 /// Sub-pixel position of sample k of n in [0,1)^2: the centre for n = 1, else a rotated R2
-/// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed.
+/// low-discrepancy sequence (Roberts 2018) with a per-pixel offset, so no table is needed;
+/// `seed` (RenderOptions::seed) picks the offsets, seed 0's being those of the pixel alone.
 /// Inline: the tile loop calls it per camera ray, and at one sample it is a constant.
-inline glm::vec2 sample_position(int k, int n, std::uint32_t pixel) {
+inline glm::vec2 sample_position(int k, int n, std::uint32_t pixel, std::uint32_t seed = 0) {
     if (n <= 1) return {0.5f, 0.5f};
     // R2 sequence: the plastic constant's reciprocals give well-spread 2-D points.
     const double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
-    const std::uint32_t h = hash32(pixel);
+    // A seed moves the key by seed x 2^32/phi (mod 2^32), for small seeds far beyond every
+    // pixel index of an image: no pixel takes another pixel's offsets of seed 0.
+    const std::uint32_t h = hash32(pixel + seed * 0x9E3779B9u);
     const double r1 = (h & 0xFFFF) / 65536.0, r2 = (h >> 16) / 65536.0;
     double x = 0.5 + a1 * (k + 1) + r1, y = 0.5 + a2 * (k + 1) + r2;
     return {float(x - std::floor(x)), float(y - std::floor(y))};

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The packet hot path: the exact shadow-ray skip changes no pixel and does fire,
 // the off switch turns it off, the deferred secondary hits give the depth-first recursion's
-// image to the bit, and the visibility-only baseline traces the render's rays.
+// image to the bit, and the visibility-only baseline traces the render's rays, its ray tree
+// included.
 #include <string>
 
 #include <gtest/gtest.h>
@@ -59,12 +60,11 @@ TEST(Packets, ShadowSkipIsExactAndFires) {
 // and out of glass (total internal reflection inside it), a glass sphere inside another
 // (relative ior), fog along every segment outside the solids, an area light, and a trace
 // depth whose per-sample budget runs out (the cut rays must be the same ones).
-TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
-    const auto text = [](int max_level, double bailout) {
-        return R"({"image": {"width": 64, "height": 48},
+std::string mirrors_and_glass(int max_level, double bailout) {
+    return R"({"image": {"width": 64, "height": 48},
           "camera": {"location": [0, 1.5, 6], "look_at": [0, 0.7, 0], "angle": 50},
           "max_trace_level": )" +
-               std::to_string(max_level) + R"(, "adc_bailout": )" + std::to_string(bailout) + R"(,
+           std::to_string(max_level) + R"(, "adc_bailout": )" + std::to_string(bailout) + R"(,
           "background": [0.3, 0.45, 0.7],
           "lights": [{"type": "point", "position": [3, 6, 5]},
                      {"type": "area", "position": [-2, 5, 3], "axis1": [1, 0, 0],
@@ -89,9 +89,11 @@ TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
             {"type": "sphere", "center": [-1.8, 0.6, -1], "radius": 0.6, "material": "red"},
             {"type": "sphere", "center": [0.3, 1, 0], "radius": 1, "material": "glass"},
             {"type": "sphere", "center": [0.3, 1, 0], "radius": 0.4, "material": "core"}]})";
-    };
+}
+
+TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
     for (const auto& [max_level, bailout] : {std::pair{5, 1.0 / 255}, std::pair{64, 0.0}}) {
-        const Scene s = load_scene_text(text(max_level, bailout), "t.json");
+        const Scene s = load_scene_text(mirrors_and_glass(max_level, bailout), "t.json");
         RenderStats on, off;
         EXPECT_TRUE(same_bits(draw(s, true, &on), draw(s, false, &off)))
             << "max_trace_level " << max_level;
@@ -119,6 +121,32 @@ TEST(Packets, VisibilityBaselineTracesTheRendersRays) {
     // here (no bump maps, no mesh normals).
     EXPECT_EQ(single.shadow_rays, r.shadow_rays);
     EXPECT_EQ(packets.shadow_rays, r.shadow_rays);
+}
+
+// The baseline follows the render's ray tree: mirrors, nested glass, total internal
+// reflection and the bailout ray for ray at POV-Ray's depth (the coefficients that gate it are
+// constants, about normals that are the geometric ones); at depth 64 with no bailout, where
+// chains of a hundred bounces inside the glass amplify the last bit of a hit point (packets
+// and single rays differ there too), and the per-sample budget cuts them, within 1 %.
+TEST(Packets, VisibilityBaselineFollowsTheRaysTree) {
+    for (const auto& [max_level, bailout] : {std::pair{5, 1.0 / 255}, std::pair{64, 0.0}}) {
+        SCOPED_TRACE("max_trace_level " + std::to_string(max_level));
+        const Scene s = load_scene_text(mirrors_and_glass(max_level, bailout), "t.json");
+        RenderStats r, single, packets;
+        draw(s, true, &r);
+        RenderOptions o;
+        o.threads = 2;
+        trace_visibility(s, o, false, single);
+        trace_visibility(s, o, true, packets);
+        EXPECT_GT(r.secondary_rays, r.camera_rays);
+        const double slack = max_level == 5 ? 0.0 : 0.01;
+        for (const RenderStats* b : {&single, &packets}) {
+            EXPECT_NEAR(double(b->secondary_rays), double(r.secondary_rays),
+                        slack * double(r.secondary_rays));
+            EXPECT_NEAR(double(b->shadow_rays), double(r.shadow_rays),
+                        slack * double(r.shadow_rays));
+        }
+    }
 }
 
 }  // namespace

@@ -95,6 +95,29 @@ TEST(Render, SamplesAreSpreadInsideThePixel) {
     }
 }
 
+// A seed picks another set of per-pixel offsets: seed 0 is the default's, another gives other
+// samples (every one of them: no offset shared), and at 1 spp the pixel centre whatever the
+// seed, so 1-spp images do not depend on it.
+TEST(Render, SeedPicksIndependentSamplesAboveOneSpp) {
+    for (std::uint32_t pixel : {0u, 77u, 2073599u}) {
+        EXPECT_EQ(sample_position(0, 1, pixel, 9), glm::vec2(0.5f, 0.5f));
+        for (int k = 0; k < 16; ++k) {
+            EXPECT_EQ(sample_position(k, 16, pixel, 0), sample_position(k, 16, pixel));
+            EXPECT_NE(sample_position(k, 16, pixel, 1), sample_position(k, 16, pixel));
+            EXPECT_NE(sample_position(k, 16, pixel, 2), sample_position(k, 16, pixel, 1));
+        }
+    }
+    const Scene s = busy_scene();
+    RenderOptions opts;
+    const Image centre = render(s, opts);
+    opts.seed = 5;
+    EXPECT_TRUE(same_bits(render(s, opts), centre));
+    opts.spp = 4;
+    const Image seeded = render(s, opts);
+    opts.seed = 0;
+    EXPECT_FALSE(same_bits(render(s, opts), seeded));
+}
+
 TEST(Render, HardShadowUnderTheSphere) {
     const Scene s = shadow_builder().build();
     const Image img = render(s);
