@@ -90,10 +90,34 @@ void start_exr_threads() {
 // blocks of 16 lines, R G B channels, OpenEXR's default header (display window = data window,
 // pixel aspect 1, screen window centre 0 and width 1), the time written as OIIO stamps it, and
 // the colour space as a string.
+struct NamedCompression {
+    ExrCompression c;
+    const char* name;
+    Imf::Compression imf;
+};
+constexpr NamedCompression kCompressions[] = {
+    {ExrCompression::None, "none", Imf::NO_COMPRESSION},
+    {ExrCompression::Rle, "rle", Imf::RLE_COMPRESSION},
+    {ExrCompression::Zips, "zips", Imf::ZIPS_COMPRESSION},
+    {ExrCompression::Zip, "zip", Imf::ZIP_COMPRESSION},
+    {ExrCompression::Piz, "piz", Imf::PIZ_COMPRESSION},
+    {ExrCompression::Pxr24, "pxr24", Imf::PXR24_COMPRESSION},
+    {ExrCompression::B44, "b44", Imf::B44_COMPRESSION},
+    {ExrCompression::B44a, "b44a", Imf::B44A_COMPRESSION},
+    {ExrCompression::Dwaa, "dwaa", Imf::DWAA_COMPRESSION},
+    {ExrCompression::Dwab, "dwab", Imf::DWAB_COMPRESSION},
+};
+
+const NamedCompression& named(ExrCompression c) {
+    for (const NamedCompression& n : kCompressions)
+        if (n.c == c) return n;
+    return kCompressions[3];
+}
+
 std::string write_exr_file(const std::string& file, const Image& img, ExrPixel pixel,
-                           const std::string& colorspace) {
+                           const std::string& colorspace, ExrCompression compression) {
     Imf::Header header(img.width, img.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() = named(compression).imf;
     Imf::addCapDate(header, capture_date());
     const Imf::PixelType type = pixel == ExrPixel::Half ? Imf::HALF : Imf::FLOAT;
     for (const char* c : {"R", "G", "B"})
@@ -130,11 +154,40 @@ std::string write_exr_file(const std::string& file, const Image& img, ExrPixel p
 
 }  // namespace
 
+ExrCompression parse_exr_compression(const std::string& name, const std::string& what) {
+    std::string list;
+    for (const NamedCompression& n : kCompressions) {
+        if (name == n.name) return n.c;
+        list += (list.empty() ? "" : ", ") + std::string(n.name);
+    }
+    throw InputError(what + " " + name + ": expected one of " + list);
+}
+
+const char* exr_compression_name(ExrCompression c) {
+    return named(c).name;
+}
+
+bool exr_lossless(ExrCompression c, ExrPixel pixel) {
+    switch (c) {
+        case ExrCompression::None:
+        case ExrCompression::Rle:
+        case ExrCompression::Zips:
+        case ExrCompression::Zip:
+        case ExrCompression::Piz:
+            return true;
+        case ExrCompression::Pxr24:
+            return pixel == ExrPixel::Half;
+        default:
+            return false;
+    }
+}
+
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel,
-               const std::string& colorspace) {
+               const std::string& colorspace, ExrCompression compression) {
     check_buffer(path, img);
-    write_atomic(
-        path, [&](const std::string& tmp) { return write_exr_file(tmp, img, pixel, colorspace); });
+    write_atomic(path, [&](const std::string& tmp) {
+        return write_exr_file(tmp, img, pixel, colorspace, compression);
+    });
 }
 
 Image read_image(const std::string& path) {

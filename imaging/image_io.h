@@ -13,12 +13,29 @@ namespace specula {
 /// Pixel type stored in an EXR file.
 enum class ExrPixel { Half, Float };
 
-/// Writes linear RGB OpenEXR (ZIP compression). The file is written to a temporary name in the
-/// same directory and renamed, so a failure never leaves a half-written file. A non-empty
-/// `colorspace` is stored as the string attribute "specula:colorspace" (informational only).
-/// The directory must exist. Unwritable path -> InputError("<path>: cannot write image: <why>").
+/// OpenEXR's compressions, under the names of OpenImageIO's "compression" attribute. Lossless:
+/// None, Rle, Zips, Zip, Piz; Pxr24 for half only (it rounds float to 24 bits); B44, B44a,
+/// Dwaa, Dwab are lossy.
+enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };
+
+/// "none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab" -> the
+/// compression; InputError naming `what` and the list otherwise.
+ExrCompression parse_exr_compression(const std::string& name, const std::string& what);
+
+/// The name parse_exr_compression reads.
+const char* exr_compression_name(ExrCompression c);
+
+/// Whether every pixel of `pixel` type reads back exactly as written.
+bool exr_lossless(ExrCompression c, ExrPixel pixel);
+
+/// Writes linear RGB OpenEXR (ZIP compression unless told). The file is written to a temporary
+/// name in the same directory and renamed, so a failure never leaves a half-written file. A
+/// non-empty `colorspace` is stored as the string attribute "specula:colorspace"
+/// (informational only). The directory must exist. Unwritable path -> InputError("<path>:
+/// cannot write image: <why>").
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel = ExrPixel::Float,
-               const std::string& colorspace = "");
+               const std::string& colorspace = "",
+               ExrCompression compression = ExrCompression::Zip);
 
 /// Reads any OIIO-readable file (first subimage, data window) as float RGB with values as
 /// stored: no colour conversion (8-bit files give code/255). Grey is expanded to RGB; alpha

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // `specula render SCENE.json -o OUT.exr|OUT.png`: the native renderer.
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -40,8 +41,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "local model, docs/meshes.md)")
         ->check(CLI::IsMember({"raytrace", "scanline"}));
     c->add_option("--visibility-baseline", a.visibility,
-                  "Instead of rendering, trace the render's camera and shadow rays through "
-                  "Embree alone, no shading (the hot path's limit): single rays or 8-wide packets")
+                  "Instead of rendering, trace the render's rays (camera, shadow, reflected and "
+                  "refracted) through Embree alone, no shading (the hot path's limit): single "
+                  "rays or 8-wide packets")
         ->check(CLI::IsMember({"single", "packets"}));
     c->add_option("--precision", a.precision,
                   "Local shading in float (the renderer's) or double: the reference float's "
@@ -49,6 +51,19 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
         ->check(CLI::IsMember({"float", "double"}));
     c->add_flag("--perspective-correct", a.perspective_correct,
                 "Scanline: interpolate over w (perspective-correct) instead of in screen space");
+    c->add_option("--seed", a.seed,
+                  "Which per-pixel sample offsets above 1 spp: another seed gives samples "
+                  "independent of seed 0's (1 spp: pixel centres whatever the seed)")
+        ->capture_default_str();
+    c->add_option("--exr-compression", a.exr_compression,
+                  "EXR compression (OpenImageIO's names): lossless none, rle, zips, zip, piz; "
+                  "pxr24 (lossless for half only); lossy b44, b44a, dwaa, dwab")
+        ->check(CLI::IsMember(
+            {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}))
+        ->capture_default_str();
+    c->add_option("--pixel-type", a.pixel_type, "EXR pixels: float, or half (as POV-Ray's +FE)")
+        ->check(CLI::IsMember({"float", "half"}))
+        ->capture_default_str();
     c->add_option("--set", a.sets,
                   "POINTER=VALUE: replace one value of the scene before loading it, e.g. "
                   "--set /lights/0/samples1=8 --set /image/width=320 (repeatable; VALUE is "
@@ -96,15 +111,20 @@ int run_render(const RenderArgs& a) {
     opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
     opts.perspective_correct = a.perspective_correct;
     opts.precision = a.precision == "double" ? ShadingPrecision::Double : ShadingPrecision::Float;
+    opts.seed = a.seed;
+    const ExrCompression compression =
+        parse_exr_compression(a.exr_compression, "--exr-compression");
+    const ExrPixel pixel = a.pixel_type == "half" ? ExrPixel::Half : ExrPixel::Float;
     if (!a.visibility.empty()) {
         RenderStats vs;
         const double cpu0 = cpu_seconds();
         trace_visibility(scene, opts, a.visibility == "packets", vs);
         std::printf(
             "visibility baseline (%s rays): %.4g s (%.3f s CPU), %llu camera rays, %llu "
-            "shadow rays\n",
+            "shadow rays, %llu secondary rays\n",
             a.visibility.c_str(), vs.seconds, cpu_seconds() - cpu0,
-            (unsigned long long)vs.camera_rays, (unsigned long long)vs.shadow_rays);
+            (unsigned long long)vs.camera_rays, (unsigned long long)vs.shadow_rays,
+            (unsigned long long)vs.secondary_rays);
         return kExitOk;
     }
     Progress progress("render: tiles");
@@ -115,11 +135,14 @@ int run_render(const RenderArgs& a) {
     const double cpu = cpu_seconds() - cpu0;
     progress.finish();
 
+    const auto w0 = std::chrono::steady_clock::now();
     if (ext == ".exr") {
-        write_exr(a.output, img, ExrPixel::Float, "lin_rec709");
+        write_exr(a.output, img, pixel, "lin_rec709", compression);
     } else {
         write_png8(a.output, textures.colors().to_display(img));
     }
+    const double write_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
     if (a.show_plan) {
         for (const std::string& line : stats.plan.log)
             std::printf("%s\n", line.c_str());
@@ -136,6 +159,10 @@ int run_render(const RenderArgs& a) {
         a.output.c_str(), scene.width, scene.height, a.spp, stats.seconds, cpu, stats.setup_seconds,
         (unsigned long long)stats.camera_rays, (unsigned long long)stats.shadow_rays,
         (unsigned long long)stats.secondary_rays);
+    // On a line of its own: the summary line's format is what the benchmark parses.
+    if (ext == ".exr")
+        std::printf("%s: written in %.4g s (%s, %s)\n", a.output.c_str(), write_s,
+                    exr_compression_name(compression), a.pixel_type.c_str());
     if (stats.cut_rays)
         std::fprintf(stderr,
                      "specula: warning: %llu reflected or transmitted rays were not traced: a "

@@ -13,6 +13,11 @@ namespace specula {
 
 inline constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInternal = 3;
 
+// `specula render`'s EXR compression when none is named: chosen by measurement
+// (docs/benchmark.md, "The EXR write"): lossless, and the fastest of those to write a 1080p
+// float image.
+inline constexpr const char* kDefaultExrCompression = "zip";
+
 struct RenderArgs {
     std::string scene, output;
     int spp = 1, threads = 0;
@@ -22,6 +27,9 @@ struct RenderArgs {
     std::string visibility;             // "single" or "packets": the Embree-only baseline
     std::vector<std::string> sets;      // --set POINTER=VALUE, applied before loading
     std::string precision = "float";    // or "double": the shading reference
+    unsigned seed = 0;                  // which per-pixel sample offsets (RenderOptions::seed)
+    std::string exr_compression = kDefaultExrCompression;
+    std::string pixel_type = "float";  // the EXR's: float or half
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);
@@ -75,6 +83,7 @@ struct BenchArgs {
     int repetitions = 3, threads = 0, ref_spp = 0;
     std::string resolution;  // "WxH"; "": each scene's own
     bool no_povray = false;
+    std::string povray_front = "quick";  // POV-Ray's adaptive settings: none, quick, full
     std::string povray;
     double timeout = 600;
 };

@@ -51,6 +51,44 @@ TEST(ImageIo, FloatExrRoundTripIsExact) {
     EXPECT_EQ(entries(tmp.path()), std::vector<std::string>{"a.exr"});  // no temp left
 }
 
+// Every compression `specula render --exr-compression` offers: the lossless ones give back
+// each value exactly, in float and in half (a noisy image over several 16- and 32-line
+// blocks, so every block is compressed); the lossy ones still read back, close.
+TEST(ImageIo, ExrCompressionsRoundTrip) {
+    TempDir tmp("exr-compression");
+    Image img(67, 41);
+    std::uint32_t h = 12345;
+    for (float& v : img.rgb) {
+        h = h * 1664525u + 1013904223u;
+        v = float(h >> 8) / float(1 << 24) * 4.0f - 0.5f;
+    }
+    for (const char* name :
+         {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}) {
+        const ExrCompression c = parse_exr_compression(name, "--exr-compression");
+        EXPECT_STREQ(exr_compression_name(c), name);
+        for (ExrPixel pixel : {ExrPixel::Float, ExrPixel::Half}) {
+            SCOPED_TRACE(std::string(name) + (pixel == ExrPixel::Half ? " half" : " float"));
+            const std::string f = tmp.file(std::string(name) + ".exr");
+            write_exr(f, img, pixel, "lin_rec709", c);
+            const Image back = read_image(f);
+            const Image want = pixel == ExrPixel::Half ? round_to_half(img) : img;
+            if (exr_lossless(c, pixel)) {
+                EXPECT_EQ(back.rgb, want.rgb);
+            } else {
+                double worst = 0;
+                for (std::size_t i = 0; i < want.rgb.size(); ++i)
+                    worst = std::max(worst, double(std::abs(back.rgb[i] - want.rgb[i])));
+                EXPECT_LT(worst, 2.0);
+            }
+        }
+    }
+    EXPECT_TRUE(exr_lossless(ExrCompression::Pxr24, ExrPixel::Half));
+    EXPECT_FALSE(exr_lossless(ExrCompression::Pxr24, ExrPixel::Float));
+    EXPECT_EQ(input_error([] { parse_exr_compression("lzw", "--exr-compression"); }),
+              "--exr-compression lzw: expected one of none, rle, zips, zip, piz, pxr24, b44, "
+              "b44a, dwaa, dwab");
+}
+
 TEST(ImageIo, HalfExrStoresRoundedValues) {
     TempDir tmp("exr-half");
     const Image img = ramp(4, 4);
