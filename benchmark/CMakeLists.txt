@@ -4,6 +4,7 @@
 # validation's metrics and writes bench.json and bench.html. The Google Benchmark programs
 # are bench/'s.
 add_library(specula_benchmark STATIC
+  bench_front.cpp
   bench_html.cpp
   bench_points.cpp
   bench_references.cpp

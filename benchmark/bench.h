@@ -53,6 +53,50 @@ struct BenchSceneSpec {
 std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
                                              const std::vector<std::string>& only = {});
 
+/// Which of POV-Ray's own adaptive settings each scene is also measured at (its best front,
+/// docs/benchmark.md): none, a compact set chosen to cover that front, or every combination.
+enum class PovrayFront { None, Quick, Full };
+
+/// "none", "quick", "full" -> the front; InputError otherwise.
+PovrayFront parse_povray_front(const std::string& name);
+
+/// One POV-Ray-only point of the front: its anti-aliasing flags and, on scenes with area
+/// lights, the samples per axis (0: the scene's) and what `area_modifiers` adds to each area
+/// light ("adaptive 1", "jitter", both, or "").
+struct PovrayFrontPoint {
+    std::string value;  // a short label ("AM2 A0.1 R3 -J; area 9 adaptive 1")
+    std::vector<std::string> aa;
+    int area_samples = 0;
+    std::string area_modifiers;
+};
+
+/// The front's points for a scene: anti-aliasing methods 1 and 2, thresholds 0.0 to 0.3,
+/// depths 1 to 4, jitter off and on (Full: every combination; Quick: those that reach the
+/// front on the benchmark's scenes); with area lights, also `adaptive` 0 to 2 and `jitter` on
+/// 5, 9 and 17 samples per axis, without and with anti-aliasing.
+std::vector<PovrayFrontPoint> povray_front_points(PovrayFront mode, bool area_lights);
+
+/// The exported scene with `modifiers` added to every area light (a line of its own after each
+/// `area_light` line, which the area template writes first): POV-Ray's adaptive and jitter
+/// settings, which have no native counterpart. Unchanged when `modifiers` is empty.
+std::string with_area_light_modifiers(const std::string& pov, const std::string& modifiers);
+
+/// A point of a front: its tracing seconds and its error.
+struct TimeError {
+    double seconds = 0, error = 0;
+};
+
+/// The Pareto front of `points` (time against error, lower is better in both), sorted by
+/// time: each point faster than the next, and more wrong. Points with a time or an error
+/// that is not positive and finite are left out.
+std::vector<TimeError> pareto_front(std::vector<TimeError> points);
+
+/// The time `front` (pareto_front's order) needs to reach `error`, interpolated linearly in
+/// log time against log error between the two points around it; its fastest point's time
+/// when that point is already at most `error` (the front reaches it no later); -1 when no
+/// point of it reaches `error` (not reached).
+double time_to_error(const std::vector<TimeError>& front, double error);
+
 struct BenchOptions {
     std::string suite_dir, out_dir;
     std::vector<std::string> only;
@@ -62,9 +106,10 @@ struct BenchOptions {
     std::vector<int> spp;
     int ref_spp = 0;
     int repetitions = 3;
-    int width = 0, height = 0;   // > 0: every scene at this size (a quick look)
-    int threads = 0;             // 0: all cores; passed to both renderers explicitly
-    bool povray = true;          // false: native rows only
+    int width = 0, height = 0;  // > 0: every scene at this size (a quick look)
+    int threads = 0;            // 0: all cores; passed to both renderers explicitly
+    bool povray = true;         // false: native rows only
+    PovrayFront povray_front = PovrayFront::Quick;
     std::string specula_binary;  // the `specula` that renders the native points
     std::string povray_binary;   // "" = $SPECULA_POVRAY, then PATH
     double povray_timeout_s = 600;
@@ -109,6 +154,15 @@ struct BenchPoint {
     bool ok() const { return message.empty(); }
 };
 
+/// One error level of POV-Ray's best front (a point of it) and the native front's time to it.
+struct ErrorLevel {
+    double error = 0;          // RMSE
+    double povray_s = 0;       // POV-Ray's tracing at it
+    std::string povray_value;  // which POV-Ray point
+    double native_s = -1;      // time_to_error on the native front; -1: not reached
+    double ratio = -1;         // povray_s / native_s; -1: not reached
+};
+
 struct BenchSeries {
     std::string renderer;  // "native" or "povray"
     std::string knob;
@@ -144,7 +198,15 @@ struct BenchSceneResult {
     Metrics float_vs_double;
     bool has_double = false;
     std::vector<BenchSeries> series;
+    /// Every error level of POV-Ray's best front (its Pareto front over all its points), with
+    /// the native front's time to it (set_time_to_error); the geometric mean of the ratios of
+    /// the levels reached, -1 when none is.
+    std::vector<ErrorLevel> time_to_error;
+    double time_to_error_geomean = -1;
 };
+
+/// Fills scene.time_to_error from its points marked on their fronts (mark_pareto).
+void set_time_to_error(BenchSceneResult& scene);
 
 struct BenchResult {
     nlohmann::json meta;  // machine, load, versions, options

@@ -62,6 +62,33 @@ double err_of(const BenchPoint& p) {
     return std::max(p.error.rmse, 1e-12);
 }
 
+std::string time_to_error_cell(const BenchSceneResult& s) {
+    if (s.time_to_error.empty()) return "-";
+    int reached = 0;
+    for (const ErrorLevel& e : s.time_to_error)
+        reached += e.native_s > 0;
+    return (s.time_to_error_geomean > 0 ? num(s.time_to_error_geomean) + "x" : "-") + " (" +
+           std::to_string(reached) + " of " + std::to_string(s.time_to_error.size()) +
+           " levels reached)";
+}
+
+// Each level of POV-Ray's best front and the native front's time to it.
+std::string time_to_error_table(const BenchSceneResult& s) {
+    if (s.time_to_error.empty()) return "";
+    std::string h =
+        "<table class=\"time-to-error\"><tr><th>RMSE (a point of POV-Ray's best "
+        "front)</th><th>POV-Ray setting</th><th>POV-Ray trace s</th><th>native s to the same "
+        "RMSE</th><th>POV-Ray / native</th></tr>\n";
+    for (const ErrorLevel& e : s.time_to_error)
+        h += "<tr><td>" + num(e.error, "%.3g") + "</td><td><code>" + html_escape(e.povray_value) +
+             "</code></td><td>" + num(e.povray_s, "%.3f") + "</td><td>" +
+             (e.native_s > 0 ? num(e.native_s, "%.3f") : "not reached") + "</td><td>" +
+             (e.native_s > 0 ? num(e.ratio) + "x" : "-") + "</td></tr>\n";
+    return h + "<tr><th colspan=\"4\">geometric mean over the levels reached</th><th>" +
+           (s.time_to_error_geomean > 0 ? num(s.time_to_error_geomean) + "x" : "-") +
+           "</th></tr></table>\n";
+}
+
 std::string summary_rows(const BenchResult& r) {
     std::string h;
     for (const BenchSceneResult& s : r.scenes) {
@@ -81,12 +108,11 @@ std::string summary_rows(const BenchResult& r) {
              (s.process_ratio > 0 ? num(s.process_ratio) + "x" : "-") + "</td><td>" +
              (s.trace_ratio > 0 ? num(s.native_vs_povray.mean_abs, "%.2g") : "-") + "</td><td>" +
              (s.visibility_ratio > 0 ? num(s.visibility_s.median, "%.3f") : "-") + "</td><td>" +
-             (s.visibility_ratio > 0
-                  ? num(s.visibility_ratio) + "x" + (s.primary_only ? "" : " (primary rays only)")
-                  : "-") +
-             "</td><td>" + (s.has_double ? num(s.float_vs_double.max_abs, "%.2g") : "-") +
-             "</td><td>" + html_escape(s.ref_settings) + "</td><td>" +
-             num(s.ref_vs_low.rmse, "%.2g") + "</td></tr>\n";
+             (s.visibility_ratio > 0 ? num(s.visibility_ratio) + "x" : "-") +
+             "</td><td>" + time_to_error_cell(s) + "</td><td>" +
+             (s.has_double ? num(s.float_vs_double.max_abs, "%.2g") : "-") + "</td><td>" +
+             html_escape(s.ref_settings) + "</td><td>" + num(s.ref_vs_low.rmse, "%.2g") +
+             "</td></tr>\n";
     }
     return h;
 }
@@ -196,9 +222,12 @@ std::string bench_svg(const BenchSceneResult& s) {
         const int c = knob_color.emplace(se.knob, int(knob_color.size())).first->second;
         const std::string color = kColors[c % 6];
         const bool native = se.renderer == "native";
+        // POV-Ray's adaptive settings are a cloud, not a curve: no line, and a label only on
+        // the front, or the plot is all text.
+        const bool cloud = se.knob == "adaptive";
         std::string d;
         for (const BenchPoint& p : se.points)
-            if (p.ok() && p.render_s.median > 0)
+            if (!cloud && p.ok() && p.render_s.median > 0)
                 d += (d.empty() ? "M" : " L") + num(px(p.render_s.median)) + " " +
                      num(py(err_of(p)));
         g += "<g class=\"curve\" data-renderer=\"" + se.renderer + "\" data-knob=\"" +
@@ -222,15 +251,24 @@ std::string bench_svg(const BenchSceneResult& s) {
             if (p.pareto)
                 g += "<circle cx=\"" + num(X) + "\" cy=\"" + num(Y) +
                      "\" r=\"7\" fill=\"none\" stroke=\"#000\" stroke-width=\"1\"/>";
-            g += "<text x=\"" + num(X + 6) + "\" y=\"" + num(Y - 6) + "\" font-size=\"9\" fill=\"" +
-                 color + "\">" + html_escape(p.value) + "</text>\n";
+            if (!cloud || p.pareto)
+                g += "<text x=\"" + num(X + 6) + "\" y=\"" + num(Y - 6) +
+                     "\" font-size=\"9\" fill=\"" + color + "\">" +
+                     html_escape(cloud ? std::string(p.value, 0, p.value.find(';')) : p.value) +
+                     "</text>\n";
+            else
+                g += "\n";
         }
         g += "</g>\n";
-        legend += "<line x1=\"" + num(kW - kRight + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" +
-                  num(kW - kRight + 36) + "\" y2=\"" + num(ly) + "\" stroke=\"" + color +
-                  "\" stroke-width=\"1.5\"" + (native ? "" : " stroke-dasharray=\"5 3\"") +
-                  "/><text x=\"" + num(kW - kRight + 42) + "\" y=\"" + num(ly + 4) + "\">" +
-                  (native ? "native " : "POV-Ray ") + html_escape(se.knob) + "</text>\n";
+        legend +=
+            (cloud ? "<rect x=\"" + num(kW - kRight + 20) + "\" y=\"" + num(ly - 3.5) +
+                         "\" width=\"7\" height=\"7\" fill=\"white\" stroke=\"" + color + "\"/>"
+                   : "<line x1=\"" + num(kW - kRight + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" +
+                         num(kW - kRight + 36) + "\" y2=\"" + num(ly) + "\" stroke=\"" + color +
+                         "\" stroke-width=\"1.5\"" + (native ? "" : " stroke-dasharray=\"5 3\"") +
+                         "/>") +
+            "<text x=\"" + num(kW - kRight + 42) + "\" y=\"" + num(ly + 4) + "\">" +
+            (native ? "native " : "POV-Ray ") + html_escape(se.knob) + "</text>\n";
         ly += 16;
     }
     legend += "<circle cx=\"" + num(kW - kRight + 24) + "\" cy=\"" + num(ly) +
@@ -280,10 +318,17 @@ std::string bench_html(const BenchResult& r) {
          "The error is the RMSE (linear, all channels) against a native reference rendered at "
          "higher settings; its convergence is the RMSE of the level below it. Knobs vary one at "
          "a time from the scene as written at 1 spp. <em>Embree alone</em> traces the base "
-         "point's camera rays and the shadow rays of their hits in 8-wide packets with no "
-         "shading (<code>specula render --visibility-baseline packets</code>), beside it in the "
-         "same run: the floor the render's own work sits on. It has no reflected or refracted "
-         "rays, so in a scene with them it covers the primary rays only. <em>Float vs "
+         "point's ray tree with no shading: its camera rays and the shadow rays of every hit "
+         "in 8-wide packets, the reflected and refracted rays the materials ask for one at a "
+         "time, through the same trace limits (<code>specula render --visibility-baseline "
+         "packets</code>), beside it in the same run: the floor the render's own work sits on. "
+         "<em>POV-Ray adaptive</em> is POV-Ray at its own adaptive anti-aliasing (methods 1 and "
+         "2, thresholds, depths, jitter) and, with area lights, its adaptive and jittered area "
+         "lights (<code>--povray-front</code>); with the knobs' POV-Ray points it makes "
+         "POV-Ray's best front (grey), and <em>time to error</em> is, at each error of that "
+         "front, POV-Ray's time over the native front's time to the same error "
+         "(interpolated in log-log; <em>not reached</em> when the native front stops "
+         "above it). <em>Float vs "
          "double</em> compares the base point with the same render shaded in double (<code>"
          "--precision double</code>, the same hits and shadows): float's own shading error, "
          "also drawn as the <em>precision</em> curve.</p>\n";
@@ -291,7 +336,8 @@ std::string bench_html(const BenchResult& r) {
          "<th>native render s</th><th>POV-Ray trace s</th><th>POV-Ray / native</th>"
          "<th>native process s</th><th>POV-Ray process s</th><th>POV-Ray / native</th>"
          "<th>native vs POV-Ray mean_abs</th><th>Embree alone s</th><th>native / Embree "
-         "alone</th><th>float vs double max_abs</th><th>reference</th><th>reference "
+         "alone</th><th>time to error: POV-Ray's best front / native (geometric mean)</th>"
+         "<th>float vs double max_abs</th><th>reference</th><th>reference "
          "convergence "
          "(rmse)</th></tr>\n" +
          summary_rows(r) + "</table>\n";
@@ -307,7 +353,7 @@ std::string bench_html(const BenchResult& r) {
              "<th>settings</th><th>render s, median (min-max)</th><th>process s, median "
              "(min-max)</th><th>rmse</th><th>mean_abs</th><th>frac_over_1_255</th>"
              "<th>Pareto</th></tr>\n" +
-             point_rows(s) + "</table></section>\n";
+             point_rows(s) + "</table>\n" + time_to_error_table(s) + "</section>\n";
     }
     h += "</body></html>\n";
     return h;

@@ -125,13 +125,15 @@ Runner::Pov Runner::povray_point(const BenchSceneSpec& s, const Setting& set, in
         TextureCache cache(cm_);
         write_pov_bakes(cache, pex.bakes);
     }
-    const std::vector<std::string> aa = povray_aa(set.spp);
+    const std::string text = with_area_light_modifiers(pex.text, set.area_modifiers);
+    const std::vector<std::string> aa =
+        set.povray_args.empty() ? povray_aa(set.spp) : set.povray_args;
     r.args = joined(aa);
     PovrayOptions po = povray_options(o_, threads_);
     po.extra_args = aa;
     const PovrayRunner runner(po);
     for (int i = 0; i < reps; ++i) {
-        PovrayResult pr = runner.render(pex.text, scene.width, scene.height, dir.string());
+        PovrayResult pr = runner.render(text, scene.width, scene.height, dir.string());
         if (!pr.ok) {
             r.message = pr.error;
             return r;
@@ -158,6 +160,10 @@ detail::ProcessSpec Runner::render_process(const BenchSceneSpec& s, const Settin
     for (const SceneOverride& ov : set.overrides) {
         p.args.push_back("--set");
         p.args.push_back(override_text(ov));
+    }
+    if (set.seed) {
+        p.args.push_back("--seed");
+        p.args.push_back(std::to_string(set.seed));
     }
     p.args.insert(p.args.end(), extra.begin(), extra.end());
     p.env = env_;

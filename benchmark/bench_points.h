@@ -25,14 +25,24 @@ std::string slurp(const std::filesystem::path& p);
 
 std::string joined(const std::vector<std::string>& v);
 
-// What one point renders: the scene's overrides and samples per pixel.
+// What one point renders: the scene's overrides and samples per pixel; the native renderer's
+// sample seed (a reference's own, so that it shares no sample with the points it judges);
+// POV-Ray's own anti-aliasing flags (empty: povray_aa(spp)) and area-light modifiers, for
+// the points of its front.
 struct Setting {
     std::vector<SceneOverride> overrides;
     int spp = 1;
+    unsigned seed = 0;
+    std::vector<std::string> povray_args;
+    std::string area_modifiers;
     std::string key() const {
         std::string k = "spp=" + std::to_string(spp);
+        if (seed) k += " seed=" + std::to_string(seed);
         for (const SceneOverride& o : overrides)
             k += " " + override_text(o);
+        for (const std::string& a : povray_args)
+            k += " " + a;
+        if (!area_modifiers.empty()) k += " area: " + area_modifiers;
         return k;
     }
 };

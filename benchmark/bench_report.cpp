@@ -38,8 +38,9 @@ double geomean(const std::vector<double>& v) {
 
 json visibility_json(const BenchSceneResult& s) {
     json v = {{"what",
-               "the base point's camera rays and the shadow rays of their hits through "
-               "Embree alone, 8-wide packets, no shading"},
+               "the base point's ray tree through Embree alone, no shading: camera rays and "
+               "the shadow rays of every hit in 8-wide packets, the reflected and refracted "
+               "rays one at a time"},
               {"primary_only", s.primary_only}};
     if (!s.visibility_message.empty()) {
         v["message"] = s.visibility_message;
@@ -50,12 +51,66 @@ json visibility_json(const BenchSceneResult& s) {
     return v;
 }
 
+json time_to_error_json(const BenchSceneResult& s) {
+    json levels = json::array();
+    int reached = 0;
+    for (const ErrorLevel& e : s.time_to_error) {
+        json l = {{"rmse", e.error}, {"povray_s", e.povray_s}, {"povray_point", e.povray_value}};
+        if (e.native_s > 0) {
+            l["native_s"] = e.native_s;
+            l["povray_over_native"] = e.ratio;
+            ++reached;
+        } else {
+            l["native_s"] = "not reached";
+        }
+        levels.push_back(l);
+    }
+    return {{"what",
+             "each point of POV-Ray's best front (its Pareto front over all its points): the "
+             "native front's tracing time to the same RMSE, interpolated in log-log"},
+            {"levels", levels},
+            {"reached", reached},
+            {"not_reached", int(s.time_to_error.size()) - reached},
+            {"geomean_povray_over_native", s.time_to_error_geomean}};
+}
+
+std::string time_to_error_lines(const BenchSceneResult& s) {
+    std::string t;
+    char line[512];
+    int reached = 0;
+    for (const ErrorLevel& e : s.time_to_error) {
+        if (e.native_s > 0) {
+            ++reached;
+            std::snprintf(line, sizeof line,
+                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native %.3f s: %.2fx\n",
+                          s.name.c_str(), e.error, e.povray_s, e.povray_value.c_str(), e.native_s,
+                          e.ratio);
+        } else {
+            std::snprintf(line, sizeof line,
+                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native: not reached\n",
+                          s.name.c_str(), e.error, e.povray_s, e.povray_value.c_str());
+        }
+        t += line;
+    }
+    if (!s.time_to_error.empty()) {
+        std::snprintf(
+            line, sizeof line,
+            "%-18s time to error, POV-Ray / native: geometric mean %s over %d of %zu "
+            "levels of POV-Ray's best front (the others not reached)\n",
+            s.name.c_str(),
+            s.time_to_error_geomean > 0 ? fmt("%.2fx", s.time_to_error_geomean).c_str() : "-",
+            reached, s.time_to_error.size());
+        t += line;
+    }
+    return t;
+}
+
 }  // namespace
 
 json to_json(const BenchResult& r) {
     json j;
     j["meta"] = r.meta;
-    std::vector<double> trace, process;
+    std::vector<double> trace, process, tte;
     for (const BenchSceneResult& s : r.scenes) {
         json sj = {{"name", s.name},
                    {"description", s.description},
@@ -74,6 +129,8 @@ json to_json(const BenchResult& r) {
                    {"povray_over_native_process", s.process_ratio},
                    {"visibility_baseline", visibility_json(s)}};
         if (s.has_double) sj["float_vs_double"] = error_json(s.float_vs_double);
+        if (!s.time_to_error.empty()) sj["time_to_error"] = time_to_error_json(s);
+        tte.push_back(s.time_to_error_geomean);
         for (const BenchSeries& se : s.series) {
             json pj = json::array();
             for (const BenchPoint& p : se.points) {
@@ -95,7 +152,8 @@ json to_json(const BenchResult& r) {
         j["scenes"].push_back(sj);
     }
     j["summary"] = {{"geomean_povray_over_native_render", geomean(trace)},
-                    {"geomean_povray_over_native_process", geomean(process)}};
+                    {"geomean_povray_over_native_process", geomean(process)},
+                    {"geomean_time_to_error_povray_over_native", geomean(tte)}};
     return j;
 }
 
@@ -106,7 +164,7 @@ std::string bench_table(const BenchResult& r) {
                   "renderer", "knob", "value", "render s (med min-max)", "process s (med min-max)",
                   "rmse", "pareto");
     t += line;
-    std::vector<double> trace, process;
+    std::vector<double> trace, process, tte;
     for (const BenchSceneResult& s : r.scenes) {
         for (const BenchSeries& se : s.series)
             for (const BenchPoint& p : se.points) {
@@ -144,11 +202,10 @@ std::string bench_table(const BenchResult& r) {
         }
         if (s.visibility_ratio > 0) {
             std::snprintf(line, sizeof line,
-                          "%-18s native / Embree alone (the same rays, packets, no shading): "
-                          "%.2fx (%.3f s against %.3f s)%s\n",
+                          "%-18s native / Embree alone (the same ray tree, no shading): "
+                          "%.2fx (%.3f s against %.3f s)\n",
                           s.name.c_str(), s.visibility_ratio,
-                          s.visibility_ratio * s.visibility_s.median, s.visibility_s.median,
-                          s.primary_only ? "" : "; the baseline has no secondary rays");
+                          s.visibility_ratio * s.visibility_s.median, s.visibility_s.median);
             t += line;
         } else if (!s.visibility_message.empty()) {
             std::snprintf(line, sizeof line, "%-18s visibility baseline failed: %.200s\n",
@@ -162,8 +219,17 @@ std::string bench_table(const BenchResult& r) {
                           s.name.c_str(), s.float_vs_double.rmse, s.float_vs_double.max_abs);
             t += line;
         }
+        t += time_to_error_lines(s);
         trace.push_back(s.trace_ratio);
         process.push_back(s.process_ratio);
+        tte.push_back(s.time_to_error_geomean);
+    }
+    if (geomean(tte) > 0) {
+        std::snprintf(line, sizeof line,
+                      "geometric mean over the scenes of time to error, POV-Ray's best front / "
+                      "native: %.2fx\n",
+                      geomean(tte));
+        t += line;
     }
     if (geomean(trace) > 0) {
         std::snprintf(line, sizeof line,

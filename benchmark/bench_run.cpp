@@ -110,6 +110,7 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
 
 std::string native_settings(const Setting& set, const std::vector<SceneOverride>& size) {
     std::string t = "--spp " + std::to_string(set.spp);
+    if (set.seed) t += " --seed " + std::to_string(set.seed);
     for (std::size_t i = size.size(); i < set.overrides.size(); ++i)
         t += " --set " + override_text(set.overrides[i]);
     return t;
@@ -195,13 +196,19 @@ BenchResult run_bench(const BenchOptions& opts) {
                        {"resolution", opts.width > 0 ? std::to_string(opts.width) + "x" +
                                                            std::to_string(opts.height)
                                                      : "as each scene"},
-                       {"povray", with_povray}};
+                       {"povray", with_povray},
+                       {"povray_front", opts.povray_front == PovrayFront::None    ? "none"
+                                        : opts.povray_front == PovrayFront::Quick ? "quick"
+                                                                                  : "full"}};
 
     // Renders in all, for progress: each distinct setting per renderer, plus per scene the two
     // references, the visibility baseline and the double render.
     int total = 0, done = 0;
+    std::map<std::string, std::vector<PovrayFrontPoint>> front_points;
     for (const BenchSceneSpec& s : specs) {
-        total += 3 + with_precision;
+        if (with_povray)
+            front_points[s.name] = povray_front_points(opts.povray_front, !s.area_lights.empty());
+        total += 3 + with_precision + int(front_points[s.name].size());
         for (const BenchKnob& k : s.knobs)
             total += int(k.values.size()) * (with_povray && k.povray ? 2 : 1);
     }
@@ -254,10 +261,15 @@ BenchResult run_bench(const BenchOptions& opts) {
         // The reference and the level below it (a quarter of the samples per pixel, half the
         // area-light samples per axis): their distance bounds how far the reference is from
         // converged.
+        // Each with a seed of its own: their samples are none of the points' (seed 0), nor
+        // each other's, so a point at the reference's samples per pixel is judged by an
+        // independent image, and the convergence figure compares two independent ones.
         Setting ref = base_setting(size);
         ref.spp = s.ref_spp;
+        ref.seed = 1;
         Setting low = ref;
         low.spp = s.ref_spp / 4;
+        low.seed = 2;
         if (s.ref_area_samples > 0) {
             for (SceneOverride& o : area_overrides(s, s.ref_area_samples))
                 ref.overrides.push_back(o);
@@ -361,6 +373,28 @@ BenchResult run_bench(const BenchOptions& opts) {
             if (!pov.points.empty()) sr.series.push_back(std::move(pov));
         }
         if (!precision.points.empty()) sr.series.push_back(std::move(precision));
+        // POV-Ray's own adaptive settings: points of its front with no native counterpart.
+        BenchSeries front{"povray", "adaptive", {}};
+        for (const PovrayFrontPoint& f : front_points[s.name]) {
+            Setting set = base_setting(size);
+            set.povray_args = f.aa;
+            set.area_modifiers = f.area_modifiers;
+            if (f.area_samples > 0)
+                for (SceneOverride& o : area_overrides(s, f.area_samples))
+                    set.overrides.push_back(o);
+            step(s.name + ": POV-Ray " + f.value);
+            BenchPoint p;
+            p.value = f.value;
+            Runner::Pov r = run.povray_point(s, set, opts.repetitions, work / "povray");
+            p.settings =
+                r.args + (f.area_modifiers.empty()
+                              ? ""
+                              : "; area_light " + std::to_string(f.area_samples) + "x" +
+                                    std::to_string(f.area_samples) + " " + f.area_modifiers);
+            bench::measured(p, r, rimg.image, cm);
+            front.points.push_back(std::move(p));
+        }
+        if (!front.points.empty()) sr.series.push_back(std::move(front));
         if (sr.visibility_s.runs.empty() && sr.visibility_message.empty())
             total -= 1 + with_precision;  // no base point measured: no baseline, no double
         // The base point side by side: the images must agree, then the ratios mean something.
@@ -376,6 +410,7 @@ BenchResult run_bench(const BenchOptions& opts) {
             if (n.process_s.median > 0) sr.process_ratio = p.process_s.median / n.process_s.median;
         }
         mark_pareto(sr);
+        set_time_to_error(sr);
         res.scenes.push_back(std::move(sr));
         fs::remove(work / "native.exr");
         write_outputs();

@@ -45,6 +45,12 @@ void add_bench_command(CLI::App& app, BenchArgs& a) {
     c->add_option("--threads", a.threads, "Threads for both renderers (0 = all cores)")
         ->check(CLI::Range(0, 1024));
     c->add_flag("--no-povray", a.no_povray, "Native points only");
+    c->add_option("--povray-front", a.povray_front,
+                  "POV-Ray's own adaptive settings measured too (anti-aliasing methods, "
+                  "thresholds, depths, jitter; area-light adaptive and jitter): none, quick (a "
+                  "compact set that covers its front) or full (every combination)")
+        ->check(CLI::IsMember({"none", "quick", "full"}))
+        ->capture_default_str();
     c->add_option("--povray", a.povray, "POV-Ray binary (default: $SPECULA_POVRAY, then PATH)");
     c->add_option("--timeout", a.timeout, "Seconds before one render is killed")
         ->check(kFinitePositive)
@@ -62,6 +68,7 @@ int run_bench(const BenchArgs& a) {
     o.repetitions = a.repetitions;
     o.threads = a.threads;
     o.povray = !a.no_povray;
+    o.povray_front = parse_povray_front(a.povray_front);
     o.povray_binary = a.povray;
     o.povray_timeout_s = a.timeout;
     o.ocio_config = std::getenv("OCIO") && *std::getenv("OCIO") ? "" : default_ocio_config();

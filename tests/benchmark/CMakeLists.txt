@@ -2,7 +2,7 @@
 # `specula bench` for real on a tiny configuration (two scenes at 48x27, 1 and 4 spp, one repetition: a few
 # seconds, no time thresholds), its page in headless Chromium, and the benchmark's pieces.
 # One ctest test: its cases share the run.
-add_executable(specula_bench_tests bench_test.cpp)
+add_executable(specula_bench_tests bench_test.cpp bench_front_test.cpp)
 target_link_libraries(specula_bench_tests PRIVATE
   Specula::benchmark
   nlohmann_json::nlohmann_json

@@ -278,6 +278,26 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
             // Unknown (-1) only when POV-Ray's trace fell below its millisecond resolution.
             const double ratio = s["povray_over_native_render"].get<double>();
             EXPECT_TRUE(ratio > 0 || ratio == -1) << ratio;
+            // POV-Ray's adaptive settings (the quick front) and, at each level of its best
+            // front, the native time to it or "not reached".
+            bool adaptive = false;
+            for (const json& se : s["series"])
+                adaptive |=
+                    se["knob"] == "adaptive" && se["renderer"] == "povray" && !se["points"].empty();
+            EXPECT_TRUE(adaptive);
+            ASSERT_TRUE(s.contains("time_to_error")) << s.dump();
+            const json& tte = s["time_to_error"];
+            ASSERT_FALSE(tte["levels"].empty());
+            for (const json& l : tte["levels"]) {
+                EXPECT_GT(l["rmse"].get<double>(), 0);
+                EXPECT_GT(l["povray_s"].get<double>(), 0);
+                if (l["native_s"].is_string())
+                    EXPECT_EQ(l["native_s"], "not reached");
+                else
+                    EXPECT_GT(l["povray_over_native"].get<double>(), 0);
+            }
+            EXPECT_EQ(tte["reached"].get<int>() + tte["not_reached"].get<int>(),
+                      int(tte["levels"].size()));
         }
     }
     EXPECT_NE(run_.out.find("nine_spheres"), std::string::npos);
