@@ -41,20 +41,22 @@ PovrayFrontPoint area_point(const Aa* aa, int samples, int adaptive, bool jitter
     return p;
 }
 
-// What the quick front keeps: the settings that were on POV-Ray's front of some benchmark
-// scene in a full run (docs/benchmark.md, "POV-Ray's best front"), from the coarse end (a
-// threshold of 0.3 at depth 2) to the fine one (threshold 0 at depth 4), method 2 but for the
-// one method 1 setting that is its own front at low error.
+// What the quick front keeps: the settings on POV-Ray's best front of two or more benchmark
+// scenes in a full run at 480x270 (docs/benchmark.md, "POV-Ray's best front"), from the coarse
+// end (one level deep, jittered) to the fine one (four levels deep), less threshold 0 at depth
+// 4, whose slightly lower error takes ten to forty times as long.
 constexpr Aa kQuickAa[] = {
-    {2, 0.3, 2, false}, {2, 0.2, 2, false}, {2, 0.1, 3, false},
-    {2, 0.0, 3, false}, {2, 0.0, 4, false}, {1, 0.1, 3, false},
+    {2, 0.2, 1, true},  {2, 0.3, 2, true},  {1, 0.1, 2, false},
+    {2, 0.3, 3, false}, {2, 0.2, 3, true},  {2, 0.3, 4, false},
+    {2, 0.2, 4, false}, {2, 0.1, 4, false}, {1, 0.1, 4, false},
 };
-// The area-light settings kept: subdivided from 3 x 3 corners (adaptive 1) on 9 and 17 samples
-// per axis, with and without the fine anti-aliasing that soft shadows need at low error.
+// The area-light settings kept, likewise: few samples subdivided from their corners (adaptive
+// 0 and 1), with no anti-aliasing, the coarse one (index 0 of `with` below) or the fine one (1).
 constexpr struct {
-    int samples, adaptive;
+    int aa, samples, adaptive;
     bool jitter;
-} kQuickArea[] = {{9, 1, false}, {17, 1, false}, {17, 2, false}};
+} kQuickArea[] = {{-1, 5, 0, false}, {0, 5, 1, false}, {0, 9, 0, false},
+                  {1, 5, 0, false},  {1, 5, 0, true},  {1, 5, 1, true}};
 
 }  // namespace
 
@@ -91,9 +93,8 @@ std::vector<PovrayFrontPoint> povray_front_points(PovrayFront mode, bool area_li
                     for (bool jitter : {false, true})
                         out.push_back(area_point(a, samples, adaptive, jitter));
     } else {
-        for (const Aa* a : {aas[0], aas[2]})
-            for (const auto& q : kQuickArea)
-                out.push_back(area_point(a, q.samples, q.adaptive, q.jitter));
+        for (const auto& q : kQuickArea)
+            out.push_back(area_point(aas[std::size_t(q.aa + 1)], q.samples, q.adaptive, q.jitter));
     }
     return out;
 }

@@ -62,6 +62,14 @@ double err_of(const BenchPoint& p) {
     return std::max(p.error.rmse, 1e-12);
 }
 
+// The step line of a renderer's front: the native one solid and dark, POV-Ray's dashed, so
+// that the two read apart where they cross.
+std::string front_stroke(const std::string& renderer) {
+    return renderer == "native" ? "stroke=\"#000\" stroke-width=\"2.5\" stroke-opacity=\"0.45\""
+                                : "stroke=\"#e377c2\" stroke-width=\"2.5\" stroke-opacity=\"0.7\" "
+                                  "stroke-dasharray=\"7 4\"";
+}
+
 std::string time_to_error_cell(const BenchSceneResult& s) {
     if (s.time_to_error.empty()) return "-";
     int reached = 0;
@@ -108,8 +116,8 @@ std::string summary_rows(const BenchResult& r) {
              (s.process_ratio > 0 ? num(s.process_ratio) + "x" : "-") + "</td><td>" +
              (s.trace_ratio > 0 ? num(s.native_vs_povray.mean_abs, "%.2g") : "-") + "</td><td>" +
              (s.visibility_ratio > 0 ? num(s.visibility_s.median, "%.3f") : "-") + "</td><td>" +
-             (s.visibility_ratio > 0 ? num(s.visibility_ratio) + "x" : "-") +
-             "</td><td>" + time_to_error_cell(s) + "</td><td>" +
+             (s.visibility_ratio > 0 ? num(s.visibility_ratio) + "x" : "-") + "</td><td>" +
+             time_to_error_cell(s) + "</td><td>" +
              (s.has_double ? num(s.float_vs_double.max_abs, "%.2g") : "-") + "</td><td>" +
              html_escape(s.ref_settings) + "</td><td>" + num(s.ref_vs_low.rmse, "%.2g") +
              "</td></tr>\n";
@@ -210,8 +218,7 @@ std::string bench_svg(const BenchSceneResult& s) {
         }
         d += " H" + num(kLeft + pw);
         g += "<path class=\"pareto\" data-renderer=\"" + std::string(renderer) + "\" d=\"" + d +
-             "\" fill=\"none\" stroke=\"" + (std::string(renderer) == "native" ? "#000" : "#888") +
-             "\" stroke-width=\"2.5\" stroke-opacity=\"0.35\"/>\n";
+             "\" fill=\"none\" " + front_stroke(renderer) + "/>\n";
     }
 
     // One curve per renderer and knob, its points in the knob's order.
@@ -273,12 +280,15 @@ std::string bench_svg(const BenchSceneResult& s) {
     }
     legend += "<circle cx=\"" + num(kW - kRight + 24) + "\" cy=\"" + num(ly) +
               "\" r=\"7\" fill=\"none\" stroke=\"#000\"/><text x=\"" + num(kW - kRight + 42) +
-              "\" y=\"" + num(ly + 4) + "\">Pareto front</text>\n";
-    ly += 16;
-    legend += "<line x1=\"" + num(kW - kRight + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" +
-              num(kW - kRight + 36) + "\" y2=\"" + num(ly) +
-              "\" stroke=\"#000\" stroke-width=\"2.5\" stroke-opacity=\"0.35\"/><text x=\"" +
-              num(kW - kRight + 42) + "\" y=\"" + num(ly + 4) + "\">front (grey: POV-Ray)</text>\n";
+              "\" y=\"" + num(ly + 4) + "\">on a front</text>\n";
+    for (const char* renderer : {"native", "povray"}) {
+        ly += 16;
+        legend += "<line x1=\"" + num(kW - kRight + 12) + "\" y1=\"" + num(ly) + "\" x2=\"" +
+                  num(kW - kRight + 36) + "\" y2=\"" + num(ly) + "\" " + front_stroke(renderer) +
+                  "/><text x=\"" + num(kW - kRight + 42) + "\" y=\"" + num(ly + 4) + "\">" +
+                  (std::string(renderer) == "native" ? "native front" : "POV-Ray's best front") +
+                  "</text>\n";
+    }
     g += legend + "</svg>\n";
     return g;
 }
@@ -325,7 +335,8 @@ std::string bench_html(const BenchResult& r) {
          "<em>POV-Ray adaptive</em> is POV-Ray at its own adaptive anti-aliasing (methods 1 and "
          "2, thresholds, depths, jitter) and, with area lights, its adaptive and jittered area "
          "lights (<code>--povray-front</code>); with the knobs' POV-Ray points it makes "
-         "POV-Ray's best front (grey), and <em>time to error</em> is, at each error of that "
+         "POV-Ray's best front (the pink dashed steps), and <em>time to error</em> is, at each "
+         "error of that "
          "front, POV-Ray's time over the native front's time to the same error "
          "(interpolated in log-log; <em>not reached</em> when the native front stops "
          "above it). <em>Float vs "

@@ -115,9 +115,10 @@ const NamedCompression& named(ExrCompression c) {
 }
 
 std::string write_exr_file(const std::string& file, const Image& img, ExrPixel pixel,
-                           const std::string& colorspace, ExrCompression compression) {
+                           const std::string& colorspace, const ExrCodec& codec) {
     Imf::Header header(img.width, img.height);
-    header.compression() = named(compression).imf;
+    header.compression() = named(codec.method).imf;
+    if (codec.level > 0) header.zipCompressionLevel() = codec.level;
     Imf::addCapDate(header, capture_date());
     const Imf::PixelType type = pixel == ExrPixel::Half ? Imf::HALF : Imf::FLOAT;
     for (const char* c : {"R", "G", "B"})
@@ -154,17 +155,30 @@ std::string write_exr_file(const std::string& file, const Image& img, ExrPixel p
 
 }  // namespace
 
-ExrCompression parse_exr_compression(const std::string& name, const std::string& what) {
+ExrCodec parse_exr_compression(const std::string& name, const std::string& what) {
+    const std::size_t colon = name.find(':');
+    const std::string method = name.substr(0, colon);
     std::string list;
+    ExrCodec found{ExrCompression::Zip, -1};
     for (const NamedCompression& n : kCompressions) {
-        if (name == n.name) return n.c;
         list += (list.empty() ? "" : ", ") + std::string(n.name);
+        if (method != n.name) continue;
+        if (colon == std::string::npos) {
+            found = {n.c, 0};
+            continue;
+        }
+        const std::string level = name.substr(colon + 1);
+        const bool zip = n.c == ExrCompression::Zip || n.c == ExrCompression::Zips;
+        if (zip && level.size() == 1 && level[0] >= '1' && level[0] <= '9')
+            found = {n.c, level[0] - '0'};
     }
-    throw InputError(what + " " + name + ": expected one of " + list);
+    if (found.level >= 0) return found;
+    throw InputError(what + " " + name + ": expected one of " + list +
+                     ", or zip:N or zips:N with a level N from 1 (fastest) to 9");
 }
 
-const char* exr_compression_name(ExrCompression c) {
-    return named(c).name;
+std::string exr_compression_name(const ExrCodec& c) {
+    return std::string(named(c.method).name) + (c.level ? ":" + std::to_string(c.level) : "");
 }
 
 bool exr_lossless(ExrCompression c, ExrPixel pixel) {
@@ -183,10 +197,10 @@ bool exr_lossless(ExrCompression c, ExrPixel pixel) {
 }
 
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel,
-               const std::string& colorspace, ExrCompression compression) {
+               const std::string& colorspace, const ExrCodec& codec) {
     check_buffer(path, img);
     write_atomic(path, [&](const std::string& tmp) {
-        return write_exr_file(tmp, img, pixel, colorspace, compression);
+        return write_exr_file(tmp, img, pixel, colorspace, codec);
     });
 }
 

@@ -18,12 +18,19 @@ enum class ExrPixel { Half, Float };
 /// Dwaa, Dwab are lossy.
 enum class ExrCompression { None, Rle, Zips, Zip, Piz, Pxr24, B44, B44a, Dwaa, Dwab };
 
-/// "none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab" -> the
-/// compression; InputError naming `what` and the list otherwise.
-ExrCompression parse_exr_compression(const std::string& name, const std::string& what);
+/// A compression and, for zip and zips, deflate's level (1 fastest to 9 smallest; 0:
+/// OpenEXR's default), written "zip:1" as OpenImageIO writes it.
+struct ExrCodec {
+    ExrCompression method = ExrCompression::Zip;
+    int level = 0;
+};
+
+/// "none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab", and "zip:N" or
+/// "zips:N" with N in [1, 9] -> the codec; InputError naming `what` and the list otherwise.
+ExrCodec parse_exr_compression(const std::string& name, const std::string& what);
 
 /// The name parse_exr_compression reads.
-const char* exr_compression_name(ExrCompression c);
+std::string exr_compression_name(const ExrCodec& c);
 
 /// Whether every pixel of `pixel` type reads back exactly as written.
 bool exr_lossless(ExrCompression c, ExrPixel pixel);
@@ -34,8 +41,7 @@ bool exr_lossless(ExrCompression c, ExrPixel pixel);
 /// (informational only). The directory must exist. Unwritable path -> InputError("<path>:
 /// cannot write image: <why>").
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel = ExrPixel::Float,
-               const std::string& colorspace = "",
-               ExrCompression compression = ExrCompression::Zip);
+               const std::string& colorspace = "", const ExrCodec& codec = {});
 
 /// Reads any OIIO-readable file (first subimage, data window) as float RGB with values as
 /// stored: no colour conversion (8-bit files give code/255). Grey is expanded to RGB; alpha

@@ -56,10 +56,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "independent of seed 0's (1 spp: pixel centres whatever the seed)")
         ->capture_default_str();
     c->add_option("--exr-compression", a.exr_compression,
-                  "EXR compression (OpenImageIO's names): lossless none, rle, zips, zip, piz; "
-                  "pxr24 (lossless for half only); lossy b44, b44a, dwaa, dwab")
-        ->check(CLI::IsMember(
-            {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}))
+                  "EXR compression (OpenImageIO's names): lossless none, rle, zips, zip, piz "
+                  "(zip:N, zips:N: deflate level N, 1 fastest to 9 smallest); pxr24 (lossless "
+                  "for half only); lossy b44, b44a, dwaa, dwab")
         ->capture_default_str();
     c->add_option("--pixel-type", a.pixel_type, "EXR pixels: float, or half (as POV-Ray's +FE)")
         ->check(CLI::IsMember({"float", "half"}))
@@ -112,8 +111,7 @@ int run_render(const RenderArgs& a) {
     opts.perspective_correct = a.perspective_correct;
     opts.precision = a.precision == "double" ? ShadingPrecision::Double : ShadingPrecision::Float;
     opts.seed = a.seed;
-    const ExrCompression compression =
-        parse_exr_compression(a.exr_compression, "--exr-compression");
+    const ExrCodec compression = parse_exr_compression(a.exr_compression, "--exr-compression");
     const ExrPixel pixel = a.pixel_type == "half" ? ExrPixel::Half : ExrPixel::Float;
     if (!a.visibility.empty()) {
         RenderStats vs;
@@ -162,7 +160,7 @@ int run_render(const RenderArgs& a) {
     // On a line of its own: the summary line's format is what the benchmark parses.
     if (ext == ".exr")
         std::printf("%s: written in %.4g s (%s, %s)\n", a.output.c_str(), write_s,
-                    exr_compression_name(compression), a.pixel_type.c_str());
+                    exr_compression_name(compression).c_str(), a.pixel_type.c_str());
     if (stats.cut_rays)
         std::fprintf(stderr,
                      "specula: warning: %llu reflected or transmitted rays were not traced: a "

@@ -14,9 +14,9 @@ namespace specula {
 inline constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInternal = 3;
 
 // `specula render`'s EXR compression when none is named: chosen by measurement
-// (docs/benchmark.md, "The EXR write"): lossless, and the fastest of those to write a 1080p
-// float image.
-inline constexpr const char* kDefaultExrCompression = "zip";
+// (docs/benchmark.md, "The EXR write"): of the lossless ones the fastest to write a 1080p
+// float image (zip halves the file but takes ten times as long, half the whole process).
+inline constexpr const char* kDefaultExrCompression = "none";
 
 struct RenderArgs {
     std::string scene, output;

@@ -62,14 +62,15 @@ TEST(ImageIo, ExrCompressionsRoundTrip) {
         h = h * 1664525u + 1013904223u;
         v = float(h >> 8) / float(1 << 24) * 4.0f - 0.5f;
     }
-    for (const char* name :
-         {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"}) {
-        const ExrCompression c = parse_exr_compression(name, "--exr-compression");
-        EXPECT_STREQ(exr_compression_name(c), name);
+    for (const char* name : {"none", "rle", "zips", "zip", "zip:1", "zips:9", "piz", "pxr24", "b44",
+                             "b44a", "dwaa", "dwab"}) {
+        const ExrCodec codec = parse_exr_compression(name, "--exr-compression");
+        const ExrCompression c = codec.method;
+        EXPECT_EQ(exr_compression_name(codec), name);
         for (ExrPixel pixel : {ExrPixel::Float, ExrPixel::Half}) {
             SCOPED_TRACE(std::string(name) + (pixel == ExrPixel::Half ? " half" : " float"));
             const std::string f = tmp.file(std::string(name) + ".exr");
-            write_exr(f, img, pixel, "lin_rec709", c);
+            write_exr(f, img, pixel, "lin_rec709", codec);
             const Image back = read_image(f);
             const Image want = pixel == ExrPixel::Half ? round_to_half(img) : img;
             if (exr_lossless(c, pixel)) {
@@ -84,9 +85,11 @@ TEST(ImageIo, ExrCompressionsRoundTrip) {
     }
     EXPECT_TRUE(exr_lossless(ExrCompression::Pxr24, ExrPixel::Half));
     EXPECT_FALSE(exr_lossless(ExrCompression::Pxr24, ExrPixel::Float));
-    EXPECT_EQ(input_error([] { parse_exr_compression("lzw", "--exr-compression"); }),
-              "--exr-compression lzw: expected one of none, rle, zips, zip, piz, pxr24, b44, "
-              "b44a, dwaa, dwab");
+    for (const char* bad : {"lzw", "zip:0", "zip:10", "piz:1", "zip:"})
+        EXPECT_EQ(input_error([&] { parse_exr_compression(bad, "--exr-compression"); }),
+                  "--exr-compression " + std::string(bad) +
+                      ": expected one of none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab, "
+                      "or zip:N or zips:N with a level N from 1 (fastest) to 9");
 }
 
 TEST(ImageIo, HalfExrStoresRoundedValues) {
