@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The trace-time table of the packet hot path: for the nine-sphere scene and three suite scenes
 # scaled to 1920x1080, POV-Ray's trace time (its own statistics, +WT threads), the native render's
-# time and CPU time, and the visibility-only baselines (the same camera and shadow rays through
-# Embree alone, single rays and 8-wide packets). A measurement, not a test.
+# time and CPU time, and the visibility-only baselines (the same ray tree, camera, shadow,
+# reflected and refracted rays, through Embree alone, camera and shadow rays single or in 8-wide
+# packets). A measurement, not a test.
 #   bench/trace_time.sh [BUILD_DIR] [THREADS] [REPEATS]
 # Prints one line per scene and run; take medians (the machine may be shared: compare the CPU
 # columns).

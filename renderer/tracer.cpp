@@ -304,12 +304,9 @@ void Tracer::children(Shade& s, int level, float weight, const Interior& inside,
     if (m_plan.reflection && m.top_layer && s.layer_count) [[unlikely]]
         lower_mirrors(s, total, level, weight, inside, rd, next);
     if (m_plan.reflection && top.reflects && !total) {
-        glm::vec3 r(0.0f);
-        for (const auto& t : top.terms)
-            r += t->reflectivity(sp);
+        const glm::vec3 r = mirror_reflectivity(top, sp);
         if (max3(r) > 0.0f) {
-            // What weighs the ray against adc_bailout: the reflectivity, unless a term says.
-            const float w = top.weighs_reflection ? max3(reflection_weight(top, sp)) : max3(r);
+            const float w = mirror_weight(top, sp, r);
             const RayDifferential dr = rd ? reflected(sp, d, s.front, *rd) : RayDifferential{};
             next.reflects = true;
             next.mirror = r;

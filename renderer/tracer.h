@@ -382,11 +382,26 @@ inline glm::vec3 Tracer::fog_effect(const glm::vec3& o, const glm::vec3& d, floa
     return added + attenuation * c;
 }
 
-// Off the hot path: the few materials that conserve energy or weigh their mirror ray pay here.
-[[gnu::noinline]] inline void conserve_energy(const CompiledMaterial& m, SurfacePoint& sp) {
+/// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).
+inline float max3(const glm::vec3& c) {
+    return std::max(c.r, std::max(c.g, c.b));
+}
+inline float grey(const glm::vec3& c) {
+    return 0.297f * c.r + 0.589f * c.g + 0.114f * c.b;
+}
+
+/// The mirror reflectivity of material m's terms at sp: the mirror ray is traced where it is
+/// non-zero.
+inline glm::vec3 mirror_reflectivity(const CompiledMaterial& m, const SurfacePoint& sp) {
     glm::vec3 r(0.0f);
     for (const auto& t : m.terms)
         r += t->reflectivity(sp);
+    return r;
+}
+
+// Off the hot path: the few materials that conserve energy or weigh their mirror ray pay here.
+[[gnu::noinline]] inline void conserve_energy(const CompiledMaterial& m, SurfacePoint& sp) {
+    const glm::vec3 r = mirror_reflectivity(m, sp);
     sp.transmission *= glm::min(glm::vec3(1.0f), glm::vec3(1.0f) - r);
 }
 
@@ -398,12 +413,9 @@ inline glm::vec3 Tracer::fog_effect(const glm::vec3& o, const glm::vec3& d, floa
     return w;
 }
 
-/// The largest channel, and POV-Ray's greyscale (its transparency cut-off reads it).
-inline float max3(const glm::vec3& c) {
-    return std::max(c.r, std::max(c.g, c.b));
-}
-inline float grey(const glm::vec3& c) {
-    return 0.297f * c.r + 0.589f * c.g + 0.114f * c.b;
+/// What weighs the mirror ray of reflectivity r against adc_bailout: r, unless a term says.
+inline float mirror_weight(const CompiledMaterial& m, const SurfacePoint& sp, const glm::vec3& r) {
+    return m.weighs_reflection ? max3(reflection_weight(m, sp)) : max3(r);
 }
 
 }  // namespace specula

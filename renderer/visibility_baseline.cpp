@@ -97,11 +97,9 @@ class TreeWalker {
             return RayTolerances::leave(P, Ng, err, dir, m_tol.hit);
         };
         if (m_plan.reflection && top.reflects && !total) {
-            glm::vec3 r(0.0f);
-            for (const auto& t : top.terms)
-                r += t->reflectivity(sp);
+            const glm::vec3 r = mirror_reflectivity(top, sp);
             if (max3(r) > 0.0f) {
-                const float w = top.weighs_reflection ? max3(reflection_weight(top, sp)) : max3(r);
+                const float w = mirror_weight(top, sp, r);
                 const glm::vec3 R = reflect_dir(h.d, N);
                 secondary(leave(R), R, level + 1, weight * w, inside,
                           level + 1 > m_scene.max_trace_level);

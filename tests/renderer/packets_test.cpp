@@ -107,14 +107,22 @@ TEST(Packets, DeferredSecondaryHitsGiveTheRecursionsImage) {
     }
 }
 
-TEST(Packets, VisibilityBaselineTracesTheRendersRays) {
-    const Scene s = scene(false);
+// The render's ray counts, and the baseline's with single rays and with packets.
+struct Counted {
     RenderStats r, single, packets;
-    draw(s, true, &r);
+};
+Counted counted(const Scene& s) {
+    Counted c;
+    draw(s, true, &c.r);
     RenderOptions o;
     o.threads = 2;
-    trace_visibility(s, o, false, single);
-    trace_visibility(s, o, true, packets);
+    trace_visibility(s, o, false, c.single);
+    trace_visibility(s, o, true, c.packets);
+    return c;
+}
+
+TEST(Packets, VisibilityBaselineTracesTheRendersRays) {
+    const auto [r, single, packets] = counted(scene(false));
     EXPECT_EQ(single.camera_rays, r.camera_rays);
     EXPECT_EQ(packets.camera_rays, r.camera_rays);
     // Its shadow rays follow the geometric normal, the render's the shading normal: the same
@@ -131,13 +139,8 @@ TEST(Packets, VisibilityBaselineTracesTheRendersRays) {
 TEST(Packets, VisibilityBaselineFollowsTheRaysTree) {
     for (const auto& [max_level, bailout] : {std::pair{5, 1.0 / 255}, std::pair{64, 0.0}}) {
         SCOPED_TRACE("max_trace_level " + std::to_string(max_level));
-        const Scene s = load_scene_text(mirrors_and_glass(max_level, bailout), "t.json");
-        RenderStats r, single, packets;
-        draw(s, true, &r);
-        RenderOptions o;
-        o.threads = 2;
-        trace_visibility(s, o, false, single);
-        trace_visibility(s, o, true, packets);
+        const auto [r, single, packets] =
+            counted(load_scene_text(mirrors_and_glass(max_level, bailout), "t.json"));
         EXPECT_GT(r.secondary_rays, r.camera_rays);
         const double slack = max_level == 5 ? 0.0 : 0.01;
         for (const RenderStats* b : {&single, &packets}) {
