@@ -156,7 +156,8 @@ void set_time_to_error(BenchSceneResult& scene) {
             if (se.renderer == "native")
                 native.push_back(te);
             else
-                povray.push_back({te, p.value});
+                // A knob's point says which knob ("spp 4"); an adaptive one is its own label.
+                povray.push_back({te, se.knob == "adaptive" ? p.value : se.knob + " " + p.value});
         }
     native = pareto_front(native);
     std::sort(povray.begin(), povray.end(),

@@ -119,7 +119,7 @@ TEST(BenchFront, TimeToErrorPerScene) {
     set_time_to_error(s);
     // 12 s at 0.01 is dominated by 8 s at 0.002, and 20 s at 0.03 by 4 s at 0.02.
     ASSERT_EQ(s.time_to_error.size(), 3u);
-    EXPECT_EQ(s.time_to_error[0].povray_value, "1");
+    EXPECT_EQ(s.time_to_error[0].povray_value, "spp 1");
     EXPECT_NEAR(s.time_to_error[0].native_s, 1.0, 1e-12);
     EXPECT_NEAR(s.time_to_error[0].ratio, 3.0, 1e-12);
     EXPECT_EQ(s.time_to_error[1].povray_value, "AM2 A0.3 R2 -J");
