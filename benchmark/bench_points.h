@@ -28,19 +28,27 @@ std::string slurp(const std::filesystem::path& p);
 
 std::string joined(const std::vector<std::string>& v);
 
-// What one point renders: the scene's overrides, samples per pixel, and the native
-// renderer's own options (render's --error-target and --seed; 0 = not given).
+// What one point renders: the scene's overrides, samples per pixel, the native renderer's
+// own options (render's --error-target and --seed; 0 = not given: a reference has a seed of
+// its own, so that it shares no sample with the points it judges), and POV-Ray's own
+// anti-aliasing flags (empty: povray_aa(spp)) and area-light modifiers, for the points of its
+// front.
 struct Setting {
     std::vector<SceneOverride> overrides;
     int spp = 1;
     double error_target = 0;
     std::uint32_t seed = 0;
+    std::vector<std::string> povray_args;
+    std::string area_modifiers;
     std::string key() const {
         std::string k = "spp=" + std::to_string(spp);
         if (error_target > 0) k += " error_target=" + number_text(error_target);
         if (seed) k += " seed=" + std::to_string(seed);
         for (const SceneOverride& o : overrides)
             k += " " + override_text(o);
+        for (const std::string& a : povray_args)
+            k += " " + a;
+        if (!area_modifiers.empty()) k += " area: " + area_modifiers;
         return k;
     }
     // render's arguments for the options above that are given.

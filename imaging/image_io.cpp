@@ -90,10 +90,35 @@ void start_exr_threads() {
 // blocks of 16 lines, R G B channels, OpenEXR's default header (display window = data window,
 // pixel aspect 1, screen window centre 0 and width 1), the time written as OIIO stamps it, and
 // the colour space as a string.
+struct NamedCompression {
+    ExrCompression c;
+    const char* name;
+    Imf::Compression imf;
+};
+constexpr NamedCompression kCompressions[] = {
+    {ExrCompression::None, "none", Imf::NO_COMPRESSION},
+    {ExrCompression::Rle, "rle", Imf::RLE_COMPRESSION},
+    {ExrCompression::Zips, "zips", Imf::ZIPS_COMPRESSION},
+    {ExrCompression::Zip, "zip", Imf::ZIP_COMPRESSION},
+    {ExrCompression::Piz, "piz", Imf::PIZ_COMPRESSION},
+    {ExrCompression::Pxr24, "pxr24", Imf::PXR24_COMPRESSION},
+    {ExrCompression::B44, "b44", Imf::B44_COMPRESSION},
+    {ExrCompression::B44a, "b44a", Imf::B44A_COMPRESSION},
+    {ExrCompression::Dwaa, "dwaa", Imf::DWAA_COMPRESSION},
+    {ExrCompression::Dwab, "dwab", Imf::DWAB_COMPRESSION},
+};
+
+const NamedCompression& named(ExrCompression c) {
+    for (const NamedCompression& n : kCompressions)
+        if (n.c == c) return n;
+    return kCompressions[3];
+}
+
 std::string write_exr_file(const std::string& file, const Image& img, ExrPixel pixel,
-                           const std::string& colorspace) {
+                           const std::string& colorspace, const ExrCodec& codec) {
     Imf::Header header(img.width, img.height);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    header.compression() = named(codec.method).imf;
+    if (codec.level > 0) header.zipCompressionLevel() = codec.level;
     Imf::addCapDate(header, capture_date());
     const Imf::PixelType type = pixel == ExrPixel::Half ? Imf::HALF : Imf::FLOAT;
     for (const char* c : {"R", "G", "B"})
@@ -130,11 +155,53 @@ std::string write_exr_file(const std::string& file, const Image& img, ExrPixel p
 
 }  // namespace
 
+ExrCodec parse_exr_compression(const std::string& name, const std::string& what) {
+    const std::size_t colon = name.find(':');
+    const std::string method = name.substr(0, colon);
+    std::string list;
+    ExrCodec found{ExrCompression::Zip, -1};
+    for (const NamedCompression& n : kCompressions) {
+        list += (list.empty() ? "" : ", ") + std::string(n.name);
+        if (method != n.name) continue;
+        if (colon == std::string::npos) {
+            found = {n.c, 0};
+            continue;
+        }
+        const std::string level = name.substr(colon + 1);
+        const bool zip = n.c == ExrCompression::Zip || n.c == ExrCompression::Zips;
+        if (zip && level.size() == 1 && level[0] >= '1' && level[0] <= '9')
+            found = {n.c, level[0] - '0'};
+    }
+    if (found.level >= 0) return found;
+    throw InputError(what + " " + name + ": expected one of " + list +
+                     ", or zip:N or zips:N with a level N from 1 (fastest) to 9");
+}
+
+std::string exr_compression_name(const ExrCodec& c) {
+    return std::string(named(c.method).name) + (c.level ? ":" + std::to_string(c.level) : "");
+}
+
+bool exr_lossless(ExrCompression c, ExrPixel pixel) {
+    switch (c) {
+        case ExrCompression::None:
+        case ExrCompression::Rle:
+        case ExrCompression::Zips:
+        case ExrCompression::Zip:
+        case ExrCompression::Piz:
+            return true;
+        case ExrCompression::Pxr24:
+            return pixel == ExrPixel::Half;
+        default:
+            return false;
+    }
+}
+
 void write_exr(const std::string& path, const Image& img, ExrPixel pixel,
-               const std::string& colorspace) {
+               const std::string& colorspace, const ExrCodec& codec) {
     check_buffer(path, img);
-    write_atomic(
-        path, [&](const std::string& tmp) { return write_exr_file(tmp, img, pixel, colorspace); });
+    write_atomic(path, [&](const std::string& tmp) {
+        return write_exr_file(tmp, img, pixel, colorspace, codec);
+    });
 }
 
 Image read_image(const std::string& path) {

@@ -59,7 +59,9 @@ struct RenderOptions {
     /// RMSE: linear RGB, per channel.
     double error_target = 0;
     int max_spp = 256;  // adaptive sampling's cap, in [1, 65536]
-    /// Seeds the pixels' sample patterns (renderer/sampler.h): the same seed, the same image.
+    /// Seeds the pixels' sample patterns (renderer/sampler.h): the same seed, the same image;
+    /// another seed, samples independent of it, so that a reference shares none with the
+    /// images it judges. No effect at 1 spp (pixel centres).
     std::uint32_t seed = 0;
 };
 
@@ -96,11 +98,14 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
              const Registry& reg = Registry::global());
 
-/// The visibility-only baseline: the camera rays `render` traces and, from each
-/// hit, the shadow rays of every shadow-casting light in front of it (the geometric normal
-/// turned to the viewer), through Embree alone with no shading at all. `packets`: 8-wide
-/// (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds (the
-/// tracing alone, after the scene is built) and the ray counts.
+/// The visibility-only baseline: the camera rays `render` traces, the reflected, refracted
+/// and continued rays of the ray tree their materials ask for (to max_trace_level, gated by
+/// adc_bailout on the weights of the materials' constant coefficients about the geometric
+/// normal, and by each sample's budget, one ray at a time as the render's), and from every hit
+/// the shadow rays of each shadow-casting light in front of it (the geometric normal turned to
+/// the viewer), through Embree alone with no shading. `packets`: camera and shadow rays
+/// 8-wide (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds
+/// (the tracing alone, after the scene is built) and the ray counts.
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
                       RenderStats& stats, const Registry& reg = Registry::global());
 

@@ -14,6 +14,11 @@ namespace specula {
 
 inline constexpr int kExitOk = 0, kExitFailed = 1, kExitBadInput = 2, kExitInternal = 3;
 
+// `specula render`'s EXR compression when none is named: chosen by measurement
+// (docs/benchmark.md, "The EXR write"): of the lossless ones the fastest to write a 1080p
+// float image (zip halves the file but takes ten times as long, half the whole process).
+inline constexpr const char* kDefaultExrCompression = "none";
+
 struct RenderArgs {
     std::string scene, output;
     int spp = 1, threads = 0;
@@ -26,6 +31,8 @@ struct RenderArgs {
     double error_target = 0;            // > 0: adaptive sampling (renderer/adaptive.h)
     int max_spp = 256;                  // adaptive sampling's cap
     std::uint32_t seed = 0;             // the pixels' sample patterns
+    std::string exr_compression = kDefaultExrCompression;
+    std::string pixel_type = "float";  // the EXR's: float or half
 };
 void add_render_command(CLI::App& app, RenderArgs& a);
 int run_render(const RenderArgs& a);
@@ -79,6 +86,7 @@ struct BenchArgs {
     int repetitions = 3, threads = 0, ref_spp = 0;
     std::string resolution;  // "WxH"; "": each scene's own
     bool no_povray = false;
+    std::string povray_front = "quick";  // POV-Ray's adaptive settings: none, quick, full
     std::string povray;
     double timeout = 600;
 };
