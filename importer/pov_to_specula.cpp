@@ -162,6 +162,10 @@ json binding(const Pattern& p, int c, const std::vector<Step>& outer, const Regi
                 throw SyntaxError(sub->at,
                                   "a pattern in the map of a turbulent pattern is not "
                                   "supported by import (POV-Ray reads it at the turbulent point)");
+            if (p.uv)
+                throw SyntaxError(sub->at,
+                                  "a pattern in the map of a uv-mapped pattern is not supported "
+                                  "by import (POV-Ray reads it at (u, v, 0))");
             out = binding(with_default_map(*sub->pattern, maps), c, around, reg, maps);
         } else {
             const std::array<double, 5>& colour = sub ? sub->colour : e.colour;

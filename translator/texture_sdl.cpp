@@ -109,9 +109,15 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
 // pattern first undoes the enclosing placement to stand, like Specula's, directly in object
 // space. A turbulent enclosing pattern (but marble and wood, whose turbulence is part of
 // their value, and Specula's noise, written as a function) moves that point by its
-// turbulence, which no step undoes: that is refused, `where` naming the entry.
+// turbulence, which no step undoes, and a uv-mapped one hands them (u, v, 0): both are
+// refused, `where` naming the entry.
 std::string undo(const PatternBinding* outer, const std::string& where) {
     if (!outer) return "";
+    // A uv-mapped pattern hands its entries the (u, v, 0) it read, not the object's point.
+    if (outer->mapping == Mapping::UV)
+        throw InputError(where +
+                         ": POV-Ray reads the entries of a uv-mapped pattern's map at (u, v, 0); a "
+                         "solid pattern within them has no POV-Ray form");
     const ParamSet& p = outer->pattern.params;
     const bool own = outer->pattern.type == "marble" || outer->pattern.type == "wood";
     const bool function = p.has("noise") && p.str("noise") == "specula";

@@ -76,6 +76,11 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
             if (!std::isfinite(e.value) || std::abs(e.value) > kMaxMapValue)
                 throw InputError(value_at + ": expected a map value in [-1e6, 1e6], got " +
                                  format_number(e.value));
+            // A negative weight would take the mean outside its entries, and the input out of
+            // the range its entries are checked against (POV-Ray takes any).
+            if (traits.style == MapStyle::Average && e.value < 0)
+                throw InputError(value_at + ": expected an average's weight >= 0, got " +
+                                 format_number(e.value));
         }
         if (i < req.subs.size() && req.subs[i]) {
             // The entry is a pattern feeding the same input: validated as one, where written.

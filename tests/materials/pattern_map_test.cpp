@@ -182,6 +182,14 @@ TEST(PatternMap, APatternWithinATurbulentPatternsMapHasNoPovRayForm) {
                          "POV-Ray reads the entries of a turbulent pattern's map at its "
                          "turbulent point"));
     EXPECT_TRUE(contains(export_povray(sphere_with(colour("wood"))), "pigment_map {"));
+    // A uv-mapped pattern hands its entries (u, v, 0): a solid entry has no POV-Ray form.
+    const Material uv =
+        Material::lambert().color(bind("gradient")
+                                      .uv_mapping()
+                                      .entry(0, glm::dvec3(1, 0, 0))
+                                      .entry(1, bind("checker").colors({{0, 0, 1}, {1, 1, 1}})));
+    EXPECT_TRUE(contains(input_error([&] { export_povray(sphere_with(uv)); }),
+                         "POV-Ray reads the entries of a uv-mapped pattern's map at (u, v, 0)"));
 }
 
 // A term input whose map holds a pattern becomes a texture_map holding a patterned texture.
@@ -226,6 +234,9 @@ TEST(PatternMap, AnAverageIsTheWeightedMeanOfItsEntries) {
     json j = json::parse(kScene);
     j["materials"]["m"]["color"] =
         json::parse(R"({"pattern": "average", "map": [[1, [1, 0, 0]], [-1, [0, 1, 0]]]})");
+    EXPECT_EQ(specula::testing::load_error(j.dump()),
+              "t.json: /materials/m/color/map/1/0: expected an average's weight >= 0, got -1");
+    j["materials"]["m"]["color"]["map"] = json::parse("[[0, [1, 0, 0]], [0, [0, 1, 0]]]");
     EXPECT_EQ(specula::testing::load_error(j.dump()),
               "t.json: /materials/m/color/map: the weights (entry values) of an average sum to 0");
 }

@@ -7,8 +7,9 @@
  *
  * No parameters and no value of its own: only its map matters, whose entries are usually
  * patterns of their own (docs/scene-format.md "Patterns within a map"); as a normal, the mean
- * of its normal_map's perturbed normals, unit in its frame, normalised after. The weights may
- * be any numbers whose sum is not 0.
+ * of its normal_map's perturbed normals, unit in its frame, normalised after. A colour's or a
+ * number's weights are >= 0, not all 0 (a negative one would take the mean out of its
+ * entries' range; POV-Ray takes any); a normal's may be any whose sum is not 0.
  *
  * POV-Ray: `average pigment_map { [w P] ... }` and `average normal_map { [w N] ... }`
  * (docs/povray-semantics.md 11.9), whose entries read the point after the average's own
