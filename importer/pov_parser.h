@@ -125,21 +125,26 @@ class Parser {
     bool block_keyword(const Token& t) const;
     Finish finish(const Token& keyword, const Finish* base = nullptr);
     void reflection(Finish& f);
-    Pigment pigment(const Token& keyword);
+    /// A pigment block; with `base`, it modifies that pigment (a texture's, as POV-Ray's
+    /// Parse_Pigment does): its modifiers add to the base's, a pattern keyword retypes it.
+    Pigment pigment(const Token& keyword, const Pigment* base = nullptr);
     /// A pigment's inside up to the symbol `close` (`}` of a block, `]` of a map entry).
-    Pigment pigment_body(const Token& at, const char* close);
+    Pigment pigment_body(const Token& at, const char* close, const Pigment* base = nullptr);
+    /// A pattern keyword and its own arguments (gradient's direction, a spiral's arms), as a
+    /// new pattern or, with `base`, as the base retyped (pattern_start in pov_pigment_blocks).
+    Pattern pattern_start(const Token& keyword, const Pattern* base);
     /// A pigment_map's [value PIGMENT_BODY] entries (a list pattern's pigments are read where
     /// the pattern is).
     void pigment_map(Pattern& p, const Token& keyword);
     void blend_entries(const Token& keyword, const char* map, bool average,
                        const std::function<void(double, const Token&)>& entry);
-    /// A normal's inside up to the symbol `close`.
-    Normal normal_body(const Token& at, const char* close);
+    /// A normal's inside up to the symbol `close`; `base` as for pigment_body.
+    Normal normal_body(const Token& at, const char* close, const Normal* base = nullptr);
     void normal_map(Normal& n, const Token& keyword);
     bool pattern_modifier(Pattern& p, const Token& t);
     bool transform_step(std::vector<Step>& steps, const Token& t);
     ColourMap colour_map(const Token& keyword);
-    Normal normal(const Token& keyword);
+    Normal normal(const Token& keyword, const Normal* base = nullptr);
     Interior interior(const Token& keyword);
     Texture texture(const Token& keyword);
     Texture texture_body(const Token& keyword, const char* close);
@@ -177,5 +182,10 @@ class Parser {
     int m_depth = 0;         // nesting of includes and macro calls, bounded
     long long m_tokens = 0;  // tokens read, bounded
 };
+
+/// Moves the patterns of a layer's pigment and normal by `steps`, as POV-Ray transforms a
+/// texture's pigment and normal when the transformation is read: a pigment or normal block
+/// read later is not moved by it (pov_texture_blocks.cpp).
+void settle_steps(TextureLayer& layer, const std::vector<Step>& steps);
 
 }  // namespace specula::pov

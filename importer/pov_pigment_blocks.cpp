@@ -11,9 +11,9 @@
 
 namespace specula::pov {
 
-Pigment Parser::pigment(const Token& k) {
+Pigment Parser::pigment(const Token& k, const Pigment* base) {
     expect_open("pigment");
-    return pigment_body(k, "}");
+    return pigment_body(k, "}", base);
 }
 
 // The [value BODY] entries of a pigment_map or normal_map, up to its '}': each entry's value
@@ -49,36 +49,72 @@ void Parser::pigment_map(Pattern& p, const Token& k) {
     });
 }
 
-Pigment Parser::pigment_body(const Token& k, const char* close) {
-    Pigment pg;
+namespace {
+
+// The patterns whose own wave is the triangle wave (the others' is the ramp).
+bool triangle_wave_by_default(const std::string& name) {
+    return name == "marble" || name == "wood" || name == "spiral1" || name == "spiral2";
+}
+
+}  // namespace
+
+// A pattern keyword in a block that modifies a pattern retypes it, as POV-Ray's Parse_Pattern
+// does: the transformations, turbulence, frequency, phase, wave and map stay, the pattern's
+// own parameters go (crackle's, brick's, agate's, a gradient's direction, an image's file),
+// and marble, wood and the spirals set the triangle wave. A list pattern brings its own list.
+Pattern Parser::pattern_start(const Token& t, const Pattern* base) {
+    const bool list = list_entries(t.text) > 0;
+    Pattern p;
+    if (base) {
+        if (list_entries(base->name) > 0 && !list)
+            unsupported(t, "a pattern retyping the list pattern '" + base->name + "'");
+        p = *base;
+        for (const char* own : {"direction", "arms", "metric", "offset", "form", "solid",
+                                "agate_turb", "mortar", "brick_size"})
+            p.numbers.erase(own);
+        p.strings.clear();
+        if (p.wave.empty() && triangle_wave_by_default(base->name)) p.wave = "triangle";
+        if (triangle_wave_by_default(t.text)) p.wave.clear();
+        if (list) {
+            p.map.clear();
+            p.pigments.clear();
+        }
+    }
+    p.name = t.text == "spotted" ? "bozo" : t.text;
+    p.at = t.at;
+    if (t.text == "gradient") p.numbers["direction"] = vector(3);
+    if (t.text == "spiral1" || t.text == "spiral2") p.numbers["arms"] = scalar(number());
+    return p;
+}
+
+Pigment Parser::pigment_body(const Token& k, const char* close, const Pigment* base) {
+    Pigment pg = base ? *base : Pigment{};
     pg.at = k.at;
-    bool first = true, uv = false;
+    // POV-Ray takes an identifier first, then the pattern's type (or a colour), then modifiers.
+    bool first = true, type_allowed = true, uv = false;
     for (;;) {
         const Token t = next();
         if (t.symbol(close)) {
             if (uv && pg.pattern) pg.pattern->uv = true;
             return pg;
         }
-        if (t.word("uv_mapping") && !pg.pattern) {  // before the pattern: it applies to it
+        if (t.word("uv_mapping") && type_allowed) {  // before the pattern: it applies to it
             uv = true;
             continue;
         }
-        const bool at_start = first;
-        first = false;
+        const bool at_start = first, typing = type_allowed;
+        first = type_allowed = false;
         if (at_start && copy_identifier(t, pg)) {
             pg.at = k.at;
+            type_allowed = true;
             continue;
         }
-        if (at_start && t.word("image_map")) {
+        if (typing && t.word("image_map")) {
             pg.pattern = image_map(t, nullptr);
             continue;
         }
-        if (at_start && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
-            Pattern p;
-            p.name = t.text == "spotted" ? "bozo" : t.text;
-            p.at = t.at;
-            if (t.text == "gradient") p.numbers["direction"] = vector(3);
-            if (t.text == "spiral1" || t.text == "spiral2") p.numbers["arms"] = scalar(number());
+        if (typing && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
+            Pattern p = pattern_start(t, pg.pattern ? &*pg.pattern : nullptr);
             if (const int n = list_entries(t.text); n > 0) {
                 p.list = true;
                 // Optional colours: checker A, B.
@@ -97,6 +133,12 @@ Pigment Parser::pigment_body(const Token& k, const char* close) {
                 }
             }
             pg.pattern = std::move(p);
+            continue;
+        }
+        if (typing && pg.pattern && starts_colour(t)) {  // a colour makes the pigment solid
+            pg.pattern.reset();
+            unget(t);
+            pg.colour = colour();
             continue;
         }
         if (pg.pattern && t.word("pigment_map")) {
@@ -122,9 +164,9 @@ Pigment Parser::pigment_body(const Token& k, const char* close) {
     }
 }
 
-Normal Parser::normal(const Token& k) {
+Normal Parser::normal(const Token& k, const Normal* base) {
     expect_open("normal");
-    return normal_body(k, "}");
+    return normal_body(k, "}", base);
 }
 
 void Parser::normal_map(Normal& n, const Token& k) {
@@ -134,10 +176,12 @@ void Parser::normal_map(Normal& n, const Token& k) {
     });
 }
 
-Normal Parser::normal_body(const Token& k, const char* close) {
-    Normal n;
+Normal Parser::normal_body(const Token& k, const char* close, const Normal* base) {
+    Normal n = base ? *base : Normal{};
     n.at = k.at;
-    bool first = true;
+    // As for a pigment: an identifier, the pattern's type, then (as POV-Ray reads it whether
+    // or not a type came) the amount, then modifiers.
+    bool first = true, type_allowed = true, amount_allowed = true;
     for (;;) {
         const Token t = next();
         if (t.symbol(close)) return n;
@@ -145,32 +189,37 @@ Normal Parser::normal_body(const Token& k, const char* close) {
             n.pattern.uv = true;
             continue;
         }
-        const bool at_start = first;
-        first = false;
-        if (at_start && copy_identifier(t, n)) continue;
-        if (at_start && t.word("bump_map")) {
+        const bool at_start = first, typing = type_allowed, amount = amount_allowed;
+        first = type_allowed = amount_allowed = false;
+        if (at_start && copy_identifier(t, n)) {
+            n.at = k.at;
+            type_allowed = amount_allowed = true;
+            continue;
+        }
+        if (typing && t.word("bump_map")) {
             const bool uv = n.pattern.uv;
             n.pattern = image_map(t, &n);
             n.pattern.uv = uv;
             continue;
         }
-        if (at_start && t.kind == Token::Kind::Identifier) {
-            if (pattern_names().count(t.text)) {
-                n.pattern.name = t.text;
-                n.pattern.at = t.at;
-                if (t.text == "gradient") n.pattern.numbers["direction"] = vector(3);
-                if (t.text == "spiral1" || t.text == "spiral2")
-                    n.pattern.numbers["arms"] = scalar(number());
-                // A list pattern's normals come first (checker normal { A }, normal { B }).
-                if (const int count = list_entries(t.text); count > 0)
-                    for (int i = 0; i < count && peek().word("normal"); ++i) {
-                        n.normal_map.emplace_back(i,
-                                                  std::make_shared<const Normal>(normal(next())));
-                        if (peek().symbol(",")) next();
-                    }
-                if (starts_float(peek())) n.bump_size = number();
-                continue;
+        if (typing && t.kind == Token::Kind::Identifier && pattern_names().count(t.text)) {
+            n.pattern = pattern_start(t, n.pattern.name.empty() ? nullptr : &n.pattern);
+            // A list pattern's normals come first (checker normal { A }, normal { B }).
+            if (const int count = list_entries(t.text); count > 0) {
+                n.normal_map.clear();
+                for (int i = 0; i < count && peek().word("normal"); ++i) {
+                    n.normal_map.emplace_back(i, std::make_shared<const Normal>(normal(next())));
+                    if (peek().symbol(",")) next();
+                }
             }
+            if (peek().symbol(",")) next();
+            amount_allowed = true;
+            continue;
+        }
+        if (amount && !t.symbol(",") && starts_float(t)) {
+            unget(t);
+            n.bump_size = number();
+            continue;
         }
         if (t.word("bump_size")) {
             n.bump_size = number();

@@ -184,15 +184,25 @@ void Parser::object_modifier(Object& o, const Token& t) {
             o.texture->layers.push_back(std::move(l));
             o.layer_steps.push_back(o.transform.size());
         }
-    } else if (t.word("pigment")) {
+    } else if (t.word("pigment") || t.word("normal")) {
         TextureLayer& l = only_layer();
-        l.pigment = pigment(t);
+        if (l.pattern) unsupported(t, "'" + t.text + "' on an object with a patterned texture");
+        // The block modifies the texture's pigment or normal where the object's steps so far
+        // have moved it; they do not move the block's own.
+        settle_steps(l, l.transform);
+        l.transform.clear();
+        const std::vector<Step> moved(
+            o.transform.begin() + std::ptrdiff_t(std::min(o.layer_steps[0], o.transform.size())),
+            o.transform.end());
+        settle_steps(l, moved);
+        o.layer_steps[0] = o.transform.size();
+        if (t.text == "pigment")
+            l.pigment = pigment(t, l.pigment ? &*l.pigment : nullptr);
+        else
+            l.normal = normal(t, l.normal ? &*l.normal : nullptr);
     } else if (t.word("finish")) {
         TextureLayer& l = only_layer();
         l.finish = finish(t, l.finish ? &*l.finish : nullptr);
-    } else if (t.word("normal")) {
-        TextureLayer& l = only_layer();
-        l.normal = normal(t);
     } else if (t.word("interior")) {
         o.interior = interior(t);
     } else if (t.word("material")) {

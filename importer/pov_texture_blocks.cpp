@@ -8,6 +8,15 @@
 
 namespace specula::pov {
 
+void settle_steps(TextureLayer& l, const std::vector<Step>& steps) {
+    if (l.pigment && l.pigment->pattern)
+        l.pigment->pattern->transform.insert(l.pigment->pattern->transform.end(), steps.begin(),
+                                             steps.end());
+    if (l.normal && !l.normal->pattern.name.empty())
+        l.normal->pattern.transform.insert(l.normal->pattern.transform.end(), steps.begin(),
+                                           steps.end());
+}
+
 Texture Parser::texture(const Token& k) {
     expect_open("texture");
     return texture_body(k, "}");
@@ -31,10 +40,17 @@ Texture Parser::texture_body(const Token& k, const char* close) {
         TextureLayer& target = from_identifier && !tx.layers.empty() ? tx.layers.back() : layer;
         if (t.word("uv_mapping")) {
             uv = true;
-        } else if (t.word("pigment")) {
-            target.pigment = pigment(t);
-        } else if (t.word("normal")) {
-            target.normal = normal(t);
+        } else if (t.word("pigment") || t.word("normal")) {
+            if (target.pattern)
+                unsupported(t, "a " + t.text + " on a patterned texture (give it to its textures)");
+            // The block modifies the layer's pigment or normal as it stands, moved by the
+            // steps read so far; the steps read later move it too.
+            settle_steps(target, target.transform);
+            target.transform.clear();
+            if (t.text == "pigment")
+                target.pigment = pigment(t, target.pigment ? &*target.pigment : nullptr);
+            else
+                target.normal = normal(t, target.normal ? &*target.normal : nullptr);
         } else if (t.word("finish")) {
             target.finish = finish(t, target.finish ? &*target.finish : nullptr);
         } else if (transform_step(target.transform, t)) {
@@ -84,16 +100,7 @@ Texture Parser::texture_body(const Token& k, const char* close) {
 }
 
 void Parser::texture_pattern(TextureLayer& layer, const Token& t) {
-    Pattern p;
-    p.name = t.text == "spotted" ? "bozo" : t.text;
-    p.at = t.at;
-    if (t.text == "gradient") p.numbers["direction"] = vector(3);
-    if (t.text == "spiral1" || t.text == "spiral2") {
-        Vec arms;
-        arms.size = 1;
-        arms.v[0] = number();
-        p.numbers["arms"] = arms;
-    }
+    Pattern p = pattern_start(t, nullptr);
     p.list = list_entries(t.text) > 0;
     layer.pattern = std::move(p);
 }

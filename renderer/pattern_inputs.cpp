@@ -21,7 +21,9 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
 }
 
 // Where binding b reads its pattern at si, with the footprint when the pattern filters.
-PatternPoint pattern_point(const CompiledBinding& b, const SurfaceInteraction& si,
+// Inlined into both callers: it runs for every patterned input of every hit, and a call
+// costs as much as its uv-free arithmetic.
+[[gnu::always_inline]] inline PatternPoint pattern_point(const CompiledBinding& b, const SurfaceInteraction& si,
                            const glm::dmat3& object_from_render) {
     PatternPoint pp;
     const glm::dmat3 placement(b.from_object);
@@ -81,9 +83,17 @@ const float* bound_inputs(const CompiledMaterial& m, const SurfaceInteraction& s
     transmit = 0.0f;
     std::copy(m.record.begin(), m.record.end(), buf);
     for (const CompiledBinding& b : m.bindings) {
-        const PatternColor pc = output(b, si, object_from_render);
-        const glm::dvec3& out = pc.rgb;
-        transmit = std::max(transmit, float(pc.transmit));
+        glm::dvec3 out;
+        if (!b.subs.empty() || b.direct) {
+            const PatternColor pc = output(b, si, object_from_render);
+            out = pc.rgb;
+            transmit = std::max(transmit, float(pc.transmit));
+        } else {  // a map of constants, the common case, without the recursion's calls
+            const double v = b.style == MapStyle::Average
+                                 ? 0.0
+                                 : b.pattern->value(pattern_point(b, si, object_from_render).q, si);
+            out = lookup(b.map, b.style, v);
+        }
         buf[b.slot] = float(out.x);
         if (b.colour) {
             buf[b.slot + 1] = float(out.y);

@@ -28,16 +28,17 @@ TileWorker::~TileWorker() {
     m_ctx.totals.skipped += m_count.skipped;
 }
 
-void TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
+template <class Pixel>
+const glm::vec3* TileWorker::trace_pixels(int k, int count, Pixel pixel, glm::vec3* out) {
     const CameraFrame& cam = m_ctx.prep.cam;
     const glm::vec3 origin(cam.origin);
     const int width = m_ctx.prep.local.width, height = m_ctx.prep.local.height;
     m_rays.resize(count);
     m_rds.clear();
     for (int j = 0; j < count; ++j) {
-        const std::uint32_t pixel = pixels[j];
-        const int x = int(pixel % std::uint32_t(width)), y = int(pixel / std::uint32_t(width));
-        const glm::vec2 s = sample_position(k, m_ctx.position_count, pixel, m_seed);
+        int x = 0, y = 0;
+        const std::uint32_t index = pixel(j, x, y);
+        const glm::vec2 s = sample_position(k, m_ctx.position_count, index, m_seed);
         // The ray is built in double, as POV-Ray does, then handed over.
         const glm::dvec3 dd = camera_ray(cam, x + s.x, y + s.y, width, height);
         m_rays.set(j, origin, glm::vec3(glm::normalize(dd)), m_ctx.prep.tol.hit,
@@ -47,8 +48,44 @@ void TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
                                                 glm::vec3(cam.up), width, height));
     }
     m_count.camera += std::uint64_t(count);
-    m_colour.resize(std::size_t(count));
-    m_tracer.trace_camera(m_rays, m_rds, m_ctx.at_camera, m_colour.data());
+    if (!out) {
+        m_colour.resize(std::size_t(count));
+        out = m_colour.data();
+    }
+    m_tracer.trace_camera(m_rays, m_rds, m_ctx.at_camera, out);
+    return out;
+}
+
+const glm::vec3* TileWorker::trace(int k, const TilePixels& t, glm::vec3* out) {
+    const int across = t.x1 - t.x0;
+    const std::uint32_t width = std::uint32_t(m_ctx.prep.local.width);
+    // Row by row, stepping the coordinates: no division per pixel.
+    int x = t.x0, y = t.y0;
+    return trace_pixels(
+        k, across * (t.y1 - t.y0),
+        [&](int, int& px, int& py) {
+            px = x;
+            py = y;
+            const std::uint32_t index = std::uint32_t(y) * width + std::uint32_t(x);
+            if (++x == t.x1) {
+                x = t.x0;
+                ++y;
+            }
+            return index;
+        },
+        out);
+}
+
+const glm::vec3* TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
+    const std::uint32_t width = std::uint32_t(m_ctx.prep.local.width);
+    return trace_pixels(
+        k, count,
+        [&](int j, int& x, int& y) {
+            x = int(pixels[j] % width);
+            y = int(pixels[j] / width);
+            return pixels[j];
+        },
+        nullptr);
 }
 
 namespace {
@@ -71,19 +108,17 @@ struct Grid {
     int tiles() const { return tiles_x * tiles_y; }
 };
 
-// Runs tile(worker, pixels of the tile) over every tile, in parallel; progress reports the
-// tiles counted in `done` (over all passes) out of `total`.
+// Runs tile(worker, tile) over every tile, in parallel; progress reports the tiles counted in
+// `done` (over all passes) out of `total`.
 template <class F>
 void each_tile(const TileContext& ctx, const Grid& g, std::atomic<int>& done, int total, F tile) {
     for_tiles(g.tiles_x, g.tiles_y, ctx.opts.threads, [&](const TileBlock& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         const FlushDenormals ftz;
         TileWorker worker(ctx);
-        std::vector<std::uint32_t> pixels;
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
-                tile_indices(tile_pixels(tx, ty, g.width, g.height), g.width, pixels);
-                tile(worker, pixels);
+                tile(worker, tile_pixels(tx, ty, g.width, g.height));
                 const int d = ++done;
                 if (ctx.opts.progress) ctx.opts.progress(d, total);
             }
@@ -96,20 +131,21 @@ void render_fixed(const TileContext& ctx, Image& img) {
     const Grid g(ctx.prep.local);
     const int spp = ctx.opts.spp;
     std::atomic<int> done{0};
-    each_tile(ctx, g, done, g.tiles(), [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
-        const int n = int(px.size());
-        ScratchVector<glm::vec3> sum;
-        sum.resize(px.size());
-        // One batch per sample: the tile's camera rays, row by row, summed in sample order.
+    each_tile(ctx, g, done, g.tiles(), [&](TileWorker& w, const TilePixels& t) {
+        const std::size_t n = std::size_t((t.x1 - t.x0) * (t.y1 - t.y0));
+        glm::vec3* sum = w.sums(n);
+        // One batch per sample: the tile's camera rays, row by row, summed in sample order;
+        // the first lands in the sum itself.
         for (int k = 0; k < spp; ++k) {
-            w.trace(k, px.data(), n);
-            for (int i = 0; i < n; ++i)
-                sum[std::size_t(i)] = k ? sum[std::size_t(i)] + w.colour()[i] : w.colour()[i];
+            const glm::vec3* c = w.trace(k, t, k ? nullptr : sum);
+            if (k)
+                for (std::size_t i = 0; i < n; ++i)
+                    sum[i] += c[i];
         }
-        for (int i = 0; i < n; ++i)
-            img.set(int(px[std::size_t(i)] % std::uint32_t(g.width)),
-                    int(px[std::size_t(i)] / std::uint32_t(g.width)),
-                    sum[std::size_t(i)] / float(spp));
+        std::size_t i = 0;
+        for (int y = t.y0; y < t.y1; ++y)
+            for (int x = t.x0; x < t.x1; ++x)
+                img.set(x, y, sum[i++] / float(spp));
     });
 }
 
@@ -144,13 +180,15 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
     // Each pass writes only its own tiles' pixels and reads others only between passes, so
     // the image does not depend on the order tiles run in.
     const auto add = [&](TileWorker& w, int k, const std::uint32_t* px, int n) {
-        w.trace(k, px, n);
+        const glm::vec3* c = w.trace(k, px, n);
         for (int j = 0; j < n; ++j) {
-            sum[px[j]] += w.colour()[j];
-            moments[px[j]].add(w.colour()[j]);
+            sum[px[j]] += c[j];
+            moments[px[j]].add(c[j]);
         }
     };
-    each_tile(ctx, g, done, total, [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
+    each_tile(ctx, g, done, total, [&](TileWorker& w, const TilePixels& t) {
+        std::vector<std::uint32_t> px;
+        tile_indices(t, g.width, px);
         for (int k = 0; k < first; ++k)
             add(w, k, px.data(), int(px.size()));
     });
@@ -160,9 +198,10 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
                 neighbourhood_error(moments, g.width, g.height, x, y);
     while (choose_refinements(moments, rank, target2, max_spp, refine) > 0) {
         total += g.tiles();
-        each_tile(ctx, g, done, total, [&](TileWorker& w, const std::vector<std::uint32_t>& px) {
+        each_tile(ctx, g, done, total, [&](TileWorker& w, const TilePixels& t) {
+            std::vector<std::uint32_t> px, batch;
+            tile_indices(t, g.width, px);
             // Each chosen pixel's samples [n, next), one batch per sample index.
-            std::vector<std::uint32_t> batch;
             int from = max_spp, to = 0;
             for (const std::uint32_t p : px)
                 if (refine[p]) {

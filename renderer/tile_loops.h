@@ -46,19 +46,30 @@ class SPECULA_RENDERER_INTERNAL TileWorker {
     TileWorker(const TileWorker&) = delete;
     TileWorker& operator=(const TileWorker&) = delete;
 
-    // Traces sample k of each of `count` pixels (image indices y * width + x); colour j is
-    // colour()[j].
-    void trace(int k, const std::uint32_t* pixels, int count);
-    const glm::vec3* colour() const { return m_colour.data(); }
+    // Traces sample k of every pixel of tile t, row by row, into out (or, if null, into the
+    // worker's own buffer); returns where the colours are.
+    const glm::vec3* trace(int k, const TilePixels& t, glm::vec3* out = nullptr);
+    // The same for `count` pixels given by image index (y * width + x).
+    const glm::vec3* trace(int k, const std::uint32_t* pixels, int count);
+    // Scratch of n colours for a caller's per-tile sums, kept from tile to tile.
+    glm::vec3* sums(std::size_t n) {
+        m_sum.resize(n);
+        return m_sum.data();
+    }
 
   private:
+    // Fills the camera ray of sample k for pixels 0..count-1, where pixel(j, x, y) gives the
+    // j-th pixel's coordinates and returns its index, then traces them into out.
+    template <class Pixel>
+    const glm::vec3* trace_pixels(int k, int count, Pixel pixel, glm::vec3* out);
+
     const TileContext& m_ctx;
     std::uint32_t m_seed;  // render_seed_mix of the render's seed (renderer/sampler.h)
     RayCounters m_count;
     Tracer m_tracer;
     RayBatch m_rays;
     std::vector<RayDifferential> m_rds;
-    ScratchVector<glm::vec3> m_colour;
+    ScratchVector<glm::vec3> m_colour, m_sum;
 };
 
 // Every pixel of `img` at ctx.opts.spp samples.

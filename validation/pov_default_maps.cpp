@@ -12,8 +12,12 @@
 #include <sstream>
 
 #include "imaging/error.h"
+#include "importer/pov_keywords.h"
 #include "materials/mapping/pattern.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
 #include "materials/params/format.h"
+#include "translator/conventions.h"
 #include "validation/pov_noise_table.h"
 
 namespace specula {
@@ -131,53 +135,120 @@ std::vector<pov::MapEntry> entries_from(const std::vector<double>& v,
     return out;
 }
 
-std::string sdl_for(const std::vector<std::string>& patterns) {
+// The blend patterns (a colour map of their own) and the list patterns (colours of their own).
+const std::vector<std::string> kBlend = {"bozo", "marble", "wood", "agate", "radial"};
+const std::vector<std::string> kList = {"checker", "hexagon", "brick"};
+
+// Points (in POV-Ray's axes) inside each cell of a list pattern, by cell, as Specula's own
+// plugin of that name cuts space: each at least 0.01 from a cell's edge along every axis.
+// Up to kPerCell points per cell, from a grid offset from the integers and halves on which
+// these patterns put their edges.
+constexpr int kPerCell = 6;
+std::vector<std::vector<glm::dvec3>> cell_points(const std::string& name) {
+    const PatternPlugin* plugin = Registry::global().find<PatternPlugin>(name);
+    if (!plugin)
+        throw ToolError("measuring POV-Ray's default colours: no pattern plugin '" + name + "'");
+    const std::unique_ptr<Pattern> pattern =
+        plugin->create(validate_params(plugin->info().schema, {}, ""));
+    const SurfaceInteraction si{};
+    const auto cell = [&](const glm::dvec3& pov) {
+        return int(std::floor(pattern->value(from_pov(pov), si)));
+    };
+    std::vector<std::vector<glm::dvec3>> out(std::size_t(pov::list_entries(name)));
+    for (double x = -0.87; x < 9.5; x += 0.5)
+        for (double y = -0.87; y < 4.5; y += 0.5)
+            for (double z = -0.87; z < 6; z += 0.5) {
+                const glm::dvec3 q(x, y, z);
+                const int c = cell(q);
+                if (c < 0 || c >= int(out.size()) || int(out[std::size_t(c)].size()) >= kPerCell)
+                    continue;
+                bool inside = true;
+                for (int a = 0; a < 3 && inside; ++a)
+                    for (const double d : {-0.01, 0.01}) {
+                        glm::dvec3 r = q;
+                        r[a] += d;
+                        inside = inside && cell(r) == c;
+                    }
+                if (inside) out[std::size_t(c)].push_back(q);
+            }
+    for (std::size_t c = 0; c < out.size(); ++c)
+        if (out[c].empty())
+            throw ToolError("measuring POV-Ray's default colours: no point found inside cell " +
+                            std::to_string(c) + " of '" + name + "'");
+    return out;
+}
+
+std::string sdl_for(const std::vector<std::vector<std::vector<glm::dvec3>>>& cells) {
     std::string sdl = "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n";
-    char number[64];
-    for (std::size_t p = 0; p < patterns.size(); ++p)
+    char number[128];
+    const auto print = [&](const std::string& tag, const std::string& at) {
+        sdl += "#declare C = F(" + at + ");\n";
+        for (int j = 0; j < 5; ++j)
+            sdl += "#debug concat(\"" + tag + " " + std::to_string(j) + " \", str(C." +
+                   kComponents[j] + ", 0, 20), \"\\n\")\n";
+    };
+    for (std::size_t p = 0; p < kBlend.size(); ++p)
         for (int i = 0; i < kSamples; ++i) {
             std::snprintf(number, sizeof number, "%.17g", sample_value(i));
-            sdl += "#declare F = function { pigment { " + patterns[p] + " frequency 1e-30 phase " +
+            sdl += "#declare F = function { pigment { " + kBlend[p] + " frequency 1e-30 phase " +
                    number + " ramp_wave } }\n";
-            sdl += "#declare C = F(0.3, 0.2, 0.1);\n";
-            for (int j = 0; j < 5; ++j)
-                sdl += "#debug concat(\"M " + std::to_string(p) + " " + std::to_string(i) + " " +
-                       std::to_string(j) + " \", str(C." + kComponents[j] + ", 0, 20), \"\\n\")\n";
+            print("M " + std::to_string(p) + " " + std::to_string(i), "0.3, 0.2, 0.1");
             sdl += "#undef F\n";
         }
+    for (std::size_t p = 0; p < kList.size(); ++p) {
+        sdl += "#declare F = function { pigment { " + kList[p] + " } }\n";
+        int i = 0;
+        for (const std::vector<glm::dvec3>& points : cells[p])
+            for (const glm::dvec3& q : points) {
+                std::snprintf(number, sizeof number, "%.17g, %.17g, %.17g", q.x, q.y, q.z);
+                print("L " + std::to_string(p) + " " + std::to_string(i++), number);
+            }
+        sdl += "#undef F\n";
+    }
     return sdl + "camera { location <0, 0, -1> look_at 0 }\n";
+}
+
+// Reads the lines `TAG p i j value` of the log into got[p][i][j], counting each in seen.
+void read_colours(const std::string& log, char tag, std::vector<std::vector<Colour>>& got,
+                  std::vector<std::vector<int>>& seen) {
+    std::ifstream in(log);
+    std::string line;
+    const std::string start = std::string(1, tag) + " ";
+    while (std::getline(in, line)) {
+        const std::size_t at = line.find(start);
+        if (at == std::string::npos) continue;
+        std::istringstream s(line.substr(at + 2));
+        std::size_t p = 0, i = 0, j = 0;
+        std::string v;
+        if (!(s >> p >> i >> j >> v) || p >= got.size() || i >= got[p].size() || j >= 5) continue;
+        got[p][i][j] = std::strtod(v.c_str(), nullptr);
+        ++seen[p][i];
+    }
 }
 
 }  // namespace
 
 const std::vector<std::string>& pov_default_map_patterns() {
-    static const std::vector<std::string> p = {"bozo", "marble", "wood", "agate", "radial"};
+    static const std::vector<std::string> p = [] {
+        std::vector<std::string> all = kBlend;
+        all.insert(all.end(), kList.begin(), kList.end());
+        return all;
+    }();
     return p;
 }
 
 std::vector<std::vector<pov::MapEntry>> measure_pov_default_maps(const PovrayRunner& pov,
                                                                  const std::string& workdir) {
-    const std::vector<std::string>& patterns = pov_default_map_patterns();
-    const PovrayResult r = pov.render(sdl_for(patterns), 1, 1, workdir);
+    std::vector<std::vector<std::vector<glm::dvec3>>> cells;
+    for (const std::string& name : kList)
+        cells.push_back(cell_points(name));
+    const PovrayResult r = pov.render(sdl_for(cells), 1, 1, workdir);
     if (!r.ok) throw ToolError("measuring POV-Ray's default colour maps: " + r.error);
-    std::vector<std::vector<Colour>> got(patterns.size(), std::vector<Colour>(kSamples));
-    std::vector<std::vector<int>> seen(patterns.size(), std::vector<int>(kSamples));
-    std::ifstream in(r.log_path);
-    std::string line;
-    while (std::getline(in, line)) {
-        const std::size_t at = line.find("M ");
-        if (at == std::string::npos) continue;
-        std::istringstream s(line.substr(at + 2));
-        std::size_t p = 0, i = 0, j = 0;
-        std::string v;
-        if (!(s >> p >> i >> j >> v) || p >= patterns.size() || i >= std::size_t(kSamples) ||
-            j >= 5)
-            continue;
-        got[p][i][j] = std::strtod(v.c_str(), nullptr);
-        ++seen[p][i];
-    }
+    std::vector<std::vector<Colour>> got(kBlend.size(), std::vector<Colour>(kSamples));
+    std::vector<std::vector<int>> seen(kBlend.size(), std::vector<int>(kSamples));
+    read_colours(r.log_path, 'M', got, seen);
     std::vector<std::vector<pov::MapEntry>> maps;
-    for (std::size_t p = 0; p < patterns.size(); ++p) {
+    for (std::size_t p = 0; p < kBlend.size(); ++p) {
         std::vector<double> grid_v;
         std::vector<Colour> grid_c;
         for (int i = 0; i < kSamples; ++i) {
@@ -185,8 +256,8 @@ std::vector<std::vector<pov::MapEntry>> measure_pov_default_maps(const PovrayRun
                 throw ToolError(
                     "measuring POV-Ray's default colour maps: POV-Ray printed no "
                     "colour of '" +
-                    patterns[p] + "' at " + format_number(sample_value(i)) +
-                    " (log: " + r.log_path + ")");
+                    kBlend[p] + "' at " + format_number(sample_value(i)) + " (log: " + r.log_path +
+                    ")");
             if (i % 2 == 0) {
                 grid_v.push_back(sample_value(i));
                 grid_c.push_back(got[p][std::size_t(i)]);
@@ -199,10 +270,47 @@ std::vector<std::vector<pov::MapEntry>> measure_pov_default_maps(const PovrayRun
                 const double theirs = got[p][std::size_t(i)][std::size_t(j)];
                 if (!(std::abs(mine - theirs) <= 1e-6))
                     throw ToolError("measuring POV-Ray's default colour maps: the map read for '" +
-                                    patterns[p] + "' gives " + format_number(mine) + " at " +
+                                    kBlend[p] + "' gives " + format_number(mine) + " at " +
                                     format_number(sample_value(i)) + ", POV-Ray " +
                                     format_number(theirs));
             }
+        maps.push_back(std::move(m));
+    }
+    // A list pattern's colours: one per cell, the same at every point of the cell, or the two
+    // renderers do not cut space alike.
+    std::vector<std::vector<Colour>> list(kList.size());
+    std::vector<std::vector<int>> list_seen(kList.size());
+    for (std::size_t p = 0; p < kList.size(); ++p) {
+        std::size_t n = 0;
+        for (const auto& points : cells[p])
+            n += points.size();
+        list[p].resize(n);
+        list_seen[p].resize(n);
+    }
+    read_colours(r.log_path, 'L', list, list_seen);
+    for (std::size_t p = 0; p < kList.size(); ++p) {
+        std::vector<pov::MapEntry> m;
+        std::size_t i = 0;
+        for (std::size_t c = 0; c < cells[p].size(); ++c) {
+            pov::MapEntry e;
+            e.value = double(c);
+            for (std::size_t k = 0; k < cells[p][c].size(); ++k, ++i) {
+                const glm::dvec3& q = cells[p][c][k];
+                if (list_seen[p][i] != 5)
+                    throw ToolError(
+                        "measuring POV-Ray's default colours: POV-Ray printed no "
+                        "colour of '" +
+                        kList[p] + "' (log: " + r.log_path + ")");
+                if (k == 0) e.colour = list[p][i];
+                for (int j = 0; j < 5; ++j)
+                    if (!(std::abs(list[p][i][std::size_t(j)] - e.colour[std::size_t(j)]) <= 1e-6))
+                        throw ToolError("measuring POV-Ray's default colours: POV-Ray's '" +
+                                        kList[p] + "' shows two colours within Specula's cell " +
+                                        std::to_string(c) + " (at <" + format_number(q.x) + ", " +
+                                        format_number(q.y) + ", " + format_number(q.z) + ">)");
+            }
+            m.push_back(e);
+        }
         maps.push_back(std::move(m));
     }
     return maps;
@@ -214,7 +322,7 @@ std::string pov_default_maps_cache_name(const std::string& version) {
 
 namespace {
 
-constexpr const char* kMagic = "specula povray default maps 1";
+constexpr const char* kMagic = "specula povray default maps 2";
 
 // The cached maps, or none when the file is missing, for another version or not whole.
 std::vector<std::vector<pov::MapEntry>> read_cache(const fs::path& file,

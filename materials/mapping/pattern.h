@@ -5,6 +5,8 @@
 // pigment { pattern color_map { ... } } and pbrt's textures bound to parameters.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -145,15 +147,43 @@ struct MapSpan {
 /// POV-Ray's Search_Blend_Map (docs/povray-semantics.md 11.7): the last entry at or above the
 /// last value; else the first at or below the first; else linear between the first entry at
 /// or above v and the one before it, an exact match taken as is. Values need not increase.
-/// List maps pick the entry of index floor(v), clamped.
-MapSpan map_span(const std::vector<MapEntry>& map, MapStyle style, double v);
-
-/// The output of a map of constant entries at v (no entry with a sub-pattern); an Average map's
-/// weighted mean whatever v.
-glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v);
+/// List maps pick the entry of index floor(v), clamped. Inline: it runs for every patterned
+/// input of every hit.
+inline MapSpan map_span(const std::vector<MapEntry>& map, MapStyle style, double v) {
+    if (style == MapStyle::List) {
+        const double i = std::floor(v);
+        const std::size_t k = i <= 0 ? 0 : std::min(map.size() - 1, std::size_t(i));
+        return {k, k, 0.0};
+    }
+    // POV-Ray's order: the last entry first, which matters for maps whose values do not
+    // increase (POV-Ray accepts them, and so does Specula).
+    const std::size_t last = map.size() - 1;
+    if (v >= map.back().value) return {last, last, 0.0};
+    if (v <= map.front().value) return {0, 0, 0.0};
+    std::size_t c = 1;
+    while (v > map[c].value)
+        ++c;
+    if (v == map[c].value) return {c, c, 0.0};
+    return {c - 1, c, (v - map[c - 1].value) / (map[c].value - map[c - 1].value)};
+}
 
 /// The weights sum of an Average map (never 0: resolve_binding refuses it).
 double total_weight(const std::vector<MapEntry>& map);
+
+/// The output of a map of constant entries at v (no entry with a sub-pattern); an Average map's
+/// weighted mean whatever v.
+inline glm::dvec3 lookup(const std::vector<MapEntry>& map, MapStyle style, double v) {
+    if (style == MapStyle::Average) {
+        glm::dvec3 sum(0.0);
+        for (const MapEntry& e : map)
+            sum += e.value * e.out;
+        return sum / total_weight(map);
+    }
+    const MapSpan s = map_span(map, style, v);
+    if (s.prev == s.cur) return map[s.cur].out;
+    const glm::dvec3& a = map[s.prev].out;
+    return a + s.f * (map[s.cur].out - a);
+}
 
 /// Whether any entry of b's map, at any depth, is a pattern of its own.
 bool nested(const PatternBinding& b);

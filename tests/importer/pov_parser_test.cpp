@@ -387,6 +387,65 @@ TEST(PovBlocks, NormalMapsImportAsNormalEntries) {
               "t.inc:1:34: a normal_map needs at least one entry");
 }
 
+// A pigment or normal block after a texture identifier modifies the texture's own, as POV-Ray's
+// Parse_Pigment and Parse_Tnormal do, and a transformation moves what the texture holds when
+// it is read.
+TEST(PovBlocks, PigmentsAndNormalsModifyTheTexturesOwn) {
+    const std::string base =
+        "#declare T = texture { pigment { wood color_map { [0 rgb 1] [1 rgb 0] } scale 0.5 "
+        "turbulence 0.1 } normal { bumps 0.6 scale 0.2 } }\n";
+    const auto layer = [&](const std::string& x) {
+        return std::get<Texture>(value_of(base + "#declare X = texture { " + x + " }")).layers[0];
+    };
+    // Modifiers add to the pigment's own: its scale, then the new rotate.
+    const TextureLayer a = layer("T pigment { rotate y*30 }");
+    ASSERT_TRUE(a.pigment && a.pigment->pattern);
+    EXPECT_EQ(a.pigment->pattern->name, "wood");
+    ASSERT_EQ(a.pigment->pattern->transform.size(), 2u);
+    EXPECT_EQ(a.pigment->pattern->transform[0].kind, Step::Kind::Scale);
+    EXPECT_EQ(a.pigment->pattern->transform[1].kind, Step::Kind::Rotate);
+    EXPECT_EQ(a.pigment->pattern->map.size(), 2u);
+    EXPECT_EQ(a.normal->pattern.name, "bumps");
+    // The texture's translate moves the pigment and normal it holds, then the pigment's own
+    // scale comes after it; the layer keeps no step of its own.
+    const TextureLayer b = layer("T translate x pigment { scale 2 } normal { 0.3 }");
+    EXPECT_TRUE(b.transform.empty());
+    ASSERT_EQ(b.pigment->pattern->transform.size(), 3u);
+    EXPECT_EQ(b.pigment->pattern->transform[1].kind, Step::Kind::Translate);
+    EXPECT_EQ(b.pigment->pattern->transform[2].kind, Step::Kind::Scale);
+    ASSERT_EQ(b.normal->pattern.transform.size(), 2u);
+    EXPECT_EQ(b.normal->bump_size, 0.3);
+    // A pattern keyword retypes: the map, turbulence and steps stay, wood's triangle wave
+    // stays with them, the bumps' scale and amount stay under dents.
+    const TextureLayer c = layer("T pigment { bozo } normal { dents }");
+    EXPECT_EQ(c.pigment->pattern->name, "bozo");
+    EXPECT_EQ(c.pigment->pattern->wave, "triangle");
+    EXPECT_EQ(c.pigment->pattern->map.size(), 2u);
+    EXPECT_TRUE(c.pigment->pattern->numbers.count("turbulence"));
+    EXPECT_EQ(c.pigment->pattern->transform.size(), 1u);
+    EXPECT_EQ(c.normal->pattern.name, "dents");
+    EXPECT_EQ(c.normal->bump_size, 0.6);
+    EXPECT_EQ(c.normal->pattern.transform.size(), 1u);
+    // A colour makes the pigment solid; the normal stays.
+    const TextureLayer d = layer("T pigment { rgb <0.1, 0.2, 0.3> }");
+    EXPECT_FALSE(d.pigment->pattern);
+    EXPECT_EQ(d.pigment->colour[2], 0.3);
+    EXPECT_EQ(d.normal->pattern.name, "bumps");
+    // A normal block in a texture of its own after a transformation is not moved by it.
+    const TextureLayer e = layer("pigment { bozo } scale 3 normal { bumps 0.4 }");
+    EXPECT_TRUE(e.transform.empty());
+    EXPECT_EQ(e.pigment->pattern->transform.size(), 1u);
+    EXPECT_TRUE(e.normal->pattern.transform.empty());
+    // An identifier's amount follows it; an identifier first still replaces the whole block.
+    const Normal n = std::get<Normal>(
+        value_of("#declare N = normal { dents 0.2 }\n#declare X = normal { N 0.9 scale 2 }"));
+    EXPECT_EQ(n.pattern.name, "dents");
+    EXPECT_EQ(n.bump_size, 0.9);
+    EXPECT_TRUE(contains(error_of("#declare P = pigment { checker rgb 1, rgb 0 }\n"
+                                  "#declare X = pigment { P bozo }"),
+                         "t.inc:2:26: a pattern retyping the list pattern 'checker'"));
+}
+
 // The standard library: every file reads, and its material items are POV-Ray's 487.
 TEST(PovStandardLibrary, EveryFileReadsWithItsMaterialItems) {
     const std::string dir = povray_include_dir();

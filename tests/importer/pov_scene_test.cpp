@@ -308,9 +308,10 @@ TEST(PovScene, ATransformBlockAndItsInverseUndoEachOther) {
 TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
     const fs::path suite = fs::path(SPECULA_TEST_DIR) / ".." / "validation" / "suite";
     int n = 0;
-    for (const char* name : {"import_still_life", "import_lights_union_fog",
-                             "import_sun_ground_fog", "import_patterned_textures",
-                             "import_pigment_map", "import_normal_map", "import_average"}) {
+    for (const char* name :
+         {"import_still_life", "import_lights_union_fog", "import_sun_ground_fog",
+          "import_patterned_textures", "import_pigment_map", "import_normal_map", "import_average",
+          "import_modified_texture"}) {
         const fs::path dir = suite / name;
         ParseOptions o;
         if (const std::string inc = povray_include_dir(); !inc.empty())
@@ -325,7 +326,7 @@ TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
         EXPECT_EQ(mine, stored) << name << ": re-run specula import on " << name << ".pov";
         ++n;
     }
-    EXPECT_EQ(n, 7);
+    EXPECT_EQ(n, 8);
 }
 
 }  // namespace

@@ -22,4 +22,6 @@ target_link_libraries(specula_validation_tests PRIVATE
   Specula::warnings
 )
 target_include_directories(specula_validation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(specula_validation_tests PRIVATE
+  SPECULA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(specula_validation_tests DISCOVERY_TIMEOUT 30)

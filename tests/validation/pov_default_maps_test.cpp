@@ -1,21 +1,28 @@
 // SPDX-License-Identifier: Apache-2.0
 // POV-Ray's built-in colour maps as measured from POV-Ray: each map, looked up by Specula, gives
-// the colour POV-Ray prints for the same pattern's pigment at values the measurement never
-// read; the cache holds them across runs; an import without them refuses the pigment.
+// the colour POV-Ray prints for the same pattern's pigment at values (a list pattern's: at
+// points) the measurement never read; the cache holds them across runs; an import without them
+// refuses the pigment.
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "importer/pov_keywords.h"
 #include "importer/pov_parser.h"
+#include "importer/pov_scene_to_specula.h"
 #include "importer/pov_to_specula.h"
 #include "materials/mapping/pattern.h"
+#include "materials/model/plugin.h"
+#include "materials/model/registry.h"
 #include "materials/params/format.h"
+#include "translator/conventions.h"
 #include "validation/pov_default_maps.h"
 #include "validation/pov_noise_table.h"
 
@@ -51,7 +58,7 @@ TEST_F(PovDefaultMapsTest, EachMapGivesPovRaysColoursBetweenTheMeasuredValues) {
     std::vector<std::string> prelude, expr;
     std::vector<std::pair<std::size_t, double>> at;
     for (std::size_t p = 0; p < patterns.size(); ++p)
-        for (int i = 0; i < 40; ++i) {
+        for (int i = 0; i < (pov::list_entries(patterns[p]) > 0 ? 0 : 40); ++i) {
             const double v = double(float(u(rng)));
             const std::string n = std::to_string(at.size());
             prelude.push_back("#declare F" + n + " = function { pigment { " + patterns[p] +
@@ -86,7 +93,77 @@ TEST_F(PovDefaultMapsTest, TheMapsAreCachedAndReadBack) {
         EXPECT_EQ(again[i].value, wood[i].value);
         EXPECT_EQ(again[i].colour, wood[i].colour);
     }
-    EXPECT_TRUE(first("checker").empty());  // a list pattern: not measured
+    EXPECT_EQ(first("checker").size(), 2u);
+    EXPECT_EQ(first("hexagon").size(), 3u);
+    EXPECT_TRUE(first("gradient").empty());  // a grey ramp of its own: nothing to measure
+}
+
+// Each list pattern's colours, at random points the measurement never read, are the colour
+// POV-Ray prints there: Specula's cell of the point picks the entry.
+TEST_F(PovDefaultMapsTest, EachListColourIsPovRaysInsideSpeculasCells) {
+    const std::vector<std::string>& patterns = pov_default_map_patterns();
+    ASSERT_EQ(maps.size(), patterns.size());
+    std::mt19937 rng(20261225);
+    std::uniform_real_distribution<double> u(-3.0, 9.0);
+    std::vector<std::string> prelude, expr;
+    std::vector<std::pair<std::size_t, int>> at;  // pattern, Specula's cell
+    for (std::size_t p = 0; p < patterns.size(); ++p) {
+        if (pov::list_entries(patterns[p]) == 0) continue;
+        const PatternPlugin* plugin = Registry::global().find<PatternPlugin>(patterns[p]);
+        ASSERT_NE(plugin, nullptr) << patterns[p];
+        const auto pattern = plugin->create(validate_params(plugin->info().schema, {}, ""));
+        const auto cell = [&](const glm::dvec3& q) {
+            return int(std::floor(pattern->value(from_pov(q), SurfaceInteraction{})));
+        };
+        for (int i = 0; i < 60;) {
+            const glm::dvec3 q(u(rng), u(rng), u(rng));
+            const int c = cell(q);
+            bool inside = true;  // not within 1e-3 of an edge, where rounding may differ
+            for (int a = 0; a < 3; ++a)
+                for (const double d : {-1e-3, 1e-3}) {
+                    glm::dvec3 r = q;
+                    r[a] += d;
+                    inside = inside && cell(r) == c;
+                }
+            if (!inside) continue;
+            const std::string n = std::to_string(at.size());
+            prelude.push_back("#declare F" + n + " = function { pigment { " + patterns[p] + " } }");
+            prelude.push_back("#declare C" + n + " = F" + n + "(" + format_number(q.x) + ", " +
+                              format_number(q.y) + ", " + format_number(q.z) + ");");
+            for (const char* k : {"red", "green", "blue"})
+                expr.push_back("C" + n + "." + k);
+            at.emplace_back(p, c);
+            ++i;
+        }
+    }
+    const std::vector<double> got =
+        povray_values(PovrayRunner(), prelude, expr, (dir / "check_list").string());
+    for (std::size_t i = 0; i < at.size(); ++i) {
+        const auto [p, c] = at[i];
+        ASSERT_LT(std::size_t(c), maps[p].size()) << patterns[p];
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(maps[p][std::size_t(c)].colour[std::size_t(k)], got[3 * i + std::size_t(k)],
+                        1e-6)
+                << patterns[p] << " cell " << c << ", component " << k;
+    }
+}
+
+// The suite's case of patterns naming no colours holds what import, with the colours measured
+// from this POV-Ray, makes of its file now.
+TEST_F(PovDefaultMapsTest, TheDefaultColoursCaseIsCurrent) {
+    const fs::path dir =
+        fs::path(SPECULA_SOURCE_DIR) / "validation" / "suite" / "import_default_colours";
+    pov::ParseOptions o;
+    if (const std::string inc = pov::povray_include_dir(); !inc.empty())
+        o.include_path.push_back(inc);
+    pov::Parser p(o);
+    p.parse_file((dir / "import_default_colours.pov").string());
+    pov::SceneImport si;
+    si.default_maps = povray_default_maps();
+    const nlohmann::json mine = pov::scene_to_specula(p.scene(), si);
+    std::ifstream in(dir / "scene.json");
+    EXPECT_EQ(mine, nlohmann::json::parse(in))
+        << "re-run specula import on import_default_colours.pov";
 }
 
 TEST(PovDefaultMaps, APigmentWithoutItsMapNeedsTheMeasuredOne) {
