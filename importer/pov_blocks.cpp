@@ -89,7 +89,8 @@ bool Parser::block_keyword(const Token& t) const {
     return t.kind == Token::Kind::Identifier &&
            (t.text == "finish" || t.text == "pigment" || t.text == "normal" ||
             t.text == "texture" || t.text == "interior" || t.text == "material" ||
-            t.text == "color_map" || t.text == "colour_map" || object_keyword(t));
+            t.text == "color_map" || t.text == "colour_map" || t.text == "transform" ||
+            object_keyword(t));
 }
 
 Value Parser::block_value(const Token& k) {
@@ -99,6 +100,11 @@ Value Parser::block_value(const Token& k) {
     if (k.text == "interior") return interior(k);
     if (k.text == "material") return material(k);
     if (k.text == "color_map" || k.text == "colour_map") return colour_map(k);
+    if (k.text == "transform") {
+        Transformation tr;
+        transform_step(tr.steps, k);
+        return tr;
+    }
     if (object_keyword(k)) return object(k);
     // A declared texture may have several layers: `texture { A } texture { B }`.
     Texture t = texture(k);
@@ -159,19 +165,28 @@ bool Parser::transform_step(std::vector<Step>& steps, const Token& t) {
         --m_in_vector;
         expect_symbol(">");
     } else if (t.word("transform")) {
-        // transform { steps [inverse] }: the steps, or their inverse, as POV-Ray composes them.
-        expect_open("transform");
+        // transform { [T] steps [inverse] }, or transform T: a declared transform's steps and
+        // the block's, or their inverse, as POV-Ray composes them.
         std::vector<Step> inner;
+        if (const Transformation* declared = declared_transform(peek())) {
+            next();
+            inner = declared->steps;
+            steps.insert(steps.end(), inner.begin(), inner.end());
+            return true;
+        }
+        expect_open("transform");
         bool inverse = false;
         for (;;) {
             const Token u = next();
             if (u.symbol("}")) break;
             if (u.word("inverse")) {
                 inverse = true;
+            } else if (const Transformation* d = declared_transform(u)) {
+                inner.insert(inner.end(), d->steps.begin(), d->steps.end());
             } else if (!transform_step(inner, u)) {
-                if (u.kind == Token::Kind::Identifier && lookup(u.text))
-                    unsupported(u, "a declared transform");
-                expected(u, "translate, rotate, scale, matrix, inverse or '}' in a transform");
+                expected(u,
+                         "translate, rotate, scale, matrix, inverse, a declared transform or "
+                         "'}' in a transform");
             }
         }
         if (inverse) inner = inverse_steps(inner, t.at);

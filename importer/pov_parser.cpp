@@ -51,7 +51,8 @@ std::string read_regular(const fs::path& p, std::string& why) {
 const char* describe(const Value& v) {
     static const char* const names[] = {"a float",    "a vector",     "a string",  "a finish",
                                         "a pigment",  "a normal",     "a texture", "an interior",
-                                        "a material", "a colour map", "a macro",   "an object"};
+                                        "a material", "a colour map", "a macro",   "an object",
+                                        "a transform"};
     return names[v.index()];
 }
 

@@ -143,6 +143,12 @@ class Parser {
     void normal_map(Normal& n, const Token& keyword);
     bool pattern_modifier(Pattern& p, const Token& t);
     bool transform_step(std::vector<Step>& steps, const Token& t);
+    /// The declared transform t names, or null.
+    const Transformation* declared_transform(const Token& t) const {
+        if (t.kind != Token::Kind::Identifier) return nullptr;
+        const Value* v = lookup(t.text);
+        return v ? std::get_if<Transformation>(v) : nullptr;
+    }
     ColourMap colour_map(const Token& keyword);
     Normal normal(const Token& keyword, const Normal* base = nullptr);
     Interior interior(const Token& keyword);

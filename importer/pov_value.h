@@ -172,8 +172,14 @@ struct Object {
     Position at;
 };
 
-using Value = std::variant<double, Vec, std::string, Finish, Pigment, Normal, Texture, Interior,
-                           Material, ColourMap, std::shared_ptr<const Macro>, Object>;
+/// A declared `transform { ... }`: its steps, composed as written.
+struct Transformation {
+    std::vector<Step> steps;
+};
+
+using Value =
+    std::variant<double, Vec, std::string, Finish, Pigment, Normal, Texture, Interior, Material,
+                 ColourMap, std::shared_ptr<const Macro>, Object, Transformation>;
 
 /// A perspective camera as written, with POV-Ray's defaults.
 struct Camera {

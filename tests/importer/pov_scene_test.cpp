@@ -271,12 +271,8 @@ TEST(PovScene, PatternedTexturesBindWhatTheirTexturesDifferIn) {
               "s.pov:1:25: a patterned texture needs its textures (a list or a texture_map)");
 }
 
-TEST(PovScene, ATransformBlockAndItsInverseUndoEachOther) {
-    const json s = scene_of(
-        "sphere { 0, 1 pigment { checker rgb 0, rgb 1 rotate <10, 20, 30> scale <1, 2, 3> "
-        "translate <1, 2, 3> matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6>\n"
-        "  transform { rotate <10, 20, 30> scale <1, 2, 3> translate <1, 2, 3>\n"
-        "              matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6> inverse } } }\n");
+// The matrix of a material colour's "transform" steps in the scene s.
+glm::dmat4 colour_matrix(const json& s) {
     const json t =
         s["materials"][s["objects"][0]["material"].get<std::string>()]["color"]["transform"];
     std::vector<TransformStep> steps;
@@ -298,10 +294,35 @@ TEST(PovScene, ATransformBlockAndItsInverseUndoEachOther) {
         }
         steps.push_back(st);
     }
-    const glm::dmat4 m = Transform(steps).matrix();
+    return Transform(steps).matrix();
+}
+
+void expect_identity(const glm::dmat4& m) {
     for (int i = 0; i < 4; ++i)
         for (int k = 0; k < 4; ++k)
             EXPECT_NEAR(m[i][k], i == k ? 1.0 : 0.0, 1e-12) << i << "," << k;
+}
+
+TEST(PovScene, ATransformBlockAndItsInverseUndoEachOther) {
+    expect_identity(colour_matrix(scene_of(
+        "sphere { 0, 1 pigment { checker rgb 0, rgb 1 rotate <10, 20, 30> scale <1, 2, 3> "
+        "translate <1, 2, 3> matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6>\n"
+        "  transform { rotate <10, 20, 30> scale <1, 2, 3> translate <1, 2, 3>\n"
+        "              matrix <1, 0.5, 0, 0, 1, 0, 0.25, 0, 1, 4, 5, 6> inverse } } }\n")));
+    // A declared transform, named alone, inside a block with more steps, and inverted.
+    const std::string declared =
+        "#declare T = transform { rotate <10, 20, 30> scale <1, 2, 3> translate <1, 2, 3> }\n";
+    expect_identity(colour_matrix(
+        scene_of(declared + "sphere { 0, 1 pigment { checker rgb 0, rgb 1 transform T translate x\n"
+                            "  transform { translate -x } transform { T inverse } } }\n")));
+    const glm::dmat4 once = colour_matrix(
+        scene_of(declared + "sphere { 0, 1 pigment { checker rgb 0, rgb 1 transform T } }\n"));
+    const glm::dmat4 block = colour_matrix(
+        scene_of(declared + "sphere { 0, 1 pigment { checker rgb 0, rgb 1 transform { T } } }\n"));
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k)
+            EXPECT_EQ(once[i][k], block[i][k]);
+    EXPECT_NE(once[3][0], 0.0);
 }
 
 // Each suite case imported from a POV-Ray file holds what import makes of that file now.
