@@ -369,7 +369,8 @@ bool Parser::pattern_modifier(Pattern& p, const Token& t) {
         p.wave = w.substr(0, w.size() - 5);
     } else if (w == "poly_wave") {
         p.wave = "poly";
-        p.numbers["poly_wave"] = scalar(starts_float(peek()) ? number() : 1.0);
+        // Without a number the exponent stays what it was (POV-Ray's default 1).
+        if (starts_float(peek())) p.numbers["exponent"] = scalar(number());
     } else if (w == "color_map" || w == "colour_map") {
         p.map = colour_map(t);
         p.pigments.clear();

@@ -111,7 +111,6 @@ json pattern_keys(const Pattern& p, const std::vector<Step>& outer, const Regist
         }
     }
     if (!p.wave.empty()) {
-        if (p.wave == "poly") throw SyntaxError(p.at, "'poly_wave' is not supported by import");
         j["wave"] = p.wave;
     }
     if (p.uv) j["mapping"] = "uv";
@@ -236,7 +235,6 @@ json normal_binding(const Normal& n, const std::vector<Step>& outer, const Regis
         }
     }
     if (!p.wave.empty()) {
-        if (p.wave == "poly") throw SyntaxError(p.at, "'poly_wave' is not supported by import");
         j["wave"] = p.wave;
     }
     // POV-Ray ignores a slope_map on the patterns with a normal of their own.

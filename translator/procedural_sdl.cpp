@@ -131,6 +131,8 @@ std::string pov_wave(const std::string& v, const Wave& w) {
             return "abs(specula_cycloidal(0.5*(" + f + ")))";
         case Wave::Shape::Cubic:
             return "specula_cubic(" + f + ")";
+        case Wave::Shape::Poly:
+            return "pow(max(0, " + f + "), " + sdl_number(w.exponent) + ")";
     }
     return f;
 }
@@ -150,6 +152,10 @@ void pov_builtin_pattern_args(const ParamSet& p, const PovContext&, TemplateArgs
     for (const ParamSpec& s : Turbulence::params())
         a.erase(s.name);
     a["turbulence"] = pov_turbulence_modifiers(p);
+    if (p.has("wave")) {  // {{wave}} is the wave's keyword, the poly wave's with its exponent
+        a.erase("exponent");
+        a["wave"] = pov_wave_modifier(Wave(p));
+    }
 }
 
 namespace {
@@ -173,7 +179,7 @@ std::string builtin(const std::string& name, const ParamSet& p, bool reads_noise
     return name + modifiers + pov_turbulence_modifiers(p) +
            (reads_noise ? " noise_generator " + sdl_number(p.number("noise_generator")) : "") +
            " frequency " + sdl_number(p.number("frequency")) + " phase " +
-           sdl_number(p.number("phase")) + " " + pov_wave_keyword(Wave(p).shape);
+           sdl_number(p.number("phase")) + " " + pov_wave_modifier(Wave(p));
 }
 
 bool povray_noise(const ParamSet& p) {

@@ -51,8 +51,8 @@ std::string pov_wave(const std::string& v, const Wave& w);
 std::string pov_turbulence_modifiers(const ParamSet& p, bool always = false);
 
 /// The derivation of a POV-Ray built-in pattern that takes its parameters as they are but for
-/// the turbulence (PovImpl::Derive): {{turbulence}} is pov_turbulence_modifiers, and the
-/// turbulence parameters are spent.
+/// the turbulence and wave (PovImpl::Derive): {{turbulence}} is pov_turbulence_modifiers, the
+/// turbulence parameters are spent, and {{wave}} is the wave's keyword (pov_wave_modifier).
 void pov_builtin_pattern_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a);
 
 /// `function { ... }` of a pattern value, clamped to [0, 1] (see above).

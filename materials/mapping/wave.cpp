@@ -3,10 +3,12 @@
 
 #include <limits>
 
+#include "materials/params/format.h"
+
 namespace specula {
 namespace {
 
-constexpr const char* kShapes[] = {"ramp", "triangle", "sine", "scallop", "cubic"};
+constexpr const char* kShapes[] = {"ramp", "triangle", "sine", "scallop", "cubic", "poly"};
 
 }  // namespace
 
@@ -15,7 +17,9 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave) {
     return {number("frequency", 1, -1e6, 1e6, "repetitions per unit of the value (0: none)"),
             number("phase", 0, -inf, inf, "offset added after the frequency"),
             choice("wave", default_wave, {std::begin(kShapes), std::end(kShapes)},
-                   "shape of each repetition")};
+                   "shape of each repetition"),
+            // Bounded above so that value^exponent of a value in [0, 1] stays a number.
+            number("exponent", 1, 0, 1e3, "the poly wave's value^exponent")};
 }
 
 namespace {
@@ -29,16 +33,24 @@ double held_as(double v, Wave::Held held) {
 }  // namespace
 
 Wave::Wave(const ParamSet& p, Held held)
-    : frequency(held_as(p.number("frequency"), held)), phase(held_as(p.number("phase"), held)) {
+    : frequency(held_as(p.number("frequency"), held)),
+      phase(held_as(p.number("phase"), held)),
+      exponent(held_as(p.number("exponent"), held)) {
     const std::string& w = p.str("wave");
-    for (int i = 0; i < 5; ++i)
+    for (int i = 0; i < 6; ++i)
         if (w == kShapes[i]) shape = Shape(i);
 }
 
 const char* pov_wave_keyword(Wave::Shape s) {
-    static const char* const kw[] = {"ramp_wave", "triangle_wave", "sine_wave", "scallop_wave",
-                                     "cubic_wave"};
+    static const char* const kw[] = {"ramp_wave",    "triangle_wave", "sine_wave",
+                                     "scallop_wave", "cubic_wave",    "poly_wave"};
     return kw[int(s)];
+}
+
+std::string pov_wave_modifier(const Wave& w) {
+    std::string m = pov_wave_keyword(w.shape);
+    if (w.shape == Wave::Shape::Poly) m += " " + format_number(w.exponent);
+    return m;
 }
 
 }  // namespace specula

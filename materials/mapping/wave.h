@@ -3,6 +3,7 @@
 // every continuous pattern so that each declares the same three parameters.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -18,9 +19,9 @@ std::vector<ParamSpec> wave_params(const std::string& default_wave = "ramp");
 inline constexpr double kFrequencyModulus = 1.00001;
 
 struct Wave {
-    enum class Shape { Ramp, Triangle, Sine, Scallop, Cubic };
-    /// As POV-Ray holds them: rounded to single precision.
-    double frequency = 1, phase = 0;
+    enum class Shape { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+    /// As POV-Ray holds them: rounded to single precision. `exponent` shapes the poly wave.
+    double frequency = 1, phase = 0, exponent = 1;
     Shape shape = Shape::Ramp;
 
     /// How the frequency and phase are held: as given (the exported function patterns
@@ -49,6 +50,8 @@ struct Wave {
                 return std::abs(cycloidal(0.5 * v));
             case Shape::Cubic:
                 return v * v * (3 - 2 * v);
+            case Shape::Poly:  // below 0 (frequency 0 only) as 0, where POV-Ray's pow is NaN
+                return std::pow(std::max(v, 0.0), exponent);
         }
         return v;
     }
@@ -60,7 +63,11 @@ struct Wave {
     }
 };
 
-/// The POV-Ray keyword of a wave shape ("ramp_wave", "triangle_wave", ...).
+/// The POV-Ray keyword of a wave shape ("ramp_wave", "triangle_wave", ...); the poly wave's
+/// is followed by its exponent (pov_wave_modifier).
 const char* pov_wave_keyword(Wave::Shape s);
+
+/// The POV-Ray modifier of w's shape: its keyword, with the exponent for the poly wave.
+std::string pov_wave_modifier(const Wave& w);
 
 }  // namespace specula

@@ -1,2 +1,2 @@
 //! Pattern `gradient`: {{turbulence}} is POV-Ray's turbulence with its settings, or nothing.
-gradient {{direction}}{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}_wave
+gradient {{direction}}{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}

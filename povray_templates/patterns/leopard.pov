@@ -1,2 +1,2 @@
 //! Pattern `leopard`: {{turbulence}} is POV-Ray's turbulence with its settings, or nothing.
-leopard{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}_wave
+leopard{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}

@@ -1,2 +1,2 @@
 //! Pattern `planar`: {{turbulence}} is POV-Ray's turbulence with its settings, or nothing.
-planar{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}_wave
+planar{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}

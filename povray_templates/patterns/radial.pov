@@ -1,2 +1,2 @@
 //! Pattern `radial`: {{turbulence}} is POV-Ray's turbulence with its settings, or nothing.
-radial{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}_wave
+radial{{turbulence}} frequency {{frequency}} phase {{phase}} {{wave}}

@@ -1,2 +1,2 @@
 //! Pattern `spiral2`: {{turbulence}} is POV-Ray's turbulence with its settings, or nothing.
-spiral2 {{arms}}{{turbulence}} noise_generator {{noise_generator}} frequency {{frequency}} phase {{phase}} {{wave}}_wave
+spiral2 {{arms}}{{turbulence}} noise_generator {{noise_generator}} frequency {{frequency}} phase {{phase}} {{wave}}

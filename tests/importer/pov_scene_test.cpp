@@ -332,7 +332,7 @@ TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
     for (const char* name :
          {"import_still_life", "import_lights_union_fog", "import_sun_ground_fog",
           "import_patterned_textures", "import_pigment_map", "import_normal_map", "import_average",
-          "import_modified_texture"}) {
+          "import_modified_texture", "import_waves"}) {
         const fs::path dir = suite / name;
         ParseOptions o;
         if (const std::string inc = povray_include_dir(); !inc.empty())
@@ -347,7 +347,7 @@ TEST(PovScene, TheSuitesImportedScenesAreCurrent) {
         EXPECT_EQ(mine, stored) << name << ": re-run specula import on " << name << ".pov";
         ++n;
     }
-    EXPECT_EQ(n, 8);
+    EXPECT_EQ(n, 9);
 }
 
 }  // namespace

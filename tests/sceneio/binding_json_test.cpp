@@ -239,7 +239,7 @@ TEST(BindingJson, UnknownParameterOfThePattern) {
     g["freq"] = 2;
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
               "t.json: /materials/m/lambert/kd/freq: unknown parameter (known: direction, "
-              "turbulence, octaves, omega, lambda, frequency, phase, wave)");
+              "turbulence, octaves, omega, lambda, frequency, phase, wave, exponent)");
 }
 
 TEST(BindingJson, PatternParameterOutOfRange) {
@@ -252,7 +252,7 @@ TEST(BindingJson, PatternParameterOutOfRange) {
     g["wave"] = "square";
     EXPECT_EQ(error_of(with("/materials/m/lambert/kd", g)),
               "t.json: /materials/m/lambert/kd/wave: expected one of \"ramp\", \"triangle\", "
-              "\"sine\", \"scallop\", \"cubic\", got \"square\"");
+              "\"sine\", \"scallop\", \"cubic\", \"poly\", got \"square\"");
 }
 
 TEST(BindingJson, BrickRefusesAFlatBrickNegativeMortarAndAWave) {

@@ -7,7 +7,7 @@
  * | parameter  | type   | default | range         | doc                                   |
  * |------------|--------|---------|---------------|---------------------------------------|
  * | agate_turb | number | 1       |               | a, the weight of the turbulence inside |
- * | turbulence, octaves, omega, lambda, noise_generator, frequency, phase, wave | | | | as `granite` |
+ * | turbulence, octaves, omega, lambda, noise_generator, frequency, phase, wave, exponent | | | | as `granite` |
  *
  * POV-Ray's agate (docs/povray-semantics.md 11.5), which always reads POV-Ray's noise: T is
  * its Turbulence with the octaves, omega, lambda and noise generator given (11.4), summed

@@ -9,7 +9,8 @@
  * | turbulence, octaves, omega, lambda | | | | as `noise`                     |
  * | frequency | number | 1       |       | repetitions per unit (0: none)       |
  * | phase     | number | 0       |       | offset added after the frequency     |
- * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * R is POV-Ray's pattern random sequence and hash its Hash3d (materials/mapping/pov_noise.h:
  * PovNoise::pattern_random, PovNoise::hash3), in [0, 1). The 1e-10 nudge puts a point on a

@@ -15,7 +15,8 @@
  * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`            |
  * | frequency | number | 1          |            | repetitions per unit (0: none)            |
  * | phase     | number | 0          |            | offset added after the frequency          |
- * | wave      | enum   | ramp       |            | ramp, triangle, sine, scallop, cubic      |
+ * | wave      | enum   | ramp       |            | ramp, triangle, sine, scallop, cubic, poly      |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * One random point lies in every unit cube (materials/mapping/pov_crackle.h, from POV-Ray's
  * hash and random sequence); d_k is the distance to the k-th nearest, in the metric m:

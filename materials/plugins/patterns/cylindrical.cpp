@@ -6,7 +6,7 @@
  *
  * | parameter | type | default | range | doc |
  * |-----------|------|---------|-------|-----|
- * | turbulence, octaves, omega, lambda, frequency, phase, wave | | | | as `gradient` |
+ * | turbulence, octaves, omega, lambda, frequency, phase, wave, exponent | | | | as `gradient` |
  *
  * p' is the pattern-space point in POV-Ray's axes (z mirrored) moved by POV-Ray's turbulence
  * warp, which reads POV-Ray's noise (docs/povray-semantics.md 11.1, 11.5); the wave step is

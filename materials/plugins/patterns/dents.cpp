@@ -9,7 +9,8 @@
  * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`   |
  * | frequency | number | 1       |       | repetitions per unit (0: none)       |
  * | phase     | number | 0       |       | offset added after the frequency     |
- * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's dents_pattern (docs/povray-semantics.md 11.5), n n n of its noise of generator g
  * at p, the pattern-space point in POV-Ray's axes moved by POV-Ray's turbulence warp

@@ -10,7 +10,8 @@
  * | turbulence, octaves, omega, lambda | | | | as `noise`                         |
  * | frequency | number | 1         |          | repetitions per unit (0: none)          |
  * | phase     | number | 0         |          | offset added after the frequency        |
- * | wave      | enum   | ramp      |          | ramp, triangle, sine, scallop, cubic    |
+ * | wave      | enum   | ramp      |          | ramp, triangle, sine, scallop, cubic, poly    |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * The wave step is POV-Ray's (docs/povray-semantics.md 11.6): v = fmod(v f + phase, 1.00001),
  * wrapped to v >= 0, then shaped. The map is a blend (`color_map` or `map` of numbers).

@@ -11,7 +11,8 @@
  * | turbulence, octaves, omega, lambda, noise, noise_generator | | | | as `noise` |
  * | frequency | number | 1        |       | repetitions per unit (0: none)       |
  * | phase     | number | 0        |       | offset added after the frequency     |
- * | wave      | enum   | ramp     |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | ramp     |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's granite (docs/povray-semantics.md 11.5): t_1(n) = |0.5 - n| for generator 1 and
  * t_g(n) = min(|1 - 2 n|, 0.5) otherwise, with Noise in [0, 1]. With Specula's noise N in

@@ -6,7 +6,7 @@
  *
  * | parameter | type | default | range | doc |
  * |-----------|------|---------|-------|-----|
- * | turbulence, octaves, omega, lambda, frequency, phase, wave | | | | as `gradient` |
+ * | turbulence, octaves, omega, lambda, frequency, phase, wave, exponent | | | | as `gradient` |
  *
  * The spots repeat every 2 pi on each axis; scale the binding to size them.
  *

@@ -9,7 +9,8 @@
  * | turbulence, octaves, omega, lambda, noise, noise_generator | | | | as `noise` |
  * | frequency | number | 1        |       | repetitions per unit (0: none)       |
  * | phase     | number | 0        |       | offset added after the frequency     |
- * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's marble (docs/povray-semantics.md 11.5). T is the scalar turbulence: Specula's
  * (materials/mapping/noise.h: sum of omega^i |N(lambda^i p)|) or POV-Ray's Turbulence with

@@ -16,7 +16,8 @@
  * | noise_generator | integer | 2    | [1, 3]    | POV-Ray's generator (noise "povray")      |
  * | frequency  | number  | 1         |           | repetitions per unit (0: none)            |
  * | phase      | number  | 0         |           | offset added after the frequency          |
- * | wave       | enum    | ramp      |           | ramp, triangle, sine, scallop, cubic      |
+ * | wave       | enum    | ramp      |           | ramp, triangle, sine, scallop, cubic, poly      |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * Specula's noise: N is materials/mapping/noise.h's gradient noise, in [-1, 1]; D its vector
  * turbulence (octaves, omega, lambda), which displaces the point as POV-Ray's turbulence warp

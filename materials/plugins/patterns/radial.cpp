@@ -6,7 +6,7 @@
  *
  * | parameter | type | default | range | doc |
  * |-----------|------|---------|-------|-----|
- * | turbulence, octaves, omega, lambda, frequency, phase, wave | | | | as `gradient` |
+ * | turbulence, octaves, omega, lambda, frequency, phase, wave, exponent | | | | as `gradient` |
  *
  * Within 0.001 of the y axis (in x and z) the value before the wave is 1/4, as in
  * POV-Ray. Before the wave it runs from 1/4 to 5/4, which the frequency step wraps to [0, 1).

@@ -9,7 +9,8 @@
  * | turbulence, octaves, omega, lambda | | | | as `noise`                         |
  * | frequency | number | 1       |       | the waves per unit, and the wave step's  |
  * | phase     | number | 0       |       | the waves' phase, and the wave step's    |
- * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic     |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic, poly     |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's ripples_pattern (docs/povray-semantics.md 11.5): cycloidal(v) = sin(2 pi frac v);
  * the sources s_i lie on the unit sphere where POV-Ray places them from its noise (DNoise at

@@ -7,7 +7,7 @@
  * | parameter | type    | default | range         | doc                                      |
  * |-----------|---------|---------|---------------|------------------------------------------|
  * | arms      | integer | 1       | [-1000, 1000] | arms of the spiral (negative: the other way) |
- * | turbulence, octaves, omega, lambda, noise_generator, frequency, phase, wave | | | | as `marble` |
+ * | turbulence, octaves, omega, lambda, noise_generator, frequency, phase, wave, exponent | | | | as `marble` |
  *
  * p' is the pattern-space point in POV-Ray's axes (z mirrored) moved by POV-Ray's turbulence
  * warp; r = sqrt(p'_x^2 + p'_y^2) is its distance from the z axis and phi its angle round it,

@@ -10,7 +10,8 @@
  * | turbulence, octaves, omega, lambda | | | | as `noise`                         |
  * | frequency | number | 1       |       | the waves per unit, and the wave step's  |
  * | phase     | number | 0       |       | the waves' phase, and the wave step's    |
- * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic     |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic, poly     |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's waves_pattern (docs/povray-semantics.md 11.5): as `ripples`, each source s_i with
  * its own frequency factor f_i (0.17 to 0.99 for the ten POV-Ray places; materials/mapping/

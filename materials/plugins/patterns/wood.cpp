@@ -10,7 +10,8 @@
  * | turbulence, octaves, omega, lambda, noise, noise_generator | | | | as `noise` |
  * | frequency | number | 1        |       | repetitions per unit (0: none)       |
  * | phase     | number | 0        |       | offset added after the frequency     |
- * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | triangle |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's wood (docs/povray-semantics.md 11.5) with t = turbulence and D the vector
  * turbulence: Specula's (materials/mapping/noise.h) or POV-Ray's DTurbulence

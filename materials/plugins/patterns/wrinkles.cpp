@@ -9,7 +9,8 @@
  * | turbulence, octaves, omega, lambda, noise_generator | | | | as `noise`   |
  * | frequency | number | 1       |       | repetitions per unit (0: none)       |
  * | phase     | number | 0       |       | offset added after the frequency     |
- * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic |
+ * | wave      | enum   | ramp    |       | ramp, triangle, sine, scallop, cubic, poly |
+ * | exponent | number | 1 | 0..1000 | the poly wave's value^exponent |
  *
  * POV-Ray's wrinkles_pattern (docs/povray-semantics.md 11.5): t(n) = n for generator 1 and
  * clamp(2 n - 0.5, 0, 1) otherwise, each octave clamped (unlike POV-Ray's Turbulence, which
