@@ -6,9 +6,11 @@
 # without pulling OIIO and OCIO into every program that links it.
 add_library(specula_texels SHARED
   input_file.cpp
+  memory_budget.cpp
   mip_pyramid.cpp
   pixel_allocator.cpp
   summed_area.cpp
+  texture_memory.cpp
   texture_sample.cpp
 )
 add_library(Specula::texels ALIAS specula_texels)
@@ -54,6 +56,7 @@ target_compile_definitions(specula_imaging
 add_library(specula_imaging_oiio MODULE
   module/oiio_module.cpp
   module/ocio_config.cpp
+  module/stderr_capture.cpp
 )
 target_include_directories(specula_imaging_oiio PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(specula_imaging_oiio

@@ -31,6 +31,9 @@ class LazyFilter {
         return *value_;
     }
 
+    /// Whether get() has built the value.
+    bool built() const { return built_.load(std::memory_order_acquire); }
+
     /// Bytes of the built value, 0 before it is built; safe during another thread's build
     /// (memory reports must not wait for, or race with, a pyramid being built).
     std::size_t bytes() const {

@@ -16,13 +16,16 @@
 
 namespace specula {
 
+enum class TextureFilter;  // texture_sample.h
+
 /// One image file as the renderer samples it: the first subimage's data window as float
 /// texels, row-major, row 0 at the top (as in the file and in Image), channels interleaved.
 ///
 /// The texels are level 0. The mip pyramid and the summed-area table are built from them on
 /// first use only (building them unasked would cost a third more, or twice, the memory of every
-/// point-sampled texture), once per texture however many threads ask, and live beside the
-/// texels so that the cache's read-and-convert-once rule covers them too and memory_bytes()
+/// point-sampled texture; the image pattern asks for its filter's data while it is prepared,
+/// after checking that it fits, texture_memory.h), once per texture however many threads ask,
+/// and live beside the texels so that the cache's read-and-convert-once rule covers them too and memory_bytes()
 /// counts everything a texture holds.
 struct Texture {
     std::string path;        // canonical absolute path of the file read
@@ -54,6 +57,9 @@ struct Texture {
             [this] { return SummedAreaTable(texels.data(), width, height, channels); });
     }
 
+    bool mips_built() const { return mips_.built(); }
+    bool summed_area_built() const { return summed_area_.built(); }
+
     /// Bytes of texel storage and of the filters built so far (what memory_bytes() sums;
     /// bookkeeping strings are not counted).
     std::size_t bytes() const {
@@ -74,6 +80,12 @@ class TextureSource {
     /// "data": not converted). Throws InputError("<path>: ... expected ...") for bad input.
     virtual std::shared_ptr<const Texture> get(const std::string& path,
                                                const std::string& colorspace) = 0;
+    /// The same texture with `filter`'s data built, refused (InputError naming `path`, the
+    /// cost and the limit) when it would not fit in what the process can allocate. The
+    /// default gets the texture, then checks and builds (texture_memory.h: build_filter).
+    virtual std::shared_ptr<const Texture> get_filtered(const std::string& path,
+                                                        const std::string& colorspace,
+                                                        TextureFilter filter);
     /// For reports: how many textures the source holds and their bytes (texels and filters).
     virtual std::size_t count() const { return 0; }
     virtual std::size_t memory_bytes() const { return 0; }

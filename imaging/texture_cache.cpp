@@ -6,6 +6,7 @@
 #include "imaging/image_io.h"
 #include "imaging/module_api.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -13,6 +14,8 @@
 
 #include "imaging/error.h"
 #include "imaging/input_file.h"
+#include "imaging/memory_budget.h"
+#include "imaging/texture_memory.h"
 
 namespace fs = std::filesystem;
 
@@ -103,6 +106,24 @@ TextureCache::TextureCache(ColorManager colors, TextureLimits limits)
 
 std::shared_ptr<const Texture> TextureCache::get(const std::string& path,
                                                  const std::string& colorspace) {
+    return read(path, colorspace, TextureFilter::nearest);
+}
+
+std::shared_ptr<const Texture> TextureCache::get_filtered(const std::string& path,
+                                                          const std::string& colorspace,
+                                                          TextureFilter filter) {
+    Ptr tex = read(path, colorspace, filter);
+    build_filter(*tex, filter, path, allocatable());
+    return tex;
+}
+
+std::uint64_t TextureCache::allocatable() const {
+    return std::min(limits_.allocatable, allocatable_bytes());
+}
+
+std::shared_ptr<const Texture> TextureCache::read(const std::string& path,
+                                                  const std::string& colorspace,
+                                                  TextureFilter filter) {
     if (path.empty())
         throw InputError("texture: expected the path of an image file, got an empty string");
     const Key key{canonical_path(path), resolve_space(colors_, path, colorspace)};
@@ -118,8 +139,11 @@ std::shared_ptr<const Texture> TextureCache::get(const std::string& path,
         loading_.emplace(key, promise.get_future().share());
     }
     try {
+        TextureLimits limits = limits_;
+        limits.filter = filter;
+        limits.allocatable = allocatable();
         Ptr tex =
-            std::make_shared<const Texture>(load(path, key.first, key.second, colors_, limits_));
+            std::make_shared<const Texture>(load(path, key.first, key.second, colors_, limits));
         {
             std::lock_guard<std::mutex> lock(mutex_);
             loaded_.emplace(key, tex);
@@ -185,6 +209,12 @@ bool LazyTextureCache::made() const {
 std::shared_ptr<const Texture> LazyTextureCache::get(const std::string& path,
                                                      const std::string& colorspace) {
     return cache().get(path, colorspace);
+}
+
+std::shared_ptr<const Texture> LazyTextureCache::get_filtered(const std::string& path,
+                                                              const std::string& colorspace,
+                                                              TextureFilter filter) {
+    return cache().get_filtered(path, colorspace, filter);
 }
 
 std::size_t LazyTextureCache::memory_bytes() const {

@@ -16,6 +16,7 @@
 
 #include "imaging/color.h"
 #include "imaging/texture.h"
+#include "imaging/texture_sample.h"
 
 namespace specula {
 
@@ -26,6 +27,13 @@ struct TextureLimits {
     int max_side = 65536;  // texels per side
     // width * height: 16384^2, 4 GiB as RGBA float; room for any texture a scene needs.
     std::uint64_t max_texels = std::uint64_t{1} << 28;
+    // Set by the cache for each read: the filter whose data the texture is read for and the
+    // bytes the process may still allocate. The texels, the buffer they are decoded into and
+    // that data must fit together (texture_memory.h), checked on the header too.
+    // A test lowers `allocatable` to check the refusal; the cache takes the smaller of it and
+    // allocatable_bytes() (memory_budget.h).
+    TextureFilter filter = TextureFilter::nearest;
+    std::uint64_t allocatable = UINT64_MAX;
 };
 
 /// Thread-safe: every method may be called from several threads at once. One cache serves one
@@ -59,6 +67,13 @@ class TextureCache final : public TextureSource {
     std::shared_ptr<const Texture> get(const std::string& path,
                                        const std::string& colorspace) override;
 
+    /// As get(), with `filter`'s data built (texture_memory.h: build_filter);
+    /// a file not yet read is refused on its header when its texels and that data would not
+    /// fit in what the process can allocate.
+    std::shared_ptr<const Texture> get_filtered(const std::string& path,
+                                                const std::string& colorspace,
+                                                TextureFilter filter) override;
+
     /// Bytes of texel storage held by all cached textures.
     std::size_t memory_bytes() const override;
     /// Textures cached.
@@ -72,6 +87,11 @@ class TextureCache final : public TextureSource {
   private:
     using Key = std::pair<std::string, std::string>;  // (canonical path, canonical space)
     using Ptr = std::shared_ptr<const Texture>;
+
+    // get(), with the header checked for `filter`'s data beside the texels.
+    Ptr read(const std::string& path, const std::string& colorspace, TextureFilter filter);
+    // The limit's allocatable, or what the process can allocate now when that is less.
+    std::uint64_t allocatable() const;
 
     ColorManager colors_;
     TextureLimits limits_;
@@ -93,6 +113,9 @@ class LazyTextureCache final : public TextureSource {
 
     std::shared_ptr<const Texture> get(const std::string& path,
                                        const std::string& colorspace) override;
+    std::shared_ptr<const Texture> get_filtered(const std::string& path,
+                                                const std::string& colorspace,
+                                                TextureFilter filter) override;
     std::size_t memory_bytes() const override;
     std::size_t count() const override;
 

@@ -3,7 +3,11 @@
 
 #include <glm/mat3x3.hpp>
 
+#include <algorithm>
+
 #include "imaging/error.h"
+#include "imaging/texture.h"
+#include "materials/mapping/image_colorspace.h"
 #include "materials/model/interaction.h"
 
 namespace specula {
@@ -22,6 +26,27 @@ glm::dvec3 to_pov(const glm::dvec3& v) {
 
 }  // namespace
 
+void check_cube_cross(const EnvironmentDesc& env, TextureSource& textures) {
+    if (env.layout != EnvironmentLayout::cube || env.cube_faces() || env.images.empty()) return;
+    const ParamSet& p = env.images[0].params;
+    const std::string file = p.str("file");
+    const std::string where = env.where + "/file: ";
+    std::shared_ptr<const Texture> tex;
+    try {
+        tex = textures.get(file, image_colorspace(file, p.str("colorspace")));
+    } catch (const InputError& e) {
+        throw InputError(where + e.what());
+    }
+    const long long w = tex->width, h = tex->height;
+    if (w * 3 == h * 4) return;
+    // The nearest 4:3 sizes, to say what would do.
+    const long long cell = std::max(1LL, (w / 4 + h / 3) / 2);
+    throw InputError(where + file + ": a cube cross is 4 x 3 square cells (POV-Ray's warp " +
+                     "{ cubic }); the image is " + std::to_string(w) + "x" + std::to_string(h) +
+                     ", expected a width:height of 4:3 (e.g. " + std::to_string(4 * cell) + "x" +
+                     std::to_string(3 * cell) + "), or six \"faces\"");
+}
+
 EnvironmentLookup::EnvironmentLookup(const EnvironmentDesc& env, const Registry& reg,
                                      TextureSource* textures, const glm::dvec3& background)
     : m_layout(env.layout),
@@ -33,6 +58,7 @@ EnvironmentLookup::EnvironmentLookup(const EnvironmentDesc& env, const Registry&
       m_background(background) {
     const PatternPlugin* image = reg.find<PatternPlugin>("image");
     if (!image) throw InputError(env.where + ": the image pattern plugin is not registered");
+    if (textures) check_cube_cross(env, *textures);
     for (std::size_t i = 0; i < env.images.size(); ++i) {
         m_images.push_back(image->create(env.images[i].params));
         const std::string at =

@@ -17,6 +17,13 @@ namespace specula {
 
 class TextureSource;
 
+/// A cube map given as one cross image must be POV-Ray's cross of 4 x 3 square cells: an image
+/// of another aspect would stretch every face (and a 6:1 strip or a 3:4 cross would put the
+/// faces where the lookup does not look). InputError "WHERE/file: FILE: ... is WxH; expected
+/// a width:height of 4:3 ..." otherwise; nothing for the other layouts or six faces. The image
+/// is read through `textures` (a render's or export's cache: read once either way).
+void check_cube_cross(const EnvironmentDesc& env, TextureSource& textures);
+
 class EnvironmentLookup {
   public:
     /// Binds the map's images (the `image` pattern, prepared through `textures`). `background`:

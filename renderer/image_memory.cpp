@@ -1,68 +1,22 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "renderer/image_memory.h"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
-#include <cstdio>
-#include <fstream>
-#include <limits>
-#include <sstream>
-
 #include "imaging/error.h"
 
 namespace specula {
-namespace {
-
-constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
-
-std::uint64_t mem_available() {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    std::uint64_t kib = 0;
-    std::string unit;
-    while (in >> key >> kib >> unit)
-        if (key == "MemAvailable:") return kib * 1024;
-    return kUnknown;
-}
-
-// What RLIMIT_AS leaves: the limit minus the address space mapped now (/proc/self/statm).
-std::uint64_t address_space_left() {
-    rlimit lim{};
-    if (getrlimit(RLIMIT_AS, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY) return kUnknown;
-    std::ifstream in("/proc/self/statm");
-    std::uint64_t pages = 0;
-    if (!(in >> pages)) return kUnknown;
-    const std::uint64_t mapped = pages * std::uint64_t(sysconf(_SC_PAGESIZE));
-    return mapped >= lim.rlim_cur ? 0 : lim.rlim_cur - mapped;
-}
-
-std::string gib(std::uint64_t bytes) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.1f GiB (%llu bytes)", double(bytes) / (1ull << 30),
-                  static_cast<unsigned long long>(bytes));
-    return buf;
-}
-
-}  // namespace
 
 std::uint64_t render_image_bytes(int width, int height) {
     constexpr std::uint64_t kCopies = 2, kFloatsPerPixel = 3;
     return kCopies * kFloatsPerPixel * sizeof(float) * std::uint64_t(width) * std::uint64_t(height);
 }
 
-std::uint64_t allocatable_bytes() {
-    const std::uint64_t a = mem_available(), b = address_space_left();
-    return a < b ? a : b;
-}
-
 void check_image_fits(const std::string& source, int width, int height, std::uint64_t allocatable) {
     const std::uint64_t need = render_image_bytes(width, height);
     if (need <= allocatable) return;
     throw InputError(source + ": /image: a " + std::to_string(width) + "x" +
-                     std::to_string(height) + " render needs " + gib(need) +
-                     " for its pixels (the float image and one converted copy); only " +
-                     gib(allocatable) + " can be allocated");
+                     std::to_string(height) + " render needs " + byte_size(need) +
+                     " for its pixels (the float image and one converted copy); " +
+                     allocatable_phrase(allocatable));
 }
 
 }  // namespace specula

@@ -8,16 +8,13 @@
 #include <cstdint>
 #include <string>
 
+#include "imaging/memory_budget.h"
+
 namespace specula {
 
 /// Bytes the pixels of a width x height render occupy at once: the float RGB image and one
 /// converted copy of it (the PNG preview's display transform, the EXR writer's buffer).
 std::uint64_t render_image_bytes(int width, int height);
-
-/// Bytes this process may still allocate: the smaller of the memory the system has available
-/// (MemAvailable in /proc/meminfo, which counts reclaimable caches) and what the address-space
-/// limit (RLIMIT_AS) leaves beyond what is mapped now. UINT64_MAX when neither is known.
-std::uint64_t allocatable_bytes();
 
 /// InputError "SOURCE: /image: a WxH render needs N GiB (B bytes) for its pixels; only ..."
 /// when render_image_bytes(width, height) exceeds `allocatable`.

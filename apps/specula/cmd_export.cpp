@@ -10,6 +10,7 @@
 #include "imaging/color.h"
 #include "imaging/error.h"
 #include "imaging/texture_cache.h"
+#include "renderer/environment.h"
 #include "sceneio/scene_json.h"
 #include "translator/povray_writer.h"
 #include "validation/pov_bakes.h"
@@ -59,6 +60,7 @@ int run_export(const ExportArgs& a) {
     if (!pov.bakes.empty() || !pov.images.empty()) {
         TextureCache cache(ColorManager::from_environment(SPECULA_DEFAULT_OCIO_CONFIG));
         check_pov_images(cache, pov.images, pov.bakes);
+        if (scene.environment) check_cube_cross(*scene.environment, cache);
         write_pov_bakes(cache, pov.bakes);
         for (const PovTextureBake& b : pov.bakes)
             std::printf("%s: linear copy of %s (%s) for POV-Ray\n", b.target.c_str(),

@@ -10,8 +10,10 @@
 
 #include "imaging/error.h"
 #include "imaging/module/ocio_config.h"
+#include "imaging/module/stderr_capture.h"
 #include "imaging/module_api.h"
 #include "imaging/texture_cache.h"
+#include "imaging/texture_memory.h"
 
 namespace specula::detail {
 
@@ -78,7 +80,35 @@ class OiioModule final : public ImagingModule {
         return load_ocio_config(path);
     }
 
+    // Every call that runs libpng (or another image library) captures what it prints itself
+    // (stderr_capture.h), so that a refusal stays one line.
     std::pair<std::string, bool> image_format(const std::string& file) const override {
+        return with_stderr_folded([&] { return image_format_of(file); });
+    }
+
+    Image read_image(const std::string& path) const override {
+        return with_stderr_folded([&] { return read_image_of(path); });
+    }
+
+    std::string write_png8(const std::string& file, const std::uint8_t* rgb, int width,
+                           int height) const override {
+        StderrCapture capture;
+        std::string why = write_png8_of(file, rgb, width, height);
+        const std::string text = capture.finish();
+        if (why.empty()) {
+            pass_to_stderr(text);
+            return why;
+        }
+        return fold_lines(why, text);
+    }
+
+    void read_texture(const std::string& path, const std::string& file, const TextureLimits& limits,
+                      Texture& tex) const override {
+        with_stderr_folded([&] { read_texture_of(path, file, limits, tex); });
+    }
+
+  private:
+    static std::pair<std::string, bool> image_format_of(const std::string& file) {
         auto in = OIIO::ImageInput::open(file);
         if (!in) throw InputError(file + ": cannot read image: " + one_line(OIIO::geterror()));
         const OIIO::TypeDesc t = in->spec().format;
@@ -87,7 +117,7 @@ class OiioModule final : public ImagingModule {
                                        t.basetype == OIIO::TypeDesc::DOUBLE};
     }
 
-    Image read_image(const std::string& path) const override {
+    static Image read_image_of(const std::string& path) {
         const std::string what = path + ": cannot read image: ";
         auto in = OIIO::ImageInput::open(path);
         if (!in) throw InputError(what + one_line(OIIO::geterror()));
@@ -131,8 +161,8 @@ class OiioModule final : public ImagingModule {
         return img;
     }
 
-    std::string write_png8(const std::string& file, const std::uint8_t* rgb, int width,
-                           int height) const override {
+    static std::string write_png8_of(const std::string& file, const std::uint8_t* rgb, int width,
+                                     int height) {
         OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
         spec.attribute("oiio:ColorSpace", "sRGB");  // makes the PNG writer add an sRGB chunk
         auto out = OIIO::ImageOutput::create("png");
@@ -143,8 +173,8 @@ class OiioModule final : public ImagingModule {
         return why.empty() ? "unknown error" : why;
     }
 
-    void read_texture(const std::string& path, const std::string& file, const TextureLimits& limits,
-                      Texture& tex) const override {
+    static void read_texture_of(const std::string& path, const std::string& file,
+                                const TextureLimits& limits, Texture& tex) {
         const std::string what = path + ": cannot read texture: ";
         // Ask readers that would premultiply (PNG, TIFF) for the stored, straight values: the
         // colour conversion must see the encoded colour, not colour times alpha.
@@ -176,6 +206,10 @@ class OiioModule final : public ImagingModule {
         const int first = *std::min_element(used, used + nused);
         const int last = *std::max_element(used, used + nused);
         const int span = last - first + 1;
+        // The decode buffer and the texels are alive at once, then the filter's data joins
+        // the texels.
+        check_texture_fits(path, w, h, nused, count * std::uint64_t(span + nused) * sizeof(float),
+                           limits.filter, limits.allocatable);
         std::vector<float> buf(std::size_t(count) * span);
         if (!in->read_image(0, 0, first, last + 1, OIIO::TypeDesc::FLOAT, buf.data()))
             throw InputError(what + one_line(in->geterror()));

@@ -78,17 +78,12 @@ class Hostile : public ::testing::Test {
         ASSERT_TRUE(out->close());
     }
 
-    // Exit 2 with one line holding `what`, and the output not written.
-    // libpng writes a line of its own to stderr before OpenImageIO reports the error (folded
-    // into the message); `libpng_line` allows that one.
-    void expect_refused(const CmdRun& r, const std::string& what, const fs::path& output,
-                        bool libpng_line = false) {
+    // Exit 2 with one line holding `what`, and the output not written (what libpng prints
+    // itself is folded into the message too).
+    void expect_refused(const CmdRun& r, const std::string& what, const fs::path& output) {
         EXPECT_EQ(r.code, 2) << r.err;
         EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-        const std::string err = libpng_line && r.err.rfind("libpng error: ", 0) == 0
-                                    ? r.err.substr(r.err.find('\n') + 1)
-                                    : r.err;
-        EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_FALSE(fs::exists(output)) << output;
     }
 
@@ -151,7 +146,7 @@ TEST_F(Hostile, ExportOpensTheTexturesItNames) {
     const std::string png = slurp(dir / "good.png");
     write("cut.png", png.substr(0, png.size() / 2));
     s = write("s.json", textured("cut.png"));
-    expect_refused(run("export " + s + " -o " + pov.string()), "cut.png: ", pov, true);
+    expect_refused(run("export " + s + " -o " + pov.string()), "cut.png: ", pov);
 
     // A JPEG named .png: POV-Ray would read it as the PNG its keyword says.
     write_png(dir / "photo.png", "jpeg");
@@ -316,6 +311,89 @@ TEST_F(Hostile, ExportNeverReplacesItsInput) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("expected an output name ending in .pov"), std::string::npos) << r.err;
     EXPECT_EQ(slurp(dir / "t.png"), image);
+}
+
+// A texture or environment map whose header asks for more than the process may allocate,
+// texels and filter table together, is refused from the header (a 15-byte file declaring
+// 16384^2), with the cost and the limit; the address-space limit makes it so on any machine.
+TEST_F(Hostile, TexturesAndTheirTablesAreCheckedAgainstMemory) {
+    std::ofstream(dir / "huge.ppm", std::ios::binary) << "P6\n16384 16384\n255\n";
+    const std::string limited = "ulimit -v 4194304 && timeout 60 " SPECULA_CLI " render ";
+    const fs::path out = dir / "o.exr";
+    std::string s = write("sat.json", textured("huge.ppm", R"(, "filter": "sat")"));
+    CmdRun r = specula::testing::run_shell(dir, limited + s + " -o " + out.string(), "sat");
+    expect_refused(r, "huge.ppm: a 16384x16384 texture with filter 'sat' needs 12.0 GiB", out);
+    EXPECT_NE(r.err.find("summed-area table 6.0 GiB (6443237424 bytes)); only "), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("can be allocated (the memory available and the address-space limit, "
+                         "ulimit -v)"),
+              std::string::npos)
+        << r.err;
+
+    std::string env = scene(sphere());
+    env.insert(1, R"("environment": {"type": "sphere", "file": "huge.ppm", "filter": "mipmap"},)");
+    s = write("env.json", env);
+    r = specula::testing::run_shell(dir, limited + s + " -o " + out.string(), "env");
+    expect_refused(r, "/environment/file: " + (dir / "huge.ppm").string(), out);
+    EXPECT_NE(r.err.find("a 16384x16384 texture with filter 'mipmap' needs 10.0 GiB"),
+              std::string::npos)
+        << r.err;
+}
+
+// A cube cross is 4 x 3 square cells: another aspect is refused by render and export alike,
+// with the file, its size and what would do.
+TEST_F(Hostile, ACubeCrossMustBeFourByThree) {
+    auto out = OIIO::ImageOutput::create((dir / "strip.png").string());
+    ASSERT_TRUE(out);
+    const std::vector<unsigned char> px(12 * 2 * 3, 128);
+    ASSERT_TRUE(
+        out->open((dir / "strip.png").string(), OIIO::ImageSpec(12, 2, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    ASSERT_TRUE(out->close());
+    std::string env = scene(sphere());
+    env.insert(1, R"("environment": {"type": "cube", "file": "strip.png"},)");
+    const std::string s = write("cube.json", env);
+    const std::string expected = "/environment/file: " + (dir / "strip.png").string() +
+                                 ": a cube cross is 4 x 3 square cells (POV-Ray's warp { cubic "
+                                 "}); the image is 12x2, expected a width:height of 4:3 (e.g. "
+                                 "4x3), or six \"faces\"";
+    expect_refused(run("render " + s + " -o " + (dir / "o.exr").string()), expected, dir / "o.exr");
+    expect_refused(run("export " + s + " -o " + (dir / "o.pov").string()), expected, dir / "o.pov");
+
+    // 8x6 is a cross.
+    out = OIIO::ImageOutput::create((dir / "cross.png").string());
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(
+        out->open((dir / "cross.png").string(), OIIO::ImageSpec(8, 6, 3, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));
+    ASSERT_TRUE(out->close());
+    env = scene(sphere());
+    env.insert(1, R"("environment": {"type": "cube", "file": "cross.png"},)");
+    const CmdRun r = run("render " + write("cross.json", env) + " -o " + (dir / "o.exr").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// What libpng prints itself (OpenImageIO leaves it libpng's default handlers) is folded into
+// the message: a corrupt PNG is one line of stderr, naming the file, for render and export.
+TEST_F(Hostile, ACorruptPngIsOneLine) {
+    write_png(dir / "t.png");
+    std::string png = slurp(dir / "t.png");
+    // Past the header: the pixel data's CRC no longer matches, and libpng says so itself.
+    for (std::size_t i = 40; i < png.size() - 12; ++i)
+        png[i] = char(png[i] ^ 0x5a);
+    std::ofstream(dir / "bad.png", std::ios::binary) << png;
+    std::ofstream(dir / "cut.png", std::ios::binary) << png.substr(0, 40);
+    for (const char* name : {"bad.png", "cut.png"}) {
+        const std::string s = write("s.json", textured(name));
+        for (const std::string& cmd :
+             {std::string("render ") + s + " -o " + (dir / "o.exr").string(),
+              std::string("export ") + s + " -o " + (dir / "o.pov").string()}) {
+            const CmdRun r = run(cmd);
+            EXPECT_EQ(r.code, 2) << cmd << "\n" << r.err;
+            EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << cmd << "\n" << r.err;
+            EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+        }
+    }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ add_executable(specula_imaging_tests
   summed_area_test.cpp
   texture_cache_test.cpp
   texture_filters_test.cpp
+  texture_memory_test.cpp
   texture_sample_test.cpp
 )
 target_include_directories(specula_imaging_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -223,7 +223,7 @@ TEST(Environment, CubeCrossCells) {
 // central difference of the image point over a small step of the direction, for each layout,
 // near the cube's edges too.
 TEST(Environment, FootprintIsTheMappingsDerivative) {
-    IndexTextures tex(8, 8);
+    IndexTextures tex(8, 6);  // 4:3, as a cube cross must be
     for (const char* json :
          {R"({"type": "sphere", "file": "a.exr"})", R"({"type": "cylinder", "file": "a.exr"})",
           R"({"type": "cube", "file": "a.exr"})",

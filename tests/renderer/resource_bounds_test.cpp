@@ -29,7 +29,8 @@ TEST(ImageMemory, AnImageBeyondWhatCanBeAllocatedIsRefusedWithTheNumbers) {
         EXPECT_STREQ(e.what(),
                      "s.json: /image: a 16384x16384 render needs 6.0 GiB (6442450944 bytes) for "
                      "its pixels (the float image and one converted copy); only 1.0 GiB "
-                     "(1073741824 bytes) can be allocated");
+                     "(1073741824 bytes) can be allocated (the memory available and the "
+                     "address-space limit, ulimit -v)");
     }
     EXPECT_NO_THROW(check_image_fits("s.json", 16384, 16384, 6442450944ull));
     EXPECT_THROW(check_image_fits("s.json", 16384, 16384, 6442450943ull), InputError);

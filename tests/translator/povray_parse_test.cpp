@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -449,6 +450,105 @@ TEST(PovrayParse, EveryImageFilterMappingBakeAndMapLengthParses) {
     for (const auto& [frame, lines] : complaints)
         ADD_FAILURE() << "scene " << frame << " (s" << frame << ".pov in " << dir.string() << "):\n"
                       << lines << scenes[std::size_t(frame - 1)].dump(1);
+    if (complaints.empty()) fs::remove_all(dir);
+}
+
+// The translator fuzz target's inputs, sampled, exported as the target exports them and
+// parsed by POV-Ray: its hand-made seeds and regressions, suite scenes (its seed corpus), and
+// seeded mutations of them (numbers moved to the edges of their ranges, entries dropped or
+// repeated), the fuzzer's kind of input within what the loader accepts. With
+// SPECULA_FUZZ_CORPUS (a fuzzer's corpus folder), 20 of its files join them. An export may
+// refuse with an InputError; one it accepts that POV-Ray refuses fails the test.
+TEST(PovrayParse, TheTranslatorFuzzTargetsInputsParse) {
+    const std::string povray = povray_binary();
+    if (povray.empty()) GTEST_SKIP() << "povray not installed";
+    const fs::path root = fs::path(SPECULA_TEST_DIR) / "..";
+    const fs::path dir =
+        fs::temp_directory_path() / ("specula_povray_parse_fuzz_" + std::to_string(getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::mt19937 rng(20261224u);
+    const auto sorted_files = [](const fs::path& folder, const std::string& name) {
+        std::vector<fs::path> out;
+        if (fs::is_directory(folder))
+            for (const auto& e : fs::recursive_directory_iterator(folder))
+                if (e.is_regular_file() && e.path().filename().string()[0] != '.' &&
+                    (name.empty() || e.path().filename() == name))
+                    out.push_back(e.path());
+        std::sort(out.begin(), out.end());
+        return out;
+    };
+    std::vector<fs::path> inputs = sorted_files(root / "fuzz/seeds/scene", "");
+    for (const fs::path& p : sorted_files(root / "fuzz/regressions/fuzz_translator", ""))
+        inputs.push_back(p);
+    std::vector<fs::path> suite = sorted_files(root / "validation/suite", "scene.json");
+    std::shuffle(suite.begin(), suite.end(), rng);
+    suite.resize(std::min<std::size_t>(suite.size(), 12));
+    if (const char* corpus = std::getenv("SPECULA_FUZZ_CORPUS")) {
+        std::vector<fs::path> c = sorted_files(corpus, "");
+        std::shuffle(c.begin(), c.end(), rng);
+        c.resize(std::min<std::size_t>(c.size(), 20));
+        inputs.insert(inputs.end(), c.begin(), c.end());
+    }
+    std::vector<std::pair<std::string, std::string>> texts;  // (source name, JSON text)
+    for (const fs::path& p : inputs)
+        texts.push_back({p.string(), slurp(p)});
+    // Two mutations of each: a number moved to an edge, an entry of a list dropped or repeated.
+    static const double kEdges[] = {0, 1, -1, 0.5, 1e-15, 255, 256, 1e6, 1e15, -1e15};
+    for (const fs::path& p : suite) {
+        const std::string text = slurp(p);
+        texts.push_back({p.string(), text});
+        for (int k = 0; k < 3; ++k) {
+            json j = json::parse(text);
+            std::vector<json*> numbers, arrays;
+            const std::function<void(json&)> walk = [&](json& v) {
+                if (v.is_number()) numbers.push_back(&v);
+                // Lists of things (objects, lights, map entries), not vectors.
+                if (v.is_array() && !v.empty() && v[0].is_structured()) arrays.push_back(&v);
+                if (v.is_structured())
+                    for (json& c : v)
+                        walk(c);
+            };
+            walk(j);
+            if (!numbers.empty())
+                *numbers[rng() % numbers.size()] = kEdges[rng() % std::size(kEdges)];
+            if (!arrays.empty()) {
+                json& a = *arrays[rng() % arrays.size()];
+                const std::size_t i = rng() % a.size();
+                if (rng() % 2)
+                    a.erase(i);
+                else
+                    a.push_back(a[i]);
+            }
+            texts.push_back({p.string(), j.dump(1)});
+        }
+    }
+    int parsed = 0, refused = 0;
+    std::vector<std::string> accepted;
+    for (const auto& [source, text] : texts) {
+        try {
+            const Scene scene = load_scene_text(text, source);
+            const fs::path sub = dir / ("b" + std::to_string(accepted.size() + 1));
+            fs::create_directories(sub);
+            const PovExport pov = export_povray_to(scene, sub.string());
+            TextureCache cache(ColorManager(SPECULA_DEFAULT_OCIO_CONFIG));
+            check_pov_images(cache, pov.images, pov.bakes);
+            write_pov_bakes(cache, pov.bakes);
+            accepted.push_back(source + "\n" + text);
+            std::ofstream(dir / ("s" + std::to_string(accepted.size()) + ".pov")) << pov.text;
+            ++parsed;
+        } catch (const InputError& e) {
+            ++refused;
+            std::cout << "  refused: " << std::string(e.what()).substr(0, 200) << "\n";
+        }
+    }
+    std::cout << texts.size() << " inputs: " << refused << " refused by the loader or the "
+              << "export, " << parsed << " parsed by POV-Ray\n";
+    EXPECT_GE(parsed, 24) << "too few inputs are accepted to test the export";
+    const std::map<int, std::string> complaints = povray_complaints(povray, dir, parsed);
+    for (const auto& [frame, lines] : complaints)
+        ADD_FAILURE() << "input " << frame << " (s" << frame << ".pov in " << dir.string() << "):\n"
+                      << lines << accepted[std::size_t(frame - 1)];
     if (complaints.empty()) fs::remove_all(dir);
 }
 

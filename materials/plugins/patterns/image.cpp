@@ -95,7 +95,9 @@ class ImagePattern final : public Pattern, public RasterHeights {
                              "(RenderOptions::textures, e.g. a TextureCache)");
         const std::string space = image_colorspace(m_file, m_colorspace);
         try {
-            m_tex = ctx.textures->get(m_file, space);
+            // The filter's data is built now, after its memory is checked, not by the first
+            // lookup in the middle of the render.
+            m_tex = ctx.textures->get_filtered(m_file, space, m_filter);
         } catch (const InputError& e) {
             throw InputError(ctx.where + "/file: " + e.what());
         }
