@@ -62,7 +62,8 @@ class TextureCache final : public TextureSource {
     /// canonical absolute path and the canonical colour space, so "sRGB" and "srgb_tx" share one
     /// texture. Every call with the same key returns the same pointer; the file is read on the
     /// first call only. Bad input throws InputError("<path>: ... expected ..."): a missing or
-    /// unreadable file, an unknown colour space, a zero-size image, a header over the limits,
+    /// unreadable file, an unknown colour space, a zero-size image, a header over the limits
+    /// or whose texels would not fit in what the process can allocate (TextureLimits),
     /// NaN or infinite texels. A failed read is not cached: the next call tries again.
     std::shared_ptr<const Texture> get(const std::string& path,
                                        const std::string& colorspace) override;
