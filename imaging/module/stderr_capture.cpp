@@ -10,8 +10,9 @@
 namespace specula::detail {
 namespace {
 
-std::mutex& capture_mutex() {
-    static std::mutex m;
+std::recursive_mutex& capture_mutex() {
+    // Recursive: a capture inside another (one read calling another) nests its descriptors.
+    static std::recursive_mutex m;
     return m;
 }
 

@@ -28,7 +28,7 @@ class StderrCapture {
     std::string finish();
 
   private:
-    std::unique_lock<std::mutex> lock_;
+    std::unique_lock<std::recursive_mutex> lock_;
     int saved_ = -1;    // the real stderr, while redirected
     int capture_ = -1;  // the memory file
 };
