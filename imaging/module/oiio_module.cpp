@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "imaging/error.h"
+#include "imaging/memory_budget.h"
 #include "imaging/module/ocio_config.h"
 #include "imaging/module/stderr_capture.h"
 #include "imaging/module_api.h"
@@ -135,6 +136,13 @@ class OiioModule final : public ImagingModule {
                              std::to_string(limits.max_side) + " per side and " +
                              std::to_string(limits.max_texels) + " pixels in all");
         const int nc = spec.nchannels;
+        // The decoded channels and the RGB image are alive at once.
+        const std::uint64_t need = count * std::uint64_t(std::max(nc, 0) + 3) * sizeof(float);
+        if (const std::uint64_t can = allocatable_bytes(); need > can)
+            throw InputError(what + "a " + std::to_string(spec.width) + "x" +
+                             std::to_string(spec.height) + " image needs " + byte_size(need) +
+                             " to read (its channels as floats and the RGB image); " +
+                             allocatable_phrase(can));
         int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
         if (r < 0 || g < 0 || b < 0) {
             const int y = spec.channelindex("Y");

@@ -2,11 +2,16 @@
 // EXR/PNG round trips, channel handling, atomic writes, errors and half rounding.
 #include "imaging/image_io.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include <OpenImageIO/imageio.h>
@@ -203,6 +208,45 @@ TEST(ImageIo, ReadRefusesHugeHeadersFifosAndFoldsLibraryMessages) {
     msg = input_error([&] { image_file_format(cut); });
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
     EXPECT_EQ(image_file_format(huge).name, "pnm");
+}
+
+// A reference within the header bounds whose pixels would not fit in what the process can
+// allocate is refused before they are allocated: checked in a child whose address space is
+// limited to 4 GiB, so the 6 GiB a 16384^2 RGB image needs cannot fit on any machine.
+TEST(ImageIo, ReadRefusesAnImageThatWouldNotFitInMemory) {
+    TempDir tmp("read-memory");
+    const std::string huge = tmp.file("huge.ppm");
+    std::ofstream(huge, std::ios::binary) << "P6\n16384 16384\n255\n";
+    const std::string log = tmp.file("child.txt");
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const rlimit lim{std::uint64_t{4} << 30, std::uint64_t{4} << 30};
+        int code = 3;
+        if (setrlimit(RLIMIT_AS, &lim) == 0) {
+            try {
+                read_image(huge);
+                code = 1;
+            } catch (const InputError& e) {
+                std::ofstream(log) << e.what();
+                code = 0;
+            } catch (...) {
+                code = 2;
+            }
+        }
+        _exit(code);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: accepted, 2: another exception, 3: no rlimit";
+    std::ifstream in(log);
+    const std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(msg.find(huge + ": cannot read image: a 16384x16384 image needs 6.0 GiB "
+                              "(6442450944 bytes) to read (its channels as floats and the RGB "
+                              "image); only "),
+              std::string::npos)
+        << msg;
 }
 
 TEST(ImageIo, GreyIsExpandedAndAlphaDropped) {
