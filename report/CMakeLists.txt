@@ -10,6 +10,8 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/report.css SPECULA_REPORT_CSS)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/report.js SPECULA_REPORT_JS)
 configure_file(report_assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp @ONLY)
 
+# The viewer's pixel data is deflated as the browser's DecompressionStream reads it.
+find_package(ZLIB REQUIRED)
 add_library(specula_report SHARED
   junit.cpp
   report.cpp
@@ -30,5 +32,6 @@ target_link_libraries(specula_report
     specula_imaging
     nlohmann_json::nlohmann_json
   PRIVATE
+    ZLIB::ZLIB
     Specula::warnings
 )

@@ -11,19 +11,61 @@
   const pixels = {};  // case name -> {w, h, images: {name: Float32Array}}
   const waiting = {};  // case name -> callbacks to run once its pixels.js has arrived
 
-  function decode(b64) {
+  function bytesOf(b64) {
     const bin = atob(b64);
-    const view = new DataView(new ArrayBuffer(bin.length));
-    for (let i = 0; i < bin.length; i++) view.setUint8(i, bin.charCodeAt(i));
-    const out = new Float32Array(bin.length / 4);
+    const out = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    return out;
+  }
+
+  // One image of a pixels.js (report/viewer_data.h) as its little-endian 32-bit words:
+  // a bare base64 string of them, {same: name}, or {codec: "shuffle4-deflate", xor?: name,
+  // data}: four byte planes in a zlib stream, each word XORed with the named image's.
+  async function wordsOf(value, count, done) {
+    if (typeof value === "string") {
+      const b = bytesOf(value), words = new Uint32Array(b.length / 4);
+      for (let i = 0; i < words.length; i++)
+        words[i] = b[4 * i] | b[4 * i + 1] << 8 | b[4 * i + 2] << 16 | b[4 * i + 3] << 24;
+      return words;
+    }
+    if (value.same) return done[value.same];
+    if (value.codec !== "shuffle4-deflate") throw new Error("unknown codec " + value.codec);
+    const stream = new Blob([bytesOf(value.data)]).stream()
+      .pipeThrough(new DecompressionStream("deflate"));
+    const planes = new Uint8Array(await new Response(stream).arrayBuffer());
+    if (planes.length !== 4 * count) throw new Error("pixel data of the wrong size");
+    const base = value.xor ? done[value.xor] : null;
+    const words = new Uint32Array(count);
+    for (let i = 0; i < count; i++) {
+      words[i] = (planes[i] | planes[count + i] << 8 | planes[2 * count + i] << 16 |
+                  planes[3 * count + i] << 24) ^ (base ? base[i] : 0);
+    }
+    return words;
+  }
+
+  // The words as float32, whatever the host's byte order.
+  function floatsOf(words) {
+    const view = new DataView(new ArrayBuffer(4 * words.length));
+    for (let i = 0; i < words.length; i++) view.setUint32(4 * i, words[i], true);
+    const out = new Float32Array(words.length);
     for (let i = 0; i < out.length; i++) out[i] = view.getFloat32(4 * i, true);
     return out;
   }
 
-  // Called by each pixels.js: little-endian float32 RGB, row 0 at the top.
-  window.speculaPixels = function (key, w, h, images) {
-    const decoded = {};
-    for (const name in images) decoded[name] = decode(images[name]);
+  // Called by each pixels.js: float32 RGB, row 0 at the top.
+  window.speculaPixels = async function (key, w, h, images) {
+    const done = {}, decoded = {};
+    try {
+      for (const name in images) {
+        done[name] = await wordsOf(images[name], 3 * w * h, done);
+        decoded[name] = floatsOf(done[name]);
+      }
+    } catch (e) {
+      for (const v of document.querySelectorAll(".viewer"))
+        if (v.dataset.key === key)
+          v.querySelector(".probe-note").textContent = "Could not read the pixel values: " + e;
+      return;
+    }
     pixels[key] = { w: w, h: h, images: decoded };
     for (const f of waiting[key] || []) f();
     delete waiting[key];
@@ -116,7 +158,12 @@
         const set = function (row, names, f) {
           const cells = rows[row].querySelectorAll("td");
           const have = names.every(function (n) { return p.images[n]; });
-          for (let c = 0; c < 3; c++) cells[c + 1].textContent = have ? fmt(f(c)) : "-";
+          for (let c = 0; c < 3; c++) {
+            const v = have ? f(c) : NaN;
+            cells[c + 1].textContent = have ? fmt(v) : "-";
+            // The float itself, to nine significant digits (enough to name every float32).
+            cells[c + 1].title = have ? (isFinite(v) ? v.toPrecision(9) : String(v)) : "";
+          }
         };
         set("native", ["native"], function (c) { return value("native", c); });
         set("povray", ["povray"], function (c) { return value("povray", c); });

@@ -278,6 +278,16 @@ TEST_F(ReportRun, ChromiumSeesWhatAReaderSees) {
         const double d = std::stod(seen["probe"]["native_minus_reference"][c].get<std::string>());
         EXPECT_NEAR(d, native.rgb[i + c] - ref.rgb[i + c], 1e-6 + 1e-3 * std::abs(d)) << c;
     }
+    // Each value under the pointer (its cell's title) is the float in the EXR, bit for bit,
+    // through pixels.js's compression: a 1e-8 difference reads as written.
+    const Image pov = read_image((dir / bad["images"]["povray"].get<std::string>()).string());
+    for (const auto& [name, img] : {std::pair<std::string, const Image*>{"native", &native},
+                                    {"povray", &pov},
+                                    {"reference", &ref}})
+        for (int c = 0; c < 3; ++c) {
+            const std::string t = seen["probe"]["exact"][name][c];
+            EXPECT_EQ(std::stof(t), img->rgb[i + c]) << name << " channel " << c << ": " << t;
+        }
 
     // A screenshot of the real page (not the self-test copy), as a reader first sees it.
     const fs::path shot = kOut / "report.png";

@@ -84,11 +84,17 @@ window.addEventListener("load", function () {
     return Array.from(viewer.querySelectorAll("tr[data-row='" + name + "'] td"))
       .slice(1).map(function (td) { return td.textContent; });
   };
+  const exact = function (name) {
+    return Array.from(viewer.querySelectorAll("tr[data-row='" + name + "'] td"))
+      .slice(1).map(function (td) { return td.title; });
+  };
   (function wait() {
     if (row("native")[0] === "" && tries++ < 100) return setTimeout(wait, 50);
     out.probe = { at: viewer.querySelector("th.at").textContent, native: row("native"),
                   povray: row("povray"), reference: row("reference"),
-                  native_minus_reference: row("native - reference") };
+                  native_minus_reference: row("native - reference"),
+                  exact: { native: exact("native"), povray: exact("povray"),
+                           reference: exact("reference") } };
     finish();
   })();
 });

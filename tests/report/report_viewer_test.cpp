@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // The report's pieces that are not HTML: margins and order, families, heat-map scales, the
 // over-1/255 mask, the signed difference and the viewer's pixel data.
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "imaging/error.h"
 #include "report/report.h"
@@ -128,15 +131,99 @@ TEST(ViewerData, Base64MatchesRfc4648Vectors) {
     EXPECT_EQ(b64("foobar"), "Zm9vYmFy");
 }
 
-TEST(ViewerData, PixelScriptCarriesLittleEndianFloats) {
-    Image a(1, 1), b(2, 1);
-    a.set(0, 0, {1.0f, 0.0f, -2.0f});
+// The images object of a pixels.js, as the page receives it.
+nlohmann::json images_of(const std::string& script, int w, int h) {
+    const std::string head = ", " + std::to_string(w) + ", " + std::to_string(h) + ", ";
+    const std::size_t at = script.find(head);
+    EXPECT_NE(at, std::string::npos) << script.substr(0, 200);
+    EXPECT_EQ(script.substr(script.size() - 3), ");\n");
+    return nlohmann::json::parse(
+        script.substr(at + head.size(), script.size() - 3 - at - head.size()));
+}
+
+std::uint32_t bits(float f) {
+    return std::bit_cast<std::uint32_t>(f);
+}
+
+TEST(ViewerData, EveryFloatReadsBackBitForBit) {
+    const int w = 37, h = 11;
+    Image native(w, h), povray(w, h), reference(w, h);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(0.0f, 2.0f);
+    for (float& v : native.rgb)
+        v = u(rng);
+    const float special[] = {0.0f,
+                             -0.0f,
+                             std::numeric_limits<float>::denorm_min(),
+                             std::numeric_limits<float>::infinity(),
+                             -std::numeric_limits<float>::infinity(),
+                             std::numeric_limits<float>::quiet_NaN(),
+                             1e-8f,
+                             -3.5f,
+                             std::numeric_limits<float>::max()};
+    for (std::size_t i = 0; i < std::size(special); ++i)
+        native.rgb[5 * i] = special[i];
+    povray = native;
+    for (std::size_t i = 0; i < povray.rgb.size(); i += 3)
+        povray.rgb[i] = std::nextafter(povray.rgb[i], 10.0f);  // one ulp off: a 1e-8 read-out
+    reference = native;
+
+    const std::string script =
+        pixel_script("k", {{"native", &native}, {"povray", &povray}, {"reference", &reference}});
+    EXPECT_EQ(script.rfind("speculaPixels(\"k\", 37, 11, {", 0), 0u) << script.substr(0, 80);
+    const nlohmann::json images = images_of(script, w, h);
+    EXPECT_EQ(images["native"]["codec"], "shuffle4-deflate");
+    EXPECT_FALSE(images["native"].contains("xor"));
+    EXPECT_EQ(images["povray"]["xor"], "native");
+    EXPECT_EQ(images["reference"], nlohmann::json({{"same", "native"}}));  // stored once
+
+    std::vector<std::pair<std::string, std::vector<float>>> done;
+    for (const auto& [name, img] : {std::pair<std::string, const Image*>{"native", &native},
+                                    {"povray", &povray},
+                                    {"reference", &reference}}) {
+        const std::vector<float> got =
+            decode_pixel_image(images[name].dump(), img->rgb.size(), done);
+        ASSERT_EQ(got.size(), img->rgb.size()) << name;
+        for (std::size_t i = 0; i < got.size(); ++i)
+            ASSERT_EQ(bits(got[i]), bits(img->rgb[i])) << name << " float " << i;
+        done.emplace_back(name, got);
+    }
+}
+
+TEST(ViewerData, NearCopiesCostLittle) {
+    Image native(64, 64), povray(64, 64);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (float& v : native.rgb)
+        v = u(rng);  // noise: the worst case for the native image itself
+    povray = native;
+    povray.rgb[100] += 0.25f;
+    const nlohmann::json images =
+        images_of(pixel_script("k", {{"native", &native}, {"povray", &povray}}), 64, 64);
+    const std::size_t raw_b64 = (native.rgb.size() * 4 + 2) / 3 * 4;
+    EXPECT_LT(images["native"]["data"].get<std::string>().size(), raw_b64);
+    EXPECT_LT(images["povray"]["data"].get<std::string>().size(), raw_b64 / 50);
+}
+
+TEST(ViewerData, OlderBareBase64FormStillReads) {
     // 1.0f = 00 00 80 3f, 0.0f = 0, -2.0f = 00 00 00 c0 (little-endian bytes).
     const unsigned char bytes[] = {0, 0, 0x80, 0x3f, 0, 0, 0, 0, 0, 0, 0, 0xc0};
-    const std::string want = "speculaPixels(\"a \\\"b\\\"\", 1, 1, {\"native\":\"" +
-                             base64(bytes, sizeof bytes) + "\"});\n";
-    EXPECT_EQ(pixel_script("a \"b\"", {{"native", &a}}), want);
+    const std::string value = nlohmann::json(base64(bytes, sizeof bytes)).dump();
+    EXPECT_EQ(decode_pixel_image(value, 3, {}), (std::vector<float>{1.0f, 0.0f, -2.0f}));
+    EXPECT_THROW(decode_pixel_image(value, 4, {}), InputError);
+}
+
+TEST(ViewerData, MismatchedOrMalformedIsAnInputError) {
+    Image a(1, 1), b(2, 1);
     EXPECT_THROW(pixel_script("x", {{"native", &a}, {"povray", &b}}), InputError);
+    EXPECT_THROW(decode_pixel_image(R"({"same": "povray"})", 3, {}), InputError);
+    EXPECT_THROW(decode_pixel_image(R"({"codec": "shuffle4-deflate", "data": "AAAA"})", 3, {}),
+                 InputError);
+    EXPECT_THROW(decode_pixel_image(R"({"codec": "lzw", "data": ""})", 3, {}), InputError);
+    // The key is a JSON string, quotes and all.
+    EXPECT_EQ(
+        pixel_script("a \"b\"", {{"native", &a}}).rfind("speculaPixels(\"a \\\"b\\\"\", 1, 1, ", 0),
+        0u);
 }
 
 }  // namespace
