@@ -9,7 +9,7 @@ include(CMakePackageConfigHelpers)
 
 set(SPECULA_LIBS specula_texels specula_materials specula_sceneio specula_importer specula_imaging
   specula_renderer
-  specula_translator specula_validation specula_report)
+  specula_translator specula_validation specula_report specula_plugin_check)
 set_target_properties(${SPECULA_LIBS} specula PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(specula PROPERTIES EXPORT_NAME specula)
@@ -27,7 +27,7 @@ set_target_properties(specula_imaging_oiio PROPERTIES INSTALL_RPATH "$ORIGIN/.."
 install(TARGETS specula_imaging_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/specula)
 set_target_properties(specula_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS specula_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(dir materials renderer sceneio importer imaging translator validation report)
+foreach(dir materials renderer sceneio importer imaging translator validation report plugincheck)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/specula/${dir}
     FILES_MATCHING PATTERN "*.h" PATTERN "suite" EXCLUDE)
 endforeach()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -98,5 +99,15 @@ struct PluginsArgs {
 };
 void add_plugins_command(CLI::App& app, PluginsArgs& a);
 int run_plugins(const PluginsArgs& a);
+
+struct CheckPluginArgs {
+    std::string name;
+    std::vector<std::string> plugin_path;
+    std::uint64_t seed = 20261216;
+    long count = 20000;
+    std::optional<std::uint64_t> only_seed;
+};
+void add_check_plugin_command(CLI::App& app, CheckPluginArgs& a);
+int run_check_plugin(const CheckPluginArgs& a);
 
 }  // namespace specula

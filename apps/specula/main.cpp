@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-// The `specula` command: render, export, import, validate, report, bench, plugins. Exit codes: 0 success, 1 a
-// validation case did not pass, 2 bad usage or input, 3 an internal error.
+// The `specula` command: render, export, import, validate, report, bench, plugins,
+// check-plugin. Exit codes: 0 success, 1 a validation case or a check did not pass, 2 bad
+// usage or input, 3 an internal error.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -51,6 +52,8 @@ int main(int argc, char** argv) {
     add_bench_command(app, ba);
     PluginsArgs pa;
     add_plugins_command(app, pa);
+    CheckPluginArgs cpa;
+    add_check_plugin_command(app, cpa);
 
     try {
         app.parse(argc, argv);
@@ -76,6 +79,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("report")) return run_report(rpa);
         if (app.got_subcommand("bench")) return run_bench(ba);
         if (app.got_subcommand("plugins")) return run_plugins(pa);
+        if (app.got_subcommand("check-plugin")) return run_check_plugin(cpa);
     } catch (const InputError& e) {
         std::fprintf(stderr, "specula: %s\n", one_line(e.what()).c_str());
         return kExitBadInput;

@@ -62,3 +62,19 @@ set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 900 COST 20)
 add_test(NAME plugins_doc_current
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:specula_cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/plugins.md
   -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_current.cmake)
+
+# `specula check-plugin` passes every built-in plugin but lambert (whose crand darkens on
+# purpose, below zero: the checks flag it, as they would a plugin that did so by mistake) and
+# the brilliance example; the install test sees it fail on a broken plugin.
+foreach(p ambient blinn_phong emission mirror phong transparent point spot area directional
+    warn_spot fog ground_fog)
+  add_test(NAME check_plugin_${p}
+    COMMAND $<TARGET_FILE:specula_cli> check-plugin ${p} --count 5000)
+  set_tests_properties(check_plugin_${p} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${p}: 5000 configurations \\(seed 20261216\\), every property holds")
+endforeach()
+add_test(NAME check_plugin_brilliant_diffuse
+  COMMAND $<TARGET_FILE:specula_cli> check-plugin brilliant_diffuse
+  --plugin-path ${CMAKE_BINARY_DIR}/plugins --count 5000)
+set_tests_properties(check_plugin_brilliant_diffuse PROPERTIES
+  PASS_REGULAR_EXPRESSION "term brilliant_diffuse: 5000 configurations \\(seed 20261216\\), every property holds")

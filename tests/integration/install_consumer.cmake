@@ -147,3 +147,43 @@ foreach(pass IN ITEMS --update-references "")
     message(FATAL_ERROR "the plugin's own suite did not validate (${rc}): ${out} ${err}")
   endif()
 endforeach()
+# The plugin's property checks from the installed package alone: random configurations of its
+# own schema through the installed `specula check-plugin`.
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula"
+  check-plugin brilliant_diffuse --count 5000 RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "term brilliant_diffuse: 5000 configurations \\(seed [0-9]+\\), every property holds")
+  message(FATAL_ERROR "check-plugin did not pass the example plugin (${rc}): ${out} ${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env ${plugin_env} "${WORK}/prefix/bin/specula"
+  check-plugin brilliant_difuse RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "no term, light or effect plugin 'brilliant_difuse' \\(did you mean 'brilliant_diffuse'\\?\\)")
+  message(FATAL_ERROR "check-plugin on a misspelt name: exit ${rc}: ${out} ${err}")
+endif()
+# And they can fail: a plugin whose direct light goes negative, built from the install too,
+# named with the property and the seed that reproduces it.
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${SRC}/tests/integration/broken_plugin"
+  -B "${WORK}/broken" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix
+  RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the broken plugin against the install failed (${rc})")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK}/broken" RESULT_VARIABLE rc
+  OUTPUT_VARIABLE log ERROR_VARIABLE log)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building the broken plugin from the install failed (${rc}):\n${log}")
+endif()
+execute_process(COMMAND "${WORK}/prefix/bin/specula" check-plugin offset_lambert
+  --plugin-path "${WORK}/broken/plugins" --count 2000 RESULT_VARIABLE rc OUTPUT_VARIABLE out
+  ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "term offset_lambert: property \"non-negative\" fails for seed [0-9]+: direct: float \\[-" OR
+   NOT out MATCHES "reproduce: specula check-plugin offset_lambert --only [0-9]+")
+  message(FATAL_ERROR "check-plugin did not report the broken plugin (${rc}): ${out} ${err}")
+endif()
+string(REGEX MATCH "fails for seed ([0-9]+)" seed "${out}")
+set(seed ${CMAKE_MATCH_1})
+execute_process(COMMAND "${WORK}/prefix/bin/specula" check-plugin offset_lambert
+  --plugin-path "${WORK}/broken/plugins" --only ${seed} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 1 OR NOT out MATCHES "1 of 1 configurations fail")
+  message(FATAL_ERROR "check-plugin --only ${seed} did not reproduce the failure (${rc}): ${out}")
+endif()

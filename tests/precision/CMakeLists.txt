@@ -7,7 +7,6 @@ file(GLOB SPECULA_PLUGIN_MODELS CONFIGURE_DEPENDS models/*/*.cpp)
 add_executable(specula_precision_tests
   ${SPECULA_PLUGIN_MODELS}
   external_plugins.cpp
-  generate.cpp
   models.cpp
   models/shared.cpp
   property_test.cpp
@@ -16,6 +15,7 @@ add_executable(specula_precision_tests
 )
 target_link_libraries(specula_precision_tests PRIVATE
   specula_test_main
+  specula_plugin_check
   specula_materials
   specula_renderer
   specula_sceneio

@@ -11,22 +11,9 @@
 #include <vector>
 
 #include "materials/model/shading.h"
+#include "plugincheck/cases.h"
 
 namespace specula::props {
-
-/// One configuration of a term: its parameters and a shaded point with one light, in float
-/// and the same numbers in double.
-struct TermCase {
-    std::map<std::string, ParamValue> given;
-    ParamSet params;
-    std::vector<double> record_d;
-    SurfacePoint f;
-    SurfacePointD d;
-    LightSample lf;
-    LightSampleD ld;
-    glm::vec3 Ia{1.0f};
-    double number(const char* name) const { return params.number(name); }
-};
 
 struct TermModel {
     /// Per channel, the most each hook may give (0 when nullptr).
@@ -44,15 +31,6 @@ struct TermModel {
     double (*continuity)(const TermCase&, double delta) = nullptr;
 };
 
-/// One configuration of a light: its parameters and a point to illuminate.
-struct LightCase {
-    std::map<std::string, ParamValue> given;
-    ParamSet params;
-    glm::vec3 Pf{0.0f};
-    glm::dvec3 Pd{0.0};
-    double number(const char* name) const { return params.number(name); }
-};
-
 struct LightModel {
     /// The most the light's colour may reach at any point: colour x attenuation's maximum.
     glm::dvec3 (*max_il)(const LightCase&) = nullptr;
@@ -62,15 +40,6 @@ struct LightModel {
     /// The change of Il / max_il allowed when P moves by `delta` times its distance to the
     /// light (in a random direction); negative: next to a discontinuity.
     double (*continuity)(const LightCase&, double delta) = nullptr;
-};
-
-/// One configuration of a medium: its parameters and a ray segment.
-struct FogCase {
-    std::map<std::string, ParamValue> given;
-    ParamSet params;
-    glm::dvec3 origin{0.0};
-    glm::vec3 dir{0.0f};
-    float distance = 0;
 };
 
 struct FogModel {

@@ -20,7 +20,9 @@
 
 #include "materials/model/local_model.h"
 #include "materials/model/registry.h"
-#include "precision/generate.h"
+#include "plugincheck/cases.h"
+#include "plugincheck/check.h"
+#include "plugincheck/generate.h"
 #include "precision/models.h"
 
 namespace specula::props {
@@ -108,110 +110,6 @@ glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
     // Rodrigues' formula about the unit axis.
     return v * std::cos(angle) + glm::cross(axis, v) * std::sin(angle) +
            axis * glm::dot(axis, v) * (1 - std::cos(angle));
-}
-
-// How the renderer's local model meets a light for this term (local_model.h light_cases).
-char light_case(const ShadingTerm& t, const glm::vec3& N, const glm::vec3& L) {
-    if (glm::dot(N, L) > kBacklightEpsilon) return kInFront;
-    return t.lit_from_behind() ? kBehind : kUnlit;
-}
-
-// What the float and the double path of one term gave for one case.
-struct TermResult {
-    glm::dvec3 ambient{0}, direct{0}, reflect{0}, transmission{0};
-    double opacity = 1;
-};
-
-TermResult eval(const ShadingTerm& t, SurfacePoint sp, const LightSample& ls, const glm::vec3& Ia,
-                char lit) {
-    t.prepare(sp);
-    TermResult r;
-    r.opacity = sp.opacity;
-    r.transmission = glm::dvec3(sp.transmission);
-    r.ambient = glm::dvec3(t.ambient(sp, Ia));
-    if (lit == kInFront) r.direct = glm::dvec3(t.direct(sp, ls));
-    if (lit == kBehind) r.direct = glm::dvec3(t.direct_behind(sp, ls));
-    r.reflect = glm::dvec3(t.reflectivity(sp));
-    return r;
-}
-TermResult eval(const ShadingTerm& t, SurfacePointD sp, const LightSampleD& ls,
-                const glm::dvec3& Ia, char lit) {
-    t.prepare(sp);
-    TermResult r;
-    r.opacity = sp.opacity;
-    r.transmission = sp.transmission;
-    r.ambient = t.ambient(sp, Ia);
-    if (lit == kInFront) r.direct = t.direct(sp, ls);
-    if (lit == kBehind) r.direct = t.direct_behind(sp, ls);
-    r.reflect = t.reflectivity(sp);
-    return r;
-}
-
-glm::vec3 random_colour(Rng& r, double top) {
-    glm::vec3 c;
-    for (int i = 0; i < 3; ++i) {
-        const double edges[] = {0.0, 1.0, top};
-        c[i] =
-            narrow(r.chance(0.2) ? r.pick(edges)
-                                 : (r.chance(0.9) ? r.uniform(0, 1) : r.log_uniform(1e-15, top)));
-    }
-    return c;
-}
-
-// A shaded point and a light for a term: N.L and N.V at their edges, L = -V, zero and
-// denormal vectors, colours and light up to their largest accepted values.
-TermCase make_term_case(const PluginInfo& info, Rng& r) {
-    TermCase c;
-    c.params = random_params(info, r, c.given);
-    c.record_d = record_d(c.params);
-    SurfacePoint& f = c.f;
-    f.N = random_unit(r);
-    f.V = with_cosine(f.N, random_cosine(r), r);
-    const double which = r.uniform();
-    f.N = which < 0.02 ? glm::vec3(0.0f) : which < 0.04 ? f.N * 1e-40f : f.N;
-    f.base = random_colour(r, 1e6);
-    f.opacity = r.chance(0.3) ? float(r.below(2)) : narrow(r.uniform());
-    const double etas[] = {1.0, 1 + 1e-7, 1 - 1e-7, 1.5, 1 / 1.5, 1e3, 1e-3, 2.42, 1 / 2.42};
-    f.eta = narrow(r.chance(0.5) ? r.pick(etas) : r.log_uniform(1e-3, 1e3));
-    LightSample& l = c.lf;
-    const double how = r.uniform();
-    const glm::vec3 n = glm::length(f.N) > 0.5f ? f.N : random_unit(r);
-    l.L = how < 0.05 ? -f.V : how < 0.07 ? glm::vec3(0.0f) : with_cosine(n, random_cosine(r), r);
-    if (how >= 0.07 && how < 0.09) f.V = glm::vec3(1e-40f, 0.0f, 0.0f);
-    // One draw per statement where the order of evaluation is unspecified, so that a seed
-    // means one configuration under every compiler.
-    const glm::dvec3 colour = widen(random_colour(r, 1e6));
-    l.Il = narrow(colour * (r.chance(0.2) ? r.log_uniform(1e-6, 2e6) : 1.0));
-    l.distance = narrow(r.log_uniform(1e-6, 1e30));
-    l.highlights = r.chance(0.9);
-    c.Ia = random_colour(r, 1e6);
-    for (int k = 0; k < 3; ++k)
-        f.P[k] = narrow(r.uniform(-10, 10));  // what a per-point random draw (crand) reads
-    f.inputs = c.params.record().data();
-    // The same numbers in double.
-    SurfacePointD& d = c.d;
-    d.N = widen(f.N);
-    d.V = widen(f.V);
-    d.P = widen(f.P);
-    d.base = widen(f.base);
-    d.opacity = narrow(double(f.opacity));
-    d.eta = narrow(double(f.eta));
-    d.inputs = c.record_d.data();
-    c.ld.L = widen(l.L);
-    c.ld.Il = widen(l.Il);
-    c.ld.distance = narrow(double(l.distance));
-    c.ld.highlights = l.highlights;
-    return c;
-}
-
-std::string describe_case(const TermCase& c) {
-    std::ostringstream o;
-    o.precision(9);
-    o << describe(c.given) << "N=" << describe(c.d.N) << " V=" << describe(c.d.V)
-      << " L=" << describe(c.ld.L) << " C=" << describe(c.d.base) << " Il=" << describe(c.ld.Il)
-      << " Ia=" << describe(widen(c.Ia)) << " opacity=" << c.d.opacity << " eta=" << c.d.eta
-      << " highlights=" << c.ld.highlights;
-    return o.str();
 }
 
 // The worst float-vs-double error seen per plugin, in eps x scale: what the docs report.
@@ -339,30 +237,6 @@ TEST(Properties, TermsAreFiniteBoundedAndCloseToTheReference) {
     }
 }
 
-// A point for a light: near the scene, on the light itself (distance 0), or up to 1e30 away.
-LightCase make_light_case(const PluginInfo& info, Rng& r) {
-    LightCase c;
-    c.params = random_params(info, r, c.given);
-    const glm::dvec3 at = info.schema.find("position") ? c.params.vec("position") : glm::dvec3(0);
-    const double how = r.uniform();
-    glm::dvec3 P;
-    if (how < 0.05)
-        P = at;  // on the light
-    else if (how < 0.2) {
-        const glm::dvec3 u(random_unit(r));
-        P = at + u * r.log_uniform(1e-6, 1e30);
-    } else {
-        P = glm::dvec3{r.uniform(-20, 20), r.uniform(-20, 20), r.uniform(-20, 20)};
-    }
-    c.Pf = narrow(P);
-    c.Pd = widen(c.Pf);
-    return c;
-}
-
-std::string describe_case(const LightCase& c) {
-    return describe(c.given) + "P=" + describe(c.Pd);
-}
-
 TEST(Properties, LightsAreFiniteBoundedAndCloseToTheReference) {
     const Registry& reg = Registry::global();
     const long n = scaled(60000);
@@ -477,14 +351,8 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
         long count = 0;
         for_cases(info->name, n, [&](std::uint64_t seed) {
             Rng r(seed);
-            FogCase c;
-            c.params = random_params(*info, r, c.given);
+            const FogCase c = make_fog_case(*info, r);
             const auto fog = plugin->create(c.params);
-            c.origin = glm::dvec3{r.uniform(-1e3, 1e3), r.chance(0.2) ? 0.0 : r.uniform(-1e3, 1e3),
-                                  r.uniform(-1e3, 1e3)};
-            c.dir = random_unit(r);
-            const double ds[] = {0.0, 1e-6, 1.0, double(kMissDistance), 1e30};
-            c.distance = narrow(r.chance(0.3) ? r.pick(ds) : r.log_uniform(1e-6, 1e30));
             ++count;
             const Atmosphere::Effect f = fog->effect(c.origin, c.dir, c.distance);
             const Atmosphere::EffectD d =
@@ -528,10 +396,10 @@ TEST(Properties, FogsAreFiniteBoundedAndCloseToTheReference) {
     }
 }
 
-// Whole materials (several random terms) under random lights through the local model the
-// renderer runs (materials/model/local_model.h): a light behind the surface adds nothing at all, in
-// either precision, unless a term is lit from behind (POV-Ray's backside diffuse, whose part
-// the term test above checks).
+// Materials of one random term each under random lights, through the local model the renderer
+// runs (plugincheck/check.h light_from_behind): a light behind the surface adds nothing at all,
+// in either precision, unless a term is lit from behind (POV-Ray's backside diffuse, whose
+// part the term test above checks).
 TEST(Properties, NoLightFromBehindASurface) {
     const Registry& reg = Registry::global();
     const auto terms = reg.list(PluginKind::Term);
@@ -540,49 +408,12 @@ TEST(Properties, NoLightFromBehindASurface) {
     const long n = scaled(100000);
     for_cases("material", n, [&](std::uint64_t seed) {
         Rng r(seed);
-        // One material per term: each term reads its own record through a point of its own.
-        std::vector<TermCase> cases;
-        std::vector<CompiledMaterial> materials;
         const int count = 1 + r.below(4);
         for (int i = 0; i < count; ++i) {
-            const PluginInfo* info = terms[std::size_t(r.below(int(terms.size())))];
-            cases.push_back(make_term_case(*info, r));
-            std::vector<std::unique_ptr<ShadingTerm>> one;
-            one.push_back(reg.find<TermPlugin>(info->name)->create(cases.back().params));
-            materials.push_back(CompiledMaterial::of_terms(std::move(one)));
-        }
-        const PluginInfo* linfo = lights[std::size_t(r.below(int(lights.size())))];
-        LightCase lc = make_light_case(*linfo, r);
-        const auto light = reg.find<LightPlugin>(linfo->name)->create(lc.params);
-        const Light* lp = light.get();
-        const std::span<const Light* const> none;
-        for (std::size_t i = 0; i < cases.size(); ++i) {
-            TermCase& c = cases[i];
-            if (materials[i].lit_from_behind) continue;
-            c.f.P = lc.Pf;
-            c.d.P = lc.Pd;
-            LightSample ls;
-            if (!light->illuminate(c.f.P, ls)) continue;
-            // Turn the normal away from the light: N.L <= 0 exactly, in float.
-            if (glm::dot(c.f.N, ls.L) > 0) c.f.N = -c.f.N;
-            c.d.N = widen(c.f.N);
-            SurfacePoint a = c.f, b = c.f;
-            const glm::vec3 with = shade_point(materials[i], a, std::span(&lp, 1), c.Ia);
-            const glm::vec3 without = shade_point(materials[i], b, none, c.Ia);
-            SurfacePointD ad = c.d, bd = c.d;
-            const glm::dvec3 withd = shade_point(materials[i], ad, std::span(&lp, 1), widen(c.Ia));
-            const glm::dvec3 withoutd = shade_point(materials[i], bd, none, widen(c.Ia));
-            if (!(with == without))
-                verdict.fail(seed,
-                             "float: a light behind the surface added " +
-                                 describe(glm::dvec3(with - without)),
-                             describe_case(c));
-            LightSampleD lsd;
-            if (light->illuminate(c.d.P, lsd) && glm::dot(c.d.N, lsd.L) <= kBacklightEpsilon &&
-                !(withd == withoutd))
-                verdict.fail(
-                    seed, "double: a light behind the surface added " + describe(withd - withoutd),
-                    describe_case(c));
+            const PluginInfo* term = terms[std::size_t(r.below(int(terms.size())))];
+            const PluginInfo* light = lights[std::size_t(r.below(int(lights.size())))];
+            const std::string what = light_from_behind(reg, *term, *light, r);
+            if (!what.empty()) verdict.fail(seed, term->name + ": " + what, "");
         }
     });
     EXPECT_EQ(verdict.failures(), 0);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "precision/generate.h"
+#include "plugincheck/generate.h"
 
 #include <algorithm>
 #include <cmath>
