@@ -8,10 +8,28 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/specula/commands.h"
+#include "apps/specula/usage.h"
 #include "materials/model/registry.h"
 #include "plugincheck/check.h"
 
 namespace specula {
+
+namespace {
+
+// A seed as printed with a failure: any 64-bit unsigned number, in decimal.
+const CLI::Validator kSeed(
+    [](std::string& text) -> std::string {
+        const bool digits = !text.empty() && text.size() <= 20 &&
+                            text.find_first_not_of("0123456789") == std::string::npos;
+        // Twenty digits may still pass 2^64 - 1: compare as text against it.
+        const bool fits = text.size() < 20 || text <= "18446744073709551615";
+        if (!digits || !fits)
+            return "expected a whole number from 0 to 18446744073709551615, got '" + text + "'";
+        return {};
+    },
+    "SEED");
+
+}  // namespace
 
 void add_check_plugin_command(CLI::App& app, CheckPluginArgs& a) {
     CLI::App* c = app.add_subcommand(
@@ -19,11 +37,13 @@ void add_check_plugin_command(CLI::App& app, CheckPluginArgs& a) {
     c->add_option("name", a.name, "The term, light or effect plugin to check")->required();
     c->add_option("--plugin-path", a.plugin_path,
                   "A folder of plugin libraries to load first (as SPECULA_PLUGIN_PATH)");
-    c->add_option("--seed", a.seed, "The run's seed: the same seed draws the same configurations");
-    c->add_option("--count", a.count, "How many configurations")->check(CLI::Range(1L, 100000000L));
+    c->add_option("--seed", a.seed, "The run's seed: the same seed draws the same configurations")
+        ->check(kSeed);
+    c->add_option("--count", a.count, "How many configurations")->check(integer_in(1, 100000000));
     c->add_option_function<std::uint64_t>(
-        "--only", [&a](const std::uint64_t& seed) { a.only_seed = seed; },
-        "Run the one configuration of this seed (printed with a failure)");
+         "--only", [&a](const std::uint64_t& seed) { a.only_seed = seed; },
+         "Run the one configuration of this seed (printed with a failure)")
+        ->check(kSeed);
 }
 
 int run_check_plugin(const CheckPluginArgs& a) {

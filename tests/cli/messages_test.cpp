@@ -240,4 +240,30 @@ TEST_F(Messages, UnknownCaseAndBenchSceneAreNamedWithTheNearestOne) {
     EXPECT_FALSE(fs::exists(dir / "b"));
 }
 
+TEST_F(Messages, CheckPluginNamesWhatItExpects) {
+    auto r = run("check-plugin phnog --count 10");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_HAS(r.err, "no term, light or effect plugin 'phnog' (did you mean 'phong'?)");
+    EXPECT_HAS(r.err, "--plugin-path or SPECULA_PLUGIN_PATH");
+    r = run("check-plugin phong --count 0");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_HAS(r.err, "--count: expected an integer in [1, 100000000], got '0'");
+    r = run("check-plugin phong --seed 18446744073709551616");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_HAS(r.err,
+               "--seed: expected a whole number from 0 to 18446744073709551615, got "
+               "'18446744073709551616'");
+    r = run("check-plugin phong --only -3");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_HAS(r.err, "--only: expected a whole number");
+    // The checks can fail on a built-in too: lambert's crand darkens below zero on purpose.
+    r = run("check-plugin lambert --count 200");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_HAS(r.out, "term lambert: property \"non-negative\" fails for seed ");
+    EXPECT_HAS(r.out, "reproduce: specula check-plugin lambert --only ");
+    r = run("check-plugin phong --seed 7 --count 300");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_HAS(r.out, "term phong: 300 configurations (seed 7), every property holds");
+}
+
 }  // namespace
