@@ -23,8 +23,9 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
 // Where binding b reads its pattern at si, with the footprint when the pattern filters.
 // Inlined into both callers: it runs for every patterned input of every hit, and a call
 // costs as much as its uv-free arithmetic.
-[[gnu::always_inline]] inline PatternPoint pattern_point(const CompiledBinding& b, const SurfaceInteraction& si,
-                           const glm::dmat3& object_from_render) {
+[[gnu::always_inline]] inline PatternPoint pattern_point(const CompiledBinding& b,
+                                                         const SurfaceInteraction& si,
+                                                         const glm::dmat3& object_from_render) {
     PatternPoint pp;
     const glm::dmat3 placement(b.from_object);
     if (b.mapping == Mapping::UV) {
