@@ -21,6 +21,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "support/address_sanitizer.h"
 #include "support/shell.h"
 
 namespace fs = std::filesystem;
@@ -478,13 +479,9 @@ TEST_F(Cli, OutputOntoFifoIsRefusedAndSymlinkWrittenThrough) {
 // A resolution whose pixels cannot be allocated is refused before anything is allocated, with
 // the numbers: a 16384x16384 render (6 GiB of pixels) under a 4 GiB address-space limit.
 TEST_F(Cli, AnImageThatCannotBeAllocatedIsRefusedWithTheNumbers) {
-#if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
-#endif
-#endif
+    if (specula::testing::kAddressSanitizer)
+        GTEST_SKIP()
+            << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
     std::string text = scene();
     const std::string small = R"("width": 16, "height": 12)";
     text.replace(text.find(small), small.size(), R"("width": 16384, "height": 16384)");

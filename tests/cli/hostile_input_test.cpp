@@ -13,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include "support/address_sanitizer.h"
 #include "support/shell.h"
 
 namespace fs = std::filesystem;
@@ -317,6 +318,9 @@ TEST_F(Hostile, ExportNeverReplacesItsInput) {
 // texels and filter table together, is refused from the header (a 15-byte file declaring
 // 16384^2), with the cost and the limit; the address-space limit makes it so on any machine.
 TEST_F(Hostile, TexturesAndTheirTablesAreCheckedAgainstMemory) {
+    if (specula::testing::kAddressSanitizer)
+        GTEST_SKIP()
+            << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
     std::ofstream(dir / "huge.ppm", std::ios::binary) << "P6\n16384 16384\n255\n";
     const std::string limited = "ulimit -v 4194304 && timeout 60 " SPECULA_CLI " render ";
     const fs::path out = dir / "o.exr";
@@ -345,7 +349,7 @@ TEST_F(Hostile, TexturesAndTheirTablesAreCheckedAgainstMemory) {
 TEST_F(Hostile, ACubeCrossMustBeFourByThree) {
     auto out = OIIO::ImageOutput::create((dir / "strip.png").string());
     ASSERT_TRUE(out);
-    const std::vector<unsigned char> px(12 * 2 * 3, 128);
+    const std::vector<unsigned char> px(8 * 6 * 3, 128);  // enough for both images
     ASSERT_TRUE(
         out->open((dir / "strip.png").string(), OIIO::ImageSpec(12, 2, 3, OIIO::TypeDesc::UINT8)));
     ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data()));

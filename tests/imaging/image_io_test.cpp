@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
+#include "support/address_sanitizer.h"
 #include "support/input_error.h"
 #include "support/temp_dir.h"
 
@@ -214,6 +215,9 @@ TEST(ImageIo, ReadRefusesHugeHeadersFifosAndFoldsLibraryMessages) {
 // allocate is refused before they are allocated: checked in a child whose address space is
 // limited to 4 GiB, so the 6 GiB a 16384^2 RGB image needs cannot fit on any machine.
 TEST(ImageIo, ReadRefusesAnImageThatWouldNotFitInMemory) {
+    if (specula::testing::kAddressSanitizer)
+        GTEST_SKIP()
+            << "AddressSanitizer reserves terabytes of address space: no RLIMIT_AS fits it";
     TempDir tmp("read-memory");
     const std::string huge = tmp.file("huge.ppm");
     std::ofstream(huge, std::ios::binary) << "P6\n16384 16384\n255\n";
