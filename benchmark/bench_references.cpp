@@ -52,7 +52,9 @@ Reference reference(Runner& run, const BenchSceneSpec& s, const Setting& set, co
         return r;
     }
     fs::create_directories(exr.parent_path());
-    Runner::Native n = run.native(s, set, 1, exr);
+    // A cache, written once and read by every later run: lossless ZIP halves it (the
+    // measured renders write uncompressed, where the write's time counts).
+    Runner::Native n = run.native(s, set, 1, exr, {"--exr-compression", "zip"});
     if (!n.message.empty())
         throw InputError(s.manifest + ": the reference did not render: " + n.message);
     r.image = std::move(n.image);

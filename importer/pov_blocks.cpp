@@ -4,6 +4,7 @@
 // when one comes first, with POV-Ray's keywords and defaults (docs/povray-semantics.md).
 // Pigments and normals are importer/pov_pigment_blocks.cpp; textures and materials
 // importer/pov_texture_blocks.cpp.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -52,6 +53,8 @@ std::vector<Step> inverse_steps(const std::vector<Step>& steps, const Position& 
                     out.push_back(r);
                 }
                 break;
+            case Step::Kind::Warp:
+                throw SyntaxError(at, "a warp has no inverse");
             case Step::Kind::Matrix: {
                 // Rows a, b, c of the linear part act on row vectors; t the translation.
                 const auto& m = s.m;
@@ -381,13 +384,44 @@ bool Parser::pattern_modifier(Pattern& p, const Token& t) {
         p.uv = true;
     } else if (w == "form") {
         p.numbers["form"] = vector(3);
-    } else if (w == "warp" || w == "pigment_map" || w == "normal_map" || w == "slope_map" ||
-               w == "density_map" || w == "texture_map" || w == "material_map") {
+    } else if (w == "warp") {
+        p.transform.push_back(turbulence_warp(t));
+    } else if (w == "pigment_map" || w == "normal_map" || w == "slope_map" || w == "density_map" ||
+               w == "texture_map" || w == "material_map") {
         unsupported(t, "'" + w + "'");
     } else {
         return false;
     }
     return true;
+}
+
+Step Parser::turbulence_warp(const Token& k) {
+    expect_open("warp");
+    const Token kind = next();
+    if (!kind.word("turbulence"))
+        unsupported(kind, "'warp { " + kind.text + " }' (of the warps, turbulence is read)");
+    Step s;
+    s.kind = Step::Kind::Warp;
+    const Vec v = vector(3);
+    for (int i = 0; i < 3; ++i)
+        s.m[std::size_t(i)] = v.v[std::size_t(i)];
+    // POV-Ray's defaults; it keeps octaves within 1..10.
+    s.m[3] = 6;
+    s.m[4] = 0.5;
+    s.m[5] = 2;
+    for (;;) {
+        const Token t = next();
+        if (t.symbol("}")) break;
+        if (t.word("octaves"))
+            s.m[3] = std::clamp(std::trunc(number()), 1.0, 10.0);
+        else if (t.word("omega"))
+            s.m[4] = number();
+        else if (t.word("lambda"))
+            s.m[5] = number();
+        else
+            expected(t, "octaves, omega, lambda or '}' in a turbulence warp");
+    }
+    return s;
 }
 
 Interior Parser::interior(const Token& k) {

@@ -142,6 +142,9 @@ class Parser {
     Normal normal_body(const Token& at, const char* close, const Normal* base = nullptr);
     void normal_map(Normal& n, const Token& keyword);
     bool pattern_modifier(Pattern& p, const Token& t);
+    /// `warp { turbulence V [octaves n] [omega w] [lambda l] }` after its keyword `k`, as a
+    /// step; the other warps are refused as unsupported.
+    Step turbulence_warp(const Token& k);
     bool transform_step(std::vector<Step>& steps, const Token& t);
     /// The declared transform t names, or null.
     const Transformation* declared_transform(const Token& t) const {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -48,6 +49,8 @@ TransformStep specula_step(const Step& s) {
             t.kind = TransformStep::Kind::Matrix;
             t.m = matrix_from_pov(s.m);
             break;
+        case Step::Kind::Warp:  // only in a pattern's steps, which this never reads
+            throw std::logic_error("a warp among an object's transformations");
     }
     return t;
 }

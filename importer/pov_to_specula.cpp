@@ -42,6 +42,12 @@ json step(const Step& s) {
             const std::array<double, 12> m = matrix_from_pov(s.m);
             return {{"matrix", json(std::vector<double>(m.begin(), m.end()))}};
         }
+        case Step::Kind::Warp:  // the amount per axis of POV-Ray's frame, as Specula reads it
+            return {{"warp",
+                     {{"turbulence", json::array({v.x, v.y, v.z})},
+                      {"octaves", int(s.m[3])},
+                      {"omega", s.m[4]},
+                      {"lambda", s.m[5]}}}};
     }
     return {};
 }
@@ -127,6 +133,12 @@ bool turbulent(const Pattern& p) {
     return t->second.v[0] != 0 || t->second.v[1] != 0 || t->second.v[2] != 0;
 }
 
+// Whether p's steps hold a warp.
+bool warped(const Pattern& p) {
+    return std::any_of(p.transform.begin(), p.transform.end(),
+                       [](const Step& s) { return s.kind == Step::Kind::Warp; });
+}
+
 // The steps `own` then `outer`, as a sub-pattern placed within a pattern sees them.
 std::vector<Step> steps_after(const std::vector<Step>& own, const std::vector<Step>& outer) {
     std::vector<Step> all = own;
@@ -200,6 +212,9 @@ void channel_values(const Pattern& p, int c, const DefaultMaps& maps, std::vecto
 json normal_binding(const Normal& n, const std::vector<Step>& outer, const Registry& reg) {
     const Pattern& p = n.pattern;
     if (p.name.empty()) throw SyntaxError(n.at, "a 'normal' without a pattern");
+    for (const Step& s : p.transform)
+        if (s.kind == Step::Kind::Warp)
+            throw SyntaxError(p.at, "a warp in a normal is not supported by import");
     if (p.name == "image") {  // bump_map: the height is the image's grey
         json j = image_keys(p);
         j["bump_size"] = n.bump_size;
@@ -447,7 +462,8 @@ json patterned_material(const TextureLayer& l, const Registry& reg, const Defaul
                               "a layered texture within a patterned texture is not "
                               "supported by import");
         const TextureLayer& e = t->layers[0];
-        if (turbulent(p) && ((e.pigment && e.pigment->pattern) || e.normal || e.pattern))
+        if ((turbulent(p) || warped(p)) &&
+            ((e.pigment && e.pigment->pattern) || e.normal || e.pattern))
             throw SyntaxError(p.at,
                               "a patterned texture within a turbulent pattern's textures is not "
                               "supported by import (POV-Ray reads it at the turbulent point)");

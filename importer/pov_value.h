@@ -33,10 +33,13 @@ inline Vec scalar(double x) {
     return v;
 }
 
-/// One transformation step as written, in POV-Ray's (left-handed) axes.
+/// One transformation step as written, in POV-Ray's (left-handed) axes, or, in a pattern's
+/// steps, a `warp { turbulence }`.
 struct Step {
-    enum class Kind { Translate, Rotate, Scale, Matrix } kind = Kind::Translate;
-    std::array<double, 12> m{};  // translate/rotate/scale: m[0..2]; matrix: the 12 values
+    enum class Kind { Translate, Rotate, Scale, Matrix, Warp } kind = Kind::Translate;
+    /// translate/rotate/scale: m[0..2]; matrix: the 12 values; warp: the turbulence in
+    /// m[0..2], then its octaves, omega and lambda.
+    std::array<double, 12> m{};
 };
 
 struct ReflectionBlock {

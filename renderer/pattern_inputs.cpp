@@ -42,6 +42,7 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
             pp.dqdy = to_pattern * glm::dvec3(si.dpdy);
         }
     }
+    if (!b.warps.empty()) apply_warps(b, pp);
     return pp;
 }
 

@@ -3,6 +3,7 @@
 // their sub-patterns and normal_map entries, and validated by materials/params/binding.h.
 #include <string>
 
+#include "materials/mapping/noise.h"
 #include "materials/model/scene_schema.h"
 #include "sceneio/scene_reader.h"
 
@@ -24,7 +25,7 @@ BindingRequest Reader::request(const json& j, const std::string& ptr,
     req.pattern = string(j["pattern"], ptr + "/pattern");
     const PatternPlugin* plugin = &find_pattern(*m_reg, req.pattern, m_src + ": " + ptr);
     req.params = params(j, ptr, plugin->info().schema, {"pattern", "map", "transform", "mapping"});
-    if (j.contains("transform")) req.placement = transform(j["transform"], ptr + "/transform");
+    if (j.contains("transform")) pattern_transform(j["transform"], ptr + "/transform", req);
     if (j.contains("mapping")) req.mapping = mapping(j["mapping"], ptr + "/mapping");
     if (plugin->info().pattern.style == MapStyle::Direct) {
         if (j.contains("map"))
@@ -69,6 +70,26 @@ BindingRequest Reader::request(const json& j, const std::string& ptr,
         }
     }
     return req;
+}
+
+// Steps as everywhere, and {"warp": {"turbulence": t, "octaves": n, "omega": w, "lambda": l}}
+// (POV-Ray's warp { turbulence }) among them, validated with the binding.
+void Reader::pattern_transform(const json& j, const std::string& ptr, BindingRequest& req) const {
+    steps_array(j, ptr);
+    static const ParamSchema warp(Turbulence::params());
+    for (std::size_t i = 0; i < j.size(); ++i) {
+        const std::string at = ptr + "/" + std::to_string(i);
+        if (j[i].is_object() && j[i].size() == 1 && j[i].contains("warp")) {
+            const json& w = object(j[i]["warp"], at + "/warp");
+            if (!w.contains("turbulence"))
+                fail(at + "/warp",
+                     "a warp needs \"turbulence\" (a number or [x, y, z]; the only warp there "
+                     "is), with \"octaves\", \"omega\" and \"lambda\" if not the defaults");
+            req.warps.push_back({req.placement.size(), params(w, at + "/warp", warp, {})});
+            continue;
+        }
+        req.placement.push_back(step(j[i], at, true));
+    }
 }
 
 BumpPtr Reader::bump(const json& j, const std::string& ptr) const {
@@ -118,7 +139,7 @@ BumpRequest Reader::bump_request(const json& j, const std::string& ptr) const {
                                       std::make_shared<BumpRequest>(bump_request(v[1], e + "/1"))});
         }
     }
-    if (j.contains("transform")) h.placement = transform(j["transform"], ptr + "/transform");
+    if (j.contains("transform")) pattern_transform(j["transform"], ptr + "/transform", h);
     if (j.contains("mapping")) h.mapping = mapping(j["mapping"], ptr + "/mapping");
     if (j.contains("method") && j["method"] == "seed")
         fail(ptr + "/method", "\"seed\" is not a bump method: Blinn's perturbation is \"blinn\"");

@@ -158,42 +158,52 @@ class Reader {
     }
 
     std::vector<TransformStep> transform(const json& j, const std::string& ptr) const {
+        steps_array(j, ptr);
+        std::vector<TransformStep> steps;
+        for (std::size_t i = 0; i < j.size(); ++i)
+            steps.push_back(step(j[i], ptr + "/" + std::to_string(i), false));
+        return steps;
+    }
+
+    void steps_array(const json& j, const std::string& ptr) const {
         if (!j.is_array())
             fail(ptr,
                  "expected an array of steps like {\"translate\": [x, y, z]}, got " + shown(j));
-        std::vector<TransformStep> steps;
-        for (std::size_t i = 0; i < j.size(); ++i) {
-            const std::string at = ptr + "/" + std::to_string(i);
-            const json& s = object(j[i], at);
-            if (s.size() != 1) fail(at, "expected one key: translate, rotate, scale or matrix");
-            const std::string k = s.begin().key();
-            const json& v = s.begin().value();
-            const std::string vat = at + "/" + pointer_token(k);
-            TransformStep step;
-            if (k == "translate") {
-                step.kind = TransformStep::Kind::Translate;
-                step.v = vec3(v, vat);
-            } else if (k == "rotate") {
-                step.kind = TransformStep::Kind::Rotate;
-                step.v = vec3(v, vat);
-            } else if (k == "scale") {
-                step.kind = TransformStep::Kind::Scale;
-                step.v = v.is_number() ? glm::dvec3(number(v, vat)) : vec3(v, vat);
-                if (step.v.x == 0 || step.v.y == 0 || step.v.z == 0)
-                    fail(vat, "expected non-zero scale factors, got " + shown(v));
-            } else if (k == "matrix") {
-                if (!v.is_array() || v.size() != 12)
-                    fail(vat, "expected 12 numbers (POV-Ray's matrix layout), got " + shown(v));
-                step.kind = TransformStep::Kind::Matrix;
-                for (int e = 0; e < 12; ++e)
-                    step.m[e] = number(v[e], vat + "/" + std::to_string(e));
-            } else {
-                fail(at + "/" + pointer_token(k),
-                     "unknown step (expected translate, rotate, scale or matrix)");
-            }
-            steps.push_back(step);
+    }
+
+    // One placement step; `warps`: a pattern's, where a "warp" step is read by the caller.
+    TransformStep step(const json& j, const std::string& at, bool warps) const {
+        const char* kinds = warps ? "translate, rotate, scale, matrix or warp"
+                                  : "translate, rotate, scale or matrix";
+        const json& s = object(j, at);
+        if (s.size() != 1) fail(at, std::string("expected one key: ") + kinds);
+        const std::string k = s.begin().key();
+        const json& v = s.begin().value();
+        const std::string vat = at + "/" + pointer_token(k);
+        TransformStep step;
+        if (k == "translate") {
+            step.kind = TransformStep::Kind::Translate;
+            step.v = vec3(v, vat);
+        } else if (k == "rotate") {
+            step.kind = TransformStep::Kind::Rotate;
+            step.v = vec3(v, vat);
+        } else if (k == "scale") {
+            step.kind = TransformStep::Kind::Scale;
+            step.v = v.is_number() ? glm::dvec3(number(v, vat)) : vec3(v, vat);
+            if (step.v.x == 0 || step.v.y == 0 || step.v.z == 0)
+                fail(vat, "expected non-zero scale factors, got " + shown(v));
+        } else if (k == "matrix") {
+            if (!v.is_array() || v.size() != 12)
+                fail(vat, "expected 12 numbers (POV-Ray's matrix layout), got " + shown(v));
+            step.kind = TransformStep::Kind::Matrix;
+            for (int e = 0; e < 12; ++e)
+                step.m[e] = number(v[e], vat + "/" + std::to_string(e));
+        } else {
+            fail(at + "/" + pointer_token(k),
+                 std::string("unknown step (expected ") + kinds +
+                     (k == "warp" ? "; a warp belongs to a pattern's transform)" : ")"));
         }
-        return steps;
+        return step;
     }
 
     Mapping mapping(const json& j, const std::string& ptr) const {
@@ -220,6 +230,8 @@ class Reader {
     // A pattern object as written; a map output that is itself a pattern object is a
     // sub-pattern (POV-Ray's pigment_map entry), read the same way.
     BindingRequest request(const json& j, const std::string& ptr, const ParamSpec& target) const;
+    // A pattern's "transform": its steps and its turbulence warps, into `req`.
+    void pattern_transform(const json& j, const std::string& ptr, BindingRequest& req) const;
     // {"pattern": name, "bump_size": A, "method": "blinn"|"povray", "step": h, "transform": [...],
     //  "mapping": "solid"|"uv", "slope_map": [[value, [height, slope]], ...], "normal_map": ...,
     //  the pattern's own parameters}

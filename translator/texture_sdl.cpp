@@ -104,6 +104,25 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
     finish = zero + finish;
 }
 
+// A pattern's placement as POV-Ray's modifiers: its steps, each turbulence warp written where
+// it stands among them (POV-Ray applies both in the order written).
+std::string placement_sdl(const PatternBinding& b) {
+    const std::vector<TransformStep>& steps = b.placement.steps();
+    const auto part = [&](std::size_t from, std::size_t to) {
+        return pov_transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
+                                                        steps.begin() + std::ptrdiff_t(to)));
+    };
+    std::string s;
+    std::size_t done = 0;
+    for (const TurbulenceWarp& w : b.warps) {
+        s += part(done, w.at) + " warp { turbulence " + sdl_vector(w.amount) + " octaves " +
+             std::to_string(w.turbulence.octaves) + " omega " + sdl_number(w.turbulence.omega) +
+             " lambda " + sdl_number(w.turbulence.lambda) + " }";
+        done = w.at;
+    }
+    return s + part(done, steps.size());
+}
+
 // POV-Ray evaluates an entry of a patterned texture or pigment at the point its enclosing
 // pattern saw after all its warps (already through that pattern's placement), so an entry's own
 // pattern first undoes the enclosing placement to stand, like Specula's, directly in object
@@ -121,7 +140,8 @@ std::string undo(const PatternBinding* outer, const std::string& where) {
     const ParamSet& p = outer->pattern.params;
     const bool own = outer->pattern.type == "marble" || outer->pattern.type == "wood";
     const bool function = p.has("noise") && p.str("noise") == "specula";
-    if (!own && !function && p.has("turbulence") && p.vec("turbulence") != glm::dvec3(0.0))
+    if ((!own && !function && p.has("turbulence") && p.vec("turbulence") != glm::dvec3(0.0)) ||
+        !outer->warps.empty())
         throw InputError(where +
                          ": POV-Ray reads the entries of a turbulent pattern's map at its "
                          "turbulent point; a pattern within them has no POV-Ray form");
@@ -200,8 +220,8 @@ std::string pigment_body(const PatternBinding& b, const std::string& suffix, con
         body += " }";
     }
     // A uv-mapped pigment reads (u, v, 0) whatever encloses it, so it undoes nothing.
-    if (b.mapping == Mapping::UV) return "uv_mapping " + body + pov_transform(b.placement.steps());
-    return body + pov_transform(b.placement.steps()) + undo(outer, ctx.where);
+    if (b.mapping == Mapping::UV) return "uv_mapping " + body + placement_sdl(b);
+    return body + placement_sdl(b) + undo(outer, ctx.where);
 }
 
 std::string pigment_sdl(const MaterialDesc& m, const std::string& suffix, const Registry& reg,
@@ -365,7 +385,7 @@ std::string texture_body(const MaterialDesc& m, const Registry& reg, const PovCo
             }
             if (b->style == MapStyle::List) body = with_entries(body, entries);
             if (mapped) body += "\n}";
-            const std::string place = pov_transform(b->placement.steps()) + undo(outer, at);
+            const std::string place = placement_sdl(*b) + undo(outer, at);
             return body + (place.empty() ? "" : "\n" + place.substr(1));
         }
     }

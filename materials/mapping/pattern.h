@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "materials/mapping/pov_noise.h"
 #include "materials/model/interaction.h"
 #include "materials/model/transform.h"
 #include "materials/params/params.h"
@@ -119,13 +120,26 @@ struct MapEntry {
     std::shared_ptr<const PatternBinding> sub;
 };
 
+/// POV-Ray's `warp { turbulence }` among a pattern's placement steps: the point, as far as
+/// the steps written before it have carried it, moves by POV-Ray's DTurbulence times `amount`
+/// (per axis of POV-Ray's frame), with the warp's own octaves, omega and lambda
+/// (docs/povray-semantics.md 11.1).
+struct TurbulenceWarp {
+    std::size_t at = 0;  // how many of the placement's steps are written before it
+    glm::dvec3 amount{0.0};
+    PovTurbulence turbulence;
+};
+
 /// A number or colour input that follows a pattern:
 ///   output = map(pattern(placement^-1(point)))
 /// where point is the object-space hit (Solid) or (u, v, 0) (UV), and the placement is the
-/// pattern's own transformation relative to its object.
+/// pattern's own transformation relative to its object. Turbulence warps written among the
+/// placement's steps act where they are written: the steps after the last warp act first on
+/// the point, then that warp, then the steps before it, and so on.
 struct PatternBinding {
     PluginUse pattern;  // validated against the pattern plugin's schema
     Transform placement;
+    std::vector<TurbulenceWarp> warps;  // in the order written, each after `at` steps
     Mapping mapping = Mapping::Solid;
     ParamType yields = ParamType::Color;  // Number or Color
     MapStyle style = MapStyle::Blend;

@@ -23,6 +23,22 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
     c.pattern->prepare(ctx);
     c.direct = b.style == MapStyle::Direct;
     c.from_object = b.placement.inverse();
+    if (!b.warps.empty()) {
+        // The steps between two warps, composed; the last group acts first on the point.
+        const std::vector<TransformStep>& steps = b.placement.steps();
+        const auto group = [&](std::size_t from, std::size_t to) {
+            return Transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
+                                                        steps.begin() + std::ptrdiff_t(to)))
+                .inverse();
+        };
+        c.from_object = group(b.warps.back().at, steps.size());
+        for (std::size_t k = b.warps.size(); k-- > 0;) {
+            const TurbulenceWarp& w = b.warps[k];
+            c.warps.push_back({w.amount, w.turbulence, group(k ? b.warps[k - 1].at : 0, w.at)});
+        }
+        c.warp_noise = &require_pov_noise(ctx.pov_noise,
+                                          ctx.where + ": a turbulence warp reads POV-Ray's noise");
+    }
     c.mapping = b.mapping;
     c.style = b.style;
     c.map = b.map;
@@ -33,6 +49,21 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
                                    : nullptr);
     return c;
 }
+
+}  // namespace
+
+void apply_warps(const CompiledBinding& b, PatternPoint& pp) {
+    for (const CompiledWarp& w : b.warps) {
+        const glm::dvec3 p(pp.q.x, pp.q.y, -pp.q.z);
+        const glm::dvec3 d = b.warp_noise->dturbulence(p, w.turbulence) * w.amount;
+        pp.q = glm::dvec3(w.then * glm::dvec4(pp.q.x + d.x, pp.q.y + d.y, pp.q.z - d.z, 1.0));
+        const glm::dmat3 linear(w.then);
+        pp.dqdx = linear * pp.dqdx;
+        pp.dqdy = linear * pp.dqdy;
+    }
+}
+
+namespace {
 
 std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& reg,
                                            const Scene& scene, PatternContext ctx) {

@@ -30,12 +30,24 @@ struct MaterialDesc;
 /// per-hit copy of it fits on the stack at every recursion level.
 inline constexpr std::size_t kMaxRecord = 64;
 
+/// A turbulence warp ready to evaluate: the displacement, then the inverse of the placement
+/// steps written before it (up to the previous warp).
+struct CompiledWarp {
+    glm::dvec3 amount{0.0};
+    PovTurbulence turbulence;
+    glm::dmat4 then{1.0};
+};
+
 /// A number or colour input following a pattern, ready to evaluate.
 struct CompiledBinding {
     std::uint16_t slot = 0;  // where its value goes in the record
     bool colour = true;      // three floats from `slot`, else one
     std::unique_ptr<Pattern> pattern;
-    glm::dmat4 from_object{1.0};  // the inverse of the pattern's placement
+    /// The inverse of the pattern's placement; with warps, of the steps after the last warp,
+    /// the rest in `warps`.
+    glm::dmat4 from_object{1.0};
+    std::vector<CompiledWarp> warps;       // in the order they act on the point
+    const PovNoise* warp_noise = nullptr;  // POV-Ray's noise, when there are warps
     Mapping mapping = Mapping::Solid;
     bool direct = false;  // the pattern gives the colour itself (MapStyle::Direct)
     MapStyle style = MapStyle::Blend;
@@ -44,6 +56,12 @@ struct CompiledBinding {
     /// entry has one. Each reads the object-space point through its own placement.
     std::vector<std::unique_ptr<CompiledBinding>> subs;
 };
+
+/// Moves a pattern point (taken through b.from_object) by b's turbulence warps
+/// (docs/povray-semantics.md 11.1), each displacing it in POV-Ray's axes (z mirrored) and then
+/// undoing the steps written before it. The footprint follows the steps' linear parts; the
+/// displacement's own stretch is left out of it.
+void apply_warps(const CompiledBinding& b, PatternPoint& pp);
 
 /// A material's bump map, ready to evaluate.
 struct CompiledBump {

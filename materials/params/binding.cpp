@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imaging/error.h"
+#include "materials/mapping/pov_pattern.h"
 #include "materials/model/scene.h"
 #include "materials/model/scene_schema.h"
 #include "materials/params/format.h"
@@ -18,6 +19,27 @@ const PatternPlugin& find_pattern(const Registry& reg, const std::string& name,
                          "\" (known: " + reg.names(PluginKind::Pattern) + ")");
     return *plugin;
 }
+
+namespace {
+
+// The request's turbulence warps, validated as a pattern's turbulence is; each named by its
+// place in the written list of steps ("/transform/2/warp/octaves").
+std::vector<TurbulenceWarp> resolve_warps(const BindingRequest& req, const std::string& where) {
+    static const ParamSchema schema(Turbulence::params());
+    std::vector<TurbulenceWarp> out;
+    for (std::size_t k = 0; k < req.warps.size(); ++k) {
+        const BindingRequest::Warp& w = req.warps[k];
+        const std::string at = where + "/transform/" + std::to_string(w.at + k) + "/warp";
+        if (w.at > req.placement.size() || (k > 0 && w.at < req.warps[k - 1].at))
+            throw InputError(at + ": a warp's place among the steps is out of order");
+        const PatternTurbulence t =
+            PatternTurbulence::from(validate_params(schema, w.params, at + "/"));
+        out.push_back({w.at, t.amount, t.pov});
+    }
+    return out;
+}
+
+}  // namespace
 
 BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const BindingRequest& req,
                            const std::string& where) {
@@ -35,6 +57,7 @@ BindingPtr resolve_binding(const Registry& reg, const ParamSpec& target, const B
     } catch (const std::invalid_argument& e) {
         throw InputError(where + "/transform: " + e.what());
     }
+    b->warps = resolve_warps(req, where);
     b->mapping = req.mapping;
     b->yields = target.type;
     const PatternTraits traits = plugin->info().pattern;
@@ -141,6 +164,10 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     } catch (const std::invalid_argument& e) {
         throw InputError(where + "/transform: " + e.what());
     }
+    if (!req.height.warps.empty())
+        throw InputError(where + "/transform/" + std::to_string(req.height.warps[0].at) +
+                         "/warp: a warp on a normal's pattern is not supported (it is on a "
+                         "pigment's and a finish input's pattern)");
     b.mapping = req.height.mapping;
     b.yields = ParamType::Number;
     b.style = plugin->info().pattern.style;
@@ -229,6 +256,14 @@ PatternRef& PatternRef::rotate(const glm::dvec3& v) {
 }
 PatternRef& PatternRef::scale(const glm::dvec3& v) {
     m_req.placement.push_back({TransformStep::Kind::Scale, v});
+    return *this;
+}
+PatternRef& PatternRef::turbulence_warp(Arg amount, int octaves, double omega, double lambda) {
+    m_req.warps.push_back({m_req.placement.size(),
+                           {{"turbulence", std::move(amount.value)},
+                            {"octaves", double(octaves)},
+                            {"omega", omega},
+                            {"lambda", lambda}}});
     return *this;
 }
 PatternRef& PatternRef::uv_mapping() {

@@ -24,6 +24,13 @@ struct BindingRequest {
     std::string pattern;                       // pattern plugin name
     std::map<std::string, ParamValue> params;  // the pattern's own parameters
     std::vector<TransformStep> placement;      // the pattern's placement in object space
+    /// POV-Ray's `warp { turbulence }` among the placement's steps: each after `at` of them,
+    /// with the parameters of Turbulence::params() (turbulence, octaves, omega, lambda).
+    struct Warp {
+        std::size_t at = 0;
+        std::map<std::string, ParamValue> params;
+    };
+    std::vector<Warp> warps;
     Mapping mapping = Mapping::Solid;
     /// List patterns: one output per entry, in order (value ignored). Blend patterns: value
     /// and output per entry, in the order written (values need not increase: POV-Ray's
@@ -78,6 +85,10 @@ class PatternRef {
     PatternRef& translate(const glm::dvec3& v);
     PatternRef& rotate(const glm::dvec3& degrees);
     PatternRef& scale(const glm::dvec3& v);
+    /// POV-Ray's `warp { turbulence amount octaves omega lambda }` after the steps so far; the
+    /// steps added after it act before it on the point (docs/scene-format.md).
+    PatternRef& turbulence_warp(Arg amount, int octaves = 6, double omega = 0.5,
+                                double lambda = 2.0);
     PatternRef& uv_mapping();
     /// List entries (checker), for a colour input or a number input.
     PatternRef& colors(const std::vector<glm::dvec3>& outputs);

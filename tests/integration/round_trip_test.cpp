@@ -42,8 +42,8 @@ const std::map<std::string, std::string>& not_round_tripped() {
         {"proc_transformed_object", "undefined identifier"},
         {"proc_turbulence", "undefined identifier"},
         {"proc_wood", "undefined identifier"},
-        {"env_cube_cross", "'warp'"},  // the cube cross's cell by a cubic warp
-        {"env_glass", "'warp'"},
+        {"env_cube_cross", "'warp { cubic }'"},  // the cube cross's cell by a cubic warp
+        {"env_glass", "'warp { cubic }'"},
         {"env_cube_faces", "undefined identifier 'cubic'"},  // six faces: the cubic pattern
         {"env_background_off", "'mesh'"},  // the map seen by mirrors only: an enclosing mesh
         {"env_filtered", "'mesh'"},

@@ -300,11 +300,11 @@ TEST(BindingJson, MalformedTransformSteps) {
     EXPECT_EQ(
         error_of(with("/materials/m/color/transform/0", json::parse(R"({"shear": [1, 0, 0]})"))),
         "t.json: /materials/m/color/transform/0/shear: unknown step (expected translate, "
-        "rotate, scale or matrix)");
+        "rotate, scale, matrix or warp)");
     EXPECT_EQ(error_of(with("/materials/m/color/transform/1",
                             json::parse(R"({"scale": 2, "rotate": [0, 1, 0]})"))),
               "t.json: /materials/m/color/transform/1: expected one key: translate, rotate, "
-              "scale or matrix");
+              "scale, matrix or warp");
     EXPECT_EQ(
         error_of(with("/materials/m/color/transform/0", json::parse(R"({"matrix": [1, 0, 0]})"))),
         "t.json: /materials/m/color/transform/0/matrix: expected 12 numbers (POV-Ray's "
