@@ -212,9 +212,6 @@ void channel_values(const Pattern& p, int c, const DefaultMaps& maps, std::vecto
 json normal_binding(const Normal& n, const std::vector<Step>& outer, const Registry& reg) {
     const Pattern& p = n.pattern;
     if (p.name.empty()) throw SyntaxError(n.at, "a 'normal' without a pattern");
-    for (const Step& s : p.transform)
-        if (s.kind == Step::Kind::Warp)
-            throw SyntaxError(p.at, "a warp in a normal is not supported by import");
     if (p.name == "image") {  // bump_map: the height is the image's grey
         json j = image_keys(p);
         j["bump_size"] = n.bump_size;

@@ -19,13 +19,20 @@ double bump_height(const CompiledBump& b, const glm::dvec3& q, const SurfaceInte
 glm::dvec3 perturbed(const CompiledBump& b, const SurfaceInteraction& si,
                      const glm::dmat3& object_from_render);
 
+// The height pattern's point for object-space (or uv) point p: through the placement's steps
+// and its warps.
+glm::dvec3 bump_point(const CompiledBump& b, const glm::dvec3& p) {
+    const glm::dvec3 q(b.from_object * glm::dvec4(p, 1.0));
+    return b.warps.empty() ? q : b.warps.apply(q);
+}
+
 // POV-Ray's normal_map (docs/povray-semantics.md 11.9): the pattern's value picks one or two
 // entries; each entry's normal, unit in the pattern's frame, blends there by the map's weights,
 // and the blend goes back by M^-T, normalised. An entry's own frame is carried to the
 // pattern's by M^-T (normalised), as POV-Ray's entries return into their enclosing frame.
 glm::dvec3 blended(const CompiledBump& b, const SurfaceInteraction& si,
                    const glm::dmat3& object_from_render) {
-    const glm::dmat3 pattern_from_render = glm::dmat3(b.from_object) * object_from_render;
+    const glm::dmat3 pattern_from_render = glm::dmat3(b.frame) * object_from_render;
     const glm::dmat3 to_pattern = glm::inverse(glm::transpose(pattern_from_render));
     const auto entry = [&](std::size_t i) {
         return glm::normalize(to_pattern * perturbed(*b.entries[i], si, object_from_render));
@@ -38,7 +45,7 @@ glm::dvec3 blended(const CompiledBump& b, const SurfaceInteraction& si,
         return glm::normalize(glm::transpose(pattern_from_render) *
                               (sum / total_weight(b.entry_values)));
     }
-    const glm::dvec3 q = glm::dvec3(b.from_object * glm::dvec4(si.P_object, 1.0));
+    const glm::dvec3 q = bump_point(b, si.P_object);
     const MapSpan s = map_span(b.entry_values, b.style, b.pattern->value(q, si));
     glm::dvec3 out = entry(s.cur);
     if (s.prev != s.cur) out = (1.0 - s.f) * entry(s.prev) + s.f * out;
@@ -61,9 +68,9 @@ glm::dvec3 perturbed(const CompiledBump& b, const SurfaceInteraction& si,
         // the uv directions enters the frame, which stays X' = N x y.
         const bool uv = b.mapping == Mapping::UV;
         const glm::dmat3 pattern_from_render =
-            uv ? glm::dmat3(b.from_object) : glm::dmat3(b.from_object) * object_from_render;
-        const glm::dvec3 q = glm::dvec3(b.from_object * (uv ? glm::dvec4(si.uv.x, si.uv.y, 0.0, 1.0)
-                                                            : glm::dvec4(si.P_object, 1.0)));
+            uv ? glm::dmat3(b.frame) : glm::dmat3(b.frame) * object_from_render;
+        const glm::dvec3 q =
+            bump_point(b, uv ? glm::dvec3(si.uv.x, si.uv.y, 0.0) : glm::dvec3(si.P_object));
         glm::dvec3 np = glm::normalize(glm::inverse(glm::transpose(pattern_from_render)) * n);
         np.z = -np.z;
         glm::dvec3 out;
@@ -95,12 +102,10 @@ glm::dvec3 perturbed(const CompiledBump& b, const SurfaceInteraction& si,
     const glm::dvec3 pu(si.dpdu), pv(si.dpdv);
     const glm::dmat3& to_object = object_from_render;
     const auto height = [&](double du, double dv) {
-        glm::dvec3 q;
-        if (b.mapping == Mapping::UV)
-            q = glm::dvec3(b.from_object * glm::dvec4(si.uv.x + du, si.uv.y + dv, 0.0, 1.0));
-        else
-            q = glm::dvec3(b.from_object *
-                           glm::dvec4(si.P_object + to_object * (du * pu + dv * pv), 1.0));
+        const glm::dvec3 q =
+            b.mapping == Mapping::UV
+                ? bump_point(b, {si.uv.x + du, si.uv.y + dv, 0.0})
+                : bump_point(b, glm::dvec3(si.P_object) + to_object * (du * pu + dv * pv));
         return b.size * bump_height(b, q, si);
     };
     const double u0 = height(-b.step, 0.0), u1 = height(b.step, 0.0);

@@ -42,7 +42,6 @@ glm::dvec3 uv_step(const SurfaceInteraction& si, const glm::vec3& dP) {
             pp.dqdy = to_pattern * glm::dvec3(si.dpdy);
         }
     }
-    if (!b.warps.empty()) apply_warps(b, pp);
     return pp;
 }
 

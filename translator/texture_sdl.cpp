@@ -282,8 +282,8 @@ std::string normal_body(const BumpDesc& bump, const Registry& reg, const PovCont
         }
     }
     // uv-mapped, POV-Ray reads (u, v, 0) whatever encloses the normal, as for a pigment.
-    if (h.mapping == Mapping::UV) return "uv_mapping " + body + pov_transform(h.placement.steps());
-    return body + pov_transform(h.placement.steps()) + undo(outer, ctx.where);
+    if (h.mapping == Mapping::UV) return "uv_mapping " + body + placement_sdl(h);
+    return body + placement_sdl(h) + undo(outer, ctx.where);
 }
 
 // The material's bump map as a normal block (docs/povray-semantics.md 10): an image as `bump_map`

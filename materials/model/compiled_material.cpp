@@ -14,6 +14,26 @@
 namespace specula {
 namespace {
 
+// A binding's pattern read after its turbulence warps. Only a binding with warps gets one,
+// so the reads of every other binding pay nothing for them.
+class WarpedPattern final : public Pattern {
+  public:
+    WarpedPattern(std::unique_ptr<Pattern> inner, CompiledWarps warps)
+        : m_inner(std::move(inner)), m_warps(std::move(warps)) {}
+    PatternColor color(const PatternPoint& p, const SurfaceInteraction& si) const override {
+        PatternPoint w = p;
+        m_warps.apply(w);
+        return m_inner->color(w, si);
+    }
+    double value(const glm::dvec3& q, const SurfaceInteraction& si) const override {
+        return m_inner->value(m_warps.apply(q), si);
+    }
+
+  private:
+    std::unique_ptr<Pattern> m_inner;
+    CompiledWarps m_warps;
+};
+
 CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const Registry& reg,
                                 const Scene& scene, PatternContext ctx) {
     CompiledBinding c;
@@ -22,23 +42,8 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
     c.pattern = reg.require<PatternPlugin>(b.pattern.type, scene.source).create(b.pattern.params);
     c.pattern->prepare(ctx);
     c.direct = b.style == MapStyle::Direct;
-    c.from_object = b.placement.inverse();
-    if (!b.warps.empty()) {
-        // The steps between two warps, composed; the last group acts first on the point.
-        const std::vector<TransformStep>& steps = b.placement.steps();
-        const auto group = [&](std::size_t from, std::size_t to) {
-            return Transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
-                                                        steps.begin() + std::ptrdiff_t(to)))
-                .inverse();
-        };
-        c.from_object = group(b.warps.back().at, steps.size());
-        for (std::size_t k = b.warps.size(); k-- > 0;) {
-            const TurbulenceWarp& w = b.warps[k];
-            c.warps.push_back({w.amount, w.turbulence, group(k ? b.warps[k - 1].at : 0, w.at)});
-        }
-        c.warp_noise = &require_pov_noise(ctx.pov_noise,
-                                          ctx.where + ": a turbulence warp reads POV-Ray's noise");
-    }
+    if (CompiledWarps w = compile_warps(b, ctx, c.from_object); !w.empty())
+        c.pattern = std::make_unique<WarpedPattern>(std::move(c.pattern), std::move(w));
     c.mapping = b.mapping;
     c.style = b.style;
     c.map = b.map;
@@ -52,12 +57,41 @@ CompiledBinding compile_binding(const PatternBinding& b, std::size_t slot, const
 
 }  // namespace
 
-void apply_warps(const CompiledBinding& b, PatternPoint& pp) {
-    for (const CompiledWarp& w : b.warps) {
-        const glm::dvec3 p(pp.q.x, pp.q.y, -pp.q.z);
-        const glm::dvec3 d = b.warp_noise->dturbulence(p, w.turbulence) * w.amount;
-        pp.q = glm::dvec3(w.then * glm::dvec4(pp.q.x + d.x, pp.q.y + d.y, pp.q.z - d.z, 1.0));
-        const glm::dmat3 linear(w.then);
+CompiledWarps compile_warps(const PatternBinding& b, const PatternContext& ctx,
+                            glm::dmat4& from_object) {
+    CompiledWarps w;
+    from_object = b.placement.inverse();
+    if (b.warps.empty()) return w;
+    // The steps between two warps, composed; the last group acts first on the point.
+    const std::vector<TransformStep>& steps = b.placement.steps();
+    const auto group = [&](std::size_t from, std::size_t to) {
+        return Transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
+                                                    steps.begin() + std::ptrdiff_t(to)))
+            .inverse();
+    };
+    from_object = group(b.warps.back().at, steps.size());
+    for (std::size_t k = b.warps.size(); k-- > 0;) {
+        const TurbulenceWarp& t = b.warps[k];
+        w.stages.push_back({t.amount, t.turbulence, group(k ? b.warps[k - 1].at : 0, t.at)});
+    }
+    w.noise =
+        &require_pov_noise(ctx.pov_noise, ctx.where + ": a turbulence warp reads POV-Ray's noise");
+    return w;
+}
+
+glm::dvec3 CompiledWarps::apply(const glm::dvec3& q) const {
+    glm::dvec3 out = q;
+    for (const Stage& s : stages) {
+        const glm::dvec3 d = noise->dturbulence({out.x, out.y, -out.z}, s.turbulence) * s.amount;
+        out = glm::dvec3(s.then * glm::dvec4(out.x + d.x, out.y + d.y, out.z - d.z, 1.0));
+    }
+    return out;
+}
+
+void CompiledWarps::apply(PatternPoint& pp) const {
+    pp.q = apply(pp.q);
+    for (const Stage& s : stages) {
+        const glm::dmat3 linear(s.then);
         pp.dqdx = linear * pp.dqdx;
         pp.dqdy = linear * pp.dqdy;
     }
@@ -71,7 +105,8 @@ std::unique_ptr<CompiledBump> compile_bump(const BumpDesc& bd, const Registry& r
     b->pattern = reg.require<PatternPlugin>(bd.height.pattern.type, scene.source)
                      .create(bd.height.pattern.params);
     b->pattern->prepare(ctx);
-    b->from_object = bd.height.placement.inverse();
+    b->frame = bd.height.placement.inverse();
+    b->warps = compile_warps(bd.height, ctx, b->from_object);
     b->mapping = bd.height.mapping;
     b->raster = b->pattern->raster();
     b->method = bd.method;

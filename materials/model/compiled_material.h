@@ -30,24 +30,40 @@ struct MaterialDesc;
 /// per-hit copy of it fits on the stack at every recursion level.
 inline constexpr std::size_t kMaxRecord = 64;
 
-/// A turbulence warp ready to evaluate: the displacement, then the inverse of the placement
-/// steps written before it (up to the previous warp).
-struct CompiledWarp {
-    glm::dvec3 amount{0.0};
-    PovTurbulence turbulence;
-    glm::dmat4 then{1.0};
+/// A pattern's turbulence warps ready to evaluate (docs/povray-semantics.md 11.1): each
+/// displaces the point in POV-Ray's axes (z mirrored) by DTurbulence times its amount, then
+/// undoes the placement steps written before it, up to the previous warp.
+struct CompiledWarps {
+    struct Stage {
+        glm::dvec3 amount{0.0};
+        PovTurbulence turbulence;
+        glm::dmat4 then{1.0};
+    };
+    std::vector<Stage> stages;        // in the order they act on the point
+    const PovNoise* noise = nullptr;  // POV-Ray's noise, when there are stages
+
+    bool empty() const { return stages.empty(); }
+    /// The point q (taken through the pattern's from_object) after the warps.
+    glm::dvec3 apply(const glm::dvec3& q) const;
+    /// The same for a pattern point; its footprint follows the steps' linear parts, the
+    /// displacement's own stretch left out.
+    void apply(PatternPoint& pp) const;
 };
+
+/// b's warps, compiled; `from_object` receives the inverse of the steps after the last warp
+/// (with no warps, of the whole placement). Throws as require_pov_noise when there are warps
+/// and ctx has no POV-Ray noise.
+CompiledWarps compile_warps(const PatternBinding& b, const PatternContext& ctx,
+                            glm::dmat4& from_object);
 
 /// A number or colour input following a pattern, ready to evaluate.
 struct CompiledBinding {
     std::uint16_t slot = 0;  // where its value goes in the record
     bool colour = true;      // three floats from `slot`, else one
     std::unique_ptr<Pattern> pattern;
-    /// The inverse of the pattern's placement; with warps, of the steps after the last warp,
-    /// the rest in `warps`.
+    /// The inverse of the pattern's placement; with turbulence warps, of the steps after the
+    /// last warp, and `pattern` then takes the point through the warps and the other steps.
     glm::dmat4 from_object{1.0};
-    std::vector<CompiledWarp> warps;       // in the order they act on the point
-    const PovNoise* warp_noise = nullptr;  // POV-Ray's noise, when there are warps
     Mapping mapping = Mapping::Solid;
     bool direct = false;  // the pattern gives the colour itself (MapStyle::Direct)
     MapStyle style = MapStyle::Blend;
@@ -57,16 +73,14 @@ struct CompiledBinding {
     std::vector<std::unique_ptr<CompiledBinding>> subs;
 };
 
-/// Moves a pattern point (taken through b.from_object) by b's turbulence warps
-/// (docs/povray-semantics.md 11.1), each displacing it in POV-Ray's axes (z mirrored) and then
-/// undoing the steps written before it. The footprint follows the steps' linear parts; the
-/// displacement's own stretch is left out of it.
-void apply_warps(const CompiledBinding& b, PatternPoint& pp);
-
 /// A material's bump map, ready to evaluate.
 struct CompiledBump {
     std::unique_ptr<Pattern> pattern;
-    glm::dmat4 from_object{1.0};  // the inverse of the height pattern's placement
+    /// The inverse of the height pattern's placement, as CompiledBinding's (with warps, of
+    /// the steps after the last one), and of its whole placement: the normal's frame, which
+    /// POV-Ray carries through the placement's steps and not through its warps.
+    glm::dmat4 from_object{1.0}, frame{1.0};
+    CompiledWarps warps;
     Mapping mapping = Mapping::Solid;
     /// An image's: POV-Ray's bump_map samples, greyscale heights; null for other patterns.
     const RasterHeights* raster = nullptr;

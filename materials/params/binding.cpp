@@ -164,10 +164,7 @@ BumpPtr resolve_bump(const Registry& reg, const BumpRequest& req, const std::str
     } catch (const std::invalid_argument& e) {
         throw InputError(where + "/transform: " + e.what());
     }
-    if (!req.height.warps.empty())
-        throw InputError(where + "/transform/" + std::to_string(req.height.warps[0].at) +
-                         "/warp: a warp on a normal's pattern is not supported (it is on a "
-                         "pigment's and a finish input's pattern)");
+    b.warps = resolve_warps(req.height, where);
     b.mapping = req.height.mapping;
     b.yields = ParamType::Number;
     b.style = plugin->info().pattern.style;

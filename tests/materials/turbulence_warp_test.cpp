@@ -61,10 +61,7 @@ double kd_at(const Scene& scene, PovNoiseSource& noise, const glm::dvec3& p) {
     const CompiledMaterial m = CompiledMaterial::compile(scene.materials.at(0), Registry::global(),
                                                          scene, nullptr, &noise);
     const CompiledBinding& b = m.bindings.at(0);
-    PatternPoint pp;
-    pp.q = glm::dvec3(b.from_object * glm::dvec4(p, 1.0));
-    apply_warps(b, pp);
-    return b.pattern->value(pp.q, SurfaceInteraction{});
+    return b.pattern->value(glm::dvec3(b.from_object * glm::dvec4(p, 1.0)), SurfaceInteraction{});
 }
 
 TEST(TurbulenceWarp, StepsAroundAWarpKeepTheirPlaceAndItsSettings) {
@@ -151,13 +148,31 @@ TEST(TurbulenceWarp, BadWarpsAreRefusedWithTheirPlace) {
     EXPECT_EQ(error_of(s.dump()),
               "t.json: /objects/0/transform/0/warp: unknown step (expected translate, rotate, "
               "scale or matrix; a warp belongs to a pattern's transform)");
+}
+
+TEST(TurbulenceWarp, ANormalsPatternIsWarpedWhileItsFrameFollowsTheStepsAlone) {
+    // POV-Ray warps the normal's point through every warp, but carries the normal through the
+    // transformations only (Warp_Normal): the frame is the whole placement's.
     json n = scene_with(json::array());
     n["materials"]["m"]["normal"] = json::parse(
         R"({"pattern": "bumps", "method": "povray",
-            "transform": [{"scale": 0.5}, {"warp": {"turbulence": 0.3}}]})");
-    EXPECT_EQ(error_of(n.dump()),
-              "t.json: /materials/m/normal/transform/1/warp: a warp on a normal's pattern is not "
-              "supported (it is on a pigment's and a finish input's pattern)");
+            "transform": [{"scale": 0.5}, {"warp": {"turbulence": 0.3}}, {"rotate": [0, 40, 0]}]})");
+    FixedPovNoise source(made_up_table());
+    const Scene s = load_scene_text(n.dump(), "t.json");
+    const CompiledMaterial m =
+        CompiledMaterial::compile(s.materials.at(0), Registry::global(), s, nullptr, &source);
+    ASSERT_TRUE(m.bump);
+    const Transform whole(
+        {{TransformStep::Kind::Scale, {0.5, 0.5, 0.5}}, {TransformStep::Kind::Rotate, {0, 40, 0}}});
+    const Transform after({{TransformStep::Kind::Rotate, {0, 40, 0}}});
+    EXPECT_EQ(m.bump->frame, whole.inverse());
+    EXPECT_EQ(m.bump->from_object, after.inverse());
+    ASSERT_EQ(m.bump->warps.stages.size(), 1u);
+    const std::string sdl = export_povray(s);
+    EXPECT_NE(sdl.find("accuracy 0.02 scale <0.5, 0.5, 0.5> warp { turbulence <0.3, 0.3, 0.3> "
+                       "octaves 6 omega 0.5 lambda 2 } rotate <0, -40, 0>"),
+              std::string::npos)
+        << sdl;
 }
 
 TEST(TurbulenceWarp, TheExportWritesEachWarpWhereItStands) {
@@ -216,7 +231,8 @@ TEST(TurbulenceWarp, ImportReadsTurbulenceWarpsInPlaceAndRefusesTheOthers) {
         "#declare X = pigment { checker rgb 1, rgb 0 scale 0.5\n"
         "  warp { turbulence <0.4, 0.2, 0.1> octaves 4.7 omega 0.6 lambda 2.3 } scale 1.5 }\n"
         "#declare Y = pigment { bozo color_map { [0 rgb 0] [1 rgb 1] }\n"
-        "  warp { turbulence 0.5 octaves 14 } }\n",
+        "  warp { turbulence 0.5 octaves 14 } }\n"
+        "#declare T = texture { normal { bumps 0.3 warp { turbulence 0.2 } scale 0.5 } }\n",
         "t.inc");
     const json x = pov::to_specula("X", p.globals().at("X"), Registry::global()).at("X");
     EXPECT_EQ(x["color"]["transform"], json::parse(R"([{"scale": [0.5, 0.5, 0.5]},
@@ -225,6 +241,11 @@ TEST(TurbulenceWarp, ImportReadsTurbulenceWarpsInPlaceAndRefusesTheOthers) {
                 {"scale": [1.5, 1.5, 1.5]}])"));
     const json y = pov::to_specula("Y", p.globals().at("Y"), Registry::global()).at("Y");
     EXPECT_EQ(y["color"]["transform"][0]["warp"]["octaves"], 10);  // POV-Ray keeps 1..10
+    const json t = pov::to_specula("T", p.globals().at("T"), Registry::global()).at("T");
+    EXPECT_EQ(t["normal"]["transform"],
+              json::parse(R"([{"warp": {"turbulence": [0.2, 0.2, 0.2], "octaves": 6,
+                                        "omega": 0.5, "lambda": 2.0}},
+                              {"scale": [0.5, 0.5, 0.5]}])"));
     const auto parse_error = [](const std::string& text) {
         try {
             pov::Parser q;

@@ -22,6 +22,7 @@ light_source { <-5, 3, -5> color rgb <0.25, 0.25, 0.3> shadowless }
     scale 1.5
     rotate 20 * z
   }
+  normal { bumps 0.25 scale 0.15 warp { turbulence 0.5 octaves 3 } scale 1.5 }
   finish { ambient 0.1 diffuse 0.6 phong 0.5 phong_size 50 }
 }
 #declare Floor = texture {
@@ -41,6 +42,7 @@ light_source { <-5, 3, -5> color rgb <0.25, 0.25, 0.3> shadowless }
     warp { turbulence <0, 0.6, 0> lambda 3 }
     scale 0.5
   }
+  normal { onion 0.3 rotate 30 * z warp { turbulence <0.3, 0, 0.3> omega 0.6 } scale 0.3 }
   finish { ambient 0.1 diffuse 0.6 }
 }
 // The diffuse amount follows a hexagon: three textures alike but for it.
