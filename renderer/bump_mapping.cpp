@@ -87,7 +87,9 @@ glm::dvec3 perturbed(const CompiledBump& b, const SurfaceInteraction& si,
             const glm::dvec3* dir = slope_directions();
             for (int k = 0; k < 4; ++k) {
                 const glm::dvec3 dk(dir[k].x, dir[k].y, -dir[k].z);
-                v[k] = b.pattern->value(q + b.step * dk, si);
+                // Around the warped point, as POV-Ray samples it: the pattern's turbulence
+                // warp moves the centre only.
+                v[k] = b.pattern->value_around(q, b.step * dk, si);
                 if (!b.slope_map.empty()) v[k] = povray_slope_map_height(b.slope_map, v[k]);
             }
             if (same_height(v[0], v[1]) && same_height(v[1], v[2]) && same_height(v[2], v[3]))

@@ -80,6 +80,14 @@ class Pattern {
     /// The pattern's value at pattern-space point q (the point after every placement, see
     /// PatternBinding), before the map. `si` gives what else the plan filled in.
     virtual double value(const glm::dvec3& q, const SurfaceInteraction& si) const = 0;
+    /// The value at q moved by POV-Ray's turbulence warp of the pattern and then by d (in
+    /// Specula's pattern axes): POV-Ray's slope method reads a normal's pattern at four points
+    /// around the warped point and does not warp them again (docs/povray-semantics.md 10.1).
+    /// A pattern without POV-Ray's turbulence warp reads value(q + d).
+    virtual double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                                const SurfaceInteraction& si) const {
+        return value(q + d, si);
+    }
     /// What the pattern can do beyond a value, asked once when a material is compiled: null
     /// for patterns that are no raster.
     virtual const RasterHeights* raster() const { return nullptr; }

@@ -83,6 +83,10 @@ class PovWarp {
         const glm::dvec3 p = pov_axes(q);
         return m_turb.any() ? pov_turbulence_warp(*m_noise.pov, p, m_turb) : p;
     }
+    /// The warped point moved by d, given in Specula's axes (see Pattern::value_around).
+    glm::dvec3 around(const glm::dvec3& q, const glm::dvec3& d) const {
+        return (*this)(q) + pov_axes(d);
+    }
     /// POV-Ray's Turbulence(p) with the pattern's octaves, omega, lambda and generator; only
     /// for a PovWarp made with own_turbulence.
     double turbulence(const glm::dvec3& p) const {
@@ -128,6 +132,10 @@ class PovPointPattern final : public Pattern {
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         return m_wave(F::value(m_warp(q)));
     }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return m_wave(F::value(m_warp.around(q, d)));
+    }
 
   private:
     PovWarp m_warp;
@@ -148,6 +156,10 @@ class PovWarpedPattern : public Pattern {
     PovWarpedPattern(const ParamSet& p, const char* name, bool reads_noise);
     /// The pattern-space point in POV-Ray's axes, moved by POV-Ray's turbulence warp.
     glm::dvec3 point(const glm::dvec3& q) const { return m_warp(q); }
+    /// The same moved by d (in Specula's axes), for value_around.
+    glm::dvec3 point_around(const glm::dvec3& q, const glm::dvec3& d) const {
+        return m_warp.around(q, d);
+    }
 
     PovWarp m_warp;
     Wave m_wave;

@@ -34,7 +34,16 @@ class PovSpiralPattern final : public Pattern {
           m_wave(p, Wave::Held::PovBuiltin) {}
     void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, F::name); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const glm::dvec3 p = m_warp(q);
+        return at(m_warp(q));
+    }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return at(m_warp.around(q, d));
+    }
+
+  private:
+    // The value at p, the warped point in POV-Ray's axes; its own turbulence is read there.
+    double at(const glm::dvec3& p) const {
         const double turb = m_warp.amount().x != 0 ? m_warp.amount().x * m_warp.turbulence(p) : 0;
         const double r = std::sqrt(p.x * p.x + p.y * p.y);
         // The angle from asin, as POV-Ray's spirals take it, so the rounding is theirs.
@@ -44,7 +53,6 @@ class PovSpiralPattern final : public Pattern {
         return m_wave(F::value(p.z + r + m_arms * phi / (2 * M_PI) + turb, r));
     }
 
-  private:
     double m_arms;
     PovWarp m_warp;
     Wave m_wave;

@@ -12,6 +12,7 @@
 #include "importer/pov_parser.h"
 #include "importer/pov_to_specula.h"
 #include "materials/mapping/pov_noise.h"
+#include "materials/mapping/pov_pattern.h"
 #include "materials/model/compiled_material.h"
 #include "materials/model/registry.h"
 #include "materials/model/scene.h"
@@ -124,6 +125,32 @@ TEST(TurbulenceWarp, AZeroWarpLeavesThePlacementAsItWas) {
     const Scene split = load_scene_text(scene_with(warped).dump(), "t.json");
     for (const glm::dvec3 p : {glm::dvec3(0.3, 0.2, -0.7), glm::dvec3(-1.4, 0.9, 2.2)})
         EXPECT_NEAR(kd_at(split, source, p), kd_at(plain, source, p), 1e-6);
+}
+
+TEST(TurbulenceWarp, TheSlopeMethodReadsAroundThePointItsTurbulenceMoved) {
+    // POV-Ray warps a normal's point once and reads the pattern around the warped point: the
+    // turbulence does not move the four points again.
+    FixedPovNoise source(made_up_table());
+    const PatternPlugin& g = Registry::global().require<PatternPlugin>("gradient", "t");
+    const auto make = [&](std::map<std::string, ParamValue> given) {
+        std::unique_ptr<Pattern> p = g.create(validate_params(g.info().schema, given, "t: "));
+        p->prepare({nullptr, "t", &source});
+        return p;
+    };
+    const glm::dvec3 turbulence(0.5, 0.3, 0.4);
+    const auto warped = make({{"direction", glm::dvec3(1, 0.5, 0.25)}, {"turbulence", turbulence}});
+    const auto plain = make({{"direction", glm::dvec3(1, 0.5, 0.25)}});
+    PatternTurbulence t;
+    t.amount = turbulence;
+    const SurfaceInteraction si;
+    for (const glm::dvec3 q : {glm::dvec3(0.3, 0.2, -0.7), glm::dvec3(-1.4, 0.9, 2.2)}) {
+        const glm::dvec3 d(0.02, -0.01, 0.015);
+        EXPECT_EQ(warped->value_around(q, glm::dvec3(0.0), si), warped->value(q, si));
+        // The warped point in POV-Ray's axes, moved by d there, read by the unwarped gradient.
+        const glm::dvec3 w = pov_turbulence_warp(source.pov_noise(), pov_axes(q), t) + pov_axes(d);
+        EXPECT_NEAR(warped->value_around(q, d, si), plain->value(pov_axes(w), si), 1e-12);
+        EXPECT_GT(std::abs(warped->value_around(q, d, si) - warped->value(q + d, si)), 1e-6);
+    }
 }
 
 TEST(TurbulenceWarp, BadWarpsAreRefusedWithTheirPlace) {

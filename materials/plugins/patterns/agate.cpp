@@ -37,13 +37,21 @@ class AgatePattern final : public Pattern {
           m_wave(p, Wave::Held::PovBuiltin) {}
     void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, "agate"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const glm::dvec3 p = m_warp(q);
+        return at(m_warp(q));
+    }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return at(m_warp.around(q, d));
+    }
+
+  private:
+    // The value at p, the warped point in POV-Ray's axes; its own turbulence is read there.
+    double at(const glm::dvec3& p) const {
         const double t = m_scale * m_warp.turbulence(p);
         const double v = 0.5 * (Wave::cycloidal(1.3 * t + 1.1 * p.z) + 1.0);
         return m_wave(v < 0 ? 0 : std::pow(std::min(1.0, v), 0.77));
     }
 
-  private:
     double m_scale;  // agate_turb as POV-Ray stores it, a float
     PovWarp m_warp;
     Wave m_wave;

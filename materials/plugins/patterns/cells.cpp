@@ -36,7 +36,15 @@ class CellsPattern final : public PovWarpedPattern {
   public:
     explicit CellsPattern(const ParamSet& p) : PovWarpedPattern(p, "cells", false) {}
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        const glm::dvec3 p = point(q);
+        return at(point(q));
+    }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return at(point_around(q, d));
+    }
+
+  private:
+    double at(const glm::dvec3& p) const {
         const int h =
             PovNoise::hash3(pov_floor_int(p.x + kFaceNudge), pov_floor_int(p.y + kFaceNudge),
                             pov_floor_int(p.z + kFaceNudge));

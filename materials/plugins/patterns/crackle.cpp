@@ -49,6 +49,10 @@ class CracklePattern final : public PovWarpedPattern {
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
         return m_wave(m_crackle.value(point(q), m_warp.noise(), m_warp.generator()));
     }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return m_wave(m_crackle.value(point_around(q, d), m_warp.noise(), m_warp.generator()));
+    }
 
   private:
     PovCrackle m_crackle;

@@ -40,13 +40,21 @@ class GradientPattern final : public Pattern {
           m_wave(p, Wave::Held::PovBuiltin) {}
     void prepare(const PatternContext& ctx) override { m_warp.prepare(ctx, "gradient"); }
     double value(const glm::dvec3& q, const SurfaceInteraction&) const override {
-        // In POV-Ray's axes, where the warp acts; the dot product is the same in both.
-        double v = glm::dot(m_warp(q), m_dir);
+        return at(m_warp(q));
+    }
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction&) const override {
+        return at(m_warp.around(q, d));
+    }
+
+  private:
+    // In POV-Ray's axes, where the warp acts; the dot product is the same in both.
+    double at(const glm::dvec3& p) const {
+        double v = glm::dot(p, m_dir);
         if (v > 1) v = std::fmod(v, 1.0);  // POV-Ray's gradient_pattern
         return m_wave(v);
     }
 
-  private:
     glm::dvec3 m_dir;  // in POV-Ray's axes
     PovWarp m_warp;
     Wave m_wave;

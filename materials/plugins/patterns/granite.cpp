@@ -49,7 +49,18 @@ class GranitePattern final : public Pattern {
             if (m_turb.any()) p += m_turb.amount * m_turb.specula.vector(p);
             return m_wave(granite(p));
         }
-        p = pov_turbulence_warp(*m_noise.pov, p, m_turb);
+        return pov_granite(pov_turbulence_warp(*m_noise.pov, p, m_turb));
+    }
+    // Specula's noise is written as a function, whose turbulence POV-Ray reads at each point.
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction& si) const override {
+        if (!m_noise.povray) return value(q + d, si);
+        return pov_granite(pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb) + pov_axes(d));
+    }
+
+  private:
+    // POV-Ray's granite at p, the warped point in its axes.
+    double pov_granite(const glm::dvec3& p) const {
         // POV-Ray's granite_pattern: the octaves at 4 p, 8 p, ..., in its order of operations.
         const glm::dvec3 base = p * 4.0;
         double sum = 0, freq = 1;
@@ -62,7 +73,6 @@ class GranitePattern final : public Pattern {
         return m_wave(sum);
     }
 
-  private:
     PatternNoise m_noise;
     PatternTurbulence m_turb;
     Wave m_wave;

@@ -59,6 +59,13 @@ class NoisePattern final : public Pattern {
         if (m_turb.any()) p += m_turb.amount * m_turb.specula.vector(p);
         return m_wave(0.5 * gradient_noise(p) + 0.5);
     }
+    // Specula's noise is written as a function, whose turbulence POV-Ray reads at each point.
+    double value_around(const glm::dvec3& q, const glm::dvec3& d,
+                        const SurfaceInteraction& si) const override {
+        if (!m_noise.povray) return value(q + d, si);
+        const glm::dvec3 p = pov_turbulence_warp(*m_noise.pov, pov_axes(q), m_turb) + pov_axes(d);
+        return m_wave(m_noise.pov->noise(p, m_noise.generator));
+    }
 
   private:
     PatternNoise m_noise;
