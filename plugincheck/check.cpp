@@ -12,25 +12,13 @@
 #include "imaging/suggest.h"
 #include "materials/model/local_model.h"
 #include "plugincheck/cases.h"
+#include "plugincheck/measures.h"
 
 namespace specula::props {
 
 namespace {
 
 constexpr int kKeptFailures = 5;
-
-bool finite(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-double max3(const glm::dvec3& v) {
-    return std::max(v.x, std::max(v.y, v.z));
-}
-double min3(const glm::dvec3& v) {
-    return std::min(v.x, std::min(v.y, v.z));
-}
-double max_abs(const glm::dvec3& v) {
-    return max3(glm::abs(v));
-}
 
 // The largest linear coefficient of a configuration (at least 1): what the result may scale
 // with when nothing is known of the formula. Exponents and other nonlinear numbers are left

@@ -22,8 +22,7 @@ glm::dvec3 perturbed(const CompiledBump& b, const SurfaceInteraction& si,
 // The height pattern's point for object-space (or uv) point p: through the placement's steps
 // and its warps.
 glm::dvec3 bump_point(const CompiledBump& b, const glm::dvec3& p) {
-    const glm::dvec3 q(b.from_object * glm::dvec4(p, 1.0));
-    return b.warps.empty() ? q : b.warps.apply(q);
+    return b.warps.apply(glm::dvec3(b.from_object * glm::dvec4(p, 1.0)));
 }
 
 // POV-Ray's normal_map (docs/povray-semantics.md 11.9): the pattern's value picks one or two

@@ -107,20 +107,16 @@ void term_text(const MaterialDesc& m, const Registry& reg, const PovContext& ctx
 // A pattern's placement as POV-Ray's modifiers: its steps, each turbulence warp written where
 // it stands among them (POV-Ray applies both in the order written).
 std::string placement_sdl(const PatternBinding& b) {
-    const std::vector<TransformStep>& steps = b.placement.steps();
-    const auto part = [&](std::size_t from, std::size_t to) {
-        return pov_transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
-                                                        steps.begin() + std::ptrdiff_t(to)));
-    };
+    if (b.warps.empty()) return pov_transform(b.placement.steps());
+    const std::vector<std::vector<TransformStep>> groups = placement_groups(b);
     std::string s;
-    std::size_t done = 0;
-    for (const TurbulenceWarp& w : b.warps) {
-        s += part(done, w.at) + " warp { turbulence " + sdl_vector(w.amount) + " octaves " +
+    for (std::size_t k = 0; k < b.warps.size(); ++k) {
+        const TurbulenceWarp& w = b.warps[k];
+        s += pov_transform(groups[k]) + " warp { turbulence " + sdl_vector(w.amount) + " octaves " +
              std::to_string(w.turbulence.octaves) + " omega " + sdl_number(w.turbulence.omega) +
              " lambda " + sdl_number(w.turbulence.lambda) + " }";
-        done = w.at;
     }
-    return s + part(done, steps.size());
+    return s + pov_transform(groups.back());
 }
 
 // POV-Ray evaluates an entry of a patterned texture or pigment at the point its enclosing

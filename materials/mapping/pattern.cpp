@@ -14,27 +14,29 @@ bool parallel(const PatternBinding& a, const PatternBinding& b) {
     if (a.pattern.type != b.pattern.type ||
         a.pattern.params.values() != b.pattern.params.values() || a.mapping != b.mapping ||
         a.style != b.style || a.map.size() != b.map.size() ||
-        a.placement.matrix() != b.placement.matrix() || a.warps.size() != b.warps.size())
+        a.placement.matrix() != b.placement.matrix() || a.warps != b.warps)
         return false;
-    for (std::size_t i = 0; i < a.warps.size(); ++i) {
-        const TurbulenceWarp &x = a.warps[i], &y = b.warps[i];
-        if (x.at != y.at || x.amount != y.amount || x.turbulence.octaves != y.turbulence.octaves ||
-            x.turbulence.omega != y.turbulence.omega || x.turbulence.lambda != y.turbulence.lambda)
-            return false;
-    }
     // Equal products can hide different steps on either side of a warp.
-    if (!a.warps.empty()) {
-        const auto &sa = a.placement.steps(), &sb = b.placement.steps();
-        if (sa.size() != sb.size()) return false;
-        for (std::size_t i = 0; i < sa.size(); ++i)
-            if (sa[i].kind != sb[i].kind || sa[i].v != sb[i].v || sa[i].m != sb[i].m) return false;
-    }
+    if (!a.warps.empty() && a.placement.steps() != b.placement.steps()) return false;
     for (std::size_t i = 0; i < a.map.size(); ++i) {
         const MapEntry &x = a.map[i], &y = b.map[i];
         if (x.value != y.value || bool(x.sub) != bool(y.sub)) return false;
         if (x.sub && !parallel(*x.sub, *y.sub)) return false;
     }
     return true;
+}
+
+std::vector<std::vector<TransformStep>> placement_groups(const PatternBinding& b) {
+    const std::vector<TransformStep>& steps = b.placement.steps();
+    std::vector<std::vector<TransformStep>> groups;
+    std::size_t from = 0;
+    for (const TurbulenceWarp& w : b.warps) {
+        groups.emplace_back(steps.begin() + std::ptrdiff_t(from),
+                            steps.begin() + std::ptrdiff_t(w.at));
+        from = w.at;
+    }
+    groups.emplace_back(steps.begin() + std::ptrdiff_t(from), steps.end());
+    return groups;
 }
 
 bool nested(const PatternBinding& b) {

@@ -136,6 +136,7 @@ struct TurbulenceWarp {
     std::size_t at = 0;  // how many of the placement's steps are written before it
     glm::dvec3 amount{0.0};
     PovTurbulence turbulence;
+    bool operator==(const TurbulenceWarp&) const = default;
 };
 
 /// A number or colour input that follows a pattern:
@@ -153,6 +154,10 @@ struct PatternBinding {
     MapStyle style = MapStyle::Blend;
     std::vector<MapEntry> map;  // at least one entry, in the order written; empty for Direct
 };
+
+/// b's placement steps split at its warps: the steps before each warp (from the one before
+/// it), then those after the last; warps.size() + 1 groups, in the order written.
+std::vector<std::vector<TransformStep>> placement_groups(const PatternBinding& b);
 
 /// Whether two bindings read the same pattern at the same point through maps of the same values
 /// (the colour, filter and transmit of one POV-Ray rgbft colour map): then every point blends

@@ -39,6 +39,7 @@ using PovNoiseTable = std::array<double, 267>;
 struct PovTurbulence {
     int octaves = 6;
     double omega = 0.5, lambda = 2.0;
+    bool operator==(const PovTurbulence&) const = default;
 };
 
 class PovNoise {

@@ -63,17 +63,11 @@ CompiledWarps compile_warps(const PatternBinding& b, const PatternContext& ctx,
     from_object = b.placement.inverse();
     if (b.warps.empty()) return w;
     // The steps between two warps, composed; the last group acts first on the point.
-    const std::vector<TransformStep>& steps = b.placement.steps();
-    const auto group = [&](std::size_t from, std::size_t to) {
-        return Transform(std::vector<TransformStep>(steps.begin() + std::ptrdiff_t(from),
-                                                    steps.begin() + std::ptrdiff_t(to)))
-            .inverse();
-    };
-    from_object = group(b.warps.back().at, steps.size());
-    for (std::size_t k = b.warps.size(); k-- > 0;) {
-        const TurbulenceWarp& t = b.warps[k];
-        w.stages.push_back({t.amount, t.turbulence, group(k ? b.warps[k - 1].at : 0, t.at)});
-    }
+    const std::vector<std::vector<TransformStep>> groups = placement_groups(b);
+    from_object = Transform(groups.back()).inverse();
+    for (std::size_t k = b.warps.size(); k-- > 0;)
+        w.stages.push_back(
+            {b.warps[k].amount, b.warps[k].turbulence, Transform(groups[k]).inverse()});
     w.noise =
         &require_pov_noise(ctx.pov_noise, ctx.where + ": a turbulence warp reads POV-Ray's noise");
     return w;

@@ -24,6 +24,7 @@ struct TransformStep {
     /// Matrix: POV-Ray's 12 numbers, rows of a 4x3 matrix acting on row vectors: the point
     /// (x, y, z) goes to (x, y, z, 1) * M, so m[9..11] is the translation.
     std::array<double, 12> m{};
+    bool operator==(const TransformStep&) const = default;
 };
 
 const char* to_string(TransformStep::Kind k);

@@ -23,6 +23,7 @@
 #include "plugincheck/cases.h"
 #include "plugincheck/check.h"
 #include "plugincheck/generate.h"
+#include "plugincheck/measures.h"
 #include "precision/models.h"
 
 namespace specula::props {
@@ -92,19 +93,6 @@ class Verdict {
     std::string m_plugin;
     int m_failures = 0;
 };
-
-bool finite(const glm::dvec3& v) {
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-double max3(const glm::dvec3& v) {
-    return std::max(v.x, std::max(v.y, v.z));
-}
-double min3(const glm::dvec3& v) {
-    return std::min(v.x, std::min(v.y, v.z));
-}
-double max_abs(const glm::dvec3& v) {
-    return max3(glm::abs(v));
-}
 
 glm::dvec3 rotate(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
     // Rodrigues' formula about the unit axis.
