@@ -4,6 +4,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -12,6 +14,8 @@ namespace specula {
 namespace {
 
 constexpr std::uint64_t kUnknown = std::numeric_limits<std::uint64_t>::max();
+
+std::atomic<std::uint64_t> g_cap{kUnknown};
 
 std::uint64_t mem_available() {
     std::ifstream in("/proc/meminfo");
@@ -37,14 +41,21 @@ std::uint64_t address_space_left() {
 }  // namespace
 
 std::uint64_t allocatable_bytes() {
-    const std::uint64_t a = mem_available(), b = address_space_left();
-    return a < b ? a : b;
+    const std::uint64_t a = mem_available(), b = address_space_left(), c = g_cap.load();
+    return std::min({a, b, c});
+}
+
+void cap_allocatable_bytes(std::uint64_t bytes) {
+    g_cap.store(bytes);
 }
 
 std::string byte_size(std::uint64_t bytes) {
+    const unsigned long long n = bytes;
+    if (n < 1024) return std::to_string(n) + " bytes";
+    const char* unit = n >= (1ull << 30) ? "GiB" : n >= (1ull << 20) ? "MiB" : "KiB";
+    const double scale = n >= (1ull << 30) ? 0x1p30 : n >= (1ull << 20) ? 0x1p20 : 0x1p10;
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.1f GiB (%llu bytes)", double(bytes) / (1ull << 30),
-                  static_cast<unsigned long long>(bytes));
+    std::snprintf(buf, sizeof buf, "%.1f %s (%llu bytes)", double(n) / scale, unit, n);
     return buf;
 }
 

@@ -15,7 +15,13 @@ namespace specula {
 /// is known.
 std::uint64_t allocatable_bytes();
 
-/// "9.0 GiB (9663676416 bytes)": a size for messages, readable and exact.
+/// Caps what allocatable_bytes() answers at `bytes` from now on, for a program that runs
+/// under an allocation limit the system does not show: the fuzz targets run under libFuzzer's
+/// -malloc_limit_mb and -rss_limit_mb, which neither /proc/meminfo nor RLIMIT_AS reflects.
+void cap_allocatable_bytes(std::uint64_t bytes);
+
+/// "9.0 GiB (9663676416 bytes)", "3.8 KiB (3928 bytes)", "12 bytes": a size for messages,
+/// readable in the largest binary unit it reaches, and exact.
 std::string byte_size(std::uint64_t bytes);
 
 /// What a refusal names as the limit: "only B can be allocated (the memory available and

@@ -144,10 +144,20 @@ std::string object_sdl(const ObjectDesc& o, std::size_t index, const std::vector
     return facets + p.impl.emit(p.info, o.shape.params, shape_ctx, {{"modifiers", modifiers}});
 }
 
-std::string joined(const std::vector<std::string>& parts) {
-    std::string s;
+// A list's SDL for its placeholder, one part per line, the parts let go once joined (a
+// mesh's text is large).
+std::string take_joined(std::vector<std::string>& parts) {
+    if (parts.empty()) return "// (none)";
+    std::size_t n = 0;
     for (const std::string& p : parts)
-        s += (s.empty() ? "" : "\n") + p;
+        n += p.size() + 1;
+    std::string s;
+    s.reserve(n);
+    for (const std::string& p : parts) {
+        if (!s.empty()) s += '\n';
+        s += p;
+    }
+    std::vector<std::string>().swap(parts);
     return s;
 }
 
@@ -192,9 +202,9 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
         ctx.images = &result.images;
     }
 
-    const std::vector<std::string> lights =
+    std::vector<std::string> lights =
         emit_uses(reg, scene.lights, PluginKind::Light, "lights", ctx);
-    const std::vector<std::string> atmosphere =
+    std::vector<std::string> atmosphere =
         emit_uses(reg, scene.atmosphere, PluginKind::Effect, "atmosphere", ctx);
     const std::vector<std::string> ids = material_ids(scene);
     std::vector<std::string> materials, objects;
@@ -214,26 +224,24 @@ PovExport export_povray_to(const Scene& scene, const std::string& dir, const Reg
                                "\n// Render: " + povray_command("<this file>", scene) +
                                "\n// Coordinates: Specula's right-handed "
                                "frame with z mirrored (POV-Ray is left-handed).";
-    result.text =
-        render_template(
-            builtin_template("scene.pov"),
-            {{"header", header},
-             {"ambient_light", sdl_vector(scene.ambient_light)},
-             {"max_trace_level", std::to_string(scene.max_trace_level)},
-             {"adc_bailout", sdl_number(scene.adc_bailout)},
-             {"settings", settings_sdl(scene)},
-             {"declarations", declarations.empty() ? ""
-                                                   : "// Declarations shared by the materials\n" +
-                                                         declarations.text() + "\n"},
-             {"atmosphere", atmosphere.empty() ? "// (none)" : joined(atmosphere)},
-             {"background", sdl_vector(scene.background)},
-             {"environment", environment_sdl(reg, ctx)},
-             {"camera", camera_sdl(scene)},
-             {"lights", lights.empty() ? "// (none)" : joined(lights)},
-             {"materials", materials.empty() ? "// (none)" : joined(materials)},
-             {"objects", objects.empty() ? "// (none)" : joined(objects)}},
-            "scene.pov") +
-        "\n";
+    TemplateArgs args{
+        {"header", header},
+        {"ambient_light", sdl_vector(scene.ambient_light)},
+        {"max_trace_level", std::to_string(scene.max_trace_level)},
+        {"adc_bailout", sdl_number(scene.adc_bailout)},
+        {"settings", settings_sdl(scene)},
+        {"declarations", declarations.empty() ? ""
+                                              : "// Declarations shared by the materials\n" +
+                                                    declarations.text() + "\n"},
+        {"background", sdl_vector(scene.background)},
+        {"environment", environment_sdl(reg, ctx)},
+        {"camera", camera_sdl(scene)}};
+    args["atmosphere"] = take_joined(atmosphere);
+    args["lights"] = take_joined(lights);
+    args["materials"] = take_joined(materials);
+    args["objects"] = take_joined(objects);
+    result.text = render_template(builtin_template("scene.pov"), args, "scene.pov");
+    result.text += '\n';
     return result;
 }
 

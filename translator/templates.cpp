@@ -30,7 +30,13 @@ std::string render_template(const std::string& text, const TemplateArgs& args,
     while (!body.empty() && body.back() == '\n')
         body.pop_back();
 
+    // The values may be large (a mesh's vertex lists): each is appended once, into room made
+    // for all of them, rather than joined to the text before it in a temporary.
+    std::size_t room = body.size();
+    for (const auto& [k, v] : args)
+        room += v.size();
     std::string out;
+    out.reserve(room + 1);  // and the newline the scene's text ends with
     std::set<std::string> used;
     std::size_t pos = 0;
     while (true) {
@@ -43,11 +49,12 @@ std::string render_template(const std::string& text, const TemplateArgs& args,
         auto it = args.find(key);
         if (it == args.end())
             throw std::logic_error(template_name + ": no value for {{" + key + "}}");
-        out += body.substr(pos, open - pos) + it->second;
+        out.append(body, pos, open - pos);
+        out += it->second;
         used.insert(key);
         pos = close + 2;
     }
-    out += body.substr(pos);
+    out.append(body, pos);
     if (used_out) {
         used_out->insert(used.begin(), used.end());
         return out;

@@ -2,6 +2,7 @@
 #include "materials/meshes/mesh.h"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -9,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
+#include "imaging/memory_budget.h"
 #include "materials/params/params.h"
 
 namespace specula {
@@ -72,6 +74,25 @@ void compute_vertex_normals(MeshData& mesh, NormalRule rule) {
 namespace {
 
 // A (segments + 1) x (rings + 1) grid of UVs, the seam's column repeated at u = 1.
+// What a segments x rings grid holds at most, counted per corner of the (segments + 1) x
+// (rings + 1) lattice: a position, a UV, a normal and the two sums compute_vertex_normals
+// keeps per vertex, and two triangles' position, normal and UV indices.
+constexpr std::uint64_t kGridBytesPerCorner =
+    sizeof(glm::dvec3) * 4 + sizeof(glm::dvec2) + 2 * 3 * sizeof(glm::uvec3);
+
+std::uint64_t grid_corners(int segments, int rings) {
+    return std::uint64_t(segments + 1) * std::uint64_t(rings + 1);
+}
+
+// Room for the whole grid up front, so the vectors never double past what the budget counted.
+void reserve_grid(MeshData& m, int segments, int rings) {
+    const std::size_t corners = grid_corners(segments, rings);
+    m.positions.reserve(corners);
+    m.uvs.reserve(corners + 2 * std::size_t(segments));
+    m.faces.reserve(2 * std::size_t(segments) * std::size_t(rings));
+    m.uv_index.reserve(m.faces.capacity());
+}
+
 void grid_uvs(MeshData& m, int segments, int rings) {
     for (int i = 0; i <= rings; ++i)
         for (int j = 0; j <= segments; ++j)
@@ -109,6 +130,7 @@ void add_grid(MeshData& m, int segments, int rings, Pos pos) {
 
 MeshData uv_sphere(double radius, int segments, int rings) {
     MeshData m;
+    reserve_grid(m, segments, rings);
     // Positions: the south pole, rings - 1 latitude circles, the north pole; u turns from +x
     // towards -z (POV-Ray's sphere map in Specula's axes), v from the south pole up.
     m.positions.emplace_back(0, -radius, 0);
@@ -154,6 +176,7 @@ MeshData uv_sphere(double radius, int segments, int rings) {
 
 MeshData cylinder(double radius, double height, int segments, int rings) {
     MeshData m;
+    reserve_grid(m, segments, rings);
     for (int i = 0; i <= rings; ++i)
         for (int j = 0; j < segments; ++j) {
             const double th = 2 * M_PI * j / segments;
@@ -167,6 +190,7 @@ MeshData cylinder(double radius, double height, int segments, int rings) {
 
 MeshData torus(double major, double minor, int segments, int rings) {
     MeshData m;
+    reserve_grid(m, segments, rings);
     // theta around the y axis (segments), phi around the tube from the outer equator up (rings).
     for (int j = 0; j < segments; ++j) {
         const double th = 2 * M_PI * j / segments;
@@ -216,6 +240,13 @@ std::shared_ptr<const MeshData> build_mesh(const ParamSet& p) {
             "segments: " + std::to_string(seg) + " segments x " + std::to_string(rings) +
             " rings = " + std::to_string((long long)seg * rings) + " quads; expected at most " +
             std::to_string(kMaxGridQuads) + " (an OBJ file takes more)");
+    if (source != "file")
+        if (const std::uint64_t need = grid_corners(seg, rings) * kGridBytesPerCorner,
+            can = allocatable_bytes();
+            need > can)
+            throw InputError("segments: " + std::to_string(seg) + " segments x " +
+                             std::to_string(rings) + " rings need up to " + byte_size(need) +
+                             " for the mesh; " + allocatable_phrase(can));
     MeshData m;
     if (source == "uv_sphere")
         m = uv_sphere(p.number("radius"), seg, rings);

@@ -62,16 +62,16 @@ TEST(TextureMemory, TheCheckHoldsAtItsBoundaryAndNamesTheCost) {
     const std::string msg = input_error(
         [&] { check_texture_fits("t.png", 10, 10, 3, texels, TextureFilter::sat, need - 1); });
     EXPECT_EQ(msg,
-              "t.png: a 10x10 texture with filter 'sat' needs 0.0 GiB (3928 bytes) (texels "
-              "0.0 GiB (1000 bytes), summed-area table 0.0 GiB (2928 bytes)); only 0.0 GiB "
+              "t.png: a 10x10 texture with filter 'sat' needs 3.8 KiB (3928 bytes) (texels "
+              "1000 bytes, summed-area table 2.9 KiB (2928 bytes)); only 3.8 KiB "
               "(3927 bytes) can be allocated (the memory available and the address-space "
               "limit, ulimit -v)");
     EXPECT_TRUE(contains(input_error([&] {
                              check_texture_fits("t.png", 10, 10, 3, texels, TextureFilter::nearest,
                                                 texels - 1);
                          }),
-                         "t.png: a 10x10 texture with filter 'nearest' needs 0.0 GiB (1000 "
-                         "bytes) for its texels;"));
+                         "t.png: a 10x10 texture with filter 'nearest' needs 1000 bytes for "
+                         "its texels;"));
     // This machine holds a small texture and its table.
     EXPECT_NO_THROW(check_texture_fits("t.png", 64, 64, 3, 64 * 64 * 24, TextureFilter::sat,
                                        allocatable_bytes()));
@@ -117,8 +117,8 @@ TEST(TextureMemory, AFilterOfACachedTextureIsCheckedBeforeItIsBuilt) {
     const std::string msg =
         input_error([&] { cache.get_filtered(file, "raw", TextureFilter::sat); });
     EXPECT_EQ(msg, file +
-                       ": a 64x64 texture with filter 'sat' needs 0.0 GiB (101424 bytes) for "
-                       "its summed-area table; only 0.0 GiB (100000 bytes) can be allocated "
+                       ": a 64x64 texture with filter 'sat' needs 99.0 KiB (101424 bytes) for "
+                       "its summed-area table; only 97.7 KiB (100000 bytes) can be allocated "
                        "(the memory available and the address-space limit, ulimit -v)");
     EXPECT_FALSE(tex->summed_area_built());
     EXPECT_FALSE(tex->mips_built());

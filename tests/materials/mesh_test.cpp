@@ -4,14 +4,17 @@
 // non-finite coordinates), the tessellated primitives' counts and orientation, the Phong
 // normal and uv of a hit, Gouraud vertex intensities, and the mesh2 export of each method.
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "imaging/memory_budget.h"
 #include "materials/meshes/mesh.h"
 #include "materials/meshes/mesh_shading.h"
 #include "materials/model/registry.h"
@@ -287,6 +290,50 @@ TEST(MeshExport, EachMethodWritesItsMesh2) {
     EXPECT_NE(gouraud.find("texture_list { 14,"), std::string::npos);
     EXPECT_NE(gouraud.find("finish { ambient 0 diffuse 0 emission 1 }"), std::string::npos);
     EXPECT_EQ(gouraud.find("normal_vectors"), std::string::npos);
+}
+
+// Sizes the input asks for are checked against what can be allocated before anything is
+// built: the tessellation, and then the mesh2 text, which is several times the mesh.
+struct AllocatableCap {
+    explicit AllocatableCap(std::uint64_t bytes) { cap_allocatable_bytes(bytes); }
+    ~AllocatableCap() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
+};
+
+Scene torus_scene(double segments, double rings) {
+    return SceneBuilder()
+        .point_light({0, 5, 5}, {1, 1, 1})
+        .material("m", Material::phong())
+        .object("mesh",
+                {{"source", std::string("torus")}, {"segments", segments}, {"rings", rings}}, "m")
+        .build();
+}
+
+TEST(MeshBudget, TessellationAndExportAreRefusedBeyondWhatCanBeAllocated) {
+    const AllocatableCap cap(std::uint64_t(4) << 20);  // 4 MiB
+    const std::string big = testing::input_error([] { export_povray(torus_scene(1000, 1000)); });
+    EXPECT_NE(
+        big.find("segments: 1000 segments x 1000 rings need up to 175.8 MiB (184368184 bytes) "
+                 "for the mesh; only 4.0 MiB (4194304 bytes) can be allocated"),
+        std::string::npos)
+        << big;
+    // 101 x 101 corners fit the mesh (1.9 MB), not its text and the text's copies.
+    const std::string text = testing::input_error([] { export_povray(torus_scene(100, 100)); });
+    EXPECT_NE(text.find("the mesh2 text of 20000 triangles needs up to "), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("; only 4.0 MiB (4194304 bytes) can be allocated"), std::string::npos)
+        << text;
+    const AllocatableCap more(std::uint64_t(64) << 20);
+    EXPECT_NE(export_povray(torus_scene(100, 100)).find("face_indices { 20000,"),
+              std::string::npos);
+}
+
+// The grids reserve what they hold, so building one never doubles a vector past the budget.
+TEST(MeshBudget, GridsAreBuiltInTheirReservation) {
+    for (const MeshData& m : {cylinder(1.0, 2.0, 37, 11), torus(1.0, 0.25, 37, 11)}) {
+        EXPECT_LE(m.positions.capacity(), std::size_t(38 * 12));
+        EXPECT_EQ(m.faces.capacity(), m.faces.size());
+        EXPECT_EQ(m.uv_index.capacity(), m.uv_index.size());
+    }
 }
 
 }  // namespace

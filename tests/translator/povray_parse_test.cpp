@@ -12,10 +12,12 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <regex>
@@ -25,9 +27,11 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "fuzz/fuzz_outcome.h"
 
 #include "imaging/color.h"
 #include "imaging/error.h"
+#include "imaging/memory_budget.h"
 #include "imaging/texture_sample.h"
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
@@ -525,6 +529,11 @@ TEST(PovrayParse, TheTranslatorFuzzTargetsInputsParse) {
     }
     int parsed = 0, refused = 0;
     std::vector<std::string> accepted;
+    // The target's memory budget, so that what it accepts is what is exported here.
+    struct Budget {
+        Budget() { cap_allocatable_bytes(fuzz::kFuzzAllocatableBytes); }
+        ~Budget() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
+    } budget;
     for (const auto& [source, text] : texts) {
         try {
             const Scene scene = load_scene_text(text, source);
