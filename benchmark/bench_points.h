@@ -40,8 +40,12 @@ struct Setting {
     std::uint32_t seed = 0;
     std::vector<std::string> povray_args;
     std::string area_modifiers;
+    // Every sample traces every ray of an area light (render --area-light-rays full): the
+    // references' setting, the best image per sample.
+    bool full_area_rays = false;
     std::string key() const {
         std::string k = "spp=" + std::to_string(spp);
+        if (full_area_rays) k += " area_light_rays=full";
         if (error_target > 0) k += " error_target=" + number_text(error_target);
         if (seed) k += " seed=" + std::to_string(seed);
         for (const SceneOverride& o : overrides)
@@ -56,6 +60,7 @@ struct Setting {
         std::vector<std::string> a;
         if (error_target > 0) a.insert(a.end(), {"--error-target", number_text(error_target)});
         if (seed) a.insert(a.end(), {"--seed", std::to_string(seed)});
+        if (full_area_rays) a.insert(a.end(), {"--area-light-rays", "full"});
         return a;
     }
     // The shortest text that reads back as `v` (JSON's number form).

@@ -270,6 +270,7 @@ BenchResult run_bench(const BenchOptions& opts) {
         Setting ref = base_setting(size);
         ref.spp = s.ref_spp;
         ref.seed = 1;
+        ref.full_area_rays = true;
         Setting low = ref;
         low.spp = s.ref_spp / 4;
         low.seed = 2;

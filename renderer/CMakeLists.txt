@@ -8,6 +8,7 @@ add_library(specula_renderer SHARED
   geometry.cpp
   image_memory.cpp
   light_loop.cpp
+  light_split.cpp
   mesh_shading.cpp
   offsets.cpp
   pattern_inputs.cpp

@@ -28,7 +28,9 @@
 #include <vector>
 
 #include <glm/common.hpp>
+
 #include <glm/vec3.hpp>
+#include "renderer/render.h"
 
 namespace specula {
 
@@ -53,6 +55,12 @@ struct PixelMoments {
         return (m2.x + m2.y + m2.z) / (3.0f * float(n - 1) * float(n));
     }
 };
+
+/// The samples every pixel takes before the first round: `spp`, or 4 when spp is 1, at most
+/// max_spp.
+inline int adaptive_first_pass(const RenderOptions& opts) {
+    return std::min(opts.spp > 1 ? opts.spp : 4, opts.max_spp);
+}
 
 /// The next sample count of a pixel that needs more: twice what it has (so every count is a
 /// power-of-two multiple of the first pass, and the scrambled Sobol prefix stays a net),

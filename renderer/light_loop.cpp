@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/bump_mapping.h"
+#include "renderer/light_split.h"
 #include "renderer/mesh_shading.h"
 #include "renderer/tracer.h"
 
@@ -76,18 +77,11 @@ void Tracer::local_reference(const SurfacePoint* sp, const CompiledMaterial* con
         result[i] += glm::vec3(m_ref_sum[std::size_t(i)]);
 }
 
-// The shadow rays of `light` from every hit it lights (lit[i]), traced together: each such
-// hit's light ls[i] is scaled by what gets through, and lit[i] cleared where nothing does.
-// With `Seen`, also what gets through per hit, into seen[i] (the double reference's shadow
-// factor); a template, so that the float path's code stays as it is.
-template <bool Seen>
-void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls, char* lit, int n,
-                    glm::vec3* seen) {
-    const int count = light.shadow_ray_count();
-    // Sized for every hit lit, filled by index, then cut to the rays written.
-    m_shadow.resize(n * count);
-    m_weight.resize(std::size_t(n * count));
-    m_distance.resize(std::size_t(n * count));
+// Writes the shadow rays of every hit lit (lit[i]) from ray 0 on and returns how many: ray q
+// of a hit is the light's ray ray_of(q), of its weight share(w).
+template <class RayOf, class Share>
+int Tracer::fill_shadow_rays(const Light& light, const SurfacePoint* sp, const LightSample* ls,
+                             const char* lit, int n, int count, RayOf ray_of, Share share) {
     int rays = 0;
     for (int i = 0; i < n; ++i) {
         if (!lit[i]) continue;
@@ -95,17 +89,52 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
         // Above this |Ng.dir| the ray is POV-Ray's (RayTolerances::leave's first case), found
         // once per hit rather than per ray.
         const float cut = at.P_error / m_tol.shadow;
-        for (int k = 0; k < count; ++k, ++rays) {
-            const ShadowRay r = light.shadow_ray(at.P, ls[i], k);
+        for (int q = 0; q < count; ++q, ++rays) {
+            const ShadowRay r = light.shadow_ray(at.P, ls[i], ray_of(q));
             const float tmax = m_tol.shadow_end(r.distance, at.P_error);
             if (std::abs(glm::dot(at.Ng, r.dir)) > cut) [[likely]]
                 m_shadow.set(rays, at.P, r.dir, m_tol.shadow, tmax);
             else
                 set_leaving(rays, at, r.dir, tmax);
-            m_weight[std::size_t(rays)] = r.weight;
+            m_weight[std::size_t(rays)] = share(r.weight);
             m_distance[std::size_t(rays)] = r.distance;
         }
     }
+    return rays;
+}
+
+// The rays of one block of a shared light's grid, each weighing for the `share` blocks; out
+// of line, so that the plain loop of every other light stays as short as it was.
+int Tracer::fill_block_rays(const Light& light, const SurfacePoint* sp, const LightSample* ls,
+                            const char* lit, int n, const std::vector<int>& block, float share) {
+    return fill_shadow_rays(
+        light, sp, ls, lit, n, int(block.size()), [&](int q) { return block[std::size_t(q)]; },
+        [share](float w) { return w * share; });
+}
+
+// The shadow rays of `light` from every hit it lights (lit[i]), traced together: each such
+// hit's light ls[i] is scaled by what gets through, and lit[i] cleared where nothing does.
+// With `Seen`, also what gets through per hit, into seen[i] (the double reference's shadow
+// factor); a template, so that the float path's code stays as it is.
+template <bool Seen>
+void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls, char* lit, int n,
+                    glm::vec3* seen) {
+    // A pixel's samples share an area light's grid: this one traces its block, each ray
+    // weighing for the blocks it stands for. One block: every ray, weights as they are.
+    const int all = light.shadow_ray_count();
+    const LightSplit* split =
+        all > 1 && m_sample_base > 1 ? &m_splits.of(light, m_sample_base) : nullptr;
+    const std::vector<int>* block =
+        split && split->blocks > 1 ? &split->rays[std::size_t(m_sample % split->blocks)] : nullptr;
+    const int count = block ? int(block->size()) : all;
+    // Sized for every hit lit, filled by index, then cut to the rays written.
+    m_shadow.resize(n * count);
+    m_weight.resize(std::size_t(n * count));
+    m_distance.resize(std::size_t(n * count));
+    const int rays = block ? fill_block_rays(light, sp, ls, lit, n, *block, float(split->blocks))
+                           : fill_shadow_rays(
+                                 light, sp, ls, lit, n, count, [](int q) { return q; },
+                                 [](float w) { return w; });
     m_shadow.resize(rays);
     if (m_shadow.size() == 0) return;
     // An exact skip: when no bounded shape can meet any of these rays (a tile whose frustum

@@ -9,6 +9,7 @@
 
 #include "imaging/error.h"
 #include "imaging/texture.h"
+#include "renderer/adaptive.h"
 #include "renderer/image_memory.h"
 #include "renderer/prepared_scene.h"
 #include "renderer/scanline.h"
@@ -70,8 +71,11 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
     Image img = Image::unfilled(scene.width, scene.height);
     WorkerTotals totals;
     const bool adaptive = opts.error_target > 0;
-    const TileContext ctx{prep,  plan, opts, camera_interior, adaptive ? opts.max_spp : opts.spp,
-                          totals};
+    const int base = opts.area_light_rays == AreaLightRays::Full ? 1
+                     : adaptive                                  ? adaptive_first_pass(opts)
+                                                                 : opts.spp;
+    const TileContext ctx{prep,   plan, opts, camera_interior, adaptive ? opts.max_spp : opts.spp,
+                          totals, base};
     if (adaptive)
         render_adaptive(ctx, img, stats);
     else

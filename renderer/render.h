@@ -32,6 +32,13 @@ enum class RendererKind { RayTrace, Scanline };
 /// shading error alone. Rays, hits and patterns are float (Embree's) in both.
 enum class ShadingPrecision { Float, Double };
 
+/// How the samples of a pixel trace an area light's N1 x N2 shadow rays (docs/sampling.md).
+/// Shared: a pixel's samples come in multiples of its first count (the fixed spp, or adaptive
+/// sampling's first pass), and each traces its own block of the grid, so that the pixel still
+/// sums every ray of it (renderer/light_split.h). Full: every sample traces them all. The
+/// two are the same at 1 spp, and converge to the same image.
+enum class AreaLightRays { Shared, Full };
+
 struct RenderOptions {
     int spp = 1;      // samples per pixel; 1 = one ray through the pixel centre, like POV-Ray
     int threads = 0;  // 0 = all cores
@@ -63,6 +70,7 @@ struct RenderOptions {
     /// another seed, samples independent of it, so that a reference shares none with the
     /// images it judges. No effect at 1 spp (pixel centres).
     std::uint32_t seed = 0;
+    AreaLightRays area_light_rays = AreaLightRays::Shared;
 };
 
 struct RenderStats {

@@ -30,6 +30,7 @@ TileWorker::~TileWorker() {
 
 template <class Pixel>
 const glm::vec3* TileWorker::trace_pixels(int k, int count, Pixel pixel, glm::vec3* out) {
+    m_tracer.set_sample(k, m_ctx.light_base);
     const CameraFrame& cam = m_ctx.prep.cam;
     const glm::vec3 origin(cam.origin);
     const int width = m_ctx.prep.local.width, height = m_ctx.prep.local.height;
@@ -166,7 +167,7 @@ float neighbourhood_error(const std::vector<PixelMoments>& m, int width, int hei
 void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
     const Grid g(ctx.prep.local);
     const int max_spp = ctx.opts.max_spp;
-    const int first = std::min(ctx.opts.spp > 1 ? ctx.opts.spp : 4, max_spp);
+    const int first = adaptive_first_pass(ctx.opts);
     const double target2 = ctx.opts.error_target * ctx.opts.error_target;
     const std::size_t pixels = std::size_t(g.width) * std::size_t(g.height);
     std::vector<glm::vec3> sum(pixels, glm::vec3(0.0f));

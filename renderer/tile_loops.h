@@ -35,6 +35,10 @@ struct TileContext {
     // count, or adaptive sampling's cap.
     int position_count;
     WorkerTotals& totals;
+    // The count every pixel's samples come in multiples of, over which they share an area
+    // light's shadow rays (renderer/light_split.h): the fixed count or adaptive sampling's
+    // first pass, 1 when every sample traces every ray.
+    int light_base = 1;
 };
 
 // One worker's tracer and scratch, for the tiles of one block; its ray counts join the totals

@@ -18,6 +18,7 @@
 #include "renderer/geometry.h"
 #include "renderer/interior.h"
 #include "renderer/internal.h"
+#include "renderer/light_split.h"
 #include "renderer/offsets.h"
 #include "renderer/pattern_inputs.h"
 #include "renderer/plan.h"
@@ -57,6 +58,14 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     /// per ray when the plan carries differentials, else empty.
     void trace_camera(const RayBatch& rays, const std::vector<RayDifferential>& rd,
                       const Interior& inside, glm::vec3* colour);
+
+    /// The camera sample the next trace_camera is (its index within its pixel), and the
+    /// count every pixel's samples come in multiples of: area lights trace the block of
+    /// their grid the sample owns (renderer/light_split.h). base 1: every ray of every light.
+    void set_sample(int sample, int base) {
+        m_sample = sample;
+        m_sample_base = base;
+    }
 
   private:
     // A colour known at once, or (depth >= 1) the colour of deferred hit `index` at that depth
@@ -226,6 +235,12 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     template <bool Seen = false>
     [[gnu::noinline]] void shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
                                   char* lit, int n, glm::vec3* seen = nullptr);
+    template <class RayOf, class Share>
+    int fill_shadow_rays(const Light& light, const SurfacePoint* sp, const LightSample* ls,
+                         const char* lit, int n, int count, RayOf ray_of, Share share);
+    [[gnu::noinline]] int fill_block_rays(const Light& light, const SurfacePoint* sp,
+                                          const LightSample* ls, const char* lit, int n,
+                                          const std::vector<int>& block, float share);
     [[gnu::noinline]] void set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
                                        float tmax);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
@@ -272,6 +287,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     std::vector<LayerMirror> m_mirrors;      // lower layers' mirrors (Secondaries::extra)
     RenderFrame m_frame;                     // where render space sits in the world
     RayCounters& m_count;
+    int m_sample = 0, m_sample_base = 1;  // set_sample
+    LightSplits m_splits;                 // how area lights share their rays
 };
 
 // The steps of a hit the tracer's rooms share, inline in each.

@@ -16,6 +16,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/flush_denormals.h"
+#include "renderer/light_split.h"
 #include "renderer/optics.h"
 #include "renderer/prepared_scene.h"
 #include "renderer/render.h"
@@ -53,8 +54,15 @@ class TreeWalker {
             if (!light->casts_shadows() || !light->illuminate(P, ls) ||
                 !(glm::dot(N, ls.L) > kBacklightEpsilon))
                 continue;
-            for (int k = 0; k < light->shadow_ray_count(); ++k) {
-                const ShadowRay sr = light->shadow_ray(P, ls, k);
+            // The rays of this sample's block of the light's grid, as the render traces them.
+            const int all = light->shadow_ray_count();
+            const LightSplit* split =
+                all > 1 && m_base > 1 ? &m_splits.of(*light, m_base) : nullptr;
+            const std::vector<int>* block =
+                split ? &split->rays[std::size_t(m_sample % split->blocks)] : nullptr;
+            const int count = block ? int(block->size()) : all;
+            for (int q = 0; q < count; ++q) {
+                const ShadowRay sr = light->shadow_ray(P, ls, block ? (*block)[std::size_t(q)] : q);
                 const Departure from = RayTolerances::leave(P, Ng, err, sr.dir, m_tol.shadow);
                 shadow.push(from.o, sr.dir, from.tmin, m_tol.shadow_end(sr.distance, err));
             }
@@ -63,7 +71,12 @@ class TreeWalker {
             children(h, P, Ng, N, err, level, weight, inside);
     }
 
-    void start_sample() { m_budget = kSecondaryBudget; }
+    // Sample `sample` of its pixel, whose samples share area lights over multiples of `base`.
+    void start_sample(int sample, int base) {
+        m_budget = kSecondaryBudget;
+        m_sample = sample;
+        m_base = base;
+    }
 
   private:
     // The material's coefficients at the hit, about the geometric normal: its constant inputs
@@ -139,6 +152,8 @@ class TreeWalker {
     const RenderPlan& m_plan;
     Counts& m_n;
     std::uint32_t m_budget = kSecondaryBudget;
+    int m_sample = 0, m_base = 1;  // start_sample
+    LightSplits m_splits;          // how area lights share their rays
 };
 
 }  // namespace
@@ -162,6 +177,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
     std::atomic<std::uint64_t> camera_rays{0}, shadow_rays{0}, secondary_rays{0};
     const auto t0 = std::chrono::steady_clock::now();
     const std::uint32_t seed = render_seed_mix(opts.seed);
+    const int light_base = opts.area_light_rays == AreaLightRays::Full ? 1 : opts.spp;
     auto body = [&](const TileBlock& r) {
         const FlushDenormals ftz;
         RayBatch rays;
@@ -198,7 +214,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
                 walk.shadow.clear();
                 for (int i = 0; i < rays.size(); ++i) {
                     if (!hits.found[std::size_t(i)]) continue;
-                    walk.start_sample();
+                    walk.start_sample(i % opts.spp, light_base);
                     walk.hit(hits.hit[std::size_t(i)], 1, 1.0f, at_camera);
                 }
                 const RayBatch& shadow = walk.shadow;

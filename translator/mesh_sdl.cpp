@@ -138,8 +138,7 @@ void pov_mesh_args(const ParamSet& p, const PovContext& ctx, TemplateArgs& a) {
         block(s, "normal_indices", m.normal_index.size(),
               [&](std::size_t i) { put3(s, m.normal_index[i]); });
     if (m.has_uv())
-        block(s, "uv_indices", m.uv_index.size(),
-              [&](std::size_t i) { put3(s, m.uv_index[i]); });
+        block(s, "uv_indices", m.uv_index.size(), [&](std::size_t i) { put3(s, m.uv_index[i]); });
     a["body"] = std::move(s);
 }
 

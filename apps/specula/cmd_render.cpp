@@ -43,6 +43,13 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "Seed of the pixels' sample patterns above 1 spp: the same seed, the same "
                   "image; another, independent samples (1 spp: pixel centres whatever the seed)")
         ->capture_default_str();
+    c->add_option("--area-light-rays", a.area_light_rays,
+                  "Above 1 spp: shared, a pixel's samples share each area light's N1 x N2 "
+                  "shadow rays, each tracing its block of them (the same image in the limit, "
+                  "for a fraction of the rays); full, every sample traces them all "
+                  "(docs/sampling.md)")
+        ->check(CLI::IsMember({"shared", "full"}))
+        ->capture_default_str();
     c->add_option("--threads", a.threads, "Worker threads (0 = all cores)")
         ->check(integer_in(0, 1024));
     c->add_flag("--no-specialize", a.no_specialize,
@@ -117,6 +124,8 @@ int run_render(const RenderArgs& a) {
     opts.error_target = a.error_target;
     opts.max_spp = a.max_spp;
     opts.seed = a.seed;
+    opts.area_light_rays =
+        a.area_light_rays == "full" ? AreaLightRays::Full : AreaLightRays::Shared;
     opts.specialize = !a.no_specialize;
     opts.renderer = a.renderer == "scanline" ? RendererKind::Scanline : RendererKind::RayTrace;
     opts.perspective_correct = a.perspective_correct;

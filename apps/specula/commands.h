@@ -24,14 +24,15 @@ struct RenderArgs {
     std::string scene, output;
     int spp = 1, threads = 0;
     bool no_specialize = false, show_plan = false;
-    std::string renderer = "raytrace";  // or "scanline" (meshes only)
-    bool perspective_correct = false;   // scanline: attributes over w, not screen-space
-    std::string visibility;             // "single" or "packets": the Embree-only baseline
-    std::vector<std::string> sets;      // --set POINTER=VALUE, applied before loading
-    std::string precision = "float";    // or "double": the shading reference
-    double error_target = 0;            // > 0: adaptive sampling (renderer/adaptive.h)
-    int max_spp = 256;                  // adaptive sampling's cap
-    std::uint32_t seed = 0;             // the pixels' sample patterns
+    std::string renderer = "raytrace";       // or "scanline" (meshes only)
+    bool perspective_correct = false;        // scanline: attributes over w, not screen-space
+    std::string visibility;                  // "single" or "packets": the Embree-only baseline
+    std::vector<std::string> sets;           // --set POINTER=VALUE, applied before loading
+    std::string precision = "float";         // or "double": the shading reference
+    std::string area_light_rays = "shared";  // or "full": every sample traces every ray
+    double error_target = 0;                 // > 0: adaptive sampling (renderer/adaptive.h)
+    int max_spp = 256;                       // adaptive sampling's cap
+    std::uint32_t seed = 0;                  // the pixels' sample patterns
     std::string exr_compression = kDefaultExrCompression;
     std::string pixel_type = "float";  // the EXR's: float or half
 };

@@ -300,7 +300,13 @@ class Light {
     virtual bool casts_shadows() const = 0;
     /// Shadow rays per shaded point: 1 for point-like lights, N1 x N2 for area lights.
     virtual int shadow_ray_count() const { return 1; }
-    /// Shadow ray k towards the light from P; the weights of all k sum to 1. The default is
+    /// Rays per row of that grid: ray k is row k / row, column k % row (the renderer shares a
+    /// grid's rows and columns among a pixel's samples, renderer/light_split.h).
+    virtual int shadow_ray_row() const { return shadow_ray_count(); }
+    /// The weight of shadow ray k, the same at every point.
+    virtual double shadow_ray_weight(int k) const { return 1.0 / shadow_ray_count(); }
+    /// Shadow ray k towards the light from P, of weight shadow_ray_weight(k); the weights of
+    /// all k sum to 1. The default is
     /// the single ray along the illumination direction (kept here, visible to the renderer,
     /// which inlines it for point-like lights).
     virtual ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const {

@@ -57,6 +57,8 @@ class AreaLight final : public LightOf<AreaLight> {
     }
     bool casts_shadows() const override { return m_light.shadows; }
     int shadow_ray_count() const override { return m_n1 * m_n2; }
+    int shadow_ray_row() const override { return m_n1; }
+    double shadow_ray_weight(int k) const override { return m_w1[k % m_n1] * m_w2[k / m_n1]; }
     ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const override {
         return shadow_ray_at(P, ls, k);
     }
@@ -82,7 +84,7 @@ class AreaLight final : public LightOf<AreaLight> {
         const Vec3T<T> s = m_light.position.at<T>() + su * m_a1.at<T>() + sv * m_a2.at<T>();
         const Vec3T<T> d = s - P;
         const T dist = robust_length(d);
-        return {d / dist, dist, T(m_w1[iu] * m_w2[iv])};
+        return {d / dist, dist, T(shadow_ray_weight(k))};
     }
 
   private:
