@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "imaging/error.h"
+#include "imaging/memory_budget.h"
 #include "materials/params/format.h"
 
 namespace specula {
@@ -86,6 +88,8 @@ void user_occluded(const RTCOccludedFunctionNArguments* a) {
 // records which object each new geometry ID belongs to.
 // How far from the camera a triangle's corners may lie (see EmbreeSink::triangles).
 constexpr float kMaxTriangleCoordinate = 1e12f;
+// What Embree may take per triangle (see EmbreeSink::triangles).
+constexpr std::uint64_t kEmbreeBytesPerTriangle = 128;
 
 class EmbreeSink final : public GeometrySink {
   public:
@@ -107,20 +111,34 @@ class EmbreeSink final : public GeometrySink {
         for (const glm::vec3& p : v)
             for (int a = 0; a < 3; ++a)
                 if (!(std::abs(p[a]) <= kMaxTriangleCoordinate))
-                    throw InputError(m_g.m_source + ": /objects/" + std::to_string(m_object) +
-                                     ": a triangle corner lies " + format_number(std::abs(p[a])) +
+                    throw InputError(where() + ": a triangle corner lies " +
+                                     format_number(std::abs(p[a])) +
                                      " from the camera along an axis; Embree intersects "
                                      "triangles in float with products of three coordinates, "
                                      "which overflow beyond 1e12 (expected within +-1e12 of "
                                      "the camera)");
+        // What Embree keeps and builds for them (its buffers, the BVH and the build's scratch:
+        // 96 bytes per triangle measured at 2 x 10^6, with room), checked before it
+        // allocates: a failed allocation would otherwise surface as a null buffer or a
+        // build that stops with no reason given.
+        const std::uint64_t need = std::uint64_t(idx.size()) * kEmbreeBytesPerTriangle;
+        if (const std::uint64_t can = allocatable_bytes(); need > can)
+            throw InputError(where() + ": its " + std::to_string(idx.size()) +
+                             " triangles need up to " + byte_size(need) +
+                             " for Embree's ray-tracing structure; " + allocatable_phrase(can));
         RTCGeometry geom = rtcNewGeometry(m_g.m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
             geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), v.size()));
+        auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size()));
+        if (!vb || !ib) {
+            rtcReleaseGeometry(geom);
+            throw InputError(where() + ": Embree could not allocate the buffers of its " +
+                             std::to_string(idx.size()) + " triangles (out of memory)");
+        }
         for (std::size_t k = 0; k < v.size(); ++k)
             for (int a = 0; a < 3; ++a)
                 vb[3 * k + a] = v[k][a];
-        auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), idx.size()));
         for (std::size_t k = 0; k < idx.size(); ++k)
             for (int a = 0; a < 3; ++a) {
                 ib[3 * k + a] = idx[k][a];
@@ -147,6 +165,7 @@ class EmbreeSink final : public GeometrySink {
     bool was_plane() const { return m_plane; }
 
   private:
+    std::string where() const { return m_g.m_source + ": /objects/" + std::to_string(m_object); }
     void grow(float scale) {
         float& e = m_g.m_error_scale[std::size_t(m_object)];
         e = std::max(e, scale);
@@ -189,9 +208,16 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
         throw;
     }
     rtcCommitScene(m_scene);
-    if (rtcGetDeviceError(m_device) != RTC_ERROR_NONE) {
+    if (const RTCError e = rtcGetDeviceError(m_device); e != RTC_ERROR_NONE) {
         rtcReleaseScene(m_scene);  // the destructor does not run when the constructor throws
         m_scene = nullptr;
+        // Running out of memory is the scene's size meeting the machine; any other error is
+        // ours.
+        if (e == RTC_ERROR_OUT_OF_MEMORY)
+            throw InputError(m_source +
+                             ": Embree ran out of memory building the scene's "
+                             "ray-tracing structure; " +
+                             allocatable_phrase(allocatable_bytes()));
         throw std::runtime_error("Embree error while building the scene");
     }
 }

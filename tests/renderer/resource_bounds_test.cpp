@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
-// Resource bounds: an image that cannot be allocated is refused before allocating,
-// with the numbers; 10^4 lights load and render a finite image in time proportional to their
+// Resource bounds: an image, or a mesh's ray-tracing structure, that cannot be allocated is
+// refused before allocating, with the numbers; 10^4 lights load and render a finite image in time proportional to their
 // number.
 #include <cmath>
+#include <cstdint>
 #include <ctime>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "imaging/error.h"
+#include "imaging/memory_budget.h"
 #include "renderer/image_memory.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
@@ -37,6 +40,31 @@ TEST(ImageMemory, AnImageBeyondWhatCanBeAllocatedIsRefusedWithTheNumbers) {
     // This machine can hold a small render.
     EXPECT_NO_THROW(check_image_fits("s.json", 320, 240));
     EXPECT_GT(allocatable_bytes(), render_image_bytes(320, 240));
+}
+
+// A mesh that fits as triangles but not with Embree's structure over them is refused with
+// both numbers before Embree allocates (a null buffer crashed the render under ulimit -v).
+TEST(ImageMemory, AMeshBeyondWhatEmbreeCanBuildIsRefusedWithTheNumbers) {
+    const Scene s = load_scene_text(
+        R"({"image": {"width": 8, "height": 6}, "lights": [{"type": "point", "position": [2, 3, 4]}],
+            "objects": [{"type": "mesh", "source": "torus", "segments": 1000, "rings": 1000,
+                         "material": "m"}],
+            "materials": {"m": {"lambert": {"kd": 0.6}}}})",
+        "s.json");
+    struct Cap {  // the mesh (184 MB) fits, its 2 x 10^6 triangles' structure (256 MB) not
+        Cap() { cap_allocatable_bytes(std::uint64_t(200) << 20); }
+        ~Cap() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
+    } cap;
+    try {
+        render(s);
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(),
+                     "s.json: /objects/0: its 2000000 triangles need up to 244.1 MiB (256000000 "
+                     "bytes) for Embree's ray-tracing structure; only 200.0 MiB (209715200 "
+                     "bytes) can be allocated (the memory available and the address-space "
+                     "limit, ulimit -v)");
+    }
 }
 
 // N point lights around a sphere; light i sits at the position of light i mod 1000, so the
