@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Resource bounds: an image, or a mesh's ray-tracing structure, that cannot be allocated is
-// refused before allocating, with the numbers; 10^4 lights load and render a finite image in time proportional to their
-// number.
+// refused before allocating, with the numbers; 10^4 lights load and render a finite image in
+// time proportional to their number.
 #include <cmath>
 #include <cstdint>
 #include <ctime>
@@ -43,7 +43,8 @@ TEST(ImageMemory, AnImageBeyondWhatCanBeAllocatedIsRefusedWithTheNumbers) {
 }
 
 // A mesh that fits as triangles but not with Embree's structure over them is refused with
-// both numbers before Embree allocates (a null buffer crashed the render under ulimit -v).
+// both numbers before Embree allocates (where Embree's allocation fails, it hands back a null
+// buffer).
 TEST(ImageMemory, AMeshBeyondWhatEmbreeCanBuildIsRefusedWithTheNumbers) {
     const Scene s = load_scene_text(
         R"({"image": {"width": 8, "height": 6}, "lights": [{"type": "point", "position": [2, 3, 4]}],
