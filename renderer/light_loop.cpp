@@ -122,19 +122,17 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     // A pixel's samples share an area light's grid: this one traces its block, each ray
     // weighing for the blocks it stands for. One block: every ray, weights as they are.
     const int all = light.shadow_ray_count();
-    const LightSplit* split =
-        all > 1 && m_sample_base > 1 ? &m_splits.of(light, m_sample_base) : nullptr;
-    const std::vector<int>* block =
-        split && split->blocks > 1 ? &split->rays[std::size_t(m_sample % split->blocks)] : nullptr;
-    const int count = block ? int(block->size()) : all;
+    const LightBlock block = m_splits.block(light, all, m_sample_base, m_sample);
+    const int count = block.rays ? int(block.rays->size()) : all;
     // Sized for every hit lit, filled by index, then cut to the rays written.
     m_shadow.resize(n * count);
     m_weight.resize(std::size_t(n * count));
     m_distance.resize(std::size_t(n * count));
-    const int rays = block ? fill_block_rays(light, sp, ls, lit, n, *block, float(split->blocks))
-                           : fill_shadow_rays(
-                                 light, sp, ls, lit, n, count, [](int q) { return q; },
-                                 [](float w) { return w; });
+    const int rays =
+        block.rays
+            ? fill_block_rays(light, sp, ls, lit, n, *block.rays, float(block.blocks))
+            : fill_shadow_rays(
+                  light, sp, ls, lit, n, count, [](int q) { return q; }, [](float w) { return w; });
     m_shadow.resize(rays);
     if (m_shadow.size() == 0) return;
     // An exact skip: when no bounded shape can meet any of these rays (a tile whose frustum

@@ -15,6 +15,7 @@
 // smaller B, down to 1 (every ray).
 #pragma once
 
+#include <cstddef>
 #include <unordered_map>
 #include <vector>
 
@@ -35,10 +36,26 @@ struct LightSplit {
 /// rows are thinned most alike.
 LightSplit split_light(const std::vector<double>& weights, int row, int base);
 
+/// The rays one camera sample traces of a light's grid: `rays` nullptr for every ray (a
+/// single ray, samples that share nothing, a grid that does not split), else its block's,
+/// each weighing for `blocks` blocks.
+struct LightBlock {
+    const std::vector<int>* rays = nullptr;
+    int blocks = 1;
+};
+
 /// Each light's split for one base, made on first use (a tracer's lights are its scene's).
 class LightSplits {
   public:
     const LightSplit& of(const Light& light, int base);
+    /// Sample `sample`'s block of `light`, whose grid has `count` rays, for samples in
+    /// multiples of `base`. Inline, so that a point light or a 1-spp render asks no map.
+    LightBlock block(const Light& light, int count, int base, int sample) {
+        if (count <= 1 || base <= 1) return {};
+        const LightSplit& s = of(light, base);
+        if (s.blocks <= 1) return {};
+        return {&s.rays[std::size_t(sample % s.blocks)], s.blocks};
+    }
 
   private:
     int m_base = 0;

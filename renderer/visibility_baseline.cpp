@@ -56,10 +56,7 @@ class TreeWalker {
                 continue;
             // The rays of this sample's block of the light's grid, as the render traces them.
             const int all = light->shadow_ray_count();
-            const LightSplit* split =
-                all > 1 && m_base > 1 ? &m_splits.of(*light, m_base) : nullptr;
-            const std::vector<int>* block =
-                split ? &split->rays[std::size_t(m_sample % split->blocks)] : nullptr;
+            const std::vector<int>* block = m_splits.block(*light, all, m_base, m_sample).rays;
             const int count = block ? int(block->size()) : all;
             for (int q = 0; q < count; ++q) {
                 const ShadowRay sr = light->shadow_ray(P, ls, block ? (*block)[std::size_t(q)] : q);

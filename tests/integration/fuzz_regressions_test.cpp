@@ -2,10 +2,8 @@
 // Every input a fuzzer found failing (fuzz/regressions/<target>/), replayed as a unit test in
 // every build tree, sanitized or not: each must load (and export) or be refused with an
 // InputError, never crash or throw anything else. The fuzz tests replay them too.
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,8 +12,8 @@
 
 #include "fuzz/fuzz_outcome.h"
 #include "imaging/error.h"
-#include "imaging/memory_budget.h"
 #include "sceneio/scene_json.h"
+#include "support/allocatable_cap.h"
 #include "support/shell.h"
 #include "translator/povray_writer.h"
 #include "validation/suite.h"
@@ -38,10 +36,7 @@ using testing::slurp;
 // targets' memory budget, as they ran it: a 10^7-quad mesh fits this machine, not the fuzzer.
 template <class F>
 void replay(const std::string& target, F f) {
-    struct Budget {
-        Budget() { cap_allocatable_bytes(fuzz::kFuzzAllocatableBytes); }
-        ~Budget() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
-    } budget;
+    const testing::AllocatableCap budget(fuzz::kFuzzAllocatableBytes);
     for (const fs::path& p : inputs(target)) {
         SCOPED_TRACE(p.string());
         try {

@@ -7,20 +7,19 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
-#include "imaging/memory_budget.h"
 #include "materials/meshes/mesh.h"
 #include "materials/meshes/mesh_shading.h"
 #include "materials/model/registry.h"
 #include "materials/params/builder.h"
 #include "renderer/mesh_shading.h"
 #include "sceneio/scene_json.h"
+#include "support/allocatable_cap.h"
 #include "support/input_error.h"
 #include "translator/povray_writer.h"
 
@@ -294,11 +293,6 @@ TEST(MeshExport, EachMethodWritesItsMesh2) {
 
 // Sizes the input asks for are checked against what can be allocated before anything is
 // built: the tessellation, and then the mesh2 text, which is several times the mesh.
-struct AllocatableCap {
-    explicit AllocatableCap(std::uint64_t bytes) { cap_allocatable_bytes(bytes); }
-    ~AllocatableCap() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
-};
-
 Scene torus_scene(double segments, double rings) {
     return SceneBuilder()
         .point_light({0, 5, 5}, {1, 1, 1})
@@ -309,7 +303,7 @@ Scene torus_scene(double segments, double rings) {
 }
 
 TEST(MeshBudget, TessellationAndExportAreRefusedBeyondWhatCanBeAllocated) {
-    const AllocatableCap cap(std::uint64_t(4) << 20);  // 4 MiB
+    const testing::AllocatableCap cap(std::uint64_t(4) << 20);  // 4 MiB
     const std::string big = testing::input_error([] { export_povray(torus_scene(1000, 1000)); });
     EXPECT_NE(
         big.find("segments: 1000 segments x 1000 rings need up to 175.8 MiB (184368184 bytes) "
@@ -322,7 +316,7 @@ TEST(MeshBudget, TessellationAndExportAreRefusedBeyondWhatCanBeAllocated) {
         << text;
     EXPECT_NE(text.find("; only 4.0 MiB (4194304 bytes) can be allocated"), std::string::npos)
         << text;
-    const AllocatableCap more(std::uint64_t(64) << 20);
+    const testing::AllocatableCap more(std::uint64_t(64) << 20);
     EXPECT_NE(export_povray(torus_scene(100, 100)).find("face_indices { 20000,"),
               std::string::npos);
 }

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <ctime>
-#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -15,6 +14,7 @@
 #include "renderer/image_memory.h"
 #include "renderer/render.h"
 #include "sceneio/scene_json.h"
+#include "support/allocatable_cap.h"
 
 namespace specula {
 namespace {
@@ -52,10 +52,8 @@ TEST(ImageMemory, AMeshBeyondWhatEmbreeCanBuildIsRefusedWithTheNumbers) {
                          "material": "m"}],
             "materials": {"m": {"lambert": {"kd": 0.6}}}})",
         "s.json");
-    struct Cap {  // the mesh (184 MB) fits, its 2 x 10^6 triangles' structure (256 MB) not
-        Cap() { cap_allocatable_bytes(std::uint64_t(200) << 20); }
-        ~Cap() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
-    } cap;
+    // The mesh (184 MB) fits, its 2 x 10^6 triangles' structure (256 MB) not.
+    const testing::AllocatableCap cap(std::uint64_t(200) << 20);
     try {
         render(s);
         ADD_FAILURE() << "accepted";

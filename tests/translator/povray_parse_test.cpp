@@ -12,12 +12,10 @@
 #include <unistd.h>
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <limits>
 #include <map>
 #include <random>
 #include <regex>
@@ -31,12 +29,12 @@
 
 #include "imaging/color.h"
 #include "imaging/error.h"
-#include "imaging/memory_budget.h"
 #include "imaging/texture_sample.h"
 #include "materials/model/plugin.h"
 #include "materials/model/registry.h"
 #include "materials/params/params.h"
 #include "sceneio/scene_json.h"
+#include "support/allocatable_cap.h"
 #include "support/shell.h"
 #include "translator/povray_writer.h"
 #include "validation/pov_bakes.h"
@@ -530,10 +528,7 @@ TEST(PovrayParse, TheTranslatorFuzzTargetsInputsParse) {
     int parsed = 0, refused = 0;
     std::vector<std::string> accepted;
     // The target's memory budget, so that what it accepts is what is exported here.
-    struct Budget {
-        Budget() { cap_allocatable_bytes(fuzz::kFuzzAllocatableBytes); }
-        ~Budget() { cap_allocatable_bytes(std::numeric_limits<std::uint64_t>::max()); }
-    } budget;
+    const testing::AllocatableCap budget(fuzz::kFuzzAllocatableBytes);
     for (const auto& [source, text] : texts) {
         try {
             const Scene scene = load_scene_text(text, source);
