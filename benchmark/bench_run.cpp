@@ -69,8 +69,15 @@ std::string utc_now() {
     return buf;
 }
 
+// A knob's value as the tables and plots name it: an error target given with a first net or
+// an area light's samples, as "0.002 spp 4 area 8".
 std::string value_text(const json& v) {
-    return v.is_string() ? v.get<std::string>() : v.dump();
+    if (v.is_string()) return v.get<std::string>();
+    if (!v.is_object() || !v.contains("target")) return v.dump();
+    std::string t = v["target"].dump();
+    if (v.contains("spp")) t += " spp " + v["spp"].dump();
+    if (v.contains("area_samples")) t += " area " + v["area_samples"].dump();
+    return t;
 }
 
 std::vector<SceneOverride> area_overrides(const BenchSceneSpec& s, int n) {
@@ -97,7 +104,15 @@ Setting knob_setting(const BenchSceneSpec& s, const BenchKnob& k, const json& v,
             set.spp = v.get<int>();
             break;
         case KnobKind::ErrorTarget:
-            set.error_target = v.get<double>();
+            if (!v.is_object()) {
+                set.error_target = v.get<double>();
+                break;
+            }
+            set.error_target = v["target"].get<double>();
+            set.spp = v.value("spp", 1);
+            if (v.contains("area_samples"))
+                for (SceneOverride& o : area_overrides(s, v["area_samples"].get<int>()))
+                    set.overrides.push_back(o);
             break;
         case KnobKind::AreaSamples:
             for (SceneOverride& o : area_overrides(s, v.get<int>()))

@@ -56,12 +56,41 @@ std::vector<json> int_values(const json& v, const std::string& file, const std::
     return out;
 }
 
-// Adaptive sampling's targets: numbers in (0, 1], render's --error-target.
-std::vector<json> target_values(const json& v, const std::string& file, const std::string& ptr) {
-    if (!v.is_array() || v.empty()) bad(file, ptr, "a non-empty array of numbers");
-    for (std::size_t i = 0; i < v.size(); ++i)
-        if (!v[i].is_number() || !(v[i].get<double>() > 0) || v[i].get<double>() > 1)
-            bad(file, ptr + "/" + std::to_string(i), "a number in (0, 1]");
+// Adaptive sampling's targets: numbers in (0, 1], render's --error-target; or objects
+// {"target": E, "spp": N, "area_samples": M}, the target with a first net of N samples
+// (render's --spp) and M x M samples on every area light, each optional but the target.
+std::vector<json> target_values(const json& v, const std::string& file, const std::string& ptr,
+                                bool area_lights) {
+    if (!v.is_array() || v.empty())
+        bad(file, ptr, "a non-empty array of numbers or {\"target\": ...} objects");
+    const auto target = [&](const json& t, const std::string& at) {
+        if (!t.is_number() || !(t.get<double>() > 0) || t.get<double>() > 1)
+            bad(file, at, "a number in (0, 1]");
+    };
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string at = ptr + "/" + std::to_string(i);
+        if (!v[i].is_object()) {
+            target(v[i], at);
+            continue;
+        }
+        if (!v[i].contains("target")) bad(file, at + "/target", "a number in (0, 1] (missing)");
+        for (const auto& [k, x] : v[i].items()) {
+            if (k == "target") {
+                target(x, at + "/target");
+            } else if (k == "spp") {
+                const bool ok =
+                    x.is_number_integer() && x.get<long long>() >= 1 && x.get<long long>() <= 65536;
+                if (!ok) bad(file, at + "/spp", "an integer in [1, 65536]");
+            } else if (k == "area_samples") {
+                const bool ok =
+                    x.is_number_integer() && x.get<long long>() >= 1 && x.get<long long>() <= 64;
+                if (!ok) bad(file, at + "/area_samples", "an integer in [1, 64]");
+                if (!area_lights) bad(file, at + "/area_samples", "a scene with an area light");
+            } else {
+                bad(file, at + "/" + k, "one of target, spp, area_samples (unknown key)");
+            }
+        }
+    }
     return std::vector<json>(v.begin(), v.end());
 }
 
@@ -119,7 +148,7 @@ std::vector<BenchSceneSpec> load_bench_suite(const std::string& dir,
                 kn.values = int_values(v, f, "/knobs/spp", 65536, true);
             } else if (std::string(k) == "error_target") {
                 kn.kind = KnobKind::ErrorTarget;
-                kn.values = target_values(v, f, "/knobs/error_target");
+                kn.values = target_values(v, f, "/knobs/error_target", !s.area_lights.empty());
                 kn.povray = false;  // POV-Ray's adaptive anti-aliasing is another knob
             } else {
                 kn.kind = KnobKind::AreaSamples;

@@ -11,16 +11,35 @@
 // image's estimated RMSE is the root of its mean over the pixels, and the render stops when
 // that is at or below the target (or no pixel may take more samples).
 //
-// Each round doubles the samples of the pixels where that buys the most: doubling pixel p's
-// n samples costs n and is expected to halve its squared error e, so pixels are taken in
-// order of e / n until the expected image error reaches the target. The sample variance
-// assumes independent samples; the scrambled Sobol points are stratified, which makes the true
-// error of a smooth pixel smaller (the estimate is conservative there), and an edge that no
-// sample of a pixel has met gives no variance at all. So the first round ranks each pixel by
-// the largest estimate of its 3 x 3 neighbourhood (edges are continuous across pixels); later
-// rounds by its own. A pixel whose first samples are all identical, and whose neighbours'
-// are too (one surface, no shadow edge, no texture or highlight variation near it), has zero
-// variance and takes no more samples: the first pass is all it costs.
+// Unless the caller asks for a first pass of several samples (RenderOptions::spp > 1), every
+// pixel first takes one sample at its centre, POV-Ray's one ray. A centre is exact where the
+// image is linear across the pixel (its value is then the pixel's mean), so its error comes
+// from what bends or breaks there: its estimate is the squared second difference of the
+// centres around it, per axis, over 12. Beside a step h between two centres that is h^2/12,
+// twice the expected squared error (the step lies in the pixel with probability 1/2, at a
+// uniform depth of at most half a pixel: h^2/24); among centres that vary as independent
+// noise of variance s^2 it is s^2, the error of one sample; on a smooth curve it is above the
+// error (f''/24)^2 by its own factor. A detail thinner than a pixel that lies between the
+// centres is seen by none of them: a first net (--spp 4) is the choice for such a scene.
+// Pixels chosen from the centre pass drop their centre and take a first net of 4 scrambled
+// Sobol samples, whose variance then estimates them, with the centre's estimate counted as
+// one more squared deviation.
+//
+// Each round gives more samples to the pixels short of their best count. With pixel p's
+// samples varying as sigma^2 = e n (e its squared error at n samples), the image's error at a
+// given total count is least when each n is proportional to sigma, sigma / sqrt(lambda),
+// where lambda makes those counts' errors sum to the target; a pixel short of its count by
+// more than a factor sqrt(2) takes its next one (a first net, or twice its samples, so every
+// count is a power-of-two multiple of the net and each pixel's samples stay a net). When no
+// pixel is short and the target is still above, the pixels that buy most double, by
+// decreasing e / n, until the expected error reaches it. The sample variance assumes
+// independent samples; the scrambled Sobol points are stratified, which makes the true error
+// of a smooth pixel smaller (the estimate is conservative there), and an edge that no sample
+// of a pixel has met gives no variance at all. So a pixel's first round after its first net
+// ranks it by the largest estimate of its 3 x 3 neighbourhood's nets (edges are continuous
+// across pixels); later rounds by its own. A pixel whose centre lies on a plane of its
+// neighbours' (one surface, no shadow edge, no texture or highlight variation near it) has a
+// zero estimate and takes no more samples: the centre is all it costs.
 #pragma once
 
 #include <algorithm>
@@ -39,6 +58,9 @@ namespace specula {
 struct PixelMoments {
     glm::vec3 mean{0.0f}, m2{0.0f};
     int n = 0;
+    // The squared error of a pixel known by its centre alone (centre_error), which its own
+    // samples cannot give.
+    float prior = 0.0f;
 
     void add(const glm::vec3& sample) {
         const glm::vec3 c = glm::clamp(sample, glm::vec3(0.0f), glm::vec3(1.0f));
@@ -48,19 +70,33 @@ struct PixelMoments {
         m2 += d * (c - mean);
     }
 
-    /// The squared standard error of the pixel's mean, averaged over the channels; 0 before
-    /// two samples (nothing to estimate from: the first pass always takes at least two).
+    /// The squared standard error of the pixel's mean, averaged over the channels: from its
+    /// samples' variance, with a centre's estimate `prior` counted as one more squared
+    /// deviation (so that a net whose samples all missed the edge its centre pass saw still
+    /// shows it, less as samples come); `prior` alone before two samples.
     float squared_error() const {
-        if (n < 2) return 0.0f;
-        return (m2.x + m2.y + m2.z) / (3.0f * float(n - 1) * float(n));
+        if (n < 2) return prior;
+        const float dof = float(n - 1) + (prior > 0.0f ? 1.0f : 0.0f);
+        return ((m2.x + m2.y + m2.z) / 3.0f + prior) / (dof * float(n));
     }
 };
 
-/// The samples every pixel takes before the first round: `spp`, or 4 when spp is 1, at most
-/// max_spp.
+/// The first net of a pixel's samples: `spp`, or 4 when spp is 1, at most max_spp.
 inline int adaptive_first_pass(const RenderOptions& opts) {
     return std::min(opts.spp > 1 ? opts.spp : 4, opts.max_spp);
 }
+
+/// Whether every pixel first takes its centre alone: unless the caller gives a first pass of
+/// several samples.
+inline bool adaptive_centre_pass(const RenderOptions& opts) {
+    return opts.spp <= 1;
+}
+
+/// The estimated squared error of pixel (x, y) known by its centre alone, from the centres
+/// `c` of the image (width x height, row by row, each clamped to [0, 1]): the mean over the
+/// channels of the squared second differences across x and across y, over 12. A neighbour
+/// beyond the image's border counts as the pixel itself.
+float centre_error(const std::vector<glm::vec3>& c, int width, int height, int x, int y);
 
 /// The next sample count of a pixel that needs more: twice what it has (so every count is a
 /// power-of-two multiple of the first pass, and the scrambled Sobol prefix stays a net),
@@ -69,11 +105,12 @@ inline int next_sample_count(int n, int max_spp) {
     return std::min(2 * n, max_spp);
 }
 
-/// Marks in `refine` the pixels the next round doubles, given each pixel's rank value
-/// (its squared error, or its neighbourhood's in the first round): those below max_spp, by
-/// decreasing rank / n, until the expected image mean squared error is at or below target2.
-/// Ties go to the lower index, so the choice does not depend on the thread count. Returns how
-/// many it marked (0: the render is done).
+/// Marks in `refine` the pixels the next round gives more samples, given each pixel's rank
+/// value (its squared error, or its neighbourhood's after its first net): those below
+/// max_spp whose count is short of its best, or, when none is, by decreasing rank / n until
+/// the expected image mean squared error is at or below target2 (ties to the lower index).
+/// The choice does not depend on the thread count. Returns how many it marked (0: the render
+/// is done).
 std::size_t choose_refinements(const std::vector<PixelMoments>& m, const std::vector<float>& rank,
                                double target2, int max_spp, std::vector<char>& refine);
 

@@ -59,10 +59,10 @@ struct RenderOptions {
     /// validation/pov_noise_table.h); required by scenes whose patterns read it, which
     /// otherwise stop with a message.
     PovNoiseSource* pov_noise = nullptr;
-    /// Adaptive sampling when > 0: a first pass of `spp` samples (4 when spp is 1), then
-    /// rounds that double the samples of the pixels where that lowers the estimated error
-    /// most, until the image's estimated RMSE is at or below this target or every pixel left
-    /// has max_spp (renderer/adaptive.h defines the estimate). Its unit is the benchmark's
+    /// Adaptive sampling when > 0: a first pass of each pixel's centre (spp 1) or of a net of
+    /// `spp` samples, then rounds that give the pixels short of their best count (a first net
+    /// of 4, or twice their samples) more, until the image's estimated RMSE is at or below
+    /// this target or every pixel left has max_spp (renderer/adaptive.h defines the estimate). Its unit is the benchmark's
     /// RMSE: linear RGB, per channel.
     double error_target = 0;
     int max_spp = 256;  // adaptive sampling's cap, in [1, 65536]

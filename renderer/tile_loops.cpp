@@ -29,8 +29,9 @@ TileWorker::~TileWorker() {
 }
 
 template <class Pixel>
-const glm::vec3* TileWorker::trace_pixels(int k, int count, Pixel pixel, glm::vec3* out) {
-    m_tracer.set_sample(k, m_ctx.light_base);
+const glm::vec3* TileWorker::trace_pixels(int k, int count, Pixel pixel, glm::vec3* out,
+                                          bool centre) {
+    m_tracer.set_sample(k, centre ? 1 : m_ctx.light_base);
     const CameraFrame& cam = m_ctx.prep.cam;
     const glm::vec3 origin(cam.origin);
     const int width = m_ctx.prep.local.width, height = m_ctx.prep.local.height;
@@ -39,7 +40,8 @@ const glm::vec3* TileWorker::trace_pixels(int k, int count, Pixel pixel, glm::ve
     for (int j = 0; j < count; ++j) {
         int x = 0, y = 0;
         const std::uint32_t index = pixel(j, x, y);
-        const glm::vec2 s = sample_position(k, m_ctx.position_count, index, m_seed);
+        const glm::vec2 s =
+            centre ? glm::vec2(0.5f) : sample_position(k, m_ctx.position_count, index, m_seed);
         // The ray is built in double, as POV-Ray does, then handed over.
         const glm::dvec3 dd = camera_ray(cam, x + s.x, y + s.y, width, height);
         m_rays.set(j, origin, glm::vec3(glm::normalize(dd)), m_ctx.prep.tol.hit,
@@ -77,7 +79,7 @@ const glm::vec3* TileWorker::trace(int k, const TilePixels& t, glm::vec3* out) {
         out);
 }
 
-const glm::vec3* TileWorker::trace(int k, const std::uint32_t* pixels, int count) {
+const glm::vec3* TileWorker::trace(int k, const std::uint32_t* pixels, int count, bool centre) {
     const std::uint32_t width = std::uint32_t(m_ctx.prep.local.width);
     return trace_pixels(
         k, count,
@@ -86,7 +88,7 @@ const glm::vec3* TileWorker::trace(int k, const std::uint32_t* pixels, int count
             y = int(pixels[j] / width);
             return pixels[j];
         },
-        nullptr);
+        nullptr, centre);
 }
 
 namespace {
@@ -152,13 +154,16 @@ void render_fixed(const TileContext& ctx, Image& img) {
 
 namespace {
 
-// The largest squared error of pixel (x, y)'s 3 x 3 neighbourhood: the first round's rank.
-float neighbourhood_error(const std::vector<PixelMoments>& m, int width, int height, int x, int y) {
+// The largest squared error of the nets of pixel (x, y)'s 3 x 3 neighbourhood: the rank of a
+// pixel in the round after its first net.
+float neighbourhood_error(const std::vector<PixelMoments>& m, const std::vector<char>& centred,
+                          int width, int height, int x, int y) {
     float e = 0.0f;
     for (int v = std::max(0, y - 1); v <= std::min(height - 1, y + 1); ++v)
-        for (int u = std::max(0, x - 1); u <= std::min(width - 1, x + 1); ++u)
-            e = std::max(e,
-                         m[std::size_t(v) * std::size_t(width) + std::size_t(u)].squared_error());
+        for (int u = std::max(0, x - 1); u <= std::min(width - 1, x + 1); ++u) {
+            const std::size_t q = std::size_t(v) * std::size_t(width) + std::size_t(u);
+            if (!centred[q]) e = std::max(e, m[q].squared_error());
+        }
     return e;
 }
 
@@ -168,20 +173,22 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
     const Grid g(ctx.prep.local);
     const int max_spp = ctx.opts.max_spp;
     const int first = adaptive_first_pass(ctx.opts);
+    const bool centres = adaptive_centre_pass(ctx.opts);
     const double target2 = ctx.opts.error_target * ctx.opts.error_target;
     const std::size_t pixels = std::size_t(g.width) * std::size_t(g.height);
     std::vector<glm::vec3> sum(pixels, glm::vec3(0.0f));
     std::vector<PixelMoments> moments(pixels);
     std::vector<float> rank(pixels);
-    std::vector<char> refine(pixels, 0);
+    // centred: known by its centre alone; fresh: took its first net in the last round.
+    std::vector<char> refine(pixels, 0), centred(pixels, centres ? 1 : 0), fresh(pixels, 0);
     // Progress is counted in passes over the tiles; the number of rounds is not known ahead,
     // so the total grows as they come.
     std::atomic<int> done{0};
     int total = g.tiles();
     // Each pass writes only its own tiles' pixels and reads others only between passes, so
     // the image does not depend on the order tiles run in.
-    const auto add = [&](TileWorker& w, int k, const std::uint32_t* px, int n) {
-        const glm::vec3* c = w.trace(k, px, n);
+    const auto add = [&](TileWorker& w, int k, const std::uint32_t* px, int n, bool centre) {
+        const glm::vec3* c = w.trace(k, px, n, centre);
         for (int j = 0; j < n; ++j) {
             sum[px[j]] += c[j];
             moments[px[j]].add(c[j]);
@@ -190,37 +197,72 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
     each_tile(ctx, g, done, total, [&](TileWorker& w, const TilePixels& t) {
         std::vector<std::uint32_t> px;
         tile_indices(t, g.width, px);
+        if (centres) {
+            add(w, 0, px.data(), int(px.size()), true);
+            return;
+        }
         for (int k = 0; k < first; ++k)
-            add(w, k, px.data(), int(px.size()));
+            add(w, k, px.data(), int(px.size()), false);
     });
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x < g.width; ++x)
-            rank[std::size_t(y) * std::size_t(g.width) + std::size_t(x)] =
-                neighbourhood_error(moments, g.width, g.height, x, y);
+    if (centres) {
+        std::vector<glm::vec3> c(pixels);
+        for (std::size_t p = 0; p < pixels; ++p)
+            c[p] = moments[p].mean;
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
+                moments[p].prior = centre_error(c, g.width, g.height, x, y);
+                rank[p] = moments[p].prior;
+            }
+    } else {
+        std::fill(fresh.begin(), fresh.end(), 1);
+    }
+    const auto rank_nets = [&] {
+        for (int y = 0; y < g.height; ++y)
+            for (int x = 0; x < g.width; ++x) {
+                const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
+                if (centred[p]) continue;
+                rank[p] = fresh[p] ? neighbourhood_error(moments, centred, g.width, g.height, x, y)
+                                   : moments[p].squared_error();
+            }
+    };
+    if (!centres) rank_nets();
     while (choose_refinements(moments, rank, target2, max_spp, refine) > 0) {
         total += g.tiles();
+        std::fill(fresh.begin(), fresh.end(), 0);
+        // A centre leaves the pixel's mean: its net is a sample set of its own.
+        for (std::size_t p = 0; p < pixels; ++p)
+            if (refine[p] && centred[p]) {
+                sum[p] = glm::vec3(0.0f);
+                moments[p] = PixelMoments{{}, {}, 0, moments[p].prior};
+                centred[p] = 0;
+                fresh[p] = 1;
+            }
+        const auto next = [&](std::size_t p) {
+            return fresh[p] ? first : next_sample_count(moments[p].n, max_spp);
+        };
         each_tile(ctx, g, done, total, [&](TileWorker& w, const TilePixels& t) {
             std::vector<std::uint32_t> px, batch;
             tile_indices(t, g.width, px);
             // Each chosen pixel's samples [n, next), one batch per sample index.
             int from = max_spp, to = 0;
-            for (const std::uint32_t p : px)
+            std::vector<int> until(px.size());
+            for (std::size_t i = 0; i < px.size(); ++i) {
+                const std::uint32_t p = px[i];
+                until[i] = refine[p] ? next(p) : 0;
                 if (refine[p]) {
                     from = std::min(from, moments[p].n);
-                    to = std::max(to, next_sample_count(moments[p].n, max_spp));
+                    to = std::max(to, until[i]);
                 }
-            std::vector<int> until(px.size());
-            for (std::size_t i = 0; i < px.size(); ++i)
-                until[i] = refine[px[i]] ? next_sample_count(moments[px[i]].n, max_spp) : 0;
+            }
             for (int k = from; k < to; ++k) {
                 batch.clear();
                 for (std::size_t i = 0; i < px.size(); ++i)
                     if (k >= moments[px[i]].n && k < until[i]) batch.push_back(px[i]);
-                if (!batch.empty()) add(w, k, batch.data(), int(batch.size()));
+                if (!batch.empty()) add(w, k, batch.data(), int(batch.size()), false);
             }
         });
-        for (std::size_t p = 0; p < pixels; ++p)
-            rank[p] = moments[p].squared_error();
+        rank_nets();
     }
     for (int y = 0; y < g.height; ++y)
         for (int x = 0; x < g.width; ++x) {

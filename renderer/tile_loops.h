@@ -53,8 +53,9 @@ class SPECULA_RENDERER_INTERNAL TileWorker {
     // Traces sample k of every pixel of tile t, row by row, into out (or, if null, into the
     // worker's own buffer); returns where the colours are.
     const glm::vec3* trace(int k, const TilePixels& t, glm::vec3* out = nullptr);
-    // The same for `count` pixels given by image index (y * width + x).
-    const glm::vec3* trace(int k, const std::uint32_t* pixels, int count);
+    // The same for `count` pixels given by image index (y * width + x); with `centre`, one
+    // ray through each pixel's centre tracing every area light's every ray.
+    const glm::vec3* trace(int k, const std::uint32_t* pixels, int count, bool centre = false);
     // Scratch of n colours for a caller's per-tile sums, kept from tile to tile.
     glm::vec3* sums(std::size_t n) {
         m_sum.resize(n);
@@ -65,7 +66,8 @@ class SPECULA_RENDERER_INTERNAL TileWorker {
     // Fills the camera ray of sample k for pixels 0..count-1, where pixel(j, x, y) gives the
     // j-th pixel's coordinates and returns its index, then traces them into out.
     template <class Pixel>
-    const glm::vec3* trace_pixels(int k, int count, Pixel pixel, glm::vec3* out);
+    const glm::vec3* trace_pixels(int k, int count, Pixel pixel, glm::vec3* out,
+                                  bool centre = false);
 
     const TileContext& m_ctx;
     std::uint32_t m_seed;  // render_seed_mix of the render's seed (renderer/sampler.h)
@@ -79,7 +81,8 @@ class SPECULA_RENDERER_INTERNAL TileWorker {
 // Every pixel of `img` at ctx.opts.spp samples.
 SPECULA_RENDERER_INTERNAL void render_fixed(const TileContext& ctx, Image& img);
 
-// Every pixel of `img` adaptively: a first pass, then rounds where the estimate is above
+// Every pixel of `img` adaptively: a first pass (each pixel's centre, or a net of several
+// samples), then rounds where the estimate is above
 // ctx.opts.error_target (renderer/adaptive.h). Fills the adaptive figures of `stats`.
 SPECULA_RENDERER_INTERNAL void render_adaptive(const TileContext& ctx, Image& img,
                                                RenderStats* stats);

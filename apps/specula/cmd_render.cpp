@@ -32,8 +32,9 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
     c->add_option("--spp", a.spp, "Samples per pixel (1 = pixel centres, as POV-Ray)")
         ->check(integer_in(1, 65536));
     c->add_option("--error-target", a.error_target,
-                  "Adaptive sampling: a first pass (--spp, else 4), then rounds of more samples "
-                  "where they lower the estimated error most, until the image's estimated RMSE "
+                  "Adaptive sampling: a first pass (each pixel's centre, or a net of --spp "
+                  "samples), then rounds of more samples where they lower the estimated error "
+                  "most, until the image's estimated RMSE "
                   "is at most this (linear RGB clamped to [0, 1], the unit of the benchmark's "
                   "RMSE; docs/sampling.md)")
         ->check(CLI::Range(0.0, 1.0));

@@ -134,6 +134,23 @@ TEST(BenchPieces, ManifestErrorsNameFileAndPointer) {
         "parameters": [{"name": "f", "set": ["/materials/x"], "values": [1]}]})");
     EXPECT_NE(input_error(d).find(m + ": /parameters/0/set/0: expected a value of"),
               std::string::npos);
+    // An error target with a first net and an area light's samples: each key checked.
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"error_target":
+        [0.01, {"target": 0.005, "spp": 4}, {"target": 0.002, "spp": 0}]}})");
+    EXPECT_EQ(input_error(d), m + ": /knobs/error_target/2/spp: expected an integer in [1, 65536]");
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"error_target":
+        [{"spp": 4}]}})");
+    EXPECT_NE(input_error(d).find(m + ": /knobs/error_target/0/target: expected a number"),
+              std::string::npos);
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"error_target":
+        [{"target": 0.01, "area_samples": 4}]}})");
+    EXPECT_NE(input_error(d).find(m + ": /knobs/error_target/0/area_samples: expected a scene "
+                                      "with an area light"),
+              std::string::npos);
+    write(d / "a" / "bench.json", R"({"scene": "scene.json", "knobs": {"error_target":
+        [{"target": 0.01, "first": 4}]}})");
+    EXPECT_NE(input_error(d).find(m + ": /knobs/error_target/0/first: expected one of"),
+              std::string::npos);
     write(d / "a" / "bench.json", R"({"scene": "scene.json", "knob": {}})");
     EXPECT_NE(input_error(d).find(m + ": /knob: expected one of"), std::string::npos);
     EXPECT_THROW(load_bench_suite(d.string(), {"nope"}), InputError);
@@ -156,9 +173,13 @@ TEST(BenchPieces, EveryBenchmarkSceneLoadsAtEveryKnobValue) {
                 std::vector<SceneOverride> set;
                 for (const std::string& p : k.pointers)
                     set.push_back({p, v});
+                // An area light's samples: the knob's value, or an error target's own.
+                const json n = k.kind == KnobKind::AreaSamples ? v
+                               : v.is_object()                 ? v.value("area_samples", json())
+                                                               : json();
                 for (const std::string& l : s.area_lights)
-                    if (k.kind == KnobKind::AreaSamples)
-                        set.push_back({l + "/samples1", v}), set.push_back({l + "/samples2", v});
+                    if (!n.is_null())
+                        set.push_back({l + "/samples1", n}), set.push_back({l + "/samples2", n});
                 EXPECT_NO_THROW(load_scene_text(scene_text_with(s.scene_file, set), s.scene_file))
                     << k.name << " " << v.dump();
             }
@@ -246,6 +267,17 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
                 EXPECT_EQ(se["renderer"], "native");
                 EXPECT_NE(se["points"][0]["settings"].get<std::string>().find("--error-target"),
                           std::string::npos);
+                // A target given with an area light's samples renders with them.
+                bool with_area = false;
+                for (const json& p : se["points"])
+                    if (p["value"] == "0.004 area 8") {
+                        with_area = true;
+                        EXPECT_NE(p["settings"].get<std::string>().find(
+                                      "--error-target 0.004 --set /lights/0/samples1=8"),
+                                  std::string::npos)
+                            << p["settings"];
+                    }
+                EXPECT_EQ(with_area, s["name"] == "area_soft_shadows");
             }
             if (se["knob"] == "spp") {
                 const auto& pts = se["points"];

@@ -34,6 +34,9 @@ constexpr double kBound = 1.0;
 struct Case {
     const char* scene;
     double target;  // where the first pass is still well above kBound x target
+    // The first pass: 1, each pixel's centre (the default); 4, a first net (--spp 4), for a
+    // scene with lines thinner than a pixel between its centres, which no centre sees.
+    int first = 1;
 };
 
 Scene bench_scene(const std::string& name) {
@@ -51,7 +54,7 @@ double rmse(const Image& a, const Image& b) {
 }
 
 void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.scene << " at " << c.target;
+    *os << c.scene << " at " << c.target << ", first pass " << c.first;
 }
 
 class AdaptiveError : public ::testing::TestWithParam<Case> {};
@@ -65,6 +68,7 @@ TEST_P(AdaptiveError, TheEstimateBoundsTheMeasuredError) {
     const Image truth = render(s, ref);
 
     RenderOptions o;
+    o.spp = GetParam().first;
     o.error_target = target;
     o.max_spp = 256;
     RenderStats st;
@@ -80,8 +84,8 @@ TEST_P(AdaptiveError, TheEstimateBoundsTheMeasuredError) {
     // Adaptive: fewer samples than the cap everywhere would take.
     EXPECT_LT(double(st.samples), 0.5 * pixels * o.max_spp);
 
-    // The first pass alone (max_spp 4): the bound must reject it, or it proves nothing.
-    o.max_spp = 4;
+    // The first pass alone: the bound must reject it, or it proves nothing.
+    o.max_spp = GetParam().first;
     const double first_pass = rmse(render(s, o), truth);
     EXPECT_GT(first_pass, kBound * target) << "the bound does not tell 4 spp from converged";
 }
@@ -90,7 +94,7 @@ INSTANTIATE_TEST_SUITE_P(BenchScenes, AdaptiveError,
                          ::testing::Values(Case{"nine_spheres", 0.01},
                                            Case{"area_soft_shadows", 0.004},
                                            Case{"glass_refraction", 0.01},
-                                           Case{"deep_reflection", 0.01},
+                                           Case{"deep_reflection", 0.01, 4},
                                            Case{"combined_all", 0.01}),
                          [](const auto& info) { return std::string(info.param.scene); });
 

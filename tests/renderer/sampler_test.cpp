@@ -101,18 +101,18 @@ TEST(Sampler, TheSeedChangesMultiSampleImagesOnly) {
 }
 
 TEST(Adaptive, AnUnreachableTargetIsTheFixedCountWhereverSamplesVary) {
-    // With a target no image meets, every pixel with any variation near it doubles up to
-    // max_spp: the fixed render at that count, sample for sample (the sums in the same
-    // order). A pixel whose first samples and its neighbours' all agree stops at the first
-    // pass; its value is the fixed render's unless a detail smaller than the first pass's
-    // spacing lies in it, which only the fixed count meets.
+    // With a target no image meets and a first net of 16 (--spp 16), every pixel with any
+    // variation near it doubles up to max_spp: the fixed render at that count, sample for
+    // sample (the sums in the same order). A pixel whose first samples and its neighbours'
+    // all agree stops at the first pass; its value is the fixed render's unless a detail
+    // smaller than the first pass's spacing lies in it, which only the fixed count meets.
     const Scene s = busy_scene();
     RenderOptions fixed;
-    fixed.spp = 16;
-    RenderOptions adaptive = fixed;
-    adaptive.spp = 1;
+    fixed.spp = 32;
+    RenderOptions adaptive;
+    adaptive.spp = 16;
     adaptive.error_target = 1e-30;
-    adaptive.max_spp = 16;
+    adaptive.max_spp = 32;
     RenderStats st;
     const Image a = render(s, fixed), b = render(s, adaptive, &st);
     int differ = 0;
@@ -123,8 +123,52 @@ TEST(Adaptive, AnUnreachableTargetIsTheFixedCountWhereverSamplesVary) {
                 break;
             }
     EXPECT_LE(differ, 40 * 30 / 100) << "pixels that differ from the fixed render";
-    EXPECT_LT(st.samples, std::uint64_t(16) * 40 * 30);  // the uniform pixels stopped at 4
-    EXPECT_GE(st.samples, std::uint64_t(4) * 40 * 30);
+    EXPECT_LT(st.samples, std::uint64_t(32) * 40 * 30);  // the uniform pixels stopped at 16
+    EXPECT_GE(st.samples, std::uint64_t(16) * 40 * 30);
+}
+
+TEST(Adaptive, TheCentrePassIsTheOneSampleRender) {
+    // Without a first net (spp 1), every pixel first takes its centre with every area-light
+    // ray: with max_spp 1 that is all, the one-sample render to the bit.
+    Scene s = busy_scene();
+    RenderOptions one;
+    RenderOptions adaptive;
+    adaptive.error_target = 0.001;
+    adaptive.max_spp = 1;
+    RenderStats st;
+    EXPECT_TRUE(same_bits(render(s, one), render(s, adaptive, &st)));
+    EXPECT_EQ(st.samples, std::uint64_t(40 * 30));
+}
+
+TEST(Adaptive, APixelWhoseCentreIsOnItsNeighboursPlaneTakesOneSample) {
+    // A plane under a distant light only, seen straight on: across the image each pixel's
+    // centre is the mean of its neighbours' (its colour is linear in the pixel), so every
+    // estimate is 0 and no pixel takes a second sample, whatever the target. The same scene
+    // with a sphere in front, to a target the centres alone miss, refines the pixels of its
+    // silhouette and of its curved shading, not the plane's.
+    const auto scene = [](bool sphere) {
+        SceneBuilder b;
+        b.image(40, 30)
+            .camera(looking_at({0, 0, 5}, {0, 0, 0}, 40))
+            .directional_light({0, 0, -1}, {0.7, 0.7, 0.7})
+            .material("flat", Material::lambert().color({0.5, 0.6, 0.7}))
+            .plane({0, 0, 1}, 0, "flat");
+        if (sphere) b.sphere({0, 0, 1}, 0.6, "flat");
+        return b.build();
+    };
+    RenderOptions o;
+    o.error_target = 1e-6;
+    RenderStats st;
+    render(scene(false), o, &st);
+    EXPECT_EQ(st.samples, std::uint64_t(40 * 30));
+    o.error_target = 0.005;
+    const Image centres = render(scene(true), RenderOptions{});
+    const Image img = render(scene(true), o, &st);
+    EXPECT_GT(st.samples, std::uint64_t(40 * 30));
+    EXPECT_LT(st.samples, std::uint64_t(40 * 30 * 4));
+    // The plane's corner pixels, far from the sphere, keep their centres.
+    EXPECT_EQ(img.at(0, 0), centres.at(0, 0));
+    EXPECT_EQ(img.at(39, 29), centres.at(39, 29));
 }
 
 TEST(Adaptive, RefusesBadOptions) {
