@@ -322,6 +322,37 @@ void Geometry::occluded(const RayBatch& rays, std::vector<char>& out, bool bound
     }
 }
 
+// The packet loop of the plain `occluded` above, with the rays proven clear kept from
+// Embree: a loop of its own, so that the plain one's stays as short as it is.
+void Geometry::occluded(const RayBatch& rays, std::vector<char>& out,
+                        const std::vector<char>& planes_only) const {
+    const int n = rays.size();
+    out.resize(std::size_t(n));
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (int first = 0; first < n; first += RayBatch::kPacket) {
+        const int lanes = std::min(RayBatch::kPacket, n - first);
+        alignas(32) RTCRay8 r;
+        alignas(32) int valid[RayBatch::kPacket];
+        load_packet(rays, first, lanes, r, valid);
+        int live = 0;
+        for (int k = 0; k < lanes; ++k) {
+            const std::size_t i = std::size_t(first + k);
+            const bool plane = plane_blocks(rays.o[i], rays.d[i], rays.tmin[i], rays.tmax[i]);
+            if (plane || planes_only[i]) {
+                valid[k] = 0;
+                out[i] = plane;
+            } else {
+                ++live;
+            }
+        }
+        if (live) rtcOccluded8(valid, m_scene, &ctx, &r);
+        for (int k = 0; k < lanes; ++k)
+            if (valid[k]) out[std::size_t(first + k)] = r.tfar[k] < 0.0f;
+    }
+}
+
 bool Geometry::may_block(const RayBatch& rays) const {
     if (m_unbounded) return true;
     if (m_balls.empty()) return false;
@@ -360,11 +391,41 @@ bool Geometry::may_block(const RayBatch& rays) const {
         if (!(c > 0.0)) return true;
         if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
     }
+    return cone_meets_balls(A, axis, cos2_half, std::sqrt(reach2), std::sqrt(spread2));
+}
+
+bool Geometry::may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count) const {
+    if (m_unbounded) return true;
+    if (m_balls.empty() || count <= 0) return false;
+    // The cone from A over the ends, around the axis towards their mean, holds every segment
+    // from A to a point of their hull (a convex set holding A and every end), no farther than
+    // the farthest end from A.
+    const glm::dvec3 A(apex);
+    glm::dvec3 mean(0.0);
+    for (int i = 0; i < count; ++i)
+        mean += glm::dvec3(ends[i]) - A;
+    glm::dvec3 axis = mean / double(count);
+    const double axis_len = glm::length(axis);
+    if (!(axis_len > 0.0)) return true;
+    axis /= axis_len;
+    double cos2_half = 1.0, reach2 = 0.0;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 w = glm::dvec3(ends[i]) - A;
+        const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
+        if (!std::isfinite(w2)) return true;
+        reach2 = std::max(reach2, w2);
+        if (!(c > 0.0)) return true;
+        if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
+    }
+    return cone_meets_balls(A, axis, cos2_half, std::sqrt(reach2), 0.0);
+}
+
+bool Geometry::cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, double cos2_half,
+                                double reach, double spread) const {
     const double cos_half = std::sqrt(cos2_half), sin_half = std::sqrt(1.0 - cos2_half);
-    const double spread = std::sqrt(spread2), reach = std::sqrt(reach2);
     if (!(cos_half > 0.1)) return true;
-    // Every point of ray i lies within `spread` of the segment from its origin to A, which lies
-    // in the cone (a convex set) no farther than `reach` from A. A shape's ball, grown by
+    // The callers show that every point of every ray lies within `spread` of a segment from A
+    // that lies in the cone (a convex set) no farther than `reach` from A. A shape's ball, grown by
     // that spread and by a margin for float rounding in the rays and the shapes' intersectors
     // (relative 1e-4, some thousand times float's), can meet such a point only if it meets
     // the cone within that reach: its centre no farther than its grown radius R beyond the
@@ -374,7 +435,7 @@ bool Geometry::may_block(const RayBatch& rays) const {
         const double D = glm::length(w);
         const double R = b.r + spread + 1e-4 * (D + b.r + reach) + 1e-6;
         if (D <= R) return true;      // A inside the ball
-        if (D - R > reach) continue;  // beyond every origin
+        if (D - R > reach) continue;  // beyond the reach
         const double sin_b = R / D, cos_b = std::sqrt(1.0 - sin_b * sin_b);
         // cos(half + asin(R/D)), or below -1 when that angle passes a half turn.
         const double cos_limit =

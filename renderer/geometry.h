@@ -96,11 +96,19 @@ class Geometry {
     /// `occluded` for every ray of the batch, through 8-wide packets: out[i] for ray i.
     /// `bounded` false: the planes only, as for intersect.
     void occluded(const RayBatch& rays, std::vector<char>& out, bool bounded = true) const;
+    /// The same with the planes only for each ray whose `planes_only[i]` is set (proven
+    /// clear of every bounded shape, by may_block_from).
+    void occluded(const RayBatch& rays, std::vector<char>& out,
+                  const std::vector<char>& planes_only) const;
     /// False proves that no bounded shape meets any ray of the batch within its
     /// (tmin, tmax): the rays' far ends lie close together (a point light's shadow rays) and
     /// the cone from there over the rays' origins misses every shape's bounding sphere, with
     /// a margin far above float rounding. True when that cannot be shown.
     bool may_block(const RayBatch& rays) const;
+    /// The same for every segment from `apex` to a point of the convex hull of `ends` (an area
+    /// light's rays from one hit, to its rectangle): false proves that the cone from there over
+    /// the ends misses every shape's bounding sphere, with may_block's margins.
+    bool may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count) const;
     /// The shape of object `i`.
     const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
     /// How large object `i`'s own float arithmetic is, in render units, beside the ray's:
@@ -117,6 +125,11 @@ class Geometry {
     bool nearer_plane(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, bool found,
                       Hit& hit) const;
     bool plane_blocks(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
+    // Whether a bounded shape's ball may meet a segment within `spread` of the cone from A
+    // around the unit `axis` (cos^2 of its half-angle `cos2_half`) no farther than `reach`
+    // from A: may_block's last step.
+    bool cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, double cos2_half,
+                          double reach, double spread) const;
     struct PlaneF {
         glm::vec3 n;
         float offset;

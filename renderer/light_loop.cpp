@@ -135,15 +135,22 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
                   light, sp, ls, lit, n, count, [](int q) { return q; }, [](float w) { return w; });
     m_shadow.resize(rays);
     if (m_shadow.size() == 0) return;
-    // An exact skip: when no bounded shape can meet any of these rays (a tile whose frustum
-    // towards the light holds no object's box), only the planes are asked.
-    const bool bounded = !m_plan.specialized || m_geometry.may_block(m_shadow);
+    // Exact skips, after which only the planes are asked: per hit for a light with a hull
+    // (an area light), for the rays of a hit whose cone towards it holds no object's box (a
+    // floor point in full light); else for the whole batch, when no bounded shape can meet
+    // any of its rays (a tile whose frustum towards a point light holds no object's box).
+    const int clear = m_plan.specialized && count > 1 ? clear_hits(light, sp, lit, n, count) : -1;
+    const bool per_hit = clear > 0;
+    const bool bounded = !m_plan.specialized || clear >= 0 || m_geometry.may_block(m_shadow);
     if (!bounded) m_count.skipped += std::uint64_t(m_shadow.size());
     // Every ray first asks whether anything is in its way, in packets. Through transparent
     // blockers only the rays that met something follow their crossings one by one: a ray that
     // meets nothing lets everything through, as that search's first step finds.
     m_count.shadow += std::uint64_t(m_shadow.size());
-    m_geometry.occluded(m_shadow, m_blocked, bounded);
+    if (per_hit)
+        m_geometry.occluded(m_shadow, m_blocked, m_clear);
+    else
+        m_geometry.occluded(m_shadow, m_blocked, bounded);
     int ray = 0;
     for (int i = 0; i < n; ++i) {
         if (!lit[i]) continue;
@@ -166,11 +173,43 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     }
 }
 
+// Marks in m_clear the rays of each lit hit (`count` each, in order) that no bounded shape
+// can meet: those of a hit whose rays all leave from its point, in a cone towards the light's
+// hull that misses every object's box (Geometry::may_block_from). Returns 1 when any are, 0
+// when none, -1 when the light has no hull to prove it from.
+int Tracer::clear_hits(const Light& light, const SurfacePoint* sp, const char* lit, int n,
+                       int count) {
+    glm::vec3 hull[4];
+    const int corners = light.shadow_ray_hull(hull);
+    if (corners == 0) return -1;
+    m_clear.assign(std::size_t(m_shadow.size()), 0);
+    // Whether any ray leaves from elsewhere than its hit's point (set_leaving's rare case).
+    const bool moved = m_leaving != 0;
+    m_leaving = 0;
+    bool any = false;
+    int ray = 0;
+    for (int i = 0; i < n; ++i) {
+        if (!lit[i]) continue;
+        const glm::vec3 P = sp[i].P;
+        bool from_P = true;
+        for (int k = 0; moved && k < count; ++k)
+            from_P &= m_shadow.o[std::size_t(ray + k)] == P;
+        if (from_P && !m_geometry.may_block_from(P, hull, corners)) {
+            std::fill_n(m_clear.begin() + ray, count, 1);
+            m_count.skipped += std::uint64_t(count);
+            any = true;
+        }
+        ray += count;
+    }
+    return any ? 1 : 0;
+}
+
 // A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is rare
 // (grazing light, or far from the camera), so that the common path stays short.
 void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, float tmax) {
     const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
     m_shadow.set(ray, from.o, dir, from.tmin, tmax);
+    ++m_leaving;
 }
 
 // How much light gets from the light to P along `dir`. Shadow rays start at the hit point

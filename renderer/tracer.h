@@ -243,6 +243,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                                           const std::vector<int>& block, float share);
     [[gnu::noinline]] void set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
                                        float tmax);
+    [[gnu::noinline]] int clear_hits(const Light& light, const SurfacePoint* sp, const char* lit,
+                                     int n, int count);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
                                               float err, bool bounded);
     [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, const CompiledMaterial& shading,
@@ -266,6 +268,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     std::vector<float> m_records;
     std::vector<LightSample> m_samples;  // one light's sample at each point of a batch
     std::vector<char> m_lit, m_blocked;  // whether that light lights it; each shadow ray's
+    std::vector<char> m_clear;           // a shadow ray no bounded shape can meet (clear_hits)
+    int m_leaving = 0;                   // shadow rays set_leaving wrote since clear_hits
     // The double reference's scratch (local_reference).
     std::vector<SurfacePointD> m_ref_points;
     std::vector<double> m_ref_records;

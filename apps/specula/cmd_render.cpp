@@ -164,7 +164,7 @@ int run_render(const RenderArgs& a) {
     if (a.show_plan) {
         for (const std::string& line : stats.plan.log)
             std::printf("%s\n", line.c_str());
-        std::printf("shadow rays answered without Embree (no shape in a tile's cone): %llu\n",
+        std::printf("shadow rays answered without Embree (no shape in their cone): %llu\n",
                     (unsigned long long)stats.shadow_rays_skipped);
     }
     // The set-up (compile, BVH) is stated apart: the benchmark compares the tracing after it

@@ -303,6 +303,11 @@ class Light {
     /// Rays per row of that grid: ray k is row k / row, column k % row (the renderer shares a
     /// grid's rows and columns among a pixel's samples, renderer/light_split.h).
     virtual int shadow_ray_row() const { return shadow_ray_count(); }
+    /// Writes up to four points whose convex hull holds every shadow ray's far end from any
+    /// point (an area light's rectangle, grown by its jitter) and returns how many; 0, the
+    /// default, when there is no such bound. The renderer proves from it that nothing lies
+    /// between a point and the light, sparing the rays' search.
+    virtual int shadow_ray_hull(glm::vec3* corners) const { return 0; }
     /// The weight of shadow ray k, the same at every point.
     virtual double shadow_ray_weight(int k) const { return 1.0 / shadow_ray_count(); }
     /// Shadow ray k towards the light from P, of weight shadow_ray_weight(k); the weights of

@@ -55,6 +55,37 @@ TEST(Packets, ShadowSkipIsExactAndFires) {
     }
 }
 
+// A large area light over a floor and one sphere, opaque or glass: the rays from a floor
+// point whose cone towards the light holds no object's box ask the planes only, per hit,
+// where a tile's rays together (spread over the whole light) seldom prove anything. To the
+// bit, and most of the floor's rays.
+TEST(Packets, AnAreaLightsRaysClearOfEveryShapeAskThePlanesOnly) {
+    for (bool glass : {false, true}) {
+        SceneBuilder b;
+        b.image(64, 48)
+            .camera(looking_at({0, 4, 9}, {0, 0.5, 0}, 55))
+            .light("area", {{"position", glm::dvec3(0, 6, -2)},
+                            {"axis1", glm::dvec3(2, 0, 0)},
+                            {"axis2", glm::dvec3(0, 0, 2)},
+                            {"samples1", 6.0},
+                            {"samples2", 6.0}})
+            .material("floor", Material::lambert().color({0.8, 0.8, 0.8}))
+            .material("m",
+                      Material::phong()
+                          .color({0.9, 0.95, 1.0})
+                          .term("transparent", {{"filter", 0.0}, {"transmit", glass ? 0.8 : 0.0}}))
+            .plane({0, 1, 0}, 0, "floor")
+            .sphere({0, 0.8, 0}, 0.8, "m");
+        const Scene s = b.build();
+        RenderStats on, off;
+        EXPECT_TRUE(same_bits(draw(s, true, &on), draw(s, false, &off))) << "glass " << glass;
+        EXPECT_EQ(on.shadow_rays, off.shadow_rays);
+        EXPECT_GT(double(on.shadow_rays_skipped), 0.5 * double(on.shadow_rays))
+            << on.shadow_rays_skipped << " of " << on.shadow_rays;
+        EXPECT_LT(on.shadow_rays_skipped, on.shadow_rays);
+    }
+}
+
 // Specialised, a tile's reflected and refracted hits are shaded a depth at a time and the
 // colours folded afterwards; --no-specialize traces them depth first. Mirrors, refraction in
 // and out of glass (total internal reflection inside it), a glass sphere inside another

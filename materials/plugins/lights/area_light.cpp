@@ -59,6 +59,20 @@ class AreaLight final : public LightOf<AreaLight> {
     int shadow_ray_count() const override { return m_n1 * m_n2; }
     int shadow_ray_row() const override { return m_n1; }
     double shadow_ray_weight(int k) const override { return m_w1[k % m_n1] * m_w2[k / m_n1]; }
+    int shadow_ray_hull(glm::vec3* corners) const override {
+        // The samples' extent along each axis: half of it, and half a cell more when jitter
+        // may move a sample up to half a cell out.
+        const auto half = [this](int n) {
+            return n > 1 ? 0.5 + (m_jitter ? 0.5 / double(n - 1) : 0.0) : 0.0;
+        };
+        const glm::dvec3 c = m_light.position.at<double>();
+        const glm::dvec3 a = m_a1.at<double>() * half(m_n1), b = m_a2.at<double>() * half(m_n2);
+        corners[0] = glm::vec3(c - a - b);
+        corners[1] = glm::vec3(c + a - b);
+        corners[2] = glm::vec3(c + a + b);
+        corners[3] = glm::vec3(c - a + b);
+        return 4;
+    }
     ShadowRay shadow_ray(const glm::vec3& P, const LightSample& ls, int k) const override {
         return shadow_ray_at(P, ls, k);
     }
