@@ -55,7 +55,8 @@ TEST(Packets, ShadowSkipIsExactAndFires) {
     }
 }
 
-// A large area light over a floor and one sphere, opaque or glass: the rays from a floor
+// A large area light over a floor and one sphere, opaque, or glass under a jittered light
+// (its rectangle grown by half a cell): the rays from a floor
 // point whose cone towards the light holds no object's box ask the planes only, per hit,
 // where a tile's rays together (spread over the whole light) seldom prove anything. To the
 // bit, and most of the floor's rays.
@@ -68,7 +69,8 @@ TEST(Packets, AnAreaLightsRaysClearOfEveryShapeAskThePlanesOnly) {
                             {"axis1", glm::dvec3(2, 0, 0)},
                             {"axis2", glm::dvec3(0, 0, 2)},
                             {"samples1", 6.0},
-                            {"samples2", 6.0}})
+                            {"samples2", 6.0},
+                            {"jitter", glass}})
             .material("floor", Material::lambert().color({0.8, 0.8, 0.8}))
             .material("m",
                       Material::phong()
