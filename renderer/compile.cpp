@@ -33,6 +33,9 @@ CompiledScene compile_scene(const Scene& scene, const Registry& reg, const Rende
         c.facets.resize(scene.objects.size());
         c.facets[i] = FacetLookup(o.facets);
     }
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        c.shadow_opaque.push_back(!c.faceted(int(i)) &&
+                                  !c.materials[std::size_t(c.object_material[i])].transmits);
     c.vertex_colors = gouraud_tables(scene, c.shapes, reg);
     c.ambient_light = glm::vec3(scene.ambient_light);
     c.background = glm::vec3(scene.background);

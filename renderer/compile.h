@@ -33,6 +33,9 @@ struct CompiledScene {
     std::vector<VertexColors> vertex_colors;
     /// Per object, its facets (materials/mapping/facets.h); empty when no object has any.
     std::vector<FacetLookup> facets;
+    /// Per object, whether its shadow is black wherever a shadow ray crosses it: its material
+    /// transmits nothing and no facet can change that (Geometry::blocked_from).
+    std::vector<char> shadow_opaque;
     glm::vec3 ambient_light{1.0f}, background{0.0f};
     std::unique_ptr<EnvironmentLookup> environment;  // null: the scene has none
     int max_trace_level = 5;

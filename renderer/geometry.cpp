@@ -196,9 +196,12 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
             if (b.infinite) {
                 m_unbounded = m_unbounded || !sink.was_plane();
             } else {
-                m_balls.push_back({0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo)});
+                m_balls.push_back({0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo), b, int(i)});
                 m_extent = std::max(m_extent, glm::length(m_balls.back().c) + m_balls.back().r);
             }
+            if (const SolidBall ball = shapes[i]->solid_ball(); ball.radius > 0.0 && !b.infinite)
+                m_blockers.push_back({ball, b, int(i)});
+            m_convex.push_back(shapes[i]->convex());
         }
         for (const PlaneF& p : m_planes)
             m_extent = std::max(m_extent, double(std::abs(p.offset)));
@@ -351,98 +354,6 @@ void Geometry::occluded(const RayBatch& rays, std::vector<char>& out,
         for (int k = 0; k < lanes; ++k)
             if (valid[k]) out[std::size_t(first + k)] = r.tfar[k] < 0.0f;
     }
-}
-
-bool Geometry::may_block(const RayBatch& rays) const {
-    if (m_unbounded) return true;
-    if (m_balls.empty()) return false;
-    const int n = rays.size();
-    if (n == 0) return false;
-    // The far ends: all within `spread` of the first one, A. The cone's axis: from A to the
-    // origins' mean.
-    const auto far_end = [&](std::size_t i) {
-        return glm::dvec3(rays.o[i]) + double(rays.tmax[i]) * glm::dvec3(rays.d[i]);
-    };
-    const glm::dvec3 A = far_end(0);
-    double spread2 = 0.0;
-    glm::dvec3 mean(0.0);
-    for (std::size_t i = 0; i < std::size_t(n); ++i) {
-        const glm::dvec3 e = far_end(i) - A;
-        const double e2 = glm::dot(e, e);
-        if (!std::isfinite(e2)) return true;  // a directional light's rays: no common end
-        spread2 = std::max(spread2, e2);
-        mean += glm::dvec3(rays.o[i]);
-    }
-    glm::dvec3 axis = mean / double(n) - A;
-    const double axis_len = glm::length(axis);
-    if (!(axis_len > 0.0)) return true;
-    axis /= axis_len;
-    // The cone from A around `axis` holding every origin: the cosine of its half-angle (its
-    // square, from squares, so that no root is taken per ray), and how far its origins reach.
-    double cos2_half = 1.0, reach2 = 0.0;
-    for (std::size_t i = 0; i < std::size_t(n); ++i) {
-        // An origin like the ray before's (an area light's samples from one point) changes
-        // neither bound below.
-        if (i > 0 && rays.o[i] == rays.o[i - 1]) continue;
-        const glm::dvec3 w = glm::dvec3(rays.o[i]) - A;
-        const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
-        reach2 = std::max(reach2, w2);
-        // Past a quarter turn from the axis the argument below fails: nothing is shown.
-        if (!(c > 0.0)) return true;
-        if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
-    }
-    return cone_meets_balls(A, axis, cos2_half, std::sqrt(reach2), std::sqrt(spread2));
-}
-
-bool Geometry::may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count) const {
-    if (m_unbounded) return true;
-    if (m_balls.empty() || count <= 0) return false;
-    // The cone from A over the ends, around the axis towards their mean, holds every segment
-    // from A to a point of their hull (a convex set holding A and every end), no farther than
-    // the farthest end from A.
-    const glm::dvec3 A(apex);
-    glm::dvec3 mean(0.0);
-    for (int i = 0; i < count; ++i)
-        mean += glm::dvec3(ends[i]) - A;
-    glm::dvec3 axis = mean / double(count);
-    const double axis_len = glm::length(axis);
-    if (!(axis_len > 0.0)) return true;
-    axis /= axis_len;
-    double cos2_half = 1.0, reach2 = 0.0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 w = glm::dvec3(ends[i]) - A;
-        const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
-        if (!std::isfinite(w2)) return true;
-        reach2 = std::max(reach2, w2);
-        if (!(c > 0.0)) return true;
-        if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
-    }
-    return cone_meets_balls(A, axis, cos2_half, std::sqrt(reach2), 0.0);
-}
-
-bool Geometry::cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, double cos2_half,
-                                double reach, double spread) const {
-    const double cos_half = std::sqrt(cos2_half), sin_half = std::sqrt(1.0 - cos2_half);
-    if (!(cos_half > 0.1)) return true;
-    // The callers show that every point of every ray lies within `spread` of a segment from A
-    // that lies in the cone (a convex set) no farther than `reach` from A. A shape's ball, grown by
-    // that spread and by a margin for float rounding in the rays and the shapes' intersectors
-    // (relative 1e-4, some thousand times float's), can meet such a point only if it meets
-    // the cone within that reach: its centre no farther than its grown radius R beyond the
-    // reach, and seen from A at most the half-angle plus asin(R / D) off the axis.
-    for (const Ball& b : m_balls) {
-        const glm::dvec3 w = b.c - A;
-        const double D = glm::length(w);
-        const double R = b.r + spread + 1e-4 * (D + b.r + reach) + 1e-6;
-        if (D <= R) return true;      // A inside the ball
-        if (D - R > reach) continue;  // beyond the reach
-        const double sin_b = R / D, cos_b = std::sqrt(1.0 - sin_b * sin_b);
-        // cos(half + asin(R/D)), or below -1 when that angle passes a half turn.
-        const double cos_limit =
-            cos_half * cos_b - sin_half * sin_b;  // the angle sum is < pi: half < pi/2
-        if (glm::dot(w, axis) / D >= cos_limit) return true;
-    }
-    return false;
 }
 
 int Geometry::decoded_object(unsigned geom) const {

@@ -53,7 +53,8 @@ struct RayBatch {
         tmax.push_back(t1);
     }
     /// Room for n rays, left unwritten: fill each with set(), then resize to those written.
-    void resize(int n) {
+    /// Inlined in each of the shadow paths, where a call per batch is measurable.
+    [[gnu::always_inline]] void resize(int n) {
         o.resize(std::size_t(n));
         d.resize(std::size_t(n));
         tmin.resize(std::size_t(n));
@@ -72,6 +73,14 @@ struct RayBatch {
 struct HitBatch {
     std::vector<Hit> hit;
     std::vector<char> found;
+};
+
+/// The surface a hit's shadow rays leave (Geometry::may_block_from): its object, outward
+/// normal and the point's error bound, and the least distance any ray takes a hit at.
+struct LeavingSurface {
+    int object;
+    glm::vec3 Ng;
+    float err, tmin;
 };
 
 class Geometry {
@@ -106,9 +115,26 @@ class Geometry {
     /// a margin far above float rounding. True when that cannot be shown.
     bool may_block(const RayBatch& rays) const;
     /// The same for every segment from `apex` to a point of the convex hull of `ends` (an area
-    /// light's rays from one hit, to its rectangle): false proves that the cone from there over
-    /// the ends misses every shape's bounding sphere, with may_block's margins.
-    bool may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count) const;
+    /// light's rays from one hit, to its rectangle): false proves that the pyramid those
+    /// segments fill meets no shape, each either outside the cone from the apex over the ends
+    /// by its bounding sphere or separated from the pyramid by a plane, with may_block's
+    /// margins. With `from`, the surface the rays leave: its own shape is passed over when it
+    /// is convex and every ray rises above its tangent plane faster than the rays' error.
+    bool may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
+                        const LeavingSurface* from = nullptr) const;
+    /// True proves that every segment from `apex` to a point of the convex hull of `ends`
+    /// meets, farther than `near` from the apex and within `far` of the segment's length, an
+    /// object whose `opaque[object]` is set (null: any object), through the inside of a ball
+    /// its shape holds (Shape::solid_ball), with margins far above float rounding: an area
+    /// light's rays from a point in the umbra of a ball, or of a box.
+    bool blocked_from(const glm::vec3& apex, const glm::vec3* ends, int count, float near,
+                      float far, const char* opaque) const;
+    /// Whether a plane may meet a segment from `apex` to a point of the convex hull of
+    /// `ends`: false proves that every plane leaves the pyramid they fill on one side, with
+    /// a margin far above float rounding, or is `from`'s own surface, which the rays rise
+    /// above for good (as may_block_from).
+    bool planes_may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
+                               const LeavingSurface* from = nullptr) const;
     /// The shape of object `i`.
     const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
     /// How large object `i`'s own float arithmetic is, in render units, beside the ray's:
@@ -130,6 +156,9 @@ class Geometry {
     // from A: may_block's last step.
     bool cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, double cos2_half,
                           double reach, double spread) const;
+    // Whether the rays from a convex surface towards the ends can never meet it again.
+    bool leaves_for_good(const LeavingSurface& from, const glm::dvec3& A, const glm::vec3* ends,
+                         int count, double reach) const;
     struct PlaneF {
         glm::vec3 n;
         float offset;
@@ -145,9 +174,18 @@ class Geometry {
     struct Ball {
         glm::dvec3 c;
         double r;
+        Aabb box;  // the shape's bounds
+        int object;
     };
     std::vector<Ball> m_balls;  // bounding spheres of the bounded shapes, for may_block
-    bool m_unbounded = false;   // a shape with no bounds that is not a plane
+    struct Blocker {
+        SolidBall ball;
+        Aabb box;  // the shape's bounds: a point farther from it is outside the solid
+        int object;
+    };
+    std::vector<Blocker> m_blockers;  // the shapes with a solid ball, for blocked_from
+    std::vector<char> m_convex;       // per object, Shape::convex
+    bool m_unbounded = false;         // a shape with no bounds that is not a plane
     double m_extent = 0.0;
 };
 

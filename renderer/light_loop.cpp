@@ -124,6 +124,9 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     const int all = light.shadow_ray_count();
     const LightBlock block = m_splits.block(light, all, m_sample_base, m_sample);
     const int count = block.rays ? int(block.rays->size()) : all;
+    if (m_plan.specialized && count > 1 &&
+        shadow_proven<Seen>(light, block, count, sp, ls, lit, n, seen))
+        return;
     // Sized for every hit lit, filled by index, then cut to the rays written.
     m_shadow.resize(n * count);
     m_weight.resize(std::size_t(n * count));
@@ -135,25 +138,26 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
                   light, sp, ls, lit, n, count, [](int q) { return q; }, [](float w) { return w; });
     m_shadow.resize(rays);
     if (m_shadow.size() == 0) return;
-    // Exact skips, after which only the planes are asked: per hit for a light with a hull
-    // (an area light), for the rays of a hit whose cone towards it holds no object's box (a
-    // floor point in full light); else for the whole batch, when no bounded shape can meet
-    // any of its rays (a tile whose frustum towards a point light holds no object's box).
-    const int clear = m_plan.specialized && count > 1 ? clear_hits(light, sp, lit, n, count) : -1;
-    const bool per_hit = clear > 0;
-    const bool bounded = !m_plan.specialized || clear >= 0 || m_geometry.may_block(m_shadow);
+    // An exact skip: only the planes are asked when no bounded shape can meet any ray of the
+    // batch (a tile whose frustum towards a point light holds no object's box).
+    const bool bounded = !m_plan.specialized || m_geometry.may_block(m_shadow);
     if (!bounded) m_count.skipped += std::uint64_t(m_shadow.size());
     // Every ray first asks whether anything is in its way, in packets. Through transparent
     // blockers only the rays that met something follow their crossings one by one: a ray that
     // meets nothing lets everything through, as that search's first step finds.
     m_count.shadow += std::uint64_t(m_shadow.size());
-    if (per_hit)
-        m_geometry.occluded(m_shadow, m_blocked, m_clear);
-    else
-        m_geometry.occluded(m_shadow, m_blocked, bounded);
+    m_geometry.occluded(m_shadow, m_blocked, bounded);
+    take_rays<Seen>(sp, ls, lit, lit, n, count, bounded, seen);
+}
+
+// What gets through the rays of each hit `traced` (`count` each, in order), traced: ls[i]
+// scaled by it, lit[i] cleared where it is nothing.
+template <bool Seen>
+inline void Tracer::take_rays(const SurfacePoint* sp, LightSample* ls, char* lit,
+                              const char* traced, int n, int count, bool bounded, glm::vec3* seen) {
     int ray = 0;
     for (int i = 0; i < n; ++i) {
-        if (!lit[i]) continue;
+        if (!traced[i]) continue;
         glm::vec3 visible(0.0f);
         for (int k = 0; k < count; ++k, ++ray) {
             const std::size_t j = std::size_t(ray);
@@ -173,35 +177,132 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     }
 }
 
-// Marks in m_clear the rays of each lit hit (`count` each, in order) that no bounded shape
-// can meet: those of a hit whose rays all leave from its point, in a cone towards the light's
-// hull that misses every object's box (Geometry::may_block_from). Returns 1 when any are, 0
-// when none, -1 when the light has no hull to prove it from.
-int Tracer::clear_hits(const Light& light, const SurfacePoint* sp, const char* lit, int n,
+// shadow() for a light with a hull (an area light), with exact skips per hit before any ray
+// is written (prove_hits): nothing in the way of a hit whose pyramid towards the hull meets no
+// shape (a floor point in full light), nothing through for one whose pyramid passes through a
+// ball inside an opaque object (a floor point in a sphere's umbra), the planes only for one
+// whose pyramid meets nothing else. False, having done nothing, for a light with no hull. Out
+// of line, so that the path of every other light stays as it was.
+template <bool Seen>
+bool Tracer::shadow_proven(const Light& light, const LightBlock& block, int count,
+                           const SurfacePoint* sp, LightSample* ls, char* lit, int n,
+                           glm::vec3* seen) {
+    const int proven = prove_hits(light, sp, lit, n, count);
+    if (proven < 0) return false;
+    m_shadow.resize(n * count);
+    m_weight.resize(std::size_t(n * count));
+    m_distance.resize(std::size_t(n * count));
+    const char* traced = m_traced.data();
+    const int rays =
+        block.rays ? fill_block_rays(light, sp, ls, traced, n, *block.rays, float(block.blocks))
+                   : fill_shadow_rays(
+                         light, sp, ls, traced, n, count, [](int q) { return q; },
+                         [](float w) { return w; });
+    m_shadow.resize(rays);
+    m_count.shadow += std::uint64_t(m_shadow.size());
+    m_geometry.occluded(m_shadow, m_blocked, planes_only(n, count));
+    settle_proven<Seen>(light, block, ls, lit, n, count, seen);
+    take_rays<Seen>(sp, ls, lit, traced, n, count, true, seen);
+    return true;
+}
+
+// The hits prove_hits settled without rays: one in full light receives its rays' weights
+// summed in their order, as the loop over traced rays sums them; one blocked, nothing. Out of
+// line, so that the loop of every other light stays as it was.
+template <bool Seen>
+void Tracer::settle_proven(const Light& light, const LightBlock& block, LightSample* ls, char* lit,
+                           int n, int count, glm::vec3* seen) {
+    float full = 0.0f;
+    for (int q = 0; q < count; ++q) {
+        const int k = block.rays ? (*block.rays)[std::size_t(q)] : q;
+        const float w = float(light.shadow_ray_weight(k));
+        full += block.rays ? w * float(block.blocks) : w;
+    }
+    for (int i = 0; i < n; ++i) {
+        const HitProof proof = HitProof(m_proof[std::size_t(i)]);
+        if (!lit[i] || (proof != kClear && proof != kBlocked)) continue;
+        const glm::vec3 visible(proof == kClear ? full : 0.0f);
+        if (!(max3(visible) > 0.0f))
+            lit[i] = false;
+        else
+            ls[i].Il *= visible;
+        if constexpr (Seen) seen[i] = visible;
+    }
+}
+
+// Sets m_proof[i] for each lit hit from what Geometry proves of the pyramid from its point
+// over the light's hull, and m_traced[i] for those whose rays must still be written (lit,
+// and neither clear nor blocked). Only a hit whose every ray leaves from its point is proven
+// (RayTolerances::leave's first three cases). Returns 1 when any hit is proven, 0 when none,
+// -1 when the light has no hull to prove it from.
+int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* lit, int n,
                        int count) {
     glm::vec3 hull[4];
     const int corners = light.shadow_ray_hull(hull);
     if (corners == 0) return -1;
-    m_clear.assign(std::size_t(m_shadow.size()), 0);
-    // Whether any ray leaves from elsewhere than its hit's point (set_leaving's rare case).
-    const bool moved = m_leaving != 0;
-    m_leaving = 0;
+    m_proof.assign(std::size_t(n), kUnproven);
+    m_traced.assign(lit, lit + n);
+    // Through transparent blockers only an opaque object's ball proves a ray blocked.
+    const char* opaque = m_plan.transparent_shadows ? m_scene.shadow_opaque.data() : nullptr;
     bool any = false;
-    int ray = 0;
     for (int i = 0; i < n; ++i) {
         if (!lit[i]) continue;
-        const glm::vec3 P = sp[i].P;
-        bool from_P = true;
-        for (int k = 0; moved && k < count; ++k)
-            from_P &= m_shadow.o[std::size_t(ray + k)] == P;
-        if (from_P && !m_geometry.may_block_from(P, hull, corners)) {
-            std::fill_n(m_clear.begin() + ray, count, 1);
-            m_count.skipped += std::uint64_t(count);
-            any = true;
+        const SurfacePoint& at = sp[i];
+        // The least height of the hull over the tangent plane (which no ray is shorter than)
+        // and its farthest corner: their ratio bounds the sine of every ray's elevation from
+        // below (a linear height over a convex distance, both at their worst on a corner).
+        const glm::dvec3 P(at.P), Ng(at.Ng);
+        double rise = INFINITY, reach = 0.0;
+        for (int c = 0; c < corners; ++c) {
+            const glm::dvec3 e = glm::dvec3(hull[c]) - P;
+            rise = std::min(rise, glm::dot(Ng, e));
+            reach = std::max(reach, glm::length(e));
         }
-        ray += count;
+        // Every ray POV-Ray's own, from the point at the shadow tolerance (leave's first
+        // case); or every ray still from the point, its nearest hit at most kSkipReach
+        // tolerances away: rising steeply enough (leave's second case), or from a point whose
+        // error is within the scene's scale (its next two).
+        const double cut = double(at.P_error) / double(m_tol.shadow);
+        const double sine = rise > 0.0 ? rise / reach : 0.0;
+        const bool common = sine > cut * 1.001 + 1e-6;
+        if (!common && !(sine > cut / kSkipReach * 1.001 + 1e-6) &&
+            !(kSkipReach * at.P_error < m_tol.shadow))
+            continue;
+        const LeavingSurface from{at.object, at.Ng, at.P_error, m_tol.shadow};
+        HitProof proof = kUnproven;
+        if (!m_geometry.may_block_from(at.P, hull, corners, &from)) {
+            proof =
+                m_geometry.planes_may_block_from(at.P, hull, corners, &from) ? kPlanesOnly : kClear;
+        } else if (rise > 0.0) {
+            // Every ray ends within this share of its length (RayTolerances::shadow_end at
+            // the shortest ray, no shorter than the rise), less float's rounding.
+            const double far = std::min(1.0 - double(m_tol.shadow) / rise,
+                                        1.0 - double(kHitError) - double(at.P_error) / rise) -
+                               1e-6;
+            const float near = common ? m_tol.shadow : kSkipReach * m_tol.shadow;
+            if (m_geometry.blocked_from(at.P, hull, corners, near, far, opaque)) proof = kBlocked;
+        }
+        if (proof == kUnproven) continue;
+        m_proof[std::size_t(i)] = proof;
+        any = true;
+        if (proof == kPlanesOnly) continue;
+        m_traced[std::size_t(i)] = 0;
+        m_count.shadow += std::uint64_t(count);
+        (proof == kBlocked ? m_count.blocked : m_count.skipped) += std::uint64_t(count);
     }
     return any ? 1 : 0;
+}
+
+// Per ray written, whether its hit was proven to meet the planes only.
+const std::vector<char>& Tracer::planes_only(int n, int count) {
+    m_planes_only.clear();
+    for (int i = 0; i < n; ++i)
+        if (m_traced[std::size_t(i)]) {
+            const bool planes = m_proof[std::size_t(i)] == kPlanesOnly;
+            m_planes_only.insert(m_planes_only.end(), std::size_t(count), char(planes));
+            if (planes) m_count.skipped += std::uint64_t(count);
+        }
+    return m_planes_only;
 }
 
 // A shadow ray that may meet its own surface beyond the tolerance: out of line, as it is rare
@@ -209,7 +310,6 @@ int Tracer::clear_hits(const Light& light, const SurfacePoint* sp, const char* l
 void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, float tmax) {
     const Departure from = RayTolerances::leave(at.P, at.Ng, at.P_error, dir, m_tol.shadow);
     m_shadow.set(ray, from.o, dir, from.tmin, tmax);
-    ++m_leaving;
 }
 
 // How much light gets from the light to P along `dir`. Shadow rays start at the hit point

@@ -90,6 +90,7 @@ Image render(const Scene& scene, const RenderOptions& opts, RenderStats* stats,
         stats->secondary_rays = totals.secondary;
         stats->cut_rays = totals.cut;
         stats->shadow_rays_skipped = totals.skipped;
+        stats->shadow_rays_blocked = totals.blocked;
         stats->plan = plan;
         if (opts.textures) {
             stats->textures = opts.textures->count();

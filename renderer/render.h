@@ -84,10 +84,15 @@ struct RenderStats {
     /// or a path's weight passed 1e6 (renderer/tracer.h); 0 for every suite scene.
     std::uint64_t cut_rays = 0;
     /// Of shadow_rays, those answered without Embree: a tile's shadow rays towards a light
-    /// whose cone meets no bounded shape (Geometry::may_block), and an area light's rays from
-    /// a hit whose cone towards its rectangle meets none (Geometry::may_block_from), test the
-    /// planes only. Exact; 0 with specialisation off.
+    /// whose cone meets no bounded shape (Geometry::may_block) test the planes only, and so do
+    /// an area light's rays from a hit whose pyramid towards its rectangle meets none
+    /// (Geometry::may_block_from), which are not even written when no plane can meet them
+    /// either. Exact; 0 with specialisation off.
     std::uint64_t shadow_rays_skipped = 0;
+    /// Of shadow_rays, those known blocked without being traced: an area light's rays from a
+    /// hit whose cone towards its rectangle passes through a ball inside an opaque object
+    /// (Geometry::blocked_from). Exact; 0 with specialisation off.
+    std::uint64_t shadow_rays_blocked = 0;
     RenderPlan plan;
     std::size_t textures = 0;       // image files the render's texture cache read
     std::size_t texture_bytes = 0;  // their texels and filters (TextureCache::memory_bytes)

@@ -26,6 +26,7 @@ TileWorker::~TileWorker() {
     m_ctx.totals.shadow += m_count.shadow;
     m_ctx.totals.cut += m_count.cut;
     m_ctx.totals.skipped += m_count.skipped;
+    m_ctx.totals.blocked += m_count.blocked;
 }
 
 template <class Pixel>

@@ -22,7 +22,7 @@ namespace specula {
 
 // The rays of every worker, added up as each one finishes.
 struct WorkerTotals {
-    std::atomic<std::uint64_t> camera{0}, secondary{0}, shadow{0}, cut{0}, skipped{0};
+    std::atomic<std::uint64_t> camera{0}, secondary{0}, shadow{0}, cut{0}, skipped{0}, blocked{0};
 };
 
 // What every tile shares: the scene, the plan, the camera, the options and the totals.

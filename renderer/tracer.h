@@ -37,7 +37,7 @@ inline constexpr float kMaxPathWeight = 1e6f;
 
 /// One worker's rays, added to the render's totals when its tiles are done.
 struct RayCounters {
-    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0, skipped = 0;
+    std::uint64_t camera = 0, secondary = 0, shadow = 0, cut = 0, skipped = 0, blocked = 0;
     std::uint32_t budget = kSecondaryBudget;  // secondary rays left for this camera sample
 };
 
@@ -243,8 +243,20 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                                           const std::vector<int>& block, float share);
     [[gnu::noinline]] void set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir,
                                        float tmax);
-    [[gnu::noinline]] int clear_hits(const Light& light, const SurfacePoint* sp, const char* lit,
+    [[gnu::noinline]] int prove_hits(const Light& light, const SurfacePoint* sp, const char* lit,
                                      int n, int count);
+    const std::vector<char>& planes_only(int n, int count);
+    template <bool Seen>
+    void take_rays(const SurfacePoint* sp, LightSample* ls, char* lit, const char* traced, int n,
+                   int count, bool bounded, glm::vec3* seen);
+    template <bool Seen>
+    [[gnu::noinline]] bool shadow_proven(const Light& light, const LightBlock& block, int count,
+                                         const SurfacePoint* sp, LightSample* ls, char* lit, int n,
+                                         glm::vec3* seen);
+    template <bool Seen>
+    [[gnu::noinline]] void settle_proven(const Light& light, const LightBlock& block,
+                                         LightSample* ls, char* lit, int n, int count,
+                                         glm::vec3* seen);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
                                               float err, bool bounded);
     [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, const CompiledMaterial& shading,
@@ -268,8 +280,11 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     std::vector<float> m_records;
     std::vector<LightSample> m_samples;  // one light's sample at each point of a batch
     std::vector<char> m_lit, m_blocked;  // whether that light lights it; each shadow ray's
-    std::vector<char> m_clear;           // a shadow ray no bounded shape can meet (clear_hits)
-    int m_leaving = 0;                   // shadow rays set_leaving wrote since clear_hits
+    // What is proven of a hit's shadow rays towards an area light before they are written.
+    enum HitProof : char { kUnproven, kPlanesOnly, kClear, kBlocked };
+    std::vector<char> m_proof;        // per hit of the batch, a HitProof (prove_hits)
+    std::vector<char> m_traced;       // per hit, whether its rays are written
+    std::vector<char> m_planes_only;  // per ray written, its hit's kPlanesOnly
     // The double reference's scratch (local_reference).
     std::vector<SurfacePointD> m_ref_points;
     std::vector<double> m_ref_records;

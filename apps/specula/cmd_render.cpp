@@ -164,8 +164,11 @@ int run_render(const RenderArgs& a) {
     if (a.show_plan) {
         for (const std::string& line : stats.plan.log)
             std::printf("%s\n", line.c_str());
-        std::printf("shadow rays answered without Embree (no shape in their cone): %llu\n",
-                    (unsigned long long)stats.shadow_rays_skipped);
+        std::printf(
+            "shadow rays answered without Embree: %llu proven clear of every bounded shape, "
+            "%llu proven blocked by an opaque one\n",
+            (unsigned long long)stats.shadow_rays_skipped,
+            (unsigned long long)stats.shadow_rays_blocked);
     }
     // The set-up (compile, BVH) is stated apart: the benchmark compares the tracing after it
     // with POV-Ray's trace time, which excludes its parse and bounding. Four significant

@@ -33,6 +33,13 @@ struct Aabb {
     bool infinite = false;
 };
 
+/// A ball inside a shape's solid (Shape::solid_ball); `whole` when it is the solid itself.
+struct SolidBall {
+    glm::dvec3 centre{0.0};
+    double radius = 0.0;
+    bool whole = false;
+};
+
 /// What the intersection structure takes. A shape calls exactly one of these in attach().
 class GeometrySink {
   public:
@@ -87,6 +94,14 @@ class Shape {
     virtual bool inside(const glm::dvec3& p) const = 0;
     /// Render-space bounds of the whole shape.
     virtual Aabb bounds() const = 0;
+    /// A render-space ball inside the solid: a segment from outside the solid into the ball
+    /// meets the shape's surface on the way, where its intersector finds it. What proves a
+    /// shadow ray blocked without tracing it (Geometry::blocked_from); radius 0 when the
+    /// shape has none (a mesh, an open surface).
+    virtual SolidBall solid_ball() const { return {}; }
+    /// Whether the solid is convex, so that a ray leaving its surface above the tangent plane
+    /// never meets it again (Geometry::may_block_from).
+    virtual bool convex() const { return false; }
 
     /// For shapes that attached user primitives: the nearest hit in (tmin, tmax) of primitive
     /// `prim`, setting t and the (unnormalised) Ng.

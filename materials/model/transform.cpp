@@ -85,6 +85,16 @@ bool Transform::is_similarity(double* scale) const {
     return ok;
 }
 
+double Transform::least_stretch() const {
+    double s = 1.0;
+    if (is_similarity(&s)) return s;
+    const glm::dmat3 inv(m_inv);
+    double f2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+        f2 += glm::dot(inv[c], inv[c]);
+    return 1.0 / std::sqrt(f2);
+}
+
 Transform Transform::then(const Transform& outer) const {
     std::vector<TransformStep> steps = m_steps;
     steps.insert(steps.end(), outer.m_steps.begin(), outer.m_steps.end());

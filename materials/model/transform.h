@@ -50,6 +50,9 @@ class Transform {
     glm::dvec3 normal(const glm::dvec3& n) const;
     /// True when the linear part is a rotation times one uniform scale (spheres stay spheres).
     bool is_similarity(double* scale = nullptr) const;
+    /// A lower bound on |L v| / |v| over every vector v, L the linear part: the scale of a
+    /// similarity, else 1 / |L^-1| in the Frobenius norm (which bounds the spectral norm).
+    double least_stretch() const;
 
     /// `outer` applied after this one (outer o this).
     Transform then(const Transform& outer) const;

@@ -88,6 +88,51 @@ TEST(Packets, AnAreaLightsRaysClearOfEveryShapeAskThePlanesOnly) {
     }
 }
 
+// An area light over a floor and an opaque sphere, an ellipsoid and a tilted box, with a glass
+// sphere when `glass`: the floor points in their umbras trace none of their rays
+// (Geometry::blocked_from), the glass sphere's umbra all of them. To the bit, under a fixed
+// and a jittered light, at one and at four samples (the light's grid shared among them).
+TEST(Packets, AnAreaLightsRaysFromAnOpaqueSolidsUmbraAreNotTraced) {
+    for (bool glass : {false, true}) {
+        for (int spp : {1, 4}) {
+            SceneBuilder b;
+            b.image(64, 48)
+                .camera(looking_at({0, 5, 9}, {0, 0.5, 0}, 55))
+                .light("area", {{"position", glm::dvec3(0.5, 7, -1)},
+                                {"axis1", glm::dvec3(0.5, 0, 0)},
+                                {"axis2", glm::dvec3(0, 0, 0.5)},
+                                {"samples1", 4.0},
+                                {"samples2", 4.0},
+                                {"jitter", spp == 4}})
+                .material("floor", Material::lambert().color({0.8, 0.8, 0.8}))
+                .material("m", Material::phong().color({0.9, 0.4, 0.2}))
+                .material("glass", Material::phong()
+                                       .color({0.9, 0.95, 1.0})
+                                       .term("transparent", {{"filter", 0.0}, {"transmit", 0.8}}))
+                .plane({0, 1, 0}, 0, "floor")
+                .sphere({-2.5, 1.0, 0}, 0.8, "m")
+                .box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, "m")
+                .place(Placement().rotate({0, 35, 0}).translate({2, 0.5, 0}))
+                .sphere({0, 0, 0}, 1, "m")
+                .place(
+                    Placement().scale({1.5, 0.6, 1}).rotate({0, 30, 0}).translate({0.5, 0.6, -2.5}))
+                .sphere({0, 1.2, 1.5}, 0.7, glass ? "glass" : "m");
+            const Scene s = b.build();
+            RenderStats on, off;
+            RenderOptions o;
+            o.threads = 2;
+            o.spp = spp;
+            Image fast = render(s, o, &on);
+            o.specialize = false;
+            EXPECT_TRUE(same_bits(fast, render(s, o, &off))) << "glass " << glass << " spp " << spp;
+            EXPECT_EQ(on.shadow_rays, off.shadow_rays);
+            EXPECT_GT(double(on.shadow_rays_blocked), 0.01 * double(on.shadow_rays))
+                << on.shadow_rays_blocked << " of " << on.shadow_rays;
+            EXPECT_EQ(off.shadow_rays_blocked, 0u);
+        }
+    }
+}
+
 // Specialised, a tile's reflected and refracted hits are shaded a depth at a time and the
 // colours folded afterwards; --no-specialize traces them depth first. Mirrors, refraction in
 // and out of glass (total internal reflection inside it), a glass sphere inside another

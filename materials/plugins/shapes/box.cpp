@@ -14,6 +14,8 @@
  * its cell: -x, +z', +x, -z' along the middle row, +y above +z', -y below. From outside the
  * side faces read mirrored, as in POV-Ray. POV-Ray: `box { min, max }`.
  */
+#include <algorithm>
+
 #include <glm/geometric.hpp>
 
 #include "materials/model/builtin.h"
@@ -107,6 +109,15 @@ class BoxShape final : public Shape {
         const glm::dvec3 q = to_render().inverse_point(p);
         return q.x > m_min.x && q.y > m_min.y && q.z > m_min.z && q.x < m_max.x && q.y < m_max.y &&
                q.z < m_max.z;
+    }
+
+    // The largest ball of the box in object space, carried by the placement's least stretch.
+    bool convex() const override { return true; }
+
+    SolidBall solid_ball() const override {
+        const glm::dvec3 half = 0.5 * (m_max - m_min);
+        return {to_render().point(0.5 * (m_min + m_max)),
+                std::min({half.x, half.y, half.z}) * to_render().least_stretch(), false};
     }
 
     Aabb bounds() const override {

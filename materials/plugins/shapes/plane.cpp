@@ -40,6 +40,9 @@ class PlaneShape final : public Shape {
         sink.plane(glm::vec3(m_normal), float(m_offset));
     }
 
+    // A half-space: its solid lies below every tangent plane, which is itself.
+    bool convex() const override { return true; }
+
     void decode(const RayHit& h, SurfaceInteraction& si, const Fill& fill) const override {
         si.Ng = m_normal_f;
         if (!fill.object_point && !fill.uv) return;

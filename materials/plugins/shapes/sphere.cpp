@@ -129,6 +129,14 @@ class SphereShape final : public Shape {
         return glm::length(to_render().inverse_point(p) - m_center) < m_radius;
     }
 
+    // The sphere itself when it stays one; an ellipsoid holds the ball of its least stretch.
+    bool convex() const override { return true; }
+
+    SolidBall solid_ball() const override {
+        if (m_native) return {m_render_center, m_render_radius, true};
+        return {m_render_center, m_radius * to_render().least_stretch(), false};
+    }
+
     Aabb bounds() const override {
         // Each render axis spans r |row of the linear part| about the centre.
         const glm::dmat3 A(to_render().matrix());
