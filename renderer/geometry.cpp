@@ -193,14 +193,18 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
             EmbreeSink sink(*this, int(i));
             shapes[i]->attach(sink);
             const Aabb b = shapes[i]->bounds();
+            const SolidBall ball = shapes[i]->solid_ball();
             if (b.infinite) {
                 m_unbounded = m_unbounded || !sink.was_plane();
             } else {
-                m_balls.push_back({0.5 * (b.lo + b.hi), 0.5 * glm::length(b.hi - b.lo), b, int(i)});
-                m_extent = std::max(m_extent, glm::length(m_balls.back().c) + m_balls.back().r);
+                const glm::dvec3 c = 0.5 * (b.lo + b.hi);
+                const double r = 0.5 * glm::length(b.hi - b.lo);
+                m_extent = std::max(m_extent, glm::length(c) + r);
+                // A sphere is its own bounding ball, tighter than its box's by sqrt(3).
+                m_balls.push_back(ball.whole ? Ball{ball.centre, ball.radius, b, int(i)}
+                                             : Ball{c, r, b, int(i)});
+                if (ball.radius > 0.0) m_blockers.push_back({ball, b, int(i)});
             }
-            if (const SolidBall ball = shapes[i]->solid_ball(); ball.radius > 0.0 && !b.infinite)
-                m_blockers.push_back({ball, b, int(i)});
             m_convex.push_back(shapes[i]->convex());
         }
         for (const PlaneF& p : m_planes)

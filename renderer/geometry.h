@@ -75,7 +75,20 @@ struct HitBatch {
     std::vector<char> found;
 };
 
-/// The surface a hit's shadow rays leave (Geometry::may_block_from): its object, outward
+/// The segments from an apex to the convex hull of up to four ends (an area light's rays
+/// from one point, to its rectangle), in double, as the proofs of Geometry take them. Not
+/// `valid` when the ends are more than four, not finite, or one lies at the apex.
+struct Pyramid {
+    glm::dvec3 apex{0.0};
+    glm::dvec3 end[4], edge[4], unit[4];  // the ends, end - apex, and that made unit length
+    glm::dvec3 axis{0.0};                 // unit, towards the edges' sum
+    double reach = 0.0;                   // the longest edge
+    int count = 0;
+    bool valid = false;
+    Pyramid(const glm::vec3& from, const glm::vec3* ends, int count);
+};
+
+/// The surface a hit's shadow rays leave (Geometry::leaves_for_good): its object, outward
 /// normal and the point's error bound, and the least distance any ray takes a hit at.
 struct LeavingSurface {
     int object;
@@ -114,27 +127,26 @@ class Geometry {
     /// the cone from there over the rays' origins misses every shape's bounding sphere, with
     /// a margin far above float rounding. True when that cannot be shown.
     bool may_block(const RayBatch& rays) const;
-    /// The same for every segment from `apex` to a point of the convex hull of `ends` (an area
-    /// light's rays from one hit, to its rectangle): false proves that the pyramid those
-    /// segments fill meets no shape, each either outside the cone from the apex over the ends
-    /// by its bounding sphere or separated from the pyramid by a plane, with may_block's
-    /// margins. With `from`, the surface the rays leave: its own shape is passed over when it
-    /// is convex and every ray rises above its tangent plane faster than the rays' error.
-    bool may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
-                        const LeavingSurface* from = nullptr) const;
-    /// True proves that every segment from `apex` to a point of the convex hull of `ends`
-    /// meets, farther than `near` from the apex and within `far` of the segment's length, an
-    /// object whose `opaque[object]` is set (null: any object), through the inside of a ball
-    /// its shape holds (Shape::solid_ball), with margins far above float rounding: an area
-    /// light's rays from a point in the umbra of a ball, or of a box.
-    bool blocked_from(const glm::vec3& apex, const glm::vec3* ends, int count, float near,
-                      float far, const char* opaque) const;
-    /// Whether a plane may meet a segment from `apex` to a point of the convex hull of
-    /// `ends`: false proves that every plane leaves the pyramid they fill on one side, with
-    /// a margin far above float rounding, or is `from`'s own surface, which the rays rise
-    /// above for good (as may_block_from).
-    bool planes_may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
-                               const LeavingSurface* from = nullptr) const;
+    /// The same for every segment of the pyramid `p` (an area light's rays from one hit, to
+    /// its rectangle): false proves that the pyramid meets no shape, each either outside the
+    /// cone from the apex over the ends by its bounding sphere or separated from the pyramid
+    /// by a plane, with may_block's margins. Object `passed_over` (the surface the rays leave,
+    /// when leaves_for_good shows that they never meet it again) is not asked.
+    bool may_block_from(const Pyramid& p, int passed_over = -1) const;
+    /// Whether every ray from `from`'s point, the apex of `p`, towards its ends leaves the
+    /// surface for good: its shape is convex, and each ray rises above the tangent plane by
+    /// more than twice the point's error before it may take a hit.
+    bool leaves_for_good(const LeavingSurface& from, const Pyramid& p) const;
+    /// True proves that every segment of `p` meets, farther than `near` from the apex and
+    /// within `far` of the segment's length, an object whose `opaque[object]` is set (null: any
+    /// object), through the inside of a ball its shape holds (Shape::solid_ball), with margins
+    /// far above float rounding: an area light's rays from a point in the umbra of a ball, or
+    /// of a box.
+    bool blocked_from(const Pyramid& p, float near, float far, const char* opaque) const;
+    /// Whether a plane may meet a segment of `p`: false proves that every plane leaves the
+    /// pyramid on one side, with a margin far above float rounding, or is object
+    /// `passed_over` (as may_block_from).
+    bool planes_may_block_from(const Pyramid& p, int passed_over = -1) const;
     /// The shape of object `i`.
     const Shape& shape(int i) const { return *m_shapes[std::size_t(i)]; }
     /// How large object `i`'s own float arithmetic is, in render units, beside the ray's:
@@ -156,9 +168,6 @@ class Geometry {
     // from A: may_block's last step.
     bool cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, double cos2_half,
                           double reach, double spread) const;
-    // Whether the rays from a convex surface towards the ends can never meet it again.
-    bool leaves_for_good(const LeavingSurface& from, const glm::dvec3& A, const glm::vec3* ends,
-                         int count, double reach) const;
     struct PlaneF {
         glm::vec3 n;
         float offset;

@@ -96,25 +96,20 @@ struct ConeTest {
     }
 };
 
-// Whether a plane parts the pyramid of segments from A to the hull of the ends (four at
-// most) from the shape's bounding box grown by `margin`: along one of the three axes, the
-// normals of the pyramid's sides or that of its base, the box lies wholly beyond the
-// pyramid's farthest vertex. A direction that parts nothing (a side's normal turned the wrong
-// way) only loses the proof.
-bool separated(const glm::dvec3& A, const glm::vec3* ends, int count, const Aabb& box,
-               double margin) {
-    if (count < 3 || count > 4) return false;
-    glm::dvec3 v[5] = {A};
+// Whether a plane parts the pyramid from the shape's bounding box grown by `margin`: along
+// one of the three axes, the normals of the pyramid's sides or that of its base, the box lies
+// wholly beyond the pyramid's farthest vertex. A direction that parts nothing (a side's normal
+// turned the wrong way, a degenerate base) only loses the proof.
+bool separated(const Pyramid& p, const Aabb& box, double margin) {
+    if (p.count < 3) return false;
     glm::dvec3 centre(0.0);
-    for (int i = 0; i < count; ++i) {
-        v[i + 1] = glm::dvec3(ends[i]);
-        centre += v[i + 1] / double(count);
-    }
+    for (int i = 0; i < p.count; ++i)
+        centre += p.end[i] / double(p.count);
     const glm::dvec3 lo = box.lo - margin, hi = box.hi + margin;
     const auto parts = [&](const glm::dvec3& n) {
-        double top = -INFINITY, low = 0.0;
-        for (int i = 0; i <= count; ++i)
-            top = std::max(top, glm::dot(n, v[i]));
+        double top = glm::dot(n, p.apex), low = 0.0;
+        for (int i = 0; i < p.count; ++i)
+            top = std::max(top, glm::dot(n, p.end[i]));
         for (int a = 0; a < 3; ++a)
             low += n[a] * (n[a] > 0.0 ? lo[a] : hi[a]);
         return low > top;
@@ -124,49 +119,54 @@ bool separated(const glm::dvec3& A, const glm::vec3* ends, int count, const Aabb
         e[a] = 1.0;
         if (parts(e) || parts(-e)) return true;
     }
-    for (int i = 0; i < count; ++i) {
-        glm::dvec3 n = glm::cross(v[i + 1] - A, v[(i + 1) % count + 1] - A);
-        if (glm::dot(n, centre - A) > 0.0) n = -n;
+    for (int i = 0; i < p.count; ++i) {
+        glm::dvec3 n = glm::cross(p.edge[i], p.edge[(i + 1) % p.count]);
+        if (glm::dot(n, centre - p.apex) > 0.0) n = -n;
         if (parts(n)) return true;
     }
-    glm::dvec3 n = glm::cross(v[2] - v[1], v[3] - v[1]);
-    if (glm::dot(n, A - v[1]) > 0.0) n = -n;
+    glm::dvec3 n = glm::cross(p.end[1] - p.end[0], p.end[2] - p.end[0]);
+    if (glm::dot(n, -p.edge[0]) > 0.0) n = -n;
     return parts(n);
 }
 
 }  // namespace
 
-bool Geometry::may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
-                              const LeavingSurface* from) const {
-    if (m_unbounded) return true;
-    if (m_balls.empty() || count <= 0) return false;
-    // The cone from A over the ends, around the axis towards their mean, holds every segment
-    // from A to a point of their hull (a convex set holding A and every end), no farther than
-    // the farthest end from A.
-    const glm::dvec3 A(apex);
-    glm::dvec3 mean(0.0);
-    for (int i = 0; i < count; ++i)
-        mean += glm::dvec3(ends[i]) - A;
-    glm::dvec3 axis = mean / double(count);
-    const double axis_len = glm::length(axis);
-    if (!(axis_len > 0.0)) return true;
-    axis /= axis_len;
-    double cos2_half = 1.0, reach2 = 0.0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 w = glm::dvec3(ends[i]) - A;
-        const double w2 = glm::dot(w, w), c = glm::dot(w, axis);
-        if (!std::isfinite(w2)) return true;
-        reach2 = std::max(reach2, w2);
-        if (!(c > 0.0)) return true;
-        if (w2 > 0.0) cos2_half = std::min(cos2_half, c * c / w2);
+Pyramid::Pyramid(const glm::vec3& from, const glm::vec3* ends, int n) : apex(from), count(n) {
+    if (n < 1 || n > 4) return;
+    glm::dvec3 sum(0.0);
+    for (int i = 0; i < n; ++i) {
+        end[i] = glm::dvec3(ends[i]);
+        edge[i] = end[i] - apex;
+        const double len = glm::length(edge[i]);
+        if (!(len > 0.0) || !std::isfinite(len)) return;
+        unit[i] = edge[i] / len;
+        reach = std::max(reach, len);
+        sum += edge[i];
     }
-    const double reach = std::sqrt(reach2);
-    const int own = from && leaves_for_good(*from, A, ends, count, reach) ? from->object : -1;
-    const ConeTest cone(A, axis, cos2_half, reach, 0.0);
+    const double sum_len = glm::length(sum);
+    if (!(sum_len > 0.0)) return;
+    axis = sum / sum_len;
+    valid = true;
+}
+
+bool Geometry::may_block_from(const Pyramid& p, int passed_over) const {
+    if (m_unbounded) return true;
+    if (m_balls.empty()) return false;
+    if (!p.valid) return true;
+    // The cone from the apex over the ends, around the axis towards their mean, holds every
+    // segment from the apex to a point of their hull (a convex set holding the apex and every
+    // end), no farther than the farthest end.
+    double cos2_half = 1.0;
+    for (int i = 0; i < p.count; ++i) {
+        const double c = glm::dot(p.unit[i], p.axis);
+        if (!(c > 0.0)) return true;
+        cos2_half = std::min(cos2_half, c * c);
+    }
+    const ConeTest cone(p.apex, p.axis, cos2_half, p.reach, 0.0);
     if (!cone.open) return true;
     for (const Ball& b : m_balls)
-        if (b.object != own && cone.may_meet(b.c, b.r) &&
-            !separated(A, ends, count, b.box, cone.margin(glm::length(b.c - A), b.r)))
+        if (b.object != passed_over && cone.may_meet(b.c, b.r) &&
+            !separated(p, b.box, cone.margin(glm::length(b.c - p.apex), b.r)))
             return true;
     return false;
 }
@@ -174,62 +174,48 @@ bool Geometry::may_block_from(const glm::vec3& apex, const glm::vec3* ends, int 
 // Every ray from the surface's point towards the hull of the ends rises above its tangent
 // plane by at least tmin times the least sine of its elevation by the time a hit may count:
 // more than the point's error, so a convex solid (all below that plane) is never met again.
-bool Geometry::leaves_for_good(const LeavingSurface& from, const glm::dvec3& A,
-                               const glm::vec3* ends, int count, double reach) const {
-    if (!m_convex[std::size_t(from.object)] || !(reach > 0.0)) return false;
+bool Geometry::leaves_for_good(const LeavingSurface& from, const Pyramid& p) const {
+    if (!m_convex[std::size_t(from.object)] || !p.valid) return false;
     const glm::dvec3 n(from.Ng);
     double rise = INFINITY;
-    for (int i = 0; i < count; ++i)
-        rise = std::min(rise, glm::dot(n, glm::dvec3(ends[i]) - A));
+    for (int i = 0; i < p.count; ++i)
+        rise = std::min(rise, glm::dot(n, p.edge[i]));
     // The height gained over the longest ray's length bounds every ray's elevation from below
     // (a linear height over a convex distance, both at their worst on a corner).
-    return double(from.tmin) * (rise / reach) > 2.0 * double(from.err) + 1e-4 * double(from.tmin);
+    return double(from.tmin) * (rise / p.reach) > 2.0 * double(from.err) + 1e-4 * double(from.tmin);
 }
 
-bool Geometry::blocked_from(const glm::vec3& apex, const glm::vec3* ends, int count, float near,
-                            float far, const char* opaque) const {
-    if (m_blockers.empty() || count <= 0) return false;
-    // Every point q of the hull lies at least h_min along `axis` from A. Take a ball inside
-    // an object's solid, seen from A within a cone that holds every end's direction, and
-    // reaching along the axis no farther than far * h_min: the ball's cone from A is convex,
-    // so it holds the hull's directions too, and each segment from A to q passes through the
-    // ball at a point x nearer than far * |q - A| (x and q lie on one ray from A). With A
-    // outside the solid, farther than `near`, the segment crosses the surface before x.
-    const glm::dvec3 A(apex);
-    glm::dvec3 axis(0.0);
-    double reach = 0.0;
-    for (int i = 0; i < count; ++i) {
-        const glm::dvec3 e = glm::dvec3(ends[i]) - A;
-        axis += e;
-        reach = std::max(reach, glm::length(e));
-    }
-    const double axis_len = glm::length(axis);
-    if (!(axis_len > 0.0) || !std::isfinite(reach)) return false;
-    axis /= axis_len;
-    double h_min = reach;
-    for (int i = 0; i < count; ++i)
-        h_min = std::min(h_min, glm::dot(glm::dvec3(ends[i]) - A, axis));
+bool Geometry::blocked_from(const Pyramid& p, float near, float far, const char* opaque) const {
+    if (m_blockers.empty() || !p.valid) return false;
+    // Every point q of the hull lies at least h_min along the axis from the apex A. Take a
+    // ball inside an object's solid, seen from A within a cone that holds every end's
+    // direction, and reaching along the axis no farther than far * h_min: the ball's cone from
+    // A is convex, so it holds the hull's directions too, and each segment from A to q passes
+    // through the ball at a point x nearer than far * |q - A| (x and q lie on one ray from A).
+    // With A outside the solid, farther than `near`, the segment crosses the surface before x.
+    double h_min = p.reach;
+    for (int i = 0; i < p.count; ++i)
+        h_min = std::min(h_min, glm::dot(p.edge[i], p.axis));
     // The rays' own ends are float's, within some 1e-7 of these.
-    h_min -= 1e-4 * reach + 1e-6;
+    h_min -= 1e-4 * p.reach + 1e-6;
     if (!(h_min > 0.0)) return false;
     for (const Blocker& b : m_blockers) {
         if (opaque && !opaque[b.object]) continue;
-        const glm::dvec3 w = b.ball.centre - A;
+        const glm::dvec3 w = b.ball.centre - p.apex;
         const double D = glm::length(w);
         // Shrunk by a margin a thousand times the float intersectors' error; a ball so small
         // beside its distance that the margin is most of it proves nothing.
-        const double r = b.ball.radius - (1e-3 * (D + b.ball.radius + reach) + 1e-6);
+        const double r = b.ball.radius - (1e-3 * (D + b.ball.radius + p.reach) + 1e-6);
         if (!(r > 0.01 * D)) continue;
-        if (!(glm::dot(w, axis) + r < double(far) * h_min)) continue;
+        if (!(glm::dot(w, p.axis) + r < double(far) * h_min)) continue;
         // How near A the solid can be: the ball's own surface when the ball is the solid,
         // else the shape's bounds.
-        const glm::dvec3 out = glm::max(b.box.lo - A, A - b.box.hi);
+        const glm::dvec3 out = glm::max(b.box.lo - p.apex, p.apex - b.box.hi);
         const double gap = b.ball.whole ? D - b.ball.radius : glm::length(glm::max(out, 0.0));
         if (!(gap > double(near) + 1e-4 * (D + b.ball.radius) + 1e-6)) continue;
         bool holds = true;
-        for (int i = 0; i < count && holds; ++i) {
-            const glm::dvec3 u = glm::normalize(glm::dvec3(ends[i]) - A);
-            const double along = glm::dot(u, w);
+        for (int i = 0; i < p.count && holds; ++i) {
+            const double along = glm::dot(p.unit[i], w);
             holds = along > 0.0 && D * D - along * along < r * r;
         }
         if (holds) return true;
@@ -262,25 +248,20 @@ bool Geometry::cone_meets_balls(const glm::dvec3& A, const glm::dvec3& axis, dou
     return false;
 }
 
-bool Geometry::planes_may_block_from(const glm::vec3& apex, const glm::vec3* ends, int count,
-                                     const LeavingSurface* from) const {
+bool Geometry::planes_may_block_from(const Pyramid& p, int passed_over) const {
     if (m_planes.empty()) return false;
-    const glm::dvec3 A(apex);
-    double reach = 0.0;
-    for (int i = 0; i < count; ++i)
-        reach = std::max(reach, glm::length(glm::dvec3(ends[i]) - A));
-    if (!std::isfinite(reach)) return true;
-    const int own = from && leaves_for_good(*from, A, ends, count, reach) ? from->object : -1;
-    for (const PlaneF& p : m_planes) {
-        if (p.object == own) continue;
+    if (!p.valid) return true;
+    for (const PlaneF& pl : m_planes) {
+        if (pl.object == passed_over) continue;
         // A plane with every vertex of the pyramid on one side of it, beyond the margin,
         // meets none of its segments.
-        const glm::dvec3 n(p.n);
-        const double margin = 1e-4 * (std::abs(double(p.offset)) + glm::length(A) + reach) + 1e-6;
-        const double a = glm::dot(n, A) - double(p.offset);
+        const glm::dvec3 n(pl.n);
+        const double offset = double(pl.offset);
+        const double margin = 1e-4 * (std::abs(offset) + glm::length(p.apex) + p.reach) + 1e-6;
+        const double a = glm::dot(n, p.apex) - offset;
         bool apart = std::abs(a) > margin;
-        for (int i = 0; i < count && apart; ++i) {
-            const double e = glm::dot(n, glm::dvec3(ends[i])) - double(p.offset);
+        for (int i = 0; i < p.count && apart; ++i) {
+            const double e = glm::dot(n, p.end[i]) - offset;
             apart = std::abs(e) > margin && (e > 0.0) == (a > 0.0);
         }
         if (!apart) return true;

@@ -251,13 +251,13 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
         // The least height of the hull over the tangent plane (which no ray is shorter than)
         // and its farthest corner: their ratio bounds the sine of every ray's elevation from
         // below (a linear height over a convex distance, both at their worst on a corner).
-        const glm::dvec3 P(at.P), Ng(at.Ng);
-        double rise = INFINITY, reach = 0.0;
-        for (int c = 0; c < corners; ++c) {
-            const glm::dvec3 e = glm::dvec3(hull[c]) - P;
-            rise = std::min(rise, glm::dot(Ng, e));
-            reach = std::max(reach, glm::length(e));
-        }
+        const Pyramid pyramid(at.P, hull, corners);
+        if (!pyramid.valid) continue;
+        const glm::dvec3 Ng(at.Ng);
+        double rise = INFINITY;
+        for (int c = 0; c < corners; ++c)
+            rise = std::min(rise, glm::dot(Ng, pyramid.edge[c]));
+        const double reach = pyramid.reach;
         // Every ray POV-Ray's own, from the point at the shadow tolerance (leave's first
         // case); or every ray still from the point, its nearest hit at most kSkipReach
         // tolerances away: rising steeply enough (leave's second case), or from a point whose
@@ -269,10 +269,10 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
             !(kSkipReach * at.P_error < m_tol.shadow))
             continue;
         const LeavingSurface from{at.object, at.Ng, at.P_error, m_tol.shadow};
+        const int own = m_geometry.leaves_for_good(from, pyramid) ? at.object : -1;
         HitProof proof = kUnproven;
-        if (!m_geometry.may_block_from(at.P, hull, corners, &from)) {
-            proof =
-                m_geometry.planes_may_block_from(at.P, hull, corners, &from) ? kPlanesOnly : kClear;
+        if (!m_geometry.may_block_from(pyramid, own)) {
+            proof = m_geometry.planes_may_block_from(pyramid, own) ? kPlanesOnly : kClear;
         } else if (rise > 0.0) {
             // Every ray ends within this share of its length (RayTolerances::shadow_end at
             // the shortest ray, no shorter than the rise), less float's rounding.
@@ -280,7 +280,7 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
                                         1.0 - double(kHitError) - double(at.P_error) / rise) -
                                1e-6;
             const float near = common ? m_tol.shadow : kSkipReach * m_tol.shadow;
-            if (m_geometry.blocked_from(at.P, hull, corners, near, far, opaque)) proof = kBlocked;
+            if (m_geometry.blocked_from(pyramid, near, far, opaque)) proof = kBlocked;
         }
         if (proof == kUnproven) continue;
         m_proof[std::size_t(i)] = proof;

@@ -113,15 +113,15 @@ void trial(int kind, double k, int i, std::mt19937_64& rng, Tally& t) {
         return true;
     };
     const glm::vec3 Af(A);
-    if (geo.blocked_from(Af, hull, 4, tol, far, nullptr)) {
+    if (geo.blocked_from(Pyramid(Af, hull, 4), tol, far, nullptr)) {
         ++t.blocked;
         EXPECT_TRUE(every(Af, true)) << "blocked_from: kind " << kind << " scale " << k;
     }
-    if (kind < 3 && !geo.may_block_from(Af, hull, 4)) {
+    if (kind < 3 && !geo.may_block_from(Pyramid(Af, hull, 4))) {
         ++t.clear;
         EXPECT_TRUE(every(Af, false)) << "may_block_from: kind " << kind << " scale " << k;
     }
-    if (kind == 3 && !geo.planes_may_block_from(Af, hull, 4)) {
+    if (kind == 3 && !geo.planes_may_block_from(Pyramid(Af, hull, 4))) {
         ++t.planes_clear;
         EXPECT_TRUE(every(Af, false)) << "planes_may_block_from: scale " << k;
     }
@@ -138,8 +138,10 @@ void trial(int kind, double k, int i, std::mt19937_64& rng, Tally& t) {
         glm::normalize(glm::dvec3(si.Ng) + 1.2 * glm::dvec3(u(rng), u(rng), u(rng)));
     rectangle(glm::dvec3(P) + 3.0 * k * up, up, k, rng, hull);
     const LeavingSurface from{0, si.Ng, hit_error(Af, h.t, geo.error_scale(0)), tol};
-    const bool clear = kind < 3 ? !geo.may_block_from(P, hull, 4, &from)
-                                : !geo.planes_may_block_from(P, hull, 4, &from);
+    const Pyramid up_there(P, hull, 4);
+    const int own = geo.leaves_for_good(from, up_there) ? 0 : -1;
+    const bool clear =
+        kind < 3 ? !geo.may_block_from(up_there, own) : !geo.planes_may_block_from(up_there, own);
     if (!clear) return;
     ++t.own;
     EXPECT_TRUE(every(P, false)) << "leaving its own surface: kind " << kind << " scale " << k;
@@ -173,17 +175,17 @@ TEST(ShadowProofs, BlockedOnlyByAnOpaqueSolidBetweenThePointAndTheLight) {
     const glm::vec3 light[4] = {
         {-0.2f, 5, -0.2f}, {0.2f, 5, -0.2f}, {0.2f, 5, 0.2f}, {-0.2f, 5, 0.2f}};
     const glm::vec3 below(0, -3, 0);
-    EXPECT_TRUE(geo.blocked_from(below, light, 4, 1e-3f, 0.999f, nullptr));
+    EXPECT_TRUE(geo.blocked_from(Pyramid(below, light, 4), 1e-3f, 0.999f, nullptr));
     const char opaque = 1, clear = 0;
-    EXPECT_TRUE(geo.blocked_from(below, light, 4, 1e-3f, 0.999f, &opaque));
-    EXPECT_FALSE(geo.blocked_from(below, light, 4, 1e-3f, 0.999f, &clear));
+    EXPECT_TRUE(geo.blocked_from(Pyramid(below, light, 4), 1e-3f, 0.999f, &opaque));
+    EXPECT_FALSE(geo.blocked_from(Pyramid(below, light, 4), 1e-3f, 0.999f, &clear));
     // The light between the ball and the point.
     const glm::vec3 near_light[4] = {
         {-0.2f, -2, -0.2f}, {0.2f, -2, -0.2f}, {0.2f, -2, 0.2f}, {-0.2f, -2, 0.2f}};
-    EXPECT_FALSE(geo.blocked_from(below, near_light, 4, 1e-3f, 0.999f, nullptr));
+    EXPECT_FALSE(geo.blocked_from(Pyramid(below, near_light, 4), 1e-3f, 0.999f, nullptr));
     // A light wider than the ball's shadow.
     const glm::vec3 wide[4] = {{-9, 5, -9}, {9, 5, -9}, {9, 5, 9}, {-9, 5, 9}};
-    EXPECT_FALSE(geo.blocked_from(below, wide, 4, 1e-3f, 0.999f, nullptr));
+    EXPECT_FALSE(geo.blocked_from(Pyramid(below, wide, 4), 1e-3f, 0.999f, nullptr));
 
     const std::unique_ptr<Shape> box =
         make("box", {{"min", glm::dvec3(-1, -1, -1)}, {"max", glm::dvec3(1, 1, 1)}},
@@ -194,8 +196,8 @@ TEST(ShadowProofs, BlockedOnlyByAnOpaqueSolidBetweenThePointAndTheLight) {
     const glm::vec3 inside[4] = {
         {-3, -0.1f, -0.1f}, {-3, 0.1f, -0.1f}, {-3, 0.1f, 0.1f}, {-3, -0.1f, 0.1f}};
     EXPECT_FALSE(boxed.occluded({3, 0, 0}, {-1, 0, 0}, 1e-3f, 5.99f));
-    EXPECT_FALSE(boxed.blocked_from({3, 0, 0}, inside, 4, 1e-3f, 0.999f, nullptr));
-    EXPECT_TRUE(boxed.blocked_from(below, light, 4, 1e-3f, 0.999f, nullptr));
+    EXPECT_FALSE(boxed.blocked_from(Pyramid({3, 0, 0}, inside, 4), 1e-3f, 0.999f, nullptr));
+    EXPECT_TRUE(boxed.blocked_from(Pyramid(below, light, 4), 1e-3f, 0.999f, nullptr));
 }
 
 }  // namespace
