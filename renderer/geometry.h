@@ -5,11 +5,14 @@
 // so no code here knows any particular shape. Queries are thread-safe after construction.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <embree3/rtcore.h>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -86,6 +89,16 @@ struct Pyramid {
     int count = 0;
     bool valid = false;
     Pyramid(const glm::vec3& from, const glm::vec3* ends, int count);
+    /// The least height of an end over the plane through the apex of unit normal n: every
+    /// ray is at least this long, and its ratio to `reach` bounds the sine of every ray's
+    /// elevation over that plane from below (a linear height over a convex distance, both at
+    /// their worst on an end).
+    double least_height(const glm::dvec3& n) const {
+        double h = INFINITY;
+        for (int i = 0; i < count; ++i)
+            h = std::min(h, glm::dot(n, edge[i]));
+        return h;
+    }
 };
 
 /// The surface a hit's shadow rays leave (Geometry::leaves_for_good): its object, outward

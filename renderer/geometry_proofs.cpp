@@ -176,12 +176,7 @@ bool Geometry::may_block_from(const Pyramid& p, int passed_over) const {
 // more than the point's error, so a convex solid (all below that plane) is never met again.
 bool Geometry::leaves_for_good(const LeavingSurface& from, const Pyramid& p) const {
     if (!m_convex[std::size_t(from.object)] || !p.valid) return false;
-    const glm::dvec3 n(from.Ng);
-    double rise = INFINITY;
-    for (int i = 0; i < p.count; ++i)
-        rise = std::min(rise, glm::dot(n, p.edge[i]));
-    // The height gained over the longest ray's length bounds every ray's elevation from below
-    // (a linear height over a convex distance, both at their worst on a corner).
+    const double rise = p.least_height(glm::dvec3(from.Ng));
     return double(from.tmin) * (rise / p.reach) > 2.0 * double(from.err) + 1e-4 * double(from.tmin);
 }
 

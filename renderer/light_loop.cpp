@@ -150,8 +150,8 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     take_rays<Seen>(sp, ls, lit, lit, n, count, bounded, seen);
 }
 
-// What gets through the rays of each hit `traced` (`count` each, in order), traced: ls[i]
-// scaled by it, lit[i] cleared where it is nothing.
+// For each hit `traced`, what gets through its rays (`count` each, in order, traced in
+// m_blocked): ls[i] scaled by it, lit[i] cleared where it is nothing.
 template <bool Seen>
 inline void Tracer::take_rays(const SurfacePoint* sp, LightSample* ls, char* lit,
                               const char* traced, int n, int count, bool bounded, glm::vec3* seen) {
@@ -182,7 +182,7 @@ inline void Tracer::take_rays(const SurfacePoint* sp, LightSample* ls, char* lit
 // shape (a floor point in full light), nothing through for one whose pyramid passes through a
 // ball inside an opaque object (a floor point in a sphere's umbra), the planes only for one
 // whose pyramid meets nothing else. False, having done nothing, for a light with no hull. Out
-// of line, so that the path of every other light stays as it was.
+// of line, so that every other light's path keeps its short loop.
 template <bool Seen>
 bool Tracer::shadow_proven(const Light& light, const LightBlock& block, int count,
                            const SurfacePoint* sp, LightSample* ls, char* lit, int n,
@@ -208,7 +208,7 @@ bool Tracer::shadow_proven(const Light& light, const LightBlock& block, int coun
 
 // The hits prove_hits settled without rays: one in full light receives its rays' weights
 // summed in their order, as the loop over traced rays sums them; one blocked, nothing. Out of
-// line, so that the loop of every other light stays as it was.
+// line, so that every other light's path keeps its short loop.
 template <bool Seen>
 void Tracer::settle_proven(const Light& light, const LightBlock& block, LightSample* ls, char* lit,
                            int n, int count, glm::vec3* seen) {
@@ -248,15 +248,11 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
     for (int i = 0; i < n; ++i) {
         if (!lit[i]) continue;
         const SurfacePoint& at = sp[i];
-        // The least height of the hull over the tangent plane (which no ray is shorter than)
-        // and its farthest corner: their ratio bounds the sine of every ray's elevation from
-        // below (a linear height over a convex distance, both at their worst on a corner).
+        // The hull's least height over the tangent plane: no ray is shorter, and over the
+        // farthest corner it bounds the sine of every ray's elevation.
         const Pyramid pyramid(at.P, hull, corners);
         if (!pyramid.valid) continue;
-        const glm::dvec3 Ng(at.Ng);
-        double rise = INFINITY;
-        for (int c = 0; c < corners; ++c)
-            rise = std::min(rise, glm::dot(Ng, pyramid.edge[c]));
+        const double rise = pyramid.least_height(glm::dvec3(at.Ng));
         const double reach = pyramid.reach;
         // Every ray POV-Ray's own, from the point at the shadow tolerance (leave's first
         // case); or every ray still from the point, its nearest hit at most kSkipReach
@@ -285,10 +281,10 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
         if (proof == kUnproven) continue;
         m_proof[std::size_t(i)] = proof;
         any = true;
-        if (proof == kPlanesOnly) continue;
+        (proof == kBlocked ? m_count.blocked : m_count.skipped) += std::uint64_t(count);
+        if (proof == kPlanesOnly) continue;  // its rays are written, and counted then
         m_traced[std::size_t(i)] = 0;
         m_count.shadow += std::uint64_t(count);
-        (proof == kBlocked ? m_count.blocked : m_count.skipped) += std::uint64_t(count);
     }
     return any ? 1 : 0;
 }
@@ -297,11 +293,9 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
 const std::vector<char>& Tracer::planes_only(int n, int count) {
     m_planes_only.clear();
     for (int i = 0; i < n; ++i)
-        if (m_traced[std::size_t(i)]) {
-            const bool planes = m_proof[std::size_t(i)] == kPlanesOnly;
-            m_planes_only.insert(m_planes_only.end(), std::size_t(count), char(planes));
-            if (planes) m_count.skipped += std::uint64_t(count);
-        }
+        if (m_traced[std::size_t(i)])
+            m_planes_only.insert(m_planes_only.end(), std::size_t(count),
+                                 char(m_proof[std::size_t(i)] == kPlanesOnly));
     return m_planes_only;
 }
 

@@ -90,7 +90,7 @@ struct RenderStats {
     /// either. Exact; 0 with specialisation off.
     std::uint64_t shadow_rays_skipped = 0;
     /// Of shadow_rays, those known blocked without being traced: an area light's rays from a
-    /// hit whose cone towards its rectangle passes through a ball inside an opaque object
+    /// hit whose pyramid towards its rectangle passes through a ball inside an opaque object
     /// (Geometry::blocked_from). Exact; 0 with specialisation off.
     std::uint64_t shadow_rays_blocked = 0;
     RenderPlan plan;

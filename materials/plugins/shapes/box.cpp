@@ -111,9 +111,9 @@ class BoxShape final : public Shape {
                q.z < m_max.z;
     }
 
-    // The largest ball of the box in object space, carried by the placement's least stretch.
     bool convex() const override { return true; }
 
+    // The largest ball of the box in object space, carried by the placement's least stretch.
     SolidBall solid_ball() const override {
         const glm::dvec3 half = 0.5 * (m_max - m_min);
         return {to_render().point(0.5 * (m_min + m_max)),
