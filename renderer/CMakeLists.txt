@@ -6,6 +6,7 @@ add_library(specula_renderer SHARED
   compile.cpp
   environment.cpp
   geometry.cpp
+  geometry_crossings.cpp
   geometry_proofs.cpp
   image_memory.cpp
   light_loop.cpp

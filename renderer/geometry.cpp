@@ -39,6 +39,31 @@ void user_bounds(const RTCBoundsFunctionArguments* a) {
     *a->bounds_o = {lo(b.lo.x), lo(b.lo.y), lo(b.lo.z), 0, hi(b.hi.x), hi(b.hi.y), hi(b.hi.z), 0};
 }
 
+// Whether a search with a filter (Geometry::crossings) takes the user shape's hit at t: the
+// filter sees it as Embree's own shapes' hits, on a one-ray copy of lane i.
+bool filter_takes(const RTCIntersectFunctionNArguments* a, RTCRayN* ray, unsigned i, float t,
+                  const glm::vec3& Ng) {
+    RTCRayHit one{};
+    one.ray.org_x = RTCRayN_org_x(ray, a->N, i);
+    one.ray.org_y = RTCRayN_org_y(ray, a->N, i);
+    one.ray.org_z = RTCRayN_org_z(ray, a->N, i);
+    one.ray.dir_x = RTCRayN_dir_x(ray, a->N, i);
+    one.ray.dir_y = RTCRayN_dir_y(ray, a->N, i);
+    one.ray.dir_z = RTCRayN_dir_z(ray, a->N, i);
+    one.ray.tnear = RTCRayN_tnear(ray, a->N, i);
+    one.ray.tfar = t;
+    one.hit = {Ng.x, Ng.y, Ng.z, 0.0f, 0.0f, a->primID, a->geomID, {a->context->instID[0]}};
+    int valid = -1;
+    const RTCFilterFunctionNArguments f{&valid,
+                                        a->geometryUserPtr,
+                                        a->context,
+                                        reinterpret_cast<RTCRayN*>(&one.ray),
+                                        reinterpret_cast<RTCHitN*>(&one.hit),
+                                        1};
+    rtcFilterIntersection(a, &f);
+    return valid != 0;
+}
+
 void user_intersect(const RTCIntersectFunctionNArguments* a) {
     const auto* shape = static_cast<const Shape*>(a->geometryUserPtr);
     RTCRayN* ray = RTCRayHitN_RayN(a->rayhit, a->N);
@@ -51,9 +76,20 @@ void user_intersect(const RTCIntersectFunctionNArguments* a) {
                           RTCRayN_dir_z(ray, a->N, i));
         float t;
         glm::vec3 Ng;
-        if (!shape->intersect(a->primID, o, d, RTCRayN_tnear(ray, a->N, i),
-                              RTCRayN_tfar(ray, a->N, i), t, Ng))
-            continue;
+        const float tfar = RTCRayN_tfar(ray, a->N, i);
+        if (!shape->intersect(a->primID, o, d, RTCRayN_tnear(ray, a->N, i), tfar, t, Ng)) continue;
+        // Under a filter, each of the shape's hits in turn until one is taken, as Embree
+        // offers both of a sphere's. The next is sought past t's float, which may lie short
+        // of the root it rounds.
+        if (a->context->filter) {
+            bool taken = filter_takes(a, ray, i, t, Ng);
+            for (int more = 0; !taken && more < 16; ++more) {
+                if (!shape->intersect(a->primID, o, d, std::nextafter(t, INFINITY), tfar, t, Ng))
+                    break;
+                taken = filter_takes(a, ray, i, t, Ng);
+            }
+            if (!taken) continue;
+        }
         RTCRayN_tfar(ray, a->N, i) = t;
         RTCHitN_Ng_x(hit, a->N, i) = Ng.x;
         RTCHitN_Ng_y(hit, a->N, i) = Ng.y;
@@ -66,6 +102,31 @@ void user_intersect(const RTCIntersectFunctionNArguments* a) {
     }
 }
 
+// Whether an occlusion search with a filter (Geometry::occluded_crossings) takes the user
+// shape's hit at t on lane i: the filter sees the lane's ray with that t, as Embree's own
+// shapes' hits.
+bool filter_takes(const RTCOccludedFunctionNArguments* a, unsigned i, float t,
+                  const glm::vec3& Ng) {
+    constexpr unsigned kMaxLanes = 16;
+    alignas(64) float hit[8 * kMaxLanes] = {};  // RTCHitN's eight arrays of N
+    auto* h = reinterpret_cast<RTCHitN*>(hit);
+    RTCHitN_Ng_x(h, a->N, i) = Ng.x;
+    RTCHitN_Ng_y(h, a->N, i) = Ng.y;
+    RTCHitN_Ng_z(h, a->N, i) = Ng.z;
+    RTCHitN_primID(h, a->N, i) = a->primID;
+    RTCHitN_geomID(h, a->N, i) = a->geomID;
+    RTCHitN_instID(h, a->N, i, 0) = a->context->instID[0];
+    int valid[kMaxLanes] = {};
+    valid[i] = -1;
+    float& tfar = RTCRayN_tfar(a->ray, a->N, i);
+    const float before = tfar;
+    tfar = t;
+    const RTCFilterFunctionNArguments f{valid, a->geometryUserPtr, a->context, a->ray, h, a->N};
+    rtcFilterOcclusion(a, &f);
+    tfar = before;
+    return valid[i] != 0;
+}
+
 void user_occluded(const RTCOccludedFunctionNArguments* a) {
     const auto* shape = static_cast<const Shape*>(a->geometryUserPtr);
     for (unsigned i = 0; i < a->N; ++i) {
@@ -76,9 +137,20 @@ void user_occluded(const RTCOccludedFunctionNArguments* a) {
                           RTCRayN_dir_z(a->ray, a->N, i));
         float t;
         glm::vec3 Ng;
-        if (shape->intersect(a->primID, o, d, RTCRayN_tnear(a->ray, a->N, i),
-                             RTCRayN_tfar(a->ray, a->N, i), t, Ng))
-            RTCRayN_tfar(a->ray, a->N, i) = -INFINITY;  // Embree's "occluded"
+        const float tfar = RTCRayN_tfar(a->ray, a->N, i);
+        if (!shape->intersect(a->primID, o, d, RTCRayN_tnear(a->ray, a->N, i), tfar, t, Ng))
+            continue;
+        // Under a filter, each hit in turn until one is taken, as for intersection.
+        if (a->context->filter && a->N <= 16) {
+            bool taken = filter_takes(a, i, t, Ng);
+            for (int more = 0; !taken && more < 16; ++more) {
+                if (!shape->intersect(a->primID, o, d, std::nextafter(t, INFINITY), tfar, t, Ng))
+                    break;
+                taken = filter_takes(a, i, t, Ng);
+            }
+            if (!taken) continue;
+        }
+        RTCRayN_tfar(a->ray, a->N, i) = -INFINITY;  // Embree's "occluded"
     }
 }
 
@@ -188,6 +260,8 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
     m_device = shared_device();
     m_scene = rtcNewScene(m_device);
     rtcSetSceneBuildQuality(m_scene, RTC_BUILD_QUALITY_HIGH);
+    // Geometry::crossings searches with a filter of its own; no other search sets one.
+    rtcSetSceneFlags(m_scene, RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
     try {
         for (std::size_t i = 0; i < shapes.size(); ++i) {
             EmbreeSink sink(*this, int(i));
@@ -232,30 +306,6 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
 Geometry::~Geometry() {
     if (m_scene) rtcReleaseScene(m_scene);
 }
-
-namespace {
-
-// One packet's lanes from rays [first, first + n) of the batch; lanes past n are switched off.
-template <class Packet>
-void load_packet(const RayBatch& rays, int first, int n, Packet& p, int* valid) {
-    for (int k = 0; k < RayBatch::kPacket; ++k) {
-        const int i = first + std::min(k, n - 1);  // idle lanes repeat a live ray, unused
-        valid[k] = k < n ? -1 : 0;
-        p.org_x[k] = rays.o[std::size_t(i)].x;
-        p.org_y[k] = rays.o[std::size_t(i)].y;
-        p.org_z[k] = rays.o[std::size_t(i)].z;
-        p.dir_x[k] = rays.d[std::size_t(i)].x;
-        p.dir_y[k] = rays.d[std::size_t(i)].y;
-        p.dir_z[k] = rays.d[std::size_t(i)].z;
-        p.tnear[k] = rays.tmin[std::size_t(i)];
-        p.tfar[k] = rays.tmax[std::size_t(i)];
-        p.mask[k] = 0xFFFFFFFFu;
-        p.time[k] = 0.0f;
-        p.flags[k] = 0;
-    }
-}
-
-}  // namespace
 
 void Geometry::intersect(const RayBatch& rays, HitBatch& out) const {
     const int n = rays.size();
@@ -406,30 +456,11 @@ bool Geometry::intersect(const glm::vec3& o, const glm::vec3& d, float tmin, flo
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh{};
-    rh.ray.org_x = o.x;
-    rh.ray.org_y = o.y;
-    rh.ray.org_z = o.z;
-    rh.ray.dir_x = d.x;
-    rh.ray.dir_y = d.y;
-    rh.ray.dir_z = d.z;
-    rh.ray.tnear = tmin;
-    rh.ray.tfar = tmax;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    one_ray(o, d, tmin, tmax, rh);
     rtcIntersect1(m_scene, &ctx, &rh);
-
-    bool found = false;
     hit.o = o;
     hit.d = d;
-    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-        found = true;
-        hit.t = rh.ray.tfar;
-        hit.object = decoded_object(rh.hit.geomID);
-        hit.prim = rh.hit.primID;
-        hit.bary = {rh.hit.u, rh.hit.v};
-        hit.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
-    }
-    return nearer_plane(o, d, tmin, tmax, found, hit);
+    return nearer_plane(o, d, tmin, tmax, took_hit(rh, hit), hit);
 }
 
 bool Geometry::occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const {

@@ -72,10 +72,51 @@ struct RayBatch {
     }
 };
 
+/// One Embree packet's lanes from rays [first, first + n) of the batch; lanes past n are
+/// switched off (valid 0).
+template <class Packet>
+void load_packet(const RayBatch& rays, int first, int n, Packet& p, int* valid) {
+    for (int k = 0; k < RayBatch::kPacket; ++k) {
+        const int i = first + std::min(k, n - 1);  // idle lanes repeat a live ray, unused
+        valid[k] = k < n ? -1 : 0;
+        p.org_x[k] = rays.o[std::size_t(i)].x;
+        p.org_y[k] = rays.o[std::size_t(i)].y;
+        p.org_z[k] = rays.o[std::size_t(i)].z;
+        p.dir_x[k] = rays.d[std::size_t(i)].x;
+        p.dir_y[k] = rays.d[std::size_t(i)].y;
+        p.dir_z[k] = rays.d[std::size_t(i)].z;
+        p.tnear[k] = rays.tmin[std::size_t(i)];
+        p.tfar[k] = rays.tmax[std::size_t(i)];
+        p.mask[k] = 0xFFFFFFFFu;
+        p.time[k] = 0.0f;
+        p.flags[k] = 0;
+    }
+}
+
 /// The nearest hits of a RayBatch: hit[i] answers ray i, found[i] false when it escaped.
 struct HitBatch {
     std::vector<Hit> hit;
     std::vector<char> found;
+};
+
+/// The surfaces one shadow ray crosses (Geometry::crossings): those of objects that may let
+/// light through, in no particular order, and the nearest of an opaque one, where it stops.
+struct Crossings {
+    static constexpr int kMax = 64;  // see-through crossings kept; more: the caller steps
+    std::vector<Hit> hits;
+    Hit stop;
+    bool stopped = false;
+};
+
+/// What Geometry::occluded_crossings keeps of the rays of a batch that cross only
+/// see-through surfaces: ray i's hits[i * kPerRay, + count[i]), in no particular order, with
+/// o and d unset. kCrossed is such a ray's answer; kBlocked one that met an opaque object or
+/// more crossings than it keeps, which the caller asks again (Geometry::crossings).
+struct CrossingBatch {
+    static constexpr int kPerRay = 4;
+    static constexpr char kBlocked = 1, kCrossed = 2;
+    std::vector<unsigned char> count;
+    std::vector<Hit> hits;
 };
 
 /// The segments from an apex to the convex hull of up to four ends (an area light's rays
@@ -124,6 +165,19 @@ class Geometry {
     /// bounded shape is in the way).
     bool intersect(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, Hit& hit,
                    bool bounded = true) const;
+    /// In one search, every surface the ray meets in (tmin, tmax) up to the nearest of an
+    /// object marked `opaque` (out.stop, when out.stopped). False when more than
+    /// Crossings::kMax others lie before it (out then holds some of them). `bounded` as for
+    /// intersect.
+    bool crossings(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax,
+                   const char* opaque, bool bounded, Crossings& out) const;
+    /// `occluded` for every ray of the batch, through 8-wide packets, with what each ray
+    /// crosses of the objects not marked `opaque` kept (`kept`) where that is all it meets:
+    /// out[i] 0 (nothing in the way), CrossingBatch::kBlocked or kCrossed. `planes_only`:
+    /// null, or per ray as for occluded.
+    void occluded_crossings(const RayBatch& rays, std::vector<char>& out,
+                            const std::vector<char>* planes_only, const char* opaque,
+                            CrossingBatch& kept) const;
     /// Any hit in (tmin, tmax).
     bool occluded(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;
     /// `intersect` for every ray of the batch, through 8-wide packets.
@@ -172,7 +226,33 @@ class Geometry {
 
   private:
     friend class EmbreeSink;
+    friend struct CrossingSearch;
+    friend struct PacketCrossingSearch;
     int decoded_object(unsigned geom) const;
+    // A single ray for Embree, no hit yet; the hit it found, into `hit` (false: none).
+    // Inline: Geometry::intersect is on the hot path of every secondary ray.
+    static void one_ray(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax,
+                        RTCRayHit& rh) {
+        rh.ray.org_x = o.x;
+        rh.ray.org_y = o.y;
+        rh.ray.org_z = o.z;
+        rh.ray.dir_x = d.x;
+        rh.ray.dir_y = d.y;
+        rh.ray.dir_z = d.z;
+        rh.ray.tnear = tmin;
+        rh.ray.tfar = tmax;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    }
+    bool took_hit(const RTCRayHit& rh, Hit& hit) const {
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+        hit.t = rh.ray.tfar;
+        hit.object = decoded_object(rh.hit.geomID);
+        hit.prim = rh.hit.primID;
+        hit.bary = {rh.hit.u, rh.hit.v};
+        hit.Ng = {rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z};
+        return true;
+    }
     bool nearer_plane(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax, bool found,
                       Hit& hit) const;
     bool plane_blocks(const glm::vec3& o, const glm::vec3& d, float tmin, float tmax) const;

@@ -143,10 +143,14 @@ void Tracer::shadow(const Light& light, const SurfacePoint* sp, LightSample* ls,
     const bool bounded = !m_plan.specialized || m_geometry.may_block(m_shadow);
     if (!bounded) m_count.skipped += std::uint64_t(m_shadow.size());
     // Every ray first asks whether anything is in its way, in packets. Through transparent
-    // blockers only the rays that met something follow their crossings one by one: a ray that
-    // meets nothing lets everything through, as that search's first step finds.
+    // blockers that search keeps what each ray crosses of them; only a ray that met an opaque
+    // object, or more than it keeps, is searched again for its crossings.
     m_count.shadow += std::uint64_t(m_shadow.size());
-    m_geometry.occluded(m_shadow, m_blocked, bounded);
+    if (m_plan.transparent_shadows && bounded)
+        m_geometry.occluded_crossings(m_shadow, m_blocked, nullptr, m_scene.shadow_opaque.data(),
+                                      m_kept);
+    else
+        m_geometry.occluded(m_shadow, m_blocked, bounded);
     take_rays<Seen>(sp, ls, lit, lit, n, count, bounded, seen);
 }
 
@@ -161,12 +165,10 @@ inline void Tracer::take_rays(const SurfacePoint* sp, LightSample* ls, char* lit
         glm::vec3 visible(0.0f);
         for (int k = 0; k < count; ++k, ++ray) {
             const std::size_t j = std::size_t(ray);
-            const glm::vec3 through =
-                !m_blocked[j] ? glm::vec3(1.0f)
-                : m_plan.transparent_shadows
-                    ? transmittance({m_shadow.o[j], m_shadow.tmin[j]}, m_shadow.d[j], m_distance[j],
-                                    sp[i].P_error, bounded)
-                    : glm::vec3(0.0f);
+            const glm::vec3 through = !m_blocked[j] ? glm::vec3(1.0f)
+                                      : m_plan.transparent_shadows
+                                          ? let_through(ray, sp[i].P_error, bounded)
+                                          : glm::vec3(0.0f);
             visible += m_weight[j] * through;
         }
         if (!(max3(visible) > 0.0f))
@@ -200,7 +202,11 @@ bool Tracer::shadow_proven(const Light& light, const LightBlock& block, int coun
                          [](float w) { return w; });
     m_shadow.resize(rays);
     m_count.shadow += std::uint64_t(m_shadow.size());
-    m_geometry.occluded(m_shadow, m_blocked, planes_only(n, count));
+    if (m_plan.transparent_shadows)
+        m_geometry.occluded_crossings(m_shadow, m_blocked, &planes_only(n, count),
+                                      m_scene.shadow_opaque.data(), m_kept);
+    else
+        m_geometry.occluded(m_shadow, m_blocked, planes_only(n, count));
     settle_proven<Seen>(light, block, ls, lit, n, count, seen);
     take_rays<Seen>(sp, ls, lit, traced, n, count, true, seen);
     return true;
@@ -306,13 +312,6 @@ void Tracer::set_leaving(int ray, const SurfacePoint& at, const glm::vec3& dir, 
     m_shadow.set(ray, from.o, dir, from.tmin, tmax);
 }
 
-// How much light gets from the light to P along `dir`. Shadow rays start at the hit point
-// itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
-// position from counting as blockers. Transparent blockers filter the light at every surface
-// crossing and the search goes on from there, unrefracted (docs/povray-semantics.md 4). `bounded` false: no
-// bounded shape can be in the way (Geometry::may_block), only planes. `from` is the shadow
-// ray's start and `err` its error bound (renderer/offsets.h); each crossing's search goes on
-// from that crossing with its own.
 // POV-Ray's fake caustics at a transparent blocker of interior `m`: 1 + |N.D|^(45 caustics),
 // N the normal the surface (or layer) `shading` shades with: turned to the ray, smoothed,
 // bumped, as at a camera hit.
@@ -346,37 +345,120 @@ glm::vec3 Tracer::layers_let_through(const CompiledMaterial& m, const SurfacePoi
     return through;
 }
 
+// What crossing `hit` lets through, multiplied into `through`; false where it lets nothing
+// through. `run`: how far the ray ran since the last crossing (inside the solid it leaves
+// here, when it does). sp: the crossing's surface.
+bool Tracer::cross(const Hit& hit, const glm::vec3& dir, float run, SurfacePoint& sp,
+                   glm::vec3& through) const {
+    // Facets may make an opaque object's point transparent, or the reverse.
+    const bool faceted = m_plan.facets && m_scene.faceted(hit.object);
+    if (!faceted &&
+        !m_scene.materials[std::size_t(m_scene.object_material[std::size_t(hit.object)])].transmits)
+        return false;
+    // The blocker's own inputs at the crossing: its colour and filter may follow patterns.
+    // However small filter + transmit are, they pass their share: POV-Ray's bailout test
+    // there reads channels that never fall below it (docs/povray-semantics.md 4).
+    float record[kMaxRecord];
+    decode(hit, sp);
+    const CompiledMaterial& m = material(sp);
+    if (!m.transmits) return false;
+    if (!m.shadow_extras) [[likely]] {
+        prepare_surface(m, sp, record, 1.0f);
+        through *= sp.transmission;
+    } else {
+        through *= layers_let_through(m, sp, dir);
+    }
+    // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
+    if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]
+        through *= fade_factor(m.fade, run);
+    return true;
+}
+
+// How much light gets from the light to P along `dir`. Shadow rays start at the hit point
+// itself, as POV-Ray's; the tolerance at both ends keeps the surface and the light's own
+// position from counting as blockers. Transparent blockers filter the light at every surface
+// crossing and the search goes on from there, unrefracted (docs/povray-semantics.md 4).
+// `bounded` false: no bounded shape can be in the way (Geometry::may_block), only planes.
+// `from` is the shadow ray's start and `err` its error bound (renderer/offsets.h); each
+// crossing's search goes on from that crossing with its own.
+// One search finds every crossing (Geometry::crossings); they are taken in order, each as a
+// search from the last would take it: past that crossing's tolerance and short of the
+// light's. Where that search would not be the same ray (it leaves off the point) or would
+// look past where this one stopped, the rest is searched step by step.
 glm::vec3 Tracer::transmittance(Departure from, const glm::vec3& dir, float distance, float err,
                                 bool bounded) {
+    if (!m_geometry.crossings(from.o, dir, from.tmin, m_tol.shadow_end(distance, err),
+                              m_scene.shadow_opaque.data(), bounded, m_crossings))
+        return transmittance_stepwise(from, dir, distance, err, bounded);
+    return walk_crossings(from, dir, distance, err, bounded);
+}
+
+// What gets through to shadow ray `ray` of the batch, which its packet search found blocked
+// or crossing (Geometry::occluded_crossings); `err`: its point's error bound.
+glm::vec3 Tracer::let_through(int ray, float err, bool bounded) {
+    const std::size_t j = std::size_t(ray);
+    if (m_blocked[j] != CrossingBatch::kCrossed)
+        return transmittance({m_shadow.o[j], m_shadow.tmin[j]}, m_shadow.d[j], m_distance[j], err,
+                             bounded);
+    // From the crossings the packet kept: every surface the ray meets, none opaque.
+    const auto first = m_kept.hits.begin() + std::ptrdiff_t(j * CrossingBatch::kPerRay);
+    m_crossings.hits.assign(first, first + m_kept.count[j]);
+    for (Hit& h : m_crossings.hits) {
+        h.o = m_shadow.o[j];
+        h.d = m_shadow.d[j];
+    }
+    m_crossings.stopped = false;
+    return walk_crossings({m_shadow.o[j], m_shadow.tmin[j]}, m_shadow.d[j], m_distance[j], err,
+                          bounded);
+}
+
+// What gets through m_crossings (one search's, transmittance): see above.
+glm::vec3 Tracer::walk_crossings(Departure from, const glm::vec3& dir, float distance, float err,
+                                 bool bounded) {
+    Crossings& c = m_crossings;
+    // Few crossings, nearly sorted: insertion.
+    for (std::size_t k = 1; k < c.hits.size(); ++k)
+        for (std::size_t j = k; j > 0 && c.hits[j].t < c.hits[j - 1].t; --j)
+            std::swap(c.hits[j], c.hits[j - 1]);
+    if (c.stopped) c.hits.push_back(c.stop);
     glm::vec3 through(1.0f);
-    for (int crossings = 0; crossings < 64; ++crossings) {
+    float at = 0.0f;  // where the search from the last crossing starts, along the ray
+    int crossed = 0;
+    for (std::size_t k = 0; k < c.hits.size(); ++k) {
+        const Hit& hit = c.hits[k];
+        const float run = hit.t - at;
+        if (!(run > from.tmin)) {
+            // Within the last crossing's tolerance, as that search would not see it; past an
+            // opaque one, this search saw nothing.
+            if (c.stopped && k + 1 == c.hits.size())
+                return through * transmittance_stepwise(from, dir, distance, err, bounded);
+            continue;
+        }
+        if (!(run < m_tol.shadow_end(distance, err))) break;
+        SurfacePoint sp;
+        if (!cross(hit, dir, run, sp, through)) return glm::vec3(0.0f);
+        if (++crossed == Crossings::kMax) return glm::vec3(0.0f);  // as the stepwise search
+        from = RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.shadow);
+        err = sp.P_error;
+        distance -= run;
+        at = hit.t;
+        if (from.o != sp.P)
+            return through * transmittance_stepwise(from, dir, distance, err, bounded);
+    }
+    return through;
+}
+
+// The same search one crossing at a time, each from the last (POV-Ray's own way).
+glm::vec3 Tracer::transmittance_stepwise(Departure from, const glm::vec3& dir, float distance,
+                                         float err, bool bounded) {
+    glm::vec3 through(1.0f);
+    for (int crossings = 0; crossings < Crossings::kMax; ++crossings) {
         Hit hit;
         if (!m_geometry.intersect(from.o, dir, from.tmin, m_tol.shadow_end(distance, err), hit,
                                   bounded))
             return through;
-        // Facets may make an opaque object's point transparent, or the reverse.
-        const bool faceted = m_plan.facets && m_scene.faceted(hit.object);
-        if (!faceted &&
-            !m_scene.materials[std::size_t(m_scene.object_material[std::size_t(hit.object)])]
-                 .transmits)
-            return glm::vec3(0.0f);
-        // The blocker's own inputs at the crossing: its colour and filter may follow patterns.
-        // However small filter + transmit are, they pass their share: POV-Ray's bailout test
-        // there reads channels that never fall below it (docs/povray-semantics.md 4).
         SurfacePoint sp;
-        float record[kMaxRecord];
-        decode(hit, sp);
-        const CompiledMaterial& m = material(sp);
-        if (!m.transmits) return glm::vec3(0.0f);
-        if (!m.shadow_extras) [[likely]] {
-            prepare_surface(m, sp, record, 1.0f);
-            through *= sp.transmission;
-        } else {
-            through *= layers_let_through(m, sp, dir);
-        }
-        // Leaving a fading solid: the segment ran inside it (POV-Ray: for fade_power > 0 only).
-        if (m.fade.on_shadows() && glm::dot(dir, sp.Ng) > 0.0f) [[unlikely]]
-            through *= fade_factor(m.fade, hit.t);
+        if (!cross(hit, dir, hit.t, sp, through)) return glm::vec3(0.0f);
         from = RayTolerances::leave(sp.P, sp.Ng, sp.P_error, dir, m_tol.shadow);
         err = sp.P_error;
         distance -= hit.t;

@@ -259,6 +259,13 @@ class SPECULA_RENDERER_INTERNAL Tracer {
                                          glm::vec3* seen);
     [[gnu::noinline]] glm::vec3 transmittance(Departure from, const glm::vec3& dir, float distance,
                                               float err, bool bounded);
+    [[gnu::noinline]] glm::vec3 let_through(int ray, float err, bool bounded);
+    glm::vec3 walk_crossings(Departure from, const glm::vec3& dir, float distance, float err,
+                             bool bounded);
+    glm::vec3 transmittance_stepwise(Departure from, const glm::vec3& dir, float distance,
+                                     float err, bool bounded);
+    bool cross(const Hit& hit, const glm::vec3& dir, float run, SurfacePoint& sp,
+               glm::vec3& through) const;
     [[gnu::noinline]] float caustic_gain(const CompiledMaterial& m, const CompiledMaterial& shading,
                                          SurfacePoint& sp, const glm::vec3& dir) const;
     [[gnu::noinline]] glm::vec3 layers_let_through(const CompiledMaterial& m,
@@ -293,6 +300,8 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     std::vector<char> m_ref_lit;
     std::vector<glm::vec3> m_visible;
     RayBatch m_shadow;
+    Crossings m_crossings;  // one blocked shadow ray's (transmittance)
+    CrossingBatch m_kept;   // what the batch's shadow rays crossed (occluded_crossings)
     ScratchVector<float> m_weight, m_distance;
     int m_reflected = 0;  // mirror reflections on the path being traced (environment maps)
     // The deferred secondary hits (trace_camera): on while a tile's ray tree is walked; the
