@@ -280,6 +280,7 @@ Geometry::Geometry(const std::vector<const Shape*>& shapes, std::string source)
                 if (ball.radius > 0.0) m_blockers.push_back({ball, b, int(i)});
             }
             m_convex.push_back(shapes[i]->convex());
+            m_solid.push_back(ball);
         }
         for (const PlaneF& p : m_planes)
             m_extent = std::max(m_extent, double(std::abs(p.offset)));

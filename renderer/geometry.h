@@ -210,6 +210,13 @@ class Geometry {
     /// far above float rounding: an area light's rays from a point in the umbra of a ball, or
     /// of a box.
     bool blocked_from(const Pyramid& p, float near, float far, const char* opaque) const;
+    /// True proves that every segment of `p`, from a point of `from`'s own surface (the apex),
+    /// goes into that object, a sphere, and meets its surface once more, farther than
+    /// 2 kSkipReach from.tmin from the apex and more than twice the far end's tolerance (the
+    /// larger of from.tmin and the reach's share kHitError plus from.err) from the end: a
+    /// shadow ray from a glass sphere's far side crosses its own surface, once, on its way
+    /// to an area light beyond.
+    bool crosses_own_once(const LeavingSurface& from, const Pyramid& p) const;
     /// Whether a plane may meet a segment of `p`: false proves that every plane leaves the
     /// pyramid on one side, with a margin far above float rounding, or is object
     /// `passed_over` (as may_block_from).
@@ -287,6 +294,7 @@ class Geometry {
     };
     std::vector<Blocker> m_blockers;  // the shapes with a solid ball, for blocked_from
     std::vector<char> m_convex;       // per object, Shape::convex
+    std::vector<SolidBall> m_solid;   // per object, Shape::solid_ball
     bool m_unbounded = false;         // a shape with no bounds that is not a plane
     double m_extent = 0.0;
 };

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "renderer/geometry.h"
+#include "renderer/offsets.h"
 
 namespace specula {
 
@@ -178,6 +179,37 @@ bool Geometry::leaves_for_good(const LeavingSurface& from, const Pyramid& p) con
     if (!m_convex[std::size_t(from.object)] || !p.valid) return false;
     const double rise = p.least_height(glm::dvec3(from.Ng));
     return double(from.tmin) * (rise / p.reach) > 2.0 * double(from.err) + 1e-4 * double(from.tmin);
+}
+
+bool Geometry::crosses_own_once(const LeavingSurface& from, const Pyramid& p) const {
+    const SolidBall& b = m_solid[std::size_t(from.object)];
+    if (!b.whole || !p.valid || p.count < 3) return false;
+    const glm::dvec3 w = p.apex - b.centre;
+    const double R = glm::length(w);
+    // A thousand times the float intersectors' error, as blocked_from's.
+    const double slop = 1e-3 * (R + b.radius + p.reach) + 1e-6;
+    if (!(std::abs(R - b.radius) < slop)) return false;  // the apex on the sphere
+    // Every end lies `depth` or more below the tangent plane at the apex, so every ray's
+    // cosine to the inward normal is at least depth / reach (a linear height over a convex
+    // distance, both at their worst on an end), and its chord twice that times the radius.
+    const glm::dvec3 in = -w / R;
+    const double depth = p.least_height(in);
+    if (!(depth > 0.0)) return false;
+    const double chord = 2.0 * R * depth / p.reach - slop;
+    if (!(chord > 2.0 * double(kSkipReach) * double(from.tmin))) return false;
+    // How far every end lies beyond the sphere along u (any unit vector; the ends' normal,
+    // turned away from the centre): (E - X).u >= (E - C).u - radius for X on the sphere, and
+    // the hull's least (E - C).u is an end's, so every ray leaves the surface at least `gap`
+    // short of its end.
+    glm::dvec3 u = glm::normalize(glm::cross(p.end[1] - p.end[0], p.end[p.count - 1] - p.end[0]));
+    if (glm::dot(p.end[0] - b.centre, u) < 0.0) u = -u;
+    double gap = INFINITY;
+    for (int i = 0; i < p.count; ++i)
+        gap = std::min(gap, glm::dot(p.end[i] - b.centre, u));
+    gap -= b.radius + slop;
+    const double end_tolerance =
+        std::max(double(from.tmin), p.reach * double(kHitError) + double(from.err));
+    return gap > 2.0 * end_tolerance;
 }
 
 bool Geometry::blocked_from(const Pyramid& p, float near, float far, const char* opaque) const {

@@ -213,7 +213,8 @@ bool Tracer::shadow_proven(const Light& light, const LightBlock& block, int coun
 }
 
 // The hits prove_hits settled without rays: one in full light receives its rays' weights
-// summed in their order, as the loop over traced rays sums them; one blocked, nothing. Out of
+// summed in their order, as the loop over traced rays sums them; one blocked, nothing; one
+// whose rays cross only its own surface, their weights times what it lets through. Out of
 // line, so that every other light's path keeps its short loop.
 template <bool Seen>
 void Tracer::settle_proven(const Light& light, const LightBlock& block, LightSample* ls, char* lit,
@@ -224,16 +225,58 @@ void Tracer::settle_proven(const Light& light, const LightBlock& block, LightSam
         const float w = float(light.shadow_ray_weight(k));
         full += block.rays ? w * float(block.blocks) : w;
     }
-    for (int i = 0; i < n; ++i) {
-        const HitProof proof = HitProof(m_proof[std::size_t(i)]);
-        if (!lit[i] || (proof != kClear && proof != kBlocked)) continue;
-        const glm::vec3 visible(proof == kClear ? full : 0.0f);
+    const auto settle = [&](int i, const glm::vec3& visible) {
         if (!(max3(visible) > 0.0f))
             lit[i] = false;
         else
             ls[i].Il *= visible;
         if constexpr (Seen) seen[i] = visible;
+    };
+    for (int i = 0; i < n; ++i) {
+        const HitProof proof = HitProof(m_proof[std::size_t(i)]);
+        if (!lit[i] || (proof != kClear && proof != kBlocked)) continue;
+        settle(i, glm::vec3(proof == kClear ? full : 0.0f));
     }
+    // A pass of their own, so that the common loop above stays as short as it was.
+    if (!m_through_own) return;
+    for (int i = 0; i < n; ++i)
+        if (lit[i] && m_proof[std::size_t(i)] == kThroughOwn)
+            settle(i, through_own(light, block, m_through[std::size_t(i)]));
+}
+
+// What a hit proven kThroughOwn receives: each ray's weight times what its own surface lets
+// through, summed in the rays' order, as the loop over traced rays sums them.
+glm::vec3 Tracer::through_own(const Light& light, const LightBlock& block,
+                              const glm::vec3& through) const {
+    glm::vec3 visible(0.0f);
+    const int count = block.rays ? int(block.rays->size()) : light.shadow_ray_count();
+    for (int q = 0; q < count; ++q) {
+        const int k = block.rays ? (*block.rays)[std::size_t(q)] : q;
+        const float w = float(light.shadow_ray_weight(k));
+        visible += (block.rays ? w * float(block.blocks) : w) * through;
+    }
+    return visible;
+}
+
+// Whether every ray of `p`, from hit `at`, crosses only its own surface, once, and what that
+// lets through (the caller has transparent shadows on): a see-through sphere of constant
+// inputs, with no layers, caustics, fading or facets (what the crossing's search would take:
+// Tracer::cross), whose far side the rays leave by (Geometry::crosses_own_once), with no
+// other shape or plane in their way.
+bool Tracer::crosses_own(const SurfacePoint& at, const LeavingSurface& from, const Pyramid& p,
+                         glm::vec3& through) const {
+    if (m_plan.facets && m_scene.faceted(at.object)) return false;
+    const CompiledMaterial& m = material(at);
+    if (!m.transmits || !m.bindings.empty() || m.shadow_extras || m.fade.on_shadows()) return false;
+    if (!m_geometry.crosses_own_once(from, p) || m_geometry.may_block_from(p, at.object) ||
+        m_geometry.planes_may_block_from(p, at.object))
+        return false;
+    SurfacePoint sp;
+    static_cast<SurfaceInteraction&>(sp) = static_cast<const SurfaceInteraction&>(at);
+    float record[kMaxRecord];
+    prepare_surface(m, sp, record, 1.0f);
+    through = sp.transmission;
+    return true;
 }
 
 // Sets m_proof[i] for each lit hit from what Geometry proves of the pyramid from its point
@@ -248,6 +291,8 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
     if (corners == 0) return -1;
     m_proof.assign(std::size_t(n), kUnproven);
     m_traced.assign(lit, lit + n);
+    if (int(m_through.size()) < n) m_through.resize(std::size_t(n));
+    m_through_own = false;
     // Through transparent blockers only an opaque object's ball proves a ray blocked.
     const char* opaque = m_plan.transparent_shadows ? m_scene.shadow_opaque.data() : nullptr;
     bool any = false;
@@ -283,6 +328,10 @@ int Tracer::prove_hits(const Light& light, const SurfacePoint* sp, const char* l
                                1e-6;
             const float near = common ? m_tol.shadow : kSkipReach * m_tol.shadow;
             if (m_geometry.blocked_from(pyramid, near, far, opaque)) proof = kBlocked;
+        } else if (rise < 0.0 && m_plan.transparent_shadows &&
+                   crosses_own(at, from, pyramid, m_through[std::size_t(i)])) {
+            proof = kThroughOwn;
+            m_through_own = true;
         }
         if (proof == kUnproven) continue;
         m_proof[std::size_t(i)] = proof;

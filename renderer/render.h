@@ -87,7 +87,8 @@ struct RenderStats {
     /// whose cone meets no bounded shape (Geometry::may_block) test the planes only, and so do
     /// an area light's rays from a hit whose pyramid towards its rectangle meets none
     /// (Geometry::may_block_from), which are not even written when no plane can meet them
-    /// either. Exact; 0 with specialisation off.
+    /// either, nor those from a see-through sphere's surface that cross only that surface
+    /// again (Geometry::crosses_own_once). Exact; 0 with specialisation off.
     std::uint64_t shadow_rays_skipped = 0;
     /// Of shadow_rays, those known blocked without being traced: an area light's rays from a
     /// hit whose pyramid towards its rectangle passes through a ball inside an opaque object

@@ -246,6 +246,10 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     [[gnu::noinline]] int prove_hits(const Light& light, const SurfacePoint* sp, const char* lit,
                                      int n, int count);
     const std::vector<char>& planes_only(int n, int count);
+    [[gnu::noinline]] bool crosses_own(const SurfacePoint& at, const LeavingSurface& from,
+                                       const Pyramid& p, glm::vec3& through) const;
+    [[gnu::noinline]] glm::vec3 through_own(const Light& light, const LightBlock& block,
+                                            const glm::vec3& through) const;
     template <bool Seen>
     void take_rays(const SurfacePoint* sp, LightSample* ls, char* lit, const char* traced, int n,
                    int count, bool bounded, glm::vec3* seen);
@@ -288,10 +292,13 @@ class SPECULA_RENDERER_INTERNAL Tracer {
     std::vector<LightSample> m_samples;  // one light's sample at each point of a batch
     std::vector<char> m_lit, m_blocked;  // whether that light lights it; each shadow ray's
     // What is proven of a hit's shadow rays towards an area light before they are written.
-    enum HitProof : char { kUnproven, kPlanesOnly, kClear, kBlocked };
-    std::vector<char> m_proof;        // per hit of the batch, a HitProof (prove_hits)
-    std::vector<char> m_traced;       // per hit, whether its rays are written
-    std::vector<char> m_planes_only;  // per ray written, its hit's kPlanesOnly
+    // kThroughOwn: every ray crosses the hit's own see-through surface once, and nothing else.
+    enum HitProof : char { kUnproven, kPlanesOnly, kClear, kBlocked, kThroughOwn };
+    std::vector<char> m_proof;         // per hit of the batch, a HitProof (prove_hits)
+    std::vector<glm::vec3> m_through;  // per hit proven kThroughOwn, what its surface passes
+    bool m_through_own = false;        // whether any hit of the batch is
+    std::vector<char> m_traced;        // per hit, whether its rays are written
+    std::vector<char> m_planes_only;   // per ray written, its hit's kPlanesOnly
     // The double reference's scratch (local_reference).
     std::vector<SurfacePointD> m_ref_points;
     std::vector<double> m_ref_records;

@@ -133,6 +133,49 @@ TEST(Packets, AnAreaLightsRaysFromAnOpaqueSolidsUmbraAreNotTraced) {
     }
 }
 
+// From the inside of a glass sphere's far side (where its refracted rays meet it), lit by an
+// area light on the camera's side, every ray crosses the sphere's own surface once and
+// nothing else: its weight times what the surface lets through, without a ray
+// (Geometry::crosses_own_once). The same image to the bit as every ray traced, with and
+// without jitter and shared grids; a glass ellipsoid and a checkered glass sphere, which the
+// proof leaves to the rays, alike.
+TEST(Packets, AnAreaLightsRaysThroughAGlassSpheresOwnSurfaceAreNotTraced) {
+    for (int spp : {1, 4}) {
+        SceneBuilder b;
+        b.image(64, 48)
+            .camera(looking_at({0, 4, 8}, {0, 0.8, 0}, 50))
+            .light("area", {{"position", glm::dvec3(3, 6, 5)},
+                            {"axis1", glm::dvec3(0.8, 0, 0)},
+                            {"axis2", glm::dvec3(0, 0, 0.8)},
+                            {"samples1", 4.0},
+                            {"samples2", 4.0},
+                            {"jitter", spp == 4}})
+            .material("glass", Material::phong()
+                                   .color({0.9, 0.95, 1.0})
+                                   .ior(1.5)
+                                   .term("transparent", {{"filter", 0.3}, {"transmit", 0.5}}))
+            .material("checked",
+                      Material::phong()
+                          .color(bind("checker").colors({{0.9, 0.9, 1.0}, {0.5, 0.9, 0.5}}))
+                          .term("transparent", {{"filter", 0.4}, {"transmit", 0.4}}))
+            .sphere({-0.4, 1.0, 0.5}, 1.0, "glass")
+            .sphere({0, 0, 0}, 0.6, "glass")
+            .place(Placement().scale({1.4, 0.7, 1}).translate({2.2, 0.7, -0.5}))
+            .sphere({-2.6, 0.7, -1.0}, 0.7, "checked");
+        const Scene sc = b.build();
+        RenderStats on, off;
+        RenderOptions o;
+        o.threads = 2;
+        o.spp = spp;
+        Image fast = render(sc, o, &on);
+        o.specialize = false;
+        EXPECT_TRUE(same_bits(fast, render(sc, o, &off))) << "spp " << spp;
+        EXPECT_EQ(on.shadow_rays, off.shadow_rays);
+        EXPECT_GT(double(on.shadow_rays_skipped), 0.6 * double(on.shadow_rays))
+            << on.shadow_rays_skipped << " of " << on.shadow_rays;
+    }
+}
+
 // Specialised, a tile's reflected and refracted hits are shaded a depth at a time and the
 // colours folded afterwards; --no-specialize traces them depth first. Mirrors, refraction in
 // and out of glass (total internal reflection inside it), a glass sphere inside another

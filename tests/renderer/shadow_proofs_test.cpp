@@ -166,6 +166,64 @@ TEST(ShadowProofs, WhatIsProvenOfAnAreaLightsRaysIsWhatTracingThemFinds) {
     }
 }
 
+// From a point of a sphere's surface to a rectangle light: where crosses_own_once says so,
+// every ray from the point to the rectangle meets the sphere once, beyond the skips a search
+// from the point may take and short of the light's tolerance, and a search from there on
+// meets nothing. Spheres of three scales, lights all round, some low enough that rays graze.
+TEST(ShadowProofs, ARayFromASpheresFarSideCrossesItsOwnSurfaceOnceWhereProven) {
+    std::mt19937_64 rng(20261226);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (double k : {1e-2, 1.0, 1e2}) {
+        int proven = 0, refused = 0;
+        for (int i = 0; i < 300; ++i) {
+            const glm::dvec3 c = k * glm::dvec3(u(rng), u(rng), u(rng));
+            const double r = k * (0.5 + 0.4 * u(rng));
+            const TransformStep move{TransformStep::Kind::Translate, c, {}};
+            const std::unique_ptr<Shape> ball = make("sphere", {{"radius", r}}, Transform({move}));
+            const Geometry geo(std::vector<const Shape*>{ball.get()});
+            // A point of the surface, and a light some radii out, round from it by up to a
+            // half turn, so that the rays go into the sphere, graze it or leave it.
+            const glm::dvec3 n = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
+            const glm::vec3 P(c + r * n);
+            const glm::dvec3 to = glm::normalize(-n + 2.5 * glm::dvec3(u(rng), u(rng), u(rng)));
+            const glm::dvec3 L = c + r * (2.0 + 3.0 * (1.0 + u(rng))) * to;
+            glm::vec3 hull[4];
+            rectangle(L, glm::normalize(L - glm::dvec3(P)), k, rng, hull);
+            const float tol = float(1e-3 * k);
+            SurfaceInteraction si;
+            si.P = P;
+            si.Ng = glm::vec3(n);
+            const float err = hit_error(glm::vec3(0.0f), float(3.0 * k), geo.error_scale(0));
+            const LeavingSurface from{0, si.Ng, err, tol};
+            if (!geo.crosses_own_once(from, Pyramid(P, hull, 4))) {
+                ++refused;
+                continue;
+            }
+            ++proven;
+            for (const glm::vec3& e : rectangle_points(hull, rng)) {
+                const glm::vec3 d = glm::normalize(e - P);
+                const float len = glm::length(e - P);
+                const float tmax = RayTolerances{kMinHitDistance, tol}.shadow_end(len, err);
+                Hit h;
+                ASSERT_TRUE(geo.intersect(P, d, tol, tmax, h)) << "scale " << k;
+                EXPECT_GT(h.t, 2.0f * kSkipReach * tol);
+                si.P = h.o + h.t * h.d;
+                ball->decode(h, si, Fill{});
+                const float exit_err = hit_error(P, h.t, geo.error_scale(0));
+                const Departure on = RayTolerances::leave(si.P, si.Ng, exit_err, d, tol);
+                Hit again;
+                EXPECT_FALSE(geo.intersect(
+                    on.o, d, on.tmin,
+                    RayTolerances{kMinHitDistance, tol}.shadow_end(len - h.t, exit_err), again))
+                    << "scale " << k;
+            }
+        }
+        SCOPED_TRACE(testing::Message() << "scale " << k);
+        EXPECT_GT(proven, 30) << "crosses_own_once proves too little";
+        EXPECT_GT(refused, 30) << "crosses_own_once proves everything";
+    }
+}
+
 // An opaque sphere's ball does not prove a ray blocked once the object lets light through,
 // nor when the light lies between the point and the ball, nor from a point inside a box's
 // bounds (which may be inside its solid).
