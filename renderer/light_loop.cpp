@@ -477,8 +477,8 @@ glm::vec3 Tracer::walk_crossings(Departure from, const glm::vec3& dir, float dis
         const Hit& hit = c.hits[k];
         const float run = hit.t - at;
         if (!(run > from.tmin)) {
-            // Within the last crossing's tolerance, as that search would not see it; past an
-            // opaque one, this search saw nothing.
+            // Within the last crossing's tolerance: that search would not see it. When it is
+            // the opaque hit this search stopped at, what lies past it is still unsearched.
             if (c.stopped && k + 1 == c.hits.size())
                 return through * transmittance_stepwise(from, dir, distance, err, bounded);
             continue;
