@@ -16,16 +16,12 @@
 
 #include "materials/model/registry.h"
 #include "renderer/geometry.h"
+#include "support/make_shape.h"
 
 namespace specula {
 namespace {
 
-using Params = std::map<std::string, ParamValue>;
-
-std::unique_ptr<Shape> make(const char* type, const Params& params, const Transform& t) {
-    const ShapePlugin* p = Registry::global().find<ShapePlugin>(type);
-    return p->create(validate_params(p->info().schema, params, "t: "), t, RenderFrame{});
-}
+using testing::make_shape;
 
 std::unique_ptr<Shape> random_shape(int kind, const glm::dvec3& c, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -34,19 +30,19 @@ std::unique_ptr<Shape> random_shape(int kind, const glm::dvec3& c, std::mt19937_
         TransformStep::Kind::Rotate, glm::dvec3(90 * u(rng), 90 * u(rng), 90 * u(rng)), {}};
     switch (kind) {
         case 0:
-            return make("sphere", {{"radius", 0.6 + 0.3 * u(rng)}}, Transform({move}));
+            return make_shape("sphere", {{"radius", 0.6 + 0.3 * u(rng)}}, Transform({move}));
         case 1: {
             const glm::dvec3 s(1.0 + 0.5 * u(rng), 1.0 + 0.5 * u(rng), 1.0 + 0.5 * u(rng));
-            return make("sphere", {{"radius", 0.6}},
-                        Transform({{TransformStep::Kind::Scale, s, {}}, rotate, move}));
+            return make_shape("sphere", {{"radius", 0.6}},
+                              Transform({{TransformStep::Kind::Scale, s, {}}, rotate, move}));
         }
         case 2: {
             const glm::dvec3 h(0.5 + 0.2 * u(rng), 0.5 + 0.2 * u(rng), 0.5 + 0.2 * u(rng));
-            return make("box", {{"min", -h}, {"max", h}}, Transform({rotate, move}));
+            return make_shape("box", {{"min", -h}, {"max", h}}, Transform({rotate, move}));
         }
         default: {
             const glm::dvec3 n = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
-            return make("plane", {{"normal", n}, {"offset", glm::dot(n, c)}}, Transform());
+            return make_shape("plane", {{"normal", n}, {"offset", glm::dot(n, c)}}, Transform());
         }
     }
 }
@@ -179,10 +175,10 @@ TEST(Crossings, MoreThanItKeepsIsReportedAndPlanesAloneLeaveTheShapesOut) {
     std::vector<const Shape*> raw;
     for (int i = 0; i < 40; ++i) {
         const TransformStep move{TransformStep::Kind::Translate, glm::dvec3(0, 0, -3.0 * i), {}};
-        shapes.push_back(make("sphere", {{"radius", 1.0}}, Transform({move})));
+        shapes.push_back(make_shape("sphere", {{"radius", 1.0}}, Transform({move})));
         raw.push_back(shapes.back().get());
     }
-    shapes.push_back(make("plane", {{"normal", glm::dvec3(0, 0, 1)}, {"offset", 2.0}}, {}));
+    shapes.push_back(make_shape("plane", {{"normal", glm::dvec3(0, 0, 1)}, {"offset", 2.0}}, {}));
     raw.push_back(shapes.back().get());
     const Geometry geo(raw);
     std::vector<char> opaque(raw.size(), 0);

@@ -19,16 +19,12 @@
 #include "materials/model/registry.h"
 #include "renderer/geometry.h"
 #include "renderer/offsets.h"
+#include "support/make_shape.h"
 
 namespace specula {
 namespace {
 
-using Params = std::map<std::string, ParamValue>;
-
-std::unique_ptr<Shape> make(const char* type, const Params& params, const Transform& t) {
-    const ShapePlugin* p = Registry::global().find<ShapePlugin>(type);
-    return p->create(validate_params(p->info().schema, params, "t: "), t, RenderFrame{});
-}
+using testing::make_shape;
 
 // One of four shapes of size about k around c: a sphere, an ellipsoid, a tilted box, a plane
 // through c.
@@ -39,20 +35,20 @@ std::unique_ptr<Shape> random_shape(int kind, double k, const glm::dvec3& c, std
     const TransformStep rotate{TransformStep::Kind::Rotate, turn, {}};
     switch (kind) {
         case 0:
-            return make("sphere", {{"radius", k * (0.5 + 0.4 * u(rng))}}, Transform({move}));
+            return make_shape("sphere", {{"radius", k * (0.5 + 0.4 * u(rng))}}, Transform({move}));
         case 1: {
             const glm::dvec3 s(1.0 + 0.5 * u(rng), 1.0 + 0.5 * u(rng), 1.0 + 0.5 * u(rng));
-            return make("sphere", {{"radius", k * 0.6}},
-                        Transform({{TransformStep::Kind::Scale, s, {}}, rotate, move}));
+            return make_shape("sphere", {{"radius", k * 0.6}},
+                              Transform({{TransformStep::Kind::Scale, s, {}}, rotate, move}));
         }
         case 2: {
             const glm::dvec3 h =
                 k * glm::dvec3(0.4 + 0.3 * u(rng), 0.4 + 0.3 * u(rng), 0.4 + 0.3 * u(rng));
-            return make("box", {{"min", -h}, {"max", h}}, Transform({rotate, move}));
+            return make_shape("box", {{"min", -h}, {"max", h}}, Transform({rotate, move}));
         }
         default: {
             const glm::dvec3 n = glm::normalize(glm::dvec3(u(rng), u(rng), u(rng)));
-            return make("plane", {{"normal", n}, {"offset", glm::dot(n, c)}}, Transform());
+            return make_shape("plane", {{"normal", n}, {"offset", glm::dot(n, c)}}, Transform());
         }
     }
 }
@@ -154,7 +150,7 @@ TEST(ShadowProofs, WhatIsProvenOfAnAreaLightsRaysIsWhatTracingThemFinds) {
             Tally t;
             for (int i = 0; i < 400; ++i)
                 trial(kind, k, i, rng, t);
-            SCOPED_TRACE(testing::Message() << "kind " << kind << " scale " << k);
+            SCOPED_TRACE(::testing::Message() << "kind " << kind << " scale " << k);
             if (kind < 3) {
                 EXPECT_GT(t.blocked, 20) << "blocked_from proves too little";
                 EXPECT_GT(t.clear, 20) << "may_block_from proves too little";
@@ -179,7 +175,8 @@ TEST(ShadowProofs, ARayFromASpheresFarSideCrossesItsOwnSurfaceOnceWhereProven) {
             const glm::dvec3 c = k * glm::dvec3(u(rng), u(rng), u(rng));
             const double r = k * (0.5 + 0.4 * u(rng));
             const TransformStep move{TransformStep::Kind::Translate, c, {}};
-            const std::unique_ptr<Shape> ball = make("sphere", {{"radius", r}}, Transform({move}));
+            const std::unique_ptr<Shape> ball =
+                make_shape("sphere", {{"radius", r}}, Transform({move}));
             const Geometry geo(std::vector<const Shape*>{ball.get()});
             // A point of the surface, and a light some radii out, round from it by up to a
             // half turn, so that the rays go into the sphere, graze it or leave it.
@@ -218,7 +215,7 @@ TEST(ShadowProofs, ARayFromASpheresFarSideCrossesItsOwnSurfaceOnceWhereProven) {
                     << "scale " << k;
             }
         }
-        SCOPED_TRACE(testing::Message() << "scale " << k);
+        SCOPED_TRACE(::testing::Message() << "scale " << k);
         EXPECT_GT(proven, 30) << "crosses_own_once proves too little";
         EXPECT_GT(refused, 30) << "crosses_own_once proves everything";
     }
@@ -228,7 +225,7 @@ TEST(ShadowProofs, ARayFromASpheresFarSideCrossesItsOwnSurfaceOnceWhereProven) {
 // nor when the light lies between the point and the ball, nor from a point inside a box's
 // bounds (which may be inside its solid).
 TEST(ShadowProofs, BlockedOnlyByAnOpaqueSolidBetweenThePointAndTheLight) {
-    const std::unique_ptr<Shape> ball = make("sphere", {{"radius", 1.0}}, Transform());
+    const std::unique_ptr<Shape> ball = make_shape("sphere", {{"radius", 1.0}}, Transform());
     const Geometry geo(std::vector<const Shape*>{ball.get()});
     const glm::vec3 light[4] = {
         {-0.2f, 5, -0.2f}, {0.2f, 5, -0.2f}, {0.2f, 5, 0.2f}, {-0.2f, 5, 0.2f}};
@@ -246,8 +243,8 @@ TEST(ShadowProofs, BlockedOnlyByAnOpaqueSolidBetweenThePointAndTheLight) {
     EXPECT_FALSE(geo.blocked_from(Pyramid(below, wide, 4), 1e-3f, 0.999f, nullptr));
 
     const std::unique_ptr<Shape> box =
-        make("box", {{"min", glm::dvec3(-1, -1, -1)}, {"max", glm::dvec3(1, 1, 1)}},
-             Transform({{TransformStep::Kind::Scale, glm::dvec3(4, 1, 1), {}}}));
+        make_shape("box", {{"min", glm::dvec3(-1, -1, -1)}, {"max", glm::dvec3(1, 1, 1)}},
+                   Transform({{TransformStep::Kind::Scale, glm::dvec3(4, 1, 1), {}}}));
     const Geometry boxed(std::vector<const Shape*>{box.get()});
     // From inside the box, off its inner ball, to a light inside it too: the rays pass
     // through the ball and cross no surface.
