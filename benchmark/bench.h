@@ -163,6 +163,12 @@ struct ErrorLevel {
     std::string povray_value;  // which POV-Ray point
     double native_s = -1;      // time_to_error on the native front; -1: not reached
     double ratio = -1;         // povray_s / native_s; -1: not reached
+    /// povray_s / the scene's floor (BenchSceneResult::floor_s): no native render reaches
+    /// this level sooner than the floor, so no ratio above this one; -1 without a floor.
+    double bound = -1;
+    /// The same level on the whole processes' fronts (every point, by process time): each
+    /// renderer's time to it, and POV-Ray / native; -1: not reached.
+    double povray_process_s = -1, native_process_s = -1, process_ratio = -1;
 };
 
 struct BenchSeries {
@@ -188,12 +194,18 @@ struct BenchSceneResult {
     /// The base point's rays through Embree alone (8-wide packets, no shading; `specula render
     /// --visibility-baseline packets`), measured beside the native base point in the same run,
     /// and native tracing / that time; ratio < 0 when either is missing. The baseline traces
-    /// camera rays and the shadow rays of their hits: every ray of the render only when the
-    /// render has no secondary rays (`primary_only`).
+    /// the render's ray tree: camera rays, the secondary rays its materials ask for, and the
+    /// shadow rays of every hit (`primary_only`: the render has no secondary rays).
     Timing visibility_s;
     double visibility_ratio = -1;
     bool primary_only = false;
     std::string visibility_message;  // why there is no baseline, else ""
+    /// The floor: the base point's camera and secondary rays alone through Embree
+    /// (`--visibility-rays unshadowed`), the rays whose nearest hit every render must find at
+    /// one sample per pixel; no native point is faster. Empty runs when not measured.
+    Timing floor_s;
+    std::string floor_message;  // why there is no floor, else ""
+    double bound_geomean = -1;  // of the levels' bounds, -1 when there are none""
     /// The base point with its local shading in double (`--precision double`, the reference
     /// of docs/architecture.md "Precision"; also the "precision" series' second point) against the
     /// float one: float's shading error in this scene, the hits and shadows being the same.
@@ -205,6 +217,7 @@ struct BenchSceneResult {
     /// the levels reached, -1 when none is.
     std::vector<ErrorLevel> time_to_error;
     double time_to_error_geomean = -1;
+    double process_geomean = -1;  // of the levels' process ratios reached, -1 when none is
 };
 
 /// Fills scene.time_to_error from its points marked on their fronts (mark_pareto).

@@ -143,7 +143,7 @@ double time_to_error(const std::vector<TimeError>& front, double error) {
 }
 
 void set_time_to_error(BenchSceneResult& scene) {
-    std::vector<TimeError> native;
+    std::vector<TimeError> native, native_process, povray_process;
     struct Level {
         TimeError at;
         std::string value;
@@ -151,20 +151,35 @@ void set_time_to_error(BenchSceneResult& scene) {
     std::vector<Level> povray;
     for (const BenchSeries& se : scene.series)
         for (const BenchPoint& p : se.points) {
-            if (!p.ok() || !p.pareto) continue;
+            if (!p.ok()) continue;
+            const bool ours = se.renderer == "native";
+            // Whole processes: every point, pareto_front picks its own front.
+            (ours ? native_process : povray_process).push_back({p.process_s.median, p.error.rmse});
+            if (!p.pareto) continue;
             const TimeError te{p.render_s.median, p.error.rmse};
-            if (se.renderer == "native")
+            if (ours)
                 native.push_back(te);
             else
                 // A knob's point says which knob ("spp 4"); an adaptive one is its own label.
                 povray.push_back({te, se.knob == "adaptive" ? p.value : se.knob + " " + p.value});
         }
     native = pareto_front(native);
+    native_process = pareto_front(native_process);
+    povray_process = pareto_front(povray_process);
     std::sort(povray.begin(), povray.end(),
               [](const Level& a, const Level& b) { return a.at.seconds < b.at.seconds; });
+    const double floor_s = scene.floor_s.runs.empty() ? -1 : scene.floor_s.median;
     scene.time_to_error.clear();
-    double logs = 0;
-    int reached = 0;
+    struct Mean {
+        double logs = 0;
+        int n = 0;
+        void add(double ratio) {
+            if (!(ratio > 0)) return;
+            logs += std::log(ratio);
+            ++n;
+        }
+        double value() const { return n ? std::exp(logs / n) : -1; }
+    } ratios, bounds, processes;
     for (const Level& l : povray) {
         // The same point met by two series (a knob at the scene's value) is one level.
         if (!scene.time_to_error.empty() && scene.time_to_error.back().error == l.at.error &&
@@ -176,14 +191,20 @@ void set_time_to_error(BenchSceneResult& scene) {
         e.povray_s = l.at.seconds;
         e.povray_value = l.value;
         e.native_s = time_to_error(native, e.error);
-        if (e.native_s > 0) {
-            e.ratio = e.povray_s / e.native_s;
-            logs += std::log(e.ratio);
-            ++reached;
-        }
+        if (e.native_s > 0) e.ratio = e.povray_s / e.native_s;
+        if (floor_s > 0) e.bound = e.povray_s / floor_s;
+        e.povray_process_s = time_to_error(povray_process, e.error);
+        e.native_process_s = time_to_error(native_process, e.error);
+        if (e.povray_process_s > 0 && e.native_process_s > 0)
+            e.process_ratio = e.povray_process_s / e.native_process_s;
+        ratios.add(e.ratio);
+        bounds.add(e.bound);
+        processes.add(e.process_ratio);
         scene.time_to_error.push_back(e);
     }
-    scene.time_to_error_geomean = reached ? std::exp(logs / reached) : -1;
+    scene.time_to_error_geomean = ratios.value();
+    scene.bound_geomean = bounds.value();
+    scene.process_geomean = processes.value();
 }
 
 }  // namespace specula

@@ -86,15 +86,22 @@ std::string time_to_error_table(const BenchSceneResult& s) {
     std::string h =
         "<table class=\"time-to-error\"><tr><th>RMSE (a point of POV-Ray's best "
         "front)</th><th>POV-Ray setting</th><th>POV-Ray trace s</th><th>native s to the same "
-        "RMSE</th><th>POV-Ray / native</th></tr>\n";
+        "RMSE</th><th>POV-Ray / native</th><th>at most (POV-Ray / the floor)</th><th>whole "
+        "process: POV-Ray s, native s, POV-Ray / native</th></tr>\n";
+    const auto ratio = [](double r) { return r > 0 ? num(r) + "x" : std::string("-"); };
     for (const ErrorLevel& e : s.time_to_error)
         h += "<tr><td>" + num(e.error, "%.3g") + "</td><td><code>" + html_escape(e.povray_value) +
              "</code></td><td>" + num(e.povray_s, "%.3f") + "</td><td>" +
              (e.native_s > 0 ? num(e.native_s, "%.3f") : "not reached") + "</td><td>" +
-             (e.native_s > 0 ? num(e.ratio) + "x" : "-") + "</td></tr>\n";
+             ratio(e.ratio) + "</td><td>" + ratio(e.bound) + "</td><td>" +
+             (e.process_ratio > 0
+                  ? num(e.povray_process_s, "%.3f") + ", " + num(e.native_process_s, "%.3f") +
+                        ", " + ratio(e.process_ratio)
+                  : "-") +
+             "</td></tr>\n";
     return h + "<tr><th colspan=\"4\">geometric mean over the levels reached</th><th>" +
-           (s.time_to_error_geomean > 0 ? num(s.time_to_error_geomean) + "x" : "-") +
-           "</th></tr></table>\n";
+           ratio(s.time_to_error_geomean) + "</th><th>" + ratio(s.bound_geomean) + "</th><th>" +
+           ratio(s.process_geomean) + "</th></tr></table>\n";
 }
 
 std::string summary_rows(const BenchResult& r) {
@@ -332,6 +339,10 @@ std::string bench_html(const BenchResult& r) {
          "in 8-wide packets, the reflected and refracted rays the materials ask for one at a "
          "time, through the same trace limits (<code>specula render --visibility-baseline "
          "packets</code>), beside it in the same run: the floor the render's own work sits on. "
+         "<em>The floor</em> is the same without the shadow rays (<code>--visibility-rays "
+         "unshadowed</code>): the camera and secondary rays whose nearest hits every native "
+         "render must find, so POV-Ray's time at a level over it bounds what any native "
+         "render can gain there (<em>at most</em>). "
          "<em>POV-Ray adaptive</em> is POV-Ray at its own adaptive anti-aliasing (methods 1 and "
          "2, thresholds, depths, jitter) and, with area lights, its adaptive and jittered area "
          "lights (<code>--povray-front</code>); with the knobs' POV-Ray points it makes "
@@ -339,7 +350,8 @@ std::string bench_html(const BenchResult& r) {
          "error of that "
          "front, POV-Ray's time over the native front's time to the same error "
          "(interpolated in log-log; <em>not reached</em> when the native front stops "
-         "above it). <em>Float vs "
+         "above it); its <em>whole process</em> columns take every point by its process's "
+         "wall time (start-up, parsing, tracing, the image written) instead. <em>Float vs "
          "double</em> compares the base point with the same render shaded in double (<code>"
          "--precision double</code>, the same hits and shadows): float's own shading error, "
          "also drawn as the <em>precision</em> curve.</p>\n";

@@ -103,9 +103,11 @@ Runner::Native Runner::native(const BenchSceneSpec& s, const Setting& set, int r
 
 std::pair<std::vector<double>, std::string> Runner::visibility(const BenchSceneSpec& s,
                                                                const Setting& set, int reps,
-                                                               const fs::path& exr) {
+                                                               const fs::path& exr,
+                                                               const std::string& rays) {
     std::vector<double> seconds;
-    const detail::ProcessSpec p = render_process(s, set, exr, {"--visibility-baseline", "packets"});
+    const detail::ProcessSpec p = render_process(
+        s, set, exr, {"--visibility-baseline", "packets", "--visibility-rays", rays});
     std::string message =
         repeat(p, reps, [&](const detail::ProcessResult&, const std::string& log) {
             seconds.push_back(parse_visibility_seconds(log));

@@ -92,10 +92,12 @@ class Runner {
                   const std::filesystem::path& exr, const std::vector<std::string>& extra = {});
 
     // The same rays as `native` at `set`, through Embree alone in packets, `reps` times: their
-    // seconds, or why there are none.
+    // seconds, or why there are none. `rays`: `specula render --visibility-rays` (all of them,
+    // or "unshadowed": the floor).
     std::pair<std::vector<double>, std::string> visibility(const BenchSceneSpec& s,
                                                            const Setting& set, int reps,
-                                                           const std::filesystem::path& exr);
+                                                           const std::filesystem::path& exr,
+                                                           const std::string& rays = "all");
 
     struct Pov {
         std::vector<double> render_s, process_s;

@@ -48,6 +48,15 @@ json visibility_json(const BenchSceneResult& s) {
         v["seconds"] = timing_json(s.visibility_s);
         v["native_over_visibility"] = s.visibility_ratio;
     }
+    json f = {{"what",
+               "the floor: the base point's camera and secondary rays alone through Embree "
+               "(no shadow rays, no shading), which every native render traces; POV-Ray's "
+               "time at a level over it bounds POV-Ray / native there"}};
+    if (!s.floor_message.empty())
+        f["message"] = s.floor_message;
+    else if (!s.floor_s.runs.empty())
+        f["seconds"] = timing_json(s.floor_s);
+    v["floor"] = f;
     return v;
 }
 
@@ -63,15 +72,24 @@ json time_to_error_json(const BenchSceneResult& s) {
         } else {
             l["native_s"] = "not reached";
         }
+        if (e.bound > 0) l["bound_povray_over_floor"] = e.bound;
+        if (e.process_ratio > 0)
+            l["process"] = {{"povray_s", e.povray_process_s},
+                            {"native_s", e.native_process_s},
+                            {"povray_over_native", e.process_ratio}};
         levels.push_back(l);
     }
     return {{"what",
              "each point of POV-Ray's best front (its Pareto front over all its points): the "
-             "native front's tracing time to the same RMSE, interpolated in log-log"},
+             "native front's tracing time to the same RMSE, interpolated in log-log; the "
+             "bound POV-Ray / the floor that no native render beats; the whole processes' "
+             "fronts (every point by process time) at the same RMSE"},
             {"levels", levels},
             {"reached", reached},
             {"not_reached", int(s.time_to_error.size()) - reached},
-            {"geomean_povray_over_native", s.time_to_error_geomean}};
+            {"geomean_povray_over_native", s.time_to_error_geomean},
+            {"geomean_bound", s.bound_geomean},
+            {"geomean_process_povray_over_native", s.process_geomean}};
 }
 
 std::string time_to_error_lines(const BenchSceneResult& s) {
@@ -82,15 +100,18 @@ std::string time_to_error_lines(const BenchSceneResult& s) {
         if (e.native_s > 0) {
             ++reached;
             std::snprintf(line, sizeof line,
-                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native %.3f s: %.2fx\n",
+                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native %.3f s: %.2fx",
                           s.name.c_str(), e.error, e.povray_s, e.povray_value.c_str(), e.native_s,
                           e.ratio);
         } else {
             std::snprintf(line, sizeof line,
-                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native: not reached\n",
+                          "%-18s time to rmse %-9.3g POV-Ray %.3f s (%s), native: not reached",
                           s.name.c_str(), e.error, e.povray_s, e.povray_value.c_str());
         }
         t += line;
+        if (e.bound > 0) t += fmt(" (at most %.2fx)", e.bound);
+        if (e.process_ratio > 0) t += fmt("; whole process %.2fx", e.process_ratio);
+        t += "\n";
     }
     if (!s.time_to_error.empty()) {
         std::snprintf(
@@ -101,6 +122,16 @@ std::string time_to_error_lines(const BenchSceneResult& s) {
             s.time_to_error_geomean > 0 ? fmt("%.2fx", s.time_to_error_geomean).c_str() : "-",
             reached, s.time_to_error.size());
         t += line;
+        if (s.bound_geomean > 0 || s.process_geomean > 0) {
+            std::snprintf(line, sizeof line,
+                          "%-18s at most %s over the levels (POV-Ray / the floor, %s s: camera "
+                          "and secondary rays through Embree alone); whole process %s\n",
+                          s.name.c_str(),
+                          s.bound_geomean > 0 ? fmt("%.2fx", s.bound_geomean).c_str() : "-",
+                          s.floor_s.runs.empty() ? "-" : fmt("%.3f", s.floor_s.median).c_str(),
+                          s.process_geomean > 0 ? fmt("%.2fx", s.process_geomean).c_str() : "-");
+            t += line;
+        }
     }
     return t;
 }
@@ -110,7 +141,7 @@ std::string time_to_error_lines(const BenchSceneResult& s) {
 json to_json(const BenchResult& r) {
     json j;
     j["meta"] = r.meta;
-    std::vector<double> trace, process, tte;
+    std::vector<double> trace, process, tte, bound, tte_process;
     for (const BenchSceneResult& s : r.scenes) {
         json sj = {{"name", s.name},
                    {"description", s.description},
@@ -131,6 +162,8 @@ json to_json(const BenchResult& r) {
         if (s.has_double) sj["float_vs_double"] = error_json(s.float_vs_double);
         if (!s.time_to_error.empty()) sj["time_to_error"] = time_to_error_json(s);
         tte.push_back(s.time_to_error_geomean);
+        bound.push_back(s.bound_geomean);
+        tte_process.push_back(s.process_geomean);
         for (const BenchSeries& se : s.series) {
             json pj = json::array();
             for (const BenchPoint& p : se.points) {
@@ -153,7 +186,9 @@ json to_json(const BenchResult& r) {
     }
     j["summary"] = {{"geomean_povray_over_native_render", geomean(trace)},
                     {"geomean_povray_over_native_process", geomean(process)},
-                    {"geomean_time_to_error_povray_over_native", geomean(tte)}};
+                    {"geomean_time_to_error_povray_over_native", geomean(tte)},
+                    {"geomean_time_to_error_bound", geomean(bound)},
+                    {"geomean_time_to_error_process_povray_over_native", geomean(tte_process)}};
     return j;
 }
 
@@ -164,7 +199,7 @@ std::string bench_table(const BenchResult& r) {
                   "renderer", "knob", "value", "render s (med min-max)", "process s (med min-max)",
                   "rmse", "pareto");
     t += line;
-    std::vector<double> trace, process, tte;
+    std::vector<double> trace, process, tte, bound, tte_process;
     for (const BenchSceneResult& s : r.scenes) {
         for (const BenchSeries& se : s.series)
             for (const BenchPoint& p : se.points) {
@@ -212,6 +247,11 @@ std::string bench_table(const BenchResult& r) {
                           s.name.c_str(), s.visibility_message.c_str());
             t += line;
         }
+        if (!s.floor_message.empty()) {
+            std::snprintf(line, sizeof line, "%-18s visibility floor failed: %.200s\n",
+                          s.name.c_str(), s.floor_message.c_str());
+            t += line;
+        }
         if (s.has_double) {
             std::snprintf(line, sizeof line,
                           "%-18s float / double shading (the reference, same hits): rmse %.3g, "
@@ -223,12 +263,15 @@ std::string bench_table(const BenchResult& r) {
         trace.push_back(s.trace_ratio);
         process.push_back(s.process_ratio);
         tte.push_back(s.time_to_error_geomean);
+        bound.push_back(s.bound_geomean);
+        tte_process.push_back(s.process_geomean);
     }
     if (geomean(tte) > 0) {
         std::snprintf(line, sizeof line,
                       "geometric mean over the scenes of time to error, POV-Ray's best front / "
-                      "native: %.2fx\n",
-                      geomean(tte));
+                      "native: %.2fx (at most %s: POV-Ray / the floor); whole process %s\n",
+                      geomean(tte), geomean(bound) > 0 ? fmt("%.2fx", geomean(bound)).c_str() : "-",
+                      geomean(tte_process) > 0 ? fmt("%.2fx", geomean(tte_process)).c_str() : "-");
         t += line;
     }
     if (geomean(trace) > 0) {

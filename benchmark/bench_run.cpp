@@ -221,13 +221,13 @@ BenchResult run_bench(const BenchOptions& opts) {
                                                                                   : "full"}};
 
     // Renders in all, for progress: each distinct setting per renderer, plus per scene the two
-    // references, the visibility baseline and the double render.
+    // references, the visibility baseline and floor, and the double render.
     int total = 0, done = 0;
     std::map<std::string, std::vector<PovrayFrontPoint>> front_points;
     for (const BenchSceneSpec& s : specs) {
         if (with_povray)
             front_points[s.name] = povray_front_points(opts.povray_front, !s.area_lights.empty());
-        total += 3 + with_precision + int(front_points[s.name].size());
+        total += 4 + with_precision + int(front_points[s.name].size());
         for (const BenchKnob& k : s.knobs)
             total += int(k.values.size()) * (with_povray && k.povray ? 2 : 1);
     }
@@ -345,6 +345,11 @@ BenchResult run_bench(const BenchOptions& opts) {
                             if (sr.visibility_s.median > 0)
                                 sr.visibility_ratio = p.render_s.median / sr.visibility_s.median;
                         }
+                        step(s.name + ": visibility floor");
+                        auto [floor_runs, fwhy] = run.visibility(
+                            s, set, opts.repetitions, work / "visibility.exr", "unshadowed");
+                        sr.floor_message = fwhy;
+                        if (fwhy.empty()) sr.floor_s = timing_of(floor_runs);
                     }
                     // The same point with the local shading in double: float's own error.
                     if (is_base && p.ok() && with_precision) {
@@ -415,7 +420,7 @@ BenchResult run_bench(const BenchOptions& opts) {
         }
         if (!front.points.empty()) sr.series.push_back(std::move(front));
         if (sr.visibility_s.runs.empty() && sr.visibility_message.empty())
-            total -= 1 + with_precision;  // no base point measured: no baseline, no double
+            total -= 2 + with_precision;  // no base point measured: no baseline, no double
         // The base point side by side: the images must agree, then the ratios mean something.
         const std::string base = base_setting(size).key();
         if (native_done.count(base) && povray_done.count(base) && base_images.count("native") &&

@@ -113,15 +113,25 @@ struct RenderStats {
 Image render(const Scene& scene, const RenderOptions& opts = {}, RenderStats* stats = nullptr,
              const Registry& reg = Registry::global());
 
+/// Which of the render's rays the visibility baseline traces.
+enum class VisibilityRays {
+    All,         ///< camera, secondary and shadow rays: the render's whole ray tree
+    Unshadowed,  ///< camera and secondary rays: those whose nearest hit every render must find
+                 ///< (a shadow ray may be answered without Embree, docs/sampling.md)
+    Camera,      ///< the camera rays alone
+};
+
 /// The visibility-only baseline: the camera rays `render` traces, the reflected, refracted
 /// and continued rays of the ray tree their materials ask for (to max_trace_level, gated by
 /// adc_bailout on the weights of the materials' constant coefficients about the geometric
 /// normal, and by each sample's budget, one ray at a time as the render's), and from every hit
 /// the shadow rays of each shadow-casting light in front of it (the geometric normal turned to
-/// the viewer), through Embree alone with no shading. `packets`: camera and shadow rays
-/// 8-wide (`rtcIntersect8` / `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds
-/// (the tracing alone, after the scene is built) and the ray counts.
+/// the viewer), through Embree alone with no shading; `rays` leaves out the shadow rays, or
+/// everything but the camera rays. `packets`: camera and shadow rays 8-wide (`rtcIntersect8` /
+/// `rtcOccluded8`, per 8x8 tile), else single rays. Fills seconds (the tracing alone, after
+/// the scene is built) and the ray counts.
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
-                      RenderStats& stats, const Registry& reg = Registry::global());
+                      RenderStats& stats, const Registry& reg = Registry::global(),
+                      VisibilityRays rays = VisibilityRays::All);
 
 }  // namespace specula

@@ -6,7 +6,8 @@
 // followed one ray at a time, depth first, as the render follows it, through the same gates:
 // max_trace_level, adc_bailout on the weights the material's coefficients give about the
 // geometric normal, and each camera sample's budget. A shadow ray is one occlusion query, also
-// where the render follows it through transparent blockers to filter it.
+// where the render follows it through transparent blockers to filter it. Without the shadow
+// rays it is the render's floor: the rays whose nearest hit any render of the scene must find.
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -36,8 +37,14 @@ struct Counts {
 class TreeWalker {
   public:
     TreeWalker(const CompiledScene& sc, const Geometry& geo, const RayTolerances& tol,
-               const RenderPlan& plan, Counts& n)
-        : m_scene(sc), m_geo(geo), m_tol(tol), m_plan(plan), m_n(n) {}
+               const RenderPlan& plan, VisibilityRays rays, Counts& n)
+        : m_scene(sc),
+          m_geo(geo),
+          m_tol(tol),
+          m_plan(plan),
+          m_shadows(rays == VisibilityRays::All),
+          m_secondaries(rays != VisibilityRays::Camera && (plan.reflection || plan.refraction)),
+          m_n(n) {}
 
     RayBatch shadow;
 
@@ -49,6 +56,20 @@ class TreeWalker {
         const glm::vec3 Ng = glm::normalize(h.Ng);
         const bool front = glm::dot(Ng, h.d) < 0.0f;
         const glm::vec3 N = front ? Ng : -Ng;
+        if (m_shadows) shadow_rays(P, Ng, N, err);
+        if (m_secondaries) children(h, P, Ng, N, err, level, weight, inside);
+    }
+
+    // Sample `sample` of its pixel, whose samples share area lights over multiples of `base`.
+    void start_sample(int sample, int base) {
+        m_budget = kSecondaryBudget;
+        m_sample = sample;
+        m_base = base;
+    }
+
+  private:
+    // From P, the rays of each shadow-casting light in front of it.
+    void shadow_rays(const glm::vec3& P, const glm::vec3& Ng, const glm::vec3& N, float err) {
         for (const auto& light : m_scene.lights) {
             LightSample ls;
             if (!light->casts_shadows() || !light->illuminate(P, ls) ||
@@ -64,18 +85,8 @@ class TreeWalker {
                 shadow.push(from.o, sr.dir, from.tmin, m_tol.shadow_end(sr.distance, err));
             }
         }
-        if (m_plan.reflection || m_plan.refraction)
-            children(h, P, Ng, N, err, level, weight, inside);
     }
 
-    // Sample `sample` of its pixel, whose samples share area lights over multiples of `base`.
-    void start_sample(int sample, int base) {
-        m_budget = kSecondaryBudget;
-        m_sample = sample;
-        m_base = base;
-    }
-
-  private:
     // The material's coefficients at the hit, about the geometric normal: its constant inputs
     // (a pattern's input counts as its compiled value), Fresnel's angle and index ratio.
     void children(const Hit& h, const glm::vec3& P, const glm::vec3& Ng, const glm::vec3& N,
@@ -147,6 +158,7 @@ class TreeWalker {
     const Geometry& m_geo;
     const RayTolerances& m_tol;
     const RenderPlan& m_plan;
+    const bool m_shadows, m_secondaries;  // which rays besides the camera's
     Counts& m_n;
     std::uint32_t m_budget = kSecondaryBudget;
     int m_sample = 0, m_base = 1;  // start_sample
@@ -156,7 +168,7 @@ class TreeWalker {
 }  // namespace
 
 void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packets,
-                      RenderStats& stats, const Registry& reg) {
+                      RenderStats& stats, const Registry& reg, VisibilityRays which) {
     const RenderPlan plan = make_plan(scene, reg, opts.specialize);
     const PreparedScene prep(scene, opts, reg);
     const CompiledScene& compiled = prep.compiled;
@@ -181,7 +193,7 @@ void trace_visibility(const Scene& scene, const RenderOptions& opts, bool packet
         HitBatch hits;
         std::vector<char> blocked;
         Counts n;
-        TreeWalker walk(compiled, geo, tol, plan, n);
+        TreeWalker walk(compiled, geo, tol, plan, which, n);
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
                 rays.clear();

@@ -65,6 +65,12 @@ void add_render_command(CLI::App& app, RenderArgs& a) {
                   "refracted) through Embree alone, no shading (the hot path's limit): single "
                   "rays or 8-wide packets")
         ->check(CLI::IsMember({"single", "packets"}));
+    c->add_option("--visibility-rays", a.visibility_rays,
+                  "Which rays the visibility baseline traces: all, unshadowed (camera and "
+                  "secondary rays: the floor no render of the scene can go below) or camera")
+        ->check(CLI::IsMember({"all", "unshadowed", "camera"}))
+        ->needs("--visibility-baseline")
+        ->capture_default_str();
     c->add_option("--precision", a.precision,
                   "Local shading in float (the renderer's) or double: the reference float's "
                   "error is measured against, the same hits and shadows (docs/precision.md)")
@@ -136,11 +142,14 @@ int run_render(const RenderArgs& a) {
     if (!a.visibility.empty()) {
         RenderStats vs;
         const double cpu0 = cpu_seconds();
-        trace_visibility(scene, opts, a.visibility == "packets", vs);
+        const VisibilityRays rays = a.visibility_rays == "camera"       ? VisibilityRays::Camera
+                                    : a.visibility_rays == "unshadowed" ? VisibilityRays::Unshadowed
+                                                                        : VisibilityRays::All;
+        trace_visibility(scene, opts, a.visibility == "packets", vs, Registry::global(), rays);
         std::printf(
-            "visibility baseline (%s rays): %.4g s (%.3f s CPU), %llu camera rays, %llu "
+            "visibility baseline (%s rays, %s): %.4g s (%.3f s CPU), %llu camera rays, %llu "
             "shadow rays, %llu secondary rays\n",
-            a.visibility.c_str(), vs.seconds, cpu_seconds() - cpu0,
+            a.visibility.c_str(), a.visibility_rays.c_str(), vs.seconds, cpu_seconds() - cpu0,
             (unsigned long long)vs.camera_rays, (unsigned long long)vs.shadow_rays,
             (unsigned long long)vs.secondary_rays);
         return kExitOk;

@@ -27,6 +27,7 @@ struct RenderArgs {
     std::string renderer = "raytrace";       // or "scanline" (meshes only)
     bool perspective_correct = false;        // scanline: attributes over w, not screen-space
     std::string visibility;                  // "single" or "packets": the Embree-only baseline
+    std::string visibility_rays = "all";     // or "unshadowed", "camera": which of its rays
     std::vector<std::string> sets;           // --set POINTER=VALUE, applied before loading
     std::string precision = "float";         // or "double": the shading reference
     std::string area_light_rays = "shared";  // or "full": every sample traces every ray

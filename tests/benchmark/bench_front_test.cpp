@@ -129,6 +129,54 @@ TEST(BenchFront, TimeToErrorPerScene) {
     EXPECT_EQ(s.time_to_error[2].native_s, -1);  // not reached
     EXPECT_EQ(s.time_to_error[2].ratio, -1);
     EXPECT_NEAR(s.time_to_error_geomean, std::sqrt(3.0 * 2.0), 1e-12);
+    // Without a floor measured there is no bound.
+    EXPECT_EQ(s.time_to_error[0].bound, -1);
+    EXPECT_EQ(s.bound_geomean, -1);
+}
+
+// The floor bounds each level's ratio: POV-Ray's time over it. The whole processes' fronts
+// take every point by its process time, Pareto or not by tracing time.
+TEST(BenchFront, TheFloorBoundsEachLevelAndTheProcessesHaveTheirOwnFronts) {
+    const auto with_process = [](BenchPoint p, double process) {
+        p.process_s.median = process;
+        return p;
+    };
+    BenchSceneResult s;
+    // The native 1-spp point: 1 s of tracing in a 3 s process; the 4-spp one 4 s in 5 s.
+    s.series.push_back(
+        {"native",
+         "spp",
+         {with_process(point(1, 0.04, "1"), 3), with_process(point(4, 0.01, "4"), 5)}});
+    // POV-Ray: 3 s in 6 s at 0.04; 8 s in 20 s at 0.01.
+    s.series.push_back(
+        {"povray",
+         "spp",
+         {with_process(point(3, 0.04, "1"), 6), with_process(point(8, 0.01, "4"), 20)}});
+    s.floor_s = timing_of({0.5, 0.75, 0.6});
+    mark_pareto(s);
+    set_time_to_error(s);
+    ASSERT_EQ(s.time_to_error.size(), 2u);
+    const ErrorLevel &coarse = s.time_to_error[0], &fine = s.time_to_error[1];
+    EXPECT_NEAR(coarse.ratio, 3.0, 1e-12);
+    EXPECT_NEAR(coarse.bound, 3.0 / 0.6, 1e-12);  // the floor's median
+    EXPECT_NEAR(fine.ratio, 2.0, 1e-12);
+    EXPECT_NEAR(fine.bound, 8.0 / 0.6, 1e-12);
+    EXPECT_NEAR(s.bound_geomean, std::sqrt(5.0 * 8.0 / 0.6), 1e-9);
+    EXPECT_NEAR(coarse.povray_process_s, 6.0, 1e-12);
+    EXPECT_NEAR(coarse.native_process_s, 3.0, 1e-12);
+    EXPECT_NEAR(coarse.process_ratio, 2.0, 1e-12);
+    EXPECT_NEAR(fine.process_ratio, 20.0 / 5.0, 1e-12);
+    EXPECT_NEAR(s.process_geomean, std::sqrt(2.0 * 4.0), 1e-12);
+
+    // A native point slower to trace but with less set-up sits on the process front alone:
+    // 0.01 in 4.5 s of tracing, a 4.6 s process.
+    s.series[0].points.push_back(with_process(point(4.5, 0.01, "lean"), 4.6));
+    mark_pareto(s);
+    set_time_to_error(s);
+    ASSERT_EQ(s.time_to_error.size(), 2u);
+    EXPECT_NEAR(s.time_to_error[1].native_s, 4.0, 1e-12);
+    EXPECT_NEAR(s.time_to_error[1].native_process_s, 4.6, 1e-12);
+    EXPECT_NEAR(s.time_to_error[1].process_ratio, 20.0 / 4.6, 1e-12);
 }
 
 }  // namespace

@@ -295,6 +295,10 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
         EXPECT_EQ(vis["seconds"]["runs"].size(), 1u);
         EXPECT_GT(vis["seconds"]["median"].get<double>(), 0);
         EXPECT_GT(vis["native_over_visibility"].get<double>(), 0);
+        // The floor beside it: the same camera rays without their shadow rays.
+        ASSERT_TRUE(vis.contains("floor")) << vis.dump();
+        ASSERT_FALSE(vis["floor"].contains("message")) << vis.dump();
+        EXPECT_GT(vis["floor"]["seconds"]["median"].get<double>(), 0);
         // The base point shaded in double beside it: float's shading error, far below the
         // 1e-2 of a lost shadow or term (its own bounds: tests/precision).
         ASSERT_TRUE(s.contains("float_vs_double")) << s.dump();
@@ -333,6 +337,11 @@ TEST_F(BenchRun, EveryPointIsMeasuredAndTheErrorFallsWithSamples) {
                     EXPECT_EQ(l["native_s"], "not reached");
                 else
                     EXPECT_GT(l["povray_over_native"].get<double>(), 0);
+                // Every level has a bound from the floor and a POV-Ray process time.
+                EXPECT_GT(l["bound_povray_over_floor"].get<double>(), 0) << l.dump();
+                if (l.contains("process")) {
+                    EXPECT_GT(l["process"]["povray_over_native"].get<double>(), 0);
+                }
             }
             EXPECT_EQ(tte["reached"].get<int>() + tte["not_reached"].get<int>(),
                       int(tte["levels"].size()));

@@ -203,6 +203,32 @@ TEST_F(Cli, RenderToAnErrorTargetStatesItsSamples) {
         EXPECT_EQ(run("render " + s + " -o " + o + bad).code, 2) << bad;
 }
 
+// The visibility baseline traces the render's rays, or the floor's (no shadow rays), or the
+// camera's alone; the ray set without the baseline is a usage error.
+TEST_F(Cli, VisibilityBaselineStatesWhichRaysItTraced) {
+    const std::string s = write("s.json", scene());
+    const std::string o = (dir / "vis.exr").string();
+    const auto counts = [&](const std::string& rays) {
+        const CliRun r = run("render " + s + " -o " + o + " --visibility-baseline packets" + rays);
+        EXPECT_EQ(r.code, 0) << r.err;
+        return r.out;
+    };
+    const std::string all = counts(""), floor = counts(" --visibility-rays unshadowed");
+    EXPECT_NE(all.find("visibility baseline (packets rays, all): "), std::string::npos) << all;
+    EXPECT_EQ(all.find(" 0 shadow rays"), std::string::npos) << all;
+    EXPECT_NE(floor.find("visibility baseline (packets rays, unshadowed): "), std::string::npos)
+        << floor;
+    EXPECT_NE(floor.find(" 0 shadow rays"), std::string::npos) << floor;
+    EXPECT_NE(counts(" --visibility-rays camera").find(" 0 shadow rays, 0 secondary rays"),
+              std::string::npos);
+    EXPECT_EQ(run("render " + s + " -o " + o + " --visibility-rays camera").code, 2);
+    EXPECT_EQ(run("render " + s + " -o " + o +
+                  " --visibility-baseline packets --visibility-rays "
+                  "some")
+                  .code,
+              2);
+}
+
 TEST_F(Cli, RenderSetReplacesSceneValues) {
     const std::string s = write("s.json", scene());
     const std::string o = (dir / "set.exr").string();

@@ -273,5 +273,25 @@ TEST(Packets, VisibilityBaselineFollowsTheRaysTree) {
     }
 }
 
+// The floor leaves out the shadow rays and nothing else; the camera rays alone leave out the
+// secondary rays too.
+TEST(Packets, VisibilityFloorTracesTheCameraAndSecondaryRaysAlone) {
+    const Scene s = load_scene_text(mirrors_and_glass(5, 1.0 / 255), "t.json");
+    RenderOptions o;
+    o.threads = 2;
+    RenderStats all, floor, camera;
+    trace_visibility(s, o, true, all);
+    trace_visibility(s, o, true, floor, Registry::global(), VisibilityRays::Unshadowed);
+    trace_visibility(s, o, true, camera, Registry::global(), VisibilityRays::Camera);
+    ASSERT_GT(all.shadow_rays, 0u);
+    ASSERT_GT(all.secondary_rays, 0u);
+    EXPECT_EQ(floor.camera_rays, all.camera_rays);
+    EXPECT_EQ(floor.secondary_rays, all.secondary_rays);
+    EXPECT_EQ(floor.shadow_rays, 0u);
+    EXPECT_EQ(camera.camera_rays, all.camera_rays);
+    EXPECT_EQ(camera.secondary_rays, 0u);
+    EXPECT_EQ(camera.shadow_rays, 0u);
+}
+
 }  // namespace
 }  // namespace specula
