@@ -44,6 +44,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -92,11 +93,18 @@ inline bool adaptive_centre_pass(const RenderOptions& opts) {
     return opts.spp <= 1;
 }
 
-/// The estimated squared error of pixel (x, y) known by its centre alone, from the centres
-/// `c` of the image (width x height, row by row, each clamped to [0, 1]): the mean over the
-/// channels of the squared second differences across x and across y, over 12. A neighbour
-/// beyond the image's border counts as the pixel itself.
-float centre_error(const std::vector<glm::vec3>& c, int width, int height, int x, int y);
+/// The estimated squared error of pixel (x, y) known by its centre alone, from the centres of
+/// the image (width x height; `at(u, v)` the centre of pixel (u, v), clamped to [0, 1]): the
+/// mean over the channels of the squared second differences across x and across y, over 12.
+/// A neighbour beyond the image's border counts as the pixel itself.
+template <class At>
+float centre_error(At at, int width, int height, int x, int y) {
+    const glm::vec3 m = at(x, y);
+    const glm::vec3 dx = at(std::max(0, x - 1), y) + at(std::min(width - 1, x + 1), y) - 2.0f * m;
+    const glm::vec3 dy = at(x, std::max(0, y - 1)) + at(x, std::min(height - 1, y + 1)) - 2.0f * m;
+    const glm::vec3 e = dx * dx + dy * dy;
+    return (e.x + e.y + e.z) / (3.0f * 12.0f);
+}
 
 /// The next sample count of a pixel that needs more: twice what it has (so every count is a
 /// power-of-two multiple of the first pass, and the scrambled Sobol prefix stays a net),
@@ -109,9 +117,11 @@ inline int next_sample_count(int n, int max_spp) {
 /// value (its squared error, or its neighbourhood's after its first net): those below
 /// max_spp whose count is short of its best, or, when none is, by decreasing rank / n until
 /// the expected image mean squared error is at or below target2 (ties to the lower index).
-/// The choice does not depend on the thread count. Returns how many it marked (0: the render
-/// is done).
-std::size_t choose_refinements(const std::vector<PixelMoments>& m, const std::vector<float>& rank,
-                               double target2, int max_spp, std::vector<char>& refine);
+/// The image is rows of `width` pixels, taken on `threads` workers (0: every core); the sums
+/// go row by row and the rows' in order, so the choice does not depend on the thread count.
+/// Returns how many it marked (0: the render is done).
+std::size_t choose_refinements(std::span<const PixelMoments> m, std::span<const float> rank,
+                               int width, double target2, int max_spp, int threads,
+                               std::span<char> refine);
 
 }  // namespace specula

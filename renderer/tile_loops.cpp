@@ -10,6 +10,7 @@
 
 #include "renderer/adaptive.h"
 #include "renderer/flush_denormals.h"
+#include "renderer/pixel_buffer.h"
 #include "renderer/sampler.h"
 #include "renderer/tiles.h"
 
@@ -157,7 +158,7 @@ namespace {
 
 // The largest squared error of the nets of pixel (x, y)'s 3 x 3 neighbourhood: the rank of a
 // pixel in the round after its first net.
-float neighbourhood_error(const std::vector<PixelMoments>& m, const std::vector<char>& centred,
+float neighbourhood_error(const PixelBuffer<PixelMoments>& m, const PixelBuffer<char>& centred,
                           int width, int height, int x, int y) {
     float e = 0.0f;
     for (int v = std::max(0, y - 1); v <= std::min(height - 1, y + 1); ++v)
@@ -172,26 +173,47 @@ float neighbourhood_error(const std::vector<PixelMoments>& m, const std::vector<
 
 void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
     const Grid g(ctx.prep.local);
-    const int max_spp = ctx.opts.max_spp;
+    const int max_spp = ctx.opts.max_spp, threads = ctx.opts.threads;
     const int first = adaptive_first_pass(ctx.opts);
     const bool centres = adaptive_centre_pass(ctx.opts);
     const double target2 = ctx.opts.error_target * ctx.opts.error_target;
     const std::size_t pixels = std::size_t(g.width) * std::size_t(g.height);
-    std::vector<glm::vec3> sum(pixels, glm::vec3(0.0f));
-    std::vector<PixelMoments> moments(pixels);
-    std::vector<float> rank(pixels);
-    // centred: known by its centre alone; fresh: took its first net in the last round.
-    std::vector<char> refine(pixels, 0), centred(pixels, centres ? 1 : 0), fresh(pixels, 0);
+    const auto index = [&](int x, int y) {
+        return std::size_t(y) * std::size_t(g.width) + std::size_t(x);
+    };
+    // The passes between the rounds go row by row on every worker: each pixel's own state,
+    // from what the round before left, so their order does not matter.
+    const auto each_pixel = [&](auto&& pixel) {
+        for_rows(g.height, threads, [&](int y) {
+            for (int x = 0; x < g.width; ++x)
+                pixel(x, y, index(x, y));
+        });
+    };
+    const auto array = [&](const auto& value) {
+        return PixelBuffer<std::decay_t<decltype(value)>>(g.width, g.height, threads, value);
+    };
+    PixelBuffer<PixelMoments> moments = array(PixelMoments{});
+    PixelBuffer<float> rank = array(0.0f);
+    // centred: known by its centre alone; fresh: took its first net in the last round (all
+    // pixels, when the first round is a net).
+    PixelBuffer<char> refine = array(char(0)), centred = array(char(centres)),
+                      fresh = array(char(!centres));
     // Progress is counted in passes over the tiles; the number of rounds is not known ahead,
     // so the total grows as they come.
     std::atomic<int> done{0};
     int total = g.tiles();
-    // Each pass writes only its own tiles' pixels and reads others only between passes, so
-    // the image does not depend on the order tiles run in.
+    // The image holds each pixel's sum of samples until the last pass divides it by their
+    // count. Each pass writes only its own tiles' pixels and reads others only between
+    // passes, so the image does not depend on the order tiles run in.
+    const auto sum = [&](std::size_t p) { return &img.rgb[3 * p]; };
+    each_pixel([&](int, int, std::size_t p) { std::fill_n(sum(p), 3, 0.0f); });
     const auto add = [&](TileWorker& w, int k, const std::uint32_t* px, int n, bool centre) {
         const glm::vec3* c = w.trace(k, px, n, centre);
         for (int j = 0; j < n; ++j) {
-            sum[px[j]] += c[j];
+            float* s = sum(px[j]);
+            s[0] += c[j].r;
+            s[1] += c[j].g;
+            s[2] += c[j].b;
             moments[px[j]].add(c[j]);
         }
     };
@@ -206,39 +228,34 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
             add(w, k, px.data(), int(px.size()), false);
     });
     if (centres) {
-        std::vector<glm::vec3> c(pixels);
-        for (std::size_t p = 0; p < pixels; ++p)
-            c[p] = moments[p].mean;
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) {
-                const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
-                moments[p].prior = centre_error(c, g.width, g.height, x, y);
-                rank[p] = moments[p].prior;
-            }
-    } else {
-        std::fill(fresh.begin(), fresh.end(), 1);
+        // A pixel's centre is its (clamped) mean; its estimate is written beside it, which
+        // its neighbours do not read.
+        const auto centre = [&](int x, int y) { return moments[index(x, y)].mean; };
+        each_pixel([&](int x, int y, std::size_t p) {
+            moments[p].prior = centre_error(centre, g.width, g.height, x, y);
+            rank[p] = moments[p].prior;
+        });
     }
     const auto rank_nets = [&] {
-        for (int y = 0; y < g.height; ++y)
-            for (int x = 0; x < g.width; ++x) {
-                const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
-                if (centred[p]) continue;
-                rank[p] = fresh[p] ? neighbourhood_error(moments, centred, g.width, g.height, x, y)
-                                   : moments[p].squared_error();
-            }
+        each_pixel([&](int x, int y, std::size_t p) {
+            if (centred[p]) return;
+            rank[p] = fresh[p] ? neighbourhood_error(moments, centred, g.width, g.height, x, y)
+                               : moments[p].squared_error();
+        });
     };
     if (!centres) rank_nets();
-    while (choose_refinements(moments, rank, target2, max_spp, refine) > 0) {
+    while (choose_refinements(moments, rank, g.width, target2, max_spp, threads, refine) > 0) {
         total += g.tiles();
-        std::fill(fresh.begin(), fresh.end(), 0);
         // A centre leaves the pixel's mean: its net is a sample set of its own.
-        for (std::size_t p = 0; p < pixels; ++p)
+        each_pixel([&](int, int, std::size_t p) {
+            fresh[p] = 0;
             if (refine[p] && centred[p]) {
-                sum[p] = glm::vec3(0.0f);
+                std::fill_n(sum(p), 3, 0.0f);
                 moments[p] = PixelMoments{{}, {}, 0, moments[p].prior};
                 centred[p] = 0;
                 fresh[p] = 1;
             }
+        });
         const auto next = [&](std::size_t p) {
             return fresh[p] ? first : next_sample_count(moments[p].n, max_spp);
         };
@@ -265,17 +282,25 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
         });
         rank_nets();
     }
-    for (int y = 0; y < g.height; ++y)
-        for (int x = 0; x < g.width; ++x) {
-            const std::size_t p = std::size_t(y) * std::size_t(g.width) + std::size_t(x);
-            img.set(x, y, sum[p] / float(moments[p].n));
-        }
+    each_pixel([&](int, int, std::size_t p) {
+        const float n = float(moments[p].n);
+        for (float* s = sum(p); s != sum(p) + 3; ++s)
+            *s /= n;
+    });
     if (stats) {
+        // Summed row by row, then the rows in order: the same figure on any thread count.
+        std::vector<double> row_sq(std::size_t(g.height), 0.0);
+        std::vector<std::uint64_t> row_at_max(std::size_t(g.height), 0);
+        each_pixel([&](int, int y, std::size_t p) {
+            const PixelMoments& m = moments[p];
+            row_sq[std::size_t(y)] += double(m.squared_error());
+            if (m.n >= max_spp && double(m.squared_error()) > target2) ++row_at_max[std::size_t(y)];
+        });
         double sq = 0;
         std::uint64_t at_max = 0;
-        for (const PixelMoments& m : moments) {
-            sq += double(m.squared_error());
-            if (m.n >= max_spp && double(m.squared_error()) > target2) ++at_max;
+        for (int y = 0; y < g.height; ++y) {
+            sq += row_sq[std::size_t(y)];
+            at_max += row_at_max[std::size_t(y)];
         }
         stats->estimated_rmse = std::sqrt(sq / double(pixels));
         stats->pixels_at_max = at_max;

@@ -52,6 +52,13 @@ void for_tiles(int tiles_x, int tiles_y, int threads,
     SPECULA_TSAN_ACQUIRE(&after);
 }
 
+void for_rows(int height, int threads, const std::function<void(int y)>& row) {
+    for_tiles(1, height, threads, [&](const TileBlock& b) {
+        for (int y = b.row_begin; y < b.row_end; ++y)
+            row(y);
+    });
+}
+
 struct WorkerThreads::Handle {
     tbb::task_scheduler_handle handle{tbb::attach{}};
 };

@@ -21,6 +21,10 @@ struct TileBlock {
 void for_tiles(int tiles_x, int tiles_y, int threads,
                const std::function<void(const TileBlock&)>& body);
 
+// Runs row(y) for every y in [0, height) on `threads` workers, with for_tiles' orderings: a
+// row must write only what belongs to it (per-pixel passes over an image).
+void for_rows(int height, int threads, const std::function<void(int y)>& row);
+
 // Held by a program's main(): when it goes out of scope, it waits until TBB's worker threads
 // have ended. TBB's workers otherwise outlive main() and end while the process exits; a leak
 // checker that stops every thread at exit (LeakSanitizer) can then find one half torn down and
