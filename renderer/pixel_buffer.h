@@ -2,7 +2,8 @@
 // A per-pixel array of a render's size whose elements are constructed row by row on the
 // workers. A large allocation goes on huge pages (imaging/pixel_allocator.h), which the kernel
 // zeroes in the thread that first touches them: adaptive sampling's arrays at 1920x1080 are
-// about 100 MB, whose first touch in one thread alone took as long as the centres' tracing.
+// about 80 MB, and faulting them in on one thread costs about half as long as tracing the
+// centres (docs/sampling.md).
 #pragma once
 
 #include <cstddef>

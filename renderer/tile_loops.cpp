@@ -113,18 +113,24 @@ struct Grid {
     int tiles() const { return tiles_x * tiles_y; }
 };
 
-// Runs tile(worker, tile) over every tile, in parallel; progress reports the tiles counted in
-// `done` (over all passes) out of `total`.
+// Runs tile(worker, tile) over every tile, in parallel, or over squares of `across` x
+// `across` tiles as one; progress reports the tiles counted in `done` (over all passes) out of
+// `total`.
 template <class F>
-void each_tile(const TileContext& ctx, const Grid& g, std::atomic<int>& done, int total, F tile) {
-    for_tiles(g.tiles_x, g.tiles_y, ctx.opts.threads, [&](const TileBlock& r) {
+void each_tile(const TileContext& ctx, const Grid& g, std::atomic<int>& done, int total, F tile,
+               int across = 1) {
+    const int size = across * kTile;
+    const int nx = (g.width + size - 1) / size, ny = (g.height + size - 1) / size;
+    for_tiles(nx, ny, ctx.opts.threads, [&](const TileBlock& r) {
         // Flush denormals: pow() of tiny bases would otherwise crawl, and Embree asks for it.
         const FlushDenormals ftz;
         TileWorker worker(ctx);
         for (int ty = r.row_begin; ty < r.row_end; ++ty)
             for (int tx = r.col_begin; tx < r.col_end; ++tx) {
-                tile(worker, tile_pixels(tx, ty, g.width, g.height));
-                const int d = ++done;
+                const TilePixels t{tx * size, std::min(g.width, (tx + 1) * size), ty * size,
+                                   std::min(g.height, (ty + 1) * size)};
+                tile(worker, t);
+                const int d = done += tiles_across(t.x1 - t.x0) * tiles_across(t.y1 - t.y0);
                 if (ctx.opts.progress) ctx.opts.progress(d, total);
             }
     });
@@ -259,27 +265,33 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
         const auto next = [&](std::size_t p) {
             return fresh[p] ? first : next_sample_count(moments[p].n, max_spp);
         };
-        each_tile(ctx, g, done, total, [&](TileWorker& w, const TilePixels& t) {
-            std::vector<std::uint32_t> px, batch;
-            tile_indices(t, g.width, px);
-            // Each chosen pixel's samples [n, next), one batch per sample index.
-            int from = max_spp, to = 0;
-            std::vector<int> until(px.size());
-            for (std::size_t i = 0; i < px.size(); ++i) {
-                const std::uint32_t p = px[i];
-                until[i] = refine[p] ? next(p) : 0;
-                if (refine[p]) {
-                    from = std::min(from, moments[p].n);
-                    to = std::max(to, until[i]);
+        // A round's pixels are few and scattered (edges, shadow boundaries): they are batched
+        // over squares of 4 x 4 tiles, so that their packets fill. A sample's colour is its
+        // ray's alone, whichever batch it is traced in.
+        each_tile(
+            ctx, g, done, total,
+            [&](TileWorker& w, const TilePixels& t) {
+                std::vector<std::uint32_t> px, batch;
+                tile_indices(t, g.width, px);
+                // Each chosen pixel's samples [n, next), one batch per sample index.
+                int from = max_spp, to = 0;
+                std::vector<int> until(px.size());
+                for (std::size_t i = 0; i < px.size(); ++i) {
+                    const std::uint32_t p = px[i];
+                    until[i] = refine[p] ? next(p) : 0;
+                    if (refine[p]) {
+                        from = std::min(from, moments[p].n);
+                        to = std::max(to, until[i]);
+                    }
                 }
-            }
-            for (int k = from; k < to; ++k) {
-                batch.clear();
-                for (std::size_t i = 0; i < px.size(); ++i)
-                    if (k >= moments[px[i]].n && k < until[i]) batch.push_back(px[i]);
-                if (!batch.empty()) add(w, k, batch.data(), int(batch.size()), false);
-            }
-        });
+                for (int k = from; k < to; ++k) {
+                    batch.clear();
+                    for (std::size_t i = 0; i < px.size(); ++i)
+                        if (k >= moments[px[i]].n && k < until[i]) batch.push_back(px[i]);
+                    if (!batch.empty()) add(w, k, batch.data(), int(batch.size()), false);
+                }
+            },
+            4);
         rank_nets();
     }
     each_pixel([&](int, int, std::size_t p) {
