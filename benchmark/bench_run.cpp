@@ -420,7 +420,7 @@ BenchResult run_bench(const BenchOptions& opts) {
         }
         if (!front.points.empty()) sr.series.push_back(std::move(front));
         if (sr.visibility_s.runs.empty() && sr.visibility_message.empty())
-            total -= 2 + with_precision;  // no base point measured: no baseline, no double
+            total -= 2 + with_precision;  // no base point measured: no baseline, floor or double
         // The base point side by side: the images must agree, then the ratios mean something.
         const std::string base = base_setting(size).key();
         if (native_done.count(base) && povray_done.count(base) && base_images.count("native") &&
