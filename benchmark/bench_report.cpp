@@ -36,6 +36,29 @@ double geomean(const std::vector<double>& v) {
     return n ? std::exp(s / n) : -1;
 }
 
+// A ratio as the table prints it: "2.35x", or "-" when it is unknown (not positive).
+std::string times(double ratio) {
+    return ratio > 0 ? fmt("%.2fx", ratio) : "-";
+}
+
+// The geometric means over the scenes of their per-scene ratios, for bench.json's summary
+// and the table's last lines.
+struct Summary {
+    double trace, process, time_to_error, bound, time_to_error_process;
+};
+
+Summary summary(const BenchResult& r) {
+    std::vector<double> trace, process, tte, bound, tte_process;
+    for (const BenchSceneResult& s : r.scenes) {
+        trace.push_back(s.trace_ratio);
+        process.push_back(s.process_ratio);
+        tte.push_back(s.time_to_error_geomean);
+        bound.push_back(s.bound_geomean);
+        tte_process.push_back(s.process_geomean);
+    }
+    return {geomean(trace), geomean(process), geomean(tte), geomean(bound), geomean(tte_process)};
+}
+
 json visibility_json(const BenchSceneResult& s) {
     json v = {{"what",
                "the base point's ray tree through Embree alone, no shading: camera rays and "
@@ -114,22 +137,19 @@ std::string time_to_error_lines(const BenchSceneResult& s) {
         t += "\n";
     }
     if (!s.time_to_error.empty()) {
-        std::snprintf(
-            line, sizeof line,
-            "%-18s time to error, POV-Ray / native: geometric mean %s over %d of %zu "
-            "levels of POV-Ray's best front (the others not reached)\n",
-            s.name.c_str(),
-            s.time_to_error_geomean > 0 ? fmt("%.2fx", s.time_to_error_geomean).c_str() : "-",
-            reached, s.time_to_error.size());
+        std::snprintf(line, sizeof line,
+                      "%-18s time to error, POV-Ray / native: geometric mean %s over %d of %zu "
+                      "levels of POV-Ray's best front (the others not reached)\n",
+                      s.name.c_str(), times(s.time_to_error_geomean).c_str(), reached,
+                      s.time_to_error.size());
         t += line;
         if (s.bound_geomean > 0 || s.process_geomean > 0) {
             std::snprintf(line, sizeof line,
                           "%-18s at most %s over the levels (POV-Ray / the floor, %s s: camera "
                           "and secondary rays through Embree alone); whole process %s\n",
-                          s.name.c_str(),
-                          s.bound_geomean > 0 ? fmt("%.2fx", s.bound_geomean).c_str() : "-",
+                          s.name.c_str(), times(s.bound_geomean).c_str(),
                           s.floor_s.runs.empty() ? "-" : fmt("%.3f", s.floor_s.median).c_str(),
-                          s.process_geomean > 0 ? fmt("%.2fx", s.process_geomean).c_str() : "-");
+                          times(s.process_geomean).c_str());
             t += line;
         }
     }
@@ -141,7 +161,6 @@ std::string time_to_error_lines(const BenchSceneResult& s) {
 json to_json(const BenchResult& r) {
     json j;
     j["meta"] = r.meta;
-    std::vector<double> trace, process, tte, bound, tte_process;
     for (const BenchSceneResult& s : r.scenes) {
         json sj = {{"name", s.name},
                    {"description", s.description},
@@ -161,9 +180,6 @@ json to_json(const BenchResult& r) {
                    {"visibility_baseline", visibility_json(s)}};
         if (s.has_double) sj["float_vs_double"] = error_json(s.float_vs_double);
         if (!s.time_to_error.empty()) sj["time_to_error"] = time_to_error_json(s);
-        tte.push_back(s.time_to_error_geomean);
-        bound.push_back(s.bound_geomean);
-        tte_process.push_back(s.process_geomean);
         for (const BenchSeries& se : s.series) {
             json pj = json::array();
             for (const BenchPoint& p : se.points) {
@@ -180,15 +196,14 @@ json to_json(const BenchResult& r) {
             }
             sj["series"].push_back({{"renderer", se.renderer}, {"knob", se.knob}, {"points", pj}});
         }
-        trace.push_back(s.trace_ratio);
-        process.push_back(s.process_ratio);
         j["scenes"].push_back(sj);
     }
-    j["summary"] = {{"geomean_povray_over_native_render", geomean(trace)},
-                    {"geomean_povray_over_native_process", geomean(process)},
-                    {"geomean_time_to_error_povray_over_native", geomean(tte)},
-                    {"geomean_time_to_error_bound", geomean(bound)},
-                    {"geomean_time_to_error_process_povray_over_native", geomean(tte_process)}};
+    const Summary m = summary(r);
+    j["summary"] = {{"geomean_povray_over_native_render", m.trace},
+                    {"geomean_povray_over_native_process", m.process},
+                    {"geomean_time_to_error_povray_over_native", m.time_to_error},
+                    {"geomean_time_to_error_bound", m.bound},
+                    {"geomean_time_to_error_process_povray_over_native", m.time_to_error_process}};
     return j;
 }
 
@@ -199,7 +214,6 @@ std::string bench_table(const BenchResult& r) {
                   "renderer", "knob", "value", "render s (med min-max)", "process s (med min-max)",
                   "rmse", "pareto");
     t += line;
-    std::vector<double> trace, process, tte, bound, tte_process;
     for (const BenchSceneResult& s : r.scenes) {
         for (const BenchSeries& se : s.series)
             for (const BenchPoint& p : se.points) {
@@ -260,24 +274,20 @@ std::string bench_table(const BenchResult& r) {
             t += line;
         }
         t += time_to_error_lines(s);
-        trace.push_back(s.trace_ratio);
-        process.push_back(s.process_ratio);
-        tte.push_back(s.time_to_error_geomean);
-        bound.push_back(s.bound_geomean);
-        tte_process.push_back(s.process_geomean);
     }
-    if (geomean(tte) > 0) {
+    const Summary m = summary(r);
+    if (m.time_to_error > 0) {
         std::snprintf(line, sizeof line,
                       "geometric mean over the scenes of time to error, POV-Ray's best front / "
                       "native: %.2fx (at most %s: POV-Ray / the floor); whole process %s\n",
-                      geomean(tte), geomean(bound) > 0 ? fmt("%.2fx", geomean(bound)).c_str() : "-",
-                      geomean(tte_process) > 0 ? fmt("%.2fx", geomean(tte_process)).c_str() : "-");
+                      m.time_to_error, times(m.bound).c_str(),
+                      times(m.time_to_error_process).c_str());
         t += line;
     }
-    if (geomean(trace) > 0) {
+    if (m.trace > 0) {
         std::snprintf(line, sizeof line,
                       "geometric mean POV-Ray / native: render %.2fx, whole process %.2fx\n",
-                      geomean(trace), geomean(process));
+                      m.trace, m.process);
         t += line;
     }
     return t;

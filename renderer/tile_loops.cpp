@@ -304,9 +304,9 @@ void render_adaptive(const TileContext& ctx, Image& img, RenderStats* stats) {
         std::vector<double> row_sq(std::size_t(g.height), 0.0);
         std::vector<std::uint64_t> row_at_max(std::size_t(g.height), 0);
         each_pixel([&](int, int y, std::size_t p) {
-            const PixelMoments& m = moments[p];
-            row_sq[std::size_t(y)] += double(m.squared_error());
-            if (m.n >= max_spp && double(m.squared_error()) > target2) ++row_at_max[std::size_t(y)];
+            const double e = double(moments[p].squared_error());
+            row_sq[std::size_t(y)] += e;
+            if (moments[p].n >= max_spp && e > target2) ++row_at_max[std::size_t(y)];
         });
         double sq = 0;
         std::uint64_t at_max = 0;
